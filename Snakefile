@@ -1,0 +1,18 @@
+# fastcdpr: reproduce the three FAST cable-mechanism papers. `snakemake -c2` builds everything.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/ufm.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    input:
+        rules.scorecard.output,
+        FIGURES,

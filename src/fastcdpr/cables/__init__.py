@@ -1,0 +1,1 @@
+"""Cable models: straight, pulley-wrapped, elastic catenary."""

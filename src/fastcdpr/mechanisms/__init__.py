@@ -1,0 +1,1 @@
+"""The configured mechanisms: UFM, six-tower FAST CDPR, CDFP."""

@@ -1,0 +1,1 @@
+"""Figures: one style for all (``style``), one module of figure functions per study."""

@@ -1,0 +1,69 @@
+"""Rotation matrices, batched over leading axes. Angles in rad.
+
+Every function returns arrays of shape ``(..., 3, 3)`` and broadcasts its inputs.
+"""
+
+import numpy as np
+
+
+def quaternion_matrix(q: np.ndarray) -> np.ndarray:
+    """Rotation matrix of unit quaternions ``q = [q0, q1, q2, q3]`` (scalar first), eq (2) of ufm."""
+    q = np.asarray(q, dtype=float)
+    q0, q1, q2, q3 = np.moveaxis(q, -1, 0)
+    return np.stack(
+        [
+            np.stack([q0**2 + q1**2 - q2**2 - q3**2, 2 * (q1 * q2 - q0 * q3), 2 * (q0 * q2 + q1 * q3)], -1),
+            np.stack([2 * (q1 * q2 + q0 * q3), q0**2 - q1**2 + q2**2 - q3**2, 2 * (q2 * q3 - q0 * q1)], -1),
+            np.stack([2 * (q1 * q3 - q0 * q2), 2 * (q0 * q1 + q2 * q3), q0**2 - q1**2 - q2**2 + q3**2], -1),
+        ],
+        -2,
+    )
+
+
+def axis_angle_matrix(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotation by ``angle`` about the unit vector ``axis`` (shape ``(..., 3)``), via eq (2) of ufm."""
+    axis = np.asarray(axis, dtype=float)
+    half = 0.5 * np.asarray(angle, dtype=float)[..., None]
+    q = np.concatenate([np.cos(half), axis * np.sin(half)], axis=-1)
+    return quaternion_matrix(q)
+
+
+def tilt_matrix(azimuth: np.ndarray, tilt: np.ndarray) -> np.ndarray:
+    """Tilt-and-torsion rotation with zero torsion (Bonev): tilt about the horizontal axis
+    ``[sin(azimuth), -cos(azimuth), 0]``, eq (3) of ufm. The tilted z axis leans towards ``azimuth``."""
+    azimuth = np.asarray(azimuth, dtype=float)
+    axis = np.stack([np.sin(azimuth), -np.cos(azimuth), np.zeros_like(azimuth)], axis=-1)
+    return axis_angle_matrix(axis, tilt)
+
+
+def elementary_matrix(axis: str, angle: np.ndarray) -> np.ndarray:
+    """Rotation about the coordinate axis ``'x'``, ``'y'`` or ``'z'``."""
+    angle = np.asarray(angle, dtype=float)
+    c, s = np.cos(angle), np.sin(angle)
+    o, z = np.ones_like(angle), np.zeros_like(angle)
+    rows = {
+        "x": [[o, z, z], [z, c, -s], [z, s, c]],
+        "y": [[c, z, s], [z, o, z], [-s, z, c]],
+        "z": [[c, -s, z], [s, c, z], [z, z, o]],
+    }[axis]
+    return np.stack([np.stack(r, -1) for r in rows], -2)
+
+
+def euler_matrix(sequence: str, angles: np.ndarray) -> np.ndarray:
+    """Intrinsic Euler rotation, e.g. ``'ZYX'`` or ``'ZYZ'``: R = R_a(a1) R_b(a2) R_c(a3);
+    ``angles`` has shape ``(..., 3)``."""
+    angles = np.asarray(angles, dtype=float)
+    r = elementary_matrix(sequence[0].lower(), angles[..., 0])
+    for k in (1, 2):
+        r = r @ elementary_matrix(sequence[k].lower(), angles[..., k])
+    return r
+
+
+def zyx_angles(rotation: np.ndarray) -> np.ndarray:
+    """Intrinsic ZYX Euler angles ``[yaw, pitch, roll]`` of rotation matrices (inverse of
+    ``euler_matrix('ZYX', .)`` for pitch in (-pi/2, pi/2))."""
+    r = np.asarray(rotation, dtype=float)
+    yaw = np.arctan2(r[..., 1, 0], r[..., 0, 0])
+    pitch = -np.arcsin(np.clip(r[..., 2, 0], -1.0, 1.0))
+    roll = np.arctan2(r[..., 2, 1], r[..., 2, 2])
+    return np.stack([yaw, pitch, roll], axis=-1)

@@ -1,0 +1,1 @@
+"""Studies: library pieces composed into the tidy tables that the workflow writes."""

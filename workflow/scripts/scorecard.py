@@ -1,0 +1,17 @@
+"""Rule scorecard: results/scorecard.{parquet,md}."""
+
+import yaml
+
+from fastcdpr import scorecard
+from fastcdpr.io import atomic_path, read_parquet, write_parquet
+from fastcdpr.logs import log_to
+
+log = log_to(snakemake.log[0])
+with open(snakemake.input.paper_values) as f:
+    entries = yaml.safe_load(f)
+tables = {name: read_parquet(path)[0] for name, path in snakemake.input.items() if name != "paper_values"}
+card = scorecard.build(entries, tables)
+log.info("scorecard: %s", card["status"].value_counts().to_dict())
+write_parquet(card, snakemake.output.parquet, {"paper_values": snakemake.input.paper_values})
+with atomic_path(snakemake.output.markdown) as tmp:
+    tmp.write_text(scorecard.to_markdown(card))
