@@ -30,7 +30,9 @@ def axis_angle_matrix(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
 
 def tilt_matrix(azimuth: np.ndarray, tilt: np.ndarray) -> np.ndarray:
     """Tilt-and-torsion rotation with zero torsion (Bonev): tilt about the horizontal axis
-    ``[sin(azimuth), -cos(azimuth), 0]``, eq (3) of ufm. The tilted z axis leans towards ``azimuth``."""
+    ``[sin(azimuth), -cos(azimuth), 0]``, eq (3) of ufm as printed. The tilted z axis leans
+    towards ``azimuth + pi`` (Bonev's convention, whose axis is the opposite one, leans it
+    towards ``azimuth``)."""
     azimuth = np.asarray(azimuth, dtype=float)
     axis = np.stack([np.sin(azimuth), -np.cos(azimuth), np.zeros_like(azimuth)], axis=-1)
     return axis_angle_matrix(axis, tilt)

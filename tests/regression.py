@@ -1,0 +1,108 @@
+"""Running the workflow in a scratch folder and comparing its results with tests/baseline/.
+
+Data are compared numerically (tolerances, not bytes: the Parquet footer records library
+versions); figures with matplotlib's RMS image comparison.
+"""
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+BASELINE = ROOT / "tests" / "baseline"
+RTOL, ATOL = 1e-6, 1e-9  # numeric data; the same machine kind and locked versions reproduce far better
+FIGURE_RMS = 1.0  # matplotlib compare_images tolerance (RMS on the 0-255 scale)
+
+
+def make_workdir(path: Path) -> Path:
+    """A scratch working folder with a copy of config/ (results land in path/results)."""
+    shutil.copytree(ROOT / "config", path / "config")
+    return path
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir), *args]
+    run = subprocess.run(cmd, capture_output=True, text=True)
+    if check and run.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{run.stdout[-3000:]}\n{run.stderr[-5000:]}")
+    return run
+
+
+def planned_jobs(dry_run_output: str) -> dict[str, int]:
+    """Rule -> job count from the 'Job stats' table of a dry run (empty when nothing to do)."""
+    match = re.search(r"Job stats:\n.*?\n-+\s+-+\n(.*?)\ntotal", dry_run_output, re.S)
+    if not match:
+        return {}
+    return {name: int(n) for name, n in (line.split() for line in match.group(1).strip().splitlines())}
+
+
+def result_files(results: Path) -> tuple[list[Path], list[Path]]:
+    """Parquet files and figures below ``results`` (relative paths), logs excluded."""
+    parquet = sorted(p.relative_to(results) for p in results.rglob("*.parquet"))
+    figures = sorted(p.relative_to(results / "figures") for p in (results / "figures").glob("*.png"))
+    return parquet, figures
+
+
+def compare_frames(actual: pd.DataFrame, expected: pd.DataFrame) -> list[str]:
+    if list(actual.columns) != list(expected.columns):
+        return [f"columns differ: {list(actual.columns)} vs baseline {list(expected.columns)}"]
+    if len(actual) != len(expected):
+        return [f"{len(actual)} rows vs baseline {len(expected)}"]
+    problems = []
+    for col in expected.columns:
+        a, e = actual[col], expected[col]
+        if pd.api.types.is_float_dtype(e) or pd.api.types.is_float_dtype(a):
+            av, ev = a.to_numpy(dtype=float, na_value=np.nan), e.to_numpy(dtype=float, na_value=np.nan)
+            bad = ~np.isclose(av, ev, rtol=RTOL, atol=ATOL, equal_nan=True)
+            if bad.any():
+                i = int(np.flatnonzero(bad)[0])
+                problems.append(f"{col}: {bad.sum()} values differ, first at row {i}: {av[i]!r} vs baseline {ev[i]!r}")
+        elif not a.astype(object).where(a.notna(), None).equals(e.astype(object).where(e.notna(), None)):
+            problems.append(f"{col}: values differ")
+    return problems
+
+
+def compare_with_baseline(results: Path) -> list[str]:
+    """Every difference between ``results`` and tests/baseline/, as readable lines."""
+    from matplotlib.testing.compare import compare_images
+
+    from fastcdpr.io import read_parquet
+
+    problems = []
+    parquet, figures = result_files(results)
+    base_parquet, base_figures = result_files(BASELINE)
+    for rel in sorted(set(base_parquet) ^ set(parquet)):
+        where = "baseline only" if rel in base_parquet else "no baseline (regenerate baselines on purpose)"
+        problems.append(f"{rel}: {where}")
+    for rel in sorted(set(base_figures) ^ set(figures)):
+        where = "baseline only" if rel in base_figures else "no baseline (regenerate baselines on purpose)"
+        problems.append(f"figures/{rel}: {where}")
+    for rel in sorted(set(parquet) & set(base_parquet)):
+        problems += [f"{rel}: {p}" for p in compare_frames(read_parquet(results / rel)[0], read_parquet(BASELINE / rel)[0])]
+    for rel in sorted(set(figures) & set(base_figures)):
+        diff = compare_images(str(BASELINE / "figures" / rel), str(results / "figures" / rel), tol=FIGURE_RMS)
+        if diff:
+            problems.append(f"figures/{rel}: {diff}")
+    return problems
+
+
+README = ROOT / "README.md"
+START, END = "<!-- scorecard:start -->", "<!-- scorecard:end -->"
+
+
+def readme_scorecard() -> str:
+    text = README.read_text()
+    return text[text.index(START) + len(START) : text.index(END)].strip()
+
+
+def embed_scorecard(markdown: str) -> None:
+    """Put ``markdown`` (results/scorecard.md) between the README's scorecard markers."""
+    body = markdown.split("\n", 2)[2].strip()  # drop the file's own title
+    text = README.read_text()
+    head, tail = text[: text.index(START) + len(START)], text[text.index(END) :]
+    README.write_text(f"{head}\n{body}\n{tail}")

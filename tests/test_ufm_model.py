@@ -1,0 +1,125 @@
+"""The UFM static model, eqs (1)-(13): balance, frames, symmetry, limits."""
+
+import numpy as np
+import pytest
+
+from fastcdpr.cables.pulley import pulley_cable
+from fastcdpr.mechanisms import ufm as U
+
+DEG = np.pi / 180
+rng = np.random.default_rng(11)
+THETA = rng.uniform(0, 2 * np.pi, 200)
+PHI = rng.uniform(0, 50 * DEG, 200)
+
+
+def test_star_tilt_eq1_is_continuous_and_as_printed():
+    at = lambda deg: np.degrees(U.star_tilt(np.radians(deg)))  # noqa: E731
+    assert at(30 - 1e-9) == pytest.approx(at(30 + 1e-9), abs=1e-6)
+    assert at(30) == pytest.approx(11.25)
+    assert at(20) == pytest.approx(7.5)
+    assert at(50) == pytest.approx(-21 * 2500 / 1600 + 93 * 50 / 80 - 189 / 16)
+    assert np.all(at(np.linspace(0.1, 89.9, 500)) < np.linspace(0.1, 89.9, 500))  # phi_s < phi
+
+
+def _balance_in_g(ufm: U.UFM, theta, phi, tension):
+    """Net force and moment about M on the platform, built from positions in G (not from the
+    rotated arms the model uses)."""
+    rot = U.orientation(theta, phi)
+    geo = U.geometry(ufm.design, rot.s_R_m)
+    to_g = lambda v: np.einsum("...ij,...cj->...ci", rot.g_R_s, v)  # noqa: E731
+    centre = np.einsum("...ij,j->...i", rot.g_R_s, [0.0, 0.0, ufm.design.z_p])
+    forces = to_g(geo.directions) * tension[..., None]
+    weight = np.array([0.0, 0.0, -ufm.weight_N])
+    net_force = forces.sum(-2) + weight
+    net_moment = np.cross(to_g(geo.pulleys) - centre[..., None, :], forces).sum(-2)
+    # the same balance about the origin of S must close too (weight acts at M)
+    net_moment_origin = np.cross(to_g(geo.pulleys), forces).sum(-2) + np.cross(centre, weight)
+    return net_force, net_moment, net_moment_origin
+
+
+def test_tensions_balance_the_platform_in_g(preliminary):
+    t = U.tensions(preliminary, THETA, PHI)
+    f, m, m0 = _balance_in_g(preliminary, THETA, PHI, t)
+    scale = preliminary.weight_N
+    assert np.abs(f).max() < 1e-9 * scale
+    assert np.abs(m).max() < 1e-9 * scale
+    assert np.abs(m0).max() < 1e-9 * scale
+
+
+def test_solve_in_s_equals_solve_in_g(preliminary):
+    np.testing.assert_allclose(
+        U.tensions(preliminary, THETA, PHI, frame="S"), U.tensions(preliminary, THETA, PHI, frame="G"), rtol=1e-11
+    )
+
+
+def test_printed_mixed_frame_matrix_does_not_balance(preliminary):
+    """eq (12) as printed crosses an arm in G with a direction in S and drops gRs from the
+    later force columns; its tensions leave the platform far out of balance in G."""
+    theta, phi = THETA[:20], PHI[:20]
+    rot = U.orientation(theta, phi)
+    geo = U.geometry(preliminary.design, rot.s_R_m)
+    u_s = geo.directions
+    arm_g = np.einsum("...ij,cj->...ci", rot.g_R_m, U.pulley_offsets(preliminary.design))
+    force_cols = u_s.copy()
+    force_cols[..., 0, :] = np.einsum("...ij,...j->...i", rot.g_R_s, u_s[..., 0, :])
+    n_printed = np.concatenate([force_cols, np.cross(arm_g, u_s)], axis=-1).swapaxes(-1, -2)
+    w = U.gravity_wrench(preliminary, theta, phi, "G")
+    t_printed = -np.linalg.solve(n_printed, w[..., None])[..., 0]
+    f, m, _ = _balance_in_g(preliminary, theta, phi, t_printed)
+    residual = np.hypot(np.linalg.norm(f, axis=-1), np.linalg.norm(m, axis=-1))
+    assert residual.max() > 0.05 * preliminary.weight_N
+
+
+def test_level_platform_shares_the_weight_equally(preliminary):
+    t = U.tensions(preliminary, 0.0, 0.0)
+    np.testing.assert_allclose(t, t[0], rtol=1e-12)
+    u = U.geometry(preliminary.design, np.eye(3)).directions
+    assert t.sum() * u[0, 2] == pytest.approx(preliminary.weight_N, rel=1e-12)
+
+
+def test_three_fold_and_mirror_symmetry(preliminary):
+    t = U.tensions(preliminary, THETA, PHI)
+    np.testing.assert_allclose(U.tensions(preliminary, THETA + 2 * np.pi / 3, PHI), np.roll(t, 2, axis=-1), rtol=1e-10)
+    # mirror about the 90-deg axis swaps the anchors 60<->120, 0<->180, 240<->300
+    mirror = [1, 0, 5, 4, 3, 2]
+    np.testing.assert_allclose(U.tensions(preliminary, np.pi - THETA, PHI), t[..., mirror], rtol=1e-10)
+
+
+def test_tensions_positive_over_the_paper_workspace(preliminary):
+    theta, phi = np.meshgrid(np.radians(np.arange(0, 360, 5.0)), np.radians(np.arange(0, 36, 2.0)))
+    assert np.all(U.tensions(preliminary, theta, phi) > 0)
+
+
+def test_batched_equals_pose_by_pose(preliminary):
+    batched = U.tensions(preliminary, THETA[:, None], PHI[None, :12])
+    for i in range(0, 200, 37):
+        for j in range(12):
+            np.testing.assert_allclose(batched[i, j], U.tensions(preliminary, THETA[i], PHI[j]), rtol=1e-12)
+    chunked = U.tensions(preliminary, np.repeat(THETA, 30), np.repeat(PHI, 30))  # > one CHUNK
+    np.testing.assert_allclose(chunked[::30], U.tensions(preliminary, THETA, PHI), rtol=1e-12)
+
+
+def test_pulley_wrap_is_the_deflection_plus_tangent_offsets():
+    b, d = rng.normal(size=(40, 3)) + [0, 0, 3], rng.normal(size=(40, 3)) + [0, 0, 3]
+    p = rng.normal(size=(40, 3)) * 0.3
+    cable = pulley_cable(b, d, p, 0.1)
+    bp, dp = b - p, d - p
+    angle_p = np.arccos(np.sum(bp * dp, -1) / np.linalg.norm(bp, axis=-1) / np.linalg.norm(dp, axis=-1))
+    expected = np.pi - angle_p + np.arcsin(0.1 / np.linalg.norm(bp, axis=-1)) + np.arcsin(0.1 / np.linalg.norm(dp, axis=-1))
+    np.testing.assert_allclose(cable.wrap_b + cable.wrap_d, expected, atol=1e-12)
+
+
+def test_pulley_of_zero_radius_is_a_straight_cable():
+    b, d, p = rng.normal(size=(40, 3)), rng.normal(size=(40, 3)), rng.normal(size=(40, 3))
+    cable = pulley_cable(b, d, p, 0.0)
+    nb, nd = np.linalg.norm(b - p, axis=-1), np.linalg.norm(d - p, axis=-1)
+    np.testing.assert_allclose(cable.length, nb + nd, rtol=1e-14)
+    np.testing.assert_allclose(cable.direction, (b - p) / nb[:, None] + (d - p) / nd[:, None], atol=1e-14)
+
+
+def test_singular_structure_matrix_gives_nan_not_a_crash():
+    from fastcdpr.statics import solve_batched
+
+    m = np.stack([np.eye(6), np.zeros((6, 6)), 2 * np.eye(6)])
+    x = solve_batched(m, np.ones((3, 6)))
+    assert np.isnan(x[1]).all() and np.allclose(x[0], 1) and np.allclose(x[2], 0.5)

@@ -1,0 +1,75 @@
+"""The Snakemake workflow end to end: dry run, fail-fast config errors, a full run compared
+with tests/baseline/, and reruns of exactly the rules an edit touches."""
+
+import re
+
+import pytest
+
+from tests.regression import compare_with_baseline, make_workdir, planned_jobs, readme_scorecard, snakemake
+
+pytestmark = pytest.mark.workflow
+
+
+@pytest.fixture(scope="module")
+def full_run(tmp_path_factory):
+    work = make_workdir(tmp_path_factory.mktemp("workflow"))
+    snakemake(work, "-c2")
+    return work
+
+
+def test_dry_run_plans_every_rule(tmp_path):
+    run = snakemake(make_workdir(tmp_path), "-n")
+    jobs = planned_jobs(run.stdout + run.stderr)
+    assert {"ufm_phimax", "ufm_fig04", "scorecard", "all"} <= jobs.keys()
+
+
+@pytest.mark.parametrize(
+    "old, new, named",
+    [
+        ("mass_kg: 3000.0", "mass_kg: -3000.0", "mass_kg"),
+        ("r: [2.5, 3.5]", "r: [3.5, 2.5]", "ufm.bounds.r"),
+        ("    gravity: 9.8 ", "    gravity: 9.8\n    colour: 1 ", "colour"),
+    ],
+)
+def test_bad_config_stops_before_any_job(tmp_path, old, new, named):
+    work = make_workdir(tmp_path)
+    cfg = work / "config" / "config.yaml"
+    text = cfg.read_text()
+    assert old in text
+    cfg.write_text(text.replace(old, new, 1))
+    run = snakemake(work, "-c1", check=False)
+    assert run.returncode != 0
+    assert named in run.stdout + run.stderr
+    assert not (work / "results").exists()
+
+
+def test_results_match_baseline(full_run):
+    problems = compare_with_baseline(full_run / "results")
+    assert not problems, "results differ from tests/baseline/:\n" + "\n".join(problems)
+
+
+def test_nothing_to_do_after_a_full_run(full_run):
+    run = snakemake(full_run, "-n")
+    assert planned_jobs(run.stdout + run.stderr) == {}
+
+
+def test_scorecard_has_no_unexplained_deviation(full_run):
+    text = (full_run / "results" / "scorecard.md").read_text()
+    assert not re.search(r"\| FAIL \|", text), text
+
+
+def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
+    cfg = full_run / "config" / "config.yaml"
+    original = cfg.read_text()
+    try:
+        cfg.write_text(original.replace("mass_kg: 3000.0", "mass_kg: 3100.0", 1))
+        jobs = planned_jobs(snakemake(full_run, "-n").stdout)
+    finally:
+        cfg.write_text(original)
+    # rules that read ufm.model, and what consumes their outputs
+    assert set(jobs) == {"ufm_phimax", "ufm_fig04", "scorecard", "all"}, jobs
+
+
+def test_readme_shows_the_current_scorecard(full_run):
+    generated = (full_run / "results" / "scorecard.md").read_text().split("\n", 2)[2].strip()
+    assert readme_scorecard() == generated, "README scorecard is stale: run tests/update_baselines.py"
