@@ -27,8 +27,7 @@ def test_status(entry, ours, status):
 
 def test_every_paper_value_has_a_measure_and_its_fields():
     entries = yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text())
-    import fastcdpr.scorecard.ufm  # noqa: F401
-
+    scorecard.register_all()
     ids = [e["id"] for e in entries]
     assert len(ids) == len(set(ids))
     for e in entries:

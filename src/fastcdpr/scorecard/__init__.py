@@ -42,6 +42,15 @@ def measure(measure_id: str, *inputs: str):
     return register
 
 
+def register_all() -> None:
+    """Import every study module of this package, which registers its measures."""
+    import importlib
+    import pkgutil
+
+    for info in pkgutil.iter_modules(__path__):
+        importlib.import_module(f"{__name__}.{info.name}")
+
+
 def _status(entry: dict, ours: Measured) -> tuple[str, float]:
     paper = entry.get("value")
     if paper is None or ours.value is None:
@@ -60,8 +69,7 @@ def _status(entry: dict, ours: Measured) -> tuple[str, float]:
 def build(entries: list[dict], tables: dict[str, pd.DataFrame]) -> pd.DataFrame:
     """The scorecard frame for ``entries`` (from paper_values.yaml), given the result tables
     by name. Raises KeyError naming an entry whose measure or table is missing."""
-    import fastcdpr.scorecard.ufm  # noqa: F401  (registers the measures)
-
+    register_all()
     rows = []
     for entry in entries:
         if entry["id"] not in MEASURES:

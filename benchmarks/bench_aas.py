@@ -1,0 +1,85 @@
+"""Throughput of the six-tower solvers of paper aas: iteration method vs AAS.
+
+Run: ``.venv/bin/python benchmarks/bench_aas.py [--poses N] [--repeat R]``. Prints a table of
+poses/second (best of R runs) for a batch of N workspace poses, a single pose and the two
+101-node trajectories of Tables 4-5, plus the iteration/AAS time ratio. Not a test: timings
+depend on the machine and its load. Targets: iteration >= 2000 poses/s batched and one pose
+well under 1 ms; AAS >= 5000 poses/s; a 101-node trajectory under 50 ms.
+"""
+
+import argparse
+import time
+
+import numpy as np
+
+from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, solve_aas, solve_iteration
+
+
+def paper_mechanism() -> SixTowerCDPR:
+    """aas Table 1 with pi = 3.1415 (as in the paper's tables) and an unrotated mass centre."""
+    return SixTowerCDPR(
+        anchor_radius=7.5,
+        tower_radius=300.0,
+        tower_height=270.0,
+        elastic_modulus=1.6e11,
+        cross_section=1.541e-4,
+        linear_density=11.718,
+        gravity=-9.8,
+        mass=30000.0,
+        mass_centre=(0.0, 0.0, 0.5),
+        reflector_radius=300.0,
+        pi_value=3.1415,
+        rotate_mass_centre=False,
+    )
+
+
+def best_time(fn, repeat: int, number: int = 1) -> float:
+    fn()  # warm-up
+    best = np.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        for _ in range(number):
+            fn()
+        best = min(best, (time.perf_counter() - t) / number)
+    return best
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--poses", type=int, default=2000)
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--factor", type=float, default=0.392, help="attitude tilt factor")
+    args = parser.parse_args()
+    mech = paper_mechanism()
+    centre = mech.curvature_centre
+    rng = np.random.default_rng(0)
+    # cabin positions on the focal surface (radius 160.5 m about the centre), zenith <= 40 deg
+    zen = np.arccos(rng.uniform(np.cos(np.radians(40.0)), 1.0, args.poses))
+    az = rng.uniform(0.0, 2.0 * np.pi, args.poses)
+    focal = 300.0 - 140.0
+    batch = centre + focal * np.stack([np.sin(zen) * np.cos(az), np.sin(zen) * np.sin(az), -np.cos(zen)], -1)
+    t = np.linspace(0.0, 1.0, 101)
+    line = np.stack([50.0 - 100.0 * t, 0.0 * t, np.full(101, 150.0)], -1)
+    circle = np.stack([50.0 * np.cos(np.pi * t), 50.0 * np.sin(np.pi * t), np.full(101, 150.0)], -1)
+    k2 = np.array([42.65, 33.73, 149.52])
+    cases = [
+        (f"batch of {args.poses} workspace poses", batch, 1),
+        ("single pose K2", k2, 50),
+        ("101-node straight line (Table 4)", line, 5),
+        ("101-node half circle (Table 5)", circle, 5),
+    ]
+    print(f"{'case':38s} {'method':9s} {'time/call':>12s} {'poses/s':>10s}")
+    for name, pos, number in cases:
+        rot = attitude_towards_point(pos, centre, args.factor)
+        n = int(np.prod(pos.shape[:-1]))
+        times = {}
+        for method, fn in (("iteration", solve_iteration), ("AAS", solve_aas)):
+            times[method] = best_time(lambda: fn(mech, pos, rot), args.repeat, number)
+            print(f"{name:38s} {method:9s} {times[method] * 1e3:9.3f} ms {n / times[method]:10.0f}")
+        print(f"{'':38s} {'ratio':9s} iteration/AAS time = {times['iteration'] / times['AAS']:.2f}")
+    sol = solve_iteration(mech, batch, attitude_towards_point(batch, centre, args.factor))
+    print(f"Newton iterations over the batch: {np.bincount(sol.iterations.ravel()).tolist()} (count per number)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,259 @@
+"""Elastic catenary (Irvine 1981) in the form of aas eqs (3)-(16), batched over leading axes.
+
+Conventions (aas section 3, Fig. 3-4): the cable starts at its lower end (local origin) and
+ends at the upper end ``(X, Y, Z)``. ``force = (F_x, F_y, F_z)`` is the force applied *to the
+cable* at the lower end (for a cable pulling a cabin it points down and towards the cabin,
+``F_z < 0``); ``s`` is the unstrained (original) length; ``linear_density`` is rho in kg/m of
+unstrained cable; ``gravity`` is the signed acceleration along z (``-9.8`` m/s^2 with z up);
+``ea`` is E*A in N. All quantities SI.
+
+Closed form (eqs (14)-(16), the z equation being the integral of (10))::
+
+    X = -F_x (s/EA + I),   Y = -F_y (s/EA + I),
+    Z = -(F_z s + rho g s^2/2)/EA - (T_1 - T_0)/(rho g),
+    I = int_0^s dsigma / T(sigma) = [asinh(F_z1/F_l) - asinh(F_z/F_l)]/(rho g),
+
+with ``F_l = sqrt(F_x^2 + F_y^2)``, ``F_z1 = F_z + rho g s``, ``T_0 = |F|`` and
+``T_1 = sqrt(F_l^2 + F_z1^2)`` (eq (6)). The code evaluates ``I`` and ``(T_1 - T_0)/(rho g)``
+in rearranged forms without the cancellation of the printed ones, so ``rho -> 0`` (and
+``rho = 0`` exactly) gives the elastic straight cable ``X = -F s (1/EA + 1/|F|)`` and
+near-vertical cables (``F_l -> 0``) stay finite.
+
+Failure policy of :func:`solve_catenary_force`: by default a non-converged element raises
+:class:`ConvergenceError`, whose message and ``indices`` attribute name the offending batch
+indices; with ``raise_on_failure=False`` the result carries a boolean ``converged`` array
+instead and the caller must check it.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+
+class ConvergenceError(RuntimeError):
+    """Newton did not converge; ``indices`` holds the offending batch index tuples."""
+
+    def __init__(self, message: str, indices: list[tuple[int, ...]]):
+        super().__init__(message)
+        self.indices = indices
+
+
+def failure_message(what: str, converged: np.ndarray, residual: np.ndarray, unit: str) -> ConvergenceError:
+    """Build a :class:`ConvergenceError` naming the batch indices where ``converged`` is False."""
+    bad = np.argwhere(~np.asarray(converged))
+    indices = [tuple(int(i) for i in row) for row in bad]
+    shown = ", ".join(str(i) for i in indices[:10]) + (" ..." if len(indices) > 10 else "")
+    worst = float(np.nanmax(np.where(converged, 0.0, residual))) if residual.size else float("nan")
+    return ConvergenceError(
+        f"{what}: Newton did not converge at {len(indices)} of {converged.size} batch "
+        f"index(es) [{shown}]; worst residual {worst:.3g} {unit}",
+        indices,
+    )
+
+
+class CatenarySolution(NamedTuple):
+    """Result of :func:`solve_catenary_force`. ``force`` (..., 3) in N, ``converged`` (...)
+    bool, ``iterations`` (...) Newton steps taken, ``residual`` (...) end-point error in m."""
+
+    force: np.ndarray
+    converged: np.ndarray
+    iterations: np.ndarray
+    residual: np.ndarray
+
+
+def _terms(force, s, ea, linear_density, gravity):
+    """Shared intermediate quantities of the closed form and its Jacobian."""
+    force = np.asarray(force, dtype=float)
+    s = np.asarray(s, dtype=float)
+    fx, fy, fz = force[..., 0], force[..., 1], force[..., 2]
+    w = float(linear_density) * float(gravity)  # rho*g, N/m, negative with z up
+    ws = w * s
+    fl2 = fx * fx + fy * fy
+    fz1 = fz + ws
+    t0 = np.sqrt(fl2 + fz * fz)
+    t1 = np.sqrt(fl2 + fz1 * fz1)
+    zsum = fz + fz1
+    tsum = t0 + t1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # I = int ds/T. Same-sign branch (F_z, F_z1 not of opposite sign): with
+        # sigma = sign(F_z + F_z1), asinh(a) - asinh(b) = log1p(q) for a = sigma u_1, b = sigma u_0,
+        # q = sigma rho g s c / (|F_z| + T_0), c = 1 + |F_z + F_z1| / (T_0 + T_1), so
+        # I = s c L(q) / (|F_z| + T_0) with L(q) = log1p(q)/q. Opposite-sign branch: the printed
+        # difference of asinh, which has no cancellation there.
+        sigma = np.where(zsum >= 0.0, 1.0, -1.0)
+        c = 1.0 + np.abs(zsum) / tsum
+        d = np.abs(fz) + t0
+        q = sigma * ws * c / d
+        lq = np.where(np.abs(q) < 1e-8, 1.0 - 0.5 * q, np.log1p(q) / q)
+        integral = s * c * lq / d
+        delta = sigma * q * lq  # asinh(u_1) - asinh(u_0)
+        same = fz * fz1 >= 0.0
+        if not same.all():
+            fl = np.sqrt(fl2)
+            delta_opp = np.arcsinh(fz1 / fl) - np.arcsinh(fz / fl)
+            delta = np.where(same, delta, delta_opp)
+            integral = np.where(same, integral, delta_opp / (w if w != 0.0 else 1.0))
+        z_weight = s * zsum / tsum  # (T_1 - T_0)/(rho g) = int (F_z + rho g sigma)/T
+    return fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, float(ea), w
+
+
+def catenary_end_point(force, unstrained_length, ea, linear_density, gravity) -> np.ndarray:
+    """Upper end point ``(X, Y, Z)`` (..., 3) in m of a cable with lower-end force ``force``
+    (..., 3) N and unstrained length ``unstrained_length`` (...) m; aas eqs (14)-(16)."""
+    fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
+        force, unstrained_length, ea, linear_density, gravity
+    )
+    g = s / ea + integral
+    return np.stack([-fx * g, -fy * g, -(fz * s + 0.5 * w * s * s) / ea - z_weight], axis=-1)
+
+
+def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density, gravity):
+    """End point (..., 3) and its Jacobian (..., 3, 4) with respect to
+    ``(F_x, F_y, F_z, s)`` (m/N and m/m), analytic derivatives of eqs (14)-(16).
+
+    With ``J = int ds/T^3 = sinh(Delta) I / (Delta T_0 T_1)`` (``Delta`` the asinh
+    difference) and ``K = int (F_z + rho g s)/T^3 ds = s (F_z + F_z1) / (T_0 T_1 (T_0 + T_1))``::
+
+        dX/dF_x = -(s/EA + I) + F_x^2 J   dX/dF_y = F_x F_y J   dX/dF_z = F_x K
+        dZ/dF_z = -s/EA - F_l^2 J          dZ/dF_x = F_x K       dX/ds = -F_x (1/EA + 1/T_1)
+        dZ/ds = -F_z1 (1/EA + 1/T_1)       (Y likewise with F_y).
+    """
+    fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
+        force, unstrained_length, ea, linear_density, gravity
+    )
+    g = s / ea + integral
+    out_shape = np.broadcast_shapes(fx.shape, s.shape)
+    point = np.empty(out_shape + (3,))
+    point[..., 0] = -fx * g
+    point[..., 1] = -fy * g
+    point[..., 2] = -(fz * s + 0.5 * w * s * s) / ea - z_weight
+    with np.errstate(divide="ignore", invalid="ignore"):
+        shc = np.where(np.abs(delta) < 1e-6, 1.0 + delta * delta / 6.0, np.sinh(delta) / delta)
+    t01 = t0 * t1
+    jj = shc * integral / t01
+    kk = s * zsum / (t01 * tsum)
+    ds_factor = 1.0 / ea + 1.0 / t1
+    jac = np.empty(out_shape + (3, 4))
+    fxj = fx * jj
+    jac[..., 0, 0] = fx * fxj - g
+    jac[..., 0, 1] = jac[..., 1, 0] = fy * fxj
+    jac[..., 0, 2] = jac[..., 2, 0] = fx * kk
+    jac[..., 0, 3] = -fx * ds_factor
+    jac[..., 1, 1] = fy * fy * jj - g
+    jac[..., 1, 2] = jac[..., 2, 1] = fy * kk
+    jac[..., 1, 3] = -fy * ds_factor
+    jac[..., 2, 2] = -s / ea - fl2 * jj
+    jac[..., 2, 3] = -fz1 * ds_factor
+    return point, jac
+
+
+def catenary_jacobian(force, unstrained_length, ea, linear_density, gravity) -> np.ndarray:
+    """Jacobian (..., 3, 4) of the end point with respect to ``(F_x, F_y, F_z, s)``; see
+    :func:`catenary_end_point_and_jacobian`."""
+    return catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density, gravity)[1]
+
+
+def catenary_tensions(force, unstrained_length, linear_density, gravity) -> np.ndarray:
+    """Tensions (..., 2) in N at the lower and upper end, eq (6) at ``s = 0`` and ``s = s_0``."""
+    force = np.asarray(force, dtype=float)
+    fz1 = force[..., 2] + float(linear_density) * float(gravity) * np.asarray(unstrained_length, dtype=float)
+    fl2 = force[..., 0] ** 2 + force[..., 1] ** 2
+    return np.stack([np.sqrt(fl2 + force[..., 2] ** 2), np.sqrt(fl2 + fz1**2)], axis=-1)
+
+
+def catenary_initial_force(end_point, unstrained_length, ea, linear_density, gravity) -> np.ndarray:
+    """Starting force (..., 3) in N for :func:`solve_catenary_force`.
+
+    Horizontal force ``H = max(EA (k/s - 1) L_h/k, |rho g| L_h / (2 lambda))`` (elastic chord
+    stretch, or the inextensible catenary estimate of Peyrot & Goulois 1979 with
+    ``lambda = sqrt(3((s^2 - Z^2)/L_h^2 - 1))``, 0.2 when ``s`` does not exceed the chord),
+    pointing from the upper end towards the lower end; ``F_z = -H Z/L_h - rho g s/2`` (half the
+    cable weight carried at each end).
+    """
+    p = np.asarray(end_point, dtype=float)
+    s = np.asarray(unstrained_length, dtype=float)
+    w = float(linear_density) * float(gravity)
+    lh = np.hypot(p[..., 0], p[..., 1])
+    k = np.sqrt(lh * lh + p[..., 2] ** 2)
+    lh_safe = np.where(lh > 0.0, lh, 1.0)
+    ratio = (s * s - p[..., 2] ** 2) / (lh_safe * lh_safe) - 1.0
+    lam = np.maximum(np.where(ratio > 0.0, np.sqrt(np.abs(3.0 * ratio)), 0.2), 0.2)
+    h_cat = abs(w) * lh / (2.0 * lam)
+    h_el = float(ea) * (k / s - 1.0) * lh / np.where(k > 0.0, k, 1.0)
+    h = np.maximum(h_cat, h_el)
+    vertical = lh == 0.0
+    fx = np.where(vertical, 0.0, -p[..., 0] / lh_safe * h)
+    fy = np.where(vertical, 0.0, -p[..., 1] / lh_safe * h)
+    t_vert = np.maximum(float(ea) * (np.abs(p[..., 2]) / s - 1.0), abs(w) * s)
+    fz = np.where(vertical, -np.sign(p[..., 2]) * t_vert, -h * p[..., 2] / lh_safe) - 0.5 * w * s
+    return np.stack([fx, fy, fz], axis=-1)
+
+
+def solve_catenary_force(
+    end_point,
+    unstrained_length,
+    ea,
+    linear_density,
+    gravity,
+    *,
+    initial_force=None,
+    tol: float = 1e-9,
+    max_iter: int = 50,
+    raise_on_failure: bool = True,
+) -> CatenarySolution:
+    """Lower-end force for a given upper end point (..., 3) m and unstrained length (...) m:
+    inverse of eqs (14)-(16) by Newton's method with the analytic Jacobian and backtracking on
+    the end-point error, vectorised over all leading axes.
+
+    Converged means ``|end point error| <= tol`` (m). Non-converged elements raise
+    :class:`ConvergenceError` naming their batch indices, unless ``raise_on_failure=False``
+    (then check ``converged``).
+    """
+    target = np.asarray(end_point, dtype=float)
+    s = np.asarray(unstrained_length, dtype=float)
+    shape = np.broadcast_shapes(target.shape[:-1], s.shape)
+    target = np.broadcast_to(target, shape + (3,)).reshape(-1, 3)
+    s = np.broadcast_to(s, shape).reshape(-1)
+    if initial_force is None:
+        f = catenary_initial_force(target, s, ea, linear_density, gravity)
+    else:
+        f = np.broadcast_to(np.asarray(initial_force, dtype=float), shape + (3,)).reshape(-1, 3).copy()
+    args = (ea, linear_density, gravity)
+    point, jac = catenary_end_point_and_jacobian(f, s, *args)
+    r = point - target
+    norm = np.sqrt(np.einsum("ni,ni->n", r, r))
+    iterations = np.zeros(f.shape[0], dtype=int)
+    active = ~(norm <= tol)
+    for _ in range(max_iter):
+        idx = np.flatnonzero(active)
+        if idx.size == 0:
+            break
+        step = -np.linalg.solve(jac[idx, :, :3], r[idx, :, None])[..., 0]
+        f_a, s_a, t_a, n_a = f[idx], s[idx], target[idx], norm[idx]
+        lam = np.ones(idx.size)
+        new_f = f_a + step
+        new_p, new_j = catenary_end_point_and_jacobian(new_f, s_a, *args)
+        new_r = new_p - t_a
+        new_n = np.sqrt(np.einsum("ni,ni->n", new_r, new_r))
+        for _ in range(30):  # backtracking: halve the step where the error did not drop
+            bad = ~(new_n < n_a)
+            if not bad.any():
+                break
+            lam[bad] *= 0.5
+            bf = f_a[bad] + lam[bad, None] * step[bad]
+            bp, bj = catenary_end_point_and_jacobian(bf, s_a[bad], *args)
+            new_f[bad], new_j[bad] = bf, bj
+            new_r[bad] = bp - t_a[bad]
+            new_n[bad] = np.sqrt(np.einsum("ni,ni->n", new_r[bad], new_r[bad]))
+        improved = new_n < n_a
+        keep = idx[improved]
+        f[keep], jac[keep], r[keep], norm[keep] = new_f[improved], new_j[improved], new_r[improved], new_n[improved]
+        iterations[idx] += 1
+        active[idx] = improved & ~(new_n <= tol)  # stalled elements stop (and fail below)
+    converged = norm <= tol
+    result = CatenarySolution(
+        f.reshape(shape + (3,)), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
+    )
+    if raise_on_failure and not converged.all():
+        raise failure_message("solve_catenary_force", result.converged, result.residual, "m")
+    return result

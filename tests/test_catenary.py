@@ -1,0 +1,139 @@
+"""Elastic catenary of aas eqs (8)-(16): closed form, Jacobian, inverse problem."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import root
+
+from fastcdpr.cables.catenary import (
+    ConvergenceError,
+    catenary_end_point,
+    catenary_end_point_and_jacobian,
+    catenary_jacobian,
+    catenary_tensions,
+    solve_catenary_force,
+)
+
+EA = 1.6e11 * 1.541e-4  # aas Table 1, N
+RHO = 11.718  # kg/m
+G = -9.8  # m/s^2, z up
+
+# lower-end forces (N) and unstrained lengths (m): taut FAST-like, slack, a cable whose
+# lowest point lies inside the span (F_z > 0 > F_z + rho g s), a vertical one, a flat one
+CASES = [
+    ((-1.0e5, -5.0e4, -1.2e5), 330.0),
+    ((-3.0e4, 2.0e3, -1.0e3), 400.0),
+    ((-3.0e4, 2.0e3, 2.0e4), 400.0),
+    ((0.0, 0.0, -1.0e5), 100.0),
+    ((-3.0e4, 0.0, -8.0e3), 200.0),
+    ((-1.0e3, 0.0, 5.0e4), 100.0),
+]
+
+
+def _ode_end_point(force, s0, ea=EA, rho=RHO, g=G):
+    """Independent reference: integrate eqs (8)-(10) from s = 0 to s0."""
+    fx, fy, fz = force
+
+    def rhs(s, _):
+        t = np.sqrt(fx**2 + fy**2 + (fz + rho * g * s) ** 2)
+        k = 1.0 / ea + 1.0 / t
+        return [-fx * k, -fy * k, -(fz + rho * g * s) * k]
+
+    return solve_ivp(rhs, (0.0, s0), [0.0, 0.0, 0.0], rtol=1e-12, atol=1e-12, method="DOP853").y[:, -1]
+
+
+@pytest.mark.parametrize("force,s0", CASES)
+def test_closed_form_matches_integrated_ode(force, s0):
+    # the ODE solution is accurate to ~1e-11 m on spans of a few hundred metres
+    np.testing.assert_allclose(catenary_end_point(np.array(force), s0, EA, RHO, G), _ode_end_point(force, s0), atol=1e-9)
+
+
+def test_straight_cable_limit():
+    rng = np.random.default_rng(3)
+    f = rng.normal(size=(50, 3)) * 1e5
+    s = rng.uniform(10.0, 400.0, 50)
+    straight = -f * (s / EA + s / np.linalg.norm(f, axis=-1))[:, None]
+    # rho = 0 exactly: the elastic straight cable, to round-off
+    np.testing.assert_allclose(catenary_end_point(f, s, EA, 0.0, G), straight, rtol=1e-13, atol=1e-12)
+    # rho -> 0: the deviation vanishes linearly in rho (|dZ| ~ |rho g| s^2 / (2 |F|) <~ 1e-5 m)
+    dev6 = np.abs(catenary_end_point(f, s, EA, 1e-6, G) - straight)
+    dev5 = np.abs(catenary_end_point(f, s, EA, 1e-5, G) - straight)
+    bound = np.abs(1e-6 * G) * s[:, None] ** 2 / np.linalg.norm(f, axis=-1)[:, None]
+    assert (dev6 <= bound).all()
+    np.testing.assert_allclose(dev6[:, 2] / dev5[:, 2], 0.1, rtol=1e-3)
+    # Jacobian of the straight cable: d/dF[-F s (1/EA + 1/|F|)] = -s (I/EA + I/|F| - F F^T/|F|^3)
+    jac = catenary_jacobian(f, s, EA, 0.0, G)
+    n = np.linalg.norm(f, axis=-1)[:, None, None]
+    ref = -s[:, None, None] * (np.eye(3) / EA + np.eye(3) / n - f[:, :, None] * f[:, None, :] / n**3)
+    np.testing.assert_allclose(jac[..., :3], ref, rtol=1e-12, atol=1e-20)
+
+
+def test_jacobian_matches_finite_differences():
+    rng = np.random.default_rng(4)
+    f = np.array([c[0] for c in CASES] + list(rng.normal(size=(20, 3)) * 1e5))
+    s = np.array([c[1] for c in CASES] + list(rng.uniform(50.0, 400.0, 20)))
+    x = np.concatenate([f, s[:, None]], axis=1)
+    jac = catenary_jacobian(f, s, EA, RHO, G)
+    num = np.empty_like(jac)
+    for j in range(4):
+        h = 1e-5 * np.maximum(np.abs(x[:, j]), 1.0)
+        xp, xm = x.copy(), x.copy()
+        xp[:, j] += h
+        xm[:, j] -= h
+        num[..., j] = (catenary_end_point(xp[:, :3], xp[:, 3], EA, RHO, G) - catenary_end_point(xm[:, :3], xm[:, 3], EA, RHO, G)) / (2 * h[:, None])
+    # central differences with h = 1e-5 |x| err ~ 1e-10 relative; compare column-wise
+    scale = np.abs(jac).max(axis=-2, keepdims=True)
+    assert (np.abs(jac - num) / scale).max() < 1e-7
+    # the force block is a compliance matrix: symmetric (Maxwell-Betti)
+    np.testing.assert_allclose(jac[..., :3], np.swapaxes(jac[..., :3], -1, -2), rtol=1e-12, atol=1e-18)
+    point, jac2 = catenary_end_point_and_jacobian(f, s, EA, RHO, G)
+    np.testing.assert_array_equal(jac, jac2)
+    np.testing.assert_array_equal(point, catenary_end_point(f, s, EA, RHO, G))
+
+
+def test_inverse_round_trip_batched():
+    rng = np.random.default_rng(5)
+    p = rng.uniform([-300.0, -300.0, 100.0], [300.0, 300.0, 270.0], (4, 250, 3))
+    k = np.linalg.norm(p, axis=-1)
+    s = k * rng.uniform(0.95, 1.05, k.shape)
+    sol = solve_catenary_force(p, s, EA, RHO, G, tol=1e-10)
+    assert sol.force.shape == (4, 250, 3) and sol.converged.all()
+    assert np.abs(catenary_end_point(sol.force, s, EA, RHO, G) - p).max() < 1e-10
+    assert sol.iterations.max() <= 10
+
+
+@pytest.mark.parametrize("factor", [0.95, 0.99, 1.0, 1.01, 1.05])
+def test_inverse_matches_scipy_root(factor):
+    p = np.array([-250.0, 120.0, 150.0])
+    s0 = factor * np.linalg.norm(p)
+    ours = solve_catenary_force(p, s0, EA, RHO, G, tol=1e-11).force
+    scale = 1e5
+    ref = root(
+        lambda x: catenary_end_point(x * scale, s0, EA, RHO, G) - p,
+        np.array([250.0, -120.0, -100.0]) / np.linalg.norm([250, 120, 100]),
+        method="hybr",
+        options={"xtol": 1e-12},
+    )
+    assert ref.success
+    np.testing.assert_allclose(ours, ref.x * scale, rtol=1e-8)
+
+
+def test_tensions_are_end_force_magnitudes():
+    f = np.array([-1.0e5, -5.0e4, -1.2e5])
+    t0, t1 = catenary_tensions(f, 330.0, RHO, G)
+    assert t0 == pytest.approx(np.linalg.norm(f), rel=1e-15)
+    # vertical balance of the whole cable: upper-end force = -(F + weight)
+    assert t1 == pytest.approx(np.linalg.norm(f + [0.0, 0.0, RHO * G * 330.0]), rel=1e-15)
+
+
+def test_non_convergence_is_reported_with_indices():
+    p = np.array([[-250.0, 120.0, 150.0], [-250.0, 120.0, 150.0]])
+    s = np.array([1.0, 1.2]) * np.linalg.norm(p, axis=-1)
+    exact = solve_catenary_force(p, s, EA, RHO, G).force
+    start = np.array([exact[0], [1.0e3, 0.0, 0.0]])  # pose 0 starts at its solution
+    with pytest.raises(ConvergenceError) as err:
+        solve_catenary_force(p, s, EA, RHO, G, initial_force=start, max_iter=1)
+    assert err.value.indices == [(1,)]
+    assert "[(1,)]" in str(err.value)
+    sol = solve_catenary_force(p, s, EA, RHO, G, initial_force=start, max_iter=1, raise_on_failure=False)
+    np.testing.assert_array_equal(sol.converged, [True, False])

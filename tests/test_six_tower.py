@@ -1,0 +1,242 @@
+"""Six-tower FAST CDPR of paper aas: iteration method, AAS method, attitude rule."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import root
+
+from fastcdpr.cables.catenary import ConvergenceError, catenary_end_point
+from fastcdpr.mechanisms.six_tower import (
+    SixTowerCDPR,
+    _schur_step,
+    _wrench_matrices,
+    attitude_towards_point,
+    cable_geometry,
+    fit_attitude_factor,
+    iteration_residual_and_jacobian,
+    solve_aas,
+    solve_iteration,
+    straight_cable_initial_guess,
+    zenith_angle,
+)
+
+
+def make_mech(pi_value=3.1415, rotate_mass_centre=False, mass_centre=(0.0, 0.0, 0.5)):
+    """aas Table 1; pi = 3.1415 as used for the paper's tables (FINDINGS)."""
+    return SixTowerCDPR(
+        anchor_radius=7.5,
+        tower_radius=300.0,
+        tower_height=270.0,
+        elastic_modulus=1.6e11,
+        cross_section=1.541e-4,
+        linear_density=11.718,
+        gravity=-9.8,
+        mass=30000.0,
+        mass_centre=mass_centre,
+        reflector_radius=300.0,
+        pi_value=pi_value,
+        rotate_mass_centre=rotate_mass_centre,
+    )
+
+
+K1 = np.array([0.0, 0.0, 140.0])
+K2 = np.array([42.65, 33.73, 149.52])
+# aas Table 2 and Table 3, lower-end cable forces in kN (reference values of the paper)
+TABLE2_ITERATION = np.array([159.1762, 159.1670, 159.1587, 159.1587, 159.1670, 159.1762])
+TABLE2_AAS = np.array([158.9899, 158.9808, 158.9725, 158.9725, 158.9808, 158.9899])
+TABLE3_ITERATION = np.array([181.5009, 190.7462, 200.7024, 119.5531, 119.8599, 191.0149])
+TABLE3_AAS = np.array([181.3146, 190.5478, 200.6720, 119.3861, 119.6912, 190.9943])
+TABLE2_RELATIVE_ERROR = 0.001170  # "0.1170 %" for all six cables
+
+
+@pytest.fixture(scope="module")
+def mech():
+    return make_mech()
+
+
+@pytest.fixture(scope="module")
+def k2_attitude():
+    # FINDINGS inference: tilt towards (0, 0, 300 m) by ~0.392 x the zenith angle seen from there
+    return attitude_towards_point(K2, [0.0, 0.0, 300.0], 0.392)
+
+
+def test_geometry_eq_1_2(mech):
+    b = mech.tower_points
+    np.testing.assert_allclose(np.hypot(b[:, 0], b[:, 1]), 300.0, rtol=1e-15)
+    np.testing.assert_allclose(np.degrees(np.arctan2(b[:, 1], b[:, 0])) % 360, np.arange(6) * 60.0, atol=0.01)
+    a = mech.anchor_points
+    np.testing.assert_allclose(np.degrees(np.arctan2(a[:, 1], a[:, 0])) % 360, [30, 30, 150, 150, 270, 270], atol=0.01)
+    p, arms = cable_geometry(mech, K1)
+    np.testing.assert_allclose(p + arms + K1, np.broadcast_to(b, (6, 3)), atol=1e-12)
+
+
+def test_table2_iteration_and_aas(mech):
+    # the paper prints 7 significant digits (rounding <= 3.2e-7 relative); our values sit
+    # 0.8-0.9e-6 above the iteration row (its own stopping tolerance is not stated) and within
+    # 0.5e-6 of the AAS row, so 2e-6 relative (0.0002 %) is the tolerance
+    it = solve_iteration(mech, K1)
+    aas = solve_aas(mech, K1)
+    np.testing.assert_allclose(it.tension / 1e3, TABLE2_ITERATION, rtol=2e-6)
+    np.testing.assert_allclose(aas.tension / 1e3, TABLE2_AAS, rtol=2e-6)
+    rel = (it.tension - aas.tension) / it.tension
+    np.testing.assert_allclose(rel, TABLE2_RELATIVE_ERROR, atol=2e-6)
+
+
+def test_exact_pi_gives_six_equal_forces():
+    m = make_mech(pi_value=np.pi)
+    it = solve_iteration(m, K1)
+    aas = solve_aas(m, K1)
+    np.testing.assert_allclose(it.tension, it.tension.mean(), rtol=1e-12)
+    np.testing.assert_allclose(aas.tension, aas.tension.mean(), rtol=1e-12)
+    # the paper's mean of Table 2 (FINDINGS: 159.1675 kN)
+    assert it.tension.mean() / 1e3 == pytest.approx(TABLE2_ITERATION.mean(), rel=2e-6)
+
+
+def _independent_balance(mech, position, rotation, force):
+    """Net force and moment on the cabin from eqs (20)-(25) written with np.cross."""
+    _, arms = cable_geometry(mech, position, rotation)
+    e = np.asarray(mech.mass_centre)
+    if mech.rotate_mass_centre:
+        e = rotation @ e
+    w = np.array([0.0, 0.0, mech.mass * mech.gravity])
+    net_f = -force.sum(axis=-2) + w
+    net_m = -np.cross(arms, force).sum(axis=-2) + np.cross(e, w)
+    return net_f, net_m
+
+
+@pytest.mark.parametrize("rotate", [False, True])
+def test_iteration_solution_is_in_equilibrium(rotate, k2_attitude):
+    m = make_mech(rotate_mass_centre=rotate, mass_centre=(0.22, 0.11, 0.5))
+    sol = solve_iteration(m, K2, k2_attitude, tol_length=1e-11, tol_force=1e-8)
+    net_f, net_m = _independent_balance(m, K2, k2_attitude, sol.force)
+    # round-off of sums of ~2e5 N terms is ~1e-10 N; forces and moments (arms 7.5 m) balance
+    assert np.abs(net_f).max() < 1e-8
+    assert np.abs(net_m).max() < 1e-7
+    p, _ = cable_geometry(m, K2, k2_attitude)
+    np.testing.assert_allclose(catenary_end_point(sol.force, sol.unstrained_length, m.ea, m.linear_density, m.gravity), p, atol=1e-10)
+    # each cable, integrated from its ODE (8)-(10), reaches its tower top
+    fx, fy, fz = sol.force[2]
+
+    def rhs(s, _):
+        wz = fz + m.linear_density * m.gravity * s
+        k = 1.0 / m.ea + 1.0 / np.sqrt(fx**2 + fy**2 + wz**2)
+        return [-fx * k, -fy * k, -wz * k]
+
+    end = solve_ivp(rhs, (0.0, sol.unstrained_length[2]), [0.0, 0.0, 0.0], rtol=1e-12, atol=1e-12).y[:, -1]
+    np.testing.assert_allclose(end, p[2], atol=1e-7)
+
+
+def test_iteration_matches_scipy_root(mech, k2_attitude):
+    ours = solve_iteration(mech, K2, k2_attitude, tol_length=1e-11, tol_force=1e-8)
+    f0, s0 = straight_cable_initial_guess(mech, K2, k2_attitude)
+    x0 = np.concatenate([f0 / 1e5, s0[:, None]], axis=-1).ravel()
+
+    def fun(x):
+        x = x.reshape(6, 4)
+        res, _ = iteration_residual_and_jacobian(mech, K2, k2_attitude, x[:, :3] * 1e5, x[:, 3])
+        return res * np.r_[np.ones(18), np.full(6, 1e-5)]
+
+    ref = root(fun, x0, method="hybr", options={"xtol": 1e-13})
+    assert np.abs(fun(ref.x)).max() < 1e-8
+    ref = ref.x.reshape(6, 4)
+    np.testing.assert_allclose(ours.force, ref[:, :3] * 1e5, rtol=1e-7)
+    np.testing.assert_allclose(ours.unstrained_length, ref[:, 3], rtol=1e-11)
+
+
+def test_dense_jacobian_and_schur_step(mech, k2_attitude):
+    f0, s0 = straight_cable_initial_guess(mech, K2, k2_attitude)
+    res, jac = iteration_residual_and_jacobian(mech, K2, k2_attitude, f0, s0)
+    x = np.concatenate([f0, s0[:, None]], axis=-1).ravel()
+    num = np.empty_like(jac)
+    for j in range(24):
+        h = 1e-6 * max(abs(x[j]), 1.0)
+        xp, xm = x.copy(), x.copy()
+        xp[j] += h
+        xm[j] -= h
+        rp = iteration_residual_and_jacobian(mech, K2, k2_attitude, xp.reshape(6, 4)[:, :3], xp.reshape(6, 4)[:, 3])[0]
+        rm = iteration_residual_and_jacobian(mech, K2, k2_attitude, xm.reshape(6, 4)[:, :3], xm.reshape(6, 4)[:, 3])[0]
+        num[:, j] = (rp - rm) / (2 * h)
+    scale = np.abs(jac).max(axis=0, keepdims=True)
+    assert (np.abs(jac - num) / scale).max() < 1e-6
+    # the Schur-complement step used by solve_iteration is the dense Newton step
+    dense = np.linalg.solve(jac, -res).reshape(6, 4)
+    _, arms = cable_geometry(mech, K2, k2_attitude)
+    from fastcdpr.cables.catenary import catenary_jacobian
+
+    cj = catenary_jacobian(f0, s0, mech.ea, mech.linear_density, mech.gravity)
+    df, ds = _schur_step(cj[None], res[:18].reshape(1, 6, 3), res[None, 18:], _wrench_matrices(arms)[None])
+    np.testing.assert_allclose(df[0], dense[:, :3], rtol=1e-8, atol=1e-6)
+    np.testing.assert_allclose(ds[0], dense[:, 3], rtol=1e-8, atol=1e-10)
+
+
+def test_aas_agrees_with_iteration(mech, k2_attitude):
+    # the linear F_z(F_l) law of eq (19) makes AAS ~0.1 % low (Tables 2-5 report 0.01-0.14 %)
+    it = solve_iteration(mech, K1)
+    aas = solve_aas(mech, K1)
+    assert np.abs(aas.tension / it.tension - 1).max() < 0.0012
+    # AAS satisfies the equilibrium exactly (eqs (26)-(30) are the balance equations)
+    net_f, net_m = _independent_balance(mech, K2, k2_attitude, solve_aas(mech, K2, k2_attitude).force)
+    assert np.abs(net_f).max() < 1e-8 and np.abs(net_m).max() < 1e-7
+    # with a mass-centre offset, both treat the moment of gravity (eq (24) sign) alike
+    m = make_mech(mass_centre=(0.22, 0.11, 0.5))
+    it = solve_iteration(m, K2, k2_attitude)
+    aas = solve_aas(m, K2, k2_attitude)
+    assert np.abs(aas.tension / it.tension - 1).max() < 0.0016
+
+
+def test_batched_equals_one_by_one(mech):
+    pos = np.array([[[0.0, 0.0, 140.0], [42.65, 33.73, 149.52]], [[50.0, 0.0, 150.0], [-30.0, -60.0, 160.0]]])
+    rot = attitude_towards_point(pos, [0.0, 0.0, 300.0], 0.392)
+    it = solve_iteration(mech, pos, rot)
+    aas = solve_aas(mech, pos, rot)
+    assert it.tension.shape == (2, 2, 6) and aas.force.shape == (2, 2, 6, 3)
+    for i in range(2):
+        for j in range(2):
+            np.testing.assert_allclose(it.tension[i, j], solve_iteration(mech, pos[i, j], rot[i, j]).tension, rtol=1e-10)
+            np.testing.assert_allclose(aas.tension[i, j], solve_aas(mech, pos[i, j], rot[i, j]).tension, rtol=1e-12)
+
+
+def test_non_convergence_names_the_pose(mech):
+    # a cabin above the tower tops cannot be held by cables
+    pos = np.array([[0.0, 0.0, 140.0], [0.0, 0.0, 400.0]])
+    with pytest.raises(ConvergenceError) as err:
+        solve_iteration(mech, pos, max_iter=20)
+    assert err.value.indices == [(1,)]
+    sol = solve_iteration(mech, pos, max_iter=20, raise_on_failure=False)
+    np.testing.assert_array_equal(sol.converged, [True, False])
+    # AAS has nothing to converge, but flags the pose whose cables would have to push
+    np.testing.assert_array_equal(solve_aas(mech, pos).valid, [True, False])
+
+
+def test_attitude_rule():
+    c = np.array([0.0, 0.0, 300.0])
+    theta = zenith_angle(K2, c)
+    assert np.degrees(theta) == pytest.approx(np.degrees(np.arctan2(np.hypot(42.65, 33.73), 300 - 149.52)), rel=1e-14)
+    r = attitude_towards_point(K2, c, 0.392)
+    z = r[:, 2]
+    assert np.arccos(z[2]) == pytest.approx(0.392 * theta, rel=1e-12)
+    # leans towards the centre: horizontal part of z parallel to the horizontal of (c - K2)
+    h = (c - K2)[:2]
+    assert z[0] * h[1] - z[1] * h[0] == pytest.approx(0.0, abs=1e-15) and z[:2] @ h > 0
+    # zero torsion: the rotation axis is horizontal
+    np.testing.assert_allclose(r @ r.T, np.eye(3), atol=1e-15)
+    full = attitude_towards_point(K2, c, 1.0)[:, 2]
+    np.testing.assert_allclose(full, (c - K2) / np.linalg.norm(c - K2), atol=1e-15)
+    np.testing.assert_allclose(attitude_towards_point(K1, c, 0.392), np.eye(3), atol=1e-15)
+
+
+def test_table3_needs_the_tilted_attitude(mech):
+    # level cabin: 18-56 % off the paper's Table 3
+    level = solve_iteration(mech, K2).tension / 1e3
+    assert np.abs(level / TABLE3_ITERATION - 1).min() > 0.15
+    fit = fit_attitude_factor(mech, K2, TABLE3_ITERATION * 1e3)
+    # fitted factor 0.3920; residuals <= 0.05 % (K2 printed to 1 cm moves forces ~15 N = 0.01 %)
+    assert fit.factor == pytest.approx(0.392, abs=5e-4)
+    assert np.abs(fit.relative_residual).max() < 5e-4
+    r = attitude_towards_point(K2, mech.curvature_centre, fit.factor)
+    it = solve_iteration(mech, K2, r)
+    aas = solve_aas(mech, K2, r)
+    np.testing.assert_allclose(aas.tension / 1e3, TABLE3_AAS, rtol=5e-4)
+    # the AAS-iteration relative errors of Table 3 (0.01-0.14 %) to within 0.003 points
+    paper = (TABLE3_AAS - TABLE3_ITERATION) / TABLE3_ITERATION
+    np.testing.assert_allclose((aas.tension - it.tension) / it.tension, paper, atol=3e-5)
