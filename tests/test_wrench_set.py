@@ -1,0 +1,194 @@
+"""Available wrench set: hull vs hyperplane shifting, method I vs II, LP checks, hand values."""
+
+from itertools import combinations
+
+import numpy as np
+import pytest
+
+from fastcdpr import wrench_set as ws
+from fastcdpr.cables.straight import planar_structure_matrix
+
+T_MIN, T_MAX = 1.0, 40.0
+
+
+def random_robot(n, m, seed):
+    """A random structure matrix and a state point well inside its AWS."""
+    rng = np.random.default_rng(seed)
+    A = rng.normal(size=(n, m))
+    t = rng.uniform(0.3 * T_MAX, 0.7 * T_MAX, m)
+    return A, A @ t
+
+
+def match_facets(n1, o1, n2, o2, scale):
+    """Every facet (n1, o1) appears in (n2, o2)."""
+    for a, b in zip(n1, o1):
+        err = np.linalg.norm(n2 - a, axis=1) + np.abs(o2 - b) / scale
+        assert err.min() < 1e-7
+
+
+# --------------------------------------------------------------------------- hand-checkable planar robot
+
+# Planar 3-DOF CSPR (Fig. 5 style). Anchors A = (-1, 0), (1, 0), (1, 0) on the end effector,
+# cable directions (-3/5, 4/5), (0, 1), (4/5, 3/5): outlets B = A + 5 e, A + 4 e, A + 5 e.
+PLANAR_OUT = np.array([[-4.0, 4.0], [1.0, 4.0], [5.0, 3.0]])
+PLANAR_ANC = np.array([[-1.0, 0.0], [1.0, 0.0], [1.0, 0.0]])
+W = 32.0  # weight, N: the state point is (F_x, F_z, M_y) = (0, 32, 0)
+
+
+def test_planar_hand_values():
+    A = planar_structure_matrix(PLANAR_OUT, PLANAR_ANC, np.zeros(2), 0.0)
+    # columns [e_x, e_z, z e_x - x e_z]
+    np.testing.assert_allclose(A, [[-0.6, 0, 0.8], [0.8, 1, 0.6], [0.8, -1, -0.6]], atol=1e-15)
+    q = np.array([0.0, W, 0.0])
+    # by hand: F_x -> t3 = 3/4 t1; M_y -> t2 = 7/20 t1; F_z -> 8/5 t1 = 32: t = (20, 7, 15)
+    np.testing.assert_allclose(np.linalg.solve(A, q), [20, 7, 15])
+    # A^-1 rows by cofactors: (0, 5/8, 5/8), (-3/4, 7/32, -25/32), (5/4, 15/32, 15/32).
+    # FMI = min_k slack_k / |row_k restricted to (F_x, F_z)|: cable 2, 6 / (25/32) = 7.68;
+    # MMI: cable 2 again, 6 / (25/32) = 7.68 (cables 1, 3: 19/(5/8), 14/(15/32) = 29.87).
+    both = (ws.margin_indices(A, q, T_MIN, T_MAX, n_force=2), ws.margin_indices_method1(A, q, T_MIN, T_MAX, n_force=2))
+    for r in both:
+        assert r.feasible and not r.singular
+        assert r.fmi == pytest.approx(7.68, rel=1e-9)
+        assert r.mmi == pytest.approx(7.68, rel=1e-9)
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    assert facets.normal.shape == (6, 3)  # 2 C(3, 2) planes: a parallelepiped
+    assert len(ws.aws_hull(A, T_MIN, T_MAX).vertices) == 8
+    u = ws.weakest_direction(facets, q, [0, 1])
+    # binding facet: cable 2 at its lower bound, -row_2 . x <= -t_min; in the force plane its
+    # normal is (0.75, -0.21875) / 0.78125 = (0.96, -0.28): pushing that way slackens cable 2
+    np.testing.assert_allclose(u, [0.96, -0.28], atol=1e-12)
+    ok, s = ws.lp_max_step(A, q, np.r_[u, 0.0], T_MIN, T_MAX)
+    assert ok and s == pytest.approx(7.68, rel=1e-7)
+
+
+def test_planar_point_mass_hexagon():
+    # 2-DOF point mass at the origin, outlets at (-3, 4), (0, 5), (3, 4): e = (-.6, .8), (0, 1), (.6, .8)
+    out = np.array([[-3.0, 4.0], [0.0, 5.0], [3.0, 4.0]])
+    A = planar_structure_matrix(out, np.zeros((3, 2)), np.zeros(2), 0.0, dof=2)
+    q = np.array([0.0, W])
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    assert facets.normal.shape == (6, 2)  # 2 C(3, 1): a hexagon (redundant, m = 3 > n = 2)
+    assert len(ws.aws_hull(A, T_MIN, T_MAX).vertices) == 6
+    # by hand: normal (1, 0): |F_x| <= 0.6 * 40 - 0.6 * 1 = 23.4; normal (0.8, 0.6):
+    # 0.6 t2 + 0.96 t3 in [1.56, 62.4], at q: 19.2 -> distance 17.64 (same for (-0.8, 0.6)).
+    r = ws.margin_indices(A, q, T_MIN, T_MAX, n_force=2)
+    assert r.fmi == pytest.approx(17.64, rel=1e-12) and np.isnan(r.mmi) and r.feasible
+    assert ws.margin_indices_method1(A, q, T_MIN, T_MAX, n_force=2).fmi == pytest.approx(17.64, rel=1e-9)
+
+
+# --------------------------------------------------------------------------- hull vs hyperplane shifting
+
+
+@pytest.mark.parametrize("n,m", [(6, 6), (4, 6), (3, 5), (2, 4)])
+def test_hull_and_hyperplane_shifting_same_polytope(n, m):
+    A, _ = random_robot(n, m, seed=n * 10 + m)
+    verts = ws.aws_vertices(A, T_MIN, T_MAX)
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    k = 2 * len(list(combinations(range(m), n - 1)))
+    assert facets.normal.shape == (k, n) and facets.valid.all()
+    slack = facets.offset[None] - verts @ facets.normal.T
+    scale = np.abs(verts).max()
+    assert slack.min() > -1e-9 * scale  # every vertex satisfies every facet
+    tight = (np.abs(slack) < 1e-9 * scale).sum(axis=0)
+    assert (tight == 2 ** (n - 1)).all()  # each facet: the zonotope of n-1 generators
+    hull = ws.aws_hull(A, T_MIN, T_MAX)
+    hn, ho = ws.hull_facets(hull)
+    assert len(hn) == k  # generic zonotope: all 2 C(m, n-1) planes are facets
+    match_facets(hn, ho, facets.normal, facets.offset, scale)
+    match_facets(facets.normal, facets.offset, hn, ho, scale)
+    if m == n:
+        assert k == 2 * n and len(hull.vertices) == 2**m  # 6x6: 12 facets, 64 vertices
+
+
+def test_square_fast_path_equals_general_path():
+    A, q = random_robot(6, 6, seed=3)
+    A = np.stack([A, A * 1.3, A[::-1]])
+    fast = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    gen = ws.hyperplane_shifting(A, T_MIN, T_MAX, general=True)
+    for i in range(3):  # same facets up to the sign convention of the normals
+        match_facets(fast.normal[i], fast.offset[i], gen.normal[i], gen.offset[i], 1e3)
+    np.testing.assert_allclose(
+        ws.margin_indices(A, q, T_MIN, T_MAX).fmi,
+        ws.indices_from_facets(gen, q, 6, 3).fmi,
+        rtol=1e-10,
+    )
+
+
+# --------------------------------------------------------------------------- method I vs method II vs LP
+
+
+@pytest.mark.parametrize("n,m,nf,seed", [(6, 6, 3, 0), (6, 6, 3, 1), (6, 7, 3, 2), (3, 4, 2, 3), (3, 3, 2, 4)])
+def test_method1_equals_method2(n, m, nf, seed):
+    A, q = random_robot(n, m, seed)
+    r2 = ws.margin_indices(A, q, T_MIN, T_MAX, n_force=nf)
+    r1 = ws.margin_indices_method1(A, q, T_MIN, T_MAX, n_force=nf)
+    assert r1.feasible and r2.feasible
+    assert r1.fmi == pytest.approx(float(r2.fmi), rel=1e-7)
+    assert r1.mmi == pytest.approx(float(r2.mmi), rel=1e-7)
+    assert r1.margin == pytest.approx(float(r2.margin), rel=1e-7)
+
+
+def test_lp_directional_margin_vs_fmi():
+    A, q = random_robot(6, 6, seed=5)
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    for free in ([0, 1, 2], [3, 4, 5]):
+        radius = float(ws.section_radius(facets, q, free))
+        u = ws.weakest_direction(facets, q, free)
+        d = np.zeros(6)
+        d[free] = u
+        ok, s = ws.lp_max_step(A, q, d, T_MIN, T_MAX)
+        assert ok and s == pytest.approx(radius, rel=1e-6)
+        rng = np.random.default_rng(1)
+        steps = []
+        for v in rng.normal(size=(40, 3)):
+            d = np.zeros(6)
+            d[free] = v / np.linalg.norm(v)
+            ok, s = ws.lp_max_step(A, q, d, T_MIN, T_MAX)
+            assert ok
+            steps.append(s)
+        assert min(steps) >= radius * (1 - 1e-7)  # the ball fits: no ray is shorter
+
+
+def test_membership_matches_lp():
+    A, _ = random_robot(6, 6, seed=7)
+    rng = np.random.default_rng(2)
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    n_in = n_out = 0
+    for t_true in rng.uniform(-5.0, 46.0, size=(60, 6)):
+        q = A @ t_true  # square A: q is in the AWS iff these (unique) tensions are in bounds
+        truth = bool(np.all((t_true >= T_MIN) & (t_true <= T_MAX)))
+        mem = ws.membership(facets, q)
+        if abs(float(mem.margin)) < 1e-6:
+            continue
+        ok, t = ws.lp_feasible(A, q, T_MIN, T_MAX)
+        assert bool(mem.feasible) == ok == truth
+        assert ws.in_hull_vertex_test(ws.aws_vertices(A, T_MIN, T_MAX), q) == ok
+        if ok:
+            np.testing.assert_allclose(A @ t, q, atol=1e-6)
+        n_in += ok
+        n_out += not ok
+    assert n_in > 5 and n_out > 5
+
+
+def test_outside_state_point_is_flagged_not_crashing():
+    A, q = random_robot(6, 6, seed=8)
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    far = q + 1e3 * facets.normal[np.argmin(ws.facet_slack(facets, q))]
+    r = ws.margin_indices(A, far, T_MIN, T_MAX)
+    assert not r.feasible and r.margin < 0 and r.fmi < 0 and r.mmi < 0
+    r1 = ws.margin_indices_method1(A, far, T_MIN, T_MAX)
+    assert not r1.feasible and r1.fmi < 0 and r1.margin < 0
+    assert ws.lp_max_step(A, far, np.r_[1.0, 0, 0, 0, 0, 0], T_MIN, T_MAX)[0] is False
+    assert ws.lp_feasible(A, far, T_MIN, T_MAX)[0] is False
+
+
+def test_singular_structure_matrix_is_flagged():
+    A, q = random_robot(6, 6, seed=9)
+    A[:, 5] = A[:, 4]  # two parallel cables: rank 5, flat AWS
+    q = A @ np.full(6, 20.0)  # even a point of the flat AWS has no margin
+    r = ws.margin_indices(A, q, T_MIN, T_MAX)
+    assert r.singular and not r.feasible and r.fmi <= 0 and r.mmi <= 0 and r.margin <= 0
+    batch = ws.margin_indices(np.stack([A, random_robot(6, 6, 1)[0]]), q, T_MIN, T_MAX)
+    assert batch.singular.tolist() == [True, False]
+    r1 = ws.margin_indices_method1(A, q, T_MIN, T_MAX)
+    assert r1.singular and not r1.feasible and r1.fmi <= 0
