@@ -26,3 +26,107 @@ rule ufm_fig04:
         "results/logs/ufm_fig04.log",
     script:
         "../scripts/ufm_fig04.py"
+
+
+rule ufm_sensitivity:
+    """Fig. 5: phi_Max as each parameter sweeps its Table I bounds (both readings)."""
+    output:
+        "results/ufm/sensitivity.parquet",
+    params:
+        model=UFM["model"],
+        design=UFM["designs"]["preliminary"],
+        bounds=UFM["bounds"],
+        sensitivity=UFM["sensitivity"],
+        search=UFM["design_search"],
+    log:
+        "results/logs/ufm_sensitivity.log",
+    script:
+        "../scripts/ufm_sensitivity.py"
+
+
+rule ufm_fig05:
+    """Fig. 5: six panels of phi_Max against one parameter."""
+    input:
+        rules.ufm_sensitivity.output,
+    output:
+        figure("ufm_fig05_sensitivity"),
+    log:
+        "results/logs/ufm_fig05.log",
+    script:
+        "../scripts/ufm_fig05.py"
+
+
+rule ufm_optimize:
+    """eq. (16) by PSO as the paper did, verified by a polish and an active-edge enumeration."""
+    output:
+        history="results/ufm/optimization_history.parquet",
+        optimum="results/ufm/optimum.parquet",
+    params:
+        model=UFM["model"],
+        design=UFM["designs"]["preliminary"],
+        paper_design=UFM["designs"]["optimised_paper"],
+        bounds=UFM["bounds"],
+        optimize=UFM["optimize"],
+        search=UFM["design_search"],
+    log:
+        "results/logs/ufm_optimize.log",
+    script:
+        "../scripts/ufm_optimize.py"
+
+
+rule ufm_tension_grid:
+    """Fig. 6: cable tensions of the optimised design(s) over the workspace."""
+    input:
+        optimum=rules.ufm_optimize.output.optimum,
+    output:
+        "results/ufm/tension_grid.parquet",
+    params:
+        model=UFM["model"],
+        paper_design=UFM["designs"]["optimised_paper"],
+        grid=UFM["tension_grid"],
+    log:
+        "results/logs/ufm_tension_grid.log",
+    script:
+        "../scripts/ufm_tension_grid.py"
+
+
+rule ufm_fig06:
+    """Fig. 6: six panels of tension (mg) over theta x phi, the paper's optimised design."""
+    input:
+        rules.ufm_tension_grid.output,
+    output:
+        figure("ufm_fig06_tensions"),
+    log:
+        "results/logs/ufm_fig06.log",
+    script:
+        "../scripts/ufm_fig06.py"
+
+
+rule ufm_mass_scan:
+    """Beyond the paper: phi_Max and the in-bounds claim against the unstated mass."""
+    output:
+        scan="results/ufm/mass_scan.parquet",
+        ranges="results/ufm/mass_in_bounds.parquet",
+        matches="results/ufm/mass_matches.parquet",
+    params:
+        model=UFM["model"],
+        designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
+        scan=UFM["mass_scan"],
+        search=UFM["design_search"],
+    log:
+        "results/logs/ufm_mass_scan.log",
+    script:
+        "../scripts/ufm_mass_scan.py"
+
+
+rule ufm_fig_mass:
+    """phi_Max against mass, both designs and readings, with the in-bounds mass range."""
+    input:
+        scan=rules.ufm_mass_scan.output.scan,
+        ranges=rules.ufm_mass_scan.output.ranges,
+    output:
+        figure("ufm_mass_scan"),
+    log:
+        "results/logs/ufm_fig_mass.log",
+    script:
+        "../scripts/ufm_fig_mass.py"

@@ -9,7 +9,11 @@ from fastcdpr.logs import log_to
 log = log_to(snakemake.log[0])
 with open(snakemake.input.paper_values) as f:
     entries = yaml.safe_load(f)
-tables = {name: read_parquet(path)[0] for name, path in snakemake.input.items() if name != "paper_values"}
+tables = {}
+for name, path in snakemake.input.items():
+    if name != "paper_values":
+        tables[name], provenance = read_parquet(path)
+        tables[name].attrs["provenance"] = provenance
 card = scorecard.build(entries, tables)
 log.info("scorecard: %s", card["status"].value_counts().to_dict())
 write_parquet(card, snakemake.output.parquet, {"paper_values": snakemake.input.paper_values})

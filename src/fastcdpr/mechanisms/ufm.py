@@ -24,6 +24,9 @@ N_CABLES = 6
 CABLE_AZIMUTHS = np.arange(1, N_CABLES + 1) * np.pi / 3  # anchors B_i, D_i, eq (4)
 PULLEY_AZIMUTHS = np.arange(N_CABLES) // 2 * 2 * np.pi / 3 + np.pi / 2  # eq (5)
 CHUNK = 4096  # poses per batched solve: keeps the temporaries in cache
+# D3 symmetry with mirror lines every 60 deg (at 30, 90, 150, ... deg; tested): anything that
+# depends on the azimuth over [0, 360) is fixed by its values on this sector (deg).
+SYMMETRY_SECTOR_DEG = (30.0, 90.0)
 
 
 @dataclass(frozen=True)
@@ -191,3 +194,10 @@ def pose_margins(ufm: UFM, theta, phi) -> np.ndarray:
     """Tension margins (..., 12) of the poses (theta, phi); NaN tensions count as infeasible."""
     margins = tension_margins(ufm, tensions(ufm, theta, phi))
     return np.where(np.isnan(margins), -np.inf, margins)
+
+
+def suspension_margin(design: UFMDesign, theta, phi) -> np.ndarray:
+    """h_D minus the highest pulley centre, eq (16)'s sd_i(3) > sp_i(3), in m (..., ): the
+    configuration stays suspended where this is > 0."""
+    pulleys = geometry(design, orientation(theta, phi).s_R_m).pulleys
+    return design.h_D - pulleys[..., 2].max(axis=-1)

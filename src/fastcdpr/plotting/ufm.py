@@ -26,3 +26,68 @@ def fig04_phimax(frame: pd.DataFrame) -> Figure:
     ax.set_title("phi_max(theta), preliminary design (deg)")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=1)
     return fig
+
+
+SENSITIVITY_LABELS = {"r_u": "r_u", "z_p": "z_p", "h_B": "h_B", "h_D": "h_D", "r_p": "r_p", "r": "r"}
+
+
+def fig05_sensitivity(frame: pd.DataFrame) -> Figure:
+    """Fig. 5: phi_Max against each parameter, others at the preliminary design."""
+    names = list(dict.fromkeys(frame["parameter"]))
+    fig, axes = figure("grid", nrows=2, ncols=3)
+    for k, (ax, name) in enumerate(zip(axes.ravel(), names)):
+        f = frame[frame["parameter"] == name]
+        ax.plot(f["value_m"], f["phi_Max_deg"], "-o", ms=2.5, label="largest feasible tilt")
+        if not np.allclose(f["phi_Max_deg"], f["phi_Max_connected_deg"]):
+            ax.plot(f["value_m"], f["phi_Max_connected_deg"], "--", color="C2", label="end of interval from 0")
+        ax.set_xlabel(f"{SENSITIVITY_LABELS.get(name, name)} (m)")
+        ax.set_ylabel("phi_Max (deg)")
+        ax.set_title(f"({'abcdef'[k]}) only {name} changed")
+    axes.ravel()[0].legend()
+    for ax in axes.ravel()[len(names):]:
+        ax.set_visible(False)
+    return fig
+
+
+def fig06_tensions(frame: pd.DataFrame, bounds_N: tuple[float, float], design: str = "paper") -> Figure:
+    """Fig. 6: tension of each cable (mg) over theta x phi; cells out of bounds hatched."""
+    f = frame[frame["design"] == design]
+    theta = np.unique(f["theta_deg"])
+    phi = np.unique(f["phi_deg"])
+    fig, axes = figure("grid", nrows=2, ncols=3, sharex=True, sharey=True)
+    t_mg = f["tension_mg"].to_numpy()
+    levels = np.linspace(np.floor(t_mg.min() * 20) / 20, np.ceil(t_mg.max() * 20) / 20, 21)
+    scale = f["tension_N"].iloc[0] / f["tension_mg"].iloc[0]
+    for k, ax in enumerate(axes.ravel()):
+        c = f[f["cable"] == k + 1].sort_values(["theta_deg", "phi_deg"])
+        grid = c["tension_mg"].to_numpy().reshape(theta.size, phi.size).T
+        image = ax.contourf(theta, phi, grid, levels=levels)
+        out = ~c["within_bounds"].to_numpy().reshape(theta.size, phi.size).T
+        if out.any():
+            ax.contourf(theta, phi, out.astype(float), levels=[0.5, 1.5], colors="none", hatches=["////"])
+            ax.contour(theta, phi, grid, levels=[b / scale for b in bounds_N], colors="red", linewidths=0.8)
+        ax.set_title(f"({'abcdef'[k]}) T_{k + 1}, out of bounds: {out.sum()} cells")
+        ax.set_xticks(np.arange(0, 361, 90))
+    for ax in axes[-1]:
+        ax.set_xlabel("theta (deg)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("phi (deg)")
+    fig.colorbar(image, ax=axes, label="tension (mg)", shrink=0.8)
+    return fig
+
+
+def fig_mass_scan(scan: pd.DataFrame, ranges: pd.DataFrame, config_mass_kg: float) -> Figure:
+    """phi_Max against platform mass for each design (both readings), the mass ranges in
+    which the workspace tensions stay in bounds shaded, the config's mass marked."""
+    fig, ax = figure("single")
+    for k, (name, f) in enumerate(scan.groupby("design", sort=False)):
+        ax.plot(f["mass_kg"], f["phi_Max_deg"], "-", color=f"C{k}", label=f"{name}: largest feasible tilt")
+        ax.plot(f["mass_kg"], f["phi_Max_connected_deg"], "--", color=f"C{k}", label=f"{name}: end of interval from 0")
+        for r in ranges[ranges["design"] == name].itertuples():
+            ax.axvspan(r.in_bounds_from_kg, r.in_bounds_to_kg, color=f"C{k}", alpha=0.12, lw=0)
+    ax.axvline(config_mass_kg, color="k", lw=0.8, ls=":", label=f"config mass {config_mass_kg:.0f} kg")
+    ax.set_xlabel("platform mass (kg)")
+    ax.set_ylabel("phi_Max (deg)")
+    ax.set_title("phi_Max against mass; shaded: all tensions in bounds for phi in [0, 50] deg")
+    ax.legend(loc="lower left")
+    return fig

@@ -68,7 +68,8 @@ def _status(entry: dict, ours: Measured) -> tuple[str, float]:
 
 def build(entries: list[dict], tables: dict[str, pd.DataFrame]) -> pd.DataFrame:
     """The scorecard frame for ``entries`` (from paper_values.yaml), given the result tables
-    by name. Raises KeyError naming an entry whose measure or table is missing."""
+    by name (each with its provenance in ``attrs['provenance']``). Raises KeyError naming an
+    entry whose measure or table is missing."""
     register_all()
     rows = []
     for entry in entries:

@@ -44,3 +44,118 @@ def fig04_minima(phimax: pd.DataFrame) -> Measured:
     local = (v <= np.roll(v, 1)) & (v <= np.roll(v, -1)) & (v < v.min() + 0.5)
     where = ", ".join(f"{t:.0f}" for t in s.index[local])
     return Measured(None, f"global minima {v.min():.2f} deg at theta = {where} deg")
+
+
+def _best(optimum: pd.DataFrame) -> pd.Series:
+    return optimum[optimum["best"]].iloc[0]
+
+
+@measure("ufm.phi_max_optimised", "ufm_optimum")
+def phi_max_optimised(optimum: pd.DataFrame) -> Measured:
+    best = _best(optimum)
+    methods = ", ".join(f"{r.method} {r.phi_Max_deg:.3f}" for r in optimum.itertuples())
+    return Measured(float(best["phi_Max_deg"]), f"{best['phi_Max_deg']:.3f} (best of: {methods})")
+
+
+@measure("ufm.phi_max_optimised_pso", "ufm_optimum")
+def phi_max_optimised_pso(optimum: pd.DataFrame) -> Measured:
+    pso = optimum.set_index("method").loc["pso"]
+    return Measured(float(pso["phi_Max_deg"]), f"{pso['phi_Max_deg']:.3f} (PSO alone)")
+
+
+@measure("ufm.phi_max_optimised_connected", "ufm_optimum")
+def phi_max_optimised_connected(optimum: pd.DataFrame) -> Measured:
+    best = _best(optimum)
+    return Measured(None, f"{best['phi_Max_connected_deg']:.2f} deg: the workspace from phi = 0 ends there; "
+                          f"phi up to {best['phi_Max_deg']:.2f} is feasible again beyond a gap")
+
+
+def _optimum_parameter(name: str):
+    def compute(optimum: pd.DataFrame) -> Measured:
+        values = ", ".join(f"{r.method} {getattr(r, name):.4f}" for r in optimum.itertuples() if r.method != "paper")
+        return Measured(float(_best(optimum)[name]), values)
+
+    return compute
+
+
+for _name in ("z_p", "h_B", "h_D", "r_p", "r"):
+    measure(f"ufm.optimum_{_name}", "ufm_optimum")(_optimum_parameter(_name))
+
+
+def _sensitivity_trend(name: str):
+    def compute(sens: pd.DataFrame) -> Measured:
+        f = sens[sens["parameter"] == name].sort_values("value_m")
+        phi = f["phi_Max_deg"].to_numpy()
+        steps = np.diff(phi)
+        monotonic = bool(np.all(steps >= -1e-9) or np.all(steps <= 1e-9))
+        rising = bool(phi[-1] > phi[0])
+        text = (f"{'rises' if rising else 'falls'} from {phi[0]:.2f} to {phi[-1]:.2f} deg over "
+                f"[{f['value_m'].iloc[0]:g}, {f['value_m'].iloc[-1]:g}] m{'' if monotonic else ', not monotonically'}")
+        return Measured(rising, text)
+
+    return compute
+
+
+for _name in ("r_u", "z_p", "h_B", "h_D", "r_p", "r"):
+    measure(f"ufm.sensitivity_{_name}_raises_phi_max", "ufm_sensitivity")(_sensitivity_trend(_name))
+
+
+def _tension_cube(grid: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Tension (mg) as (cable, theta, phi) of the paper's design, with the axes."""
+    f = grid[grid["design"] == "paper"].sort_values(["cable", "theta_deg", "phi_deg"])
+    theta, phi = np.unique(f["theta_deg"]), np.unique(f["phi_deg"])
+    return f["tension_mg"].to_numpy().reshape(-1, theta.size, phi.size), theta, phi
+
+
+@measure("ufm.tensions_in_bounds", "ufm_tension_grid")
+def tensions_in_bounds(grid: pd.DataFrame) -> Measured:
+    f = grid[grid["design"] == "paper"]
+    bad = f[~f["within_bounds"]]
+    if bad.empty:
+        return Measured(True, f"all {len(f)} cable-cells in bounds")
+    worst = bad.loc[bad["tension_N"].idxmin()]
+    cables = ", ".join(str(c) for c in sorted(bad["cable"].unique()))
+    return Measured(False, (
+        f"{len(bad)} of {len(f)} cable-cells out of bounds (cables {cables}), phi {bad['phi_deg'].min():.0f}-"
+        f"{bad['phi_deg'].max():.0f} deg; lowest {worst['tension_N']:.0f} N at theta = {worst['theta_deg']:.0f}, "
+        f"phi = {worst['phi_deg']:.0f} deg"))
+
+
+@measure("ufm.tensions_smooth", "ufm_tension_grid")
+def tensions_smooth(grid: pd.DataFrame) -> Measured:
+    """Smooth: the largest second difference along each axis is under half the largest first
+    difference (a spike makes them about equal)."""
+    cube, theta, phi = _tension_cube(grid)
+    periodic = cube[:, :-1, :] if theta[-1] - theta[0] == 360 else cube
+    first = max(np.abs(np.diff(np.concatenate([periodic, periodic[:, :1]], 1), axis=1)).max(), np.abs(np.diff(cube, axis=2)).max())
+    wrapped = np.concatenate([periodic[:, -1:], periodic, periodic[:, :1]], axis=1)
+    second = max(np.abs(np.diff(wrapped, 2, axis=1)).max(), np.abs(np.diff(cube, 2, axis=2)).max())
+    return Measured(bool(second < 0.5 * first), (
+        f"largest jump between neighbouring 1-deg cells {first:.4f} mg; largest second difference "
+        f"{second:.4f} mg ({second / first:.2f} of it)"))
+
+
+@measure("ufm.mass_in_bounds_range", "ufm_mass_in_bounds", "ufm_mass_scan")
+def mass_in_bounds_range(ranges: pd.DataFrame, scan: pd.DataFrame) -> Measured:
+    r = ranges[ranges["design"] == "optimised_paper"]
+    spans = "; ".join(f"{x.in_bounds_from_kg:.0f}-{x.in_bounds_to_kg:.0f} kg" for x in r.itertuples()) or "no mass"
+    return Measured(None, f"optimised design in bounds on phi in [0, 50] deg for {spans}")
+
+
+@measure("ufm.mass_used", "ufm_mass_scan", "ufm_optimum")
+def mass_used(scan: pd.DataFrame, optimum: pd.DataFrame) -> Measured:
+    mass = scan.attrs["provenance"]["config"]["model"]["mass_kg"]
+    return Measured(None, f"config uses {mass:.0f} kg (INFERRED, see config/config.yaml); phi_Max(m) peaks at "
+                          + ", ".join(f"{f.phi_Max_deg.max():.2f} deg near {f.loc[f.phi_Max_deg.idxmax(), 'mass_kg']:.0f} kg ({n})"
+                                      for n, f in scan.groupby("design", sort=False)))
+
+
+@measure("ufm.mass_matching_section3", "ufm_mass_matches")
+def mass_matching_section3(matches: pd.DataFrame) -> Measured:
+    target = matches.attrs["provenance"]["config"]["scan"]["match_phi_Max_deg"]
+    parts = []
+    for mass, f in matches.groupby("mass_kg"):
+        other = f[f["design"] == "optimised_paper"].iloc[0]
+        parts.append(f"{mass:.0f} kg: optimised phi_Max {other.phi_Max_deg:.2f} deg, workspace tensions "
+                     f"{'in' if other.workspace_in_bounds else 'out of'} bounds")
+    return Measured(None, f"preliminary phi_Max = {target} deg at " + "; ".join(parts))

@@ -1,11 +1,24 @@
-"""Tables of the UFM study (papers/000): tilt limits and their PSO counterparts."""
+"""Tables of the UFM study (papers/000): tilt limits, sensitivity, dimensional optimisation,
+workspace tensions and the mass scan."""
+
+from dataclasses import replace
+from itertools import product
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import minimize, minimize_scalar
 
 from fastcdpr.logs import progress
-from fastcdpr.mechanisms.ufm import N_CABLES, UFM, pose_margins
-from fastcdpr.optimize import PSOSettings
+from fastcdpr.mechanisms.ufm import (
+    N_CABLES,
+    SYMMETRY_SECTOR_DEG,
+    UFM,
+    UFMDesign,
+    pose_margins,
+    suspension_margin,
+    tensions,
+)
+from fastcdpr.optimize import PSOSettings, particle_swarm
 from fastcdpr.workspace import tilt_limit_pso, tilt_limits
 
 
@@ -46,3 +59,251 @@ def phimax_table(ufm: UFM, search: dict) -> pd.DataFrame:
             "phi_max_pso_deg": np.degrees(phi_pso),
         }
     )
+
+
+# --- phi_Max of whole designs (Definition 2, eq (15)) -------------------------------------
+
+
+def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
+    """phi_Max = min over theta of phi_max (deg), both readings, and the azimuth of the
+    minimum (deg), by the exact search on the symmetry sector at the configured resolution."""
+    lo, hi = SYMMETRY_SECTOR_DEG
+    theta_deg = np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"])
+    limits = tilt_limits(
+        lambda t, p: pose_margins(ufm, t, p),
+        np.radians(theta_deg),
+        np.radians(search["tilt_upper_deg"]),
+        np.radians(search["scan_step_deg"]),
+        np.radians(search["tolerance_deg"]),
+    )
+    largest = np.nan_to_num(limits.largest, nan=0.0)
+    connected = np.nan_to_num(limits.connected, nan=0.0)
+    return float(np.degrees(largest.min())), float(np.degrees(connected.min())), float(theta_deg[largest.argmin()])
+
+
+def with_design(ufm: UFM, **changes: float) -> UFM:
+    return replace(ufm, design=replace(ufm.design, **changes))
+
+
+def sensitivity_table(ufm: UFM, bounds: dict, settings: dict, search: dict) -> pd.DataFrame:
+    """Fig. 5: phi_Max as one parameter at a time sweeps its Table I bounds, the others at
+    the design of ``ufm``."""
+    rows = []
+    for name in progress(settings["parameters"], "sensitivity", every=1):
+        for value in np.linspace(*bounds[name], settings["n_values"]):
+            largest, connected, _ = phi_Max(with_design(ufm, **{name: float(value)}), search)
+            rows.append({"parameter": name, "value_m": value, "phi_Max_deg": largest, "phi_Max_connected_deg": connected})
+    return pd.DataFrame(rows)
+
+
+# --- Dimensional optimisation, eq (16) ----------------------------------------------------
+
+
+class DesignProblem:
+    """eq (16): maximise phi_Max over the parameters ``names`` within ``bounds``, subject to
+    r - r_p >= ``min_gap`` and the suspended configuration over the reachable workspace.
+
+    ``cost(x)`` is feasibility-first: the total constraint violation (m) when a constraint
+    fails, else -phi_Max (deg), so any feasible design beats any infeasible one."""
+
+    def __init__(self, ufm: UFM, names: list[str], bounds: dict, min_gap: float, search: dict):
+        self.ufm, self.names, self.min_gap, self.search = ufm, list(names), min_gap, search
+        self.lower = np.array([bounds[n][0] for n in names], dtype=float)
+        self.upper = np.array([bounds[n][1] for n in names], dtype=float)
+
+    def design(self, x) -> UFM:
+        return with_design(self.ufm, **{n: float(v) for n, v in zip(self.names, x)})
+
+    def evaluate(self, x) -> dict:
+        """phi_Max (both readings), the constraint margins and the cost of parameters ``x``."""
+        ufm = self.design(x)
+        gap = ufm.design.r - ufm.design.r_p - self.min_gap
+        out = {"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
+               "suspension_margin_m": np.nan}
+        if gap < 0:
+            return out | {"cost": -gap}
+        largest, connected, _ = phi_Max(ufm, self.search)
+        lo, hi = SYMMETRY_SECTOR_DEG
+        theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
+        suspension = float(suspension_margin(ufm.design, theta, np.radians(largest)).min())
+        cost = -suspension if suspension <= 0 else -largest
+        return out | {"phi_Max_deg": largest, "phi_Max_connected_deg": connected,
+                      "suspension_margin_m": suspension, "cost": cost}
+
+    def cost(self, x) -> float:
+        return self.evaluate(x)["cost"]
+
+    def batch_cost(self, positions: np.ndarray) -> np.ndarray:
+        return np.array([self.cost(x) for x in positions])
+
+
+def optimise_pso(problem: DesignProblem, settings: PSOSettings) -> tuple[np.ndarray, pd.DataFrame]:
+    """eq (16) by global-best PSO as the paper did; returns the best parameters and the
+    history (iteration, best cost, best phi_Max)."""
+    result = particle_swarm(problem.batch_cost, problem.lower, problem.upper, settings)
+    history = pd.DataFrame(
+        {"iteration": np.arange(1, len(result.history) + 1), "best_cost": result.history,
+         "best_phi_Max_deg": np.where(result.history < 0, -result.history, np.nan)}
+    )
+    return result.position, history
+
+
+def polish(problem: DesignProblem, start: np.ndarray, max_evaluations: int) -> np.ndarray:
+    """Local refinement from ``start`` (bounded Nelder-Mead on the cost of eq (16))."""
+    res = minimize(problem.cost, start, method="Nelder-Mead", bounds=list(zip(problem.lower, problem.upper)),
+                   options={"maxfev": max_evaluations, "xatol": 1e-5, "fatol": 1e-6, "initial_simplex": None})
+    return res.x if res.fun <= problem.cost(start) else start
+
+
+def enumerate_active_edges(problem: DesignProblem, samples: int) -> np.ndarray:
+    """Independent check of eq (16): every box corner, and every edge on which r - r_p equals
+    the minimum gap with the other parameters at their bounds, sampled along r and refined by
+    a bounded 1-D search. Returns the best parameters found."""
+    names = problem.names
+    candidates = [np.array(c) for c in product(*zip(problem.lower, problem.upper))]
+    ir, irp = names.index("r"), names.index("r_p")
+    others = [k for k in range(len(names)) if k not in (ir, irp)]
+    r_lo = max(problem.lower[ir], problem.lower[irp] + problem.min_gap)
+    r_hi = min(problem.upper[ir], problem.upper[irp] + problem.min_gap)
+
+    def on_edge(corner, r):
+        x = np.array(corner, dtype=float)
+        x[ir], x[irp] = r, r - problem.min_gap
+        return x
+
+    best, best_cost = None, np.inf
+    for choice in product(*[(problem.lower[k], problem.upper[k]) for k in others]):
+        corner = np.zeros(len(names))
+        corner[others] = choice
+        edge_cost = lambda r: problem.cost(on_edge(corner, r))  # noqa: E731
+        rs = np.linspace(r_lo, r_hi, samples)
+        costs = [edge_cost(r) for r in rs]
+        k = int(np.argmin(costs))
+        lo, hi = rs[max(k - 1, 0)], rs[min(k + 1, samples - 1)]
+        refined = minimize_scalar(edge_cost, bounds=(lo, hi), method="bounded", options={"xatol": 1e-5})
+        for r, c in ((rs[k], costs[k]), (refined.x, refined.fun)):
+            if c < best_cost:
+                best, best_cost = on_edge(corner, r), c
+    for x in candidates:
+        c = problem.cost(x)
+        if c < best_cost:
+            best, best_cost = x, c
+    return best
+
+
+def optimum_table(problem: DesignProblem, solutions: dict[str, np.ndarray]) -> pd.DataFrame:
+    """One row per method: the parameters, phi_Max (both readings) and constraint margins."""
+    rows = []
+    for method, x in solutions.items():
+        ev = problem.evaluate(x)
+        design = problem.design(x).design
+        rows.append({"method": method, **{n: getattr(design, n) for n in UFMDesign.names()},
+                     **{k: v for k, v in ev.items() if k != "cost"}})
+    frame = pd.DataFrame(rows)
+    candidates = frame[frame["method"] != "paper"]
+    frame["best"] = frame.index == candidates["phi_Max_deg"].idxmax()
+    return frame
+
+
+# --- Tension grid over the workspace (Fig. 6) ---------------------------------------------
+
+
+def tension_grid_table(designs: dict[str, UFM], grid: dict) -> pd.DataFrame:
+    """The six cable tensions on theta x phi (deg grid of ``grid``), for each named design."""
+    theta_deg = azimuth_grid_deg(grid["theta_step_deg"])
+    phi_deg = np.arange(0.0, grid["phi_max_deg"] + grid["phi_step_deg"] / 2, grid["phi_step_deg"])
+    th, ph = np.meshgrid(theta_deg, phi_deg, indexing="ij")
+    frames = []
+    for name, ufm in designs.items():
+        t = tensions(ufm, np.radians(th), np.radians(ph))
+        n = t.size
+        frames.append(pd.DataFrame({
+            "design": np.full(n, name),
+            "theta_deg": np.repeat(th.ravel(), N_CABLES),
+            "phi_deg": np.repeat(ph.ravel(), N_CABLES),
+            "cable": np.tile(np.arange(1, N_CABLES + 1), th.size),
+            "tension_N": t.ravel(),
+            "tension_mg": t.ravel() / ufm.weight_N,
+            "within_bounds": (t.ravel() >= ufm.tension_min_N) & (t.ravel() <= ufm.tension_max_N),
+        }))
+    return pd.concat(frames, ignore_index=True)
+
+
+# --- Mass scan (beyond the paper) ---------------------------------------------------------
+
+
+def workspace_tension_range(ufm: UFM, phi_top_deg: float, step_deg: float) -> tuple[float, float]:
+    """Smallest and largest tension (N) over theta in the symmetry sector x phi in [0, phi_top]."""
+    lo, hi = SYMMETRY_SECTOR_DEG
+    th, ph = np.meshgrid(np.arange(lo, hi + step_deg / 2, step_deg), np.arange(0, phi_top_deg + step_deg / 2, step_deg))
+    t = tensions(ufm, np.radians(th), np.radians(ph))
+    return float(np.nanmin(t)), float(np.nanmax(t))
+
+
+def in_bounds_on_workspace(ufm: UFM, phi_top_deg: float, step_deg: float) -> bool:
+    t_min, t_max = workspace_tension_range(ufm, phi_top_deg, step_deg)
+    return t_min >= ufm.tension_min_N and t_max <= ufm.tension_max_N
+
+
+def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """phi_Max (both readings) and the workspace tension range against mass for each design,
+    and per design the mass intervals over which every tension stays in bounds on the
+    workspace phi in [0, scan['workspace_phi_deg']], their ends bisected to scan['mass_tolerance_kg']."""
+    masses = np.arange(scan["mass_kg"][0], scan["mass_kg"][1] + scan["step_kg"] / 2, scan["step_kg"])
+    top, step = scan["workspace_phi_deg"], scan["workspace_step_deg"]
+    rows, ranges = [], []
+    for name, ufm in designs.items():
+        ok = []
+        for m in progress(masses, f"mass scan {name}", every=20):
+            at = replace(ufm, mass_kg=float(m))
+            largest, connected, _ = phi_Max(at, search)
+            t_min, t_max = workspace_tension_range(at, top, step)
+            ok.append(t_min >= at.tension_min_N and t_max <= at.tension_max_N)
+            rows.append({"design": name, "mass_kg": m, "phi_Max_deg": largest, "phi_Max_connected_deg": connected,
+                         "workspace_min_tension_N": t_min, "workspace_max_tension_N": t_max, "workspace_in_bounds": ok[-1]})
+        ok = np.array(ok)
+
+        def edge(a: float, b: float) -> float:
+            """Bisect the mass between a (in bounds) and b (not) to the tolerance."""
+            while abs(b - a) > scan["mass_tolerance_kg"]:
+                mid = 0.5 * (a + b)
+                a, b = (mid, b) if in_bounds_on_workspace(replace(ufm, mass_kg=mid), top, step) else (a, mid)
+            return a
+
+        for start, stop in _runs(ok):
+            lower = masses[start] if start == 0 else edge(masses[start], masses[start - 1])
+            upper = masses[stop] if stop == len(masses) - 1 else edge(masses[stop], masses[stop + 1])
+            ranges.append({"design": name, "in_bounds_from_kg": lower, "in_bounds_to_kg": upper,
+                           "open_below": start == 0, "open_above": stop == len(masses) - 1})
+    return pd.DataFrame(rows), pd.DataFrame(ranges, columns=["design", "in_bounds_from_kg", "in_bounds_to_kg", "open_below", "open_above"])
+
+
+def mass_matches(designs: dict[str, UFM], reference: str, target_deg: float, scan: pd.DataFrame,
+                 settings: dict, search: dict) -> pd.DataFrame:
+    """The masses at which design ``reference`` has phi_Max = ``target_deg`` (each sign change
+    on the scan grid bisected to the mass tolerance), with every design's phi_Max (both
+    readings) and the workspace in-bounds check there."""
+    ref = scan[scan["design"] == reference].sort_values("mass_kg")
+    masses, excess = ref["mass_kg"].to_numpy(), ref["phi_Max_deg"].to_numpy() - target_deg
+    rows = []
+    for k in np.flatnonzero(np.sign(excess[:-1]) * np.sign(excess[1:]) <= 0):
+        a, b = masses[k], masses[k + 1]
+        f = lambda m: phi_Max(replace(designs[reference], mass_kg=m), search)[0] - target_deg  # noqa: E731
+        fa = f(a)
+        while b - a > settings["mass_tolerance_kg"]:
+            mid = 0.5 * (a + b)
+            fm = f(mid)
+            a, b, fa = (mid, b, fm) if np.sign(fm) == np.sign(fa) else (a, mid, fa)
+        mass = 0.5 * (a + b)
+        for name, ufm in designs.items():
+            at = replace(ufm, mass_kg=mass)
+            largest, connected, _ = phi_Max(at, search)
+            rows.append({"mass_kg": mass, "design": name, "phi_Max_deg": largest, "phi_Max_connected_deg": connected,
+                         "workspace_in_bounds": in_bounds_on_workspace(at, settings["workspace_phi_deg"], settings["workspace_step_deg"])})
+    return pd.DataFrame(rows, columns=["mass_kg", "design", "phi_Max_deg", "phi_Max_connected_deg", "workspace_in_bounds"])
+
+
+def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+    """(first, last) index of every run of True in ``flags``."""
+    edges = np.diff(np.concatenate([[0], flags.astype(int), [0]]))
+    return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1))

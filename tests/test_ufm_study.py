@@ -1,0 +1,104 @@
+"""UFM study tables: symmetry sector, sensitivity, eq. (16) optimisation, tension grid, mass scan."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from fastcdpr.mechanisms.ufm import UFMDesign, orientation, pose_margins, suspension_margin, tensions
+from fastcdpr.optimize import PSOSettings
+from fastcdpr.studies import ufm as S
+from fastcdpr.workspace import tilt_limits
+
+SEARCH = dict(azimuth_step_deg=1.0, tilt_upper_deg=90.0, scan_step_deg=1.0, tolerance_deg=1e-4)
+rng = np.random.default_rng(3)
+
+
+def test_symmetry_sector_gives_the_full_circle_phi_Max(preliminary, config):
+    bounds = config["ufm"]["bounds"]
+    for _ in range(4):
+        design = {n: rng.uniform(*bounds[n]) for n in UFMDesign.names()}
+        ufm = replace(preliminary, design=UFMDesign(**design))
+        full = tilt_limits(lambda t, p: pose_margins(ufm, t, p), np.radians(np.arange(360.0)), np.radians(90),
+                           np.radians(1.0), np.radians(1e-4))
+        largest, connected, _ = S.phi_Max(ufm, SEARCH)
+        assert largest == pytest.approx(np.degrees(np.nanmin(np.nan_to_num(full.largest))), abs=1e-9)
+        assert connected == pytest.approx(np.degrees(np.nanmin(np.nan_to_num(full.connected))), abs=1e-9)
+
+
+def test_suspension_margin_matches_the_tilted_pulley_height(optimised):
+    phi = np.radians(50.0)
+    # the highest pulley rises by r_p sin(phi - phi_s) when it points along the tilt
+    phi_s = np.arccos(orientation(0.0, phi).g_R_s[2, 2])
+    theta = np.radians(np.arange(0.0, 360.0, 0.5))
+    margin = suspension_margin(optimised.design, theta, phi).min()
+    d = optimised.design
+    assert margin == pytest.approx(d.h_D - d.z_p - d.r_p * np.sin(phi - phi_s), abs=1e-5)
+
+
+def test_sensitivity_table_shape_and_trend(preliminary, config):
+    table = S.sensitivity_table(preliminary, config["ufm"]["bounds"], {"parameters": ["r", "h_B"], "n_values": 3}, SEARCH)
+    assert list(table.columns) == ["parameter", "value_m", "phi_Max_deg", "phi_Max_connected_deg"]
+    r = table[table.parameter == "r"]["phi_Max_deg"].to_numpy()
+    h = table[table.parameter == "h_B"]["phi_Max_deg"].to_numpy()
+    assert np.all(np.diff(r) < 0) and np.all(np.diff(h) > 0)  # the paper's signs, Fig. 5(c), (f)
+
+
+@pytest.fixture(scope="module")
+def problem(config):
+    from fastcdpr.mechanisms.ufm import UFM
+
+    c = config["ufm"]
+    return S.DesignProblem(UFM.from_config(c["model"], c["designs"]["preliminary"]), c["optimize"]["parameters"],
+                           c["bounds"], c["optimize"]["min_radius_gap_m"], SEARCH)
+
+
+def test_cost_is_feasibility_first(problem):
+    bad_gap = problem.evaluate([-2.0, 0.0, -0.72, 2.2, 2.6])
+    assert bad_gap["cost"] == pytest.approx(0.8 - 0.4) and np.isnan(bad_gap["phi_Max_deg"])
+    good = problem.evaluate([-2.3, 1.0, -0.7, 1.7, 2.5])
+    assert good["cost"] == pytest.approx(-good["phi_Max_deg"]) and good["suspension_margin_m"] > 0
+
+
+def test_pso_is_reproducible_and_verification_not_worse(problem):
+    settings = PSOSettings(n_particles=6, iterations=4, seed=1, w=0.73, c1=1.5, c2=1.5)
+    a, history = S.optimise_pso(problem, settings)
+    b, _ = S.optimise_pso(problem, settings)
+    assert np.array_equal(a, b)
+    assert list(history.columns) == ["iteration", "best_cost", "best_phi_Max_deg"] and len(history) == 4
+    polished = S.polish(problem, a, 20)
+    edges = S.enumerate_active_edges(problem, 3)
+    assert problem.cost(polished) <= problem.cost(a)
+    assert problem.cost(edges) <= problem.cost(a)
+    table = S.optimum_table(problem, {"pso": a, "edge_enumeration": edges, "paper": [-2.3, 1.0, -0.7, 1.7, 2.5]})
+    assert table["best"].sum() == 1 and table.loc[table["best"], "method"].item() != "paper"
+
+
+def test_tension_grid_matches_pointwise_solves(optimised):
+    grid = S.tension_grid_table({"paper": optimised}, {"theta_step_deg": 30.0, "phi_max_deg": 50.0, "phi_step_deg": 10.0})
+    assert len(grid) == 13 * 6 * 6
+    for row in grid.sample(20, random_state=1).itertuples():
+        t = tensions(optimised, np.radians(row.theta_deg), np.radians(row.phi_deg))[row.cable - 1]
+        assert row.tension_N == pytest.approx(t, rel=1e-12)
+        assert row.tension_mg == pytest.approx(t / optimised.weight_N)
+        assert row.within_bounds == (optimised.tension_min_N <= t <= optimised.tension_max_N)
+
+
+def test_mass_scan_brackets_the_in_bounds_range(optimised, preliminary):
+    settings = dict(mass_kg=[3000.0, 3500.0], step_kg=250.0, workspace_phi_deg=50.0, workspace_step_deg=1.0,
+                    mass_tolerance_kg=5.0)
+    scan, ranges = S.mass_scan_tables({"optimised_paper": optimised}, settings, SEARCH)
+    assert scan["workspace_in_bounds"].tolist() == [False, True, True]
+    lower = ranges["in_bounds_from_kg"].item()
+    assert 3000 < lower < 3250 and ranges["open_above"].item()
+    assert S.in_bounds_on_workspace(replace(optimised, mass_kg=lower), 50.0, 1.0)
+    assert not S.in_bounds_on_workspace(replace(optimised, mass_kg=lower - 5.0), 50.0, 1.0)
+    matches = S.mass_matches({"preliminary": preliminary}, "preliminary", 38.35,
+                             S.mass_scan_tables({"preliminary": preliminary}, settings, SEARCH)[0], settings, SEARCH)
+    assert len(matches) == 1
+    assert matches["phi_Max_deg"].item() == pytest.approx(38.35, abs=0.01)
+
+
+def test_runs():
+    assert S._runs(np.array([0, 1, 1, 0, 1], bool)) == [(1, 2), (4, 4)]
+    assert S._runs(np.array([0, 0], bool)) == []

@@ -1,0 +1,11 @@
+"""Rule ufm_fig_mass: phi_Max against mass, with the in-bounds range."""
+
+from fastcdpr.io import read_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.plotting.style import save
+from fastcdpr.plotting.ufm import fig_mass_scan
+
+log_to(snakemake.log[0])
+scan, meta = read_parquet(snakemake.input.scan)
+ranges, _ = read_parquet(snakemake.input.ranges)
+save(fig_mass_scan(scan, ranges, meta["config"]["model"]["mass_kg"]), snakemake.output[0])
