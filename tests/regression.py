@@ -41,9 +41,12 @@ def planned_jobs(dry_run_output: str) -> dict[str, int]:
     return {name: int(n) for name, n in (line.split() for line in match.group(1).strip().splitlines())}
 
 
+UNCOMPARED = {"timings.parquet"}  # wall-clock timings vary from run to run
+
+
 def result_files(results: Path) -> tuple[list[Path], list[Path]]:
-    """Parquet files and figures below ``results`` (relative paths), logs excluded."""
-    parquet = sorted(p.relative_to(results) for p in results.rglob("*.parquet"))
+    """Parquet files and figures below ``results`` (relative paths), logs and timings excluded."""
+    parquet = sorted(p.relative_to(results) for p in results.rglob("*.parquet") if p.name not in UNCOMPARED)
     figures = sorted(p.relative_to(results / "figures") for p in (results / "figures").glob("*.png"))
     return parquet, figures
 

@@ -102,3 +102,25 @@ def test_mass_scan_brackets_the_in_bounds_range(optimised, preliminary):
 def test_runs():
     assert S._runs(np.array([0, 1, 1, 0, 1], bool)) == [(1, 2), (4, 4)]
     assert S._runs(np.array([0, 0], bool)) == []
+
+
+def test_disturbance_tables_on_a_small_case(optimised, config):
+    from fastcdpr.studies import ufm_disturbance as SD
+
+    settings = dict(config["ufm"]["disturbance"], wrenches=5, azimuth_step_deg=120.0, sub_increments=3,
+                    seed_study={"seeds": 2, "window": 0.0})
+    table = SD.disturbance_table(optimised, settings, 50.0)
+    assert list(table.columns) == SD.COLUMNS and len(table) == 9
+    by = {m: f.sort_values("theta_deg") for m, f in table.groupby("method")}
+    paper, exact, first = by["paper"], by["worst_case"], by["first_order"]
+    assert np.all(paper["norm_F_mg"].to_numpy() >= exact["norm_F_mg"].to_numpy() * (1 - 1e-9))
+    np.testing.assert_allclose(first["norm_F_mg"], exact["norm_F_mg"], rtol=0.05)
+    np.testing.assert_allclose(table["norm_wrench_mg"], table["norm_F_mg"] * np.hypot(1, settings["moment_ratio"]))
+    np.testing.assert_allclose(np.hypot(paper["force_x_mg"], np.hypot(paper["force_y_mg"], paper["force_z_mg"])),
+                               paper["norm_F_mg"])
+    assert (paper["seed"] == settings["seed"]).all() and exact["seed"].isna().all()
+    seeds = SD.seed_study_table(optimised, settings, 50.0)
+    assert sorted(seeds["seed"].unique()) == [settings["seed"], settings["seed"] + 1]
+    assert np.all(seeds["norm_F_mg"] >= seeds["worst_case_norm_F_mg"] * (1 - 1e-9))
+    readings = SD.readings_table(optimised, dict(settings, tilts_deg=[50.0]), [3000.0])
+    assert set(readings["moment_point"]) == {"platform", "star"} and len(readings) == 2

@@ -69,3 +69,23 @@ def zyx_angles(rotation: np.ndarray) -> np.ndarray:
     pitch = -np.arcsin(np.clip(r[..., 2, 0], -1.0, 1.0))
     roll = np.arctan2(r[..., 2, 1], r[..., 2, 2])
     return np.stack([yaw, pitch, roll], axis=-1)
+
+
+def skew(v: np.ndarray) -> np.ndarray:
+    """Cross-product matrices [v]_x (..., 3, 3): skew(v) @ w = v x w."""
+    v = np.asarray(v, dtype=float)
+    x, y, z = np.moveaxis(v, -1, 0)
+    o = np.zeros_like(x)
+    return np.stack([np.stack([o, -z, y], -1), np.stack([z, o, -x], -1), np.stack([-y, x, o], -1)], -2)
+
+
+def zyx_matrix_and_derivatives(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """R = Rz(a) Ry(b) Rx(c) of ``angles`` = [a, b, c] (..., 3) and dR/d[a, b, c] (..., 3, 3, 3),
+    the derivative index first; d/dq R_q(q) = R_q(q) [e_q]_x."""
+    angles = np.asarray(angles, dtype=float)
+    rz, ry, rx = (elementary_matrix(k, angles[..., i]) for i, k in enumerate("zyx"))
+    sx, sy, sz = skew(np.eye(3))
+    ry_rx = ry @ rx
+    r = rz @ ry_rx
+    d = np.stack([rz @ sz @ ry_rx, rz @ ry @ sy @ rx, r @ sx], axis=-3)
+    return r, d

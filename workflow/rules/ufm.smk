@@ -130,3 +130,117 @@ rule ufm_fig_mass:
         "results/logs/ufm_fig_mass.log",
     script:
         "../scripts/ufm_fig_mass.py"
+
+
+DISTURBANCE = UFM["disturbance"]
+TILTS = [f"{phi:g}" for phi in DISTURBANCE["tilts_deg"]]
+
+
+rule ufm_disturbance_tilt:
+    """Sec. IV at one tilt: the paper's increment method, the first-order and exact worst cases."""
+    output:
+        temp("results/ufm/disturbance_phi{phi}.parquet"),
+    params:
+        model=UFM["model"],
+        design=lambda w: UFM["designs"][DISTURBANCE["design"]],
+        settings=DISTURBANCE,
+        phi=lambda w: float(w.phi),
+    log:
+        "results/logs/ufm_disturbance_phi{phi}.log",
+    script:
+        "../scripts/ufm_disturbance.py"
+
+
+rule ufm_disturbance_seeds_tilt:
+    """Seed study at one tilt: the paper's method for many seeds where its minimum lies."""
+    output:
+        temp("results/ufm/disturbance_seeds_phi{phi}.parquet"),
+    params:
+        model=UFM["model"],
+        design=lambda w: UFM["designs"][DISTURBANCE["design"]],
+        settings=DISTURBANCE,
+        phi=lambda w: float(w.phi),
+    log:
+        "results/logs/ufm_disturbance_seeds_phi{phi}.log",
+    script:
+        "../scripts/ufm_disturbance_seeds.py"
+
+
+rule ufm_disturbance:
+    """Figs. 7-9 data: all tilts of the disturbance map in one table."""
+    input:
+        expand("results/ufm/disturbance_phi{phi}.parquet", phi=TILTS),
+    output:
+        "results/ufm/disturbance.parquet",
+    log:
+        "results/logs/ufm_disturbance.log",
+    script:
+        "../scripts/concat_parquet.py"
+
+
+rule ufm_disturbance_seeds:
+    """The seed study of all tilts in one table."""
+    input:
+        expand("results/ufm/disturbance_seeds_phi{phi}.parquet", phi=TILTS),
+    output:
+        "results/ufm/disturbance_seeds.parquet",
+    log:
+        "results/logs/ufm_disturbance_seeds.log",
+    script:
+        "../scripts/concat_parquet.py"
+
+
+rule ufm_disturbance_readings:
+    """The exact worst case under other readings (moment point, mass)."""
+    output:
+        "results/ufm/disturbance_readings.parquet",
+    params:
+        model=UFM["model"],
+        design=UFM["designs"][DISTURBANCE["design"]],
+        settings=DISTURBANCE,
+    log:
+        "results/logs/ufm_disturbance_readings.log",
+    script:
+        "../scripts/ufm_disturbance_readings.py"
+
+
+rule ufm_fig07:
+    """Fig. 7: disturbance norms and minimum tensions at phi = 30 deg."""
+    input:
+        rules.ufm_disturbance.output,
+    output:
+        figure("ufm_fig07_disturbance_phi30"),
+    params:
+        phi=30.0,
+    log:
+        "results/logs/ufm_fig07.log",
+    script:
+        "../scripts/ufm_fig_disturbance.py"
+
+
+rule ufm_fig08:
+    """Fig. 8: disturbance norms and minimum tensions at phi = 50 deg."""
+    input:
+        rules.ufm_disturbance.output,
+    output:
+        figure("ufm_fig08_disturbance_phi50"),
+    params:
+        phi=50.0,
+    log:
+        "results/logs/ufm_fig08.log",
+    script:
+        "../scripts/ufm_fig_disturbance.py"
+
+
+rule ufm_fig09:
+    """Fig. 9: the critical disturbance forces and moments at phi = 50 deg."""
+    input:
+        rules.ufm_disturbance.output,
+    output:
+        figure("ufm_fig09_critical_wrenches"),
+    params:
+        phi=50.0,
+    log:
+        "results/logs/ufm_fig09.log",
+    script:
+        "../scripts/ufm_fig09.py"

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pandas as pd
+from matplotlib import colormaps
 from matplotlib.figure import Figure
 
 from fastcdpr.plotting.style import figure
@@ -90,4 +91,54 @@ def fig_mass_scan(scan: pd.DataFrame, ranges: pd.DataFrame, config_mass_kg: floa
     ax.set_ylabel("phi_Max (deg)")
     ax.set_title("phi_Max against mass; shaded: all tensions in bounds for phi in [0, 50] deg")
     ax.legend(loc="lower left")
+    return fig
+
+
+METHOD_STYLE = {"paper": ("o-", "C0", "increment method (paper), seeded"),
+                "worst_case": ("-", "C3", "exact worst case (all directions)"),
+                "first_order": (":", "C2", "first-order worst case")}
+
+
+def fig_disturbance(frame: pd.DataFrame, phi_deg: float, number: int) -> Figure:
+    """Figs. 7/8: (a) the maximum disturbance force norm against azimuth (polar) by the
+    paper's method and the exact worst case, (b) the minimum undisturbed tension."""
+    f = frame[np.isclose(frame["phi_deg"], phi_deg)]
+    fig, axes = figure("wide", ncols=2, subplot_kw={"projection": "polar"})
+    for method, (style, color, label) in METHOD_STYLE.items():
+        m = f[f["method"] == method].sort_values("theta_deg")
+        theta = np.radians(np.append(m["theta_deg"], m["theta_deg"].iloc[0]))
+        axes[0].plot(theta, np.append(m["norm_F_mg"], m["norm_F_mg"].iloc[0]), style, color=color, ms=3, label=label)
+    m = f[f["method"] == "paper"].sort_values("theta_deg")
+    theta = np.radians(np.append(m["theta_deg"], m["theta_deg"].iloc[0]))
+    axes[1].plot(theta, np.append(m["min_tension_mg"], m["min_tension_mg"].iloc[0]), "o-", ms=3, color="C1")
+    axes[0].set_title(f"Fig. {number}(a): ||F|| of the maximum disturbance (mg), phi = {phi_deg:g} deg")
+    axes[1].set_title(f"Fig. {number}(b): minimum undisturbed tension (mg)")
+    axes[0].legend(loc="upper center", bbox_to_anchor=(0.5, -0.08))
+    for ax in axes:
+        ax.set_rlabel_position(22.5)
+    return fig
+
+
+def fig09_critical_wrenches(frame: pd.DataFrame, phi_deg: float) -> Figure:
+    """Fig. 9: the critical disturbance forces (a) and moments (b) as segments from the
+    origin, labelled with theta, and the xy projection of the forces (c); paper's method."""
+    f = frame[np.isclose(frame["phi_deg"], phi_deg)]
+    fig = figure("wide")[0]
+    fig.clf()
+    axes = [fig.add_subplot(1, 3, 1, projection="3d"), fig.add_subplot(1, 3, 2, projection="3d"), fig.add_subplot(1, 3, 3)]
+    cmap = colormaps["twilight"]
+    for method, alpha in (("paper", 1.0), ("worst_case", 0.35)):
+        m = f[f["method"] == method].sort_values("theta_deg")
+        for r in m.itertuples():
+            c = cmap(r.theta_deg / 360.0)
+            axes[0].plot([0, r.force_x_mg], [0, r.force_y_mg], [0, r.force_z_mg], color=c, alpha=alpha, lw=1)
+            axes[1].plot([0, r.moment_x_mg_m], [0, r.moment_y_mg_m], [0, r.moment_z_mg_m], color=c, alpha=alpha, lw=1)
+            axes[2].plot([0, r.force_x_mg], [0, r.force_y_mg], color=c, alpha=alpha, lw=1)
+            if method == "paper" and r.theta_deg % 30 == 0:
+                axes[2].annotate(f"{r.theta_deg:.0f}", (r.force_x_mg, r.force_y_mg), fontsize=6)
+    for ax, title in zip(axes, ["(a) forces (mg)", "(b) moments (mg m)", "(c) forces, xy projection (mg)"]):
+        ax.set_title(title)
+    axes[2].set_aspect("equal")
+    fig.suptitle(f"Critical disturbance wrenches at phi = {phi_deg:g} deg: paper's method (solid), "
+                 "exact worst case (faint); colour = theta", fontsize=9)
     return fig

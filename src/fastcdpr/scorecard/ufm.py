@@ -159,3 +159,79 @@ def mass_matching_section3(matches: pd.DataFrame) -> Measured:
         parts.append(f"{mass:.0f} kg: optimised phi_Max {other.phi_Max_deg:.2f} deg, workspace tensions "
                      f"{'in' if other.workspace_in_bounds else 'out of'} bounds")
     return Measured(None, f"preliminary phi_Max = {target} deg at " + "; ".join(parts))
+
+
+def _map(dist: pd.DataFrame, phi: float, method: str) -> pd.DataFrame:
+    return dist[np.isclose(dist["phi_deg"], phi) & (dist["method"] == method)].sort_values("theta_deg")
+
+
+def _min_norm(phi: float):
+    def compute(dist: pd.DataFrame, seeds: pd.DataFrame) -> Measured:
+        paper, exact = _map(dist, phi, "paper"), _map(dist, phi, "worst_case")
+        spread = seeds[np.isclose(seeds["phi_deg"], phi)].groupby("seed")["norm_F_mg"].min()
+        k = paper["norm_F_mg"].idxmin()
+        return Measured(float(paper["norm_F_mg"].min()), (
+            f"{paper['norm_F_mg'].min():.4f} (||F||; ||[F; M]|| {paper.loc[k, 'norm_wrench_mg']:.4f}) at theta = "
+            f"{paper.loc[k, 'theta_deg']:.0f} deg, seed {paper.loc[k, 'seed']}; over {spread.size} seeds "
+            f"{spread.min():.4f}-{spread.max():.4f} (median {spread.median():.4f}); exact worst case "
+            f"{exact['norm_F_mg'].min():.4f}"))
+
+    return compute
+
+
+for _phi in (30.0, 50.0):
+    measure(f"ufm.disturbance_min_phi{_phi:.0f}", "ufm_disturbance", "ufm_disturbance_seeds")(_min_norm(_phi))
+
+
+@measure("ufm.disturbance_peaks", "ufm_disturbance")
+def disturbance_peaks(dist: pd.DataFrame) -> Measured:
+    m = _map(dist, 30.0, "worst_case")
+    v, theta = m["norm_F_mg"].to_numpy(), m["theta_deg"].to_numpy()
+    peaks = theta[(v > np.roll(v, 1)) & (v > np.roll(v, -1))]
+    paper_peaks = _map(dist, 30.0, "paper")
+    pv = paper_peaks["norm_F_mg"].to_numpy()
+    top3 = np.sort(paper_peaks["theta_deg"].to_numpy()[np.argsort(pv)[-3:]])
+    ok = set(peaks.astype(int)) == {30, 150, 270}
+    return Measured(ok, f"exact worst case peaks at theta = {', '.join(f'{t:.0f}' for t in peaks)} deg; "
+                        f"the paper's method's three largest at {', '.join(f'{t:.0f}' for t in top3)} deg")
+
+
+@measure("ufm.disturbance_tracks_min_tension", "ufm_disturbance")
+def disturbance_tracks_min_tension(dist: pd.DataFrame) -> Measured:
+    parts, ok = [], True
+    for phi in (30.0, 50.0):
+        for method in ("paper", "worst_case"):
+            m = _map(dist, phi, method)
+            r = float(np.corrcoef(m["norm_F_mg"], m["min_tension_mg"])[0, 1])
+            ok &= r > 0.9
+            parts.append(f"phi {phi:.0f} {method} r = {r:.3f}")
+    return Measured(ok, "Pearson correlation with the minimum tension: " + "; ".join(parts))
+
+
+@measure("ufm.disturbance_weaker_at_larger_tilt", "ufm_disturbance")
+def disturbance_weaker_at_larger_tilt(dist: pd.DataFrame) -> Measured:
+    lo = {phi: _map(dist, phi, "worst_case")["norm_F_mg"] for phi in (30.0, 50.0)}
+    ok = bool(lo[50.0].min() < lo[30.0].min() and lo[50.0].mean() < lo[30.0].mean())
+    return Measured(ok, f"exact worst case min {lo[30.0].min():.4f} -> {lo[50.0].min():.4f} mg, "
+                        f"mean {lo[30.0].mean():.4f} -> {lo[50.0].mean():.4f} mg from phi 30 to 50 deg")
+
+
+@measure("ufm.disturbance_forces_upward", "ufm_disturbance")
+def disturbance_forces_upward(dist: pd.DataFrame) -> Measured:
+    parts, shares = [], {}
+    for method in ("paper", "worst_case"):
+        m = _map(dist, 50.0, method)
+        f = m[["force_x_mg", "force_y_mg", "force_z_mg"]].to_numpy()
+        in_s = np.degrees(np.arcsin(f[:, 2] / np.linalg.norm(f, axis=1)))
+        in_g = m["force_elevation_G_deg"].to_numpy()
+        shares[method] = float(np.mean(in_g > 0))
+        parts.append(f"{method}: {100 * shares[method]:.0f} % upward in G (median elevation {np.median(in_g):+.1f} deg; "
+                     f"in S {100 * np.mean(in_s > 0):.0f} %, {np.median(in_s):+.1f} deg)")
+    return Measured(shares["paper"] > 0.5, "; ".join(parts))
+
+
+@measure("ufm.disturbance_readings", "ufm_disturbance_readings")
+def disturbance_readings(readings: pd.DataFrame) -> Measured:
+    parts = [f"{r.moment_point} {r.mass_kg:.0f} kg phi {r.phi_deg:.0f}: {r.min_norm_F_mg:.4f} ({r.min_norm_wrench_mg:.4f})"
+             for r in readings.itertuples()]
+    return Measured(None, "exact worst case min ||F|| (||[F; M]||) mg by reading: " + "; ".join(parts))

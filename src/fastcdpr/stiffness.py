@@ -1,0 +1,124 @@
+"""Elastic cables and the stiffness of the UFM platform, eqs (17)-(19) and (22) of the ufm paper.
+
+The platform pose is X = [t_p; ZYX Euler angles] in the star frame S (t_p in m, angles in
+rad). Cables are elastic straight-and-pulley cables of axial stiffness EA: their unstrained
+lengths L_i0 come from the undisturbed pose (eq (18)) and their tensions at any pose from
+T_i = EA (L_i(X) / L_i0 - 1) (eq (19)), L_i(X) from eq (9). Wrenches are in S, about the
+platform's centre of gravity M (``moment_point='platform'``) or about the origin of S
+(``'star'``). The stiffness is K(X) = -dW/dX of the net wrench W (cables and weight) of the
+full nonlinear model, so it holds both the elastic and the
+geometric (tension) terms; it is computed through the pulley centres (see ``stiffness``).
+Everything is batched over leading axes.
+"""
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from fastcdpr.cables.pulley import pulley_cable
+from fastcdpr.mechanisms.ufm import UFM, anchors, geometry, orientation, pulley_offsets, star_tilt, tensions
+from fastcdpr.rotations import euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
+
+MOMENT_POINTS = ("platform", "star")
+FD_STEP = 1e-6  # m and rad: central-difference step (truncation ~1e-12, round-off ~1e-11 relative)
+
+
+@dataclass(frozen=True)
+class ElasticUFM:
+    """A UFM with elastic cables of axial stiffness ``ea_N`` = E A (N) and a moment point."""
+
+    ufm: UFM
+    ea_N: float
+    moment_point: str = "platform"
+
+    def __post_init__(self):
+        if self.moment_point not in MOMENT_POINTS:
+            raise ValueError(f"moment_point must be one of {MOMENT_POINTS}, got {self.moment_point!r}")
+        if not self.ea_N > 0:
+            raise ValueError(f"ea_N must be positive, got {self.ea_N}")
+
+
+class RestState(NamedTuple):
+    """The undisturbed pose and what the elastic model needs from it (batched)."""
+
+    pose: np.ndarray  # X0 (..., 6)
+    unstrained: np.ndarray  # L_i0 (..., 6), eq (18)
+    weight: np.ndarray  # the platform's weight in S (..., 3), N
+    tension: np.ndarray  # T_i at X0 (..., 6), N (the rigid solution, eq (13))
+
+
+def rest_state(model: ElasticUFM, theta, phi) -> RestState:
+    """X0, L_i0 = L_i EA / (T_i + EA) (eq (18)) and the weight in S at the poses (theta, phi)."""
+    theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
+    ufm = model.ufm
+    s_R_m = orientation(theta, phi).s_R_m
+    t_p = np.zeros(theta.shape + (3,))
+    t_p[..., 2] = ufm.design.z_p
+    pose = np.concatenate([t_p, zyx_angles(s_R_m)], axis=-1)
+    length = geometry(ufm.design, s_R_m, t_p).lengths
+    t0 = tensions(ufm, theta, phi)
+    weight = -ufm.weight_N * tilt_matrix(theta, star_tilt(phi))[..., 2, :]
+    return RestState(pose, length * model.ea_N / (t0 + model.ea_N), weight, t0)
+
+
+def cable_tensions(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> np.ndarray:
+    """T_i = EA (L_i(X) / L_i0 - 1), eq (19), N (..., 6); negative means slack."""
+    geo = geometry(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    return model.ea_N * (geo.lengths / rest.unstrained - 1.0)
+
+
+def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Net wrench of the cables and the weight on the platform at ``pose`` (..., 6), in S about
+    the moment point, and the cable tensions (..., 6). Zero at the rest pose."""
+    geo = geometry(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    t = model.ea_N * (geo.lengths / rest.unstrained - 1.0)
+    forces = geo.directions * t[..., None]
+    arms = geo.arms if model.moment_point == "platform" else geo.pulleys
+    force = forces.sum(-2) + rest.weight
+    moment = np.cross(arms, forces).sum(-2)
+    if model.moment_point == "star":
+        moment = moment + np.cross(pose[..., :3], rest.weight)
+    return np.concatenate([force, moment], axis=-1), t
+
+
+def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """K = -dW/dX (..., 6, 6), eq (22), with dT/dX (..., 6, 6) and the tensions at ``pose``.
+
+    Semi-analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with
+    the derivatives of each pulley cable's length and force direction with respect to its
+    pulley centre by central differences (eqs (7)-(11) are used as printed, so they are
+    differentiated numerically). Holds the elastic term (dT/dX) and the geometric terms
+    (T du/dX and the moving arms)."""
+    design = model.ufm.design
+    r, dr = zyx_matrix_and_derivatives(pose[..., 3:])
+    mp = pulley_offsets(design)
+    arms = mp @ np.swapaxes(r, -1, -2)  # (..., 6, 3)
+    darm = np.einsum("...kij,cj->...cik", dr, mp)  # d arm / d angles: (..., 6, 3, 3 [angle])
+    pulleys = arms + pose[..., None, :3]
+    b, d = anchors(design)
+    steps = FD_STEP * np.concatenate([np.eye(3), -np.eye(3)])  # (6, 3)
+    probe = pulley_cable(b[:, None, :], d[:, None, :], pulleys[..., :, None, :] + steps, design.r_u)
+    base = pulley_cable(b, d, pulleys, design.r_u)
+    dlen = (probe.length[..., :3] - probe.length[..., 3:]) / (2 * FD_STEP)  # (..., 6, 3)
+    ddir = np.swapaxes(probe.direction[..., :3, :] - probe.direction[..., 3:, :], -1, -2) / (2 * FD_STEP)  # (..., 6, 3, 3)
+
+    eye = np.broadcast_to(np.eye(3), arms.shape[:-1] + (3, 3))
+    dp = np.concatenate([eye, darm], axis=-1)  # d p_i / dX: (..., 6, 3, 6)
+    t = model.ea_N * (base.length / rest.unstrained - 1.0)
+    dt = model.ea_N / rest.unstrained[..., None] * np.einsum("...ci,...cix->...cx", dlen, dp)  # (..., 6, 6)
+    u = base.direction
+    force = u * t[..., None]
+    dforce = u[..., :, None] * dt[..., None, :] + t[..., None, None] * (ddir @ dp)  # (..., 6, 3, 6)
+    if model.moment_point == "platform":
+        lever, dlever = arms, np.concatenate([np.zeros_like(eye), darm], axis=-1)
+    else:
+        lever, dlever = pulleys, dp
+    # d(a x F) = da x F + a x dF, column by column of X
+    dmoment = np.cross(np.swapaxes(dlever, -1, -2), force[..., None, :]) + np.cross(
+        lever[..., None, :], np.swapaxes(dforce, -1, -2)
+    )  # (..., 6, 6 [X], 3)
+    dw = np.concatenate([dforce.sum(-3), np.swapaxes(dmoment.sum(-3), -1, -2)], axis=-2)  # (..., 6, 6)
+    if model.moment_point == "star":  # the weight's moment t_p x F_g moves with t_p
+        dw[..., 3:, :3] += -skew(rest.weight)
+    return -dw, dt, t

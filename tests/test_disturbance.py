@@ -1,0 +1,162 @@
+"""Elastic UFM stiffness, the disturbance increment method and the exact worst case."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from fastcdpr import disturbance as D
+from fastcdpr.mechanisms.ufm import structure_matrix
+from fastcdpr.rotations import elementary_matrix, zyx_matrix_and_derivatives
+from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
+
+EA = 1.6e11 * 5.94e-5
+RATIO = 0.2522
+THETA = np.radians(np.array([0.0, 40.0, 90.0, 200.0]))
+
+
+@pytest.fixture(scope="module", params=["platform", "star"])
+def model(request, optimised):
+    return ElasticUFM(optimised, EA, request.param)
+
+
+@pytest.fixture(scope="module")
+def rest(model):
+    return rest_state(model, THETA, np.radians(50.0))
+
+
+def test_rest_pose_is_in_equilibrium_with_the_rigid_tensions(model, rest):
+    w, t = net_wrench(model, rest, rest.pose)
+    assert np.abs(w).max() < 1e-9 * model.ufm.weight_N
+    np.testing.assert_allclose(t, rest.tension, rtol=1e-9)
+
+
+def test_zyx_derivatives_match_finite_differences():
+    a = np.array([0.3, -0.4, 0.7])
+    _, d = zyx_matrix_and_derivatives(a)
+    for k in range(3):
+        e = np.eye(3)[k] * 1e-6
+        fd = (zyx_matrix_and_derivatives(a + e)[0] - zyx_matrix_and_derivatives(a - e)[0]) / 2e-6
+        np.testing.assert_allclose(d[k], fd, atol=1e-9)
+    np.testing.assert_allclose(zyx_matrix_and_derivatives(a)[0],
+                               elementary_matrix("z", a[0]) @ elementary_matrix("y", a[1]) @ elementary_matrix("x", a[2]))
+
+
+def test_stiffness_equals_full_finite_difference_of_the_wrench(model, rest):
+    pose = rest.pose + np.random.default_rng(0).normal(size=rest.pose.shape) * 1e-3
+    k_mat, dt, t = stiffness(model, rest, pose)
+    h = 1e-6
+    fd_w, fd_t = [], []
+    for k in range(6):
+        e = np.eye(6)[k] * h
+        (wp, tp), (wm, tm) = net_wrench(model, rest, pose + e), net_wrench(model, rest, pose - e)
+        fd_w.append((wp - wm) / (2 * h))
+        fd_t.append((tp - tm) / (2 * h))
+    np.testing.assert_allclose(k_mat, -np.stack(fd_w, -1), rtol=0, atol=1e-7 * np.abs(k_mat).max())
+    np.testing.assert_allclose(dt, np.stack(fd_t, -1), rtol=0, atol=1e-7 * np.abs(dt).max())
+    np.testing.assert_allclose(t, cable_tensions(model, rest, pose), rtol=1e-12)
+
+
+def test_stiffness_predicts_the_equilibrium_shift(model, rest):
+    """K^-1 is the derivative of the equilibrium pose with respect to the disturbance."""
+    one = RestState(*(a[:1] for a in rest))
+    k_mat, _, _ = stiffness(model, one, one.pose)
+    eps = 1e-3 * model.ufm.weight_N
+    for k in range(6):
+        load = np.eye(6)[k][None] * eps
+        plus = D.equilibrium(model, one, load, one.pose)
+        minus = D.equilibrium(model, one, -load, one.pose)
+        np.testing.assert_allclose((plus - minus)[0] / (2 * eps), np.linalg.solve(k_mat[0], np.eye(6)[k]),
+                                   rtol=1e-4, atol=1e-12)
+
+
+def test_translational_stiffness_turns_with_the_mechanism(optimised):
+    model = ElasticUFM(optimised, EA)
+    rest = rest_state(model, np.radians([10.0, 130.0]), np.radians(30.0))
+    k_mat, _, _ = stiffness(model, rest, rest.pose)
+    rz = elementary_matrix("z", np.radians(120.0))
+    np.testing.assert_allclose(k_mat[1, :3, :3], rz @ k_mat[0, :3, :3] @ rz.T, rtol=0, atol=1e-6 * np.abs(k_mat).max())
+
+
+def test_first_order_worst_case_tends_to_the_rigid_cable_limit(optimised):
+    """Stiff cables: the disturbance only changes the tensions, T = -N^-1 (W + Delta F)."""
+    stiff = ElasticUFM(optimised, EA * 1e3)
+    theta, phi = np.radians([20.0, 90.0]), np.radians(50.0)
+    rest = rest_state(stiff, theta, phi)
+    wc = D.worst_case(stiff, rest, RATIO, iterations=1)
+    inv = np.linalg.inv(structure_matrix(optimised.design, theta, phi, frame="S"))  # dT/dDeltaF = -N^-1
+    s_rigid, _, _ = D._critical_direction(-inv, rest.tension, RATIO)
+    np.testing.assert_allclose(wc.first_order_N, s_rigid, rtol=1e-4)
+    np.testing.assert_allclose(wc.exact_N, s_rigid, rtol=1e-3)
+    nominal = D.worst_case(ElasticUFM(optimised, EA), rest_state(ElasticUFM(optimised, EA), theta, phi), RATIO, 1)
+    assert np.all(np.abs(nominal.first_order_N / s_rigid - 1) > 1e-3)  # the elastic terms matter at nominal EA
+
+
+def test_exact_worst_case_slackens_a_cable_and_beats_sampling(optimised):
+    model = ElasticUFM(optimised, EA)
+    theta = np.radians(np.arange(0.0, 360.0, 60.0))
+    rest = rest_state(model, theta, np.radians(50.0))
+    wc = D.worst_case(model, rest, RATIO)
+    pose = D.equilibrium(model, rest, wc.exact_N[:, None] * wc.direction, rest.pose)
+    t = cable_tensions(model, rest, pose)
+    assert np.abs(t.min(axis=-1)).max() < 1e-4 * optimised.tension_min_N
+    np.testing.assert_allclose(np.linalg.norm(wc.direction[:, :3], axis=1), 1.0)
+    np.testing.assert_allclose(np.linalg.norm(wc.direction[:, 3:], axis=1), RATIO)
+    # no sampled direction slackens a cable at a norm just below it
+    dirs = D.wrench_directions(np.array([[7, i] for i in range(theta.size)]), 300, RATIO, "sphere")
+    for i in range(theta.size):
+        one = RestState(*(np.repeat(a[i:i + 1], 300, 0) for a in rest))
+        below = D.equilibrium(model, one, dirs[i] * wc.exact_N[i] * (1 - 1e-4), one.pose)
+        assert cable_tensions(model, one, below).min() > 0
+    # three-fold symmetry of the map
+    np.testing.assert_allclose(wc.exact_N[::2], wc.exact_N[0], rtol=1e-6)
+
+
+def _oracle(model, rest, directions, ladder, n):
+    """The paper's steps 1-5 written plainly: one pose, one wrench, one sub-increment at a time."""
+    for level in range(ladder.max_levels):
+        norm = ladder.norm(level)
+        for w, direction in enumerate(directions):
+            pose = rest.pose.copy()
+            for j in range(1, n + 1):
+                k_mat, _, _ = stiffness(model, rest, pose)
+                pose = pose + np.linalg.solve(k_mat, direction * norm / n)
+                if np.any(cable_tensions(model, rest, pose) <= 0):
+                    return level, j, w
+    return -1, 0, -1
+
+
+def test_batched_increment_method_equals_the_plain_loop(optimised):
+    model = ElasticUFM(optimised, EA)
+    mg = optimised.weight_N
+    rest = rest_state(model, np.radians([30.0, 100.0]), np.radians(50.0))
+    directions = D.wrench_directions(np.array([[3, 0], [3, 1]]), 6, RATIO, "angles")
+    ladder = D.Ladder(0.05 * mg, 0.005 * mg, 40)
+    n = 4
+    linear = D.increment_method(model, rest, directions, ladder, n, "linear")
+    bracket = D.increment_method(model, rest, directions, ladder, n, "bracket", guess_level=np.array([0, 30]))
+    for p in range(2):
+        one = RestState(*(a[p] for a in rest))
+        level, j, w = _oracle(model, one, directions[p], ladder, n)
+        assert linear.level[p] == level == bracket.level[p]
+        assert linear.force_norm_N[p] == pytest.approx(j / n * ladder.norm(level))
+        np.testing.assert_array_equal(linear.direction[p], directions[p, w])
+        np.testing.assert_array_equal(bracket.direction[p], directions[p, w])
+
+
+def test_sampling_is_seeded_and_unit():
+    a = D.wrench_directions(np.array([[1, 2, 3]]), 50, RATIO, "angles")
+    b = D.wrench_directions(np.array([[1, 2, 3]]), 50, RATIO, "angles")
+    c = D.wrench_directions(np.array([[1, 2, 4]]), 50, RATIO, "sphere")
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+    np.testing.assert_allclose(np.linalg.norm(c[..., :3], axis=-1), 1.0)
+    np.testing.assert_allclose(np.linalg.norm(c[..., 3:], axis=-1), RATIO)
+    with pytest.raises(ValueError, match="sampling"):
+        D.unit_vectors(np.random.default_rng(0), (3,), "cube")
+
+
+def test_bad_model_arguments_are_rejected(optimised):
+    with pytest.raises(ValueError, match="moment_point"):
+        ElasticUFM(optimised, EA, "elsewhere")
+    with pytest.raises(ValueError, match="ea_N"):
+        ElasticUFM(replace(optimised), -1.0)

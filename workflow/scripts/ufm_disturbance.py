@@ -1,0 +1,12 @@
+"""Rule ufm_disturbance_tilt: the disturbance map at one tilt."""
+
+from fastcdpr.io import write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.mechanisms.ufm import UFM
+from fastcdpr.studies.ufm_disturbance import disturbance_table
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+frame = disturbance_table(UFM.from_config(p.model, p.design), p.settings, p.phi)
+log.info("minimum norm_F (mg) by method:\n%s", frame.groupby("method")["norm_F_mg"].min().to_string())
+write_parquet(frame, snakemake.output[0], dict(p.items()), seed=p.settings["seed"])

@@ -1,0 +1,12 @@
+"""Rule ufm_disturbance_readings: the exact worst case under other readings."""
+
+from fastcdpr.io import write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.mechanisms.ufm import UFM
+from fastcdpr.studies.ufm_disturbance import readings_table
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+frame = readings_table(UFM.from_config(p.model, p.design), p.settings, p.settings["readings_masses_kg"])
+log.info("\n%s", frame.to_string())
+write_parquet(frame, snakemake.output[0], dict(p.items()))
