@@ -1,0 +1,708 @@
+"""Auxiliary force-controlled branches on a cable robot (cdfp paper, sections 3.4, 4.2, 4.3
+and 5): the auxiliary wrench of eq (11), the available auxiliary wrench set (AAS), the
+force / moment margin indices FMI / MMI as affine-in-the-forces minima (eqs (12)-(17),
+signs corrected), the exact one-branch optimum, the LP for several branches, the paper's
+penalty formulation solved by a local method, and the quasi-static tensions of the
+rotation sweep with servo noise.
+
+Conventions (as in :mod:`fastcdpr.wrench_set`): the state point ``q`` is the wrench the
+cables must supply, ``q = -(gravity + auxiliary wrench + other external wrench)``. Branch i
+with force ``F_i`` (N) applies ``F_i [e_ai; c_ai x e_ai]`` (eq (11)); with the auxiliary
+matrix ``Wa`` (..., 6, s) of these columns, ``q(F) = q0 - Wa F``. For a facet
+``h_k . x <= d_k`` of the AWS the slack ``d_k - h_k . q(F) = slack0_k + (h_k . Wa) F`` is
+affine in F, so
+
+    FMI(F) = min_k (slack0_k + g_k . F) / |h_k,force|,
+    MMI(F) = min_k (slack0_k + g_k . F) / |h_k,moment|,       g_k = Wa^T h_k,
+
+over all 12 facets (eqs (12)-(17) print garbled signs and index the constraints 1..6;
+FINDINGS.md). Both are concave and piecewise linear in F. Forces in N, moments in N m,
+lengths in m, angles in rad.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from typing import NamedTuple, Sequence
+
+import numpy as np
+from scipy.optimize import linprog, minimize
+
+from fastcdpr.cables.straight import cable_geometry, wrench_matrix
+from fastcdpr.mechanisms.cdfp import CDFP, cdfp_state_point, cdfp_structure_matrix, rotations
+from fastcdpr.wrench_set import PARALLEL_TOL, Facets, aws_vertices, hyperplane_shifting
+
+# --------------------------------------------------------------------------- eq (11), AAS
+
+
+def auxiliary_matrix(direction: np.ndarray, lever: np.ndarray) -> np.ndarray:
+    """Auxiliary wrench matrix ``Wa`` (..., 6, s) of eq (11): column i is [e_ai; c_ai x e_ai]
+    from unit directions ``direction`` and levers ``lever`` (..., s, 3) (m), i.e. the wrench
+    (N, N m about the platform centre) per newton of branch force."""
+    return wrench_matrix(direction, lever)
+
+
+def auxiliary_wrench(Wa: np.ndarray, forces: np.ndarray) -> np.ndarray:
+    """Q_a = [E_a^T F_a; U_a^T F_a] of eq (11): ``Wa`` (..., 6, s), ``forces`` (..., s) N.
+    Returns (..., 6) (N, N m)."""
+    return np.einsum("...ns,...s->...n", np.asarray(Wa, float), np.asarray(forces, float))
+
+
+def available_auxiliary_set(Wa: np.ndarray, force_min, force_max) -> np.ndarray:
+    """Nodes of the available auxiliary wrench set (AAS, section 3.4): the 2^s wrenches
+    Wa F for F at the corners of the force box, (..., 2^s, 6). The AAS is their convex hull
+    (a segment for one branch, a parallelepiped for three non-coplanar ones), a zonotope
+    like the AWS, so :func:`fastcdpr.wrench_set.aws_vertices` builds it."""
+    return aws_vertices(Wa, force_min, force_max)
+
+
+# --------------------------------------------------------------------------- FMI / MMI as functions of F
+
+
+class AffineMargins(NamedTuple):
+    """Facet slacks affine in the branch forces (eqs (12)-(17) corrected), batched over poses.
+
+    ``slack0`` (..., k): d_k - h_k . q0 at zero branch force (N or N m, unit normals);
+    ``gain`` (..., k, s): h_k . Wa, the slack gained per newton of branch force (1 or m);
+    ``force_norm`` / ``moment_norm`` (..., k): |h_k,force|, |h_k,moment|; ``valid`` (..., k)
+    False for facets that never bind; ``singular`` (...) from the structure matrix.
+    """
+
+    slack0: np.ndarray
+    gain: np.ndarray
+    force_norm: np.ndarray
+    moment_norm: np.ndarray
+    valid: np.ndarray
+    singular: np.ndarray
+
+
+def affine_margins(facets: Facets, q0: np.ndarray, Wa: np.ndarray, n_force: int = 3) -> AffineMargins:
+    """Affine slacks of the AWS facets (``facets`` from ``hyperplane_shifting``) at the state
+    point ``q0 - Wa F`` (``q0`` (..., n), ``Wa`` (..., n, s))."""
+    h = facets.normal
+    slack0 = np.where(facets.valid, facets.offset - np.einsum("...kn,...n->...k", h, q0), np.inf)
+    gain = np.where(facets.valid[..., None], np.einsum("...kn,...ns->...ks", h, Wa), 0.0)
+    nf = np.linalg.norm(h[..., :n_force], axis=-1)
+    nm = np.linalg.norm(h[..., n_force:], axis=-1)
+    return AffineMargins(slack0, gain, nf, nm, facets.valid, facets.singular)
+
+
+class BranchIndices(NamedTuple):
+    """FMI (N), MMI (N m), membership margin (min slack) and flag at given branch forces."""
+
+    fmi: np.ndarray
+    mmi: np.ndarray
+    margin: np.ndarray
+    feasible: np.ndarray
+
+
+def _radius(slack: np.ndarray, norm: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """min_k slack_k / norm_k as in wrench_set.section_radius (parallel facets: +-inf)."""
+    parallel = norm <= PARALLEL_TOL
+    with np.errstate(divide="ignore", invalid="ignore"):
+        d = np.where(parallel, np.where(slack >= 0, np.inf, -np.inf), slack / norm)
+    return np.min(np.where(valid, d, np.inf), axis=-1)
+
+
+def indices_at_forces(am: AffineMargins, forces: np.ndarray) -> BranchIndices:
+    """FMI/MMI of eqs (14)-(17) (corrected) at branch forces ``forces`` (..., s) N, equal to
+    ``wrench_set.indices_from_facets`` at the shifted state point q0 - Wa F."""
+    slack = am.slack0 + np.einsum("...ks,...s->...k", am.gain, np.asarray(forces, float))
+    slack = np.where(am.valid, slack, np.inf)
+    fmi = _radius(slack, am.force_norm, am.valid)
+    mmi = _radius(slack, am.moment_norm, am.valid)
+    margin = np.min(slack, axis=-1)
+    sing = am.singular
+    fmi, mmi, margin = (np.where(sing, np.minimum(v, 0.0), v) for v in (fmi, mmi, margin))
+    return BranchIndices(fmi, mmi, margin, (margin >= 0) & ~sing)
+
+
+# --------------------------------------------------------------------------- UPS branches on the CDFP
+
+
+@dataclass(frozen=True)
+class UPSBranches:
+    """Force-controlled UPS branches between the base and the end effector (sections 4.2-4.3).
+
+    ``base_joints`` (s, 3): C0_i in the (tilted) base frame, origin at the base centre, z up
+    (towards the base side away from the end effector), m. ``ee_joints`` (s, 3): C_i in the
+    end-effector frame from its centre P, m. A positive force pushes C away from C0 (the
+    "downward" force of section 4.2). Bounds in N (section 4.2: +-0.3 mg).
+    """
+
+    base_joints: tuple[tuple[float, float, float], ...]
+    ee_joints: tuple[tuple[float, float, float], ...]
+    force_min_N: float
+    force_max_N: float
+
+    @property
+    def count(self) -> int:
+        return len(self.base_joints)
+
+
+def single_branch(
+    base_height_m: float, ee_height_m: float, force_min_N: float, force_max_N: float
+) -> UPSBranches:
+    """One UPS branch (section 4.2, Fig. 11): C0 ``base_height_m`` (1.15 m) above the base
+    centre, C ``ee_height_m`` (1.9 m) above the end-effector centre."""
+    return UPSBranches(((0.0, 0.0, base_height_m),), ((0.0, 0.0, ee_height_m),), force_min_N, force_max_N)
+
+
+def ring_branches(
+    base_radius_m: float,
+    base_height_m: float,
+    ee_radius_m: float,
+    ee_height_m: float,
+    base_azimuths: Sequence[float],
+    ee_azimuths: Sequence[float],
+    force_min_N: float,
+    force_max_N: float,
+) -> UPSBranches:
+    """UPS branches with C0_i on a circle (``base_radius_m``, 3 m; ``base_height_m`` above the
+    base) and C_i on a circle (``ee_radius_m``, 0.1 m; ``ee_height_m`` above the end effector)
+    at the given azimuths (rad). Section 4.3 (Fig. 13) does not give the azimuths."""
+    ab, ae = np.asarray(base_azimuths, float), np.asarray(ee_azimuths, float)
+    base = tuple((base_radius_m * np.cos(a), base_radius_m * np.sin(a), base_height_m) for a in ab)
+    ee = tuple((ee_radius_m * np.cos(a), ee_radius_m * np.sin(a), ee_height_m) for a in ae)
+    return UPSBranches(
+        tuple(tuple(map(float, p)) for p in base),
+        tuple(tuple(map(float, p)) for p in ee),
+        force_min_N,
+        force_max_N,
+    )
+
+
+def branch_wrench_matrix(
+    cdfp: CDFP, branches: UPSBranches, theta: np.ndarray, zenith: np.ndarray, offset: np.ndarray | None = None
+) -> np.ndarray:
+    """Auxiliary matrix Wa (..., 6, s) of the branches on the CDFP in the base frame (eq (11)):
+    e_ci from C0_i to C_i, c_ai = R_BP C_i, moments about P (same frame and pose as
+    :func:`fastcdpr.mechanisms.cdfp.cdfp_structure_matrix`)."""
+    _, r_bp = rotations(cdfp.schedule, theta, zenith)
+    p = np.zeros(r_bp.shape[:-2] + (3,))
+    p[..., 2] = -cdfp.geometry.distance
+    if offset is not None:
+        p = p + np.asarray(offset, float)
+    geo = cable_geometry(np.array(branches.base_joints), np.array(branches.ee_joints), p, r_bp)
+    # geo.direction points from C_i to C0_i; the branch pushes C_i away from C0_i
+    return auxiliary_matrix(-geo.direction, geo.arm)
+
+
+def cdfp_affine_margins(
+    cdfp: CDFP,
+    branches: UPSBranches,
+    theta: np.ndarray,
+    zenith: np.ndarray,
+    extra_wrench: np.ndarray | None = None,
+) -> tuple[AffineMargins, np.ndarray, np.ndarray]:
+    """(AffineMargins, Wa, A) of the CDFP with branches at broadcast poses; ``extra_wrench``
+    (..., 6) is any other external wrench on the end effector in the base frame (e.g. wind)."""
+    theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
+    A = cdfp_structure_matrix(cdfp, theta, zenith)
+    q0 = cdfp_state_point(cdfp, theta, zenith, extra_wrench)
+    Wa = branch_wrench_matrix(cdfp, branches, theta, zenith)
+    facets = hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)
+    return affine_margins(facets, q0, Wa), Wa, A
+
+
+# --------------------------------------------------------------------------- one branch: exact
+
+
+class BranchOptimum(NamedTuple):
+    """Optimal branch forces (..., s) N, FMI (N) and MMI (N m) there, and ``feasible`` (...):
+    False where MMI >= mmi_min (and membership) cannot be met within the force bounds; the
+    fallback forces there maximise the MMI instead (a flag, not an error)."""
+
+    forces: np.ndarray
+    fmi: np.ndarray
+    mmi: np.ndarray
+    feasible: np.ndarray
+
+
+def _interval(slack0, gain, rhs, valid, lo, hi):
+    """{F in [lo, hi] : slack0 + gain F >= rhs for valid rows}, (...,) bounds; empty if lo > hi."""
+    need = valid & np.isfinite(rhs)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        root = (rhs - slack0) / gain
+    lower = np.where(need & (gain > 0), root, -np.inf).max(axis=-1)
+    upper = np.where(need & (gain < 0), root, np.inf).min(axis=-1)
+    bad = np.any(need & (gain == 0) & (slack0 < rhs), axis=-1)
+    L = np.maximum(lo, lower)
+    U = np.minimum(hi, upper)
+    return L, np.where(bad, -np.inf, U)
+
+
+def _max_concave_pwl(alpha, beta, L, U, tie_tol):
+    """max over F in [L, U] of min_k (alpha_k + beta_k F) by enumerating the breakpoints
+    (pairwise intersections) and both ends; ties (within ``tie_tol`` of the maximum) go to
+    the candidate with the smallest |F|. alpha, beta (..., k); L, U (...)."""
+    k = alpha.shape[-1]
+    i, j = np.triu_indices(k, 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = (alpha[..., j] - alpha[..., i]) / (beta[..., i] - beta[..., j])
+    cross = np.where(np.isfinite(cross), cross, L[..., None])
+    cand = np.concatenate([L[..., None], U[..., None], np.clip(cross, L[..., None], U[..., None])], axis=-1)
+    vals = alpha[..., :1] + beta[..., :1] * cand
+    for m in range(1, k):  # lower envelope at every candidate, one line at a time (cache friendly)
+        np.minimum(vals, alpha[..., m : m + 1] + beta[..., m : m + 1] * cand, out=vals)
+    best = np.max(vals, axis=-1)
+    near = vals >= best[..., None] - tie_tol
+    score = np.where(near, np.abs(cand), np.inf)
+    pick = np.argmin(score, axis=-1)
+    return np.take_along_axis(cand, pick[..., None], -1)[..., 0], best
+
+
+def _lines(am: AffineMargins, norm: np.ndarray):
+    """alpha, beta of the distance lines slack/norm for one branch (non-parallel valid facets
+    only; the others get alpha = +inf, beta = 0 and never bind inside the feasible set)."""
+    use = am.valid & (norm > PARALLEL_TOL)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        alpha = np.where(use, am.slack0 / norm, np.inf)
+        beta = np.where(use, am.gain[..., 0] / norm, 0.0)
+    big = np.finfo(float).max / 1e6  # finite stand-in for +inf keeps the intersections finite
+    return np.where(np.isfinite(alpha), alpha, big), beta
+
+
+def optimize_one_branch(am: AffineMargins, force_min: float, force_max: float, mmi_min: float) -> BranchOptimum:
+    """Exact optimum of section 4.2 for one branch, batched over poses: maximise FMI(F)
+    (eq (14)) over F in [force_min, force_max] (N) subject to MMI(F) >= ``mmi_min`` (N m,
+    eq (15); 0.1 mgr) and the state point inside the AWS (all 12 facets, not 1..6).
+
+    The feasible set is an interval (each facet gives one linear bound on F) and FMI is
+    concave piecewise linear, so the optimum is one of its ends or a breakpoint; all are
+    enumerated (12 lines: 66 breakpoints). Infeasible poses get the F maximising MMI.
+    """
+    if am.gain.shape[-1] != 1:
+        raise ValueError("optimize_one_branch needs exactly one branch (gain (..., k, 1))")
+    s0, g = am.slack0, am.gain[..., 0]
+    lo = np.full(s0.shape[:-1], float(force_min))
+    hi = np.full(s0.shape[:-1], float(force_max))
+    mm_use = am.valid & (am.moment_norm > PARALLEL_TOL)
+    L, U = _interval(s0, g, mmi_min * am.moment_norm, mm_use, lo, hi)  # MMI >= mmi_min
+    L, U = _interval(s0, g, np.zeros_like(s0), am.valid, L, U)  # membership (all facets)
+    feasible = (L <= U) & ~am.singular
+    scale = max(abs(force_min), abs(force_max), 1.0)
+    tie = 1e-9 * scale
+    aF, bF = _lines(am, am.force_norm)
+    f_opt, _ = _max_concave_pwl(aF, bF, np.where(feasible, L, lo), np.where(feasible, U, hi), tie)
+    force = f_opt
+    if not np.all(feasible):  # fallback where MMI >= mmi_min is out of reach: maximise MMI
+        bad = ~feasible
+        aM, bM = _lines(am, am.moment_norm)
+        f_alt, _ = _max_concave_pwl(aM[bad], bM[bad], lo[bad], hi[bad], tie)
+        force = force.copy()
+        force[bad] = f_alt
+    force = force[..., None]
+    ind = indices_at_forces(am, force)
+    return BranchOptimum(force, ind.fmi, ind.mmi, feasible & ind.feasible)
+
+
+# --------------------------------------------------------------------------- several branches: LP
+
+
+def _one_pose(am: AffineMargins, idx) -> tuple:
+    return tuple(np.asarray(v)[idx] for v in am)
+
+
+def lp_rows(
+    am: AffineMargins, force_min: float, force_max: float, mmi_min: float, scale: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Inequality rows ``G x <= h`` (..., R, s+1), (..., R) of the section 4.3 LP in the
+    scaled variables x = (F / scale, t / scale), fixed layout R = 3k + 2s:
+
+    * FMI: t |h_k,F| - g_k . F <= slack0_k (t below the distance to every facet in the
+      force section; eq (16) corrected, all k facets);
+    * MMI: -g_k . F <= slack0_k - mmi_min |h_k,M| (eq (17) >= mmi_min);
+    * membership: -g_k . F <= slack0_k (only where not implied by the MMI rows);
+    * bounds: F_i <= force_max, -F_i <= -force_min.
+
+    Rows that cannot bind (invalid or parallel facets) are zero with h = +1e30.
+    """
+    s0 = np.where(am.valid, am.slack0, np.inf) / scale
+    g = am.gain
+    s = g.shape[-1]
+    big = 1e30
+    fmi_use = am.valid & (am.force_norm > PARALLEL_TOL)
+    mmi_use = am.valid & (am.moment_norm > PARALLEL_TOL)
+    mem_use = am.valid & (~mmi_use if mmi_min >= 0 else True)
+    zero_t = np.zeros(g.shape[:-1] + (1,))
+    g_f = np.concatenate([-g, am.force_norm[..., None]], axis=-1)
+    g_m = np.concatenate([-g, zero_t], axis=-1)
+    rows = [
+        np.where(fmi_use[..., None], g_f, 0.0),
+        np.where(mmi_use[..., None], g_m, 0.0),
+        np.where(mem_use[..., None], g_m, 0.0),
+    ]
+    h = [
+        np.where(fmi_use, s0, big),
+        np.where(mmi_use, s0 - mmi_min / scale * am.moment_norm, big),
+        np.where(mem_use, s0, big),
+    ]
+    eye = np.concatenate([np.eye(s), np.zeros((s, 1))], axis=-1)
+    batch = g.shape[:-2]
+    rows.append(np.broadcast_to(np.concatenate([eye, -eye]), batch + (2 * s, s + 1)))
+    box = np.r_[np.full(s, force_max / scale), np.full(s, -force_min / scale)]
+    h.append(np.broadcast_to(box, batch + (2 * s,)))
+    return np.concatenate(rows, axis=-2), np.concatenate(h, axis=-1)
+
+
+def _lp_solve(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """max t (the last variable) s.t. G x <= h by HiGHS; (x, active rows) or (None, None)."""
+    keep = h < 1e29
+    rows = np.flatnonzero(keep)
+    n = G.shape[-1]
+    cost = np.zeros(n)
+    cost[-1] = -1.0
+    res = linprog(cost, A_ub=G[keep], b_ub=h[keep], bounds=[(None, None)] * n, method="highs")
+    if res.status != 0:
+        return None, None
+    x = res.x
+    dual = np.abs(res.ineqlin.marginals)
+    slack = h[keep] - G[keep] @ x
+    order = np.lexsort((slack, -dual))  # binding rows first, largest multiplier first
+    chosen: list[int] = []
+    for r in order:  # greedy full-rank choice of n rows (the basis)
+        trial = chosen + [r]
+        if np.linalg.matrix_rank(G[keep][trial], tol=1e-10) == len(trial):
+            chosen = trial
+        if len(chosen) == n:
+            break
+    return x, (rows[chosen] if len(chosen) == n else None)
+
+
+def _certify(G: np.ndarray, h: np.ndarray, active: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Try the active set ``active`` (P, n) at poses G (P, R, n), h (P, R): the vertex
+    G_S x = h_S is optimal for max t iff it is primal feasible and the multipliers
+    G_S^-T e_t are >= 0 (KKT). Returns (x (P, n), ok (P,))."""
+    n = G.shape[-1]
+    P = len(G)
+    idx = np.arange(P)[:, None]
+    GS = G[idx, active]  # (P, n, n)
+    hS = h[idx, active]
+    det = np.linalg.det(GS)
+    ok = np.isfinite(det) & (np.abs(det) > 1e-12) & np.all(hS < 1e29, axis=-1)
+    safe = np.where(ok[:, None, None], GS, np.eye(n))
+    x = np.linalg.solve(safe, np.where(ok[:, None], hS, 0.0)[..., None])[..., 0]
+    e = np.zeros((P, n, 1))
+    e[:, -1] = 1.0
+    lam = np.linalg.solve(np.swapaxes(safe, -1, -2), e)[..., 0]
+    viol = np.max(np.einsum("prn,pn->pr", G, x) - h, axis=-1)
+    ok &= (viol <= tol * (1.0 + np.abs(x).max(axis=-1))) & np.all(lam >= -tol, axis=-1) & (x[:, -1] >= 0)
+    return x, ok
+
+
+def lp_branches_pose(
+    am_pose: AffineMargins, force_min: float, force_max: float, mmi_min: float, scale: float
+) -> tuple[np.ndarray, bool]:
+    """One pose of the section 4.3 problem as an LP (HiGHS, :func:`lp_rows`): maximise the
+    FMI subject to MMI >= mmi_min (N m), membership and the force bounds (N). Forces and t
+    scaled by ``scale`` (N, e.g. m g). Returns (forces (s,) N, feasible); when infeasible
+    (or the optimum has t < 0) the forces maximise the MMI instead."""
+    G, h = lp_rows(am_pose, force_min, force_max, mmi_min, scale)
+    x, _ = _lp_solve(G, h)
+    s = G.shape[-1] - 1
+    if x is not None and x[-1] >= 0:
+        return x[:s] * scale, True
+    return _mmi_fallback(am_pose, force_min, force_max, scale), False
+
+
+def _mmi_fallback(am_pose, force_min, force_max, scale):
+    """Forces maximising the MMI within the bounds (LP), for poses where MMI >= target fails."""
+    swapped = am_pose._replace(force_norm=am_pose.moment_norm)  # "FMI" rows now measure the MMI
+    G, h = lp_rows(swapped, force_min, force_max, -1.0, scale)
+    s = G.shape[-1] - 1
+    k = am_pose.slack0.shape[-1]
+    h = h.copy()
+    h[k : 2 * k] = 1e30  # drop the MMI-target rows (mmi_min = -1 was only a placeholder)
+    x, _ = _lp_solve(G, h)
+    return x[:s] * scale if x is not None else np.zeros(s)
+
+
+def _lp_block(args):
+    """Solve a block (N, M) of poses, continuing the LP basis along the last axis (M)."""
+    G, h, tol, warm = args
+    N, M = G.shape[:2]
+    n = G.shape[-1]
+    x = np.full((N, M, n), np.nan)
+    ok = np.zeros((N, M), dtype=bool)
+    basis = np.full((N, n), -1)
+    n_lp = 0
+    for j in range(M):
+        todo = np.ones(N, dtype=bool)
+        if warm and j > 0:
+            have = np.all(basis >= 0, axis=-1)
+            if np.any(have):
+                xs, good = _certify(G[have, j], h[have, j], basis[have], tol)
+                sel = np.flatnonzero(have)[good]
+                x[sel, j], ok[sel, j] = xs[good], True
+                todo[sel] = False
+        for i in np.flatnonzero(todo):
+            n_lp += 1
+            xi, act = _lp_solve(G[i, j], h[i, j])
+            if xi is not None and xi[-1] >= 0:
+                x[i, j], ok[i, j] = xi, True
+                basis[i] = act if act is not None else -1
+            else:
+                basis[i] = -1
+    return x, ok, n_lp
+
+
+def optimize_branches_lp(
+    am: AffineMargins,
+    force_min: float,
+    force_max: float,
+    mmi_min: float,
+    scale: float,
+    workers: int = 1,
+    warm_start: bool = True,
+    tol: float = 1e-9,
+) -> BranchOptimum:
+    """Section 4.3 optimum (any number of branches) by LP, batched over poses (...).
+
+    Poses are walked along the last axis (e.g. zenith): with ``warm_start`` the optimal basis
+    of the previous pose is tried first and accepted only if it is certified optimal (primal
+    feasible and non-negative multipliers, :func:`_certify`, tolerance ``tol`` in the scaled
+    variables), else HiGHS solves the LP (:func:`lp_rows`). ``workers`` > 1 splits the
+    leading poses over a process pool. Infeasible poses (MMI >= mmi_min out of reach) get
+    the MMI-maximising forces and ``feasible`` False. FMI/MMI are recomputed from the forces.
+    ``scale`` (N) scales the variables (m g). :func:`lp_map_with_stats` also returns the
+    number of HiGHS solves (about 1.5 % of the poses on the 360 x 51 map).
+    """
+    return lp_map_with_stats(am, force_min, force_max, mmi_min, scale, workers, warm_start, tol)[0]
+
+
+def lp_map_with_stats(
+    am: AffineMargins,
+    force_min: float,
+    force_max: float,
+    mmi_min: float,
+    scale: float,
+    workers: int = 1,
+    warm_start: bool = True,
+    tol: float = 1e-9,
+) -> tuple[BranchOptimum, int]:
+    """:func:`optimize_branches_lp` and the number of HiGHS solves it needed."""
+    shape = am.slack0.shape[:-1]
+    G, h = lp_rows(am, force_min, force_max, mmi_min, scale)
+    s = G.shape[-1] - 1
+    M = shape[-1] if len(shape) else 1
+    G2 = G.reshape((-1, M) + G.shape[-2:])
+    h2 = h.reshape((-1, M, h.shape[-1]))
+    N = len(G2)
+    nw = max(1, min(workers, os.cpu_count() or 1, N))
+    cuts = np.linspace(0, N, nw + 1).astype(int)
+    jobs = [(G2[a:b], h2[a:b], tol, warm_start) for a, b in zip(cuts[:-1], cuts[1:]) if b > a]
+    if nw > 1:
+        with ProcessPoolExecutor(max_workers=nw) as pool:
+            parts = list(pool.map(_lp_block, jobs))
+    else:
+        parts = [_lp_block(j) for j in jobs]
+    x = np.concatenate([p[0] for p in parts]).reshape(shape + (s + 1,))
+    ok = np.concatenate([p[1] for p in parts]).reshape(shape)
+    n_lp = sum(p[2] for p in parts)
+    forces = x[..., :s] * scale
+    if not np.all(ok):  # MMI target out of reach (or t < 0): maximise the MMI there
+        for idx in zip(*np.nonzero(~ok)):
+            forces[idx] = _mmi_fallback(AffineMargins(*_one_pose(am, idx)), force_min, force_max, scale)
+            n_lp += 1
+    ind = indices_at_forces(am, forces)
+    return BranchOptimum(forces, ind.fmi, ind.mmi, ok & ind.feasible & ~am.singular), n_lp
+
+
+# --------------------------------------------------------------------------- the paper's penalty formulation
+
+
+def penalty_objective(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float) -> float:
+    """Section 4.2's programming trick: FMI(F) (N), set to zero where MMI(F) < mmi_min."""
+    ind = indices_at_forces(am_pose, forces)
+    return float(np.where(ind.mmi >= mmi_min, ind.fmi, 0.0))
+
+
+def slsqp_branches_pose(
+    am_pose: AffineMargins,
+    force_min: float,
+    force_max: float,
+    mmi_min: float,
+    scale: float,
+    start: np.ndarray,
+    maxiter: int = 100,
+    ftol: float = 1e-6,
+) -> tuple[np.ndarray, float, float]:
+    """The paper's formulation solved locally, as fmincon would (scipy SLSQP, finite
+    differences): maximise the penalised FMI (:func:`penalty_objective`) from ``start``
+    (s,) N, with the box bounds and the membership inequalities slack_k(F) >= 0 (all
+    facets). One pose (``am_pose`` without batch axes). Returns (forces N, FMI N, MMI N m)."""
+    g = am_pose.gain
+    use = am_pose.valid & np.isfinite(am_pose.slack0)
+    s0u, gu = am_pose.slack0[use] / scale, g[use]
+
+    def fun(x):
+        return -penalty_objective(am_pose, x * scale, mmi_min) / scale
+
+    cons = [{"type": "ineq", "fun": lambda x: s0u + gu @ x, "jac": lambda x: gu}]
+    bounds = [(force_min / scale, force_max / scale)] * g.shape[-1]
+    res = minimize(
+        fun,
+        np.asarray(start, float) / scale,
+        method="SLSQP",
+        bounds=bounds,
+        constraints=cons,
+        options={"maxiter": maxiter, "ftol": ftol},
+    )
+    x = np.clip(res.x, force_min / scale, force_max / scale) * scale
+    ind = indices_at_forces(am_pose, x)
+    return x, float(ind.fmi), float(ind.mmi)
+
+
+def optimize_branches_slsqp(
+    am: AffineMargins, force_min: float, force_max: float, mmi_min: float, scale: float, start: np.ndarray
+) -> BranchOptimum:
+    """:func:`slsqp_branches_pose` over a batch of poses (serial; for comparison with the LP).
+    ``feasible`` is MMI >= mmi_min and membership at the returned forces."""
+    shape = am.slack0.shape[:-1]
+    s = am.gain.shape[-1]
+    out = np.zeros(shape + (s,))
+    for idx in np.ndindex(*shape):
+        pose = AffineMargins(*_one_pose(am, idx))
+        out[idx], _, _ = slsqp_branches_pose(pose, force_min, force_max, mmi_min, scale, start)
+    ind = indices_at_forces(am, out)
+    return BranchOptimum(out, ind.fmi, ind.mmi, ind.feasible & (ind.mmi >= mmi_min))
+
+
+# --------------------------------------------------------------------------- section 5: rotation sweep
+
+
+class Trajectory(NamedTuple):
+    """Pose trajectory: time (T,) s, direction theta (T,) and zenith (T,) rad."""
+
+    time: np.ndarray
+    theta: np.ndarray
+    zenith: np.ndarray
+
+
+def zenith_sweep(theta: float, zenith_start: float, zenith_end: float, rate: float, dt: float) -> Trajectory:
+    """Section 5: direction ``theta`` held, zenith from ``zenith_start`` to ``zenith_end`` at
+    ``rate`` (rad/s; the paper's "0.05%" read as 0.05 deg/s), sampled every ``dt`` s (end
+    included)."""
+    duration = abs(zenith_end - zenith_start) / rate
+    n = int(np.floor(duration / dt + 1e-9)) + 1
+    t = np.arange(n) * dt
+    z = zenith_start + np.sign(zenith_end - zenith_start) * rate * t
+    return Trajectory(t, np.full(n, float(theta)), z)
+
+
+def servo_noise(
+    rng: np.random.Generator, shape: tuple, amplitude_N: float, kind: str = "clipped_gaussian"
+) -> np.ndarray:
+    """Force servo error of section 5 ("Gaussian white noise with a range of [-1.20 kN,
+    1.20 kN]"), N. ``kind``: ``"clipped_gaussian"`` (default: sigma = amplitude / 3, clipped
+    to +-amplitude), ``"gaussian"`` (sigma = amplitude, unclipped), ``"uniform"`` (on
+    +-amplitude), ``"none"``."""
+    if kind == "none" or amplitude_N == 0:
+        return np.zeros(shape)
+    if kind == "clipped_gaussian":
+        return np.clip(rng.normal(0.0, amplitude_N / 3.0, shape), -amplitude_N, amplitude_N)
+    if kind == "gaussian":
+        return rng.normal(0.0, amplitude_N, shape)
+    if kind == "uniform":
+        return rng.uniform(-amplitude_N, amplitude_N, shape)
+    raise ValueError(f"unknown noise kind {kind!r}")
+
+
+def quasi_static_tensions(
+    cdfp: CDFP,
+    theta: np.ndarray,
+    zenith: np.ndarray,
+    Wa: np.ndarray | None = None,
+    forces: np.ndarray | None = None,
+    extra_wrench: np.ndarray | None = None,
+) -> np.ndarray:
+    """Cable tensions (..., 6) N solving A t = q0 - Wa F - extra_wrench (eq (A4), quasi-static,
+    section 5) at broadcast poses; ``Wa`` (..., 6, s) and ``forces`` (..., s) for the branches
+    (None: no branch); ``extra_wrench`` (..., 6) other external wrench in the base frame.
+    Not clipped to the bounds; NaN at singular poses."""
+    theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
+    A = cdfp_structure_matrix(cdfp, theta, zenith)
+    q = cdfp_state_point(cdfp, theta, zenith, extra_wrench)
+    if Wa is not None and forces is not None:
+        q = q - auxiliary_wrench(Wa, forces)
+    return np.linalg.solve(A, q[..., None])[..., 0]
+
+
+class SweepResult(NamedTuple):
+    """Rotation sweep: commanded forces (T, s), applied forces with servo noise (T, s),
+    tensions (T, 6) N, and the optimiser's feasibility flag (T,)."""
+
+    commanded: np.ndarray
+    applied: np.ndarray
+    tensions: np.ndarray
+    feasible: np.ndarray
+
+
+def sweep_tensions(
+    cdfp: CDFP,
+    trajectory: Trajectory,
+    branches: UPSBranches | None,
+    mmi_min: float,
+    noise_amplitude_N: float,
+    rng: np.random.Generator | None,
+    noise_kind: str = "clipped_gaussian",
+    workers: int = 1,
+) -> SweepResult:
+    """Quasi-static cable tensions along ``trajectory`` with no branch (``branches`` None),
+    one branch (forces by :func:`optimize_one_branch`) or several (by
+    :func:`optimize_branches_lp`), each force plus servo noise (:func:`servo_noise`, drawn
+    from ``rng``; ``rng`` None or amplitude 0: none). ``mmi_min`` N m (0.1 mgr)."""
+    th, ze = trajectory.theta, trajectory.zenith
+    T = len(th)
+    if branches is None:
+        t = quasi_static_tensions(cdfp, th, ze)
+        z = np.zeros((T, 0))
+        return SweepResult(z, z, t, np.ones(T, dtype=bool))
+    am, Wa, _ = cdfp_affine_margins(cdfp, branches, th, ze)
+    if branches.count == 1:
+        opt = optimize_one_branch(am, branches.force_min_N, branches.force_max_N, mmi_min)
+    else:
+        opt = optimize_branches_lp(
+            am, branches.force_min_N, branches.force_max_N, mmi_min, cdfp.weight_N, workers=workers
+        )
+    cmd = opt.forces
+    if rng is None:
+        applied = cmd
+    else:
+        applied = cmd + servo_noise(rng, cmd.shape, noise_amplitude_N, noise_kind)
+    t = quasi_static_tensions(cdfp, th, ze, Wa, applied)
+    return SweepResult(cmd, applied, t, opt.feasible)
+
+
+__all__ = [
+    "auxiliary_matrix",
+    "auxiliary_wrench",
+    "available_auxiliary_set",
+    "AffineMargins",
+    "affine_margins",
+    "BranchIndices",
+    "indices_at_forces",
+    "UPSBranches",
+    "single_branch",
+    "ring_branches",
+    "branch_wrench_matrix",
+    "cdfp_affine_margins",
+    "BranchOptimum",
+    "optimize_one_branch",
+    "lp_rows",
+    "lp_branches_pose",
+    "optimize_branches_lp",
+    "lp_map_with_stats",
+    "penalty_objective",
+    "slsqp_branches_pose",
+    "optimize_branches_slsqp",
+    "Trajectory",
+    "zenith_sweep",
+    "servo_noise",
+    "quasi_static_tensions",
+    "SweepResult",
+    "sweep_tensions",
+]

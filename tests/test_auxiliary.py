@@ -1,0 +1,242 @@
+"""Auxiliary branches of the cdfp paper (sections 3.4, 4.2, 4.3, 5): eq (11), FMI/MMI as
+functions of the branch forces, the exact one-branch optimum, the LP, SLSQP, the sweep."""
+
+import numpy as np
+import pytest
+
+from fastcdpr import auxiliary as aux
+from fastcdpr import wrench_set as ws
+from fastcdpr.mechanisms.cdfp import (
+    CDFP,
+    CDFPGeometry,
+    PitchSchedule,
+    cdfp_index_map,
+    cdfp_state_point,
+    cdfp_structure_matrix,
+    cdfp_tensions,
+    rotations,
+)
+
+D = np.deg2rad
+SCHEDULE = PitchSchedule(phi_c=D(14.0), ratio=3 / 8, z_break=D(35.0), z_max=D(50.0))
+GEOMETRY = CDFPGeometry(r1=3.3, r2=2.6, distance=1.978, phi1=D(7.06), phi2=D(11.67))
+CD = CDFP(GEOMETRY, mass_kg=4300.0, gravity=9.8, tension_min_N=1000.0, tension_max_N=42140.0, schedule=SCHEDULE)
+MG = CD.weight_N
+MGR = CD.moment_unit_Nm
+MMI_MIN = 0.1 * MGR
+ONE = aux.single_branch(1.15, 1.9, -0.3 * MG, 0.3 * MG)
+THREE = aux.ring_branches(3.0, 1.15, 0.1, 1.9, D([0.0, 120, 240]), D([0.0, 120, 240]), -0.3 * MG, 0.3 * MG)
+
+
+def poses():
+    th = D(np.arange(0.0, 360.0, 13.0))
+    ze = D(np.array([0.0, 15.0, 22.0, 23.0, 35.0, 42.0, 50.0]))
+    return np.meshgrid(th, ze, indexing="ij")
+
+
+# --------------------------------------------------------------------------- eq (11), AAS, indices
+
+
+def test_eq11_auxiliary_wrench_and_aas():
+    e = np.array([[0.0, 0.0, -1.0], [0.6, 0.0, -0.8]])
+    c = np.array([[0.0, 0.0, 1.9], [0.1, 0.0, 1.9]])
+    Wa = aux.auxiliary_matrix(e, c)
+    f = np.array([100.0, -50.0])
+    w = aux.auxiliary_wrench(Wa, f)
+    np.testing.assert_allclose(w[:3], f @ e)
+    np.testing.assert_allclose(w[3:], f @ np.cross(c, e))
+    nodes = aux.available_auxiliary_set(Wa, -10.0, 10.0)
+    assert nodes.shape == (4, 6)
+    np.testing.assert_allclose(nodes.sum(axis=0), 0.0, atol=1e-12)  # symmetric box -> centred AAS
+
+
+def test_branch_geometry_one_ups():
+    th, ze = D(30.0), D(0.0)
+    Wa = aux.branch_wrench_matrix(CD, ONE, th, ze)
+    # level pose: C0 at z = +1.15, C at z = -distance + 1.9: the branch pushes straight down
+    np.testing.assert_allclose(Wa[:, 0], [0, 0, -1, 0, 0, 0], atol=1e-12)
+    Wa50 = aux.branch_wrench_matrix(CD, ONE, th, D(50.0))
+    _, r_bp = rotations(SCHEDULE, th, D(50.0))
+    lever = r_bp @ np.array([0.0, 0.0, 1.9])
+    c = np.array([0.0, 0.0, -GEOMETRY.distance]) + lever - np.array([0.0, 0.0, 1.15])
+    e = c / np.linalg.norm(c)
+    np.testing.assert_allclose(Wa50[:, 0], np.concatenate([e, np.cross(lever, e)]), atol=1e-12)
+    assert e[2] < -0.8 and np.linalg.norm(np.cross(lever, e)) > 0.5  # downward, with a moment about P
+
+
+def test_indices_at_forces_match_wrench_set():
+    TH, ZE = poses()
+    am, Wa, A = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    rng = np.random.default_rng(3)
+    f = rng.uniform(-0.3 * MG, 0.3 * MG, TH.shape + (3,))
+    got = aux.indices_at_forces(am, f)
+    q = cdfp_state_point(CD, TH, ZE, aux.auxiliary_wrench(Wa, f))
+    ref = ws.margin_indices(A, q, CD.tension_min_N, CD.tension_max_N)
+    np.testing.assert_allclose(got.fmi, ref.fmi, rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(got.mmi, ref.mmi, rtol=1e-9, atol=1e-6)
+    np.testing.assert_array_equal(got.feasible, ref.feasible)
+
+
+def test_zero_forces_reproduce_the_no_branch_indices():
+    th, ze = D(np.arange(0.0, 360.0, 10.0)), D(np.arange(0.0, 51.0, 5.0))
+    mp = cdfp_index_map(CD, th, ze)
+    TH, ZE = np.meshgrid(th, ze, indexing="ij")
+    for br in (ONE, THREE):
+        am, _, _ = aux.cdfp_affine_margins(CD, br, TH, ZE)
+        z = aux.indices_at_forces(am, np.zeros(TH.shape + (br.count,)))
+        np.testing.assert_allclose(z.fmi, mp.fmi_N, rtol=1e-12, atol=1e-8)
+        np.testing.assert_allclose(z.mmi, mp.mmi_Nm, rtol=1e-12, atol=1e-8)
+
+
+# --------------------------------------------------------------------------- one branch: exact
+
+
+def test_one_branch_exact_matches_dense_grid():
+    TH, ZE = poses()
+    am, _, _ = aux.cdfp_affine_margins(CD, ONE, TH, ZE)
+    opt = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
+    assert opt.feasible.all()
+    grid = np.linspace(ONE.force_min_N, ONE.force_max_N, 4001)
+    per_force = aux.AffineMargins(  # one extra axis for the grid
+        am.slack0[..., None, :],
+        am.gain[..., None, :, :],
+        am.force_norm[..., None, :],
+        am.moment_norm[..., None, :],
+        am.valid[..., None, :],
+        am.singular[..., None],
+    )
+    ind = aux.indices_at_forces(per_force, grid[:, None])
+    ok = (ind.mmi >= MMI_MIN) & ind.feasible
+    best = np.max(np.where(ok, ind.fmi, -np.inf), axis=-1)
+    step = grid[1] - grid[0]
+    # the exact optimum is never beaten by the grid and is within one grid step (slope <= 2) of it
+    assert np.all(opt.fmi >= best - 1e-6)
+    assert np.all(opt.fmi - best <= 2.0 * step)
+    assert np.all(opt.mmi >= MMI_MIN - 1e-6)
+    assert np.all((opt.forces >= ONE.force_min_N - 1e-9) & (opt.forces <= ONE.force_max_N + 1e-9))
+
+
+def test_one_branch_statistics_at_50_deg_and_force_jump():
+    th = D(np.arange(360.0))
+    am, _, _ = aux.cdfp_affine_margins(CD, ONE, th, np.full(360, D(50.0)))
+    opt = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
+    f, m = opt.fmi / MG, opt.mmi / MGR
+    # section 4.2: 0.40 / 0.36 mg and 0.25 / 0.21 mgr (not fitted: a check of the Table A1 fit)
+    assert f.mean() == pytest.approx(0.40, abs=0.01) and f.min() == pytest.approx(0.36, abs=0.01)
+    assert m.mean() == pytest.approx(0.25, abs=0.01) and m.min() == pytest.approx(0.21, abs=0.01)
+    # Fig. 12(c): full downward force near the centre, a jump to a smaller force further out
+    z = D(np.linspace(0.0, 50.0, 501))
+    am30, _, _ = aux.cdfp_affine_margins(CD, ONE, np.full_like(z, D(30.0)), z)
+    F = aux.optimize_one_branch(am30, ONE.force_min_N, ONE.force_max_N, MMI_MIN).forces[:, 0] / MG
+    assert F[0] == pytest.approx(0.3)
+    jump = np.argmax(np.abs(np.diff(F)))
+    assert np.abs(np.diff(F))[jump] > 0.1 and 20.0 < np.rad2deg(z[jump]) < 25.0
+
+
+def test_one_branch_infeasible_flag_and_fallback():
+    th, ze = D(np.array([30.0, 90.0])), D(np.array([50.0, 50.0]))
+    am, _, _ = aux.cdfp_affine_margins(CD, ONE, th, ze)
+    opt = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, 10.0 * MGR)  # unreachable
+    assert not opt.feasible.any()
+    grid = np.linspace(ONE.force_min_N, ONE.force_max_N, 2001)
+    for i in range(2):
+        pose = aux.AffineMargins(*(np.asarray(v)[i] for v in am))
+        mm = [aux.indices_at_forces(pose, np.array([g])).mmi for g in grid]
+        assert opt.mmi[i] >= max(mm) - 1e-6  # the fallback maximises the MMI
+
+
+# --------------------------------------------------------------------------- several branches: LP, SLSQP
+
+
+@pytest.fixture(scope="module")
+def lp50():
+    th = D(np.arange(0.0, 360.0, 15.0))
+    ze = np.full_like(th, D(50.0))
+    am, Wa, A = aux.cdfp_affine_margins(CD, THREE, th, ze)
+    opt = aux.optimize_branches_lp(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
+    return th, ze, am, Wa, A, opt
+
+
+def test_lp_optimum_is_feasible_rechecked_by_wrench_set(lp50):
+    th, ze, am, Wa, A, opt = lp50
+    assert opt.feasible.all()
+    f = opt.forces
+    assert np.all(f >= THREE.force_min_N - 1e-6) and np.all(f <= THREE.force_max_N + 1e-6)
+    q = cdfp_state_point(CD, th, ze, aux.auxiliary_wrench(Wa, f))
+    ref = ws.margin_indices(A, q, CD.tension_min_N, CD.tension_max_N)
+    assert ref.feasible.all()
+    assert np.all(ref.mmi >= MMI_MIN - 1e-6 * MG)
+    np.testing.assert_allclose(ref.fmi, opt.fmi, rtol=1e-9)
+    lp_ok, _ = ws.lp_feasible(A[0], q[0], CD.tension_min_N, CD.tension_max_N)
+    assert lp_ok
+
+
+def test_lp_beats_or_equals_slsqp(lp50):
+    th, ze, am, Wa, A, opt = lp50
+    for start in (np.zeros(3), np.full(3, 0.1 * MG)):
+        sl = aux.optimize_branches_slsqp(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG, start)
+        assert np.all(opt.fmi >= np.where(sl.feasible, sl.fmi, -np.inf) - 1e-6 * MG)
+    # three branches do better than one everywhere at 50 deg
+    am1, _, _ = aux.cdfp_affine_margins(CD, ONE, th, ze)
+    one = aux.optimize_one_branch(am1, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
+    assert np.all(opt.fmi >= one.fmi - 1e-6)
+
+
+def test_lp_with_one_branch_equals_the_exact_optimum():
+    TH, ZE = poses()
+    am, _, _ = aux.cdfp_affine_margins(CD, ONE, TH, ZE)
+    exact = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
+    lp = aux.optimize_branches_lp(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN, MG, workers=2)
+    np.testing.assert_allclose(lp.fmi, exact.fmi, rtol=0, atol=1e-6 * MG)
+
+
+def test_warm_started_lp_map_equals_cold_solves():
+    th, ze = D(np.arange(0.0, 360.0, 20.0)), D(np.arange(0.0, 51.0, 2.0))
+    TH, ZE = np.meshgrid(th, ze, indexing="ij")
+    am, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    warm, n_warm = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
+    cold, n_cold = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG, warm_start=False)
+    assert n_cold == TH.size and n_warm < n_cold / 3
+    np.testing.assert_allclose(warm.fmi, cold.fmi, rtol=0, atol=1e-7 * MG)
+    # the optimal FMI is unique, the forces (and so the MMI) need not be: only the constraint
+    assert np.all(warm.mmi >= MMI_MIN - 1e-6 * MGR) and np.all(cold.mmi >= MMI_MIN - 1e-6 * MGR)
+    assert warm.feasible.all() and cold.feasible.all()
+
+
+# --------------------------------------------------------------------------- section 5 sweep
+
+
+def test_quasi_static_tensions_balance():
+    th, ze = D(np.array([30.0, 100.0])), D(np.array([50.0, 20.0]))
+    Wa = aux.branch_wrench_matrix(CD, THREE, th, ze)
+    f = np.array([[1e3, 2e3, 3e3], [-1e3, 0.0, 5e3]])
+    t = aux.quasi_static_tensions(CD, th, ze, Wa, f)
+    A = cdfp_structure_matrix(CD, th, ze)
+    q = cdfp_state_point(CD, th, ze, aux.auxiliary_wrench(Wa, f))
+    np.testing.assert_allclose(np.einsum("...ij,...j->...i", A, t), q, atol=1e-6)
+
+
+def test_sweep_seeded_and_noise_free_limits():
+    tr = aux.zenith_sweep(D(30.0), 0.0, D(50.0), D(0.1), 5.0)
+    assert tr.time[-1] == pytest.approx(500.0) and np.rad2deg(tr.zenith[-1]) == pytest.approx(50.0)
+    r0 = aux.sweep_tensions(CD, tr, None, MMI_MIN, 0.0, None)
+    t_ref, _ = cdfp_tensions(CD, tr.theta, tr.zenith)
+    np.testing.assert_allclose(r0.tensions, t_ref)
+    a = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
+    b = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
+    c = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(8))
+    np.testing.assert_array_equal(a.tensions, b.tensions)
+    assert not np.array_equal(a.tensions, c.tensions)
+    assert np.all(np.abs(a.applied - a.commanded) <= 1200.0)
+    # the branch raises the smallest tension of the sweep (paper: 4.10 -> 8.62 kN)
+    assert a.tensions.min() > r0.tensions.min() + 3000.0
+
+
+def test_servo_noise_kinds():
+    rng = np.random.default_rng(0)
+    x = aux.servo_noise(rng, (20000,), 1200.0, "clipped_gaussian")
+    assert np.abs(x).max() <= 1200.0 and x.std() == pytest.approx(400.0, rel=0.05)
+    assert np.abs(aux.servo_noise(rng, (1000,), 1200.0, "uniform")).max() <= 1200.0
+    assert not aux.servo_noise(rng, (5,), 1200.0, "none").any()
+    with pytest.raises(ValueError):
+        aux.servo_noise(rng, (5,), 1.0, "pink")
