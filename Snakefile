@@ -9,10 +9,12 @@ configfile: "config/config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/ufm.smk"
+include: "workflow/rules/aas.smk"
+include: "workflow/rules/cdfp.smk"
 include: "workflow/rules/report.smk"
 
 
 rule all:
     input:
         rules.scorecard.output,
-        FIGURES,
+        TARGETS,

@@ -1,11 +1,13 @@
-"""Throughput of the UFM model and the tilt-limit search (issue targets in brackets).
+"""Speed of the UFM studies (issue targets in the last column).
 
-    .venv/bin/python benchmarks/bench_ufm.py
+    taskset -c 0 .venv/bin/python benchmarks/bench_ufm.py [--quick]
 
-Prints poses per second of batched tension solves [>= 500 000 on one core], the time of the
-361-azimuth phi_max profile at 1e-4 deg or better [< 0.5 s], the ratio to a plain per-pose
-Python loop over the same model, and the peak memory of a full-grid solve [< 2 GiB].
-Pin to one core with `taskset -c 0`; single-threaded BLAS is set below.
+Batched tension solves [>= 500 000 poses/s on one core] and the ratio to a plain per-pose
+loop; the 361-azimuth phi_max profile at 1e-4 deg [< 0.5 s]; the eq. (16) PSO with the
+paper's 1-deg azimuth resolution inside [< 2 min on one core]; the Fig. 6 tension grid
+[< 2 s]; one disturbance map (36 azimuths, k = 150, n = 20) by the paper's method [both
+maps < 30 s on two cores, i.e. one map < 30 s per core] and the exact worst-case maps
+[< 1 s]; peak memory [< 2 GiB]. ``--quick`` skips the PSO and the disturbance map.
 """
 
 import os
@@ -14,14 +16,19 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import resource  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
+from fastcdpr.disturbance import worst_case  # noqa: E402
 from fastcdpr.mechanisms.ufm import UFM, pose_margins, tensions  # noqa: E402
-from fastcdpr.studies.ufm import azimuth_grid_deg  # noqa: E402
+from fastcdpr.optimize import PSOSettings  # noqa: E402
+from fastcdpr.stiffness import rest_state  # noqa: E402
+from fastcdpr.studies.ufm import DesignProblem, azimuth_grid_deg, optimise_pso, tension_grid_table  # noqa: E402
+from fastcdpr.studies.ufm_disturbance import disturbance_table, elastic_model  # noqa: E402
 from fastcdpr.workspace import tilt_limits  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -54,6 +61,25 @@ def main():
     profile = best_of(lambda: tilt_limits(margins, az, *args, np.radians(search["tolerance_deg"])))
     profile_1e4 = best_of(lambda: tilt_limits(margins, az, *args, np.radians(1e-4)))
 
+    optimised = UFM.from_config(cfg["model"], cfg["designs"]["optimised_paper"])
+    grid_time = best_of(lambda: tension_grid_table({"paper": optimised}, cfg["tension_grid"]), repeat=3)
+    dist = cfg["disturbance"]
+    model = elastic_model(optimised, dist)
+    theta = np.radians(np.arange(0.0, 360.0, dist["azimuth_step_deg"]))
+    rests = [rest_state(model, theta, np.radians(phi)) for phi in dist["tilts_deg"]]
+    exact = best_of(lambda: [worst_case(model, r, dist["moment_ratio"], dist["worst_case_iterations"]) for r in rests], 3)
+    rows_slow = []
+    if "--quick" not in sys.argv:
+        opt = cfg["optimize"]
+        problem = DesignProblem(ufm, opt["parameters"], cfg["bounds"], opt["min_radius_gap_m"], cfg["design_search"])
+        pso = best_of(lambda: optimise_pso(problem, PSOSettings.from_config(opt["pso"])), repeat=1)
+        one_map = best_of(lambda: disturbance_table(optimised, dist, dist["tilts_deg"][-1]), repeat=1)
+        rows_slow = [
+            (f"eq. (16) PSO, {opt['pso']['n_particles']} x {opt['pso']['iterations']}", f"{pso:.1f} s", "< 120 s"),
+            (f"disturbance map phi = {dist['tilts_deg'][-1]:g} (paper's method + exact)", f"{one_map:.1f} s",
+             "< 30 s (one map per core)"),
+        ]
+
     grid = np.meshgrid(np.radians(np.arange(361.0)), np.radians(np.arange(0, 90, 0.25)))
     tensions(ufm, *grid)
     peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -63,7 +89,10 @@ def main():
         ("per-pose Python loop, same model", f"{1 / loop:,.0f} poses/s", f"batched is {loop * n / batched:.0f}x faster"),
         (f"phi_max profile, {az.size} azimuths, 1e-4 deg", f"{profile_1e4:.3f} s", "< 0.5 s"),
         (f"phi_max profile, {az.size} azimuths, {search['tolerance_deg']:g} deg (config)", f"{profile:.3f} s", ""),
-        ("peak memory (1e6-pose batch, full grid)", f"{peak_mib:,.0f} MiB", "< 2048 MiB"),
+        ("Fig. 6 tension grid (361 x 51 poses)", f"{grid_time:.3f} s", "< 2 s"),
+        (f"exact worst-case maps ({len(rests)} x {theta.size} poses)", f"{exact:.2f} s", "< 1 s"),
+        *rows_slow,
+        ("peak memory of this process", f"{peak_mib:,.0f} MiB", "< 2048 MiB"),
     ]
     w = max(len(r[0]) for r in rows)
     print(f"{'benchmark':<{w}}  {'measured':>18}  target")

@@ -9,7 +9,9 @@ ufm:  # upgraded feed mechanism, papers/000 (Wang, Zhang et al.)
     # parameters of sec. IV.B round numbers (||F_ext|| = 0.034 mg = 1000 N, d = 0.0017 mg = 50 N),
     # matches the 3-ton cabin of sec. I, and gives phi_Max = 38.29 deg for the preliminary
     # design (paper 38.35). phi_Max(m) is not monotonic: 38.35 deg is also hit near 3081 kg
-    # and 3791 kg (FINDINGS.md), so the phi_Max alone does not pin the mass down.
+    # and 3791 kg (FINDINGS.md). Sec. III alone fits 3791 kg better (optimised phi_Max 50.92
+    # vs 50.8, and Fig. 6's in-bounds claim holds there but not at 3000 kg): see the mass
+    # scan rows of the scorecard. Sec. IV's round numbers decide for 3000 kg here.
     mass_kg: 3000.0
     gravity: 9.8          # m/s^2, sec. II.B (g below eq. (11))
     tension_min_N: 1000.0   # lower tension bound, sec. III.A (below eq. (14))
@@ -38,3 +40,217 @@ ufm:  # upgraded feed mechanism, papers/000 (Wang, Zhang et al.)
       c1: 1.5
       c2: 1.5
       bound_handling: nearest  # pyswarms bh_strategy: particles stay in [0, tilt_upper]
+  design_search:  # phi_Max of a whole design (Definition 2): sensitivity, optimisation, mass scan
+    # Exact search (ours) over the symmetry sector theta in [30, 90] deg, which fixes phi_max
+    # on all of [0, 360) (D3 symmetry with mirror lines every 60 deg; tested), at the
+    # paper's 1-deg azimuth resolution.
+    azimuth_step_deg: 1.0
+    tilt_upper_deg: 90.0
+    scan_step_deg: 1.0
+    tolerance_deg: 1.0e-4
+  sensitivity:  # Fig. 5: one parameter at a time over its Table I bounds, others preliminary
+    parameters: [r_u, z_p, h_B, h_D, r_p, r]
+    n_values: 31
+  optimize:  # eq. (16)
+    parameters: [z_p, h_B, h_D, r_p, r]  # the five chosen in sec. III.B; r_u stays preliminary
+    min_radius_gap_m: 0.8                # eq. (16): r - r_p >= 0.8 m
+    pso:  # the paper gives no PSO settings; these are CASPR's c1, c2 and a fixed inertia
+      n_particles: 30
+      iterations: 100
+      seed: 16
+      w: 0.73
+      c1: 1.5
+      c2: 1.5
+      bound_handling: nearest  # particles stay inside the Table I box
+    verify:  # independent checks of the PSO answer (ours)
+      polish_max_evaluations: 300  # bounded Nelder-Mead from the PSO point
+      edge_samples: 21             # samples along each edge r - r_p = min gap
+  tension_grid:  # Fig. 6: theta = 0..360 deg x phi = 0..50 deg
+    theta_step_deg: 1.0
+    phi_max_deg: 50.0
+    phi_step_deg: 1.0
+  mass_scan:  # beyond the paper: how the results depend on the unstated mass
+    mass_kg: [2000.0, 6000.0]
+    step_kg: 50.0
+    workspace_phi_deg: 50.0     # the workspace of the in-bounds claim (sec. III.B): phi in [0, 50]
+    workspace_step_deg: 0.5     # theta (symmetry sector) and phi grid for that check
+    mass_tolerance_kg: 1.0      # ends of the in-bounds mass range bisected to this
+    # Locate the masses at which the preliminary design reproduces the paper's phi_Max
+    # (38.35 deg, sec. III.A), and what the other results are there.
+    match_design: preliminary
+    match_phi_Max_deg: 38.35
+  disturbance:  # sec. IV: the disturbance increment method, Figs. 7-9
+    design: optimised_paper       # sec. IV uses the optimised design
+    elastic_modulus_Pa: 1.6e+11   # E, sec. IV.B
+    cable_area_m2: 5.94e-05       # A_i, sec. IV.B
+    tilts_deg: [30.0, 50.0]       # Figs. 7 and 8
+    azimuth_step_deg: 10.0        # sec. IV.B: "a resolution of 10 deg azimuth angle"
+    wrenches: 150                 # k, sec. IV.B
+    moment_ratio: 0.2522          # N_r of eq. (21), sec. IV.B (its unit, m, is not stated)
+    initial_norm_mg: 0.034        # initial ||F_ext||, sec. IV.B
+    norm_step_mg: 0.0017          # d of step 5, sec. IV.B
+    # Not stated in the paper (ours):
+    sub_increments: 20            # n of eq. (22); below about 45 the answer is the ladder rung itself
+    max_levels: 400               # cap on the ladder (0.034 .. 0.71 mg)
+    seed: 2024
+    sampling: angles              # alpha, beta uniform as printed ('sphere': uniform directions)
+    moment_point: platform        # moments about M, as eq. (11) ('star': about the origin of S)
+    ladder_search: bracket        # 'linear' climbs rung by rung as the paper; 'bracket' finds the same rung faster
+    worst_case_iterations: 4      # re-alignments of the exact worst-case direction
+    seed_study:
+      seeds: 20                   # the paper's method with seeds seed .. seed + 19
+      window: 0.03                # at the azimuths whose exact worst case is within 3 % of the tilt's minimum
+    readings_masses_kg: [3000.0, 3791.0]  # masses tried as readings (3791: see mass_matches)
+
+aas:  # six-tower FAST CDPR with catenary cables, papers/001 (Yin, Jiang & Yao 2021, RAA 21, 12)
+  mechanism:  # -> fastcdpr.mechanisms.six_tower.SixTowerCDPR (field names in brackets)
+    anchor_radius_m: 7.5             # [anchor_radius] r_a, Table 1
+    tower_radius_m: 300.0            # [tower_radius] r_b, Table 1
+    tower_height_m: 270.0            # [tower_height] H, Table 1
+    elastic_modulus_Pa: 1.6e+11      # [elastic_modulus] E, Table 1
+    cross_section_m2: 1.541e-4       # [cross_section] A (unstressed), Table 1; EA = 2.4656e7 N
+    linear_density_kg_per_m: 11.718  # [linear_density] rho (unstressed), Table 1
+    gravity_m_per_s2: -9.8           # [gravity] g, Table 1: signed, z up
+    mass_kg: 30000.0                 # [mass] m, Table 1
+    mass_centre_m: [0.0, 0.0, 0.5]   # [mass_centre] r_e from O' in the cabin frame, Table 1
+    reflector_radius_m: 300.0        # [reflector_radius] R, Table 1; centre of curvature (0, 0, R)
+    # INFERRED from Table 2: its unequal forces at the centred cabin come from pi = 3.1415 in
+    # eqs (1)-(2); with it the iteration matches Table 2 to 0.9e-6 relative, with exact pi all
+    # six forces are equal (159.1675 kN, the mean of Table 2).
+    pi_value: 3.1415                 # [pi_value]
+    # INFERRED from Table 3 (K2): e_x = e_y = 0 in eqs (23)-(24), i.e. r_e NOT rotated with the
+    # cabin. Rotating it (R r_e) fits Table 3 about twice as badly (rms 69 N vs 33 N).
+    rotate_mass_centre: false        # [rotate_mass_centre]
+  attitude:  # -> six_tower.fit_attitude_factor / attitude_towards_point (rule aas_attitude_fit)
+    # INFERRED from Tables 3-5 (the paper states no attitude): the cabin is tilted, with zero
+    # torsion, towards the centre of curvature (0, 0, R) by factor x its zenith angle seen
+    # from there. The factor is fitted by least squares to the paper's Table 3 forces below;
+    # the trajectories and K2 use the fitted value (results/aas/attitude_fit.parquet).
+    # Level cabin: Table 3 off by 18-56 %; 3/8 = 0.375 does not fit.
+    initial_factor: 0.4              # starting value of the fit (ours)
+    fit_to: iteration                # which Table 3 row the factor is fitted to (the other is reported)
+    # The paper's Table 3 (K2), lower-end cable forces in kN, cables 1..6, used here as FIT
+    # DATA (the same numbers are reference values in config/paper_values.yaml).
+    table3_kN:
+      iteration: [181.5009, 190.7462, 200.7024, 119.5531, 119.8599, 191.0149]
+      aas: [181.3146, 190.5478, 200.6720, 119.3861, 119.6912, 190.9943]
+  aas:  # -> six_tower.solve_aas
+    length_factors: [0.99, 1.01]     # s_0 = 0.99 k and 1.01 k, sec. 3 above eq. (19)
+  solver:  # ours; the paper does not state its iteration settings
+    catenary_tol_m: 1.0e-9           # inverse catenary end-point error (AAS)
+    iteration_tol_length_m: 1.0e-9   # iteration method: end-point errors
+    iteration_tol_force_N: 1.0e-6    # iteration method: force residuals (moments x r_a)
+    max_iter: 50
+  poses:
+    K1_m: [0.0, 0.0, 140.0]          # lower vertex of the workspace, sec. 4 case (1), Table 2
+    K2_m: [42.65, 33.73, 149.52]     # sec. 4 case (2), Table 3
+  trajectories:  # quasi-static, sec. 4 cases (3)-(4)
+    nodes: 101                       # "evenly divided into 101 nodes", sec. 4 case (3)
+    line: {start_m: [50.0, 0.0, 150.0], end_m: [-50.0, 0.0, 150.0]}  # G1 -> G2, Table 4, Fig. 9
+    # centre and radius: sec. 4 case (4), Table 5, Fig. 10. INFERRED: the half circle through
+    # +y (start 0 deg -> end 180 deg); Table 5 matches it to 0.0006 percentage points.
+    circle: {centre_m: [0.0, 0.0, 150.0], radius_m: 50.0, start_deg: 0.0, end_deg: 180.0}
+  force_vs_length:  # Figs. 5-6: F_l and F_z of the six cables against s_0 at one pose
+    pose: K2                         # ours (the paper: "a random position"); with the fitted attitude
+    s0_factor_range: [0.95, 1.05]    # sec. 3: "s_0 generally does not exceed [0.95k, 1.05k]"
+    samples: 201                     # ours
+  linearity:  # R^2 of F_z vs F_l over the workspace (sec. 3 claim: min 0.99999999750919)
+    # INFERRED: the focal surface is the sphere of radius 160 m about (0, 0, R): K1 and K2
+    # both lie on it (|K - (0, 0, 300)| = 160.00 m).
+    focal_radius_m: 160.0
+    zenith_max_deg: 40.0             # FAST's zenith range (the paper does not give its grid)
+    zenith_step_deg: 5.0             # ours
+    azimuth_step_deg: 10.0           # ours
+    s0_samples: 101                  # uniform s_0 samples per range (ours; not stated)
+    s0_factor_ranges:
+      paper: [0.95, 1.05]            # sec. 3, the range of Fig. 5
+      taut: [0.95, 0.99]             # ours: the stretched side, up to the paper's lower AAS length
+  timing:  # wall times of our two solvers (timings.parquet, not baseline-compared)
+    repeats: 3                       # median of this many runs (ours)
+
+cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (2024) 105645, hal-04670914)
+  model:
+    mass_kg: 4300.0          # sec. 2 and Appendix: "the total mass of the new end effector and receivers is 4300 kg"
+    gravity: 9.8             # m/s^2. INFERRED from sec. 4.1: 1 mg = 42.14 kN = 4300 kg x 9.8 m/s^2
+    tension_min_N: 1000.0    # sec. 4.1: minimum cable tension 1 kN (keeps the cable on the pulleys)
+    tension_max_N: 42140.0   # sec. 4.1: maximum cable tension 1 mg (42.14 kN)
+    # MMI unit "mgr": m g times r2, the anchor-circle radius (sec. 4.1). Check: 45.81 kNm / 0.42 and
+    # 14.25 kNm / 0.13 give m g r = 109.1-109.6 kNm = 42.14 kN x 2.6 m (FINDINGS.md).
+  pitch_schedule:            # eq. (1): split of the zenith angle between the first-level platform and the CDFP
+    phi_c_deg: 14.0          # eq. (1): phi_c = 14 deg (first-level platform pitch at 50 deg)
+    ratio: 0.375             # eq. (1): phi_sta = 3/8 phi_z for phi_z <= 35 deg
+    z_break_deg: 35.0        # eq. (1)
+    z_max_deg: 50.0          # eq. (1) and sec. 2: maximum zenith angle 50 deg
+    # INFERRED form above 35 deg (eq. (1) as printed, with 149/14 and 14/9, jumps to ~114 deg at 35 deg):
+    # the quadratic continuous in value and slope at 35 deg with phi_sta(50) = phi_c, i.e.
+    # (phi_c/225 - 1/12) z^2 + (-14 phi_c/45 + 149/24) z + (49 phi_c/9 - 1225/12). It gives the CDFP
+    # pitch phi_end(50) = 36 deg (sec. 2: "0~36 deg") but peaks at 14.8 deg near 43.9 deg (text: "max 14 deg").
+  constraints:               # Appendix, the main design constraints; checked at config validation
+    r1_max_m: 3.3            # (1) outlet-point circle radius "smaller than 3.3 m" (read as <=: the fit ends on it)
+    r2_max_m: 2.6            # (2) anchor-point circle radius "smaller than 2.6 m" (read as <=)
+    distance_m: 2.0          # (3) base to end-effector distance "close to 2 m"
+    distance_tolerance_m: 0.2  # INFERRED reading of "close": within +-0.2 m (10 %) of 2 m
+    min_spacing_m: 0.3       # (5) adjacent outlet points and adjacent anchor points "larger than 0.3 m" apart
+    # (4) "cables must not interfere with the end effector or receivers": not checked (receiver geometry not given)
+  # Which geometry the maps, hulls and timings use: "fitted" = the best geometry of rule
+  # cdfp_geometry_fit (results/cdfp/geometry_fit.parquet, a rule input), "config" = cdfp.geometry below.
+  geometry_source: fitted
+  geometry:                  # Table A1 is MISSING from the paper. ADOPTED GEOMETRY = the result of the fit below
+    # (rule cdfp_geometry_fit, rounded): every value is INFERRED. Used when geometry_source: config.
+    r1_m: 3.3                # INFERRED (fit): r1 free in [2.5, 3.3] ends on Appendix constraint (1)
+    r2_m: 2.6                # INFERRED from the MMI unit (m g r = 109.5 kNm -> r = 2.6 m, sec. 4.1); = constraint (2)
+    distance_m: 1.978        # INFERRED (fit, free in [1.8, 2.2]); constraint (3) "close to 2 m"
+    phi1_deg: 7.06           # INFERRED (fit): angle between the two outlet points of a pair (0.41 m apart)
+    phi2_deg: 11.67          # INFERRED (fit): angle between the two anchor points of a pair (0.53 m apart)
+    anchor_offset_deg: 60.0  # INFERRED layout (Fig. A1): anchor pairs midway between the outlet pairs
+    pairing: [5, 0, 1, 2, 3, 4]  # INFERRED layout: cable j joins outlet j to anchor pairing[j] (Gough-Stewart-like, D3)
+  fit:                       # rule cdfp_geometry_fit: reconstruct Table A1 from the statistics of sec. 4.1 / 5
+    targets:                 # from the SI values of sec. 4.1 (more digits than the printed mg / mgr)
+      fmi_max_mg: 0.49312       # sec. 4.1: max FMI 20.78 kN / 42.14 kN (printed 0.49 mg)
+      mmi_max_mgr: 0.41811      # sec. 4.1: max MMI 45.81 kNm / 109.564 kNm (printed 0.42 mgr)
+      fmi_mean_50_mg: 0.19008   # sec. 4.1: mean FMI at 50 deg, 8.01 kN (printed 0.19 mg)
+      fmi_min_50_mg: 0.14998    # sec. 4.1: min FMI at 50 deg, 6.32 kN (printed 0.15 mg)
+      fmi_std_50_mg: 0.045088   # sec. 4.1: std FMI at 50 deg, 1.90 kN (printed 0.045 mg)
+      mmi_mean_50_mgr: 0.13006  # sec. 4.1: mean MMI at 50 deg, 14.25 kNm (printed 0.13 mgr)
+      mmi_min_50_mgr: 0.099942  # sec. 4.1: min MMI at 50 deg, 10.95 kNm (printed 0.10 mgr)
+      mmi_std_50_mgr: 0.022179  # sec. 4.1: std MMI at 50 deg, 2.43 kNm (printed 0.022 mgr)
+      min_tension_N: 4100.0     # sec. 5, Fig. 15(a): min tension 4.10 kN without branch (direction 30, zenith 50 deg)
+      weak_theta_deg: 30.0      # sec. 5: "the direction angle is 30 deg, which is the weakest direction"
+    bounds:                  # [lower, upper]; upper ends within cdfp.constraints (checked)
+      r1_m: [2.5, 3.3]       # constraint (1); lower bound ours
+      r2_m: [2.6, 2.6]       # held: the MMI unit fixes r2 = 2.6 m (the statistics are invariant under a uniform scaling)
+      distance_m: [1.8, 2.2] # constraint (3) as read in cdfp.constraints
+      phi1_deg: [2.0, 60.0]  # ours (within-pair angle below the 120 deg spacing of the pairs)
+      phi2_deg: [2.0, 60.0]  # ours
+    layouts:                 # candidate (anchor_offset_deg, pairing), ours; [1, 2, 3, 4, 5, 0] and the
+      - [60.0, [5, 0, 1, 2, 3, 4]]   # paired-anchor layout at offset 0 are alternatives that fit far worse
+      - [60.0, [1, 2, 3, 4, 5, 0]]
+      - [0.0, [1, 0, 3, 2, 5, 4]]
+    starts:                  # (r1_m, r2_m, distance_m, phi1_deg, phi2_deg), ours; each layout from each start
+      - [3.3, 2.6, 2.0, 7.0, 12.0]   # FINDINGS.md's previous fit
+      - [3.0, 2.6, 2.0, 20.0, 25.0]
+    theta_step_deg: 2.0      # ours: fit grid (the residual table also reports the cdfp.maps grid)
+    zenith_step_deg: 2.5     # ours
+    max_nfev: 40             # ours: scipy least_squares budget per start
+    profiles:                # rule cdfp_geometry_profiles: how well the statistics pin each parameter down
+      points: 7              # ours: values per parameter (lengths over the bounds, angles around the best)
+      angle_half_width_deg: 4.0  # ours
+      max_nfev: 6            # ours: refit budget per profile point (warm starts from the neighbour)
+  maps:                      # Fig. 9, rule cdfp_margins
+    theta_step_deg: 1.0      # ours: direction angle 0..359 deg (sec. 4.1 range [0, 360))
+    zenith_step_deg: 1.0     # ours: zenith angle 0..50 deg inclusive (sec. 4.1 range [0, 50])
+    zenith_max_deg: 50.0     # sec. 4.1: statistics "at the maximum zenith angle (50 deg)"
+    method1_theta_step_deg: 30.0   # ours: method I cross-check on this coarser sub-grid
+    method1_zenith_step_deg: 25.0  # ours (0, 25, 50 deg: 36 poses, about 0.1 s each)
+  hulls:                     # Fig. 10, rule cdfp_hulls
+    theta_deg: 30.0          # sec. 4.1: "zenith angle of 50 deg and direction angle of 30 deg"
+    zenith_deg: 50.0
+  timing:                    # rule cdfp_timings (results/cdfp/timings.*, not baseline-compared)
+    repeats: 3               # ours: median of this many runs
+    poses_deg: [[30.0, 50.0], [0.0, 0.0]]  # ours: (direction, zenith) poses timed one by one
+  planar_example:            # Figs. 5-7: the paper gives no dimensions; OURS, chosen for hand-checkable values
+    outlets_m: [[-4.0, 4.0], [1.0, 4.0], [5.0, 3.0]]   # ours: B_i (x, z); cable directions (-3/5, 4/5), (0, 1), (4/5, 3/5)
+    anchors_m: [[-1.0, 0.0], [1.0, 0.0], [1.0, 0.0]]   # ours: A_i on the end effector (x, z)
+    weight_N: 32.0           # ours: tensions (20, 7, 15) N; FMI = MMI = 7.68
+    tension_min_N: 1.0       # ours
+    tension_max_N: 40.0      # ours

@@ -43,3 +43,1153 @@
   value: null
   text: figure only
   note: The text gives no azimuth for the minima; ours lie where a lower-bound tension binds.
+
+- id: ufm.sensitivity_r_u_raises_phi_max
+  paper: ufm
+  where: Sec. III.B, Fig. 5(a)
+  quantity: phi_Max rises with the pulley radius r_u
+  value: true
+  note: One parameter at a time over its Table I bounds, the others at the preliminary design.
+
+- id: ufm.sensitivity_z_p_raises_phi_max
+  paper: ufm
+  where: Sec. III.B, Fig. 5(b)
+  quantity: phi_Max rises with z_p (the paper - it rises as z_p decreases)
+  value: false
+
+- id: ufm.sensitivity_h_B_raises_phi_max
+  paper: ufm
+  where: Sec. III.B, Fig. 5(c)
+  quantity: phi_Max rises with h_B
+  value: true
+
+- id: ufm.sensitivity_h_D_raises_phi_max
+  paper: ufm
+  where: Sec. III.B, Fig. 5(d)
+  quantity: phi_Max rises with h_D
+  value: true
+
+- id: ufm.sensitivity_r_p_raises_phi_max
+  paper: ufm
+  where: Sec. III.B, Fig. 5(e)
+  quantity: phi_Max rises with r_p
+  value: true
+
+- id: ufm.sensitivity_r_raises_phi_max
+  paper: ufm
+  where: Sec. III.B, Fig. 5(f)
+  quantity: phi_Max rises with r (the paper - r is "the opposite case")
+  value: false
+
+- id: ufm.phi_max_optimised
+  paper: ufm
+  where: Sec. III.B, eq. (16)
+  quantity: phi_Max of the optimised design (best of PSO, polish and edge enumeration)
+  value: 50.8
+  unit: deg
+  tolerance: 0.2
+  note: >-
+    The optimum sits on a corner of eq. (16): z_p, h_B, h_D at bounds, r at its lower bound
+    and r - r_p = 0.8 m active, i.e. the paper's parameters. The 0.17 deg gap is the mass
+    inference (phi_Max of this design peaks at 51.1 deg near 4500 kg, see the mass scan).
+
+- id: ufm.phi_max_optimised_pso
+  paper: ufm
+  where: Sec. III.B, eq. (16)
+  quantity: phi_Max of the optimised design by PSO alone, as the paper computed it
+  value: 50.8
+  unit: deg
+  tolerance: 0.2
+  note: Seeded global-best PSO (config ufm.optimize.pso); verified by the two other methods.
+
+- id: ufm.phi_max_optimised_connected
+  paper: ufm
+  where: Sec. III.B
+  quantity: end of the feasible tilt interval from phi = 0 for the optimised design
+  value: null
+  text: not discussed
+  note: >-
+    At 3000 kg tensions dip below 1000 N for phi of about 33.5-41.7 deg near theta = 90/210/330
+    deg, so the workspace reachable from the vertical ends well before phi_Max.
+
+- id: ufm.optimum_z_p
+  paper: ufm
+  where: Sec. III.B
+  quantity: optimal z_p
+  value: -2.3
+  unit: m
+  tolerance: 0.05
+  note: Tolerance half the paper's last printed digit (0.1 m).
+
+- id: ufm.optimum_h_B
+  paper: ufm
+  where: Sec. III.B
+  quantity: optimal h_B
+  value: 1.0
+  unit: m
+  tolerance: 0.05
+
+- id: ufm.optimum_h_D
+  paper: ufm
+  where: Sec. III.B
+  quantity: optimal h_D
+  value: -0.7
+  unit: m
+  tolerance: 0.05
+
+- id: ufm.optimum_r_p
+  paper: ufm
+  where: Sec. III.B
+  quantity: optimal r_p
+  value: 1.7
+  unit: m
+  tolerance: 0.05
+
+- id: ufm.optimum_r
+  paper: ufm
+  where: Sec. III.B
+  quantity: optimal r
+  value: 2.5
+  unit: m
+  tolerance: 0.05
+
+- id: ufm.tensions_in_bounds
+  paper: ufm
+  where: Sec. III.B, Fig. 6
+  quantity: all six tensions of the optimised design stay in [1000, 10000] N on theta in [0, 360], phi in [0, 50] deg
+  value: true
+  known_deviation: >-
+    Not at the inferred 3000 kg: two cables dip to about 924 N for phi of 34-41 deg near
+    theta = 90/210/330 deg. The claim holds only for masses of about 3250-5000 kg (see the mass
+    scan rows), for instance near 3790 kg, where the preliminary design also gives phi_Max =
+    38.35 deg.
+
+- id: ufm.tensions_smooth
+  paper: ufm
+  where: Sec. III.B, Fig. 6
+  quantity: the tensions have no sharp changes or spikes over the workspace
+  value: true
+  note: Measured as the largest second difference on the 1-deg grid against the largest first difference.
+
+- id: ufm.mass_in_bounds_range
+  paper: ufm
+  where: beyond the paper
+  quantity: masses for which the optimised design keeps every tension in bounds on phi in [0, 50] deg
+  value: null
+  text: not given
+
+- id: ufm.mass_used
+  paper: ufm
+  where: beyond the paper
+  quantity: the platform mass used and how phi_Max depends on it
+  value: null
+  text: not stated
+
+- id: ufm.mass_matching_section3
+  paper: ufm
+  where: beyond the paper
+  quantity: masses at which the preliminary design gives the paper's phi_Max, and the other sec. III results there
+  value: null
+  text: not stated
+  note: >-
+    Sec. III alone is matched best near 3790 kg (all three of its claims hold there); sec. IV's
+    round disturbance values (0.034 mg = 1000 N, 0.0017 mg = 50 N) point to 3000 kg, which the
+    config keeps. The paper's mass is unknown: both are inferences.
+
+- id: ufm.disturbance_min_phi30
+  paper: ufm
+  where: Sec. IV.B, Fig. 7(a)
+  quantity: minimum norm of the maximum disturbance over theta at phi = 30 deg (increment method)
+  value: 0.079
+  unit: mg
+  tolerance: 0.004
+  note: Tolerance about the spread of the paper's method over seeds (see the text of ours).
+  known_deviation: >-
+    Ours is 0.092-0.097 mg (||F||) over 20 seeds, and the exact worst case over all directions
+    is 0.0913 mg: sampling 150 directions can only overestimate the worst case, so no seed of
+    the paper's method can reach 0.079 in our model. With moments about the star-frame origin
+    the exact worst case drops to 0.067 mg, below 0.079; no reading tried (moment point, mass,
+    norm of F or of [F; M], sampling, n) gives both of the paper's numbers (see the readings row).
+
+- id: ufm.disturbance_min_phi50
+  paper: ufm
+  where: Sec. IV.B, Fig. 8(a)
+  quantity: minimum norm of the maximum disturbance over theta at phi = 50 deg (increment method)
+  value: 0.042
+  unit: mg
+  tolerance: 0.004
+  known_deviation: >-
+    Ours is 0.070-0.077 mg over 20 seeds; the exact worst case is 0.068 mg, so the paper's 0.042 lies below
+    every direction's answer in our model. Moments about the star-frame origin give 0.032 mg
+    (below 0.042) but then phi = 30 deg gives 0.067, below 0.079: the paper's two numbers are
+    not one reading of ours.
+
+- id: ufm.disturbance_peaks
+  paper: ufm
+  where: Sec. IV.B, Fig. 7(a)
+  quantity: the disturbance norm peaks at theta = 30, 150, 270 deg (phi = 30 deg)
+  value: true
+
+- id: ufm.disturbance_tracks_min_tension
+  paper: ufm
+  where: Sec. IV.B, Figs. 7-8
+  quantity: the disturbance norms follow the minimum undisturbed tension (correlation above 0.9)
+  value: true
+
+- id: ufm.disturbance_weaker_at_larger_tilt
+  paper: ufm
+  where: Sec. IV.B, Fig. 8(a)
+  quantity: the anti-disturbance ability is weaker at phi = 50 than at 30 deg
+  value: true
+
+- id: ufm.disturbance_forces_upward
+  paper: ufm
+  where: Sec. IV.B, Fig. 9(a)
+  quantity: the critical disturbance forces at phi = 50 deg point mostly upward
+  value: true
+  note: Upward = against gravity (z of G); the share in S is given too.
+
+- id: ufm.disturbance_readings
+  paper: ufm
+  where: beyond the paper
+  quantity: the exact worst case under other readings of the unstated details
+  value: null
+  text: not stated
+
+# ---- aas (papers/001): forces are lower-end cable tensions |F| in kN, relative errors
+# |AAS - iteration| / iteration in percent (the paper prints them unsigned).
+
+- id: aas.table2_iteration_cable1
+  paper: aas
+  where: "Table 2 (K1 = (0, 0, 140 m))"
+  quantity: "cable 1 force at the lower end, iteration method"
+  value: 159.1762
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+  note: >-
+    pi = 3.1415 in eqs (1)-(2) (INFERRED, see config). Printed to 7 digits (rounding <= 3.2e-7); ours sit 0.8-0.9e-6 above, within the paper's unstated stopping tolerance.
+
+- id: aas.table2_iteration_cable2
+  paper: aas
+  where: "Table 2 (K1 = (0, 0, 140 m))"
+  quantity: "cable 2 force at the lower end, iteration method"
+  value: 159.167
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_iteration_cable3
+  paper: aas
+  where: "Table 2 (K1 = (0, 0, 140 m))"
+  quantity: "cable 3 force at the lower end, iteration method"
+  value: 159.1587
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_iteration_cable4
+  paper: aas
+  where: "Table 2 (K1 = (0, 0, 140 m))"
+  quantity: "cable 4 force at the lower end, iteration method"
+  value: 159.1587
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_iteration_cable5
+  paper: aas
+  where: "Table 2 (K1 = (0, 0, 140 m))"
+  quantity: "cable 5 force at the lower end, iteration method"
+  value: 159.167
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_iteration_cable6
+  paper: aas
+  where: "Table 2 (K1 = (0, 0, 140 m))"
+  quantity: "cable 6 force at the lower end, iteration method"
+  value: 159.1762
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_aas_cable1
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 1 force at the lower end, AAS (s_0 = 0.99k, 1.01k)"
+  value: 158.9899
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+  note: >-
+    AAS has no stopping tolerance of its own beyond the catenary solves; ours within 0.5e-6.
+
+- id: aas.table2_aas_cable2
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 2 force at the lower end, AAS (s_0 = 0.99k, 1.01k)"
+  value: 158.9808
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_aas_cable3
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 3 force at the lower end, AAS (s_0 = 0.99k, 1.01k)"
+  value: 158.9725
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_aas_cable4
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 4 force at the lower end, AAS (s_0 = 0.99k, 1.01k)"
+  value: 158.9725
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_aas_cable5
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 5 force at the lower end, AAS (s_0 = 0.99k, 1.01k)"
+  value: 158.9808
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_aas_cable6
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 6 force at the lower end, AAS (s_0 = 0.99k, 1.01k)"
+  value: 158.9899
+  unit: kN
+  tolerance: 2.0e-6
+  tolerance_kind: rel
+
+- id: aas.table2_relerr_cable1
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 1 relative error AAS vs iteration"
+  value: 0.117
+  unit: percent
+  tolerance: 0.0002
+  note: >-
+    Printed to 4 decimals (0.00005 points); forces 1e-6 off move it by up to 0.0001 points.
+
+- id: aas.table2_relerr_cable2
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 2 relative error AAS vs iteration"
+  value: 0.117
+  unit: percent
+  tolerance: 0.0002
+
+- id: aas.table2_relerr_cable3
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 3 relative error AAS vs iteration"
+  value: 0.117
+  unit: percent
+  tolerance: 0.0002
+
+- id: aas.table2_relerr_cable4
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 4 relative error AAS vs iteration"
+  value: 0.117
+  unit: percent
+  tolerance: 0.0002
+
+- id: aas.table2_relerr_cable5
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 5 relative error AAS vs iteration"
+  value: 0.117
+  unit: percent
+  tolerance: 0.0002
+
+- id: aas.table2_relerr_cable6
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "cable 6 relative error AAS vs iteration"
+  value: 0.117
+  unit: percent
+  tolerance: 0.0002
+
+- id: aas.table3_fitted_iteration_cable1
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 1 force at the lower end, iteration method"
+  value: 181.5009
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  note: >-
+    Fit data: the attitude factor is fitted to the iteration row, so this row is a fit residual (<= 0.044 %; K2 printed to 1 cm moves forces by ~0.01 %).
+
+- id: aas.table3_fitted_iteration_cable2
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 2 force at the lower end, iteration method"
+  value: 190.7462
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_iteration_cable3
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 3 force at the lower end, iteration method"
+  value: 200.7024
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_iteration_cable4
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 4 force at the lower end, iteration method"
+  value: 119.5531
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_iteration_cable5
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 5 force at the lower end, iteration method"
+  value: 119.8599
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_iteration_cable6
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 6 force at the lower end, iteration method"
+  value: 191.0149
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_aas_cable1
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 1 force at the lower end, AAS"
+  value: 181.3146
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  note: >-
+    Same factor (fitted to the iteration row); not fitted to this row.
+
+- id: aas.table3_fitted_aas_cable2
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 2 force at the lower end, AAS"
+  value: 190.5478
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_aas_cable3
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 3 force at the lower end, AAS"
+  value: 200.672
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_aas_cable4
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 4 force at the lower end, AAS"
+  value: 119.3861
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_aas_cable5
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 5 force at the lower end, AAS"
+  value: 119.6912
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_aas_cable6
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 6 force at the lower end, AAS"
+  value: 190.9943
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+
+- id: aas.table3_fitted_relerr_cable1
+  paper: aas
+  where: "Table 3 (K2), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 1 relative error AAS vs iteration"
+  value: 0.1026
+  unit: percent
+  tolerance: 0.005
+  note: >-
+    The attitude is a one-parameter inference (force residuals up to 0.044 %), so the AAS-vs-iteration errors match to a few thousandths of a point (ours within 0.003).
+
+- id: aas.table3_fitted_relerr_cable2
+  paper: aas
+  where: "Table 3 (K2), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 2 relative error AAS vs iteration"
+  value: 0.104
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table3_fitted_relerr_cable3
+  paper: aas
+  where: "Table 3 (K2), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 3 relative error AAS vs iteration"
+  value: 0.0151
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table3_fitted_relerr_cable4
+  paper: aas
+  where: "Table 3 (K2), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 4 relative error AAS vs iteration"
+  value: 0.1397
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table3_fitted_relerr_cable5
+  paper: aas
+  where: "Table 3 (K2), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 5 relative error AAS vs iteration"
+  value: 0.1407
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table3_fitted_relerr_cable6
+  paper: aas
+  where: "Table 3 (K2), fitted attitude (tilt towards (0, 0, R) by the factor fitted to this table)"
+  quantity: "cable 6 relative error AAS vs iteration"
+  value: 0.0108
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table3_level_iteration_cable1
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 1 force at the lower end, iteration method"
+  value: 181.5009
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    With a level cabin (the paper states no attitude) Table 3 is missed by 18-56 % (ours in the row); the paper's numbers need the cabin tilted towards the centre of curvature (rows 'fitted attitude').
+
+- id: aas.table3_level_iteration_cable2
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 2 force at the lower end, iteration method"
+  value: 190.7462
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_iteration_cable3
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 3 force at the lower end, iteration method"
+  value: 200.7024
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_iteration_cable4
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 4 force at the lower end, iteration method"
+  value: 119.5531
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_iteration_cable5
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 5 force at the lower end, iteration method"
+  value: 119.8599
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_iteration_cable6
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 6 force at the lower end, iteration method"
+  value: 191.0149
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_aas_cable1
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 1 force at the lower end, AAS"
+  value: 181.3146
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    With a level cabin (the paper states no attitude) Table 3 is missed by 18-56 % (ours in the row); the paper's numbers need the cabin tilted towards the centre of curvature (rows 'fitted attitude').
+
+- id: aas.table3_level_aas_cable2
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 2 force at the lower end, AAS"
+  value: 190.5478
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_aas_cable3
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 3 force at the lower end, AAS"
+  value: 200.672
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_aas_cable4
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 4 force at the lower end, AAS"
+  value: 119.3861
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_aas_cable5
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 5 force at the lower end, AAS"
+  value: 119.6912
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_aas_cable6
+  paper: aas
+  where: "Table 3 (K2 = (42.65, 33.73, 149.52 m)), level cabin"
+  quantity: "cable 6 force at the lower end, AAS"
+  value: 190.9943
+  unit: kN
+  tolerance: 5.0e-4
+  tolerance_kind: rel
+  known_deviation: >-
+    Level cabin: see cable 1 (18-56 % off).
+
+- id: aas.table3_level_relerr_cable1
+  paper: aas
+  where: "Table 3 (K2), level cabin"
+  quantity: "cable 1 relative error AAS vs iteration"
+  value: 0.1026
+  unit: percent
+  tolerance: 0.005
+  known_deviation: >-
+    Level cabin: the relative errors differ from the paper's by up to about 0.3 points (and cables 3 and 6 change sign), as the forces themselves do not match (see the force rows).
+
+- id: aas.table3_level_relerr_cable2
+  paper: aas
+  where: "Table 3 (K2), level cabin"
+  quantity: "cable 2 relative error AAS vs iteration"
+  value: 0.104
+  unit: percent
+  tolerance: 0.005
+  known_deviation: >-
+    Level cabin: see cable 1.
+
+- id: aas.table3_level_relerr_cable3
+  paper: aas
+  where: "Table 3 (K2), level cabin"
+  quantity: "cable 3 relative error AAS vs iteration"
+  value: 0.0151
+  unit: percent
+  tolerance: 0.005
+  known_deviation: >-
+    Level cabin: see cable 1.
+
+- id: aas.table3_level_relerr_cable4
+  paper: aas
+  where: "Table 3 (K2), level cabin"
+  quantity: "cable 4 relative error AAS vs iteration"
+  value: 0.1397
+  unit: percent
+  tolerance: 0.005
+  known_deviation: >-
+    Level cabin: see cable 1.
+
+- id: aas.table3_level_relerr_cable5
+  paper: aas
+  where: "Table 3 (K2), level cabin"
+  quantity: "cable 5 relative error AAS vs iteration"
+  value: 0.1407
+  unit: percent
+  tolerance: 0.005
+  known_deviation: >-
+    Level cabin: see cable 1.
+
+- id: aas.table3_level_relerr_cable6
+  paper: aas
+  where: "Table 3 (K2), level cabin"
+  quantity: "cable 6 relative error AAS vs iteration"
+  value: 0.0108
+  unit: percent
+  tolerance: 0.005
+  known_deviation: >-
+    Level cabin: see cable 1.
+
+- id: aas.table4_max_relerr_cable1
+  paper: aas
+  where: "Table 4 (straight line G1 (50, 0, 150 m) -> G2 (-50, 0, 150 m), 101 nodes), fitted attitude"
+  quantity: "cable 1 largest relative error AAS vs iteration over the nodes"
+  value: 0.114
+  unit: percent
+  tolerance: 0.005
+  note: >-
+    Attitude factor fitted to Table 3 only (not to this table); the level-cabin value is shown for comparison.
+
+- id: aas.table4_max_relerr_cable2
+  paper: aas
+  where: "Table 4 (straight line G1 (50, 0, 150 m) -> G2 (-50, 0, 150 m), 101 nodes), fitted attitude"
+  quantity: "cable 2 largest relative error AAS vs iteration over the nodes"
+  value: 0.102
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table4_max_relerr_cable3
+  paper: aas
+  where: "Table 4 (straight line G1 (50, 0, 150 m) -> G2 (-50, 0, 150 m), 101 nodes), fitted attitude"
+  quantity: "cable 3 largest relative error AAS vs iteration over the nodes"
+  value: 0.102
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table4_max_relerr_cable4
+  paper: aas
+  where: "Table 4 (straight line G1 (50, 0, 150 m) -> G2 (-50, 0, 150 m), 101 nodes), fitted attitude"
+  quantity: "cable 4 largest relative error AAS vs iteration over the nodes"
+  value: 0.114
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table4_max_relerr_cable5
+  paper: aas
+  where: "Table 4 (straight line G1 (50, 0, 150 m) -> G2 (-50, 0, 150 m), 101 nodes), fitted attitude"
+  quantity: "cable 5 largest relative error AAS vs iteration over the nodes"
+  value: 0.1197
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table4_max_relerr_cable6
+  paper: aas
+  where: "Table 4 (straight line G1 (50, 0, 150 m) -> G2 (-50, 0, 150 m), 101 nodes), fitted attitude"
+  quantity: "cable 6 largest relative error AAS vs iteration over the nodes"
+  value: 0.1197
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table5_max_relerr_cable1
+  paper: aas
+  where: "Table 5 (half circle about (0, 0, 150 m), radius 50 m, G1 -> G2 through +y, 101 nodes), fitted attitude"
+  quantity: "cable 1 largest relative error AAS vs iteration over the nodes"
+  value: 0.1308
+  unit: percent
+  tolerance: 0.005
+  note: >-
+    Attitude factor fitted to Table 3 only (not to this table); the level-cabin value is shown for comparison.
+
+- id: aas.table5_max_relerr_cable2
+  paper: aas
+  where: "Table 5 (half circle about (0, 0, 150 m), radius 50 m, G1 -> G2 through +y, 101 nodes), fitted attitude"
+  quantity: "cable 2 largest relative error AAS vs iteration over the nodes"
+  value: 0.1016
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table5_max_relerr_cable3
+  paper: aas
+  where: "Table 5 (half circle about (0, 0, 150 m), radius 50 m, G1 -> G2 through +y, 101 nodes), fitted attitude"
+  quantity: "cable 3 largest relative error AAS vs iteration over the nodes"
+  value: 0.1017
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table5_max_relerr_cable4
+  paper: aas
+  where: "Table 5 (half circle about (0, 0, 150 m), radius 50 m, G1 -> G2 through +y, 101 nodes), fitted attitude"
+  quantity: "cable 4 largest relative error AAS vs iteration over the nodes"
+  value: 0.1308
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table5_max_relerr_cable5
+  paper: aas
+  where: "Table 5 (half circle about (0, 0, 150 m), radius 50 m, G1 -> G2 through +y, 101 nodes), fitted attitude"
+  quantity: "cable 5 largest relative error AAS vs iteration over the nodes"
+  value: 0.1308
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table5_max_relerr_cable6
+  paper: aas
+  where: "Table 5 (half circle about (0, 0, 150 m), radius 50 m, G1 -> G2 through +y, 101 nodes), fitted attitude"
+  quantity: "cable 6 largest relative error AAS vs iteration over the nodes"
+  value: 0.1308
+  unit: percent
+  tolerance: 0.005
+
+- id: aas.table2_time_ratio
+  paper: aas
+  where: "Table 2 (K1)"
+  quantity: "time ratio AAS / iteration (one pose, the paper's Maple timings)"
+  value: 0.1882
+  text: "AAS 0.938 s / iteration 4.984 s"
+  tolerance: 0.05
+  note: >-
+    Wall times vary run to run, so ours are not in the scorecard (which is baseline-compared) but in results/aas/tables.md (from results/aas/timings.parquet). The tolerance is unused. Table 4-5 column headers are garbled in the text; read as AAS 20.844 s / 22.750 s, iteration 343.203 s / 372.000 s. Ours (numpy, see tables.md): AAS and iteration cost about the same (ratio near 1), because our iteration method is a Newton solve of the 24 unknowns with the analytic Jacobian (3 steps), while AAS still needs 12 catenary inversions (each a Newton solve) per pose. Against the same 24 equations solved by a general-purpose solver (MINPACK hybrid, finite-difference Jacobian) AAS takes about 0.03-0.2 of the time, as in the paper (0.06-0.21). The paper's saving (79-94 %) measures its Maple iteration, not the method; its abstract's 'at least 90 %' contradicts its own Tables 2-3 (81 %, 79 %).
+  known_deviation: >-
+    Ours (numpy, see tables.md): AAS and iteration cost about the same (ratio near 1), because our iteration method is a Newton solve of the 24 unknowns with the analytic Jacobian (3 steps), while AAS still needs 12 catenary inversions (each a Newton solve) per pose. Against the same 24 equations solved by a general-purpose solver (MINPACK hybrid, finite-difference Jacobian) AAS takes about 0.03-0.2 of the time, as in the paper (0.06-0.21). The paper's saving (79-94 %) measures its Maple iteration, not the method; its abstract's 'at least 90 %' contradicts its own Tables 2-3 (81 %, 79 %).
+
+- id: aas.table3_time_ratio
+  paper: aas
+  where: "Table 3 (K2)"
+  quantity: "time ratio AAS / iteration (one pose, the paper's Maple timings)"
+  value: 0.21093
+  text: "AAS 0.969 s / iteration 4.594 s"
+  tolerance: 0.05
+  note: >-
+    See the Table 2 time row.
+  known_deviation: >-
+    See Table 2's time row.
+
+- id: aas.table4_time_ratio
+  paper: aas
+  where: "Table 4 (line, 101 nodes)"
+  quantity: "time ratio AAS / iteration (101 nodes, the paper's Maple timings)"
+  value: 0.06073
+  text: "AAS 20.844 s / iteration 343.203 s"
+  tolerance: 0.05
+  note: >-
+    See the Table 2 time row.
+  known_deviation: >-
+    See Table 2's time row.
+
+- id: aas.table5_time_ratio
+  paper: aas
+  where: "Table 5 (half circle, 101 nodes)"
+  quantity: "time ratio AAS / iteration (101 nodes, the paper's Maple timings)"
+  value: 0.06116
+  text: "AAS 22.75 s / iteration 372.0 s"
+  tolerance: 0.05
+  note: >-
+    See the Table 2 time row.
+  known_deviation: >-
+    See Table 2's time row.
+
+- id: aas.k1_symmetry_exact_pi
+  paper: aas
+  where: "Sec. 4 case (1), Table 2"
+  quantity: "six equal cable forces at K1 by symmetry"
+  value: true
+  note: >-
+    Holds exactly with exact pi (159.1675 kN iteration); the paper's unequal Table 2 comes from pi = 3.1415 (INFERRED).
+
+- id: aas.attitude_factor
+  paper: aas
+  where: "Tables 3-5 (attitude not stated)"
+  quantity: "factor of the attitude rule: cabin tilted towards (0, 0, R) by factor x zenith angle"
+  value: null
+  text: "not stated"
+  note: >-
+    INFERRED by the rule aas_attitude_fit (least squares on Table 3); 3/8 does not fit. Used for K2 and both trajectories.
+
+- id: aas.linearity_r2_min_paper
+  paper: aas
+  where: "Sec. 3, Figs. 5-6"
+  quantity: "minimum R^2 of F_z vs F_l over the workspace, s_0 in [0.95k, 1.05k]"
+  value: 0.99999999750919
+  tolerance: 2.5e-9
+  note: >-
+    Grid of cabin positions on the focal surface (zenith 0-40 deg, see config); the paper's grid and s_0 sampling are not stated. Tolerance: 1 - R^2 within a factor 2 of the paper's 2.5e-9.
+  known_deviation: >-
+    Not reproduced over the paper's s_0 range: 1 - R^2 reaches about 1.3e-6 (500 x the paper's), at the largest zenith angles, where the slack side (s_0 > k) bends the F_z(F_l) curve. Only the taut side comes near (next row).
+
+- id: aas.linearity_r2_min_taut
+  paper: aas
+  where: "Sec. 3, Figs. 5-6"
+  quantity: "minimum R^2 of F_z vs F_l over the workspace, taut side s_0 in [0.95k, 0.99k]"
+  value: 0.99999999750919
+  tolerance: 2.5e-9
+  note: >-
+    Same grid; s_0 restricted to the stretched side, up to the paper's lower AAS length 0.99k (our choice of range).
+  known_deviation: >-
+    Closer but still 1 - R^2 about 1e-8, 4 x the paper's; no s_0 range is stated that gives 0.99999999750919.
+
+# --- cdfp (papers/002, Duan et al., MMT 197 (2024) 105645) --------------------------------------
+# "ours" = the model with the geometry of rule cdfp_geometry_fit (Table A1 is missing from the
+# paper), method II on the 1 deg x 1 deg map of cdfp.maps. The nine statistics of sec. 4.1 / 5
+# are FIT TARGETS of that geometry, not independent checks. Their tolerance is the paper's
+# printed precision (half a unit of the last printed digit).
+
+- id: cdfp.fmi_max
+  paper: cdfp
+  where: Sec. 4.1, Fig. 9(a)
+  quantity: maximum FMI over the map (direction 0-360 deg, zenith 0-50 deg), no auxiliary branch
+  value: 0.49
+  unit: mg
+  text: 0.49 (20.78 kN)
+  tolerance: 0.005
+  note: Fit target (20.78 kN = 0.4931 mg).
+  known_deviation: >-
+    Ours is 0.0052 mg (1.1 %) above the printed 0.49, but only 0.0021 mg (0.4 %) above the SI value
+    20.78 kN = 0.4931 mg: one geometry (four free parameters) fitted to nine statistics at once leaves
+    residuals of up to 2.4 % (see results/cdfp/geometry_residuals.parquet); Table A1 itself is missing.
+
+- id: cdfp.mmi_max
+  paper: cdfp
+  where: Sec. 4.1, Fig. 9(b)
+  quantity: maximum MMI over the map, no auxiliary branch
+  value: 0.42
+  unit: mgr
+  text: 0.42 (45.81 kNm)
+  tolerance: 0.005
+  note: Fit target. mgr = 4300 kg x 9.8 m/s^2 x 2.6 m = 109.56 kNm (r = r2, sec. 4.1).
+
+- id: cdfp.fmi_mean_50
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: mean FMI over direction at zenith 50 deg, no auxiliary branch
+  value: 0.19
+  unit: mg
+  text: 0.19 (8.01 kN)
+  tolerance: 0.005
+  note: Fit target.
+
+- id: cdfp.fmi_min_50
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: minimum FMI over direction at zenith 50 deg, no auxiliary branch
+  value: 0.15
+  unit: mg
+  text: 0.15 (6.32 kN)
+  tolerance: 0.005
+  note: Fit target.
+
+- id: cdfp.fmi_std_50
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: standard deviation of FMI over direction at zenith 50 deg
+  value: 0.045
+  unit: mg
+  text: 0.045 (1.90 kN)
+  tolerance: 0.0005
+  note: Fit target; population standard deviation over the 360 directions (the paper does not say which).
+
+- id: cdfp.mmi_mean_50
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: mean MMI over direction at zenith 50 deg, no auxiliary branch
+  value: 0.13
+  unit: mgr
+  text: 0.13 (14.25 kNm)
+  tolerance: 0.005
+  note: Fit target; the largest residual of the fit (-2.4 % against 14.25 kNm).
+
+- id: cdfp.mmi_min_50
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: minimum MMI over direction at zenith 50 deg, no auxiliary branch
+  value: 0.10
+  unit: mgr
+  text: 0.10 (10.95 kNm)
+  tolerance: 0.005
+  note: Fit target.
+
+- id: cdfp.mmi_std_50
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: standard deviation of MMI over direction at zenith 50 deg
+  value: 0.022
+  unit: mgr
+  text: 0.022 (2.43 kNm)
+  tolerance: 0.0005
+  note: Fit target; population standard deviation over the 360 directions.
+
+- id: cdfp.min_tension_30_50
+  paper: cdfp
+  where: Sec. 5, Fig. 15(a)
+  quantity: minimum cable tension without auxiliary branch at direction 30 deg, zenith 50 deg
+  value: 4.10
+  unit: kN
+  tolerance: 0.005
+  note: Fit target. Square 6 x 6 system, so the tensions are unique (no force distribution to choose).
+  known_deviation: >-
+    Ours is 0.04 kN (1.0 %) below 4.10 kN: a fit residual of the same size as the others (the fit
+    weighs nine statistics equally, relative to their values).
+
+- id: cdfp.weakest_direction
+  paper: cdfp
+  where: Sec. 5 (and the pose of Fig. 10)
+  quantity: direction angle of the smallest FMI at zenith 50 deg, reduced to [0, 60] deg by the D3 symmetry
+  value: 30
+  unit: deg
+  tolerance: 1
+  note: The 1 deg map; the paper does not give its grid.
+  known_deviation: >-
+    Ours is 36 deg (and its images 84, 156, 204, 276, 324 deg), 6 deg off, although the fit has a term
+    for it. FMI at 30 deg is only 0.005 mg (3 %) above the minimum, within the fit residuals; on a
+    10 deg grid the minimum would be at 40 deg, on a 30 deg grid at 30 deg. The smallest MMI and the
+    smallest cable tension at zenith 50 deg are both at 32 deg (and images).
+
+- id: cdfp.larger_at_multiples_of_60
+  paper: cdfp
+  where: Sec. 4.1, Fig. 9
+  quantity: FMI and MMI are larger at direction angles 0, 60, 120 deg (multiples of 60 deg) than elsewhere
+  value: true
+  note: Measured at zenith 50 deg as "every local maximum over direction lies at a multiple of 60 deg".
+
+- id: cdfp.centrosymmetric
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: the FMI/MMI distribution is centrosymmetric
+  value: true
+  note: Measured as FMI(theta + 180) = FMI(theta) on the whole map.
+  known_deviation: >-
+    Not reproduced, nor expected of three pairs of points 120 deg apart (a half turn does not map the
+    layout onto itself): the maps have three-fold symmetry with mirror lines at multiples of 60 deg
+    (D3), and theta vs theta + 180 deg differ by up to 0.11 mg (at zenith 50: 0.32 mg at 0 deg,
+    0.21 mg at 180 deg). The paper's other claim, larger values at multiples of 60 deg, holds.
+
+- id: cdfp.ratio_50_to_centre
+  paper: cdfp
+  where: Sec. 4.1
+  quantity: at zenith 50 deg the mean FMI and MMI are 30 % to 40 % of those of the central region (zenith 0)
+  value: true
+  note: Measured as both ratios of means within [29.5 %, 40.5 %] (the paper's two digits).
+
+- id: cdfp.fmi_requirement
+  paper: cdfp
+  where: Appendix (last paragraphs), sec. 4.1
+  quantity: FMI > 0.3 mg and MMI > 0.1 mgr at every pose (with 100 mm error compensation)
+  value: null
+  text: claim
+  note: >-
+    Contradicts sec. 4.1 without branches (min FMI 0.15 mg at 50 deg); it can only hold for the
+    one-branch design of sec. 4.2 (a later issue). The 100 mm offsets and the receiver geometry are
+    not modelled here.
+
+- id: cdfp.method1_equals_method2
+  paper: cdfp
+  where: Sec. 3.1-3.3
+  quantity: both decomposition methods give the same force and moment cross-sections (FMI, MMI)
+  value: true
+  note: Method I (Qhull, step-by-step cuts) on the sub-grid of cdfp.maps against method II; agreement within 1e-6 relative.
+
+- id: cdfp.aws_vertices_facets
+  paper: cdfp
+  where: Sec. 3.1
+  quantity: the six-cable six-DOF AWS is a polytope with 64 vertices and 12 facets
+  value: true
+  note: At the pose of Fig. 10, by Qhull on the 2^6 nodes and by hyperplane shifting (2 C(6, 5) facets); the facets coincide.
+
+- id: cdfp.fig10_tangent_points
+  paper: cdfp
+  where: Fig. 10
+  quantity: inscribed spheres and weakest directions of the force and moment hulls at direction 30 deg, zenith 50 deg
+  value: null
+  text: figure only
+  note: Radius by method I, tangent point from method II's binding facet; the paper gives no numbers.
+
+- id: cdfp.table_a1
+  paper: cdfp
+  where: Appendix, Table A1
+  quantity: the CDFP geometry (r1, r2, distance, phi1, phi2)
+  value: null
+  text: table missing
+  note: >-
+    Reconstructed by rule cdfp_geometry_fit within the Appendix constraints (r1 <= 3.3 m, r2 <= 2.6 m,
+    distance 2 +- 0.2 m, adjacent points >= 0.3 m apart); r2 = 2.6 m is held (the MMI unit fixes it).
+    Layout (paired outlets and anchors, pairing) inferred; residuals in results/cdfp/geometry_residuals.parquet.
+
+- id: cdfp.fit_profiles
+  paper: cdfp
+  where: Appendix, Table A1
+  quantity: how well the sec. 4.1 statistics pin down each fitted parameter (profile of the fit cost)
+  value: null
+  text: beyond the paper
+  note: Each parameter held at 7 values, the others refitted; a range reaching the profile's end is not pinned down there.
+
+- id: cdfp.planar_parallelepiped
+  paper: cdfp
+  where: Sec. 3.1, Fig. 5
+  quantity: the AWS of the planar 3-cable robot is a parallelepiped (8 vertices, 6 hyperplanes)
+  value: true
+  note: Our planar geometry (the paper gives none; see cdfp.planar_example).
+
+- id: cdfp.planar_force_polygon
+  paper: cdfp
+  where: Figs. 6(d), 7
+  quantity: the force polygon of the planar robot and its invalid constraints
+  value: null
+  text: 6 cut points, 4 vertices, alpha'3 and alpha'4 invalid
+  note: The paper's geometry is not given, so ours (cdfp.planar_example) is compared in kind only.
+
+- id: cdfp.timing_method2
+  paper: cdfp
+  where: Sec. 4.3
+  quantity: method II time per pose
+  value: null
+  text: 14 ms (1 branch), 32 ms (3 branches), MATLAB fmincon
+  note: The paper times solving the auxiliary force(s) (many index evaluations); ours times one evaluation without branch.
+
+- id: cdfp.timing_method1
+  paper: cdfp
+  where: Sec. 4.3
+  quantity: method I time per pose
+  value: null
+  text: 0.97 s (1 branch), 10.6 s (3 branches)
+  note: The paper times solving the auxiliary force(s) with method I; ours times one evaluation without branch.
+
+- id: cdfp.method2_faster
+  paper: cdfp
+  where: Sec. 4.3
+  quantity: method II is faster than method I
+  value: true
+  note: Median time per pose, one pose per call, over the poses of cdfp.timing.

@@ -20,7 +20,16 @@ def full_run(tmp_path_factory):
 def test_dry_run_plans_every_rule(tmp_path):
     run = snakemake(make_workdir(tmp_path), "-n")
     jobs = planned_jobs(run.stdout + run.stderr)
-    assert {"ufm_phimax", "ufm_fig04", "scorecard", "all"} <= jobs.keys()
+    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
+           "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
+           "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
+    assert ufm | {"scorecard", "all"} <= jobs.keys(), ufm - jobs.keys()
+    aas = {"aas_attitude_fit", "aas_tables", "aas_tables_md", "aas_force_vs_length", "aas_linearity",
+           "aas_fig05", "aas_fig06", "aas_fig09", "aas_fig10", "aas_linearity_map"}
+    assert aas <= jobs.keys(), aas - jobs.keys()
+    cdfp = {"cdfp_planar_example", "cdfp_fig06", "cdfp_fig07", "cdfp_geometry_fit", "cdfp_geometry_profiles",
+            "cdfp_fig_profiles", "cdfp_margins", "cdfp_fig09", "cdfp_hulls", "cdfp_fig10", "cdfp_timings"}
+    assert cdfp <= jobs.keys(), cdfp - jobs.keys()
 
 
 @pytest.mark.parametrize(
@@ -66,8 +75,11 @@ def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
         jobs = planned_jobs(snakemake(full_run, "-n").stdout)
     finally:
         cfg.write_text(original)
-    # rules that read ufm.model, and what consumes their outputs
-    assert set(jobs) == {"ufm_phimax", "ufm_fig04", "scorecard", "all"}, jobs
+    # the rules that read ufm.model, and what consumes their outputs; no other study's rule
+    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
+           "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
+           "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
+    assert set(jobs) == ufm | {"scorecard", "all"}, jobs
 
 
 def test_readme_shows_the_current_scorecard(full_run):

@@ -332,6 +332,14 @@ def _cut(points: np.ndarray, col: int, simplices: np.ndarray, eps: float) -> np.
     return np.delete(out, col, axis=1)
 
 
+def simplex_cut(points: np.ndarray, col: int, simplices: np.ndarray, eps: float = 1e-12) -> np.ndarray:
+    """Steps (b)-(d) of section 3.2 in one call: the points where the edges of ``simplices``
+    (index rows into ``points``) cross the hyperplane ``x[col] = 0``, plus the points on it
+    (``|x[col]| <= eps``), with coordinate ``col`` dropped. Translate and scale ``points``
+    first (the hyperplane is at 0; ``eps`` is absolute)."""
+    return _cut(np.asarray(points, dtype=float), col, np.asarray(simplices), eps)
+
+
 def cross_section_method1(
     A: np.ndarray, q: np.ndarray, t_min, t_max, free: Sequence[int], rel_eps: float = 1e-12
 ) -> CrossSection:

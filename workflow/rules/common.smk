@@ -6,12 +6,16 @@ from fastcdpr.config import check_config
 validate(config, schema="../schemas/config.schema.yaml")
 check_config(config)
 
-# Every figure that `rule all` builds; each study's rules file appends its own.
-FIGURES = []
+# Every final product that `rule all` builds (figures, reports); the rules files register theirs.
+TARGETS = []
+
+
+def target(path):
+    """Register ``path`` for `rule all` and return it."""
+    TARGETS.append(path)
+    return path
 
 
 def figure(name):
     """Path of a regenerated paper figure, registered for `rule all`."""
-    path = f"results/figures/{name}.png"
-    FIGURES.append(path)
-    return path
+    return target(f"results/figures/{name}.png")

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: fastcdpr configuration (config/config.yaml)
 type: object
 additionalProperties: false
-required: [ufm]
+required: [ufm, aas, cdfp]
 
 $defs:
   length_m: {type: number}
@@ -11,6 +11,7 @@ $defs:
     items: {type: number}
     minItems: 2
     maxItems: 2
+  ufm_parameter: {enum: [r_u, z_p, h_B, h_D, r_p, r]}
   ufm_design:
     type: object
     additionalProperties: false
@@ -35,12 +36,27 @@ $defs:
       c2: {type: number, minimum: 0}
       bound_handling: {enum: [nearest, reflective, random, shrink, intermediate, periodic]}
       azimuth_every_deg: {type: number, exclusiveMinimum: 0, maximum: 360}
+  point_m:
+    type: array
+    items: {type: number}
+    minItems: 3
+    maxItems: 3
+  six_forces_kN:
+    type: array
+    items: {type: number, exclusiveMinimum: 0}
+    minItems: 6
+    maxItems: 6
+  length_factor_range:
+    type: array
+    items: {type: number, minimum: 0.5, maximum: 1.5}
+    minItems: 2
+    maxItems: 2
 
 properties:
   ufm:
     type: object
     additionalProperties: false
-    required: [model, designs, bounds, phimax]
+    required: [model, designs, bounds, phimax, design_search, sensitivity, optimize, tension_grid, mass_scan, disturbance]
     properties:
       model:
         type: object
@@ -81,3 +97,392 @@ properties:
           pso:
             allOf: [{$ref: "#/$defs/pso"}]
             required: [azimuth_every_deg]
+      design_search:
+        type: object
+        additionalProperties: false
+        required: [azimuth_step_deg, tilt_upper_deg, scan_step_deg, tolerance_deg]
+        properties:
+          azimuth_step_deg: {type: number, exclusiveMinimum: 0, maximum: 60}
+          tilt_upper_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+          scan_step_deg: {type: number, exclusiveMinimum: 0}
+          tolerance_deg: {type: number, exclusiveMinimum: 0}
+      sensitivity:
+        type: object
+        additionalProperties: false
+        required: [parameters, n_values]
+        properties:
+          parameters: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/ufm_parameter"}}
+          n_values: {type: integer, minimum: 2}
+      optimize:
+        type: object
+        additionalProperties: false
+        required: [parameters, min_radius_gap_m, pso, verify]
+        properties:
+          parameters:
+            type: array
+            uniqueItems: true
+            items: {$ref: "#/$defs/ufm_parameter"}
+            allOf: [{contains: {const: r}}, {contains: {const: r_p}}]
+          min_radius_gap_m: {type: number, minimum: 0}
+          pso: {$ref: "#/$defs/pso"}
+          verify:
+            type: object
+            additionalProperties: false
+            required: [polish_max_evaluations, edge_samples]
+            properties:
+              polish_max_evaluations: {type: integer, minimum: 0}
+              edge_samples: {type: integer, minimum: 2}
+      tension_grid:
+        type: object
+        additionalProperties: false
+        required: [theta_step_deg, phi_max_deg, phi_step_deg]
+        properties:
+          theta_step_deg: {type: number, exclusiveMinimum: 0, maximum: 360}
+          phi_max_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+          phi_step_deg: {type: number, exclusiveMinimum: 0}
+      mass_scan:
+        type: object
+        additionalProperties: false
+        required: [mass_kg, step_kg, workspace_phi_deg, workspace_step_deg, mass_tolerance_kg, match_design, match_phi_Max_deg]
+        properties:
+          mass_kg:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+          step_kg: {type: number, exclusiveMinimum: 0}
+          workspace_phi_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+          workspace_step_deg: {type: number, exclusiveMinimum: 0}
+          mass_tolerance_kg: {type: number, exclusiveMinimum: 0}
+          match_design: {enum: [preliminary, optimised_paper]}
+          match_phi_Max_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+      disturbance:
+        type: object
+        additionalProperties: false
+        required: [design, elastic_modulus_Pa, cable_area_m2, tilts_deg, azimuth_step_deg, wrenches, moment_ratio,
+                   initial_norm_mg, norm_step_mg, sub_increments, max_levels, seed, sampling, moment_point,
+                   ladder_search, worst_case_iterations, seed_study, readings_masses_kg]
+        properties:
+          design: {enum: [preliminary, optimised_paper]}
+          elastic_modulus_Pa: {type: number, exclusiveMinimum: 0}
+          cable_area_m2: {type: number, exclusiveMinimum: 0}
+          tilts_deg:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 0, exclusiveMaximum: 90}
+          azimuth_step_deg: {type: number, exclusiveMinimum: 0, maximum: 360}
+          wrenches: {type: integer, minimum: 1}
+          moment_ratio: {type: number, minimum: 0}
+          initial_norm_mg: {type: number, exclusiveMinimum: 0}
+          norm_step_mg: {type: number, exclusiveMinimum: 0}
+          sub_increments: {type: integer, minimum: 1}
+          max_levels: {type: integer, minimum: 1}
+          seed: {type: integer, minimum: 0}
+          sampling: {enum: [angles, sphere]}
+          moment_point: {enum: [platform, star]}
+          ladder_search: {enum: [linear, bracket]}
+          worst_case_iterations: {type: integer, minimum: 1}
+          seed_study:
+            type: object
+            additionalProperties: false
+            required: [seeds, window]
+            properties:
+              seeds: {type: integer, minimum: 1}
+              window: {type: number, minimum: 0}
+          readings_masses_kg:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+  aas:
+    type: object
+    additionalProperties: false
+    required: [mechanism, attitude, aas, solver, poses, trajectories, force_vs_length, linearity, timing]
+    properties:
+      mechanism:
+        type: object
+        additionalProperties: false
+        required: [anchor_radius_m, tower_radius_m, tower_height_m, elastic_modulus_Pa, cross_section_m2,
+                   linear_density_kg_per_m, gravity_m_per_s2, mass_kg, mass_centre_m, reflector_radius_m,
+                   pi_value, rotate_mass_centre]
+        properties:
+          anchor_radius_m: {type: number, exclusiveMinimum: 0}
+          tower_radius_m: {type: number, exclusiveMinimum: 0}
+          tower_height_m: {type: number, exclusiveMinimum: 0}
+          elastic_modulus_Pa: {type: number, exclusiveMinimum: 0}
+          cross_section_m2: {type: number, exclusiveMinimum: 0}
+          linear_density_kg_per_m: {type: number, minimum: 0}
+          gravity_m_per_s2: {type: number, exclusiveMaximum: 0}
+          mass_kg: {type: number, exclusiveMinimum: 0}
+          mass_centre_m: {$ref: "#/$defs/point_m"}
+          reflector_radius_m: {type: number, exclusiveMinimum: 0}
+          pi_value: {type: number, minimum: 3.14, maximum: 3.1416}
+          rotate_mass_centre: {type: boolean}
+      attitude:
+        type: object
+        additionalProperties: false
+        required: [initial_factor, fit_to, table3_kN]
+        properties:
+          initial_factor: {type: number, minimum: 0, maximum: 1}
+          fit_to: {enum: [iteration, aas]}
+          table3_kN:
+            type: object
+            additionalProperties: false
+            required: [iteration, aas]
+            properties:
+              iteration: {$ref: "#/$defs/six_forces_kN"}
+              aas: {$ref: "#/$defs/six_forces_kN"}
+      aas:
+        type: object
+        additionalProperties: false
+        required: [length_factors]
+        properties:
+          length_factors:
+            type: array
+            items: {type: number, minimum: 0.5, maximum: 1.5}
+            minItems: 2
+            maxItems: 2
+      solver:
+        type: object
+        additionalProperties: false
+        required: [catenary_tol_m, iteration_tol_length_m, iteration_tol_force_N, max_iter]
+        properties:
+          catenary_tol_m: {type: number, exclusiveMinimum: 0}
+          iteration_tol_length_m: {type: number, exclusiveMinimum: 0}
+          iteration_tol_force_N: {type: number, exclusiveMinimum: 0}
+          max_iter: {type: integer, minimum: 1}
+      poses:
+        type: object
+        additionalProperties: false
+        required: [K1_m, K2_m]
+        properties:
+          K1_m: {$ref: "#/$defs/point_m"}
+          K2_m: {$ref: "#/$defs/point_m"}
+      trajectories:
+        type: object
+        additionalProperties: false
+        required: [nodes, line, circle]
+        properties:
+          nodes: {type: integer, minimum: 2}
+          line:
+            type: object
+            additionalProperties: false
+            required: [start_m, end_m]
+            properties:
+              start_m: {$ref: "#/$defs/point_m"}
+              end_m: {$ref: "#/$defs/point_m"}
+          circle:
+            type: object
+            additionalProperties: false
+            required: [centre_m, radius_m, start_deg, end_deg]
+            properties:
+              centre_m: {$ref: "#/$defs/point_m"}
+              radius_m: {type: number, exclusiveMinimum: 0}
+              start_deg: {type: number, minimum: -360, maximum: 720}
+              end_deg: {type: number, minimum: -360, maximum: 720}
+      force_vs_length:
+        type: object
+        additionalProperties: false
+        required: [pose, s0_factor_range, samples]
+        properties:
+          pose: {enum: [K1, K2]}
+          s0_factor_range: {$ref: "#/$defs/length_factor_range"}
+          samples: {type: integer, minimum: 3, maximum: 2001}
+      linearity:
+        type: object
+        additionalProperties: false
+        required: [focal_radius_m, zenith_max_deg, zenith_step_deg, azimuth_step_deg, s0_samples, s0_factor_ranges]
+        properties:
+          focal_radius_m: {type: number, exclusiveMinimum: 0}
+          zenith_max_deg: {type: number, minimum: 0, maximum: 60}
+          zenith_step_deg: {type: number, exclusiveMinimum: 0, maximum: 60}
+          azimuth_step_deg: {type: number, exclusiveMinimum: 0, maximum: 360}
+          s0_samples: {type: integer, minimum: 3, maximum: 1001}
+          s0_factor_ranges:
+            type: object
+            additionalProperties: false
+            required: [paper, taut]
+            properties:
+              paper: {$ref: "#/$defs/length_factor_range"}
+              taut: {$ref: "#/$defs/length_factor_range"}
+      timing:
+        type: object
+        additionalProperties: false
+        required: [repeats]
+        properties:
+          repeats: {type: integer, minimum: 1, maximum: 100}
+  cdfp:
+    type: object
+    $defs:  # used only by the cdfp section
+      positive_pair:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 2
+        maxItems: 2
+      pair_angle_deg:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 120}
+        minItems: 2
+        maxItems: 2
+      cdfp_pairing:
+        type: array
+        items: {type: integer, minimum: 0, maximum: 5}
+        minItems: 6
+        maxItems: 6
+      cdfp_geometry:
+        type: object
+        additionalProperties: false
+        required: [r1_m, r2_m, distance_m, phi1_deg, phi2_deg, anchor_offset_deg, pairing]
+        properties:
+          r1_m: {type: number, exclusiveMinimum: 0}
+          r2_m: {type: number, exclusiveMinimum: 0}
+          distance_m: {type: number, exclusiveMinimum: 0}
+          phi1_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 120}
+          phi2_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 120}
+          anchor_offset_deg: {type: number, minimum: 0, maximum: 120}
+          pairing: {$ref: "#/properties/cdfp/$defs/cdfp_pairing"}
+      planar_points_m:
+        type: array
+        minItems: 3
+        maxItems: 3
+        items:
+          type: array
+          items: {type: number}
+          minItems: 2
+          maxItems: 2
+    additionalProperties: false
+    required: [model, pitch_schedule, constraints, geometry_source, geometry, fit, maps, hulls, timing, planar_example]
+    properties:
+      model:
+        type: object
+        additionalProperties: false
+        required: [mass_kg, gravity, tension_min_N, tension_max_N]
+        properties:
+          mass_kg: {type: number, exclusiveMinimum: 0}
+          gravity: {type: number, exclusiveMinimum: 0}
+          tension_min_N: {type: number, minimum: 0}
+          tension_max_N: {type: number, exclusiveMinimum: 0}
+      pitch_schedule:
+        type: object
+        additionalProperties: false
+        required: [phi_c_deg, ratio, z_break_deg, z_max_deg]
+        properties:
+          phi_c_deg: {type: number, minimum: 0, maximum: 90}
+          ratio: {type: number, minimum: 0, maximum: 1}
+          z_break_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+          z_max_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+      constraints:
+        type: object
+        additionalProperties: false
+        required: [r1_max_m, r2_max_m, distance_m, distance_tolerance_m, min_spacing_m]
+        properties:
+          r1_max_m: {type: number, exclusiveMinimum: 0}
+          r2_max_m: {type: number, exclusiveMinimum: 0}
+          distance_m: {type: number, exclusiveMinimum: 0}
+          distance_tolerance_m: {type: number, minimum: 0}
+          min_spacing_m: {type: number, minimum: 0}
+      geometry_source: {enum: [fitted, config]}
+      geometry: {$ref: "#/properties/cdfp/$defs/cdfp_geometry"}
+      fit:
+        type: object
+        additionalProperties: false
+        required: [targets, bounds, layouts, starts, theta_step_deg, zenith_step_deg, max_nfev, profiles]
+        properties:
+          targets:
+            type: object
+            additionalProperties: false
+            required: [fmi_max_mg, mmi_max_mgr, fmi_mean_50_mg, fmi_min_50_mg, fmi_std_50_mg, mmi_mean_50_mgr,
+                       mmi_min_50_mgr, mmi_std_50_mgr, min_tension_N, weak_theta_deg]
+            properties:
+              fmi_max_mg: {type: number, exclusiveMinimum: 0}
+              mmi_max_mgr: {type: number, exclusiveMinimum: 0}
+              fmi_mean_50_mg: {type: number, exclusiveMinimum: 0}
+              fmi_min_50_mg: {type: number, exclusiveMinimum: 0}
+              fmi_std_50_mg: {type: number, exclusiveMinimum: 0}
+              mmi_mean_50_mgr: {type: number, exclusiveMinimum: 0}
+              mmi_min_50_mgr: {type: number, exclusiveMinimum: 0}
+              mmi_std_50_mgr: {type: number, exclusiveMinimum: 0}
+              min_tension_N: {type: number, exclusiveMinimum: 0}
+              weak_theta_deg: {type: number, minimum: 0, exclusiveMaximum: 360}
+          bounds:
+            type: object
+            additionalProperties: false
+            required: [r1_m, r2_m, distance_m, phi1_deg, phi2_deg]
+            properties:
+              r1_m: {$ref: "#/properties/cdfp/$defs/positive_pair"}
+              r2_m: {$ref: "#/properties/cdfp/$defs/positive_pair"}
+              distance_m: {$ref: "#/properties/cdfp/$defs/positive_pair"}
+              phi1_deg: {$ref: "#/properties/cdfp/$defs/pair_angle_deg"}
+              phi2_deg: {$ref: "#/properties/cdfp/$defs/pair_angle_deg"}
+          layouts:
+            type: array
+            minItems: 1
+            items:
+              type: array
+              minItems: 2
+              maxItems: 2
+              prefixItems:
+                - {type: number, minimum: 0, maximum: 120}
+                - {$ref: "#/properties/cdfp/$defs/cdfp_pairing"}
+          starts:
+            type: array
+            minItems: 1
+            items:
+              type: array
+              items: {type: number, exclusiveMinimum: 0}
+              minItems: 5
+              maxItems: 5
+          theta_step_deg: {type: number, exclusiveMinimum: 0, maximum: 60}
+          zenith_step_deg: {type: number, exclusiveMinimum: 0, maximum: 50}
+          max_nfev: {type: integer, minimum: 1, maximum: 500}
+          profiles:
+            type: object
+            additionalProperties: false
+            required: [points, angle_half_width_deg, max_nfev]
+            properties:
+              points: {type: integer, minimum: 2, maximum: 41}
+              angle_half_width_deg: {type: number, exclusiveMinimum: 0, maximum: 60}
+              max_nfev: {type: integer, minimum: 1, maximum: 200}
+      maps:
+        type: object
+        additionalProperties: false
+        required: [theta_step_deg, zenith_step_deg, zenith_max_deg, method1_theta_step_deg, method1_zenith_step_deg]
+        properties:
+          theta_step_deg: {type: number, exclusiveMinimum: 0, maximum: 60}
+          zenith_step_deg: {type: number, exclusiveMinimum: 0, maximum: 50}
+          zenith_max_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+          method1_theta_step_deg: {type: number, exclusiveMinimum: 0, maximum: 360}
+          method1_zenith_step_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+      hulls:
+        type: object
+        additionalProperties: false
+        required: [theta_deg, zenith_deg]
+        properties:
+          theta_deg: {type: number, minimum: 0, exclusiveMaximum: 360}
+          zenith_deg: {type: number, minimum: 0, maximum: 90}
+      timing:
+        type: object
+        additionalProperties: false
+        required: [repeats, poses_deg]
+        properties:
+          repeats: {type: integer, minimum: 1, maximum: 100}
+          poses_deg:
+            type: array
+            minItems: 1
+            items:
+              type: array
+              minItems: 2
+              maxItems: 2
+              prefixItems:
+                - {type: number, minimum: 0, exclusiveMaximum: 360}
+                - {type: number, minimum: 0, maximum: 90}
+      planar_example:
+        type: object
+        additionalProperties: false
+        required: [outlets_m, anchors_m, weight_N, tension_min_N, tension_max_N]
+        properties:
+          outlets_m: {$ref: "#/properties/cdfp/$defs/planar_points_m"}
+          anchors_m: {$ref: "#/properties/cdfp/$defs/planar_points_m"}
+          weight_N: {type: number, exclusiveMinimum: 0}
+          tension_min_N: {type: number, minimum: 0}
+          tension_max_N: {type: number, exclusiveMinimum: 0}

@@ -1,0 +1,153 @@
+# Six-tower FAST CDPR with catenary cables (papers/001): iteration method vs AAS.
+AAS = config["aas"]
+# The cables alone (R^2, Figs. 5-6) do not depend on the cabin load or the iteration settings.
+AAS_CABLES = {k: v for k, v in AAS["mechanism"].items() if k not in ("mass_kg", "mass_centre_m", "rotate_mass_centre")}
+AAS_CATENARY_SOLVER = {k: AAS["solver"][k] for k in ("catenary_tol_m", "max_iter")}
+
+
+rule aas_attitude_fit:
+    """Attitude-rule factor (tilt towards the centre of curvature) fitted to Table 3, with residuals."""
+    output:
+        "results/aas/attitude_fit.parquet",
+    params:
+        mechanism=AAS["mechanism"],
+        position=AAS["poses"]["K2_m"],
+        table3_kN=AAS["attitude"]["table3_kN"],
+        attitude={k: v for k, v in AAS["attitude"].items() if k != "table3_kN"},
+        length_factors=AAS["aas"]["length_factors"],
+    log:
+        "results/logs/aas_attitude_fit.log",
+    script:
+        "../scripts/aas_attitude_fit.py"
+
+
+rule aas_tables:
+    """Tables 2-5: both methods at K1, K2 (level and fitted attitude) and along the line and
+    the half circle; wall times in timings.parquet (varies run to run, never baseline-compared)."""
+    input:
+        attitude_fit=rules.aas_attitude_fit.output[0],
+    output:
+        point_cases="results/aas/point_cases.parquet",
+        trajectories="results/aas/trajectories.parquet",
+        timings="results/aas/timings.parquet",
+    params:
+        mechanism=AAS["mechanism"],
+        poses=AAS["poses"],
+        trajectories=AAS["trajectories"],
+        length_factors=AAS["aas"]["length_factors"],
+        solver=AAS["solver"],
+        timing=AAS["timing"],
+    log:
+        "results/logs/aas_tables.log",
+    script:
+        "../scripts/aas_tables.py"
+
+
+rule aas_tables_md:
+    """results/aas/tables.md: Tables 2-5 and the wall times beside the paper's."""
+    input:
+        paper_values="config/paper_values.yaml",
+        attitude_fit=rules.aas_attitude_fit.output[0],
+        point_cases=rules.aas_tables.output.point_cases,
+        trajectories=rules.aas_tables.output.trajectories,
+        timings=rules.aas_tables.output.timings,
+    output:
+        target("results/aas/tables.md"),
+    log:
+        "results/logs/aas_tables_md.log",
+    script:
+        "../scripts/aas_tables_md.py"
+
+
+rule aas_force_vs_length:
+    """F_l and F_z of the six cables against s_0 over [0.95k, 1.05k] at one pose (Figs. 5-6)."""
+    input:
+        attitude_fit=rules.aas_attitude_fit.output[0],
+    output:
+        "results/aas/force_vs_length.parquet",
+    params:
+        mechanism=AAS_CABLES,
+        position=AAS["poses"][f"{AAS['force_vs_length']['pose']}_m"],
+        force_vs_length=AAS["force_vs_length"],
+        length_factors=AAS["aas"]["length_factors"],
+        solver=AAS_CATENARY_SOLVER,
+    log:
+        "results/logs/aas_force_vs_length.log",
+    script:
+        "../scripts/aas_force_vs_length.py"
+
+
+rule aas_linearity:
+    """R^2 of F_z vs F_l over a grid of cabin positions on the focal surface, per s_0 range."""
+    input:
+        attitude_fit=rules.aas_attitude_fit.output[0],
+    output:
+        "results/aas/linearity.parquet",
+    params:
+        mechanism=AAS_CABLES,
+        linearity=AAS["linearity"],
+        solver=AAS_CATENARY_SOLVER,
+    log:
+        "results/logs/aas_linearity.log",
+    script:
+        "../scripts/aas_linearity.py"
+
+
+rule aas_fig05:
+    """Fig. 5: F_l and F_z against s_0."""
+    input:
+        rules.aas_force_vs_length.output,
+    output:
+        figure("aas_fig05_force_vs_length"),
+    log:
+        "results/logs/aas_fig05.log",
+    script:
+        "../scripts/aas_fig05.py"
+
+
+rule aas_fig06:
+    """Fig. 6: F_z against F_l, near-linear, with the AAS line."""
+    input:
+        rules.aas_force_vs_length.output,
+    output:
+        figure("aas_fig06_fz_vs_fl"),
+    log:
+        "results/logs/aas_fig06.log",
+    script:
+        "../scripts/aas_fig06.py"
+
+
+rule aas_fig09:
+    """Fig. 9: six cable forces along the straight line, both methods."""
+    input:
+        rules.aas_tables.output.trajectories,
+    output:
+        figure("aas_fig09_line"),
+    log:
+        "results/logs/aas_fig09.log",
+    script:
+        "../scripts/aas_fig09.py"
+
+
+rule aas_fig10:
+    """Fig. 10: six cable forces along the half circle, both methods."""
+    input:
+        rules.aas_tables.output.trajectories,
+    output:
+        figure("aas_fig10_circle"),
+    log:
+        "results/logs/aas_fig10.log",
+    script:
+        "../scripts/aas_fig10.py"
+
+
+rule aas_linearity_map:
+    """Map of 1 - R^2 of F_z vs F_l over the focal surface, per s_0 range."""
+    input:
+        rules.aas_linearity.output,
+    output:
+        figure("aas_linearity_map"),
+    log:
+        "results/logs/aas_linearity_map.log",
+    script:
+        "../scripts/aas_linearity_map.py"

@@ -1,0 +1,175 @@
+# Cable-driven fine-tuning platform (papers/002): AWS decomposition, Table A1 fit, FMI/MMI.
+CDFP = config["cdfp"]
+
+
+def cdfp_geometry_input(wildcards):
+    """The fit's table as a rule input when the adopted geometry is the fitted one."""
+    if CDFP["geometry_source"] == "fitted":
+        return {"fit": "results/cdfp/geometry_fit.parquet"}
+    return {}
+
+
+def cdfp_geometry_param():
+    """The config geometry (geometry_source: config), else "fitted" (read from the fit's table)."""
+    return CDFP["geometry"] if CDFP["geometry_source"] == "config" else "fitted"
+
+
+rule cdfp_planar_example:
+    """Figs. 5-7: the planar 3-cable robot's AWS by both methods and its force polygon."""
+    output:
+        "results/cdfp/planar_example.parquet",
+    params:
+        example=CDFP["planar_example"],
+    log:
+        "results/logs/cdfp_planar_example.log",
+    script:
+        "../scripts/cdfp_planar_example.py"
+
+
+rule cdfp_fig06:
+    """Fig. 6 (a-d): AWS vertices, simplices, cut points and the force polygon (method I)."""
+    input:
+        rules.cdfp_planar_example.output,
+    output:
+        figure("cdfp_fig06_planar_decomposition"),
+    log:
+        "results/logs/cdfp_fig06.log",
+    script:
+        "../scripts/cdfp_fig06.py"
+
+
+rule cdfp_fig07:
+    """Fig. 7: the hyperplanes of the planar AWS and their traces in the force plane (method II)."""
+    input:
+        rules.cdfp_planar_example.output,
+    output:
+        figure("cdfp_fig07_planar_hyperplanes"),
+    log:
+        "results/logs/cdfp_fig07.log",
+    script:
+        "../scripts/cdfp_fig07.py"
+
+
+rule cdfp_geometry_fit:
+    """Table A1 (missing): the geometry fitted to the sec. 4.1 / 5 statistics, with residuals."""
+    output:
+        fit="results/cdfp/geometry_fit.parquet",
+        residuals="results/cdfp/geometry_residuals.parquet",
+    params:
+        model=CDFP["model"],
+        pitch_schedule=CDFP["pitch_schedule"],
+        constraints=CDFP["constraints"],
+        fit={k: v for k, v in CDFP["fit"].items() if k != "profiles"},
+        maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+    log:
+        "results/logs/cdfp_geometry_fit.log",
+    script:
+        "../scripts/cdfp_geometry_fit.py"
+
+
+rule cdfp_geometry_profiles:
+    """Profiles of the fit cost: how well the statistics pin down each geometry parameter."""
+    input:
+        fit=rules.cdfp_geometry_fit.output.fit,
+    output:
+        "results/cdfp/geometry_profiles.parquet",
+    params:
+        model=CDFP["model"],
+        pitch_schedule=CDFP["pitch_schedule"],
+        constraints=CDFP["constraints"],
+        fit={k: CDFP["fit"][k] for k in ("targets", "bounds", "theta_step_deg", "zenith_step_deg", "profiles")},
+        maps={"zenith_max_deg": CDFP["maps"]["zenith_max_deg"]},
+    log:
+        "results/logs/cdfp_geometry_profiles.log",
+    script:
+        "../scripts/cdfp_geometry_profiles.py"
+
+
+rule cdfp_fig_profiles:
+    """Beyond the paper: the fit-cost profile of each geometry parameter."""
+    input:
+        profiles=rules.cdfp_geometry_profiles.output[0],
+    output:
+        figure("cdfp_geometry_profiles"),
+    log:
+        "results/logs/cdfp_fig_profiles.log",
+    script:
+        "../scripts/cdfp_fig_profiles.py"
+
+
+rule cdfp_margins:
+    """Fig. 9: FMI and MMI over direction x zenith without branch (method II; method I sub-grid)."""
+    input:
+        unpack(cdfp_geometry_input),
+    output:
+        "results/cdfp/margins.parquet",
+    params:
+        model=CDFP["model"],
+        pitch_schedule=CDFP["pitch_schedule"],
+        geometry=cdfp_geometry_param(),
+        maps=CDFP["maps"],
+    log:
+        "results/logs/cdfp_margins.log",
+    script:
+        "../scripts/cdfp_margins.py"
+
+
+rule cdfp_fig09:
+    """Fig. 9: polar maps of FMI (mg) and MMI (mgr); infeasible poses hatched."""
+    input:
+        rules.cdfp_margins.output,
+    output:
+        figure("cdfp_fig09_fmi_mmi"),
+    log:
+        "results/logs/cdfp_fig09.log",
+    script:
+        "../scripts/cdfp_fig09.py"
+
+
+rule cdfp_hulls:
+    """Fig. 10: force and moment hulls at one pose, inscribed spheres and tangent points; AWS counts."""
+    input:
+        unpack(cdfp_geometry_input),
+    output:
+        hulls="results/cdfp/hulls.parquet",
+        aws="results/cdfp/aws_summary.parquet",
+    params:
+        model=CDFP["model"],
+        pitch_schedule=CDFP["pitch_schedule"],
+        geometry=cdfp_geometry_param(),
+        hulls=CDFP["hulls"],
+    log:
+        "results/logs/cdfp_hulls.log",
+    script:
+        "../scripts/cdfp_hulls.py"
+
+
+rule cdfp_fig10:
+    """Fig. 10: the two 3-D hulls with state points, tangent points and inscribed spheres."""
+    input:
+        rules.cdfp_hulls.output.hulls,
+    output:
+        figure("cdfp_fig10_hulls"),
+    log:
+        "results/logs/cdfp_fig10.log",
+    script:
+        "../scripts/cdfp_fig10.py"
+
+
+rule cdfp_timings:
+    """Sec. 4.3: wall time per pose of method I and II (varies run to run: not baseline-compared)."""
+    input:
+        unpack(cdfp_geometry_input),
+    output:
+        parquet="results/cdfp/timings.parquet",
+        markdown="results/cdfp/timings.md",
+    params:
+        model=CDFP["model"],
+        pitch_schedule=CDFP["pitch_schedule"],
+        geometry=cdfp_geometry_param(),
+        maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+        timing=CDFP["timing"],
+    log:
+        "results/logs/cdfp_timings.log",
+    script:
+        "../scripts/cdfp_timings.py"

@@ -1,0 +1,14 @@
+"""Rule aas_force_vs_length: F_l and F_z of the six cables against s_0 at one pose (Figs. 5-6)."""
+
+from fastcdpr.io import read_parquet, write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.mechanisms.six_tower import attitude_towards_point
+from fastcdpr.studies.aas import fitted_factor, force_vs_length_table, mechanism_from_config
+
+log_to(snakemake.log[0])
+p = snakemake.params
+mech = mechanism_from_config(p.mechanism)
+factor = fitted_factor(read_parquet(snakemake.input.attitude_fit)[0])
+rotation = attitude_towards_point(p.position, mech.curvature_centre, factor)
+frame = force_vs_length_table(mech, p.position, rotation, p.force_vs_length, p.length_factors, p.solver)
+write_parquet(frame, snakemake.output[0], dict(p.items()) | {"attitude_factor": factor})
