@@ -212,9 +212,12 @@ def fig09_fmi_mmi(frame: pd.DataFrame, branches: int = 0) -> Figure:
 
 
 def _sphere(ax, centre, radius, colour="orange"):
-    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
-    ax.plot_surface(centre[0] + radius * np.cos(u) * np.sin(v), centre[1] + radius * np.sin(u) * np.sin(v),
-                    centre[2] + radius * np.cos(v), color=colour, alpha=0.35, linewidth=0, shade=False)
+    """The sphere as its three great circles in the coordinate planes (lines, not a shaded
+    surface: mplot3d's depth sorting of a translucent surface is not reproducible)."""
+    t = np.linspace(0, 2 * np.pi, 73)
+    c, s, o = radius * np.cos(t), radius * np.sin(t), np.zeros_like(t)
+    for dx, dy, dz in ((c, s, o), (c, o, s), (o, c, s)):
+        ax.plot(centre[0] + dx, centre[1] + dy, centre[2] + dz, color=colour, lw=1.0)
 
 
 def fig10_hulls(frame: pd.DataFrame, pose: dict) -> Figure:
