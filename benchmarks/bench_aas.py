@@ -12,25 +12,14 @@ import time
 
 import numpy as np
 
-from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, solve_aas, solve_iteration
+from pathlib import Path
 
+import yaml
 
-def paper_mechanism() -> SixTowerCDPR:
-    """aas Table 1 with pi = 3.1415 (as in the paper's tables) and an unrotated mass centre."""
-    return SixTowerCDPR(
-        anchor_radius=7.5,
-        tower_radius=300.0,
-        tower_height=270.0,
-        elastic_modulus=1.6e11,
-        cross_section=1.541e-4,
-        linear_density=11.718,
-        gravity=-9.8,
-        mass=30000.0,
-        mass_centre=(0.0, 0.0, 0.5),
-        reflector_radius=300.0,
-        pi_value=3.1415,
-        rotate_mass_centre=False,
-    )
+from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_aas, solve_iteration
+from fastcdpr.studies.aas import mechanism_from_config, trajectory_poses
+
+CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
 
 
 def best_time(fn, repeat: int, number: int = 1) -> float:
@@ -50,7 +39,8 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--factor", type=float, default=0.392, help="attitude tilt factor")
     args = parser.parse_args()
-    mech = paper_mechanism()
+    aas = yaml.safe_load(CONFIG.read_text())["aas"]
+    mech = mechanism_from_config(aas["mechanism"])
     centre = mech.curvature_centre
     rng = np.random.default_rng(0)
     # cabin positions on the focal surface (radius 160.5 m about the centre), zenith <= 40 deg
@@ -58,10 +48,9 @@ def main() -> None:
     az = rng.uniform(0.0, 2.0 * np.pi, args.poses)
     focal = 300.0 - 140.0
     batch = centre + focal * np.stack([np.sin(zen) * np.cos(az), np.sin(zen) * np.sin(az), -np.cos(zen)], -1)
-    t = np.linspace(0.0, 1.0, 101)
-    line = np.stack([50.0 - 100.0 * t, 0.0 * t, np.full(101, 150.0)], -1)
-    circle = np.stack([50.0 * np.cos(np.pi * t), 50.0 * np.sin(np.pi * t), np.full(101, 150.0)], -1)
-    k2 = np.array([42.65, 33.73, 149.52])
+    paths = trajectory_poses(aas["trajectories"])
+    line, circle = paths["line"][0], paths["circle"][0]
+    k2 = np.array(aas["poses"]["K2_m"])
     cases = [
         (f"batch of {args.poses} workspace poses", batch, 1),
         ("single pose K2", k2, 50),
