@@ -11,6 +11,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/ufm.smk"
 include: "workflow/rules/aas.smk"
 include: "workflow/rules/cdfp.smk"
+include: "workflow/rules/cdfp_aux.smk"
 include: "workflow/rules/report.smk"
 
 

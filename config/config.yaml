@@ -254,3 +254,91 @@ cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (20
     weight_N: 32.0           # ours: tensions (20, 7, 15) N; FMI = MMI = 7.68
     tension_min_N: 1.0       # ours
     tension_max_N: 40.0      # ours
+  # ---- issue 7: auxiliary branches (secs. 3.4, 4.2, 4.3), rotation sweep and wind (sec. 5) ----
+  auxiliary:                 # rules cdfp_aux_margins, cdfp_planar_aux (and the branch sets of cdfp_rotation_sweep, cdfp_wind*)
+    mmi_min_mgr: 0.1         # secs. 4.2/4.3: constraint MMI >= 0.1 mgr (the text's "0.1mg" means mgr, FINDINGS.md)
+    one_branch:              # sec. 4.2, Fig. 11
+      base_height_m: 1.15    # sec. 4.2: C0 1.15 m above the base centre (the frame is 1.45 m above the base)
+      ee_height_m: 1.9       # sec. 4.2: C 1.9 m above the end-effector centre (receivers reach 1.6 m)
+      force_min_mg: -0.3     # sec. 4.2: +-0.3 mg; positive = downward (pushes C away from C0)
+      force_max_mg: 0.3      # sec. 4.2
+    three_branches:          # sec. 4.3, Fig. 13
+      base_radius_m: 3.0     # sec. 4.3: r_a = 3 m
+      base_height_m: 1.15    # sec. 4.3: plane 1.15 m above the base
+      ee_radius_m: 0.1       # sec. 4.3: r_c = 0.1 m
+      ee_height_m: 1.9       # sec. 4.3: plane 1.9 m above the end effector
+      base_azimuths_deg: [0.0, 120.0, 240.0]  # INFERRED: not given (Fig. 13 only shows "centrally symmetric");
+      ee_azimuths_deg: [0.0, 120.0, 240.0]    #   offsets tried (0,0),(60,60),(30,30),(90,90),(0,60),(60,0),(0,180) deg move
+                                              #   the zenith-50 FMI mean within 0.468-0.478 mg, min 0.440-0.459 mg
+      force_min_mg: -0.3     # sec. 4.3: "also +-0.3 mg"
+      force_max_mg: 0.3      # sec. 4.3
+    lp:                      # ours: exact LP (HiGHS) with KKT-certified basis continuation along zenith
+      warm_start: true       # ours
+      workers: 2             # ours: processes (the rule's threads)
+      tol: 1.0e-9            # ours: certification tolerance (scaled variables)
+    slsqp:                   # ours: the paper's penalty formulation (FMI := 0 where MMI < target) solved locally,
+      start_mg: [0.0, 0.0, 0.0]  # as fmincon would (sec. 4.3); ours: zero branch force as the start
+      maxiter: 100           # ours
+      ftol: 1.0e-6           # ours
+      zeniths_deg: [50.0]    # ours: SLSQP is serial (~15 ms a pose), so only these zenith rings of the map
+    timing_repeats: 1        # ours: rule cdfp_aux_timings keeps the best of this many runs (results/cdfp/aux/timings.*)
+    planar_branch:           # Fig. 8: one rigid RPR branch at A_1 of the planar robot of cdfp.planar_example
+      anchor: 0              # sec. 3.4: "connected at A_1" (index into cdfp.planar_example.anchors_m)
+      base_m: [-3.0, -3.0]   # ours: the branch's ground joint (x, z); the paper gives no dimensions
+      force_min_N: -10.0     # ours: +-10 N (about 0.3 x the 32 N weight, as the +-0.3 mg of sec. 4.2)
+      force_max_N: 10.0      # ours
+      samples: 201           # ours: points along the AAS segment for Fig. 8(b)
+  sweep:                     # sec. 5, Fig. 15(a)-(c), rule cdfp_rotation_sweep
+    theta_deg: 30.0          # sec. 5: direction 30 deg, "the weakest direction"
+    zenith_start_deg: 0.0    # sec. 5: "from 0 deg"
+    zenith_end_deg: 50.0     # sec. 5: "to 50 deg"
+    rates_deg_s: [0.05, 0.1] # sec. 5 prints "0.05%", read as 0.05 deg/s (first = the text's rate, used by the
+                             #   scorecard); INFERRED second: the one-branch force jump at 224 s fits 0.1 deg/s
+                             #   (jump at zenith 22.34 deg -> 223.4 s; 446.7 s at 0.05 deg/s)
+    dt_s: 1.0                # ours: sample step of the quasi-static sweep
+    servo_noise_N: 1200.0    # sec. 5: "Gaussian white noise with a range of [-1.20 kN, 1.20 kN]" (10 % of 0.3 mg)
+    servo_noise_kind: clipped_gaussian  # INFERRED reading of "range": sigma = 400 N (range / 3), clipped to +-1.2 kN
+    seed: 0                  # ours
+    jump_grid_deg: 0.01      # ours: zenith grid that brackets the one-branch force jump (then bisection)
+  wind:                      # sec. 5, Figs. 15(d)-(f) and 16, rules cdfp_davenport_fit, cdfp_wind, cdfp_wind_ensemble, cdfp_wind_readings
+    theta_deg: 30.0          # sec. 5: held at direction 30 deg
+    zenith_deg: 50.0         # sec. 5: and zenith 50 deg
+    mean_speed_ms: 20.7      # secs. 4.1/5: top of Beaufort 8
+    area_m2: 30.0            # secs. 4.1/5: effective wind area
+    reference_force_N: 7870.0  # sec. 4.1: 7.87 kN at 20.7 m/s on 30 m^2 -> rho*Cd = 1.2245 kg/m^3 (Cd 1.0 at rho 1.225)
+    reference_speed_ms: 20.7   # sec. 4.1: the speed of that reference force (rho*Cd = 2 F / (A v^2))
+    direction_start_deg: 0.0   # sec. 5: "from 0 deg to 360 deg"
+    direction_rate_deg_s: 1.0  # sec. 5: 1 deg/s, five cycles
+    duration_s: 1800.0       # sec. 5: 0-1800 s
+    dt_s: 0.2                # sec. 4.3: the control period, 200 ms (the time step is not given)
+    burn_in_s: 600.0         # ours: discarded filter start-up (the gust starts stationary)
+    law: quadratic           # INFERRED: "wind force formula" F = 1/2 rho Cd A (U + u)^2; alternative linear
+    scaling: spectrum        # INFERRED: unit white noise scaled so the gust PSD is the Davenport spectrum whatever dt;
+                             #   alternative unit_std (the literal "unit standard deviation": gust variance x 2 dt)
+    reoptimize_branch_forces: false  # sec. 5: "the auxiliary branches apply pre-calculated auxiliary forces"
+    servo_noise: true        # INFERRED: the sec. 5 servo noise (cdfp.sweep.servo_noise_*) also acts under wind
+    seed: 0                  # ours: the single run of Figs. 15(d)-(f), 16
+    davenport:
+      length_scale_m: 1200.0 # Davenport (1961): x = 1200 n / U
+      drag_coefficient: 0.003  # INFERRED: not given (ref. [2]); 0.003 brings the ensemble's minimum tensions near
+                             #   the paper's 1.42 / 3.37 kN; Davenport's open-country 0.005 gives far lower ones
+                             #   (see results/cdfp/wind_readings.parquet)
+      frequency_unit: hz     # INFERRED: n in Hz (alternative rad: the formula read with omega in rad/s)
+      filter_poles: 4        # ours: 4 real poles, 3 zeros (one at 0); ~1 dB max error on the fit band
+      fit_f_min_hz: 1.0e-4   # ours: fit band
+      fit_f_max_hz: 5.0      # ours (above the 2.5 Hz Nyquist frequency of dt = 0.2 s)
+      fit_points: 400        # ours: log-spaced fit frequencies
+    ensemble_seeds: 200      # ours: seeds 0..199 for the spread of every sec. 5 statistic
+    readings_seeds: 20       # ours: seeds per reading in rule cdfp_wind_readings
+    readings:                # ours: each changes some keys of cdfp.wind (davenport keys by name) against the above
+      - {name: as configured}
+      - {name: Davenport k = 0.005 (open country), drag_coefficient: 0.005}
+      - {name: Davenport k = 0.002, drag_coefficient: 0.002}
+      - {name: literal unit-std noise, scaling: unit_std}
+      - {name: spectrum in rad/s, frequency_unit: rad}
+      - {name: linearised drag, law: linear}
+      - {name: no servo noise, servo_noise: false}
+      - {name: unclipped Gaussian servo noise (sigma 1.2 kN), servo_noise_kind: gaussian}
+      - {name: time step 0.1 s, dt_s: 0.1}
+      - {name: mean speed 18 m/s (20.7 read as a gust peak), mean_speed_ms: 18.0}
+      - {name: branch forces re-optimised under wind, reoptimize_branch_forces: true, seeds: 4}

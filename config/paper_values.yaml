@@ -1193,3 +1193,638 @@
   quantity: method II is faster than method I
   value: true
   note: Median time per pose, one pose per call, over the poses of cdfp.timing.
+
+# --- cdfp with auxiliary branches (secs. 3.4, 4.2, 4.3, 5; issue 7) ----------------------------
+# "ours" = the fitted geometry (rule cdfp_geometry_fit) with the branches of cdfp.auxiliary. The
+# paper's statistics are NOT fit targets here: they test the reconstructed geometry. Tolerances are
+# the paper's printed precision (half a unit of the last printed digit). Statistics over direction
+# at zenith 50 deg on the 1-deg map; population standard deviations. mgr = m g r2 = 109.56 kNm.
+
+- id: cdfp.aux1_fmi_mean_50
+  paper: cdfp
+  where: Sec. 4.2, Fig. 12
+  quantity: mean FMI over direction at zenith 50 deg, one UPS branch
+  value: 0.4
+  unit: mg
+  text: 0.40 (16.86 kN)
+  tolerance: 0.005
+  note: >-
+    Exact optimum of sec. 4.2 (max FMI s.t. MMI >= 0.1 mgr, +-0.3 mg, all 12 facets; every breakpoint of
+    the piecewise-linear FMI enumerated). Not a fit target.
+
+- id: cdfp.aux1_fmi_min_50
+  paper: cdfp
+  where: Sec. 4.2, Fig. 12
+  quantity: minimum FMI over direction at zenith 50 deg, one UPS branch
+  value: 0.36
+  unit: mg
+  text: 0.36 (15.17 kN)
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 0.3651 mg is 0.0051 mg (1.4 %) above the printed 0.36 (the SI value 15.17 kN is 0.3600 mg). The
+    geometry is fitted (Table A1 is missing) and its own residuals against the sec. 4.1 statistics reach
+    2.4 %; the branch statistics inherit differences of that size.
+
+- id: cdfp.aux1_fmi_std_50
+  paper: cdfp
+  where: Sec. 4.2, Fig. 12
+  quantity: standard deviation FMI over direction at zenith 50 deg, one UPS branch
+  value: 0.025
+  unit: mg
+  text: 0.025 (1.06 kN)
+  tolerance: 0.0005
+  known_deviation: >-
+    Ours 0.0228 mg is 0.0022 mg (9 %) below: the spread over direction is the most geometry-sensitive
+    statistic (the no-branch std is a fit target and matches to 0.0004 mg; with the branch other
+    facets bind). The geometry is fitted (Table A1 is missing) and its own residuals against the sec. 4.1 statistics reach 2.4 %; the branch statistics
+    inherit differences of that size.
+
+- id: cdfp.aux1_mmi_mean_50
+  paper: cdfp
+  where: Sec. 4.2, Fig. 12
+  quantity: mean MMI over direction at zenith 50 deg, one UPS branch
+  value: 0.25
+  unit: mgr
+  text: 0.25 (27.39 kNm)
+  tolerance: 0.005
+
+- id: cdfp.aux1_mmi_min_50
+  paper: cdfp
+  where: Sec. 4.2, Fig. 12
+  quantity: minimum MMI over direction at zenith 50 deg, one UPS branch
+  value: 0.21
+  unit: mgr
+  text: 0.21 (23.01 kNm)
+  tolerance: 0.005
+
+- id: cdfp.aux1_mmi_std_50
+  paper: cdfp
+  where: Sec. 4.2, Fig. 12
+  quantity: standard deviation MMI over direction at zenith 50 deg, one UPS branch
+  value: 0.042
+  unit: mgr
+  text: 0.042 (4.58 kNm)
+  tolerance: 0.0005
+  known_deviation: >-
+    Ours 0.0435 mgr is 0.0015 mgr (3.7 %) above (4.77 vs 4.58 kNm). The geometry is fitted (Table A1 is
+    missing) and its own residuals against the sec. 4.1 statistics reach 2.4 %; the branch statistics
+    inherit differences of that size.
+
+- id: cdfp.aux3_lp_fmi_mean_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: mean FMI over direction at zenith 50 deg, three UPS branches, exact LP
+  value: 0.45
+  unit: mg
+  text: 0.45 (18.96 kN)
+  tolerance: 0.005
+  note: >-
+    LP (HiGHS) of sec. 4.3 with KKT-certified warm starts along zenith; the same problem as the paper's.
+  known_deviation: >-
+    Ours 0.4772 mg is 0.0272 mg (6%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
+    with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (FINDINGS.md).
+    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
+    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
+    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_lp_fmi_min_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: minimum FMI over direction at zenith 50 deg, three UPS branches, exact LP
+  value: 0.43
+  unit: mg
+  text: 0.43 (18.12 kN)
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 0.4539 mg is 0.0239 mg (6%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
+    with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (FINDINGS.md).
+    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
+    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
+    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_lp_fmi_std_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: standard deviation FMI over direction at zenith 50 deg, three UPS branches, exact LP
+  value: 0.012
+  unit: mg
+  text: 0.012 (0.52 kN)
+  tolerance: 0.0005
+  known_deviation: >-
+    Ours 0.0139 mg is 0.0019 mg (16%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
+    with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (FINDINGS.md).
+    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
+    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
+    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_lp_mmi_mean_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: mean MMI over direction at zenith 50 deg, three UPS branches, exact LP
+  value: 0.32
+  unit: mgr
+  text: 0.32 (35.06 kNm)
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 0.3033 mgr is 0.0167 mgr (5%) below. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
+    with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (FINDINGS.md).
+    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
+    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
+    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_lp_mmi_min_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: minimum MMI over direction at zenith 50 deg, three UPS branches, exact LP
+  value: 0.3
+  unit: mgr
+  text: 0.30 (32.87 kNm)
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 0.2709 mgr is 0.0291 mgr (10%) below. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
+    with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (FINDINGS.md).
+    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
+    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
+    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_lp_mmi_std_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: standard deviation MMI over direction at zenith 50 deg, three UPS branches, exact LP
+  value: 0.029
+  unit: mgr
+  text: 0.029 (3.17 kNm)
+  tolerance: 0.0005
+  known_deviation: >-
+    Ours 0.033 mgr is 0.004 mgr (14%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
+    with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (FINDINGS.md).
+    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
+    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
+    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_slsqp_fmi_mean_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: mean FMI over direction at zenith 50 deg, three UPS branches, the paper's penalty formulation solved locally (SLSQP, as fmincon)
+  value: 0.45
+  unit: mg
+  text: 0.45 (18.96 kN)
+  tolerance: 0.005
+  note: >-
+    scipy SLSQP with finite differences on 'FMI, set to 0 where MMI < 0.1 mgr', membership as
+    constraints, from zero force (cdfp.auxiliary.slsqp); only the zenith-50 ring (serial, ~15 ms a
+    pose).
+  known_deviation: >-
+    Ours 0.4728 mg is 0.0228 mg (5%) above. SLSQP from zero force stalls on the penalised objective at a
+    few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
+    other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_slsqp_fmi_min_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: minimum FMI over direction at zenith 50 deg, three UPS branches, the paper's penalty formulation solved locally (SLSQP, as fmincon)
+  value: 0.43
+  unit: mg
+  text: 0.43 (18.12 kN)
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 0.3584 mg is 0.0716 mg (17%) below. SLSQP from zero force stalls on the penalised objective at
+    a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
+    other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_slsqp_fmi_std_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: standard deviation FMI over direction at zenith 50 deg, three UPS branches, the paper's penalty formulation solved locally (SLSQP, as fmincon)
+  value: 0.012
+  unit: mg
+  text: 0.012 (0.52 kN)
+  tolerance: 0.0005
+  known_deviation: >-
+    Ours 0.0182 mg is 0.0062 mg (52%) above. SLSQP from zero force stalls on the penalised objective at
+    a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
+    other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_slsqp_mmi_mean_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: mean MMI over direction at zenith 50 deg, three UPS branches, the paper's penalty formulation solved locally (SLSQP, as fmincon)
+  value: 0.32
+  unit: mgr
+  text: 0.32 (35.06 kNm)
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 0.3027 mgr is 0.0173 mgr (5%) below. SLSQP from zero force stalls on the penalised objective at
+    a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
+    other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_slsqp_mmi_min_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: minimum MMI over direction at zenith 50 deg, three UPS branches, the paper's penalty formulation solved locally (SLSQP, as fmincon)
+  value: 0.3
+  unit: mgr
+  text: 0.30 (32.87 kNm)
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 0.2034 mgr is 0.0966 mgr (32%) below. SLSQP from zero force stalls on the penalised objective
+    at a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the
+    spread away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
+    other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux3_slsqp_mmi_std_50
+  paper: cdfp
+  where: Sec. 4.3, Fig. 14
+  quantity: standard deviation MMI over direction at zenith 50 deg, three UPS branches, the paper's penalty formulation solved locally (SLSQP, as fmincon)
+  value: 0.029
+  unit: mgr
+  text: 0.029 (3.17 kNm)
+  tolerance: 0.0005
+  known_deviation: >-
+    Ours 0.0348 mgr is 0.0058 mgr (20%) above. SLSQP from zero force stalls on the penalised objective
+    at a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the
+    spread away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
+    other offsets move the FMI mean by +-0.005 mg).
+
+- id: cdfp.aux1_gain_fmi_mean
+  paper: cdfp
+  where: "Sec. 4.2 (and sec. 6: 140 %)"
+  quantity: increase of the mean FMI at zenith 50 deg over no branch, one branch
+  value: 110
+  unit: "%"
+  tolerance: 0.5
+  note: >-
+    (with - without) / without, both from our maps (rows cdfp.fmi_*_50 / cdfp.mmi_*_50 for without).
+  known_deviation: >-
+    Ours 106.5 % is 3.5 points below: a ratio of two statistics of the fitted geometry, each within a
+    few % of the paper's (no-branch FMI mean 0.1914 vs 0.19, MMI mean 0.1269 vs 0.13 mgr, the largest
+    fit residual); the paper's own printed values give 0.40 / 0.19 - 1 = 111 %.
+
+- id: cdfp.aux1_gain_fmi_min
+  paper: cdfp
+  where: "Sec. 4.2 (and sec. 6: 140 %)"
+  quantity: increase of the minimum FMI at zenith 50 deg over no branch, one branch
+  value: 140
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 143.8 % is 3.8 points above: a ratio of two statistics of the fitted geometry, each within a
+    few % of the paper's (no-branch FMI mean 0.1914 vs 0.19, MMI mean 0.1269 vs 0.13 mgr, the largest
+    fit residual); the paper's own printed values give 0.36 / 0.15 - 1 = 140 %.
+
+- id: cdfp.aux1_gain_mmi_mean
+  paper: cdfp
+  where: "Sec. 4.2 (and sec. 6: 140 %)"
+  quantity: increase of the mean MMI at zenith 50 deg over no branch, one branch
+  value: 92
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 99.5 % is 7.5 points above: a ratio of two statistics of the fitted geometry, each within a few
+    % of the paper's (no-branch FMI mean 0.1914 vs 0.19, MMI mean 0.1269 vs 0.13 mgr, the largest fit
+    residual); the paper's own printed values give 0.25 / 0.13 - 1 = 92 %.
+
+- id: cdfp.aux1_gain_mmi_min
+  paper: cdfp
+  where: "Sec. 4.2 (and sec. 6: 140 %)"
+  quantity: increase of the minimum MMI at zenith 50 deg over no branch, one branch
+  value: 110
+  unit: "%"
+  tolerance: 0.5
+
+- id: cdfp.aux3_lp_gain_fmi_mean
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the mean FMI at zenith 50 deg over no branch, three branches (exact LP)
+  value: 137
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 149.3 % is 12.3 points above: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
+    LP finds a higher FMI and a lower MMI than the paper).
+
+- id: cdfp.aux3_lp_gain_fmi_min
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the minimum FMI at zenith 50 deg over no branch, three branches (exact LP)
+  value: 186
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 203.2 % is 17.2 points above: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
+    LP finds a higher FMI and a lower MMI than the paper).
+
+- id: cdfp.aux3_lp_gain_mmi_mean
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the mean MMI at zenith 50 deg over no branch, three branches (exact LP)
+  value: 146
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 139.0 % is 7.0 points below: it follows the statistics of the cdfp.aux3_lp_* rows (the exact LP
+    finds a higher FMI and a lower MMI than the paper).
+
+- id: cdfp.aux3_lp_gain_mmi_min
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the minimum MMI at zenith 50 deg over no branch, three branches (exact LP)
+  value: 200
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 165.6 % is 34.4 points below: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
+    LP finds a higher FMI and a lower MMI than the paper).
+
+- id: cdfp.aux3_slsqp_gain_fmi_mean
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the mean FMI at zenith 50 deg over no branch, three branches (SLSQP, the paper's formulation)
+  value: 137
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 147.0 % is 10.0 points above: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    stalls at a few directions, which drags the minimum).
+
+- id: cdfp.aux3_slsqp_gain_fmi_min
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the minimum FMI at zenith 50 deg over no branch, three branches (SLSQP, the paper's formulation)
+  value: 186
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 139.4 % is 46.6 points below: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    stalls at a few directions, which drags the minimum).
+
+- id: cdfp.aux3_slsqp_gain_mmi_mean
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the mean MMI at zenith 50 deg over no branch, three branches (SLSQP, the paper's formulation)
+  value: 146
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 138.5 % is 7.5 points below: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    stalls at a few directions, which drags the minimum).
+
+- id: cdfp.aux3_slsqp_gain_mmi_min
+  paper: cdfp
+  where: "Sec. 4.3 (abstract, sec. 6: 186 %)"
+  quantity: increase of the minimum MMI at zenith 50 deg over no branch, three branches (SLSQP, the paper's formulation)
+  value: 200
+  unit: "%"
+  tolerance: 0.5
+  known_deviation: >-
+    Ours 99.5 % is 100.5 points below: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    stalls at a few directions, which drags the minimum).
+
+- id: cdfp.aux1_requirement
+  paper: cdfp
+  where: Appendix (last paragraphs), sec. 4.1
+  quantity: FMI > 0.3 mg and MMI > 0.1 mgr at every pose, with the one-branch design
+  value: true
+  note: >-
+    Over the whole 1-deg map with the exact one-branch optimum; the 100 mm offsets and the receiver
+    geometry are not modelled (see cdfp.fmi_requirement for the design without branch).
+
+- id: cdfp.aux1_force_jump_time
+  paper: cdfp
+  where: Sec. 5, Fig. 15(b) (and Fig. 12(c))
+  quantity: time of the one-branch force jump along the sweep (direction 30 deg, from zenith 0)
+  value: 224
+  unit: s
+  tolerance: 0.5
+  note: >-
+    At 0.1 deg/s (cdfp.sweep.rates_deg_s, INFERRED: the rate at which the jump lands near 224 s); the
+    jump zenith is found by bisection on the exact optimum.
+  known_deviation: >-
+    Ours 223.4 s is 0.6 s early, i.e. the jump zenith 22.34 deg is 0.06 deg below 22.4 deg: well within
+    what the fitted geometry can move it (Table A1 is missing).
+
+- id: cdfp.aux1_force_jump_time_text_rate
+  paper: cdfp
+  where: Sec. 5
+  quantity: time of the one-branch force jump at the rate the text prints ("0.05%" read as 0.05 deg/s)
+  value: 224
+  unit: s
+  tolerance: 0.5
+  known_deviation: >-
+    At 0.05 deg/s the jump comes at 446.8 s, twice 224 s: the text's rate does not fit the figure. The
+    sweep is run at both rates (cdfp.sweep.rates_deg_s); 0.1 deg/s gives 223.4 s (row
+    cdfp.aux1_force_jump_time).
+
+- id: cdfp.sweep_min_tension_none
+  paper: cdfp
+  where: Sec. 5, Fig. 15(a)
+  quantity: minimum cable tension along the zenith sweep (direction 30 deg, 0 -> 50 deg), no branch
+  value: 4.1
+  unit: kN
+  tolerance: 0.005
+  note: >-
+    Quasi-static, branch forces pre-computed (exact / LP), servo noise seeded (cdfp.sweep); at the
+    text's 0.05 deg/s (the other rate in the text column).
+  known_deviation: >-
+    Ours 4.060 kN is 0.04 kN (1.0 %) below: the no-branch fit residual (row cdfp.min_tension_30_50); no
+    servo noise without branches.
+
+- id: cdfp.sweep_min_tension_one
+  paper: cdfp
+  where: Sec. 5, Fig. 15(b)
+  quantity: minimum cable tension along the zenith sweep (direction 30 deg, 0 -> 50 deg), one branch
+  value: 8.62
+  unit: kN
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 8.531 kN (with seeded servo noise) is 0.09 kN (1.0 %) below; without noise 8.80 kN, 0.18 kN
+    above. The minimum of a noisy run depends on the noise draw and its reading (range +-1.2 kN read as
+    sigma = 0.4 kN, clipped).
+
+- id: cdfp.sweep_min_tension_three
+  paper: cdfp
+  where: Sec. 5, Fig. 15(c)
+  quantity: minimum cable tension along the zenith sweep (direction 30 deg, 0 -> 50 deg), three branches
+  value: 10.41
+  unit: kN
+  tolerance: 0.005
+  known_deviation: >-
+    Ours 9.899 kN (with seeded servo noise) is 0.51 kN (4.9 %) below; without noise 10.55 kN, 0.14 kN
+    above. Three noisy branch forces lower the minimum more than one; the reading of the noise (sigma,
+    clipping, per sample) and the branch azimuths (INFERRED) are not given.
+
+- id: cdfp.wind_min_tension_none
+  paper: cdfp
+  where: Sec. 5, Fig. 15(d)
+  quantity: under Beaufort-8 wind the minimum tension without branch falls below the 1 kN bound
+  value: true
+  note: >-
+    Median of the ensemble below 1 kN. Ensemble of cdfp.wind.ensemble_seeds seeded runs (the paper shows
+    one run); 'ours' is the median, the text gives the 5-95 % band and says whether the paper's value
+    lies inside it. Gust spectrum constant k, the time step, the noise scaling and the drag law are not
+    given (INFERRED, cdfp.wind; their effect: row cdfp.wind_readings).
+
+- id: cdfp.wind_min_tension_one
+  paper: cdfp
+  where: Sec. 5, Fig. 15(e)
+  quantity: minimum cable tension under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), one branch
+  value: 1.42
+  unit: kN
+  tolerance: 0.005
+  note: >-
+    Ensemble of cdfp.wind.ensemble_seeds seeded runs (the paper shows one run); 'ours' is the median,
+    the text gives the 5-95 % band and says whether the paper's value lies inside it. Gust spectrum
+    constant k, the time step, the noise scaling and the drag law are not given (INFERRED, cdfp.wind;
+    their effect: row cdfp.wind_readings).
+  known_deviation: >-
+    Ours (median) 1.91 kN is 0.49 kN above, but the paper's 1.42 kN lies inside our 5-95 % band
+    (0.86-2.67 kN): the minimum of one run is a noisy statistic. With dt = 0.1 s the median is 1.67 kN
+    (cdfp.wind_readings).
+
+- id: cdfp.wind_min_tension_three
+  paper: cdfp
+  where: Sec. 5, Fig. 15(f)
+  quantity: minimum cable tension under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), three branches
+  value: 3.37
+  unit: kN
+  tolerance: 0.005
+  known_deviation: >-
+    Ours (median) 3.64 kN is 0.27 kN above, but the paper's 3.37 kN lies inside our 5-95 % band
+    (2.61-4.36 kN).
+
+- id: cdfp.wind_share_below_none
+  paper: cdfp
+  where: Sec. 5, Fig. 15(d)
+  quantity: share of time with some cable below 1 kN under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), no branch
+  value: 6.9
+  unit: "%"
+  tolerance: 0.05
+  known_deviation: >-
+    Ours (median) 15.2 % is 8.3 points above and the paper's 6.9 % lies outside our band (14.0-16.8 %).
+    The share is set by the mean wind force turning around the weak directions, not by the gusts (no
+    reading of the gust model moves it by more than 1 point); lowering the mean speed to 18 m/s (same
+    rho Cd) brings it near 5 % but raises the branch schemes' minimum tensions far above the paper's
+    (cdfp.wind_readings).
+
+- id: cdfp.wind_share_below_one
+  paper: cdfp
+  where: Sec. 5, Fig. 15(e)
+  quantity: share of time with some cable below 1 kN under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), one branch
+  value: 0.0
+  unit: "%"
+  tolerance: 0.5
+
+- id: cdfp.wind_share_below_three
+  paper: cdfp
+  where: Sec. 5, Fig. 15(f)
+  quantity: share of time with some cable below 1 kN under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), three branches
+  value: 0.0
+  unit: "%"
+  tolerance: 0.5
+
+- id: cdfp.wind_max_tension_none
+  paper: cdfp
+  where: Sec. 5, Fig. 15(d)
+  quantity: maximum cable tension under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), no branch
+  value: 31
+  unit: kN
+  text: around 31
+  tolerance: 0.5
+  known_deviation: >-
+    Ours (median) 35.8 kN is 4.8 kN above 'around 31 kN' (outside our band 34.7-37.3 kN); the gust-model
+    readings move it by at most about 2 kN. With the paper's own no-wind tensions only approximately
+    reproduced, the largest cable tension under the turning wind is the least constrained number of the
+    simulation.
+
+- id: cdfp.wind_max_tension_one
+  paper: cdfp
+  where: Sec. 5, Fig. 15(e)
+  quantity: maximum cable tension under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), one branch
+  value: 31
+  unit: kN
+  text: around 31
+  tolerance: 0.5
+  known_deviation: >-
+    Ours (median) 33.7 kN is 2.7 kN above (outside our band 32.9-34.9 kN); see
+    cdfp.wind_max_tension_none.
+
+- id: cdfp.wind_max_tension_three
+  paper: cdfp
+  where: Sec. 5, Fig. 15(f)
+  quantity: maximum cable tension under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), three branches
+  value: 31
+  unit: kN
+  text: around 31
+  tolerance: 0.5
+  known_deviation: >-
+    Ours (median) 34.3 kN is 3.3 kN above (outside our band 33.4-35.5 kN); see
+    cdfp.wind_max_tension_none.
+
+- id: cdfp.wind_mean_increase_one
+  paper: cdfp
+  where: Sec. 5, Fig. 15(e)
+  quantity: increase of the time-and-cable mean tension over no branch under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), one branch
+  value: 9.8
+  unit: "%"
+  tolerance: 0.05
+  known_deviation: >-
+    Ours 9.44 % is 0.36 points below and outside our very narrow band (9.43-9.45 %): the mean tension is
+    set by the branch force at the held pose (the wind averages out), so this compares the pre-computed
+    one-branch force (12.3 kN down) with the paper's; a 4 % difference in that force explains it.
+
+- id: cdfp.wind_mean_increase_three
+  paper: cdfp
+  where: Sec. 5, Fig. 15(f)
+  quantity: increase of the time-and-cable mean tension over no branch under Beaufort-8 wind (direction 30, zenith 50 deg, 1800 s), three branches
+  value: 20.4
+  unit: "%"
+  tolerance: 0.05
+  known_deviation: >-
+    Ours 20.95 % is 0.55 points above and outside our band (20.9-21.0 %): set by the pre-computed LP
+    forces at the held pose (see cdfp.wind_mean_increase_one); our LP forces are not the paper's
+    solver's (their FMI / MMI differ: rows cdfp.aux3_lp_*).
+
+- id: cdfp.davenport_filter
+  paper: cdfp
+  where: Sec. 5 (ref. [2])
+  quantity: "gust model: the Davenport spectrum and its rational approximation filter"
+  value: null
+  text: not given
+  note: >-
+    Spectrum constants and filter are ours (cdfp.wind.davenport, INFERRED); plotted in
+    cdfp_davenport_fit.png.
+
+- id: cdfp.wind_readings
+  paper: cdfp
+  where: Sec. 5
+  quantity: which unstated wind reading moves which statistic
+  value: null
+  text: beyond the paper
+  note: >-
+    Medians over cdfp.wind.readings_seeds seeds per reading against the configured one; full table in
+    results/cdfp/wind_readings.parquet.
+
+- id: cdfp.fig08_branch_raises_fmi
+  paper: cdfp
+  where: Sec. 3.4, Fig. 8
+  quantity: on the planar robot, a point of the one-branch AAS has a larger inscribed force circle than the branch-free state point
+  value: true
+  note: >-
+    Our planar geometry (cdfp.planar_example) and branch (cdfp.auxiliary.planar_branch, ours); exact
+    optimum along the segment.

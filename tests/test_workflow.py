@@ -30,6 +30,10 @@ def test_dry_run_plans_every_rule(tmp_path):
     cdfp = {"cdfp_planar_example", "cdfp_fig06", "cdfp_fig07", "cdfp_geometry_fit", "cdfp_geometry_profiles",
             "cdfp_fig_profiles", "cdfp_margins", "cdfp_fig09", "cdfp_hulls", "cdfp_fig10", "cdfp_timings"}
     assert cdfp <= jobs.keys(), cdfp - jobs.keys()
+    cdfp_aux = {"cdfp_aux_margins", "cdfp_fig12", "cdfp_fig14", "cdfp_planar_aux", "cdfp_fig08", "cdfp_rotation_sweep",
+                "cdfp_fig15abc", "cdfp_davenport_fit", "cdfp_fig_davenport", "cdfp_wind", "cdfp_fig16", "cdfp_fig15def",
+                "cdfp_wind_ensemble", "cdfp_fig_wind_ensemble", "cdfp_wind_readings", "cdfp_aux_timings"}
+    assert cdfp_aux <= jobs.keys(), cdfp_aux - jobs.keys()
 
 
 @pytest.mark.parametrize(

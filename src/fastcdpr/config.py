@@ -129,6 +129,54 @@ def _cdfp_errors(cdfp: dict) -> list[str]:
         errors.append("cdfp.hulls.zenith_deg must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
     if maps["zenith_max_deg"] > cdfp["pitch_schedule"]["z_max_deg"]:
         errors.append("cdfp.maps.zenith_max_deg must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
+    if all(k in cdfp for k in ("auxiliary", "sweep", "wind")):
+        errors += _cdfp_aux_errors(cdfp)
+    return errors
+
+
+def _cdfp_aux_errors(cdfp: dict) -> list[str]:
+    """Cross-key checks of the issue-7 parts of ``cdfp``: auxiliary branches, sweep, wind."""
+    errors = []
+    aux = cdfp["auxiliary"]
+    for key in ("one_branch", "three_branches"):
+        b = aux[key]
+        if b["force_min_mg"] >= b["force_max_mg"]:
+            errors.append(f"cdfp.auxiliary.{key}.force_min_mg ({b['force_min_mg']}) must be below force_max_mg "
+                          f"({b['force_max_mg']})")
+    pb = aux["planar_branch"]
+    if pb["force_min_N"] >= pb["force_max_N"]:
+        errors.append(f"cdfp.auxiliary.planar_branch.force_min_N ({pb['force_min_N']}) must be below force_max_N "
+                      f"({pb['force_max_N']})")
+    anchors = cdfp["planar_example"]["anchors_m"]
+    if pb["anchor"] < len(anchors) and [float(v) for v in anchors[pb["anchor"]]] == [float(v) for v in pb["base_m"]]:
+        errors.append("cdfp.auxiliary.planar_branch.base_m must differ from the anchor it joins (zero-length branch)")
+    maps, z_max = cdfp["maps"], cdfp["pitch_schedule"]["z_max_deg"]
+    for z in aux["slsqp"]["zeniths_deg"]:
+        if z > maps["zenith_max_deg"] or not (z == 0 or _multiple(z, maps["zenith_step_deg"])):
+            errors.append(f"cdfp.auxiliary.slsqp.zeniths_deg: {z} must be a zenith of the map (a multiple of "
+                          f"cdfp.maps.zenith_step_deg up to cdfp.maps.zenith_max_deg)")
+    sw = cdfp["sweep"]
+    span = abs(sw["zenith_end_deg"] - sw["zenith_start_deg"])
+    if span == 0:
+        errors.append("cdfp.sweep: zenith_start_deg and zenith_end_deg must differ")
+    for key in ("zenith_start_deg", "zenith_end_deg"):
+        if sw[key] > z_max:
+            errors.append(f"cdfp.sweep.{key} must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
+    if span and sw["jump_grid_deg"] > span:
+        errors.append("cdfp.sweep.jump_grid_deg must not exceed the sweep's zenith span")
+    w = cdfp["wind"]
+    if w["zenith_deg"] > z_max:
+        errors.append("cdfp.wind.zenith_deg must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
+    if w["dt_s"] > w["duration_s"]:
+        errors.append("cdfp.wind.dt_s must not exceed cdfp.wind.duration_s")
+    d = w["davenport"]
+    if d["fit_f_min_hz"] >= d["fit_f_max_hz"]:
+        errors.append(f"cdfp.wind.davenport.fit_f_min_hz ({d['fit_f_min_hz']}) must be below fit_f_max_hz "
+                      f"({d['fit_f_max_hz']})")
+    names = [r["name"] for r in w["readings"]]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        errors.append(f"cdfp.wind.readings: names must be unique (repeated: {', '.join(dup)})")
     return errors
 
 

@@ -341,6 +341,30 @@ properties:
           phi2_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 120}
           anchor_offset_deg: {type: number, minimum: 0, maximum: 120}
           pairing: {$ref: "#/properties/cdfp/$defs/cdfp_pairing"}
+      branch_force_mg: {type: number, minimum: -1, maximum: 1}
+      azimuths_deg:
+        type: array
+        items: {type: number, minimum: 0, exclusiveMaximum: 360}
+        minItems: 3
+        maxItems: 3
+      wind_reading:
+        type: object
+        additionalProperties: false
+        required: [name]
+        properties:
+          name: {type: string, minLength: 1}
+          seeds: {type: integer, minimum: 1, maximum: 1000}
+          drag_coefficient: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          frequency_unit: {enum: [hz, rad]}
+          filter_poles: {type: integer, minimum: 2, maximum: 8}
+          scaling: {enum: [spectrum, unit_std]}
+          law: {enum: [quadratic, linear]}
+          dt_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+          servo_noise: {type: boolean}
+          servo_noise_kind: {enum: [clipped_gaussian, gaussian, uniform, none]}
+          reoptimize_branch_forces: {type: boolean}
+          burn_in_s: {type: number, minimum: 0}
+          mean_speed_ms: {type: number, exclusiveMinimum: 0}
       planar_points_m:
         type: array
         minItems: 3
@@ -351,7 +375,8 @@ properties:
           minItems: 2
           maxItems: 2
     additionalProperties: false
-    required: [model, pitch_schedule, constraints, geometry_source, geometry, fit, maps, hulls, timing, planar_example]
+    required: [model, pitch_schedule, constraints, geometry_source, geometry, fit, maps, hulls, timing, planar_example,
+               auxiliary, sweep, wind]
     properties:
       model:
         type: object
@@ -486,3 +511,131 @@ properties:
           weight_N: {type: number, exclusiveMinimum: 0}
           tension_min_N: {type: number, minimum: 0}
           tension_max_N: {type: number, exclusiveMinimum: 0}
+      auxiliary:
+        type: object
+        additionalProperties: false
+        required: [mmi_min_mgr, one_branch, three_branches, lp, slsqp, timing_repeats, planar_branch]
+        properties:
+          mmi_min_mgr: {type: number, minimum: 0}
+          timing_repeats: {type: integer, minimum: 1, maximum: 100}
+          one_branch:
+            type: object
+            additionalProperties: false
+            required: [base_height_m, ee_height_m, force_min_mg, force_max_mg]
+            properties:
+              base_height_m: {type: number}
+              ee_height_m: {type: number}
+              force_min_mg: {$ref: "#/properties/cdfp/$defs/branch_force_mg"}
+              force_max_mg: {$ref: "#/properties/cdfp/$defs/branch_force_mg"}
+          three_branches:
+            type: object
+            additionalProperties: false
+            required: [base_radius_m, base_height_m, ee_radius_m, ee_height_m, base_azimuths_deg, ee_azimuths_deg,
+                       force_min_mg, force_max_mg]
+            properties:
+              base_radius_m: {type: number, minimum: 0}
+              base_height_m: {type: number}
+              ee_radius_m: {type: number, minimum: 0}
+              ee_height_m: {type: number}
+              base_azimuths_deg: {$ref: "#/properties/cdfp/$defs/azimuths_deg"}
+              ee_azimuths_deg: {$ref: "#/properties/cdfp/$defs/azimuths_deg"}
+              force_min_mg: {$ref: "#/properties/cdfp/$defs/branch_force_mg"}
+              force_max_mg: {$ref: "#/properties/cdfp/$defs/branch_force_mg"}
+          lp:
+            type: object
+            additionalProperties: false
+            required: [warm_start, workers, tol]
+            properties:
+              warm_start: {type: boolean}
+              workers: {type: integer, minimum: 1, maximum: 64}
+              tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          slsqp:
+            type: object
+            additionalProperties: false
+            required: [start_mg, maxiter, ftol, zeniths_deg]
+            properties:
+              start_mg:
+                type: array
+                items: {$ref: "#/properties/cdfp/$defs/branch_force_mg"}
+                minItems: 3
+                maxItems: 3
+              maxiter: {type: integer, minimum: 1, maximum: 10000}
+              ftol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2}
+              zeniths_deg:
+                type: array
+                items: {type: number, minimum: 0, maximum: 90}
+                maxItems: 10
+          planar_branch:
+            type: object
+            additionalProperties: false
+            required: [anchor, base_m, force_min_N, force_max_N, samples]
+            properties:
+              anchor: {type: integer, minimum: 0, maximum: 2}
+              base_m:
+                type: array
+                items: {type: number}
+                minItems: 2
+                maxItems: 2
+              force_min_N: {type: number}
+              force_max_N: {type: number}
+              samples: {type: integer, minimum: 3, maximum: 100001}
+      sweep:
+        type: object
+        additionalProperties: false
+        required: [theta_deg, zenith_start_deg, zenith_end_deg, rates_deg_s, dt_s, servo_noise_N, servo_noise_kind, seed,
+                   jump_grid_deg]
+        properties:
+          theta_deg: {type: number, minimum: 0, exclusiveMaximum: 360}
+          zenith_start_deg: {type: number, minimum: 0, maximum: 90}
+          zenith_end_deg: {type: number, minimum: 0, maximum: 90}
+          rates_deg_s:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, maximum: 10}
+            minItems: 1
+            maxItems: 5
+          dt_s: {type: number, exclusiveMinimum: 0, maximum: 100}
+          servo_noise_N: {type: number, minimum: 0}
+          servo_noise_kind: {enum: [clipped_gaussian, gaussian, uniform, none]}
+          seed: {type: integer, minimum: 0}
+          jump_grid_deg: {type: number, exclusiveMinimum: 0, maximum: 5}
+      wind:
+        type: object
+        additionalProperties: false
+        required: [theta_deg, zenith_deg, mean_speed_ms, area_m2, reference_force_N, reference_speed_ms, direction_start_deg,
+                   direction_rate_deg_s, duration_s, dt_s, burn_in_s, law, scaling, reoptimize_branch_forces, servo_noise,
+                   seed, davenport, ensemble_seeds, readings_seeds, readings]
+        properties:
+          theta_deg: {type: number, minimum: 0, exclusiveMaximum: 360}
+          zenith_deg: {type: number, minimum: 0, maximum: 90}
+          mean_speed_ms: {type: number, exclusiveMinimum: 0}
+          area_m2: {type: number, exclusiveMinimum: 0}
+          reference_force_N: {type: number, exclusiveMinimum: 0}
+          reference_speed_ms: {type: number, exclusiveMinimum: 0}
+          direction_start_deg: {type: number}
+          direction_rate_deg_s: {type: number}
+          duration_s: {type: number, exclusiveMinimum: 0, maximum: 86400}
+          dt_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+          burn_in_s: {type: number, minimum: 0}
+          law: {enum: [quadratic, linear]}
+          scaling: {enum: [spectrum, unit_std]}
+          reoptimize_branch_forces: {type: boolean}
+          servo_noise: {type: boolean}
+          seed: {type: integer, minimum: 0}
+          davenport:
+            type: object
+            additionalProperties: false
+            required: [length_scale_m, drag_coefficient, frequency_unit, filter_poles, fit_f_min_hz, fit_f_max_hz, fit_points]
+            properties:
+              length_scale_m: {type: number, exclusiveMinimum: 0}
+              drag_coefficient: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              frequency_unit: {enum: [hz, rad]}
+              filter_poles: {type: integer, minimum: 2, maximum: 8}
+              fit_f_min_hz: {type: number, exclusiveMinimum: 0}
+              fit_f_max_hz: {type: number, exclusiveMinimum: 0}
+              fit_points: {type: integer, minimum: 10, maximum: 10000}
+          ensemble_seeds: {type: integer, minimum: 2, maximum: 10000}
+          readings_seeds: {type: integer, minimum: 1, maximum: 1000}
+          readings:
+            type: array
+            minItems: 1
+            items: {$ref: "#/properties/cdfp/$defs/wind_reading"}

@@ -25,18 +25,21 @@ class Measured:
 class Measure:
     inputs: tuple[str, ...]  # names of the result tables it reads
     compute: Callable[..., Measured]
+    wants_paper: bool = False  # compute also takes paper=<the entry's value>
 
 
 MEASURES: dict[str, Measure] = {}
 
 
-def measure(measure_id: str, *inputs: str):
-    """Register ``fn(*tables) -> Measured`` as the measure ``measure_id``."""
+def measure(measure_id: str, *inputs: str, paper: bool = False):
+    """Register ``fn(*tables) -> Measured`` as the measure ``measure_id``; with ``paper=True``
+    it is called as ``fn(*tables, paper=value)`` with the entry's value from paper_values.yaml
+    (for a measure whose text compares with it), so no paper number is copied into code."""
 
     def register(fn):
         if measure_id in MEASURES:
             raise ValueError(f"measure {measure_id!r} registered twice")
-        MEASURES[measure_id] = Measure(tuple(inputs), fn)
+        MEASURES[measure_id] = Measure(tuple(inputs), fn, paper)
         return fn
 
     return register
@@ -79,7 +82,8 @@ def build(entries: list[dict], tables: dict[str, pd.DataFrame]) -> pd.DataFrame:
         missing = [name for name in m.inputs if name not in tables]
         if missing:
             raise KeyError(f"paper_values.yaml entry {entry['id']!r} needs result tables {missing}")
-        ours = m.compute(*(tables[name] for name in m.inputs))
+        args = [tables[name] for name in m.inputs]
+        ours = m.compute(*args, paper=entry.get("value")) if m.wants_paper else m.compute(*args)
         status, diff = _status(entry, ours)
         paper = entry.get("value")
         rows.append(

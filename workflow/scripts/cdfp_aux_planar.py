@@ -1,0 +1,13 @@
+"""Rule cdfp_planar_aux: Fig. 8 data, the planar robot with one RPR branch."""
+
+from fastcdpr.io import write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.studies.cdfp_aux import planar_aux_table
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+frame = planar_aux_table(p.example, p.branch)
+opt = frame[frame["element"] == "optimum"].iloc[0]
+log.info("optimal branch force %.4g N: FMI %.4g N (%.4g N without the branch)", opt["force_N"], opt["fmi_N"],
+         opt["fmi_zero_force_N"])
+write_parquet(frame, snakemake.output[0], dict(p.items()))

@@ -1,0 +1,20 @@
+"""Rule cdfp_wind: one seeded wind run for the three schemes (Figs. 15(d)-(f), 16)."""
+
+import time
+
+from fastcdpr.io import read_parquet, write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.studies.cdfp_aux import adopted_cdfp, filter_from_table, run_wind, wind_model, wind_settings, wind_table
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+fit = getattr(snakemake.input, "fit", None)  # present when geometry_source is "fitted"
+cdfp, geometry = adopted_cdfp(p.model, p.pitch_schedule, p.geometry, read_parquet(fit)[0] if fit else None)
+s = wind_settings(p.wind, p.servo)
+filt = filter_from_table(read_parquet(snakemake.input.davenport)[0])
+t0 = time.perf_counter()
+run = run_wind(cdfp, p.auxiliary, s, filt, [s["seed"]], keep=True)
+log.info("wall time of one run, three schemes: %.3f s (not stored: timings vary)", time.perf_counter() - t0)
+frame = wind_table(run, wind_model(s))
+log.info("per scheme (kN):\n%s", frame.groupby("branches")["min_tension_kN"].agg(["min", "max"]))
+write_parquet(frame, snakemake.output[0], dict(p.items()) | {"adopted_geometry": geometry}, seed=s["seed"])

@@ -1,0 +1,11 @@
+"""Rule cdfp_davenport_fit: the Davenport spectrum and its fitted rational filter."""
+
+from fastcdpr.io import write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.studies.cdfp_aux import davenport_fit_table, wind_settings
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+frame = davenport_fit_table(wind_settings(p.wind))
+log.info("filter:\n%s", frame[frame["element"] != "curve"].dropna(axis=1, how="all").to_string())
+write_parquet(frame, snakemake.output[0], dict(p.items()))

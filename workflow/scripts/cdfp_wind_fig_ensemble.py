@@ -1,0 +1,13 @@
+"""Rule cdfp_fig_wind_ensemble: the ensemble spread with the paper's values."""
+
+import yaml
+
+from fastcdpr.io import read_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.plotting.cdfp_aux import fig_wind_ensemble, paper_wind_values
+from fastcdpr.plotting.style import save
+
+log_to(snakemake.log[0])
+with open(snakemake.input.paper_values) as f:
+    paper = paper_wind_values(yaml.safe_load(f))
+save(fig_wind_ensemble(read_parquet(snakemake.input.ensemble)[0], paper), snakemake.output[0])

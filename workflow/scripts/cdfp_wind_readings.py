@@ -1,0 +1,18 @@
+"""Rule cdfp_wind_readings: how each reading of the unstated wind parameters moves each statistic."""
+
+import time
+
+from fastcdpr.io import read_parquet, write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.studies.cdfp_aux import adopted_cdfp, readings_table
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+fit = getattr(snakemake.input, "fit", None)  # present when geometry_source is "fitted"
+cdfp, geometry = adopted_cdfp(p.model, p.pitch_schedule, p.geometry, read_parquet(fit)[0] if fit else None)
+t0 = time.perf_counter()
+frame = readings_table(cdfp, p.auxiliary, p.wind, p.servo, int(p.wind["readings_seeds"]))
+log.info("wall time %.2f s (not stored: timings vary)", time.perf_counter() - t0)
+log.info("medians:\n%s", frame.pivot_table(index="reading", columns=["branches", "statistic"], values="median").round(3)
+         .to_string())
+write_parquet(frame, snakemake.output[0], dict(p.items()) | {"adopted_geometry": geometry})
