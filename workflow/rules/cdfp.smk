@@ -2,18 +2,6 @@
 CDFP = config["cdfp"]
 
 
-def cdfp_geometry_input(wildcards):
-    """The fit's table as a rule input when the adopted geometry is the fitted one."""
-    if CDFP["geometry_source"] == "fitted":
-        return {"fit": "results/cdfp/geometry_fit.parquet"}
-    return {}
-
-
-def cdfp_geometry_param():
-    """The config geometry (geometry_source: config), else "fitted" (read from the fit's table)."""
-    return CDFP["geometry"] if CDFP["geometry_source"] == "config" else "fitted"
-
-
 rule cdfp_planar_example:
     """Figs. 5-7: the planar 3-cable robot's AWS by both methods and its force polygon."""
     output:

@@ -4,23 +4,6 @@ AUX = CDFP["auxiliary"]
 WIND = CDFP["wind"]
 
 
-def aux_branches(*extra):
-    """The parts of cdfp.auxiliary that define the branch schemes (plus ``extra`` keys)."""
-    return {k: AUX[k] for k in ("mmi_min_mgr", "one_branch", "three_branches", *extra)}
-
-
-def wind_params(*extra):
-    """cdfp.wind without the gust-spectrum, ensemble and readings keys (plus ``extra`` keys);
-    the rules that take the fitted filter from rule cdfp_davenport_fit need no davenport keys."""
-    skip = {"davenport", "ensemble_seeds", "readings_seeds", "readings"} - set(extra)
-    return {k: v for k, v in WIND.items() if k not in skip}
-
-
-def servo_params():
-    """The sec. 5 servo noise of cdfp.sweep (it also acts under wind)."""
-    return {k: CDFP["sweep"][k] for k in ("servo_noise_N", "servo_noise_kind")}
-
-
 rule cdfp_aux_margins:
     """Figs. 12, 14: FMI, MMI and optimal branch forces on the map, one branch (exact) and three (LP; SLSQP on rings)."""
     input:

@@ -19,3 +19,35 @@ def target(path):
 def figure(name):
     """Path of a regenerated paper figure, registered for `rule all`."""
     return target(f"results/figures/{name}.png")
+
+
+# --- cdfp: the adopted geometry and the parameter groups of the auxiliary-branch rules
+
+
+def cdfp_geometry_input(wildcards):
+    """The fit's table as a rule input when the adopted geometry is the fitted one."""
+    if config["cdfp"]["geometry_source"] == "fitted":
+        return {"fit": "results/cdfp/geometry_fit.parquet"}
+    return {}
+
+
+def cdfp_geometry_param():
+    """The config geometry (geometry_source: config), else "fitted" (read from the fit's table)."""
+    return config["cdfp"]["geometry"] if config["cdfp"]["geometry_source"] == "config" else "fitted"
+
+
+def aux_branches(*extra):
+    """The parts of cdfp.auxiliary that define the branch schemes (plus ``extra`` keys)."""
+    return {k: config["cdfp"]["auxiliary"][k] for k in ("mmi_min_mgr", "one_branch", "three_branches", *extra)}
+
+
+def wind_params(*extra):
+    """cdfp.wind without the gust-spectrum, ensemble and readings keys (plus ``extra`` keys);
+    the rules that take the fitted filter from rule cdfp_davenport_fit need no davenport keys."""
+    skip = {"davenport", "ensemble_seeds", "readings_seeds", "readings"} - set(extra)
+    return {k: v for k, v in config["cdfp"]["wind"].items() if k not in skip}
+
+
+def servo_params():
+    """The sec. 5 servo noise of cdfp.sweep (it also acts under wind)."""
+    return {k: config["cdfp"]["sweep"][k] for k in ("servo_noise_N", "servo_noise_kind")}
