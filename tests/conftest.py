@@ -1,3 +1,4 @@
+import copy
 from pathlib import Path
 
 import pytest
@@ -24,3 +25,18 @@ def preliminary(config) -> UFM:
 def optimised(config) -> UFM:
     """The paper's optimised design with the config's load."""
     return UFM.from_config(config["ufm"]["model"], config["ufm"]["designs"]["optimised_paper"])
+
+
+def edited(config: dict, path: tuple, value) -> dict:
+    """A deep copy of ``config`` with the key at ``path`` set to ``value`` (deleted if
+    ``value`` is KeyError): the bad-config tests' one way to break a config."""
+    c = copy.deepcopy(config)
+    *parents, key = path
+    node = c
+    for part in parents:
+        node = node[part]
+    if value is KeyError:
+        del node[key]
+    else:
+        node[key] = value
+    return c

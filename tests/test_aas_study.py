@@ -14,7 +14,7 @@ from fastcdpr import scorecard
 from fastcdpr.config import ConfigError, check_config
 from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_iteration
 from fastcdpr.studies import aas as study
-from tests.conftest import ROOT
+from tests.conftest import ROOT, edited
 
 SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
@@ -257,14 +257,8 @@ def test_default_config_is_valid_with_aas(config):
     ],
 )
 def test_schema_rejects_bad_aas_values(config, path, value, named):
-    c = copy.deepcopy(config)
-    *parents, key = path
-    node = c
-    for p in parents:
-        node = node[p]
-    node[key] = value
     with pytest.raises(WorkflowError, match=named):
-        validate(c, SCHEMA)
+        validate(edited(config, path, value), SCHEMA)
 
 
 @pytest.mark.parametrize(
@@ -278,14 +272,8 @@ def test_schema_rejects_bad_aas_values(config, path, value, named):
     ],
 )
 def test_cross_key_checks_of_aas(config, path, value, named):
-    c = copy.deepcopy(config)
-    *parents, key = path
-    node = c
-    for p in parents:
-        node = node[p]
-    node[key] = value
     with pytest.raises(ConfigError, match=named):
-        check_config(c)
+        check_config(edited(config, path, value))
 
 
 def test_figures_draw_from_the_tables_and_rerun_identically(small_results, mech, small, tmp_path):

@@ -16,7 +16,7 @@ from fastcdpr.plotting.cdfp_aux import paper_wind_values
 from fastcdpr.scorecard import MEASURES, register_all
 from fastcdpr.studies import cdfp_aux as sa
 from fastcdpr.studies.cdfp import build_cdfp, margins_table
-from tests.conftest import ROOT
+from tests.conftest import ROOT, edited
 
 SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
@@ -273,13 +273,8 @@ def test_planar_aux_table(section):
     ],
 )
 def test_aux_cross_key_checks_name_the_key(config, path, value, named):
-    c = copy.deepcopy(config)
-    node = c["cdfp"]
-    for p in path[:-1]:
-        node = node[p]
-    node[path[-1]] = value
     with pytest.raises(ConfigError, match=named):
-        check_config(c)
+        check_config(edited(config, ("cdfp", *path), value))
 
 
 @pytest.mark.parametrize(
@@ -294,13 +289,8 @@ def test_aux_cross_key_checks_name_the_key(config, path, value, named):
     ],
 )
 def test_aux_schema_rejects_and_names_the_key(config, path, value, named):
-    c = copy.deepcopy(config)
-    node = c["cdfp"]
-    for p in path[:-1]:
-        node = node[p]
-    node[path[-1]] = value
     with pytest.raises(WorkflowError, match=named):
-        validate(c, SCHEMA)
+        validate(edited(config, ("cdfp", *path), value), SCHEMA)
 
 
 # --------------------------------------------------------------------------- scorecard and plotting helpers

@@ -14,7 +14,7 @@ from fastcdpr.config import ConfigError, cdfp_geometry_errors, check_config
 from fastcdpr.mechanisms.cdfp import cdfp_indices
 from fastcdpr.scorecard import MEASURES, register_all
 from fastcdpr.studies import cdfp as st
-from tests.conftest import ROOT
+from tests.conftest import ROOT, edited
 
 SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
@@ -285,13 +285,8 @@ def test_adopted_geometry_satisfies_the_constraints(section):
     ],
 )
 def test_cdfp_cross_key_checks_name_the_key(config, path, value, named):
-    c = copy.deepcopy(config)
-    node = c["cdfp"]
-    for p in path[:-1]:
-        node = node[p]
-    node[path[-1]] = value
     with pytest.raises(ConfigError, match=named):
-        check_config(c)
+        check_config(edited(config, ("cdfp", *path), value))
 
 
 @pytest.mark.parametrize(
@@ -305,13 +300,8 @@ def test_cdfp_cross_key_checks_name_the_key(config, path, value, named):
     ],
 )
 def test_cdfp_schema_rejects_and_names_the_key(config, path, value, named):
-    c = copy.deepcopy(config)
-    node = c["cdfp"]
-    for p in path[:-1]:
-        node = node[p]
-    node[path[-1]] = value
     with pytest.raises(WorkflowError, match=named):
-        validate(c, SCHEMA)
+        validate(edited(config, ("cdfp", *path), value), SCHEMA)
 
 
 # --------------------------------------------------------------------------- scorecard measures

@@ -1,28 +1,14 @@
 """Config validation: the schema and the cross-key checks name the offending key."""
 
 import copy
-
 import pytest
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from fastcdpr.config import ConfigError, check_config
-from tests.conftest import ROOT
+from tests.conftest import ROOT, edited
 
 SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
-
-
-def _edit(config, path, value):
-    c = copy.deepcopy(config)
-    *parents, key = path
-    node = c
-    for p in parents:
-        node = node[p]
-    if value is KeyError:
-        del node[key]
-    else:
-        node[key] = value
-    return c
 
 
 def test_default_config_is_valid(config):
@@ -44,7 +30,7 @@ def test_default_config_is_valid(config):
 )
 def test_schema_rejects_and_names_the_key(config, path, value, named):
     with pytest.raises(WorkflowError, match=named):
-        validate(_edit(config, path, value), SCHEMA)
+        validate(edited(config, path, value), SCHEMA)
 
 
 @pytest.mark.parametrize(
@@ -57,4 +43,4 @@ def test_schema_rejects_and_names_the_key(config, path, value, named):
 )
 def test_cross_key_checks_name_the_key(config, path, value, named):
     with pytest.raises(ConfigError, match=named):
-        check_config(_edit(config, path, value))
+        check_config(edited(config, path, value))

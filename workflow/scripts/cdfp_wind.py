@@ -2,16 +2,14 @@
 
 import time
 
-from fastcdpr.io import read_parquet, write_parquet
+from fastcdpr.io import write_parquet
 from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp_aux import adopted_cdfp, filter_from_table, run_wind, wind_model, wind_settings, wind_table
+from fastcdpr.studies.cdfp_aux import run_wind, wind_model, wind_rule_inputs, wind_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
-fit = getattr(snakemake.input, "fit", None)  # present when geometry_source is "fitted"
-cdfp, geometry = adopted_cdfp(p.model, p.pitch_schedule, p.geometry, read_parquet(fit)[0] if fit else None)
-s = wind_settings(p.wind, p.servo)
-filt = filter_from_table(read_parquet(snakemake.input.davenport)[0])
+# the fit's table is an input when geometry_source is "fitted"
+cdfp, geometry, s, filt = wind_rule_inputs(p, getattr(snakemake.input, "fit", None), snakemake.input.davenport)
 t0 = time.perf_counter()
 run = run_wind(cdfp, p.auxiliary, s, filt, [s["seed"]], keep=True)
 log.info("wall time of one run, three schemes: %.3f s (not stored: timings vary)", time.perf_counter() - t0)

@@ -2,16 +2,14 @@
 
 import time
 
-from fastcdpr.io import read_parquet, write_parquet
+from fastcdpr.io import write_parquet
 from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp_aux import adopted_cdfp, ensemble_table, filter_from_table, run_wind, spread, wind_settings
+from fastcdpr.studies.cdfp_aux import ensemble_table, run_wind, spread, wind_rule_inputs
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
-fit = getattr(snakemake.input, "fit", None)  # present when geometry_source is "fitted"
-cdfp, geometry = adopted_cdfp(p.model, p.pitch_schedule, p.geometry, read_parquet(fit)[0] if fit else None)
-s = wind_settings(p.wind, p.servo)
-filt = filter_from_table(read_parquet(snakemake.input.davenport)[0])
+# the fit's table is an input when geometry_source is "fitted"
+cdfp, geometry, s, filt = wind_rule_inputs(p, getattr(snakemake.input, "fit", None), snakemake.input.davenport)
 seeds = range(int(p.wind["ensemble_seeds"]))
 t0 = time.perf_counter()
 frame = ensemble_table(run_wind(cdfp, p.auxiliary, s, filt, seeds, keep=False), seeds)

@@ -326,6 +326,16 @@ def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
     return frame
 
 
+def wind_rule_inputs(params, fit_path: str | None, davenport_path: str) -> tuple[CDFP, dict, dict, wd.GustFilter]:
+    """What every wind rule starts from: the adopted CDFP and geometry (the fit's table at
+    ``fit_path`` when the geometry is fitted), the flat wind settings and the fitted filter."""
+    from fastcdpr.io import read_parquet
+
+    cdfp, geometry = adopted_cdfp(params.model, params.pitch_schedule, params.geometry,
+                                  read_parquet(fit_path)[0] if fit_path else None)
+    return cdfp, geometry, wind_settings(params.wind, params.servo), filter_from_table(read_parquet(davenport_path)[0])
+
+
 def filter_from_table(frame: pd.DataFrame) -> wd.GustFilter:
     """The :class:`~fastcdpr.wind.GustFilter` stored by :func:`davenport_fit_table`."""
     coef = lambda e: frame[frame["element"] == e].sort_values("index")["coefficient"].to_numpy(float)  # noqa: E731
