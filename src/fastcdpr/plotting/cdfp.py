@@ -6,7 +6,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from fastcdpr.plotting.style import figure
+from fastcdpr.plotting.style import figure, limits_3d
 
 PLANAR_AXES = ("fx_N", "fz_N", "my_Nm")
 PLANAR_LABELS = ("F_x (N)", "F_z (N)", "M_y (N m)")
@@ -64,6 +64,8 @@ def fig06_planar_decomposition(frame: pd.DataFrame) -> Figure:
     ax.scatter(*q, color="red" if feasible else "k", s=18, marker="o" if feasible else "x")
     ax.text(*q, " Q_e" + ("" if feasible else " (outside AWS)"), color="red", fontsize=7)
     ax.set_title(f"(a) AWS: {len(verts)} vertices, {len(faces)} faces")
+    box = np.vstack([verts[list(PLANAR_AXES)].to_numpy(float), q])
+    limits_3d(ax, box)
     _label_3d(ax)
 
     ax = axes[0, 1]
@@ -72,6 +74,7 @@ def fig06_planar_decomposition(frame: pd.DataFrame) -> Figure:
         c = tri.mean(axis=0)
         ax.text(*c, f"S{k + 1}", fontsize=6, ha="center")
     ax.set_title(f"(b) faces split into {len(simplices)} simplices")
+    limits_3d(ax, box)
     _label_3d(ax)
 
     ax = axes[1, 0]
@@ -81,6 +84,7 @@ def fig06_planar_decomposition(frame: pd.DataFrame) -> Figure:
     for r in cuts.itertuples():
         ax.text(r.fx_N, r.fz_N, r.my_Nm, f" C{r.index}", fontsize=7, color="C3")
     ax.set_title(f"(c) {len(cuts)} cut points on M_y = {q[2]:.3g} N m")
+    limits_3d(ax, box)
     _label_3d(ax)
 
     ax = ax_d
@@ -242,8 +246,8 @@ def fig10_hulls(frame: pd.DataFrame, pose: dict) -> Figure:
         ax.scatter(*state, color="red", s=20, depthshade=False)
         ax.scatter(*tangent, color="blue", s=20, depthshade=False)
         ax.plot(*np.stack([state, tangent]).T, color="k", lw=1.2)
-        span = np.ptp(pts, axis=0) if len(pts) else np.ones(3)
-        ax.set_box_aspect(tuple(np.maximum(span, 1e-9)))
+        limits_3d(ax, np.vstack([pts.reshape(-1, 3), state - max(r, 0.0), state + max(r, 0.0), tangent]),
+                  equal_scale=True)
         names = labels[space]
         ax.set_xlabel(f"{names[0]} ({unit})", labelpad=1)
         ax.set_ylabel(f"{names[1]} ({unit})", labelpad=1)

@@ -8,7 +8,7 @@ from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from fastcdpr.plotting.cdfp import PLANAR_AXES, _label_3d, _polygons
-from fastcdpr.plotting.style import figure
+from fastcdpr.plotting.style import figure, limits_3d
 
 SCHEME_LABELS = {0: "no branch", 1: "one branch", 3: "three branches"}
 
@@ -145,7 +145,7 @@ def fig08_planar_aux(aux: pd.DataFrame, planar: pd.DataFrame) -> Figure:
             ax.plot([], [], color=colour, lw=4, label=label)
     ax.scatter(opt["fx_N"], opt["fz_N"], opt["my_Nm"], color="red", s=18, depthshade=False)
     verts = _el(planar, "vertex")[list(PLANAR_AXES)].to_numpy(float)
-    ax.scatter(*np.vstack([verts, pts]).T, s=0)
+    limits_3d(ax, np.vstack([verts, pts]))
     ax.set_title("(b) AWS, AAS segment, force cross-sections")
     ax.legend(loc="upper left", fontsize=6)
     _label_3d(ax)

@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from fastcdpr.io import atomic_path  # noqa: E402
@@ -45,3 +46,18 @@ def save(fig: Figure, path) -> None:
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png", dpi=DPI, metadata={"Software": None})
     plt.close(fig)
+
+
+def limits_3d(ax, points, pad: float = 0.05, equal_scale: bool = False) -> None:
+    """Set a 3-D axes' limits to the box of ``points`` (n, 3) widened by ``pad`` of each span.
+    mplot3d's autoscaling with polygon collections did not always give the same limits for the
+    same data, so every 3-D figure sets them itself; ``equal_scale`` also sets the box aspect
+    to the spans (one unit is one length on every axis)."""
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    margin = pad * np.maximum(hi - lo, 1e-9)
+    ax.set_xlim3d(lo[0] - margin[0], hi[0] + margin[0])
+    ax.set_ylim3d(lo[1] - margin[1], hi[1] + margin[1])
+    ax.set_zlim3d(lo[2] - margin[2], hi[2] + margin[2])
+    if equal_scale:
+        ax.set_box_aspect(tuple(hi - lo + 2 * margin))

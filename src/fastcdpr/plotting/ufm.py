@@ -5,7 +5,7 @@ import pandas as pd
 from matplotlib import colormaps
 from matplotlib.figure import Figure
 
-from fastcdpr.plotting.style import figure
+from fastcdpr.plotting.style import figure, limits_3d
 
 
 def fig04_phimax(frame: pd.DataFrame) -> Figure:
@@ -136,6 +136,9 @@ def fig09_critical_wrenches(frame: pd.DataFrame, phi_deg: float) -> Figure:
             axes[2].plot([0, r.force_x_mg], [0, r.force_y_mg], color=c, alpha=alpha, lw=1)
             if method == "paper" and r.theta_deg % 30 == 0:
                 axes[2].annotate(f"{r.theta_deg:.0f}", (r.force_x_mg, r.force_y_mg), fontsize=6)
+    shown = f[f["method"].isin(["paper", "worst_case"])]
+    for ax, cols in zip(axes[:2], (["force_x_mg", "force_y_mg", "force_z_mg"], ["moment_x_mg_m", "moment_y_mg_m", "moment_z_mg_m"])):
+        limits_3d(ax, np.vstack([np.zeros(3), shown[cols].to_numpy(float)]))
     for ax, title in zip(axes, ["(a) forces (mg)", "(b) moments (mg m)", "(c) forces, xy projection (mg)"]):
         ax.set_title(title)
     axes[2].set_aspect("equal")
