@@ -11,10 +11,11 @@ import argparse
 import time
 
 import numpy as np
+from common import config_cdfp
 
 from fastcdpr import auxiliary as aux
 from fastcdpr import wind as W
-from fastcdpr.mechanisms.cdfp import CDFP, CDFPGeometry, PitchSchedule, grid_rad
+from fastcdpr.mechanisms.cdfp import grid_rad
 
 
 def timed(fn):
@@ -29,14 +30,7 @@ def main():
     ap.add_argument("--skip-lp-map", action="store_true")
     args = ap.parse_args()
     d = np.deg2rad
-    cdfp = CDFP(
-        CDFPGeometry(r1=3.3, r2=2.6, distance=1.978, phi1=d(7.06), phi2=d(11.67)),
-        mass_kg=4300.0,
-        gravity=9.8,
-        tension_min_N=1000.0,
-        tension_max_N=42140.0,
-        schedule=PitchSchedule(d(14.0), 3 / 8, d(35.0), d(50.0)),
-    )
+    cdfp = config_cdfp()
     mg, mmi_min = cdfp.weight_N, 0.1 * cdfp.moment_unit_Nm
     one = aux.single_branch(1.15, 1.9, -0.3 * mg, 0.3 * mg)
     three = aux.ring_branches(3.0, 1.15, 0.1, 1.9, d([0.0, 120, 240]), d([0.0, 120, 240]), -0.3 * mg, 0.3 * mg)

@@ -17,11 +17,9 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import resource  # noqa: E402
 import sys  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-import yaml  # noqa: E402
+from common import best_of, config  # noqa: E402
 
 from fastcdpr.disturbance import worst_case  # noqa: E402
 from fastcdpr.mechanisms.ufm import UFM, pose_margins, tensions  # noqa: E402
@@ -31,20 +29,10 @@ from fastcdpr.studies.ufm import DesignProblem, azimuth_grid_deg, optimise_pso, 
 from fastcdpr.studies.ufm_disturbance import disturbance_table, elastic_model  # noqa: E402
 from fastcdpr.workspace import tilt_limits  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def best_of(fn, repeat=5):
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def main():
-    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["ufm"]
+    cfg = config()["ufm"]
     ufm = UFM.from_config(cfg["model"], cfg["designs"]["preliminary"])
     rng = np.random.default_rng(0)
     n = 1_000_000

@@ -6,15 +6,11 @@ Prints one table: method II on the full 360 x 51 (theta, zenith) map, and per po
 (Qhull, section 3.2), method II and the HiGHS LP check (one LP per direction).
 """
 
-import time
-
 import numpy as np
+from common import best_of, config_cdfp
 
 from fastcdpr import wrench_set as ws
 from fastcdpr.mechanisms.cdfp import (
-    CDFP,
-    CDFPGeometry,
-    PitchSchedule,
     cdfp_index_map,
     cdfp_state_point,
     cdfp_structure_matrix,
@@ -22,25 +18,9 @@ from fastcdpr.mechanisms.cdfp import (
 )
 
 
-def best_of(fn, repeat):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
-
-
 def main():
     d = np.deg2rad
-    cdfp = CDFP(
-        CDFPGeometry(r1=3.3, r2=2.6, distance=1.978, phi1=d(7.06), phi2=d(11.67)),
-        mass_kg=4300.0,
-        gravity=9.8,
-        tension_min_N=1000.0,
-        tension_max_N=42140.0,
-        schedule=PitchSchedule(d(14.0), 3 / 8, d(35.0), d(50.0)),
-    )
+    cdfp = config_cdfp()
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     th, ze = grid_rad(1.0, 360.0, False), grid_rad(1.0, 50.0, True)
     n_map = len(th) * len(ze)
