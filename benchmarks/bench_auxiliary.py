@@ -11,11 +11,12 @@ import argparse
 import time
 
 import numpy as np
-from common import config_cdfp
+from common import config, config_cdfp
 
 from fastcdpr import auxiliary as aux
 from fastcdpr import wind as W
 from fastcdpr.mechanisms.cdfp import grid_rad
+from fastcdpr.studies.cdfp_aux import branch_sets
 
 
 def timed(fn):
@@ -31,9 +32,10 @@ def main():
     args = ap.parse_args()
     d = np.deg2rad
     cdfp = config_cdfp()
-    mg, mmi_min = cdfp.weight_N, 0.1 * cdfp.moment_unit_Nm
-    one = aux.single_branch(1.15, 1.9, -0.3 * mg, 0.3 * mg)
-    three = aux.ring_branches(3.0, 1.15, 0.1, 1.9, d([0.0, 120, 240]), d([0.0, 120, 240]), -0.3 * mg, 0.3 * mg)
+    auxiliary = config()["cdfp"]["auxiliary"]
+    mg, mmi_min = cdfp.weight_N, auxiliary["mmi_min_mgr"] * cdfp.moment_unit_Nm
+    sets = branch_sets(auxiliary, mg)
+    one, three = sets["one"], sets["three"]
     th, ze = grid_rad(1.0, 360.0, False), grid_rad(1.0, 50.0, True)
     TH, ZE = np.meshgrid(th, ze, indexing="ij")
     n_map = TH.size

@@ -1693,6 +1693,9 @@
     constant k, the time step, the noise scaling and the drag law are not given (INFERRED, cdfp.wind;
     their effect: row cdfp.wind_readings).
   known_deviation: >-
+    Not independent evidence: the unstated gust constant k (cdfp.wind.davenport.drag_coefficient
+    = 0.003) was INFERRED by bringing these two minima near the paper's; Davenport's usual 0.005
+    gives medians about 1 kN lower (row cdfp.wind_readings).
     Ours (median) 1.91 kN is 0.49 kN above, but the paper's 1.42 kN lies inside our 5-95 % band
     (0.86-2.67 kN): the minimum of one run is a noisy statistic. With dt = 0.1 s the median is 1.67 kN
     (cdfp.wind_readings).
@@ -1705,6 +1708,9 @@
   unit: kN
   tolerance: 0.005
   known_deviation: >-
+    Not independent evidence: the unstated gust constant k (cdfp.wind.davenport.drag_coefficient
+    = 0.003) was INFERRED by bringing these two minima near the paper's; Davenport's usual 0.005
+    gives medians about 1 kN lower (row cdfp.wind_readings).
     Ours (median) 3.64 kN is 0.27 kN above, but the paper's 3.37 kN lies inside our 5-95 % band
     (2.61-4.36 kN).
 
