@@ -12,7 +12,18 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from tests.regression import BASELINE, embed_scorecard, make_workdir, result_files, snakemake  # noqa: E402
+from fastcdpr.io import read_parquet  # noqa: E402
+from tests.regression import BASELINE, compare_frames, embed_scorecard, make_workdir, result_files, snakemake  # noqa: E402
+
+
+def unchanged(new: Path, old: Path) -> bool:
+    """Keep a baseline whose data (Parquet, within the regression tolerance) or bytes (PNG)
+    are the same, so that regenerating does not churn files whose provenance alone changed."""
+    if not old.exists():
+        return False
+    if new.suffix == ".png":
+        return new.read_bytes() == old.read_bytes()
+    return not compare_frames(read_parquet(new)[0], read_parquet(old)[0])
 
 
 def main() -> None:
@@ -21,15 +32,18 @@ def main() -> None:
         snakemake(work, "-c2")
         results = work / "results"
         parquet, figures = result_files(results)
-        shutil.rmtree(BASELINE, ignore_errors=True)
-        for rel in parquet:
-            (BASELINE / rel).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(results / rel, BASELINE / rel)
-        (BASELINE / "figures").mkdir(parents=True, exist_ok=True)
-        for rel in figures:
-            shutil.copy2(results / "figures" / rel, BASELINE / "figures" / rel)
+        pairs = [(results / rel, BASELINE / rel) for rel in parquet]
+        pairs += [(results / "figures" / rel, BASELINE / "figures" / rel) for rel in figures]
+        keep = {old for new, old in pairs if unchanged(new, old)}
+        for stale in {*BASELINE.rglob("*.parquet"), *BASELINE.rglob("*.png")} - {old for _, old in pairs}:  # no longer made
+            stale.unlink()
+        for new, old in pairs:
+            if old not in keep:
+                old.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(new, old)
         embed_scorecard((results / "scorecard.md").read_text())
-    print(f"baselines: {len(parquet)} Parquet files and {len(figures)} figures in {BASELINE}; README scorecard updated")
+    print(f"baselines: {len(parquet)} Parquet files and {len(figures)} figures in {BASELINE} "
+          f"({len(pairs) - len(keep)} written, {len(keep)} unchanged); README scorecard updated")
 
 
 if __name__ == "__main__":
