@@ -7,12 +7,27 @@ import yaml
 from fastcdpr.mechanisms.ufm import UFM
 
 ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 
 @pytest.fixture(scope="session")
 def config() -> dict:
     with open(ROOT / "config" / "config.yaml") as f:
         return yaml.safe_load(f)
+
+
+@pytest.fixture(scope="module")
+def cdfp_section(config) -> dict:
+    """A copy of the config's cdfp section (tests may change it)."""
+    return copy.deepcopy(config["cdfp"])
+
+
+@pytest.fixture(scope="module")
+def cdfp(cdfp_section):
+    """The CDFP of the config (model, pitch schedule, config geometry)."""
+    from fastcdpr.studies.cdfp import build_cdfp
+
+    return build_cdfp(cdfp_section["model"], cdfp_section["pitch_schedule"], cdfp_section["geometry"])
 
 
 @pytest.fixture(scope="session")

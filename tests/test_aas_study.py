@@ -14,9 +14,8 @@ from fastcdpr import scorecard
 from fastcdpr.config import ConfigError, check_config
 from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_iteration
 from fastcdpr.studies import aas as study
-from tests.conftest import ROOT, edited
+from tests.conftest import ROOT, SCHEMA, edited
 
-SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 
 @pytest.fixture(scope="module")

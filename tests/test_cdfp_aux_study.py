@@ -15,26 +15,16 @@ from fastcdpr.config import ConfigError, check_config
 from fastcdpr.plotting.cdfp_aux import paper_wind_values
 from fastcdpr.scorecard import MEASURES, register_all
 from fastcdpr.studies import cdfp_aux as sa
-from fastcdpr.studies.cdfp import build_cdfp, margins_table
-from tests.conftest import ROOT, edited
-
-SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+from fastcdpr.studies.cdfp import margins_table
+from tests.conftest import ROOT, SCHEMA, edited
 
 
-@pytest.fixture(scope="module")
-def section(config):
-    return copy.deepcopy(config["cdfp"])
 
 
 @pytest.fixture(scope="module")
-def cdfp(section):
-    return build_cdfp(section["model"], section["pitch_schedule"], section["geometry"])
-
-
-@pytest.fixture(scope="module")
-def small_wind(section):
+def small_wind(cdfp_section):
     """A 60 s wind run setting (coarse filter band, short burn-in) for quick tables."""
-    w = copy.deepcopy(section["wind"])
+    w = copy.deepcopy(cdfp_section["wind"])
     w.update(duration_s=60.0, dt_s=0.5, burn_in_s=20.0)
     w["davenport"].update(fit_points=60)
     return w
@@ -43,8 +33,8 @@ def small_wind(section):
 # --------------------------------------------------------------------------- branch sets, maps
 
 
-def test_branch_sets_from_config(section, cdfp):
-    sets = sa.branch_sets(section["auxiliary"], cdfp.weight_N)
+def test_branch_sets_from_config(cdfp_section, cdfp):
+    sets = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)
     assert sets["none"] is None and sets["one"].count == 1 and sets["three"].count == 3
     for br in (sets["one"], sets["three"]):
         assert br.force_min_N == pytest.approx(-0.3 * cdfp.weight_N)
@@ -55,12 +45,12 @@ def test_branch_sets_from_config(section, cdfp):
 
 
 @pytest.mark.parametrize("branches, optimizer", [("one", "exact"), ("three", "lp"), ("three", "slsqp")])
-def test_branch_map_table_columns_and_bounds(section, cdfp, branches, optimizer):
-    br = sa.branch_sets(section["auxiliary"], cdfp.weight_N)[branches]
+def test_branch_map_table_columns_and_bounds(cdfp_section, cdfp, branches, optimizer):
+    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)[branches]
     theta, zenith = np.array([0.0, 30.0, 200.0]), np.array([10.0, 50.0])
     mmi_min = 0.1 * cdfp.moment_unit_Nm
-    f = sa.branch_map_table(cdfp, br, theta, zenith, optimizer, mmi_min, lp=section["auxiliary"]["lp"],
-                            slsqp=section["auxiliary"]["slsqp"])
+    f = sa.branch_map_table(cdfp, br, theta, zenith, optimizer, mmi_min, lp=cdfp_section["auxiliary"]["lp"],
+                            slsqp=cdfp_section["auxiliary"]["slsqp"])
     base = margins_table(cdfp, theta, zenith)
     cols = list(base.columns)
     assert len(f) == 6 and list(f.columns[: len(cols) + 1]) == cols[:4] + ["optimizer"] + cols[4:]
@@ -80,18 +70,18 @@ def test_branch_map_table_columns_and_bounds(section, cdfp, branches, optimizer)
         assert (f.loc[admissible, "fmi_mg"] >= base.loc[admissible, "fmi_mg"] - 1e-9).all()
 
 
-def test_lp_is_at_least_as_good_as_slsqp(section, cdfp):
-    br = sa.branch_sets(section["auxiliary"], cdfp.weight_N)["three"]
+def test_lp_is_at_least_as_good_as_slsqp(cdfp_section, cdfp):
+    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)["three"]
     theta, zenith = np.arange(0.0, 360.0, 45.0), np.array([50.0])
     mmi_min = 0.1 * cdfp.moment_unit_Nm
     lp = sa.branch_map_table(cdfp, br, theta, zenith, "lp", mmi_min)
-    sq = sa.branch_map_table(cdfp, br, theta, zenith, "slsqp", mmi_min, slsqp=section["auxiliary"]["slsqp"])
+    sq = sa.branch_map_table(cdfp, br, theta, zenith, "slsqp", mmi_min, slsqp=cdfp_section["auxiliary"]["slsqp"])
     both = lp["optimum_feasible"] & sq["optimum_feasible"]
     assert (lp.loc[both, "fmi_mg"] >= sq.loc[both, "fmi_mg"] - 1e-6).all()
 
 
-def test_branch_map_table_rejects_unknown_optimizer(section, cdfp):
-    br = sa.branch_sets(section["auxiliary"], cdfp.weight_N)["one"]
+def test_branch_map_table_rejects_unknown_optimizer(cdfp_section, cdfp):
+    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)["one"]
     with pytest.raises(ValueError, match="optimizer"):
         sa.branch_map_table(cdfp, br, [0.0], [0.0], "pso", 0.0)
 
@@ -116,8 +106,8 @@ def test_ring_statistics_and_gains():
     assert g["mmi_mean"] == pytest.approx(100.0) and g["mmi_min"] == pytest.approx(100.0)
 
 
-def test_aux_margins_study_parts(section, cdfp):
-    aux = copy.deepcopy(section["auxiliary"])
+def test_aux_margins_study_parts(cdfp_section, cdfp):
+    aux = copy.deepcopy(cdfp_section["auxiliary"])
     aux["lp"]["workers"] = 1
     f = sa.aux_margins_study(cdfp, aux, np.array([0.0, 30.0]), np.array([0.0, 25.0, 50.0]))
     counts = f.groupby(["branches", "optimizer"]).size().to_dict()
@@ -128,9 +118,9 @@ def test_aux_margins_study_parts(section, cdfp):
 # --------------------------------------------------------------------------- force jump, sweep
 
 
-def test_force_jump_table(section, cdfp):
-    br = sa.branch_sets(section["auxiliary"], cdfp.weight_N)["one"]
-    sweep = dict(section["sweep"], jump_grid_deg=0.5, rates_deg_s=[0.05, 0.1])
+def test_force_jump_table(cdfp_section, cdfp):
+    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)["one"]
+    sweep = dict(cdfp_section["sweep"], jump_grid_deg=0.5, rates_deg_s=[0.05, 0.1])
     j = sa.force_jump_table(cdfp, br, sweep, 0.1 * cdfp.moment_unit_Nm, iterations=20)
     assert list(j["rate_deg_s"]) == [0.05, 0.1]
     assert j["zenith_deg"].nunique() == 1
@@ -143,9 +133,9 @@ def test_force_jump_table(section, cdfp):
     assert abs((f[1] - f[0]) / 1e3 - r["jump_kN"]) < 0.05 * abs(r["jump_kN"])
 
 
-def test_sweep_table_shape_noise_and_determinism(section, cdfp):
-    sweep = dict(section["sweep"], zenith_start_deg=45.0, zenith_end_deg=50.0, rates_deg_s=[1.0, 0.5], dt_s=1.0)
-    f = sa.sweep_table(cdfp, section["auxiliary"], sweep)
+def test_sweep_table_shape_noise_and_determinism(cdfp_section, cdfp):
+    sweep = dict(cdfp_section["sweep"], zenith_start_deg=45.0, zenith_end_deg=50.0, rates_deg_s=[1.0, 0.5], dt_s=1.0)
+    f = sa.sweep_table(cdfp, cdfp_section["auxiliary"], sweep)
     assert len(f) == 3 * 6 + 3 * 11
     assert f.groupby(["rate_deg_s", "branches"]).size().to_dict() == {(0.5, 0): 11, (0.5, 1): 11, (0.5, 3): 11,
                                                                         (1.0, 0): 6, (1.0, 1): 6, (1.0, 3): 6}
@@ -157,24 +147,24 @@ def test_sweep_table_shape_noise_and_determinism(section, cdfp):
     noise = (one["force1_applied_kN"] - one["force1_cmd_kN"]).abs()
     assert (noise <= sweep["servo_noise_N"] / 1e3 + 1e-12).all() and noise.max() > 0
     np.testing.assert_allclose(f[[f"t{i}_kN" for i in range(1, 7)]].min(axis=1), f["min_tension_kN"])
-    again = sa.sweep_table(cdfp, section["auxiliary"], sweep)
+    again = sa.sweep_table(cdfp, cdfp_section["auxiliary"], sweep)
     pd.testing.assert_frame_equal(f, again)
-    quiet = sa.sweep_table(cdfp, section["auxiliary"], dict(sweep, servo_noise_N=0.0))
+    quiet = sa.sweep_table(cdfp, cdfp_section["auxiliary"], dict(sweep, servo_noise_N=0.0))
     np.testing.assert_allclose(quiet["min_tension_kN"], quiet["min_tension_noiseless_kN"])
 
 
 # --------------------------------------------------------------------------- wind
 
 
-def test_wind_settings_merge_and_readings(section):
-    s = sa.wind_settings(section["wind"], section["sweep"])
-    assert s["drag_coefficient"] == section["wind"]["davenport"]["drag_coefficient"]
-    assert s["servo_noise_N"] == section["sweep"]["servo_noise_N"] and "readings" not in s
-    r = sa.wind_settings(section["wind"], section["sweep"], {"name": "x", "seeds": 3, "law": "linear", "dt_s": 0.1})
+def test_wind_settings_merge_and_readings(cdfp_section):
+    s = sa.wind_settings(cdfp_section["wind"], cdfp_section["sweep"])
+    assert s["drag_coefficient"] == cdfp_section["wind"]["davenport"]["drag_coefficient"]
+    assert s["servo_noise_N"] == cdfp_section["sweep"]["servo_noise_N"] and "readings" not in s
+    r = sa.wind_settings(cdfp_section["wind"], cdfp_section["sweep"], {"name": "x", "seeds": 3, "law": "linear", "dt_s": 0.1})
     assert r["law"] == "linear" and r["dt_s"] == 0.1 and "seeds" not in r and "name" not in r
     with pytest.raises(KeyError, match="colour"):
-        sa.wind_settings(section["wind"], section["sweep"], {"name": "x", "colour": 1})
-    assert "servo_noise_N" not in sa.wind_settings({"mean_speed_ms": 20.7, "davenport": section["wind"]["davenport"]})
+        sa.wind_settings(cdfp_section["wind"], cdfp_section["sweep"], {"name": "x", "colour": 1})
+    assert "servo_noise_N" not in sa.wind_settings({"mean_speed_ms": 20.7, "davenport": cdfp_section["wind"]["davenport"]})
 
 
 def test_davenport_table_round_trip(small_wind):
@@ -200,10 +190,10 @@ def test_wind_model_reference_force(small_wind):
     assert m.direction_rate == pytest.approx(np.deg2rad(1.0))
 
 
-def test_wind_tables(section, cdfp, small_wind):
-    s = sa.wind_settings(small_wind, section["sweep"])
+def test_wind_tables(cdfp_section, cdfp, small_wind):
+    s = sa.wind_settings(small_wind, cdfp_section["sweep"])
     filt = sa.fit_filter(s).filter
-    run = sa.run_wind(cdfp, section["auxiliary"], s, filt, [0], keep=True)
+    run = sa.run_wind(cdfp, cdfp_section["auxiliary"], s, filt, [0], keep=True)
     w = sa.wind_table(run, sa.wind_model(s))
     T = int(round(s["duration_s"] / s["dt_s"]))
     assert len(w) == 3 * T and sorted(w["branches"].unique()) == [0, 1, 3]
@@ -213,7 +203,7 @@ def test_wind_tables(section, cdfp, small_wind):
     b = w[w["branches"] == 3].reset_index(drop=True)
     np.testing.assert_allclose(a["wind_force_kN"], b["wind_force_kN"])  # the same wind for every scheme
     seeds = [0, 1, 2]
-    ens = sa.ensemble_table(sa.run_wind(cdfp, section["auxiliary"], s, filt, seeds, keep=False), seeds)
+    ens = sa.ensemble_table(sa.run_wind(cdfp, cdfp_section["auxiliary"], s, filt, seeds, keep=False), seeds)
     assert len(ens) == 9 and set(ens["seed"]) == set(seeds)
     assert (ens.loc[ens["branches"] == 0, "mean_tension_increase_pct"] == 0).all()
     first = ens[(ens["seed"] == 0) & (ens["branches"] == 1)].iloc[0]
@@ -224,9 +214,9 @@ def test_wind_tables(section, cdfp, small_wind):
     assert ((sp["p05"] <= sp["median"] + 1e-12) & (sp["median"] <= sp["p95"] + 1e-12)).all()
 
 
-def test_readings_table(section, cdfp, small_wind):
+def test_readings_table(cdfp_section, cdfp, small_wind):
     wind = dict(small_wind, readings=[{"name": "base"}, {"name": "linear", "law": "linear", "seeds": 1}])
-    r = sa.readings_table(cdfp, section["auxiliary"], wind, section["sweep"], seeds=2)
+    r = sa.readings_table(cdfp, cdfp_section["auxiliary"], wind, cdfp_section["sweep"], seeds=2)
     assert list(dict.fromkeys(r["reading"])) == ["base", "linear"]
     assert (r.loc[r["order"] == 0, "change"] == 0).all()
     assert set(r.loc[r["order"] == 1, "seeds"]) == {1} and set(r.loc[r["order"] == 0, "seeds"]) == {2}
@@ -241,9 +231,9 @@ def test_planar_branch_matrix():
     np.testing.assert_allclose(Wa[:, 0], [0.0, 1.0, 1.0])  # M_y = z F_x - x F_z = 1 per N
 
 
-def test_planar_aux_table(section):
-    branch = section["auxiliary"]["planar_branch"]
-    t = sa.planar_aux_table(section["planar_example"], dict(branch, samples=41))
+def test_planar_aux_table(cdfp_section):
+    branch = cdfp_section["auxiliary"]["planar_branch"]
+    t = sa.planar_aux_table(cdfp_section["planar_example"], dict(branch, samples=41))
     counts = t["element"].value_counts().to_dict()
     assert counts["outlet"] == 3 and counts["anchor"] == 3 and counts["branch_base"] == 1 and counts["segment"] == 41
     assert counts["optimum"] == 1 and counts["polygon_zero"] >= 3 and counts["polygon_optimum"] >= 3

@@ -14,36 +14,26 @@ from fastcdpr.config import ConfigError, cdfp_geometry_errors, check_config
 from fastcdpr.mechanisms.cdfp import cdfp_indices
 from fastcdpr.scorecard import MEASURES, register_all
 from fastcdpr.studies import cdfp as st
-from tests.conftest import ROOT, edited
-
-SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+from tests.conftest import SCHEMA, edited
 
 
-@pytest.fixture(scope="module")
-def section(config):
-    return copy.deepcopy(config["cdfp"])
-
-
-@pytest.fixture(scope="module")
-def cdfp(section):
-    return st.build_cdfp(section["model"], section["pitch_schedule"], section["geometry"])
 
 
 # --------------------------------------------------------------------------- geometry plumbing
 
 
-def test_geometry_round_trip_and_adoption(section, cdfp):
+def test_geometry_round_trip_and_adoption(cdfp_section, cdfp):
     g = st.geometry_to_config(cdfp.geometry)
     numbers = lambda d: {k: v for k, v in d.items() if k != "pairing"}  # noqa: E731
-    assert numbers(g) == pytest.approx(numbers(section["geometry"]))
-    assert g["pairing"] == section["geometry"]["pairing"]
+    assert numbers(g) == pytest.approx(numbers(cdfp_section["geometry"]))
+    assert g["pairing"] == cdfp_section["geometry"]["pairing"]
     fit = pd.DataFrame([{**{k: g[k] for k in st.GEOMETRY_KEYS if k != "pairing"}, "pairing": st.pairing_text(g["pairing"]),
                          "best": True},
                         {**{k: g[k] for k in st.GEOMETRY_KEYS if k != "pairing"}, "pairing": "0,1,2,3,4,5",
                          "best": False}])  # fmt: skip
     adopted = st.adopted_geometry("fitted", fit)
     assert numbers(adopted) == pytest.approx(numbers(g)) and adopted["pairing"] == g["pairing"]
-    assert st.adopted_geometry(section["geometry"], None) == section["geometry"]
+    assert st.adopted_geometry(cdfp_section["geometry"], None) == cdfp_section["geometry"]
     with pytest.raises(ValueError, match="cdfp_geometry_fit"):
         st.adopted_geometry("fitted", None)
     with pytest.raises(ValueError, match="exactly one"):
@@ -53,8 +43,8 @@ def test_geometry_round_trip_and_adoption(section, cdfp):
 # --------------------------------------------------------------------------- planar example
 
 
-def test_planar_example_table(section):
-    f = st.planar_example_table(section["planar_example"])
+def test_planar_example_table(cdfp_section):
+    f = st.planar_example_table(cdfp_section["planar_example"])
     count = f["element"].value_counts()
     assert count["vertex"] == 8 and count["facet"] == 6 and count["state"] == 1
     faces = f[f["element"] == "face"]
@@ -76,8 +66,8 @@ def test_planar_example_table(section):
     assert bool(state["feasible"]) and state["margin"] > 0
 
 
-def test_planar_example_outside_the_aws(section):
-    heavy = dict(section["planar_example"], weight_N=400.0)  # more than three 40 N cables can hold
+def test_planar_example_outside_the_aws(cdfp_section):
+    heavy = dict(cdfp_section["planar_example"], weight_N=400.0)  # more than three 40 N cables can hold
     state = st.planar_example_table(heavy).query("element == 'state'").iloc[0]
     assert not bool(state["feasible"]) and state["margin"] < 0 and state["fmi_method2_N"] < 0
 
@@ -205,8 +195,8 @@ def test_profile_values():
     assert 0.1234 in v and v.min() >= 0.0234 - 1e-12 and v.max() <= 0.2234 + 1e-12 and np.all(np.diff(v) > 0)
 
 
-def _small_fit(section):
-    fit = copy.deepcopy(section["fit"])
+def _small_fit(cdfp_section):
+    fit = copy.deepcopy(cdfp_section["fit"])
     fit.update(theta_step_deg=10.0, zenith_step_deg=10.0, max_nfev=3,
                layouts=[[60.0, [5, 0, 1, 2, 3, 4]], [60.0, [1, 2, 3, 4, 5, 0]]], starts=[[3.3, 2.6, 1.98, 7.0, 11.7]])
     fit["profiles"] = {"points": 2, "angle_half_width_deg": 2.0, "max_nfev": 2}
@@ -214,9 +204,9 @@ def _small_fit(section):
     return fit, maps  # fmt: skip
 
 
-def test_geometry_fit_tables_pick_the_best_admissible(section):
-    fit, maps = _small_fit(section)
-    cand, res = st.geometry_fit_tables(section["model"], section["pitch_schedule"], section["constraints"], fit, maps)
+def test_geometry_fit_tables_pick_the_best_admissible(cdfp_section):
+    fit, maps = _small_fit(cdfp_section)
+    cand, res = st.geometry_fit_tables(cdfp_section["model"], cdfp_section["pitch_schedule"], cdfp_section["constraints"], fit, maps)
     assert len(cand) == 2 and cand["best"].sum() == 1
     best = cand[cand["best"]].iloc[0]
     assert best["pairing"] == "5,0,1,2,3,4" and best["satisfies_constraints"] and best["violations"] == ""
@@ -225,10 +215,10 @@ def test_geometry_fit_tables_pick_the_best_admissible(section):
     assert res.dropna(subset=["residual_map"])["residual_map"].abs().max() < 0.1
 
 
-def test_geometry_profile_table(section):
-    fit, maps = _small_fit(section)
-    f = st.geometry_profile_table(section["model"], section["pitch_schedule"], section["constraints"], fit, maps,
-                                  section["geometry"])  # fmt: skip
+def test_geometry_profile_table(cdfp_section):
+    fit, maps = _small_fit(cdfp_section)
+    f = st.geometry_profile_table(cdfp_section["model"], cdfp_section["pitch_schedule"], cdfp_section["constraints"], fit, maps,
+                                  cdfp_section["geometry"])  # fmt: skip
     assert list(dict.fromkeys(f["parameter"])) == ["r1_m", "distance_m", "phi1_deg", "phi2_deg"]  # r2 is held
     assert (f.groupby("parameter")["is_best"].sum() == 1).all()
     held = f[~f["is_best"]]
@@ -269,8 +259,8 @@ def test_appendix_constraints_reject_the_geometry(config, key, value, named):
         check_config(c)
 
 
-def test_adopted_geometry_satisfies_the_constraints(section):
-    assert cdfp_geometry_errors(section["geometry"], section["constraints"], "cdfp.geometry") == []
+def test_adopted_geometry_satisfies_the_constraints(cdfp_section):
+    assert cdfp_geometry_errors(cdfp_section["geometry"], cdfp_section["constraints"], "cdfp.geometry") == []
 
 
 @pytest.mark.parametrize(

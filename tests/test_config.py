@@ -6,9 +6,8 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from fastcdpr.config import ConfigError, check_config
-from tests.conftest import ROOT, edited
+from tests.conftest import SCHEMA, edited
 
-SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 
 def test_default_config_is_valid(config):
