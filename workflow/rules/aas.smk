@@ -15,6 +15,8 @@ rule aas_attitude_fit:
         table3_kN=AAS["attitude"]["table3_kN"],
         attitude={k: v for k, v in AAS["attitude"].items() if k != "table3_kN"},
         length_factors=AAS["aas"]["length_factors"],
+    benchmark:
+        "results/benchmarks/aas_attitude_fit.tsv",
     log:
         "results/logs/aas_attitude_fit.log",
     script:
@@ -37,6 +39,8 @@ rule aas_tables:
         length_factors=AAS["aas"]["length_factors"],
         solver=AAS["solver"],
         timing=AAS["timing"],
+    benchmark:
+        "results/benchmarks/aas_tables.tsv",
     log:
         "results/logs/aas_tables.log",
     script:
@@ -53,6 +57,8 @@ rule aas_tables_md:
         timings=rules.aas_tables.output.timings,
     output:
         target("results/aas/tables.md"),
+    benchmark:
+        "results/benchmarks/aas_tables_md.tsv",
     log:
         "results/logs/aas_tables_md.log",
     script:
@@ -71,6 +77,8 @@ rule aas_force_vs_length:
         force_vs_length=AAS["force_vs_length"],
         length_factors=AAS["aas"]["length_factors"],
         solver=AAS_CATENARY_SOLVER,
+    benchmark:
+        "results/benchmarks/aas_force_vs_length.tsv",
     log:
         "results/logs/aas_force_vs_length.log",
     script:
@@ -87,6 +95,8 @@ rule aas_linearity:
         mechanism=AAS_CABLES,
         linearity=AAS["linearity"],
         solver=AAS_CATENARY_SOLVER,
+    benchmark:
+        "results/benchmarks/aas_linearity.tsv",
     log:
         "results/logs/aas_linearity.log",
     script:
@@ -99,6 +109,8 @@ rule aas_fig05:
         rules.aas_force_vs_length.output,
     output:
         figure("aas_fig05_force_vs_length"),
+    benchmark:
+        "results/benchmarks/aas_fig05.tsv",
     log:
         "results/logs/aas_fig05.log",
     script:
@@ -111,6 +123,8 @@ rule aas_fig06:
         rules.aas_force_vs_length.output,
     output:
         figure("aas_fig06_fz_vs_fl"),
+    benchmark:
+        "results/benchmarks/aas_fig06.tsv",
     log:
         "results/logs/aas_fig06.log",
     script:
@@ -123,6 +137,8 @@ rule aas_fig09:
         rules.aas_tables.output.trajectories,
     output:
         figure("aas_fig09_line"),
+    benchmark:
+        "results/benchmarks/aas_fig09.tsv",
     log:
         "results/logs/aas_fig09.log",
     script:
@@ -135,6 +151,8 @@ rule aas_fig10:
         rules.aas_tables.output.trajectories,
     output:
         figure("aas_fig10_circle"),
+    benchmark:
+        "results/benchmarks/aas_fig10.tsv",
     log:
         "results/logs/aas_fig10.log",
     script:
@@ -147,6 +165,8 @@ rule aas_linearity_map:
         rules.aas_linearity.output,
     output:
         figure("aas_linearity_map"),
+    benchmark:
+        "results/benchmarks/aas_linearity_map.tsv",
     log:
         "results/logs/aas_linearity_map.log",
     script:

@@ -8,6 +8,8 @@ rule cdfp_planar_example:
         "results/cdfp/planar_example.parquet",
     params:
         example=CDFP["planar_example"],
+    benchmark:
+        "results/benchmarks/cdfp_planar_example.tsv",
     log:
         "results/logs/cdfp_planar_example.log",
     script:
@@ -20,6 +22,8 @@ rule cdfp_fig06:
         rules.cdfp_planar_example.output,
     output:
         figure("cdfp_fig06_planar_decomposition"),
+    benchmark:
+        "results/benchmarks/cdfp_fig06.tsv",
     log:
         "results/logs/cdfp_fig06.log",
     script:
@@ -32,6 +36,8 @@ rule cdfp_fig07:
         rules.cdfp_planar_example.output,
     output:
         figure("cdfp_fig07_planar_hyperplanes"),
+    benchmark:
+        "results/benchmarks/cdfp_fig07.tsv",
     log:
         "results/logs/cdfp_fig07.log",
     script:
@@ -49,6 +55,8 @@ rule cdfp_geometry_fit:
         constraints=CDFP["constraints"],
         fit={k: v for k, v in CDFP["fit"].items() if k != "profiles"},
         maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+    benchmark:
+        "results/benchmarks/cdfp_geometry_fit.tsv",
     log:
         "results/logs/cdfp_geometry_fit.log",
     script:
@@ -67,6 +75,8 @@ rule cdfp_geometry_profiles:
         constraints=CDFP["constraints"],
         fit={k: CDFP["fit"][k] for k in ("targets", "bounds", "theta_step_deg", "zenith_step_deg", "profiles")},
         maps={"zenith_max_deg": CDFP["maps"]["zenith_max_deg"]},
+    benchmark:
+        "results/benchmarks/cdfp_geometry_profiles.tsv",
     log:
         "results/logs/cdfp_geometry_profiles.log",
     script:
@@ -79,6 +89,8 @@ rule cdfp_fig_profiles:
         profiles=rules.cdfp_geometry_profiles.output[0],
     output:
         figure("cdfp_geometry_profiles"),
+    benchmark:
+        "results/benchmarks/cdfp_fig_profiles.tsv",
     log:
         "results/logs/cdfp_fig_profiles.log",
     script:
@@ -96,6 +108,8 @@ rule cdfp_margins:
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         maps=CDFP["maps"],
+    benchmark:
+        "results/benchmarks/cdfp_margins.tsv",
     log:
         "results/logs/cdfp_margins.log",
     script:
@@ -108,6 +122,8 @@ rule cdfp_fig09:
         rules.cdfp_margins.output,
     output:
         figure("cdfp_fig09_fmi_mmi"),
+    benchmark:
+        "results/benchmarks/cdfp_fig09.tsv",
     log:
         "results/logs/cdfp_fig09.log",
     script:
@@ -126,6 +142,8 @@ rule cdfp_hulls:
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         hulls=CDFP["hulls"],
+    benchmark:
+        "results/benchmarks/cdfp_hulls.tsv",
     log:
         "results/logs/cdfp_hulls.log",
     script:
@@ -138,6 +156,8 @@ rule cdfp_fig10:
         rules.cdfp_hulls.output.hulls,
     output:
         figure("cdfp_fig10_hulls"),
+    benchmark:
+        "results/benchmarks/cdfp_fig10.tsv",
     log:
         "results/logs/cdfp_fig10.log",
     script:
@@ -157,6 +177,8 @@ rule cdfp_timings:
         geometry=cdfp_geometry_param(),
         maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
         timing=CDFP["timing"],
+    benchmark:
+        "results/benchmarks/cdfp_timings.tsv",
     log:
         "results/logs/cdfp_timings.log",
     script:

@@ -17,6 +17,8 @@ rule cdfp_aux_margins:
         maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
         auxiliary=aux_branches("lp", "slsqp"),
     threads: AUX["lp"]["workers"]
+    benchmark:
+        "results/benchmarks/cdfp_aux_margins.tsv",
     log:
         "results/logs/cdfp_aux_margins.log",
     script:
@@ -29,6 +31,8 @@ rule cdfp_fig12:
         rules.cdfp_aux_margins.output,
     output:
         figure("cdfp_fig12_one_branch"),
+    benchmark:
+        "results/benchmarks/cdfp_fig12.tsv",
     log:
         "results/logs/cdfp_fig12.log",
     script:
@@ -41,6 +45,8 @@ rule cdfp_fig14:
         rules.cdfp_aux_margins.output,
     output:
         figure("cdfp_fig14_three_branches"),
+    benchmark:
+        "results/benchmarks/cdfp_fig14.tsv",
     log:
         "results/logs/cdfp_fig14.log",
     script:
@@ -54,6 +60,8 @@ rule cdfp_planar_aux:
     params:
         example=CDFP["planar_example"],
         branch=AUX["planar_branch"],
+    benchmark:
+        "results/benchmarks/cdfp_planar_aux.tsv",
     log:
         "results/logs/cdfp_planar_aux.log",
     script:
@@ -67,6 +75,8 @@ rule cdfp_fig08:
         planar=rules.cdfp_planar_example.output[0],
     output:
         figure("cdfp_fig08_planar_aux"),
+    benchmark:
+        "results/benchmarks/cdfp_fig08.tsv",
     log:
         "results/logs/cdfp_fig08.log",
     script:
@@ -86,6 +96,8 @@ rule cdfp_rotation_sweep:
         geometry=cdfp_geometry_param(),
         auxiliary=aux_branches(),
         sweep=CDFP["sweep"],
+    benchmark:
+        "results/benchmarks/cdfp_rotation_sweep.tsv",
     log:
         "results/logs/cdfp_rotation_sweep.log",
     script:
@@ -99,6 +111,8 @@ rule cdfp_fig15abc:
         jump=rules.cdfp_rotation_sweep.output.jump,
     output:
         figure("cdfp_fig15abc_sweep"),
+    benchmark:
+        "results/benchmarks/cdfp_fig15abc.tsv",
     log:
         "results/logs/cdfp_fig15abc.log",
     script:
@@ -111,6 +125,8 @@ rule cdfp_davenport_fit:
         "results/cdfp/davenport_fit.parquet",
     params:
         wind={"mean_speed_ms": WIND["mean_speed_ms"], "davenport": WIND["davenport"]},
+    benchmark:
+        "results/benchmarks/cdfp_davenport_fit.tsv",
     log:
         "results/logs/cdfp_davenport_fit.log",
     script:
@@ -123,6 +139,8 @@ rule cdfp_fig_davenport:
         rules.cdfp_davenport_fit.output,
     output:
         figure("cdfp_davenport_fit"),
+    benchmark:
+        "results/benchmarks/cdfp_fig_davenport.tsv",
     log:
         "results/logs/cdfp_fig_davenport.log",
     script:
@@ -143,6 +161,8 @@ rule cdfp_wind:
         auxiliary=aux_branches(),
         wind=wind_params(),
         servo=servo_params(),
+    benchmark:
+        "results/benchmarks/cdfp_wind.tsv",
     log:
         "results/logs/cdfp_wind.log",
     script:
@@ -155,6 +175,8 @@ rule cdfp_fig16:
         rules.cdfp_wind.output,
     output:
         figure("cdfp_fig16_wind_force"),
+    benchmark:
+        "results/benchmarks/cdfp_fig16.tsv",
     log:
         "results/logs/cdfp_fig16.log",
     script:
@@ -167,6 +189,8 @@ rule cdfp_fig15def:
         rules.cdfp_wind.output,
     output:
         figure("cdfp_fig15def_wind_tensions"),
+    benchmark:
+        "results/benchmarks/cdfp_fig15def.tsv",
     log:
         "results/logs/cdfp_fig15def.log",
     script:
@@ -187,6 +211,8 @@ rule cdfp_wind_ensemble:
         auxiliary=aux_branches(),
         wind=wind_params("ensemble_seeds"),
         servo=servo_params(),
+    benchmark:
+        "results/benchmarks/cdfp_wind_ensemble.tsv",
     log:
         "results/logs/cdfp_wind_ensemble.log",
     script:
@@ -200,6 +226,8 @@ rule cdfp_fig_wind_ensemble:
         paper_values="config/paper_values.yaml",
     output:
         figure("cdfp_wind_ensemble"),
+    benchmark:
+        "results/benchmarks/cdfp_fig_wind_ensemble.tsv",
     log:
         "results/logs/cdfp_fig_wind_ensemble.log",
     script:
@@ -219,6 +247,8 @@ rule cdfp_wind_readings:
         auxiliary=aux_branches(),
         wind=wind_params("davenport", "readings_seeds", "readings"),
         servo=servo_params(),
+    benchmark:
+        "results/benchmarks/cdfp_wind_readings.tsv",
     log:
         "results/logs/cdfp_wind_readings.log",
     script:
@@ -243,6 +273,8 @@ rule cdfp_aux_timings:
         servo=servo_params(),
         repeats=AUX["timing_repeats"],
     threads: AUX["lp"]["workers"]
+    benchmark:
+        "results/benchmarks/cdfp_aux_timings.tsv",
     log:
         "results/logs/cdfp_aux_timings.log",
     script:

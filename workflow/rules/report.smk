@@ -38,6 +38,8 @@ rule scorecard:
     output:
         parquet="results/scorecard.parquet",
         markdown="results/scorecard.md",
+    benchmark:
+        "results/benchmarks/scorecard.tsv",
     log:
         "results/logs/scorecard.log",
     script:

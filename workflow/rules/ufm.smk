@@ -10,6 +10,8 @@ rule ufm_phimax:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
         search=UFM["phimax"],
+    benchmark:
+        "results/benchmarks/ufm_phimax.tsv",
     log:
         "results/logs/ufm_phimax.log",
     script:
@@ -22,6 +24,8 @@ rule ufm_fig04:
         rules.ufm_phimax.output,
     output:
         figure("ufm_fig04_phimax"),
+    benchmark:
+        "results/benchmarks/ufm_fig04.tsv",
     log:
         "results/logs/ufm_fig04.log",
     script:
@@ -38,6 +42,8 @@ rule ufm_sensitivity:
         bounds=UFM["bounds"],
         sensitivity=UFM["sensitivity"],
         search=UFM["design_search"],
+    benchmark:
+        "results/benchmarks/ufm_sensitivity.tsv",
     log:
         "results/logs/ufm_sensitivity.log",
     script:
@@ -50,6 +56,8 @@ rule ufm_fig05:
         rules.ufm_sensitivity.output,
     output:
         figure("ufm_fig05_sensitivity"),
+    benchmark:
+        "results/benchmarks/ufm_fig05.tsv",
     log:
         "results/logs/ufm_fig05.log",
     script:
@@ -68,6 +76,8 @@ rule ufm_optimize:
         bounds=UFM["bounds"],
         optimize=UFM["optimize"],
         search=UFM["design_search"],
+    benchmark:
+        "results/benchmarks/ufm_optimize.tsv",
     log:
         "results/logs/ufm_optimize.log",
     script:
@@ -84,6 +94,8 @@ rule ufm_tension_grid:
         model=UFM["model"],
         paper_design=UFM["designs"]["optimised_paper"],
         grid=UFM["tension_grid"],
+    benchmark:
+        "results/benchmarks/ufm_tension_grid.tsv",
     log:
         "results/logs/ufm_tension_grid.log",
     script:
@@ -96,6 +108,8 @@ rule ufm_fig06:
         rules.ufm_tension_grid.output,
     output:
         figure("ufm_fig06_tensions"),
+    benchmark:
+        "results/benchmarks/ufm_fig06.tsv",
     log:
         "results/logs/ufm_fig06.log",
     script:
@@ -113,6 +127,8 @@ rule ufm_mass_scan:
         designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
         scan=UFM["mass_scan"],
         search=UFM["design_search"],
+    benchmark:
+        "results/benchmarks/ufm_mass_scan.tsv",
     log:
         "results/logs/ufm_mass_scan.log",
     script:
@@ -126,6 +142,8 @@ rule ufm_fig_mass:
         ranges=rules.ufm_mass_scan.output.ranges,
     output:
         figure("ufm_mass_scan"),
+    benchmark:
+        "results/benchmarks/ufm_fig_mass.tsv",
     log:
         "results/logs/ufm_fig_mass.log",
     script:
@@ -145,6 +163,8 @@ rule ufm_disturbance_tilt:
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
         settings=DISTURBANCE,
         phi=lambda w: float(w.phi),
+    benchmark:
+        "results/benchmarks/ufm_disturbance_tilt_phi{phi}.tsv",
     log:
         "results/logs/ufm_disturbance_phi{phi}.log",
     script:
@@ -160,6 +180,8 @@ rule ufm_disturbance_seeds_tilt:
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
         settings=DISTURBANCE,
         phi=lambda w: float(w.phi),
+    benchmark:
+        "results/benchmarks/ufm_disturbance_seeds_tilt_phi{phi}.tsv",
     log:
         "results/logs/ufm_disturbance_seeds_phi{phi}.log",
     script:
@@ -172,6 +194,8 @@ rule ufm_disturbance:
         expand("results/ufm/disturbance_phi{phi}.parquet", phi=TILTS),
     output:
         "results/ufm/disturbance.parquet",
+    benchmark:
+        "results/benchmarks/ufm_disturbance.tsv",
     log:
         "results/logs/ufm_disturbance.log",
     script:
@@ -184,6 +208,8 @@ rule ufm_disturbance_seeds:
         expand("results/ufm/disturbance_seeds_phi{phi}.parquet", phi=TILTS),
     output:
         "results/ufm/disturbance_seeds.parquet",
+    benchmark:
+        "results/benchmarks/ufm_disturbance_seeds.tsv",
     log:
         "results/logs/ufm_disturbance_seeds.log",
     script:
@@ -198,6 +224,8 @@ rule ufm_disturbance_readings:
         model=UFM["model"],
         design=UFM["designs"][DISTURBANCE["design"]],
         settings=DISTURBANCE,
+    benchmark:
+        "results/benchmarks/ufm_disturbance_readings.tsv",
     log:
         "results/logs/ufm_disturbance_readings.log",
     script:
@@ -212,6 +240,8 @@ rule ufm_fig07:
         figure("ufm_fig07_disturbance_phi30"),
     params:
         phi=30.0,
+    benchmark:
+        "results/benchmarks/ufm_fig07.tsv",
     log:
         "results/logs/ufm_fig07.log",
     script:
@@ -226,6 +256,8 @@ rule ufm_fig08:
         figure("ufm_fig08_disturbance_phi50"),
     params:
         phi=50.0,
+    benchmark:
+        "results/benchmarks/ufm_fig08.tsv",
     log:
         "results/logs/ufm_fig08.log",
     script:
@@ -240,6 +272,8 @@ rule ufm_fig09:
         figure("ufm_fig09_critical_wrenches"),
     params:
         phi=50.0,
+    benchmark:
+        "results/benchmarks/ufm_fig09.tsv",
     log:
         "results/logs/ufm_fig09.log",
     script:
