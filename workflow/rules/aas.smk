@@ -4,6 +4,15 @@ AAS = config["aas"]
 AAS_CABLES = {k: v for k, v in AAS["mechanism"].items() if k not in ("mass_kg", "mass_centre_m", "rotate_mass_centre")}
 AAS_CATENARY_SOLVER = {k: AAS["solver"][k] for k in ("catenary_tol_m", "max_iter")}
 
+# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
+localrules:
+    aas_tables_md,
+    aas_fig05,
+    aas_fig06,
+    aas_fig09,
+    aas_fig10,
+    aas_linearity_map,
+
 
 rule aas_attitude_fit:
     """Attitude-rule factor (tilt towards the centre of curvature) fitted to Table 3, with residuals."""

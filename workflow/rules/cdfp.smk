@@ -1,6 +1,14 @@
 # Cable-driven fine-tuning platform (papers/002): AWS decomposition, Table A1 fit, FMI/MMI.
 CDFP = config["cdfp"]
 
+# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
+localrules:
+    cdfp_fig06,
+    cdfp_fig07,
+    cdfp_fig_profiles,
+    cdfp_fig09,
+    cdfp_fig10,
+
 
 rule cdfp_planar_example:
     """Figs. 5-7: the planar 3-cable robot's AWS by both methods and its force polygon."""

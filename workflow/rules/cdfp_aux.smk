@@ -3,6 +3,17 @@
 AUX = CDFP["auxiliary"]
 WIND = CDFP["wind"]
 
+# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
+localrules:
+    cdfp_fig12,
+    cdfp_fig14,
+    cdfp_fig08,
+    cdfp_fig15abc,
+    cdfp_fig_davenport,
+    cdfp_fig16,
+    cdfp_fig15def,
+    cdfp_fig_wind_ensemble,
+
 
 rule cdfp_aux_margins:
     """Figs. 12, 14: FMI, MMI and optimal branch forces on the map, one branch (exact) and three (LP; SLSQP on rings)."""

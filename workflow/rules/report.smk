@@ -1,5 +1,9 @@
 # The scorecard: every reproduced number beside the paper's.
 
+# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
+localrules:
+    scorecard,
+
 
 rule scorecard:
     """results/scorecard.{parquet,md} from config/paper_values.yaml and the results."""

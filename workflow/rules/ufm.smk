@@ -1,6 +1,18 @@
 # Upgraded feed mechanism (papers/000): tilt limits, optimisation, disturbance.
 UFM = config["ufm"]
 
+# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
+localrules:
+    ufm_fig04,
+    ufm_fig05,
+    ufm_fig06,
+    ufm_fig_mass,
+    ufm_disturbance,
+    ufm_disturbance_seeds,
+    ufm_fig07,
+    ufm_fig08,
+    ufm_fig09,
+
 
 rule ufm_phimax:
     """phi_max(theta) of the preliminary design, exact search and PSO (Fig. 4, eq. (14))."""

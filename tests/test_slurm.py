@@ -1,0 +1,112 @@
+"""The workflow on a real Slurm (the one-node cluster of .ci/slurm-up) through
+workflow/profiles/slurm: outputs equal to a local run (tests/baseline/), jobs really submitted,
+a job over its memory and a cancelled job fail the workflow clearly, and a rerun resumes."""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import pytest
+
+from tests.regression import BASELINE, ROOT, compare_frames, make_workdir, planned_jobs
+
+pytestmark = pytest.mark.slurm
+
+if shutil.which("sbatch") is None or subprocess.run(["scontrol", "ping"], capture_output=True).returncode != 0:
+    # CI starts the cluster (.ci/run calls .ci/slurm-up): there a missing Slurm is a failure
+    if os.environ.get("CI") == "true":
+        raise RuntimeError("no running Slurm: .ci/run must call .ci/slurm-up before the tests")
+    pytest.skip("no running Slurm (start one with `bash .ci/slurm-up`)", allow_module_level=True)
+
+# A quick subset of the shipped config's rules: two Slurm jobs and their local figures.
+TARGETS = ["results/figures/ufm_fig04_phimax.png", "results/figures/cdfp_fig06_planar_decomposition.png"]
+SLURM_RULES = {"ufm_phimax", "cdfp_planar_example"}
+TIMEOUT_S = 600  # a hang fails the test instead of the CI run
+
+
+def slurm_snakemake(workdir, *args, wait: bool = True):
+    """snakemake through the Slurm profile, with the CI cluster's status settings (no slurmdbd)."""
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
+           "--profile", str(ROOT / "workflow" / "profiles" / "slurm"), "--slurm-status-command", "squeue",
+           "--slurm-init-seconds-before-status-checks", "2", "--latency-wait", "5", *args]
+    if not wait:
+        return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S)
+
+
+def submitted(output: str) -> dict[str, str]:
+    """Rule -> Slurm job id, from the plugin's 'submitted with SLURM jobid' lines."""
+    ids = re.findall(r"Job \d+ has been submitted with SLURM jobid (\d+) \(log: .*?/rule_(\w+?)/", output)
+    return {rule: job for job, rule in ids}
+
+
+def slurm_state(job_id: str) -> str:
+    out = subprocess.run(["squeue", "-h", "--states=all", "-j", job_id, "-o", "%T"], capture_output=True, text=True)
+    return out.stdout.strip()
+
+
+@pytest.fixture(scope="module")
+def slurm_run(tmp_path_factory):
+    work = make_workdir(tmp_path_factory.mktemp("slurm"))
+    run = slurm_snakemake(work, *TARGETS)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-5000:]
+    return work, run.stdout + run.stderr
+
+
+def test_jobs_went_through_slurm(slurm_run):
+    _, output = slurm_run
+    ids = submitted(output)
+    assert set(ids) == SLURM_RULES, output[-3000:]
+    for job in ids.values():
+        assert slurm_state(job) == "COMPLETED"  # kept visible by MinJobAge
+
+
+def test_outputs_equal_a_local_run(slurm_run):
+    from matplotlib.testing.compare import compare_images
+
+    from fastcdpr.io import read_parquet
+    from tests.regression import FIGURE_RMS
+
+    work, _ = slurm_run
+    for rel in ("ufm/phimax_preliminary.parquet", "cdfp/planar_example.parquet"):
+        assert not compare_frames(read_parquet(work / "results" / rel)[0], read_parquet(BASELINE / rel)[0]), rel
+    for target in TARGETS:
+        name = target.removeprefix("results/figures/")
+        assert compare_images(str(BASELINE / "figures" / name), str(work / target), tol=FIGURE_RMS) is None
+
+
+def test_job_over_its_memory_fails_with_its_log(tmp_path):
+    work = make_workdir(tmp_path)
+    run = slurm_snakemake(work, "--set-resources", "ufm_phimax:mem_mb=40", "results/ufm/phimax_preliminary.parquet")
+    output = run.stdout + run.stderr
+    assert run.returncode != 0
+    assert "Error in rule ufm_phimax" in output, output[-3000:]
+    logs = list((work / ".snakemake" / "slurm_logs" / "rule_ufm_phimax").glob("*.log"))
+    assert logs, "the failed job's Slurm log was not kept"
+    assert re.search(r"memory|oom", logs[0].read_text(), re.I), logs[0].read_text()[-2000:]
+    assert not (work / "results" / "ufm" / "phimax_preliminary.parquet").exists()
+
+
+def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(tmp_path):
+    work = make_workdir(tmp_path)
+    proc = slurm_snakemake(work, "--keep-going", *TARGETS, wait=False)
+    deadline = time.monotonic() + TIMEOUT_S
+    victim = None
+    while victim is None and time.monotonic() < deadline and proc.poll() is None:
+        out = subprocess.run(["squeue", "-h", "-t", "RUNNING", "-o", "%i %k"], capture_output=True, text=True).stdout
+        victim = next((line.split()[0] for line in out.splitlines() if line.endswith("rule_ufm_phimax")), None)
+        time.sleep(0.5)
+    assert victim, "the ufm_phimax job never ran"
+    subprocess.run(["scancel", victim], check=True)
+    output, _ = proc.communicate(timeout=TIMEOUT_S)
+    assert proc.returncode != 0
+    assert "Error in rule ufm_phimax" in output, output[-3000:]
+    assert not (work / "results" / "ufm" / "phimax_preliminary.parquet").exists()
+    assert (work / "results" / "cdfp" / "planar_example.parquet").exists()  # --keep-going: the other job finished
+
+    rerun = slurm_snakemake(work, *TARGETS)
+    assert rerun.returncode == 0, rerun.stdout[-3000:] + rerun.stderr[-5000:]
+    assert set(planned_jobs(rerun.stdout + rerun.stderr)) == {"ufm_phimax", "ufm_fig04"}, rerun.stdout[-3000:]
