@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/shards.smk"
 include: "workflow/rules/ufm.smk"
 include: "workflow/rules/aas.smk"
 include: "workflow/rules/cdfp.smk"

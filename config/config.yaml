@@ -342,3 +342,8 @@ cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (20
       - {name: time step 0.1 s, dt_s: 0.1}
       - {name: mean speed 18 m/s (20.7 read as a gust peak), mean_speed_ms: 18.0}
       - {name: branch forces re-optimised under wind, reoptimize_branch_forces: true, seeds: 4}
+
+shards:  # how the heavy studies split into jobs (execution only: no result depends on these)
+  ufm_sensitivity_parameters: 1   # ufm.sensitivity parameters per job
+  ufm_disturbance_seeds: 5        # seed-study seeds per job, per tilt
+  cdfp_wind_ensemble_seeds: 50    # wind-ensemble seeds per job

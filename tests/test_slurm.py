@@ -80,7 +80,7 @@ def test_outputs_equal_a_local_run(slurm_run):
 
 def test_job_over_its_memory_fails_with_its_log(tmp_path):
     work = make_workdir(tmp_path)
-    run = slurm_snakemake(work, "--set-resources", "ufm_phimax:mem_mb=40", "results/ufm/phimax_preliminary.parquet")
+    run = slurm_snakemake(work, "results/ufm/phimax_preliminary.parquet", "--set-resources", "ufm_phimax:mem_mb=40")
     output = run.stdout + run.stderr
     assert run.returncode != 0
     assert "Error in rule ufm_phimax" in output, output[-3000:]

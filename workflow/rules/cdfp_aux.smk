@@ -12,6 +12,7 @@ localrules:
     cdfp_fig_davenport,
     cdfp_fig16,
     cdfp_fig15def,
+    cdfp_wind_ensemble,
     cdfp_fig_wind_ensemble,
 
 
@@ -208,26 +209,48 @@ rule cdfp_fig15def:
         "../scripts/cdfp_wind_fig15def.py"
 
 
-rule cdfp_wind_ensemble:
-    """Sec. 5 statistics over cdfp.wind.ensemble_seeds seeds (per seed and scheme)."""
+ENSEMBLE_SEEDS = WIND["ensemble_seeds"]
+ENSEMBLE_SHARD = SHARDS["cdfp_wind_ensemble_seeds"]
+
+
+rule cdfp_wind_ensemble_shard:
+    """Sec. 5 statistics for the shards.cdfp_wind_ensemble_seeds seeds from {start} (per seed and scheme)."""
     input:
         unpack(cdfp_geometry_input),
         davenport=rules.cdfp_davenport_fit.output[0],
     output:
-        "results/cdfp/wind_ensemble.parquet",
+        temp("results/cdfp/wind_ensemble_from{start}.parquet"),
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         auxiliary=aux_branches(),
-        wind=wind_params("ensemble_seeds"),
+        wind=wind_params(),
         servo=servo_params(),
+        seeds=lambda w: shard(range(ENSEMBLE_SEEDS), w.start, ENSEMBLE_SHARD),
+    benchmark:
+        "results/benchmarks/cdfp_wind_ensemble_shard_from{start}.tsv",
+    log:
+        "results/logs/cdfp_wind_ensemble_from{start}.log",
+    script:
+        "../scripts/cdfp_wind_ensemble.py"
+
+
+rule cdfp_wind_ensemble:
+    """Sec. 5 statistics over cdfp.wind.ensemble_seeds seeds (per seed and scheme), all shards."""
+    input:
+        expand(
+            "results/cdfp/wind_ensemble_from{start}.parquet",
+            start=shard_starts(ENSEMBLE_SEEDS, ENSEMBLE_SHARD),
+        ),
+    output:
+        "results/cdfp/wind_ensemble.parquet",
     benchmark:
         "results/benchmarks/cdfp_wind_ensemble.tsv",
     log:
         "results/logs/cdfp_wind_ensemble.log",
     script:
-        "../scripts/cdfp_wind_ensemble.py"
+        "../scripts/concat_parquet.py"
 
 
 rule cdfp_fig_wind_ensemble:

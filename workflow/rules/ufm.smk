@@ -4,6 +4,7 @@ UFM = config["ufm"]
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
     ufm_fig04,
+    ufm_sensitivity,
     ufm_fig05,
     ufm_fig06,
     ufm_fig_mass,
@@ -44,22 +45,43 @@ rule ufm_fig04:
         "../scripts/ufm_fig04.py"
 
 
-rule ufm_sensitivity:
-    """Fig. 5: phi_Max as each parameter sweeps its Table I bounds (both readings)."""
+SENSITIVITY = UFM["sensitivity"]["parameters"]
+SENSITIVITY_SHARD = SHARDS["ufm_sensitivity_parameters"]
+
+
+rule ufm_sensitivity_shard:
+    """Fig. 5 data for the shards.ufm_sensitivity_parameters parameters from index {start}."""
     output:
-        "results/ufm/sensitivity.parquet",
+        temp("results/ufm/sensitivity_from{start}.parquet"),
     params:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
         bounds=UFM["bounds"],
-        sensitivity=UFM["sensitivity"],
+        sensitivity=lambda w: UFM["sensitivity"] | {"parameters": shard(SENSITIVITY, w.start, SENSITIVITY_SHARD)},
         search=UFM["design_search"],
+    benchmark:
+        "results/benchmarks/ufm_sensitivity_shard_from{start}.tsv",
+    log:
+        "results/logs/ufm_sensitivity_from{start}.log",
+    script:
+        "../scripts/ufm_sensitivity.py"
+
+
+rule ufm_sensitivity:
+    """Fig. 5: phi_Max as each parameter sweeps its Table I bounds (both readings), all shards."""
+    input:
+        expand(
+            "results/ufm/sensitivity_from{start}.parquet",
+            start=shard_starts(len(SENSITIVITY), SENSITIVITY_SHARD),
+        ),
+    output:
+        "results/ufm/sensitivity.parquet",
     benchmark:
         "results/benchmarks/ufm_sensitivity.tsv",
     log:
         "results/logs/ufm_sensitivity.log",
     script:
-        "../scripts/ufm_sensitivity.py"
+        "../scripts/concat_parquet.py"
 
 
 rule ufm_fig05:
@@ -183,19 +205,29 @@ rule ufm_disturbance_tilt:
         "../scripts/ufm_disturbance.py"
 
 
+SEED_STUDY = DISTURBANCE["seed_study"]
+SEEDS_SHARD = SHARDS["ufm_disturbance_seeds"]
+
+
+def seed_shard(start):
+    """ufm.disturbance with the seed study cut to the seeds of the shard from index ``start``."""
+    seeds = shard(range(DISTURBANCE["seed"], DISTURBANCE["seed"] + SEED_STUDY["seeds"]), start, SEEDS_SHARD)
+    return DISTURBANCE | {"seed": seeds[0], "seed_study": SEED_STUDY | {"seeds": len(seeds)}}
+
+
 rule ufm_disturbance_seeds_tilt:
-    """Seed study at one tilt: the paper's method for many seeds where its minimum lies."""
+    """Seed study at one tilt: the paper's method for the seeds of one shard where its minimum lies."""
     output:
-        temp("results/ufm/disturbance_seeds_phi{phi}.parquet"),
+        temp("results/ufm/disturbance_seeds_phi{phi}_from{start}.parquet"),
     params:
         model=UFM["model"],
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
-        settings=DISTURBANCE,
+        settings=lambda w: seed_shard(int(w.start)),
         phi=lambda w: float(w.phi),
     benchmark:
-        "results/benchmarks/ufm_disturbance_seeds_tilt_phi{phi}.tsv",
+        "results/benchmarks/ufm_disturbance_seeds_tilt_phi{phi}_from{start}.tsv",
     log:
-        "results/logs/ufm_disturbance_seeds_phi{phi}.log",
+        "results/logs/ufm_disturbance_seeds_phi{phi}_from{start}.log",
     script:
         "../scripts/ufm_disturbance_seeds.py"
 
@@ -215,9 +247,13 @@ rule ufm_disturbance:
 
 
 rule ufm_disturbance_seeds:
-    """The seed study of all tilts in one table."""
+    """The seed study of all tilts and seed shards in one table."""
     input:
-        expand("results/ufm/disturbance_seeds_phi{phi}.parquet", phi=TILTS),
+        expand(
+            "results/ufm/disturbance_seeds_phi{phi}_from{start}.parquet",
+            phi=TILTS,
+            start=shard_starts(SEED_STUDY["seeds"], SEEDS_SHARD),
+        ),
     output:
         "results/ufm/disturbance_seeds.parquet",
     benchmark:

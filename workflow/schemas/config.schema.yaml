@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: fastcdpr configuration (config/config.yaml)
 type: object
 additionalProperties: false
-required: [ufm, aas, cdfp]
+required: [ufm, aas, cdfp, shards]
 
 $defs:
   length_m: {type: number}
@@ -639,3 +639,12 @@ properties:
             type: array
             minItems: 1
             items: {$ref: "#/properties/cdfp/$defs/wind_reading"}
+  shards:
+    description: how many units of a heavy study one job runs (execution only; results do not depend on it)
+    type: object
+    additionalProperties: false
+    required: [ufm_sensitivity_parameters, ufm_disturbance_seeds, cdfp_wind_ensemble_seeds]
+    properties:
+      ufm_sensitivity_parameters: {type: integer, minimum: 1}
+      ufm_disturbance_seeds: {type: integer, minimum: 1}
+      cdfp_wind_ensemble_seeds: {type: integer, minimum: 1}

@@ -1,4 +1,4 @@
-"""Rule cdfp_wind_ensemble: the sec. 5 statistics for every seed of the ensemble."""
+"""Rule cdfp_wind_ensemble_shard: the sec. 5 statistics for every seed of one shard of the ensemble."""
 
 import time
 
@@ -10,7 +10,7 @@ log = log_to(snakemake.log[0])
 p = snakemake.params
 # the fit's table is an input when geometry_source is "fitted"
 cdfp, geometry, s, filt = wind_rule_inputs(p, getattr(snakemake.input, "fit", None), snakemake.input.davenport)
-seeds = range(int(p.wind["ensemble_seeds"]))
+seeds = list(p.seeds)
 t0 = time.perf_counter()
 frame = ensemble_table(run_wind(cdfp, p.auxiliary, s, filt, seeds, keep=False), seeds)
 log.info("wall time of %d seeds: %.2f s (not stored: timings vary)", len(seeds), time.perf_counter() - t0)
