@@ -245,6 +245,8 @@ rule cdfp_wind_ensemble:
         ),
     output:
         "results/cdfp/wind_ensemble.parquet",
+    params:
+        sort_by=["branches", "seed"],  # one job's order: scheme by scheme, seeds within
     benchmark:
         "results/benchmarks/cdfp_wind_ensemble.tsv",
     log:

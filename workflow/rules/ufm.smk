@@ -209,12 +209,6 @@ SEED_STUDY = DISTURBANCE["seed_study"]
 SEEDS_SHARD = SHARDS["ufm_disturbance_seeds"]
 
 
-def seed_shard(start):
-    """ufm.disturbance with the seed study cut to the seeds of the shard from index ``start``."""
-    seeds = shard(range(DISTURBANCE["seed"], DISTURBANCE["seed"] + SEED_STUDY["seeds"]), start, SEEDS_SHARD)
-    return DISTURBANCE | {"seed": seeds[0], "seed_study": SEED_STUDY | {"seeds": len(seeds)}}
-
-
 rule ufm_disturbance_seeds_tilt:
     """Seed study at one tilt: the paper's method for the seeds of one shard where its minimum lies."""
     output:
@@ -222,7 +216,7 @@ rule ufm_disturbance_seeds_tilt:
     params:
         model=UFM["model"],
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
-        settings=lambda w: seed_shard(int(w.start)),
+        settings=lambda w: seed_study_shard(DISTURBANCE, w.start, SEEDS_SHARD),
         phi=lambda w: float(w.phi),
     benchmark:
         "results/benchmarks/ufm_disturbance_seeds_tilt_phi{phi}_from{start}.tsv",
