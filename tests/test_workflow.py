@@ -20,8 +20,8 @@ def full_run(tmp_path_factory):
 def test_dry_run_plans_every_rule(tmp_path):
     run = snakemake(make_workdir(tmp_path), "-n")
     jobs = planned_jobs(run.stdout + run.stderr)
-    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
-           "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
+    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_fig05", "ufm_optimize",
+           "ufm_tension_grid", "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
            "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
     assert ufm | {"scorecard", "all"} <= jobs.keys(), ufm - jobs.keys()
     aas = {"aas_attitude_fit", "aas_tables", "aas_tables_md", "aas_force_vs_length", "aas_linearity",
@@ -32,7 +32,8 @@ def test_dry_run_plans_every_rule(tmp_path):
     assert cdfp <= jobs.keys(), cdfp - jobs.keys()
     cdfp_aux = {"cdfp_aux_margins", "cdfp_fig12", "cdfp_fig14", "cdfp_planar_aux", "cdfp_fig08", "cdfp_rotation_sweep",
                 "cdfp_fig15abc", "cdfp_davenport_fit", "cdfp_fig_davenport", "cdfp_wind", "cdfp_fig16", "cdfp_fig15def",
-                "cdfp_wind_ensemble", "cdfp_fig_wind_ensemble", "cdfp_wind_readings", "cdfp_aux_timings"}
+                "cdfp_wind_ensemble_shard", "cdfp_wind_ensemble", "cdfp_fig_wind_ensemble", "cdfp_wind_readings",
+                "cdfp_aux_timings"}
     assert cdfp_aux <= jobs.keys(), cdfp_aux - jobs.keys()
 
 
@@ -80,8 +81,8 @@ def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
     finally:
         cfg.write_text(original)
     # the rules that read ufm.model, and what consumes their outputs; no other study's rule
-    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
-           "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
+    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_fig05", "ufm_optimize",
+           "ufm_tension_grid", "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
            "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
     assert set(jobs) == ufm | {"scorecard", "all"}, jobs
 
