@@ -79,6 +79,12 @@ ufm:  # upgraded feed mechanism, papers/000 (Wang, Zhang et al.)
     # (38.35 deg, sec. III.A), and what the other results are there.
     match_design: preliminary
     match_phi_Max_deg: 38.35
+  sobol:  # ours, beyond the paper: global sensitivity of phi_Max over the whole Table I box (rule ufm_sobol)
+    enabled: false          # sized for a cluster: 2^14 base samples x (6 + 2) = 131 072 designs, each an exact phi_Max
+    parameters: [r_u, z_p, h_B, h_D, r_p, r]  # varied together over ufm.bounds; phi_Max by ufm.design_search
+    base_samples_log2: 14   # N = 2^14 base samples (Saltelli sampling from one scrambled Sobol sequence)
+    seed: 0                 # of the scrambling and of the bootstrap
+    bootstrap: 200          # resamples for the 95 % intervals of the indices
   disturbance:  # sec. IV: the disturbance increment method, Figs. 7-9
     design: optimised_paper       # sec. IV uses the optimised design
     elastic_modulus_Pa: 1.6e+11   # E, sec. IV.B
@@ -347,3 +353,4 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
   ufm_sensitivity_parameters: 1   # ufm.sensitivity parameters per job
   ufm_disturbance_seeds: 5        # seed-study seeds per job, per tilt
   cdfp_wind_ensemble_seeds: 50    # wind-ensemble seeds per job
+  ufm_sobol_designs: 4096         # Sobol-study designs (phi_Max evaluations) per job

@@ -37,10 +37,16 @@ def slurm_snakemake(workdir, *args, wait: bool = True):
     return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S)
 
 
-def submitted(output: str) -> dict[str, str]:
-    """Rule -> Slurm job id, from the plugin's 'submitted with SLURM jobid' lines."""
+def submitted(output: str) -> list[tuple[str, str]]:
+    """(rule, Slurm job id) of every submission, from the plugin's 'submitted with SLURM jobid' lines."""
     ids = re.findall(r"Job \d+ has been submitted with SLURM jobid (\d+) \(log: .*?/rule_(\w+?)/", output)
-    return {rule: job for job, rule in ids}
+    return sorted((rule, job) for job, rule in ids)
+
+
+def read_config(work):
+    import yaml
+
+    return yaml.safe_load((work / "config" / "config.yaml").read_text())
 
 
 def slurm_state(job_id: str) -> str:
@@ -59,8 +65,8 @@ def slurm_run(tmp_path_factory):
 def test_jobs_went_through_slurm(slurm_run):
     _, output = slurm_run
     ids = submitted(output)
-    assert set(ids) == SLURM_RULES, output[-3000:]
-    for job in ids.values():
+    assert sorted(rule for rule, _ in ids) == sorted(SLURM_RULES), output[-3000:]
+    for _, job in ids:
         assert slurm_state(job) == "COMPLETED"  # kept visible by MinJobAge
 
 
@@ -110,3 +116,25 @@ def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(tmp_path):
     rerun = slurm_snakemake(work, *TARGETS)
     assert rerun.returncode == 0, rerun.stdout[-3000:] + rerun.stderr[-5000:]
     assert set(planned_jobs(rerun.stdout + rerun.stderr)) == {"ufm_phimax", "ufm_fig04"}, rerun.stdout[-3000:]
+
+
+def test_sobol_study_at_reduced_size(tmp_path):
+    """The cluster-sized study (off by default) at 2^3 base samples in two Slurm jobs."""
+    import numpy as np
+
+    from fastcdpr.io import read_parquet
+    from fastcdpr.studies.ufm_sobol import saltelli_designs
+
+    work = make_workdir(tmp_path)
+    small = "ufm:\n  sobol: {enabled: true, base_samples_log2: 3}\nshards:\n  ufm_sobol_designs: 32\n"
+    (work / "small.yaml").write_text(small)
+    run = slurm_snakemake(work, "--configfile", str(work / "small.yaml"), "--", "results/ufm/sobol.parquet")
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-5000:]
+    assert [rule for rule, _ in submitted(run.stdout + run.stderr)] == ["ufm_sobol_shard"] * 2, run.stdout[-3000:]
+    designs = read_parquet(work / "results" / "ufm" / "sobol_designs.parquet")[0]
+    ufm = read_config(work)["ufm"]
+    names = ufm["sobol"]["parameters"]
+    expected = saltelli_designs(names, ufm["bounds"], 3, ufm["sobol"]["seed"])
+    np.testing.assert_array_equal(designs[names].to_numpy(), expected[names].to_numpy())  # every row once, in order
+    indices = read_parquet(work / "results" / "ufm" / "sobol.parquet")[0]
+    assert len(indices) == 2 * len(names) and indices["total"].notna().all() and (indices["samples"] == 8).all()

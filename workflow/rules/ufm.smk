@@ -13,6 +13,7 @@ localrules:
     ufm_fig07,
     ufm_fig08,
     ufm_fig09,
+    ufm_sobol,
 
 
 rule ufm_phimax:
@@ -320,3 +321,46 @@ rule ufm_fig09:
         "results/logs/ufm_fig09.log",
     script:
         "../scripts/ufm_fig09.py"
+
+
+SOBOL = {k: v for k, v in UFM["sobol"].items() if k != "enabled"}
+SOBOL_SHARD = SHARDS["ufm_sobol_designs"]
+SOBOL_DESIGNS = 2 ** SOBOL["base_samples_log2"] * (len(SOBOL["parameters"]) + 2)
+if UFM["sobol"]["enabled"]:
+    target("results/ufm/sobol.parquet")
+
+
+rule ufm_sobol_shard:
+    """Beyond the paper (ufm.sobol): phi_Max of the Saltelli designs of one shard, from row {start}."""
+    output:
+        temp("results/ufm/sobol_from{start}.parquet"),
+    params:
+        model=UFM["model"],
+        design=UFM["designs"]["preliminary"],
+        bounds=UFM["bounds"],
+        sobol=SOBOL,
+        search=UFM["design_search"],
+        rows=lambda w: [int(w.start), min(int(w.start) + SOBOL_SHARD, SOBOL_DESIGNS)],
+    benchmark:
+        "results/benchmarks/ufm_sobol_shard_from{start}.tsv",
+    log:
+        "results/logs/ufm_sobol_from{start}.log",
+    script:
+        "../scripts/ufm_sobol_shard.py"
+
+
+rule ufm_sobol:
+    """Beyond the paper (ufm.sobol): Sobol indices of phi_Max over the Table I box, from all shards."""
+    input:
+        expand("results/ufm/sobol_from{start}.parquet", start=shard_starts(SOBOL_DESIGNS, SOBOL_SHARD)),
+    output:
+        indices="results/ufm/sobol.parquet",
+        designs="results/ufm/sobol_designs.parquet",
+    params:
+        sobol=SOBOL,
+    benchmark:
+        "results/benchmarks/ufm_sobol.tsv",
+    log:
+        "results/logs/ufm_sobol.log",
+    script:
+        "../scripts/ufm_sobol.py"

@@ -56,7 +56,8 @@ properties:
   ufm:
     type: object
     additionalProperties: false
-    required: [model, designs, bounds, phimax, design_search, sensitivity, optimize, tension_grid, mass_scan, disturbance]
+    required: [model, designs, bounds, phimax, design_search, sensitivity, optimize, tension_grid, mass_scan, sobol,
+               disturbance]
     properties:
       model:
         type: object
@@ -156,6 +157,16 @@ properties:
           mass_tolerance_kg: {type: number, exclusiveMinimum: 0}
           match_design: {enum: [preliminary, optimised_paper]}
           match_phi_Max_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+      sobol:
+        type: object
+        additionalProperties: false
+        required: [enabled, parameters, base_samples_log2, seed, bootstrap]
+        properties:
+          enabled: {type: boolean}
+          parameters: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/ufm_parameter"}}
+          base_samples_log2: {type: integer, minimum: 1, maximum: 24}
+          seed: {type: integer, minimum: 0}
+          bootstrap: {type: integer, minimum: 1, maximum: 10000}
       disturbance:
         type: object
         additionalProperties: false
@@ -643,8 +654,9 @@ properties:
     description: how many units of a heavy study one job runs (execution only; results do not depend on it)
     type: object
     additionalProperties: false
-    required: [ufm_sensitivity_parameters, ufm_disturbance_seeds, cdfp_wind_ensemble_seeds]
+    required: [ufm_sensitivity_parameters, ufm_disturbance_seeds, cdfp_wind_ensemble_seeds, ufm_sobol_designs]
     properties:
       ufm_sensitivity_parameters: {type: integer, minimum: 1}
       ufm_disturbance_seeds: {type: integer, minimum: 1}
       cdfp_wind_ensemble_seeds: {type: integer, minimum: 1}
+      ufm_sobol_designs: {type: integer, minimum: 1}

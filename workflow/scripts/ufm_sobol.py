@@ -1,0 +1,15 @@
+"""Rule ufm_sobol: the shards' phi_Max in one table, and the Sobol indices from it."""
+
+import pandas as pd
+
+from fastcdpr.io import read_parquet, write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.studies.ufm_sobol import sobol_table
+
+log = log_to(snakemake.log[0])
+s = snakemake.params.sobol
+designs = pd.concat([read_parquet(path)[0] for path in snakemake.input], ignore_index=True)
+indices = sobol_table(designs, s["parameters"], s["bootstrap"], s["seed"])
+log.info("Sobol indices of phi_Max (%d designs):\n%s", len(designs), indices.round(4).to_string())
+write_parquet(designs, snakemake.output.designs, {"sobol": s}, seed=s["seed"])
+write_parquet(indices, snakemake.output.indices, {"sobol": s}, seed=s["seed"])
