@@ -349,8 +349,10 @@ cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (20
       - {name: mean speed 18 m/s (20.7 read as a gust peak), mean_speed_ms: 18.0}
       - {name: branch forces re-optimised under wind, reoptimize_branch_forces: true, seeds: 4}
 
-shards:  # how the heavy studies split into jobs (execution only: no result depends on these)
-  ufm_sensitivity_parameters: 1   # ufm.sensitivity parameters per job
-  ufm_disturbance_seeds: 5        # seed-study seeds per job, per tilt
-  cdfp_wind_ensemble_seeds: 50    # wind-ensemble seeds per job
+shards:  # how the heavy studies split into jobs (execution only: no result depends on these).
+  # Sized for two local cores (about two jobs per study: each job pays ~2 s of start-up);
+  # on a cluster, smaller shards spread a study over more nodes.
+  ufm_sensitivity_parameters: 3   # ufm.sensitivity parameters per job
+  ufm_disturbance_seeds: 10       # seed-study seeds per job, per tilt
+  cdfp_wind_ensemble_seeds: 100   # wind-ensemble seeds per job
   ufm_sobol_designs: 4096         # Sobol-study designs (phi_Max evaluations) per job

@@ -24,6 +24,10 @@ rule aas_attitude_fit:
         table3_kN=AAS["attitude"]["table3_kN"],
         attitude={k: v for k, v in AAS["attitude"].items() if k != "table3_kN"},
         length_factors=AAS["aas"]["length_factors"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_attitude_fit.tsv",
     log:
@@ -48,6 +52,10 @@ rule aas_tables:
         length_factors=AAS["aas"]["length_factors"],
         solver=AAS["solver"],
         timing=AAS["timing"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_tables.tsv",
     log:
@@ -66,6 +74,10 @@ rule aas_tables_md:
         timings=rules.aas_tables.output.timings,
     output:
         target("results/aas/tables.md"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_tables_md.tsv",
     log:
@@ -86,6 +98,10 @@ rule aas_force_vs_length:
         force_vs_length=AAS["force_vs_length"],
         length_factors=AAS["aas"]["length_factors"],
         solver=AAS_CATENARY_SOLVER,
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_force_vs_length.tsv",
     log:
@@ -104,6 +120,10 @@ rule aas_linearity:
         mechanism=AAS_CABLES,
         linearity=AAS["linearity"],
         solver=AAS_CATENARY_SOLVER,
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_linearity.tsv",
     log:
@@ -118,6 +138,10 @@ rule aas_fig05:
         rules.aas_force_vs_length.output,
     output:
         figure("aas_fig05_force_vs_length"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_fig05.tsv",
     log:
@@ -132,6 +156,10 @@ rule aas_fig06:
         rules.aas_force_vs_length.output,
     output:
         figure("aas_fig06_fz_vs_fl"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_fig06.tsv",
     log:
@@ -146,6 +174,10 @@ rule aas_fig09:
         rules.aas_tables.output.trajectories,
     output:
         figure("aas_fig09_line"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_fig09.tsv",
     log:
@@ -160,6 +192,10 @@ rule aas_fig10:
         rules.aas_tables.output.trajectories,
     output:
         figure("aas_fig10_circle"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_fig10.tsv",
     log:
@@ -174,6 +210,10 @@ rule aas_linearity_map:
         rules.aas_linearity.output,
     output:
         figure("aas_linearity_map"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/aas_linearity_map.tsv",
     log:

@@ -1,5 +1,9 @@
 # Per-rule cost: every rule writes results/benchmarks/<rule>[_<wildcards>].tsv (Snakemake's
 # benchmark: wall time, CPU time, max RSS); after each successful run the summary lists them.
+# The resources every rule declares come from these files (full run, 2 cores, ~8x
+# oversubscribed): mem_mb = 1000 where the max RSS was at most 330 MB (a cluster job also holds
+# its Snakemake process, ~200 MB), 2000 for the two LP-map rules (~810 MB); runtime (minutes)
+# = at least twice the wall time measured, and at least 5.
 from pathlib import Path
 
 BENCHMARKS = Path("results/benchmarks")

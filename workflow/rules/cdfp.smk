@@ -16,6 +16,10 @@ rule cdfp_planar_example:
         "results/cdfp/planar_example.parquet",
     params:
         example=CDFP["planar_example"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_planar_example.tsv",
     log:
@@ -30,6 +34,10 @@ rule cdfp_fig06:
         rules.cdfp_planar_example.output,
     output:
         figure("cdfp_fig06_planar_decomposition"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig06.tsv",
     log:
@@ -44,6 +52,10 @@ rule cdfp_fig07:
         rules.cdfp_planar_example.output,
     output:
         figure("cdfp_fig07_planar_hyperplanes"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig07.tsv",
     log:
@@ -63,6 +75,10 @@ rule cdfp_geometry_fit:
         constraints=CDFP["constraints"],
         fit={k: v for k, v in CDFP["fit"].items() if k != "profiles"},
         maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_geometry_fit.tsv",
     log:
@@ -83,6 +99,10 @@ rule cdfp_geometry_profiles:
         constraints=CDFP["constraints"],
         fit={k: CDFP["fit"][k] for k in ("targets", "bounds", "theta_step_deg", "zenith_step_deg", "profiles")},
         maps={"zenith_max_deg": CDFP["maps"]["zenith_max_deg"]},
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     benchmark:
         "results/benchmarks/cdfp_geometry_profiles.tsv",
     log:
@@ -97,6 +117,10 @@ rule cdfp_fig_profiles:
         profiles=rules.cdfp_geometry_profiles.output[0],
     output:
         figure("cdfp_geometry_profiles"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig_profiles.tsv",
     log:
@@ -116,6 +140,10 @@ rule cdfp_margins:
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         maps=CDFP["maps"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_margins.tsv",
     log:
@@ -130,6 +158,10 @@ rule cdfp_fig09:
         rules.cdfp_margins.output,
     output:
         figure("cdfp_fig09_fmi_mmi"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig09.tsv",
     log:
@@ -150,6 +182,10 @@ rule cdfp_hulls:
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         hulls=CDFP["hulls"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_hulls.tsv",
     log:
@@ -164,6 +200,10 @@ rule cdfp_fig10:
         rules.cdfp_hulls.output.hulls,
     output:
         figure("cdfp_fig10_hulls"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig10.tsv",
     log:
@@ -185,6 +225,10 @@ rule cdfp_timings:
         geometry=cdfp_geometry_param(),
         maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
         timing=CDFP["timing"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_timings.tsv",
     log:

@@ -29,6 +29,9 @@ rule cdfp_aux_margins:
         maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
         auxiliary=aux_branches("lp", "slsqp"),
     threads: AUX["lp"]["workers"]
+    resources:
+        mem_mb=2000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_aux_margins.tsv",
     log:
@@ -43,6 +46,10 @@ rule cdfp_fig12:
         rules.cdfp_aux_margins.output,
     output:
         figure("cdfp_fig12_one_branch"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig12.tsv",
     log:
@@ -57,6 +64,10 @@ rule cdfp_fig14:
         rules.cdfp_aux_margins.output,
     output:
         figure("cdfp_fig14_three_branches"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig14.tsv",
     log:
@@ -72,6 +83,10 @@ rule cdfp_planar_aux:
     params:
         example=CDFP["planar_example"],
         branch=AUX["planar_branch"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_planar_aux.tsv",
     log:
@@ -87,6 +102,10 @@ rule cdfp_fig08:
         planar=rules.cdfp_planar_example.output[0],
     output:
         figure("cdfp_fig08_planar_aux"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig08.tsv",
     log:
@@ -108,6 +127,10 @@ rule cdfp_rotation_sweep:
         geometry=cdfp_geometry_param(),
         auxiliary=aux_branches(),
         sweep=CDFP["sweep"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_rotation_sweep.tsv",
     log:
@@ -123,6 +146,10 @@ rule cdfp_fig15abc:
         jump=rules.cdfp_rotation_sweep.output.jump,
     output:
         figure("cdfp_fig15abc_sweep"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig15abc.tsv",
     log:
@@ -137,6 +164,10 @@ rule cdfp_davenport_fit:
         "results/cdfp/davenport_fit.parquet",
     params:
         wind={"mean_speed_ms": WIND["mean_speed_ms"], "davenport": WIND["davenport"]},
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_davenport_fit.tsv",
     log:
@@ -151,6 +182,10 @@ rule cdfp_fig_davenport:
         rules.cdfp_davenport_fit.output,
     output:
         figure("cdfp_davenport_fit"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig_davenport.tsv",
     log:
@@ -173,6 +208,10 @@ rule cdfp_wind:
         auxiliary=aux_branches(),
         wind=wind_params(),
         servo=servo_params(),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_wind.tsv",
     log:
@@ -187,6 +226,10 @@ rule cdfp_fig16:
         rules.cdfp_wind.output,
     output:
         figure("cdfp_fig16_wind_force"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig16.tsv",
     log:
@@ -201,6 +244,10 @@ rule cdfp_fig15def:
         rules.cdfp_wind.output,
     output:
         figure("cdfp_fig15def_wind_tensions"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig15def.tsv",
     log:
@@ -228,6 +275,10 @@ rule cdfp_wind_ensemble_shard:
         wind=wind_params(),
         servo=servo_params(),
         seeds=lambda w: shard(range(ENSEMBLE_SEEDS), w.start, ENSEMBLE_SHARD),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_wind_ensemble_shard_from{start}.tsv",
     log:
@@ -247,6 +298,10 @@ rule cdfp_wind_ensemble:
         "results/cdfp/wind_ensemble.parquet",
     params:
         sort_by=["branches", "seed"],  # one job's order: scheme by scheme, seeds within
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_wind_ensemble.tsv",
     log:
@@ -262,6 +317,10 @@ rule cdfp_fig_wind_ensemble:
         paper_values="config/paper_values.yaml",
     output:
         figure("cdfp_wind_ensemble"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_fig_wind_ensemble.tsv",
     log:
@@ -283,6 +342,10 @@ rule cdfp_wind_readings:
         auxiliary=aux_branches(),
         wind=wind_params("davenport", "readings_seeds", "readings"),
         servo=servo_params(),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_wind_readings.tsv",
     log:
@@ -309,6 +372,9 @@ rule cdfp_aux_timings:
         servo=servo_params(),
         repeats=AUX["timing_repeats"],
     threads: AUX["lp"]["workers"]
+    resources:
+        mem_mb=2000,
+        runtime=5,
     benchmark:
         "results/benchmarks/cdfp_aux_timings.tsv",
     log:

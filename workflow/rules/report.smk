@@ -42,6 +42,10 @@ rule scorecard:
     output:
         parquet="results/scorecard.parquet",
         markdown="results/scorecard.md",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/scorecard.tsv",
     log:

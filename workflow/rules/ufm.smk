@@ -24,6 +24,10 @@ rule ufm_phimax:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
         search=UFM["phimax"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_phimax.tsv",
     log:
@@ -38,6 +42,10 @@ rule ufm_fig04:
         rules.ufm_phimax.output,
     output:
         figure("ufm_fig04_phimax"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_fig04.tsv",
     log:
@@ -60,6 +68,10 @@ rule ufm_sensitivity_shard:
         bounds=UFM["bounds"],
         sensitivity=lambda w: UFM["sensitivity"] | {"parameters": shard(SENSITIVITY, w.start, SENSITIVITY_SHARD)},
         search=UFM["design_search"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_sensitivity_shard_from{start}.tsv",
     log:
@@ -77,6 +89,10 @@ rule ufm_sensitivity:
         ),
     output:
         "results/ufm/sensitivity.parquet",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_sensitivity.tsv",
     log:
@@ -91,6 +107,10 @@ rule ufm_fig05:
         rules.ufm_sensitivity.output,
     output:
         figure("ufm_fig05_sensitivity"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_fig05.tsv",
     log:
@@ -111,6 +131,10 @@ rule ufm_optimize:
         bounds=UFM["bounds"],
         optimize=UFM["optimize"],
         search=UFM["design_search"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=20,
     benchmark:
         "results/benchmarks/ufm_optimize.tsv",
     log:
@@ -129,6 +153,10 @@ rule ufm_tension_grid:
         model=UFM["model"],
         paper_design=UFM["designs"]["optimised_paper"],
         grid=UFM["tension_grid"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_tension_grid.tsv",
     log:
@@ -143,6 +171,10 @@ rule ufm_fig06:
         rules.ufm_tension_grid.output,
     output:
         figure("ufm_fig06_tensions"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_fig06.tsv",
     log:
@@ -162,6 +194,10 @@ rule ufm_mass_scan:
         designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
         scan=UFM["mass_scan"],
         search=UFM["design_search"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_mass_scan.tsv",
     log:
@@ -177,6 +213,10 @@ rule ufm_fig_mass:
         ranges=rules.ufm_mass_scan.output.ranges,
     output:
         figure("ufm_mass_scan"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_fig_mass.tsv",
     log:
@@ -198,6 +238,10 @@ rule ufm_disturbance_tilt:
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
         settings=DISTURBANCE,
         phi=lambda w: float(w.phi),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_disturbance_tilt_phi{phi}.tsv",
     log:
@@ -219,6 +263,10 @@ rule ufm_disturbance_seeds_tilt:
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
         settings=lambda w: seed_study_shard(DISTURBANCE, w.start, SEEDS_SHARD),
         phi=lambda w: float(w.phi),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     benchmark:
         "results/benchmarks/ufm_disturbance_seeds_tilt_phi{phi}_from{start}.tsv",
     log:
@@ -233,6 +281,10 @@ rule ufm_disturbance:
         expand("results/ufm/disturbance_phi{phi}.parquet", phi=TILTS),
     output:
         "results/ufm/disturbance.parquet",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_disturbance.tsv",
     log:
@@ -251,6 +303,10 @@ rule ufm_disturbance_seeds:
         ),
     output:
         "results/ufm/disturbance_seeds.parquet",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_disturbance_seeds.tsv",
     log:
@@ -267,6 +323,10 @@ rule ufm_disturbance_readings:
         model=UFM["model"],
         design=UFM["designs"][DISTURBANCE["design"]],
         settings=DISTURBANCE,
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_disturbance_readings.tsv",
     log:
@@ -283,6 +343,10 @@ rule ufm_fig07:
         figure("ufm_fig07_disturbance_phi30"),
     params:
         phi=30.0,
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_fig07.tsv",
     log:
@@ -299,6 +363,10 @@ rule ufm_fig08:
         figure("ufm_fig08_disturbance_phi50"),
     params:
         phi=50.0,
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_fig08.tsv",
     log:
@@ -315,6 +383,10 @@ rule ufm_fig09:
         figure("ufm_fig09_critical_wrenches"),
     params:
         phi=50.0,
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_fig09.tsv",
     log:
@@ -341,6 +413,10 @@ rule ufm_sobol_shard:
         sobol=SOBOL,
         search=UFM["design_search"],
         rows=lambda w: [int(w.start), min(int(w.start) + SOBOL_SHARD, SOBOL_DESIGNS)],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=20,
     benchmark:
         "results/benchmarks/ufm_sobol_shard_from{start}.tsv",
     log:
@@ -358,6 +434,10 @@ rule ufm_sobol:
         designs="results/ufm/sobol_designs.parquet",
     params:
         sobol=SOBOL,
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     benchmark:
         "results/benchmarks/ufm_sobol.tsv",
     log:
