@@ -102,10 +102,11 @@ def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(tmp_path):
     deadline = time.monotonic() + TIMEOUT_S
     victim = None
     while victim is None and time.monotonic() < deadline and proc.poll() is None:
-        out = subprocess.run(["squeue", "-h", "-t", "RUNNING", "-o", "%i %k"], capture_output=True, text=True).stdout
+        # cancel on first sight (pending or running): a quiet machine finishes the job in seconds
+        out = subprocess.run(["squeue", "-h", "-o", "%i %k"], capture_output=True, text=True).stdout
         victim = next((line.split()[0] for line in out.splitlines() if line.endswith("rule_ufm_phimax")), None)
-        time.sleep(0.5)
-    assert victim, "the ufm_phimax job never ran"
+        time.sleep(0.2)
+    assert victim, "the ufm_phimax job was never submitted"
     subprocess.run(["scancel", victim], check=True)
     output, _ = proc.communicate(timeout=TIMEOUT_S)
     assert proc.returncode != 0
