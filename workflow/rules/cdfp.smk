@@ -78,7 +78,7 @@ rule cdfp_geometry_fit:
     threads: 1
     resources:
         mem_mb=1000,
-        runtime=5,
+        runtime=10,
     benchmark:
         "results/benchmarks/cdfp_geometry_fit.tsv",
     log:

@@ -134,7 +134,7 @@ rule ufm_optimize:
     threads: 1
     resources:
         mem_mb=1000,
-        runtime=20,
+        runtime=30,
     benchmark:
         "results/benchmarks/ufm_optimize.tsv",
     log:
@@ -241,7 +241,7 @@ rule ufm_disturbance_tilt:
     threads: 1
     resources:
         mem_mb=1000,
-        runtime=5,
+        runtime=10,
     benchmark:
         "results/benchmarks/ufm_disturbance_tilt_phi{phi}.tsv",
     log:
