@@ -25,3 +25,17 @@ def test_rule_declares_resources_and_benchmark(name, body):
     assert runtime and 0 < int(runtime.group(1)) <= 240, "no runtime (minutes)"
     bench = re.search(rf'^    benchmark:\n        "results/benchmarks/{name}(_[\w{{}}]+)?\.tsv",', body, re.M)
     assert bench, "no benchmark file named after the rule"
+
+
+def test_cost_summary_lists_jobs_by_wall_time(tmp_path):
+    from fastcdpr.costs import cost_table, write_cost_summary
+
+    header = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+    for job, wall, rss in [("fast", 1.5, 100.0), ("slow_phi30", 20.0, 300.0)]:
+        (tmp_path / f"{job}.tsv").write_text(header + f"{wall}\t0:00:01\t{rss}\t1\t1\t1\t0\t0\t50\t{wall / 2}\n")
+    table = cost_table(tmp_path)
+    assert list(table["job"]) == ["slow_phi30", "fast"] and table["cpu_s"].tolist() == [10.0, 0.75]
+    write_cost_summary(tmp_path)
+    text = (tmp_path / "summary.md").read_text()
+    assert "| slow_phi30 | 20.0 | 10.0 | 300 |" in text and text.index("slow_phi30") < text.index("| fast |")
+    assert "2 jobs, 21.5 s" in text
