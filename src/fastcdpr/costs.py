@@ -25,7 +25,7 @@ def write_cost_summary(folder: Path) -> None:
     lines = [
         "# Cost per job",
         "",
-        f"{len(table)} jobs, {table['wall_s'].sum():.1f} s of wall time in all (each job's last run; "
+        f"{len(table)} job{'s' * (len(table) > 1)}, {table['wall_s'].sum():.1f} s of wall time in all (each job's last run; "
         "varies with the machine's load, never baseline-compared). The resources each rule declares "
         "(`threads`, `mem_mb`, `runtime`) are set from these numbers with headroom.",
         "",
