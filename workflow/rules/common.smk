@@ -1,4 +1,5 @@
 # Config validation (before any job) and helpers shared by the rules.
+import yaml
 from snakemake.utils import validate
 
 from fastcdpr.config import check_config
@@ -16,9 +17,22 @@ def target(path):
     return path
 
 
+with open(workflow.source_path("../report/figures.yaml")) as f:
+    REPORT_FIGURES = yaml.safe_load(f)  # report category, subcategory, scorecard rows per figure
+
+
 def figure(name):
-    """Path of a regenerated paper figure, registered for `rule all`."""
-    return target(f"results/figures/{name}.png")
+    """Path of a regenerated paper figure, registered for `rule all` and marked for the
+    report with its caption workflow/report/<name>.rst (listed in workflow/report/figures.yaml)."""
+    if name not in REPORT_FIGURES:
+        raise ValueError(f"figure {name!r}: add it to workflow/report/figures.yaml and write workflow/report/{name}.rst")
+    entry = REPORT_FIGURES[name]
+    return report(
+        target(f"results/figures/{name}.png"),
+        caption=f"../report/{name}.rst",
+        category=entry["category"],
+        subcategory=entry["subcategory"],
+    )
 
 
 # --- cdfp: the adopted geometry and the parameter groups of the auxiliary-branch rules

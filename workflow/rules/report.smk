@@ -1,4 +1,4 @@
-# The scorecard: every reproduced number beside the paper's.
+# The scorecard: every reproduced number beside the paper's; what the Snakemake report shows of it.
 
 
 rule scorecard:
@@ -42,3 +42,23 @@ rule scorecard:
         "results/logs/scorecard.log",
     script:
         "../scripts/scorecard.py"
+
+
+rule report_tables:
+    """The scorecard as a sortable HTML table (in the report), its status counts (front page)
+    and each figure's scorecard rows (its caption): `snakemake --report report.html`."""
+    input:
+        scorecard=rules.scorecard.output.parquet,
+        figures="workflow/report/figures.yaml",
+    output:
+        html=report(
+            target("results/report/scorecard.html"),
+            caption="../report/scorecard.rst",
+            category="Scorecard",
+        ),
+        counts=target("results/report/counts.rst"),
+        rows=[target(f"results/report/rows/{name}.rst") for name in REPORT_FIGURES],
+    log:
+        "results/logs/report_tables.log",
+    script:
+        "../scripts/report_tables.py"
