@@ -11,6 +11,16 @@ SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 
 @pytest.fixture(scope="session")
+def full_run(tmp_path_factory) -> Path:
+    """One full `snakemake -c2` in a scratch folder, shared by every workflow test of the session."""
+    from tests.regression import make_workdir, snakemake
+
+    work = make_workdir(tmp_path_factory.mktemp("workflow"))
+    snakemake(work, "-c2")
+    return work
+
+
+@pytest.fixture(scope="session")
 def config() -> dict:
     with open(ROOT / "config" / "config.yaml") as f:
         return yaml.safe_load(f)

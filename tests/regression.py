@@ -95,17 +95,16 @@ def compare_with_baseline(results: Path) -> list[str]:
 
 
 README = ROOT / "README.md"
-START, END = "<!-- scorecard:start -->", "<!-- scorecard:end -->"
+DOCS_SCORECARD = ROOT / "docs" / "scorecard.md"
+COUNTS = re.compile(r"^\d+ pass, .* of \d+ rows\.$", re.M)  # the counts line of scorecard.md
 
 
-def readme_scorecard() -> str:
+def publish_scorecard(markdown: str) -> None:
+    """Copy ``markdown`` (results/scorecard.md) to docs/scorecard.md and its line of status
+    counts into the README (in place of the previous counts line)."""
+    DOCS_SCORECARD.write_text(markdown)
+    counts = COUNTS.search(markdown).group(0)
     text = README.read_text()
-    return text[text.index(START) + len(START) : text.index(END)].strip()
-
-
-def embed_scorecard(markdown: str) -> None:
-    """Put ``markdown`` (results/scorecard.md) between the README's scorecard markers."""
-    body = markdown.split("\n", 2)[2].strip()  # drop the file's own title
-    text = README.read_text()
-    head, tail = text[: text.index(START) + len(START)], text[text.index(END) :]
-    README.write_text(f"{head}\n{body}\n{tail}")
+    if not COUNTS.search(text):
+        raise ValueError("README.md has no scorecard counts line to replace")
+    README.write_text(COUNTS.sub(counts, text, count=1))

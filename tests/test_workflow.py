@@ -5,16 +5,9 @@ import re
 
 import pytest
 
-from tests.regression import compare_with_baseline, make_workdir, planned_jobs, readme_scorecard, snakemake
+from tests.regression import DOCS_SCORECARD, README, compare_with_baseline, make_workdir, planned_jobs, snakemake
 
 pytestmark = pytest.mark.workflow
-
-
-@pytest.fixture(scope="module")
-def full_run(tmp_path_factory):
-    work = make_workdir(tmp_path_factory.mktemp("workflow"))
-    snakemake(work, "-c2")
-    return work
 
 
 def test_dry_run_plans_every_rule(tmp_path):
@@ -23,7 +16,7 @@ def test_dry_run_plans_every_rule(tmp_path):
     ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
            "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
            "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
-    assert ufm | {"scorecard", "all"} <= jobs.keys(), ufm - jobs.keys()
+    assert ufm | {"scorecard", "report_tables", "all"} <= jobs.keys(), ufm - jobs.keys()
     aas = {"aas_attitude_fit", "aas_tables", "aas_tables_md", "aas_force_vs_length", "aas_linearity",
            "aas_fig05", "aas_fig06", "aas_fig09", "aas_fig10", "aas_linearity_map"}
     assert aas <= jobs.keys(), aas - jobs.keys()
@@ -83,9 +76,11 @@ def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
     ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
            "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
            "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
-    assert set(jobs) == ufm | {"scorecard", "all"}, jobs
+    assert set(jobs) == ufm | {"scorecard", "report_tables", "all"}, jobs
 
 
-def test_readme_shows_the_current_scorecard(full_run):
-    generated = (full_run / "results" / "scorecard.md").read_text().split("\n", 2)[2].strip()
-    assert readme_scorecard() == generated, "README scorecard is stale: run tests/update_baselines.py"
+def test_docs_show_the_current_scorecard(full_run):
+    generated = (full_run / "results" / "scorecard.md").read_text()
+    assert DOCS_SCORECARD.read_text() == generated, "docs/scorecard.md is stale: run tests/update_baselines.py"
+    counts = generated.split("\n", 3)[2]  # the line of status counts under the title
+    assert counts in README.read_text(), f"README lacks the scorecard counts {counts!r}: run tests/update_baselines.py"

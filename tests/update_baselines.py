@@ -1,4 +1,5 @@
-"""Regenerate tests/baseline/ (and the README's scorecard) from a fresh full run, on purpose.
+"""Regenerate tests/baseline/, docs/scorecard.md and the README's scorecard counts from a fresh
+full run, on purpose.
 
     .venv/bin/python tests/update_baselines.py
 
@@ -13,7 +14,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fastcdpr.io import read_parquet  # noqa: E402
-from tests.regression import BASELINE, compare_frames, embed_scorecard, make_workdir, result_files, snakemake  # noqa: E402
+from tests.regression import BASELINE, compare_frames, make_workdir, publish_scorecard, result_files, snakemake  # noqa: E402
 
 
 def unchanged(new: Path, old: Path) -> bool:
@@ -41,9 +42,9 @@ def main() -> None:
             if old not in keep:
                 old.parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(new, old)
-        embed_scorecard((results / "scorecard.md").read_text())
+        publish_scorecard((results / "scorecard.md").read_text())
     print(f"baselines: {len(parquet)} Parquet files and {len(figures)} figures in {BASELINE} "
-          f"({len(pairs) - len(keep)} written, {len(keep)} unchanged); README scorecard updated")
+          f"({len(pairs) - len(keep)} written, {len(keep)} unchanged); docs/scorecard.md and README counts updated")
 
 
 if __name__ == "__main__":
