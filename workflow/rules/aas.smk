@@ -1,4 +1,4 @@
-# Six-tower FAST CDPR with catenary cables (papers/001): iteration method vs AAS.
+# Six-tower FAST CDPR with catenary cables (the aas paper, Yin, Jiang & Yao 2021): iteration method vs AAS.
 AAS = config["aas"]
 # The cables alone (R^2, Figs. 5-6) do not depend on the cabin load or the iteration settings.
 AAS_CABLES = {k: v for k, v in AAS["mechanism"].items() if k not in ("mass_kg", "mass_centre_m", "rotate_mass_centre")}

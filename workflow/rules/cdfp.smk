@@ -1,4 +1,4 @@
-# Cable-driven fine-tuning platform (papers/002): AWS decomposition, Table A1 fit, FMI/MMI.
+# Cable-driven fine-tuning platform (the cdfp paper, Duan et al. 2024): AWS decomposition, Table A1 fit, FMI/MMI.
 CDFP = config["cdfp"]
 
 
@@ -48,7 +48,7 @@ rule cdfp_geometry_fit:
         pitch_schedule=CDFP["pitch_schedule"],
         constraints=CDFP["constraints"],
         fit={k: v for k, v in CDFP["fit"].items() if k != "profiles"},
-        maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+        maps=map_grid(),
     log:
         "results/logs/cdfp_geometry_fit.log",
     script:
@@ -155,7 +155,7 @@ rule cdfp_timings:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
-        maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+        maps=map_grid(),
         timing=CDFP["timing"],
     log:
         "results/logs/cdfp_timings.log",

@@ -1,4 +1,4 @@
-# Cable-driven fine-tuning platform (papers/002) with auxiliary branches: secs. 3.4, 4.2, 4.3
+# Cable-driven fine-tuning platform (the cdfp paper) with auxiliary branches: secs. 3.4, 4.2, 4.3
 # (Figs. 8, 12, 14) and the simulations of sec. 5 (Figs. 15, 16). Builds on cdfp.smk.
 AUX = CDFP["auxiliary"]
 WIND = CDFP["wind"]
@@ -14,7 +14,7 @@ rule cdfp_aux_margins:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
-        maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+        maps=map_grid(),
         auxiliary=aux_branches("lp", "slsqp"),
     threads: AUX["lp"]["workers"]
     log:
@@ -237,7 +237,7 @@ rule cdfp_aux_timings:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
-        maps={k: CDFP["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")},
+        maps=map_grid(),
         auxiliary=aux_branches(),
         wind=wind_params("ensemble_seeds"),
         servo=servo_params(),

@@ -25,7 +25,9 @@ def figure(name):
     """Path of a regenerated paper figure, registered for `rule all` and marked for the
     report with its caption workflow/report/<name>.rst (listed in workflow/report/figures.yaml)."""
     if name not in REPORT_FIGURES:
-        raise ValueError(f"figure {name!r}: add it to workflow/report/figures.yaml and write workflow/report/{name}.rst")
+        raise ValueError(
+            f"figure {name!r}: add it to workflow/report/figures.yaml and write workflow/report/{name}.rst"
+        )
     entry = REPORT_FIGURES[name]
     return report(
         target(f"results/figures/{name}.png"),
@@ -48,6 +50,11 @@ def cdfp_geometry_input(wildcards):
 def cdfp_geometry_param():
     """The config geometry (geometry_source: config), else "fitted" (read from the fit's table)."""
     return config["cdfp"]["geometry"] if config["cdfp"]["geometry_source"] == "config" else "fitted"
+
+
+def map_grid():
+    """The direction x zenith grid of cdfp.maps (without the method-I sub-grid keys)."""
+    return {k: config["cdfp"]["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")}
 
 
 def aux_branches(*extra):

@@ -1,4 +1,4 @@
-# Upgraded feed mechanism (papers/000): tilt limits, optimisation, disturbance.
+# Upgraded feed mechanism (the ufm paper, Wang, Zhang et al.): tilt limits, optimisation, disturbance.
 UFM = config["ufm"]
 
 
