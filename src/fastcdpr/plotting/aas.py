@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from fastcdpr.plotting.style import figure
+from fastcdpr.plotting.style import figure, polar_axes
 from fastcdpr.studies.aas import r_squared
 
 COLOURS = [f"C{i}" for i in range(6)]
@@ -100,7 +100,7 @@ def linearity_map(frame: pd.DataFrame) -> Figure:
         lo, hi = part["s0_factor_min"].iloc[0], part["s0_factor_max"].iloc[0]
         k = part["one_minus_r_squared"].idxmax()
         ax.plot(np.radians(part.loc[k, "azimuth_deg"]), part.loc[k, "zenith_deg"], "*", color="r", ms=10)
-        ax.set_title(f"s_0 in [{lo:g}k, {hi:g}k]: min R^2 = {part['r_squared'].min():.10f}\n(radius: zenith angle, deg; star: minimum)")
-        ax.set_rlabel_position(22.5)
+        ax.set_title(f"s_0 in [{lo:g}k, {hi:g}k]: min R^2 = {part['r_squared'].min():.10f}\n(star: minimum)")
+        polar_axes(ax, "zenith (deg)", "azimuth (deg)")
         fig.colorbar(mesh, ax=ax, shrink=0.8, label="log10(1 - R^2), worst cable")
     return fig

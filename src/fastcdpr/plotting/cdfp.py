@@ -1,12 +1,18 @@
-"""Figures of the cdfp study (papers/002), drawn from the Parquet results only."""
+"""Figures of the cdfp study, drawn from the Parquet results only.
+
+Paper: J. Duan, H. Liu, Z. Shao, R. Yao, Z. Zhang, S. Caro, "Anti-disturbance performance
+analysis and the innovative design of the FAST fine-tuning platform", Mechanism and Machine
+Theory 197 (2024) 105645, doi:10.1016/j.mechmachtheory.2024.105645.
+"""
 
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+from scipy.spatial import ConvexHull
 
-from fastcdpr.plotting.style import figure, limits_3d
+from fastcdpr.plotting.style import figure, limits_3d, polar_axes
 
 PLANAR_AXES = ("fx_N", "fz_N", "my_Nm")
 PLANAR_LABELS = ("F_x (N)", "F_z (N)", "M_y (N m)")
@@ -178,6 +184,30 @@ def fig07_planar_hyperplanes(frame: pd.DataFrame) -> Figure:
     return fig
 
 
+def polar_map(fig, ax, theta, zenith, v, name: str, unit: str, hatched=None, clip0: bool = True, cmap=None):
+    """The polar map of the cdfp figures: ``v`` (direction ``theta`` x ``zenith``, deg) as
+    filled contours (angle: direction, radius: zenith), poses where ``hatched`` is true
+    cross-hatched and outlined, the minimum at the largest zenith starred on the rim, and a
+    colour bar. Values below 0 share the lowest colour when ``clip0``."""
+    th_closed = np.radians(np.append(theta, 360.0))
+    v_closed = np.vstack([v, v[:1]]).T
+    lo = max(0.0, np.floor(np.nanmin(v) * 20) / 20) if clip0 else np.nanmin(v)
+    levels = MaxNLocator(20).tick_values(lo, np.nanmax(v))
+    image = ax.contourf(th_closed, zenith, np.clip(v_closed, lo, None), levels=levels, cmap=cmap)
+    if hatched is not None and hatched.any():
+        bad = np.vstack([hatched, hatched[:1]]).T.astype(float)
+        ax.contourf(th_closed, zenith, bad, levels=[0.5, 1.5], colors="none", hatches=["xxxx"])
+        ax.contour(th_closed, zenith, bad, levels=[0.5], colors="red", linewidths=0.8)
+    zmax = zenith.max()
+    last = v[:, -1]
+    k = int(np.nanargmin(last))
+    ax.plot(np.radians(theta[k]), zmax, "*", color="red", mec="k", mew=0.5, ms=11, clip_on=False, zorder=10,
+            label=f"minimum at zenith {zmax:g} deg:\n{last[k]:.3f} {unit}, direction {theta[k]:.0f} deg")
+    polar_axes(ax, "zenith (deg)", "direction (deg)", rmax=zmax)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=7)
+    fig.colorbar(image, cax=ax.inset_axes([1.18, 0.1, 0.05, 0.8]), label=f"{name} ({unit})")  # as tall as the disc
+
+
 def fig09_fmi_mmi(frame: pd.DataFrame, branches: int = 0) -> Figure:
     """Fig. 9: FMI (mg) and MMI (mgr) by method II as polar maps (angle: direction, radius:
     zenith), infeasible poses hatched (values clipped at 0 for the colours), the weakest
@@ -188,30 +218,15 @@ def fig09_fmi_mmi(frame: pd.DataFrame, branches: int = 0) -> Figure:
     zenith = np.unique(f["zenith_deg"])
     shape = (theta.size, zenith.size)
     fig, axes = figure("wide", ncols=2, subplot_kw={"projection": "polar"})
-    th_closed = np.radians(np.append(theta, 360.0))
-    zmax = zenith.max()
+    feas = f["feasible"].to_numpy(bool).reshape(shape)
     for ax, col, unit, name in ((axes[0], "fmi_mg", "mg", "FMI"), (axes[1], "mmi_mgr", "mgr", "MMI")):
         v = f[col].to_numpy(float).reshape(shape)
-        feas = f["feasible"].to_numpy(bool).reshape(shape)
-        v_closed = np.vstack([v, v[:1]]).T
-        levels = MaxNLocator(20).tick_values(max(0.0, np.floor(np.nanmin(v) * 20) / 20), np.nanmax(v))
-        image = ax.contourf(th_closed, zenith, np.clip(v_closed, 0.0, None), levels=levels)
-        bad = ~np.vstack([feas, feas[:1]]).T
-        if bad.any():
-            ax.contourf(th_closed, zenith, bad.astype(float), levels=[0.5, 1.5], colors="none", hatches=["xxxx"])
-            ax.contour(th_closed, zenith, bad.astype(float), levels=[0.5], colors="red", linewidths=0.8)
-        last = v[:, -1]
-        k = int(np.nanargmin(last))
-        ax.plot(np.radians(theta[k]), zmax, "*", color="red", ms=10, clip_on=False,
-                label=f"min at {zmax:.0f} deg: {last[k]:.3f} {unit}, direction {theta[k]:.0f} deg")
         if len(m1):
             ax.plot(np.radians(m1["theta_deg"]), m1["zenith_deg"], ".", color="k", ms=2.5, label="method I check")
-        ax.set_rlim(0, zmax)
-        ax.set_rlabel_position(22.5)
+        polar_map(fig, ax, theta, zenith, v, name, unit, hatched=~feas)
         n_bad = int((~feas).sum())
-        ax.set_title(f"{name} ({unit}), max {np.nanmax(v):.3f}" + (f"; {n_bad} infeasible poses hatched" if n_bad else ""))
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), fontsize=7)
-        fig.colorbar(image, ax=ax, shrink=0.75, label=f"{name} ({unit})")
+        ax.set_title(f"({'ab'[ax is axes[1]]}) {name}, max {np.nanmax(v):.3f} {unit}"
+                     + (f"; {n_bad} infeasible poses hatched" if n_bad else ""))
     return fig
 
 
@@ -224,6 +239,18 @@ def _sphere(ax, centre, radius, colour="orange"):
         ax.plot(centre[0] + dx, centre[1] + dy, centre[2] + dz, color=colour, lw=1.0)
 
 
+def _hull_edges(hull: ConvexHull, tol: float = 1e-9) -> list[tuple[int, int]]:
+    """The edges of a 3-D convex hull: the sides of its triangles shared by two triangles
+    that are not coplanar (a Qhull triangulation also splits flat faces)."""
+    edges = []
+    for i, (simplex, neighbours) in enumerate(zip(hull.simplices, hull.neighbors)):
+        for j, n in enumerate(neighbours):
+            if i < n and abs(hull.equations[i, :3] @ hull.equations[n, :3] - 1.0) > tol:
+                a, b = np.delete(simplex, j)
+                edges.append((int(a), int(b)))
+    return edges
+
+
 def fig10_hulls(frame: pd.DataFrame, pose: dict) -> Figure:
     """Fig. 10: force and moment convex hulls at one pose (method I), the state points (red),
     the tangent points of the inscribed spheres (blue), the weakest directions (lines) and
@@ -233,10 +260,11 @@ def fig10_hulls(frame: pd.DataFrame, pose: dict) -> Figure:
     for ax, space in zip(axes, ("force", "moment")):
         f = frame[frame["space"] == space]
         unit = f["unit"].iloc[0]
-        faces = _polygons(f, "face", ("x", "y", "z"))
-        ax.add_collection3d(Poly3DCollection(faces, facecolor="C0", alpha=0.18, edgecolor="C0", linewidth=0.5))
         pts = _elements(f, "point")[["x", "y", "z"]].to_numpy(float)
-        ax.scatter(*pts.T, s=0)
+        hull = ConvexHull(pts)
+        ax.add_collection3d(Poly3DCollection(pts[hull.simplices], facecolor="C0", alpha=0.08, edgecolor="none"))
+        for a, b in _hull_edges(hull):  # edges as lines: translucent faces alone read as a notched surface
+            ax.plot(*pts[[a, b]].T, color="C0", lw=1.0)
         state = _elements(f, "state")[["x", "y", "z"]].to_numpy(float)[0]
         sphere = _elements(f, "sphere").iloc[0]
         tangent = _elements(f, "tangent")[["x", "y", "z"]].to_numpy(float)[0]

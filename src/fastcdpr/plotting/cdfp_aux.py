@@ -7,7 +7,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from fastcdpr.plotting.cdfp import PLANAR_AXES, _label_3d, _polygons
+from fastcdpr.plotting.cdfp import PLANAR_AXES, _label_3d, _polygons, polar_map
 from fastcdpr.plotting.style import figure, limits_3d
 
 SCHEME_LABELS = {0: "no branch", 1: "one branch", 3: "three branches"}
@@ -16,34 +16,14 @@ SCHEME_LABELS = {0: "no branch", 1: "one branch", 3: "three branches"}
 # --------------------------------------------------------------------------- polar maps (Figs. 12, 14)
 
 
-def _grid(f: pd.DataFrame, col: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _polar_map(fig, ax, f: pd.DataFrame, col: str, name: str, unit: str, clip0: bool = True, cmap=None):
+    """``col`` of the branch rows ``f`` as the cdfp polar map; poses where the optimiser
+    missed the MMI target hatched."""
     f = f.sort_values(["theta_deg", "zenith_deg"])
     theta, zenith = np.unique(f["theta_deg"]), np.unique(f["zenith_deg"])
-    return theta, zenith, f[col].to_numpy(float).reshape(theta.size, zenith.size)
-
-
-def _polar_map(fig, ax, f: pd.DataFrame, col: str, label: str, clip0: bool = True, cmap: str | None = None):
-    """A polar contour map (angle: direction, radius: zenith) of ``col``; the minimum at the
-    largest zenith starred; poses where the optimiser missed the MMI target hatched."""
-    theta, zenith, v = _grid(f, col)
-    th_closed = np.radians(np.append(theta, 360.0))
-    vc = np.vstack([v, v[:1]]).T
-    lo = max(0.0, np.floor(np.nanmin(v) * 20) / 20) if clip0 else np.nanmin(v)
-    levels = MaxNLocator(20).tick_values(lo, np.nanmax(v))
-    image = ax.contourf(th_closed, zenith, np.clip(vc, lo, None), levels=levels, cmap=cmap)
-    _, _, ok = _grid(f.assign(ok=f["optimum_feasible"].astype(float)), "ok")
-    bad = np.vstack([ok < 0.5, ok[:1] < 0.5]).T
-    if bad.any():
-        ax.contourf(th_closed, zenith, bad.astype(float), levels=[0.5, 1.5], colors="none", hatches=["xxxx"])
-    zmax = zenith.max()
-    last = v[:, -1]
-    k = int(np.nanargmin(last))
-    ax.plot(np.radians(theta[k]), zmax, "*", color="red", ms=9, clip_on=False,
-            label=f"min at {zmax:.0f} deg: {last[k]:.3f}, direction {theta[k]:.0f} deg")
-    ax.set_rlim(0, zmax)
-    ax.set_rlabel_position(22.5)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), fontsize=7)
-    fig.colorbar(image, ax=ax, shrink=0.7, label=label)
+    shape = (theta.size, zenith.size)
+    missed = ~f["optimum_feasible"].to_numpy(bool).reshape(shape)
+    polar_map(fig, ax, theta, zenith, f[col].to_numpy(float).reshape(shape), name, unit, missed, clip0, cmap)
 
 
 def _branch_rows(frame: pd.DataFrame, branches: int, optimizer: str) -> pd.DataFrame:
@@ -55,9 +35,10 @@ def fig12_one_branch(frame: pd.DataFrame) -> Figure:
     downward) of one UPS branch over direction x zenith (exact optimum)."""
     f = _branch_rows(frame, 1, "exact")
     fig, axes = figure("wide", ncols=3, subplot_kw={"projection": "polar"})
-    _polar_map(fig, axes[0], f, "fmi_mg", "FMI (mg)")
-    _polar_map(fig, axes[1], f, "mmi_mgr", "MMI (mgr)")
-    _polar_map(fig, axes[2], f, "force1_kN", "branch force (kN)", clip0=False, cmap="coolwarm")
+    fig.get_layout_engine().set(wspace=0.12)  # room for each disc's colour bar
+    _polar_map(fig, axes[0], f, "fmi_mg", "FMI", "mg")
+    _polar_map(fig, axes[1], f, "mmi_mgr", "MMI", "mgr")
+    _polar_map(fig, axes[2], f, "force1_kN", "branch force", "kN", clip0=False, cmap="coolwarm")
     axes[0].set_title("(a) FMI, one branch", pad=14)
     axes[1].set_title("(b) MMI, one branch", pad=14)
     axes[2].set_title("(c) branch force (+ downward)", pad=14)
@@ -70,9 +51,9 @@ def fig14_three_branches(frame: pd.DataFrame) -> Figure:
     by the paper's penalty formulation solved locally (SLSQP, as fmincon)."""
     f = _branch_rows(frame, 3, "lp")
     fig, axes = figure("grid", nrows=2, ncols=2, subplot_kw={"projection": "polar"})
-    _polar_map(fig, axes[0, 0], f, "fmi_mg", "FMI (mg)")
-    _polar_map(fig, axes[0, 1], f, "mmi_mgr", "MMI (mgr)")
-    _polar_map(fig, axes[1, 0], f, "force1_kN", "force of branch 1 (kN)", clip0=False, cmap="coolwarm")
+    _polar_map(fig, axes[0, 0], f, "fmi_mg", "FMI", "mg")
+    _polar_map(fig, axes[0, 1], f, "mmi_mgr", "MMI", "mgr")
+    _polar_map(fig, axes[1, 0], f, "force1_kN", "force of branch 1", "kN", clip0=False, cmap="coolwarm")
     axes[0, 0].set_title("(a) FMI, three branches (LP)")
     axes[0, 1].set_title("(b) MMI, three branches (LP)")
     axes[1, 0].set_title("(c) force of branch 1 (+ = downward)")
@@ -305,6 +286,7 @@ def fig_wind_ensemble(frame: pd.DataFrame, paper: dict) -> Figure:
                         not any((col, int(s)) in paper for s in schemes[:i]) else None)
         if col == "min_tension_kN":
             ax.axhline(1.0, color="k", ls="--", lw=0.8, label="1 kN bound")
+        ax.set_xlabel("scheme")
         ax.set_ylabel(label)
         ax.set_title(f"({'abcd'[k]}) {label} over {n} seeds", fontsize=9)
         if ax.get_legend_handles_labels()[0]:

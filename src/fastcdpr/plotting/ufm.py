@@ -5,7 +5,7 @@ import pandas as pd
 from matplotlib import colormaps
 from matplotlib.figure import Figure
 
-from fastcdpr.plotting.style import figure, limits_3d
+from fastcdpr.plotting.style import figure, limits_3d, polar_axes
 
 
 def fig04_phimax(frame: pd.DataFrame) -> Figure:
@@ -22,8 +22,7 @@ def fig04_phimax(frame: pd.DataFrame) -> Figure:
     ax.plot(np.radians(frame["theta_deg"]), np.full(len(frame), low["phi_max_deg"]), ":", color="C3", lw=1)
     ax.plot(np.radians(low["theta_deg"]), low["phi_max_deg"], "*", ms=11, color="C3",
             label=f"phi_Max = {low['phi_max_deg']:.2f} deg at theta = {low['theta_deg']:.0f} deg")
-    ax.set_rlim(0, np.ceil(frame["phi_max_deg"].max() / 10) * 10)
-    ax.set_rlabel_position(22.5)
+    polar_axes(ax, "phi_max (deg)", rmax=np.ceil(frame["phi_max_deg"].max() / 10) * 10)
     ax.set_title("phi_max(theta), preliminary design (deg)")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=1)
     return fig
@@ -114,8 +113,8 @@ def fig_disturbance(frame: pd.DataFrame, phi_deg: float, number: int) -> Figure:
     axes[0].set_title(f"Fig. {number}(a): ||F|| of the maximum disturbance (mg), phi = {phi_deg:g} deg")
     axes[1].set_title(f"Fig. {number}(b): minimum undisturbed tension (mg)")
     axes[0].legend(loc="upper center", bbox_to_anchor=(0.5, -0.08))
-    for ax in axes:
-        ax.set_rlabel_position(22.5)
+    polar_axes(axes[0], "||F|| (mg)")
+    polar_axes(axes[1], "minimum tension (mg)")
     return fig
 
 
@@ -139,8 +138,13 @@ def fig09_critical_wrenches(frame: pd.DataFrame, phi_deg: float) -> Figure:
     shown = f[f["method"].isin(["paper", "worst_case"])]
     for ax, cols in zip(axes[:2], (["force_x_mg", "force_y_mg", "force_z_mg"], ["moment_x_mg_m", "moment_y_mg_m", "moment_z_mg_m"])):
         limits_3d(ax, np.vstack([np.zeros(3), shown[cols].to_numpy(float)]))
-    for ax, title in zip(axes, ["(a) forces (mg)", "(b) moments (mg m)", "(c) forces, xy projection (mg)"]):
+    for ax, title, (symbol, unit) in zip(axes, ["(a) forces (mg)", "(b) moments (mg m)", "(c) forces, xy projection (mg)"],
+                                         [("F", "mg"), ("M", "mg m"), ("F", "mg")]):
         ax.set_title(title)
+        ax.set_xlabel(f"{symbol}_x ({unit})")
+        ax.set_ylabel(f"{symbol}_y ({unit})")
+        if ax.name == "3d":
+            ax.set_zlabel(f"{symbol}_z ({unit})")
     axes[2].set_aspect("equal")
     fig.suptitle(f"Critical disturbance wrenches at phi = {phi_deg:g} deg: paper's method (solid), "
                  "exact worst case (faint); colour = theta", fontsize=9)
