@@ -3,13 +3,13 @@
 # Units are in the key names (SI inside the library; degrees only here and in figures).
 # Values a paper states carry their source; inferred values say "INFERRED" and from what.
 
-ufm:  # upgraded feed mechanism, papers/000 (Wang, Zhang et al.)
+ufm:  # upgraded feed mechanism, the ufm paper (Wang, Zhang et al.; full citations in README.md)
   model:
     # INFERRED: the paper never states the platform mass. 3000 kg makes the disturbance
     # parameters of sec. IV.B round numbers (||F_ext|| = 0.034 mg = 1000 N, d = 0.0017 mg = 50 N),
     # matches the 3-ton cabin of sec. I, and gives phi_Max = 38.29 deg for the preliminary
     # design (paper 38.35). phi_Max(m) is not monotonic: 38.35 deg is also hit near 3081 kg
-    # and 3791 kg (FINDINGS.md). Sec. III alone fits 3791 kg better (optimised phi_Max 50.92
+    # and 3791 kg (results/ufm/mass_matches.parquet). Sec. III alone fits 3791 kg better (optimised phi_Max 50.92
     # vs 50.8, and Fig. 6's in-bounds claim holds there but not at 3000 kg): see the mass
     # scan rows of the scorecard. Sec. IV's round numbers decide for 3000 kg here.
     mass_kg: 3000.0
@@ -102,7 +102,7 @@ ufm:  # upgraded feed mechanism, papers/000 (Wang, Zhang et al.)
       window: 0.03                # at the azimuths whose exact worst case is within 3 % of the tilt's minimum
     readings_masses_kg: [3000.0, 3791.0]  # masses tried as readings (3791: see mass_matches)
 
-aas:  # six-tower FAST CDPR with catenary cables, papers/001 (Yin, Jiang & Yao 2021, RAA 21, 12)
+aas:  # six-tower FAST CDPR with catenary cables, the aas paper (Yin, Jiang & Yao, RAA 2021)
   mechanism:  # -> fastcdpr.mechanisms.six_tower.SixTowerCDPR (field names in brackets)
     anchor_radius_m: 7.5             # [anchor_radius] r_a, Table 1
     tower_radius_m: 300.0            # [tower_radius] r_b, Table 1
@@ -168,14 +168,14 @@ aas:  # six-tower FAST CDPR with catenary cables, papers/001 (Yin, Jiang & Yao 2
   timing:  # wall times of our two solvers (timings.parquet, not baseline-compared)
     repeats: 3                       # median of this many runs (ours)
 
-cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (2024) 105645, hal-04670914)
+cdfp:  # cable-driven fine-tuning platform, the cdfp paper (Duan et al., MMT 197 (2024) 105645)
   model:
     mass_kg: 4300.0          # sec. 2 and Appendix: "the total mass of the new end effector and receivers is 4300 kg"
     gravity: 9.8             # m/s^2. INFERRED from sec. 4.1: 1 mg = 42.14 kN = 4300 kg x 9.8 m/s^2
     tension_min_N: 1000.0    # sec. 4.1: minimum cable tension 1 kN (keeps the cable on the pulleys)
     tension_max_N: 42140.0   # sec. 4.1: maximum cable tension 1 mg (42.14 kN)
     # MMI unit "mgr": m g times r2, the anchor-circle radius (sec. 4.1). Check: 45.81 kNm / 0.42 and
-    # 14.25 kNm / 0.13 give m g r = 109.1-109.6 kNm = 42.14 kN x 2.6 m (FINDINGS.md).
+    # 14.25 kNm / 0.13 give m g r = 109.1-109.6 kNm = 42.14 kN x 2.6 m (docs/inferences.md).
   pitch_schedule:            # eq. (1): split of the zenith angle between the first-level platform and the CDFP
     phi_c_deg: 14.0          # eq. (1): phi_c = 14 deg (first-level platform pitch at 50 deg)
     ratio: 0.375             # eq. (1): phi_sta = 3/8 phi_z for phi_z <= 35 deg
@@ -227,7 +227,7 @@ cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (20
       - [60.0, [1, 2, 3, 4, 5, 0]]
       - [0.0, [1, 0, 3, 2, 5, 4]]
     starts:                  # (r1_m, r2_m, distance_m, phi1_deg, phi2_deg), ours; each layout from each start
-      - [3.3, 2.6, 2.0, 7.0, 12.0]   # FINDINGS.md's previous fit
+      - [3.3, 2.6, 2.0, 7.0, 12.0]   # an earlier fit of ours (docs/inferences.md)
       - [3.0, 2.6, 2.0, 20.0, 25.0]
     theta_step_deg: 2.0      # ours: fit grid (the residual table also reports the cdfp.maps grid)
     zenith_step_deg: 2.5     # ours
@@ -256,7 +256,7 @@ cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (20
     tension_max_N: 40.0      # ours
   # ---- issue 7: auxiliary branches (secs. 3.4, 4.2, 4.3), rotation sweep and wind (sec. 5) ----
   auxiliary:                 # rules cdfp_aux_margins, cdfp_planar_aux (and the branch sets of cdfp_rotation_sweep, cdfp_wind*)
-    mmi_min_mgr: 0.1         # secs. 4.2/4.3: constraint MMI >= 0.1 mgr (the text's "0.1mg" means mgr, FINDINGS.md)
+    mmi_min_mgr: 0.1         # secs. 4.2/4.3: constraint MMI >= 0.1 mgr (the text's "0.1mg" must mean mgr: an MMI is a moment)
     one_branch:              # sec. 4.2, Fig. 11
       base_height_m: 1.15    # sec. 4.2: C0 1.15 m above the base centre (the frame is 1.45 m above the base)
       ee_height_m: 1.9       # sec. 4.2: C 1.9 m above the end-effector centre (receivers reach 1.6 m)

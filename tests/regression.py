@@ -96,7 +96,7 @@ def compare_with_baseline(results: Path) -> list[str]:
 
 README = ROOT / "README.md"
 DOCS_SCORECARD = ROOT / "docs" / "scorecard.md"
-COUNTS = re.compile(r"^\d+ pass, .* of \d+ rows\.$", re.M)  # the counts line of scorecard.md
+COUNTS = re.compile(r"^\d+ [a-zA-Z ]+(, \d+ [a-zA-Z ]+)* of \d+ rows\.$", re.M)  # the counts line of scorecard.md
 
 
 def publish_scorecard(markdown: str) -> None:

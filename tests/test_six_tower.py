@@ -22,7 +22,7 @@ from fastcdpr.mechanisms.six_tower import (
 
 
 def make_mech(pi_value=3.1415, rotate_mass_centre=False, mass_centre=(0.0, 0.0, 0.5)):
-    """aas Table 1; pi = 3.1415 as used for the paper's tables (FINDINGS)."""
+    """aas Table 1; pi = 3.1415 as used for the paper's tables (docs/inferences.md)."""
     return SixTowerCDPR(
         anchor_radius=7.5,
         tower_radius=300.0,
@@ -56,7 +56,7 @@ def mech():
 
 @pytest.fixture(scope="module")
 def k2_attitude():
-    # FINDINGS inference: tilt towards (0, 0, 300 m) by ~0.392 x the zenith angle seen from there
+    # inferred (docs/inferences.md): tilt towards (0, 0, 300 m) by ~0.392 x the zenith angle seen from there
     return attitude_towards_point(K2, [0.0, 0.0, 300.0], 0.392)
 
 
@@ -88,7 +88,7 @@ def test_exact_pi_gives_six_equal_forces():
     aas = solve_aas(m, K1)
     np.testing.assert_allclose(it.tension, it.tension.mean(), rtol=1e-12)
     np.testing.assert_allclose(aas.tension, aas.tension.mean(), rtol=1e-12)
-    # the paper's mean of Table 2 (FINDINGS: 159.1675 kN)
+    # the paper's mean of Table 2 (159.1675 kN)
     assert it.tension.mean() / 1e3 == pytest.approx(TABLE2_ITERATION.mean(), rel=2e-6)
 
 

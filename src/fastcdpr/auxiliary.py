@@ -15,8 +15,8 @@ affine in F, so
     FMI(F) = min_k (slack0_k + g_k . F) / |h_k,force|,
     MMI(F) = min_k (slack0_k + g_k . F) / |h_k,moment|,       g_k = Wa^T h_k,
 
-over all 12 facets (eqs (12)-(17) print garbled signs and index the constraints 1..6;
-FINDINGS.md). Both are concave and piecewise linear in F. Forces in N, moments in N m,
+over all 12 facets (eqs (12)-(17) as printed have garbled signs and index the constraints
+1..6; this is the reading that reproduces the paper's figures). Both are concave and piecewise linear in F. Forces in N, moments in N m,
 lengths in m, angles in rad.
 """
 

@@ -12,11 +12,16 @@ Frames and model (section 2 and the Appendix):
   circle r2 of the end-effector plane. Gravity -m g e_z of the global frame is rotated into
   B; the centre of mass is at P (section 4.1), moments are about P.
 * The state point is the wrench the cables must supply, -(gravity wrench), so
-  q = [R_OB^T (0, 0, m g); 0] (FINDINGS.md; eqs (12)-(17) print garbled signs).
+  q = [R_OB^T (0, 0, m g); 0] (eqs (12)-(17) as printed have garbled signs; this sign is
+  the one under which the sec. 4.1 statistics come out).
 * Six cables, six DOF: the AWS is a parallelotope (64 vertices, 12 facets).
 
 Table A1 (the geometry) is missing from the paper; :func:`fit_geometry` fits it to the
 statistics of section 4.1 within the Appendix constraints.
+
+Paper: J. Duan, H. Liu, Z. Shao, R. Yao, Z. Zhang, S. Caro, "Anti-disturbance performance
+analysis and the innovative design of the FAST fine-tuning platform", Mechanism and
+Machine Theory 197 (2024) 105645, doi:10.1016/j.mechmachtheory.2024.105645.
 
 Layout of the points (an inference, configurable): outlet points in three pairs centred at
 azimuths 0, 120, 240 deg, phi1 apart within a pair; anchor points in three pairs centred at

@@ -1,5 +1,5 @@
-"""Six-tower FAST cable-driven parallel robot with catenary cables (paper aas, Yin, Jiang & Yao
-2021, RAA 21, 12), batched over poses along leading axes. SI units throughout.
+"""Six-tower FAST cable-driven parallel robot with catenary cables (the aas paper), batched
+over poses along leading axes. SI units throughout.
 
 Geometry, eqs (1)-(2): tower tops ``B_i = (r_b cos(pi (i-1)/3), r_b sin(pi (i-1)/3), H)``,
 cabin anchors ``r_A[i] = r_a (cos(pi/6 + 2 pi floor((i-1)/2)/3), sin(...), 0)`` in the cabin
@@ -39,6 +39,9 @@ Two solvers:
   ``sum(r_x (a F_l + b) + r_z c F_l) - m g e_x = 0``; (25)
   ``sum(r_x d F_l - r_y c F_l) = 0`` (sign-flipped to the printed row). This is the paper's
   eq (27) without its duplicated last row, and eq (29).
+
+Paper: J.-N. Yin, P. Jiang, R. Yao, "An approximately analytical solution method for the
+cable-driven parallel robot in FAST", Research in Astronomy and Astrophysics 21 (2021).
 """
 
 from dataclasses import dataclass
@@ -425,7 +428,7 @@ def attitude_towards_point(position, point, factor) -> np.ndarray:
     (e.g. the centre of curvature (0, 0, R)) by ``factor`` times :func:`zenith_angle`, about the
     horizontal axis ``z x h`` (``h`` the horizontal unit vector from the cabin towards ``point``).
     ``factor = 1`` aligns the cabin axis with the line to ``point``; an inference from aas
-    Tables 3-5 (see FINDINGS), not stated in the paper."""
+    Tables 3-5 (docs/inferences.md), not stated in the paper."""
     position = np.asarray(position, dtype=float)
     v = np.asarray(point, dtype=float) - position
     h = np.hypot(v[..., 0], v[..., 1])

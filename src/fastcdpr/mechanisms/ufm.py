@@ -6,9 +6,13 @@ phi_s) and M (platform, at its centre of gravity, tilted by phi in total), all t
 the horizontal axis of azimuth theta - 90 deg (eq (3)).
 
 The structure matrix as printed mixes frames; this module uses the consistent reading
-(FINDINGS.md): force rows gRs su_i, moment rows (gRm mp_i) x (gRs su_i) about M, and
+(it reproduces the paper's phi_Max): force rows gRs su_i, moment rows (gRm mp_i) x (gRs su_i) about M, and
 W = [0, 0, -m g, 0, 0, 0]. ``structure_matrix(..., frame="S")`` gives the same system in S.
 Poses are arrays of azimuth ``theta`` and total tilt ``phi`` (rad) that broadcast.
+
+Paper: X. Wang, B. Zhang, Z. Li, X. Gao, F. Zhang, Y. Ma, R. Yao, J.-N. Yin, H. Li, Q. Yang, Q. Li,
+W. Shang, "Dimensional Optimization and Anti-Disturbance Analysis of an Upgraded Feed
+Mechanism in FAST" (IEEE-style journal article, 2022 or later; our copy names no venue).
 """
 
 from dataclasses import dataclass, fields

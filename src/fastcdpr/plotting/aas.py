@@ -1,4 +1,8 @@
-"""Figures of the aas study (papers/001), drawn from the Parquet results only."""
+"""Figures of the aas study, drawn from the Parquet results only.
+
+Paper: J.-N. Yin, P. Jiang, R. Yao, "An approximately analytical solution method for the
+cable-driven parallel robot in FAST", Research in Astronomy and Astrophysics 21 (2021).
+"""
 
 import numpy as np
 import pandas as pd

@@ -1,4 +1,4 @@
-"""Figures of the UFM study (papers/000), drawn from the Parquet results only."""
+"""Figures of the UFM study (the ufm paper, see fastcdpr.mechanisms.ufm), drawn from the Parquet results only."""
 
 import numpy as np
 import pandas as pd

@@ -1,4 +1,4 @@
-"""Tables of the aas study (papers/001, Yin, Jiang & Yao 2021): the six-tower FAST CDPR solved
+"""Tables of the aas study (the aas paper): the six-tower FAST CDPR solved
 by the iteration method and by the approximately analytical solution (AAS).
 
 Every function takes plain config dicts (``config['aas'][...]``) or arrays and returns a tidy
@@ -516,7 +516,7 @@ def tables_markdown(fit: pd.DataFrame, cases: pd.DataFrame, trajectories: pd.Dat
     rel = relative_errors(cases)
     used = fit[fit["used"]]
     lines = [
-        "# aas (papers/001): Tables 2-5, paper beside ours",
+        "# aas paper: Tables 2-5, paper beside ours",
         "",
         "Forces are lower-end cable tensions |F| in kN; relative error = |AAS - iteration| / iteration",
         f"(the paper prints it unsigned). pi = {cases.loc[cases['case'] == 'K1', 'pi_value'].iloc[0]:g} in eqs (1)-(2),",

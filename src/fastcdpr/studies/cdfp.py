@@ -1,4 +1,4 @@
-"""Tables of the cdfp study (papers/002, Duan et al., MMT 2024): the planar example of
+"""Tables of the cdfp study (the cdfp paper, Duan et al. 2024): the planar example of
 Figs. 5-7, the reconstruction of the missing Table A1 by a geometry fit, the FMI/MMI maps of
 Fig. 9, the force and moment hulls of Fig. 10 and the method I / II timings of sec. 4.3.
 

@@ -1,4 +1,4 @@
-"""Tables of the cdfp study with auxiliary branches (papers/002, secs. 3.4, 4.2, 4.3, 5):
+"""Tables of the cdfp study with auxiliary branches (the cdfp paper, secs. 3.4, 4.2, 4.3, 5):
 FMI / MMI and the optimal branch forces on the map with one and three UPS branches (Figs. 12,
 14), the planar example with one RPR branch (Fig. 8), the rotation sweep (Fig. 15(a)-(c)) and
 the wind runs (Figs. 15(d)-(f), 16), their seed ensemble and the readings of the unstated

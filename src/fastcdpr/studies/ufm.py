@@ -1,4 +1,4 @@
-"""Tables of the UFM study (papers/000): tilt limits, sensitivity, dimensional optimisation,
+"""Tables of the UFM study (the ufm paper): tilt limits, sensitivity, dimensional optimisation,
 workspace tensions and the mass scan."""
 
 from dataclasses import replace

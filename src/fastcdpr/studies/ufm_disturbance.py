@@ -1,4 +1,4 @@
-"""Tables of the UFM anti-disturbance study (papers/000, sec. IV, Figs. 7-9)."""
+"""Tables of the UFM anti-disturbance study (the ufm paper, sec. IV, Figs. 7-9)."""
 
 from dataclasses import replace
 
