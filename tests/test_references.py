@@ -59,7 +59,7 @@ def cases():
         yield pytest.param(rel, marks=marks, id=str(rel))
 
 
-@pytest.mark.parametrize("rel", cases())
+@pytest.mark.parametrize("rel", list(cases()))
 def test_references_resolve(rel):
     text = (ROOT / rel).read_text(errors="replace")
     outside = sorted({m.group(0) for m in OUTSIDE.finditer(text)})
