@@ -18,6 +18,19 @@ from tests.regression import BASELINE, ROOT, snakemake
 FIGURES = yaml.safe_load((ROOT / "workflow" / "report" / "figures.yaml").read_text())
 
 
+def stem(name: str) -> str:
+    """The caption file stem of a figures.yaml key (as caption_stem() in workflow/rules/common.smk)."""
+    return name.replace("{", "").replace("}", "")
+
+
+def entry_for(figure: str) -> str | None:
+    """The figures.yaml key of a made figure (file stem): itself, or a key with wildcards."""
+    for key in FIGURES:
+        if re.fullmatch(re.sub(r"\\\{\w+\\\}", ".+", re.escape(key)), figure):
+            return key
+    return None
+
+
 @pytest.fixture(scope="module")
 def card() -> pd.DataFrame:
     from fastcdpr.io import read_parquet
@@ -38,15 +51,15 @@ def test_counts_add_up_to_every_row(card):
 
 @pytest.mark.parametrize("name", sorted(FIGURES))
 def test_every_figure_has_a_caption_and_scorecard_rows(card, name):
-    assert (ROOT / "workflow" / "report" / f"{name}.rst").exists()
+    assert (ROOT / "workflow" / "report" / f"{stem(name)}.rst").exists()
     rows = figure_rows(card, FIGURES[name]["rows"])
     html = render(rst_table(rows, "rows"))
     assert html.count("<tr") == len(rows) + 1  # header + one per row
 
 
 def test_every_figure_of_the_workflow_is_listed_for_the_report():
-    made = {p.stem for p in (BASELINE / "figures").glob("*.png")}
-    assert made == set(FIGURES), made ^ set(FIGURES)
+    made = sorted(p.stem for p in (BASELINE / "figures").glob("*.png"))
+    assert made and not [f for f in made if entry_for(f) is None], "add them to workflow/report/figures.yaml"
 
 
 def test_figure_rows_refuses_a_pattern_that_matches_nothing(card):
@@ -129,13 +142,14 @@ def test_report_lists_every_figure_in_its_category(report_page, full_run):
     figures = sorted(p.name for p in (full_run / "results" / "figures").glob("*.png"))
     assert figures and sorted(f for f in map(os.path.basename, listed) if f.endswith(".png")) == figures
     assert any(p.endswith("scorecard.html") for p in listed)
-    for name, entry in FIGURES.items():  # the menu of each subcategory names its figures
+    for name in figures:  # the menu of each figure's subcategory names it
+        entry = FIGURES[entry_for(name[:-4])]
         browser.execute_script(
             "app.setView({navbarMode: 'subcategory', category: arguments[0], subcategory: arguments[1]})",
             entry["category"],
             entry["subcategory"],
         )
-        assert f"{name}.png" in browser.find_element("css selector", "#app").text, (name, entry)
+        assert name in browser.find_element("css selector", "#app").text, (name, entry)
 
 
 @pytest.mark.workflow

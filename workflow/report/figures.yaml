@@ -101,3 +101,12 @@ cdfp_wind_ensemble:
   category: cdfp
   subcategory: Beyond the paper
   rows: 'cdfp\.wind_(min|share|max|mean)_.*'
+# Figs. 7-9 drawn at each configured tilt (ufm.disturbance.tilts_deg)
+ufm_fig_disturbance_phi{phi}:
+  category: ufm
+  subcategory: IV Anti-disturbance
+  rows: 'ufm\.disturbance_(min_phi.*|peaks|tracks_min_tension|weaker_at_larger_tilt)'
+ufm_fig09_critical_wrenches_phi{phi}:
+  category: ufm
+  subcategory: IV Anti-disturbance
+  rows: 'ufm\.disturbance_(forces_upward|readings)'

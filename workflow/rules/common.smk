@@ -21,17 +21,27 @@ with open(workflow.source_path("../report/figures.yaml")) as f:
     REPORT_FIGURES = yaml.safe_load(f)  # report category, subcategory, scorecard rows per figure
 
 
+def caption_stem(name):
+    """File stem of the caption and scorecard-rows table of figure ``name`` (wildcard braces dropped)."""
+    return name.replace("{", "").replace("}", "")
+
+
 def figure(name):
-    """Path of a regenerated paper figure, registered for `rule all` and marked for the
-    report with its caption workflow/report/<name>.rst (listed in workflow/report/figures.yaml)."""
-    if name not in REPORT_FIGURES:
-        raise ValueError(
-            f"figure {name!r}: add it to workflow/report/figures.yaml and write workflow/report/{name}.rst"
+    """Path of a regenerated figure (``name`` may hold wildcards such as {phi}), registered for
+    `rule all` when it holds none, and marked for the report with its caption
+    workflow/report/<name>.rst as listed in workflow/report/figures.yaml. A figure not listed
+    there is shown under "Not yet captioned" (tests/test_report.py fails until it is listed)."""
+    path = f"results/figures/{name}.png"
+    if "{" not in name:
+        target(path)
+    entry = REPORT_FIGURES.get(name)
+    if entry is None:
+        return report(
+            path, caption="../report/uncaptioned.rst", category=name.split("_")[0], subcategory="Not yet captioned"
         )
-    entry = REPORT_FIGURES[name]
     return report(
-        target(f"results/figures/{name}.png"),
-        caption=f"../report/{name}.rst",
+        path,
+        caption=f"../report/{caption_stem(name)}.rst",
         category=entry["category"],
         subcategory=entry["subcategory"],
     )

@@ -57,7 +57,7 @@ rule report_tables:
             category="Scorecard",
         ),
         counts=target("results/report/counts.rst"),
-        rows=[target(f"results/report/rows/{name}.rst") for name in REPORT_FIGURES],
+        rows=[target(f"results/report/rows/{caption_stem(name)}.rst") for name in REPORT_FIGURES],
     log:
         "results/logs/report_tables.log",
     script:

@@ -21,8 +21,9 @@ def write(path, text):
 
 write(snakemake.output.html, scorecard_html(card))
 write(snakemake.output.counts, rst_table(status_counts(card), "Scorecard rows by status"))
+stems = {name.replace("{", "").replace("}", ""): name for name in figures}  # as caption_stem() in common.smk
 for path in snakemake.output.rows:
-    name = Path(path).stem
+    name = stems[Path(path).stem]
     rows = figure_rows(card, figures[name]["rows"])
     write(path, rst_table(rows, "The scorecard rows of this figure"))
     log.info("%s: %d scorecard rows", name, len(rows))
