@@ -103,7 +103,8 @@ def linearity_map(frame: pd.DataFrame) -> Figure:
         mesh = ax.pcolormesh(az_edges, z_edges, values, shading="flat")
         lo, hi = part["s0_factor_min"].iloc[0], part["s0_factor_max"].iloc[0]
         k = part["one_minus_r_squared"].idxmax()
-        ax.plot(np.radians(part.loc[k, "azimuth_deg"]), part.loc[k, "zenith_deg"], "*", color="r", ms=10)
+        ax.plot(np.radians(part.loc[k, "azimuth_deg"]), part.loc[k, "zenith_deg"], "*", color="r", ms=10,
+                clip_on=False, zorder=10)  # on the rim, not clipped
         ax.set_title(f"s_0 in [{lo:g}k, {hi:g}k]: min R^2 = {part['r_squared'].min():.10f}\n(star: minimum)")
         polar_axes(ax, "zenith (deg)", "azimuth (deg)")
         fig.colorbar(mesh, ax=ax, shrink=0.8, label="log10(1 - R^2), worst cable")
