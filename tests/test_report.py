@@ -137,6 +137,9 @@ def test_report_loads_without_console_errors(report_page):
 
 @pytest.mark.workflow
 def test_report_lists_every_figure_in_its_category(report_page, full_run):
+    from selenium.common.exceptions import TimeoutException
+    from selenium.webdriver.support.ui import WebDriverWait
+
     browser, _ = report_page
     listed = browser.execute_script("return Object.keys(results)")
     figures = sorted(p.name for p in (full_run / "results" / "figures").glob("*.png"))
@@ -144,12 +147,16 @@ def test_report_lists_every_figure_in_its_category(report_page, full_run):
     assert any(p.endswith("scorecard.html") for p in listed)
     for name in figures:  # the menu of each figure's subcategory names it
         entry = FIGURES[entry_for(name[:-4])]
-        browser.execute_script(
-            "app.setView({navbarMode: 'subcategory', category: arguments[0], subcategory: arguments[1]})",
+        browser.execute_script(  # as a reader goes: the paper's menu, then the section's
+            "app.setView({navbarMode: 'category', category: arguments[0]});"
+            "setTimeout(() => app.setView({navbarMode: 'subcategory', category: arguments[0], subcategory: arguments[1]}), 200)",
             entry["category"],
             entry["subcategory"],
         )
-        assert name in browser.find_element("css selector", "#app").text, (name, entry)
+        try:  # React renders the new menu asynchronously
+            WebDriverWait(browser, 10).until(lambda b: name in b.find_element("css selector", "#app").text)
+        except TimeoutException:
+            pytest.fail(f"{name} not listed under {entry['category']} / {entry['subcategory']}")
 
 
 @pytest.mark.workflow
