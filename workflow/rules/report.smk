@@ -49,7 +49,6 @@ rule report_tables:
     and each figure's scorecard rows (its caption): `snakemake --report report.html`."""
     input:
         scorecard=rules.scorecard.output.parquet,
-        figures="workflow/report/figures.yaml",
     output:
         html=report(
             target("results/report/scorecard.html"),
@@ -60,5 +59,7 @@ rule report_tables:
         rows=[target(f"results/report/rows/{caption_stem(name)}.rst") for name in REPORT_FIGURES],
     log:
         "results/logs/report_tables.log",
+    params:
+        rows={caption_stem(name): entry["rows"] for name, entry in REPORT_FIGURES.items()},
     script:
         "../scripts/report_tables.py"

@@ -2,16 +2,12 @@
 
 from pathlib import Path
 
-import yaml
-
 from fastcdpr.io import atomic_path, read_parquet
 from fastcdpr.logs import log_to
 from fastcdpr.report import figure_rows, rst_table, scorecard_html, status_counts
 
 log = log_to(snakemake.log[0])
 card, _ = read_parquet(snakemake.input.scorecard)
-with open(snakemake.input.figures) as f:
-    figures = yaml.safe_load(f)
 
 
 def write(path, text):
@@ -21,9 +17,8 @@ def write(path, text):
 
 write(snakemake.output.html, scorecard_html(card))
 write(snakemake.output.counts, rst_table(status_counts(card), "Scorecard rows by status"))
-stems = {name.replace("{", "").replace("}", ""): name for name in figures}  # as caption_stem() in common.smk
-for path in snakemake.output.rows:
-    name = stems[Path(path).stem]
-    rows = figure_rows(card, figures[name]["rows"])
+for path in snakemake.output.rows:  # params.rows: figure (caption stem) -> pattern of its scorecard rows
+    name = Path(path).stem
+    rows = figure_rows(card, snakemake.params.rows[name])
     write(path, rst_table(rows, "The scorecard rows of this figure"))
     log.info("%s: %d scorecard rows", name, len(rows))
