@@ -1,4 +1,5 @@
 # Config validation (before any job) and helpers shared by the rules.
+import yaml
 from snakemake.utils import validate
 
 from fastcdpr.config import check_config
@@ -16,9 +17,34 @@ def target(path):
     return path
 
 
+with open(workflow.source_path("../report/figures.yaml")) as f:
+    REPORT_FIGURES = yaml.safe_load(f)  # report category, subcategory, scorecard rows per figure
+
+
+def caption_stem(name):
+    """File stem of the caption and scorecard-rows table of figure ``name`` (wildcard braces dropped)."""
+    return name.replace("{", "").replace("}", "")
+
+
 def figure(name):
-    """Path of a regenerated paper figure, registered for `rule all`."""
-    return target(f"results/figures/{name}.png")
+    """Path of a regenerated figure (``name`` may hold wildcards such as {phi}), registered for
+    `rule all` when it holds none, and marked for the report with its caption
+    workflow/report/<name>.rst as listed in workflow/report/figures.yaml. A figure not listed
+    there is shown under "Not yet captioned" (tests/test_report.py fails until it is listed)."""
+    path = f"results/figures/{name}.png"
+    if "{" not in name:
+        target(path)
+    entry = REPORT_FIGURES.get(name)
+    if entry is None:
+        return report(
+            path, caption="../report/uncaptioned.rst", category=name.split("_")[0], subcategory="Not yet captioned"
+        )
+    return report(
+        path,
+        caption=f"../report/{caption_stem(name)}.rst",
+        category=entry["category"],
+        subcategory=entry["subcategory"],
+    )
 
 
 # --- cdfp: the adopted geometry and the parameter groups of the auxiliary-branch rules
@@ -34,6 +60,11 @@ def cdfp_geometry_input(wildcards):
 def cdfp_geometry_param():
     """The config geometry (geometry_source: config), else "fitted" (read from the fit's table)."""
     return config["cdfp"]["geometry"] if config["cdfp"]["geometry_source"] == "config" else "fitted"
+
+
+def map_grid():
+    """The direction x zenith grid of cdfp.maps (without the method-I sub-grid keys)."""
+    return {k: config["cdfp"]["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")}
 
 
 def aux_branches(*extra):

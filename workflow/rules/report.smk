@@ -1,4 +1,4 @@
-# The scorecard: every reproduced number beside the paper's.
+# The scorecard: every reproduced number beside the paper's; what the Snakemake report shows of it.
 
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
@@ -52,3 +52,24 @@ rule scorecard:
         "results/logs/scorecard.log",
     script:
         "../scripts/scorecard.py"
+
+
+rule report_tables:
+    """The scorecard as a sortable HTML table (in the report), its status counts (front page)
+    and each figure's scorecard rows (its caption): `snakemake --report report.html`."""
+    input:
+        scorecard=rules.scorecard.output.parquet,
+    output:
+        html=report(
+            target("results/report/scorecard.html"),
+            caption="../report/scorecard.rst",
+            category="Scorecard",
+        ),
+        counts=target("results/report/counts.rst"),
+        rows=[target(f"results/report/rows/{caption_stem(name)}.rst") for name in REPORT_FIGURES],
+    log:
+        "results/logs/report_tables.log",
+    params:
+        rows={caption_stem(name): entry["rows"] for name, entry in REPORT_FIGURES.items()},
+    script:
+        "../scripts/report_tables.py"
