@@ -1,39 +1,156 @@
+import copy
+
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
 
 from fastcdpr import scorecard
-from fastcdpr.scorecard import _status, Measured
+from fastcdpr.io import read_parquet
+from fastcdpr.scorecard import Measured, NotComputed, _status, input_differences
 from tests.conftest import ROOT
+
+# The scorecard rule's input tables (workflow/rules/report.smk) as stored in tests/baseline/.
+BASELINE_TABLES = dict(
+    ufm_phimax="ufm/phimax_preliminary", ufm_sensitivity="ufm/sensitivity", ufm_optimum="ufm/optimum",
+    ufm_tension_grid="ufm/tension_grid", ufm_mass_scan="ufm/mass_scan", ufm_mass_in_bounds="ufm/mass_in_bounds",
+    ufm_mass_matches="ufm/mass_matches", ufm_disturbance="ufm/disturbance", ufm_disturbance_seeds="ufm/disturbance_seeds",
+    ufm_disturbance_readings="ufm/disturbance_readings", aas_attitude_fit="aas/attitude_fit",
+    aas_point_cases="aas/point_cases", aas_trajectories="aas/trajectories", aas_linearity="aas/linearity",
+    cdfp_margins="cdfp/margins", cdfp_fit="cdfp/geometry_fit", cdfp_residuals="cdfp/geometry_residuals",
+    cdfp_profiles="cdfp/geometry_profiles", cdfp_hulls="cdfp/hulls", cdfp_aws="cdfp/aws_summary",
+    cdfp_planar="cdfp/planar_example", cdfp_aux_margins="cdfp/aux_margins", cdfp_planar_aux="cdfp/planar_aux",
+    cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump", cdfp_davenport="cdfp/davenport_fit",
+    cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble", cdfp_wind_readings="cdfp/wind_readings",
+)  # fmt: skip
+
+
+def load(name: str):
+    return yaml.safe_load((ROOT / "config" / name).read_text())
+
+
+@pytest.fixture(scope="module")
+def baseline():
+    """The baseline result tables with their provenance, and the entries that need no other
+    table (the timing rows read results/cdfp/timings.parquet, which is not baseline-compared)."""
+    tables = {}
+    for name, path in BASELINE_TABLES.items():
+        tables[name], tables_prov = read_parquet(ROOT / "tests" / "baseline" / f"{path}.parquet")
+        tables[name].attrs["provenance"] = tables_prov
+    scorecard.register_all()
+    entries = [e for e in load("paper_values.yaml")
+               if all(t in tables for t in scorecard.MEASURES[e.get("measure", e["id"])].inputs)]
+    return tables, entries
 
 
 @pytest.mark.parametrize(
     "entry, ours, status",
     [
-        ({"value": 10.0, "tolerance": 0.5}, 10.4, "pass"),
-        ({"value": 10.0, "tolerance": 0.5}, 10.6, "FAIL"),
-        ({"value": 10.0, "tolerance": 0.5, "known_deviation": "because"}, 10.6, "known deviation"),
-        ({"value": 10.0, "tolerance": 0.05, "tolerance_kind": "rel"}, 10.4, "pass"),
-        ({"value": 10.0, "tolerance": 0.01, "tolerance_kind": "rel"}, 10.4, "FAIL"),
-        ({"value": True}, True, "pass"),
-        ({"value": True}, False, "FAIL"),
-        ({"value": None}, 3.0, "reported"),
+        ({"value": 10.0, "tolerance": 0.5}, Measured(10.4, ""), "pass"),
+        ({"value": 10.0, "tolerance": 0.5}, Measured(10.6, ""), "FAIL"),
+        ({"value": 10.0, "tolerance": 0.5, "known_deviation": "because"}, Measured(10.6, ""), "FAIL"),  # no prediction
+        ({"value": 10.0, "tolerance": 0.5, "known_deviation": "b", "predicted": 12.0}, Measured(11.8, ""), "known deviation"),
+        ({"value": 10.0, "tolerance": 0.5, "known_deviation": "b", "predicted": 12.0}, Measured(11.4, ""), "FAIL"),
+        ({"value": 10.0, "tolerance": 0.5, "known_deviation": "b", "predicted": 12.0, "predicted_tolerance": 1.0},
+         Measured(11.4, ""), "known deviation"),
+        ({"value": 10.0, "tolerance": 0.5, "known_deviation": "b", "predicted": 0.0}, Measured(11.8, "", predicted=12.0),
+         "known deviation"),  # the measure's computed prediction wins over the entry's
+        ({"value": 10.0, "tolerance": 0.05, "tolerance_kind": "rel"}, Measured(10.4, ""), "pass"),
+        ({"value": 10.0, "tolerance": 0.01, "tolerance_kind": "rel"}, Measured(10.4, ""), "FAIL"),
+        ({"value": True}, Measured(True, ""), "pass"),
+        ({"value": True}, Measured(False, ""), "FAIL"),
+        ({"value": True, "known_deviation": "b", "predicted": False}, Measured(False, ""), "known deviation"),
+        ({"value": None}, Measured(3.0, ""), "reported"),
     ],
 )
 def test_status(entry, ours, status):
-    assert _status(entry, Measured(ours, ""))[0] == status
+    assert _status(entry, ours)[0] == status
+
+
+def test_input_differences_name_the_keys_and_ignore_unlisted_ones():
+    paper = {"config": {"model": {"mass_kg": 3000.0, "g": 9.8}, "parts": [{"phi": 30.0}]}, "seed": 1}
+    same = copy.deepcopy(paper)
+    same["config"]["lp"] = {"workers": 4}  # not listed in the paper inputs: not compared
+    assert input_differences(same, paper) == []
+    edited = copy.deepcopy(paper)
+    edited["config"]["model"]["mass_kg"] = 3100.0
+    edited["config"]["parts"][0]["phi"] = 40.0
+    edited["seed"] = 2
+    assert input_differences(edited, paper) == [
+        "model.mass_kg = 3100.0 (paper: 3000.0)", "parts[0].phi = 40.0 (paper: 30.0)", "seed = 2 (paper: 1)"]
+    del edited["config"]["model"]["g"]
+    assert "model.g = missing (paper: 9.8)" in input_differences(edited, paper)
 
 
 def test_every_paper_value_has_a_measure_and_its_fields():
-    entries = yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text())
+    entries = load("paper_values.yaml")
     scorecard.register_all()
     ids = [e["id"] for e in entries]
     assert len(ids) == len(set(ids))
+    inputs = load("paper_inputs.yaml")
     for e in entries:
-        assert e["id"] in scorecard.MEASURES, e["id"]
+        m = scorecard.MEASURES[e.get("measure", e["id"])]
+        assert set(m.inputs) <= inputs.keys(), e["id"]
         assert {"paper", "where", "quantity"} <= e.keys(), e["id"]
         if isinstance(e.get("value"), (int, float)) and not isinstance(e["value"], bool):
             assert "tolerance" in e, e["id"]
+        if "known_deviation" in e:
+            assert e.get("predicted_from"), f"{e['id']}: a known deviation says where its predicted value comes from"
+        text = " ".join(str(e.get(k, "")) for k in ("note", "known_deviation", "predicted_from", "quantity"))
+        assert "FINDINGS" not in text and "papers/" not in text, e["id"]
+
+
+def test_baseline_provenance_is_the_paper_inputs(baseline):
+    """The shipped config is the paper's: every baseline table was computed from the inputs of
+    config/paper_inputs.yaml (regenerate that file when a shipped value changes on purpose)."""
+    tables, _ = baseline
+    inputs = load("paper_inputs.yaml")
+    for name, table in tables.items():
+        assert input_differences(table.attrs["provenance"], inputs[name]) == [], name
+
+
+def test_scorecard_of_the_baseline_tables(baseline):
+    """Built from the baseline tables: no row FAILS or is not comparable, every known deviation
+    sits at its prediction, notes are filled from the data, and the statuses are the baseline's."""
+    tables, entries = baseline
+    card = scorecard.build(entries, tables, load("paper_inputs.yaml"))
+    assert not card["status"].isin(["FAIL", "not comparable"]).any(), card[card["status"].isin(["FAIL", "not comparable"])]
+    assert not card["reason"].str.contains(r"[{}]").any()
+    assert not card["reason"].str.contains("no predicted value").any()
+    known = card[card["status"] == "known deviation"]
+    assert known["reason"].str.contains("within this explanation's prediction").all()
+    stored = pd.read_parquet(ROOT / "tests" / "baseline" / "scorecard.parquet").set_index("id")
+    assert (stored.loc[card["id"], "status"].to_numpy() == card["status"].to_numpy()).all()
+
+
+def test_an_edited_input_makes_its_rows_not_comparable(baseline):
+    tables, entries = baseline
+    tables = dict(tables)
+    edited = tables["ufm_phimax"].copy()
+    edited.attrs["provenance"] = copy.deepcopy(tables["ufm_phimax"].attrs["provenance"])
+    edited.attrs["provenance"]["config"]["model"]["mass_kg"] = 3100.0
+    tables["ufm_phimax"] = edited
+    card = scorecard.build(entries, tables, load("paper_inputs.yaml")).set_index("id")
+    row = card.loc["ufm.phi_max_preliminary"]
+    assert row["status"] == "not comparable"
+    assert "model.mass_kg = 3100.0 (paper: 3000.0) in ufm_phimax" in row["reason"]
+    assert "3100" in row["reason"] and card.loc["ufm.optimum_r", "status"] == "pass"  # other tables untouched
+
+
+def test_a_row_about_an_unconfigured_tilt_is_not_comparable(baseline):
+    tables, entries = baseline
+    tables = dict(tables)
+    dist = tables["ufm_disturbance"]
+    only50 = dist[np.isclose(dist["phi_deg"], 50.0)].copy()
+    only50.attrs["provenance"] = copy.deepcopy(dist.attrs["provenance"])
+    only50.attrs["provenance"]["config"]["parts"] = only50.attrs["provenance"]["config"]["parts"][1:]
+    tables["ufm_disturbance"] = only50
+    card = scorecard.build(entries, tables, load("paper_inputs.yaml")).set_index("id")
+    assert card.loc["ufm.disturbance_min_phi30", "status"] == "not comparable"
+    assert "not computed: tilt 30 deg" in card.loc["ufm.disturbance_min_phi30", "ours_text"]
+    with pytest.raises(NotComputed):  # with the paper's inputs a missing tilt is a bug, not a row
+        scorecard.MEASURES["ufm.disturbance_min"].compute(only50, tables["ufm_disturbance_seeds"],
+                                                          tables["ufm_disturbance_readings"], phi_deg=30.0)
 
 
 def test_markdown_escapes_pipes_and_counts():
@@ -43,5 +160,5 @@ def test_markdown_escapes_pipes_and_counts():
               status="pass", reason="")]
     )
     md = scorecard.to_markdown(card)
-    assert "1 pass of 1 rows" in md and "max \\|d\\| = 0" in md
+    assert "1 pass, 0 known deviation, 0 reported, 0 not comparable, 0 FAIL of 1 rows" in md and "max \\|d\\| = 0" in md
     assert all(line.count("|") - line.count("\\|") == 10 for line in md.splitlines() if line.startswith("| ufm"))

@@ -2,9 +2,10 @@
 
 
 rule scorecard:
-    """results/scorecard.{parquet,md} from config/paper_values.yaml and the results."""
+    """results/scorecard.{parquet,md} from config/paper_values.yaml, config/paper_inputs.yaml and the results."""
     input:
         paper_values="config/paper_values.yaml",
+        paper_inputs="config/paper_inputs.yaml",
         ufm_phimax=rules.ufm_phimax.output[0],
         ufm_sensitivity=rules.ufm_sensitivity.output[0],
         ufm_optimum=rules.ufm_optimize.output.optimum,

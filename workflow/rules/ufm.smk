@@ -204,43 +204,36 @@ rule ufm_disturbance_readings:
         "../scripts/ufm_disturbance_readings.py"
 
 
-rule ufm_fig07:
-    """Fig. 7: disturbance norms and minimum tensions at phi = 30 deg."""
+rule ufm_fig_disturbance:
+    """Figs. 7 and 8 (the paper's tilts 30 and 50 deg) at each configured tilt: disturbance norms
+    and minimum tensions."""
     input:
         rules.ufm_disturbance.output,
     output:
-        figure("ufm_fig07_disturbance_phi30"),
+        "results/figures/ufm_fig_disturbance_phi{phi}.png",
     params:
-        phi=30.0,
+        phi=lambda w: float(w.phi),
     log:
-        "results/logs/ufm_fig07.log",
-    script:
-        "../scripts/ufm_fig_disturbance.py"
-
-
-rule ufm_fig08:
-    """Fig. 8: disturbance norms and minimum tensions at phi = 50 deg."""
-    input:
-        rules.ufm_disturbance.output,
-    output:
-        figure("ufm_fig08_disturbance_phi50"),
-    params:
-        phi=50.0,
-    log:
-        "results/logs/ufm_fig08.log",
+        "results/logs/ufm_fig_disturbance_phi{phi}.log",
     script:
         "../scripts/ufm_fig_disturbance.py"
 
 
 rule ufm_fig09:
-    """Fig. 9: the critical disturbance forces and moments at phi = 50 deg."""
+    """Fig. 9 (the paper's tilt 50 deg) at each configured tilt: the critical disturbance forces
+    and moments."""
     input:
         rules.ufm_disturbance.output,
     output:
-        figure("ufm_fig09_critical_wrenches"),
+        "results/figures/ufm_fig09_critical_wrenches_phi{phi}.png",
     params:
-        phi=50.0,
+        phi=lambda w: float(w.phi),
     log:
-        "results/logs/ufm_fig09.log",
+        "results/logs/ufm_fig09_phi{phi}.log",
     script:
         "../scripts/ufm_fig09.py"
+
+
+for _phi in TILTS:
+    target(f"results/figures/ufm_fig_disturbance_phi{_phi}.png")
+    target(f"results/figures/ufm_fig09_critical_wrenches_phi{_phi}.png")

@@ -9,13 +9,15 @@ from fastcdpr.logs import log_to
 log = log_to(snakemake.log[0])
 with open(snakemake.input.paper_values) as f:
     entries = yaml.safe_load(f)
+with open(snakemake.input.paper_inputs) as f:
+    paper_inputs = yaml.safe_load(f)
 tables = {}
 for name, path in snakemake.input.items():
-    if name != "paper_values":
+    if name not in ("paper_values", "paper_inputs"):
         tables[name], provenance = read_parquet(path)
         tables[name].attrs["provenance"] = provenance
-card = scorecard.build(entries, tables)
+card = scorecard.build(entries, tables, paper_inputs)
 log.info("scorecard: %s", card["status"].value_counts().to_dict())
-write_parquet(card, snakemake.output.parquet, {"paper_values": snakemake.input.paper_values})
+write_parquet(card, snakemake.output.parquet, {"paper_values": snakemake.input.paper_values, "paper_inputs": snakemake.input.paper_inputs})
 with atomic_path(snakemake.output.markdown) as tmp:
     tmp.write_text(scorecard.to_markdown(card))

@@ -1,4 +1,4 @@
-"""Rule ufm_fig09: the critical disturbance wrenches."""
+"""Rule ufm_fig09: the critical disturbance wrenches at one configured tilt."""
 
 from fastcdpr.io import read_parquet
 from fastcdpr.logs import log_to

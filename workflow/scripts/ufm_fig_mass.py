@@ -8,4 +8,5 @@ from fastcdpr.plotting.ufm import fig_mass_scan
 log_to(snakemake.log[0])
 scan, meta = read_parquet(snakemake.input.scan)
 ranges, _ = read_parquet(snakemake.input.ranges)
-save(fig_mass_scan(scan, ranges, meta["config"]["model"]["mass_kg"]), snakemake.output[0])
+config = meta["config"]
+save(fig_mass_scan(scan, ranges, config["model"]["mass_kg"], config["scan"]["workspace_phi_deg"]), snakemake.output[0])

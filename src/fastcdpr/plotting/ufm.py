@@ -1,8 +1,11 @@
-"""Figures of the UFM study (papers/000), drawn from the Parquet results only."""
+"""Figures of the UFM study (Wang, Zhang et al., the upgraded feed mechanism), drawn from the
+Parquet results only."""
 
 import numpy as np
 import pandas as pd
 from matplotlib import colormaps
+from matplotlib.cm import ScalarMappable
+from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
 from fastcdpr.plotting.style import figure, limits_3d
@@ -77,9 +80,10 @@ def fig06_tensions(frame: pd.DataFrame, bounds_N: tuple[float, float], design: s
     return fig
 
 
-def fig_mass_scan(scan: pd.DataFrame, ranges: pd.DataFrame, config_mass_kg: float) -> Figure:
+def fig_mass_scan(scan: pd.DataFrame, ranges: pd.DataFrame, config_mass_kg: float, workspace_phi_deg: float) -> Figure:
     """phi_Max against platform mass for each design (both readings), the mass ranges in
-    which the workspace tensions stay in bounds shaded, the config's mass marked."""
+    which the tensions stay in bounds on phi in [0, ``workspace_phi_deg``] shaded, the
+    config's mass marked."""
     fig, ax = figure("single")
     for k, (name, f) in enumerate(scan.groupby("design", sort=False)):
         ax.plot(f["mass_kg"], f["phi_Max_deg"], "-", color=f"C{k}", label=f"{name}: largest feasible tilt")
@@ -89,7 +93,7 @@ def fig_mass_scan(scan: pd.DataFrame, ranges: pd.DataFrame, config_mass_kg: floa
     ax.axvline(config_mass_kg, color="k", lw=0.8, ls=":", label=f"config mass {config_mass_kg:.0f} kg")
     ax.set_xlabel("platform mass (kg)")
     ax.set_ylabel("phi_Max (deg)")
-    ax.set_title("phi_Max against mass; shaded: all tensions in bounds for phi in [0, 50] deg")
+    ax.set_title(f"phi_Max against mass; shaded: all tensions in bounds for phi in [0, {workspace_phi_deg:g}] deg")
     ax.legend(loc="lower left")
     return fig
 
@@ -99,9 +103,10 @@ METHOD_STYLE = {"paper": ("o-", "C0", "increment method (paper), seeded"),
                 "first_order": (":", "C2", "first-order worst case")}
 
 
-def fig_disturbance(frame: pd.DataFrame, phi_deg: float, number: int) -> Figure:
-    """Figs. 7/8: (a) the maximum disturbance force norm against azimuth (polar) by the
-    paper's method and the exact worst case, (b) the minimum undisturbed tension."""
+def fig_disturbance(frame: pd.DataFrame, phi_deg: float) -> Figure:
+    """The layout of Figs. 7/8 (the paper's tilts 30 and 50 deg) at tilt ``phi_deg``: (a) the
+    maximum disturbance force norm against azimuth (polar) by the paper's method and the exact
+    worst case, (b) the minimum undisturbed tension."""
     f = frame[np.isclose(frame["phi_deg"], phi_deg)]
     fig, axes = figure("wide", ncols=2, subplot_kw={"projection": "polar"})
     for method, (style, color, label) in METHOD_STYLE.items():
@@ -111,37 +116,64 @@ def fig_disturbance(frame: pd.DataFrame, phi_deg: float, number: int) -> Figure:
     m = f[f["method"] == "paper"].sort_values("theta_deg")
     theta = np.radians(np.append(m["theta_deg"], m["theta_deg"].iloc[0]))
     axes[1].plot(theta, np.append(m["min_tension_mg"], m["min_tension_mg"].iloc[0]), "o-", ms=3, color="C1")
-    axes[0].set_title(f"Fig. {number}(a): ||F|| of the maximum disturbance (mg), phi = {phi_deg:g} deg")
-    axes[1].set_title(f"Fig. {number}(b): minimum undisturbed tension (mg)")
+    axes[0].set_title(f"(a) ||F|| of the maximum disturbance (mg), phi = {phi_deg:g} deg")
+    axes[1].set_title(f"(b) minimum undisturbed tension (mg), phi = {phi_deg:g} deg")
     axes[0].legend(loc="upper center", bbox_to_anchor=(0.5, -0.08))
     for ax in axes:
         ax.set_rlabel_position(22.5)
     return fig
 
 
+def _azimuth_labels(ax, f: pd.DataFrame, every_deg: float = 30.0, min_gap_deg: float = 12.0) -> None:
+    """Label the xy force segments of ``f`` with theta every ``every_deg``, each placed beyond
+    the data along its segment's direction and left out when within ``min_gap_deg`` of the
+    direction of a label already placed (so no two labels overlap)."""
+    xy = f[["force_x_mg", "force_y_mg"]].to_numpy(float)
+    radius = 1.12 * np.linalg.norm(xy, axis=1).max()
+    placed: list[float] = []
+    for r, (x, y) in zip(f.itertuples(), xy):
+        if not np.isclose(np.mod(r.theta_deg + 1e-9, every_deg), 0.0, atol=1e-6):
+            continue
+        angle = np.degrees(np.arctan2(y, x))
+        if any(abs((angle - a + 180.0) % 360.0 - 180.0) < min_gap_deg for a in placed):
+            continue
+        placed.append(angle)
+        px, py = radius * np.cos(np.radians(angle)), radius * np.sin(np.radians(angle))
+        ax.annotate(f"{r.theta_deg:.0f}", (px, py), fontsize=6, ha="center", va="center")
+    ax.set_xlim(-1.25 * radius, 1.25 * radius)
+    ax.set_ylim(-1.25 * radius, 1.25 * radius)
+
+
 def fig09_critical_wrenches(frame: pd.DataFrame, phi_deg: float) -> Figure:
-    """Fig. 9: the critical disturbance forces (a) and moments (b) as segments from the
-    origin, labelled with theta, and the xy projection of the forces (c); paper's method."""
+    """Fig. 9 (the paper's tilt 50 deg) at tilt ``phi_deg``: the critical disturbance forces (a)
+    and moments (b) as segments from the origin coloured by theta (colour bar), and the xy
+    projection of the forces (c) labelled with theta; paper's method solid, exact worst case faint."""
     f = frame[np.isclose(frame["phi_deg"], phi_deg)]
     fig = figure("wide")[0]
     fig.clf()
     axes = [fig.add_subplot(1, 3, 1, projection="3d"), fig.add_subplot(1, 3, 2, projection="3d"), fig.add_subplot(1, 3, 3)]
-    cmap = colormaps["twilight"]
+    cmap, norm = colormaps["twilight"], Normalize(0.0, 360.0)
     for method, alpha in (("paper", 1.0), ("worst_case", 0.35)):
         m = f[f["method"] == method].sort_values("theta_deg")
         for r in m.itertuples():
-            c = cmap(r.theta_deg / 360.0)
+            c = cmap(norm(r.theta_deg))
             axes[0].plot([0, r.force_x_mg], [0, r.force_y_mg], [0, r.force_z_mg], color=c, alpha=alpha, lw=1)
             axes[1].plot([0, r.moment_x_mg_m], [0, r.moment_y_mg_m], [0, r.moment_z_mg_m], color=c, alpha=alpha, lw=1)
             axes[2].plot([0, r.force_x_mg], [0, r.force_y_mg], color=c, alpha=alpha, lw=1)
-            if method == "paper" and r.theta_deg % 30 == 0:
-                axes[2].annotate(f"{r.theta_deg:.0f}", (r.force_x_mg, r.force_y_mg), fontsize=6)
+    _azimuth_labels(axes[2], f[f["method"] == "paper"].sort_values("theta_deg"))
     shown = f[f["method"].isin(["paper", "worst_case"])]
     for ax, cols in zip(axes[:2], (["force_x_mg", "force_y_mg", "force_z_mg"], ["moment_x_mg_m", "moment_y_mg_m", "moment_z_mg_m"])):
         limits_3d(ax, np.vstack([np.zeros(3), shown[cols].to_numpy(float)]))
-    for ax, title in zip(axes, ["(a) forces (mg)", "(b) moments (mg m)", "(c) forces, xy projection (mg)"]):
+    for ax, (symbol, unit) in zip(axes, (("F", "mg"), ("M", "mg m"), ("F", "mg"))):
+        ax.set_xlabel(f"{symbol}_x ({unit})")
+        ax.set_ylabel(f"{symbol}_y ({unit})")
+        if ax.name == "3d":
+            ax.set_zlabel(f"{symbol}_z ({unit})")
+    for ax, title in zip(axes, ["(a) forces", "(b) moments", "(c) forces, xy projection"]):
         ax.set_title(title)
     axes[2].set_aspect("equal")
+    fig.colorbar(ScalarMappable(norm, cmap), ax=axes, label="azimuth theta (deg)", shrink=0.7,
+                 ticks=np.arange(0.0, 361.0, 60.0))
     fig.suptitle(f"Critical disturbance wrenches at phi = {phi_deg:g} deg: paper's method (solid), "
-                 "exact worst case (faint); colour = theta", fontsize=9)
+                 "exact worst case (faint)", fontsize=9)
     return fig

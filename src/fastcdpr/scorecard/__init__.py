@@ -1,15 +1,28 @@
 """The scorecard: every number we reproduce beside the paper's.
 
 ``config/paper_values.yaml`` lists what the papers report (value, unit, tolerance, where).
-Each entry's ``id`` names a *measure*, a function registered here with ``@measure`` that
-computes our counterpart from the workflow's result tables. A row passes when ours is within
-the tolerance (or, for a yes/no claim, equal); otherwise it is a known deviation when the
-entry explains it (``known_deviation``), else it FAILS. Entries without a paper value
-(figure-only features) are reported.
+Each entry's ``measure`` (default: its ``id``) names a function registered here with
+``@measure`` that computes our counterpart from the workflow's result tables (called with the
+entry's ``args``, e.g. the tilt a row is about). The status of a row:
+
+- ``not comparable``: a config value the row's result tables were computed from (their
+  Parquet provenance) differs from the paper's inputs in ``config/paper_inputs.yaml``, or the
+  configured values hold nothing for the row (e.g. a tilt that is not configured);
+- ``reported``: the paper gives no number (figure-only features), or ours is text only;
+- ``pass``: ours is within the tolerance of the paper's value (equal, for a yes/no claim);
+- ``known deviation``: ours is outside the tolerance, the entry explains why
+  (``known_deviation``) and ours is within ``predicted_tolerance`` of the value that
+  explanation predicts (the measure's ``predicted``, computed from the data, else the entry's
+  ``predicted``, with ``predicted_from`` saying where it comes from);
+- ``FAIL``: anything else, including a known deviation away from its own prediction.
+
+Notes quote numbers only through ``{placeholders}`` filled from the data: ``ours``, ``paper``,
+``difference``, ``relative`` (difference / paper), ``predicted`` and the measure's ``facts``.
 """
 
+import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -19,6 +32,12 @@ import pandas as pd
 class Measured:
     value: float | bool | None  # ours, comparable with the paper's value
     text: str  # how ours reads, with any detail
+    predicted: float | bool | None = None  # what a known deviation's explanation predicts, computed from the data
+    facts: dict = field(default_factory=dict)  # numbers from the data that the entry's note quotes by name
+
+
+class NotComputed(Exception):
+    """The configured values hold nothing for this row (e.g. a tilt or rate not configured)."""
 
 
 @dataclass(frozen=True)
@@ -29,11 +48,12 @@ class Measure:
 
 
 MEASURES: dict[str, Measure] = {}
+STATUSES = ("pass", "known deviation", "reported", "not comparable", "FAIL")
 
 
 def measure(measure_id: str, *inputs: str, paper: bool = False):
-    """Register ``fn(*tables) -> Measured`` as the measure ``measure_id``; with ``paper=True``
-    it is called as ``fn(*tables, paper=value)`` with the entry's value from paper_values.yaml
+    """Register ``fn(*tables, **args) -> Measured`` as the measure ``measure_id``; with
+    ``paper=True`` it also takes ``paper=value``, the entry's value from paper_values.yaml
     (for a measure whose text compares with it), so no paper number is copied into code."""
 
     def register(fn):
@@ -54,37 +74,117 @@ def register_all() -> None:
         importlib.import_module(f"{__name__}.{info.name}")
 
 
+def flatten(tree, prefix: str = "") -> dict:
+    """Nested dicts and lists as {"a.b[0].c": leaf}."""
+    if isinstance(tree, dict):
+        items = [(f"{prefix}.{k}" if prefix else str(k), v) for k, v in tree.items()]
+    elif isinstance(tree, list) and any(isinstance(v, (dict, list)) for v in tree):
+        items = [(f"{prefix}[{i}]", v) for i, v in enumerate(tree)]
+    else:
+        return {prefix: tree}
+    return {key: leaf for k, v in items for key, leaf in flatten(v, k).items()}
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, bool) or isinstance(b, bool) or not isinstance(a, (int, float)) or not isinstance(b, (int, float)):
+        return a == b
+    return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)  # fitted upstream values vary at round-off
+
+
+def input_differences(provenance: dict, paper: dict) -> list[str]:
+    """The config values of a result's ``provenance`` that differ from the ``paper`` inputs
+    (both as recorded: {"config": {...}, "seed": ...}), as "key = ours (paper: theirs)".
+    Keys the paper inputs do not list (settings without effect on the numbers) are not compared."""
+    ours = flatten({"config": provenance.get("config"), "seed": provenance.get("seed")})
+    theirs = flatten({"config": paper.get("config"), "seed": paper.get("seed")})
+    return [f"{key.removeprefix('config.')} = {ours.get(key, 'missing')} (paper: {value})"
+            for key, value in theirs.items() if not _same(ours.get(key, "missing"), value)]
+
+
+def _within(value: float, target: float, tolerance: float, kind: str) -> bool:
+    return abs(value - target) <= tolerance * (abs(target) if kind == "rel" else 1.0)
+
+
 def _status(entry: dict, ours: Measured) -> tuple[str, float]:
+    """(status, ours - paper) for a row whose inputs are the paper's."""
     paper = entry.get("value")
     if paper is None or ours.value is None:
         return "reported", np.nan
+    kind = entry.get("tolerance_kind", "abs")
     if isinstance(paper, bool) or isinstance(ours.value, bool):
         ok, diff = bool(paper) == bool(ours.value), np.nan
     else:
         diff = float(ours.value) - float(paper)
-        scale = abs(float(paper)) if entry.get("tolerance_kind", "abs") == "rel" else 1.0
-        ok = abs(diff) <= float(entry["tolerance"]) * scale
+        ok = _within(float(ours.value), float(paper), float(entry["tolerance"]), kind)
     if ok:
         return "pass", diff
-    return ("known deviation" if entry.get("known_deviation") else "FAIL"), diff
+    predicted = _predicted(entry, ours)
+    if not entry.get("known_deviation") or predicted is None:
+        return "FAIL", diff
+    if isinstance(predicted, bool) or isinstance(ours.value, bool):
+        explained = bool(predicted) == bool(ours.value)
+    else:
+        tolerance = float(entry.get("predicted_tolerance", entry.get("tolerance")))
+        explained = _within(float(ours.value), float(predicted), tolerance, kind)
+    return ("known deviation" if explained else "FAIL"), diff
 
 
-def build(entries: list[dict], tables: dict[str, pd.DataFrame]) -> pd.DataFrame:
+def _predicted(entry: dict, ours: Measured):
+    return ours.predicted if ours.predicted is not None else entry.get("predicted")
+
+
+def _note(template: str, entry: dict, ours: Measured, diff: float) -> str:
+    """``template`` with its {placeholders} filled from the data (see the module docstring)."""
+    paper = entry.get("value")
+    numeric = isinstance(paper, (int, float)) and not isinstance(paper, bool) and isinstance(ours.value, (int, float))
+    fields = {"ours": ours.value, "paper": paper, "difference": diff, "predicted": _predicted(entry, ours),
+              "relative": diff / abs(paper) if numeric and paper else np.nan, **ours.facts}
+    try:
+        return template.format(**fields)
+    except (KeyError, IndexError, ValueError, TypeError) as err:
+        raise KeyError(f"paper_values.yaml entry {entry['id']!r}: note placeholder {err} has no value") from err
+
+
+def _reason(entry: dict, status: str, ours: Measured, diff: float, differences: list[str]) -> str:
+    if status == "not comparable":
+        return "Config differs from the paper's inputs: " + "; ".join(differences)
+    if status == "known deviation" or (status == "FAIL" and entry.get("known_deviation")):
+        text = _note(entry["known_deviation"], entry, ours, diff)
+        predicted = _predicted(entry, ours)
+        if predicted is None:
+            return f"{text} [no predicted value for this deviation]"
+        tol = "" if isinstance(predicted, bool) else f" +- {entry.get('predicted_tolerance', entry.get('tolerance')):g}"
+        shown = predicted if isinstance(predicted, bool) else f"{predicted:.6g}"
+        where = "outside" if status == "FAIL" else "within"
+        return f"{text} [ours is {where} this explanation's prediction {shown}{tol}: {entry.get('predicted_from', '')}]"
+    return _note(entry.get("note", ""), entry, ours, diff)
+
+
+def build(entries: list[dict], tables: dict[str, pd.DataFrame], paper_inputs: dict[str, dict]) -> pd.DataFrame:
     """The scorecard frame for ``entries`` (from paper_values.yaml), given the result tables
-    by name (each with its provenance in ``attrs['provenance']``). Raises KeyError naming an
-    entry whose measure or table is missing."""
+    by name (each with its provenance in ``attrs['provenance']``) and the paper's inputs of
+    each table (config/paper_inputs.yaml). Raises KeyError naming an entry whose measure,
+    table or paper inputs are missing."""
     register_all()
     rows = []
     for entry in entries:
-        if entry["id"] not in MEASURES:
-            raise KeyError(f"paper_values.yaml entry {entry['id']!r}: no measure of that name")
-        m = MEASURES[entry["id"]]
-        missing = [name for name in m.inputs if name not in tables]
+        name = entry.get("measure", entry["id"])
+        if name not in MEASURES:
+            raise KeyError(f"paper_values.yaml entry {entry['id']!r}: no measure {name!r}")
+        m = MEASURES[name]
+        missing = [t for t in m.inputs if t not in tables or t not in paper_inputs]
         if missing:
-            raise KeyError(f"paper_values.yaml entry {entry['id']!r} needs result tables {missing}")
-        args = [tables[name] for name in m.inputs]
-        ours = m.compute(*args, paper=entry.get("value")) if m.wants_paper else m.compute(*args)
-        status, diff = _status(entry, ours)
+            raise KeyError(f"paper_values.yaml entry {entry['id']!r} needs result tables and paper inputs of {missing}")
+        differences = [f"{d} in {t}" for t in m.inputs
+                       for d in input_differences(tables[t].attrs.get("provenance", {}), paper_inputs[t])]
+        args = dict(entry.get("args", {}), **({"paper": entry.get("value")} if m.wants_paper else {}))
+        try:
+            ours = m.compute(*(tables[t] for t in m.inputs), **args)
+        except NotComputed as why:
+            if not differences:
+                raise
+            ours = Measured(None, f"not computed: {why}")
+        status, diff = ("not comparable", np.nan) if differences else _status(entry, ours)
         paper = entry.get("value")
         rows.append(
             {
@@ -101,7 +201,7 @@ def build(entries: list[dict], tables: dict[str, pd.DataFrame]) -> pd.DataFrame:
                 "tolerance": float(entry.get("tolerance", np.nan)),
                 "tolerance_kind": entry.get("tolerance_kind", "abs"),
                 "status": status,
-                "reason": entry.get("known_deviation", "") if status == "known deviation" else entry.get("note", ""),
+                "reason": _reason(entry, status, ours, diff, differences),
             }
         )
     return pd.DataFrame(rows)
@@ -113,7 +213,7 @@ def to_markdown(card: pd.DataFrame) -> str:
     lines = [
         "# Scorecard: ours beside the papers'",
         "",
-        ", ".join(f"{n} {s}" for s, n in counts.items()) + f" of {len(card)} rows.",
+        ", ".join(f"{counts.get(s, 0)} {s}" for s in STATUSES) + f" of {len(card)} rows.",
         "",
         "| paper | where | quantity | paper | ours | difference | tolerance | status | why / note |",
         "|---|---|---|---|---|---|---|---|---|",

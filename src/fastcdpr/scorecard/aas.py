@@ -1,4 +1,4 @@
-"""Scorecard measures of the aas study (papers/001): Tables 2-5, the attitude fit, the
+"""Scorecard measures of the aas study (Yin, Jiang & Yao 2021): Tables 2-5, the attitude fit, the
 linearity claim and the timing claims.
 
 Forces are lower-end tensions in kN; relative errors are |AAS - iteration| / iteration in

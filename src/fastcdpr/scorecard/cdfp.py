@@ -1,4 +1,5 @@
-"""Scorecard measures of the cdfp study (papers/002).
+"""Scorecard measures of the cdfp study (Duan et al., the cable-driven fine-tuning platform,
+Mech. Mach. Theory 197 (2024) 105645).
 
 Timings vary run to run and ``results/scorecard.parquet`` is compared with a baseline, so no
 timing number appears here: the timing rows are text-only and point to
@@ -8,7 +9,7 @@ timing number appears here: the timing rows are text-only and point to
 import numpy as np
 import pandas as pd
 
-from fastcdpr.scorecard import Measured, measure
+from fastcdpr.scorecard import Measured, NotComputed, measure
 from fastcdpr.studies.cdfp import fundamental_direction
 
 
@@ -63,28 +64,31 @@ for _name, _col, _unit, _si, _si_unit in (("fmi", "fmi_mg", "mg", "fmi_kN", "kN"
         measure(f"cdfp.{_name}_{_kind}_50", "cdfp_margins")(_stat(_col, _kind, _unit, _si, _si_unit))
 
 
-@measure("cdfp.weakest_direction", "cdfp_margins")
-def weakest_direction(margins: pd.DataFrame) -> Measured:
+@measure("cdfp.weakest_direction", "cdfp_margins", paper=True)
+def weakest_direction(margins: pd.DataFrame, paper: float) -> Measured:
     f = _at_zenith(margins)
     v = f["fmi_mg"].to_numpy()
     where = f["theta_deg"].to_numpy()[np.isclose(v, v.min(), rtol=1e-9, atol=0)]
-    at30 = f[np.isclose(f["theta_deg"], 30.0)]["fmi_mg"]
-    gap = f" FMI at 30 deg is {float(at30.iloc[0]) - v.min():.4f} mg above the minimum." if len(at30) else ""
+    at = f[np.isclose(f["theta_deg"], paper)]["fmi_mg"]
+    gap = f" FMI at {paper:g} deg is {float(at.iloc[0]) - v.min():.4f} mg above the minimum." if len(at) else ""
     value = fundamental_direction(where[0])
     return Measured(value, f"{value:.0f} deg (minima of FMI at zenith {f['zenith_deg'].iloc[0]:.0f} deg: "
                            f"{', '.join(f'{t:.0f}' for t in where)} deg).{gap}")
 
 
-@measure("cdfp.min_tension_30_50", "cdfp_margins")
-def min_tension_30_50(margins: pd.DataFrame) -> Measured:
+@measure("cdfp.min_tension_30_50", "cdfp_margins", "cdfp_residuals")
+def min_tension_30_50(margins: pd.DataFrame, residuals: pd.DataFrame, theta_deg: float, zenith_deg: float) -> Measured:
+    """The minimum cable tension without branch at the pose (``theta_deg``, ``zenith_deg``);
+    predicted: the geometry fit's own value of this target on its grid (its residual)."""
+    fitted = residuals.set_index("statistic")["ours_fit_grid"].get("min_tension_N", np.nan) / 1000.0
     f = _method2(margins)
-    r = f[np.isclose(f["theta_deg"], 30.0) & np.isclose(f["zenith_deg"], 50.0)]
+    r = f[np.isclose(f["theta_deg"], theta_deg) & np.isclose(f["zenith_deg"], zenith_deg)]
     if r.empty:
-        return Measured(None, "pose (30, 50) deg not on the map grid")
+        raise NotComputed(f"pose ({theta_deg:g}, {zenith_deg:g}) deg not on the cdfp.maps grid")
     v = float(r["min_tension_kN"].iloc[0])
-    low = f.loc[f[np.isclose(f["zenith_deg"], 50.0)]["min_tension_kN"].idxmin()]
-    return Measured(v, f"{v:.3f} kN (unique tensions of the square system; lowest at zenith 50 deg: "
-                       f"{low['min_tension_kN']:.3f} kN at direction {low['theta_deg']:.0f} deg)")
+    low = f.loc[f[np.isclose(f["zenith_deg"], zenith_deg)]["min_tension_kN"].idxmin()]
+    return Measured(v, f"{v:.3f} kN (unique tensions of the square system; lowest at zenith {zenith_deg:g} deg: "
+                       f"{low['min_tension_kN']:.3f} kN at direction {low['theta_deg']:.0f} deg)", predicted=fitted)
 
 
 @measure("cdfp.larger_at_multiples_of_60", "cdfp_margins")
@@ -114,12 +118,14 @@ def centrosymmetric(margins: pd.DataFrame) -> Measured:
 
 
 @measure("cdfp.ratio_50_to_centre", "cdfp_margins")
-def ratio_50_to_centre(margins: pd.DataFrame) -> Measured:
+def ratio_50_to_centre(margins: pd.DataFrame, ratio_range: list[float]) -> Measured:
+    """Whether the mean FMI and MMI at the largest zenith over those at zenith 0 are both in ``ratio_range``."""
     f = _method2(margins)
     z0, z50 = _at_zenith(margins, 0.0), _at_zenith(margins)
     rf = z50["fmi_mg"].mean() / z0["fmi_mg"].mean()
     rm = z50["mmi_mgr"].mean() / z0["mmi_mgr"].mean()
-    ok = bool(0.295 <= rf <= 0.405 and 0.295 <= rm <= 0.405) and len(f) > 0
+    lo, hi = ratio_range
+    ok = bool(lo <= rf <= hi and lo <= rm <= hi) and len(f) > 0
     return Measured(ok, f"mean at 50 deg / mean at zenith 0: FMI {rf:.1%}, MMI {rm:.1%}")
 
 

@@ -1,4 +1,4 @@
-"""Scorecard measures of the cdfp study with auxiliary branches (papers/002, secs. 3.4, 4.2,
+"""Scorecard measures of the cdfp study with auxiliary branches (Duan et al. 2024, secs. 3.4, 4.2,
 4.3, 5): FMI / MMI statistics and gains at the largest zenith, the one-branch force jump, the
 sweep's minimum tensions, and the wind statistics as the spread of a seed ensemble.
 
@@ -59,35 +59,36 @@ for _prefix, _b, _opt, _label in OPTIMIZERS:
 
 
 @measure("cdfp.aux1_requirement", "cdfp_aux_margins")
-def aux1_requirement(aux: pd.DataFrame) -> Measured:
+def aux1_requirement(aux: pd.DataFrame, fmi_min_mg: float, mmi_min_mgr: float) -> Measured:
+    """Whether the one-branch optimum keeps FMI > ``fmi_min_mg`` and MMI > ``mmi_min_mgr`` everywhere."""
     f = aux[(aux["branches"] == 1) & (aux["optimizer"] == "exact")]
     fmi, mmi = float(f["fmi_mg"].min()), float(f["mmi_mgr"].min())
-    return Measured(bool(fmi > 0.3 and mmi > 0.1), f"one branch, min over the map: FMI {fmi:.3f} mg, MMI {mmi:.3f} mgr "
+    return Measured(bool(fmi > fmi_min_mg and mmi > mmi_min_mgr), f"one branch, min over the map: FMI {fmi:.3f} mg, MMI {mmi:.3f} mgr "
                                                   "(no 100 mm offset modelled)")
 
 
-def _jump_row(jump: pd.DataFrame, rate: float | None):
-    r = jump if rate is None else jump[np.isclose(jump["rate_deg_s"], rate)]
-    return None if r.empty else r.iloc[0]
+def _jump_row(jump: pd.DataFrame, rate: float) -> pd.Series:
+    r = jump[np.isclose(jump["rate_deg_s"], rate)]
+    if r.empty:
+        raise NotComputed(f"rate {rate:g} deg/s not in cdfp.sweep.rates_deg_s")
+    return r.iloc[0]
 
 
 @measure("cdfp.aux1_force_jump_time", "cdfp_force_jump")
-def aux1_force_jump_time(jump: pd.DataFrame) -> Measured:
-    r = _jump_row(jump, 0.1)
-    if r is None:
-        return Measured(None, "rate 0.1 deg/s not in cdfp.sweep.rates_deg_s")
-    return Measured(float(r["time_s"]), f"{r['time_s']:.1f} s at 0.1 deg/s: the optimal force jumps at zenith "
+def aux1_force_jump_time(jump: pd.DataFrame, rate_deg_s: float) -> Measured:
+    """The one-branch force jump of the sweep at ``rate_deg_s``."""
+    r = _jump_row(jump, rate_deg_s)
+    return Measured(float(r["time_s"]), f"{r['time_s']:.1f} s at {rate_deg_s:g} deg/s: the optimal force jumps at zenith "
                                         f"{r['zenith_deg']:.3f} deg from {r['force_before_kN']:.2f} to "
                                         f"{r['force_after_kN']:.2f} kN (largest other step on the "
                                         f"{r['grid_deg']:g}-deg grid {r['largest_other_step_kN']:.3f} kN)")
 
 
 @measure("cdfp.aux1_force_jump_time_text_rate", "cdfp_force_jump")
-def aux1_force_jump_time_text_rate(jump: pd.DataFrame) -> Measured:
-    r = _jump_row(jump, 0.05)
-    if r is None:
-        return Measured(None, "rate 0.05 deg/s not in cdfp.sweep.rates_deg_s")
-    return Measured(float(r["time_s"]), f"{r['time_s']:.1f} s at 0.05 deg/s (zenith {r['zenith_deg']:.3f} deg)")
+def aux1_force_jump_time_text_rate(jump: pd.DataFrame, rate_deg_s: float) -> Measured:
+    """The jump at the text's rate ``rate_deg_s``; predicted: the jump zenith reached at that rate."""
+    r = _jump_row(jump, rate_deg_s)
+    return Measured(float(r["time_s"]), f"{r['time_s']:.1f} s at {rate_deg_s:g} deg/s (zenith {r['zenith_deg']:.3f} deg)")
 
 
 def _sweep_min(scheme: str):
