@@ -291,7 +291,7 @@
   tolerance: 2.0e-6
   tolerance_kind: rel
   note: >-
-    pi = 3.1415 in eqs (1)-(2) (INFERRED, see config). Printed to 7 digits (rounding <= 3.2e-7); ours sit 0.8-0.9e-6 above, within the paper's unstated stopping tolerance.
+    pi = 3.1415 in eqs (1)-(2) (INFERRED, see config). Printed to 7 digits (rounding <= 3.2e-7); ours sit {relative:+.1e} (relative) from it, within the paper's unstated stopping tolerance.
 
 - id: aas.table2_iteration_cable2
   paper: aas
@@ -347,7 +347,7 @@
   tolerance: 2.0e-6
   tolerance_kind: rel
   note: >-
-    AAS has no stopping tolerance of its own beyond the catenary solves; ours within 0.5e-6.
+    AAS has no stopping tolerance of its own beyond the catenary solves; ours {relative:+.1e} (relative).
 
 - id: aas.table2_aas_cable2
   paper: aas
@@ -453,7 +453,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   note: >-
-    Fit data: the attitude factor is fitted to the iteration row, so this row is a fit residual (<= 0.044 %; K2 printed to 1 cm moves forces by ~0.01 %).
+    Fit data: the attitude factor is fitted to the iteration row, so this row is a fit residual ({relative:+.3%}; K2 printed to 1 cm moves forces by ~0.01 %).
 
 - id: aas.table3_fitted_iteration_cable2
   paper: aas
@@ -564,7 +564,7 @@
   unit: percent
   tolerance: 0.005
   note: >-
-    The attitude is a one-parameter inference (force residuals up to 0.044 %), so the AAS-vs-iteration errors match to a few thousandths of a point (ours within 0.003).
+    The attitude is a one-parameter inference (its force residuals are the rows above), so the AAS-vs-iteration errors match to a few thousandths of a point (this cable {difference:+.4f}).
 
 - id: aas.table3_fitted_relerr_cable2
   paper: aas
@@ -615,7 +615,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    With a level cabin (the paper states no attitude) Table 3 is missed by 18-56 % (ours in the row); the paper's numbers need the cabin tilted towards the centre of curvature (rows 'fitted attitude').
+    With a level cabin (the paper states no attitude) this cable misses Table 3 by {relative:+.0%}; the paper's numbers need the cabin tilted towards the centre of curvature (rows 'fitted attitude').
   predicted: 126.7317687
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -628,7 +628,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 156.9432928
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -641,7 +641,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 298.3353433
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -654,7 +654,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 53.14152713
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -667,7 +667,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 78.02796343
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -680,7 +680,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 293.2216117
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -693,7 +693,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    With a level cabin (the paper states no attitude) Table 3 is missed by 18-56 % (ours in the row); the paper's numbers need the cabin tilted towards the centre of curvature (rows 'fitted attitude').
+    With a level cabin (the paper states no attitude) this cable misses Table 3 by {relative:+.0%}; the paper's numbers need the cabin tilted towards the centre of curvature (rows 'fitted attitude').
   predicted: 126.5574972
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -706,7 +706,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 156.7134968
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -719,7 +719,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 298.6347205
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -732,7 +732,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 52.92134614
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -745,7 +745,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 77.75574883
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -758,7 +758,7 @@
   tolerance: 5.0e-4
   tolerance_kind: rel
   known_deviation: >-
-    Level cabin: see cable 1 (18-56 % off).
+    Level cabin: {relative:+.0%} off; see cable 1.
   predicted: 293.5291327
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -770,7 +770,7 @@
   unit: percent
   tolerance: 0.005
   known_deviation: >-
-    Level cabin: the relative errors differ from the paper's by up to about 0.3 points (and cables 3 and 6 change sign), as the forces themselves do not match (see the force rows).
+    Level cabin: the relative error of this cable differs from the paper's by {difference:+.3f} points (and AAS - iteration can change sign, see ours), as the forces themselves do not match (see the force rows).
   predicted: 0.1375121317
   predicted_from: ours with a level cabin at the shipped inputs (tests/baseline/aas/point_cases.parquet)
 
@@ -980,7 +980,7 @@
   quantity: "six equal cable forces at K1 by symmetry"
   value: true
   note: >-
-    Holds exactly with exact pi (159.1675 kN iteration); the paper's unequal Table 2 comes from pi = 3.1415 (INFERRED).
+    Holds exactly with exact pi (see ours); the paper's unequal Table 2 comes from pi = 3.1415 (INFERRED).
 
 - id: aas.attitude_factor
   paper: aas
@@ -1000,7 +1000,7 @@
   note: >-
     Grid of cabin positions on the focal surface (zenith 0-40 deg, see config); the paper's grid and s_0 sampling are not stated. Tolerance: 1 - R^2 within a factor 2 of the paper's 2.5e-9.
   known_deviation: >-
-    Not reproduced over the paper's s_0 range: 1 - R^2 reaches about 1.3e-6 (500 x the paper's), at the largest zenith angles, where the slack side (s_0 > k) bends the F_z(F_l) curve. Only the taut side comes near (next row).
+    Not reproduced over the paper's s_0 range: 1 - R^2 (beside ours) is orders of magnitude above the paper's, at the largest zenith angles, where the slack side (s_0 > k) bends the F_z(F_l) curve. Only the taut side comes near (next row).
   predicted: 0.9999987449
   predicted_from: ours over the configured s_0 range at the shipped inputs (tests/baseline/aas/linearity.parquet)
 
@@ -1013,7 +1013,7 @@
   note: >-
     Same grid; s_0 restricted to the stretched side, up to the paper's lower AAS length 0.99k (our choice of range).
   known_deviation: >-
-    Closer but still 1 - R^2 about 1e-8, 4 x the paper's; no s_0 range is stated that gives 0.99999999750919.
+    Closer but still above the paper's (1 - R^2 beside ours); no s_0 range is stated that gives 0.99999999750919.
 
 # --- cdfp (Duan et al., Mech. Mach. Theory 197 (2024) 105645) ------------------------------------
 # "ours" = the model with the geometry of rule cdfp_geometry_fit (Table A1 is missing from the
@@ -1033,9 +1033,7 @@
   tolerance: 0.005
   note: Fit target (20.78 kN = 0.4931 mg).
   known_deviation: >-
-    Ours is 0.0052 mg (1.1 %) above the printed 0.49, but only 0.0021 mg (0.4 %) above the SI value
-    20.78 kN = 0.4931 mg: one geometry (four free parameters) fitted to nine statistics at once leaves
-    residuals of up to 2.4 % (see results/cdfp/geometry_residuals.parquet); Table A1 itself is missing.
+    Ours is {difference:+.4f} mg from the printed 0.49, but only {from_predicted:+.4f} mg from the SI value 20.78 kN = 0.4931 mg: one geometry (four free parameters) fitted to nine statistics at once leaves residuals (results/cdfp/geometry_residuals.parquet); Table A1 itself is missing.
   predicted: 0.49312
   predicted_from: the SI value of sec. 4.1 (20.78 kN / 42.14 kN, cdfp.fit.targets.fmi_max_mg), which the geometry fit matches to its residual
 
@@ -1077,7 +1075,7 @@
   unit: mg
   text: 0.045 (1.90 kN)
   tolerance: 0.0005
-  note: Fit target; population standard deviation over the 360 directions (the paper does not say which).
+  note: Fit target; population standard deviation over the directions of the map (the paper does not say which).
 
 - id: cdfp.mmi_mean_50
   paper: cdfp
@@ -1087,7 +1085,7 @@
   unit: mgr
   text: 0.13 (14.25 kNm)
   tolerance: 0.005
-  note: Fit target; the largest residual of the fit (-2.4 % against 14.25 kNm).
+  note: Fit target; the largest residual of the fit ({relative:+.1%}).
 
 - id: cdfp.mmi_min_50
   paper: cdfp
@@ -1107,7 +1105,7 @@
   unit: mgr
   text: 0.022 (2.43 kNm)
   tolerance: 0.0005
-  note: Fit target; population standard deviation over the 360 directions.
+  note: Fit target; population standard deviation over the directions of the map.
 
 - id: cdfp.min_tension_30_50
   args: {theta_deg: 30.0, zenith_deg: 50.0}
@@ -1119,7 +1117,7 @@
   tolerance: 0.005
   note: Fit target. Square 6 x 6 system, so the tensions are unique (no force distribution to choose).
   known_deviation: >-
-    Ours is 0.04 kN (1.0 %) below 4.10 kN: a fit residual of the same size as the others (the fit
+    Ours is {relative:+.1%} from 4.10 kN: the fit's own residual for this target ({predicted:.3f} kN on its grid), of the same size as the others (the fit
     weighs nine statistics equally, relative to their values).
   predicted_from: the geometry fit's own value of this target (ours_fit_grid of results/cdfp/geometry_residuals.parquet)
 
@@ -1130,12 +1128,11 @@
   value: 30
   unit: deg
   tolerance: 1
-  note: The 1 deg map; the paper does not give its grid.
+  note: On the cdfp.maps grid; the paper does not give its grid.
   known_deviation: >-
-    Ours is 36 deg (and its images 84, 156, 204, 276, 324 deg), 6 deg off, although the fit has a term
-    for it. FMI at 30 deg is only 0.005 mg (3 %) above the minimum, within the fit residuals; on a
-    10 deg grid the minimum would be at 40 deg, on a 30 deg grid at 30 deg. The smallest MMI and the
-    smallest cable tension at zenith 50 deg are both at 32 deg (and images).
+    Ours is {difference:+.0f} deg off (its images beside ours), although the fit has a term for
+    it. The FMI at the paper's direction is only a little above the minimum (beside ours), within
+    the fit residuals, so the grid of the map decides where the minimum falls.
   predicted: 36
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/margins.parquet)
 
@@ -1155,8 +1152,7 @@
   known_deviation: >-
     Not reproduced, nor expected of three pairs of points 120 deg apart (a half turn does not map the
     layout onto itself): the maps have three-fold symmetry with mirror lines at multiples of 60 deg
-    (D3), and theta vs theta + 180 deg differ by up to 0.11 mg (at zenith 50: 0.32 mg at 0 deg,
-    0.21 mg at 180 deg). The paper's other claim, larger values at multiples of 60 deg, holds.
+    (D3), and theta vs theta + 180 deg differ by the amount beside ours. The paper's other claim, larger values at multiples of 60 deg, holds.
   predicted: false
   predicted_from: three cable pairs 120 deg apart map onto themselves under a third of a turn, not a half turn (the theta + 120 column beside ours)
 
@@ -1218,7 +1214,7 @@
   quantity: how well the sec. 4.1 statistics pin down each fitted parameter (profile of the fit cost)
   value: null
   text: beyond the paper
-  note: Each parameter held at 7 values, the others refitted; a range reaching the profile's end is not pinned down there.
+  note: Each parameter held at cdfp.fit.profiles.points values, the others refitted; a range reaching the profile's end is not pinned down there.
 
 - id: cdfp.planar_parallelepiped
   paper: cdfp
@@ -1285,9 +1281,8 @@
   text: 0.36 (15.17 kN)
   tolerance: 0.005
   known_deviation: >-
-    Ours 0.3651 mg is 0.0051 mg (1.4 %) above the printed 0.36 (the SI value 15.17 kN is 0.3600 mg). The
-    geometry is fitted (Table A1 is missing) and its own residuals against the sec. 4.1 statistics reach
-    2.4 %; the branch statistics inherit differences of that size.
+    Ours is {relative:+.1%} from the printed 0.36 (the SI value 15.17 kN is 0.3600 mg). The
+    geometry is fitted (Table A1 is missing) and its own residuals against the sec. 4.1 statistics reach a few % (results/cdfp/geometry_residuals.parquet); the branch statistics inherit differences of that size.
   predicted: 0.3650537029
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1300,9 +1295,9 @@
   text: 0.025 (1.06 kN)
   tolerance: 0.0005
   known_deviation: >-
-    Ours 0.0228 mg is 0.0022 mg (9 %) below: the spread over direction is the most geometry-sensitive
-    statistic (the no-branch std is a fit target and matches to 0.0004 mg; with the branch other
-    facets bind). The geometry is fitted (Table A1 is missing) and its own residuals against the sec. 4.1 statistics reach 2.4 %; the branch statistics
+    Ours is {relative:+.0%} off: the spread over direction is the most geometry-sensitive
+    statistic (the no-branch std is a fit target and matches, row cdfp.fmi_std_50; with the branch other
+    facets bind). The geometry is fitted (Table A1 is missing) and its own residuals against the sec. 4.1 statistics reach a few % (results/cdfp/geometry_residuals.parquet); the branch statistics
     inherit differences of that size.
   predicted: 0.02280689813
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1334,8 +1329,8 @@
   text: 0.042 (4.58 kNm)
   tolerance: 0.0005
   known_deviation: >-
-    Ours 0.0435 mgr is 0.0015 mgr (3.7 %) above (4.77 vs 4.58 kNm). The geometry is fitted (Table A1 is
-    missing) and its own residuals against the sec. 4.1 statistics reach 2.4 %; the branch statistics
+    Ours is {relative:+.1%} off. The geometry is fitted (Table A1 is
+    missing) and its own residuals against the sec. 4.1 statistics reach a few % (results/cdfp/geometry_residuals.parquet); the branch statistics
     inherit differences of that size.
   predicted: 0.04353943871
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1351,12 +1346,10 @@
   note: >-
     LP (HiGHS) of sec. 4.3 with KKT-certified warm starts along zenith; the same problem as the paper's.
   known_deviation: >-
-    Ours 0.4772 mg is 0.0272 mg (6%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    Ours is {relative:+.0%} off. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
     the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
     with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (compare the aux3_slsqp rows).
-    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
-    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
-    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+    Maximising the MMI subject to the paper's FMI instead raises the MMI, so the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.4772167028
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1369,12 +1362,10 @@
   text: 0.43 (18.12 kN)
   tolerance: 0.005
   known_deviation: >-
-    Ours 0.4539 mg is 0.0239 mg (6%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    Ours is {relative:+.0%} off. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
     the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
     with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (compare the aux3_slsqp rows).
-    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
-    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
-    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+    Maximising the MMI subject to the paper's FMI instead raises the MMI, so the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.4538649405
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1387,12 +1378,10 @@
   text: 0.012 (0.52 kN)
   tolerance: 0.0005
   known_deviation: >-
-    Ours 0.0139 mg is 0.0019 mg (16%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    Ours is {relative:+.0%} off. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
     the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
     with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (compare the aux3_slsqp rows).
-    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
-    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
-    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+    Maximising the MMI subject to the paper's FMI instead raises the MMI, so the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.0139326263
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1405,12 +1394,10 @@
   text: 0.32 (35.06 kNm)
   tolerance: 0.005
   known_deviation: >-
-    Ours 0.3033 mgr is 0.0167 mgr (5%) below. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    Ours is {relative:+.0%} off. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
     the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
     with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (compare the aux3_slsqp rows).
-    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
-    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
-    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+    Maximising the MMI subject to the paper's FMI instead raises the MMI, so the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.3033041214
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1423,12 +1410,10 @@
   text: 0.30 (32.87 kNm)
   tolerance: 0.005
   known_deviation: >-
-    Ours 0.2709 mgr is 0.0291 mgr (10%) below. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    Ours is {relative:+.0%} off. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
     the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
     with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (compare the aux3_slsqp rows).
-    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
-    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
-    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+    Maximising the MMI subject to the paper's FMI instead raises the MMI, so the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.2708566455
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1441,12 +1426,10 @@
   text: 0.029 (3.17 kNm)
   tolerance: 0.0005
   known_deviation: >-
-    Ours 0.033 mgr is 0.004 mgr (14%) above. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
+    Ours is {relative:+.0%} off. The exact LP maximises the FMI subject to MMI >= 0.1 mgr;
     the paper's fmincon run (a local solver on the penalised, non-smooth objective) stops at a point
     with a lower FMI, so ours is higher: the paper's point is reachable but not optimal (compare the aux3_slsqp rows).
-    Maximising the MMI subject to FMI >= 0.45 mg instead reaches MMI 0.33 / 0.31 mgr (mean / min), so
-    the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED
-    0/120/240 deg; other offsets move the FMI mean by +-0.005 mg).
+    Maximising the MMI subject to the paper's FMI instead raises the MMI, so the paper's MMI too is a trade-off the LP does not make. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.03298170451
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1460,14 +1443,12 @@
   tolerance: 0.005
   note: >-
     scipy SLSQP with finite differences on 'FMI, set to 0 where MMI < 0.1 mgr', membership as
-    constraints, from zero force (cdfp.auxiliary.slsqp); only the zenith-50 ring (serial, ~15 ms a
-    pose).
+    constraints, from zero force (cdfp.auxiliary.slsqp); only the rings of cdfp.auxiliary.slsqp.zeniths_deg (it is serial).
   known_deviation: >-
-    Ours 0.4728 mg is 0.0228 mg (5%) above. SLSQP from zero force stalls on the penalised objective at a
-    few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at a
+    few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
     away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
-    other offsets move the FMI mean by +-0.005 mg).
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.4728332774
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1480,11 +1461,10 @@
   text: 0.43 (18.12 kN)
   tolerance: 0.005
   known_deviation: >-
-    Ours 0.3584 mg is 0.0716 mg (17%) below. SLSQP from zero force stalls on the penalised objective at
-    a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at
+    a few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
     away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
-    other offsets move the FMI mean by +-0.005 mg).
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.3584411365
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1497,11 +1477,10 @@
   text: 0.012 (0.52 kN)
   tolerance: 0.0005
   known_deviation: >-
-    Ours 0.0182 mg is 0.0062 mg (52%) above. SLSQP from zero force stalls on the penalised objective at
-    a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at
+    a few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
     away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
-    other offsets move the FMI mean by +-0.005 mg).
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.01823294283
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1514,11 +1493,10 @@
   text: 0.32 (35.06 kNm)
   tolerance: 0.005
   known_deviation: >-
-    Ours 0.3027 mgr is 0.0173 mgr (5%) below. SLSQP from zero force stalls on the penalised objective at
-    a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the spread
+    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at
+    a few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
     away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
-    other offsets move the FMI mean by +-0.005 mg).
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.3026652334
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1531,11 +1509,10 @@
   text: 0.30 (32.87 kNm)
   tolerance: 0.005
   known_deviation: >-
-    Ours 0.2034 mgr is 0.0966 mgr (32%) below. SLSQP from zero force stalls on the penalised objective
-    at a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the
+    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective
+    at a few directions (dips in Fig. 14(d)), which pulls the minimum and the
     spread away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
-    other offsets move the FMI mean by +-0.005 mg).
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.2033992957
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1548,11 +1525,10 @@
   text: 0.029 (3.17 kNm)
   tolerance: 0.0005
   known_deviation: >-
-    Ours 0.0348 mgr is 0.0058 mgr (20%) above. SLSQP from zero force stalls on the penalised objective
-    at a few directions (dips near 120, 240, 300 deg in Fig. 14(d)), which pulls the minimum and the
+    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective
+    at a few directions (dips in Fig. 14(d)), which pulls the minimum and the
     spread away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED 0/120/240 deg;
-    other offsets move the FMI mean by +-0.005 mg).
+    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
   predicted: 0.03480278984
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1566,9 +1542,7 @@
   note: >-
     (with - without) / without, both from our maps (rows cdfp.fmi_*_50 / cdfp.mmi_*_50 for without).
   known_deviation: >-
-    Ours 106.5 % is 3.5 points below: a ratio of two statistics of the fitted geometry, each within a
-    few % of the paper's (no-branch FMI mean 0.1914 vs 0.19, MMI mean 0.1269 vs 0.13 mgr, the largest
-    fit residual); the paper's own printed values give 0.40 / 0.19 - 1 = 111 %.
+    Ours is {difference:+.1f} points off: a ratio of two statistics of the fitted geometry, each within a few % of the paper's (rows cdfp.fmi_mean_50 and cdfp.mmi_mean_50, the largest fit residual); the paper's own printed values give 0.40 / 0.19 - 1 = 111 %.
   predicted: 106.528031
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1580,9 +1554,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 143.8 % is 3.8 points above: a ratio of two statistics of the fitted geometry, each within a
-    few % of the paper's (no-branch FMI mean 0.1914 vs 0.19, MMI mean 0.1269 vs 0.13 mgr, the largest
-    fit residual); the paper's own printed values give 0.36 / 0.15 - 1 = 140 %.
+    Ours is {difference:+.1f} points off: a ratio of two statistics of the fitted geometry, each within a few % of the paper's (rows cdfp.fmi_mean_50 and cdfp.mmi_mean_50, the largest fit residual); the paper's own printed values give 0.36 / 0.15 - 1 = 140 %.
   predicted: 143.8350564
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1594,9 +1566,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 99.5 % is 7.5 points above: a ratio of two statistics of the fitted geometry, each within a few
-    % of the paper's (no-branch FMI mean 0.1914 vs 0.19, MMI mean 0.1269 vs 0.13 mgr, the largest fit
-    residual); the paper's own printed values give 0.25 / 0.13 - 1 = 92 %.
+    Ours is {difference:+.1f} points off: a ratio of two statistics of the fitted geometry, each within a few % of the paper's (rows cdfp.fmi_mean_50 and cdfp.mmi_mean_50, the largest fit residual); the paper's own printed values give 0.25 / 0.13 - 1 = 92 %.
   predicted: 99.52264785
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
@@ -1616,7 +1586,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 149.3 % is 12.3 points above: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
     LP finds a higher FMI and a lower MMI than the paper).
   predicted: 149.3000807
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1629,7 +1599,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 203.2 % is 17.2 points above: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
     LP finds a higher FMI and a lower MMI than the paper).
   predicted: 203.1558986
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1642,7 +1612,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 139.0 % is 7.0 points below: it follows the statistics of the cdfp.aux3_lp_* rows (the exact LP
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_lp_* rows (the exact LP
     finds a higher FMI and a lower MMI than the paper).
   predicted: 139.0305954
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1655,7 +1625,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 165.6 % is 34.4 points below: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_lp_* rows (the exact
     LP finds a higher FMI and a lower MMI than the paper).
   predicted: 165.639889
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1668,7 +1638,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 147.0 % is 10.0 points above: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     stalls at a few directions, which drags the minimum).
   predicted: 147.0101602
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1681,7 +1651,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 139.4 % is 46.6 points below: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     stalls at a few directions, which drags the minimum).
   predicted: 139.4182391
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1694,7 +1664,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 138.5 % is 7.5 points below: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     stalls at a few directions, which drags the minimum).
   predicted: 138.5270949
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1707,7 +1677,7 @@
   unit: "%"
   tolerance: 0.5
   known_deviation: >-
-    Ours 99.5 % is 100.5 points below: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
+    Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     stalls at a few directions, which drags the minimum).
   predicted: 99.48178205
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
@@ -1719,7 +1689,7 @@
   quantity: FMI > 0.3 mg and MMI > 0.1 mgr at every pose, with the one-branch design
   value: true
   note: >-
-    Over the whole 1-deg map with the exact one-branch optimum; the 100 mm offsets and the receiver
+    Over the whole map (cdfp.maps) with the exact one-branch optimum; the 100 mm offsets and the receiver
     geometry are not modelled (see cdfp.fmi_requirement for the design without branch).
 
 - id: cdfp.aux1_force_jump_time
@@ -1731,11 +1701,11 @@
   unit: s
   tolerance: 0.5
   note: >-
-    At 0.1 deg/s (cdfp.sweep.rates_deg_s, INFERRED: the rate at which the jump lands near 224 s); the
+    At {rate_deg_s:g} deg/s (cdfp.sweep.rates_deg_s, INFERRED: the rate at which the jump lands near 224 s); the
     jump zenith is found by bisection on the exact optimum.
   known_deviation: >-
-    Ours 223.4 s is 0.6 s early, i.e. the jump zenith 22.34 deg is 0.06 deg below 22.4 deg: well within
-    what the fitted geometry can move it (Table A1 is missing).
+    Ours is {difference:+.1f} s off (the jump zenith beside ours): well within what the fitted
+    geometry can move it (Table A1 is missing).
   predicted: 223.3878963
   predicted_from: ours, the fitted geometry's one-branch jump at the shipped inputs (tests/baseline/cdfp/force_jump.parquet)
 
@@ -1748,9 +1718,9 @@
   unit: s
   tolerance: 0.5
   known_deviation: >-
-    At 0.05 deg/s the jump comes at 446.8 s, twice 224 s: the text's rate does not fit the figure. The
-    sweep is run at both rates (cdfp.sweep.rates_deg_s); 0.1 deg/s gives 223.4 s (row
-    cdfp.aux1_force_jump_time).
+    At {rate_deg_s:g} deg/s the jump comes at {ours:.1f} s, about twice the paper's: the text's
+    rate does not fit the figure. The sweep is run at both rates (cdfp.sweep.rates_deg_s); row
+    cdfp.aux1_force_jump_time has the other.
   predicted: 446.7757925
   predicted_from: ours, the fitted geometry's one-branch jump at the shipped inputs (tests/baseline/cdfp/force_jump.parquet)
 
@@ -1765,7 +1735,7 @@
     Quasi-static, branch forces pre-computed (exact / LP), servo noise seeded (cdfp.sweep); at the
     text's 0.05 deg/s (the other rate in the text column).
   known_deviation: >-
-    Ours 4.060 kN is 0.04 kN (1.0 %) below: the no-branch fit residual (row cdfp.min_tension_30_50); no
+    Ours is {relative:+.1%} off: the no-branch fit residual (row cdfp.min_tension_30_50); no
     servo noise without branches.
   predicted: 4.060474541
   predicted_from: ours with the fitted geometry and the seeded servo noise at the shipped inputs (tests/baseline/cdfp/rotation_sweep.parquet)
@@ -1778,9 +1748,7 @@
   unit: kN
   tolerance: 0.005
   known_deviation: >-
-    Ours 8.531 kN (with seeded servo noise) is 0.09 kN (1.0 %) below; without noise 8.80 kN, 0.18 kN
-    above. The minimum of a noisy run depends on the noise draw and its reading (range +-1.2 kN read as
-    sigma = 0.4 kN, clipped).
+    Ours (with seeded servo noise) is {relative:+.1%} off; without noise see beside ours. The minimum of a noisy run depends on the noise draw and its reading (the range +-1.2 kN read as sigma = range / 3, clipped).
   predicted: 8.531173205
   predicted_from: ours with the fitted geometry and the seeded servo noise at the shipped inputs (tests/baseline/cdfp/rotation_sweep.parquet)
 
@@ -1792,8 +1760,7 @@
   unit: kN
   tolerance: 0.005
   known_deviation: >-
-    Ours 9.899 kN (with seeded servo noise) is 0.51 kN (4.9 %) below; without noise 10.55 kN, 0.14 kN
-    above. Three noisy branch forces lower the minimum more than one; the reading of the noise (sigma,
+    Ours (with seeded servo noise) is {relative:+.1%} off; without noise see beside ours. Three noisy branch forces lower the minimum more than one; the reading of the noise (sigma,
     clipping, per sample) and the branch azimuths (INFERRED) are not given.
   predicted: 9.898604619
   predicted_from: ours with the fitted geometry and the seeded servo noise at the shipped inputs (tests/baseline/cdfp/rotation_sweep.parquet)
@@ -1822,12 +1789,8 @@
     constant k, the time step, the noise scaling and the drag law are not given (INFERRED, cdfp.wind;
     their effect: row cdfp.wind_readings).
   known_deviation: >-
-    Not independent evidence: the unstated gust constant k (cdfp.wind.davenport.drag_coefficient
-    = 0.003) was INFERRED by bringing these two minima near the paper's; Davenport's usual 0.005
-    gives medians about 1 kN lower (row cdfp.wind_readings).
-    Ours (median) 1.91 kN is 0.49 kN above, but the paper's 1.42 kN lies inside our 5-95 % band
-    (0.86-2.67 kN): the minimum of one run is a noisy statistic. With dt = 0.1 s the median is 1.67 kN
-    (cdfp.wind_readings).
+    Not independent evidence: the unstated gust constant k (cdfp.wind.davenport.drag_coefficient) was INFERRED by bringing these two minima near the paper's; Davenport's usual 0.005 gives lower medians (row cdfp.wind_readings).
+    Ours (median) is {difference:+.2f} kN off, but the paper's value lies inside our 5-95 % band (beside ours): the minimum of one run is a noisy statistic. The time step moves the median too (row cdfp.wind_readings).
   predicted: 1.905006412
   predicted_from: the median of our seed ensemble at the shipped inputs (tests/baseline/cdfp/wind_ensemble.parquet)
 
@@ -1839,11 +1802,8 @@
   unit: kN
   tolerance: 0.005
   known_deviation: >-
-    Not independent evidence: the unstated gust constant k (cdfp.wind.davenport.drag_coefficient
-    = 0.003) was INFERRED by bringing these two minima near the paper's; Davenport's usual 0.005
-    gives medians about 1 kN lower (row cdfp.wind_readings).
-    Ours (median) 3.64 kN is 0.27 kN above, but the paper's 3.37 kN lies inside our 5-95 % band
-    (2.61-4.36 kN).
+    Not independent evidence: the unstated gust constant k (cdfp.wind.davenport.drag_coefficient) was INFERRED by bringing these two minima near the paper's; Davenport's usual 0.005 gives lower medians (row cdfp.wind_readings).
+    Ours (median) is {difference:+.2f} kN off, but the paper's value lies inside our 5-95 % band (beside ours).
   predicted: 3.638198244
   predicted_from: the median of our seed ensemble at the shipped inputs (tests/baseline/cdfp/wind_ensemble.parquet)
 
@@ -1855,10 +1815,8 @@
   unit: "%"
   tolerance: 0.05
   known_deviation: >-
-    Ours (median) 15.2 % is 8.3 points above and the paper's 6.9 % lies outside our band (14.0-16.8 %).
-    The share is set by the mean wind force turning around the weak directions, not by the gusts (no
-    reading of the gust model moves it by more than 1 point); lowering the mean speed to 18 m/s (same
-    rho Cd) brings it near 5 % but raises the branch schemes' minimum tensions far above the paper's
+    The paper's value lies outside our band (beside ours).
+    The share is set by the mean wind force turning around the weak directions, not by the gusts (compare the gust-model readings of row cdfp.wind_readings); a lower mean speed (the reading 'mean speed 18 m/s') brings it down but raises the branch schemes' minimum tensions far above the paper's
     (cdfp.wind_readings).
   predicted: 15.24444444
   predicted_from: the median of our seed ensemble at the shipped inputs (tests/baseline/cdfp/wind_ensemble.parquet)
@@ -1888,8 +1846,7 @@
   text: around 31
   tolerance: 0.5
   known_deviation: >-
-    Ours (median) 35.8 kN is 4.8 kN above 'around 31 kN' (outside our band 34.7-37.3 kN); the gust-model
-    readings move it by at most about 2 kN. With the paper's own no-wind tensions only approximately
+    Ours (median) is {difference:+.1f} kN from 'around 31 kN', outside our band (beside ours); the gust-model readings move it far less (row cdfp.wind_readings). With the paper's own no-wind tensions only approximately
     reproduced, the largest cable tension under the turning wind is the least constrained number of the
     simulation.
   predicted: 35.76535357
@@ -1904,7 +1861,7 @@
   text: around 31
   tolerance: 0.5
   known_deviation: >-
-    Ours (median) 33.7 kN is 2.7 kN above (outside our band 32.9-34.9 kN); see
+    Ours (median) is {difference:+.1f} kN off (outside our band, beside ours); see
     cdfp.wind_max_tension_none.
   predicted: 33.71276358
   predicted_from: the median of our seed ensemble at the shipped inputs (tests/baseline/cdfp/wind_ensemble.parquet)
@@ -1918,7 +1875,7 @@
   text: around 31
   tolerance: 0.5
   known_deviation: >-
-    Ours (median) 34.3 kN is 3.3 kN above (outside our band 33.4-35.5 kN); see
+    Ours (median) is {difference:+.1f} kN off (outside our band, beside ours); see
     cdfp.wind_max_tension_none.
   predicted: 34.31269547
   predicted_from: the median of our seed ensemble at the shipped inputs (tests/baseline/cdfp/wind_ensemble.parquet)
@@ -1931,9 +1888,8 @@
   unit: "%"
   tolerance: 0.05
   known_deviation: >-
-    Ours 9.44 % is 0.36 points below and outside our very narrow band (9.43-9.45 %): the mean tension is
-    set by the branch force at the held pose (the wind averages out), so this compares the pre-computed
-    one-branch force (12.3 kN down) with the paper's; a 4 % difference in that force explains it.
+    Ours is {difference:+.2f} points off and outside our very narrow band (beside ours): the mean tension is
+    set by the branch force at the held pose (the wind averages out), so this compares the pre-computed one-branch force with the paper's; a difference of a few % in that force explains it.
   predicted: 9.438435352
   predicted_from: the median of our seed ensemble at the shipped inputs (tests/baseline/cdfp/wind_ensemble.parquet)
 
@@ -1945,7 +1901,7 @@
   unit: "%"
   tolerance: 0.05
   known_deviation: >-
-    Ours 20.95 % is 0.55 points above and outside our band (20.9-21.0 %): set by the pre-computed LP
+    Ours is {difference:+.2f} points off and outside our narrow band (beside ours): set by the pre-computed LP
     forces at the held pose (see cdfp.wind_mean_increase_one); our LP forces are not the paper's
     solver's (their FMI / MMI differ: rows cdfp.aux3_lp_*).
   predicted: 20.95223939

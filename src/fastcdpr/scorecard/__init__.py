@@ -17,7 +17,8 @@ entry's ``args``, e.g. the tilt a row is about). The status of a row:
 - ``FAIL``: anything else, including a known deviation away from its own prediction.
 
 Notes quote numbers only through ``{placeholders}`` filled from the data: ``ours``, ``paper``,
-``difference``, ``relative`` (difference / paper), ``predicted`` and the measure's ``facts``.
+``difference``, ``relative`` (difference / paper), ``predicted``, ``from_predicted`` (ours -
+predicted), the entry's ``args`` and the measure's ``facts``.
 """
 
 import math
@@ -129,6 +130,10 @@ def _status(entry: dict, ours: Measured) -> tuple[str, float]:
     return ("known deviation" if explained else "FAIL"), diff
 
 
+def _number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
 def _predicted(entry: dict, ours: Measured):
     return ours.predicted if ours.predicted is not None else entry.get("predicted")
 
@@ -136,9 +141,12 @@ def _predicted(entry: dict, ours: Measured):
 def _note(template: str, entry: dict, ours: Measured, diff: float) -> str:
     """``template`` with its {placeholders} filled from the data (see the module docstring)."""
     paper = entry.get("value")
-    numeric = isinstance(paper, (int, float)) and not isinstance(paper, bool) and isinstance(ours.value, (int, float))
-    fields = {"ours": ours.value, "paper": paper, "difference": diff, "predicted": _predicted(entry, ours),
-              "relative": diff / abs(paper) if numeric and paper else np.nan, **ours.facts}
+    numeric = _number(paper) and _number(ours.value)
+    predicted = _predicted(entry, ours)
+    fields = {**entry.get("args", {}), "ours": ours.value, "paper": paper, "difference": diff, "predicted": predicted,
+              "relative": diff / abs(paper) if numeric and paper else np.nan,
+              "from_predicted": float(ours.value) - float(predicted) if numeric and _number(predicted) else np.nan,
+              **ours.facts}
     try:
         return template.format(**fields)
     except (KeyError, IndexError, ValueError, TypeError) as err:
