@@ -41,6 +41,35 @@ def planned_jobs(dry_run_output: str) -> dict[str, int]:
     return {name: int(n) for name, n in (line.split() for line in match.group(1).strip().splitlines())}
 
 
+# The scorecard rule's input tables (workflow/rules/report.smk) by name: their paths below results/.
+SCORECARD_TABLES = dict(
+    ufm_phimax="ufm/phimax_preliminary", ufm_sensitivity="ufm/sensitivity", ufm_optimum="ufm/optimum",
+    ufm_tension_grid="ufm/tension_grid", ufm_mass_scan="ufm/mass_scan", ufm_mass_in_bounds="ufm/mass_in_bounds",
+    ufm_mass_matches="ufm/mass_matches", ufm_disturbance="ufm/disturbance", ufm_disturbance_seeds="ufm/disturbance_seeds",
+    ufm_disturbance_readings="ufm/disturbance_readings", aas_attitude_fit="aas/attitude_fit",
+    aas_point_cases="aas/point_cases", aas_trajectories="aas/trajectories", aas_linearity="aas/linearity",
+    cdfp_margins="cdfp/margins", cdfp_fit="cdfp/geometry_fit", cdfp_residuals="cdfp/geometry_residuals",
+    cdfp_profiles="cdfp/geometry_profiles", cdfp_hulls="cdfp/hulls", cdfp_aws="cdfp/aws_summary",
+    cdfp_planar="cdfp/planar_example", cdfp_timings="cdfp/timings", cdfp_aux_margins="cdfp/aux_margins",
+    cdfp_planar_aux="cdfp/planar_aux", cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump",
+    cdfp_davenport="cdfp/davenport_fit", cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble",
+    cdfp_wind_readings="cdfp/wind_readings",
+)  # fmt: skip
+
+
+def scorecard_tables(results: Path) -> dict:
+    """The scorecard's input tables below ``results`` that exist, each with its provenance in
+    ``attrs['provenance']`` (tests/baseline/ holds all but the timings, which vary)."""
+    from fastcdpr.io import read_parquet
+
+    tables = {}
+    for name, rel in SCORECARD_TABLES.items():
+        if (results / f"{rel}.parquet").exists():
+            tables[name], provenance = read_parquet(results / f"{rel}.parquet")
+            tables[name].attrs["provenance"] = provenance
+    return tables
+
+
 UNCOMPARED = {"timings.parquet"}  # wall-clock timings vary from run to run
 
 

@@ -6,23 +6,9 @@ import pytest
 import yaml
 
 from fastcdpr import scorecard
-from fastcdpr.io import read_parquet
 from fastcdpr.scorecard import Measured, NotComputed, _status, input_differences
 from tests.conftest import ROOT
-
-# The scorecard rule's input tables (workflow/rules/report.smk) as stored in tests/baseline/.
-BASELINE_TABLES = dict(
-    ufm_phimax="ufm/phimax_preliminary", ufm_sensitivity="ufm/sensitivity", ufm_optimum="ufm/optimum",
-    ufm_tension_grid="ufm/tension_grid", ufm_mass_scan="ufm/mass_scan", ufm_mass_in_bounds="ufm/mass_in_bounds",
-    ufm_mass_matches="ufm/mass_matches", ufm_disturbance="ufm/disturbance", ufm_disturbance_seeds="ufm/disturbance_seeds",
-    ufm_disturbance_readings="ufm/disturbance_readings", aas_attitude_fit="aas/attitude_fit",
-    aas_point_cases="aas/point_cases", aas_trajectories="aas/trajectories", aas_linearity="aas/linearity",
-    cdfp_margins="cdfp/margins", cdfp_fit="cdfp/geometry_fit", cdfp_residuals="cdfp/geometry_residuals",
-    cdfp_profiles="cdfp/geometry_profiles", cdfp_hulls="cdfp/hulls", cdfp_aws="cdfp/aws_summary",
-    cdfp_planar="cdfp/planar_example", cdfp_aux_margins="cdfp/aux_margins", cdfp_planar_aux="cdfp/planar_aux",
-    cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump", cdfp_davenport="cdfp/davenport_fit",
-    cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble", cdfp_wind_readings="cdfp/wind_readings",
-)  # fmt: skip
+from tests.regression import BASELINE, scorecard_tables
 
 
 def load(name: str):
@@ -33,10 +19,7 @@ def load(name: str):
 def baseline():
     """The baseline result tables with their provenance, and the entries that need no other
     table (the timing rows read results/cdfp/timings.parquet, which is not baseline-compared)."""
-    tables = {}
-    for name, path in BASELINE_TABLES.items():
-        tables[name], tables_prov = read_parquet(ROOT / "tests" / "baseline" / f"{path}.parquet")
-        tables[name].attrs["provenance"] = tables_prov
+    tables = scorecard_tables(BASELINE)
     scorecard.register_all()
     entries = [e for e in load("paper_values.yaml")
                if all(t in tables for t in scorecard.MEASURES[e.get("measure", e["id"])].inputs)]

@@ -22,7 +22,7 @@ def test_dry_run_plans_every_rule(tmp_path):
     jobs = planned_jobs(run.stdout + run.stderr)
     ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
            "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
-           "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
+           "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig_disturbance", "ufm_fig09"}
     assert ufm | {"scorecard", "all"} <= jobs.keys(), ufm - jobs.keys()
     aas = {"aas_attitude_fit", "aas_tables", "aas_tables_md", "aas_force_vs_length", "aas_linearity",
            "aas_fig05", "aas_fig06", "aas_fig09", "aas_fig10", "aas_linearity_map"}
@@ -82,7 +82,7 @@ def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
     # the rules that read ufm.model, and what consumes their outputs; no other study's rule
     ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity", "ufm_fig05", "ufm_optimize", "ufm_tension_grid",
            "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt",
-           "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig07", "ufm_fig08", "ufm_fig09"}
+           "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_fig_disturbance", "ufm_fig09"}
     assert set(jobs) == ufm | {"scorecard", "all"}, jobs
 
 

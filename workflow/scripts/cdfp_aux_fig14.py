@@ -6,4 +6,5 @@ from fastcdpr.plotting.cdfp_aux import fig14_three_branches
 from fastcdpr.plotting.style import save
 
 log_to(snakemake.log[0])
-save(fig14_three_branches(read_parquet(snakemake.input[0])[0]), snakemake.output[0])
+frame, provenance = read_parquet(snakemake.input[0])
+save(fig14_three_branches(frame, provenance["config"]["auxiliary"]["mmi_min_mgr"]), snakemake.output[0])

@@ -64,10 +64,11 @@ def fig12_one_branch(frame: pd.DataFrame) -> Figure:
     return fig
 
 
-def fig14_three_branches(frame: pd.DataFrame) -> Figure:
+def fig14_three_branches(frame: pd.DataFrame, mmi_target_mgr: float) -> Figure:
     """Fig. 14: (a) FMI, (b) MMI, (c) the force of branch 1 with three branches (exact LP)
     over direction x zenith; (d) FMI and MMI over direction at the largest zenith by the LP and
-    by the paper's penalty formulation solved locally (SLSQP, as fmincon)."""
+    by the paper's penalty formulation solved locally (SLSQP, as fmincon), with the MMI
+    constraint ``mmi_target_mgr`` (cdfp.auxiliary.mmi_min_mgr)."""
     f = _branch_rows(frame, 3, "lp")
     fig, axes = figure("grid", nrows=2, ncols=2, subplot_kw={"projection": "polar"})
     _polar_map(fig, axes[0, 0], f, "fmi_mg", "FMI (mg)")
@@ -85,7 +86,7 @@ def fig14_three_branches(frame: pd.DataFrame) -> Figure:
         if len(r):
             ax.plot(r["theta_deg"], r["fmi_mg"], ls, color="C0", label=f"FMI, {name}")
             ax.plot(r["theta_deg"], r["mmi_mgr"], ls, color="C1", label=f"MMI, {name}")
-    ax.axhline(0.1, color="0.5", ls=":", lw=0.8, label="MMI target 0.1 mgr")
+    ax.axhline(mmi_target_mgr, color="0.5", ls=":", lw=0.8, label=f"MMI target {mmi_target_mgr:g} mgr")
     ax.set_xlabel("direction angle (deg)")
     ax.set_ylabel("FMI (mg) / MMI (mgr)")
     ax.set_xlim(0, 360)

@@ -50,6 +50,7 @@ class Measure:
 
 MEASURES: dict[str, Measure] = {}
 STATUSES = ("pass", "known deviation", "reported", "not comparable", "FAIL")
+SHOWN_DIFFERENCES = 6  # a not comparable row names at most this many differing keys (then counts the rest)
 
 
 def measure(measure_id: str, *inputs: str, paper: bool = False):
@@ -75,18 +76,25 @@ def register_all() -> None:
         importlib.import_module(f"{__name__}.{info.name}")
 
 
-def flatten(tree, prefix: str = "") -> dict:
-    """Nested dicts and lists as {"a.b[0].c": leaf}."""
-    if isinstance(tree, dict):
-        items = [(f"{prefix}.{k}" if prefix else str(k), v) for k, v in tree.items()]
-    elif isinstance(tree, list) and any(isinstance(v, (dict, list)) for v in tree):
-        items = [(f"{prefix}[{i}]", v) for i, v in enumerate(tree)]
+MISSING = "missing"
+
+
+def _pairs(paper, ours, key: str):
+    """(key, paper leaf, ours at the same place) for every leaf of the ``paper`` tree; ours may
+    be a subtree or MISSING there."""
+    if isinstance(paper, dict):
+        for k, v in paper.items():
+            yield from _pairs(v, ours.get(k, MISSING) if isinstance(ours, dict) else MISSING, f"{key}.{k}" if key else k)
+    elif isinstance(paper, list) and any(isinstance(v, (dict, list)) for v in paper):
+        for i, v in enumerate(paper):
+            yield from _pairs(v, ours[i] if isinstance(ours, list) and i < len(ours) else MISSING, f"{key}[{i}]")
     else:
-        return {prefix: tree}
-    return {key: leaf for k, v in items for key, leaf in flatten(v, k).items()}
+        yield key, paper, ours
 
 
 def _same(a, b) -> bool:
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
     if isinstance(a, bool) or isinstance(b, bool) or not isinstance(a, (int, float)) or not isinstance(b, (int, float)):
         return a == b
     return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)  # fitted upstream values vary at round-off
@@ -96,10 +104,9 @@ def input_differences(provenance: dict, paper: dict) -> list[str]:
     """The config values of a result's ``provenance`` that differ from the ``paper`` inputs
     (both as recorded: {"config": {...}, "seed": ...}), as "key = ours (paper: theirs)".
     Keys the paper inputs do not list (settings without effect on the numbers) are not compared."""
-    ours = flatten({"config": provenance.get("config"), "seed": provenance.get("seed")})
-    theirs = flatten({"config": paper.get("config"), "seed": paper.get("seed")})
-    return [f"{key.removeprefix('config.')} = {ours.get(key, 'missing')} (paper: {value})"
-            for key, value in theirs.items() if not _same(ours.get(key, "missing"), value)]
+    pairs = _pairs({"config": paper.get("config"), "seed": paper.get("seed")},
+                   {"config": provenance.get("config"), "seed": provenance.get("seed")}, "")
+    return [f"{key.removeprefix('config.')} = {ours} (paper: {theirs})" for key, theirs, ours in pairs if not _same(ours, theirs)]
 
 
 def _within(value: float, target: float, tolerance: float, kind: str) -> bool:
@@ -155,7 +162,9 @@ def _note(template: str, entry: dict, ours: Measured, diff: float) -> str:
 
 def _reason(entry: dict, status: str, ours: Measured, diff: float, differences: list[str]) -> str:
     if status == "not comparable":
-        return "Config differs from the paper's inputs: " + "; ".join(differences)
+        shown = differences[:SHOWN_DIFFERENCES]
+        more = len(differences) - len(shown)
+        return "Config differs from the paper's inputs: " + "; ".join(shown) + (f"; and {more} more" if more else "")
     if status == "known deviation" or (status == "FAIL" and entry.get("known_deviation")):
         text = _note(entry["known_deviation"], entry, ours, diff)
         predicted = _predicted(entry, ours)

@@ -162,9 +162,11 @@ for _m, _col in WIND_MEASURES.items():
 
 @measure("cdfp.wind_min_tension_none", "cdfp_wind_ensemble", "cdfp_wind")
 def wind_min_tension_none(ensemble: pd.DataFrame, wind: pd.DataFrame) -> Measured:
+    """Whether the median minimum tension without branch falls below the lower tension bound (cdfp.model)."""
     med, lo, hi, n = _band(ensemble, "min_tension_kN", "none")
-    share = float((ensemble.loc[ensemble["branches"] == 0, "min_tension_kN"] < 1.0).mean())
-    return Measured(bool(med < 1.0), f"median {med:.3g} kN over {n} seeds (5-95 %: {lo:.3g} to {hi:.3g}); below 1 kN in "
+    bound = ensemble.attrs["provenance"]["config"]["model"]["tension_min_N"] / 1e3
+    share = float((ensemble.loc[ensemble["branches"] == 0, "min_tension_kN"] < bound).mean())
+    return Measured(bool(med < bound), f"median {med:.3g} kN over {n} seeds (5-95 %: {lo:.3g} to {hi:.3g}); below {bound:g} kN in "
                                      f"{share:.0%} of the seeds; single run {_single(wind, 'min_tension_kN', 'none'):.2f} kN")
 
 
