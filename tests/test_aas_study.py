@@ -228,7 +228,14 @@ def test_tables_markdown_sets_ours_beside_the_paper(small_results):
 
 def test_aas_scorecard_rows_are_deterministic_and_explained(small_results):
     entries = [e for e in yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text()) if e["paper"] == "aas"]
-    card = scorecard.build(entries, {k: v for k, v in small_results.items() if k != "timings"})
+    tables = {k: v for k, v in small_results.items() if k != "timings"}
+    # the linearity table is computed on a smaller grid than the paper's (its rows are not
+    # comparable); the other tables compare no input
+    inputs = {k: {"config": {}} for k in tables}
+    inputs["aas_linearity"] = yaml.safe_load((ROOT / "config" / "paper_inputs.yaml").read_text())["aas_linearity"]
+    card = scorecard.build(entries, tables, inputs)
+    linearity = card[card["id"].str.startswith("aas.linearity_")]
+    assert len(linearity) and (linearity["status"] == "not comparable").all()
     assert len(card) == len(entries)
     # timing rows carry no measured number (scorecard.parquet is compared with baselines)
     timing = card[card["id"].str.endswith("_time_ratio")]

@@ -316,16 +316,17 @@ def test_aux_measures_on_toy_tables():
     assert MEASURES["cdfp.aux1_fmi_mean_50"].compute(aux).value == pytest.approx(0.5)
     assert MEASURES["cdfp.aux3_slsqp_mmi_min_50"].compute(aux).value == pytest.approx(0.25)
     assert MEASURES["cdfp.aux3_lp_gain_fmi_min"].compute(aux, margins).value == pytest.approx(150.0)
-    assert MEASURES["cdfp.aux1_requirement"].compute(aux).value is True
+    assert MEASURES["cdfp.aux1_requirement"].compute(aux, fmi_min_mg=0.3, mmi_min_mgr=0.1).value is True
     jump = pd.DataFrame({"rate_deg_s": [0.05, 0.1], "theta_deg": 30.0, "zenith_deg": 22.4, "time_s": [448.0, 224.0],
                          "force_before_kN": 11.0, "force_after_kN": 7.0, "jump_kN": -4.0, "largest_other_step_kN": 0.01,
                          "grid_deg": 0.01})  # fmt: skip
-    assert MEASURES["cdfp.aux1_force_jump_time"].compute(jump).value == pytest.approx(224.0)
-    assert MEASURES["cdfp.aux1_force_jump_time_text_rate"].compute(jump).value == pytest.approx(448.0)
+    assert MEASURES["cdfp.aux1_force_jump_time"].compute(jump, rate_deg_s=0.1).value == pytest.approx(224.0)
+    assert MEASURES["cdfp.aux1_force_jump_time_text_rate"].compute(jump, rate_deg_s=0.05).value == pytest.approx(448.0)
     rng = np.random.default_rng(0)
     ens = pd.DataFrame([{"seed": s, "branches": b, "min_tension_kN": m + rng.normal(0, 0.1), "share_below_pct": 0.0,
                          "max_tension_kN": 31.0, "mean_tension_kN": 15.0, "mean_tension_increase_pct": 0.0}
                         for s in range(50) for b, m in ((0, -1.0), (1, 1.42), (3, 3.0))])  # fmt: skip
+    ens.attrs["provenance"] = {"config": {"model": {"tension_min_N": 1000.0}}}
     wind = pd.DataFrame({"branches": [0, 1, 3], **{f"t{i}_kN": [5.0, 6.0, 7.0] for i in range(1, 7)}})
     m = MEASURES["cdfp.wind_min_tension_one"].compute(ens, wind, paper=1.42)
     assert m.value == pytest.approx(1.42, abs=0.05) and "INSIDE" in m.text

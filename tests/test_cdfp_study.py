@@ -312,7 +312,7 @@ def test_scorecard_measures_on_toy_maps():
     v = 0.2 + 0.05 * np.abs(np.cos(np.deg2rad(1.5 * theta))) + 0.02 * np.cos(np.deg2rad(3 * theta))
     v = np.where(np.isclose(np.mod(theta, 120.0), 36.0) | np.isclose(np.mod(theta, 120.0), 84.0), 0.1, v)
     f = _toy_margins(v)
-    weakest = MEASURES["cdfp.weakest_direction"].compute(f)
+    weakest = MEASURES["cdfp.weakest_direction"].compute(f, paper=30.0)
     assert weakest.value == pytest.approx(36.0) and "36, 84, 156" in weakest.text
     assert MEASURES["cdfp.centrosymmetric"].compute(f).value is False
     assert MEASURES["cdfp.fmi_min_50"].compute(f).value == pytest.approx(0.1)

@@ -7,6 +7,7 @@ from matplotlib import colormaps
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from fastcdpr.plotting.style import figure, limits_3d
 
@@ -151,7 +152,8 @@ def fig09_critical_wrenches(frame: pd.DataFrame, phi_deg: float) -> Figure:
     f = frame[np.isclose(frame["phi_deg"], phi_deg)]
     fig = figure("wide")[0]
     fig.clf()
-    axes = [fig.add_subplot(1, 3, 1, projection="3d"), fig.add_subplot(1, 3, 2, projection="3d"), fig.add_subplot(1, 3, 3)]
+    grid = fig.add_gridspec(1, 3, width_ratios=[1.0, 1.0, 0.9], wspace=0.12)
+    axes = [fig.add_subplot(grid[0], projection="3d"), fig.add_subplot(grid[1], projection="3d"), fig.add_subplot(grid[2])]
     cmap, norm = colormaps["twilight"], Normalize(0.0, 360.0)
     for method, alpha in (("paper", 1.0), ("worst_case", 0.35)):
         m = f[f["method"] == method].sort_values("theta_deg")
@@ -164,6 +166,10 @@ def fig09_critical_wrenches(frame: pd.DataFrame, phi_deg: float) -> Figure:
     shown = f[f["method"].isin(["paper", "worst_case"])]
     for ax, cols in zip(axes[:2], (["force_x_mg", "force_y_mg", "force_z_mg"], ["moment_x_mg_m", "moment_y_mg_m", "moment_z_mg_m"])):
         limits_3d(ax, np.vstack([np.zeros(3), shown[cols].to_numpy(float)]))
+        ax.set_box_aspect(None, zoom=0.8)  # room for the three axis labels inside the panel
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(4))
+        ax.tick_params(labelsize=7, pad=0)
     for ax, (symbol, unit) in zip(axes, (("F", "mg"), ("M", "mg m"), ("F", "mg"))):
         ax.set_xlabel(f"{symbol}_x ({unit})")
         ax.set_ylabel(f"{symbol}_y ({unit})")
