@@ -116,8 +116,8 @@ def test_an_edited_input_makes_its_rows_not_comparable(baseline):
     card = scorecard.build(entries, tables, load("paper_inputs.yaml")).set_index("id")
     row = card.loc["ufm.phi_max_preliminary"]
     assert row["status"] == "not comparable"
-    assert "model.mass_kg = 3100.0 (paper: 3000.0) in ufm_phimax" in row["reason"]
-    assert "3100" in row["reason"] and card.loc["ufm.optimum_r", "status"] == "pass"  # other tables untouched
+    assert row["reason"] == "Config differs from the paper's inputs (ufm_phimax: model.mass_kg = 3100.0 (paper: 3000.0))"
+    assert card.loc["ufm.optimum_r", "status"] == "pass"  # other tables untouched
 
 
 def test_a_row_about_an_unconfigured_tilt_is_not_comparable(baseline):
@@ -145,3 +145,21 @@ def test_markdown_escapes_pipes_and_counts():
     md = scorecard.to_markdown(card)
     assert "1 pass, 0 known deviation, 0 reported, 0 not comparable, 0 FAIL of 1 rows" in md and "max \\|d\\| = 0" in md
     assert all(line.count("|") - line.count("\\|") == 10 for line in md.splitlines() if line.startswith("| ufm"))
+
+
+@pytest.mark.parametrize(
+    "measure_id, table, args",
+    [
+        ("cdfp.aux1_force_jump_time", "cdfp_force_jump", {"rate_deg_s": 0.33}),
+        ("cdfp.aux1_force_jump_time_text_rate", "cdfp_force_jump", {"rate_deg_s": 0.33}),
+        ("cdfp.min_tension_30_50", "cdfp_margins", {"theta_deg": 30.5, "zenith_deg": 50.0}),
+        ("ufm.disturbance_forces_upward", "ufm_disturbance", {"phi_deg": 40.0}),
+        ("ufm.disturbance_weaker_at_larger_tilt", "ufm_disturbance", {"tilts_deg": [30.0, 40.0]}),
+        ("ufm.disturbance_peaks", "ufm_disturbance", {"phi_deg": 40.0, "peaks_deg": [30.0]}),
+    ],
+)
+def test_rows_about_unconfigured_values_are_not_computed(baseline, measure_id, table, args):
+    tables, _ = baseline
+    m = scorecard.MEASURES[measure_id]
+    with pytest.raises(NotComputed):
+        m.compute(*(tables[t] for t in m.inputs), **args)

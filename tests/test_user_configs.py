@@ -23,6 +23,9 @@ pytestmark = pytest.mark.workflow
 
 CONFIGS = ROOT / "tests" / "configs"
 OVERLAYS = {"coarse": ["coarse.yaml"], "user_design": ["coarse.yaml", "user_design.yaml"]}
+# searches that may find nothing for a design: the masses keeping every tension in bounds, and
+# those at which the preliminary design gives the paper's phi_Max
+MAY_BE_EMPTY = {"ufm/mass_in_bounds.parquet", "ufm/mass_matches.parquet"}
 
 
 def overlay_args(name: str) -> list[str]:
@@ -72,7 +75,7 @@ def test_numbers_wherever_the_shipped_run_has_numbers(run):
     for rel in parquet:
         ours, expected = read_parquet(work / "results" / rel)[0], read_parquet(BASELINE / rel)[0]
         assert list(ours.columns) == list(expected.columns), rel
-        assert len(ours) > 0, rel
+        assert len(ours) > 0 or rel.as_posix() in MAY_BE_EMPTY, rel
         for col in expected.columns:
             if pd.api.types.is_numeric_dtype(expected[col]) and expected[col].notna().all():
                 assert ours[col].notna().all(), f"{rel}: NaN in {col}"
@@ -117,7 +120,7 @@ def test_scorecard_marks_what_is_not_comparable(run):
         changed = [t for t in used if scorecard.input_differences(tables[t].attrs["provenance"], inputs[t])]
         if changed:
             assert row.status == "not comparable", row.id
-            assert row.reason.startswith("Config differs from the paper's inputs: ") and any(t in row.reason for t in changed)
+            assert row.reason.startswith("Config differs from the paper's inputs (") and all(f"{t}: " in row.reason for t in changed)
         elif row.id in baseline.index:  # the timing rows have no baseline
             assert row.status == baseline[row.id], row.id
     comparable = card[card["status"] != "not comparable"]
@@ -133,7 +136,8 @@ def test_user_design_rows_name_the_changed_keys(run):
     if name != "user_design":
         pytest.skip("rows of the user design only")
     card = pd.read_parquet(work / "results" / "scorecard.parquet").set_index("id")
-    assert "model.mass_kg = 3400.0 (paper: 3000.0) in ufm_phimax" in card.loc["ufm.phi_max_preliminary", "reason"]
+    phimax = card.loc["ufm.phi_max_preliminary", "reason"]
+    assert "ufm_phimax: design.h_B = 0.3 (paper: 0.0)" in phimax and "model.mass_kg" in phimax
     assert "geometry = {" in card.loc["cdfp.fmi_max", "reason"]  # the config geometry instead of the fitted one
     assert card.loc["ufm.disturbance_min_phi30", "ours_text"] == "not computed: tilt 30 deg not in ufm.disturbance.tilts_deg"
     assert card.loc["cdfp.aux1_force_jump_time", "ours_text"].startswith("not computed: rate 0.1 deg/s")

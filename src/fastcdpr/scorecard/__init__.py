@@ -50,7 +50,7 @@ class Measure:
 
 MEASURES: dict[str, Measure] = {}
 STATUSES = ("pass", "known deviation", "reported", "not comparable", "FAIL")
-SHOWN_DIFFERENCES = 6  # a not comparable row names at most this many differing keys (then counts the rest)
+SHOWN_DIFFERENCES = 6  # a not comparable row gives the values of this many differing keys, then names the rest
 
 
 def measure(measure_id: str, *inputs: str, paper: bool = False):
@@ -160,11 +160,20 @@ def _note(template: str, entry: dict, ours: Measured, diff: float) -> str:
         raise KeyError(f"paper_values.yaml entry {entry['id']!r}: note placeholder {err} has no value") from err
 
 
-def _reason(entry: dict, status: str, ours: Measured, diff: float, differences: list[str]) -> str:
+def _differences_text(differences: dict[str, list[str]]) -> str:
+    """The differing inputs by table: the values of the first SHOWN_DIFFERENCES, then the names."""
+    budget, parts = SHOWN_DIFFERENCES, []
+    for table, diffs in differences.items():
+        shown, rest = diffs[:budget], diffs[budget:]
+        budget -= len(shown)
+        names = ", ".join(d.split(" = ", 1)[0] for d in rest)
+        parts.append(f"{table}: " + "; ".join(shown + ([f"also {names}" if shown else names] if rest else [])))
+    return "Config differs from the paper's inputs (" + " | ".join(parts) + ")"
+
+
+def _reason(entry: dict, status: str, ours: Measured, diff: float, differences: dict[str, list[str]]) -> str:
     if status == "not comparable":
-        shown = differences[:SHOWN_DIFFERENCES]
-        more = len(differences) - len(shown)
-        return "Config differs from the paper's inputs: " + "; ".join(shown) + (f"; and {more} more" if more else "")
+        return _differences_text(differences)
     if status == "known deviation" or (status == "FAIL" and entry.get("known_deviation")):
         text = _note(entry["known_deviation"], entry, ours, diff)
         predicted = _predicted(entry, ours)
@@ -192,8 +201,7 @@ def build(entries: list[dict], tables: dict[str, pd.DataFrame], paper_inputs: di
         missing = [t for t in m.inputs if t not in tables or t not in paper_inputs]
         if missing:
             raise KeyError(f"paper_values.yaml entry {entry['id']!r} needs result tables and paper inputs of {missing}")
-        differences = [f"{d} in {t}" for t in m.inputs
-                       for d in input_differences(tables[t].attrs.get("provenance", {}), paper_inputs[t])]
+        differences = {t: d for t in m.inputs if (d := input_differences(tables[t].attrs.get("provenance", {}), paper_inputs[t]))}
         args = dict(entry.get("args", {}), **({"paper": entry.get("value")} if m.wants_paper else {}))
         try:
             ours = m.compute(*(tables[t] for t in m.inputs), **args)

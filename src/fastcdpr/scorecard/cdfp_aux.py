@@ -9,7 +9,7 @@ lies inside our 5-95 % band over seeds. No timing number appears here.
 import numpy as np
 import pandas as pd
 
-from fastcdpr.scorecard import Measured, measure
+from fastcdpr.scorecard import Measured, NotComputed, measure
 from fastcdpr.studies.cdfp_aux import gains, ring_statistics
 
 OPTIMIZERS = (("aux1", 1, "exact", "one branch, exact optimum"), ("aux3_lp", 3, "lp", "three branches, exact LP"),

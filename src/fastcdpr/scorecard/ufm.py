@@ -191,7 +191,8 @@ def mass_matching_section3(matches: pd.DataFrame) -> Measured:
                      f"{'in' if other.workspace_in_bounds else 'out of'} bounds")
     holds = matches[(matches["design"] == "optimised_paper") & matches["workspace_in_bounds"]]
     facts = {"mass_kg": _config(matches)["model"]["mass_kg"], "all_hold_kg": _masses(holds["mass_kg"])}
-    return Measured(None, f"preliminary phi_Max = {target} deg at " + "; ".join(parts), facts=facts)
+    where = "; ".join(parts) or "no mass of the scan"
+    return Measured(None, f"preliminary phi_Max = {target} deg at {where}", facts=facts)
 
 
 def _map(dist: pd.DataFrame, phi: float, method: str) -> pd.DataFrame:
