@@ -6,7 +6,8 @@
 # `ours`), so a change upstream reaches the rows below it.
 # A scorecard row whose tables were computed from other values is "not comparable" and names
 # the keys. Keys not listed here do not change a number (process counts, timing repeats) and are
-# not compared. tests/test_scorecard.py checks that the shipped config reproduces this file.
+# not compared. Written by `tests/update_baselines.py --paper-inputs` from a run of the shipped
+# config; tests/test_scorecard.py checks that the baselines were computed from these values.
 ufm_phimax:
   config:
     design: {h_B: 0.0, h_D: -0.72, r: 2.8, r_p: 1.8, r_u: 0.1, z_p: -2.0}
@@ -477,6 +478,25 @@ cdfp_planar:
       tension_min_N: 1.0
       weight_N: 32.0
   seed: null
+cdfp_timings:
+  config:
+    adopted_geometry:
+      anchor_offset_deg: 59.99999999999999
+      distance_m: 1.9783346362060727
+      pairing: [5, 0, 1, 2, 3, 4]
+      phi1_deg: 7.062047649353456
+      phi2_deg: 11.668376808336824
+      r1_m: 3.2999999999998257
+      r2_m: 2.6
+    geometry: fitted
+    maps: {theta_step_deg: 1.0, zenith_max_deg: 50.0, zenith_step_deg: 1.0}
+    model: {gravity: 9.8, mass_kg: 4300.0, tension_max_N: 42140.0, tension_min_N: 1000.0}
+    pitch_schedule: {phi_c_deg: 14.0, ratio: 0.375, z_break_deg: 35.0, z_max_deg: 50.0}
+    timing:
+      poses_deg:
+      - [30.0, 50.0]
+      - [0.0, 0.0]
+  seed: null
 cdfp_aux_margins:
   config:
     adopted_geometry:
@@ -728,23 +748,4 @@ cdfp_wind_readings:
       servo_noise: true
       theta_deg: 30.0
       zenith_deg: 50.0
-  seed: null
-cdfp_timings:
-  config:
-    adopted_geometry:
-      anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
-      pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
-      r1_m: 3.2999999999998257
-      r2_m: 2.6
-    geometry: fitted
-    maps: {theta_step_deg: 1.0, zenith_max_deg: 50.0, zenith_step_deg: 1.0}
-    model: {gravity: 9.8, mass_kg: 4300.0, tension_max_N: 42140.0, tension_min_N: 1000.0}
-    pitch_schedule: {phi_c_deg: 14.0, ratio: 0.375, z_break_deg: 35.0, z_max_deg: 50.0}
-    timing:
-      poses_deg:
-      - [30.0, 50.0]
-      - [0.0, 0.0]
   seed: null

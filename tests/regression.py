@@ -4,6 +4,7 @@ Data are compared numerically (tolerances, not bytes: the Parquet footer records
 versions); figures with matplotlib's RMS image comparison.
 """
 
+import json
 import re
 import shutil
 import subprocess
@@ -68,6 +69,47 @@ def scorecard_tables(results: Path) -> dict:
             tables[name], provenance = read_parquet(results / f"{rel}.parquet")
             tables[name].attrs["provenance"] = provenance
     return tables
+
+
+PAPER_INPUTS = ROOT / "config" / "paper_inputs.yaml"
+NO_EFFECT = ("timing.repeats", "auxiliary.lp.workers", "auxiliary.timing_repeats")  # config keys that change no number
+PAPER_INPUTS_HEADER = """\
+# The paper's inputs of every result table the scorecard reads: the config values each was
+# computed from at the shipped config/config.yaml (its Parquet provenance: `config` = the rule's
+# params, `seed`). INFERRED config values (see config/config.yaml and docs/inferences.md) count
+# as the paper's inputs at their shipped value; values derived upstream are listed too (the
+# fitted CDFP geometry `adopted_geometry`, the fitted aas `attitude_factor`, the UFM optimum
+# `ours`), so a change upstream reaches the rows below it.
+# A scorecard row whose tables were computed from other values is "not comparable" and names
+# the keys. Keys not listed here do not change a number (process counts, timing repeats) and are
+# not compared. Written by `tests/update_baselines.py --paper-inputs` from a run of the shipped
+# config; tests/test_scorecard.py checks that the baselines were computed from these values.
+"""
+
+
+def paper_inputs(results: Path) -> dict:
+    """{table: {"config": ..., "seed": ...}} of the scorecard's tables below ``results``
+    without the NO_EFFECT keys: config/paper_inputs.yaml when ``results`` is a shipped run."""
+    inputs = {}
+    for name, table in scorecard_tables(results).items():
+        provenance = table.attrs["provenance"]
+        config = json.loads(json.dumps(provenance["config"]))
+        for dotted in NO_EFFECT:
+            *head, last = dotted.split(".")
+            section = config
+            for key in head:
+                section = section.get(key, {}) if isinstance(section, dict) else {}
+            if isinstance(section, dict):
+                section.pop(last, None)
+        inputs[name] = {"config": {k: v for k, v in config.items() if v != {}}, "seed": provenance.get("seed")}
+    return inputs
+
+
+def write_paper_inputs(results: Path) -> None:
+    import yaml
+
+    PAPER_INPUTS.write_text(PAPER_INPUTS_HEADER + yaml.safe_dump(paper_inputs(results), sort_keys=False, width=110,
+                                                                 default_flow_style=None))
 
 
 UNCOMPARED = {"timings.parquet"}  # wall-clock timings vary from run to run

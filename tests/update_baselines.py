@@ -1,6 +1,9 @@
 """Regenerate tests/baseline/ (and the README's scorecard) from a fresh full run, on purpose.
 
-    .venv/bin/python tests/update_baselines.py
+    .venv/bin/python tests/update_baselines.py [--paper-inputs]
+
+With --paper-inputs it also rewrites config/paper_inputs.yaml from the run's provenance: only
+when a shipped config value that the scorecard compares has changed on purpose.
 
 Commit the new baselines with a message that says why the data or figures changed.
 """
@@ -13,7 +16,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fastcdpr.io import read_parquet  # noqa: E402
-from tests.regression import BASELINE, compare_frames, embed_scorecard, make_workdir, result_files, snakemake  # noqa: E402
+from tests.regression import (BASELINE, compare_frames, embed_scorecard, make_workdir, result_files,  # noqa: E402
+                              snakemake, write_paper_inputs)
 
 
 def unchanged(new: Path, old: Path) -> bool:
@@ -42,6 +46,8 @@ def main() -> None:
                 old.parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(new, old)
         embed_scorecard((results / "scorecard.md").read_text())
+        if "--paper-inputs" in sys.argv[1:]:
+            write_paper_inputs(results)
     print(f"baselines: {len(parquet)} Parquet files and {len(figures)} figures in {BASELINE} "
           f"({len(pairs) - len(keep)} written, {len(keep)} unchanged); README scorecard updated")
 
