@@ -1,6 +1,6 @@
 # What the papers report, for the scorecard (results/scorecard.md).
 # One entry per reproduced number or claim:
-#   id              the measure in fastcdpr.scorecard that computes ours
+#   id              the row (and the measure in fastcdpr.scorecard that computes ours, unless `measure` names it)
 #   paper, where    short paper name (ufm / aas / cdfp) and table / figure / section
 #   quantity, unit  what is compared
 #   value           the paper's number, true/false for a claim, or null for a figure-only feature
@@ -11,9 +11,9 @@
 #   predicted       the value that explanation predicts, when the measure does not compute it
 #                   (predicted_from says where it comes from); predicted_tolerance (default: the
 #                   tolerance) how far ours may be from it before the row FAILS
-# Numbers in notes come from the data: {ours}, {paper}, {difference}, {relative}, {predicted}
-# and the facts the measure hands over (fastcdpr.scorecard); a note types only the paper's own
-# numbers and section references. Rows whose inputs differ from config/paper_inputs.yaml are
+# Numbers in notes come from the data: {ours}, {paper}, {difference}, {relative}, {predicted},
+# {from_predicted}, the args and the facts the measure hands over (fastcdpr.scorecard); a note
+# types only the paper's own numbers, config keys and section references. Rows whose inputs differ from config/paper_inputs.yaml are
 # "not comparable".
 
 - id: ufm.phi_max_preliminary
