@@ -4,6 +4,7 @@ Data are compared numerically (tolerances, not bytes: the Parquet footer records
 versions); figures with matplotlib's RMS image comparison.
 """
 
+import json
 import re
 import shutil
 import subprocess
@@ -39,6 +40,76 @@ def planned_jobs(dry_run_output: str) -> dict[str, int]:
     if not match:
         return {}
     return {name: int(n) for name, n in (line.split() for line in match.group(1).strip().splitlines())}
+
+
+# The scorecard rule's input tables (workflow/rules/report.smk) by name: their paths below results/.
+SCORECARD_TABLES = dict(
+    ufm_phimax="ufm/phimax_preliminary", ufm_sensitivity="ufm/sensitivity", ufm_optimum="ufm/optimum",
+    ufm_tension_grid="ufm/tension_grid", ufm_mass_scan="ufm/mass_scan", ufm_mass_in_bounds="ufm/mass_in_bounds",
+    ufm_mass_matches="ufm/mass_matches", ufm_disturbance="ufm/disturbance", ufm_disturbance_seeds="ufm/disturbance_seeds",
+    ufm_disturbance_readings="ufm/disturbance_readings", aas_attitude_fit="aas/attitude_fit",
+    aas_point_cases="aas/point_cases", aas_trajectories="aas/trajectories", aas_linearity="aas/linearity",
+    cdfp_margins="cdfp/margins", cdfp_fit="cdfp/geometry_fit", cdfp_residuals="cdfp/geometry_residuals",
+    cdfp_profiles="cdfp/geometry_profiles", cdfp_hulls="cdfp/hulls", cdfp_aws="cdfp/aws_summary",
+    cdfp_planar="cdfp/planar_example", cdfp_timings="cdfp/timings", cdfp_aux_margins="cdfp/aux_margins",
+    cdfp_planar_aux="cdfp/planar_aux", cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump",
+    cdfp_davenport="cdfp/davenport_fit", cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble",
+    cdfp_wind_readings="cdfp/wind_readings",
+)  # fmt: skip
+
+
+def scorecard_tables(results: Path) -> dict:
+    """The scorecard's input tables below ``results`` that exist, each with its provenance in
+    ``attrs['provenance']`` (tests/baseline/ holds all but the timings, which vary)."""
+    from fastcdpr.io import read_parquet
+
+    tables = {}
+    for name, rel in SCORECARD_TABLES.items():
+        if (results / f"{rel}.parquet").exists():
+            tables[name], provenance = read_parquet(results / f"{rel}.parquet")
+            tables[name].attrs["provenance"] = provenance
+    return tables
+
+
+PAPER_INPUTS = ROOT / "config" / "paper_inputs.yaml"
+NO_EFFECT = ("timing.repeats", "auxiliary.lp.workers", "auxiliary.timing_repeats")  # config keys that change no number
+PAPER_INPUTS_HEADER = """\
+# The paper's inputs of every result table the scorecard reads: the config values each was
+# computed from at the shipped config/config.yaml (its Parquet provenance: `config` = the rule's
+# params, `seed`). INFERRED config values (see config/config.yaml and docs/inferences.md) count
+# as the paper's inputs at their shipped value; values derived upstream are listed too (the
+# fitted CDFP geometry `adopted_geometry`, the fitted aas `attitude_factor`, the UFM optimum
+# `ours`), so a change upstream reaches the rows below it.
+# A scorecard row whose tables were computed from other values is "not comparable" and names
+# the keys. Keys not listed here do not change a number (process counts, timing repeats) and are
+# not compared. Written by `tests/update_baselines.py --paper-inputs` from a run of the shipped
+# config; tests/test_scorecard.py checks that the baselines were computed from these values.
+"""
+
+
+def paper_inputs(results: Path) -> dict:
+    """{table: {"config": ..., "seed": ...}} of the scorecard's tables below ``results``
+    without the NO_EFFECT keys: config/paper_inputs.yaml when ``results`` is a shipped run."""
+    inputs = {}
+    for name, table in scorecard_tables(results).items():
+        provenance = table.attrs["provenance"]
+        config = json.loads(json.dumps(provenance["config"]))
+        for dotted in NO_EFFECT:
+            *head, last = dotted.split(".")
+            section = config
+            for key in head:
+                section = section.get(key, {}) if isinstance(section, dict) else {}
+            if isinstance(section, dict):
+                section.pop(last, None)
+        inputs[name] = {"config": {k: v for k, v in config.items() if v != {}}, "seed": provenance.get("seed")}
+    return inputs
+
+
+def write_paper_inputs(results: Path) -> None:
+    import yaml
+
+    PAPER_INPUTS.write_text(PAPER_INPUTS_HEADER + yaml.safe_dump(paper_inputs(results), sort_keys=False, width=110,
+                                                                 default_flow_style=None))
 
 
 UNCOMPARED = {"timings.parquet"}  # wall-clock timings vary from run to run

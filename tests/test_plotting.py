@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from fastcdpr.plotting.style import figure, round_colorbar_ticks, save, unlabelled
-from fastcdpr.plotting.ufm import fig04_phimax
+from fastcdpr.plotting.ufm import fig04_phimax, fig09_critical_wrenches
 from tests.regression import BASELINE, ROOT
 
 

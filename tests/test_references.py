@@ -18,11 +18,6 @@ TOP = r"(?:docs|config|workflow|src|tests|benchmarks|\.ci|results)"
 PATH = re.compile(rf"(?<![\w./-])({TOP}/[\w./-]*[\w/])")
 # Files another engineer's branch cleans up (issue 11 split); strict xfail turns into a
 # failure once they are clean, so the marker must then be removed.
-PENDING = {"config/paper_values.yaml", "docs/scorecard.md",
-           "src/fastcdpr/scorecard/aas.py", "src/fastcdpr/scorecard/cdfp.py", "src/fastcdpr/scorecard/cdfp_aux.py",
-           "src/fastcdpr/scorecard/ufm.py"}
-
-
 def text_files() -> list[Path]:
     files = []
     for p in ROOT.rglob("*"):
@@ -53,13 +48,7 @@ def missing_targets(rel: Path) -> list[str]:
     return problems
 
 
-def cases():
-    for rel in text_files():
-        marks = [pytest.mark.xfail(strict=True, reason="cleaned on the score branch")] if str(rel) in PENDING else []
-        yield pytest.param(rel, marks=marks, id=str(rel))
-
-
-@pytest.mark.parametrize("rel", list(cases()))
+@pytest.mark.parametrize("rel", text_files(), ids=str)
 def test_references_resolve(rel):
     text = (ROOT / rel).read_text(errors="replace")
     outside = sorted({m.group(0) for m in OUTSIDE.finditer(text)})

@@ -13,18 +13,6 @@ ufm_fig06_tensions:
   category: ufm
   subcategory: III.B Sensitivity and optimum
   rows: 'ufm\.tensions_.*'
-ufm_fig07_disturbance_phi30:
-  category: ufm
-  subcategory: IV Anti-disturbance
-  rows: 'ufm\.disturbance_(min_phi30|peaks|tracks_min_tension)'
-ufm_fig08_disturbance_phi50:
-  category: ufm
-  subcategory: IV Anti-disturbance
-  rows: 'ufm\.disturbance_(min_phi50|weaker_at_larger_tilt|tracks_min_tension)'
-ufm_fig09_critical_wrenches:
-  category: ufm
-  subcategory: IV Anti-disturbance
-  rows: 'ufm\.disturbance_(forces_upward|readings)'
 ufm_mass_scan:
   category: ufm
   subcategory: Beyond the paper
