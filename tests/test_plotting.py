@@ -33,9 +33,10 @@ FIGURE_SCRIPTS = {  # figure -> (script, its inputs in tests/baseline/, params)
     "ufm_fig04_phimax": ("ufm_fig04", ["ufm/phimax_preliminary.parquet"], {}),
     "ufm_fig05_sensitivity": ("ufm_fig05", ["ufm/sensitivity.parquet"], {}),
     "ufm_fig06_tensions": ("ufm_fig06", ["ufm/tension_grid.parquet"], {}),
-    "ufm_fig07_disturbance_phi30": ("ufm_fig_disturbance", ["ufm/disturbance.parquet"], {"phi": 30.0}),
-    "ufm_fig08_disturbance_phi50": ("ufm_fig_disturbance", ["ufm/disturbance.parquet"], {"phi": 50.0}),
-    "ufm_fig09_critical_wrenches": ("ufm_fig09", ["ufm/disturbance.parquet"], {"phi": 50.0}),
+    **{f"ufm_fig_disturbance_phi{phi:g}": ("ufm_fig_disturbance", ["ufm/disturbance.parquet"], {"phi": phi})
+       for phi in (30.0, 50.0)},
+    **{f"ufm_fig09_critical_wrenches_phi{phi:g}": ("ufm_fig09", ["ufm/disturbance.parquet"], {"phi": phi})
+       for phi in (30.0, 50.0)},
     "ufm_mass_scan": ("ufm_fig_mass", {"scan": "ufm/mass_scan.parquet", "ranges": "ufm/mass_in_bounds.parquet"}, {}),
     "aas_fig05_force_vs_length": ("aas_fig05", ["aas/force_vs_length.parquet"], {}),
     "aas_fig06_fz_vs_fl": ("aas_fig06", ["aas/force_vs_length.parquet"], {}),

@@ -23,7 +23,7 @@ def test_rule_declares_resources_and_benchmark(name, body):
     runtime = re.search(r"^        runtime=(\d+),", body, re.M)
     assert mem and 0 < int(mem.group(1)) <= 8000, "no mem_mb (MB)"
     assert runtime and 0 < int(runtime.group(1)) <= 240, "no runtime (minutes)"
-    bench = re.search(rf'^    benchmark:\n        "results/benchmarks/{name}(_[\w{{}}]+)?\.tsv",', body, re.M)
+    bench = re.search(rf'^    benchmark:\n        "results/benchmarks/{name}(_[\w{{}}]+)?\.tsv",?$', body, re.M)
     assert bench, "no benchmark file named after the rule"
 
 

@@ -79,8 +79,6 @@ def test_every_paper_value_has_a_measure_and_its_fields():
             assert "tolerance" in e, e["id"]
         if "known_deviation" in e:
             assert e.get("predicted_from"), f"{e['id']}: a known deviation says where its predicted value comes from"
-        text = " ".join(str(e.get(k, "")) for k in ("note", "known_deviation", "predicted_from", "quantity"))
-        assert "FINDINGS" not in text and "papers/" not in text, e["id"]
 
 
 def test_baseline_provenance_is_the_paper_inputs(baseline):

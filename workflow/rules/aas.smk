@@ -4,6 +4,7 @@ AAS = config["aas"]
 AAS_CABLES = {k: v for k, v in AAS["mechanism"].items() if k not in ("mass_kg", "mass_centre_m", "rotate_mass_centre")}
 AAS_CATENARY_SOLVER = {k: AAS["solver"][k] for k in ("catenary_tol_m", "max_iter")}
 
+
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
     aas_tables_md,
@@ -18,20 +19,20 @@ rule aas_attitude_fit:
     """Attitude-rule factor (tilt towards the centre of curvature) fitted to Table 3, with residuals."""
     output:
         "results/aas/attitude_fit.parquet",
+    log:
+        "results/logs/aas_attitude_fit.log",
+    benchmark:
+        "results/benchmarks/aas_attitude_fit.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         mechanism=AAS["mechanism"],
         position=AAS["poses"]["K2_m"],
         table3_kN=AAS["attitude"]["table3_kN"],
         attitude={k: v for k, v in AAS["attitude"].items() if k != "table3_kN"},
         length_factors=AAS["aas"]["length_factors"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/aas_attitude_fit.tsv",
-    log:
-        "results/logs/aas_attitude_fit.log",
     script:
         "../scripts/aas_attitude_fit.py"
 
@@ -45,6 +46,14 @@ rule aas_tables:
         point_cases="results/aas/point_cases.parquet",
         trajectories="results/aas/trajectories.parquet",
         timings="results/aas/timings.parquet",
+    log:
+        "results/logs/aas_tables.log",
+    benchmark:
+        "results/benchmarks/aas_tables.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         mechanism=AAS["mechanism"],
         poses=AAS["poses"],
@@ -52,14 +61,6 @@ rule aas_tables:
         length_factors=AAS["aas"]["length_factors"],
         solver=AAS["solver"],
         timing=AAS["timing"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/aas_tables.tsv",
-    log:
-        "results/logs/aas_tables.log",
     script:
         "../scripts/aas_tables.py"
 
@@ -74,14 +75,14 @@ rule aas_tables_md:
         timings=rules.aas_tables.output.timings,
     output:
         target("results/aas/tables.md"),
+    log:
+        "results/logs/aas_tables_md.log",
+    benchmark:
+        "results/benchmarks/aas_tables_md.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/aas_tables_md.tsv",
-    log:
-        "results/logs/aas_tables_md.log",
     script:
         "../scripts/aas_tables_md.py"
 
@@ -92,20 +93,20 @@ rule aas_force_vs_length:
         attitude_fit=rules.aas_attitude_fit.output[0],
     output:
         "results/aas/force_vs_length.parquet",
+    log:
+        "results/logs/aas_force_vs_length.log",
+    benchmark:
+        "results/benchmarks/aas_force_vs_length.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         mechanism=AAS_CABLES,
         position=AAS["poses"][f"{AAS['force_vs_length']['pose']}_m"],
         force_vs_length=AAS["force_vs_length"],
         length_factors=AAS["aas"]["length_factors"],
         solver=AAS_CATENARY_SOLVER,
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/aas_force_vs_length.tsv",
-    log:
-        "results/logs/aas_force_vs_length.log",
     script:
         "../scripts/aas_force_vs_length.py"
 
@@ -116,18 +117,18 @@ rule aas_linearity:
         attitude_fit=rules.aas_attitude_fit.output[0],
     output:
         "results/aas/linearity.parquet",
-    params:
-        mechanism=AAS_CABLES,
-        linearity=AAS["linearity"],
-        solver=AAS_CATENARY_SOLVER,
+    log:
+        "results/logs/aas_linearity.log",
+    benchmark:
+        "results/benchmarks/aas_linearity.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/aas_linearity.tsv",
-    log:
-        "results/logs/aas_linearity.log",
+    params:
+        mechanism=AAS_CABLES,
+        linearity=AAS["linearity"],
+        solver=AAS_CATENARY_SOLVER,
     script:
         "../scripts/aas_linearity.py"
 
@@ -138,14 +139,14 @@ rule aas_fig05:
         rules.aas_force_vs_length.output,
     output:
         figure("aas_fig05_force_vs_length"),
+    log:
+        "results/logs/aas_fig05.log",
+    benchmark:
+        "results/benchmarks/aas_fig05.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/aas_fig05.tsv",
-    log:
-        "results/logs/aas_fig05.log",
     script:
         "../scripts/aas_fig05.py"
 
@@ -156,14 +157,14 @@ rule aas_fig06:
         rules.aas_force_vs_length.output,
     output:
         figure("aas_fig06_fz_vs_fl"),
+    log:
+        "results/logs/aas_fig06.log",
+    benchmark:
+        "results/benchmarks/aas_fig06.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/aas_fig06.tsv",
-    log:
-        "results/logs/aas_fig06.log",
     script:
         "../scripts/aas_fig06.py"
 
@@ -174,14 +175,14 @@ rule aas_fig09:
         rules.aas_tables.output.trajectories,
     output:
         figure("aas_fig09_line"),
+    log:
+        "results/logs/aas_fig09.log",
+    benchmark:
+        "results/benchmarks/aas_fig09.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/aas_fig09.tsv",
-    log:
-        "results/logs/aas_fig09.log",
     script:
         "../scripts/aas_fig09.py"
 
@@ -192,14 +193,14 @@ rule aas_fig10:
         rules.aas_tables.output.trajectories,
     output:
         figure("aas_fig10_circle"),
+    log:
+        "results/logs/aas_fig10.log",
+    benchmark:
+        "results/benchmarks/aas_fig10.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/aas_fig10.tsv",
-    log:
-        "results/logs/aas_fig10.log",
     script:
         "../scripts/aas_fig10.py"
 
@@ -210,13 +211,13 @@ rule aas_linearity_map:
         rules.aas_linearity.output,
     output:
         figure("aas_linearity_map"),
+    log:
+        "results/logs/aas_linearity_map.log",
+    benchmark:
+        "results/benchmarks/aas_linearity_map.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/aas_linearity_map.tsv",
-    log:
-        "results/logs/aas_linearity_map.log",
     script:
         "../scripts/aas_linearity_map.py"

@@ -1,6 +1,7 @@
 # Cable-driven fine-tuning platform (the cdfp paper, Duan et al. 2024): AWS decomposition, Table A1 fit, FMI/MMI.
 CDFP = config["cdfp"]
 
+
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
     cdfp_fig06,
@@ -14,16 +15,16 @@ rule cdfp_planar_example:
     """Figs. 5-7: the planar 3-cable robot's AWS by both methods and its force polygon."""
     output:
         "results/cdfp/planar_example.parquet",
-    params:
-        example=CDFP["planar_example"],
+    log:
+        "results/logs/cdfp_planar_example.log",
+    benchmark:
+        "results/benchmarks/cdfp_planar_example.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_planar_example.tsv",
-    log:
-        "results/logs/cdfp_planar_example.log",
+    params:
+        example=CDFP["planar_example"],
     script:
         "../scripts/cdfp_planar_example.py"
 
@@ -34,14 +35,14 @@ rule cdfp_fig06:
         rules.cdfp_planar_example.output,
     output:
         figure("cdfp_fig06_planar_decomposition"),
+    log:
+        "results/logs/cdfp_fig06.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig06.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig06.tsv",
-    log:
-        "results/logs/cdfp_fig06.log",
     script:
         "../scripts/cdfp_fig06.py"
 
@@ -52,14 +53,14 @@ rule cdfp_fig07:
         rules.cdfp_planar_example.output,
     output:
         figure("cdfp_fig07_planar_hyperplanes"),
+    log:
+        "results/logs/cdfp_fig07.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig07.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig07.tsv",
-    log:
-        "results/logs/cdfp_fig07.log",
     script:
         "../scripts/cdfp_fig07.py"
 
@@ -69,20 +70,20 @@ rule cdfp_geometry_fit:
     output:
         fit="results/cdfp/geometry_fit.parquet",
         residuals="results/cdfp/geometry_residuals.parquet",
+    log:
+        "results/logs/cdfp_geometry_fit.log",
+    benchmark:
+        "results/benchmarks/cdfp_geometry_fit.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         constraints=CDFP["constraints"],
         fit={k: v for k, v in CDFP["fit"].items() if k != "profiles"},
         maps=map_grid(),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    benchmark:
-        "results/benchmarks/cdfp_geometry_fit.tsv",
-    log:
-        "results/logs/cdfp_geometry_fit.log",
     script:
         "../scripts/cdfp_geometry_fit.py"
 
@@ -93,20 +94,20 @@ rule cdfp_geometry_profiles:
         fit=rules.cdfp_geometry_fit.output.fit,
     output:
         "results/cdfp/geometry_profiles.parquet",
+    log:
+        "results/logs/cdfp_geometry_profiles.log",
+    benchmark:
+        "results/benchmarks/cdfp_geometry_profiles.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         constraints=CDFP["constraints"],
         fit={k: CDFP["fit"][k] for k in ("targets", "bounds", "theta_step_deg", "zenith_step_deg", "profiles")},
         maps={"zenith_max_deg": CDFP["maps"]["zenith_max_deg"]},
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    benchmark:
-        "results/benchmarks/cdfp_geometry_profiles.tsv",
-    log:
-        "results/logs/cdfp_geometry_profiles.log",
     script:
         "../scripts/cdfp_geometry_profiles.py"
 
@@ -117,14 +118,14 @@ rule cdfp_fig_profiles:
         profiles=rules.cdfp_geometry_profiles.output[0],
     output:
         figure("cdfp_geometry_profiles"),
+    log:
+        "results/logs/cdfp_fig_profiles.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig_profiles.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig_profiles.tsv",
-    log:
-        "results/logs/cdfp_fig_profiles.log",
     script:
         "../scripts/cdfp_fig_profiles.py"
 
@@ -135,19 +136,19 @@ rule cdfp_margins:
         unpack(cdfp_geometry_input),
     output:
         "results/cdfp/margins.parquet",
+    log:
+        "results/logs/cdfp_margins.log",
+    benchmark:
+        "results/benchmarks/cdfp_margins.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         maps=CDFP["maps"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_margins.tsv",
-    log:
-        "results/logs/cdfp_margins.log",
     script:
         "../scripts/cdfp_margins.py"
 
@@ -158,14 +159,14 @@ rule cdfp_fig09:
         rules.cdfp_margins.output,
     output:
         figure("cdfp_fig09_fmi_mmi"),
+    log:
+        "results/logs/cdfp_fig09.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig09.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig09.tsv",
-    log:
-        "results/logs/cdfp_fig09.log",
     script:
         "../scripts/cdfp_fig09.py"
 
@@ -177,19 +178,19 @@ rule cdfp_hulls:
     output:
         hulls="results/cdfp/hulls.parquet",
         aws="results/cdfp/aws_summary.parquet",
+    log:
+        "results/logs/cdfp_hulls.log",
+    benchmark:
+        "results/benchmarks/cdfp_hulls.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         hulls=CDFP["hulls"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_hulls.tsv",
-    log:
-        "results/logs/cdfp_hulls.log",
     script:
         "../scripts/cdfp_hulls.py"
 
@@ -200,14 +201,14 @@ rule cdfp_fig10:
         rules.cdfp_hulls.output.hulls,
     output:
         figure("cdfp_fig10_hulls"),
+    log:
+        "results/logs/cdfp_fig10.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig10.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig10.tsv",
-    log:
-        "results/logs/cdfp_fig10.log",
     script:
         "../scripts/cdfp_fig10.py"
 
@@ -219,19 +220,19 @@ rule cdfp_timings:
     output:
         parquet="results/cdfp/timings.parquet",
         markdown="results/cdfp/timings.md",
+    log:
+        "results/logs/cdfp_timings.log",
+    benchmark:
+        "results/benchmarks/cdfp_timings.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         maps=map_grid(),
         timing=CDFP["timing"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_timings.tsv",
-    log:
-        "results/logs/cdfp_timings.log",
     script:
         "../scripts/cdfp_timings.py"

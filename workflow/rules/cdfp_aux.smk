@@ -3,6 +3,7 @@
 AUX = CDFP["auxiliary"]
 WIND = CDFP["wind"]
 
+
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
     cdfp_fig12,
@@ -22,20 +23,20 @@ rule cdfp_aux_margins:
         unpack(cdfp_geometry_input),
     output:
         "results/cdfp/aux_margins.parquet",
+    log:
+        "results/logs/cdfp_aux_margins.log",
+    benchmark:
+        "results/benchmarks/cdfp_aux_margins.tsv"
+    threads: AUX["lp"]["workers"]
+    resources:
+        mem_mb=2000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         maps=map_grid(),
         auxiliary=aux_branches("lp", "slsqp"),
-    threads: AUX["lp"]["workers"]
-    resources:
-        mem_mb=2000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_aux_margins.tsv",
-    log:
-        "results/logs/cdfp_aux_margins.log",
     script:
         "../scripts/cdfp_aux_margins.py"
 
@@ -46,14 +47,14 @@ rule cdfp_fig12:
         rules.cdfp_aux_margins.output,
     output:
         figure("cdfp_fig12_one_branch"),
+    log:
+        "results/logs/cdfp_fig12.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig12.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig12.tsv",
-    log:
-        "results/logs/cdfp_fig12.log",
     script:
         "../scripts/cdfp_aux_fig12.py"
 
@@ -64,14 +65,14 @@ rule cdfp_fig14:
         rules.cdfp_aux_margins.output,
     output:
         figure("cdfp_fig14_three_branches"),
+    log:
+        "results/logs/cdfp_fig14.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig14.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig14.tsv",
-    log:
-        "results/logs/cdfp_fig14.log",
     script:
         "../scripts/cdfp_aux_fig14.py"
 
@@ -80,17 +81,17 @@ rule cdfp_planar_aux:
     """Fig. 8: the planar 3-cable robot with one RPR branch; the AAS segment and the FMI along it."""
     output:
         "results/cdfp/planar_aux.parquet",
-    params:
-        example=CDFP["planar_example"],
-        branch=AUX["planar_branch"],
+    log:
+        "results/logs/cdfp_planar_aux.log",
+    benchmark:
+        "results/benchmarks/cdfp_planar_aux.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_planar_aux.tsv",
-    log:
-        "results/logs/cdfp_planar_aux.log",
+    params:
+        example=CDFP["planar_example"],
+        branch=AUX["planar_branch"],
     script:
         "../scripts/cdfp_aux_planar.py"
 
@@ -102,14 +103,14 @@ rule cdfp_fig08:
         planar=rules.cdfp_planar_example.output[0],
     output:
         figure("cdfp_fig08_planar_aux"),
+    log:
+        "results/logs/cdfp_fig08.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig08.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig08.tsv",
-    log:
-        "results/logs/cdfp_fig08.log",
     script:
         "../scripts/cdfp_aux_fig08.py"
 
@@ -121,20 +122,20 @@ rule cdfp_rotation_sweep:
     output:
         sweep="results/cdfp/rotation_sweep.parquet",
         jump="results/cdfp/force_jump.parquet",
+    log:
+        "results/logs/cdfp_rotation_sweep.log",
+    benchmark:
+        "results/benchmarks/cdfp_rotation_sweep.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
         geometry=cdfp_geometry_param(),
         auxiliary=aux_branches(),
         sweep=CDFP["sweep"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_rotation_sweep.tsv",
-    log:
-        "results/logs/cdfp_rotation_sweep.log",
     script:
         "../scripts/cdfp_sweep.py"
 
@@ -146,14 +147,14 @@ rule cdfp_fig15abc:
         jump=rules.cdfp_rotation_sweep.output.jump,
     output:
         figure("cdfp_fig15abc_sweep"),
+    log:
+        "results/logs/cdfp_fig15abc.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig15abc.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig15abc.tsv",
-    log:
-        "results/logs/cdfp_fig15abc.log",
     script:
         "../scripts/cdfp_sweep_fig15abc.py"
 
@@ -162,16 +163,16 @@ rule cdfp_davenport_fit:
     """Sec. 5: the Davenport gust spectrum and the rational filter fitted to it (coefficients, poles, errors)."""
     output:
         "results/cdfp/davenport_fit.parquet",
-    params:
-        wind={"mean_speed_ms": WIND["mean_speed_ms"], "davenport": WIND["davenport"]},
+    log:
+        "results/logs/cdfp_davenport_fit.log",
+    benchmark:
+        "results/benchmarks/cdfp_davenport_fit.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_davenport_fit.tsv",
-    log:
-        "results/logs/cdfp_davenport_fit.log",
+    params:
+        wind={"mean_speed_ms": WIND["mean_speed_ms"], "davenport": WIND["davenport"]},
     script:
         "../scripts/cdfp_wind_davenport.py"
 
@@ -182,14 +183,14 @@ rule cdfp_fig_davenport:
         rules.cdfp_davenport_fit.output,
     output:
         figure("cdfp_davenport_fit"),
+    log:
+        "results/logs/cdfp_fig_davenport.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig_davenport.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig_davenport.tsv",
-    log:
-        "results/logs/cdfp_fig_davenport.log",
     script:
         "../scripts/cdfp_wind_fig_davenport.py"
 
@@ -201,6 +202,14 @@ rule cdfp_wind:
         davenport=rules.cdfp_davenport_fit.output[0],
     output:
         "results/cdfp/wind.parquet",
+    log:
+        "results/logs/cdfp_wind.log",
+    benchmark:
+        "results/benchmarks/cdfp_wind.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
@@ -208,14 +217,6 @@ rule cdfp_wind:
         auxiliary=aux_branches(),
         wind=wind_params(),
         servo=servo_params(),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_wind.tsv",
-    log:
-        "results/logs/cdfp_wind.log",
     script:
         "../scripts/cdfp_wind.py"
 
@@ -226,14 +227,14 @@ rule cdfp_fig16:
         rules.cdfp_wind.output,
     output:
         figure("cdfp_fig16_wind_force"),
+    log:
+        "results/logs/cdfp_fig16.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig16.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig16.tsv",
-    log:
-        "results/logs/cdfp_fig16.log",
     script:
         "../scripts/cdfp_wind_fig16.py"
 
@@ -244,14 +245,14 @@ rule cdfp_fig15def:
         rules.cdfp_wind.output,
     output:
         figure("cdfp_fig15def_wind_tensions"),
+    log:
+        "results/logs/cdfp_fig15def.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig15def.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig15def.tsv",
-    log:
-        "results/logs/cdfp_fig15def.log",
     script:
         "../scripts/cdfp_wind_fig15def.py"
 
@@ -267,6 +268,14 @@ rule cdfp_wind_ensemble_shard:
         davenport=rules.cdfp_davenport_fit.output[0],
     output:
         temp("results/cdfp/wind_ensemble_from{start}.parquet"),
+    log:
+        "results/logs/cdfp_wind_ensemble_from{start}.log",
+    benchmark:
+        "results/benchmarks/cdfp_wind_ensemble_shard_from{start}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
@@ -275,14 +284,6 @@ rule cdfp_wind_ensemble_shard:
         wind=wind_params(),
         servo=servo_params(),
         seeds=lambda w: shard(range(ENSEMBLE_SEEDS), w.start, ENSEMBLE_SHARD),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_wind_ensemble_shard_from{start}.tsv",
-    log:
-        "results/logs/cdfp_wind_ensemble_from{start}.log",
     script:
         "../scripts/cdfp_wind_ensemble.py"
 
@@ -296,16 +297,16 @@ rule cdfp_wind_ensemble:
         ),
     output:
         "results/cdfp/wind_ensemble.parquet",
-    params:
-        sort_by=["branches", "seed"],  # one job's order: scheme by scheme, seeds within
+    log:
+        "results/logs/cdfp_wind_ensemble.log",
+    benchmark:
+        "results/benchmarks/cdfp_wind_ensemble.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_wind_ensemble.tsv",
-    log:
-        "results/logs/cdfp_wind_ensemble.log",
+    params:
+        sort_by=["branches", "seed"],  # one job's order: scheme by scheme, seeds within
     script:
         "../scripts/concat_parquet.py"
 
@@ -317,14 +318,14 @@ rule cdfp_fig_wind_ensemble:
         paper_values="config/paper_values.yaml",
     output:
         figure("cdfp_wind_ensemble"),
+    log:
+        "results/logs/cdfp_fig_wind_ensemble.log",
+    benchmark:
+        "results/benchmarks/cdfp_fig_wind_ensemble.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_fig_wind_ensemble.tsv",
-    log:
-        "results/logs/cdfp_fig_wind_ensemble.log",
     script:
         "../scripts/cdfp_wind_fig_ensemble.py"
 
@@ -335,6 +336,14 @@ rule cdfp_wind_readings:
         unpack(cdfp_geometry_input),
     output:
         "results/cdfp/wind_readings.parquet",
+    log:
+        "results/logs/cdfp_wind_readings.log",
+    benchmark:
+        "results/benchmarks/cdfp_wind_readings.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
@@ -342,14 +351,6 @@ rule cdfp_wind_readings:
         auxiliary=aux_branches(),
         wind=wind_params("davenport", "readings_seeds", "readings"),
         servo=servo_params(),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_wind_readings.tsv",
-    log:
-        "results/logs/cdfp_wind_readings.log",
     script:
         "../scripts/cdfp_wind_readings.py"
 
@@ -362,6 +363,14 @@ rule cdfp_aux_timings:
     output:
         parquet="results/cdfp/aux/timings.parquet",
         markdown=target("results/cdfp/aux/timings.md"),
+    log:
+        "results/logs/cdfp_aux_timings.log",
+    benchmark:
+        "results/benchmarks/cdfp_aux_timings.tsv"
+    threads: AUX["lp"]["workers"]
+    resources:
+        mem_mb=2000,
+        runtime=5,
     params:
         model=CDFP["model"],
         pitch_schedule=CDFP["pitch_schedule"],
@@ -371,13 +380,5 @@ rule cdfp_aux_timings:
         wind=wind_params("ensemble_seeds"),
         servo=servo_params(),
         repeats=AUX["timing_repeats"],
-    threads: AUX["lp"]["workers"]
-    resources:
-        mem_mb=2000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/cdfp_aux_timings.tsv",
-    log:
-        "results/logs/cdfp_aux_timings.log",
     script:
         "../scripts/cdfp_aux_timings.py"

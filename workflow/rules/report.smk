@@ -1,8 +1,10 @@
 # The scorecard: every reproduced number beside the paper's; what the Snakemake report shows of it.
 
+
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
     scorecard,
+    report_tables,
 
 
 rule scorecard:
@@ -43,14 +45,14 @@ rule scorecard:
     output:
         parquet="results/scorecard.parquet",
         markdown="results/scorecard.md",
+    log:
+        "results/logs/scorecard.log",
+    benchmark:
+        "results/benchmarks/scorecard.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/scorecard.tsv",
-    log:
-        "results/logs/scorecard.log",
     script:
         "../scripts/scorecard.py"
 
@@ -70,6 +72,12 @@ rule report_tables:
         rows=[target(f"results/report/rows/{caption_stem(name)}.rst") for name in REPORT_FIGURES],
     log:
         "results/logs/report_tables.log",
+    benchmark:
+        "results/benchmarks/report_tables.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         rows={caption_stem(name): entry["rows"] for name, entry in REPORT_FIGURES.items()},
     script:

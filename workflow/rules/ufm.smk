@@ -1,6 +1,7 @@
 # Upgraded feed mechanism (the ufm paper, Wang, Zhang et al.): tilt limits, optimisation, disturbance.
 UFM = config["ufm"]
 
+
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
     ufm_fig04,
@@ -19,18 +20,18 @@ rule ufm_phimax:
     """phi_max(theta) of the preliminary design, exact search and PSO (Fig. 4, eq. (14))."""
     output:
         "results/ufm/phimax_preliminary.parquet",
-    params:
-        model=UFM["model"],
-        design=UFM["designs"]["preliminary"],
-        search=UFM["phimax"],
+    log:
+        "results/logs/ufm_phimax.log",
+    benchmark:
+        "results/benchmarks/ufm_phimax.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_phimax.tsv",
-    log:
-        "results/logs/ufm_phimax.log",
+    params:
+        model=UFM["model"],
+        design=UFM["designs"]["preliminary"],
+        search=UFM["phimax"],
     script:
         "../scripts/ufm_phimax.py"
 
@@ -41,14 +42,14 @@ rule ufm_fig04:
         rules.ufm_phimax.output,
     output:
         figure("ufm_fig04_phimax"),
+    log:
+        "results/logs/ufm_fig04.log",
+    benchmark:
+        "results/benchmarks/ufm_fig04.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_fig04.tsv",
-    log:
-        "results/logs/ufm_fig04.log",
     script:
         "../scripts/ufm_fig04.py"
 
@@ -61,20 +62,20 @@ rule ufm_sensitivity_shard:
     """Fig. 5 data for the shards.ufm_sensitivity_parameters parameters from index {start}."""
     output:
         temp("results/ufm/sensitivity_from{start}.parquet"),
+    log:
+        "results/logs/ufm_sensitivity_from{start}.log",
+    benchmark:
+        "results/benchmarks/ufm_sensitivity_shard_from{start}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
         bounds=UFM["bounds"],
         sensitivity=lambda w: UFM["sensitivity"] | {"parameters": shard(SENSITIVITY, w.start, SENSITIVITY_SHARD)},
         search=UFM["design_search"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_sensitivity_shard_from{start}.tsv",
-    log:
-        "results/logs/ufm_sensitivity_from{start}.log",
     script:
         "../scripts/ufm_sensitivity.py"
 
@@ -88,14 +89,14 @@ rule ufm_sensitivity:
         ),
     output:
         "results/ufm/sensitivity.parquet",
+    log:
+        "results/logs/ufm_sensitivity.log",
+    benchmark:
+        "results/benchmarks/ufm_sensitivity.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_sensitivity.tsv",
-    log:
-        "results/logs/ufm_sensitivity.log",
     script:
         "../scripts/concat_parquet.py"
 
@@ -106,14 +107,14 @@ rule ufm_fig05:
         rules.ufm_sensitivity.output,
     output:
         figure("ufm_fig05_sensitivity"),
+    log:
+        "results/logs/ufm_fig05.log",
+    benchmark:
+        "results/benchmarks/ufm_fig05.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_fig05.tsv",
-    log:
-        "results/logs/ufm_fig05.log",
     script:
         "../scripts/ufm_fig05.py"
 
@@ -123,6 +124,14 @@ rule ufm_optimize:
     output:
         history="results/ufm/optimization_history.parquet",
         optimum="results/ufm/optimum.parquet",
+    log:
+        "results/logs/ufm_optimize.log",
+    benchmark:
+        "results/benchmarks/ufm_optimize.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
     params:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
@@ -130,14 +139,6 @@ rule ufm_optimize:
         bounds=UFM["bounds"],
         optimize=UFM["optimize"],
         search=UFM["design_search"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=30,
-    benchmark:
-        "results/benchmarks/ufm_optimize.tsv",
-    log:
-        "results/logs/ufm_optimize.log",
     script:
         "../scripts/ufm_optimize.py"
 
@@ -148,18 +149,18 @@ rule ufm_tension_grid:
         optimum=rules.ufm_optimize.output.optimum,
     output:
         "results/ufm/tension_grid.parquet",
-    params:
-        model=UFM["model"],
-        paper_design=UFM["designs"]["optimised_paper"],
-        grid=UFM["tension_grid"],
+    log:
+        "results/logs/ufm_tension_grid.log",
+    benchmark:
+        "results/benchmarks/ufm_tension_grid.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_tension_grid.tsv",
-    log:
-        "results/logs/ufm_tension_grid.log",
+    params:
+        model=UFM["model"],
+        paper_design=UFM["designs"]["optimised_paper"],
+        grid=UFM["tension_grid"],
     script:
         "../scripts/ufm_tension_grid.py"
 
@@ -170,14 +171,14 @@ rule ufm_fig06:
         rules.ufm_tension_grid.output,
     output:
         figure("ufm_fig06_tensions"),
+    log:
+        "results/logs/ufm_fig06.log",
+    benchmark:
+        "results/benchmarks/ufm_fig06.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_fig06.tsv",
-    log:
-        "results/logs/ufm_fig06.log",
     script:
         "../scripts/ufm_fig06.py"
 
@@ -188,19 +189,19 @@ rule ufm_mass_scan:
         scan="results/ufm/mass_scan.parquet",
         ranges="results/ufm/mass_in_bounds.parquet",
         matches="results/ufm/mass_matches.parquet",
+    log:
+        "results/logs/ufm_mass_scan.log",
+    benchmark:
+        "results/benchmarks/ufm_mass_scan.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=UFM["model"],
         designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
         scan=UFM["mass_scan"],
         search=UFM["design_search"],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_mass_scan.tsv",
-    log:
-        "results/logs/ufm_mass_scan.log",
     script:
         "../scripts/ufm_mass_scan.py"
 
@@ -212,14 +213,14 @@ rule ufm_fig_mass:
         ranges=rules.ufm_mass_scan.output.ranges,
     output:
         figure("ufm_mass_scan"),
+    log:
+        "results/logs/ufm_fig_mass.log",
+    benchmark:
+        "results/benchmarks/ufm_fig_mass.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_fig_mass.tsv",
-    log:
-        "results/logs/ufm_fig_mass.log",
     script:
         "../scripts/ufm_fig_mass.py"
 
@@ -232,19 +233,19 @@ rule ufm_disturbance_tilt:
     """Sec. IV at one tilt: the paper's increment method, the first-order and exact worst cases."""
     output:
         temp("results/ufm/disturbance_phi{phi}.parquet"),
+    log:
+        "results/logs/ufm_disturbance_phi{phi}.log",
+    benchmark:
+        "results/benchmarks/ufm_disturbance_tilt_phi{phi}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         model=UFM["model"],
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
         settings=DISTURBANCE,
         phi=lambda w: float(w.phi),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    benchmark:
-        "results/benchmarks/ufm_disturbance_tilt_phi{phi}.tsv",
-    log:
-        "results/logs/ufm_disturbance_phi{phi}.log",
     script:
         "../scripts/ufm_disturbance.py"
 
@@ -257,19 +258,19 @@ rule ufm_disturbance_seeds_tilt:
     """Seed study at one tilt: the paper's method for the seeds of one shard where its minimum lies."""
     output:
         temp("results/ufm/disturbance_seeds_phi{phi}_from{start}.parquet"),
+    log:
+        "results/logs/ufm_disturbance_seeds_phi{phi}_from{start}.log",
+    benchmark:
+        "results/benchmarks/ufm_disturbance_seeds_tilt_phi{phi}_from{start}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         model=UFM["model"],
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
         settings=lambda w: seed_study_shard(DISTURBANCE, w.start, SEEDS_SHARD),
         phi=lambda w: float(w.phi),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    benchmark:
-        "results/benchmarks/ufm_disturbance_seeds_tilt_phi{phi}_from{start}.tsv",
-    log:
-        "results/logs/ufm_disturbance_seeds_phi{phi}_from{start}.log",
     script:
         "../scripts/ufm_disturbance_seeds.py"
 
@@ -280,14 +281,14 @@ rule ufm_disturbance:
         expand("results/ufm/disturbance_phi{phi}.parquet", phi=TILTS),
     output:
         "results/ufm/disturbance.parquet",
+    log:
+        "results/logs/ufm_disturbance.log",
+    benchmark:
+        "results/benchmarks/ufm_disturbance.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_disturbance.tsv",
-    log:
-        "results/logs/ufm_disturbance.log",
     script:
         "../scripts/concat_parquet.py"
 
@@ -302,14 +303,14 @@ rule ufm_disturbance_seeds:
         ),
     output:
         "results/ufm/disturbance_seeds.parquet",
+    log:
+        "results/logs/ufm_disturbance_seeds.log",
+    benchmark:
+        "results/benchmarks/ufm_disturbance_seeds.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_disturbance_seeds.tsv",
-    log:
-        "results/logs/ufm_disturbance_seeds.log",
     script:
         "../scripts/concat_parquet.py"
 
@@ -318,18 +319,18 @@ rule ufm_disturbance_readings:
     """The exact worst case under other readings (moment point, mass)."""
     output:
         "results/ufm/disturbance_readings.parquet",
-    params:
-        model=UFM["model"],
-        design=UFM["designs"][DISTURBANCE["design"]],
-        settings=DISTURBANCE,
+    log:
+        "results/logs/ufm_disturbance_readings.log",
+    benchmark:
+        "results/benchmarks/ufm_disturbance_readings.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_disturbance_readings.tsv",
-    log:
-        "results/logs/ufm_disturbance_readings.log",
+    params:
+        model=UFM["model"],
+        design=UFM["designs"][DISTURBANCE["design"]],
+        settings=DISTURBANCE,
     script:
         "../scripts/ufm_disturbance_readings.py"
 
@@ -341,16 +342,16 @@ rule ufm_fig_disturbance:
         rules.ufm_disturbance.output,
     output:
         figure("ufm_fig_disturbance_phi{phi}"),
-    params:
-        phi=lambda w: float(w.phi),
+    log:
+        "results/logs/ufm_fig_disturbance_phi{phi}.log",
+    benchmark:
+        "results/benchmarks/ufm_fig_disturbance_phi{phi}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_fig_disturbance_phi{phi}.tsv"
-    log:
-        "results/logs/ufm_fig_disturbance_phi{phi}.log",
+    params:
+        phi=lambda w: float(w.phi),
     script:
         "../scripts/ufm_fig_disturbance.py"
 
@@ -362,16 +363,16 @@ rule ufm_fig09:
         rules.ufm_disturbance.output,
     output:
         figure("ufm_fig09_critical_wrenches_phi{phi}"),
-    params:
-        phi=lambda w: float(w.phi),
+    log:
+        "results/logs/ufm_fig09_phi{phi}.log",
+    benchmark:
+        "results/benchmarks/ufm_fig09_phi{phi}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_fig09_phi{phi}.tsv"
-    log:
-        "results/logs/ufm_fig09_phi{phi}.log",
+    params:
+        phi=lambda w: float(w.phi),
     script:
         "../scripts/ufm_fig09.py"
 
@@ -392,6 +393,14 @@ rule ufm_sobol_shard:
     """Beyond the paper (ufm.sobol): phi_Max of the Saltelli designs of one shard, from row {start}."""
     output:
         temp("results/ufm/sobol_from{start}.parquet"),
+    log:
+        "results/logs/ufm_sobol_from{start}.log",
+    benchmark:
+        "results/benchmarks/ufm_sobol_shard_from{start}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=20,
     params:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
@@ -399,14 +408,6 @@ rule ufm_sobol_shard:
         sobol=SOBOL,
         search=UFM["design_search"],
         rows=lambda w: [int(w.start), min(int(w.start) + SOBOL_SHARD, SOBOL_DESIGNS)],
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=20,
-    benchmark:
-        "results/benchmarks/ufm_sobol_shard_from{start}.tsv",
-    log:
-        "results/logs/ufm_sobol_from{start}.log",
     script:
         "../scripts/ufm_sobol_shard.py"
 
@@ -418,15 +419,15 @@ rule ufm_sobol:
     output:
         indices="results/ufm/sobol.parquet",
         designs="results/ufm/sobol_designs.parquet",
-    params:
-        sobol=SOBOL,
+    log:
+        "results/logs/ufm_sobol.log",
+    benchmark:
+        "results/benchmarks/ufm_sobol.tsv"
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
-    benchmark:
-        "results/benchmarks/ufm_sobol.tsv",
-    log:
-        "results/logs/ufm_sobol.log",
+    params:
+        sobol=SOBOL,
     script:
         "../scripts/ufm_sobol.py"

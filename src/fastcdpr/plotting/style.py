@@ -62,13 +62,16 @@ def polar_axes(ax, radial_label: str, angle_label: str | None = None, rmax: floa
 
 
 def _colorbars(fig: Figure) -> list:
-    """The colour bars of ``fig`` (each found through the artist it describes)."""
+    """The colour bars of ``fig`` (found through the artist each describes, or its own axes)."""
     found = []
     for ax in fig.axes:
         for artist in (*ax.collections, *ax.images):
             cb = getattr(artist, "colorbar", None)
             if cb is not None and cb not in found:
                 found.append(cb)
+        cb = getattr(ax, "_colorbar", None)  # a colour bar of a free ScalarMappable draws no artist
+        if cb is not None and cb not in found:
+            found.append(cb)
     return found
 
 
