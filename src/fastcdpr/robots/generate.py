@@ -1,0 +1,147 @@
+"""The three papers' mechanisms as robot files, and the poses at which the papers study them.
+
+* :func:`ufm_robot`: the upgraded feed mechanism (ufm paper) in its star frame S: six
+  pulley cables from B_i round the platform pulleys P_i to D_i (eqs (4)-(11)); its poses
+  (:func:`ufm_poses`) put the platform at (0, 0, z_p) with attitude sRm and the star frame's
+  tilt gRs as the base rotation (eqs (1)-(3)).
+* :func:`six_tower_robot`: the six-tower FAST CDPR with catenary cables (aas paper,
+  eqs (1)-(2)); tower tops and cabin anchors computed with the paper's value of pi.
+* :func:`cdfp_robot`: the CDFP (cdfp paper) in its base frame, with the one-branch
+  auxiliary strut of section 4.2; its poses (:func:`cdfp_poses`) are the end effector at
+  (0, 0, -distance) with attitude R_BP and the base pitch R_OB as the base rotation.
+
+Each takes the config section of its paper (the same keys the studies read) and returns
+robot-file data; :func:`robot_yaml` writes it with a header saying it was generated.
+"""
+
+import numpy as np
+import yaml
+
+from fastcdpr.mechanisms.cdfp import CDFP, rotations
+from fastcdpr.mechanisms.six_tower import SixTowerCDPR
+from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets
+from fastcdpr.robots.model import Poses
+
+# The public FAST model's tension limits (CASPR's FAST model; the aas paper states none).
+FAST_TENSION_BOUNDS_N = (120000.0, 1200000.0)
+
+
+def _points(prefix: str, array) -> dict:
+    return {f"{prefix}{i + 1}": [float(v) for v in row] for i, row in enumerate(np.asarray(array, dtype=float))}
+
+
+def ufm_robot(model: dict, design: dict, name: str = "ufm") -> dict:
+    """Robot data of a UFM design (``ufm.model`` and one ``ufm.designs`` entry of the config)."""
+    ufm = UFM.from_config(model, design)
+    b, d = anchors(ufm.design)
+    cables = [
+        {"name": f"cable {i + 1}", "frame_points": [f"B{i + 1}", f"D{i + 1}"], "platform_point": f"P{i + 1}"}
+        for i in range(6)
+    ]
+    return {
+        "name": name,
+        "description": "UFM (ufm paper, eqs (4)-(11)) in its star frame S: cable i runs from B_i round the pulley P_i to D_i",
+        "gravity_m_per_s2": ufm.gravity,
+        "pose": {"orientation": "tilt_torsion"},
+        "frame_points_m": {**_points("B", b), **_points("D", d)},
+        "platform_points_m": _points("P", pulley_offsets(ufm.design)),
+        "platform": {"mass_kg": ufm.mass_kg, "centre_of_mass_m": [0.0, 0.0, 0.0]},
+        "cable_defaults": {
+            "model": "pulley",
+            "radius_m": ufm.design.r_u,
+            "tension_min_N": ufm.tension_min_N,
+            "tension_max_N": ufm.tension_max_N,
+        },
+        "cables": cables,
+    }
+
+
+def ufm_poses(design: dict, theta, phi) -> Poses:
+    """UFM poses at azimuth ``theta`` and total tilt ``phi`` (rad, broadcast): the platform at
+    (0, 0, z_p) in S with attitude sRm, the star frame tilted by gRs (eqs (1)-(3))."""
+    rot = orientation(theta, phi)
+    position = np.broadcast_to(np.array([0.0, 0.0, float(design["z_p"])]), rot.s_R_m.shape[:-2] + (3,))
+    return Poses(position, rot.s_R_m, rot.g_R_s)
+
+
+def six_tower_robot(mech: SixTowerCDPR, tension_bounds_N=FAST_TENSION_BOUNDS_N, name: str = "fast_six_tower") -> dict:
+    """Robot data of the six-tower FAST CDPR (see :func:`fastcdpr.studies.aas.mechanism_from_config`):
+    catenary cables from the tower tops B_i to the cabin anchors. The aas paper states no
+    tension limits; ``tension_bounds_N`` defaults to the public FAST model's 120-1200 kN."""
+    g = abs(mech.gravity)
+    cables = [{"name": f"cable {i + 1}", "frame_point": f"B{i + 1}", "platform_point": f"A{i + 1}"} for i in range(6)]
+    return {
+        "name": name,
+        "description": "six-tower FAST CDPR (aas paper, eqs (1)-(2)), catenary cables; points computed with pi = "
+        f"{mech.pi_value}",
+        "gravity_m_per_s2": g,
+        "pose": {"orientation": "zyx"},
+        "frame_points_m": _points("B", mech.tower_points),
+        "platform_points_m": _points("A", mech.anchor_points),
+        "platform": {
+            "mass_kg": mech.mass,
+            "centre_of_mass_m": [float(v) for v in mech.mass_centre],
+            "centre_of_mass_frame": "platform" if mech.rotate_mass_centre else "base",
+        },
+        "cable_defaults": {
+            "model": "catenary",
+            "ea_N": mech.ea,
+            "weight_per_length_N_per_m": mech.linear_density * g,
+            "tension_min_N": float(tension_bounds_N[0]),
+            "tension_max_N": float(tension_bounds_N[1]),
+        },
+        "cables": cables,
+    }
+
+
+def cdfp_robot(section: dict, name: str = "cdfp") -> dict:
+    """Robot data of the CDFP of a ``cdfp`` config section (geometry from ``cdfp.geometry``),
+    with the one-branch strut of ``cdfp.auxiliary.one_branch`` (forces in N)."""
+    cdfp = CDFP.from_config(section)
+    geo = cdfp.geometry
+    one = section["auxiliary"]["one_branch"]
+    return {
+        "name": name,
+        "description": "CDFP (cdfp paper, Appendix eqs (A1)-(A3)) in its base frame, end effector centre P as platform origin",
+        "gravity_m_per_s2": cdfp.gravity,
+        "pose": {"orientation": "zyz"},
+        "frame_points_m": {**_points("B", geo.outlets()), "C0": [0.0, 0.0, float(one["base_height_m"])]},
+        "platform_points_m": {**_points("A", geo.anchors()), "C": [0.0, 0.0, float(one["ee_height_m"])]},
+        "platform": {"mass_kg": cdfp.mass_kg, "centre_of_mass_m": [0.0, 0.0, 0.0]},
+        "cable_defaults": {"model": "straight", "tension_min_N": cdfp.tension_min_N, "tension_max_N": cdfp.tension_max_N},
+        "cables": [{"name": f"cable {i + 1}", "frame_point": f"B{i + 1}", "platform_point": f"A{i + 1}"} for i in range(6)],
+        "auxiliary_branches": [
+            {
+                "name": "UPS branch",
+                "frame_point": "C0",
+                "platform_point": "C",
+                "force_min_N": float(one["force_min_mg"]) * cdfp.weight_N,
+                "force_max_N": float(one["force_max_mg"]) * cdfp.weight_N,
+            }
+        ],
+    }
+
+
+def cdfp_poses(section: dict, theta, zenith) -> Poses:
+    """CDFP poses at direction angle ``theta`` and zenith angle (rad, broadcast): P at
+    (0, 0, -distance) in the base frame with attitude R_BP, the base pitched by R_OB (eq (1))."""
+    cdfp = CDFP.from_config(section)
+    r_ob, r_bp = rotations(cdfp.schedule, theta, zenith)
+    position = np.broadcast_to(np.array([0.0, 0.0, -cdfp.geometry.distance]), r_bp.shape[:-2] + (3,))
+    return Poses(position, r_bp, r_ob)
+
+
+def _plain(value):
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, (np.floating, np.integer)):
+        return value.item()
+    return value
+
+
+def robot_yaml(data: dict, header: str) -> str:
+    """YAML text of robot data with ``header`` as a comment block (floats round-trip exactly)."""
+    comment = "".join(f"# {line}".rstrip() + "\n" for line in header.splitlines())
+    return comment + yaml.safe_dump(_plain(data), sort_keys=False, default_flow_style=None, width=110)

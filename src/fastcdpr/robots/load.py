@@ -1,0 +1,138 @@
+"""Robot files -> :class:`~fastcdpr.robots.model.Robot`: the schema check of
+:mod:`fastcdpr.robots.schema`, then the checks a schema cannot make (names that exist, the
+keys each cable model needs, ordered bounds), each naming the file, line and key."""
+
+from types import MappingProxyType
+
+import numpy as np
+
+from fastcdpr.robots.model import Robot, _frozen
+from fastcdpr.robots.schema import RobotFileError, _where, load_text, read_robot_file, validate
+
+NEEDS = {
+    "straight": ("frame_point", "platform_point", "tension_min_N", "tension_max_N"),
+    "pulley": ("frame_points", "platform_point", "radius_m", "tension_min_N", "tension_max_N"),
+    "catenary": ("frame_point", "platform_point", "ea_N", "weight_per_length_N_per_m", "tension_min_N", "tension_max_N"),
+}
+FORBIDS = {
+    "straight": ("frame_points", "radius_m", "weight_per_length_N_per_m"),
+    "pulley": ("frame_point", "weight_per_length_N_per_m"),
+    "catenary": ("frame_points", "radius_m"),
+}
+
+
+def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot>") -> Robot:
+    """Build a :class:`Robot` from validated robot-file data (see ``robot.schema.yaml``)."""
+    lines = lines or {}
+
+    def fail(path: tuple, message: str):
+        raise RobotFileError(f"{_where(source, lines, path)}: {message}")
+
+    frame, platform = data["frame_points_m"], data["platform_points_m"]
+
+    def point(table: dict, name: str, path: tuple, what: str) -> list:
+        if name not in table:
+            fail(path, f"{what} {name!r} is not defined (known: {', '.join(sorted(table))})")
+        return table[name]
+
+    defaults = data.get("cable_defaults", {})
+    names, models, b, d, a, radius, ea, w, t_lo, t_hi = ([] for _ in range(10))
+    for i, given in enumerate(data["cables"]):
+        path = ("cables", i)
+        cable = {**defaults, **given}
+        if cable["name"] in names:
+            fail(path + ("name",), f"cable name {cable['name']!r} is used twice")
+        model = cable.get("model")
+        if model is None:
+            fail(path, "no model (straight, pulley or catenary) here or in cable_defaults")
+        missing = [k for k in NEEDS[model] if k not in cable]
+        if missing:
+            fail(path, f"a {model} cable needs {', '.join(missing)}")
+        extra = [k for k in FORBIDS[model] if k in given]
+        if extra:
+            fail(path + (extra[0],), f"{extra[0]} has no meaning for a {model} cable")
+        if cable["tension_min_N"] > cable["tension_max_N"]:
+            fail(path + ("tension_min_N",), f"tension_min_N {cable['tension_min_N']} > tension_max_N {cable['tension_max_N']}")
+        names.append(cable["name"])
+        models.append(model)
+        if model == "pulley":
+            first, second = cable["frame_points"]
+            b.append(point(frame, first, path + ("frame_points", 0), "frame point"))
+            d.append(point(frame, second, path + ("frame_points", 1), "frame point"))
+        else:
+            b.append(point(frame, cable["frame_point"], path + ("frame_point",), "frame point"))
+            d.append([np.nan] * 3)
+        a.append(point(platform, cable["platform_point"], path + ("platform_point",), "platform point"))
+        radius.append(cable["radius_m"] if model == "pulley" else np.nan)
+        ea.append(cable.get("ea_N", np.inf))
+        w.append(cable["weight_per_length_N_per_m"] if model == "catenary" else 0.0)
+        t_lo.append(cable["tension_min_N"])
+        t_hi.append(cable["tension_max_N"])
+
+    sets = {}
+    for set_name, members in data.get("cable_sets", {}).items():
+        for j, member in enumerate(members):
+            if member not in names:
+                fail(("cable_sets", set_name, j), f"cable {member!r} is not defined")
+        sets[set_name] = tuple(names.index(member) for member in members)
+
+    plat = data["platform"]
+    edges = [
+        [point(platform, p, ("platform", "body_edges", k, j), "platform point") for j, p in enumerate(edge)]
+        for k, edge in enumerate(plat.get("body_edges", []))
+    ]
+    branches = data.get("auxiliary_branches", [])
+    for k, br in enumerate(branches):
+        if br["force_min_N"] > br["force_max_N"]:
+            fail(("auxiliary_branches", k, "force_min_N"), "force_min_N > force_max_N")
+    return Robot(
+        name=data["name"],
+        cable_names=tuple(names),
+        models=tuple(models),
+        frame_points=_frozen(b),
+        far_frame_points=_frozen(d),
+        platform_points=_frozen(a),
+        pulley_radius=_frozen(radius),
+        ea=_frozen(ea),
+        weight_per_length=_frozen(w),
+        tension_min=_frozen(t_lo),
+        tension_max=_frozen(t_hi),
+        mass=float(plat["mass_kg"]),
+        centre_of_mass=_frozen(plat.get("centre_of_mass_m", [0.0, 0.0, 0.0])),
+        com_in_base=plat.get("centre_of_mass_frame", "platform") == "base",
+        gravity=float(data["gravity_m_per_s2"]),
+        orientation=data["pose"]["orientation"],
+        cable_sets=MappingProxyType(sets),
+        body_edges=_frozen(np.reshape(edges, (-1, 2, 3))),
+        branch_names=tuple(br["name"] for br in branches),
+        branch_frame_points=_frozen(
+            np.reshape([point(frame, br["frame_point"], ("auxiliary_branches", k, "frame_point"), "frame point") for k, br in enumerate(branches)], (-1, 3))
+        ),
+        branch_platform_points=_frozen(
+            np.reshape([point(platform, br["platform_point"], ("auxiliary_branches", k, "platform_point"), "platform point") for k, br in enumerate(branches)], (-1, 3))
+        ),
+        branch_force_min=_frozen([br["force_min_N"] for br in branches]),
+        branch_force_max=_frozen([br["force_max_N"] for br in branches]),
+        description=data.get("description", ""),
+        source=data.get("source", ""),
+    )
+
+
+def load_robot(path) -> Robot:
+    """Read, validate and build the robot of a YAML robot file (or a CASPR cable XML file,
+    ``.xml``, see :func:`fastcdpr.robots.caspr.read_caspr_cables`)."""
+    if str(path).lower().endswith(".xml"):
+        from fastcdpr.robots.caspr import read_caspr_cables
+
+        data = read_caspr_cables(path)
+        validate(data, None, str(path))
+        return robot_from_dict(data, None, str(path))
+    data, lines, source = read_robot_file(path)
+    return robot_from_dict(data, lines, source)
+
+
+def robot_from_text(text: str, source: str = "<robot>") -> Robot:
+    """As :func:`load_robot` for YAML text."""
+    data, lines = load_text(text, source)
+    validate(data, lines, source)
+    return robot_from_dict(data, lines, source)

@@ -1,0 +1,217 @@
+"""The :class:`Robot`: an immutable description of any cable robot (frame points, platform
+points, one cable model per cable, tension bounds, platform load, cable sets, auxiliary
+branches, pose convention), and its statics at batched poses.
+
+Conventions (those of :mod:`fastcdpr.cables.straight` and :mod:`fastcdpr.wrench_set`):
+vectors are in the base frame (the frame of the frame points); a pose is the platform origin
+``position`` (..., 3) m and ``rotation`` (..., 3, 3) in the base frame, and optionally the
+rotation of the base frame in the world, ``base_rotation`` (..., 3, 3), gravity acting along
+-z of the world (a robot carried by a moving base, like the CDFP under its first-level
+platform or the UFM's tilting star frame). The structure matrix ``A`` (..., 6, m) has the
+columns [u_i; r_i x u_i], the wrench (N, N m about the platform origin) per newton of
+tension; the state point ``q`` (..., 6) is the wrench the cables must supply, minus the
+gravity wrench, so that equilibrium is ``A t = q``.
+"""
+
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import NamedTuple
+
+import numpy as np
+
+from fastcdpr.auxiliary import auxiliary_matrix
+from fastcdpr.cables.pulley import pulley_cable
+from fastcdpr.cables.straight import cable_geometry, wrench_matrix
+from fastcdpr.rotations import elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
+
+MODELS = ("straight", "pulley", "catenary")
+ORIENTATIONS = {"tilt_torsion": 3, "zyz": 3, "zyx": 3, "xyz": 3, "quaternion": 4}
+
+
+def _frozen(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.flags.writeable = False
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Robot:
+    """A cable robot with m cables and a 6-DOF platform (SI units, arrays read-only).
+
+    Per cable i: ``models[i]`` in :data:`MODELS`; ``frame_points[i]`` the frame point it
+    leaves from (for a pulley cable the first of its two frame points,
+    ``far_frame_points[i]`` the second, NaN otherwise); ``platform_points[i]`` its platform
+    attachment point (a pulley cable's pulley centre) in the platform frame;
+    ``pulley_radius`` (NaN unless pulley), ``ea`` (N, inf where not given),
+    ``weight_per_length`` (N/m of unstrained cable, 0 unless catenary) and the tension
+    bounds (N). ``com_in_base``: the centre-of-mass offset is held in base axes instead of
+    turning with the platform.
+    """
+
+    name: str
+    cable_names: tuple[str, ...]
+    models: tuple[str, ...]
+    frame_points: np.ndarray
+    far_frame_points: np.ndarray
+    platform_points: np.ndarray
+    pulley_radius: np.ndarray
+    ea: np.ndarray
+    weight_per_length: np.ndarray
+    tension_min: np.ndarray
+    tension_max: np.ndarray
+    mass: float
+    centre_of_mass: np.ndarray
+    com_in_base: bool
+    gravity: float
+    orientation: str
+    cable_sets: MappingProxyType = field(default_factory=lambda: MappingProxyType({}))
+    body_edges: np.ndarray = field(default_factory=lambda: _frozen(np.zeros((0, 2, 3))))
+    branch_names: tuple[str, ...] = ()
+    branch_frame_points: np.ndarray = field(default_factory=lambda: _frozen(np.zeros((0, 3))))
+    branch_platform_points: np.ndarray = field(default_factory=lambda: _frozen(np.zeros((0, 3))))
+    branch_force_min: np.ndarray = field(default_factory=lambda: _frozen(np.zeros(0)))
+    branch_force_max: np.ndarray = field(default_factory=lambda: _frozen(np.zeros(0)))
+    description: str = ""
+    source: str = ""
+
+    @property
+    def m(self) -> int:
+        """Number of cables."""
+        return len(self.cable_names)
+
+    @property
+    def weight(self) -> float:
+        """m g, N."""
+        return self.mass * self.gravity
+
+    def is_(self, model: str) -> np.ndarray:
+        """Boolean mask (m,) of the cables of ``model``."""
+        return np.array([k == model for k in self.models])
+
+    def subset(self, cable_set: str) -> "Robot":
+        """The robot with only the cables of the named cable set (in the set's order)."""
+        idx = list(self.cable_sets[cable_set])
+        take = lambda a: _frozen(np.asarray(a)[idx])  # noqa: E731
+        return Robot(
+            name=f"{self.name}[{cable_set}]",
+            cable_names=tuple(self.cable_names[i] for i in idx),
+            models=tuple(self.models[i] for i in idx),
+            frame_points=take(self.frame_points),
+            far_frame_points=take(self.far_frame_points),
+            platform_points=take(self.platform_points),
+            pulley_radius=take(self.pulley_radius),
+            ea=take(self.ea),
+            weight_per_length=take(self.weight_per_length),
+            tension_min=take(self.tension_min),
+            tension_max=take(self.tension_max),
+            mass=self.mass,
+            centre_of_mass=self.centre_of_mass,
+            com_in_base=self.com_in_base,
+            gravity=self.gravity,
+            orientation=self.orientation,
+            body_edges=self.body_edges,
+            branch_names=self.branch_names,
+            branch_frame_points=self.branch_frame_points,
+            branch_platform_points=self.branch_platform_points,
+            branch_force_min=self.branch_force_min,
+            branch_force_max=self.branch_force_max,
+            description=self.description,
+            source=self.source,
+        )
+
+
+class Poses(NamedTuple):
+    """Batched platform poses in the base frame (see the module docstring)."""
+
+    position: np.ndarray  # (..., 3) m
+    rotation: np.ndarray  # (..., 3, 3)
+    base_rotation: np.ndarray | None = None  # (..., 3, 3) base frame in the world; None: identity
+
+    @property
+    def shape(self) -> tuple:
+        base = () if self.base_rotation is None else np.shape(self.base_rotation)[:-2]
+        return np.broadcast_shapes(np.shape(self.position)[:-1], np.shape(self.rotation)[:-2], base)
+
+
+def rotation_from_angles(orientation: str, values: np.ndarray) -> np.ndarray:
+    """Platform rotation (..., 3, 3) from the orientation part of a pose vector (rad):
+    ``tilt_torsion`` [azimuth, tilt, torsion] is the zero-torsion tilt of
+    :func:`fastcdpr.rotations.tilt_matrix` followed by a torsion about the tilted z axis;
+    ``zyz``/``zyx``/``xyz`` intrinsic Euler angles; ``quaternion`` scalar first (normalised)."""
+    values = np.asarray(values, dtype=float)
+    if orientation not in ORIENTATIONS:
+        raise ValueError(f"orientation must be one of {sorted(ORIENTATIONS)}, got {orientation!r}")
+    if values.shape[-1] != ORIENTATIONS[orientation]:
+        raise ValueError(f"{orientation} needs {ORIENTATIONS[orientation]} numbers, got {values.shape[-1]}")
+    if orientation == "tilt_torsion":
+        return tilt_matrix(values[..., 0], values[..., 1]) @ elementary_matrix("z", values[..., 2])
+    if orientation == "quaternion":
+        return quaternion_matrix(values / np.linalg.norm(values, axis=-1, keepdims=True))
+    return euler_matrix(orientation.upper(), values)
+
+
+def as_poses(robot: Robot, poses) -> Poses:
+    """A :class:`Poses` from a :class:`Poses` or a pose-vector array (..., 3 + k):
+    position (m) then the robot's orientation convention (rad)."""
+    if isinstance(poses, Poses):
+        return poses
+    x = np.asarray(poses, dtype=float)
+    k = ORIENTATIONS[robot.orientation]
+    if x.shape[-1] != 3 + k:
+        raise ValueError(f"{robot.name}: a pose vector is [x, y, z] + {k} {robot.orientation} numbers, got {x.shape[-1]}")
+    return Poses(x[..., :3], rotation_from_angles(robot.orientation, x[..., 3:]))
+
+
+class Statics(NamedTuple):
+    """The straight-line statics of a robot at batched poses (see the module docstring)."""
+
+    A: np.ndarray  # structure matrix (..., 6, m)
+    q: np.ndarray  # state point (..., 6)
+    arms: np.ndarray  # R a_i, platform origin to attachment, base frame (..., m, 3)
+    chords: np.ndarray  # attachment to frame point (..., m, 3); pulley cables: to the first frame point
+
+
+def gravity_wrench(robot: Robot, poses: Poses) -> np.ndarray:
+    """Gravity force and moment about the platform origin in the base frame (..., 6)."""
+    shape = poses.shape
+    down = np.array([0.0, 0.0, -robot.gravity * robot.mass])
+    if poses.base_rotation is None:
+        force = np.broadcast_to(down, shape + (3,))
+    else:
+        force = np.einsum("...ji,j->...i", np.broadcast_to(poses.base_rotation, shape + (3, 3)), down)
+    com = robot.centre_of_mass
+    arm = np.broadcast_to(com, shape + (3,)) if robot.com_in_base else np.einsum("...ij,j->...i", poses.rotation, com)
+    return np.concatenate([force, np.cross(arm, force)], axis=-1)
+
+
+def statics(robot: Robot, poses) -> Statics:
+    """Structure matrix and state point at batched poses. Straight and catenary cables use
+    the chord (a catenary's straight-cable limit; see :mod:`fastcdpr.wrench_set_sag` for
+    sag); pulley cables the force direction of :func:`fastcdpr.cables.pulley.pulley_cable`
+    (the resultant on the pulley per newton, eqs (7)-(11) of the ufm paper)."""
+    poses = as_poses(robot, poses)
+    shape = poses.shape
+    position = np.broadcast_to(poses.position, shape + (3,))
+    rotation = np.broadcast_to(poses.rotation, shape + (3, 3))
+    geo = cable_geometry(robot.frame_points, robot.platform_points, position, rotation)
+    direction = geo.direction
+    pulley = robot.is_("pulley")
+    if pulley.any():
+        centres = geo.arm[..., pulley, :] + position[..., None, :]
+        cable = pulley_cable(robot.frame_points[pulley], robot.far_frame_points[pulley], centres, robot.pulley_radius[pulley])
+        direction = direction.copy()
+        direction[..., pulley, :] = cable.direction
+    A = wrench_matrix(direction, geo.arm)
+    return Statics(A, -gravity_wrench(robot, poses), geo.arm, geo.vector)
+
+
+def branch_matrix(robot: Robot, poses) -> np.ndarray:
+    """Auxiliary wrench matrix ``Wa`` (..., 6, s) of the robot's branches at the poses
+    (eq (11) of the cdfp paper): branch j pushes its platform point away from its frame
+    point with its force (N)."""
+    poses = as_poses(robot, poses)
+    shape = poses.shape
+    position = np.broadcast_to(poses.position, shape + (3,))
+    rotation = np.broadcast_to(poses.rotation, shape + (3, 3))
+    geo = cable_geometry(robot.branch_frame_points, robot.branch_platform_points, position, rotation)
+    return auxiliary_matrix(-geo.direction, geo.arm)

@@ -1,0 +1,102 @@
+# JSON Schema (draft 2020-12) of a fastcdpr robot file. Units are in the key names; the base
+# frame is the frame of the frame points, the platform frame that of the platform points.
+$schema: https://json-schema.org/draft/2020-12/schema
+title: fastcdpr robot
+type: object
+additionalProperties: false
+required: [name, gravity_m_per_s2, pose, frame_points_m, platform_points_m, platform, cables]
+$defs:
+  finite: {type: number}  # NaN and infinity are refused by the loader, naming the key
+  point:
+    type: array
+    items: {$ref: "#/$defs/finite"}
+    minItems: 3
+    maxItems: 3
+  points:
+    type: object
+    minProperties: 1
+    additionalProperties: {$ref: "#/$defs/point"}
+  tension: {$ref: "#/$defs/finite", minimum: 0}
+  cable_keys:
+    type: object
+    additionalProperties: false
+    properties:
+      name: {type: string, minLength: 1}
+      model:
+        enum: [straight, pulley, catenary]
+        description: >-
+          straight: massless chord from frame_point to platform_point;
+          pulley: the cable runs from frame_points[0] round a pulley of radius_m centred at
+          platform_point to frame_points[1] (the upgraded feed mechanism of FAST);
+          catenary: elastic catenary (EA ea_N, weight weight_per_length_N_per_m of unstrained cable)
+      frame_point: {type: string}
+      frame_points: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
+      platform_point: {type: string}
+      radius_m: {type: number, exclusiveMinimum: 0}
+      ea_N: {type: number, exclusiveMinimum: 0, description: axial stiffness E A (catenary; optional elsewhere, for stiffness)}
+      weight_per_length_N_per_m: {type: number, minimum: 0}
+      tension_min_N: {$ref: "#/$defs/tension"}
+      tension_max_N: {$ref: "#/$defs/tension"}
+properties:
+  name: {type: string, minLength: 1}
+  description: {type: string}
+  source: {type: string, description: where the numbers come from (citation)}
+  gravity_m_per_s2:
+    type: number
+    minimum: 0
+    description: magnitude of gravity, acting along -z of the world frame (the base frame unless a pose gives the base rotation)
+  pose:
+    type: object
+    additionalProperties: false
+    required: [orientation]
+    properties:
+      orientation:
+        enum: [tilt_torsion, zyz, zyx, xyz, quaternion]
+        description: >-
+          how a pose vector [x, y, z, ...] (m, rad) gives the platform rotation:
+          tilt_torsion [azimuth, tilt, torsion]; zyz / zyx / xyz intrinsic Euler angles;
+          quaternion [q0, q1, q2, q3] scalar first
+  frame_points_m: {$ref: "#/$defs/points"}
+  platform_points_m: {$ref: "#/$defs/points"}
+  platform:
+    type: object
+    additionalProperties: false
+    required: [mass_kg]
+    properties:
+      mass_kg: {$ref: "#/$defs/finite", minimum: 0}
+      centre_of_mass_m: {$ref: "#/$defs/point"}
+      centre_of_mass_frame:
+        enum: [platform, base]
+        description: >-
+          platform (default): the centre of mass turns with the platform; base: its offset
+          from the platform origin is held in base axes (the reading of the aas paper's equilibrium)
+      body_edges:
+        type: array
+        description: edges of the platform body as pairs of platform point names (cable-platform interference)
+        items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
+  cable_defaults:
+    $ref: "#/$defs/cable_keys"
+    description: keys shared by every cable (a cable's own keys win)
+  cables:
+    type: array
+    minItems: 1
+    items:
+      $ref: "#/$defs/cable_keys"
+      required: [name]
+  cable_sets:
+    type: object
+    description: named subsets of the cables (cable names)
+    additionalProperties: {type: array, items: {type: string}, minItems: 1}
+  auxiliary_branches:
+    type: array
+    description: rigid force-controlled struts from a frame point to a platform point (cdfp paper)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, frame_point, platform_point, force_min_N, force_max_N]
+      properties:
+        name: {type: string}
+        frame_point: {type: string}
+        platform_point: {type: string}
+        force_min_N: {$ref: "#/$defs/finite"}
+        force_max_N: {$ref: "#/$defs/finite"}

@@ -1,0 +1,113 @@
+"""Reading robot files: a strict, size-limited YAML loader and JSON Schema validation whose
+errors name the file, the line and the key.
+
+The loader is ``yaml.safe_load``'s (no Python objects) with three refusals on top: a file
+larger than :data:`MAX_BYTES`, a mapping key written twice, and a number that is NaN or
+infinite. The schema is ``robot.schema.yaml`` beside this module (package data).
+"""
+
+import math
+from functools import cache
+from importlib.resources import files
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+MAX_BYTES = 1 << 20  # 1 MiB: a robot file is a few kB
+
+
+class RobotFileError(ValueError):
+    """A robot file that cannot be used; the message starts with ``file:line: key:``."""
+
+
+class _Loader(yaml.SafeLoader):
+    pass
+
+
+def _where(source: str, lines: dict, path: tuple) -> str:
+    """``file:line: a.b[2].c`` for the deepest part of ``path`` that has a known line."""
+    key = ".".join(str(p) if not isinstance(p, int) else f"[{p}]" for p in path).replace(".[", "[")
+    probe = tuple(path)
+    while probe and probe not in lines:
+        probe = probe[:-1]
+    return f"{source}:{lines.get(probe, 1)}: {key or '(top level)'}"
+
+
+def _walk(node, path: tuple, lines: dict, source: str) -> None:
+    """Record the line of every node and refuse duplicate keys."""
+    lines[path] = node.start_mark.line + 1
+    if isinstance(node, yaml.MappingNode):
+        seen = {}
+        for key_node, value_node in node.value:
+            key = key_node.value
+            if key in seen:
+                raise RobotFileError(
+                    f"{source}:{key_node.start_mark.line + 1}: {key!r} is written twice "
+                    f"(first on line {seen[key]})"
+                )
+            seen[key] = key_node.start_mark.line + 1
+            _walk(value_node, path + (key,), lines, source)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            _walk(item, path + (i,), lines, source)
+
+
+def _finite(data, path: tuple, lines: dict, source: str) -> None:
+    if isinstance(data, float) and not math.isfinite(data):
+        raise RobotFileError(f"{_where(source, lines, path)}: {data} is not a finite number")
+    items = data.items() if isinstance(data, dict) else enumerate(data) if isinstance(data, list) else ()
+    for key, value in items:
+        _finite(value, path + (key,), lines, source)
+
+
+def load_text(text: str, source: str = "<robot>") -> tuple[dict, dict]:
+    """Parse YAML text strictly; returns (data, lines) with ``lines`` mapping key paths
+    (tuples) to line numbers."""
+    if len(text.encode("utf-8", "replace")) > MAX_BYTES:
+        raise RobotFileError(f"{source}: larger than {MAX_BYTES} bytes; not a robot file")
+    loader = _Loader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            raise RobotFileError(f"{source}:1: the file is empty")
+        lines: dict = {}
+        _walk(node, (), lines, source)
+        data = loader.construct_document(node)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        line = f":{mark.line + 1}" if mark is not None else ""
+        raise RobotFileError(f"{source}{line}: not valid YAML: {getattr(err, 'problem', err)}") from None
+    finally:
+        loader.dispose()
+    if not isinstance(data, dict):
+        raise RobotFileError(f"{source}:1: a robot file is a mapping of keys, got {type(data).__name__}")
+    _finite(data, (), lines, source)
+    return data, lines
+
+
+@cache
+def robot_schema() -> dict:
+    """The JSON Schema of robot files (``robot.schema.yaml``)."""
+    return yaml.safe_load(files("fastcdpr.robots").joinpath("robot.schema.yaml").read_text())
+
+
+def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> None:
+    """Validate against the schema; the first error (by position in the file) is raised as
+    :class:`RobotFileError` naming its line and key."""
+    lines = lines or {}
+    errors = list(jsonschema.Draft202012Validator(robot_schema()).iter_errors(data))
+    if errors:
+        err = min(errors, key=lambda e: (lines.get(tuple(e.absolute_path), 0), len(e.absolute_path)))
+        raise RobotFileError(f"{_where(source, lines, tuple(err.absolute_path))}: {err.message}")
+
+
+def read_robot_file(path) -> tuple[dict, dict, str]:
+    """Read, parse and validate a robot file; returns (data, lines, source name)."""
+    path = Path(path)
+    size = path.stat().st_size
+    if size > MAX_BYTES:
+        raise RobotFileError(f"{path}: {size} bytes, larger than {MAX_BYTES}; not a robot file")
+    data, lines = load_text(path.read_text(encoding="utf-8"), str(path))
+    validate(data, lines, str(path))
+    return data, lines, str(path)
