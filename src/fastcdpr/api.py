@@ -1,0 +1,307 @@
+"""The public API: any cable robot in five lines.
+
+>>> import numpy as np
+>>> import fastcdpr as fc
+>>> robot = fc.load_robot(fc.shipped_robot("cogiro"))
+>>> poses = fc.poses(robot, [[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [1.0, 0.5, 2.5, 0.0, 0.0, 0.1]])
+>>> fc.tensions(robot, poses).feasible
+array([ True,  True])
+
+Every function takes a :class:`~fastcdpr.robots.model.Robot` and poses (a
+:class:`~fastcdpr.robots.model.Poses` or an array of pose vectors (..., 3 + k): position in m,
+then the robot's orientation convention in rad) and is batched over the leading axes.
+Forces in N, moments in N m about the platform origin, in the base frame.
+
+The available wrench set is ``available_wrench_set`` (not ``wrench_set``: that name is the
+module :mod:`fastcdpr.wrench_set`, which the paper studies import from the package).
+"""
+
+from dataclasses import replace
+from importlib.resources import files
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from fastcdpr import elastic
+from fastcdpr.mechanisms.six_tower import solve_aas, solve_iteration
+from fastcdpr.robots.catenary import catenary_mechanism
+from fastcdpr.robots.load import load_robot
+from fastcdpr.robots.model import Poses, Robot, as_poses, statics
+from fastcdpr.statics import solve_batched
+from fastcdpr.tension_distribution import closed_form, minimum_norm
+from fastcdpr.wrench_set import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
+
+METHODS = ("auto", "square", "closed_form", "minimum_norm", "iteration", "aas")
+
+
+def shipped_robot(name: str) -> Path:
+    """Path of a robot file shipped with the repository (``robots/<name>.yaml``).
+
+    Parameters
+    ----------
+    name : str
+        File stem, e.g. ``"cogiro"``, ``"fast_straight"``, ``"cdfp"``.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Examples
+    --------
+    >>> shipped_robot("cogiro").name
+    'cogiro.yaml'
+    """
+    root = Path(str(files("fastcdpr"))).resolve().parents[1] / "robots"
+    path = root / f"{name}.yaml"
+    if not path.exists():
+        known = ", ".join(sorted(p.stem for p in root.glob("*.yaml")))
+        raise FileNotFoundError(f"no shipped robot {name!r} in {root} (known: {known})")
+    return path
+
+
+def poses(robot: Robot, vectors, base_rotation=None) -> Poses:
+    """Poses from pose vectors in the robot's convention.
+
+    Parameters
+    ----------
+    robot : Robot
+    vectors : array_like, shape (..., 3 + k)
+        Position (m) then the orientation numbers (rad; k = 3, or 4 for quaternions).
+    base_rotation : array_like, shape (..., 3, 3), optional
+        Rotation of the base frame in the world (gravity along -z of the world).
+
+    Returns
+    -------
+    Poses
+
+    Examples
+    --------
+    >>> robot = load_robot(shipped_robot("cogiro"))
+    >>> poses(robot, np.zeros((4, 6))).rotation.shape
+    (4, 3, 3)
+    """
+    p = as_poses(robot, vectors)
+    return p if base_rotation is None else Poses(p.position, p.rotation, np.asarray(base_rotation, float))
+
+
+class Tensions(NamedTuple):
+    """Cable tensions (..., m) N (NaN where none) and ``feasible`` (...)."""
+
+    tension: np.ndarray
+    feasible: np.ndarray
+
+
+def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
+    """Cable tensions that hold the platform's weight at each pose.
+
+    Parameters
+    ----------
+    robot : Robot
+    poses : Poses or array_like
+    method : {"auto", "square", "closed_form", "minimum_norm", "iteration", "aas"}
+        ``square``: the unique solution of A t = q (m = 6); ``closed_form``: the improved
+        closed-form distribution (m >= 6); ``minimum_norm``: the minimum 2-norm feasible
+        tensions (QP); ``iteration`` / ``aas``: six catenary cables, the aas paper's
+        iteration method and its approximately analytical solution (tensions at the
+        platform end). ``auto``: ``iteration`` for catenary robots, ``square`` for six
+        cables, else ``closed_form``.
+
+    Returns
+    -------
+    Tensions
+        ``feasible`` means inside the tension bounds (and, for catenary solvers, converged).
+
+    References
+    ----------
+    Structure matrix: cdfp paper, eqs (A1)-(A3); UFM tensions: ufm paper, eq (13);
+    closed form: Pott (2014), see :mod:`fastcdpr.tension_distribution`; catenary: aas
+    paper, eqs (14)-(16), (20)-(25) and (26)-(30).
+
+    Examples
+    --------
+    >>> robot = load_robot(shipped_robot("cogiro"))
+    >>> t = tensions(robot, [0.0, 0.0, 2.0, 0.0, 0.0, 0.0])
+    >>> bool(np.all((t.tension >= 100.0) & (t.tension <= 5000.0)))
+    True
+    """
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    p = as_poses(robot, poses)
+    catenary = robot.is_("catenary").any()
+    if method == "auto":
+        method = "iteration" if catenary else "square" if robot.m == 6 else "closed_form"
+    if method in ("iteration", "aas"):
+        if p.base_rotation is not None:
+            raise ValueError("the catenary solvers work in the world frame: give no base_rotation")
+        mech = catenary_mechanism(robot)
+        if method == "iteration":
+            sol = solve_iteration(mech, p.position, p.rotation, raise_on_failure=False)
+            t, ok = sol.tension, sol.converged
+        else:
+            sol = solve_aas(mech, p.position, p.rotation)
+            t, ok = sol.tension, sol.valid
+        inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
+        return Tensions(np.where(ok[..., None], t, np.nan), ok & inside)
+    st = statics(robot, p)
+    if method == "square":
+        if robot.m != 6:
+            raise ValueError(f"method 'square' needs six cables, {robot.name} has {robot.m}")
+        t = solve_batched(st.A, st.q)
+        inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
+        return Tensions(t, inside)
+    if method == "closed_form":
+        out = closed_form(st.A, st.q, robot.tension_min, robot.tension_max)
+    else:
+        out = minimum_norm(st.A, st.q, robot.tension_min, robot.tension_max)
+    return Tensions(out.tension, out.feasible)
+
+
+def available_wrench_set(robot: Robot, poses) -> Facets:
+    """Available wrench set (a zonotope) as facets ``normal . w <= offset``, by hyperplane
+    shifting. Catenary cables enter as their chords (see :mod:`fastcdpr.wrench_set_sag`
+    for the sag-aware set).
+
+    Parameters
+    ----------
+    robot : Robot
+    poses : Poses or array_like
+
+    Returns
+    -------
+    fastcdpr.wrench_set.Facets
+
+    References
+    ----------
+    cdfp paper, sections 3.1 and eqs (4)-(5) (Gouttefarde & Krut 2010).
+
+    Examples
+    --------
+    >>> robot = load_robot(shipped_robot("cogiro"))
+    >>> available_wrench_set(robot, np.zeros(6)).normal.shape  # 2 C(8, 5) facets in 6 coordinates
+    (112, 6)
+    """
+    st = statics(robot, poses)
+    return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
+
+
+def margins(robot: Robot, poses) -> MarginIndices:
+    """Force and moment margin indices FMI (N) and MMI (N m) of the platform's weight.
+
+    Parameters
+    ----------
+    robot : Robot
+    poses : Poses or array_like
+
+    Returns
+    -------
+    fastcdpr.wrench_set.MarginIndices
+        ``fmi``, ``mmi``, ``feasible``, ``margin``, ``singular``, each (...).
+
+    References
+    ----------
+    cdfp paper, section 3.3, eq (7) (method II).
+
+    Examples
+    --------
+    >>> robot = load_robot(shipped_robot("cogiro"))
+    >>> m = margins(robot, [0.0, 0.0, 2.0, 0.0, 0.0, 0.0])
+    >>> bool(m.feasible), bool(m.fmi > 0)
+    (True, True)
+    """
+    st = statics(robot, poses)
+    return margin_indices(st.A, st.q, robot.tension_min, robot.tension_max)
+
+
+def workspace(robot: Robot, poses) -> Membership:
+    """Wrench-feasible workspace: is the weight inside the available wrench set at each pose?
+
+    Parameters
+    ----------
+    robot : Robot
+    poses : Poses or array_like, e.g. a grid of shape (nx, ny, nz, 6)
+
+    Returns
+    -------
+    fastcdpr.wrench_set.Membership
+        ``feasible`` (...) and the signed ``margin`` (min facet slack).
+
+    References
+    ----------
+    cdfp paper, eq (8).
+
+    Examples
+    --------
+    >>> robot = load_robot(shipped_robot("cogiro"))
+    >>> x = np.zeros((3, 6)); x[:, 2] = 2.0; x[:, 0] = [0.0, 3.0, 9.0]
+    >>> workspace(robot, x).feasible
+    array([ True,  True, False])
+    """
+    return membership(available_wrench_set(robot, poses), statics(robot, poses).q)
+
+
+def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.Elastic:
+    """Stiffness K = -dW/dX of elastic cables at rest poses whose tensions come from
+    :func:`tensions` with ``method``.
+
+    Parameters
+    ----------
+    robot : Robot
+    poses : Poses or array_like
+    method : str
+        Passed to :func:`tensions`.
+    ea_N : float or array_like (m,), optional
+        Axial stiffness E A of the cables (N); default the robot file's ``ea_N``.
+
+    Returns
+    -------
+    fastcdpr.elastic.Elastic
+        ``stiffness`` (..., 6, 6) for X = [translation (m); small rotation (rad)],
+        ``tension_gradient`` dT/dX (..., m, 6), ``tension`` (..., m).
+
+    References
+    ----------
+    ufm paper, eqs (17)-(19) and (22).
+
+    Examples
+    --------
+    >>> robot = load_robot(shipped_robot("cogiro"))
+    >>> k = stiffness(robot, [0.0, 0.0, 2.0, 0.0, 0.0, 0.0], ea_N=1e5).stiffness
+    >>> bool(k[2, 2] > 0)  # pushing the platform up is resisted
+    True
+    """
+    if ea_N is not None:
+        robot = replace(robot, ea=np.broadcast_to(np.asarray(ea_N, dtype=float), (robot.m,)))
+    t = tensions(robot, poses, method).tension
+    return elastic.elastic_stiffness(robot, poses, t)
+
+
+def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "auto", ea_N=None) -> elastic.WorstDisturbance:
+    """Smallest disturbance force norm (first order) that slackens a cable, over all
+    directions of force f and moment N_r m (|f| = |m| = 1, ``ratio_m`` = N_r in m).
+
+    Parameters
+    ----------
+    robot : Robot
+    poses : Poses or array_like
+    ratio_m : float
+        Moment-to-force ratio N_r of the disturbance, m.
+    method, ea_N
+        As for :func:`stiffness`.
+
+    Returns
+    -------
+    fastcdpr.elastic.WorstDisturbance
+
+    References
+    ----------
+    ufm paper, section IV.A (disturbance increment method), eqs (20)-(22).
+
+    Examples
+    --------
+    >>> robot = load_robot(shipped_robot("cogiro"))
+    >>> w = disturbance_worst_case(robot, [0.0, 0.0, 2.0, 0.0, 0.0, 0.0], ratio_m=0.1, ea_N=1e5)
+    >>> bool(0 < w.force_N < robot.weight)
+    True
+    """
+    return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N), ratio_m)

@@ -1,0 +1,184 @@
+"""Tension distribution of redundant cable robots (m >= n cables), batched over poses.
+
+Find tensions ``t_min <= t <= t_max`` with ``A t = q`` (structure matrix ``A`` (..., n, m),
+state point ``q`` (..., n), the wrench the cables must supply; :mod:`fastcdpr.wrench_set`
+conventions). Three methods:
+
+* :func:`closed_form`: the improved closed-form method of Pott (2014): the minimum-norm
+  correction ``t = t_ref + A^+ (q - A t_ref)`` of the mean feasible tension
+  ``t_ref = (t_min + t_max)/2``; while some tension is out of its bounds, the cable with the
+  largest violation is fixed at that bound and the rest redistributed, until a solution is
+  found or fewer than n cables are free (infeasible, or the method's limit).
+* :func:`minimum_norm`: the minimum 2-norm feasible tensions (a QP), as the projection of
+  0 onto {A t = q} intersected with the box (Dykstra's alternating projections), polished
+  on the identified active set and checked against the KKT conditions.
+* :func:`tension_range`: the smallest and largest feasible tension of each cable (LPs,
+  HiGHS), which bracket every feasible distribution.
+
+For m = n all three give the unique solution ``A^-1 q``.
+
+References: A. Pott, "An improved force distribution algorithm for over-constrained
+cable-driven parallel robots", Computational Kinematics (Mechanisms and Machine Science 15),
+Springer, 2014, pp. 139-146; R. L. Dykstra, "An algorithm for restricted least squares
+regression", J. Amer. Statist. Assoc. 78 (1983) 837-842.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+from scipy.optimize import linprog
+
+from fastcdpr.statics import solve_batched
+
+FEASIBILITY_TOL = 1e-9  # relative to the largest bound: how far out of the box still counts as in it
+
+
+class Distribution(NamedTuple):
+    """Tensions (..., m) in N (NaN where no solution was found) and ``feasible`` (...)."""
+
+    tension: np.ndarray
+    feasible: np.ndarray
+
+
+def _bounds(A, t_min, t_max):
+    m = A.shape[-1]
+    batch = A.shape[:-2]
+    lo = np.broadcast_to(np.asarray(t_min, dtype=float), batch + (m,))
+    hi = np.broadcast_to(np.asarray(t_max, dtype=float), batch + (m,))
+    return lo, hi, FEASIBILITY_TOL * float(np.max(np.abs(hi))) if hi.size else 0.0
+
+
+def _min_norm_update(A, free, rhs):
+    """Least-norm ``x`` (..., m), zero on fixed cables, with ``A_free x = rhs``, via
+    ``A_F^T (A_F A_F^T)^-1 rhs``; NaN where the free columns do not span."""
+    af = A * free[..., None, :]
+    y = solve_batched(af @ np.swapaxes(af, -1, -2), rhs)
+    return (np.swapaxes(af, -1, -2) @ y[..., None])[..., 0]
+
+
+def closed_form(A, q, t_min, t_max, max_fixed: int | None = None, chunk: int = 4096) -> Distribution:
+    """Improved closed-form method (Pott 2014; see the module docstring), batched.
+
+    ``A`` (..., n, m), ``q`` (..., n), bounds scalars or (..., m) N. At most
+    ``max_fixed`` (default m - n) cables are fixed at a bound. Poses are solved in chunks
+    of ``chunk`` (cache-sized temporaries), and each redistribution only for the poses
+    that still violate a bound."""
+    A = np.asarray(A, dtype=float)
+    q = np.asarray(q, dtype=float)
+    n, m = A.shape[-2:]
+    lo, hi, tol = _bounds(A, t_min, t_max)
+    batch = A.shape[:-2]
+    flat = [x.reshape((-1,) + x.shape[len(batch):]) for x in (A, np.broadcast_to(q, batch + (n,)), lo, hi)]
+    max_fixed = m - n if max_fixed is None else max_fixed
+    t = np.empty(flat[2].shape)
+    for start in range(0, len(t), chunk):
+        part = slice(start, start + chunk)
+        t[part] = _closed_form_flat(*(x[part] for x in flat), tol, max_fixed)
+    t = t.reshape(batch + (m,))
+    feasible = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1)
+    return Distribution(np.where(feasible[..., None], t, np.nan), feasible)
+
+
+def _closed_form_flat(A, q, lo, hi, tol, max_fixed):
+    ref = 0.5 * (lo + hi)
+    t = ref + _min_norm_update(A, np.ones(lo.shape, bool), q - (A @ ref[..., None])[..., 0])
+    free = np.ones(lo.shape, dtype=bool)
+    fixed_value = np.zeros(lo.shape)
+    active = np.arange(len(t))
+    for _ in range(max_fixed):
+        over, under = t[active] - hi[active], lo[active] - t[active]
+        violation = np.where(free[active], np.maximum(over, under), -np.inf)
+        worst = np.argmax(violation, axis=-1)
+        rows = np.arange(len(active))
+        bad = violation[rows, worst] > tol
+        if not bad.any():
+            break
+        active, worst, rows = active[bad], worst[bad], rows[bad]
+        fixed_value[active, worst] = np.where(over[rows, worst] > 0, hi[active, worst], lo[active, worst])
+        free[active, worst] = False
+        base = np.where(free[active], ref[active], fixed_value[active])
+        a = A[active]
+        t[active] = base + _min_norm_update(a, free[active], q[active] - (a @ base[..., None])[..., 0])
+    return t
+
+
+class MinimumNorm(NamedTuple):
+    """:func:`minimum_norm` result: tensions (..., m) N (NaN where infeasible), ``feasible``,
+    ``kkt`` (...) True where the polished solution satisfies the KKT conditions (optimal),
+    and the Dykstra ``iterations`` used."""
+
+    tension: np.ndarray
+    feasible: np.ndarray
+    kkt: np.ndarray
+    iterations: int
+
+
+def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10) -> MinimumNorm:
+    """Minimum 2-norm feasible tensions (QP: min |t| s.t. A t = q, t_min <= t <= t_max).
+
+    Dykstra's alternating projections onto the affine set and the box converge to the
+    projection of 0 onto their intersection; the cables at a bound then are fixed there,
+    the free ones get the least-norm solution of the reduced system, and the KKT conditions
+    (free tensions inside their bounds, multipliers of the fixed ones of the right sign)
+    certify optimality (``kkt``). Poses where the iteration does not settle or no feasible
+    point exists get NaN tensions and ``feasible`` False."""
+    A = np.asarray(A, dtype=float)
+    q = np.asarray(q, dtype=float)
+    lo, hi, tol = _bounds(A, t_min, t_max)
+    pinv_gram = np.linalg.pinv(A @ np.swapaxes(A, -1, -2))
+
+    def project_affine(x):
+        r = q - np.einsum("...nm,...m->...n", A, x)
+        return x + np.einsum("...nm,...nk,...k->...m", A, pinv_gram, r)
+
+    x = np.zeros(lo.shape)
+    p = np.zeros(lo.shape)
+    scale = max(float(np.max(np.abs(hi))), 1.0)
+    it = 0
+    for it in range(1, max_iter + 1):
+        y = project_affine(x)
+        x_new = np.clip(y + p, lo, hi)
+        p = y + p - x_new
+        change = np.max(np.abs(x_new - x))
+        x = x_new
+        if change < rtol * scale and it > 10:
+            break
+    at_lo = x <= lo + tol
+    at_hi = x >= hi - tol
+    free = ~(at_lo | at_hi)
+    fixed_value = np.where(at_lo, lo, hi)
+    base = np.where(free, 0.0, fixed_value)
+    rhs = q - np.einsum("...nm,...m->...n", A, base)
+    af = A * free[..., None, :]
+    y_mult = np.einsum("...nk,...k->...n", np.linalg.pinv(af @ np.swapaxes(af, -1, -2)), rhs)
+    t = base + np.einsum("...nm,...n->...m", af, y_mult)
+    residual = np.max(np.abs(np.einsum("...nm,...m->...n", A, t) - q), axis=-1)
+    wrench_scale = np.maximum(np.max(np.abs(q), axis=-1), scale)
+    feasible = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & (residual <= 1e-8 * wrench_scale)
+    # KKT of min |t|^2/2: t = A^T y + nu_lo - nu_hi, nu >= 0 on the fixed cables only.
+    nu = t - np.einsum("...nm,...n->...m", A, y_mult)
+    kkt = feasible & np.all(np.where(at_lo, nu >= -tol, True) & np.where(at_hi, nu <= tol, True), axis=-1)
+    return MinimumNorm(np.where(feasible[..., None], t, np.nan), feasible, kkt, it)
+
+
+def tension_range(A, q, t_min, t_max) -> np.ndarray:
+    """Smallest and largest feasible tension of every cable, (..., m, 2) N (NaN where the
+    pose is infeasible): 2 m linear programs per pose (HiGHS)."""
+    A = np.asarray(A, dtype=float)
+    q = np.asarray(q, dtype=float)
+    n, m = A.shape[-2:]
+    lo, hi, _ = _bounds(A, t_min, t_max)
+    flat_a, flat_q = A.reshape(-1, n, m), q.reshape(-1, n)
+    flat_lo, flat_hi = lo.reshape(-1, m), hi.reshape(-1, m)
+    tau = max(float(np.max(np.abs(hi))), 1.0)
+    out = np.full((len(flat_a), m, 2), np.nan)
+    for k in range(len(flat_a)):
+        bounds = list(zip(flat_lo[k] / tau, flat_hi[k] / tau))
+        for i in range(m):
+            for j, sign in enumerate((1.0, -1.0)):
+                cost = np.zeros(m)
+                cost[i] = sign
+                res = linprog(cost, A_eq=flat_a[k], b_eq=flat_q[k] / tau, bounds=bounds, method="highs")
+                if res.status == 0:
+                    out[k, i, j] = res.x[i] * tau
+    return out.reshape(A.shape[:-2] + (m, 2))
