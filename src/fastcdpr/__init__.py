@@ -3,6 +3,15 @@ same analyses for any cable robot (:mod:`fastcdpr.api`)."""
 
 __version__ = "0.1.0"
 
+# The API's ``workspace`` and ``stiffness`` functions share their names with library modules:
+# import those modules first, so that importing them later does not rebind the package
+# attributes to the modules (``from fastcdpr.workspace import ...`` keeps working).
+from importlib import import_module  # noqa: E402
+
+for _module in ("fastcdpr.stiffness", "fastcdpr.workspace"):
+    import_module(_module)
+del import_module, _module
+
 from fastcdpr.api import (  # noqa: E402
     available_wrench_set,
     disturbance_worst_case,

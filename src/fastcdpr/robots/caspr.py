@@ -91,6 +91,7 @@ def read_caspr_cables(path, *, name: str | None = None, mass_kg: float = 0.0, ce
         props = cable.find("properties")
         if props is None:
             raise RobotFileError(f"{path}{_line(cable)}: <cable_ideal name={cname!r}> has no <properties>")
+        force_min, force_max = _number(path, props, "force_min"), _number(path, props, "force_max")
         ends = {}
         for att in cable.iter("attachment"):
             link = att.find("link")
@@ -103,7 +104,7 @@ def read_caspr_cables(path, *, name: str | None = None, mass_kg: float = 0.0, ce
         frame[f"{cname} frame"], platform[f"{cname} platform"] = ends["0"], ends["1"]
         cables.append({
             "name": cname, "model": "straight", "frame_point": f"{cname} frame", "platform_point": f"{cname} platform",
-            "tension_min_N": _number(path, props, "force_min"), "tension_max_N": _number(path, props, "force_max"),
+            "tension_min_N": force_min, "tension_max_N": force_max,
         })
     if not cables:
         raise RobotFileError(f"{path}{_line(chosen)}: cable set {chosen.get('id')!r} has no cables")

@@ -1,0 +1,283 @@
+"""Robot files: the loader's refusals, the generated paper robots against the mechanism
+classes (to round-off), the shipped files, pose conventions and the CASPR reader."""
+
+import numpy as np
+import pytest
+import yaml
+
+import fastcdpr as fc
+from fastcdpr.mechanisms import cdfp as C
+from fastcdpr.mechanisms import six_tower as T
+from fastcdpr.mechanisms import ufm as U
+from fastcdpr.robots import RobotFileError, robot_from_text, statics
+from fastcdpr.robots.caspr import read_caspr_cables
+from fastcdpr.robots.generate import (
+    cdfp_poses,
+    cdfp_robot,
+    robot_yaml,
+    six_tower_robot,
+    ufm_poses,
+    ufm_robot,
+    write_paper_robots,
+)
+from fastcdpr.robots.model import rotation_from_angles
+from fastcdpr.rotations import euler_matrix, quaternion_matrix, tilt_matrix
+from fastcdpr.studies import ufm as S
+from fastcdpr.studies.aas import mechanism_from_config
+from fastcdpr.workspace import tilt_limits
+
+from .conftest import ROOT
+
+SMALL = """\
+name: small
+gravity_m_per_s2: 9.81
+pose: {orientation: zyx}
+frame_points_m:
+  B1: [1.0, 0.0, 3.0]
+  B2: [-1.0, 0.0, 3.0]
+platform_points_m:
+  A1: [0.1, 0.0, 0.0]
+platform:
+  mass_kg: 1.0
+cables:
+- {name: c1, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c2, model: straight, frame_point: B2, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+"""
+
+
+def test_a_small_robot_file_loads():
+    robot = robot_from_text(SMALL)
+    assert robot.m == 2 and robot.models == ("straight", "straight")
+    np.testing.assert_array_equal(robot.frame_points[1], [-1.0, 0.0, 3.0])
+    assert not robot.frame_points.flags.writeable
+
+
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        ("  B2: [-1.0, 0.0, 3.0]", "  B2: [-1.0, 0.0, 3.0]\n  B1: [0.0, 0.0, 3.0]", ":7: 'B1' is written twice (first on line 5)"),
+        ("mass_kg: 1.0", "mass_kg: .nan", ":10: platform.mass_kg: nan is not a finite number"),
+        ("frame_point: B2,", "frame_point: B9,", ":13: cables[1].frame_point: frame point 'B9' is not defined"),
+        ("orientation: zyx", "orientation: yzy", ":3: pose.orientation: 'yzy' is not one of"),
+        ("tension_max_N: 10.0}\n- {name: c2", "tension_max_N: -1.0}\n- {name: c2", ":12: cables[0].tension_max_N: -1.0 is less than"),
+        ("model: straight, frame_point: B2", "model: pulley, frame_point: B2", ":13: cables[1]: a pulley cable needs frame_points, radius_m"),
+        ("{name: c2,", "{name: c1,", ":13: cables[1].name: cable name 'c1' is used twice"),
+        ("  A1: [0.1, 0.0, 0.0]", "  A1: [0.1, 0.0, 0.0", ":9: not valid YAML"),
+        ("platform:\n  mass_kg: 1.0", "platform:\n  mass_kg: 1.0\n  colour: red", ":10: platform: Additional properties are not allowed"),
+    ],
+)
+def test_bad_robot_files_are_refused_naming_line_and_key(old, new, message):
+    assert old in SMALL
+    with pytest.raises(RobotFileError) as err:
+        robot_from_text(SMALL.replace(old, new), "my.yaml")
+    assert str(err.value).startswith("my.yaml") and message in str(err.value), str(err.value)
+
+
+def test_oversized_and_non_mapping_files_are_refused(tmp_path):
+    big = tmp_path / "big.yaml"
+    big.write_text("# " + "x" * (1 << 20) + "\n" + SMALL)
+    with pytest.raises(RobotFileError, match="larger than"):
+        fc.load_robot(big)
+    with pytest.raises(RobotFileError, match="a mapping of keys"):
+        robot_from_text("- 1\n- 2\n")
+
+
+@pytest.mark.parametrize("orientation, values, expected", [
+    ("quaternion", [np.cos(0.2), 0.0, np.sin(0.2), 0.0], euler_matrix("ZYX", [0.0, 0.4, 0.0])),
+    ("zyz", [0.3, 0.5, -0.3], euler_matrix("ZYZ", [0.3, 0.5, -0.3])),
+    ("tilt_torsion", [0.7, 0.4, 0.0], tilt_matrix(0.7, 0.4)),
+])
+def test_pose_conventions(orientation, values, expected):
+    np.testing.assert_allclose(rotation_from_angles(orientation, values), expected, atol=1e-15)
+
+
+def test_torsion_turns_about_the_tilted_axis():
+    r = rotation_from_angles("tilt_torsion", [0.7, 0.4, 0.9])
+    np.testing.assert_allclose(r[:, 2], tilt_matrix(0.7, 0.4)[:, 2], atol=1e-15)  # z axis unchanged by torsion
+    np.testing.assert_allclose(r @ r.T, np.eye(3), atol=1e-15)
+    q = rotation_from_angles("quaternion", [2.0, 0.0, 0.0, 0.0])  # normalised
+    np.testing.assert_allclose(q, quaternion_matrix([1.0, 0.0, 0.0, 0.0]))
+
+
+@pytest.fixture(scope="module")
+def ufm_design(config):
+    return config["ufm"]["designs"]["preliminary"]
+
+
+@pytest.fixture(scope="module")
+def ufm_bot(config, ufm_design):
+    return robot_from_text(robot_yaml(ufm_robot(config["ufm"]["model"], ufm_design), "test"))
+
+
+def test_generated_ufm_gives_todays_tensions(ufm_bot, ufm_design, preliminary):
+    theta, phi = np.meshgrid(np.radians(np.arange(0.0, 360.0, 5.0)), np.radians(np.arange(0.0, 55.0, 2.5)), indexing="ij")
+    t = fc.tensions(ufm_bot, ufm_poses(ufm_design, theta, phi))
+    ref = U.tensions(preliminary, theta, phi)
+    np.testing.assert_allclose(t.tension, ref, rtol=1e-11, atol=1e-9)
+    inside = np.all((ref >= 1000.0) & (ref <= 10000.0), axis=-1)
+    np.testing.assert_array_equal(t.feasible, inside)
+
+
+def test_generated_ufm_gives_todays_phi_max(ufm_bot, ufm_design, preliminary, config):
+    search = config["ufm"]["phimax"]
+    lo, hi = U.SYMMETRY_SECTOR_DEG  # phi_Max's own azimuths
+    theta = np.radians(np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"]))
+
+    def margins(th, ph):
+        t = fc.tensions(ufm_bot, ufm_poses(ufm_design, th, ph)).tension
+        m = np.concatenate([t - ufm_bot.tension_min, ufm_bot.tension_max - t], axis=-1)
+        return np.where(np.isnan(m), -np.inf, m)
+
+    args = (np.radians(search["tilt_upper_deg"]), np.radians(search["scan_step_deg"]), np.radians(search["tolerance_deg"]))
+    ours = tilt_limits(margins, theta, *args)
+    ref = tilt_limits(lambda th, ph: U.pose_margins(preliminary, th, ph), theta, *args)
+    np.testing.assert_allclose(ours.largest, ref.largest, atol=np.radians(search["tolerance_deg"]))
+    np.testing.assert_array_equal(ours.binding, ref.binding)
+    phi_max_deg, _, _ = S.phi_Max(preliminary, search)
+    assert np.degrees(np.min(ours.largest)) == pytest.approx(phi_max_deg, abs=2 * search["tolerance_deg"])
+
+
+def test_generated_cdfp_gives_todays_margin_map(config):
+    section = config["cdfp"]
+    bot = robot_from_text(robot_yaml(cdfp_robot(section), "test"))
+    cdfp = C.CDFP.from_config(section)
+    theta, zenith = np.radians(np.arange(0.0, 360.0, 1.0)), np.radians(np.arange(0.0, 51.0, 1.0))
+    th, ze = np.meshgrid(theta, zenith, indexing="ij")
+    ours = fc.margins(bot, cdfp_poses(section, th, ze))
+    ref = C.cdfp_index_map(cdfp, theta, zenith)
+    np.testing.assert_allclose(ours.fmi, ref.fmi_N, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(ours.mmi, ref.mmi_Nm, rtol=1e-12, atol=1e-9)
+    np.testing.assert_array_equal(ours.feasible, ref.feasible)
+    np.testing.assert_allclose(fc.tensions(bot, cdfp_poses(section, th, ze)).tension, ref.tensions_N, rtol=1e-11)
+
+
+def test_generated_cdfp_branch_matches_the_auxiliary_module(config):
+    from fastcdpr.auxiliary import branch_wrench_matrix, single_branch
+    from fastcdpr.robots.model import branch_matrix
+
+    section = config["cdfp"]
+    bot = robot_from_text(robot_yaml(cdfp_robot(section), "test"))
+    cdfp = C.CDFP.from_config(section)
+    one = section["auxiliary"]["one_branch"]
+    branch = single_branch(one["base_height_m"], one["ee_height_m"], -1.0, 1.0)
+    theta, zenith = np.radians([0.0, 40.0, 200.0]), np.radians([10.0, 30.0, 50.0])
+    np.testing.assert_allclose(branch_matrix(bot, cdfp_poses(section, theta, zenith)),
+                               branch_wrench_matrix(cdfp, branch, theta, zenith), atol=1e-15)
+    assert bot.branch_force_max[0] == pytest.approx(0.3 * cdfp.weight_N)
+
+
+@pytest.mark.parametrize("method, solver", [("iteration", T.solve_iteration), ("aas", T.solve_aas)])
+def test_generated_six_tower_gives_todays_cable_forces(config, method, solver):
+    mech = mechanism_from_config(config["aas"]["mechanism"])
+    bot = robot_from_text(robot_yaml(six_tower_robot(mech), "test"))
+    positions = np.array([config["aas"]["poses"]["K1_m"], config["aas"]["poses"]["K2_m"], [50.0, 0.0, 150.0]])
+    rotation = T.attitude_towards_point(positions, mech.curvature_centre, 0.5)
+    ours = fc.tensions(bot, fc.Poses(positions, rotation), method=method)
+    np.testing.assert_allclose(ours.tension, solver(mech, positions, rotation).tension, rtol=1e-12)
+    assert ours.feasible.all()
+
+
+def test_shipped_paper_robots_are_those_the_config_generates(config, tmp_path):
+    for path in write_paper_robots(config, tmp_path):
+        shipped = ROOT / "robots" / path.name
+        assert shipped.read_text() == path.read_text(), f"{shipped} is stale: regenerate it"
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "robots").glob("*.yaml")), ids=lambda p: p.stem)
+def test_every_shipped_robot_loads_and_holds_its_platform_somewhere(path):
+    robot = fc.load_robot(path)
+    assert robot.m >= 6
+    if robot.name in ("cogiro", "fast_straight"):
+        assert robot.source
+        home = np.zeros(6)
+        home[2] = 2.0 if robot.name == "cogiro" else 140.0
+        assert fc.tensions(robot, home).feasible and fc.workspace(robot, home).feasible
+
+
+def test_cable_sets_select_cables():
+    robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    sub = robot.subset("lower_attachments")
+    assert sub.cable_names == ("cable 1", "cable 3", "cable 5", "cable 7")
+    np.testing.assert_array_equal(sub.platform_points, robot.platform_points[[0, 2, 4, 6]])
+
+
+# --------------------------------------------------------------------------- CASPR
+
+CASPR = """<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE cables SYSTEM "../../../../templates/cables.dtd">
+<cables default_cable_set="original">
+  <cable_set id="other">
+    <cable_ideal name="x" attachment_reference="joint">
+      <properties><force_min>1</force_min><force_max>2</force_max></properties>
+      <attachments>
+        <attachment><link>0</link><location>0 0 0</location></attachment>
+        <attachment><link>1</link><location>0 0 0</location></attachment>
+      </attachments>
+    </cable_ideal>
+  </cable_set>
+  <cable_set id="original">
+{cables}
+  </cable_set>
+</cables>
+"""
+CABLE = """    <cable_ideal name="cable {i}" attachment_reference="joint">
+      <properties>
+        <force_min>120000</force_min>
+        <force_max>1200000</force_max>
+      </properties>
+      <attachments>
+        <attachment>
+          <link>0</link>
+          <location>{b}</location>
+        </attachment>
+        <attachment>
+          <link>1</link>
+          <location>{a}</location>
+        </attachment>
+      </attachments>
+    </cable_ideal>"""
+
+
+def _fast_xml(tmp_path, name="FAST_cables.xml"):
+    fast = fc.load_robot(fc.shipped_robot("fast_straight"))
+    cables = "\n".join(
+        CABLE.format(i=i + 1, b=" ".join(map(repr, fast.frame_points[i].tolist())), a=" ".join(map(repr, fast.platform_points[i].tolist())))
+        for i in range(6)
+    )
+    path = tmp_path / name
+    path.write_text(CASPR.replace("{cables}", cables))
+    return path, fast
+
+
+def test_caspr_cable_file_gives_the_same_robot(tmp_path):
+    path, fast = _fast_xml(tmp_path)
+    robot = fc.load_robot(path)
+    assert robot.name == "FAST" and robot.m == 6  # the default set, not the first
+    np.testing.assert_array_equal(robot.frame_points, fast.frame_points)
+    np.testing.assert_array_equal(robot.platform_points, fast.platform_points)
+    np.testing.assert_array_equal(robot.tension_max, fast.tension_max)
+    data = read_caspr_cables(path, mass_kg=fast.mass)
+    x = np.zeros((2, 6))
+    x[:, 2] = [140.0, 200.0]
+    bot = fc.robots.robot_from_dict(data)
+    np.testing.assert_allclose(fc.margins(bot, x).fmi, fc.margins(fast, x).fmi, rtol=1e-12)
+
+
+@pytest.mark.parametrize("text, message", [
+    ('<?xml version="1.0"?>\n<!DOCTYPE c [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;&a;">]>\n<cables>&b;</cables>\n',
+     "refused: EntitiesForbidden"),
+    ('<?xml version="1.0"?>\n<!DOCTYPE c [<!ENTITY e SYSTEM "file:///etc/passwd">]>\n<cables>&e;</cables>\n', "refused"),
+    ("<cables>\n  <cable_set id='a'>\n    <cable_ideal name='c'>\n      <properties><force_min>1</force_min></properties>\n"
+     "    </cable_ideal>\n  </cable_set>\n</cables>\n", "x.xml:4: <properties> has no <force_max>"),
+    ("<cables>\n<cable_set id='a'>\n<cable_ideal name='c'><properties><force_min>1</force_min><force_max>2</force_max>"
+     "</properties>\n<attachments><attachment><link>0</link><location>1 2</location></attachment></attachments>"
+     "</cable_ideal></cable_set></cables>", "x.xml:4: <attachment> needs <location> with three numbers"),
+    ("<cables><cable_set id='a'>\n<cable_ideal></cable_set></cables>", "x.xml:2: not well-formed XML"),
+    ("<bodies_system/>", "x.xml:1: the root element is <bodies_system>"),
+])
+def test_caspr_reader_refuses_bad_and_malicious_files(tmp_path, text, message):
+    path = tmp_path / "x.xml"
+    path.write_text(text)
+    with pytest.raises(RobotFileError) as err:
+        read_caspr_cables(path)
+    assert message in str(err.value), str(err.value)
