@@ -11,7 +11,8 @@ conventions). Three methods:
   found or fewer than n cables are free (infeasible, or the method's limit).
 * :func:`minimum_norm`: the minimum 2-norm feasible tensions (a QP), as the projection of
   0 onto {A t = q} intersected with the box (Dykstra's alternating projections), polished
-  on the identified active set and checked against the KKT conditions.
+  on the identified active set and checked against the KKT conditions; feasibility itself
+  is decided exactly by the available wrench set.
 * :func:`tension_range`: the smallest and largest feasible tension of each cable (LPs,
   HiGHS), which bracket every feasible distribution.
 
@@ -29,6 +30,7 @@ import numpy as np
 from scipy.optimize import linprog
 
 from fastcdpr.statics import solve_batched
+from fastcdpr.wrench_set import hyperplane_shifting, membership
 
 FEASIBILITY_TOL = 1e-9  # relative to the largest bound: how far out of the box still counts as in it
 
@@ -116,49 +118,55 @@ class MinimumNorm(NamedTuple):
 def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10) -> MinimumNorm:
     """Minimum 2-norm feasible tensions (QP: min |t| s.t. A t = q, t_min <= t <= t_max).
 
+    Poses whose state point is outside the available wrench set (exact test by hyperplane
+    shifting, :func:`fastcdpr.wrench_set.membership`) are infeasible. On the others,
     Dykstra's alternating projections onto the affine set and the box converge to the
-    projection of 0 onto their intersection; the cables at a bound then are fixed there,
-    the free ones get the least-norm solution of the reduced system, and the KKT conditions
-    (free tensions inside their bounds, multipliers of the fixed ones of the right sign)
-    certify optimality (``kkt``). Poses where the iteration does not settle or no feasible
-    point exists get NaN tensions and ``feasible`` False."""
+    projection of 0 onto their intersection (each pose until its step is below ``rtol``
+    times the largest bound); the cables at a bound then are fixed there, the free ones get
+    the least-norm solution of the reduced system, and the KKT conditions (free tensions
+    inside their bounds, multipliers of the fixed ones of the right sign) certify optimality
+    (``kkt``). ``iterations`` is the largest number of sweeps any pose needed."""
     A = np.asarray(A, dtype=float)
     q = np.asarray(q, dtype=float)
+    n, m = A.shape[-2:]
     lo, hi, tol = _bounds(A, t_min, t_max)
+    batch = A.shape[:-2]
+    inside = membership(hyperplane_shifting(A, lo, hi), q).feasible.reshape(-1)
+    A, q = A.reshape(-1, n, m)[inside], np.broadcast_to(q, batch + (n,)).reshape(-1, n)[inside]
+    lo_all, hi_all = lo.reshape(-1, m), hi.reshape(-1, m)
+    lo, hi = lo_all[inside], hi_all[inside]
     pinv_gram = np.linalg.pinv(A @ np.swapaxes(A, -1, -2))
-
-    def project_affine(x):
-        r = q - np.einsum("...nm,...m->...n", A, x)
-        return x + np.einsum("...nm,...nk,...k->...m", A, pinv_gram, r)
-
-    x = np.zeros(lo.shape)
-    p = np.zeros(lo.shape)
-    scale = max(float(np.max(np.abs(hi))), 1.0)
-    it = 0
-    for it in range(1, max_iter + 1):
-        y = project_affine(x)
-        x_new = np.clip(y + p, lo, hi)
-        p = y + p - x_new
-        change = np.max(np.abs(x_new - x))
-        x = x_new
-        if change < rtol * scale and it > 10:
-            break
-    at_lo = x <= lo + tol
-    at_hi = x >= hi - tol
+    proj = np.swapaxes(A, -1, -2) @ pinv_gram  # A^T (A A^T)^+, (k, m, n)
+    x, p = np.zeros(lo.shape), np.zeros(lo.shape)
+    step = max(float(np.max(np.abs(hi))), 1.0) * rtol if hi.size else 0.0
+    active = np.arange(len(x))
+    sweeps = 0
+    while active.size and sweeps < max_iter:
+        sweeps += 1
+        xa, pa = x[active], p[active]
+        y = xa + (proj[active] @ (q[active] - (A[active] @ xa[..., None])[..., 0])[..., None])[..., 0]
+        new = np.clip(y + pa, lo[active], hi[active])
+        p[active] = y + pa - new
+        x[active] = new
+        if sweeps > 10:
+            active = active[np.max(np.abs(new - xa), axis=-1) >= step]
+    at_lo, at_hi = x <= lo + tol, x >= hi - tol
     free = ~(at_lo | at_hi)
-    fixed_value = np.where(at_lo, lo, hi)
-    base = np.where(free, 0.0, fixed_value)
-    rhs = q - np.einsum("...nm,...m->...n", A, base)
+    base = np.where(free, 0.0, np.where(at_lo, lo, hi))
     af = A * free[..., None, :]
-    y_mult = np.einsum("...nk,...k->...n", np.linalg.pinv(af @ np.swapaxes(af, -1, -2)), rhs)
-    t = base + np.einsum("...nm,...n->...m", af, y_mult)
-    residual = np.max(np.abs(np.einsum("...nm,...m->...n", A, t) - q), axis=-1)
-    wrench_scale = np.maximum(np.max(np.abs(q), axis=-1), scale)
-    feasible = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & (residual <= 1e-8 * wrench_scale)
+    y_mult = (np.linalg.pinv(af @ np.swapaxes(af, -1, -2)) @ (q - (A @ base[..., None])[..., 0])[..., None])[..., 0]
+    t = base + (np.swapaxes(af, -1, -2) @ y_mult[..., None])[..., 0]
+    residual = np.max(np.abs((A @ t[..., None])[..., 0] - q), axis=-1, initial=0.0)
+    scale = max(float(np.max(np.abs(hi), initial=1.0)), 1.0)
+    ok = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & (residual <= 1e-8 * np.maximum(np.max(np.abs(q), axis=-1, initial=0.0), scale))
     # KKT of min |t|^2/2: t = A^T y + nu_lo - nu_hi, nu >= 0 on the fixed cables only.
-    nu = t - np.einsum("...nm,...n->...m", A, y_mult)
-    kkt = feasible & np.all(np.where(at_lo, nu >= -tol, True) & np.where(at_hi, nu <= tol, True), axis=-1)
-    return MinimumNorm(np.where(feasible[..., None], t, np.nan), feasible, kkt, it)
+    nu = t - (np.swapaxes(A, -1, -2) @ y_mult[..., None])[..., 0]
+    kkt = ok & np.all(np.where(at_lo, nu >= -tol, True) & np.where(at_hi, nu <= tol, True), axis=-1)
+    out_t = np.full(lo_all.shape, np.nan)
+    out_ok, out_kkt = np.zeros(len(lo_all), bool), np.zeros(len(lo_all), bool)
+    out_t[inside] = np.where(ok[:, None], t, np.nan)
+    out_ok[inside], out_kkt[inside] = ok, kkt
+    return MinimumNorm(out_t.reshape(batch + (m,)), out_ok.reshape(batch), out_kkt.reshape(batch), sweeps)
 
 
 def tension_range(A, q, t_min, t_max) -> np.ndarray:

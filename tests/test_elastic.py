@@ -1,0 +1,58 @@
+"""Stiffness and the first-order worst disturbance of any robot, against the UFM's own
+(semi-analytic) stiffness module and the rigid-cable limit."""
+
+import numpy as np
+import pytest
+
+import fastcdpr as fc
+from fastcdpr.disturbance import worst_case
+from fastcdpr.robots.generate import ufm_poses
+from fastcdpr.stiffness import ElasticUFM, rest_state, stiffness
+
+
+@pytest.fixture(scope="module")
+def setting(config, optimised):
+    dist = config["ufm"]["disturbance"]
+    ea = dist["elastic_modulus_Pa"] * dist["cable_area_m2"]
+    robot = fc.load_robot(fc.shipped_robot("ufm_optimised_paper"))
+    theta, phi = np.radians([10.0, 75.0, 130.0]), np.radians([30.0, 50.0, 40.0])
+    design = config["ufm"]["designs"]["optimised_paper"]
+    return robot, ufm_poses(design, theta, phi), ElasticUFM(optimised, ea), theta, phi, ea, dist["moment_ratio"]
+
+
+def test_translational_stiffness_equals_the_ufm_module(setting):
+    robot, poses, model, theta, phi, ea, _ = setting
+    ours = fc.stiffness(robot, poses, ea_N=ea)
+    rest = rest_state(model, theta, phi)
+    k_ref, dt_ref, t_ref = stiffness(model, rest, rest.pose)  # X = [t_p; ZYX angles]: same translations
+    np.testing.assert_allclose(ours.tension, t_ref, rtol=1e-11)
+    scale = np.max(np.abs(k_ref[..., :3]))
+    np.testing.assert_allclose(ours.stiffness[..., :3], k_ref[..., :3], atol=1e-6 * scale)
+    np.testing.assert_allclose(ours.tension_gradient[..., :3], dt_ref[..., :3], atol=1e-6 * np.max(np.abs(dt_ref)))
+
+
+def test_first_order_worst_case_equals_the_ufm_module(setting):
+    """dT/dX K^-1 does not depend on how rotations are parameterised, so the first-order
+    worst case must agree although our X uses small rotations and the UFM's ZYX angles."""
+    robot, poses, model, theta, phi, ea, ratio = setting
+    ours = fc.disturbance_worst_case(robot, poses, ratio, ea_N=ea)
+    ref = worst_case(model, rest_state(model, theta, phi), ratio, iterations=0)
+    np.testing.assert_allclose(ours.force_N, ref.first_order_N, rtol=1e-6)
+    np.testing.assert_allclose(ours.direction, ref.first_order_direction, atol=1e-5)
+
+
+def test_stiff_cables_tend_to_the_rigid_limit(setting):
+    """EA -> inf: a disturbance only changes the tensions, T = A^-1 (q - Delta F), so the
+    critical norm is T_i / (|G_iF| + N_r |G_iM|) with G = -A^-1."""
+    robot, poses, _, _, _, ea, ratio = setting
+    ours = fc.disturbance_worst_case(robot, poses, ratio, ea_N=ea * 1e4)
+    st = fc.robots.statics(robot, poses)
+    g = np.linalg.inv(st.A)
+    t = np.linalg.solve(st.A, st.q[..., None])[..., 0]
+    s_rigid = np.min(t / (np.linalg.norm(g[..., :3], axis=-1) + ratio * np.linalg.norm(g[..., 3:], axis=-1)), axis=-1)
+    np.testing.assert_allclose(ours.force_N, s_rigid, rtol=1e-3)
+
+
+def test_stiffness_needs_ea():
+    with pytest.raises(ValueError, match="needs ea_N"):
+        fc.stiffness(fc.load_robot(fc.shipped_robot("cogiro")), [0.0, 0.0, 2.0, 0.0, 0.0, 0.0])
