@@ -8,6 +8,7 @@ from scipy.optimize import minimize
 import fastcdpr as fc
 from fastcdpr.robots import Poses, statics
 from fastcdpr.tension_distribution import closed_form, minimum_norm, tension_range
+from fastcdpr.wrench_set import hyperplane_shifting, membership
 
 
 @pytest.fixture(scope="module")
@@ -32,6 +33,9 @@ def test_every_method_satisfies_equilibrium_and_bounds(cogiro, grid):
     cf = closed_form(grid.A, grid.q, cogiro.tension_min, cogiro.tension_max)
     mn = minimum_norm(grid.A, grid.q, cogiro.tension_min, cogiro.tension_max)
     assert 0.3 < cf.feasible.mean() < 1.0  # the grid reaches out of the workspace
+    inside = membership(hyperplane_shifting(grid.A, cogiro.tension_min, cogiro.tension_max), grid.q).feasible
+    assert not np.any(cf.feasible & ~inside) and np.sum(inside & ~cf.feasible) <= 2
+    np.testing.assert_array_equal(mn.feasible, inside)
     for res in (cf, mn):
         ok = res.feasible
         assert _residual(grid.A[ok], res.tension[ok], grid.q[ok]).max() < 1e-8 * cogiro.weight
@@ -105,3 +109,42 @@ def test_batches_keep_their_shape(cogiro):
     np.testing.assert_allclose(t.tension[0, 0], t.tension[1, 2])
     single = fc.tensions(cogiro, Poses(np.array([0.0, 0.0, 2.0]), np.eye(3)))
     np.testing.assert_allclose(single.tension, t.tension[0, 0])
+
+
+CUBE = """
+name: crossed_cube
+gravity_m_per_s2: 9.81
+pose: {orientation: zyx}
+frame_points_m: {U1: [1, 1, 2.0], U2: [-1, 1, 2.0], U3: [-1, -1, 2.0], U4: [1, -1, 2.0],
+                 L1: [1, 1, 0.0], L2: [-1, 1, 0.0], L3: [-1, -1, 0.0], L4: [1, -1, 0.0]}
+platform_points_m: {t1: [0.1, 0.1, 0.05], t2: [-0.1, 0.1, 0.05], t3: [-0.1, -0.1, 0.05], t4: [0.1, -0.1, 0.05],
+                    b1: [0.1, 0.1, -0.05], b2: [-0.1, 0.1, -0.05], b3: [-0.1, -0.1, -0.05], b4: [0.1, -0.1, -0.05]}
+platform: {mass_kg: 2.0}
+cable_defaults: {model: straight, tension_min_N: 10.0, tension_max_N: 500.0}
+cables:
+- {name: u1, frame_point: U1, platform_point: t2}
+- {name: u2, frame_point: U2, platform_point: t3}
+- {name: u3, frame_point: U3, platform_point: t4}
+- {name: u4, frame_point: U4, platform_point: t1}
+- {name: l1, frame_point: L1, platform_point: b4}
+- {name: l2, frame_point: L2, platform_point: b1}
+- {name: l3, frame_point: L3, platform_point: b2}
+- {name: l4, frame_point: L4, platform_point: b3}
+"""
+
+
+def test_singular_poses_get_no_tensions():
+    """At the centre the crossed cube cannot resist torsion (rank 5): the weight is not
+    in the range of A, and no method may return tensions whose wrench is not the weight."""
+    from fastcdpr.robots import robot_from_text
+
+    robot = robot_from_text(CUBE)
+    x = np.array([[0.0, 0.0, 1.0, 0.0, 0.0, 0.0], [0.1, 0.1, 0.9, 0.1, 0.05, 0.1]])
+    m = fc.margins(robot, x)
+    np.testing.assert_array_equal(m.singular, [True, False])
+    for method in ("closed_form", "minimum_norm"):
+        t = fc.tensions(robot, x, method=method)
+        np.testing.assert_array_equal(t.feasible, [False, True])
+        assert np.isnan(t.tension[0]).all()
+        st = statics(robot, x[1])
+        np.testing.assert_allclose(st.A @ t.tension[1], st.q, atol=1e-9)

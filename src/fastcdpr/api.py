@@ -29,7 +29,8 @@ from fastcdpr.robots.catenary import catenary_mechanism
 from fastcdpr.robots.load import load_robot
 from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 from fastcdpr.statics import solve_batched
-from fastcdpr.tension_distribution import closed_form, minimum_norm
+from fastcdpr.tension_distribution import balances, closed_form, minimum_norm
+from fastcdpr.wrench_set_sag import SagMargins, sag_margins as _sag_margins
 from fastcdpr.wrench_set import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
 
 METHODS = ("auto", "square", "closed_form", "minimum_norm", "iteration", "aas")
@@ -100,7 +101,8 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
     robot : Robot
     poses : Poses or array_like
     method : {"auto", "square", "closed_form", "minimum_norm", "iteration", "aas"}
-        ``square``: the unique solution of A t = q (m = 6); ``closed_form``: the improved
+        ``square``: the unique solution of A t = q (m = 6; NaN at singular poses);
+        ``closed_form``: the improved
         closed-form distribution (m >= 6); ``minimum_norm``: the minimum 2-norm feasible
         tensions (QP); ``iteration`` / ``aas``: six catenary cables, the aas paper's
         iteration method and its approximately analytical solution (tensions at the
@@ -148,8 +150,9 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
         if robot.m != 6:
             raise ValueError(f"method 'square' needs six cables, {robot.name} has {robot.m}")
         t = solve_batched(st.A, st.q)
-        inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
-        return Tensions(t, inside)
+        ok = balances(st.A, t, st.q, robot.tension_max)
+        t = np.where(ok[..., None], t, np.nan)
+        return Tensions(t, ok & np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1))
     if method == "closed_form":
         out = closed_form(st.A, st.q, robot.tension_min, robot.tension_max)
     else:
@@ -211,6 +214,39 @@ def margins(robot: Robot, poses) -> MarginIndices:
     """
     st = statics(robot, poses)
     return margin_indices(st.A, st.q, robot.tension_min, robot.tension_max)
+
+
+def sag_margins(robot: Robot, poses, samples: int = 33) -> SagMargins:
+    """FMI and MMI in the sag-aware available wrench set of a robot with catenary cables.
+
+    Parameters
+    ----------
+    robot : Robot
+        Catenary (and straight) cables; the base frame is the world frame (z up).
+    poses : Poses or array_like
+        Flattened to (P,).
+    samples : int
+        Tensions sampled per cable curve (evenly over its bounds, platform end).
+
+    Returns
+    -------
+    fastcdpr.wrench_set_sag.SagMargins
+        ``fmi``, ``mmi`` (P,) with sag; ``fmi_chord``, ``mmi_chord`` of straight cables along
+        the chords; ``fmi_error``, ``mmi_error`` the discretisation error estimates.
+
+    References
+    ----------
+    Catenary: aas paper, eqs (14)-(16); margins: cdfp paper, section 3.3, eq (7); the set
+    itself is ours (:mod:`fastcdpr.wrench_set_sag`).
+
+    Examples
+    --------
+    >>> fast = load_robot(shipped_robot("fast_six_tower"))
+    >>> m = sag_margins(fast, [0.0, 0.0, 140.0, 0.0, 0.0, 0.0], samples=9)
+    >>> bool(m.fmi[0] > m.fmi_chord[0] > 0)  # sag raises the tensions off their 120 kN floor
+    True
+    """
+    return _sag_margins(robot, poses, samples)
 
 
 def workspace(robot: Robot, poses) -> Membership:

@@ -50,6 +50,15 @@ def _bounds(A, t_min, t_max):
     return lo, hi, FEASIBILITY_TOL * float(np.max(np.abs(hi))) if hi.size else 0.0
 
 
+def balances(A, t, q, t_max) -> np.ndarray:
+    """True (...) where ``A t = q`` holds to round-off (relative to the largest wrench the
+    bounds allow); False for NaN tensions, e.g. at singular poses whose ``q`` is not in the
+    range of ``A``."""
+    residual = np.max(np.abs((A @ np.nan_to_num(t, nan=np.inf)[..., None])[..., 0] - q), axis=-1)
+    scale = np.max(np.abs(A), axis=(-1, -2)) * np.max(np.abs(t_max), axis=-1) + np.max(np.abs(q), axis=-1)
+    return residual <= 1e-9 * scale
+
+
 def _min_norm_update(A, free, rhs):
     """Least-norm ``x`` (..., m), zero on fixed cables, with ``A_free x = rhs``, via
     ``A_F^T (A_F A_F^T)^-1 rhs``; NaN where the free columns do not span."""
@@ -77,7 +86,7 @@ def closed_form(A, q, t_min, t_max, max_fixed: int | None = None, chunk: int = 4
         part = slice(start, start + chunk)
         t[part] = _closed_form_flat(*(x[part] for x in flat), tol, max_fixed)
     t = t.reshape(batch + (m,))
-    feasible = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1)
+    feasible = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & balances(A, t, q, hi)
     return Distribution(np.where(feasible[..., None], t, np.nan), feasible)
 
 
