@@ -124,6 +124,45 @@ class MinimumNorm(NamedTuple):
     iterations: int
 
 
+def _reduced_least_norm(A, q, lo, hi, at_lo, at_hi):
+    """Tensions with the cables ``at_lo`` / ``at_hi`` fixed at their bounds and the free ones
+    the least-norm solution of the rest of A t = q; returns (t, multipliers y)."""
+    free = ~(at_lo | at_hi)
+    base = np.where(free, 0.0, np.where(at_lo, lo, hi))
+    af = A * free[..., None, :]
+    y = (np.linalg.pinv(af @ np.swapaxes(af, -1, -2)) @ (q - (A @ base[..., None])[..., 0])[..., None])[..., 0]
+    return base + (np.swapaxes(af, -1, -2) @ y[..., None])[..., 0], y
+
+
+ENUMERATION_LIMIT = 5000  # reduced solves allowed per pose for the exact fallback
+
+
+def _enumerate_active_sets(A, q, lo, hi, tol):
+    """The minimum-norm feasible tensions of one pose by trying every set of at most m - n
+    cables at a bound (the QP optimum has such an active set when A has full rank): the
+    feasible candidate of least norm. Returns (t, kkt) or (None, False) if none is
+    feasible or there are more than :data:`ENUMERATION_LIMIT` sets."""
+    from itertools import combinations
+    from math import comb
+
+    n, m = A.shape
+    r = m - n
+    if sum(comb(m, k) * 2**k for k in range(r + 1)) > ENUMERATION_LIMIT:
+        return None, False
+    best, best_kkt = None, False
+    for k in range(r + 1):
+        for fixed in combinations(range(m), k):
+            for sides in np.ndindex(*(2,) * k):
+                at_lo, at_hi = np.zeros(m, bool), np.zeros(m, bool)
+                for cable, side in zip(fixed, sides):
+                    (at_hi if side else at_lo)[cable] = True
+                t, y = _reduced_least_norm(A, q, lo, hi, at_lo, at_hi)
+                if np.all((t >= lo - tol) & (t <= hi + tol)) and balances(A, t, q, hi) and (best is None or t @ t < best @ best):
+                    nu = t - A.T @ y
+                    best, best_kkt = t, bool(np.all(nu[at_lo] >= -tol) and np.all(nu[at_hi] <= tol))
+    return best, best_kkt
+
+
 def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10) -> MinimumNorm:
     """Minimum 2-norm feasible tensions (QP: min |t| s.t. A t = q, t_min <= t <= t_max).
 
@@ -131,10 +170,12 @@ def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10)
     shifting, :func:`fastcdpr.wrench_set.membership`) are infeasible. On the others,
     Dykstra's alternating projections onto the affine set and the box converge to the
     projection of 0 onto their intersection (each pose until its step is below ``rtol``
-    times the largest bound); the cables at a bound then are fixed there, the free ones get
-    the least-norm solution of the reduced system, and the KKT conditions (free tensions
-    inside their bounds, multipliers of the fixed ones of the right sign) certify optimality
-    (``kkt``). ``iterations`` is the largest number of sweeps any pose needed."""
+    times the largest bound); the cables at a bound then are fixed there and the free ones
+    get the least-norm solution of the reduced system, repeated as an active-set method
+    (free cables out of bounds are fixed, fixed ones with a multiplier of the wrong sign
+    freed) until the KKT conditions hold; where that cycles (nearly degenerate poses) every
+active set of at most m - n cables is tried. ``kkt`` says where the KKT conditions hold
+(optimal). ``iterations`` is the largest number of sweeps any pose needed."""
     A = np.asarray(A, dtype=float)
     q = np.asarray(q, dtype=float)
     n, m = A.shape[-2:]
@@ -160,17 +201,21 @@ def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10)
         if sweeps > 10:
             active = active[np.max(np.abs(new - xa), axis=-1) >= step]
     at_lo, at_hi = x <= lo + tol, x >= hi - tol
-    free = ~(at_lo | at_hi)
-    base = np.where(free, 0.0, np.where(at_lo, lo, hi))
-    af = A * free[..., None, :]
-    y_mult = (np.linalg.pinv(af @ np.swapaxes(af, -1, -2)) @ (q - (A @ base[..., None])[..., 0])[..., None])[..., 0]
-    t = base + (np.swapaxes(af, -1, -2) @ y_mult[..., None])[..., 0]
-    residual = np.max(np.abs((A @ t[..., None])[..., 0] - q), axis=-1, initial=0.0)
-    scale = max(float(np.max(np.abs(hi), initial=1.0)), 1.0)
-    ok = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & (residual <= 1e-8 * np.maximum(np.max(np.abs(q), axis=-1, initial=0.0), scale))
-    # KKT of min |t|^2/2: t = A^T y + nu_lo - nu_hi, nu >= 0 on the fixed cables only.
-    nu = t - (np.swapaxes(A, -1, -2) @ y_mult[..., None])[..., 0]
+    for _ in range(2 * m):  # active-set polish from Dykstra's guess: fix violators, free wrong-sign multipliers
+        t, y_mult = _reduced_least_norm(A, q, lo, hi, at_lo, at_hi)
+        free = ~(at_lo | at_hi)
+        nu = t - (np.swapaxes(A, -1, -2) @ y_mult[..., None])[..., 0]  # t = A^T y + nu_lo - nu_hi
+        below, above = free & (t < lo - tol), free & (t > hi + tol)
+        wrong_lo, wrong_hi = at_lo & (nu < -tol), at_hi & (nu > tol)
+        if not (below.any() or above.any() or wrong_lo.any() or wrong_hi.any()):
+            break
+        at_lo, at_hi = (at_lo & ~wrong_lo) | below, (at_hi & ~wrong_hi) | above
+    ok = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & balances(A, t, q, hi)
     kkt = ok & np.all(np.where(at_lo, nu >= -tol, True) & np.where(at_hi, nu <= tol, True), axis=-1)
+    for i in np.flatnonzero(~kkt):  # nearly degenerate poses where the active set cycled
+        t_i, kkt_i = _enumerate_active_sets(A[i], q[i], lo[i], hi[i], tol)
+        if t_i is not None:
+            t[i], ok[i], kkt[i] = t_i, True, kkt_i
     out_t = np.full(lo_all.shape, np.nan)
     out_ok, out_kkt = np.zeros(len(lo_all), bool), np.zeros(len(lo_all), bool)
     out_t[inside] = np.where(ok[:, None], t, np.nan)
