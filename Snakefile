@@ -13,6 +13,7 @@ include: "workflow/rules/aas.smk"
 include: "workflow/rules/cdfp.smk"
 include: "workflow/rules/cdfp_aux.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/robots.smk"
 
 
 rule all:

@@ -342,3 +342,19 @@ cdfp:  # cable-driven fine-tuning platform, papers/002 (Duan et al., MMT 197 (20
       - {name: time step 0.1 s, dt_s: 0.1}
       - {name: mean speed 18 m/s (20.7 read as a gust peak), mean_speed_ms: 18.0}
       - {name: branch forces re-optimised under wind, reoptimize_branch_forces: true, seeds: 4}
+
+robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_fig_workspace, target `robots_all`
+  cogiro:
+    file: robots/cogiro.yaml        # relative to the repository; CoGiRo, 8 cables (Gouttefarde et al. 2015)
+    grid: {x_m: [-6.0, 6.0, 25], y_m: [-4.5, 4.5, 19], z_m: [0.5, 3.5, 4]}  # [first, last, count]
+    orientation_deg: [0.0, 0.0, 0.0]  # in the robot's convention (xyz Euler angles)
+    tension_method: closed_form     # fc.tensions method: closed_form, minimum_norm (m > 6), square (m = 6)
+    ea_N: 2.0e+5                    # ours: illustrative E A (CoGiRo's cable stiffness is not in its source)
+    moment_ratio_m: 0.1             # ours: N_r of the worst disturbance
+  fast_straight:
+    file: robots/fast_straight.yaml  # the public straight-cable FAST model
+    grid: {x_m: [-150.0, 150.0, 31], y_m: [-150.0, 150.0, 31], z_m: [140.0, 200.0, 4]}
+    orientation_deg: [0.0, 0.0, 0.0]
+    tension_method: square
+    ea_N: 2.4656e+7                 # E A of the aas paper's cables (Table 1)
+    moment_ratio_m: 0.2522          # as the ufm study's N_r

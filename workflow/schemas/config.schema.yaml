@@ -6,6 +6,11 @@ required: [ufm, aas, cdfp]
 
 $defs:
   length_m: {type: number}
+  robot_axis:  # [first, last, count] of one axis of a robot pose grid
+    type: array
+    prefixItems: [{type: number}, {type: number}, {type: integer, minimum: 1, maximum: 1000}]
+    minItems: 3
+    maxItems: 3
   bound_pair:
     type: array
     items: {type: number}
@@ -53,6 +58,28 @@ $defs:
     maxItems: 2
 
 properties:
+  robots:
+    description: any-robot analyses (workflow/rules/robots.smk), one entry per robot
+    type: object
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [file, grid, orientation_deg, tension_method, ea_N, moment_ratio_m]
+      properties:
+        file: {type: string, pattern: "\\.(yaml|yml|xml)$"}
+        grid:
+          type: object
+          additionalProperties: false
+          required: [x_m, y_m, z_m]
+          properties:
+            x_m: {$ref: "#/$defs/robot_axis"}
+            y_m: {$ref: "#/$defs/robot_axis"}
+            z_m: {$ref: "#/$defs/robot_axis"}
+        orientation_deg: {type: array, items: {type: number}, minItems: 3, maxItems: 4}
+        tension_method: {enum: [square, closed_form, minimum_norm, iteration, aas]}
+        ea_N: {type: number, exclusiveMinimum: 0}
+        moment_ratio_m: {type: number, minimum: 0}
   ufm:
     type: object
     additionalProperties: false

@@ -1,0 +1,49 @@
+"""The robot rule family: the study tables, the dry run, and config errors refused before any job."""
+
+import numpy as np
+import pytest
+
+import fastcdpr as fc
+from fastcdpr.studies import robots as study
+from tests.regression import make_workdir, planned_jobs, snakemake
+
+
+def test_study_tables_share_the_pose_columns_and_agree(config):
+    s = config["robots"]["cogiro"]
+    robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    x = study.grid_poses(robot, {"x_m": [-6.0, 6.0, 4], "y_m": [-4.0, 4.0, 3], "z_m": [1.0, 3.0, 2]}, s["orientation_deg"])
+    assert x.shape == (24, 6) and np.all(x[:, 3:] == 0.0)
+    tables = [study.tension_table(robot, x, s["tension_method"]), study.margins_table(robot, x),
+              study.interference_table(robot, x), study.stiffness_table(robot, x, s["tension_method"], s["ea_N"], 0.1)]
+    for t in tables:
+        np.testing.assert_array_equal(t[["x_m", "y_m", "z_m"]].to_numpy(), x[:, :3])
+    tensions, margins, _, stiff = tables
+    assert not np.any(tensions["feasible"] & ~margins["feasible"])  # tensions found only inside the workspace
+    np.testing.assert_array_equal(np.isfinite(stiff["worst_disturbance_N"]), tensions["feasible"])
+    with pytest.raises(ValueError, match="orientation needs 3 numbers"):
+        study.grid_poses(robot, {"x_m": [0, 0, 1], "y_m": [0, 0, 1], "z_m": [1, 1, 1]}, [0.0, 0.0])
+
+
+@pytest.mark.workflow
+def test_dry_run_plans_every_robot_analysis(tmp_path):
+    jobs = planned_jobs(snakemake(make_workdir(tmp_path), "-n", "robots_all").stdout)
+    n = 2  # robots in the shipped config
+    assert jobs.get("robots_analysis") == 4 * n and jobs.get("robots_fig_workspace") == n
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize("old, new, named", [
+    ("file: robots/cogiro.yaml", "file: robots/nothere.yaml", "robots.cogiro"),
+    ("z_m: [0.5, 3.5, 4]}", "z_m: [0.5, 3.5, 1000]}", "robots.cogiro.grid: 475000 poses"),
+    ("orientation_deg: [0.0, 0.0, 0.0]  # in the robot", "orientation_deg: [0.0, 0.0, 0.0, 1.0]  # in the robot",
+     "robots.cogiro: cogiro: orientation needs 3 numbers"),
+])
+def test_bad_robot_config_stops_before_any_job(tmp_path, old, new, named):
+    work = make_workdir(tmp_path)
+    cfg = work / "config" / "config.yaml"
+    text = cfg.read_text()
+    assert old in text
+    cfg.write_text(text.replace(old, new, 1))
+    run = snakemake(work, "-n", "robots_all", check=False)
+    assert run.returncode != 0 and named in run.stdout + run.stderr, run.stderr[-2000:]
+    assert not (work / "results").exists()
