@@ -12,6 +12,16 @@ Every function takes a :class:`~fastcdpr.robots.model.Robot` and poses (a
 then the robot's orientation convention in rad) and is batched over the leading axes.
 Forces in N, moments in N m about the platform origin, in the base frame.
 
+Papers cited as "ufm", "aas" and "cdfp" in the References sections:
+
+* ufm: Wang, Zhang et al., "Dimensional optimization and anti-disturbance analysis of an
+  upgraded feed mechanism in FAST".
+* aas: Yin, Jiang, Yao, "An approximately analytical solution method for the cable-driven
+  parallel robot in FAST", Research in Astronomy and Astrophysics 21 (2021) 12.
+* cdfp: Duan, Liu, Shao, Yao, Zhang, Caro, "Anti-disturbance performance analysis and the
+  innovative design of the FAST fine-tuning platform", Mechanism and Machine Theory 197
+  (2024) 105645.
+
 The available wrench set is ``available_wrench_set`` (not ``wrench_set``: that name is the
 module :mod:`fastcdpr.wrench_set`, which the paper studies import from the package).
 """
