@@ -78,3 +78,15 @@ def test_catenary_equilibrium_lies_in_the_sag_set(fast, centre):
     assert t.feasible.all() and np.all(t.tension > 150e3)
     sm = sag_margins(fast, centre, samples=9)
     assert np.all(sm.fmi > 0) and np.all(sm.fmi > 3 * np.abs(sm.fmi_chord))
+
+
+def test_sag_set_and_catenary_equilibrium_agree_off_axis(fast):
+    """Where the iteration method's tensions leave the bounds the sag-aware FMI is negative,
+    and where they stay inside it is positive, also where the chord zonotope says infeasible."""
+    pos = np.array([[10.0, 0.0, 150.0], [0.0, 20.0, 160.0], [30.0, 0.0, 170.0]])
+    poses = Poses(pos, np.broadcast_to(np.eye(3), (3, 3, 3)))
+    inside = fc.tensions(fast, poses, method="iteration").feasible
+    sm = sag_margins(fast, poses, samples=9)
+    np.testing.assert_array_equal(inside, [True, True, False])
+    np.testing.assert_array_equal(sm.fmi > 0, inside)
+    assert np.all(sm.fmi_chord < 0)
