@@ -6,7 +6,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from fastcdpr.robots.model import Robot, _frozen
+from fastcdpr.robots.model import Robot, read_only
 from fastcdpr.robots.schema import RobotFileError, _where, load_text, read_robot_file, validate
 
 NEEDS = {
@@ -89,30 +89,30 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         name=data["name"],
         cable_names=tuple(names),
         models=tuple(models),
-        frame_points=_frozen(b),
-        far_frame_points=_frozen(d),
-        platform_points=_frozen(a),
-        pulley_radius=_frozen(radius),
-        ea=_frozen(ea),
-        weight_per_length=_frozen(w),
-        tension_min=_frozen(t_lo),
-        tension_max=_frozen(t_hi),
+        frame_points=read_only(b),
+        far_frame_points=read_only(d),
+        platform_points=read_only(a),
+        pulley_radius=read_only(radius),
+        ea=read_only(ea),
+        weight_per_length=read_only(w),
+        tension_min=read_only(t_lo),
+        tension_max=read_only(t_hi),
         mass=float(plat["mass_kg"]),
-        centre_of_mass=_frozen(plat.get("centre_of_mass_m", [0.0, 0.0, 0.0])),
+        centre_of_mass=read_only(plat.get("centre_of_mass_m", [0.0, 0.0, 0.0])),
         com_in_base=plat.get("centre_of_mass_frame", "platform") == "base",
         gravity=float(data["gravity_m_per_s2"]),
         orientation=data["pose"]["orientation"],
         cable_sets=MappingProxyType(sets),
-        body_edges=_frozen(np.reshape(edges, (-1, 2, 3))),
+        body_edges=read_only(np.reshape(edges, (-1, 2, 3))),
         branch_names=tuple(br["name"] for br in branches),
-        branch_frame_points=_frozen(
+        branch_frame_points=read_only(
             np.reshape([point(frame, br["frame_point"], ("auxiliary_branches", k, "frame_point"), "frame point") for k, br in enumerate(branches)], (-1, 3))
         ),
-        branch_platform_points=_frozen(
+        branch_platform_points=read_only(
             np.reshape([point(platform, br["platform_point"], ("auxiliary_branches", k, "platform_point"), "platform point") for k, br in enumerate(branches)], (-1, 3))
         ),
-        branch_force_min=_frozen([br["force_min_N"] for br in branches]),
-        branch_force_max=_frozen([br["force_max_N"] for br in branches]),
+        branch_force_min=read_only([br["force_min_N"] for br in branches]),
+        branch_force_max=read_only([br["force_max_N"] for br in branches]),
         description=data.get("description", ""),
         source=data.get("source", ""),
     )

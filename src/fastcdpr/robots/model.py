@@ -28,7 +28,8 @@ MODELS = ("straight", "pulley", "catenary")
 ORIENTATIONS = {"tilt_torsion": 3, "zyz": 3, "zyx": 3, "xyz": 3, "quaternion": 4}
 
 
-def _frozen(a) -> np.ndarray:
+def read_only(a) -> np.ndarray:
+    """A float copy of ``a`` that cannot be written to (the Robot's arrays)."""
     a = np.array(a, dtype=float)
     a.flags.writeable = False
     return a
@@ -65,12 +66,12 @@ class Robot:
     gravity: float
     orientation: str
     cable_sets: MappingProxyType = field(default_factory=lambda: MappingProxyType({}))
-    body_edges: np.ndarray = field(default_factory=lambda: _frozen(np.zeros((0, 2, 3))))
+    body_edges: np.ndarray = field(default_factory=lambda: read_only(np.zeros((0, 2, 3))))
     branch_names: tuple[str, ...] = ()
-    branch_frame_points: np.ndarray = field(default_factory=lambda: _frozen(np.zeros((0, 3))))
-    branch_platform_points: np.ndarray = field(default_factory=lambda: _frozen(np.zeros((0, 3))))
-    branch_force_min: np.ndarray = field(default_factory=lambda: _frozen(np.zeros(0)))
-    branch_force_max: np.ndarray = field(default_factory=lambda: _frozen(np.zeros(0)))
+    branch_frame_points: np.ndarray = field(default_factory=lambda: read_only(np.zeros((0, 3))))
+    branch_platform_points: np.ndarray = field(default_factory=lambda: read_only(np.zeros((0, 3))))
+    branch_force_min: np.ndarray = field(default_factory=lambda: read_only(np.zeros(0)))
+    branch_force_max: np.ndarray = field(default_factory=lambda: read_only(np.zeros(0)))
     description: str = ""
     source: str = ""
 
@@ -91,7 +92,7 @@ class Robot:
     def subset(self, cable_set: str) -> "Robot":
         """The robot with only the cables of the named cable set (in the set's order)."""
         idx = list(self.cable_sets[cable_set])
-        take = lambda a: _frozen(np.asarray(a)[idx])  # noqa: E731
+        take = lambda a: read_only(np.asarray(a)[idx])  # noqa: E731
         return Robot(
             name=f"{self.name}[{cable_set}]",
             cable_names=tuple(self.cable_names[i] for i in idx),
