@@ -3,13 +3,12 @@ classes (to round-off), the shipped files, pose conventions and the CASPR reader
 
 import numpy as np
 import pytest
-import yaml
 
 import fastcdpr as fc
 from fastcdpr.mechanisms import cdfp as C
 from fastcdpr.mechanisms import six_tower as T
 from fastcdpr.mechanisms import ufm as U
-from fastcdpr.robots import RobotFileError, robot_from_text, statics
+from fastcdpr.robots import RobotFileError, robot_from_text
 from fastcdpr.robots.caspr import read_caspr_cables
 from fastcdpr.robots.generate import (
     cdfp_poses,

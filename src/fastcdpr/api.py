@@ -36,7 +36,7 @@ import numpy as np
 from fastcdpr import elastic
 from fastcdpr.mechanisms.six_tower import solve_aas, solve_iteration
 from fastcdpr.robots.catenary import catenary_mechanism
-from fastcdpr.robots.load import load_robot
+from fastcdpr.robots.load import load_robot  # noqa: F401 (the doctests use it)
 from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 from fastcdpr.statics import solve_batched
 from fastcdpr.tension_distribution import balances, closed_form, minimum_norm
