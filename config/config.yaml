@@ -356,3 +356,19 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
   ufm_disturbance_seeds: 10       # seed-study seeds per job, per tilt
   cdfp_wind_ensemble_seeds: 100   # wind-ensemble seeds per job
   ufm_sobol_designs: 4096         # Sobol-study designs (phi_Max evaluations) per job
+
+robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_fig_workspace, target `robots_all`
+  cogiro:
+    file: robots/cogiro.yaml        # relative to the repository; CoGiRo, 8 cables (Gouttefarde et al. 2015)
+    grid: {x_m: [-6.0, 6.0, 25], y_m: [-4.5, 4.5, 19], z_m: [0.5, 3.5, 4]}  # [first, last, count]
+    orientation_deg: [0.0, 0.0, 0.0]  # in the robot's convention (xyz Euler angles)
+    tension_method: closed_form     # fc.tensions method: closed_form, minimum_norm (m > 6), square (m = 6)
+    ea_N: 2.0e+5                    # ours: illustrative E A (CoGiRo's cable stiffness is not in its source)
+    moment_ratio_m: 0.1             # ours: N_r of the worst disturbance
+  fast_straight:
+    file: robots/fast_straight.yaml  # the public straight-cable FAST model
+    grid: {x_m: [-150.0, 150.0, 31], y_m: [-150.0, 150.0, 31], z_m: [140.0, 200.0, 4]}
+    orientation_deg: [0.0, 0.0, 0.0]
+    tension_method: square
+    ea_N: 2.4656e+7                 # E A of the aas paper's cables (Table 1)
+    moment_ratio_m: 0.2522          # as the ufm study's N_r

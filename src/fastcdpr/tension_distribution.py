@@ -1,0 +1,246 @@
+"""Tension distribution of redundant cable robots (m >= n cables), batched over poses.
+
+Find tensions ``t_min <= t <= t_max`` with ``A t = q`` (structure matrix ``A`` (..., n, m),
+state point ``q`` (..., n), the wrench the cables must supply; :mod:`fastcdpr.wrench_set`
+conventions). Three methods:
+
+* :func:`closed_form`: the improved closed-form method of Pott (2014): the minimum-norm
+  correction ``t = t_ref + A^+ (q - A t_ref)`` of the mean feasible tension
+  ``t_ref = (t_min + t_max)/2``; while some tension is out of its bounds, the cable with the
+  largest violation is fixed at that bound and the rest redistributed, until a solution is
+  found or fewer than n cables are free (infeasible, or the method's limit).
+* :func:`minimum_norm`: the minimum 2-norm feasible tensions (a QP), as the projection of
+  0 onto {A t = q} intersected with the box (Dykstra's alternating projections), polished
+  on the identified active set and checked against the KKT conditions; feasibility itself
+  is decided exactly by the available wrench set.
+* :func:`tension_range`: the smallest and largest feasible tension of each cable (LPs,
+  HiGHS), which bracket every feasible distribution.
+
+For m = n all three give the unique solution ``A^-1 q``.
+
+References: A. Pott, "An improved force distribution algorithm for over-constrained
+cable-driven parallel robots", Computational Kinematics (Mechanisms and Machine Science 15),
+Springer, 2014, pp. 139-146; R. L. Dykstra, "An algorithm for restricted least squares
+regression", J. Amer. Statist. Assoc. 78 (1983) 837-842.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+from scipy.optimize import linprog
+
+from fastcdpr.statics import solve_batched
+from fastcdpr.wrench_set import hyperplane_shifting, membership
+
+FEASIBILITY_TOL = 1e-9  # relative to the largest bound: how far out of the box still counts as in it
+
+
+class Distribution(NamedTuple):
+    """Tensions (..., m) in N (NaN where no solution was found) and ``feasible`` (...)."""
+
+    tension: np.ndarray
+    feasible: np.ndarray
+
+
+def _bounds(A, t_min, t_max):
+    m = A.shape[-1]
+    batch = A.shape[:-2]
+    lo = np.broadcast_to(np.asarray(t_min, dtype=float), batch + (m,))
+    hi = np.broadcast_to(np.asarray(t_max, dtype=float), batch + (m,))
+    return lo, hi, FEASIBILITY_TOL * float(np.max(np.abs(hi))) if hi.size else 0.0
+
+
+def balances(A, t, q, t_max) -> np.ndarray:
+    """True (...) where ``A t = q`` holds to round-off (relative to the largest wrench the
+    bounds allow); False for NaN tensions, e.g. at singular poses whose ``q`` is not in the
+    range of ``A``."""
+    residual = np.max(np.abs((A @ np.nan_to_num(t, nan=np.inf)[..., None])[..., 0] - q), axis=-1)
+    scale = np.max(np.abs(A), axis=(-1, -2)) * np.max(np.abs(t_max), axis=-1) + np.max(np.abs(q), axis=-1)
+    return residual <= 1e-9 * scale
+
+
+def _min_norm_update(A, free, rhs):
+    """Least-norm ``x`` (..., m), zero on fixed cables, with ``A_free x = rhs``, via
+    ``A_F^T (A_F A_F^T)^-1 rhs``; NaN where the free columns do not span."""
+    af = A * free[..., None, :]
+    y = solve_batched(af @ np.swapaxes(af, -1, -2), rhs)
+    return (np.swapaxes(af, -1, -2) @ y[..., None])[..., 0]
+
+
+def closed_form(A, q, t_min, t_max, max_fixed: int | None = None, chunk: int = 4096) -> Distribution:
+    """Improved closed-form method (Pott 2014; see the module docstring), batched.
+
+    ``A`` (..., n, m), ``q`` (..., n), bounds scalars or (..., m) N. At most
+    ``max_fixed`` (default m - n) cables are fixed at a bound. Poses are solved in chunks
+    of ``chunk`` (cache-sized temporaries), and each redistribution only for the poses
+    that still violate a bound."""
+    A = np.asarray(A, dtype=float)
+    q = np.asarray(q, dtype=float)
+    n, m = A.shape[-2:]
+    lo, hi, tol = _bounds(A, t_min, t_max)
+    batch = A.shape[:-2]
+    flat = [x.reshape((-1,) + x.shape[len(batch):]) for x in (A, np.broadcast_to(q, batch + (n,)), lo, hi)]
+    max_fixed = m - n if max_fixed is None else max_fixed
+    t = np.empty(flat[2].shape)
+    for start in range(0, len(t), chunk):
+        part = slice(start, start + chunk)
+        t[part] = _closed_form_flat(*(x[part] for x in flat), tol, max_fixed)
+    t = t.reshape(batch + (m,))
+    feasible = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & balances(A, t, q, hi)
+    return Distribution(np.where(feasible[..., None], t, np.nan), feasible)
+
+
+def _closed_form_flat(A, q, lo, hi, tol, max_fixed):
+    ref = 0.5 * (lo + hi)
+    t = ref + _min_norm_update(A, np.ones(lo.shape, bool), q - (A @ ref[..., None])[..., 0])
+    free = np.ones(lo.shape, dtype=bool)
+    fixed_value = np.zeros(lo.shape)
+    active = np.arange(len(t))
+    for _ in range(max_fixed):
+        over, under = t[active] - hi[active], lo[active] - t[active]
+        violation = np.where(free[active], np.maximum(over, under), -np.inf)
+        worst = np.argmax(violation, axis=-1)
+        rows = np.arange(len(active))
+        bad = violation[rows, worst] > tol
+        if not bad.any():
+            break
+        active, worst, rows = active[bad], worst[bad], rows[bad]
+        fixed_value[active, worst] = np.where(over[rows, worst] > 0, hi[active, worst], lo[active, worst])
+        free[active, worst] = False
+        base = np.where(free[active], ref[active], fixed_value[active])
+        a = A[active]
+        t[active] = base + _min_norm_update(a, free[active], q[active] - (a @ base[..., None])[..., 0])
+    return t
+
+
+class MinimumNorm(NamedTuple):
+    """:func:`minimum_norm` result: tensions (..., m) N (NaN where infeasible), ``feasible``,
+    ``kkt`` (...) True where the polished solution satisfies the KKT conditions (optimal),
+    and the Dykstra ``iterations`` used."""
+
+    tension: np.ndarray
+    feasible: np.ndarray
+    kkt: np.ndarray
+    iterations: int
+
+
+def _reduced_least_norm(A, q, lo, hi, at_lo, at_hi):
+    """Tensions with the cables ``at_lo`` / ``at_hi`` fixed at their bounds and the free ones
+    the least-norm solution of the rest of A t = q; returns (t, multipliers y)."""
+    free = ~(at_lo | at_hi)
+    base = np.where(free, 0.0, np.where(at_lo, lo, hi))
+    af = A * free[..., None, :]
+    y = (np.linalg.pinv(af @ np.swapaxes(af, -1, -2)) @ (q - (A @ base[..., None])[..., 0])[..., None])[..., 0]
+    return base + (np.swapaxes(af, -1, -2) @ y[..., None])[..., 0], y
+
+
+ENUMERATION_LIMIT = 5000  # reduced solves allowed per pose for the exact fallback
+
+
+def _enumerate_active_sets(A, q, lo, hi, tol):
+    """The minimum-norm feasible tensions of one pose by trying every set of at most m - n
+    cables at a bound (the QP optimum has such an active set when A has full rank): the
+    feasible candidate of least norm. Returns (t, kkt) or (None, False) if none is
+    feasible or there are more than :data:`ENUMERATION_LIMIT` sets."""
+    from itertools import combinations
+    from math import comb
+
+    n, m = A.shape
+    r = m - n
+    if sum(comb(m, k) * 2**k for k in range(r + 1)) > ENUMERATION_LIMIT:
+        return None, False
+    best, best_kkt = None, False
+    for k in range(r + 1):
+        for fixed in combinations(range(m), k):
+            for sides in np.ndindex(*(2,) * k):
+                at_lo, at_hi = np.zeros(m, bool), np.zeros(m, bool)
+                for cable, side in zip(fixed, sides):
+                    (at_hi if side else at_lo)[cable] = True
+                t, y = _reduced_least_norm(A, q, lo, hi, at_lo, at_hi)
+                if np.all((t >= lo - tol) & (t <= hi + tol)) and balances(A, t, q, hi) and (best is None or t @ t < best @ best):
+                    nu = t - A.T @ y
+                    best, best_kkt = t, bool(np.all(nu[at_lo] >= -tol) and np.all(nu[at_hi] <= tol))
+    return best, best_kkt
+
+
+def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10) -> MinimumNorm:
+    """Minimum 2-norm feasible tensions (QP: min |t| s.t. A t = q, t_min <= t <= t_max).
+
+    Poses whose state point is outside the available wrench set (exact test by hyperplane
+    shifting, :func:`fastcdpr.wrench_set.membership`) are infeasible. On the others,
+    Dykstra's alternating projections onto the affine set and the box converge to the
+    projection of 0 onto their intersection (each pose until its step is below ``rtol``
+    times the largest bound); the cables at a bound then are fixed there and the free ones
+    get the least-norm solution of the reduced system, repeated as an active-set method
+    (free cables out of bounds are fixed, fixed ones with a multiplier of the wrong sign
+    freed) until the KKT conditions hold; where that cycles (nearly degenerate poses) every
+active set of at most m - n cables is tried. ``kkt`` says where the KKT conditions hold
+(optimal). ``iterations`` is the largest number of sweeps any pose needed."""
+    A = np.asarray(A, dtype=float)
+    q = np.asarray(q, dtype=float)
+    n, m = A.shape[-2:]
+    lo, hi, tol = _bounds(A, t_min, t_max)
+    batch = A.shape[:-2]
+    inside = membership(hyperplane_shifting(A, lo, hi), q).feasible.reshape(-1)
+    A, q = A.reshape(-1, n, m)[inside], np.broadcast_to(q, batch + (n,)).reshape(-1, n)[inside]
+    lo_all, hi_all = lo.reshape(-1, m), hi.reshape(-1, m)
+    lo, hi = lo_all[inside], hi_all[inside]
+    pinv_gram = np.linalg.pinv(A @ np.swapaxes(A, -1, -2))
+    proj = np.swapaxes(A, -1, -2) @ pinv_gram  # A^T (A A^T)^+, (k, m, n)
+    x, p = np.zeros(lo.shape), np.zeros(lo.shape)
+    step = max(float(np.max(np.abs(hi))), 1.0) * rtol if hi.size else 0.0
+    active = np.arange(len(x))
+    sweeps = 0
+    while active.size and sweeps < max_iter:
+        sweeps += 1
+        xa, pa = x[active], p[active]
+        y = xa + (proj[active] @ (q[active] - (A[active] @ xa[..., None])[..., 0])[..., None])[..., 0]
+        new = np.clip(y + pa, lo[active], hi[active])
+        p[active] = y + pa - new
+        x[active] = new
+        if sweeps > 10:
+            active = active[np.max(np.abs(new - xa), axis=-1) >= step]
+    at_lo, at_hi = x <= lo + tol, x >= hi - tol
+    for _ in range(2 * m):  # active-set polish from Dykstra's guess: fix violators, free wrong-sign multipliers
+        t, y_mult = _reduced_least_norm(A, q, lo, hi, at_lo, at_hi)
+        free = ~(at_lo | at_hi)
+        nu = t - (np.swapaxes(A, -1, -2) @ y_mult[..., None])[..., 0]  # t = A^T y + nu_lo - nu_hi
+        below, above = free & (t < lo - tol), free & (t > hi + tol)
+        wrong_lo, wrong_hi = at_lo & (nu < -tol), at_hi & (nu > tol)
+        if not (below.any() or above.any() or wrong_lo.any() or wrong_hi.any()):
+            break
+        at_lo, at_hi = (at_lo & ~wrong_lo) | below, (at_hi & ~wrong_hi) | above
+    ok = np.all((t >= lo - tol) & (t <= hi + tol), axis=-1) & balances(A, t, q, hi)
+    kkt = ok & np.all(np.where(at_lo, nu >= -tol, True) & np.where(at_hi, nu <= tol, True), axis=-1)
+    for i in np.flatnonzero(~kkt):  # nearly degenerate poses where the active set cycled
+        t_i, kkt_i = _enumerate_active_sets(A[i], q[i], lo[i], hi[i], tol)
+        if t_i is not None:
+            t[i], ok[i], kkt[i] = t_i, True, kkt_i
+    out_t = np.full(lo_all.shape, np.nan)
+    out_ok, out_kkt = np.zeros(len(lo_all), bool), np.zeros(len(lo_all), bool)
+    out_t[inside] = np.where(ok[:, None], t, np.nan)
+    out_ok[inside], out_kkt[inside] = ok, kkt
+    return MinimumNorm(out_t.reshape(batch + (m,)), out_ok.reshape(batch), out_kkt.reshape(batch), sweeps)
+
+
+def tension_range(A, q, t_min, t_max) -> np.ndarray:
+    """Smallest and largest feasible tension of every cable, (..., m, 2) N (NaN where the
+    pose is infeasible): 2 m linear programs per pose (HiGHS)."""
+    A = np.asarray(A, dtype=float)
+    q = np.asarray(q, dtype=float)
+    n, m = A.shape[-2:]
+    lo, hi, _ = _bounds(A, t_min, t_max)
+    flat_a, flat_q = A.reshape(-1, n, m), q.reshape(-1, n)
+    flat_lo, flat_hi = lo.reshape(-1, m), hi.reshape(-1, m)
+    tau = max(float(np.max(np.abs(hi))), 1.0)
+    out = np.full((len(flat_a), m, 2), np.nan)
+    for k in range(len(flat_a)):
+        bounds = list(zip(flat_lo[k] / tau, flat_hi[k] / tau))
+        for i in range(m):
+            for j, sign in enumerate((1.0, -1.0)):
+                cost = np.zeros(m)
+                cost[i] = sign
+                res = linprog(cost, A_eq=flat_a[k], b_eq=flat_q[k] / tau, bounds=bounds, method="highs")
+                if res.status == 0:
+                    out[k, i, j] = res.x[i] * tau
+    return out.reshape(A.shape[:-2] + (m, 2))
