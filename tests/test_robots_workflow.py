@@ -26,7 +26,7 @@ def test_study_tables_share_the_pose_columns_and_agree(config):
 
 @pytest.mark.workflow
 def test_dry_run_plans_every_robot_analysis(tmp_path):
-    jobs = planned_jobs(snakemake(make_workdir(tmp_path), "-n", "robots_all").stdout)
+    jobs = planned_jobs(snakemake(make_workdir(tmp_path), "-n").stdout)
     n = 2  # robots in the shipped config
     assert jobs.get("robots_analysis") == 4 * n and jobs.get("robots_fig_workspace") == n
 
@@ -44,6 +44,6 @@ def test_bad_robot_config_stops_before_any_job(tmp_path, old, new, named):
     text = cfg.read_text()
     assert old in text
     cfg.write_text(text.replace(old, new, 1))
-    run = snakemake(work, "-n", "robots_all", check=False)
+    run = snakemake(work, "-n", check=False)
     assert run.returncode != 0 and named in run.stdout + run.stderr, run.stderr[-2000:]
     assert not (work / "results").exists()

@@ -98,3 +98,8 @@ ufm_fig09_critical_wrenches_phi{phi}:
   category: ufm
   subcategory: IV Anti-disturbance
   rows: 'ufm\.disturbance_(forces_upward|readings)'
+# Beyond the papers: each robot file named in config `robots:`
+robots_{robot}_workspace:
+  category: robots
+  subcategory: Your own robots
+  rows: 'robots\..*'

@@ -28,6 +28,7 @@ for _name in ROBOTS:  # refuse bad robot files, orientations and grid sizes befo
 
 ROBOT_ANALYSES = ("tensions", "margins", "interference", "stiffness")
 
+
 wildcard_constraints:
     robot="|".join(ROBOTS) or "no-robot",
     analysis="|".join(ROBOT_ANALYSES),
@@ -40,10 +41,16 @@ rule robots_analysis:
         lambda wc: robot_file(wc.robot),
     output:
         "results/robots/{robot}/{analysis}.parquet",
-    params:
-        settings=lambda wc: ROBOTS[wc.robot],
     log:
         "results/logs/robots_{robot}_{analysis}.log",
+    benchmark:
+        "results/benchmarks/robots_analysis_{robot}_{analysis}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    params:
+        settings=lambda wc: ROBOTS[wc.robot],
     script:
         "../scripts/robots_analysis.py"
 
@@ -53,15 +60,24 @@ rule robots_fig_workspace:
     input:
         "results/robots/{robot}/margins.parquet",
     output:
-        "results/figures/robots_{robot}_workspace.png",
+        figure("robots_{robot}_workspace"),
     log:
         "results/logs/robots_fig_workspace_{robot}.log",
+    benchmark:
+        "results/benchmarks/robots_fig_workspace_{robot}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     script:
         "../scripts/robots_fig_workspace.py"
 
 
-rule robots_all:
-    """Every robot analysis and figure (not part of `rule all` yet: its baselines come with the merge)."""
-    input:
-        expand("results/robots/{robot}/{analysis}.parquet", robot=ROBOTS, analysis=ROBOT_ANALYSES),
-        expand("results/figures/robots_{robot}_workspace.png", robot=ROBOTS),
+localrules:
+    robots_fig_workspace,
+
+
+for _name in ROBOTS:  # every robot's tables and figure are part of `rule all`
+    for _analysis in ROBOT_ANALYSES:
+        target(f"results/robots/{_name}/{_analysis}.parquet")
+    target(f"results/figures/robots_{_name}_workspace.png")
