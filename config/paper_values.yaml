@@ -968,6 +968,186 @@
 # are FIT TARGETS of that geometry, not independent checks. Their tolerance is the paper's
 # printed precision (half a unit of the last printed digit).
 
+- id: aas.table6_model_attitude_cable1
+  paper: aas
+  where: "Table 6, row 'AAS' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 1 force, AAS vs measured"
+  value: null
+  text: "22.554"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_model_attitude_cable2
+  paper: aas
+  where: "Table 6, row 'AAS' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 2 force, AAS vs measured"
+  value: null
+  text: "17.517"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_model_attitude_cable3
+  paper: aas
+  where: "Table 6, row 'AAS' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 3 force, AAS vs measured"
+  value: null
+  text: "20.078"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_model_attitude_cable4
+  paper: aas
+  where: "Table 6, row 'AAS' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 4 force, AAS vs measured"
+  value: null
+  text: "18.687"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_model_attitude_cable5
+  paper: aas
+  where: "Table 6, row 'AAS' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 5 force, AAS vs measured"
+  value: null
+  text: "17.167"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_model_attitude_cable6
+  paper: aas
+  where: "Table 6, row 'AAS' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 6 force, AAS vs measured"
+  value: null
+  text: "18.190"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_measured_attitude_cable1
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 1 force, AAS vs measured"
+  value: null
+  text: "23.942"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_measured_attitude_cable2
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 2 force, AAS vs measured"
+  value: null
+  text: "14.226"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_measured_attitude_cable3
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 3 force, AAS vs measured"
+  value: null
+  text: "19.531"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_measured_attitude_cable4
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 4 force, AAS vs measured"
+  value: null
+  text: "14.210"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_measured_attitude_cable5
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 5 force, AAS vs measured"
+  value: null
+  text: "17.534"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_measured_attitude_cable6
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 6 force, AAS vs measured"
+  value: null
+  text: "16.058"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_fitted_mass_centre_cable1
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes and corrected coordinates' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 1 force, AAS vs measured"
+  value: null
+  text: "20.060"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_fitted_mass_centre_cable2
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes and corrected coordinates' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 2 force, AAS vs measured"
+  value: null
+  text: "12.683"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_fitted_mass_centre_cable3
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes and corrected coordinates' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 3 force, AAS vs measured"
+  value: null
+  text: "16.422"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_fitted_mass_centre_cable4
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes and corrected coordinates' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 4 force, AAS vs measured"
+  value: null
+  text: "10.018"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_fitted_mass_centre_cable5
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes and corrected coordinates' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 5 force, AAS vs measured"
+  value: null
+  text: "16.457"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_fitted_mass_centre_cable6
+  paper: aas
+  where: "Table 6, row 'AAS with actual attitudes and corrected coordinates' (Fig. 11 circle)"
+  quantity: "RMS error of the cable 6 force, AAS vs measured"
+  value: null
+  text: "12.053"
+  unit: kN
+  note: "Not compared: the paper's measurements are not public; ours from synthetic telemetry (aas_telemetry)."
+
+- id: aas.table6_mass_centre
+  paper: aas
+  where: "Sec. 4, text before Fig. 14"
+  quantity: "mass centre r_e corrected to fit the measured forces"
+  value: null
+  text: "near (0.22 m, 0.11 m, 0.5 m), from the nominal (0, 0, 0.5 m)"
+  note: >-
+    Ours: least-squares fit over the whole trajectory by AAS with its confidence interval; on synthetic
+    telemetry the true value is the paper's corrected one.
+
+- id: aas.table6_rms_ordering
+  paper: aas
+  where: "Table 6"
+  quantity: "RMS error falls from model attitude to measured attitude to corrected mass centre"
+  value: null
+  text: "falls on average over the six cables (not for every cable: cables 1 and 5 rise with the measured attitude)"
+  note: Reported; the unit tests check the ordering on synthetic telemetry for several seeds.
+
 - id: cdfp.fmi_max
   paper: cdfp
   where: Sec. 4.1, Fig. 9(a)

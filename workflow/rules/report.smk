@@ -19,6 +19,8 @@ rule scorecard:
         aas_point_cases=rules.aas_tables.output.point_cases,
         aas_trajectories=rules.aas_tables.output.trajectories,
         aas_linearity=rules.aas_linearity.output[0],
+        aas_telemetry_table6=rules.aas_telemetry_compare.output.table6,
+        aas_telemetry_mass_centre=rules.aas_telemetry_compare.output.mass_centre,
         cdfp_margins=rules.cdfp_margins.output[0],
         cdfp_fit=rules.cdfp_geometry_fit.output.fit,
         cdfp_residuals=rules.cdfp_geometry_fit.output.residuals,

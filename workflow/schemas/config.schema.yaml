@@ -3,6 +3,8 @@ description: fastcdpr configuration (config/config.yaml)
 type: object
 additionalProperties: false
 required: [ufm, aas, cdfp]
+allOf:
+  - required: [aas_telemetry]
 
 $defs:
   length_m: {type: number}
@@ -311,6 +313,62 @@ properties:
         required: [repeats]
         properties:
           repeats: {type: integer, minimum: 1, maximum: 100}
+  aas_telemetry:
+    type: object
+    additionalProperties: false
+    required: [telemetry_file, fit, limits, synthetic]
+    properties:
+      telemetry_file: {type: [string, "null"], minLength: 1, pattern: "\\.(csv|parquet)$"}
+      fit:
+        type: object
+        additionalProperties: false
+        required: [fit_method, confidence, rank_tol]
+        properties:
+          fit_method: {enum: [iteration, aas]}
+          confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          rank_tol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      limits:
+        type: object
+        additionalProperties: false
+        required: [max_megabytes, max_samples, tension_bounds_kN, workspace]
+        properties:
+          max_megabytes: {type: number, exclusiveMinimum: 0}
+          max_samples: {type: integer, minimum: 2}
+          tension_bounds_kN:
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 2
+            maxItems: 2
+          workspace:
+            type: object
+            additionalProperties: false
+            required: [max_radius_m, z_range_m]
+            properties:
+              max_radius_m: {type: number, exclusiveMinimum: 0}
+              z_range_m: {$ref: "#/$defs/bound_pair"}
+      synthetic:
+        type: object
+        additionalProperties: false
+        required: [circle, sample_interval_s, true_mass_centre_m, attitude_noise_deg, attitude_noise_harmonics,
+                   force_error_relative, force_end, seed]
+        properties:
+          circle:
+            type: object
+            additionalProperties: false
+            required: [centre_m, radius_m, start_deg, sweep_deg, samples]
+            properties:
+              centre_m: {$ref: "#/$defs/point_m"}
+              radius_m: {type: number, minimum: 0}
+              start_deg: {type: number}
+              sweep_deg: {type: number, minimum: -360, maximum: 360, not: {const: 0}}
+              samples: {type: integer, minimum: 2, maximum: 100000}
+          sample_interval_s: {type: number, exclusiveMinimum: 0}
+          true_mass_centre_m: {$ref: "#/$defs/point_m"}
+          attitude_noise_deg: {type: number, minimum: 0, maximum: 10}
+          attitude_noise_harmonics: {type: integer, minimum: 1, maximum: 1000}
+          force_error_relative: {type: number, minimum: 0, maximum: 0.3}
+          force_end: {enum: [cabin, tower]}
+          seed: {type: integer, minimum: 0}
   cdfp:
     type: object
     $defs:  # used only by the cdfp section

@@ -1,8 +1,8 @@
 """Synthetic telemetry for the aas Fig. 11 run: the cabin goes once round a horizontal
 circle (the paper's: centre (0, 0, 156.73 m), radius 71.11 m, from G3 = (0, 71.11, 156.73 m))
 at constant height. The "true" cable tensions are the iteration method's with a known mass
-centre, the cabin's true attitude is the attitude rule of the aas study disturbed by random
-Euler angles (it is what the telemetry records as measured), and the sensors read the
+centre, the cabin's true attitude is the attitude rule of the aas study disturbed by smooth
+random Euler angles (it is what the telemetry records as measured), and the sensors read the
 tensions with a relative Gaussian error (the paper: "about 3 %"). All random numbers come
 from one seeded generator.
 """
@@ -27,16 +27,25 @@ def circle_positions(circle: dict) -> np.ndarray:
     return np.asarray(circle["centre_m"], dtype=float) + np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros(n)], -1)
 
 
+def smooth_noise(rng, samples: int, harmonics: int, std: float, columns: int = 3) -> np.ndarray:
+    """Random periodic series (samples, columns): Fourier harmonics 1..``harmonics`` over the
+    run with standard normal coefficients, scaled to the expected standard deviation ``std``."""
+    phase = 2.0 * np.pi * np.arange(samples)[:, None] / samples * np.arange(1, harmonics + 1)
+    basis = np.concatenate([np.cos(phase), np.sin(phase)], axis=-1)  # (samples, 2 harmonics)
+    return std / np.sqrt(harmonics) * basis @ rng.standard_normal((2 * harmonics, columns))
+
+
 def synthetic_telemetry(mech: SixTowerCDPR, factor: float, synthetic: dict, iteration_kwargs: dict) -> pd.DataFrame:
     """The telemetry table (schema of :mod:`.reader`, forces in kN, angles in deg) of the
     config section ``synthetic``: ``circle``, ``sample_interval_s``, ``true_mass_centre_m``,
-    ``attitude_noise_deg`` (std of each Euler angle added to the attitude rule with tilt
-    ``factor``), ``force_error_relative`` (std), ``force_end`` and ``seed``."""
+    ``attitude_noise_deg`` and ``attitude_noise_harmonics`` (std and smoothness of each Euler
+    angle added to the attitude rule with tilt ``factor``, :func:`smooth_noise`),
+    ``force_error_relative`` (std, independent per sample and cable), ``force_end`` and ``seed``."""
     rng = np.random.default_rng(synthetic["seed"])
     pos = circle_positions(synthetic["circle"])
     n = pos.shape[0]
     rule = attitude_towards_point(pos, mech.curvature_centre, factor)
-    noise = np.radians(synthetic["attitude_noise_deg"]) * rng.standard_normal((n, 3))
+    noise = smooth_noise(rng, n, synthetic["attitude_noise_harmonics"], np.radians(synthetic["attitude_noise_deg"]))
     rotation = euler_matrix("ZYX", zyx_angles(rule) + noise)
     truth = dataclasses.replace(mech, mass_centre=tuple(float(v) for v in synthetic["true_mass_centre_m"]))
     tension, _ = end_tensions(truth, iteration_forces(truth, pos, rotation, iteration_kwargs), pos, rotation)

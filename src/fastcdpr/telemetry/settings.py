@@ -1,0 +1,34 @@
+"""The config section ``aas_telemetry``: cross-key checks (run before any job) and the solver
+settings of both methods taken from ``aas.solver`` and ``aas.aas``."""
+
+from pathlib import Path
+
+import numpy as np
+
+from fastcdpr.studies.aas import _aas_kwargs, _iteration_kwargs
+
+
+def config_errors(section: dict, workdir=".") -> list[str]:
+    """Inconsistent keys of ``aas_telemetry`` (each message names its key)."""
+    errors = []
+    limits = section["limits"]
+    lo, hi = limits["tension_bounds_kN"]
+    if lo >= hi:
+        errors.append(f"aas_telemetry.limits.tension_bounds_kN: lower bound {lo} must be below upper bound {hi}")
+    z_lo, z_hi = limits["workspace"]["z_range_m"]
+    if z_lo >= z_hi:
+        errors.append(f"aas_telemetry.limits.workspace.z_range_m: lower {z_lo} must be below upper {z_hi}")
+    circle = section["synthetic"]["circle"]
+    centre = np.asarray(circle["centre_m"], dtype=float)
+    if np.hypot(*centre[:2]) + circle["radius_m"] > limits["workspace"]["max_radius_m"] or not z_lo <= centre[2] <= z_hi:
+        errors.append("aas_telemetry.synthetic.circle: the circle leaves the workspace of aas_telemetry.limits.workspace")
+    path = section["telemetry_file"]
+    if path is not None and not (Path(workdir) / path).is_file():
+        errors.append(f"aas_telemetry.telemetry_file: no such file {path!r} (relative to the working folder)")
+    return errors
+
+
+def solver_settings(aas: dict) -> dict:
+    """``{'iteration': ..., 'aas': ...}`` keyword arguments of the two solvers, from the config
+    section ``aas`` (its ``solver`` and ``aas.length_factors``)."""
+    return {"iteration": _iteration_kwargs(aas["solver"]), "aas": _aas_kwargs(aas["solver"], aas["aas"]["length_factors"])}

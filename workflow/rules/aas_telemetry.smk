@@ -1,0 +1,67 @@
+# Measured cable forces vs the six-tower model (aas sec. 4, Figs. 11-14, Table 6), on synthetic
+# telemetry or on a user's own file (aas_telemetry.telemetry_file).
+from fastcdpr.config import ConfigError
+from fastcdpr.telemetry.settings import config_errors
+
+TELEMETRY = config["aas_telemetry"]
+_telemetry_errors = config_errors(TELEMETRY)
+if _telemetry_errors:
+    raise ConfigError("invalid config:\n  " + "\n  ".join(_telemetry_errors))
+SYNTHETIC_TELEMETRY = "results/aas_telemetry/synthetic_telemetry.parquet"
+TELEMETRY_SOLVER = {"solver": AAS["solver"], "aas": AAS["aas"]}
+
+
+rule aas_telemetry_synthetic:
+    """Synthetic telemetry of the Fig. 11 circle: iteration-method tensions with a known mass
+    centre, the attitude rule plus noise as measured attitude, seeded relative sensor error."""
+    input:
+        attitude_fit=rules.aas_attitude_fit.output[0],
+    output:
+        SYNTHETIC_TELEMETRY,
+    params:
+        mechanism=AAS["mechanism"],
+        synthetic=TELEMETRY["synthetic"],
+        solver=TELEMETRY_SOLVER,
+    log:
+        "results/logs/aas_telemetry_synthetic.log",
+    script:
+        "../scripts/aas_telemetry_synthetic.py"
+
+
+rule aas_telemetry_compare:
+    """Table 6: the three comparisons (model attitude, measured attitude, fitted mass centre)
+    by both methods, per-sample forces at both cable ends, and the fitted mass centre."""
+    input:
+        telemetry=TELEMETRY["telemetry_file"] or SYNTHETIC_TELEMETRY,
+        attitude_fit=rules.aas_attitude_fit.output[0],
+    output:
+        samples="results/aas_telemetry/samples.parquet",
+        table6="results/aas_telemetry/table6.parquet",
+        mass_centre="results/aas_telemetry/mass_centre.parquet",
+    params:
+        mechanism=AAS["mechanism"],
+        fit=TELEMETRY["fit"],
+        limits=TELEMETRY["limits"],
+        solver=TELEMETRY_SOLVER,
+        truth=None if TELEMETRY["telemetry_file"] else TELEMETRY["synthetic"]["true_mass_centre_m"],
+    log:
+        "results/logs/aas_telemetry_compare.log",
+    script:
+        "../scripts/aas_telemetry_compare.py"
+
+
+for _fig, _comparison in (("fig12", "model_attitude"), ("fig13", "measured_attitude"), ("fig14", "fitted_mass_centre")):
+
+    rule:
+        name:
+            f"aas_telemetry_{_fig}"
+        input:
+            samples=rules.aas_telemetry_compare.output.samples,
+        output:
+            figure(f"aas_telemetry_{_fig}_{_comparison}"),
+        params:
+            comparison=_comparison,
+        log:
+            f"results/logs/aas_telemetry_{_fig}.log",
+        script:
+            "../scripts/aas_telemetry_figure.py"

@@ -1,0 +1,20 @@
+"""Rule aas_telemetry_compare: Table 6 comparisons, per-sample forces, fitted mass centre."""
+
+from fastcdpr.io import read_parquet, write_parquet
+from fastcdpr.logs import log_to
+from fastcdpr.studies.aas import fitted_factor, mechanism_from_config
+from fastcdpr.telemetry.compare import compare
+from fastcdpr.telemetry.reader import read_telemetry
+from fastcdpr.telemetry.settings import solver_settings
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+mech = mechanism_from_config(p.mechanism)
+factor = fitted_factor(read_parquet(snakemake.input.attitude_fit)[0])
+tel = read_telemetry(snakemake.input.telemetry, p.limits)
+log.info("%s: %d samples, %d flagged exclude", tel.source, tel.time.size, int(tel.excluded.sum()))
+result = compare(tel, mech, factor, solver_settings(p.solver), p.fit, truth=p.truth)
+log.info("mass centre:\n%s", result.mass_centre.to_string(index=False))
+section = dict(p.items()) | {"attitude_factor": factor, "telemetry": tel.source}
+for name in ("samples", "table6", "mass_centre"):
+    write_parquet(getattr(result, name), snakemake.output[name], section)
