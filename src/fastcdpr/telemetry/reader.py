@@ -117,7 +117,7 @@ def _load(path: Path, max_samples: int) -> tuple[pd.DataFrame, bool]:
     if path.suffix.lower() == ".parquet":
         rows = pq.ParquetFile(path).metadata.num_rows
         if rows > max_samples:
-            raise TelemetryError(f"{path.name}: {rows} samples, more than the limit of {max_samples}")
+            raise TelemetryError(f"{path.name}: {rows} samples, more than the limit of {max_samples} samples")
         return pq.read_table(path).to_pandas(), False
     if path.suffix.lower() == ".csv":
         frame = pd.read_csv(path, dtype=str, keep_default_na=False, nrows=max_samples + 1, comment=None)
