@@ -228,6 +228,7 @@ def test_tables_markdown_sets_ours_beside_the_paper(small_results):
 
 def test_aas_scorecard_rows_are_deterministic_and_explained(small_results):
     entries = [e for e in yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text()) if e["paper"] == "aas"]
+    entries = [e for e in entries if not e["id"].startswith("aas.table6_")]  # telemetry rows: test_telemetry.py
     card = scorecard.build(entries, {k: v for k, v in small_results.items() if k != "timings"})
     assert len(card) == len(entries)
     # timing rows carry no measured number (scorecard.parquet is compared with baselines)

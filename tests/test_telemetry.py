@@ -7,6 +7,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
@@ -168,6 +169,21 @@ def test_interval_is_calibrated_over_seeds(mech, solver, section, tmp_path):
         c = run(mech, solver, section, tmp_path, fit={"fit_method": "iteration"}, seed=seed)
         z += list((c.fit.estimate - section["synthetic"]["true_mass_centre_m"])[:2] / c.fit.std[:2])
     assert 0.6 < np.sqrt(np.mean(np.square(z))) < 1.4, z
+
+
+def test_scorecard_rows_are_reported_with_ours_beside_the_paper(mech, solver, section, tmp_path):
+    from fastcdpr import scorecard
+    from tests.conftest import ROOT
+
+    c = run(mech, solver, section, tmp_path)
+    entries = [e for e in yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text()) if e["id"].startswith("aas.table6_")]
+    card = scorecard.build(entries, {"aas_telemetry_table6": c.table6, "aas_telemetry_mass_centre": c.mass_centre})
+    assert len(card) == 20 and (card["status"] == "reported").all()
+    rms = c.table6.set_index(["comparison", "method", "cable"])["rms_kN"]
+    row = card.set_index("id").loc["aas.table6_measured_attitude_cable4"]
+    assert row["paper_text"] == "14.210" and row["ours_text"].startswith(f"{rms[('measured_attitude', 'aas', 4)]:.3f}")
+    assert "inside the interval" in card.set_index("id").loc["aas.table6_mass_centre", "ours_text"]
+    assert ": falls" in card.set_index("id").loc["aas.table6_rms_ordering", "ours_text"]
 
 
 # ---------------------------------------------------------------- samples, exclusions, synthetic
