@@ -71,16 +71,19 @@ def _sample_rows(tel: Telemetry, comparison: str, method: str, tension: np.ndarr
 def table6(samples: pd.DataFrame) -> pd.DataFrame:
     """RMS and mean of the error (kN) per comparison, method and cable over the used samples,
     with the counts of used and excluded samples."""
+    keys = ["comparison", "method"]
     used = samples[samples["exclusion"] == ""]
-    counts = samples[samples["cable"] == 1].groupby(["comparison", "method"])["exclusion"]
-    out = used.groupby(["comparison", "method", "cable"], sort=False).agg(
+    out = used.groupby([*keys, "cable"], sort=False).agg(
         rms_kN=("error_kN", lambda e: float(np.sqrt(np.mean(np.square(e))))),
         mean_error_kN=("error_kN", "mean"),
         max_abs_relative_error_pct=("relative_error_pct", lambda r: float(np.abs(r).max())),
         samples_used=("error_kN", "size"),
     ).reset_index()
-    out["samples_flagged"] = out.set_index(["comparison", "method"]).index.map(counts.apply(lambda x: int((x == "flagged").sum())))
-    out["samples_no_equilibrium"] = out.set_index(["comparison", "method"]).index.map(counts.apply(lambda x: int((x == "no equilibrium").sum())))
+    per_sample = samples[samples["cable"] == 1]
+    counts = per_sample.assign(
+        samples_flagged=per_sample["exclusion"] == "flagged", samples_no_equilibrium=per_sample["exclusion"] == "no equilibrium"
+    ).groupby(keys, sort=False)[["samples_flagged", "samples_no_equilibrium"]].sum()
+    out = out.merge(counts.astype(int).reset_index(), on=keys, how="left")
     return out
 
 

@@ -85,7 +85,8 @@ def fit_mass_centre(
     nominal = np.asarray(mech.mass_centre, dtype=float)
     measured = np.asarray(measured, dtype=float)
 
-    def evaluate(x):
+    def evaluate(x, keep):
+        """Relative residuals and their Jacobian in the free parameters ``keep``."""
         e = nominal.copy()
         e[keep] = x
         tension, grad, valid = measured_end_model(mech, method, positions, rotations, ends, e, solver)
@@ -93,16 +94,16 @@ def fit_mass_centre(
             raise ValueError(f"{method}: no cable equilibrium at {np.count_nonzero(~valid)} samples for r_e = {e}")
         return (tension / measured - 1.0).ravel(), (grad[..., keep] / measured[..., None]).reshape(-1, int(keep.sum()))
 
-    keep = np.ones(3, dtype=bool)
-    _, jac0 = evaluate(nominal)
+    res, jac0 = evaluate(nominal, np.ones(3, dtype=bool))
     singular = np.linalg.svd(jac0, compute_uv=False)
     keep = identifiable_parameters(jac0, rank_tol)
-    estimate, cov, iterations = nominal.copy(), np.zeros((3, 3)), 0
-    res, jac = evaluate(nominal[keep])
+    estimate, cov, iterations, jac = nominal.copy(), np.zeros((3, 3)), 0, jac0[:, keep]
     if keep.any():
-        sol = least_squares(lambda x: evaluate(x)[0], nominal[keep], jac=lambda x: evaluate(x)[1], method="lm", xtol=1e-12, ftol=1e-12)
+        sol = least_squares(
+            lambda x: evaluate(x, keep)[0], nominal[keep], jac=lambda x: evaluate(x, keep)[1], method="lm", xtol=1e-12, ftol=1e-12
+        )
         estimate[keep], iterations = sol.x, int(sol.nfev)
-        res, jac = evaluate(sol.x)
+        res, jac = evaluate(sol.x, keep)
     dof = max(res.size - int(keep.sum()), 1)
     s2 = float(res @ res) / dof
     if keep.any():
