@@ -203,6 +203,23 @@ def test_flagged_samples_are_counted_not_used(mech, solver, section, tmp_path):
     assert c.mass_centre.set_index("axis").loc[["x", "y"], "true_within_ci"].all()
 
 
+def test_samples_without_equilibrium_are_counted_not_used(mech, solver, section, tmp_path):
+    """At (100, 0, 140 m) with a level cabin the iteration method finds no equilibrium (it
+    does with the attitude rule): such a sample is counted, shown without model values for
+    that method, and left out of the fit and the RMS."""
+    syn = section["synthetic"]
+    frame = synthetic_telemetry(mech, FACTOR, syn, solver["iteration"])
+    frame.loc[10, ["x_m", "y_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg"]] = [100.0, 0.0, 140.0, 0.0, 0.0, 0.0]
+    path = tmp_path / "telemetry.parquet"
+    frame.to_parquet(path)
+    c = compare(read_telemetry(path, section["limits"]), mech, FACTOR, solver, section["fit"], syn["true_mass_centre_m"])
+    assert (c.table6["samples_no_equilibrium"] == 1).all() and (c.table6["samples_used"] == 89).all()
+    bad = c.samples[c.samples["sample"] == 10]
+    assert (bad["exclusion"] == "no equilibrium").all()
+    assert bad.loc[(bad["method"] == "iteration") & (bad["comparison"] == "measured_attitude"), "model_kN"].isna().all()
+    assert c.mass_centre.set_index("axis").loc[["x", "y"], "true_within_ci"].all()
+
+
 def test_tower_end_telemetry(mech, solver, section, tmp_path):
     c = run(mech, solver, section, tmp_path, force_end="tower")
     assert (c.samples["measured_end"] == "tower").all()
