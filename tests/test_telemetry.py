@@ -280,3 +280,16 @@ def test_schema_refuses(config, path, value, named):
 def test_cross_key_checks(config, path, value, named):
     errors = config_errors(edited(config, path, value)["aas_telemetry"])
     assert any(named in e for e in errors), errors
+
+
+def test_table6_markdown_shows_the_paper_beside_ours(mech, solver, section, tmp_path):
+    from fastcdpr.telemetry.report import table6_markdown
+    from tests.conftest import ROOT
+
+    c = run(mech, solver, section, tmp_path)
+    md = table6_markdown(c.table6, c.mass_centre, yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text()), "synthetic")
+    rms = c.table6.set_index(["comparison", "method", "cable"])["rms_kN"]
+    assert "| measured attitude: paper ('AAS with actual attitudes') | 23.942 | 14.226 |" in md
+    assert f"| measured attitude, fitted mass centre: ours, AAS | {rms[('fitted_mass_centre', 'aas', 1)]:.3f} |" in md
+    assert "Samples: 90 used, 0 flagged exclude, 0 without a cable equilibrium." in md
+    assert "| z | 0.5 | 0.5000 |  |  | 0.5 | not identifiable" in md
