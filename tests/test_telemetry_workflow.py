@@ -36,7 +36,7 @@ def telemetry_run(tmp_path_factory):
 
 def test_rule_all_plans_the_telemetry_rules(tmp_path):
     run = snakemake(make_workdir(tmp_path), "-n")
-    assert RULES <= planned_jobs(run.stdout + run.stderr).keys()
+    assert RULES | {"aas_telemetry_table6_md"} <= planned_jobs(run.stdout + run.stderr).keys()
 
 
 def test_seed_edit_reruns_exactly_the_dependent_rules(telemetry_run, tmp_path):

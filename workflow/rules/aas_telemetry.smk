@@ -65,3 +65,17 @@ for _fig, _comparison in (("fig12", "model_attitude"), ("fig13", "measured_attit
             f"results/logs/aas_telemetry_{_fig}.log",
         script:
             "../scripts/aas_telemetry_figure.py"
+
+
+rule aas_telemetry_table6_md:
+    """results/aas_telemetry/table6.md: Table 6 beside the paper's, and the fitted mass centre."""
+    input:
+        paper_values="config/paper_values.yaml",
+        table6=rules.aas_telemetry_compare.output.table6,
+        mass_centre=rules.aas_telemetry_compare.output.mass_centre,
+    output:
+        target("results/aas_telemetry/table6.md"),
+    log:
+        "results/logs/aas_telemetry_table6_md.log",
+    script:
+        "../scripts/aas_telemetry_table6_md.py"
