@@ -56,6 +56,11 @@ FIGURE_SCRIPTS = {  # figure -> (script, its inputs in tests/baseline/, params)
     "cdfp_geometry_profiles": ("cdfp_fig_profiles", {"profiles": "cdfp/geometry_profiles.parquet"}, {}),
     "cdfp_davenport_fit": ("cdfp_wind_fig_davenport", ["cdfp/davenport_fit.parquet"], {}),
     "cdfp_wind_ensemble": ("cdfp_wind_fig_ensemble", {"ensemble": "cdfp/wind_ensemble.parquet", "paper_values": None}, {}),
+    **{f"aas_telemetry_{name}": ("aas_telemetry_figure", {"samples": "aas_telemetry/samples.parquet"},
+                                 {"comparison": name.split("_", 1)[1]})
+       for name in ("fig12_model_attitude", "fig13_measured_attitude", "fig14_fitted_mass_centre")},
+    **{f"robots_{robot}_workspace": ("robots_fig_workspace", [f"robots/{robot}/margins.parquet"], {})
+       for robot in ("cogiro", "fast_straight")},
 }
 
 

@@ -1,6 +1,7 @@
 # Every figure of `rule all` in the Snakemake report: its category (paper) and subcategory
 # (section), and the scorecard rows its caption shows (a regular expression that matches whole
-# row ids of config/paper_values.yaml). The caption text is workflow/report/<figure>.rst.
+# row ids of config/paper_values.yaml; a figure no paper has may have none). The caption text
+# is workflow/report/<figure>.rst.
 ufm_fig04_phimax:
   category: ufm
   subcategory: III.A Tilt limit
@@ -102,4 +103,8 @@ ufm_fig09_critical_wrenches_phi{phi}:
 robots_{robot}_workspace:
   category: robots
   subcategory: Your own robots
-  rows: 'robots\..*'
+# The aas paper's sec. 4 comparison with measured forces (synthetic telemetry unless aas_telemetry.telemetry_file)
+aas_telemetry_{figure}:
+  category: aas
+  subcategory: 4 Measured cable forces
+  rows: 'aas\.table6_.*'

@@ -11,6 +11,11 @@ SYNTHETIC_TELEMETRY = "results/aas_telemetry/synthetic_telemetry.parquet"
 TELEMETRY_SOLVER = {"solver": AAS["solver"], "aas": AAS["aas"]}
 
 
+localrules:
+    aas_telemetry_fig,
+    aas_telemetry_table6_md,
+
+
 rule aas_telemetry_synthetic:
     """Synthetic telemetry of the Fig. 11 circle: iteration-method tensions with a known mass
     centre, the attitude rule plus noise as measured attitude, seeded relative sensor error."""
@@ -18,12 +23,18 @@ rule aas_telemetry_synthetic:
         attitude_fit=rules.aas_attitude_fit.output[0],
     output:
         SYNTHETIC_TELEMETRY,
+    log:
+        "results/logs/aas_telemetry_synthetic.log",
+    benchmark:
+        "results/benchmarks/aas_telemetry_synthetic.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         mechanism=AAS["mechanism"],
         synthetic=TELEMETRY["synthetic"],
         solver=TELEMETRY_SOLVER,
-    log:
-        "results/logs/aas_telemetry_synthetic.log",
     script:
         "../scripts/aas_telemetry_synthetic.py"
 
@@ -38,33 +49,56 @@ rule aas_telemetry_compare:
         samples="results/aas_telemetry/samples.parquet",
         table6="results/aas_telemetry/table6.parquet",
         mass_centre="results/aas_telemetry/mass_centre.parquet",
+    log:
+        "results/logs/aas_telemetry_compare.log",
+    benchmark:
+        "results/benchmarks/aas_telemetry_compare.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         mechanism=AAS["mechanism"],
         fit=TELEMETRY["fit"],
         limits=TELEMETRY["limits"],
         solver=TELEMETRY_SOLVER,
         truth=None if TELEMETRY["telemetry_file"] else TELEMETRY["synthetic"]["true_mass_centre_m"],
-    log:
-        "results/logs/aas_telemetry_compare.log",
     script:
         "../scripts/aas_telemetry_compare.py"
 
 
-for _fig, _comparison in (("fig12", "model_attitude"), ("fig13", "measured_attitude"), ("fig14", "fitted_mass_centre")):
+TELEMETRY_FIGURES = {
+    "fig12_model_attitude": "model_attitude",
+    "fig13_measured_attitude": "measured_attitude",
+    "fig14_fitted_mass_centre": "fitted_mass_centre",
+}  # figure -> comparison of Table 6
 
-    rule:
-        name:
-            f"aas_telemetry_{_fig}"
-        input:
-            samples=rules.aas_telemetry_compare.output.samples,
-        output:
-            figure(f"aas_telemetry_{_fig}_{_comparison}"),
-        params:
-            comparison=_comparison,
-        log:
-            f"results/logs/aas_telemetry_{_fig}.log",
-        script:
-            "../scripts/aas_telemetry_figure.py"
+
+rule aas_telemetry_fig:
+    """Figs. 12-14 analogues: measured and model forces and their relative errors along the
+    trajectory, for one comparison of Table 6."""
+    input:
+        samples=rules.aas_telemetry_compare.output.samples,
+    output:
+        figure("aas_telemetry_{figure}"),
+    log:
+        "results/logs/aas_telemetry_fig_{figure}.log",
+    benchmark:
+        "results/benchmarks/aas_telemetry_fig_{figure}.tsv"
+    wildcard_constraints:
+        figure="|".join(TELEMETRY_FIGURES),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        comparison=lambda w: TELEMETRY_FIGURES[w.figure],
+    script:
+        "../scripts/aas_telemetry_figure.py"
+
+
+for _figure in TELEMETRY_FIGURES:
+    target(f"results/figures/aas_telemetry_{_figure}.png")
 
 
 rule aas_telemetry_table6_md:
@@ -77,5 +111,11 @@ rule aas_telemetry_table6_md:
         target("results/aas_telemetry/table6.md"),
     log:
         "results/logs/aas_telemetry_table6_md.log",
+    benchmark:
+        "results/benchmarks/aas_telemetry_table6_md.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     script:
         "../scripts/aas_telemetry_table6_md.py"

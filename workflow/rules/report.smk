@@ -71,7 +71,7 @@ rule report_tables:
             category="Scorecard",
         ),
         counts=target("results/report/counts.rst"),
-        rows=[target(f"results/report/rows/{caption_stem(name)}.rst") for name in REPORT_FIGURES],
+        rows=[target(f"results/report/rows/{caption_stem(n)}.rst") for n, e in REPORT_FIGURES.items() if "rows" in e],
     log:
         "results/logs/report_tables.log",
     benchmark:
@@ -81,6 +81,6 @@ rule report_tables:
         mem_mb=1000,
         runtime=5,
     params:
-        rows={caption_stem(name): entry["rows"] for name, entry in REPORT_FIGURES.items()},
+        rows={caption_stem(n): e["rows"] for n, e in REPORT_FIGURES.items() if "rows" in e},
     script:
         "../scripts/report_tables.py"
