@@ -2,20 +2,53 @@
 
     .venv/bin/python benchmarks/bench_wrench_set.py
 
-Prints one table: method II on the full 360 x 51 (theta, zenith) map, and per pose method I
-(Qhull, section 3.2), method II and the HiGHS LP check (one LP per direction).
+Prints the FMI/MMI kernel (method II, ``margin_indices``) on the structure matrices of the
+360 x 51 (theta, zenith) map against one batched 6 x 6 ``np.linalg.solve`` of the same poses
+and against the kernel of the reference revision, all in this process [target: kernel <= 4x
+the solve]; then method II on the full map including the structure matrices, and per pose
+method I (Qhull, section 3.2), method II and the HiGHS LP check (one LP per direction).
+One BLAS thread; run under ``taskset -c 0`` for one core.
 """
 
-import numpy as np
-from common import best_of, config_cdfp
+import os
 
-from fastcdpr import wrench_set as ws
-from fastcdpr.mechanisms.cdfp import (
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+from common import REFERENCE_REVISION, best_of, best_of_many, config_cdfp, reference  # noqa: E402
+
+from fastcdpr import wrench_set as ws  # noqa: E402
+from fastcdpr.mechanisms.cdfp import (  # noqa: E402
     cdfp_index_map,
     cdfp_state_point,
     cdfp_structure_matrix,
     grid_rad,
 )
+
+CHUNK = 2048  # poses per timed call: short calls, so that the best of many is uninterrupted
+
+
+def kernel_ratios(cdfp, theta, zenith) -> list[tuple[str, str, float, float]]:
+    """Per-pose cost of the kernel, of one batched solve and of the reference kernel."""
+    th, ze = np.meshgrid(theta, zenith, indexing="ij")
+    A = cdfp_structure_matrix(cdfp, th, ze).reshape(-1, 6, 6)
+    q = cdfp_state_point(cdfp, th, ze).reshape(-1, 6)
+    lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
+    old = reference("wrench_set")
+    chunks = [(A[i : i + CHUNK], q[i : i + CHUNK]) for i in range(0, len(A), CHUNK)]
+
+    def per_pose(fn):
+        return sum(best_of_many(lambda: fn(a, b), 1.0) for a, b in chunks) / len(A)
+
+    solve = per_pose(lambda a, b: np.linalg.solve(a, b[..., None]))
+    kernel = per_pose(lambda a, b: ws.margin_indices(a, b, lo, hi))
+    before = per_pose(lambda a, b: old.margin_indices(a, b, lo, hi))
+    return [
+        ("one batched 6x6 np.linalg.solve", f"{len(A)} poses", solve * len(A), solve),
+        (f"FMI/MMI kernel: {kernel / solve:.2f}x the solve", f"{len(A)} poses", kernel * len(A), kernel),
+        (f"  at {REFERENCE_REVISION}: {before / solve:.1f}x the solve", f"{len(A)} poses", before * len(A), before),
+    ]
 
 
 def main():
@@ -36,7 +69,7 @@ def main():
     pairs = list(zip(mats, dirs))
     t_lp = best_of(lambda: [ws.lp_max_step(A, q, np.r_[u, 0, 0, 0], lo, hi) for (A, q), u in pairs], 2) / len(pairs)
 
-    rows = [
+    rows = kernel_ratios(cdfp, th, ze) + [
         ("method II, full map (FMI+MMI+tensions)", f"{n_map} poses", t_map, t_map / n_map),
         ("method I (Qhull, FMI+MMI), per pose", "1 pose", t_m1, t_m1),
         ("method II, unbatched, per pose", "1 pose", t_m2, t_m2),

@@ -1,11 +1,21 @@
-"""What the benchmarks share: the config, the adopted CDFP and a best-of timer."""
+"""What the benchmarks share: the config, the adopted CDFP, best-of timers and the library
+as it was before the speed work (issue 12), to measure speed-ups in one run."""
 
+import importlib
+import io
+import re
+import subprocess
+import sys
+import tarfile
+import tempfile
 import time
 from pathlib import Path
 
 import yaml
 
-CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "config" / "config.yaml"
+REFERENCE_REVISION = "7f956e9"  # the library before issue 12's kernels
 
 
 def config() -> dict:
@@ -28,3 +38,32 @@ def best_of(fn, repeat: int = 5) -> float:
         fn()
         times.append(time.perf_counter() - t0)
     return min(times)
+
+
+def best_of_many(fn, seconds: float = 2.0, max_repeat: int = 1000) -> float:
+    """The shortest wall time (s) of repeated calls of ``fn`` for about ``seconds``: on a
+    shared machine the minimum of many short runs is the uninterrupted cost."""
+    best, start = float("inf"), time.perf_counter()
+    for _ in range(max_repeat):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+        if t0 - start > seconds:
+            break
+    return best
+
+
+def reference(module: str, revision: str = REFERENCE_REVISION):
+    """``fastcdpr.<module>`` as it was at ``revision`` (git), imported as a separate package
+    ``fastcdpr_<revision>`` so that its own imports are of that revision too."""
+    package = f"fastcdpr_{revision}"
+    if package not in sys.modules:
+        folder = Path(tempfile.mkdtemp(prefix="fastcdpr-reference-"))
+        tar = subprocess.run(["git", "-C", str(ROOT), "archive", revision, "src/fastcdpr"], capture_output=True, check=True)
+        with tarfile.open(fileobj=io.BytesIO(tar.stdout)) as archive:
+            archive.extractall(folder, filter="data")
+        (folder / "src" / "fastcdpr").rename(folder / package)
+        for path in (folder / package).rglob("*.py"):
+            path.write_text(re.sub(r"\bfastcdpr\b", package, path.read_text()))
+        sys.path.insert(0, str(folder))
+    return importlib.import_module(f"{package}.{module}")

@@ -192,3 +192,30 @@ def test_singular_structure_matrix_is_flagged():
     assert batch.singular.tolist() == [True, False]
     r1 = ws.margin_indices_method1(A, q, T_MIN, T_MAX)
     assert r1.singular and not r1.feasible and r1.fmi <= 0
+
+
+def test_square_closed_form_equals_general_facets_and_svd_rank():
+    """The closed-form m = n kernel against the cofactor facets and an SVD rank test, on a
+    batch with regular poses, one near the rank threshold on each side and exactly singular
+    ones (rank 5 and a zero column)."""
+    rng = np.random.default_rng(11)
+    A = rng.normal(size=(40, 6, 6))
+    u, s, vt = np.linalg.svd(A[0])
+    for i, ratio in ((1, 3e-10), (2, 3e-9), (3, 0.0)):  # s_min / s_max below, near and at 0
+        A[i] = u @ np.diag(np.r_[s[:5], ratio * s[0]]) @ vt
+    A[4][:, 5] = A[4][:, 4]
+    A[5][:, 2] = 0.0
+    q = np.einsum("kij,kj->ki", A, rng.uniform(0.2 * T_MAX, 0.8 * T_MAX, (40, 6)))
+    q[6] += 50.0  # some poses outside the AWS
+    sv = np.linalg.svd(A, compute_uv=False)
+    rank_deficient = sv[:, -1] <= ws.RANK_TOL * sv[:, 0]
+    assert rank_deficient[[1, 3, 4, 5]].all() and not rank_deficient[[0, 2, 6]].any()
+    np.testing.assert_array_equal(ws.is_singular(A), rank_deficient)
+    fast, t = ws.square_margin_indices(A, q, T_MIN, T_MAX)
+    ref = ws.indices_from_facets(ws.hyperplane_shifting(A, T_MIN, T_MAX, general=True), q, 6, 3)
+    for name in ref._fields:
+        np.testing.assert_allclose(getattr(fast, name), getattr(ref, name), rtol=1e-10, atol=1e-12, err_msg=name)
+    regular = ~rank_deficient & (sv[:, -1] > 1e-6 * sv[:, 0])
+    np.testing.assert_allclose(t[regular], np.linalg.solve(A[regular], q[regular][..., None])[..., 0], rtol=1e-10)
+    assert np.isnan(t[rank_deficient]).all() and not fast.feasible[rank_deficient].any()
+    assert not fast.feasible[6] and fast.margin[6] < 0

@@ -121,9 +121,40 @@ class Facets(NamedTuple):
 
 
 def is_singular(A: np.ndarray, rank_tol: float = RANK_TOL) -> np.ndarray:
-    """True where the structure matrix ``(..., n, m)`` has rank < n (relative tolerance)."""
-    s = np.linalg.svd(np.asarray(A, dtype=float), compute_uv=False)
+    """True where the structure matrix ``(..., n, m)`` has rank < n: s_min <= rank_tol s_max
+    of its singular values. Square stacks take :func:`_square_inverse` (an SVD only near the
+    threshold)."""
+    A = np.asarray(A, dtype=float)
+    n, m = A.shape[-2:]
+    if n == m:
+        return _square_inverse(A.reshape(-1, n, n), rank_tol)[1].reshape(A.shape[:-2])
+    return _svd_singular(A, rank_tol)
+
+
+def _svd_singular(A: np.ndarray, rank_tol: float) -> np.ndarray:
+    s = np.linalg.svd(A, compute_uv=False)
     return s[..., -1] <= rank_tol * s[..., 0]
+
+
+def _square_inverse(A: np.ndarray, rank_tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """A^-1 and the rank flag of :func:`is_singular` for a flat stack ``(k, n, n)``.
+
+    kappa = ||A||_F ||A^-1||_F lies between s_max / s_min and n times it, so kappa < 1 /
+    rank_tol proves full rank and only the poses with a larger kappa take an SVD. Rows of
+    the inverse are NaN or meaningless where singular."""
+    try:
+        inv = np.linalg.inv(A)
+    except np.linalg.LinAlgError:  # an exactly singular pose somewhere in the stack
+        singular = _svd_singular(A, rank_tol)
+        inv = np.full_like(A, np.nan)
+        inv[~singular] = np.linalg.inv(A[~singular])
+        return inv, singular
+    kappa = np.sqrt(np.einsum("kij,kij->k", A, A) * np.einsum("kij,kij->k", inv, inv))
+    singular = np.zeros(len(A), dtype=bool)
+    check = ~(kappa < 1.0 / rank_tol)
+    if check.any():
+        singular[check] = _svd_singular(A[check], rank_tol)
+    return inv, singular
 
 
 def _normals_general(A: np.ndarray, subsets: np.ndarray, rank_tol: float) -> tuple[np.ndarray, np.ndarray]:
@@ -160,13 +191,11 @@ def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL,
     t_min = np.broadcast_to(np.asarray(t_min, dtype=float), batch + (m,)).reshape(-1, m)
     t_max = np.broadcast_to(np.asarray(t_max, dtype=float), batch + (m,)).reshape(-1, m)
     A = A.reshape(-1, n, m)  # flat batch inside, reshaped back at the end
-    singular = is_singular(A, rank_tol)
     subsets = np.array(list(combinations(range(m), n - 1)))  # (C, n-1)
     if m == n and not general:
-        safe = np.where(singular[:, None, None], np.eye(n), A)
-        inv = np.linalg.inv(safe)
+        inv, singular = _square_inverse(A, rank_tol)
         left_out = n - 1 - np.arange(n)  # subset c leaves out cable n-1-c
-        g = inv[:, left_out, :]
+        g = np.where(singular[:, None, None], 1.0, inv[:, left_out, :])  # singular: below
         gn = np.linalg.norm(g, axis=-1)
         c = g / gn[..., None]
         upper = t_max[:, left_out] / gn
@@ -178,6 +207,7 @@ def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL,
             c[singular], valid[singular] = cs, vs
             upper[singular], lower[singular] = _box_extremes(ps, t_min[singular], t_max[singular])
     else:
+        singular = _svd_singular(A, rank_tol) if m > n else _square_inverse(A, rank_tol)[1]
         c, valid = _normals_general(A, subsets, rank_tol)
         proj = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", c, A))
         upper, lower = _box_extremes(proj, t_min, t_max)
@@ -283,11 +313,66 @@ class MarginIndices(NamedTuple):
 def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3) -> MarginIndices:
     """FMI and MMI by method II for batched poses (section 3.3): force section at the state
     moment, moment section at the state force. ``A`` (..., n, m), ``q`` (..., n), the first
-    ``n_force`` coordinates are forces."""
+    ``n_force`` coordinates are forces. Square robots (m = n) take the closed form of
+    :func:`square_margin_indices`."""
     A = np.asarray(A, dtype=float)
-    n = A.shape[-2]
+    n, m = A.shape[-2:]
+    if m == n:
+        return square_margin_indices(A, q, t_min, t_max, n_force)[0]
     facets = hyperplane_shifting(A, t_min, t_max)
     return indices_from_facets(facets, q, n, n_force)
+
+
+def square_margin_indices(
+    A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3, rank_tol: float = RANK_TOL
+) -> tuple[MarginIndices, np.ndarray]:
+    """Method II in closed form for m = n, with the unique tensions t = A^-1 q (N; NaN where
+    singular), batched over poses.
+
+    With g_i the rows of A^-1 the facets are t_min_i <= g_i . x <= t_max_i (section 3.1), so
+    the slack of facet pair i at q is s_i = min(t_max_i - t_i, t_i - t_min_i) / |g_i| and its
+    distance within a section (eq (7)) is min(...) / |g_i restricted to the free coordinates|:
+    the FMI/MMI and the eq (8) margin need one inverse and row norms, no facet arrays. The
+    rank test is :func:`is_singular`'s; singular poses take the general facets of
+    :func:`hyperplane_shifting`, so every result equals :func:`indices_from_facets`.
+    """
+    A = np.asarray(A, dtype=float)
+    n = A.shape[-1]
+    if A.shape[-2] != n or n < 2:
+        raise ValueError(f"need a square structure matrix with n >= 2, got {A.shape[-2:]}")
+    batch = np.broadcast_shapes(A.shape[:-2], np.shape(q)[:-1])
+    A = np.broadcast_to(A, batch + (n, n)).reshape(-1, n, n)
+    q = np.broadcast_to(np.asarray(q, dtype=float), batch + (n,)).reshape(-1, n)
+    t_min = np.broadcast_to(np.asarray(t_min, dtype=float), batch + (n,)).reshape(-1, n)
+    t_max = np.broadcast_to(np.asarray(t_max, dtype=float), batch + (n,)).reshape(-1, n)
+    inv, singular = _square_inverse(A, rank_tol)
+    # cable index first, poses last: the minima over cables are then fast elementwise reductions
+    t = np.einsum("kij,kj->ik", inv, q)
+    row_f = np.einsum("kij,kij->ik", inv[..., :n_force], inv[..., :n_force])  # |g_i|^2, forces
+    row_m = np.einsum("kij,kij->ik", inv[..., n_force:], inv[..., n_force:])  # and moments
+    norm2 = row_f + row_m
+    slack = np.minimum(t_max.T - t, t - t_min.T)
+    margin = (slack / np.sqrt(norm2)).min(axis=0)
+
+    def radius(norm2_free: np.ndarray) -> np.ndarray:
+        parallel = norm2_free <= PARALLEL_TOL**2 * norm2
+        if not parallel.any():
+            return (slack / np.sqrt(norm2_free)).min(axis=0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dist = np.where(parallel, np.where(slack >= 0.0, np.inf, -np.inf), slack / np.sqrt(norm2_free))
+        return dist.min(axis=0)
+
+    fmi = radius(row_f)
+    mmi = radius(row_m) if n_force < n else np.full(len(A), np.nan)
+    t = t.T
+    if singular.any():  # rank < n: the general facets (valid subsets only)
+        facets = hyperplane_shifting(A[singular], t_min[singular], t_max[singular], rank_tol, general=True)
+        ref = indices_from_facets(facets, q[singular], n, n_force)
+        fmi[singular], mmi[singular], margin[singular] = ref.fmi, ref.mmi, ref.margin
+        t[singular] = np.nan
+    feasible = (margin >= 0.0) & ~singular
+    out = MarginIndices(fmi, mmi, feasible, margin, singular)
+    return MarginIndices(*(a.reshape(batch) for a in out)), t.reshape(batch + (n,))
 
 
 def indices_from_facets(facets: Facets, q: np.ndarray, n: int, n_force: int = 3) -> MarginIndices:

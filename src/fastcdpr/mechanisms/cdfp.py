@@ -39,10 +39,9 @@ from fastcdpr.cables.straight import planar_structure_matrix, structure_matrix
 from fastcdpr.rotations import euler_matrix
 from fastcdpr.wrench_set import (
     MarginIndices,
-    hyperplane_shifting,
-    indices_from_facets,
     is_singular,
     margin_indices,
+    square_margin_indices,
 )
 
 # --------------------------------------------------------------------------- eq (1)
@@ -244,9 +243,7 @@ def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
     A = cdfp_structure_matrix(cdfp, th, ze)
     q = cdfp_state_point(cdfp, th, ze)
-    facets = hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)
-    ind = indices_from_facets(facets, q, 6, 3)
-    t = _solve(A, q, ind.singular)
+    ind, t = square_margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
     return CDFPMap(
         ind.fmi / cdfp.weight_N,
         ind.mmi / cdfp.moment_unit_Nm,

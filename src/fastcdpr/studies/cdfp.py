@@ -405,9 +405,8 @@ def margins_table(
     th, ze = np.deg2rad(td), np.deg2rad(zd)
     A = cdfp_structure_matrix(cdfp, th, ze)
     q = cdfp_state_point(cdfp, th, ze, extra_wrench)
-    facets = ws.hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)
-    ind = ws.indices_from_facets(facets, q, 6, 3)
-    return _margin_frame(cdfp, td, zd, branches, "II", ind, _min_tension(A, q, ind.singular))
+    ind, t = ws.square_margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
+    return _margin_frame(cdfp, td, zd, branches, "II", ind, t.min(axis=-1))
 
 
 def method1_table(
