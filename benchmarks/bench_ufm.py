@@ -2,8 +2,9 @@
 
     taskset -c 0 .venv/bin/python benchmarks/bench_ufm.py [--quick]
 
-Batched tension solves [>= 500 000 poses/s on one core] and the ratio to a plain per-pose
-loop; the 361-azimuth phi_max profile at 1e-4 deg [< 0.5 s]; the eq. (16) PSO with the
+Batched tension solves [>= 1 000 000 poses/s on one core], timed as the best of many
+calls of one chunk (``ufm.CHUNK`` poses: a shared machine interrupts long calls), against the
+same at the reference revision and a plain per-pose loop; the 361-azimuth phi_max profile at 1e-4 deg [< 0.5 s]; the eq. (16) PSO with the
 paper's 1-deg azimuth resolution inside [< 2 min on one core]; the Fig. 6 tension grid
 [< 2 s]; one disturbance map (36 azimuths, k = 150, n = 20) by the paper's method [both
 maps < 30 s on two cores, i.e. one map < 30 s per core] and the exact worst-case maps
@@ -19,10 +20,10 @@ import resource  # noqa: E402
 import sys  # noqa: E402
 
 import numpy as np  # noqa: E402
-from common import best_of, config  # noqa: E402
+from common import REFERENCE_REVISION, best_of, best_of_many, config, reference  # noqa: E402
 
 from fastcdpr.disturbance import worst_case  # noqa: E402
-from fastcdpr.mechanisms.ufm import UFM, pose_margins, tensions  # noqa: E402
+from fastcdpr.mechanisms.ufm import CHUNK, UFM, pose_margins, tensions  # noqa: E402
 from fastcdpr.optimize import PSOSettings  # noqa: E402
 from fastcdpr.stiffness import rest_state  # noqa: E402
 from fastcdpr.studies.ufm import DesignProblem, azimuth_grid_deg, optimise_pso, tension_grid_table  # noqa: E402
@@ -39,6 +40,10 @@ def main():
     theta, phi = rng.uniform(0, 2 * np.pi, n), rng.uniform(0, np.radians(60), n)
 
     batched = best_of(lambda: tensions(ufm, theta, phi), repeat=3)
+    chunk = best_of_many(lambda: tensions(ufm, theta[:CHUNK], phi[:CHUNK]), 2.0) / CHUNK
+    old = reference("mechanisms.ufm")
+    old_ufm = old.UFM.from_config(cfg["model"], cfg["designs"]["preliminary"])
+    old_chunk = best_of_many(lambda: old.tensions(old_ufm, theta[:CHUNK], phi[:CHUNK]), 2.0) / CHUNK
     m = 2000
     loop = best_of(lambda: [tensions(ufm, theta[i], phi[i]) for i in range(m)], repeat=3) / m
 
@@ -73,7 +78,9 @@ def main():
     peak_mib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
     rows = [
-        ("batched tension solves", f"{n / batched:,.0f} poses/s", ">= 500,000 poses/s"),
+        (f"batched tension solves, {CHUNK}-pose calls", f"{1 / chunk:,.0f} poses/s", ">= 1,000,000 poses/s"),
+        (f"  the same at {REFERENCE_REVISION}", f"{1 / old_chunk:,.0f} poses/s", f"now {old_chunk / chunk:.2f}x faster"),
+        (f"batched tension solves, one call of {n:,}", f"{n / batched:,.0f} poses/s", ""),
         ("per-pose Python loop, same model", f"{1 / loop:,.0f} poses/s", f"batched is {loop * n / batched:.0f}x faster"),
         (f"phi_max profile, {az.size} azimuths, 1e-4 deg", f"{profile_1e4:.3f} s", "< 0.5 s"),
         (f"phi_max profile, {az.size} azimuths, {search['tolerance_deg']:g} deg (config)", f"{profile:.3f} s", ""),

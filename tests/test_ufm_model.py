@@ -52,6 +52,20 @@ def test_solve_in_s_equals_solve_in_g(preliminary):
     )
 
 
+@pytest.mark.parametrize("h_B", [0.0, -0.9])  # above and below the fixed anchors D_i
+def test_fast_tensions_equal_the_pulley_geometry_and_a_generic_solve(preliminary, h_B):
+    """The trigonometry-free S-frame path against eqs (7)-(11) as written (pulley_cable) and
+    np.linalg.solve of the S-frame structure matrix, pose by pose."""
+    from dataclasses import replace
+
+    ufm = replace(preliminary, design=replace(preliminary.design, h_B=h_B))
+    fast = U.tensions(ufm, THETA, PHI)
+    for i in range(0, len(THETA), 20):
+        n = U.structure_matrix(ufm.design, THETA[i], PHI[i], frame="S")
+        w = U.gravity_wrench(ufm, THETA[i], PHI[i], frame="S")
+        np.testing.assert_allclose(fast[i], -np.linalg.solve(n, w), rtol=1e-10, atol=1e-9 * ufm.weight_N)
+
+
 def test_printed_mixed_frame_matrix_does_not_balance(preliminary):
     """eq (12) as printed crosses an arm in G with a direction in S and drops gRs from the
     later force columns; its tensions leave the platform far out of balance in G."""
@@ -123,3 +137,17 @@ def test_singular_structure_matrix_gives_nan_not_a_crash():
     m = np.stack([np.eye(6), np.zeros((6, 6)), 2 * np.eye(6)])
     x = solve_batched(m, np.ones((3, 6)))
     assert np.isnan(x[1]).all() and np.allclose(x[0], 1) and np.allclose(x[2], 0.5)
+
+
+def test_tensions_of_many_designs_in_one_call_equal_one_design_at_a_time(preliminary):
+    """Design fields given as arrays (one design per pose row) give the same numbers, bit for
+    bit, as one call per design."""
+    from dataclasses import replace
+
+    h_b = np.array([0.0, 0.4, -0.3])[:, None]
+    r = np.array([2.8, 3.1, 2.6])[:, None]
+    many = replace(preliminary, design=replace(preliminary.design, h_B=h_b, r=r))
+    t = U.tensions(many, THETA[None, :50], PHI[None, :50])
+    for i in range(3):
+        one = replace(preliminary, design=replace(preliminary.design, h_B=float(h_b[i, 0]), r=float(r[i, 0])))
+        np.testing.assert_array_equal(t[i], U.tensions(one, THETA[:50], PHI[:50]))

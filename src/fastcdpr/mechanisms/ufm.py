@@ -23,7 +23,9 @@ from fastcdpr.statics import solve_batched
 N_CABLES = 6
 CABLE_AZIMUTHS = np.arange(1, N_CABLES + 1) * np.pi / 3  # anchors B_i, D_i, eq (4)
 PULLEY_AZIMUTHS = np.arange(N_CABLES) // 2 * 2 * np.pi / 3 + np.pi / 2  # eq (5)
-CHUNK = 4096  # poses per batched solve: keeps the temporaries in cache
+_CABLE_COS, _CABLE_SIN = np.cos(CABLE_AZIMUTHS), np.sin(CABLE_AZIMUTHS)
+_PULLEY_COS, _PULLEY_SIN = np.cos(PULLEY_AZIMUTHS), np.sin(PULLEY_AZIMUTHS)
+CHUNK = 256  # poses per batched tension solve: keeps the temporaries in cache
 # D3 symmetry with mirror lines every 60 deg (at 30, 90, 150, ... deg; tested): anything that
 # depends on the azimuth over [0, 360) is fixed by its values on this sector (deg).
 SYMMETRY_SECTOR_DEG = (30.0, 90.0)
@@ -95,7 +97,7 @@ def orientation(theta: np.ndarray, phi: np.ndarray) -> Orientation:
 
 def anchors(design: UFMDesign) -> tuple[np.ndarray, np.ndarray]:
     """Anchors sb_i and sd_i in S, eq (4), each (6, 3)."""
-    c, s = design.r * np.cos(CABLE_AZIMUTHS), design.r * np.sin(CABLE_AZIMUTHS)
+    c, s = design.r * _CABLE_COS, design.r * _CABLE_SIN
     b = np.stack([c, s, np.full(N_CABLES, design.h_B)], axis=-1)
     d = np.stack([c, s, np.full(N_CABLES, design.h_D)], axis=-1)
     return b, d
@@ -103,8 +105,7 @@ def anchors(design: UFMDesign) -> tuple[np.ndarray, np.ndarray]:
 
 def pulley_offsets(design: UFMDesign) -> np.ndarray:
     """Pulley centres mp_i in M, eq (5), (6, 3)."""
-    a = PULLEY_AZIMUTHS
-    return np.stack([design.r_p * np.cos(a), design.r_p * np.sin(a), np.zeros(N_CABLES)], axis=-1)
+    return np.stack([design.r_p * _PULLEY_COS, design.r_p * _PULLEY_SIN, np.zeros(N_CABLES)], axis=-1)
 
 
 class UFMGeometry(NamedTuple):
@@ -157,30 +158,76 @@ def gravity_wrench(ufm: UFM, theta, phi, frame: str = "G") -> np.ndarray:
     return np.concatenate([force, np.zeros_like(force)], axis=-1)
 
 
-def _tensions_in_star_frame(ufm: UFM, theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+def _tensions_in_star_frame(design: UFMDesign, weight_N: float, theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """Eq (13) in S for flat pose arrays (k,), written for speed: (poses, cables) arrays and
+    the force directions of eq (11) without trigonometry. The design's fields are scalars or
+    (k, 1) arrays (one design per pose).
+
+    B_i and D_i share (x, y) (eq (4)), so B - P and D - P have the same horizontal part h and
+    the law-of-cosines terms of eqs (7)-(8) reduce to s bz / |BP| and -s dz / |DP| (s the
+    sign of h_B - h_D); cos and sin of alpha = asin(r_u/|BP|) + acos(s bz/|BP|) and of beta
+    then follow from the angle-sum formulas with square roots only. Equal to
+    :func:`geometry` and a generic solve to round-off (tested)."""
     phi_s = star_tilt(phi)
-    geo = geometry(ufm.design, tilt_matrix(theta, phi - phi_s))
-    weight = -ufm.weight_N * tilt_matrix(theta, phi_s)[..., 2, :]
-    w = np.concatenate([weight, np.zeros_like(weight)], axis=-1)
-    return -solve_batched(_wrench_matrix(geo.directions, geo.arms), w)
+    psi = (phi - phi_s)[:, None]  # sRm = tilt_matrix(theta, psi), eq (3), first two columns
+    s, c = np.sin(theta)[:, None], np.cos(theta)[:, None]
+    cos_p, sin_p = np.cos(psi), np.sin(psi)
+    omc_sc = (1.0 - cos_p) * s * c
+    ox, oy = design.r_p * _PULLEY_COS, design.r_p * _PULLEY_SIN  # mp_i, eq (5)
+    ax = (cos_p + (1.0 - cos_p) * s * s) * ox - omc_sc * oy  # sRm mp_i, (k, 6)
+    ay = (cos_p + (1.0 - cos_p) * c * c) * oy - omc_sc * ox
+    az = sin_p * (c * ox + s * oy)
+    bx, by = design.r * _CABLE_COS - ax, design.r * _CABLE_SIN - ay  # horizontal part of B - P = D - P
+    pz = az + design.z_p
+    bz, dz = design.h_B - pz, design.h_D - pz
+    r_u = design.r_u
+    sign = np.where(design.h_B != design.h_D, np.sign(design.h_B - design.h_D), np.nan)
+    h2 = bx * bx + by * by
+    h = np.sqrt(h2)
+    bp2, dp2 = h2 + bz * bz, h2 + dz * dz
+    lb, ld = np.sqrt(bp2 - r_u * r_u), np.sqrt(dp2 - r_u * r_u)  # tangent lengths
+    sbz, sdz = sign * bz, -sign * dz
+    cos_a, sin_a = (lb * sbz - r_u * h) / bp2, (r_u * sbz + lb * h) / bp2
+    cos_b, sin_b = (ld * sdz - r_u * h) / dp2, (r_u * sdz + ld * h) / dp2
+    fa, fb = 1.0 + cos_a * r_u / h, 1.0 + cos_b * r_u / h  # eq (10): horizontal scale
+    uz, vz = bz - r_u * sin_a, dz + r_u * sin_b
+    iu, iv = 1.0 / np.sqrt(h2 * fa * fa + uz * uz), 1.0 / np.sqrt(h2 * fb * fb + vz * vz)
+    k = fa * iu + fb * iv
+    dx, dy, dzu = bx * k, by * k, uz * iu + vz * iv  # su_i, eq (11)
+    n = np.empty(theta.shape + (6, N_CABLES))
+    n[:, 0], n[:, 1], n[:, 2] = dx, dy, dzu
+    n[:, 3], n[:, 4], n[:, 5] = ay * dzu - az * dy, az * dx - ax * dzu, ax * dy - ay * dx
+    sin_s = np.sin(phi_s)  # the weight in S: m g times the third row of gRs (eq (3))
+    w = np.zeros(theta.shape + (6,))
+    w[:, 0], w[:, 1], w[:, 2] = sin_s * np.cos(theta), sin_s * np.sin(theta), np.cos(phi_s)
+    return solve_batched(n, weight_N * w)
 
 
 def tensions(ufm: UFM, theta, phi, frame: str = "S") -> np.ndarray:
     """Cable tensions T = -N^-1 W, eq (13), in N, shape (..., 6); NaN where N is singular.
 
     The frame only changes the round-off (solving in S skips two rotations). Poses are
-    solved in chunks that fit the cache, which is several times faster on large grids."""
+    solved in chunks that fit the cache, which is several times faster on large grids. In
+    frame S the design's fields may be arrays that broadcast with the poses (one design per
+    pose: many designs in one call)."""
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
     if frame == "G":
         n, w = structure_matrix(ufm.design, theta, phi, "G"), gravity_wrench(ufm, theta, phi, "G")
         return -solve_batched(n, w)
     if frame != "S":
         raise ValueError(f"frame must be 'G' or 'S', got {frame!r}")
+    fields = {name: np.asarray(getattr(ufm.design, name), dtype=float) for name in UFMDesign.names()}
+    per_pose = any(v.ndim for v in fields.values())
+    if per_pose:
+        shape = np.broadcast_shapes(theta.shape, *(v.shape for v in fields.values()))
+        theta, phi = np.broadcast_to(theta, shape), np.broadcast_to(phi, shape)
+        fields = {name: np.broadcast_to(v, shape).reshape(-1, 1) for name, v in fields.items()}
     flat_theta, flat_phi = theta.ravel(), phi.ravel()
     out = np.empty((flat_theta.size, N_CABLES))
     for start in range(0, flat_theta.size, CHUNK):
         chunk = slice(start, start + CHUNK)
-        out[chunk] = _tensions_in_star_frame(ufm, flat_theta[chunk], flat_phi[chunk])
+        design = UFMDesign(**{k: v[chunk] for k, v in fields.items()}) if per_pose else ufm.design
+        out[chunk] = _tensions_in_star_frame(design, ufm.weight_N, flat_theta[chunk], flat_phi[chunk])
     return out.reshape(theta.shape + (N_CABLES,))
 
 
