@@ -4,22 +4,24 @@ Run: ``.venv/bin/python benchmarks/bench_aas.py [--poses N] [--repeat R]``. Prin
 poses/second (best of R runs) for a batch of N workspace poses, a single pose and the two
 101-node trajectories of Tables 4-5, plus the iteration/AAS time ratio. Not a test: timings
 depend on the machine and its load. Targets: iteration >= 2000 poses/s batched and one pose
-well under 1 ms; AAS >= 5000 poses/s; a 101-node trajectory under 50 ms.
+well under 1 ms; AAS >= 5000 poses/s; a 101-node trajectory under 50 ms. Then, per method on
+the two trajectories, the best of many calls against the same code at the reference revision
+(issue 12 target: >= 3x faster).
 """
 
 import argparse
+import os
 import time
 
-import numpy as np
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from pathlib import Path
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+from common import CONFIG, REFERENCE_REVISION, best_of_many, reference  # noqa: E402
 
-import yaml
-
-from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_aas, solve_iteration
-from fastcdpr.studies.aas import mechanism_from_config, trajectory_poses
-
-CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
+from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_aas, solve_iteration  # noqa: E402
+from fastcdpr.studies.aas import mechanism_from_config, trajectory_poses  # noqa: E402
 
 
 def best_time(fn, repeat: int, number: int = 1) -> float:
@@ -68,6 +70,15 @@ def main() -> None:
         print(f"{'':38s} {'ratio':9s} iteration/AAS time = {times['iteration'] / times['AAS']:.2f}")
     sol = solve_iteration(mech, batch, attitude_towards_point(batch, centre, args.factor))
     print(f"Newton iterations over the batch: {np.bincount(sol.iterations.ravel()).tolist()} (count per number)")
+    old = reference("mechanisms.six_tower")
+    old_mech = reference("studies.aas").mechanism_from_config(aas["mechanism"])
+    print(f"\n{'101-node trajectory':38s} {'method':9s} {'now':>9s} {REFERENCE_REVISION:>9s} {'speed-up':>9s}")
+    for name, pos in (("straight line", line), ("half circle", circle)):
+        rot = attitude_towards_point(pos, centre, args.factor)
+        for method, fn, old_fn in (("iteration", solve_iteration, old.solve_iteration), ("AAS", solve_aas, old.solve_aas)):
+            now = best_of_many(lambda: fn(mech, pos, rot))
+            then = best_of_many(lambda: old_fn(old_mech, pos, rot))
+            print(f"{name:38s} {method:9s} {now * 1e3:6.2f} ms {then * 1e3:6.2f} ms {then / now:8.2f}x")
 
 
 if __name__ == "__main__":

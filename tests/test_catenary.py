@@ -10,8 +10,10 @@ from fastcdpr.cables.catenary import (
     catenary_end_point,
     catenary_end_point_and_jacobian,
     catenary_jacobian,
+    catenary_plane_end_point_and_jacobian,
     catenary_tensions,
     solve_catenary_force,
+    solve_catenary_plane,
 )
 
 EA = 1.6e11 * 1.541e-4  # aas Table 1, N
@@ -116,6 +118,35 @@ def test_inverse_matches_scipy_root(factor):
     )
     assert ref.success
     np.testing.assert_allclose(ours, ref.x * scale, rtol=1e-8)
+
+
+def test_in_plane_solve_equals_the_three_unknown_solve():
+    """Two unknowns (F_l, F_z) in the chord's vertical plane against the 3-D Newton and the
+    closed form; slack, taut and sagging cables."""
+    rng = np.random.default_rng(7)
+    p = rng.uniform([-300.0, -300.0, 50.0], [300.0, 300.0, 270.0], (300, 3))
+    s = np.linalg.norm(p, axis=-1) * rng.uniform(0.95, 1.05, 300)
+    lh = np.hypot(p[:, 0], p[:, 1])
+    plane = solve_catenary_plane(lh, p[:, 2], s, EA, RHO, G, tol=1e-10)
+    full = solve_catenary_force(p, s, EA, RHO, G, tol=1e-10).force
+    assert plane.converged.all() and (plane.force[:, 0] > 0).all()
+    np.testing.assert_allclose(plane.force[:, 0], np.hypot(full[:, 0], full[:, 1]), rtol=1e-9)
+    np.testing.assert_allclose(plane.force[:, 1], full[:, 2], rtol=1e-9, atol=1e-6)
+    f3 = np.stack([-p[:, 0] / lh * plane.force[:, 0], -p[:, 1] / lh * plane.force[:, 0], plane.force[:, 1]], -1)
+    assert np.abs(catenary_end_point(f3, s, EA, RHO, G) - p).max() < 1e-10
+
+
+def test_in_plane_jacobian_is_the_restricted_3d_jacobian():
+    fl, fz, s = 8.0e4, -6.0e4, 320.0
+    _, jac = catenary_plane_end_point_and_jacobian(fl, fz, s, EA, RHO, G)
+    h = np.array([1.0, 1.0, 1e-3]) * 1e-3 * np.array([fl, abs(fz), s])
+    for k in range(3):
+        up, down = np.array([fl, fz, s]), np.array([fl, fz, s])
+        up[k] += h[k]
+        down[k] -= h[k]
+        diff = (catenary_plane_end_point_and_jacobian(*up[:2], up[2], EA, RHO, G)[0]
+                - catenary_plane_end_point_and_jacobian(*down[:2], down[2], EA, RHO, G)[0]) / (2 * h[k])
+        np.testing.assert_allclose(jac[:, k], diff, rtol=1e-6, atol=1e-12)
 
 
 def test_tensions_are_end_force_magnitudes():

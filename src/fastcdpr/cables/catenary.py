@@ -64,11 +64,15 @@ class CatenarySolution(NamedTuple):
 def _terms(force, s, ea, linear_density, gravity):
     """Shared intermediate quantities of the closed form and its Jacobian."""
     force = np.asarray(force, dtype=float)
-    s = np.asarray(s, dtype=float)
     fx, fy, fz = force[..., 0], force[..., 1], force[..., 2]
+    return (fx, fy) + _plane_terms(fx * fx + fy * fy, fz, s, ea, linear_density, gravity)
+
+
+def _plane_terms(fl2, fz, s, ea, linear_density, gravity):
+    """The intermediates of :func:`_terms` from F_l^2 and F_z (the cable's vertical plane)."""
+    s = np.asarray(s, dtype=float)
     w = float(linear_density) * float(gravity)  # rho*g, N/m, negative with z up
     ws = w * s
-    fl2 = fx * fx + fy * fy
     fz1 = fz + ws
     t0 = np.sqrt(fl2 + fz * fz)
     t1 = np.sqrt(fl2 + fz1 * fz1)
@@ -94,7 +98,7 @@ def _terms(force, s, ea, linear_density, gravity):
             delta = np.where(same, delta, delta_opp)
             integral = np.where(same, integral, delta_opp / (w if w != 0.0 else 1.0))
         z_weight = s * zsum / tsum  # (T_1 - T_0)/(rho g) = int (F_z + rho g sigma)/T
-    return fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, float(ea), w
+    return fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, float(ea), w
 
 
 def catenary_end_point(force, unstrained_length, ea, linear_density, gravity) -> np.ndarray:
@@ -127,12 +131,7 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
     point[..., 0] = -fx * g
     point[..., 1] = -fy * g
     point[..., 2] = -(fz * s + 0.5 * w * s * s) / ea - z_weight
-    with np.errstate(divide="ignore", invalid="ignore"):
-        shc = np.where(np.abs(delta) < 1e-6, 1.0 + delta * delta / 6.0, np.sinh(delta) / delta)
-    t01 = t0 * t1
-    jj = shc * integral / t01
-    kk = s * zsum / (t01 * tsum)
-    ds_factor = 1.0 / ea + 1.0 / t1
+    jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
     jac = np.empty(out_shape + (3, 4))
     fxj = fx * jj
     jac[..., 0, 0] = fx * fxj - g
@@ -144,6 +143,44 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
     jac[..., 1, 3] = -fy * ds_factor
     jac[..., 2, 2] = -s / ea - fl2 * jj
     jac[..., 2, 3] = -fz1 * ds_factor
+    return point, jac
+
+
+def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea):
+    """J, K and 1/EA + 1/T_1 of :func:`catenary_end_point_and_jacobian`."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        shc = np.where(np.abs(delta) < 1e-6, 1.0 + delta * delta / 6.0, np.sinh(delta) / delta)
+    t01 = t0 * t1
+    return shc * integral / t01, s * zsum / (t01 * tsum), 1.0 / ea + 1.0 / t1
+
+
+def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
+    """The cable in its vertical plane: with the lower-end force F = (-F_l e_h, F_z), F_l >= 0
+    and e_h the horizontal unit vector from the lower end towards the upper end, the upper end
+    is (L_h e_h, Z) with (eqs (14)-(16))::
+
+        L_h = F_l (s/EA + I),   Z as in :func:`catenary_end_point`.
+
+    ``horizontal`` F_l and ``vertical`` F_z (...) N. Returns (L_h, Z) (..., 2) m and the
+    Jacobian (..., 2, 3) with respect to (F_l, F_z, s), the 3-D one restricted to the plane."""
+    fl = np.asarray(horizontal, dtype=float)
+    fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _plane_terms(
+        fl * fl, vertical, unstrained_length, ea, linear_density, gravity
+    )
+    g = s / ea + integral
+    out_shape = np.broadcast_shapes(fl.shape, s.shape)
+    point = np.empty(out_shape + (2,))
+    point[..., 0] = fl * g
+    point[..., 1] = -(fz * s + 0.5 * w * s * s) / ea - z_weight
+    jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
+    jac = np.empty(out_shape + (2, 3))
+    flk = fl * kk
+    jac[..., 0, 0] = g - fl2 * jj
+    jac[..., 0, 1] = -flk
+    jac[..., 0, 2] = fl * ds_factor
+    jac[..., 1, 0] = flk
+    jac[..., 1, 1] = -s / ea - fl2 * jj
+    jac[..., 1, 2] = -fz1 * ds_factor
     return point, jac
 
 
@@ -219,20 +256,42 @@ def solve_catenary_force(
     else:
         f = np.broadcast_to(np.asarray(initial_force, dtype=float), shape + (3,)).reshape(-1, 3).copy()
     args = (ea, linear_density, gravity)
-    point, jac = catenary_end_point_and_jacobian(f, s, *args)
+
+    def evaluate(force, rows):
+        point, jac = catenary_end_point_and_jacobian(force, s[rows], *args)
+        return point, jac[..., :3]
+
+    f, iterations, norm = _damped_newton(evaluate, lambda j, r: np.linalg.solve(j, r[..., None])[..., 0], f, target,
+                                         tol, max_iter)
+    converged = norm <= tol
+    result = CatenarySolution(
+        f.reshape(shape + (3,)), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
+    )
+    if raise_on_failure and not converged.all():
+        raise failure_message("solve_catenary_force", result.converged, result.residual, "m")
+    return result
+
+
+def _damped_newton(evaluate, solve, x, target, tol, max_iter):
+    """Newton's method on ``evaluate(x, rows) -> (value, Jacobian)`` = ``target`` for a flat
+    batch (rows index it), halving steps where the error norm does not drop; elements stop
+    when converged (norm <= tol) or stalled. ``solve(J, r)`` solves the batched J dx = r.
+    Returns x, the iterations per element and the final error norms."""
+    point, jac = evaluate(x, np.arange(len(x)))
     r = point - target
     norm = np.sqrt(np.einsum("ni,ni->n", r, r))
-    iterations = np.zeros(f.shape[0], dtype=int)
+    iterations = np.zeros(len(x), dtype=int)
     active = ~(norm <= tol)
     for _ in range(max_iter):
         idx = np.flatnonzero(active)
         if idx.size == 0:
             break
-        step = -np.linalg.solve(jac[idx, :, :3], r[idx, :, None])[..., 0]
-        f_a, s_a, t_a, n_a = f[idx], s[idx], target[idx], norm[idx]
+        full = idx.size == len(x)  # no gathering while every element is active
+        x_a, t_a, n_a, j_a, r_a = (x, target, norm, jac, r) if full else (x[idx], target[idx], norm[idx], jac[idx], r[idx])
+        step = -solve(j_a, r_a)
         lam = np.ones(idx.size)
-        new_f = f_a + step
-        new_p, new_j = catenary_end_point_and_jacobian(new_f, s_a, *args)
+        new_x = x_a + step
+        new_p, new_j = evaluate(new_x, idx)
         new_r = new_p - t_a
         new_n = np.sqrt(np.einsum("ni,ni->n", new_r, new_r))
         for _ in range(30):  # backtracking: halve the step where the error did not drop
@@ -240,20 +299,65 @@ def solve_catenary_force(
             if not bad.any():
                 break
             lam[bad] *= 0.5
-            bf = f_a[bad] + lam[bad, None] * step[bad]
-            bp, bj = catenary_end_point_and_jacobian(bf, s_a[bad], *args)
-            new_f[bad], new_j[bad] = bf, bj
+            bx = x_a[bad] + lam[bad, None] * step[bad]
+            bp, bj = evaluate(bx, idx[bad])
+            new_x[bad], new_j[bad] = bx, bj
             new_r[bad] = bp - t_a[bad]
             new_n[bad] = np.sqrt(np.einsum("ni,ni->n", new_r[bad], new_r[bad]))
         improved = new_n < n_a
-        keep = idx[improved]
-        f[keep], jac[keep], r[keep], norm[keep] = new_f[improved], new_j[improved], new_r[improved], new_n[improved]
+        if full and improved.all():
+            x, jac, r, norm = new_x, new_j, new_r, new_n
+        else:
+            keep = idx[improved]
+            x[keep], jac[keep], r[keep], norm[keep] = new_x[improved], new_j[improved], new_r[improved], new_n[improved]
         iterations[idx] += 1
         active[idx] = improved & ~(new_n <= tol)  # stalled elements stop (and fail below)
+    return x, iterations, norm
+
+
+def _solve_2x2(jac, r):
+    """Batched 2 x 2 solves by Cramer's rule, (n, 2, 2) and (n, 2)."""
+    a, b, c, d = jac[:, 0, 0], jac[:, 0, 1], jac[:, 1, 0], jac[:, 1, 1]
+    det = a * d - b * c
+    return np.stack([(d * r[:, 0] - b * r[:, 1]) / det, (a * r[:, 1] - c * r[:, 0]) / det], axis=-1)
+
+
+def solve_catenary_plane(
+    horizontal_distance,
+    height,
+    unstrained_length,
+    ea,
+    linear_density,
+    gravity,
+    *,
+    tol: float = 1e-9,
+    max_iter: int = 50,
+    raise_on_failure: bool = True,
+) -> CatenarySolution:
+    """:func:`solve_catenary_force` in the cable's vertical plane: the lower-end force
+    (F_l, F_z) (``force`` (..., 2), N; F_l >= 0 towards the lower end) that puts the upper end
+    at horizontal distance ``horizontal_distance`` L_h > 0 and height ``height`` Z (...) m.
+    Two unknowns instead of three (the force lies in the plane of the chord), the same Newton
+    with backtracking, start and convergence test (|end point error| <= tol, m)."""
+    lh = np.asarray(horizontal_distance, dtype=float)
+    s = np.asarray(unstrained_length, dtype=float)
+    shape = np.broadcast_shapes(lh.shape, np.shape(height), s.shape)
+    target = np.stack([np.broadcast_to(lh, shape).ravel(), np.broadcast_to(height, shape).ravel()], axis=-1)
+    s = np.broadcast_to(s, shape).reshape(-1)
+    start = catenary_initial_force(np.stack([target[:, 0], np.zeros(len(s)), target[:, 1]], -1), s, ea,
+                                   linear_density, gravity)
+    x = np.stack([-start[:, 0], start[:, 2]], axis=-1)
+    args = (ea, linear_density, gravity)
+
+    def evaluate(force, rows):
+        point, jac = catenary_plane_end_point_and_jacobian(force[:, 0], force[:, 1], s[rows], *args)
+        return point, jac[..., :2]
+
+    x, iterations, norm = _damped_newton(evaluate, _solve_2x2, x, target, tol, max_iter)
     converged = norm <= tol
     result = CatenarySolution(
-        f.reshape(shape + (3,)), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
+        x.reshape(shape + (2,)), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
     )
     if raise_on_failure and not converged.all():
-        raise failure_message("solve_catenary_force", result.converged, result.residual, "m")
+        raise failure_message("solve_catenary_plane", result.converged, result.residual, "m")
     return result

@@ -50,7 +50,7 @@ import numpy as np
 from fastcdpr.cables.catenary import (
     catenary_end_point_and_jacobian,
     failure_message,
-    solve_catenary_force,
+    solve_catenary_plane,
 )
 from fastcdpr.rotations import axis_angle_matrix
 
@@ -359,7 +359,8 @@ def aas_coefficients(
     max_iter: int = 50,
 ):
     """Line coefficients ``a`` (1) and ``b`` (N), each (..., 6), of eq (19) ``F_z = a F_l + b``
-    through the catenary solutions (eqs (14)-(16)) at ``s_0 = f_1 k`` and ``f_2 k``,
+    through the in-plane catenary solutions (eqs (14)-(16), two unknowns F_l and F_z per
+    cable: the force lies in the vertical plane of the chord) at ``s_0 = f_1 k`` and ``f_2 k``,
     ``k = |P_i|``. Also returns the cable vectors ``P`` (..., 6, 3) and arms ``R r_A`` (..., 6, 3).
     Raises :class:`~fastcdpr.cables.catenary.ConvergenceError` if a catenary solve fails."""
     p, arms = cable_geometry(mech, position, rotation)
@@ -367,11 +368,11 @@ def aas_coefficients(
     fac = np.asarray(length_factors, dtype=float)
     if fac.shape != (2,) or fac[0] == fac[1]:
         raise ValueError("length_factors must be two different numbers")
-    sol = solve_catenary_force(
-        p[..., None, :], k[..., None] * fac, mech.ea, mech.linear_density, mech.gravity, tol=tol, max_iter=max_iter
+    sol = solve_catenary_plane(
+        np.hypot(p[..., 0], p[..., 1])[..., None], p[..., 2, None], k[..., None] * fac, mech.ea, mech.linear_density,
+        mech.gravity, tol=tol, max_iter=max_iter,
     )
-    fl = np.hypot(sol.force[..., 0], sol.force[..., 1])
-    fz = sol.force[..., 2]
+    fl, fz = sol.force[..., 0], sol.force[..., 1]
     a = (fz[..., 1] - fz[..., 0]) / (fl[..., 1] - fl[..., 0])
     b = fz[..., 0] - a * fl[..., 0]
     return a, b, p, arms

@@ -16,7 +16,7 @@ import pandas as pd
 
 from scipy.optimize import root
 
-from fastcdpr.cables.catenary import solve_catenary_force
+from fastcdpr.cables.catenary import solve_catenary_plane
 from fastcdpr.mechanisms.six_tower import (
     SixTowerCDPR,
     aas_coefficients,
@@ -359,10 +359,9 @@ def _horizontal_vertical(mech: SixTowerCDPR, p, factors, tol, max_iter):
     """F_l and F_z (N) of the cables with vectors ``p`` (..., 3) for ``s_0 = factors k``
     (..., n), by the inverse catenary (eqs (14)-(16))."""
     k = np.linalg.norm(p, axis=-1)
-    sol = solve_catenary_force(
-        p[..., None, :], k[..., None] * factors, mech.ea, mech.linear_density, mech.gravity, tol=tol, max_iter=max_iter
-    )
-    return np.hypot(sol.force[..., 0], sol.force[..., 1]), sol.force[..., 2], k
+    sol = solve_catenary_plane(np.hypot(p[..., 0], p[..., 1])[..., None], p[..., 2, None], k[..., None] * factors,
+                               mech.ea, mech.linear_density, mech.gravity, tol=tol, max_iter=max_iter)
+    return sol.force[..., 0], sol.force[..., 1], k
 
 
 def force_vs_length_table(mech: SixTowerCDPR, position, rotation, force_vs_length: dict, length_factors, solver: dict) -> pd.DataFrame:
