@@ -26,6 +26,22 @@ def test_symmetry_sector_gives_the_full_circle_phi_Max(preliminary, config):
         assert connected == pytest.approx(np.degrees(np.nanmin(np.nan_to_num(full.connected))), abs=1e-9)
 
 
+def test_phi_Max_of_many_designs_equals_one_scalar_design_at_a_time(preliminary, config):
+    """The batched search (all designs x azimuths as rows) against tilt_limits on each design
+    with scalar fields, as a PSO swarm or a sensitivity sweep would do it one by one."""
+    bounds = config["ufm"]["bounds"]
+    designs = [UFMDesign(**{n: rng.uniform(*bounds[n]) for n in UFMDesign.names()}) for _ in range(5)]
+    largest, connected, theta = S.phi_Max_of_designs(preliminary, designs, SEARCH)
+    sector = np.arange(30.0, 90.5, 1.0)
+    for k, design in enumerate(designs):
+        ufm = replace(preliminary, design=design)
+        one = tilt_limits(lambda t, p: pose_margins(ufm, t, p), np.radians(sector), np.radians(90), np.radians(1.0),
+                          np.radians(1e-4))
+        assert largest[k] == np.degrees(np.nan_to_num(one.largest).min())
+        assert connected[k] == np.degrees(np.nan_to_num(one.connected).min())
+        assert theta[k] == sector[np.nan_to_num(one.largest).argmin()]
+
+
 def test_suspension_margin_matches_the_tilted_pulley_height(optimised):
     phi = np.radians(50.0)
     # the highest pulley rises by r_p sin(phi - phi_s) when it points along the tilt
@@ -58,6 +74,11 @@ def test_cost_is_feasibility_first(problem):
     assert bad_gap["cost"] == pytest.approx(0.8 - 0.4) and np.isnan(bad_gap["phi_Max_deg"])
     good = problem.evaluate([-2.3, 1.0, -0.7, 1.7, 2.5])
     assert good["cost"] == pytest.approx(-good["phi_Max_deg"]) and good["suspension_margin_m"] > 0
+
+
+def test_swarm_costs_equal_costs_one_by_one(problem):
+    swarm = np.array([[-2.3, 1.0, -0.7, 1.7, 2.5], [-2.0, 0.0, -0.72, 2.2, 2.6], [-1.8, 0.5, -0.9, 1.6, 3.0]])
+    np.testing.assert_array_equal(problem.batch_cost(swarm), [problem.cost(x) for x in swarm])
 
 
 def test_pso_is_reproducible_and_verification_not_worse(problem):

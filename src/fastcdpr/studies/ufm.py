@@ -67,18 +67,34 @@ def phimax_table(ufm: UFM, search: dict) -> pd.DataFrame:
 def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
     """phi_Max = min over theta of phi_max (deg), both readings, and the azimuth of the
     minimum (deg), by the exact search on the symmetry sector at the configured resolution."""
+    largest, connected, theta = phi_Max_of_designs(ufm, [ufm.design], search)
+    return float(largest[0]), float(connected[0]), float(theta[0])
+
+
+def phi_Max_of_designs(ufm: UFM, designs: list[UFMDesign], search: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`phi_Max` of many designs (each with the load and bounds of ``ufm``) in one exact
+    search: every (design, azimuth) pair is one row of ``tilt_limits``, so the scan and every
+    bisection step are single batched tension solves. The same numbers, bit for bit, as one
+    design at a time (tested). Arrays (len(designs),)."""
     lo, hi = SYMMETRY_SECTOR_DEG
     theta_deg = np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"])
+    rows = {n: np.repeat([getattr(d, n) for d in designs], theta_deg.size) for n in UFMDesign.names()}
+
+    def margins(theta, phi):
+        ndim = np.broadcast(theta, phi).ndim  # rows of tilt_limits along the first axis
+        design = UFMDesign(**{n: v.reshape((-1,) + (1,) * (ndim - 1)) for n, v in rows.items()})
+        return pose_margins(replace(ufm, design=design), theta, phi)
+
     limits = tilt_limits(
-        lambda t, p: pose_margins(ufm, t, p),
-        np.radians(theta_deg),
+        margins,
+        np.tile(np.radians(theta_deg), len(designs)),
         np.radians(search["tilt_upper_deg"]),
         np.radians(search["scan_step_deg"]),
         np.radians(search["tolerance_deg"]),
     )
-    largest = np.nan_to_num(limits.largest, nan=0.0)
-    connected = np.nan_to_num(limits.connected, nan=0.0)
-    return float(np.degrees(largest.min())), float(np.degrees(connected.min())), float(theta_deg[largest.argmin()])
+    largest = np.nan_to_num(limits.largest, nan=0.0).reshape(len(designs), -1)
+    connected = np.nan_to_num(limits.connected, nan=0.0).reshape(len(designs), -1)
+    return np.degrees(largest.min(axis=1)), np.degrees(connected.min(axis=1)), theta_deg[largest.argmin(axis=1)]
 
 
 def with_design(ufm: UFM, **changes: float) -> UFM:
@@ -90,9 +106,11 @@ def sensitivity_table(ufm: UFM, bounds: dict, settings: dict, search: dict) -> p
     the design of ``ufm``."""
     rows = []
     for name in progress(settings["parameters"], "sensitivity", every=1):
-        for value in np.linspace(*bounds[name], settings["n_values"]):
-            largest, connected, _ = phi_Max(with_design(ufm, **{name: float(value)}), search)
-            rows.append({"parameter": name, "value_m": value, "phi_Max_deg": largest, "phi_Max_connected_deg": connected})
+        values = np.linspace(*bounds[name], settings["n_values"])
+        designs = [with_design(ufm, **{name: float(value)}).design for value in values]
+        largest, connected, _ = phi_Max_of_designs(ufm, designs, search)
+        rows += [{"parameter": name, "value_m": v, "phi_Max_deg": float(a), "phi_Max_connected_deg": float(c)}
+                 for v, a, c in zip(values, largest, connected)]
     return pd.DataFrame(rows)
 
 
@@ -116,25 +134,32 @@ class DesignProblem:
 
     def evaluate(self, x) -> dict:
         """phi_Max (both readings), the constraint margins and the cost of parameters ``x``."""
-        ufm = self.design(x)
-        gap = ufm.design.r - ufm.design.r_p - self.min_gap
-        out = {"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
-               "suspension_margin_m": np.nan}
-        if gap < 0:
-            return out | {"cost": -gap}
-        largest, connected, _ = phi_Max(ufm, self.search)
+        return self.evaluate_many([x])[0]
+
+    def evaluate_many(self, positions) -> list[dict]:
+        """:meth:`evaluate` of every row of ``positions``, with one exact search for all the
+        designs that meet the radius gap (e.g. a whole PSO swarm)."""
+        ufms = [self.design(x) for x in positions]
+        gaps = [u.design.r - u.design.r_p - self.min_gap for u in ufms]
+        ok = [k for k, gap in enumerate(gaps) if gap >= 0]
+        found = phi_Max_of_designs(self.ufm, [ufms[k].design for k in ok], self.search) if ok else ([], [], [])
         lo, hi = SYMMETRY_SECTOR_DEG
         theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
-        suspension = float(suspension_margin(ufm.design, theta, np.radians(largest)).min())
-        cost = -suspension if suspension <= 0 else -largest
-        return out | {"phi_Max_deg": largest, "phi_Max_connected_deg": connected,
-                      "suspension_margin_m": suspension, "cost": cost}
+        out = [{"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
+                "suspension_margin_m": np.nan, "cost": -gap} for gap in gaps]
+        for k, largest, connected in zip(ok, found[0], found[1]):
+            largest, connected = float(largest), float(connected)
+            suspension = float(suspension_margin(ufms[k].design, theta, np.radians(largest)).min())
+            cost = -suspension if suspension <= 0 else -largest
+            out[k] |= {"phi_Max_deg": largest, "phi_Max_connected_deg": connected,
+                       "suspension_margin_m": suspension, "cost": cost}
+        return out
 
     def cost(self, x) -> float:
         return self.evaluate(x)["cost"]
 
     def batch_cost(self, positions: np.ndarray) -> np.ndarray:
-        return np.array([self.cost(x) for x in positions])
+        return np.array([e["cost"] for e in self.evaluate_many(positions)])
 
 
 def optimise_pso(problem: DesignProblem, settings: PSOSettings) -> tuple[np.ndarray, pd.DataFrame]:
