@@ -261,14 +261,20 @@ def solve_catenary_force(
         point, jac = catenary_end_point_and_jacobian(force, s[rows], *args)
         return point, jac[..., :3]
 
-    f, iterations, norm = _damped_newton(evaluate, lambda j, r: np.linalg.solve(j, r[..., None])[..., 0], f, target,
-                                         tol, max_iter)
+    solve = lambda j, r: np.linalg.solve(j, r[..., None])[..., 0]  # noqa: E731
+    newton = _damped_newton(evaluate, solve, f, target, tol, max_iter)
+    return _solution("solve_catenary_force", newton, shape, tol, raise_on_failure)
+
+
+def _solution(what: str, newton, shape, tol: float, raise_on_failure: bool) -> CatenarySolution:
+    """The flat Newton result (x, iterations, norm) reshaped to the batch, checked."""
+    x, iterations, norm = newton
     converged = norm <= tol
     result = CatenarySolution(
-        f.reshape(shape + (3,)), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
+        x.reshape(shape + x.shape[-1:]), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
     )
     if raise_on_failure and not converged.all():
-        raise failure_message("solve_catenary_force", result.converged, result.residual, "m")
+        raise failure_message(what, result.converged, result.residual, "m")
     return result
 
 
@@ -353,11 +359,5 @@ def solve_catenary_plane(
         point, jac = catenary_plane_end_point_and_jacobian(force[:, 0], force[:, 1], s[rows], *args)
         return point, jac[..., :2]
 
-    x, iterations, norm = _damped_newton(evaluate, _solve_2x2, x, target, tol, max_iter)
-    converged = norm <= tol
-    result = CatenarySolution(
-        x.reshape(shape + (2,)), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
-    )
-    if raise_on_failure and not converged.all():
-        raise failure_message("solve_catenary_plane", result.converged, result.residual, "m")
-    return result
+    newton = _damped_newton(evaluate, _solve_2x2, x, target, tol, max_iter)
+    return _solution("solve_catenary_plane", newton, shape, tol, raise_on_failure)
