@@ -193,12 +193,7 @@ def cdfp_structure_matrix(
 ) -> np.ndarray:
     """Structure matrix (..., 6, 6) in the base frame, eqs (A1)-(A3); ``offset`` (..., 3) is an
     extra translation of the end effector in the base frame (m, e.g. the 100 mm compensation)."""
-    _, r_bp = rotations(cdfp.schedule, theta, zenith)
-    p = np.zeros(r_bp.shape[:-2] + (3,))
-    p[..., 2] = -cdfp.geometry.distance
-    if offset is not None:
-        p = p + np.asarray(offset, dtype=float)
-    return structure_matrix(cdfp.geometry.outlets(), cdfp.geometry.anchors(), p, r_bp)
+    return _structure_matrix(cdfp, rotations(cdfp.schedule, theta, zenith)[1], offset)
 
 
 def cdfp_state_point(
@@ -207,7 +202,27 @@ def cdfp_state_point(
     """State point (..., 6) in the base frame: the wrench the cables must supply,
     [R_OB^T (0, 0, m g); 0] minus ``extra_wrench`` (any other wrench on the end effector,
     e.g. an auxiliary branch, already in the base frame, about P; N, N m)."""
-    r_ob, _ = rotations(cdfp.schedule, theta, zenith)
+    return _state_point(cdfp, rotations(cdfp.schedule, theta, zenith)[0], extra_wrench)
+
+
+def cdfp_structure_and_state(
+    cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray, offset=None, extra_wrench=None
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`cdfp_structure_matrix` and :func:`cdfp_state_point` from one evaluation of the
+    rotations (the same numbers)."""
+    r_ob, r_bp = rotations(cdfp.schedule, theta, zenith)
+    return _structure_matrix(cdfp, r_bp, offset), _state_point(cdfp, r_ob, extra_wrench)
+
+
+def _structure_matrix(cdfp: CDFP, r_bp: np.ndarray, offset) -> np.ndarray:
+    p = np.zeros(r_bp.shape[:-2] + (3,))
+    p[..., 2] = -cdfp.geometry.distance
+    if offset is not None:
+        p = p + np.asarray(offset, dtype=float)
+    return structure_matrix(cdfp.geometry.outlets(), cdfp.geometry.anchors(), p, r_bp)
+
+
+def _state_point(cdfp: CDFP, r_ob: np.ndarray, extra_wrench) -> np.ndarray:
     up = np.swapaxes(r_ob, -1, -2)[..., :, 2] * cdfp.weight_N  # R_OB^T e_z m g
     q = np.concatenate([up, np.zeros_like(up)], axis=-1)
     if extra_wrench is not None:
@@ -232,8 +247,7 @@ def cdfp_indices(
     cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray, offset=None, extra_wrench=None
 ) -> MarginIndices:
     """FMI (N), MMI (N m) and flags by method II at broadcast poses (theta, zenith)."""
-    A = cdfp_structure_matrix(cdfp, theta, zenith, offset)
-    q = cdfp_state_point(cdfp, theta, zenith, extra_wrench)
+    A, q = cdfp_structure_and_state(cdfp, theta, zenith, offset, extra_wrench)
     return margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
 
 
@@ -241,8 +255,7 @@ def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap
     """FMI/MMI (normalised and in SI), feasibility and cable tensions over the grid
     theta x zenith (1-D arrays, rad), by method II (Fig. 9)."""
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
-    A = cdfp_structure_matrix(cdfp, th, ze)
-    q = cdfp_state_point(cdfp, th, ze)
+    A, q = cdfp_structure_and_state(cdfp, th, ze)
     ind, t = square_margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
     return CDFPMap(
         ind.fmi / cdfp.weight_N,
@@ -509,6 +522,7 @@ __all__ = [
     "rotations",
     "cdfp_structure_matrix",
     "cdfp_state_point",
+    "cdfp_structure_and_state",
     "cdfp_indices",
     "cdfp_index_map",
     "cdfp_tensions",

@@ -26,6 +26,7 @@ from fastcdpr.mechanisms.cdfp import (
     bounds_from_config,
     cdfp_state_point,
     cdfp_statistics,
+    cdfp_structure_and_state,
     cdfp_structure_matrix,
     fit_geometry,
     grid_rad,
@@ -403,8 +404,7 @@ def margins_table(
     ``min_tension_kN`` is the smallest of the unique six tensions (NaN where singular)."""
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
-    A = cdfp_structure_matrix(cdfp, th, ze)
-    q = cdfp_state_point(cdfp, th, ze, extra_wrench)
+    A, q = cdfp_structure_and_state(cdfp, th, ze, extra_wrench=extra_wrench)
     ind, t = ws.square_margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
     return _margin_frame(cdfp, td, zd, branches, "II", ind, t.min(axis=-1))
 
