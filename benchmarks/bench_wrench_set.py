@@ -75,9 +75,9 @@ def main():
         ("method II, unbatched, per pose", "1 pose", t_m2, t_m2),
         ("LP (HiGHS), one direction, per pose", "1 pose", t_lp, t_lp),
     ]
-    print(f"{'case':42s} {'size':>13s} {'time [s]':>10s} {'per pose [ms]':>14s}")
+    print(f"{'case':42s} {'size':>13s} {'time [s]':>10s} {'per pose [us]':>14s}")
     for name, size, t, per in rows:
-        print(f"{name:42s} {size:>13s} {t:10.4f} {per * 1e3:14.4f}")
+        print(f"{name:42s} {size:>13s} {t:10.4f} {per * 1e6:14.2f}")
 
 
 if __name__ == "__main__":
