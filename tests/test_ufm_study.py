@@ -26,15 +26,15 @@ def test_symmetry_sector_gives_the_full_circle_phi_Max(preliminary, config):
         assert connected == pytest.approx(np.degrees(np.nanmin(np.nan_to_num(full.connected))), abs=1e-9)
 
 
-def test_phi_Max_of_many_designs_equals_one_scalar_design_at_a_time(preliminary, config):
-    """The batched search (all designs x azimuths as rows) against tilt_limits on each design
-    with scalar fields, as a PSO swarm or a sensitivity sweep would do it one by one."""
+def test_phi_Max_of_many_ufms_equals_one_scalar_ufm_at_a_time(preliminary, config):
+    """The batched search (all designs and masses x azimuths as rows) against tilt_limits on
+    each UFM with scalar fields, as a PSO swarm, a sweep or a mass scan would do it one by one."""
     bounds = config["ufm"]["bounds"]
-    designs = [UFMDesign(**{n: rng.uniform(*bounds[n]) for n in UFMDesign.names()}) for _ in range(5)]
-    largest, connected, theta = S.phi_Max_of_designs(preliminary, designs, SEARCH)
+    ufms = [replace(preliminary, design=UFMDesign(**{n: rng.uniform(*bounds[n]) for n in UFMDesign.names()}),
+                    mass_kg=rng.uniform(2000.0, 6000.0)) for _ in range(5)]
+    largest, connected, theta = S.phi_Max_many(ufms, SEARCH)
     sector = np.arange(30.0, 90.5, 1.0)
-    for k, design in enumerate(designs):
-        ufm = replace(preliminary, design=design)
+    for k, ufm in enumerate(ufms):
         one = tilt_limits(lambda t, p: pose_margins(ufm, t, p), np.radians(sector), np.radians(90), np.radians(1.0),
                           np.radians(1e-4))
         assert largest[k] == np.degrees(np.nan_to_num(one.largest).min())

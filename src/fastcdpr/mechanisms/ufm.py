@@ -208,8 +208,8 @@ def tensions(ufm: UFM, theta, phi, frame: str = "S") -> np.ndarray:
 
     The frame only changes the round-off (solving in S skips two rotations). Poses are
     solved in chunks that fit the cache, which is several times faster on large grids. In
-    frame S the design's fields may be arrays that broadcast with the poses (one design per
-    pose: many designs in one call)."""
+    frame S the design's fields and the mass may be arrays that broadcast with the poses (one
+    design per pose: many designs in one call)."""
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
     if frame == "G":
         n, w = structure_matrix(ufm.design, theta, phi, "G"), gravity_wrench(ufm, theta, phi, "G")
@@ -217,17 +217,20 @@ def tensions(ufm: UFM, theta, phi, frame: str = "S") -> np.ndarray:
     if frame != "S":
         raise ValueError(f"frame must be 'G' or 'S', got {frame!r}")
     fields = {name: np.asarray(getattr(ufm.design, name), dtype=float) for name in UFMDesign.names()}
-    per_pose = any(v.ndim for v in fields.values())
+    weight = np.asarray(ufm.weight_N, dtype=float)
+    per_pose = weight.ndim > 0 or any(v.ndim for v in fields.values())
     if per_pose:
-        shape = np.broadcast_shapes(theta.shape, *(v.shape for v in fields.values()))
+        shape = np.broadcast_shapes(theta.shape, weight.shape, *(v.shape for v in fields.values()))
         theta, phi = np.broadcast_to(theta, shape), np.broadcast_to(phi, shape)
         fields = {name: np.broadcast_to(v, shape).reshape(-1, 1) for name, v in fields.items()}
+        weight = np.broadcast_to(weight, shape).reshape(-1, 1)
     flat_theta, flat_phi = theta.ravel(), phi.ravel()
     out = np.empty((flat_theta.size, N_CABLES))
     for start in range(0, flat_theta.size, CHUNK):
         chunk = slice(start, start + CHUNK)
         design = UFMDesign(**{k: v[chunk] for k, v in fields.items()}) if per_pose else ufm.design
-        out[chunk] = _tensions_in_star_frame(design, ufm.weight_N, flat_theta[chunk], flat_phi[chunk])
+        w = weight[chunk] if per_pose else ufm.weight_N
+        out[chunk] = _tensions_in_star_frame(design, w, flat_theta[chunk], flat_phi[chunk])
     return out.reshape(theta.shape + (N_CABLES,))
 
 

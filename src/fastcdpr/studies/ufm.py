@@ -67,33 +67,38 @@ def phimax_table(ufm: UFM, search: dict) -> pd.DataFrame:
 def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
     """phi_Max = min over theta of phi_max (deg), both readings, and the azimuth of the
     minimum (deg), by the exact search on the symmetry sector at the configured resolution."""
-    largest, connected, theta = phi_Max_of_designs(ufm, [ufm.design], search)
+    largest, connected, theta = phi_Max_many([ufm], search)
     return float(largest[0]), float(connected[0]), float(theta[0])
 
 
-def phi_Max_of_designs(ufm: UFM, designs: list[UFMDesign], search: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """:func:`phi_Max` of many designs (each with the load and bounds of ``ufm``) in one exact
-    search: every (design, azimuth) pair is one row of ``tilt_limits``, so the scan and every
-    bisection step are single batched tension solves. The same numbers, bit for bit, as one
-    design at a time (tested). Arrays (len(designs),)."""
+def phi_Max_many(ufms: list[UFM], search: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`phi_Max` of many UFMs (designs and masses may differ; gravity and tension bounds
+    must not) in one exact search: every (UFM, azimuth) pair is one row of ``tilt_limits``, so
+    the scan and every bisection step are single batched tension solves. The same numbers,
+    bit for bit, as one UFM at a time (tested). Arrays (len(ufms),)."""
+    base = ufms[0]
+    if any((u.gravity, u.tension_min_N, u.tension_max_N) != (base.gravity, base.tension_min_N, base.tension_max_N)
+           for u in ufms):
+        raise ValueError("phi_Max_many: the UFMs must share gravity and tension bounds")
     lo, hi = SYMMETRY_SECTOR_DEG
     theta_deg = np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"])
-    rows = {n: np.repeat([getattr(d, n) for d in designs], theta_deg.size) for n in UFMDesign.names()}
+    rows = {n: np.repeat([getattr(u.design, n) for u in ufms], theta_deg.size) for n in UFMDesign.names()}
+    mass = np.repeat([u.mass_kg for u in ufms], theta_deg.size)
 
     def margins(theta, phi):
-        ndim = np.broadcast(theta, phi).ndim  # rows of tilt_limits along the first axis
-        design = UFMDesign(**{n: v.reshape((-1,) + (1,) * (ndim - 1)) for n, v in rows.items()})
-        return pose_margins(replace(ufm, design=design), theta, phi)
+        shape = (-1,) + (1,) * (np.broadcast(theta, phi).ndim - 1)  # rows of tilt_limits first
+        design = UFMDesign(**{n: v.reshape(shape) for n, v in rows.items()})
+        return pose_margins(replace(base, design=design, mass_kg=mass.reshape(shape)), theta, phi)
 
     limits = tilt_limits(
         margins,
-        np.tile(np.radians(theta_deg), len(designs)),
+        np.tile(np.radians(theta_deg), len(ufms)),
         np.radians(search["tilt_upper_deg"]),
         np.radians(search["scan_step_deg"]),
         np.radians(search["tolerance_deg"]),
     )
-    largest = np.nan_to_num(limits.largest, nan=0.0).reshape(len(designs), -1)
-    connected = np.nan_to_num(limits.connected, nan=0.0).reshape(len(designs), -1)
+    largest = np.nan_to_num(limits.largest, nan=0.0).reshape(len(ufms), -1)
+    connected = np.nan_to_num(limits.connected, nan=0.0).reshape(len(ufms), -1)
     return np.degrees(largest.min(axis=1)), np.degrees(connected.min(axis=1)), theta_deg[largest.argmin(axis=1)]
 
 
@@ -107,8 +112,7 @@ def sensitivity_table(ufm: UFM, bounds: dict, settings: dict, search: dict) -> p
     rows = []
     for name in progress(settings["parameters"], "sensitivity", every=1):
         values = np.linspace(*bounds[name], settings["n_values"])
-        designs = [with_design(ufm, **{name: float(value)}).design for value in values]
-        largest, connected, _ = phi_Max_of_designs(ufm, designs, search)
+        largest, connected, _ = phi_Max_many([with_design(ufm, **{name: float(value)}) for value in values], search)
         rows += [{"parameter": name, "value_m": v, "phi_Max_deg": float(a), "phi_Max_connected_deg": float(c)}
                  for v, a, c in zip(values, largest, connected)]
     return pd.DataFrame(rows)
@@ -142,7 +146,7 @@ class DesignProblem:
         ufms = [self.design(x) for x in positions]
         gaps = [u.design.r - u.design.r_p - self.min_gap for u in ufms]
         ok = [k for k, gap in enumerate(gaps) if gap >= 0]
-        found = phi_Max_of_designs(self.ufm, [ufms[k].design for k in ok], self.search) if ok else ([], [], [])
+        found = phi_Max_many([ufms[k] for k in ok], self.search) if ok else ([], [], [])
         lo, hi = SYMMETRY_SECTOR_DEG
         theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
         out = [{"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
@@ -202,15 +206,14 @@ def enumerate_active_edges(problem: DesignProblem, samples: int) -> np.ndarray:
         corner[others] = choice
         edge_cost = lambda r: problem.cost(on_edge(corner, r))  # noqa: E731
         rs = np.linspace(r_lo, r_hi, samples)
-        costs = [edge_cost(r) for r in rs]
+        costs = list(problem.batch_cost([on_edge(corner, r) for r in rs]))
         k = int(np.argmin(costs))
         lo, hi = rs[max(k - 1, 0)], rs[min(k + 1, samples - 1)]
         refined = minimize_scalar(edge_cost, bounds=(lo, hi), method="bounded", options={"xatol": 1e-5})
         for r, c in ((rs[k], costs[k]), (refined.x, refined.fun)):
             if c < best_cost:
                 best, best_cost = on_edge(corner, r), c
-    for x in candidates:
-        c = problem.cost(x)
+    for x, c in zip(candidates, problem.batch_cost(candidates)):
         if c < best_cost:
             best, best_cost = x, c
     return best
@@ -279,9 +282,10 @@ def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple
     rows, ranges = [], []
     for name, ufm in designs.items():
         ok = []
-        for m in progress(masses, f"mass scan {name}", every=20):
+        phi_max = phi_Max_many([replace(ufm, mass_kg=float(m)) for m in masses], search)
+        for m, largest, connected in zip(progress(masses, f"mass scan {name}", every=20), *phi_max[:2]):
             at = replace(ufm, mass_kg=float(m))
-            largest, connected, _ = phi_Max(at, search)
+            largest, connected = float(largest), float(connected)
             t_min, t_max = workspace_tension_range(at, top, step)
             ok.append(t_min >= at.tension_min_N and t_max <= at.tension_max_N)
             rows.append({"design": name, "mass_kg": m, "phi_Max_deg": largest, "phi_Max_connected_deg": connected,
