@@ -313,12 +313,11 @@ class MarginIndices(NamedTuple):
 def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3) -> MarginIndices:
     """FMI and MMI by method II for batched poses (section 3.3): force section at the state
     moment, moment section at the state force. ``A`` (..., n, m), ``q`` (..., n), the first
-    ``n_force`` coordinates are forces. Square robots (m = n) take the closed form of
-    :func:`square_margin_indices`."""
+    ``n_force`` coordinates are forces. By the facets of :func:`hyperplane_shifting`; for
+    square robots :func:`square_margin_indices` gives the same to round-off at about half
+    the cost (the workflow keeps these bits: its CDFP geometry fit amplifies round-off)."""
     A = np.asarray(A, dtype=float)
-    n, m = A.shape[-2:]
-    if m == n:
-        return square_margin_indices(A, q, t_min, t_max, n_force)[0]
+    n = A.shape[-2]
     facets = hyperplane_shifting(A, t_min, t_max)
     return indices_from_facets(facets, q, n, n_force)
 

@@ -39,9 +39,10 @@ from fastcdpr.cables.straight import planar_structure_matrix, structure_matrix
 from fastcdpr.rotations import euler_matrix
 from fastcdpr.wrench_set import (
     MarginIndices,
+    hyperplane_shifting,
+    indices_from_facets,
     is_singular,
     margin_indices,
-    square_margin_indices,
 )
 
 # --------------------------------------------------------------------------- eq (1)
@@ -256,7 +257,12 @@ def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap
     theta x zenith (1-D arrays, rad), by method II (Fig. 9)."""
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
     A, q = cdfp_structure_and_state(cdfp, th, ze)
-    ind, t = square_margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
+    # The facet arithmetic, not wrench_set.square_margin_indices (equal to 1e-15): the geometry
+    # fit's least squares turns such round-off into ~1e-12 changes of the fitted geometry,
+    # which the SLSQP branch optimum and the method-I hulls downstream amplify.
+    facets = hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)
+    ind = indices_from_facets(facets, q, 6, 3)
+    t = _solve(A, q, ind.singular)
     return CDFPMap(
         ind.fmi / cdfp.weight_N,
         ind.mmi / cdfp.moment_unit_Nm,

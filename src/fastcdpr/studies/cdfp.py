@@ -405,8 +405,9 @@ def margins_table(
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
     A, q = cdfp_structure_and_state(cdfp, th, ze, extra_wrench=extra_wrench)
-    ind, t = ws.square_margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
-    return _margin_frame(cdfp, td, zd, branches, "II", ind, t.min(axis=-1))
+    facets = ws.hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)  # as cdfp_index_map
+    ind = ws.indices_from_facets(facets, q, 6, 3)
+    return _margin_frame(cdfp, td, zd, branches, "II", ind, _min_tension(A, q, ind.singular))
 
 
 def method1_table(
