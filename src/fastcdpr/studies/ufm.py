@@ -67,18 +67,39 @@ def phimax_table(ufm: UFM, search: dict) -> pd.DataFrame:
 def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
     """phi_Max = min over theta of phi_max (deg), both readings, and the azimuth of the
     minimum (deg), by the exact search on the symmetry sector at the configured resolution."""
+    largest, connected, theta = phi_Max_many([ufm], search)
+    return float(largest[0]), float(connected[0]), float(theta[0])
+
+
+def phi_Max_many(ufms: list[UFM], search: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`phi_Max` of many UFMs (designs and masses may differ; gravity and tension bounds
+    must not) in one exact search: every (UFM, azimuth) pair is one row of ``tilt_limits``, so
+    the scan and every bisection step are single batched tension solves. The same numbers,
+    bit for bit, as one UFM at a time (tested). Arrays (len(ufms),)."""
+    base = ufms[0]
+    if any((u.gravity, u.tension_min_N, u.tension_max_N) != (base.gravity, base.tension_min_N, base.tension_max_N)
+           for u in ufms):
+        raise ValueError("phi_Max_many: the UFMs must share gravity and tension bounds")
     lo, hi = SYMMETRY_SECTOR_DEG
     theta_deg = np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"])
+    rows = {n: np.repeat([getattr(u.design, n) for u in ufms], theta_deg.size) for n in UFMDesign.names()}
+    mass = np.repeat([u.mass_kg for u in ufms], theta_deg.size)
+
+    def margins(theta, phi):
+        shape = (-1,) + (1,) * (np.broadcast(theta, phi).ndim - 1)  # rows of tilt_limits first
+        design = UFMDesign(**{n: v.reshape(shape) for n, v in rows.items()})
+        return pose_margins(replace(base, design=design, mass_kg=mass.reshape(shape)), theta, phi)
+
     limits = tilt_limits(
-        lambda t, p: pose_margins(ufm, t, p),
-        np.radians(theta_deg),
+        margins,
+        np.tile(np.radians(theta_deg), len(ufms)),
         np.radians(search["tilt_upper_deg"]),
         np.radians(search["scan_step_deg"]),
         np.radians(search["tolerance_deg"]),
     )
-    largest = np.nan_to_num(limits.largest, nan=0.0)
-    connected = np.nan_to_num(limits.connected, nan=0.0)
-    return float(np.degrees(largest.min())), float(np.degrees(connected.min())), float(theta_deg[largest.argmin()])
+    largest = np.nan_to_num(limits.largest, nan=0.0).reshape(len(ufms), -1)
+    connected = np.nan_to_num(limits.connected, nan=0.0).reshape(len(ufms), -1)
+    return np.degrees(largest.min(axis=1)), np.degrees(connected.min(axis=1)), theta_deg[largest.argmin(axis=1)]
 
 
 def with_design(ufm: UFM, **changes: float) -> UFM:
@@ -90,9 +111,10 @@ def sensitivity_table(ufm: UFM, bounds: dict, settings: dict, search: dict) -> p
     the design of ``ufm``."""
     rows = []
     for name in progress(settings["parameters"], "sensitivity", every=1):
-        for value in np.linspace(*bounds[name], settings["n_values"]):
-            largest, connected, _ = phi_Max(with_design(ufm, **{name: float(value)}), search)
-            rows.append({"parameter": name, "value_m": value, "phi_Max_deg": largest, "phi_Max_connected_deg": connected})
+        values = np.linspace(*bounds[name], settings["n_values"])
+        largest, connected, _ = phi_Max_many([with_design(ufm, **{name: float(value)}) for value in values], search)
+        rows += [{"parameter": name, "value_m": v, "phi_Max_deg": float(a), "phi_Max_connected_deg": float(c)}
+                 for v, a, c in zip(values, largest, connected)]
     return pd.DataFrame(rows)
 
 
@@ -116,25 +138,32 @@ class DesignProblem:
 
     def evaluate(self, x) -> dict:
         """phi_Max (both readings), the constraint margins and the cost of parameters ``x``."""
-        ufm = self.design(x)
-        gap = ufm.design.r - ufm.design.r_p - self.min_gap
-        out = {"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
-               "suspension_margin_m": np.nan}
-        if gap < 0:
-            return out | {"cost": -gap}
-        largest, connected, _ = phi_Max(ufm, self.search)
+        return self.evaluate_many([x])[0]
+
+    def evaluate_many(self, positions) -> list[dict]:
+        """:meth:`evaluate` of every row of ``positions``, with one exact search for all the
+        designs that meet the radius gap (e.g. a whole PSO swarm)."""
+        ufms = [self.design(x) for x in positions]
+        gaps = [u.design.r - u.design.r_p - self.min_gap for u in ufms]
+        ok = [k for k, gap in enumerate(gaps) if gap >= 0]
+        found = phi_Max_many([ufms[k] for k in ok], self.search) if ok else ([], [], [])
         lo, hi = SYMMETRY_SECTOR_DEG
         theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
-        suspension = float(suspension_margin(ufm.design, theta, np.radians(largest)).min())
-        cost = -suspension if suspension <= 0 else -largest
-        return out | {"phi_Max_deg": largest, "phi_Max_connected_deg": connected,
-                      "suspension_margin_m": suspension, "cost": cost}
+        out = [{"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
+                "suspension_margin_m": np.nan, "cost": -gap} for gap in gaps]
+        for k, largest, connected in zip(ok, found[0], found[1]):
+            largest, connected = float(largest), float(connected)
+            suspension = float(suspension_margin(ufms[k].design, theta, np.radians(largest)).min())
+            cost = -suspension if suspension <= 0 else -largest
+            out[k] |= {"phi_Max_deg": largest, "phi_Max_connected_deg": connected,
+                       "suspension_margin_m": suspension, "cost": cost}
+        return out
 
     def cost(self, x) -> float:
         return self.evaluate(x)["cost"]
 
     def batch_cost(self, positions: np.ndarray) -> np.ndarray:
-        return np.array([self.cost(x) for x in positions])
+        return np.array([e["cost"] for e in self.evaluate_many(positions)])
 
 
 def optimise_pso(problem: DesignProblem, settings: PSOSettings) -> tuple[np.ndarray, pd.DataFrame]:
@@ -177,15 +206,14 @@ def enumerate_active_edges(problem: DesignProblem, samples: int) -> np.ndarray:
         corner[others] = choice
         edge_cost = lambda r: problem.cost(on_edge(corner, r))  # noqa: E731
         rs = np.linspace(r_lo, r_hi, samples)
-        costs = [edge_cost(r) for r in rs]
+        costs = list(problem.batch_cost([on_edge(corner, r) for r in rs]))
         k = int(np.argmin(costs))
         lo, hi = rs[max(k - 1, 0)], rs[min(k + 1, samples - 1)]
         refined = minimize_scalar(edge_cost, bounds=(lo, hi), method="bounded", options={"xatol": 1e-5})
         for r, c in ((rs[k], costs[k]), (refined.x, refined.fun)):
             if c < best_cost:
                 best, best_cost = on_edge(corner, r), c
-    for x in candidates:
-        c = problem.cost(x)
+    for x, c in zip(candidates, problem.batch_cost(candidates)):
         if c < best_cost:
             best, best_cost = x, c
     return best
@@ -254,9 +282,10 @@ def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple
     rows, ranges = [], []
     for name, ufm in designs.items():
         ok = []
-        for m in progress(masses, f"mass scan {name}", every=20):
+        phi_max = phi_Max_many([replace(ufm, mass_kg=float(m)) for m in masses], search)
+        for m, largest, connected in zip(progress(masses, f"mass scan {name}", every=20), *phi_max[:2]):
             at = replace(ufm, mass_kg=float(m))
-            largest, connected, _ = phi_Max(at, search)
+            largest, connected = float(largest), float(connected)
             t_min, t_max = workspace_tension_range(at, top, step)
             ok.append(t_min >= at.tension_min_N and t_max <= at.tension_max_N)
             rows.append({"design": name, "mass_kg": m, "phi_Max_deg": largest, "phi_Max_connected_deg": connected,
