@@ -141,7 +141,9 @@ def tensions_in_bounds(grid: pd.DataFrame, ranges: pd.DataFrame, matches: pd.Dat
              "matched_kg": _masses(holds["mass_kg"])}
     if bad.empty:
         return Measured(True, f"all {len(f)} cable-cells in bounds", facts=facts)
-    worst = bad.loc[bad["tension_N"].idxmin()]
+    # symmetric cells tie to round-off: the first in (theta, phi) order within 1e-9 relative
+    ties = bad[bad["tension_N"] <= bad["tension_N"].min() * (1 + 1e-9)]
+    worst = ties.sort_values(["theta_deg", "phi_deg"]).iloc[0]
     cables = ", ".join(str(c) for c in sorted(bad["cable"].unique()))
     return Measured(False, (
         f"{len(bad)} of {len(f)} cable-cells out of bounds (cables {cables}), phi {bad['phi_deg'].min():.0f}-"
