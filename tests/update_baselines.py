@@ -17,8 +17,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fastcdpr.io import read_parquet  # noqa: E402
-from tests.regression import (BASELINE, compare_frames, make_workdir, publish_scorecard, result_files,  # noqa: E402
-                              snakemake, write_paper_inputs)
+from tests.regression import (BASELINE, PAPER_INPUTS, compare_frames, make_workdir, publish_scorecard,  # noqa: E402
+                              result_files, snakemake, write_paper_inputs)
 
 
 def unchanged(new: Path, old: Path) -> bool:
@@ -36,6 +36,10 @@ def main() -> None:
         work = make_workdir(Path(tmp))
         snakemake(work, "-c2")
         results = work / "results"
+        if "--paper-inputs" in sys.argv[1:]:  # the scorecard compares with the new inputs: rebuild it
+            write_paper_inputs(results)
+            shutil.copy2(PAPER_INPUTS, work / "config" / PAPER_INPUTS.name)
+            snakemake(work, "-c2", "--forcerun", "scorecard")
         parquet, figures = result_files(results)
         pairs = [(results / rel, BASELINE / rel) for rel in parquet]
         pairs += [(results / "figures" / rel, BASELINE / "figures" / rel) for rel in figures]
@@ -47,8 +51,6 @@ def main() -> None:
                 old.parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(new, old)
         publish_scorecard((results / "scorecard.md").read_text())
-        if "--paper-inputs" in sys.argv[1:]:
-            write_paper_inputs(results)
     print(f"baselines: {len(parquet)} Parquet files and {len(figures)} figures in {BASELINE} "
           f"({len(pairs) - len(keep)} written, {len(keep)} unchanged); docs/scorecard.md and README counts updated")
 
