@@ -34,12 +34,12 @@ def unchanged(new: Path, old: Path) -> bool:
 def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         work = make_workdir(Path(tmp))
-        snakemake(work, "-c2")
         results = work / "results"
-        if "--paper-inputs" in sys.argv[1:]:  # the scorecard compares with the new inputs: rebuild it
+        if "--paper-inputs" in sys.argv[1:]:  # the scorecard compares with the inputs the tables record
+            snakemake(work, "-c2", "--omit-from", "scorecard")
             write_paper_inputs(results)
             shutil.copy2(PAPER_INPUTS, work / "config" / PAPER_INPUTS.name)
-            snakemake(work, "-c2", "--forcerun", "scorecard")
+        snakemake(work, "-c2")
         parquet, figures = result_files(results)
         pairs = [(results / rel, BASELINE / rel) for rel in parquet]
         pairs += [(results / "figures" / rel, BASELINE / "figures" / rel) for rel in figures]
