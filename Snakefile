@@ -4,6 +4,12 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
+# Snakemake reports a YAML syntax error in its config file without file or line: check first.
+from fastcdpr.config_files import check_syntax
+
+check_syntax(["config/config.yaml"])
+
+
 configfile: "config/config.yaml"
 
 

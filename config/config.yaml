@@ -3,6 +3,15 @@
 # Units are in the key names (SI inside the library; degrees only here and in figures).
 # Values a paper states carry their source; inferred values say "INFERRED" and from what.
 
+limits:  # Work-size limits. Before any job, the work of every rule (poses, grid cells, swarm
+  # evaluations, time steps, seeds) is estimated from this config (fastcdpr.work_estimate, within
+  # about a factor of 2); a config that passes a limit is refused, naming the keys that set the
+  # size. The shipped config needs at most about 0.4 GiB and 1.5 CPU minutes per job. Raise a limit
+  # on purpose, e.g. for a finer grid on a larger machine (`--configfile` overlay: limits: {memory_gib: 32}).
+  memory_gib: 4.0    # estimated peak memory of any one job, GiB
+  job_hours: 2.0     # estimated CPU time of any one job, hours
+  run_hours: 8.0     # estimated CPU time of all jobs together, hours
+
 ufm:  # upgraded feed mechanism, papers/000 (Wang, Zhang et al.)
   model:
     # INFERRED: the paper never states the platform mass. 3000 kg makes the disturbance

@@ -3,13 +3,15 @@
 The provenance is JSON in the Parquet schema metadata under the key ``fastcdpr``: the
 config section the result was computed from, the package version, the git commit when the
 code runs from a checkout, and the seed. Files are written atomically (temporary file in
-the same folder, then rename), so a half-written file never looks finished.
+the same folder, then rename), so a half-written file never looks finished; the temporary
+file is created with the user's umask (as ``open`` would), so results are as readable as any
+other file the user writes.
 """
 
 import json
 import os
 import subprocess
-import tempfile
+import secrets
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -39,13 +41,25 @@ def provenance(config_section: dict, seed: int | None = None) -> dict:
     return {"config": config_section, "version": __version__, "git_commit": git_commit(), "seed": seed}
 
 
+def _create_beside(path: Path) -> Path:
+    """Create an empty, uniquely named hidden file beside ``path``. Unlike ``tempfile.mkstemp``
+    (always mode 0600) the mode is 0666 less the umask, so the renamed result gets the
+    permissions any file the user creates would get."""
+    while True:
+        tmp = path.parent / f".{path.name}.{secrets.token_hex(4)}.tmp"
+        try:
+            os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+            return tmp
+        except FileExistsError:
+            continue
+
+
 @contextmanager
 def atomic_path(path: str | os.PathLike):
     """Yield a temporary path beside ``path``; rename it to ``path`` only if the block succeeds."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
+    tmp = _create_beside(path)
     try:
         yield Path(tmp)
         os.replace(tmp, path)

@@ -1,10 +1,38 @@
 # Config validation (before any job) and helpers shared by the rules.
-from snakemake.utils import validate
+from pathlib import Path
 
-from fastcdpr.config import check_config
+import yaml
+from snakemake.exceptions import WorkflowError
+from snakemake.logging import logger
 
-validate(config, schema="../schemas/config.schema.yaml")
-check_config(config)
+from fastcdpr.config import ConfigError, check_workflow_config
+from fastcdpr.config_files import read_config_file
+
+
+def _check_config():
+    """Every problem of the config at once, before any job (fastcdpr.config.check_workflow_config):
+    the files Snakemake read (re-read strictly: syntax, keys written twice), NaN and infinity, the
+    schema, the relations between keys, values without effect and the work-size limits."""
+    root = Path(workflow.basedir)
+    with open(root / "workflow" / "schemas" / "config.schema.yaml") as f:
+        schema = yaml.safe_load(f)
+    shipped = read_config_file(root / "config" / "config.yaml").data  # the reference for "what grew"
+    try:
+        warnings = check_workflow_config(
+            config,
+            schema,
+            files=[str(p) for p in workflow.configfiles],
+            overlay_files=[str(p) for p in workflow.config_settings.configfiles],
+            cli_config=dict(workflow.config_settings.config),
+            reference=shipped if isinstance(shipped, dict) else None,
+        )
+    except ConfigError as e:
+        raise WorkflowError(str(e)) from None
+    for w in warnings:
+        logger.warning(f"CONFIG WARNING: {w}")
+
+
+_check_config()
 
 # Every final product that `rule all` builds (figures, reports); the rules files register theirs.
 TARGETS = []

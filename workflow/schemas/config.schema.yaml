@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: fastcdpr configuration (config/config.yaml)
 type: object
 additionalProperties: false
-required: [ufm, aas, cdfp]
+required: [ufm, aas, cdfp, limits]
 
 $defs:
   length_m: {type: number}
@@ -53,6 +53,14 @@ $defs:
     maxItems: 2
 
 properties:
+  limits:  # work-size limits, checked before any job (fastcdpr.work_estimate)
+    type: object
+    additionalProperties: false
+    required: [memory_gib, job_hours, run_hours]
+    properties:
+      memory_gib: {type: number, exclusiveMinimum: 0}
+      job_hours: {type: number, exclusiveMinimum: 0}
+      run_hours: {type: number, exclusiveMinimum: 0}
   ufm:
     type: object
     additionalProperties: false

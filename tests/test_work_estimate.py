@@ -1,0 +1,147 @@
+"""The work estimates (fastcdpr.work_estimate): grid sizes as the code builds them, every rule
+family covered, the shipped config within its limits, the key that grew named first, and the
+estimates against real peak memory (a subprocess that runs the library as the rule does)."""
+
+import json
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from fastcdpr import work_estimate as we
+from fastcdpr.mechanisms.cdfp import grid_rad
+from tests.conftest import edited
+
+
+@pytest.mark.parametrize("step", [1.0, 0.25, 0.1, 0.7, 3e-3, 7.0, 0.3])
+def test_grid_sizes_are_the_codes(step):
+    assert we.n_arange(0.0, 360.0 + step / 2, step) == len(np.arange(0.0, 360.0 + step / 2, step))
+    assert we.n_arange(30.0, 90.0 + step / 2, step) == len(np.arange(30.0, 90.0 + step / 2, step))
+    assert we.n_arange(0.0, 360.0, step) == len(np.arange(0.0, 360.0, step))
+    assert we.n_grid(step, 50.0, True) == len(grid_rad(step, 50.0, True))
+    assert we.n_grid(step, 360.0, False) == len(grid_rad(step, 360.0, False))
+
+
+def test_bisections_match_the_workspace_search():
+    scan, tol = np.radians(0.25), np.radians(1e-5)
+    assert we.bisections(0.25, 1e-5) == int(np.ceil(np.log2(max(scan, tol) / tol)))
+
+
+RULES = {  # every rule whose work the config sets, by family
+    "ufm": {"ufm_phimax", "ufm_sensitivity", "ufm_optimize", "ufm_tension_grid", "ufm_mass_scan",
+            "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt", "ufm_disturbance_readings", "ufm_fig06"},
+    "aas": {"aas_tables", "aas_force_vs_length", "aas_linearity", "aas_linearity_map"},
+    "cdfp": {"cdfp_margins", "cdfp_timings", "cdfp_geometry_fit", "cdfp_geometry_profiles", "cdfp_aux_margins",
+             "cdfp_aux_timings", "cdfp_planar_aux", "cdfp_rotation_sweep", "cdfp_wind", "cdfp_wind_ensemble",
+             "cdfp_wind_readings", "cdfp_fig09", "cdfp_fig12", "cdfp_fig14", "cdfp_fig15abc", "cdfp_fig15def",
+             "cdfp_fig16"},
+}
+
+
+def test_every_rule_family_is_estimated(config):
+    rules = {e.rule for e in we.estimates(config)}
+    for family, expected in RULES.items():
+        assert expected <= rules, (family, expected - rules)
+
+
+def test_the_shipped_config_is_well_within_its_limits(config):
+    assert we.limit_errors(config, config) == []
+    for e in we.estimates(config):
+        assert e.memory_bytes < 1 * we.GIB, e.rule
+        assert e.seconds < 10 * 60, e.rule
+
+
+def test_estimates_never_allocate(config):
+    c = edited(config, ("ufm", "phimax", "azimuth_step_deg"), 1e-12)
+    c = edited(c, ("cdfp", "wind", "dt_s"), 1e-9)
+    est = {e.rule: e for e in we.estimates(c)}  # returns at once: only counts, no arrays
+    assert est["ufm_phimax"].memory_bytes > 1e18 and est["cdfp_wind"].memory_bytes > 1e14
+
+
+@pytest.mark.parametrize(
+    "path, value, lead, rule, limit",
+    [
+        (("ufm", "phimax", "azimuth_step_deg"), 1e-4, "ufm.phimax.azimuth_step_deg = 0.0001", "ufm_phimax", "memory_gib"),
+        (("ufm", "phimax", "scan_step_deg"), 1e-4, "ufm.phimax.scan_step_deg = 0.0001", "ufm_phimax", "memory_gib"),
+        (("ufm", "tension_grid", "theta_step_deg"), 1e-4, "ufm.tension_grid.theta_step_deg = 0.0001", "ufm_tension_grid",
+         "memory_gib"),
+        (("ufm", "optimize", "pso", "iterations"), 20000, "ufm.optimize.pso.iterations = 20000", "ufm_optimize",
+         "job_hours"),
+        (("cdfp", "wind", "dt_s"), 0.001, "cdfp.wind.dt_s = 0.001", "cdfp_wind_ensemble", "memory_gib"),
+        (("aas", "trajectories", "nodes"), 10**7, "aas.trajectories.nodes = 10000000", "aas_tables", "job_hours"),
+    ],
+)
+def test_a_refusal_leads_with_the_key_that_grew(config, path, value, lead, rule, limit):
+    errors = we.limit_errors(edited(config, path, value), config)
+    ours = [e for e in errors if f"rule {rule} " in e and f"limits.{limit}" in e]
+    assert ours and ours[0].startswith(lead + ": "), errors
+
+
+def test_the_message_gives_the_counts_and_their_keys(config):
+    (msg,) = [e for e in we.limit_errors(edited(config, ("ufm", "phimax", "azimuth_step_deg"), 1e-4), config)
+              if "memory" in e]
+    assert "3.6e+06 azimuths x 361 scan tilts = 1.3e+09 poses" in msg
+    assert "[set by ufm.phimax.azimuth_step_deg = 0.0001, ufm.phimax.tilt_upper_deg = 90.0, ufm.phimax.scan_step_deg = 0.25]" in msg
+    assert "> limits.memory_gib = 4" in msg
+
+
+def test_the_run_limit_adds_up_the_jobs(config):
+    c = edited(config, ("limits", "run_hours"), 0.01)
+    (msg,) = we.limit_errors(c, config)
+    assert msg.startswith("limits.run_hours: all jobs together need about")
+
+
+def test_raising_a_limit_lets_the_config_through(config):
+    c = edited(config, ("ufm", "tension_grid", "theta_step_deg"), 0.005)
+    assert any("rule ufm_tension_grid" in e for e in we.limit_errors(c, config))
+    assert we.limit_errors(edited(c, ("limits", "memory_gib"), 64.0), config) == []
+
+
+# --- the estimates against real peak memory --------------------------------------------------------
+# Each case runs the library as the rule's script does, in a fresh interpreter, and compares
+# its peak RSS with the estimate: within a factor of 2 (the estimator's promise).
+
+PEAK = textwrap.dedent("""
+    import json, resource, sys
+    config = json.load(open(sys.argv[1]))
+    exec(sys.argv[2])
+    print(json.dumps(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024))
+""")
+
+CASES = {
+    "ufm_phimax": (
+        (("ufm", "phimax", "azimuth_step_deg"), 0.1),
+        "from fastcdpr.mechanisms.ufm import UFM\n"
+        "from fastcdpr.studies.ufm import phimax_table\n"
+        "u = config['ufm']; u['phimax']['pso']['iterations'] = 2\n"
+        "phimax_table(UFM.from_config(u['model'], u['designs']['preliminary']), u['phimax'])",
+    ),
+    "ufm_tension_grid": (
+        (("ufm", "tension_grid", "theta_step_deg"), 0.1),
+        "import pandas as pd\n"
+        "from fastcdpr.io import write_parquet\n"
+        "from fastcdpr.mechanisms.ufm import UFM\n"
+        "from fastcdpr.studies.ufm import tension_grid_table\n"
+        "u = config['ufm']; d = {n: UFM.from_config(u['model'], u['designs'][k]) for n, k in "
+        "(('paper', 'optimised_paper'), ('ours', 'preliminary'))}\n"
+        "write_parquet(tension_grid_table(d, u['tension_grid']), sys.argv[3], {})",
+    ),
+}
+
+
+@pytest.mark.parametrize("rule", sorted(CASES))
+def test_estimated_memory_is_within_a_factor_of_two_of_the_peak(config, tmp_path, rule):
+    (path, value), code = CASES[rule]
+    c = edited(config, path, value)
+    cfg = tmp_path / "config.yaml"
+    cfg.write_text(json.dumps(c))
+    run = subprocess.run([sys.executable, "-c", PEAK, str(cfg), code, str(tmp_path / "out.parquet")],
+                         capture_output=True, text=True, check=True)
+    peak_mib = float(run.stdout.strip().splitlines()[-1])
+    (est,) = [e for e in we.estimates(c) if e.rule == rule]
+    est_mib = est.memory_bytes / we.MIB
+    print(f"{rule}: estimated {est_mib:.0f} MiB, peak {peak_mib:.0f} MiB")
+    assert est_mib / 2 <= peak_mib <= est_mib * 2, (rule, est_mib, peak_mib)
+    assert peak_mib > 300  # the case is large enough for the held arrays, not the imports, to dominate
