@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: fastcdpr configuration (config/config.yaml)
 type: object
 additionalProperties: false
-required: [ufm, aas, aas_telemetry, cdfp, shards]
+required: [limits, ufm, aas, aas_telemetry, cdfp, shards]
 
 $defs:
   length_m: {type: number}
@@ -58,6 +58,14 @@ $defs:
     maxItems: 2
 
 properties:
+  limits:  # work-size limits, checked before any job (fastcdpr.work_estimate)
+    type: object
+    additionalProperties: false
+    required: [memory_gib, job_hours, run_hours]
+    properties:
+      memory_gib: {type: number, exclusiveMinimum: 0}
+      job_hours: {type: number, exclusiveMinimum: 0}
+      run_hours: {type: number, exclusiveMinimum: 0}
   robots:
     description: any-robot analyses (workflow/rules/robots.smk), one entry per robot
     type: object
