@@ -396,7 +396,7 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
   cdfp_wind_ensemble_seeds: 100   # wind-ensemble seeds per job
   ufm_sobol_designs: 4096         # Sobol-study designs (phi_Max evaluations) per job
 
-robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_fig_workspace, target `robots_all`
+robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_fig_workspace, part of rule all
   cogiro:
     file: robots/cogiro.yaml        # relative to the repository; CoGiRo, 8 cables (Gouttefarde et al. 2015)
     grid: {x_m: [-6.0, 6.0, 25], y_m: [-4.5, 4.5, 19], z_m: [0.5, 3.5, 4]}  # [first, last, count]

@@ -22,19 +22,33 @@ ufm_phimax:
   seed: 2024
 ufm_sensitivity:
   config:
-    bounds:
-      h_B: [-0.5, 1.0]
-      h_D: [-1.0, -0.7]
-      r: [2.5, 3.5]
-      r_p: [1.5, 2.25]
-      r_u: [0.08, 0.15]
-      z_p: [-2.3, -1.4]
-    design: {h_B: 0.0, h_D: -0.72, r: 2.8, r_p: 1.8, r_u: 0.1, z_p: -2.0}
-    model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
-    search: {azimuth_step_deg: 1.0, scan_step_deg: 1.0, tilt_upper_deg: 90.0, tolerance_deg: 0.0001}
-    sensitivity:
-      n_values: 31
-      parameters: [r_u, z_p, h_B, h_D, r_p, r]
+    parts:
+    - bounds:
+        h_B: [-0.5, 1.0]
+        h_D: [-1.0, -0.7]
+        r: [2.5, 3.5]
+        r_p: [1.5, 2.25]
+        r_u: [0.08, 0.15]
+        z_p: [-2.3, -1.4]
+      design: {h_B: 0.0, h_D: -0.72, r: 2.8, r_p: 1.8, r_u: 0.1, z_p: -2.0}
+      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
+      search: {azimuth_step_deg: 1.0, scan_step_deg: 1.0, tilt_upper_deg: 90.0, tolerance_deg: 0.0001}
+      sensitivity:
+        n_values: 31
+        parameters: [r_u, z_p, h_B]
+    - bounds:
+        h_B: [-0.5, 1.0]
+        h_D: [-1.0, -0.7]
+        r: [2.5, 3.5]
+        r_p: [1.5, 2.25]
+        r_u: [0.08, 0.15]
+        z_p: [-2.3, -1.4]
+      design: {h_B: 0.0, h_D: -0.72, r: 2.8, r_p: 1.8, r_u: 0.1, z_p: -2.0}
+      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
+      search: {azimuth_step_deg: 1.0, scan_step_deg: 1.0, tilt_upper_deg: 90.0, tolerance_deg: 0.0001}
+      sensitivity:
+        n_values: 31
+        parameters: [h_D, r_p, r]
   seed: null
 ufm_optimum:
   config:
@@ -178,7 +192,29 @@ ufm_disturbance_seeds:
         readings_masses_kg: [3000.0, 3791.0]
         sampling: angles
         seed: 2024
-        seed_study: {seeds: 20, window: 0.03}
+        seed_study: {seeds: 10, window: 0.03}
+        sub_increments: 20
+        tilts_deg: [30.0, 50.0]
+        worst_case_iterations: 4
+        wrenches: 150
+    - design: {h_B: 1.0, h_D: -0.7, r: 2.5, r_p: 1.7, r_u: 0.1, z_p: -2.3}
+      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
+      phi: 30.0
+      settings:
+        azimuth_step_deg: 10.0
+        cable_area_m2: 5.94e-05
+        design: optimised_paper
+        elastic_modulus_Pa: 160000000000.0
+        initial_norm_mg: 0.034
+        ladder_search: bracket
+        max_levels: 400
+        moment_point: platform
+        moment_ratio: 0.2522
+        norm_step_mg: 0.0017
+        readings_masses_kg: [3000.0, 3791.0]
+        sampling: angles
+        seed: 2034
+        seed_study: {seeds: 10, window: 0.03}
         sub_increments: 20
         tilts_deg: [30.0, 50.0]
         worst_case_iterations: 4
@@ -200,7 +236,29 @@ ufm_disturbance_seeds:
         readings_masses_kg: [3000.0, 3791.0]
         sampling: angles
         seed: 2024
-        seed_study: {seeds: 20, window: 0.03}
+        seed_study: {seeds: 10, window: 0.03}
+        sub_increments: 20
+        tilts_deg: [30.0, 50.0]
+        worst_case_iterations: 4
+        wrenches: 150
+    - design: {h_B: 1.0, h_D: -0.7, r: 2.5, r_p: 1.7, r_u: 0.1, z_p: -2.3}
+      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
+      phi: 50.0
+      settings:
+        azimuth_step_deg: 10.0
+        cable_area_m2: 5.94e-05
+        design: optimised_paper
+        elastic_modulus_Pa: 160000000000.0
+        initial_norm_mg: 0.034
+        ladder_search: bracket
+        max_levels: 400
+        moment_point: platform
+        moment_ratio: 0.2522
+        norm_step_mg: 0.0017
+        readings_masses_kg: [3000.0, 3791.0]
+        sampling: angles
+        seed: 2034
+        seed_study: {seeds: 10, window: 0.03}
         sub_increments: 20
         tilts_deg: [30.0, 50.0]
         worst_case_iterations: 4
@@ -685,10 +743,19 @@ cdfp_wind_ensemble:
     geometry: fitted
     model: {gravity: 9.8, mass_kg: 4300.0, tension_max_N: 42140.0, tension_min_N: 1000.0}
     pitch_schedule: {phi_c_deg: 14.0, ratio: 0.375, z_break_deg: 35.0, z_max_deg: 50.0}
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27,
+      28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54,
+      55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81,
+      82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106,
+      107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123, 124, 125, 126, 127, 128,
+      129, 130, 131, 132, 133, 134, 135, 136, 137, 138, 139, 140, 141, 142, 143, 144, 145, 146, 147, 148, 149, 150,
+      151, 152, 153, 154, 155, 156, 157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172,
+      173, 174, 175, 176, 177, 178, 179, 180, 181, 182, 183, 184, 185, 186, 187, 188, 189, 190, 191, 192, 193, 194,
+      195, 196, 197, 198, 199]
     servo: {servo_noise_N: 1200.0, servo_noise_kind: clipped_gaussian}
     wind: {area_m2: 30.0, burn_in_s: 600.0, direction_rate_deg_s: 1.0, direction_start_deg: 0.0, dt_s: 0.2, duration_s: 1800.0,
-      ensemble_seeds: 200, law: quadratic, mean_speed_ms: 20.7, reference_force_N: 7870.0, reference_speed_ms: 20.7,
-      reoptimize_branch_forces: false, scaling: spectrum, seed: 0, servo_noise: true, theta_deg: 30.0, zenith_deg: 50.0}
+      law: quadratic, mean_speed_ms: 20.7, reference_force_N: 7870.0, reference_speed_ms: 20.7, reoptimize_branch_forces: false,
+      scaling: spectrum, seed: 0, servo_noise: true, theta_deg: 30.0, zenith_deg: 50.0}
   seed: null
 cdfp_wind_readings:
   config:
@@ -748,4 +815,66 @@ cdfp_wind_readings:
       servo_noise: true
       theta_deg: 30.0
       zenith_deg: 50.0
+  seed: null
+aas_telemetry_table6:
+  config:
+    attitude_factor: 0.3919870290607148
+    fit: {confidence: 0.95, fit_method: aas, rank_tol: 1.0e-06}
+    limits:
+      max_megabytes: 200.0
+      max_samples: 1000000
+      tension_bounds_kN: [1.0, 600.0]
+      workspace:
+        max_radius_m: 110.0
+        z_range_m: [135.0, 185.0]
+    mechanism:
+      anchor_radius_m: 7.5
+      cross_section_m2: 0.0001541
+      elastic_modulus_Pa: 160000000000.0
+      gravity_m_per_s2: -9.8
+      linear_density_kg_per_m: 11.718
+      mass_centre_m: [0.0, 0.0, 0.5]
+      mass_kg: 30000.0
+      pi_value: 3.1415
+      reflector_radius_m: 300.0
+      rotate_mass_centre: false
+      tower_height_m: 270.0
+      tower_radius_m: 300.0
+    solver:
+      aas:
+        length_factors: [0.99, 1.01]
+      solver: {catenary_tol_m: 1.0e-09, iteration_tol_force_N: 1.0e-06, iteration_tol_length_m: 1.0e-09, max_iter: 50}
+    telemetry: synthetic_telemetry.parquet
+    truth: [0.22, 0.11, 0.5]
+  seed: null
+aas_telemetry_mass_centre:
+  config:
+    attitude_factor: 0.3919870290607148
+    fit: {confidence: 0.95, fit_method: aas, rank_tol: 1.0e-06}
+    limits:
+      max_megabytes: 200.0
+      max_samples: 1000000
+      tension_bounds_kN: [1.0, 600.0]
+      workspace:
+        max_radius_m: 110.0
+        z_range_m: [135.0, 185.0]
+    mechanism:
+      anchor_radius_m: 7.5
+      cross_section_m2: 0.0001541
+      elastic_modulus_Pa: 160000000000.0
+      gravity_m_per_s2: -9.8
+      linear_density_kg_per_m: 11.718
+      mass_centre_m: [0.0, 0.0, 0.5]
+      mass_kg: 30000.0
+      pi_value: 3.1415
+      reflector_radius_m: 300.0
+      rotate_mass_centre: false
+      tower_height_m: 270.0
+      tower_radius_m: 300.0
+    solver:
+      aas:
+        length_factors: [0.99, 1.01]
+      solver: {catenary_tol_m: 1.0e-09, iteration_tol_force_N: 1.0e-06, iteration_tol_length_m: 1.0e-09, max_iter: 50}
+    telemetry: synthetic_telemetry.parquet
+    truth: [0.22, 0.11, 0.5]
   seed: null

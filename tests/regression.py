@@ -54,7 +54,8 @@ SCORECARD_TABLES = dict(
     cdfp_planar="cdfp/planar_example", cdfp_timings="cdfp/timings", cdfp_aux_margins="cdfp/aux_margins",
     cdfp_planar_aux="cdfp/planar_aux", cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump",
     cdfp_davenport="cdfp/davenport_fit", cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble",
-    cdfp_wind_readings="cdfp/wind_readings",
+    cdfp_wind_readings="cdfp/wind_readings", aas_telemetry_table6="aas_telemetry/table6",
+    aas_telemetry_mass_centre="aas_telemetry/mass_centre",
 )  # fmt: skip
 
 

@@ -177,7 +177,8 @@ def test_scorecard_rows_are_reported_with_ours_beside_the_paper(mech, solver, se
 
     c = run(mech, solver, section, tmp_path)
     entries = [e for e in yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text()) if e["id"].startswith("aas.table6_")]
-    card = scorecard.build(entries, {"aas_telemetry_table6": c.table6, "aas_telemetry_mass_centre": c.mass_centre})
+    tables = {"aas_telemetry_table6": c.table6, "aas_telemetry_mass_centre": c.mass_centre}
+    card = scorecard.build(entries, tables, {k: {"config": {}} for k in tables})  # no input compared
     assert len(card) == 20 and (card["status"] == "reported").all()
     rms = c.table6.set_index(["comparison", "method", "cable"])["rms_kN"]
     row = card.set_index("id").loc["aas.table6_measured_attitude_cable4"]

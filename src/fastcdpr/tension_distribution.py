@@ -54,9 +54,10 @@ def balances(A, t, q, t_max) -> np.ndarray:
     """True (...) where ``A t = q`` holds to round-off (relative to the largest wrench the
     bounds allow); False for NaN tensions, e.g. at singular poses whose ``q`` is not in the
     range of ``A``."""
-    residual = np.max(np.abs((A @ np.nan_to_num(t, nan=np.inf)[..., None])[..., 0] - q), axis=-1)
+    finite = np.all(np.isfinite(t), axis=-1)
+    residual = np.max(np.abs((A @ np.where(np.isfinite(t), t, 0.0)[..., None])[..., 0] - q), axis=-1)
     scale = np.max(np.abs(A), axis=(-1, -2)) * np.max(np.abs(t_max), axis=-1) + np.max(np.abs(q), axis=-1)
-    return residual <= 1e-9 * scale
+    return finite & (residual <= 1e-9 * scale)
 
 
 def _min_norm_update(A, free, rhs):

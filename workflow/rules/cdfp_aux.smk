@@ -307,6 +307,7 @@ rule cdfp_wind_ensemble:
         runtime=5,
     params:
         sort_by=["branches", "seed"],  # one job's order: scheme by scheme, seeds within
+        merge_provenance=True,
     script:
         "../scripts/concat_parquet.py"
 
