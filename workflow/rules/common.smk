@@ -109,3 +109,11 @@ def wind_params(*extra):
 def servo_params():
     """The sec. 5 servo noise of cdfp.sweep (it also acts under wind)."""
     return {k: config["cdfp"]["sweep"][k] for k in ("servo_noise_N", "servo_noise_kind")}
+
+
+# --- robots: the robot files named in config `robots:`
+
+
+def robot_file(name):
+    """The robot file of config robots.<name>.file (relative to the repository)."""
+    return str(Path(workflow.basedir) / config["robots"][name]["file"])

@@ -1,18 +1,10 @@
 # Any cable robot (issue 13): the analyses of the robot files named in config `robots:`,
 # one rule per analysis, results/robots/{robot}/*.parquet and one figure per robot.
-from pathlib import Path
-
 from fastcdpr.robots import load_robot
 from fastcdpr.studies.robots import grid_poses
 
 ROBOTS = config.get("robots", {})
-REPO = Path(workflow.basedir)
 MAX_ROBOT_POSES = 200_000  # per grid: the stiffness rule holds about 12 structure matrices per pose
-
-
-def robot_file(name):
-    """The robot file of config robots.<name>.file (relative to the repository)."""
-    return str(REPO / ROBOTS[name]["file"])
 
 
 for _name in ROBOTS:  # refuse bad robot files, orientations and grid sizes before any job, naming the key
