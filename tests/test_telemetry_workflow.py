@@ -14,7 +14,7 @@ from tests.regression import make_workdir, planned_jobs, snakemake
 pytestmark = pytest.mark.workflow
 
 FIGURES = [f"results/figures/aas_telemetry_{f}.png" for f in ("fig12_model_attitude", "fig13_measured_attitude", "fig14_fitted_mass_centre")]
-RULES = {"aas_telemetry_synthetic", "aas_telemetry_compare", "aas_telemetry_fig12", "aas_telemetry_fig13", "aas_telemetry_fig14"}
+RULES = {"aas_telemetry_synthetic", "aas_telemetry_compare", "aas_telemetry_fig"}
 
 
 def set_key(work, keys, value):

@@ -22,13 +22,16 @@ from tests.regression import (BASELINE, PAPER_INPUTS, compare_frames, make_workd
 
 
 def unchanged(new: Path, old: Path) -> bool:
-    """Keep a baseline whose data (Parquet, within the regression tolerance) or bytes (PNG)
-    are the same, so that regenerating does not churn files whose provenance alone changed."""
+    """Keep a baseline whose data (Parquet, within the regression tolerance, computed from the
+    same config and seed) or bytes (PNG) are the same, so that regenerating does not churn files
+    whose version or commit alone changed."""
     if not old.exists():
         return False
     if new.suffix == ".png":
         return new.read_bytes() == old.read_bytes()
-    return not compare_frames(read_parquet(new)[0], read_parquet(old)[0])
+    (a, meta_a), (b, meta_b) = read_parquet(new), read_parquet(old)
+    same_inputs = all(meta_a.get(k) == meta_b.get(k) for k in ("config", "seed"))
+    return same_inputs and not compare_frames(a, b)
 
 
 def main() -> None:

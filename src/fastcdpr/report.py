@@ -10,7 +10,7 @@ import re
 import numpy as np
 import pandas as pd
 
-STATUS_ORDER = ("FAIL", "known deviation", "pass", "reported")  # worst first
+STATUS_ORDER = ("FAIL", "known deviation", "not comparable", "pass", "reported")  # worst first
 
 
 def status_counts(card: pd.DataFrame) -> pd.DataFrame:

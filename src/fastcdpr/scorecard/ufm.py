@@ -142,7 +142,8 @@ def tensions_in_bounds(grid: pd.DataFrame, ranges: pd.DataFrame, matches: pd.Dat
     if bad.empty:
         return Measured(True, f"all {len(f)} cable-cells in bounds", facts=facts)
     # symmetric cells tie to round-off: the first in (theta, phi) order within 1e-9 relative
-    ties = bad[bad["tension_N"] <= bad["tension_N"].min() * (1 + 1e-9)]
+    lowest = bad["tension_N"].min()
+    ties = bad[bad["tension_N"] <= lowest + 1e-9 * abs(lowest)]
     worst = ties.sort_values(["theta_deg", "phi_deg"]).iloc[0]
     cables = ", ".join(str(c) for c in sorted(bad["cable"].unique()))
     return Measured(False, (
