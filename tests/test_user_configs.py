@@ -8,6 +8,9 @@ are overlays (`--configfile`, merged over config/config.yaml), not a second copy
 and data: each names only what it changes.
 """
 
+import shutil
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -32,12 +35,35 @@ def overlay_args(name: str) -> list[str]:
     return ["--configfile", *(str(CONFIGS / f) for f in OVERLAYS[name])]  # last: it takes several values
 
 
+# The user design is run the way a user edits a config: on top of the finished coarse run, so
+# Snakemake reruns exactly the jobs whose params (or inputs) the edit changes. A job it keeps has
+# the same params, code and inputs as its coarse run, so its outputs are the ones a from-scratch
+# run would write (deterministic rules); test_workflow checks that an edit reruns exactly the
+# dependent rules.
+STARTS_FROM = {"user_design": "coarse"}
+FINISHED: dict[str, Path] = {}
+
+
+def finished_run(name: str, tmp_path_factory) -> Path:
+    """The work folder after `snakemake -c2` on the overlay ``name`` (see STARTS_FROM), run once."""
+    if name not in FINISHED:
+        work = tmp_path_factory.mktemp(name)
+        if name in STARTS_FROM:
+            start = finished_run(STARTS_FROM[name], tmp_path_factory)
+            shutil.copytree(start, work, symlinks=True, dirs_exist_ok=True)  # keeps the mtimes
+            planned = planned_jobs(snakemake(work, "-n", *overlay_args(name)).stdout)
+            assert planned and not any(rule.startswith("aas") for rule in planned), planned  # it edits ufm and cdfp only
+        else:
+            make_workdir(work)
+        snakemake(work, "-c2", *overlay_args(name))
+        FINISHED[name] = work
+    return FINISHED[name]
+
+
 @pytest.fixture(scope="module", params=list(OVERLAYS))
 def run(request, tmp_path_factory):
-    """(overlay name, work folder) after a full `snakemake -c2` on the overlay."""
-    work = make_workdir(tmp_path_factory.mktemp(request.param))
-    snakemake(work, "-c2", *overlay_args(request.param))
-    return request.param, work
+    """(overlay name, work folder) after `snakemake -c2` on the overlay."""
+    return request.param, finished_run(request.param, tmp_path_factory)
 
 
 def merged_config(name: str) -> dict:
