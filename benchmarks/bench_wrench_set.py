@@ -2,11 +2,14 @@
 
     .venv/bin/python benchmarks/bench_wrench_set.py
 
-Prints the FMI/MMI kernels of method II on the structure matrices of the 360 x 51 (theta,
-zenith) map against one batched 6 x 6 ``np.linalg.solve`` of the same poses, all in this
-process: the closed form ``square_margin_indices`` [target: <= 4x the solve], the facet path
-``margin_indices`` that the workflow uses, and the latter at the reference revision; then method II on the full map including the structure matrices, and per pose
-method I (Qhull, section 3.2), method II and the HiGHS LP check (one LP per direction).
+Prints the FMI/MMI kernel of method II (``margin_indices``, the one path the API and the
+workflow use) on the structure matrices of the 360 x 51 (theta, zenith) map against one
+batched 6 x 6 ``np.linalg.solve`` of the same poses, all in this process [target: <= 4x the
+solve], the facet arithmetic (``hyperplane_shifting`` + ``indices_from_facets``) and the
+kernel at the reference revision; the same for the 8-cable CoGiRo over a 360 x 51 map
+[target: < 0.3 s]; then method II on the full CDFP map including the structure matrices, and
+per pose method I (Qhull, section 3.2), method II and the HiGHS LP check (one LP per
+direction).
 One BLAS thread; run under ``taskset -c 0`` for one core.
 """
 
@@ -42,14 +45,39 @@ def kernel_ratios(cdfp, theta, zenith) -> list[tuple[str, str, float, float]]:
         return sum(best_of_many(lambda: fn(a, b), 1.0) for a, b in chunks) / len(A)
 
     solve = per_pose(lambda a, b: np.linalg.solve(a, b[..., None]))
-    kernel = per_pose(lambda a, b: ws.square_margin_indices(a, b, lo, hi))
-    facets = per_pose(lambda a, b: ws.margin_indices(a, b, lo, hi))
+    kernel = per_pose(lambda a, b: ws.margin_indices(a, b, lo, hi))
+    facets = per_pose(lambda a, b: ws.indices_from_facets(ws.hyperplane_shifting(a, lo, hi), b, 6, 3))
     before = per_pose(lambda a, b: old.margin_indices(a, b, lo, hi))
     return [
         ("one batched 6x6 np.linalg.solve", f"{len(A)} poses", solve * len(A), solve),
-        (f"FMI/MMI closed form: {kernel / solve:.2f}x the solve", f"{len(A)} poses", kernel * len(A), kernel),
+        (f"FMI/MMI margin_indices: {kernel / solve:.2f}x the solve", f"{len(A)} poses", kernel * len(A), kernel),
         (f"FMI/MMI by facets: {facets / solve:.2f}x the solve", f"{len(A)} poses", facets * len(A), facets),
         (f"  at {REFERENCE_REVISION}: {before / solve:.1f}x the solve", f"{len(A)} poses", before * len(A), before),
+    ]
+
+
+def cogiro_map() -> list[tuple[str, str, float, float]]:
+    """FMI/MMI of the 8-cable CoGiRo over a 360 x 51 map (A, q given): the kernel in chunks
+    (sum of the best chunk times), the whole map in one call, and the cofactor facets."""
+    import fastcdpr as fc
+    from fastcdpr.robots import statics
+
+    robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    th, ze = np.meshgrid(np.radians(np.arange(360.0)), np.radians(np.arange(51.0)), indexing="ij")
+    x = np.zeros(th.shape + (6,))
+    x[..., 0], x[..., 1], x[..., 2] = 2.0 * np.cos(th), 2.0 * np.sin(th), 1.0 + ze
+    st = statics(robot, x)
+    A, q = st.A.reshape(-1, 6, 8), st.q.reshape(-1, 6)
+    lo, hi = robot.tension_min, robot.tension_max
+    chunks = [(A[i : i + CHUNK], q[i : i + CHUNK]) for i in range(0, len(A), CHUNK)]
+    kernel = sum(best_of_many(lambda: ws.margin_indices(a, b, lo, hi), 1.0) for a, b in chunks)
+    whole = best_of(lambda: fc.margins(robot, x), 3)
+    general = best_of(lambda: ws.indices_from_facets(ws.hyperplane_shifting(A, lo, hi, general=True), q, 6, 3), 1)
+    n = len(A)
+    return [
+        ("CoGiRo (8 cables) margin_indices, chunks", f"{n} poses", kernel, kernel / n),
+        ("CoGiRo fc.margins incl. statics, one call", f"{n} poses", whole, whole / n),
+        ("CoGiRo by cofactor facets (general=True)", f"{n} poses", general, general / n),
     ]
 
 
@@ -71,15 +99,15 @@ def main():
     pairs = list(zip(mats, dirs))
     t_lp = best_of(lambda: [ws.lp_max_step(A, q, np.r_[u, 0, 0, 0], lo, hi) for (A, q), u in pairs], 2) / len(pairs)
 
-    rows = kernel_ratios(cdfp, th, ze) + [
+    rows = kernel_ratios(cdfp, th, ze) + cogiro_map() + [
         ("method II, full map (FMI+MMI+tensions)", f"{n_map} poses", t_map, t_map / n_map),
         ("method I (Qhull, FMI+MMI), per pose", "1 pose", t_m1, t_m1),
         ("method II, unbatched, per pose", "1 pose", t_m2, t_m2),
         ("LP (HiGHS), one direction, per pose", "1 pose", t_lp, t_lp),
     ]
-    print(f"{'case':42s} {'size':>13s} {'time [s]':>10s} {'per pose [us]':>14s}")
+    print(f"{'case':46s} {'size':>13s} {'time [s]':>10s} {'per pose [us]':>14s}")
     for name, size, t, per in rows:
-        print(f"{name:42s} {size:>13s} {t:10.4f} {per * 1e6:14.2f}")
+        print(f"{name:46s} {size:>13s} {t:10.4f} {per * 1e6:14.2f}")
 
 
 if __name__ == "__main__":

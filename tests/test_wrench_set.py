@@ -194,28 +194,54 @@ def test_singular_structure_matrix_is_flagged():
     assert r1.singular and not r1.feasible and r1.fmi <= 0
 
 
-def test_square_closed_form_equals_general_facets_and_svd_rank():
-    """The closed-form m = n kernel against the cofactor facets and an SVD rank test, on a
-    batch with regular poses, one near the rank threshold on each side and exactly singular
-    ones (rank 5 and a zero column)."""
+def test_margin_indices_equals_cofactor_facets_and_svd_rank():
+    """The kernel (block inverse and null space) against the cofactor facets and an SVD rank
+    test, for m = n and m > n, on a batch with regular poses, one near the rank threshold on
+    each side, exactly singular ones (rank 5 and a zero column), a singular first block of a
+    full-rank redundant robot, and poses outside the AWS."""
     rng = np.random.default_rng(11)
-    A = rng.normal(size=(40, 6, 6))
-    u, s, vt = np.linalg.svd(A[0])
-    for i, ratio in ((1, 3e-10), (2, 3e-9), (3, 0.0)):  # s_min / s_max below, near and at 0
-        A[i] = u @ np.diag(np.r_[s[:5], ratio * s[0]]) @ vt
-    A[4][:, 5] = A[4][:, 4]
-    A[5][:, 2] = 0.0
-    q = np.einsum("kij,kj->ki", A, rng.uniform(0.2 * T_MAX, 0.8 * T_MAX, (40, 6)))
-    q[6] += 50.0  # some poses outside the AWS
-    sv = np.linalg.svd(A, compute_uv=False)
-    rank_deficient = sv[:, -1] <= ws.RANK_TOL * sv[:, 0]
-    assert rank_deficient[[1, 3, 4, 5]].all() and not rank_deficient[[0, 2, 6]].any()
-    np.testing.assert_array_equal(ws.is_singular(A), rank_deficient)
-    fast, t = ws.square_margin_indices(A, q, T_MIN, T_MAX)
-    ref = ws.indices_from_facets(ws.hyperplane_shifting(A, T_MIN, T_MAX, general=True), q, 6, 3)
-    for name in ref._fields:
-        np.testing.assert_allclose(getattr(fast, name), getattr(ref, name), rtol=1e-10, atol=1e-12, err_msg=name)
-    regular = ~rank_deficient & (sv[:, -1] > 1e-6 * sv[:, 0])
-    np.testing.assert_allclose(t[regular], np.linalg.solve(A[regular], q[regular][..., None])[..., 0], rtol=1e-10)
-    assert np.isnan(t[rank_deficient]).all() and not fast.feasible[rank_deficient].any()
-    assert not fast.feasible[6] and fast.margin[6] < 0
+    for m in (6, 7, 8, 9):
+        A = rng.normal(size=(40, 6, m))
+        u, s, vt = np.linalg.svd(A[0])
+        for i, ratio in ((1, 3e-10), (2, 3e-9), (3, 0.0)):  # s_min / s_max below, near and at 0
+            A[i] = u @ np.diag(np.r_[s[:5], ratio * s[0]]) @ vt[:6]
+        A[4][:, 5] = A[4][:, 4]
+        A[4][:, 6:] = A[4][:, :1]  # rank 5 whatever m
+        A[5][:, 2] = 0.0
+        A[5][:, 6:] = 0.0
+        if m > 6:
+            A[7][:, 1] = A[7][:, 0]  # the first 6 columns are singular, A is not
+        q = np.einsum("kij,kj->ki", A, rng.uniform(0.2 * T_MAX, 0.8 * T_MAX, (40, m)))
+        q[6] += 50.0  # some poses outside the AWS
+        sv = np.linalg.svd(A, compute_uv=False)
+        rank_deficient = sv[:, -1] <= ws.RANK_TOL * sv[:, 0]
+        assert rank_deficient[[1, 3, 4, 5]].all() and not rank_deficient[[0, 2, 6, 7]].any()
+        np.testing.assert_array_equal(ws.is_singular(A), rank_deficient)
+        fast = ws.margin_indices(A, q, T_MIN, T_MAX)
+        ref = ws.indices_from_facets(ws.hyperplane_shifting(A, T_MIN, T_MAX, general=True), q, 6, 3)
+        facets = ws.indices_from_facets(ws.hyperplane_shifting(A, T_MIN, T_MAX), q, 6, 3)
+        for name in ref._fields:
+            for got in (fast, facets):
+                np.testing.assert_allclose(getattr(got, name), getattr(ref, name), rtol=1e-10, atol=1e-12, err_msg=name)
+        assert not fast.feasible[rank_deficient].any()
+        assert not fast.feasible[6] and fast.margin[6] < 0
+
+
+def test_null_space_normals_are_facet_normals():
+    """For m > n each normal is orthogonal to its subset's columns, unit, and its facet
+    offsets are the extremes over the tension box, checked on random tensions."""
+    rng = np.random.default_rng(5)
+    A = rng.normal(size=(6, 8))
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    subsets = list(combinations(range(8), 5))
+    C = len(subsets)
+    for i, s in enumerate(subsets):
+        c = facets.normal[i]
+        assert np.linalg.norm(c) == pytest.approx(1.0, rel=1e-12)
+        np.testing.assert_allclose(c @ A[:, list(s)], 0.0, atol=1e-12)
+    t = rng.uniform(T_MIN, T_MAX, (2000, 8))
+    x = t @ A.T
+    worst = (x @ facets.normal[:C].T).max(axis=0)
+    assert np.all(worst <= facets.offset[:C] + 1e-9)
+    best = (x @ facets.normal[C:].T).max(axis=0)
+    assert np.all(best <= facets.offset[C:] + 1e-9)

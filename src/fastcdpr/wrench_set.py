@@ -122,13 +122,11 @@ class Facets(NamedTuple):
 
 def is_singular(A: np.ndarray, rank_tol: float = RANK_TOL) -> np.ndarray:
     """True where the structure matrix ``(..., n, m)`` has rank < n: s_min <= rank_tol s_max
-    of its singular values. Square stacks take :func:`_square_inverse` (an SVD only near the
-    threshold)."""
+    of its singular values. An SVD only where the block inverse of :func:`_dual_basis` does
+    not prove full rank."""
     A = np.asarray(A, dtype=float)
     n, m = A.shape[-2:]
-    if n == m:
-        return _square_inverse(A.reshape(-1, n, n), rank_tol)[1].reshape(A.shape[:-2])
-    return _svd_singular(A, rank_tol)
+    return _dual_basis(A.reshape(-1, n, m), rank_tol).singular.reshape(A.shape[:-2])
 
 
 def _svd_singular(A: np.ndarray, rank_tol: float) -> np.ndarray:
@@ -136,30 +134,94 @@ def _svd_singular(A: np.ndarray, rank_tol: float) -> np.ndarray:
     return s[..., -1] <= rank_tol * s[..., 0]
 
 
-def _square_inverse(A: np.ndarray, rank_tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """A^-1 and the rank flag of :func:`is_singular` for a flat stack ``(k, n, n)``.
+class _DualBasis(NamedTuple):
+    """What the facets of a flat stack ``A`` (k, n, m) are computed from."""
 
-    kappa = ||A||_F ||A^-1||_F lies between s_max / s_min and n times it, so kappa < 1 /
-    rank_tol proves full rank and only the poses with a larger kappa take an SVD. Rows of
-    the inverse are NaN or meaningless where singular."""
+    inv: np.ndarray  # (k, n, n) B^-1, B the first n columns of A
+    null: np.ndarray  # (k, m, m - n) a basis of the null space of A, [-B^-1 A_R; I]
+    proven: np.ndarray  # (k,) rank n proven by the block inverse (the others: cofactors)
+    singular: np.ndarray  # (k,) rank < n (by an SVD where not proven)
+
+
+def _dual_basis(A: np.ndarray, rank_tol: float) -> _DualBasis:
+    """:class:`_DualBasis` of a flat stack ``A`` (k, n, m) with one n x n inverse per pose.
+
+    s_min(A) >= s_min(B) and s_max(A) <= ||A||_F, so kappa = ||A||_F ||B^-1||_F < 1 / rank_tol
+    proves s_min / s_max > rank_tol; only the poses with a larger kappa take an SVD. For
+    m = n this is the square inverse."""
+    k, n, m = A.shape
+    B = A[:, :, :n]
     try:
-        inv = np.linalg.inv(A)
-    except np.linalg.LinAlgError:  # an exactly singular pose somewhere in the stack
-        singular = _svd_singular(A, rank_tol)
-        inv = np.full_like(A, np.nan)
-        inv[~singular] = np.linalg.inv(A[~singular])
-        return inv, singular
-    kappa = np.sqrt(np.einsum("kij,kij->k", A, A) * np.einsum("kij,kij->k", inv, inv))
-    singular = np.zeros(len(A), dtype=bool)
-    check = ~(kappa < 1.0 / rank_tol)
-    if check.any():
-        singular[check] = _svd_singular(A[check], rank_tol)
-    return inv, singular
+        inv = np.linalg.inv(B)
+    except np.linalg.LinAlgError:  # an exactly singular block somewhere in the stack
+        inv = np.full_like(B, np.nan)
+        regular = ~_svd_singular(B, rank_tol)
+        inv[regular] = np.linalg.inv(B[regular])
+    with np.errstate(invalid="ignore", over="ignore"):
+        kappa = np.sqrt(np.einsum("kij,kij->k", A, A) * np.einsum("kij,kij->k", inv, inv))
+    proven = kappa < 1.0 / rank_tol
+    singular = np.zeros(k, dtype=bool)
+    if not proven.all():
+        singular[~proven] = _svd_singular(A[~proven], rank_tol)
+    null = np.zeros((k, m, m - n))
+    null[:, :n] = -np.matmul(inv, A[:, :, n:])
+    null[:, n:] = np.eye(m - n)
+    return _DualBasis(inv, null, proven, singular)
+
+
+def _subsets(m: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The cable subsets of size n-1 in ``itertools.combinations`` order (C, n-1) and their
+    complements (C, m-n+1), each sorted."""
+    subsets = np.array(list(combinations(range(m), n - 1)), dtype=int).reshape(-1, n - 1)
+    complements = np.array([[j for j in range(m) if j not in s] for s in subsets], dtype=int)
+    return subsets, complements
+
+
+class _DualNormals(NamedTuple):
+    """Unnormalised facet normals ``c`` (k, C, n) of the cable subsets, ``p`` (k, C, m-n+1)
+    the products c . a_j with the complement cables, ``valid`` (k, C) rank n-1 subsets."""
+
+    c: np.ndarray
+    p: np.ndarray
+    valid: np.ndarray
+
+
+def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -> _DualNormals:
+    """Facet normals of the AWS from the null space of A (no cofactors), batched.
+
+    For the subset S with complement T the row vector p = c^T A is zero on S and, lying in
+    the row space of A, orthogonal to the null space: p_T is the generalised cross product
+    of the rows T of the null basis (p_T = 1 for m = n), and c = B^-T p_B (its block
+    entries). Rank n-1 test of S: |p_T| > rank_tol prod_l |N_T e_l| (Hadamard's bound;
+    always true for m = n)."""
+    N = basis.null[:, complements]  # (k, C, r+1, r)
+    k, C, _, r = N.shape
+    n = basis.inv.shape[1]
+    if r == 0:
+        p = np.ones((k, C, 1))
+    elif r == 1:
+        p = np.stack([N[..., 1, 0], -N[..., 0, 0]], axis=-1)
+    elif r == 2:
+        u, v = N[..., 0], N[..., 1]
+        p = np.stack([u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1], u[..., 2] * v[..., 0] - u[..., 0] * v[..., 2],
+                      u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]], axis=-1)  # fmt: skip
+    else:
+        keep = [np.array([j for j in range(r + 1) if j != i]) for i in range(r + 1)]
+        p = np.stack([(-1) ** i * np.linalg.det(N[..., keep[i], :]) for i in range(r + 1)], axis=-1)
+    if r == 0:
+        valid = np.ones((k, C), dtype=bool)
+    else:
+        ref = np.prod(np.sqrt(np.einsum("kctl,kctl->kcl", N, N)), axis=-1)
+        valid = np.einsum("kct,kct->kc", p, p) > (rank_tol * ref) ** 2
+    block = (complements[:, :, None] == np.arange(n)).astype(float)  # (C, r+1, n): T_t as a block column
+    p_block = np.ascontiguousarray(np.einsum("kct,ctj->kcj", p, block, optimize=True))  # p on the block columns
+    return _DualNormals(np.matmul(p_block, basis.inv), p, valid)
 
 
 def _normals_general(A: np.ndarray, subsets: np.ndarray, rank_tol: float) -> tuple[np.ndarray, np.ndarray]:
     """Unit normals (..., C, n) to the columns of each cable subset by the generalised cross
-    product (cofactors), and validity (rank n-1: |c| / prod |a_j| > rank_tol)."""
+    product (cofactors), and validity (rank n-1: |c| / prod |a_j| > rank_tol): the path for
+    the poses whose rank :func:`_dual_basis` does not prove."""
     n = A.shape[-2]
     cols = np.swapaxes(A, -1, -2)[..., subsets, :]  # (..., C, n-1, n): subset columns as rows
     keep = [np.array([j for j in range(n) if j != i]) for i in range(n)]
@@ -172,45 +234,45 @@ def _normals_general(A: np.ndarray, subsets: np.ndarray, rank_tol: float) -> tup
     return c, valid
 
 
+def _flat(A, t_min, t_max, q=None):
+    """Broadcast and flatten: A (k, n, m), t_min / t_max (k, m), q (k, n) or None; the batch shape."""
+    A = np.asarray(A, dtype=float)
+    n, m = A.shape[-2:]
+    if n < 2 or m < n:
+        raise ValueError(f"need m >= n >= 2 (got n={n}, m={m})")
+    batch = A.shape[:-2] if q is None else np.broadcast_shapes(A.shape[:-2], np.shape(q)[:-1])
+    flat = lambda a, tail: np.broadcast_to(np.asarray(a, dtype=float), batch + tail).reshape((-1,) + tail)  # noqa: E731
+    qf = None if q is None else flat(q, (n,))
+    return flat(A, (n, m)), flat(t_min, (m,)), flat(t_max, (m,)), qf, batch
+
+
 def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL, general: bool = False) -> Facets:
     """Facets of the AWS by hyperplane shifting (section 3.1, eqs (4)-(5)), batched.
 
     For each of the C(m, n-1) cable subsets (``itertools.combinations`` order) the unit
     normal c to their columns gives the pair c.x <= b+ and -c.x <= -b-, with b+/- the
     largest / smallest c.A t over the tension box. Facets ``[0, C)`` are the "+" sides,
-    ``[C, 2C)`` the "-" sides. For m = n and a non-singular pose c is the normalised row of
-    A^-1 of the cable left out, so the facets are t_min <= A^-1 x <= t_max (fast path).
-    ``general=True`` forces the cofactor path. ``A`` (..., n, m), ``t_min``/``t_max``
-    scalars or (..., m), N.
+    ``[C, 2C)`` the "-" sides. The normals come from the null space of A
+    (:func:`_dual_normals`; for m = n the rows of A^-1, so the facets are
+    t_min <= A^-1 x <= t_max); poses of unproven rank, or all with ``general=True``, take
+    cofactors. ``A`` (..., n, m), ``t_min``/``t_max`` scalars or (..., m), N.
     """
-    A = np.asarray(A, dtype=float)
+    A, t_min, t_max, _, batch = _flat(A, t_min, t_max)
     n, m = A.shape[-2:]
-    if n < 2 or m < n:
-        raise ValueError(f"need m >= n >= 2 (got n={n}, m={m})")
-    batch = A.shape[:-2]
-    t_min = np.broadcast_to(np.asarray(t_min, dtype=float), batch + (m,)).reshape(-1, m)
-    t_max = np.broadcast_to(np.asarray(t_max, dtype=float), batch + (m,)).reshape(-1, m)
-    A = A.reshape(-1, n, m)  # flat batch inside, reshaped back at the end
-    subsets = np.array(list(combinations(range(m), n - 1)))  # (C, n-1)
-    if m == n and not general:
-        inv, singular = _square_inverse(A, rank_tol)
-        left_out = n - 1 - np.arange(n)  # subset c leaves out cable n-1-c
-        g = np.where(singular[:, None, None], 1.0, inv[:, left_out, :])  # singular: below
-        gn = np.linalg.norm(g, axis=-1)
-        c = g / gn[..., None]
-        upper = t_max[:, left_out] / gn
-        lower = t_min[:, left_out] / gn
-        valid = np.ones((len(A), n), dtype=bool)
-        if np.any(singular):  # general path for the singular poses only
-            cs, vs = _normals_general(A[singular], subsets, rank_tol)
-            ps = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", cs, A[singular]))
-            c[singular], valid[singular] = cs, vs
-            upper[singular], lower[singular] = _box_extremes(ps, t_min[singular], t_max[singular])
-    else:
-        singular = _svd_singular(A, rank_tol) if m > n else _square_inverse(A, rank_tol)[1]
-        c, valid = _normals_general(A, subsets, rank_tol)
-        proj = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", c, A))
-        upper, lower = _box_extremes(proj, t_min, t_max)
+    subsets, complements = _subsets(m, n)
+    basis = _dual_basis(A, rank_tol)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        dual = _dual_normals(basis, complements, rank_tol)
+        norm = np.sqrt(np.einsum("kcn,kcn->kc", dual.c, dual.c))
+        c = dual.c / norm[..., None]
+        upper, lower = _box_extremes(dual.p / norm[..., None], t_min[:, complements], t_max[:, complements])
+    valid = dual.valid.copy()
+    other = ~basis.proven | general
+    if other.any():
+        cs, vs = _normals_general(A[other], subsets, rank_tol)
+        ps = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", cs, A[other]))
+        c[other], valid[other] = cs, vs
+        upper[other], lower[other] = _box_extremes(ps, t_min[other][:, None], t_max[other][:, None])
     normal = np.concatenate([c, -c], axis=-2)
     offset = np.concatenate([upper, -lower], axis=-1)
     valid = np.concatenate([valid, valid], axis=-1)
@@ -221,7 +283,7 @@ def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL,
         normal.reshape(batch + (k, n)),
         offset.reshape(batch + (k,)),
         valid.reshape(batch + (k,)),
-        singular.reshape(batch),
+        basis.singular.reshape(batch),
     )
 
 
@@ -232,11 +294,10 @@ def _members(subsets: np.ndarray, m: int) -> np.ndarray:
 
 
 def _box_extremes(proj: np.ndarray, t_min: np.ndarray, t_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """max and min of sum_j proj_j t_j over the tension box, (..., C)."""
-    lo_t, hi_t = t_min[..., None, :], t_max[..., None, :]
-    upper = np.sum(np.maximum(proj * lo_t, proj * hi_t), axis=-1)
-    lower = np.sum(np.minimum(proj * lo_t, proj * hi_t), axis=-1)
-    return upper, lower
+    """max and min of sum_j proj_j t_j over the tension box (bounds broadcast to ``proj``),
+    summed over the last axis."""
+    lo, hi = proj * t_min, proj * t_max
+    return np.maximum(lo, hi).sum(axis=-1), np.minimum(lo, hi).sum(axis=-1)
 
 
 def facet_slack(facets: Facets, q: np.ndarray) -> np.ndarray:
@@ -310,68 +371,63 @@ class MarginIndices(NamedTuple):
     singular: np.ndarray
 
 
-def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3) -> MarginIndices:
+def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3, rank_tol: float = RANK_TOL) -> MarginIndices:
     """FMI and MMI by method II for batched poses (section 3.3): force section at the state
     moment, moment section at the state force. ``A`` (..., n, m), ``q`` (..., n), the first
-    ``n_force`` coordinates are forces. By the facets of :func:`hyperplane_shifting`; for
-    square robots :func:`square_margin_indices` gives the same to round-off at about half
-    the cost (the workflow keeps these bits: its CDFP geometry fit amplifies round-off)."""
-    A = np.asarray(A, dtype=float)
-    n = A.shape[-2]
-    facets = hyperplane_shifting(A, t_min, t_max)
-    return indices_from_facets(facets, q, n, n_force)
+    ``n_force`` coordinates are forces; any m >= n.
 
+    The facets of :func:`hyperplane_shifting` without building them: for the cable subset S
+    with normal c (:func:`_dual_normals`, c . a_j = p_j on the complement T) the slack of its
+    facet pair at q is s = min(b+ - c.q, c.q - b-), c.q = p_T . t0_T with t0 any tensions
+    with A t0 = q (t0 = B^-1 q, 0), and its distance within a section (eq (7)) is
+    s / |c restricted to the free coordinates|. One n x n inverse per pose and O(C (m - n + 1))
+    products; poses of unproven rank take the facets of :func:`hyperplane_shifting`, so every
+    result equals :func:`indices_from_facets` to round-off."""
+    A, t_min, t_max, q, batch = _flat(A, t_min, t_max, q)
+    n, m = A.shape[-2:]
+    subsets, complements = _subsets(m, n)
+    basis = _dual_basis(A, rank_tol)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        if m == n:  # p_T = 1, c = g_j: the facets t_min_j <= g_j . x <= t_max_j (cables first)
+            j = complements[:, 0]
+            inv = basis.inv
+            cq = np.einsum("kij,kj->ik", inv, q)[j]
+            upper, lower = t_max.T[j], t_min.T[j]
+            norm_f = np.einsum("kij,kij->ik", inv[..., :n_force], inv[..., :n_force])[j]  # |c_F|^2
+            norm_m = np.einsum("kij,kij->ik", inv[..., n_force:], inv[..., n_force:])[j]  # |c_M|^2
+            valid = True
+        else:
+            c, p, valid = _dual_normals(basis, complements, rank_tol)
+            t0 = np.zeros((len(A), m))
+            t0[:, :n] = np.einsum("kij,kj->ki", basis.inv, q)  # A t0 = q
+            mid, half = 0.5 * (t_max + t_min), 0.5 * (t_max - t_min)
+            spread = np.einsum("kct,kct->ck", np.abs(p), half[:, complements])  # box extremes: p . mid +- |p| . half
+            cq = np.einsum("kct,kct->ck", p, (t0 - mid)[:, complements])  # relative to p . mid
+            upper, lower = spread, -spread
+            norm_f = np.einsum("kci,kci->ck", c[..., :n_force], c[..., :n_force])
+            norm_m = np.einsum("kci,kci->ck", c[..., n_force:], c[..., n_force:])
+            valid = valid.T
+        slack = np.where(valid, np.minimum(upper - cq, cq - lower), np.inf)  # (C, k)
+        norm = norm_f + norm_m
+        margin = (slack / np.sqrt(norm)).min(axis=0)
 
-def square_margin_indices(
-    A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3, rank_tol: float = RANK_TOL
-) -> tuple[MarginIndices, np.ndarray]:
-    """Method II in closed form for m = n, with the unique tensions t = A^-1 q (N; NaN where
-    singular), batched over poses.
+        def radius(norm_free: np.ndarray) -> np.ndarray:
+            parallel = norm_free <= PARALLEL_TOL**2 * norm
+            dist = slack / np.sqrt(norm_free)
+            if parallel.any():
+                dist = np.where(parallel, np.where(slack >= 0.0, np.inf, -np.inf), dist)
+            return dist.min(axis=0)
 
-    With g_i the rows of A^-1 the facets are t_min_i <= g_i . x <= t_max_i (section 3.1), so
-    the slack of facet pair i at q is s_i = min(t_max_i - t_i, t_i - t_min_i) / |g_i| and its
-    distance within a section (eq (7)) is min(...) / |g_i restricted to the free coordinates|:
-    the FMI/MMI and the eq (8) margin need one inverse and row norms, no facet arrays. The
-    rank test is :func:`is_singular`'s; singular poses take the general facets of
-    :func:`hyperplane_shifting`, so every result equals :func:`indices_from_facets`.
-    """
-    A = np.asarray(A, dtype=float)
-    n = A.shape[-1]
-    if A.shape[-2] != n or n < 2:
-        raise ValueError(f"need a square structure matrix with n >= 2, got {A.shape[-2:]}")
-    batch = np.broadcast_shapes(A.shape[:-2], np.shape(q)[:-1])
-    A = np.broadcast_to(A, batch + (n, n)).reshape(-1, n, n)
-    q = np.broadcast_to(np.asarray(q, dtype=float), batch + (n,)).reshape(-1, n)
-    t_min = np.broadcast_to(np.asarray(t_min, dtype=float), batch + (n,)).reshape(-1, n)
-    t_max = np.broadcast_to(np.asarray(t_max, dtype=float), batch + (n,)).reshape(-1, n)
-    inv, singular = _square_inverse(A, rank_tol)
-    # cable index first, poses last: the minima over cables are then fast elementwise reductions
-    t = np.einsum("kij,kj->ik", inv, q)
-    row_f = np.einsum("kij,kij->ik", inv[..., :n_force], inv[..., :n_force])  # |g_i|^2, forces
-    row_m = np.einsum("kij,kij->ik", inv[..., n_force:], inv[..., n_force:])  # and moments
-    norm2 = row_f + row_m
-    slack = np.minimum(t_max.T - t, t - t_min.T)
-    margin = (slack / np.sqrt(norm2)).min(axis=0)
-
-    def radius(norm2_free: np.ndarray) -> np.ndarray:
-        parallel = norm2_free <= PARALLEL_TOL**2 * norm2
-        if not parallel.any():
-            return (slack / np.sqrt(norm2_free)).min(axis=0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            dist = np.where(parallel, np.where(slack >= 0.0, np.inf, -np.inf), slack / np.sqrt(norm2_free))
-        return dist.min(axis=0)
-
-    fmi = radius(row_f)
-    mmi = radius(row_m) if n_force < n else np.full(len(A), np.nan)
-    t = t.T
-    if singular.any():  # rank < n: the general facets (valid subsets only)
-        facets = hyperplane_shifting(A[singular], t_min[singular], t_max[singular], rank_tol, general=True)
-        ref = indices_from_facets(facets, q[singular], n, n_force)
-        fmi[singular], mmi[singular], margin[singular] = ref.fmi, ref.mmi, ref.margin
-        t[singular] = np.nan
-    feasible = (margin >= 0.0) & ~singular
-    out = MarginIndices(fmi, mmi, feasible, margin, singular)
-    return MarginIndices(*(a.reshape(batch) for a in out)), t.reshape(batch + (n,))
+        fmi = radius(norm_f)
+        mmi = radius(norm_m) if n_force < n else np.full(len(A), np.nan)
+    other = ~basis.proven
+    if other.any():  # rank not proven: the cofactor facets
+        facets = hyperplane_shifting(A[other], t_min[other], t_max[other], rank_tol, general=True)
+        ref = indices_from_facets(facets, q[other], n, n_force)
+        fmi[other], mmi[other], margin[other] = ref.fmi, ref.mmi, ref.margin
+    feasible = (margin >= 0.0) & ~basis.singular
+    out = MarginIndices(fmi, mmi, feasible, margin, basis.singular)
+    return MarginIndices(*(a.reshape(batch) for a in out))
 
 
 def indices_from_facets(facets: Facets, q: np.ndarray, n: int, n_force: int = 3) -> MarginIndices:
