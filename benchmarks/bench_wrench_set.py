@@ -24,8 +24,7 @@ from common import REFERENCE_REVISION, best_of, best_of_many, config_cdfp, refer
 from fastcdpr import wrench_set as ws  # noqa: E402
 from fastcdpr.mechanisms.cdfp import (  # noqa: E402
     cdfp_index_map,
-    cdfp_state_point,
-    cdfp_structure_matrix,
+    cdfp_statics,
     grid_rad,
 )
 
@@ -35,8 +34,8 @@ CHUNK = 2048  # poses per timed call: short calls, so that the best of many is u
 def kernel_ratios(cdfp, theta, zenith) -> list[tuple[str, str, float, float]]:
     """Per-pose cost of the kernel, of one batched solve and of the reference kernel."""
     th, ze = np.meshgrid(theta, zenith, indexing="ij")
-    A = cdfp_structure_matrix(cdfp, th, ze).reshape(-1, 6, 6)
-    q = cdfp_state_point(cdfp, th, ze).reshape(-1, 6)
+    st = cdfp_statics(cdfp, th, ze)
+    A, q = st.A.reshape(-1, 6, 6), st.q.reshape(-1, 6)
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     old = reference("wrench_set")
     chunks = [(A[i : i + CHUNK], q[i : i + CHUNK]) for i in range(0, len(A), CHUNK)]
@@ -91,7 +90,7 @@ def main():
 
     rng = np.random.default_rng(0)
     poses = np.stack([rng.uniform(0, 2 * np.pi, 20), rng.uniform(0, d(50.0), 20)], axis=1)
-    mats = [(cdfp_structure_matrix(cdfp, a, b), cdfp_state_point(cdfp, a, b)) for a, b in poses]
+    mats = [tuple(cdfp_statics(cdfp, a, b)[:2]) for a, b in poses]
     t_m1 = best_of(lambda: [ws.margin_indices_method1(A, q, lo, hi) for A, q in mats], 2) / len(mats)
     t_m2 = best_of(lambda: [ws.margin_indices(A, q, lo, hi) for A, q in mats], 3) / len(mats)
     dirs = rng.normal(size=(len(mats), 3))

@@ -11,7 +11,7 @@ frame_points_m:
   B4: [-1.8228326530563712, 2.750869157003195, 0.0]
   B5: [-1.8228326530563719, -2.7508691570031947, 0.0]
   B6: [-1.4709062459236666, -2.9540539628962, 0.0]
-  C0: [0.0, 0.0, 1.15]
+  C0_1: [0.0, 0.0, 1.15]
 platform_points_m:
   A1: [1.522177842923539, -2.1078364771757423, 0.0]
   A2: [1.5221778429235402, 2.1078364771757414, 0.0]
@@ -19,7 +19,7 @@ platform_points_m:
   A4: [-2.58652885771946, 0.2643264424617139, 0.0]
   A5: [-2.58652885771946, -0.2643264424617132, 0.0]
   A6: [1.0643510147959174, -2.3721629196374563, 0.0]
-  C: [0.0, 0.0, 1.9]
+  C_1: [0.0, 0.0, 1.9]
 platform:
   mass_kg: 4300.0
   centre_of_mass_m: [0.0, 0.0, 0.0]
@@ -32,4 +32,4 @@ cables:
 - {name: cable 5, frame_point: B5, platform_point: A5}
 - {name: cable 6, frame_point: B6, platform_point: A6}
 auxiliary_branches:
-- {name: UPS branch, frame_point: C0, platform_point: C, force_min_N: -12642.0, force_max_N: 12642.0}
+- {name: UPS branch 1, frame_point: C0_1, platform_point: C_1, force_min_N: -12642.0, force_max_N: 12642.0}

@@ -6,14 +6,13 @@ import pytest
 
 from fastcdpr import auxiliary as aux
 from fastcdpr import wrench_set as ws
+from fastcdpr.cables.straight import wrench_matrix
 from fastcdpr.mechanisms.cdfp import (
     CDFP,
     CDFPGeometry,
     PitchSchedule,
     cdfp_index_map,
-    cdfp_state_point,
-    cdfp_structure_matrix,
-    cdfp_tensions,
+    cdfp_statics,
     rotations,
 )
 
@@ -40,7 +39,7 @@ def poses():
 def test_eq11_auxiliary_wrench_and_aas():
     e = np.array([[0.0, 0.0, -1.0], [0.6, 0.0, -0.8]])
     c = np.array([[0.0, 0.0, 1.9], [0.1, 0.0, 1.9]])
-    Wa = aux.auxiliary_matrix(e, c)
+    Wa = wrench_matrix(e, c)  # eq (11): the columns [e_ai; c_ai x e_ai]
     f = np.array([100.0, -50.0])
     w = aux.auxiliary_wrench(Wa, f)
     np.testing.assert_allclose(w[:3], f @ e)
@@ -70,7 +69,7 @@ def test_indices_at_forces_match_wrench_set():
     rng = np.random.default_rng(3)
     f = rng.uniform(-0.3 * MG, 0.3 * MG, TH.shape + (3,))
     got = aux.indices_at_forces(am, f)
-    q = cdfp_state_point(CD, TH, ZE, aux.auxiliary_wrench(Wa, f))
+    q = cdfp_statics(CD, TH, ZE, extra_wrench=aux.auxiliary_wrench(Wa, f)).q
     ref = ws.margin_indices(A, q, CD.tension_min_N, CD.tension_max_N)
     np.testing.assert_allclose(got.fmi, ref.fmi, rtol=1e-9, atol=1e-6)
     np.testing.assert_allclose(got.mmi, ref.mmi, rtol=1e-9, atol=1e-6)
@@ -162,7 +161,7 @@ def test_lp_optimum_is_feasible_rechecked_by_wrench_set(lp50):
     assert opt.feasible.all()
     f = opt.forces
     assert np.all(f >= THREE.force_min_N - 1e-6) and np.all(f <= THREE.force_max_N + 1e-6)
-    q = cdfp_state_point(CD, th, ze, aux.auxiliary_wrench(Wa, f))
+    q = cdfp_statics(CD, th, ze, extra_wrench=aux.auxiliary_wrench(Wa, f)).q
     ref = ws.margin_indices(A, q, CD.tension_min_N, CD.tension_max_N)
     assert ref.feasible.all()
     assert np.all(ref.mmi >= MMI_MIN - 1e-6 * MG)
@@ -211,8 +210,8 @@ def test_quasi_static_tensions_balance():
     Wa = aux.branch_wrench_matrix(CD, THREE, th, ze)
     f = np.array([[1e3, 2e3, 3e3], [-1e3, 0.0, 5e3]])
     t = aux.quasi_static_tensions(CD, th, ze, Wa, f)
-    A = cdfp_structure_matrix(CD, th, ze)
-    q = cdfp_state_point(CD, th, ze, aux.auxiliary_wrench(Wa, f))
+    A = cdfp_statics(CD, th, ze).A
+    q = cdfp_statics(CD, th, ze, extra_wrench=aux.auxiliary_wrench(Wa, f)).q
     np.testing.assert_allclose(np.einsum("...ij,...j->...i", A, t), q, atol=1e-6)
 
 
@@ -220,7 +219,8 @@ def test_sweep_seeded_and_noise_free_limits():
     tr = aux.zenith_sweep(D(30.0), 0.0, D(50.0), D(0.1), 5.0)
     assert tr.time[-1] == pytest.approx(500.0) and np.rad2deg(tr.zenith[-1]) == pytest.approx(50.0)
     r0 = aux.sweep_tensions(CD, tr, None, MMI_MIN, 0.0, None)
-    t_ref, _ = cdfp_tensions(CD, tr.theta, tr.zenith)
+    A, q = cdfp_statics(CD, tr.theta, tr.zenith)[:2]
+    t_ref = np.linalg.solve(A, q[..., None])[..., 0]
     np.testing.assert_allclose(r0.tensions, t_ref)
     a = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
     b = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))

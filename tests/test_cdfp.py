@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
+import fastcdpr as fc
 from fastcdpr import wrench_set as ws
-from fastcdpr.cables.straight import cable_geometry, structure_matrix
+from fastcdpr.cables.straight import cable_geometry
 from fastcdpr.mechanisms.cdfp import (
     CDFP,
     CDFPGeometry,
@@ -13,11 +14,10 @@ from fastcdpr.mechanisms.cdfp import (
     PitchSchedule,
     PlanarCSPR,
     cdfp_index_map,
-    cdfp_indices,
-    cdfp_state_point,
+    cdfp_model,
+    cdfp_poses,
+    cdfp_statics,
     cdfp_statistics,
-    cdfp_structure_matrix,
-    cdfp_tensions,
     eq1_printed_deg,
     fit_geometry,
     grid_rad,
@@ -86,7 +86,7 @@ def test_structure_matrix_is_the_gradient_of_the_cable_lengths(cdfp):
     g = cdfp.geometry
     _, r = rotations(cdfp.schedule, D(30.0), D(45.0))
     p = np.array([0.01, -0.02, -g.distance])
-    A = structure_matrix(g.outlets(), g.anchors(), p, r)
+    A = cdfp_statics(cdfp, D(30.0), D(45.0), offset=[0.01, -0.02, 0.0]).A  # the robot's statics
     rng = np.random.default_rng(0)
     for _ in range(3):
         dx = rng.normal(size=6) * 1e-6
@@ -98,12 +98,13 @@ def test_structure_matrix_is_the_gradient_of_the_cable_lengths(cdfp):
 
 
 def test_level_pose_equal_tensions_and_weight(cdfp):
-    t, sing = cdfp_tensions(cdfp, 0.0, 0.0)
-    assert not sing
+    A, q = cdfp_statics(cdfp, 0.0, 0.0)[:2]
+    assert not ws.is_singular(A)
+    t = np.linalg.solve(A, q)
     np.testing.assert_allclose(t, t[0], rtol=1e-10)  # all six cables equivalent at zenith 0
-    A = cdfp_structure_matrix(cdfp, 0.0, 0.0)
     assert (A[2] * t).sum() == pytest.approx(cdfp.weight_N)
-    q = cdfp_state_point(cdfp, D(30.0), D(50.0))
+    np.testing.assert_allclose(fc.tensions(cdfp_model(cdfp), cdfp_poses(cdfp, 0.0, 0.0)).tension, t, rtol=1e-12)
+    q = cdfp_statics(cdfp, D(30.0), D(50.0)).q
     assert np.linalg.norm(q[:3]) == pytest.approx(4300 * 9.8) and np.all(q[3:] == 0)
     assert q[2] == pytest.approx(42140.0 * np.cos(SCHEDULE.base_pitch(D(50.0))))  # gravity in the tilted base
 
@@ -122,8 +123,7 @@ def test_d3_symmetry_of_the_maps(cdfp):
 
 @pytest.mark.parametrize("theta_deg,zenith_deg", [(30.0, 50.0), (0.0, 0.0), (200.0, 41.0)])
 def test_method1_method2_lp_agree_on_the_cdfp(cdfp, theta_deg, zenith_deg):
-    A = cdfp_structure_matrix(cdfp, D(theta_deg), D(zenith_deg))
-    q = cdfp_state_point(cdfp, D(theta_deg), D(zenith_deg))
+    A, q = cdfp_statics(cdfp, D(theta_deg), D(zenith_deg))[:2]
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     r2 = ws.margin_indices(A, q, lo, hi)
     r1 = ws.margin_indices_method1(A, q, lo, hi)
@@ -160,10 +160,10 @@ def test_paper_statistics_reproduced(cdfp):
 
 def test_outside_and_singular_cdfp_poses_are_flagged(cdfp):
     heavy = CDFP(GEOMETRY, 3 * 4300.0, 9.8, 1000.0, 42140.0, SCHEDULE)  # 3 mg: beyond 6 cables' pull at 50 deg
-    r = cdfp_indices(heavy, D(30.0), D(50.0))
+    r = fc.margins(cdfp_model(heavy), cdfp_poses(heavy, D(30.0), D(50.0)))
     assert not r.feasible and r.fmi < 0 and r.margin < 0
     flat = CDFPGeometry(2.0, 2.0, 2.0, D(10.0), D(10.0), anchor_offset=0.0, pairing=(0, 1, 2, 3, 4, 5))
-    r = cdfp_indices(make(flat), 0.0, 0.0)  # six vertical cables: no horizontal force, singular
+    r = fc.margins(cdfp_model(make(flat)), cdfp_poses(make(flat), 0.0, 0.0))  # six vertical cables: no horizontal force, singular
     assert r.singular and not r.feasible and r.fmi <= 0
 
 

@@ -11,7 +11,8 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from fastcdpr.config import ConfigError, cdfp_geometry_errors, check_config
-from fastcdpr.mechanisms.cdfp import cdfp_indices
+import fastcdpr as fc
+from fastcdpr.mechanisms.cdfp import cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.scorecard import MEASURES, register_all
 from fastcdpr.studies import cdfp as st
 from tests.conftest import SCHEMA, edited
@@ -82,16 +83,14 @@ def test_margins_table_shape_columns_and_branches(cdfp):
                                "mmi_kNm", "feasible", "singular", "margin", "min_tension_kN"]  # fmt: skip
     assert len(f) == 6 and f["theta_deg"].tolist() == [0.0, 0.0, 30.0, 30.0, 200.0, 200.0]
     assert (f["branches"] == 0).all() and (f["method"] == "II").all() and f["feasible"].all()
-    one = cdfp_indices(cdfp, np.deg2rad(30.0), np.deg2rad(50.0))
+    one = fc.margins(cdfp_model(cdfp), cdfp_poses(cdfp, np.deg2rad(30.0), np.deg2rad(50.0)))
     r = f[(f["theta_deg"] == 30.0) & (f["zenith_deg"] == 50.0)].iloc[0]
     assert r["fmi_kN"] == pytest.approx(float(one.fmi) / 1e3) and r["mmi_mgr"] == pytest.approx(float(one.mmi) / cdfp.moment_unit_Nm)
     # a branch lifting 0.2 mg is the same as a 20 % lighter end effector (forces in N)
     from dataclasses import replace
 
-    from fastcdpr.mechanisms.cdfp import cdfp_state_point
-
     th, ze = np.meshgrid(np.deg2rad(theta), np.deg2rad(zenith), indexing="ij")
-    lift = 0.2 * cdfp_state_point(cdfp, th, ze)
+    lift = 0.2 * cdfp_statics(cdfp, th, ze).q
     with_branch = st.margins_table(cdfp, theta, zenith, branches=1, extra_wrench=lift)
     lighter = st.margins_table(replace(cdfp, mass_kg=0.8 * cdfp.mass_kg), theta, zenith)
     assert (with_branch["branches"] == 1).all()

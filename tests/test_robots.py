@@ -151,17 +151,19 @@ def test_generated_cdfp_gives_todays_margin_map(config):
 
 
 def test_generated_cdfp_branch_matches_the_auxiliary_module(config):
-    from fastcdpr.auxiliary import branch_wrench_matrix, single_branch
     from fastcdpr.robots.model import branch_matrix
 
     section = config["cdfp"]
     bot = robot_from_text(robot_yaml(cdfp_robot(section), "test"))
     cdfp = C.CDFP.from_config(section)
     one = section["auxiliary"]["one_branch"]
-    branch = single_branch(one["base_height_m"], one["ee_height_m"], -1.0, 1.0)
     theta, zenith = np.radians([0.0, 40.0, 200.0]), np.radians([10.0, 30.0, 50.0])
-    np.testing.assert_allclose(branch_matrix(bot, cdfp_poses(section, theta, zenith)),
-                               branch_wrench_matrix(cdfp, branch, theta, zenith), atol=1e-15)
+    _, r_bp = C.rotations(cdfp.schedule, theta, zenith)
+    lever = r_bp @ np.array([0.0, 0.0, one["ee_height_m"]])  # by hand: C0 -> C pushes C away from C0
+    e = np.array([0.0, 0.0, -cdfp.geometry.distance]) + lever - np.array([0.0, 0.0, one["base_height_m"]])
+    e /= np.linalg.norm(e, axis=-1, keepdims=True)
+    np.testing.assert_allclose(branch_matrix(bot, cdfp_poses(section, theta, zenith))[..., 0],
+                               np.concatenate([e, np.cross(lever, e)], axis=-1), atol=1e-14)
     assert bot.branch_force_max[0] == pytest.approx(0.3 * cdfp.weight_N)
 
 

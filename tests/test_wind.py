@@ -8,7 +8,7 @@ from scipy.signal import welch
 
 from fastcdpr import auxiliary as aux
 from fastcdpr import wind as W
-from fastcdpr.mechanisms.cdfp import CDFP, CDFPGeometry, PitchSchedule, cdfp_state_point, cdfp_structure_matrix
+from fastcdpr.mechanisms.cdfp import CDFP, CDFPGeometry, PitchSchedule, cdfp_statics
 
 D = np.deg2rad
 SCHEDULE = PitchSchedule(phi_c=D(14.0), ratio=3 / 8, z_break=D(35.0), z_max=D(50.0))
@@ -96,9 +96,9 @@ def test_scheme_tensions_balance_gravity_branches_and_wind(schemes, model):
     f = W.wind_force(model, t, np.sin(t))
     w = W.wind_wrench_base(CD, TH, ZE, f)
     out = W.scheme_tensions(CD, TH, ZE, w, schemes, None, 0.0)
-    A = cdfp_structure_matrix(CD, TH, ZE)
+    A = cdfp_statics(CD, TH, ZE).A
     for sc in schemes:
-        q = cdfp_state_point(CD, TH, ZE, w + (aux.auxiliary_wrench(sc.Wa, sc.forces) if sc.forces.size else 0.0))
+        q = cdfp_statics(CD, TH, ZE, extra_wrench=w + (aux.auxiliary_wrench(sc.Wa, sc.forces) if sc.forces.size else 0.0)).q
         np.testing.assert_allclose(out[sc.name] @ A.T, q, atol=1e-6)
     # no wind: the static tensions of the pose
     still = W.scheme_tensions(CD, TH, ZE, np.zeros((4, 6)), schemes[:1], None, 0.0)["none"]

@@ -198,13 +198,17 @@ def available_wrench_set(robot: Robot, poses) -> Facets:
     return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
 
 
-def margins(robot: Robot, poses) -> MarginIndices:
+def margins(robot: Robot, poses, wrench=None) -> MarginIndices:
     """Force and moment margin indices FMI (N) and MMI (N m) of the platform's weight.
 
     Parameters
     ----------
     robot : Robot
     poses : Poses or array_like
+    wrench : array_like, shape (..., 6), optional
+        Any other external wrench on the platform (N, N m about the platform origin, base
+        frame), e.g. auxiliary branches or wind: the cables must then supply
+        -(gravity + wrench).
 
     Returns
     -------
@@ -223,7 +227,8 @@ def margins(robot: Robot, poses) -> MarginIndices:
     (True, True)
     """
     st = statics(robot, poses)
-    return margin_indices(st.A, st.q, robot.tension_min, robot.tension_max)
+    q = st.q if wrench is None else st.q - np.asarray(wrench, dtype=float)
+    return margin_indices(st.A, q, robot.tension_min, robot.tension_max)
 
 
 def sag_margins(robot: Robot, poses, samples: int = 33) -> SagMargins:

@@ -30,18 +30,12 @@ from typing import NamedTuple, Sequence
 import numpy as np
 from scipy.optimize import linprog, minimize
 
-from fastcdpr.cables.straight import cable_geometry, wrench_matrix
-from fastcdpr.mechanisms.cdfp import CDFP, cdfp_state_point, cdfp_structure_matrix, rotations
-from fastcdpr.wrench_set import PARALLEL_TOL, Facets, aws_vertices, hyperplane_shifting
+from fastcdpr import api
+from fastcdpr.mechanisms.cdfp import CDFP, cdfp_model, cdfp_poses, cdfp_statics
+from fastcdpr.robots.model import branch_matrix, statics
+from fastcdpr.wrench_set import PARALLEL_TOL, Facets, aws_vertices
 
 # --------------------------------------------------------------------------- eq (11), AAS
-
-
-def auxiliary_matrix(direction: np.ndarray, lever: np.ndarray) -> np.ndarray:
-    """Auxiliary wrench matrix ``Wa`` (..., 6, s) of eq (11): column i is [e_ai; c_ai x e_ai]
-    from unit directions ``direction`` and levers ``lever`` (..., s, 3) (m), i.e. the wrench
-    (N, N m about the platform centre) per newton of branch force."""
-    return wrench_matrix(direction, lever)
 
 
 def auxiliary_wrench(Wa: np.ndarray, forces: np.ndarray) -> np.ndarray:
@@ -178,16 +172,10 @@ def branch_wrench_matrix(
     cdfp: CDFP, branches: UPSBranches, theta: np.ndarray, zenith: np.ndarray, offset: np.ndarray | None = None
 ) -> np.ndarray:
     """Auxiliary matrix Wa (..., 6, s) of the branches on the CDFP in the base frame (eq (11)):
-    e_ci from C0_i to C_i, c_ai = R_BP C_i, moments about P (same frame and pose as
-    :func:`fastcdpr.mechanisms.cdfp.cdfp_structure_matrix`)."""
-    _, r_bp = rotations(cdfp.schedule, theta, zenith)
-    p = np.zeros(r_bp.shape[:-2] + (3,))
-    p[..., 2] = -cdfp.geometry.distance
-    if offset is not None:
-        p = p + np.asarray(offset, float)
-    geo = cable_geometry(np.array(branches.base_joints), np.array(branches.ee_joints), p, r_bp)
-    # geo.direction points from C_i to C0_i; the branch pushes C_i away from C0_i
-    return auxiliary_matrix(-geo.direction, geo.arm)
+    :func:`fastcdpr.robots.model.branch_matrix` of the CDFP robot with these branches at
+    :func:`fastcdpr.mechanisms.cdfp.cdfp_poses` (e_ci from C0_i to C_i, c_ai = R_BP C_i,
+    moments about P)."""
+    return branch_matrix(cdfp_model(cdfp, branches), cdfp_poses(cdfp, theta, zenith, offset))
 
 
 def cdfp_affine_margins(
@@ -198,13 +186,14 @@ def cdfp_affine_margins(
     extra_wrench: np.ndarray | None = None,
 ) -> tuple[AffineMargins, np.ndarray, np.ndarray]:
     """(AffineMargins, Wa, A) of the CDFP with branches at broadcast poses; ``extra_wrench``
-    (..., 6) is any other external wrench on the end effector in the base frame (e.g. wind)."""
+    (..., 6) is any other external wrench on the end effector in the base frame (e.g. wind).
+    The facets are :func:`fastcdpr.api.available_wrench_set` of the CDFP robot."""
     theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
-    A = cdfp_structure_matrix(cdfp, theta, zenith)
-    q0 = cdfp_state_point(cdfp, theta, zenith, extra_wrench)
-    Wa = branch_wrench_matrix(cdfp, branches, theta, zenith)
-    facets = hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)
-    return affine_margins(facets, q0, Wa), Wa, A
+    robot, poses = cdfp_model(cdfp, branches), cdfp_poses(cdfp, theta, zenith)
+    st = statics(robot, poses)
+    q0 = st.q if extra_wrench is None else st.q - np.asarray(extra_wrench, float)
+    Wa = branch_matrix(robot, poses)
+    return affine_margins(api.available_wrench_set(robot, poses), q0, Wa), Wa, st.A
 
 
 # --------------------------------------------------------------------------- one branch: exact
@@ -624,8 +613,7 @@ def quasi_static_tensions(
     (None: no branch); ``extra_wrench`` (..., 6) other external wrench in the base frame.
     Not clipped to the bounds; NaN at singular poses."""
     theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
-    A = cdfp_structure_matrix(cdfp, theta, zenith)
-    q = cdfp_state_point(cdfp, theta, zenith, extra_wrench)
+    A, q = cdfp_statics(cdfp, theta, zenith, extra_wrench=extra_wrench)[:2]
     if Wa is not None and forces is not None:
         q = q - auxiliary_wrench(Wa, forces)
     return np.linalg.solve(A, q[..., None])[..., 0]
@@ -678,7 +666,6 @@ def sweep_tensions(
 
 
 __all__ = [
-    "auxiliary_matrix",
     "auxiliary_wrench",
     "available_auxiliary_set",
     "AffineMargins",

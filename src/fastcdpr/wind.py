@@ -48,7 +48,7 @@ from fastcdpr.auxiliary import (
     optimize_one_branch,
     servo_noise,
 )
-from fastcdpr.mechanisms.cdfp import CDFP, cdfp_state_point, cdfp_structure_matrix, rotations
+from fastcdpr.mechanisms.cdfp import CDFP, cdfp_statics, rotations
 
 # --------------------------------------------------------------------------- drag
 
@@ -367,9 +367,8 @@ def scheme_tensions(
     the scheme's pre-calculated forces (``reoptimize`` False, the paper's reading) or
     re-optimised at every step with the wind (needs ``mmi_min``; exact for one branch, one LP
     per step for three: slow), plus servo noise from ``rng`` (None: none)."""
-    A = cdfp_structure_matrix(cdfp, theta, zenith)
+    A, q0 = cdfp_statics(cdfp, theta, zenith)[:2]
     a_inv = np.linalg.inv(A)
-    q0 = cdfp_state_point(cdfp, theta, zenith)
     shape = wind_base.shape[:-1]
     base = q0 - wind_base  # (..., T, 6)
     out = {}

@@ -40,15 +40,12 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
-from fastcdpr.cables.straight import planar_structure_matrix, structure_matrix
+from fastcdpr import api
+from fastcdpr.cables.straight import planar_structure_matrix
+from fastcdpr.robots.load import robot_from_dict
+from fastcdpr.robots.model import Poses, Robot, Statics, statics
 from fastcdpr.rotations import euler_matrix
-from fastcdpr.wrench_set import (
-    MarginIndices,
-    hyperplane_shifting,
-    indices_from_facets,
-    is_singular,
-    margin_indices,
-)
+from fastcdpr.wrench_set import MarginIndices, margin_indices
 
 # --------------------------------------------------------------------------- eq (1)
 
@@ -194,46 +191,59 @@ def rotations(schedule: PitchSchedule, theta: np.ndarray, zenith: np.ndarray) ->
     return r_ob, r_bp
 
 
-def cdfp_structure_matrix(
-    cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray, offset: np.ndarray | None = None
-) -> np.ndarray:
-    """Structure matrix (..., 6, 6) in the base frame, eqs (A1)-(A3); ``offset`` (..., 3) is an
-    extra translation of the end effector in the base frame (m, e.g. the 100 mm compensation)."""
-    return _structure_matrix(cdfp, rotations(cdfp.schedule, theta, zenith)[1], offset)
+def cdfp_robot_data(cdfp: CDFP, branches=None, name: str = "cdfp") -> dict:
+    """Robot-file data of a CDFP design in its base frame (cable i from B_i to A_i, the end
+    effector centre P as platform origin, centre of mass at P), with the force-controlled
+    ``branches`` (an :class:`fastcdpr.auxiliary.UPSBranches` or None) as auxiliary branches."""
+    geo = cdfp.geometry
+    points = lambda prefix, rows: {f"{prefix}{i + 1}": [float(v) for v in r] for i, r in enumerate(rows)}  # noqa: E731
+    joints = ([], []) if branches is None else (branches.base_joints, branches.ee_joints)
+    data = {
+        "name": name,
+        "description": "CDFP (cdfp paper, Appendix eqs (A1)-(A3)) in its base frame, end effector centre P as platform origin",
+        "gravity_m_per_s2": cdfp.gravity,
+        "pose": {"orientation": "zyz"},
+        "frame_points_m": {**points("B", geo.outlets()), **points("C0_", joints[0])},
+        "platform_points_m": {**points("A", geo.anchors()), **points("C_", joints[1])},
+        "platform": {"mass_kg": cdfp.mass_kg, "centre_of_mass_m": [0.0, 0.0, 0.0]},
+        "cable_defaults": {"model": "straight", "tension_min_N": cdfp.tension_min_N, "tension_max_N": cdfp.tension_max_N},
+        "cables": [{"name": f"cable {i + 1}", "frame_point": f"B{i + 1}", "platform_point": f"A{i + 1}"} for i in range(6)],
+    }
+    if joints[0]:
+        data["auxiliary_branches"] = [
+            {"name": f"UPS branch {i + 1}", "frame_point": f"C0_{i + 1}", "platform_point": f"C_{i + 1}",
+             "force_min_N": float(branches.force_min_N), "force_max_N": float(branches.force_max_N)}
+            for i in range(len(joints[0]))
+        ]  # fmt: skip
+    return data
 
 
-def cdfp_state_point(
-    cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray, extra_wrench: np.ndarray | None = None
-) -> np.ndarray:
-    """State point (..., 6) in the base frame: the wrench the cables must supply,
-    [R_OB^T (0, 0, m g); 0] minus ``extra_wrench`` (any other wrench on the end effector,
-    e.g. an auxiliary branch, already in the base frame, about P; N, N m)."""
-    return _state_point(cdfp, rotations(cdfp.schedule, theta, zenith)[0], extra_wrench)
+def cdfp_model(cdfp: CDFP, branches=None) -> Robot:
+    """The :class:`~fastcdpr.robots.model.Robot` of :func:`cdfp_robot_data`."""
+    return robot_from_dict(cdfp_robot_data(cdfp, branches))
 
 
-def cdfp_structure_and_state(
-    cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray, offset=None, extra_wrench=None
-) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`cdfp_structure_matrix` and :func:`cdfp_state_point` from one evaluation of the
-    rotations (the same numbers)."""
+def cdfp_poses(cdfp: "CDFP | dict", theta, zenith, offset=None) -> Poses:
+    """CDFP poses at direction angle ``theta`` and zenith angle (rad, broadcast): P at
+    (0, 0, -distance) (+ ``offset`` (..., 3), m, e.g. the 100 mm compensation) in the base
+    frame with attitude R_BP, the base pitched by R_OB (eq (1)). ``cdfp``: a CDFP or a
+    ``cdfp`` config section."""
+    cdfp = CDFP.from_config(cdfp) if isinstance(cdfp, dict) else cdfp
     r_ob, r_bp = rotations(cdfp.schedule, theta, zenith)
-    return _structure_matrix(cdfp, r_bp, offset), _state_point(cdfp, r_ob, extra_wrench)
-
-
-def _structure_matrix(cdfp: CDFP, r_bp: np.ndarray, offset) -> np.ndarray:
-    p = np.zeros(r_bp.shape[:-2] + (3,))
-    p[..., 2] = -cdfp.geometry.distance
+    position = np.zeros(r_bp.shape[:-2] + (3,))
+    position[..., 2] = -cdfp.geometry.distance
     if offset is not None:
-        p = p + np.asarray(offset, dtype=float)
-    return structure_matrix(cdfp.geometry.outlets(), cdfp.geometry.anchors(), p, r_bp)
+        position = position + np.asarray(offset, dtype=float)
+    return Poses(position, r_bp, r_ob)
 
 
-def _state_point(cdfp: CDFP, r_ob: np.ndarray, extra_wrench) -> np.ndarray:
-    up = np.swapaxes(r_ob, -1, -2)[..., :, 2] * cdfp.weight_N  # R_OB^T e_z m g
-    q = np.concatenate([up, np.zeros_like(up)], axis=-1)
-    if extra_wrench is not None:
-        q = q - np.asarray(extra_wrench, dtype=float)
-    return q
+def cdfp_statics(cdfp: CDFP, theta, zenith, offset=None, extra_wrench=None) -> Statics:
+    """:func:`fastcdpr.robots.model.statics` of the CDFP robot at :func:`cdfp_poses`: the
+    structure matrix (..., 6, 6) of eqs (A1)-(A3) and the state point (..., 6), the wrench
+    the cables must supply, [R_OB^T (0, 0, m g); 0], minus ``extra_wrench`` (any other wrench
+    on the end effector, e.g. auxiliary branches or wind, base frame, about P; N, N m)."""
+    st = statics(cdfp_model(cdfp), cdfp_poses(cdfp, theta, zenith, offset))
+    return st if extra_wrench is None else st._replace(q=st.q - np.asarray(extra_wrench, dtype=float))
 
 
 class CDFPMap(NamedTuple):
@@ -249,51 +259,16 @@ class CDFPMap(NamedTuple):
     singular: np.ndarray
 
 
-def cdfp_indices(
-    cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray, offset=None, extra_wrench=None
-) -> MarginIndices:
-    """FMI (N), MMI (N m) and flags by method II at broadcast poses (theta, zenith)."""
-    A, q = cdfp_structure_and_state(cdfp, theta, zenith, offset, extra_wrench)
-    return margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
-
-
 def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap:
     """FMI/MMI (normalised and in SI), feasibility and cable tensions over the grid
-    theta x zenith (1-D arrays, rad), by method II (Fig. 9)."""
+    theta x zenith (1-D arrays, rad), by method II (Fig. 9): :func:`fastcdpr.api.margins` and
+    :func:`fastcdpr.api.tensions` of the CDFP robot."""
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
-    A, q = cdfp_structure_and_state(cdfp, th, ze)
-    # The facet arithmetic, not wrench_set.square_margin_indices (equal to 1e-15): the geometry
-    # fit's least squares turns such round-off into ~1e-12 changes of the fitted geometry,
-    # which the SLSQP branch optimum and the method-I hulls downstream amplify.
-    facets = hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)
-    ind = indices_from_facets(facets, q, 6, 3)
-    t = _solve(A, q, ind.singular)
-    return CDFPMap(
-        ind.fmi / cdfp.weight_N,
-        ind.mmi / cdfp.moment_unit_Nm,
-        ind.fmi,
-        ind.mmi,
-        ind.feasible,
-        ind.margin,
-        t,
-        ind.singular,
-    )
-
-
-def cdfp_tensions(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unique cable tensions (..., 6) (N) solving A t = q at broadcast poses, and the singular
-    flag (...) (tensions NaN there). Not clipped: compare with the bounds yourself."""
-    A = cdfp_structure_matrix(cdfp, theta, zenith)
-    q = cdfp_state_point(cdfp, theta, zenith)
-    sing = is_singular(A)
-    return _solve(A, q, sing), sing
-
-
-def _solve(A: np.ndarray, q: np.ndarray, singular: np.ndarray) -> np.ndarray:
-    """A^-1 q for square A, NaN where singular (those are replaced by I before solving)."""
-    safe = np.where(singular[..., None, None], np.eye(A.shape[-1]), A)
-    t = np.linalg.solve(safe, q[..., None])[..., 0]
-    return np.where(singular[..., None], np.nan, t)
+    robot, poses = cdfp_model(cdfp), cdfp_poses(cdfp, th, ze)
+    ind = api.margins(robot, poses)
+    t = api.tensions(robot, poses, "square").tension
+    return CDFPMap(ind.fmi / cdfp.weight_N, ind.mmi / cdfp.moment_unit_Nm, ind.fmi, ind.mmi, ind.feasible, ind.margin,
+                   t, ind.singular)  # fmt: skip
 
 
 # --------------------------------------------------------------------------- section 4.1 statistics and the fit
@@ -365,8 +340,8 @@ def cdfp_statistics(
     mp = cdfp_index_map(cdfp, theta, zenith)
     iz = int(np.argmin(np.abs(zenith - zenith_max)))
     f50, m50 = mp.fmi_mg[:, iz], mp.mmi_mgr[:, iz]
-    t_weak, _ = cdfp_tensions(cdfp, weak_theta, zenith_max)
-    f_weak = cdfp_indices(cdfp, weak_theta, zenith_max).fmi / cdfp.weight_N
+    weak = cdfp_index_map(cdfp, [weak_theta], [zenith_max])
+    t_weak, f_weak = weak.tensions_N[0, 0], weak.fmi_mg[0, 0]
     return {
         "fmi_max_mg": float(np.max(mp.fmi_mg)),
         "mmi_max_mgr": float(np.max(mp.mmi_mgr)),
@@ -531,12 +506,11 @@ __all__ = [
     "CDFPGeometry",
     "CDFP",
     "rotations",
-    "cdfp_structure_matrix",
-    "cdfp_state_point",
-    "cdfp_structure_and_state",
-    "cdfp_indices",
+    "cdfp_robot_data",
+    "cdfp_model",
+    "cdfp_poses",
+    "cdfp_statics",
     "cdfp_index_map",
-    "cdfp_tensions",
     "CDFPMap",
     "CDFPTargets",
     "cdfp_statistics",

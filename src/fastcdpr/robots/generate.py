@@ -17,7 +17,7 @@ robot-file data; :func:`robot_yaml` writes it with a header saying it was genera
 import numpy as np
 import yaml
 
-from fastcdpr.mechanisms.cdfp import CDFP, rotations
+from fastcdpr.mechanisms.cdfp import CDFP, cdfp_poses, cdfp_robot_data  # noqa: F401 (cdfp_poses: the CDFP's poses)
 from fastcdpr.mechanisms.six_tower import SixTowerCDPR
 from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets
 from fastcdpr.robots.model import Poses
@@ -96,39 +96,11 @@ def six_tower_robot(mech: SixTowerCDPR, tension_bounds_N=FAST_TENSION_BOUNDS_N, 
 
 def cdfp_robot(section: dict, name: str = "cdfp") -> dict:
     """Robot data of the CDFP of a ``cdfp`` config section (geometry from ``cdfp.geometry``),
-    with the one-branch strut of ``cdfp.auxiliary.one_branch`` (forces in N)."""
-    cdfp = CDFP.from_config(section)
-    geo = cdfp.geometry
-    one = section["auxiliary"]["one_branch"]
-    return {
-        "name": name,
-        "description": "CDFP (cdfp paper, Appendix eqs (A1)-(A3)) in its base frame, end effector centre P as platform origin",
-        "gravity_m_per_s2": cdfp.gravity,
-        "pose": {"orientation": "zyz"},
-        "frame_points_m": {**_points("B", geo.outlets()), "C0": [0.0, 0.0, float(one["base_height_m"])]},
-        "platform_points_m": {**_points("A", geo.anchors()), "C": [0.0, 0.0, float(one["ee_height_m"])]},
-        "platform": {"mass_kg": cdfp.mass_kg, "centre_of_mass_m": [0.0, 0.0, 0.0]},
-        "cable_defaults": {"model": "straight", "tension_min_N": cdfp.tension_min_N, "tension_max_N": cdfp.tension_max_N},
-        "cables": [{"name": f"cable {i + 1}", "frame_point": f"B{i + 1}", "platform_point": f"A{i + 1}"} for i in range(6)],
-        "auxiliary_branches": [
-            {
-                "name": "UPS branch",
-                "frame_point": "C0",
-                "platform_point": "C",
-                "force_min_N": float(one["force_min_mg"]) * cdfp.weight_N,
-                "force_max_N": float(one["force_max_mg"]) * cdfp.weight_N,
-            }
-        ],
-    }
+    with the one-branch strut of ``cdfp.auxiliary.one_branch`` (:func:`fastcdpr.mechanisms.cdfp.cdfp_robot_data`)."""
+    from fastcdpr.studies.cdfp_aux import one_branch
 
-
-def cdfp_poses(section: dict, theta, zenith) -> Poses:
-    """CDFP poses at direction angle ``theta`` and zenith angle (rad, broadcast): P at
-    (0, 0, -distance) in the base frame with attitude R_BP, the base pitched by R_OB (eq (1))."""
     cdfp = CDFP.from_config(section)
-    r_ob, r_bp = rotations(cdfp.schedule, theta, zenith)
-    position = np.broadcast_to(np.array([0.0, 0.0, -cdfp.geometry.distance]), r_bp.shape[:-2] + (3,))
-    return Poses(position, r_bp, r_ob)
+    return cdfp_robot_data(cdfp, one_branch(section["auxiliary"]["one_branch"], cdfp.weight_N), name)
 
 
 def _plain(value):

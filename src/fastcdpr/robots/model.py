@@ -19,7 +19,6 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.auxiliary import auxiliary_matrix
 from fastcdpr.cables.pulley import pulley_cable
 from fastcdpr.cables.straight import cable_geometry, wrench_matrix
 from fastcdpr.rotations import elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
@@ -215,4 +214,4 @@ def branch_matrix(robot: Robot, poses) -> np.ndarray:
     position = np.broadcast_to(poses.position, shape + (3,))
     rotation = np.broadcast_to(poses.rotation, shape + (3, 3))
     geo = cable_geometry(robot.branch_frame_points, robot.branch_platform_points, position, rotation)
-    return auxiliary_matrix(-geo.direction, geo.arm)
+    return wrench_matrix(-geo.direction, geo.arm)

@@ -24,10 +24,8 @@ from fastcdpr.mechanisms.cdfp import (
     CDFPGeometry,
     PlanarCSPR,
     bounds_from_config,
-    cdfp_state_point,
+    cdfp_statics,
     cdfp_statistics,
-    cdfp_structure_and_state,
-    cdfp_structure_matrix,
     fit_geometry,
     grid_rad,
     targets_from_config,
@@ -404,9 +402,8 @@ def margins_table(
     ``min_tension_kN`` is the smallest of the unique six tensions (NaN where singular)."""
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
-    A, q = cdfp_structure_and_state(cdfp, th, ze, extra_wrench=extra_wrench)
-    facets = ws.hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)  # as cdfp_index_map
-    ind = ws.indices_from_facets(facets, q, 6, 3)
+    A, q = cdfp_statics(cdfp, th, ze, extra_wrench=extra_wrench)[:2]
+    ind = ws.margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
     return _margin_frame(cdfp, td, zd, branches, "II", ind, _min_tension(A, q, ind.singular))
 
 
@@ -417,8 +414,7 @@ def method1_table(
     cross-sections, membership by the vertex test of eq (6)), pose by pose (slow)."""
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
-    A = cdfp_structure_matrix(cdfp, th, ze)
-    q = cdfp_state_point(cdfp, th, ze, extra_wrench)
+    A, q = cdfp_statics(cdfp, th, ze, extra_wrench=extra_wrench)[:2]
     fields = {k: np.empty(th.shape) for k in ("fmi", "mmi", "margin")}
     feas, sing = np.empty(th.shape, bool), np.empty(th.shape, bool)
     for idx in progress(list(np.ndindex(th.shape)), "method I", every=max(1, th.size // 4)):
@@ -494,8 +490,7 @@ def hulls_table(cdfp: CDFP, theta_deg: float, zenith_deg: float, extra_wrench=No
     (the radius by method II), ``tangent`` (the tangent point = state + radius x weakest
     direction, method II's binding facet)."""
     th, ze = np.deg2rad(theta_deg), np.deg2rad(zenith_deg)
-    A = cdfp_structure_matrix(cdfp, th, ze)
-    q = cdfp_state_point(cdfp, th, ze, extra_wrench)
+    A, q = cdfp_statics(cdfp, th, ze, extra_wrench=extra_wrench)[:2]
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     facets = ws.hyperplane_shifting(A, lo, hi)
     rows = []
@@ -534,7 +529,7 @@ def aws_summary_table(cdfp: CDFP, theta_deg: float, zenith_deg: float) -> pd.Dat
     """Sec. 3.1 at one pose: the six-cable AWS by the convex hull method (Qhull on the 2^6
     nodes) and by hyperplane shifting; the counts and the largest mismatch of the facets."""
     th, ze = np.deg2rad(theta_deg), np.deg2rad(zenith_deg)
-    A = cdfp_structure_matrix(cdfp, th, ze)
+    A = cdfp_statics(cdfp, th, ze).A
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     nodes = ws.aws_vertices(A, lo, hi)
     hull = ws.aws_hull(A, lo, hi)
@@ -562,8 +557,7 @@ def timing_table(cdfp: CDFP, poses_deg: Sequence[Sequence[float]], maps: dict, r
     rows = []
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     for theta_deg, zenith_deg in poses_deg:
-        A = cdfp_structure_matrix(cdfp, np.deg2rad(theta_deg), np.deg2rad(zenith_deg))
-        q = cdfp_state_point(cdfp, np.deg2rad(theta_deg), np.deg2rad(zenith_deg))
+        A, q = cdfp_statics(cdfp, np.deg2rad(theta_deg), np.deg2rad(zenith_deg))[:2]
         for method, call, inner in (
             ("I", lambda: ws.margin_indices_method1(A, q, lo, hi), 1),
             ("II", lambda: ws.margin_indices(A, q, lo, hi), 200),
