@@ -10,8 +10,8 @@ import pytest
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from fastcdpr.config import ConfigError, cdfp_geometry_errors, check_config
 import fastcdpr as fc
+from fastcdpr.config import ConfigError, cdfp_geometry_errors, check_config
 from fastcdpr.mechanisms.cdfp import cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.scorecard import MEASURES, register_all
 from fastcdpr.studies import cdfp as st

@@ -245,3 +245,21 @@ def test_null_space_normals_are_facet_normals():
     assert np.all(worst <= facets.offset[:C] + 1e-9)
     best = (x @ facets.normal[C:].T).max(axis=0)
     assert np.all(best <= facets.offset[C:] + 1e-9)
+
+
+def test_method1_section_is_its_vertices_whatever_the_round_off():
+    """Method I keeps only the section's vertices, sorted: a perturbation of A at round-off
+    level (which can change how Qhull triangulates coplanar facets) leaves the points, their
+    count and the radius unchanged to round-off."""
+    A, q = random_robot(6, 6, seed=21)
+    rng = np.random.default_rng(0)
+    sections = [ws.cross_section_method1(A * (1 + 1e-13 * rng.normal(size=A.shape)), q, T_MIN, T_MAX, [0, 1, 2])
+                for _ in range(4)]  # fmt: skip
+    ref = sections[0]
+    assert len(ref.hull.vertices) == len(ref.points)  # every point is a vertex
+    for cs in sections[1:]:
+        assert cs.points.shape == ref.points.shape
+        np.testing.assert_allclose(cs.points, ref.points, rtol=1e-9, atol=1e-9)
+        assert cs.radius == pytest.approx(ref.radius, rel=1e-9)
+    r2 = ws.margin_indices(A, q, T_MIN, T_MAX)
+    assert ref.radius == pytest.approx(float(r2.fmi), rel=1e-9)

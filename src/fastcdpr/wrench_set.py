@@ -446,8 +446,9 @@ def indices_from_facets(facets: Facets, q: np.ndarray, n: int, n_force: int = 3)
 
 class CrossSection(NamedTuple):
     """A cross-section by method I: ``points`` (k, d) in the free coordinates (absolute
-    values), their hull (None if the section has no interior, or d == 1), and the radius of
-    the ball centred at the state point (negative outside; -inf if empty)."""
+    values; for d >= 2 the section's vertices sorted by coordinates), their hull (None if
+    the section has no interior, or d == 1), and the radius of the ball centred at the
+    state point (negative outside; -inf if empty)."""
 
     points: np.ndarray
     hull: ConvexHull | None
@@ -522,8 +523,12 @@ def cross_section_method1(
     except (QhullError, ValueError):
         return CrossSection(pts * scale, None, -np.inf)
     radius = float(np.min(-(hull.equations[:, :-1] @ qf + hull.equations[:, -1]))) * scale
-    hull_abs = ConvexHull(pts * scale)
-    return CrossSection(pts * scale, hull_abs, radius)
+    # Only the section's vertices, in a canonical order: the cuts of the diagonals Qhull draws
+    # across coplanar facets also give points inside faces, and which diagonal it draws turns
+    # on round-off (the order of the cuts too); the vertex set is the polytope's own.
+    vertices = pts[hull.vertices]
+    vertices = vertices[np.lexsort(np.round(vertices, 9).T[::-1])] * scale
+    return CrossSection(vertices, ConvexHull(vertices), radius)
 
 
 def margin_indices_method1(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3) -> MarginIndices:

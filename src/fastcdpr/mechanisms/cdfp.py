@@ -40,7 +40,6 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
-from fastcdpr import api
 from fastcdpr.cables.straight import planar_structure_matrix
 from fastcdpr.robots.load import robot_from_dict
 from fastcdpr.robots.model import Poses, Robot, Statics, statics
@@ -259,14 +258,21 @@ class CDFPMap(NamedTuple):
     singular: np.ndarray
 
 
+def unique_tensions(A: np.ndarray, q: np.ndarray, singular: np.ndarray) -> np.ndarray:
+    """A^-1 q (..., 6) for the square structure matrices, NaN where ``singular`` (N)."""
+    safe = np.where(singular[..., None, None], np.eye(A.shape[-1]), A)
+    return np.where(singular[..., None], np.nan, np.linalg.solve(safe, q[..., None])[..., 0])
+
+
 def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap:
     """FMI/MMI (normalised and in SI), feasibility and cable tensions over the grid
-    theta x zenith (1-D arrays, rad), by method II (Fig. 9): :func:`fastcdpr.api.margins` and
-    :func:`fastcdpr.api.tensions` of the CDFP robot."""
+    theta x zenith (1-D arrays, rad), by method II (Fig. 9): the robot's statics
+    (:func:`cdfp_statics`), then :func:`fastcdpr.wrench_set.margin_indices` as
+    :func:`fastcdpr.api.margins` and the unique tensions A^-1 q (NaN where singular)."""
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
-    robot, poses = cdfp_model(cdfp), cdfp_poses(cdfp, th, ze)
-    ind = api.margins(robot, poses)
-    t = api.tensions(robot, poses, "square").tension
+    A, q = cdfp_statics(cdfp, th, ze)[:2]
+    ind = margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
+    t = unique_tensions(A, q, ind.singular)
     return CDFPMap(ind.fmi / cdfp.weight_N, ind.mmi / cdfp.moment_unit_Nm, ind.fmi, ind.mmi, ind.feasible, ind.margin,
                    t, ind.singular)  # fmt: skip
 
@@ -511,6 +517,7 @@ __all__ = [
     "cdfp_poses",
     "cdfp_statics",
     "cdfp_index_map",
+    "unique_tensions",
     "CDFPMap",
     "CDFPTargets",
     "cdfp_statistics",

@@ -29,6 +29,7 @@ from fastcdpr.mechanisms.cdfp import (
     fit_geometry,
     grid_rad,
     targets_from_config,
+    unique_tensions,
 )
 
 GEOMETRY_KEYS = ("r1_m", "r2_m", "distance_m", "phi1_deg", "phi2_deg", "anchor_offset_deg", "pairing")
@@ -426,9 +427,7 @@ def method1_table(
 
 
 def _min_tension(A, q, singular):
-    safe = np.where(singular[..., None, None], np.eye(A.shape[-1]), A)
-    t = np.linalg.solve(safe, q[..., None])[..., 0]
-    return np.where(singular, np.nan, t.min(axis=-1))
+    return unique_tensions(A, q, singular).min(axis=-1)
 
 
 def _margin_frame(cdfp, theta_deg, zenith_deg, branches, method, ind, t_min):
