@@ -19,7 +19,7 @@ import fastcdpr as fc  # noqa: E402
 from fastcdpr.robots import Poses, statics  # noqa: E402
 from fastcdpr.robots.generate import cdfp_poses  # noqa: E402
 from fastcdpr.tension_distribution import closed_form, minimum_norm  # noqa: E402
-from fastcdpr.wrench_set import margin_indices  # noqa: E402
+from fastcdpr.wrench_sets import margin_indices  # noqa: E402
 from fastcdpr.wrench_set_sag import sag_margins  # noqa: E402
 
 

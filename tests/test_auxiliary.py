@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fastcdpr import auxiliary as aux
-from fastcdpr import wrench_set as ws
+from fastcdpr import wrench_sets as ws
 from fastcdpr.cables.straight import wrench_matrix
 from fastcdpr.mechanisms.cdfp import (
     CDFP,

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr import wrench_set as ws
+from fastcdpr import wrench_sets as ws
 from fastcdpr.cables.straight import cable_geometry
 from fastcdpr.mechanisms.cdfp import (
     CDFP,

@@ -1,6 +1,6 @@
 """cdfp study tables (src/fastcdpr/studies/cdfp.py), its config checks and scorecard measures,
 on small inputs. The physics (wrench sets, the CDFP model, the fit itself) is tested in
-tests/test_wrench_set.py and tests/test_cdfp.py."""
+tests/test_wrench_sets.py and tests/test_cdfp.py."""
 
 import copy
 

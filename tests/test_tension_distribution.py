@@ -8,7 +8,7 @@ from scipy.optimize import minimize
 import fastcdpr as fc
 from fastcdpr.robots import Poses, statics
 from fastcdpr.tension_distribution import closed_form, minimum_norm, tension_range
-from fastcdpr.wrench_set import hyperplane_shifting, membership
+from fastcdpr.wrench_sets import hyperplane_shifting, membership
 
 
 @pytest.fixture(scope="module")

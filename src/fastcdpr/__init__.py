@@ -13,7 +13,6 @@ for _module in ("fastcdpr.stiffness", "fastcdpr.workspace"):
 del import_module, _module
 
 from fastcdpr.api import (  # noqa: E402
-    available_wrench_set,
     disturbance_worst_case,
     margins,
     poses,
@@ -22,12 +21,12 @@ from fastcdpr.api import (  # noqa: E402
     stiffness,
     tensions,
     workspace,
+    wrench_set,
 )
 from fastcdpr.interference import interference  # noqa: E402
 from fastcdpr.robots import Poses, Robot, load_robot  # noqa: E402
 
 __all__ = [
-    "available_wrench_set",
     "Poses",
     "Robot",
     "disturbance_worst_case",
@@ -40,4 +39,5 @@ __all__ = [
     "stiffness",
     "tensions",
     "workspace",
+    "wrench_set",
 ]

@@ -21,9 +21,6 @@ Papers cited as "ufm", "aas" and "cdfp" in the References sections:
 * cdfp: Duan, Liu, Shao, Yao, Zhang, Caro, "Anti-disturbance performance analysis and the
   innovative design of the FAST fine-tuning platform", Mechanism and Machine Theory 197
   (2024) 105645.
-
-The available wrench set is ``available_wrench_set`` (not ``wrench_set``: that name is the
-module :mod:`fastcdpr.wrench_set`, which the paper studies import from the package).
 """
 
 from dataclasses import replace
@@ -41,7 +38,7 @@ from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 from fastcdpr.statics import solve_batched
 from fastcdpr.tension_distribution import balances, closed_form, minimum_norm
 from fastcdpr.wrench_set_sag import SagMargins, sag_margins as _sag_margins
-from fastcdpr.wrench_set import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
+from fastcdpr.wrench_sets import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
 
 METHODS = ("auto", "square", "closed_form", "minimum_norm", "iteration", "aas")
 
@@ -170,7 +167,7 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
     return Tensions(out.tension, out.feasible)
 
 
-def available_wrench_set(robot: Robot, poses) -> Facets:
+def wrench_set(robot: Robot, poses) -> Facets:
     """Available wrench set (a zonotope) as facets ``normal . w <= offset``, by hyperplane
     shifting. Catenary cables enter as their chords (see :mod:`fastcdpr.wrench_set_sag`
     for the sag-aware set).
@@ -182,7 +179,7 @@ def available_wrench_set(robot: Robot, poses) -> Facets:
 
     Returns
     -------
-    fastcdpr.wrench_set.Facets
+    fastcdpr.wrench_sets.Facets
 
     References
     ----------
@@ -191,7 +188,7 @@ def available_wrench_set(robot: Robot, poses) -> Facets:
     Examples
     --------
     >>> robot = load_robot(shipped_robot("cogiro"))
-    >>> available_wrench_set(robot, np.zeros(6)).normal.shape  # 2 C(8, 5) facets in 6 coordinates
+    >>> wrench_set(robot, np.zeros(6)).normal.shape  # 2 C(8, 5) facets in 6 coordinates
     (112, 6)
     """
     st = statics(robot, poses)
@@ -212,7 +209,7 @@ def margins(robot: Robot, poses, wrench=None) -> MarginIndices:
 
     Returns
     -------
-    fastcdpr.wrench_set.MarginIndices
+    fastcdpr.wrench_sets.MarginIndices
         ``fmi``, ``mmi``, ``feasible``, ``margin``, ``singular``, each (...).
 
     References
@@ -274,7 +271,7 @@ def workspace(robot: Robot, poses) -> Membership:
 
     Returns
     -------
-    fastcdpr.wrench_set.Membership
+    fastcdpr.wrench_sets.Membership
         ``feasible`` (...) and the signed ``margin`` (min facet slack).
 
     References
@@ -288,7 +285,7 @@ def workspace(robot: Robot, poses) -> Membership:
     >>> workspace(robot, x).feasible
     array([ True,  True, False])
     """
-    return membership(available_wrench_set(robot, poses), statics(robot, poses).q)
+    return membership(wrench_set(robot, poses), statics(robot, poses).q)
 
 
 def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.Elastic:

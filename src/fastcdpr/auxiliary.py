@@ -5,7 +5,7 @@ signs corrected), the exact one-branch optimum, the LP for several branches, the
 penalty formulation solved by a local method, and the quasi-static tensions of the
 rotation sweep with servo noise.
 
-Conventions (as in :mod:`fastcdpr.wrench_set`): the state point ``q`` is the wrench the
+Conventions (as in :mod:`fastcdpr.wrench_sets`): the state point ``q`` is the wrench the
 cables must supply, ``q = -(gravity + auxiliary wrench + other external wrench)``. Branch i
 with force ``F_i`` (N) applies ``F_i [e_ai; c_ai x e_ai]`` (eq (11)); with the auxiliary
 matrix ``Wa`` (..., 6, s) of these columns, ``q(F) = q0 - Wa F``. For a facet
@@ -33,7 +33,7 @@ from scipy.optimize import linprog, minimize
 from fastcdpr import api
 from fastcdpr.mechanisms.cdfp import CDFP, cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.robots.model import branch_matrix, statics
-from fastcdpr.wrench_set import PARALLEL_TOL, Facets, aws_vertices
+from fastcdpr.wrench_sets import PARALLEL_TOL, Facets, aws_vertices
 
 # --------------------------------------------------------------------------- eq (11), AAS
 
@@ -48,7 +48,7 @@ def available_auxiliary_set(Wa: np.ndarray, force_min, force_max) -> np.ndarray:
     """Nodes of the available auxiliary wrench set (AAS, section 3.4): the 2^s wrenches
     Wa F for F at the corners of the force box, (..., 2^s, 6). The AAS is their convex hull
     (a segment for one branch, a parallelepiped for three non-coplanar ones), a zonotope
-    like the AWS, so :func:`fastcdpr.wrench_set.aws_vertices` builds it."""
+    like the AWS, so :func:`fastcdpr.wrench_sets.aws_vertices` builds it."""
     return aws_vertices(Wa, force_min, force_max)
 
 
@@ -93,7 +93,7 @@ class BranchIndices(NamedTuple):
 
 
 def _radius(slack: np.ndarray, norm: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """min_k slack_k / norm_k as in wrench_set.section_radius (parallel facets: +-inf)."""
+    """min_k slack_k / norm_k as in wrench_sets.section_radius (parallel facets: +-inf)."""
     parallel = norm <= PARALLEL_TOL
     with np.errstate(divide="ignore", invalid="ignore"):
         d = np.where(parallel, np.where(slack >= 0, np.inf, -np.inf), slack / norm)
@@ -102,7 +102,7 @@ def _radius(slack: np.ndarray, norm: np.ndarray, valid: np.ndarray) -> np.ndarra
 
 def indices_at_forces(am: AffineMargins, forces: np.ndarray) -> BranchIndices:
     """FMI/MMI of eqs (14)-(17) (corrected) at branch forces ``forces`` (..., s) N, equal to
-    ``wrench_set.indices_from_facets`` at the shifted state point q0 - Wa F."""
+    ``wrench_sets.indices_from_facets`` at the shifted state point q0 - Wa F."""
     slack = am.slack0 + np.einsum("...ks,...s->...k", am.gain, np.asarray(forces, float))
     slack = np.where(am.valid, slack, np.inf)
     fmi = _radius(slack, am.force_norm, am.valid)
@@ -187,13 +187,13 @@ def cdfp_affine_margins(
 ) -> tuple[AffineMargins, np.ndarray, np.ndarray]:
     """(AffineMargins, Wa, A) of the CDFP with branches at broadcast poses; ``extra_wrench``
     (..., 6) is any other external wrench on the end effector in the base frame (e.g. wind).
-    The facets are :func:`fastcdpr.api.available_wrench_set` of the CDFP robot."""
+    The facets are :func:`fastcdpr.api.wrench_set` of the CDFP robot."""
     theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
     robot, poses = cdfp_model(cdfp, branches), cdfp_poses(cdfp, theta, zenith)
     st = statics(robot, poses)
     q0 = st.q if extra_wrench is None else st.q - np.asarray(extra_wrench, float)
     Wa = branch_matrix(robot, poses)
-    return affine_margins(api.available_wrench_set(robot, poses), q0, Wa), Wa, st.A
+    return affine_margins(api.wrench_set(robot, poses), q0, Wa), Wa, st.A
 
 
 # --------------------------------------------------------------------------- one branch: exact

@@ -1,7 +1,7 @@
 """Tension distribution of redundant cable robots (m >= n cables), batched over poses.
 
 Find tensions ``t_min <= t <= t_max`` with ``A t = q`` (structure matrix ``A`` (..., n, m),
-state point ``q`` (..., n), the wrench the cables must supply; :mod:`fastcdpr.wrench_set`
+state point ``q`` (..., n), the wrench the cables must supply; :mod:`fastcdpr.wrench_sets`
 conventions). Three methods:
 
 * :func:`closed_form`: the improved closed-form method of Pott (2014): the minimum-norm
@@ -30,7 +30,7 @@ import numpy as np
 from scipy.optimize import linprog
 
 from fastcdpr.statics import solve_batched
-from fastcdpr.wrench_set import hyperplane_shifting, membership
+from fastcdpr.wrench_sets import hyperplane_shifting, membership
 
 FEASIBILITY_TOL = 1e-9  # relative to the largest bound: how far out of the box still counts as in it
 
@@ -168,7 +168,7 @@ def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10)
     """Minimum 2-norm feasible tensions (QP: min |t| s.t. A t = q, t_min <= t <= t_max).
 
     Poses whose state point is outside the available wrench set (exact test by hyperplane
-    shifting, :func:`fastcdpr.wrench_set.membership`) are infeasible. On the others,
+    shifting, :func:`fastcdpr.wrench_sets.membership`) are infeasible. On the others,
     Dykstra's alternating projections onto the affine set and the box converge to the
     projection of 0 onto their intersection (each pose until its step is below ``rtol``
     times the largest bound); the cables at a bound then are fixed there and the free ones

@@ -2,7 +2,7 @@
 
 With a straight cable the wrench of cable i at a fixed pose is t_i [u_i; r_i x u_i], a ray
 segment over t_min <= t_i <= t_max, and the available wrench set is the zonotope of
-:mod:`fastcdpr.wrench_set`. A catenary cable's end force turns as its tension changes (its
+:mod:`fastcdpr.wrench_sets`. A catenary cable's end force turns as its tension changes (its
 sag shrinks), so its wrench traces a curve w_i(t) (t: the tension at the platform end, the
 end the bounds apply to here). The set of wrenches the cables can supply is the Minkowski
 sum of these curves; we use its convex hull (the sum of the curves' convex hulls), which is
@@ -37,7 +37,7 @@ from scipy.optimize import linprog
 
 from fastcdpr.cables.catenary import catenary_end_point_and_jacobian, solve_catenary_force
 from fastcdpr.robots.model import Robot, as_poses, statics
-from fastcdpr.wrench_set import hyperplane_shifting, section_radius
+from fastcdpr.wrench_sets import hyperplane_shifting, section_radius
 
 
 class SagCurves(NamedTuple):

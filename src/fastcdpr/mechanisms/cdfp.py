@@ -44,7 +44,7 @@ from fastcdpr.cables.straight import planar_structure_matrix
 from fastcdpr.robots.load import robot_from_dict
 from fastcdpr.robots.model import Poses, Robot, Statics, statics
 from fastcdpr.rotations import euler_matrix
-from fastcdpr.wrench_set import MarginIndices, margin_indices
+from fastcdpr.wrench_sets import MarginIndices, margin_indices
 
 # --------------------------------------------------------------------------- eq (1)
 
@@ -267,7 +267,7 @@ def unique_tensions(A: np.ndarray, q: np.ndarray, singular: np.ndarray) -> np.nd
 def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap:
     """FMI/MMI (normalised and in SI), feasibility and cable tensions over the grid
     theta x zenith (1-D arrays, rad), by method II (Fig. 9): the robot's statics
-    (:func:`cdfp_statics`), then :func:`fastcdpr.wrench_set.margin_indices` as
+    (:func:`cdfp_statics`), then :func:`fastcdpr.wrench_sets.margin_indices` as
     :func:`fastcdpr.api.margins` and the unique tensions A^-1 q (NaN where singular)."""
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
     A, q = cdfp_statics(cdfp, th, ze)[:2]

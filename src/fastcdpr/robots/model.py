@@ -2,7 +2,7 @@
 points, one cable model per cable, tension bounds, platform load, cable sets, auxiliary
 branches, pose convention), and its statics at batched poses.
 
-Conventions (those of :mod:`fastcdpr.cables.straight` and :mod:`fastcdpr.wrench_set`):
+Conventions (those of :mod:`fastcdpr.cables.straight` and :mod:`fastcdpr.wrench_sets`):
 vectors are in the base frame (the frame of the frame points); a pose is the platform origin
 ``position`` (..., 3) m and ``rotation`` (..., 3, 3) in the base frame, and optionally the
 rotation of the base frame in the world, ``base_rotation`` (..., 3, 3), gravity acting along

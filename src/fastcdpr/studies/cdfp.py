@@ -15,7 +15,7 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from fastcdpr import wrench_set as ws
+from fastcdpr import wrench_sets as ws
 from fastcdpr.config import cdfp_geometry_errors
 from fastcdpr.logs import progress
 from fastcdpr.mechanisms.cdfp import (

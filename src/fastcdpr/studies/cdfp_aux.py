@@ -20,7 +20,7 @@ import pandas as pd
 
 from fastcdpr import auxiliary as aux
 from fastcdpr import wind as wd
-from fastcdpr import wrench_set as ws
+from fastcdpr import wrench_sets as ws
 from fastcdpr.mechanisms.cdfp import CDFP
 from fastcdpr.studies.cdfp import adopted_geometry, build_cdfp, margins_table, planar_robot
 

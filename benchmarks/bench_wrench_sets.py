@@ -1,6 +1,6 @@
 """Timing of the AWS decomposition methods on the CDFP (not a test).
 
-    .venv/bin/python benchmarks/bench_wrench_set.py
+    .venv/bin/python benchmarks/bench_wrench_sets.py
 
 Prints the FMI/MMI kernel of method II (``margin_indices``, the one path the API and the
 workflow use) on the structure matrices of the 360 x 51 (theta, zenith) map against one
@@ -21,7 +21,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 from common import REFERENCE_REVISION, best_of, best_of_many, config_cdfp, reference  # noqa: E402
 
-from fastcdpr import wrench_set as ws  # noqa: E402
+from fastcdpr import wrench_sets as ws  # noqa: E402
 from fastcdpr.mechanisms.cdfp import (  # noqa: E402
     cdfp_index_map,
     cdfp_statics,

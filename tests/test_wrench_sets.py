@@ -5,7 +5,7 @@ from itertools import combinations
 import numpy as np
 import pytest
 
-from fastcdpr import wrench_set as ws
+from fastcdpr import wrench_sets as ws
 from fastcdpr.cables.straight import planar_structure_matrix
 
 T_MIN, T_MAX = 1.0, 40.0
