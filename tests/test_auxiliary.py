@@ -240,3 +240,23 @@ def test_servo_noise_kinds():
     assert not aux.servo_noise(rng, (5,), 1200.0, "none").any()
     with pytest.raises(ValueError):
         aux.servo_noise(rng, (5,), 1.0, "pink")
+
+
+def test_penalty_gradient_is_the_objectives_slope_and_slsqp_respects_the_symmetry():
+    """Away from kinks the exact gradient equals central differences of the penalised FMI;
+    SLSQP with it gives the D3-equivalent directions 60, 180, 300 deg the same optimum (with
+    finite differences it stalled at some of them), within 2 % of the LP optimum."""
+    th, ze = D(np.array([60.0, 180.0, 300.0])), np.full(3, D(50.0))
+    am, _, _ = aux.cdfp_affine_margins(CD, THREE, th, ze)
+    pose = aux.AffineMargins(*(np.asarray(v)[0] for v in am))
+    rng = np.random.default_rng(2)
+    for _ in range(5):
+        f = rng.uniform(-0.2 * MG, 0.2 * MG, 3)
+        h = 1e-3
+        fd = [(aux.penalty_objective(pose, f + h * e, MMI_MIN) - aux.penalty_objective(pose, f - h * e, MMI_MIN)) / (2 * h)
+              for e in np.eye(3)]  # fmt: skip
+        np.testing.assert_allclose(aux.penalty_gradient(pose, f, MMI_MIN), fd, rtol=1e-6, atol=1e-9)
+    sl = aux.optimize_branches_slsqp(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG, np.zeros(3))
+    lp = aux.optimize_branches_lp(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
+    np.testing.assert_allclose(sl.fmi, sl.fmi[0], rtol=1e-5)
+    assert np.all(sl.fmi <= lp.fmi + 1e-6 * MG) and np.all(sl.fmi >= 0.98 * lp.fmi)  # a local solver stops short

@@ -509,6 +509,19 @@ def penalty_objective(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float
     return float(np.where(ind.mmi >= mmi_min, ind.fmi, 0.0))
 
 
+def penalty_gradient(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float) -> np.ndarray:
+    """Gradient (s,) of :func:`penalty_objective` in the forces (dimensionless): the gain of
+    the binding facet of the force section over its force norm (the FMI is the smallest
+    slack_k / |h_k,force|, affine in F), zero where MMI < mmi_min (the objective is 0 there).
+    At a tie the first binding facet's (a subgradient). One pose."""
+    slack = am_pose.slack0 + am_pose.gain @ np.asarray(forces, float)
+    usable = am_pose.valid & (am_pose.force_norm > PARALLEL_TOL)
+    if not indices_at_forces(am_pose, forces).mmi >= mmi_min or not usable.any():
+        return np.zeros(am_pose.gain.shape[-1])
+    k = int(np.argmin(np.where(usable, slack / np.where(usable, am_pose.force_norm, 1.0), np.inf)))
+    return am_pose.gain[k] / am_pose.force_norm[k]
+
+
 def slsqp_branches_pose(
     am_pose: AffineMargins,
     force_min: float,
@@ -519,10 +532,16 @@ def slsqp_branches_pose(
     maxiter: int = 100,
     ftol: float = 1e-6,
 ) -> tuple[np.ndarray, float, float]:
-    """The paper's formulation solved locally, as fmincon would (scipy SLSQP, finite
-    differences): maximise the penalised FMI (:func:`penalty_objective`) from ``start``
-    (s,) N, with the box bounds and the membership inequalities slack_k(F) >= 0 (all
-    facets). One pose (``am_pose`` without batch axes). Returns (forces N, FMI N, MMI N m)."""
+    """The paper's formulation solved locally, as fmincon would (scipy SLSQP): maximise the
+    penalised FMI (:func:`penalty_objective`) from ``start`` (s,) N, with the box bounds and
+    the membership inequalities slack_k(F) >= 0 (all facets). One pose (``am_pose`` without
+    batch axes). Returns (forces N, FMI N, MMI N m).
+
+    The gradient is the exact one of :func:`penalty_gradient`: finite differences straddle
+    the kinks of the piecewise-linear FMI (where the binding facet changes, which is where
+    the optimum lies), so that SLSQP then stalled at directions the D3 symmetry makes
+    equivalent to good ones, and a change of the inputs at 1e-11 moved its results by up to
+    40 %."""
     g = am_pose.gain
     use = am_pose.valid & np.isfinite(am_pose.slack0)
     s0u, gu = am_pose.slack0[use] / scale, g[use]
@@ -530,11 +549,15 @@ def slsqp_branches_pose(
     def fun(x):
         return -penalty_objective(am_pose, x * scale, mmi_min) / scale
 
+    def jac(x):
+        return -penalty_gradient(am_pose, x * scale, mmi_min)
+
     cons = [{"type": "ineq", "fun": lambda x: s0u + gu @ x, "jac": lambda x: gu}]
     bounds = [(force_min / scale, force_max / scale)] * g.shape[-1]
     res = minimize(
         fun,
         np.asarray(start, float) / scale,
+        jac=jac,
         method="SLSQP",
         bounds=bounds,
         constraints=cons,
@@ -684,6 +707,7 @@ __all__ = [
     "optimize_branches_lp",
     "lp_map_with_stats",
     "penalty_objective",
+    "penalty_gradient",
     "slsqp_branches_pose",
     "optimize_branches_slsqp",
     "Trajectory",
