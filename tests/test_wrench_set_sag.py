@@ -10,7 +10,7 @@ import pytest
 import fastcdpr as fc
 from fastcdpr.robots import Poses, statics
 from fastcdpr.wrench_set_sag import max_step_lp, sag_curves, sag_margins, section_radius_sag
-from fastcdpr.wrench_set import hyperplane_shifting
+from fastcdpr.wrench_sets import hyperplane_shifting
 
 
 @pytest.fixture(scope="module")
