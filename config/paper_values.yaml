@@ -1622,14 +1622,15 @@
   text: 0.45 (18.96 kN)
   tolerance: 0.005
   note: >-
-    scipy SLSQP with finite differences on 'FMI, set to 0 where MMI < 0.1 mgr', membership as
+    scipy SLSQP with the exact gradient on 'FMI, set to 0 where MMI < 0.1 mgr', membership as
     constraints, from zero force (cdfp.auxiliary.slsqp); only the rings of cdfp.auxiliary.slsqp.zeniths_deg (it is serial).
   known_deviation: >-
-    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at a
-    few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
-    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.4728332774
+    Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
+    ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
+    elsewhere. A local solver's result depends on its start and settings, which the paper does
+    not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
+  predicted: 0.4743543513
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_fmi_min_50
@@ -1641,11 +1642,12 @@
   text: 0.43 (18.12 kN)
   tolerance: 0.005
   known_deviation: >-
-    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at
-    a few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
-    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.3584411365
+    Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
+    ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
+    elsewhere. A local solver's result depends on its start and settings, which the paper does
+    not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
+  predicted: 0.4538603069
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_fmi_std_50
@@ -1657,11 +1659,12 @@
   text: 0.012 (0.52 kN)
   tolerance: 0.0005
   known_deviation: >-
-    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at
-    a few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
-    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.01823294283
+    Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
+    ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
+    elsewhere. A local solver's result depends on its start and settings, which the paper does
+    not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
+  predicted: 0.01438232684
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_mmi_mean_50
@@ -1673,11 +1676,12 @@
   text: 0.32 (35.06 kNm)
   tolerance: 0.005
   known_deviation: >-
-    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective at
-    a few directions (dips in Fig. 14(d)), which pulls the minimum and the spread
-    away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.3026652334
+    Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
+    ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
+    elsewhere. A local solver's result depends on its start and settings, which the paper does
+    not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
+  predicted: 0.3041048033
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_mmi_min_50
@@ -1689,11 +1693,12 @@
   text: 0.30 (32.87 kNm)
   tolerance: 0.005
   known_deviation: >-
-    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective
-    at a few directions (dips in Fig. 14(d)), which pulls the minimum and the
-    spread away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.2033992957
+    Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
+    ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
+    elsewhere. A local solver's result depends on its start and settings, which the paper does
+    not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
+  predicted: 0.2615307914
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_mmi_std_50
@@ -1705,11 +1710,12 @@
   text: 0.029 (3.17 kNm)
   tolerance: 0.0005
   known_deviation: >-
-    Ours is {relative:+.0%} off. SLSQP from zero force stalls on the penalised objective
-    at a few directions (dips in Fig. 14(d)), which pulls the minimum and the
-    spread away; elsewhere it ends near the LP optimum. A local solver's result depends on its start and
-    settings, which the paper does not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.03480278984
+    Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
+    ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
+    elsewhere. A local solver's result depends on its start and settings, which the paper does
+    not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
+  predicted: 0.03371682592
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux1_gain_fmi_mean
@@ -1819,8 +1825,8 @@
   tolerance: 0.5
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
-    stalls at a few directions, which drags the minimum).
-  predicted: 147.0101602
+    ends near the LP optimum, like the cdfp.aux3_lp_* rows).
+  predicted: 147.8047758
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_gain_fmi_min
@@ -1832,8 +1838,8 @@
   tolerance: 0.5
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
-    stalls at a few directions, which drags the minimum).
-  predicted: 139.4182391
+    ends near the LP optimum, like the cdfp.aux3_lp_* rows).
+  predicted: 203.1528036
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_gain_mmi_mean
@@ -1845,8 +1851,8 @@
   tolerance: 0.5
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
-    stalls at a few directions, which drags the minimum).
-  predicted: 138.5270949
+    ends near the LP optimum, like the cdfp.aux3_lp_* rows).
+  predicted: 139.6616038
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_gain_mmi_min
@@ -1858,8 +1864,8 @@
   tolerance: 0.5
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
-    stalls at a few directions, which drags the minimum).
-  predicted: 99.48178205
+    ends near the LP optimum, like the cdfp.aux3_lp_* rows).
+  predicted: 156.4936528
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux1_requirement
