@@ -384,6 +384,16 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
     products; poses of unproven rank take the facets of :func:`hyperplane_shifting`, so every
     result equals :func:`indices_from_facets` to round-off."""
     A, t_min, t_max, q, batch = _flat(A, t_min, t_max, q)
+    parts = [_margin_block(A[i : i + BLOCK], q[i : i + BLOCK], t_min[i : i + BLOCK], t_max[i : i + BLOCK], n_force,
+                           rank_tol) for i in range(0, max(len(A), 1), BLOCK)]  # fmt: skip
+    return MarginIndices(*(np.concatenate(a).reshape(batch) for a in zip(*parts)))
+
+
+BLOCK = 2048  # poses per block of margin_indices: its (poses, subsets, n) arrays stay in cache
+
+
+def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
+    """:func:`margin_indices` of a flat block of poses."""
     n, m = A.shape[-2:]
     subsets, complements = _subsets(m, n)
     basis = _dual_basis(A, rank_tol)
@@ -426,8 +436,7 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
         ref = indices_from_facets(facets, q[other], n, n_force)
         fmi[other], mmi[other], margin[other] = ref.fmi, ref.mmi, ref.margin
     feasible = (margin >= 0.0) & ~basis.singular
-    out = MarginIndices(fmi, mmi, feasible, margin, basis.singular)
-    return MarginIndices(*(a.reshape(batch) for a in out))
+    return MarginIndices(fmi, mmi, feasible, margin, basis.singular)
 
 
 def indices_from_facets(facets: Facets, q: np.ndarray, n: int, n_force: int = 3) -> MarginIndices:
