@@ -15,6 +15,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from fastcdpr.rotations import elementary_matrix
+
 
 class CableGeometry(NamedTuple):
     """Straight-cable geometry, batched like the pose: ``(..., m, 3)`` vectors, ``(..., m)`` lengths."""
@@ -74,24 +76,12 @@ def planar_structure_matrix(
     platform frame; ``position`` (..., 2): platform centre; ``angle`` (...): right-handed
     rotation about +y (rad), mapping (x, z) to (c x + s z, -s x + c z). ``dof=3`` gives rows
     [F_x, F_z, M_y] with M_y = z F_x - x F_z (the y component of arm x force); ``dof=2``
-    (a point mass, arms ignored) gives [F_x, F_z]. Shape ``(..., dof, m)``.
+    (a point mass, arms ignored) gives [F_x, F_z]. Shape ``(..., dof, m)``. These are rows of
+    :func:`structure_matrix` of the points lifted to the plane y = 0.
     """
     if dof not in (2, 3):
         raise ValueError("dof must be 2 or 3")
-    outlets = np.asarray(outlets, dtype=float)
-    anchors = np.asarray(anchors, dtype=float)
-    position = np.asarray(position, dtype=float)
-    angle = np.asarray(angle, dtype=float)
-    c, s = np.cos(angle)[..., None], np.sin(angle)[..., None]
-    # rotation about +y maps (x, z) -> (c x + s z, -s x + c z)
-    arm_x = c * anchors[:, 0] + s * anchors[:, 1]
-    arm_z = -s * anchors[:, 0] + c * anchors[:, 1]
-    if dof == 2:
-        arm_x, arm_z = np.zeros_like(arm_x), np.zeros_like(arm_z)
-    vx = outlets[:, 0] - (position[..., 0:1] + arm_x)
-    vz = outlets[:, 1] - (position[..., 1:2] + arm_z)
-    length = np.hypot(vx, vz)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ex, ez = vx / length, vz / length
-    rows = [ex, ez] if dof == 2 else [ex, ez, arm_z * ex - arm_x * ez]
-    return np.stack(rows, axis=-2)
+    lift = lambda p: np.insert(np.asarray(p, dtype=float), 1, 0.0, axis=-1)  # noqa: E731  (x, z) -> (x, 0, z)
+    anchors = np.asarray(anchors, dtype=float) * (dof == 3)
+    A = structure_matrix(lift(outlets), lift(anchors), lift(position), elementary_matrix("y", angle))
+    return A[..., [0, 2, 4][:dof], :]
