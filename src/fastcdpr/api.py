@@ -21,9 +21,6 @@ Papers cited as "ufm", "aas" and "cdfp" in the References sections:
 * cdfp: Duan, Liu, Shao, Yao, Zhang, Caro, "Anti-disturbance performance analysis and the
   innovative design of the FAST fine-tuning platform", Mechanism and Machine Theory 197
   (2024) 105645.
-
-The available wrench set is ``available_wrench_set`` (not ``wrench_set``: that name is the
-module :mod:`fastcdpr.wrench_set`, which the paper studies import from the package).
 """
 
 from dataclasses import replace
@@ -41,7 +38,7 @@ from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 from fastcdpr.statics import solve_batched
 from fastcdpr.tension_distribution import balances, closed_form, minimum_norm
 from fastcdpr.wrench_set_sag import SagMargins, sag_margins as _sag_margins
-from fastcdpr.wrench_set import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
+from fastcdpr.wrench_sets import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
 
 METHODS = ("auto", "square", "closed_form", "minimum_norm", "iteration", "aas")
 
@@ -170,7 +167,7 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
     return Tensions(out.tension, out.feasible)
 
 
-def available_wrench_set(robot: Robot, poses) -> Facets:
+def wrench_set(robot: Robot, poses) -> Facets:
     """Available wrench set (a zonotope) as facets ``normal . w <= offset``, by hyperplane
     shifting. Catenary cables enter as their chords (see :mod:`fastcdpr.wrench_set_sag`
     for the sag-aware set).
@@ -182,7 +179,7 @@ def available_wrench_set(robot: Robot, poses) -> Facets:
 
     Returns
     -------
-    fastcdpr.wrench_set.Facets
+    fastcdpr.wrench_sets.Facets
 
     References
     ----------
@@ -191,24 +188,28 @@ def available_wrench_set(robot: Robot, poses) -> Facets:
     Examples
     --------
     >>> robot = load_robot(shipped_robot("cogiro"))
-    >>> available_wrench_set(robot, np.zeros(6)).normal.shape  # 2 C(8, 5) facets in 6 coordinates
+    >>> wrench_set(robot, np.zeros(6)).normal.shape  # 2 C(8, 5) facets in 6 coordinates
     (112, 6)
     """
     st = statics(robot, poses)
     return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
 
 
-def margins(robot: Robot, poses) -> MarginIndices:
+def margins(robot: Robot, poses, wrench=None) -> MarginIndices:
     """Force and moment margin indices FMI (N) and MMI (N m) of the platform's weight.
 
     Parameters
     ----------
     robot : Robot
     poses : Poses or array_like
+    wrench : array_like, shape (..., 6), optional
+        Any other external wrench on the platform (N, N m about the platform origin, base
+        frame), e.g. auxiliary branches or wind: the cables must then supply
+        -(gravity + wrench).
 
     Returns
     -------
-    fastcdpr.wrench_set.MarginIndices
+    fastcdpr.wrench_sets.MarginIndices
         ``fmi``, ``mmi``, ``feasible``, ``margin``, ``singular``, each (...).
 
     References
@@ -223,7 +224,8 @@ def margins(robot: Robot, poses) -> MarginIndices:
     (True, True)
     """
     st = statics(robot, poses)
-    return margin_indices(st.A, st.q, robot.tension_min, robot.tension_max)
+    q = st.q if wrench is None else st.q - np.asarray(wrench, dtype=float)
+    return margin_indices(st.A, q, robot.tension_min, robot.tension_max)
 
 
 def sag_margins(robot: Robot, poses, samples: int = 33) -> SagMargins:
@@ -269,7 +271,7 @@ def workspace(robot: Robot, poses) -> Membership:
 
     Returns
     -------
-    fastcdpr.wrench_set.Membership
+    fastcdpr.wrench_sets.Membership
         ``feasible`` (...) and the signed ``margin`` (min facet slack).
 
     References
@@ -283,7 +285,7 @@ def workspace(robot: Robot, poses) -> Membership:
     >>> workspace(robot, x).feasible
     array([ True,  True, False])
     """
-    return membership(available_wrench_set(robot, poses), statics(robot, poses).q)
+    return membership(wrench_set(robot, poses), statics(robot, poses).q)
 
 
 def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.Elastic:

@@ -5,7 +5,7 @@ signs corrected), the exact one-branch optimum, the LP for several branches, the
 penalty formulation solved by a local method, and the quasi-static tensions of the
 rotation sweep with servo noise.
 
-Conventions (as in :mod:`fastcdpr.wrench_set`): the state point ``q`` is the wrench the
+Conventions (as in :mod:`fastcdpr.wrench_sets`): the state point ``q`` is the wrench the
 cables must supply, ``q = -(gravity + auxiliary wrench + other external wrench)``. Branch i
 with force ``F_i`` (N) applies ``F_i [e_ai; c_ai x e_ai]`` (eq (11)); with the auxiliary
 matrix ``Wa`` (..., 6, s) of these columns, ``q(F) = q0 - Wa F``. For a facet
@@ -30,18 +30,12 @@ from typing import NamedTuple, Sequence
 import numpy as np
 from scipy.optimize import linprog, minimize
 
-from fastcdpr.cables.straight import cable_geometry, wrench_matrix
-from fastcdpr.mechanisms.cdfp import CDFP, cdfp_state_point, cdfp_structure_matrix, rotations
-from fastcdpr.wrench_set import PARALLEL_TOL, Facets, aws_vertices, hyperplane_shifting
+from fastcdpr import api
+from fastcdpr.mechanisms.cdfp import CDFP, cdfp_model, cdfp_poses, cdfp_statics
+from fastcdpr.robots.model import branch_matrix, statics
+from fastcdpr.wrench_sets import PARALLEL_TOL, Facets, aws_vertices
 
 # --------------------------------------------------------------------------- eq (11), AAS
-
-
-def auxiliary_matrix(direction: np.ndarray, lever: np.ndarray) -> np.ndarray:
-    """Auxiliary wrench matrix ``Wa`` (..., 6, s) of eq (11): column i is [e_ai; c_ai x e_ai]
-    from unit directions ``direction`` and levers ``lever`` (..., s, 3) (m), i.e. the wrench
-    (N, N m about the platform centre) per newton of branch force."""
-    return wrench_matrix(direction, lever)
 
 
 def auxiliary_wrench(Wa: np.ndarray, forces: np.ndarray) -> np.ndarray:
@@ -54,7 +48,7 @@ def available_auxiliary_set(Wa: np.ndarray, force_min, force_max) -> np.ndarray:
     """Nodes of the available auxiliary wrench set (AAS, section 3.4): the 2^s wrenches
     Wa F for F at the corners of the force box, (..., 2^s, 6). The AAS is their convex hull
     (a segment for one branch, a parallelepiped for three non-coplanar ones), a zonotope
-    like the AWS, so :func:`fastcdpr.wrench_set.aws_vertices` builds it."""
+    like the AWS, so :func:`fastcdpr.wrench_sets.aws_vertices` builds it."""
     return aws_vertices(Wa, force_min, force_max)
 
 
@@ -99,7 +93,7 @@ class BranchIndices(NamedTuple):
 
 
 def _radius(slack: np.ndarray, norm: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """min_k slack_k / norm_k as in wrench_set.section_radius (parallel facets: +-inf)."""
+    """min_k slack_k / norm_k as in wrench_sets.section_radius (parallel facets: +-inf)."""
     parallel = norm <= PARALLEL_TOL
     with np.errstate(divide="ignore", invalid="ignore"):
         d = np.where(parallel, np.where(slack >= 0, np.inf, -np.inf), slack / norm)
@@ -108,7 +102,7 @@ def _radius(slack: np.ndarray, norm: np.ndarray, valid: np.ndarray) -> np.ndarra
 
 def indices_at_forces(am: AffineMargins, forces: np.ndarray) -> BranchIndices:
     """FMI/MMI of eqs (14)-(17) (corrected) at branch forces ``forces`` (..., s) N, equal to
-    ``wrench_set.indices_from_facets`` at the shifted state point q0 - Wa F."""
+    ``wrench_sets.indices_from_facets`` at the shifted state point q0 - Wa F."""
     slack = am.slack0 + np.einsum("...ks,...s->...k", am.gain, np.asarray(forces, float))
     slack = np.where(am.valid, slack, np.inf)
     fmi = _radius(slack, am.force_norm, am.valid)
@@ -178,16 +172,10 @@ def branch_wrench_matrix(
     cdfp: CDFP, branches: UPSBranches, theta: np.ndarray, zenith: np.ndarray, offset: np.ndarray | None = None
 ) -> np.ndarray:
     """Auxiliary matrix Wa (..., 6, s) of the branches on the CDFP in the base frame (eq (11)):
-    e_ci from C0_i to C_i, c_ai = R_BP C_i, moments about P (same frame and pose as
-    :func:`fastcdpr.mechanisms.cdfp.cdfp_structure_matrix`)."""
-    _, r_bp = rotations(cdfp.schedule, theta, zenith)
-    p = np.zeros(r_bp.shape[:-2] + (3,))
-    p[..., 2] = -cdfp.geometry.distance
-    if offset is not None:
-        p = p + np.asarray(offset, float)
-    geo = cable_geometry(np.array(branches.base_joints), np.array(branches.ee_joints), p, r_bp)
-    # geo.direction points from C_i to C0_i; the branch pushes C_i away from C0_i
-    return auxiliary_matrix(-geo.direction, geo.arm)
+    :func:`fastcdpr.robots.model.branch_matrix` of the CDFP robot with these branches at
+    :func:`fastcdpr.mechanisms.cdfp.cdfp_poses` (e_ci from C0_i to C_i, c_ai = R_BP C_i,
+    moments about P)."""
+    return branch_matrix(cdfp_model(cdfp, branches), cdfp_poses(cdfp, theta, zenith, offset))
 
 
 def cdfp_affine_margins(
@@ -198,13 +186,14 @@ def cdfp_affine_margins(
     extra_wrench: np.ndarray | None = None,
 ) -> tuple[AffineMargins, np.ndarray, np.ndarray]:
     """(AffineMargins, Wa, A) of the CDFP with branches at broadcast poses; ``extra_wrench``
-    (..., 6) is any other external wrench on the end effector in the base frame (e.g. wind)."""
+    (..., 6) is any other external wrench on the end effector in the base frame (e.g. wind).
+    The facets are :func:`fastcdpr.api.wrench_set` of the CDFP robot."""
     theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
-    A = cdfp_structure_matrix(cdfp, theta, zenith)
-    q0 = cdfp_state_point(cdfp, theta, zenith, extra_wrench)
-    Wa = branch_wrench_matrix(cdfp, branches, theta, zenith)
-    facets = hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)
-    return affine_margins(facets, q0, Wa), Wa, A
+    robot, poses = cdfp_model(cdfp, branches), cdfp_poses(cdfp, theta, zenith)
+    st = statics(robot, poses)
+    q0 = st.q if extra_wrench is None else st.q - np.asarray(extra_wrench, float)
+    Wa = branch_matrix(robot, poses)
+    return affine_margins(api.wrench_set(robot, poses), q0, Wa), Wa, st.A
 
 
 # --------------------------------------------------------------------------- one branch: exact
@@ -520,6 +509,19 @@ def penalty_objective(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float
     return float(np.where(ind.mmi >= mmi_min, ind.fmi, 0.0))
 
 
+def penalty_gradient(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float) -> np.ndarray:
+    """Gradient (s,) of :func:`penalty_objective` in the forces (dimensionless): the gain of
+    the binding facet of the force section over its force norm (the FMI is the smallest
+    slack_k / |h_k,force|, affine in F), zero where MMI < mmi_min (the objective is 0 there).
+    At a tie the first binding facet's (a subgradient). One pose."""
+    slack = am_pose.slack0 + am_pose.gain @ np.asarray(forces, float)
+    usable = am_pose.valid & (am_pose.force_norm > PARALLEL_TOL)
+    if not indices_at_forces(am_pose, forces).mmi >= mmi_min or not usable.any():
+        return np.zeros(am_pose.gain.shape[-1])
+    k = int(np.argmin(np.where(usable, slack / np.where(usable, am_pose.force_norm, 1.0), np.inf)))
+    return am_pose.gain[k] / am_pose.force_norm[k]
+
+
 def slsqp_branches_pose(
     am_pose: AffineMargins,
     force_min: float,
@@ -530,10 +532,16 @@ def slsqp_branches_pose(
     maxiter: int = 100,
     ftol: float = 1e-6,
 ) -> tuple[np.ndarray, float, float]:
-    """The paper's formulation solved locally, as fmincon would (scipy SLSQP, finite
-    differences): maximise the penalised FMI (:func:`penalty_objective`) from ``start``
-    (s,) N, with the box bounds and the membership inequalities slack_k(F) >= 0 (all
-    facets). One pose (``am_pose`` without batch axes). Returns (forces N, FMI N, MMI N m)."""
+    """The paper's formulation solved locally, as fmincon would (scipy SLSQP): maximise the
+    penalised FMI (:func:`penalty_objective`) from ``start`` (s,) N, with the box bounds and
+    the membership inequalities slack_k(F) >= 0 (all facets). One pose (``am_pose`` without
+    batch axes). Returns (forces N, FMI N, MMI N m).
+
+    The gradient is the exact one of :func:`penalty_gradient`: finite differences straddle
+    the kinks of the piecewise-linear FMI (where the binding facet changes, which is where
+    the optimum lies), so that SLSQP then stalled at directions the D3 symmetry makes
+    equivalent to good ones, and a change of the inputs at 1e-11 moved its results by up to
+    40 %."""
     g = am_pose.gain
     use = am_pose.valid & np.isfinite(am_pose.slack0)
     s0u, gu = am_pose.slack0[use] / scale, g[use]
@@ -541,11 +549,15 @@ def slsqp_branches_pose(
     def fun(x):
         return -penalty_objective(am_pose, x * scale, mmi_min) / scale
 
+    def jac(x):
+        return -penalty_gradient(am_pose, x * scale, mmi_min)
+
     cons = [{"type": "ineq", "fun": lambda x: s0u + gu @ x, "jac": lambda x: gu}]
     bounds = [(force_min / scale, force_max / scale)] * g.shape[-1]
     res = minimize(
         fun,
         np.asarray(start, float) / scale,
+        jac=jac,
         method="SLSQP",
         bounds=bounds,
         constraints=cons,
@@ -624,8 +636,7 @@ def quasi_static_tensions(
     (None: no branch); ``extra_wrench`` (..., 6) other external wrench in the base frame.
     Not clipped to the bounds; NaN at singular poses."""
     theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
-    A = cdfp_structure_matrix(cdfp, theta, zenith)
-    q = cdfp_state_point(cdfp, theta, zenith, extra_wrench)
+    A, q = cdfp_statics(cdfp, theta, zenith, extra_wrench=extra_wrench)[:2]
     if Wa is not None and forces is not None:
         q = q - auxiliary_wrench(Wa, forces)
     return np.linalg.solve(A, q[..., None])[..., 0]
@@ -678,7 +689,6 @@ def sweep_tensions(
 
 
 __all__ = [
-    "auxiliary_matrix",
     "auxiliary_wrench",
     "available_auxiliary_set",
     "AffineMargins",
@@ -697,6 +707,7 @@ __all__ = [
     "optimize_branches_lp",
     "lp_map_with_stats",
     "penalty_objective",
+    "penalty_gradient",
     "slsqp_branches_pose",
     "optimize_branches_slsqp",
     "Trajectory",

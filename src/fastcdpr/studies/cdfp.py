@@ -15,7 +15,7 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from fastcdpr import wrench_set as ws
+from fastcdpr import wrench_sets as ws
 from fastcdpr.config import cdfp_geometry_errors
 from fastcdpr.logs import progress
 from fastcdpr.mechanisms.cdfp import (
@@ -24,13 +24,12 @@ from fastcdpr.mechanisms.cdfp import (
     CDFPGeometry,
     PlanarCSPR,
     bounds_from_config,
-    cdfp_state_point,
+    cdfp_statics,
     cdfp_statistics,
-    cdfp_structure_and_state,
-    cdfp_structure_matrix,
     fit_geometry,
     grid_rad,
     targets_from_config,
+    unique_tensions,
 )
 
 GEOMETRY_KEYS = ("r1_m", "r2_m", "distance_m", "phi1_deg", "phi2_deg", "anchor_offset_deg", "pairing")
@@ -404,9 +403,8 @@ def margins_table(
     ``min_tension_kN`` is the smallest of the unique six tensions (NaN where singular)."""
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
-    A, q = cdfp_structure_and_state(cdfp, th, ze, extra_wrench=extra_wrench)
-    facets = ws.hyperplane_shifting(A, cdfp.tension_min_N, cdfp.tension_max_N)  # as cdfp_index_map
-    ind = ws.indices_from_facets(facets, q, 6, 3)
+    A, q = cdfp_statics(cdfp, th, ze, extra_wrench=extra_wrench)[:2]
+    ind = ws.margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
     return _margin_frame(cdfp, td, zd, branches, "II", ind, _min_tension(A, q, ind.singular))
 
 
@@ -417,8 +415,7 @@ def method1_table(
     cross-sections, membership by the vertex test of eq (6)), pose by pose (slow)."""
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
-    A = cdfp_structure_matrix(cdfp, th, ze)
-    q = cdfp_state_point(cdfp, th, ze, extra_wrench)
+    A, q = cdfp_statics(cdfp, th, ze, extra_wrench=extra_wrench)[:2]
     fields = {k: np.empty(th.shape) for k in ("fmi", "mmi", "margin")}
     feas, sing = np.empty(th.shape, bool), np.empty(th.shape, bool)
     for idx in progress(list(np.ndindex(th.shape)), "method I", every=max(1, th.size // 4)):
@@ -430,9 +427,7 @@ def method1_table(
 
 
 def _min_tension(A, q, singular):
-    safe = np.where(singular[..., None, None], np.eye(A.shape[-1]), A)
-    t = np.linalg.solve(safe, q[..., None])[..., 0]
-    return np.where(singular, np.nan, t.min(axis=-1))
+    return unique_tensions(A, q, singular).min(axis=-1)
 
 
 def _margin_frame(cdfp, theta_deg, zenith_deg, branches, method, ind, t_min):
@@ -494,8 +489,7 @@ def hulls_table(cdfp: CDFP, theta_deg: float, zenith_deg: float, extra_wrench=No
     (the radius by method II), ``tangent`` (the tangent point = state + radius x weakest
     direction, method II's binding facet)."""
     th, ze = np.deg2rad(theta_deg), np.deg2rad(zenith_deg)
-    A = cdfp_structure_matrix(cdfp, th, ze)
-    q = cdfp_state_point(cdfp, th, ze, extra_wrench)
+    A, q = cdfp_statics(cdfp, th, ze, extra_wrench=extra_wrench)[:2]
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     facets = ws.hyperplane_shifting(A, lo, hi)
     rows = []
@@ -534,7 +528,7 @@ def aws_summary_table(cdfp: CDFP, theta_deg: float, zenith_deg: float) -> pd.Dat
     """Sec. 3.1 at one pose: the six-cable AWS by the convex hull method (Qhull on the 2^6
     nodes) and by hyperplane shifting; the counts and the largest mismatch of the facets."""
     th, ze = np.deg2rad(theta_deg), np.deg2rad(zenith_deg)
-    A = cdfp_structure_matrix(cdfp, th, ze)
+    A = cdfp_statics(cdfp, th, ze).A
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     nodes = ws.aws_vertices(A, lo, hi)
     hull = ws.aws_hull(A, lo, hi)
@@ -562,8 +556,7 @@ def timing_table(cdfp: CDFP, poses_deg: Sequence[Sequence[float]], maps: dict, r
     rows = []
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     for theta_deg, zenith_deg in poses_deg:
-        A = cdfp_structure_matrix(cdfp, np.deg2rad(theta_deg), np.deg2rad(zenith_deg))
-        q = cdfp_state_point(cdfp, np.deg2rad(theta_deg), np.deg2rad(zenith_deg))
+        A, q = cdfp_statics(cdfp, np.deg2rad(theta_deg), np.deg2rad(zenith_deg))[:2]
         for method, call, inner in (
             ("I", lambda: ws.margin_indices_method1(A, q, lo, hi), 1),
             ("II", lambda: ws.margin_indices(A, q, lo, hi), 200),
