@@ -71,6 +71,7 @@ ufm:  # upgraded feed mechanism, the ufm paper (Wang, Zhang et al.; full citatio
       c1: 1.5
       c2: 1.5
       bound_handling: nearest  # particles stay inside the Table I box
+    restarts: 1  # ours: independent PSO runs, the best kept (restart 0 = pso.seed; the others' seeds derived from it)
     verify:  # independent checks of the PSO answer (ours)
       polish_max_evaluations: 300  # bounded Nelder-Mead from the PSO point
       edge_samples: 21             # samples along each edge r - r_p = min gap
@@ -395,6 +396,8 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
   ufm_disturbance_seeds: 10       # seed-study seeds per job, per tilt
   cdfp_wind_ensemble_seeds: 100   # wind-ensemble seeds per job
   ufm_sobol_designs: 4096         # Sobol-study designs (phi_Max evaluations) per job
+  ufm_mass_scan_masses: 41        # mass-scan masses per job (both designs)
+  ufm_optimize_restarts: 1        # PSO restarts of eq. (16) per job
 
 robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_fig_workspace, part of rule all
   cogiro:

@@ -2,10 +2,11 @@
 
 import copy
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from fastcdpr.shards import seed_study_shard, shard, shard_starts
+from fastcdpr.shards import seed_study_shard, shard, shard_rows, shard_starts
 
 
 def test_shards_cover_every_unit_once():
@@ -50,3 +51,64 @@ def test_wind_ensemble_in_shards_equals_one_job(cdfp_section, cdfp):
     # the gather concatenates shard by shard; one job lists seed by seed within each scheme
     gathered = pd.concat(parts, ignore_index=True).sort_values(["branches", "seed"], kind="stable")
     pd.testing.assert_frame_equal(gathered.reset_index(drop=True), table(list(seeds)), check_exact=False, rtol=1e-12)
+
+
+def test_shard_rows_cover_every_row_once():
+    assert [shard_rows(s, 4, 10) for s in shard_starts(10, 4)] == [[0, 4], [4, 8], [8, 10]]
+    assert shard_rows("3", 5, 4) == [3, 4]
+
+
+COARSE_SEARCH = dict(azimuth_step_deg=2.0, tilt_upper_deg=90.0, scan_step_deg=2.0, tolerance_deg=1e-3)
+
+
+def test_mass_scan_in_mass_blocks_equals_one_job(preliminary, optimised):
+    from fastcdpr.studies import ufm as S
+
+    scan = dict(mass_kg=[2900.0, 4000.0], step_kg=100.0, workspace_phi_deg=50.0, workspace_step_deg=2.0,
+                mass_tolerance_kg=20.0, match_design="preliminary", match_phi_Max_deg=38.35)
+    designs = {"preliminary": preliminary, "optimised_paper": optimised}
+    whole, ranges = S.mass_scan_tables(designs, scan, COARSE_SEARCH)
+    masses = S.scan_masses_kg(scan)
+    blocks = [S.mass_scan_rows(designs, masses[slice(*shard_rows(s, 4, len(masses)))], scan, COARSE_SEARCH)
+              for s in shard_starts(len(masses), 4)]
+    gathered = S.gathered_mass_scan(blocks[::-1], designs)  # any order of the blocks
+    pd.testing.assert_frame_equal(gathered, whole, check_exact=True)
+    assert len(ranges) >= 1 and not ranges["open_below"].all()  # an inner end was bisected across blocks
+    pd.testing.assert_frame_equal(S.in_bounds_ranges(designs, gathered, scan), ranges, check_exact=True)
+
+
+def test_pso_restarts_in_blocks_equal_one_job(config):
+    from fastcdpr.mechanisms.ufm import UFM
+    from fastcdpr.optimize import PSOSettings
+    from fastcdpr.studies.ufm import DesignProblem, optimise_pso
+    from fastcdpr.studies.ufm_restarts import best_restart, restart_seed, run_restarts
+
+    c = config["ufm"]
+    problem = DesignProblem(UFM.from_config(c["model"], c["designs"]["preliminary"]), c["optimize"]["parameters"],
+                            c["bounds"], c["optimize"]["min_radius_gap_m"], COARSE_SEARCH)
+    settings = PSOSettings(n_particles=4, iterations=3, seed=16, w=0.73, c1=1.5, c2=1.5)
+    runs, histories = run_restarts(problem, settings, [0, 1, 2])
+    assert runs["seed"].tolist() == [16, restart_seed(16, 1), restart_seed(16, 2)] and runs["seed"].nunique() == 3
+    assert restart_seed(16, 1) != restart_seed(17, 1) and restart_seed(16, 1) == restart_seed(16, 1)
+    # one restart is the configured PSO run itself, exactly
+    alone, alone_history = optimise_pso(problem, settings)
+    first, first_history = best_restart(runs[:1], histories[histories["restart"] == 0], problem.names)
+    np.testing.assert_array_equal(first, alone)
+    pd.testing.assert_frame_equal(first_history, alone_history, check_exact=True)
+    # blocks of restarts gather to the same runs, and the best is the lowest cost
+    blocks = [run_restarts(problem, settings, list(range(*shard_rows(s, 2, 3)))) for s in shard_starts(3, 2)]
+    pd.testing.assert_frame_equal(pd.concat([b[0] for b in blocks], ignore_index=True), runs, check_exact=True)
+    best, history = best_restart(runs, histories, problem.names)
+    k = int(runs["cost"].idxmin())
+    np.testing.assert_array_equal(best, runs.loc[k, problem.names].to_numpy(dtype=float))
+    assert history["best_cost"].iloc[-1] == runs["cost"].min()
+
+
+def test_best_restart_breaks_ties_by_the_lowest_restart():
+    from fastcdpr.studies.ufm_restarts import best_restart
+
+    runs = pd.DataFrame({"restart": [2, 0, 1], "seed": [5, 6, 7], "cost": [-1.0, -2.0, -2.0], "x": [0.2, 0.0, 0.1]})
+    histories = pd.DataFrame({"restart": [0, 1, 2], "iteration": [1, 1, 1], "best_cost": [-2.0, -2.0, -1.0],
+                              "best_phi_Max_deg": [2.0, 2.0, 1.0]})
+    best, history = best_restart(runs, histories, ["x"])
+    assert best.tolist() == [0.0] and list(history.columns) == ["iteration", "best_cost", "best_phi_Max_deg"]

@@ -21,3 +21,8 @@ def seed_study_shard(settings: dict, start: int | str, size: int) -> dict:
     study = settings["seed_study"]
     seeds = shard(range(settings["seed"], settings["seed"] + study["seeds"]), start, size)
     return settings | {"seed": seeds[0], "seed_study": study | {"seeds": len(seeds)}}
+
+
+def shard_rows(start: int | str, size: int, count: int) -> list[int]:
+    """[first, stop) of the shard that begins at row ``start`` of ``count`` rows (a range's arguments)."""
+    return [int(start), min(int(start) + size, count)]

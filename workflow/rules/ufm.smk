@@ -119,8 +119,45 @@ rule ufm_fig05:
         "../scripts/ufm_fig05.py"
 
 
+OPTIMIZE = UFM["optimize"]
+RESTARTS_SHARD = SHARDS["ufm_optimize_restarts"]
+
+
+rule ufm_optimize_restarts:
+    """eq. (16) by PSO: the independent runs of ufm.optimize.restarts from restart {start}."""
+    output:
+        runs=temp("results/ufm/optimize_restarts_from{start}.parquet"),
+        histories=temp("results/ufm/optimize_histories_from{start}.parquet"),
+    log:
+        "results/logs/ufm_optimize_restarts_from{start}.log",
+    benchmark:
+        "results/benchmarks/ufm_optimize_restarts_from{start}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    params:
+        model=UFM["model"],
+        design=UFM["designs"]["preliminary"],
+        bounds=UFM["bounds"],
+        optimize=OPTIMIZE,
+        search=UFM["design_search"],
+        restarts=lambda w: shard_rows(w.start, RESTARTS_SHARD, OPTIMIZE["restarts"]),
+    script:
+        "../scripts/ufm_optimize_restarts.py"
+
+
 rule ufm_optimize:
-    """eq. (16) by PSO as the paper did, verified by a polish and an active-edge enumeration."""
+    """eq. (16): the best PSO restart as the paper did, verified by a polish and an active-edge enumeration."""
+    input:
+        runs=expand(
+            "results/ufm/optimize_restarts_from{start}.parquet",
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
+        histories=expand(
+            "results/ufm/optimize_histories_from{start}.parquet",
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
     output:
         history="results/ufm/optimization_history.parquet",
         optimum="results/ufm/optimum.parquet",
@@ -131,13 +168,13 @@ rule ufm_optimize:
     threads: 1
     resources:
         mem_mb=1000,
-        runtime=30,
+        runtime=15,
     params:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
         paper_design=UFM["designs"]["optimised_paper"],
         bounds=UFM["bounds"],
-        optimize=UFM["optimize"],
+        optimize=OPTIMIZE,
         search=UFM["design_search"],
     script:
         "../scripts/ufm_optimize.py"
@@ -183,8 +220,37 @@ rule ufm_fig06:
         "../scripts/ufm_fig06.py"
 
 
+MASS_SCAN = UFM["mass_scan"]
+MASS_SHARD = SHARDS["ufm_mass_scan_masses"]
+MASS_COUNT = n_arange(MASS_SCAN["mass_kg"][0], MASS_SCAN["mass_kg"][1] + MASS_SCAN["step_kg"] / 2, MASS_SCAN["step_kg"])
+
+
+rule ufm_mass_scan_shard:
+    """Beyond the paper: phi_Max and the workspace tensions at the scan's masses from index {start}."""
+    output:
+        temp("results/ufm/mass_scan_from{start}.parquet"),
+    log:
+        "results/logs/ufm_mass_scan_from{start}.log",
+    benchmark:
+        "results/benchmarks/ufm_mass_scan_shard_from{start}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        model=UFM["model"],
+        designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
+        scan=MASS_SCAN,
+        search=UFM["design_search"],
+        rows=lambda w: shard_rows(w.start, MASS_SHARD, MASS_COUNT),
+    script:
+        "../scripts/ufm_mass_scan_shard.py"
+
+
 rule ufm_mass_scan:
-    """Beyond the paper: phi_Max and the in-bounds claim against the unstated mass."""
+    """Beyond the paper: phi_Max and the in-bounds claim against the unstated mass (all mass shards)."""
+    input:
+        expand("results/ufm/mass_scan_from{start}.parquet", start=shard_starts(MASS_COUNT, MASS_SHARD)),
     output:
         scan="results/ufm/mass_scan.parquet",
         ranges="results/ufm/mass_in_bounds.parquet",
@@ -200,7 +266,7 @@ rule ufm_mass_scan:
     params:
         model=UFM["model"],
         designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
-        scan=UFM["mass_scan"],
+        scan=MASS_SCAN,
         search=UFM["design_search"],
     script:
         "../scripts/ufm_mass_scan.py"
@@ -407,7 +473,7 @@ rule ufm_sobol_shard:
         bounds=UFM["bounds"],
         sobol=SOBOL,
         search=UFM["design_search"],
-        rows=lambda w: [int(w.start), min(int(w.start) + SOBOL_SHARD, SOBOL_DESIGNS)],
+        rows=lambda w: shard_rows(w.start, SOBOL_SHARD, SOBOL_DESIGNS),
     script:
         "../scripts/ufm_sobol_shard.py"
 

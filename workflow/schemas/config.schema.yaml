@@ -152,8 +152,9 @@ properties:
       optimize:
         type: object
         additionalProperties: false
-        required: [parameters, min_radius_gap_m, pso, verify]
+        required: [parameters, min_radius_gap_m, pso, restarts, verify]
         properties:
+          restarts: {type: integer, minimum: 1}
           parameters:
             type: array
             uniqueItems: true
@@ -745,9 +746,12 @@ properties:
     description: how many units of a heavy study one job runs (execution only; results do not depend on it)
     type: object
     additionalProperties: false
-    required: [ufm_sensitivity_parameters, ufm_disturbance_seeds, cdfp_wind_ensemble_seeds, ufm_sobol_designs]
+    required: [ufm_sensitivity_parameters, ufm_disturbance_seeds, cdfp_wind_ensemble_seeds, ufm_sobol_designs,
+               ufm_mass_scan_masses, ufm_optimize_restarts]
     properties:
       ufm_sensitivity_parameters: {type: integer, minimum: 1}
       ufm_disturbance_seeds: {type: integer, minimum: 1}
       cdfp_wind_ensemble_seeds: {type: integer, minimum: 1}
       ufm_sobol_designs: {type: integer, minimum: 1}
+      ufm_mass_scan_masses: {type: integer, minimum: 1}
+      ufm_optimize_restarts: {type: integer, minimum: 1}

@@ -1,14 +1,16 @@
-"""Rule ufm_mass_scan: phi_Max and the workspace in-bounds claim against the platform mass."""
+"""Rule ufm_mass_scan: the mass blocks gathered into the scan, the in-bounds mass ranges and
+the masses that give the paper's phi_Max."""
 
-from fastcdpr.io import write_parquet
+from fastcdpr.io import read_parquet, write_parquet
 from fastcdpr.logs import log_to
 from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.studies.ufm import mass_matches, mass_scan_tables
+from fastcdpr.studies.ufm import gathered_mass_scan, in_bounds_ranges, mass_matches
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
 designs = {name: UFM.from_config(p.model, d) for name, d in p.designs.items()}
-scan, ranges = mass_scan_tables(designs, p.scan, p.search)
+scan = gathered_mass_scan([read_parquet(path)[0] for path in snakemake.input], designs)
+ranges = in_bounds_ranges(designs, scan, p.scan)
 log.info("in-bounds mass ranges:\n%s", ranges.to_string())
 matches = mass_matches(designs, p.scan["match_design"], p.scan["match_phi_Max_deg"], scan, p.scan, p.search)
 log.info("masses matching phi_Max = %s deg:\n%s", p.scan["match_phi_Max_deg"], matches.to_string())

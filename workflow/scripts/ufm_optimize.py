@@ -1,18 +1,22 @@
-"""Rule ufm_optimize: eq. (16) by PSO, a polish from its answer, and an edge enumeration."""
+"""Rule ufm_optimize: eq. (16), the best of the PSO restarts, a polish from its answer, and an
+edge enumeration."""
 
-from fastcdpr.io import write_parquet
+import pandas as pd
+
+from fastcdpr.io import read_parquet, write_parquet
 from fastcdpr.logs import log_to
 from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.optimize import PSOSettings
-from fastcdpr.studies.ufm import DesignProblem, enumerate_active_edges, optimise_pso, optimum_table, polish
+from fastcdpr.studies.ufm import DesignProblem, enumerate_active_edges, optimum_table, polish
+from fastcdpr.studies.ufm_restarts import best_restart
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
 opt = p.optimize
 problem = DesignProblem(UFM.from_config(p.model, p.design), opt["parameters"], p.bounds, opt["min_radius_gap_m"], p.search)
-log.info("PSO on eq. (16): %s", opt["pso"])
-pso, history = optimise_pso(problem, PSOSettings.from_config(opt["pso"]))
-log.info("PSO: %s -> %s", pso, problem.evaluate(pso))
+runs = pd.concat([read_parquet(path)[0] for path in snakemake.input.runs], ignore_index=True)
+histories = pd.concat([read_parquet(path)[0] for path in snakemake.input.histories], ignore_index=True)
+pso, history = best_restart(runs, histories, opt["parameters"])
+log.info("PSO, best of %d restart(s): %s -> %s", len(runs), pso, problem.evaluate(pso))
 polished = polish(problem, pso, opt["verify"]["polish_max_evaluations"])
 log.info("polish: %s -> %s", polished, problem.evaluate(polished))
 edges = enumerate_active_edges(problem, opt["verify"]["edge_samples"])

@@ -273,24 +273,45 @@ def in_bounds_on_workspace(ufm: UFM, phi_top_deg: float, step_deg: float) -> boo
     return t_min >= ufm.tension_min_N and t_max <= ufm.tension_max_N
 
 
-def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """phi_Max (both readings) and the workspace tension range against mass for each design,
-    and per design the mass intervals over which every tension stays in bounds on the
-    workspace phi in [0, scan['workspace_phi_deg']], their ends bisected to scan['mass_tolerance_kg']."""
-    masses = np.arange(scan["mass_kg"][0], scan["mass_kg"][1] + scan["step_kg"] / 2, scan["step_kg"])
+def scan_masses_kg(scan: dict) -> np.ndarray:
+    """The masses of the scan (kg): scan['mass_kg'] ends inclusive, every scan['step_kg']."""
+    return np.arange(scan["mass_kg"][0], scan["mass_kg"][1] + scan["step_kg"] / 2, scan["step_kg"])
+
+
+def mass_scan_rows(designs: dict[str, UFM], masses: np.ndarray, scan: dict, search: dict) -> pd.DataFrame:
+    """phi_Max (both readings) and the workspace tension range (theta in the symmetry sector x
+    phi in [0, scan['workspace_phi_deg']]) of each design at each of ``masses`` (kg); every
+    row is computed on its own, so the rows of a block of masses are those of the whole scan."""
     top, step = scan["workspace_phi_deg"], scan["workspace_step_deg"]
-    rows, ranges = [], []
+    rows = []
     for name, ufm in designs.items():
-        ok = []
         phi_max = phi_Max_many([replace(ufm, mass_kg=float(m)) for m in masses], search)
         for m, largest, connected in zip(progress(masses, f"mass scan {name}", every=20), *phi_max[:2]):
             at = replace(ufm, mass_kg=float(m))
-            largest, connected = float(largest), float(connected)
             t_min, t_max = workspace_tension_range(at, top, step)
-            ok.append(t_min >= at.tension_min_N and t_max <= at.tension_max_N)
-            rows.append({"design": name, "mass_kg": m, "phi_Max_deg": largest, "phi_Max_connected_deg": connected,
-                         "workspace_min_tension_N": t_min, "workspace_max_tension_N": t_max, "workspace_in_bounds": ok[-1]})
-        ok = np.array(ok)
+            rows.append({"design": name, "mass_kg": m, "phi_Max_deg": float(largest), "phi_Max_connected_deg": float(connected),
+                         "workspace_min_tension_N": t_min, "workspace_max_tension_N": t_max,
+                         "workspace_in_bounds": t_min >= at.tension_min_N and t_max <= at.tension_max_N})
+    return pd.DataFrame(rows)
+
+
+def gathered_mass_scan(blocks: list[pd.DataFrame], designs: dict[str, UFM]) -> pd.DataFrame:
+    """The rows of :func:`mass_scan_rows` over consecutive mass blocks as one scan: designs in
+    the order of ``designs``, masses ascending within each (the order of one whole-scan job)."""
+    frame = pd.concat(blocks, ignore_index=True)
+    order = frame["design"].map({name: k for k, name in enumerate(designs)})
+    return frame.iloc[np.lexsort((frame["mass_kg"].to_numpy(), order.to_numpy()))].reset_index(drop=True)
+
+
+def in_bounds_ranges(designs: dict[str, UFM], rows: pd.DataFrame, scan: dict) -> pd.DataFrame:
+    """Per design the mass intervals over which every tension stays in bounds on the workspace
+    phi in [0, scan['workspace_phi_deg']], from the scan ``rows`` (:func:`mass_scan_rows` of
+    every mass of the scan), their inner ends bisected to scan['mass_tolerance_kg']."""
+    top, step = scan["workspace_phi_deg"], scan["workspace_step_deg"]
+    ranges = []
+    for name, ufm in designs.items():
+        mine = rows[rows["design"] == name].sort_values("mass_kg")
+        masses, ok = mine["mass_kg"].to_numpy(), mine["workspace_in_bounds"].to_numpy(dtype=bool)
 
         def edge(a: float, b: float) -> float:
             """Bisect the mass between a (in bounds) and b (not) to the tolerance."""
@@ -304,7 +325,15 @@ def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple
             upper = masses[stop] if stop == len(masses) - 1 else edge(masses[stop], masses[stop + 1])
             ranges.append({"design": name, "in_bounds_from_kg": lower, "in_bounds_to_kg": upper,
                            "open_below": start == 0, "open_above": stop == len(masses) - 1})
-    return pd.DataFrame(rows), pd.DataFrame(ranges, columns=["design", "in_bounds_from_kg", "in_bounds_to_kg", "open_below", "open_above"])
+    return pd.DataFrame(ranges, columns=["design", "in_bounds_from_kg", "in_bounds_to_kg", "open_below", "open_above"])
+
+
+def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """phi_Max (both readings) and the workspace tension range against mass for each design
+    (:func:`mass_scan_rows` on :func:`scan_masses_kg`), and per design the in-bounds mass
+    intervals (:func:`in_bounds_ranges`); rule ufm_mass_scan computes the rows in mass blocks."""
+    rows = mass_scan_rows(designs, scan_masses_kg(scan), scan, search)
+    return rows, in_bounds_ranges(designs, rows, scan)
 
 
 def mass_matches(designs: dict[str, UFM], reference: str, target_deg: float, scan: pd.DataFrame,
