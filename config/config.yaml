@@ -389,6 +389,23 @@ cdfp:  # cable-driven fine-tuning platform, the cdfp paper (Duan et al., MMT 197
       - {name: mean speed 18 m/s (20.7 read as a gust peak), mean_speed_ms: 18.0}
       - {name: branch forces re-optimised under wind, reoptimize_branch_forces: true, seeds: 4}
 
+uncertainty:  # ours: bands on the scorecard rows an INFERRED value feeds (workflow/rules/uncertainty.smk, docs/inferences.md)
+  # Each value's studies are rerun at both ends of its plausible range (one job per value x end);
+  # a fed row shows the smallest and largest of our value over those runs and the configured one.
+  enabled: true              # 26 jobs of a few seconds each on the shipped config
+  # ufm.model.mass_kg: the masses at which the preliminary design gives the paper's phi_Max
+  # (results/ufm/mass_matches.parquet); the Fig. 6 in-bounds range starts inside them (3246 kg).
+  # Reruns rules ufm_phimax and ufm_tension_grid (at the configured mass's optimum).
+  ufm_mass_kg: [3082.0, 3791.0]
+  cdfp_geometry:             # the fitted cdfp geometry: reruns rule cdfp_margins with each parameter at the
+    # ends of its profile range (results/cdfp/geometry_profiles.parquet: the profile points whose fit
+    # cost is within cost_ratio x the best, the other parameters refitted there)
+    parameters: [distance_m, phi1_deg, phi2_deg]  # r1_m ends on its bound (r2_m is held)
+    cost_ratio: 2.0          # as the scorecard's profile row
+  # cdfp.wind.davenport.drag_coefficient (the gust constant k): 0.002 to Davenport's open-country
+  # 0.005 (the readings of cdfp.wind.readings). Reruns cdfp_davenport_fit, cdfp_wind, cdfp_wind_ensemble.
+  gust_drag_coefficient: [0.002, 0.005]
+
 shards:  # how the heavy studies split into jobs (execution only: no result depends on these).
   # Sized for two local cores (about two jobs per study: each job pays ~2 s of start-up);
   # on a cluster, smaller shards spread a study over more nodes.

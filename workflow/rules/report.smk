@@ -8,8 +8,10 @@ localrules:
 
 
 rule scorecard:
-    """results/scorecard.{parquet,md} from config/paper_values.yaml, config/paper_inputs.yaml and the results."""
+    """results/scorecard.{parquet,md} from config/paper_values.yaml, config/paper_inputs.yaml and the results
+    (with the bands of the uncertainty runs, workflow/rules/uncertainty.smk)."""
     input:
+        unpack(band_inputs),
         paper_values="config/paper_values.yaml",
         paper_inputs="config/paper_inputs.yaml",
         ufm_phimax=rules.ufm_phimax.output[0],

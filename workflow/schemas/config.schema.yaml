@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: fastcdpr configuration (config/config.yaml)
 type: object
 additionalProperties: false
-required: [limits, ufm, aas, aas_telemetry, cdfp, shards]
+required: [limits, ufm, aas, aas_telemetry, cdfp, uncertainty, shards]
 
 $defs:
   length_m: {type: number}
@@ -742,6 +742,30 @@ properties:
             type: array
             minItems: 1
             items: {$ref: "#/properties/cdfp/$defs/wind_reading"}
+  uncertainty:
+    description: bands on the scorecard rows fed by inferred values (workflow/rules/uncertainty.smk)
+    type: object
+    additionalProperties: false
+    required: [enabled, ufm_mass_kg, cdfp_geometry, gust_drag_coefficient]
+    properties:
+      enabled: {type: boolean}
+      ufm_mass_kg:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+      cdfp_geometry:
+        type: object
+        additionalProperties: false
+        required: [parameters, cost_ratio]
+        properties:
+          parameters: {type: array, uniqueItems: true, items: {enum: [r1_m, distance_m, phi1_deg, phi2_deg]}}
+          cost_ratio: {type: number, minimum: 1}
+      gust_drag_coefficient:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, exclusiveMinimum: 0}
   shards:
     description: how many units of a heavy study one job runs (execution only; results do not depend on it)
     type: object

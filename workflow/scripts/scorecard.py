@@ -11,12 +11,18 @@ with open(snakemake.input.paper_values) as f:
     entries = yaml.safe_load(f)
 with open(snakemake.input.paper_inputs) as f:
     paper_inputs = yaml.safe_load(f)
-tables = {}
+tables, variants = {}, {}
 for name, path in snakemake.input.items():
     if name not in ("paper_values", "paper_inputs"):
-        tables[name], provenance = read_parquet(path)
-        tables[name].attrs["provenance"] = provenance
-card = scorecard.build(entries, tables, paper_inputs)
+        frame, provenance = read_parquet(path)
+        frame.attrs["provenance"] = provenance
+        if name.startswith("band__"):  # band__<inferred value>__<point>__<table> (rules uncertainty_*)
+            value, point, table = name.removeprefix("band__").split("__")
+            variants.setdefault(value, {}).setdefault(point, {})[table] = frame
+        else:
+            tables[name] = frame
+card = scorecard.with_bands(scorecard.build(entries, tables, paper_inputs), entries, tables, variants)
+log.info("bands on %d rows", (card["band_from"] != "").sum())
 log.info("scorecard: %s", card["status"].value_counts().to_dict())
 write_parquet(card, snakemake.output.parquet, {"paper_values": snakemake.input.paper_values, "paper_inputs": snakemake.input.paper_inputs})
 with atomic_path(snakemake.output.markdown) as tmp:

@@ -16,6 +16,11 @@ entry's ``args``, e.g. the tilt a row is about). The status of a row:
   ``predicted``, with ``predicted_from`` saying where it comes from);
 - ``FAIL``: anything else, including a known deviation away from its own prediction.
 
+Bands (:func:`with_bands`): the smallest and largest of ours when an INFERRED config value
+(config ``uncertainty:``) is moved to the ends of its plausible range and the studies it feeds
+are rerun there; a row gets a band when one of its tables is among those rerun, and its status
+and value stay those of the configured run.
+
 Notes quote numbers only through ``{placeholders}`` filled from the data: ``ours``, ``paper``,
 ``difference``, ``relative`` (difference / paper), ``predicted``, ``from_predicted`` (ours -
 predicted), the entry's ``args`` and the measure's ``facts``.
@@ -232,6 +237,45 @@ def build(entries: list[dict], tables: dict[str, pd.DataFrame], paper_inputs: di
     return pd.DataFrame(rows)
 
 
+def with_bands(card: pd.DataFrame, entries: list[dict], tables: dict[str, pd.DataFrame],
+               variants: dict[str, dict[str, dict[str, pd.DataFrame]]]) -> pd.DataFrame:
+    """``card`` (from :func:`build`) with the band columns ``band_low``, ``band_high`` (ours at
+    the configured values and at every variant that reruns one of the row's tables: the
+    smallest and the largest) and ``band_from`` (the inferred values of those variants).
+    ``variants`` maps an inferred value to its points (e.g. "low", "high") and each point to the
+    result tables rerun there, by the names of ``tables``. Rows no variant feeds, and rows whose
+    ours is not a number, have NaN and ""."""
+    register_all()
+    low, high, sources = [], [], []
+    for entry, nominal in zip(entries, card["ours"]):
+        m = MEASURES[entry.get("measure", entry["id"])]
+        args = dict(entry.get("args", {}), **({"paper": entry.get("value")} if m.wants_paper else {}))
+        values, fed = [float(nominal)], []
+        for name, points in variants.items():
+            if not any(t in m.inputs for rerun in points.values() for t in rerun):
+                continue
+            for rerun in points.values():
+                merged = tables | rerun
+                try:
+                    ours = m.compute(*(merged[t] for t in m.inputs), **args)
+                except NotComputed:
+                    continue
+                if _number(ours.value):
+                    values.append(float(ours.value))
+                    fed += [] if name in fed else [name]
+        shown = fed and not np.isnan(nominal)
+        low.append(min(values) if shown else np.nan)
+        high.append(max(values) if shown else np.nan)
+        sources.append(", ".join(fed) if shown else "")
+    return card.assign(band_low=low, band_high=high, band_from=sources)
+
+
+def band_text(card: pd.DataFrame) -> list[str]:
+    """Each row's band as "[low, high] (inferred values)", or "" (no band)."""
+    return ["" if not r.band_from else f"[{r.band_low:.5g}, {r.band_high:.5g}] ({r.band_from})"
+            for r in card.itertuples()]
+
+
 def to_markdown(card: pd.DataFrame) -> str:
     """The scorecard as a Markdown table (for results/scorecard.md and the README)."""
     counts = card["status"].value_counts()
@@ -240,16 +284,17 @@ def to_markdown(card: pd.DataFrame) -> str:
         "",
         ", ".join(f"{counts.get(s, 0)} {s}" for s in STATUSES) + f" of {len(card)} rows.",
         "",
-        "| paper | where | quantity | paper | ours | difference | tolerance | status | why / note |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| paper | where | quantity | paper | ours | band | difference | tolerance | status | why / note |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
+    bands = band_text(card) if "band_from" in card else [""] * len(card)
     cell = lambda text: str(text).strip().replace("|", "\\|")  # noqa: E731
-    for r in card.itertuples():
+    for r, band in zip(card.itertuples(), bands):
         tol = "" if np.isnan(r.tolerance) else f"{r.tolerance:g}{' (rel)' if r.tolerance_kind == 'rel' else ''}"
         diff = "" if np.isnan(r.difference) else f"{r.difference:+.4g}"
         unit = f" {r.unit}" if r.unit else ""
         lines.append(
             f"| {r.paper} | {cell(r.where)} | {cell(r.quantity)} | {cell(r.paper_text)}{unit if r.paper_text else ''} | "
-            f"{cell(r.ours_text)} | {diff} | {tol} | {r.status} | {cell(r.reason)} |"
+            f"{cell(r.ours_text)} | {cell(band)} | {diff} | {tol} | {r.status} | {cell(r.reason)} |"
         )
     return "\n".join(lines) + "\n"

@@ -1,0 +1,155 @@
+# Beyond the papers (config `uncertainty:`): the studies an INFERRED value feeds, rerun at the two
+# ends of its plausible range, one job per value x end (and per shard of a sharded study). The
+# scorecard shows the smallest and largest of our value over these runs as each fed row's band.
+from fastcdpr.uncertainty import POINTS, range_end
+
+UNCERTAINTY = config["uncertainty"]
+BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]
+BAND_DIR = "results/uncertainty/{value}_{point}"
+# The scorecard tables each inferred value's runs rewrite, by name: their paths below BAND_DIR.
+BAND_TABLES = {
+    "ufm_mass": {"ufm_phimax": "ufm/phimax_preliminary", "ufm_tension_grid": "ufm/tension_grid"},
+    **{f"cdfp_{p}": {"cdfp_margins": "cdfp/margins"} for p in BAND_GEOMETRY},
+    "cdfp_gust_k": {"cdfp_davenport": "cdfp/davenport_fit", "cdfp_wind": "cdfp/wind", "cdfp_wind_ensemble": "cdfp/wind_ensemble"},
+}
+
+
+def band_inputs(wildcards):
+    """The scorecard's inputs band__<value>__<point>__<table> (none when uncertainty.enabled is false)."""
+    if not UNCERTAINTY["enabled"]:
+        return {}
+    return {
+        f"band__{value}__{point}__{table}": f"{BAND_DIR.format(value=value, point=point)}/{path}.parquet"
+        for value, tables in BAND_TABLES.items()
+        for point in POINTS
+        for table, path in tables.items()
+    }
+
+
+wildcard_constraints:
+    point="|".join(POINTS),
+    parameter="|".join(BAND_GEOMETRY) or "-",
+
+
+localrules:
+    uncertainty_cdfp_geometry,
+    uncertainty_cdfp_wind_ensemble,
+
+
+# --- ufm.model.mass_kg at the ends of uncertainty.ufm_mass_kg
+
+
+use rule ufm_phimax as uncertainty_ufm_phimax with:
+    output:
+        "results/uncertainty/ufm_mass_{point}/ufm/phimax_preliminary.parquet",
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_phimax.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_phimax_{point}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
+use rule ufm_tension_grid as uncertainty_ufm_tension_grid with:
+    output:
+        "results/uncertainty/ufm_mass_{point}/ufm/tension_grid.parquet",
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_tension_grid.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_tension_grid_{point}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
+# --- the CDFP geometry: each of uncertainty.cdfp_geometry.parameters at the ends of its profile range
+
+
+rule uncertainty_cdfp_geometry:
+    """The adopted CDFP geometry refitted with {parameter} at the {point} end of its profile range."""
+    input:
+        unpack(cdfp_geometry_input),
+        profiles=rules.cdfp_geometry_profiles.output[0],
+    output:
+        "results/uncertainty/cdfp_{parameter}_{point}/cdfp/geometry_fit.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_{parameter}_{point}_geometry.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_geometry_{parameter}_{point}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        geometry=cdfp_geometry_param(),
+        cost_ratio=UNCERTAINTY["cdfp_geometry"]["cost_ratio"],
+    script:
+        "../scripts/uncertainty_cdfp_geometry.py"
+
+
+use rule cdfp_margins as uncertainty_cdfp_margins with:
+    input:
+        fit="results/uncertainty/cdfp_{parameter}_{point}/cdfp/geometry_fit.parquet",
+    output:
+        "results/uncertainty/cdfp_{parameter}_{point}/cdfp/margins.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_{parameter}_{point}_margins.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_margins_{parameter}_{point}.tsv"
+    params:
+        geometry="fitted",
+
+
+# --- cdfp.wind.davenport.drag_coefficient (the gust constant k) at the ends of uncertainty.gust_drag_coefficient
+
+
+use rule cdfp_davenport_fit as uncertainty_cdfp_davenport_fit with:
+    output:
+        "results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_davenport_fit.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_davenport_fit_{point}.tsv"
+    params:
+        wind=lambda w: {
+            "mean_speed_ms": WIND["mean_speed_ms"],
+            "davenport": WIND["davenport"]
+            | {"drag_coefficient": range_end(UNCERTAINTY["gust_drag_coefficient"], w.point)},
+        },
+
+
+use rule cdfp_wind as uncertainty_cdfp_wind with:
+    input:
+        unpack(cdfp_geometry_input),
+        davenport="results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+    output:
+        "results/uncertainty/cdfp_gust_k_{point}/cdfp/wind.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_wind.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_wind_{point}.tsv"
+
+
+use rule cdfp_wind_ensemble_shard as uncertainty_cdfp_wind_ensemble_shard with:
+    input:
+        unpack(cdfp_geometry_input),
+        davenport="results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+    output:
+        temp("results/uncertainty/cdfp_gust_k_{point}/cdfp/wind_ensemble_from{start}.parquet"),
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_wind_ensemble_from{start}.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_wind_ensemble_shard_{point}_from{start}.tsv"
+
+
+use rule cdfp_wind_ensemble as uncertainty_cdfp_wind_ensemble with:
+    input:
+        expand(
+            "results/uncertainty/cdfp_gust_k_{{point}}/cdfp/wind_ensemble_from{start}.parquet",
+            start=shard_starts(ENSEMBLE_SEEDS, ENSEMBLE_SHARD),
+        ),
+    output:
+        "results/uncertainty/cdfp_gust_k_{point}/cdfp/wind_ensemble.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_wind_ensemble.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_wind_ensemble_{point}.tsv"
