@@ -142,7 +142,7 @@ def test_markdown_escapes_pipes_and_counts():
     )
     md = scorecard.to_markdown(card)
     assert "1 pass, 0 known deviation, 0 reported, 0 not comparable, 0 FAIL of 1 rows" in md and "max \\|d\\| = 0" in md
-    assert all(line.count("|") - line.count("\\|") == 10 for line in md.splitlines() if line.startswith("| ufm"))
+    assert all(line.count("|") - line.count("\\|") == 11 for line in md.splitlines() if line.startswith("| ufm"))
 
 
 @pytest.mark.parametrize(
@@ -161,3 +161,37 @@ def test_rows_about_unconfigured_values_are_not_computed(baseline, measure_id, t
     m = scorecard.MEASURES[measure_id]
     with pytest.raises(NotComputed):
         m.compute(*(tables[t] for t in m.inputs), **args)
+
+
+def test_bands_recompute_the_fed_rows_on_the_rerun_tables(baseline):
+    """A variant that rewrites a table bands exactly the rows reading it, by recomputing their
+    measure on it; status and value stay those of the configured run."""
+    tables, entries = baseline
+    card = scorecard.build(entries, tables, load("paper_inputs.yaml"))
+    phimax = tables["ufm_phimax"]
+    lower, higher = phimax.copy(), phimax.copy()
+    for frame, shift in ((lower, -0.5), (higher, 0.25)):
+        frame[["phi_max_deg"]] += shift  # every azimuth's limit moves, so phi_Max moves with it
+        frame.attrs["provenance"] = phimax.attrs["provenance"]
+    variants = {"mass": {"low": {"ufm_phimax": lower}, "high": {"ufm_phimax": higher}}}
+    banded = scorecard.with_bands(card, entries, tables, variants).set_index("id")
+    numeric = {e["id"] for e in entries if "ufm_phimax" in scorecard.MEASURES[e.get("measure", e["id"])].inputs
+               and not isinstance(e.get("value"), bool) and np.isfinite(banded.loc[e["id"], "ours"])}  # yes/no claims: no band
+    assert numeric and set(banded.index[banded["band_from"] != ""]) == numeric
+    row = banded.loc["ufm.phi_max_preliminary"]
+    assert row["band_low"] == pytest.approx(row["ours"] - 0.5) and row["band_high"] == pytest.approx(row["ours"] + 0.25)
+    assert row["band_from"] == "mass"
+    unfed = banded[banded["band_from"] == ""]
+    assert unfed["band_low"].isna().all() and unfed["band_high"].isna().all()
+    pd.testing.assert_frame_equal(banded.reset_index()[card.columns], card)  # nothing else changes
+    md = scorecard.to_markdown(banded.reset_index())
+    assert f"[{row['band_low']:.5g}, {row['band_high']:.5g}] (mass)" in md
+
+
+def test_a_band_includes_the_configured_value(baseline):
+    tables, entries = baseline
+    card = scorecard.build(entries, tables, load("paper_inputs.yaml"))
+    same = {"ufm_phimax": tables["ufm_phimax"]}
+    banded = scorecard.with_bands(card, entries, tables, {"mass": {"low": same, "high": same}}).set_index("id")
+    row = banded.loc["ufm.phi_max_preliminary"]
+    assert row["band_low"] == row["band_high"] == row["ours"]

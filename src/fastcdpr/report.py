@@ -21,7 +21,9 @@ def status_counts(card: pd.DataFrame) -> pd.DataFrame:
 
 
 def _compact(card: pd.DataFrame) -> pd.DataFrame:
-    """The columns a reader compares: paper value with unit, ours, difference, status."""
+    """The columns a reader compares: paper value with unit, ours, its band under the inferred
+    values (empty where none feeds the row), difference, status."""
+    from fastcdpr.scorecard import band_text
 
     def paper(r):
         return f"{r.paper_text} {r.unit}".strip() if r.paper_text else ""
@@ -33,6 +35,7 @@ def _compact(card: pd.DataFrame) -> pd.DataFrame:
             "quantity": card["quantity"],
             "paper value": [paper(r) for r in card.itertuples()],
             "ours": card["ours_text"],
+            "band": band_text(card) if "band_from" in card else [""] * len(card),
             "difference": [("" if np.isnan(d) else f"{d:+.4g}") for d in card["difference"]],
             "status": card["status"],
         }
