@@ -30,8 +30,8 @@ def test_bisections_match_the_workspace_search():
 
 
 RULES = {  # every rule whose work the config sets, by family
-    "ufm": {"ufm_phimax", "ufm_sensitivity", "ufm_optimize", "ufm_tension_grid", "ufm_mass_scan",
-            "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt", "ufm_disturbance_readings", "ufm_fig06"},
+    "ufm": {"ufm_phimax", "ufm_sensitivity", "ufm_optimize_restarts", "ufm_optimize", "ufm_tension_grid",
+            "ufm_mass_scan_shard", "ufm_mass_scan", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt", "ufm_disturbance_readings", "ufm_fig06"},
     "aas": {"aas_tables", "aas_force_vs_length", "aas_linearity", "aas_linearity_map"},
     "cdfp": {"cdfp_margins", "cdfp_timings", "cdfp_geometry_fit", "cdfp_geometry_profiles", "cdfp_aux_margins",
              "cdfp_aux_timings", "cdfp_planar_aux", "cdfp_rotation_sweep", "cdfp_wind", "cdfp_wind_ensemble",
@@ -44,6 +44,18 @@ def test_every_rule_family_is_estimated(config):
     rules = {e.rule for e in we.estimates(config)}
     for family, expected in RULES.items():
         assert expected <= rules, (family, expected - rules)
+
+
+def test_sharded_rules_count_their_jobs(config):
+    c = edited(edited(config, ("ufm", "optimize", "restarts"), 7), ("shards", "ufm_optimize_restarts"), 3)
+    c = edited(edited(c, ("ufm", "sobol", "enabled"), True), ("shards", "ufm_mass_scan_masses"), 10)
+    est = {e.rule: e for e in we.estimates(c)}
+    shipped = {e.rule: e for e in we.estimates(config)}
+    assert est["ufm_optimize_restarts"].jobs == 3 and est["ufm_mass_scan_shard"].jobs == 9  # 81 masses
+    assert est["ufm_optimize_restarts"].seconds > 2.5 * shipped["ufm_optimize_restarts"].seconds
+    assert est["ufm_sobol_shard"].jobs == 2**14 * 8 // c["shards"]["ufm_sobol_designs"] and "ufm_sobol_shard" not in shipped
+    assert est["uncertainty_cdfp_margins"].jobs == 2 * len(config["uncertainty"]["cdfp_geometry"]["parameters"])
+    assert "uncertainty_ufm_phimax" not in {e.rule for e in we.estimates(edited(config, ("uncertainty", "enabled"), False))}
 
 
 def test_the_shipped_config_is_well_within_its_limits(config):
@@ -67,7 +79,7 @@ def test_estimates_never_allocate(config):
         (("ufm", "phimax", "scan_step_deg"), 1e-4, "ufm.phimax.scan_step_deg = 0.0001", "ufm_phimax", "memory_gib"),
         (("ufm", "tension_grid", "theta_step_deg"), 1e-4, "ufm.tension_grid.theta_step_deg = 0.0001", "ufm_tension_grid",
          "memory_gib"),
-        (("ufm", "optimize", "pso", "iterations"), 20000, "ufm.optimize.pso.iterations = 20000", "ufm_optimize",
+        (("ufm", "optimize", "pso", "iterations"), 20000, "ufm.optimize.pso.iterations = 20000", "ufm_optimize_restarts",
          "job_hours"),
         (("cdfp", "wind", "dt_s"), 0.001, "cdfp.wind.dt_s = 0.001", "cdfp_wind_ensemble", "memory_gib"),
         (("aas", "trajectories", "nodes"), 10**7, "aas.trajectories.nodes = 10000000", "aas_tables", "job_hours"),
@@ -81,7 +93,7 @@ def test_a_refusal_leads_with_the_key_that_grew(config, path, value, lead, rule,
 
 def test_the_message_gives_the_counts_and_their_keys(config):
     (msg,) = [e for e in we.limit_errors(edited(config, ("ufm", "phimax", "azimuth_step_deg"), 1e-4), config)
-              if "memory" in e]
+              if "memory" in e and "rule ufm_phimax " in e]  # (rule uncertainty_ufm_phimax too)
     assert "3.6e+06 azimuths x 361 scan tilts = 1.3e+09 poses" in msg
     assert "[set by ufm.phimax.azimuth_step_deg = 0.0001, ufm.phimax.tilt_upper_deg = 90.0, ufm.phimax.scan_step_deg = 0.25]" in msg
     assert "> limits.memory_gib = 4" in msg

@@ -172,7 +172,9 @@ def _design_evaluations(what: str, designs: Factor, search: dict) -> Part:
                 held_what="the tilt scan of one phi_Max")
 
 
-def ufm_estimates(ufm: dict) -> list[Estimate]:
+def ufm_estimates(ufm: dict, shards: dict | None = None) -> list[Estimate]:
+    """The ufm rules; ``shards`` (config ``shards:``) sets the jobs of the sharded ones (default one job)."""
+    shards = shards or {}
     out = []
     ph = ufm["phimax"]
     az = Factor("azimuths", n_arange(0.0, 360.0 + ph["azimuth_step_deg"] / 2, ph["azimuth_step_deg"]),
@@ -196,14 +198,20 @@ def ufm_estimates(ufm: dict) -> list[Estimate]:
 
     opt = ufm["optimize"]
     d = len(opt["parameters"])
-    # PSO swarm x iterations, the polish, the edge enumeration (2^(d-2) edges, each sampled and
-    # refined by a bounded 1-D search of about 25 evaluations; 2^d corners) and the table
-    n_eval = (opt["pso"]["n_particles"] * opt["pso"]["iterations"] + opt["verify"]["polish_max_evaluations"]
-              + 2 ** max(d - 2, 0) * (opt["verify"]["edge_samples"] + 25) + 2**d + 8)
+    per_job = min(shards.get("ufm_optimize_restarts", opt["restarts"]), opt["restarts"])
+    restart_keys = ("ufm.optimize.restarts", "shards.ufm_optimize_restarts")
+    out.append(Estimate("ufm_optimize_restarts", [_design_evaluations(
+        "the PSO swarms of eq. (16) (restarts per job x swarm x iterations)",
+        Factor("designs", per_job * opt["pso"]["n_particles"] * opt["pso"]["iterations"],
+               (*restart_keys, "ufm.optimize.pso.iterations", "ufm.optimize.pso.n_particles")), ds)],
+        jobs=math.ceil(opt["restarts"] / per_job), jobs_keys=restart_keys))
+    # the polish, the edge enumeration (2^(d-2) edges, each sampled and refined by a bounded
+    # 1-D search of about 25 evaluations; 2^d corners) and the table
+    n_eval = (opt["verify"]["polish_max_evaluations"] + 2 ** max(d - 2, 0) * (opt["verify"]["edge_samples"] + 25)
+              + 2**d + 8)
     out.append(Estimate("ufm_optimize", [_design_evaluations(
-        "the designs of eq. (16) (PSO swarm x iterations, polish, edge enumeration)",
-        Factor("designs", n_eval, ("ufm.optimize.pso.iterations", "ufm.optimize.pso.n_particles",
-                                   "ufm.optimize.verify.polish_max_evaluations", "ufm.optimize.verify.edge_samples",
+        "the designs of the verification of eq. (16) (polish, edge enumeration)",
+        Factor("designs", n_eval, ("ufm.optimize.verify.polish_max_evaluations", "ufm.optimize.verify.edge_samples",
                                    "ufm.optimize.parameters")), ds)]))
 
     tg = ufm["tension_grid"]
@@ -218,12 +226,18 @@ def ufm_estimates(ufm: dict) -> list[Estimate]:
     out.append(Estimate("scorecard", [Part("the tension table read back", rows, "rows", READ_ROW_S, READ_ROW_B)]))
 
     ms = ufm["mass_scan"]
-    masses = Factor("masses", n_arange(ms["mass_kg"][0], ms["mass_kg"][1] + ms["step_kg"] / 2, ms["step_kg"]),
-                    ("ufm.mass_scan.mass_kg", "ufm.mass_scan.step_kg"))
+    count = n_arange(ms["mass_kg"][0], ms["mass_kg"][1] + ms["step_kg"] / 2, ms["step_kg"])
+    per_job = min(shards.get("ufm_mass_scan_masses", count), count)
+    masses = Factor("masses per job", per_job, ("ufm.mass_scan.mass_kg", "ufm.mass_scan.step_kg", "shards.ufm_mass_scan_masses"))
     ws = ms["workspace_step_deg"]
     ws_cells = n_arange(30.0, 90.0 + ws / 2, ws) * n_arange(0.0, ms["workspace_phi_deg"] + ws / 2, ws)
     workspace = Factor("workspace cells", ws_cells, ("ufm.mass_scan.workspace_step_deg", "ufm.mass_scan.workspace_phi_deg"))
-    phi_max = _design_evaluations("the phi_Max at each mass", Factor("designs x masses", 2 * masses.count, masses.keys), ds)
+    designs_masses = Factor("designs x masses", 2 * masses.count, masses.keys)
+    out.append(Estimate("ufm_mass_scan_shard", [
+        _design_evaluations("the phi_Max at each mass", designs_masses, ds),
+        Part("the workspace tensions at each mass", (designs_masses, workspace), "poses", UFM_TENSION_POSE_S,
+             UFM_TENSION_POSE_B, held=ws_cells, held_what="one mass's workspace")],
+        jobs=math.ceil(count / per_job), jobs_keys=masses.keys))
     bis = bisections(ms["step_kg"], ms["mass_tolerance_kg"])
     # the in-bounds range ends and the phi_Max matches are bisected: about 4 ends and 2 matches
     # (the shipped config has 2 and 2), each match then evaluated for both designs
@@ -231,12 +245,17 @@ def ufm_estimates(ufm: dict) -> list[Estimate]:
     matches = _design_evaluations("the phi_Max matches", Factor("bisected masses (about 2 matches)", 2 * (bis + 2),
                                                                 ends.keys), ds)
     out.append(Estimate("ufm_mass_scan", [
-        phi_max,
-        Part("the workspace tensions at each mass", (Factor("designs x masses", 2 * masses.count, masses.keys), workspace),
-             "poses", UFM_TENSION_POSE_S, UFM_TENSION_POSE_B, held=ws_cells, held_what="one mass's workspace"),
         Part("the workspace tensions of the range ends", (ends, workspace), "poses", UFM_TENSION_POSE_S,
              UFM_TENSION_POSE_B, held=ws_cells, held_what="one mass's workspace"),
         matches]))
+    sobol = ufm["sobol"]
+    if sobol["enabled"]:  # Saltelli sampling: N (d + 2) designs, in jobs of shards.ufm_sobol_designs
+        count = 2 ** sobol["base_samples_log2"] * (len(sobol["parameters"]) + 2)
+        per_job = min(shards.get("ufm_sobol_designs", count), count)
+        keys = ("ufm.sobol.base_samples_log2", "ufm.sobol.parameters", "shards.ufm_sobol_designs")
+        out.append(Estimate("ufm_sobol_shard", [_design_evaluations(
+            "the phi_Max of each Saltelli design", Factor("designs per job", per_job, keys), ds)],
+            jobs=math.ceil(count / per_job), jobs_keys=keys))
     out += _disturbance_estimates(ufm["disturbance"])
     return out
 
@@ -448,12 +467,24 @@ def estimates(config: dict) -> list[Estimate]:
     left out), for the ``ufm``, ``aas`` and ``cdfp`` sections present."""
     out = []
     if "ufm" in config:
-        out += ufm_estimates(config["ufm"])
+        out += ufm_estimates(config["ufm"], config.get("shards"))
     if "aas" in config:
         out += aas_estimates(config["aas"])
     if "cdfp" in config:
         out += cdfp_estimates(config["cdfp"])
+    if config.get("uncertainty", {}).get("enabled"):
+        out += uncertainty_estimates(out, config["uncertainty"])
     return out
+
+
+def uncertainty_estimates(studies: list[Estimate], uncertainty: dict) -> list[Estimate]:
+    """The uncertainty rules (workflow/rules/uncertainty.smk): each study an inferred value feeds,
+    once per value x range end, with the study's work per job."""
+    geometry = ("uncertainty.cdfp_geometry.parameters",)
+    runs = {"ufm_phimax": (2, ()), "ufm_tension_grid": (2, ()), "cdfp_wind": (2, ()), "cdfp_wind_ensemble": (2, ()),
+            "cdfp_margins": (2 * len(uncertainty["cdfp_geometry"]["parameters"]), geometry)}
+    return [Estimate(f"uncertainty_{e.rule}", e.parts, e.jobs * runs[e.rule][0], (*e.jobs_keys, *runs[e.rule][1]),
+                     e.base_bytes) for e in studies if e.rule in runs]
 
 
 def _fmt_count(x: float) -> str:
