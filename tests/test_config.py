@@ -11,6 +11,7 @@ from fastcdpr.config import (
     ConfigError,
     check_config,
     check_workflow_config,
+    config_errors,
     exceeds,
     ignored_values,
     key_path,
@@ -264,3 +265,17 @@ def test_a_bad_relation_and_a_work_size_are_reported_together(config, schema):
         check_workflow_config(c, schema, reference=config)
     assert e.value.errors[0].startswith("ufm.model.tension_min_N (20000.0) must be below")
     assert any(m.startswith("cdfp.wind.dt_s = 0.0001: rule cdfp_wind ") for m in e.value.errors), e.value.errors
+
+
+def test_uncertainty_ranges_without_the_runs(config):
+    off = edited(config, ("uncertainty", "enabled"), False)
+    errors, _ = ignored_values(off, [("over.yaml", {"uncertainty": {"ufm_mass_kg": [3000.0, 3500.0]}})])
+    assert errors == ["uncertainty.ufm_mass_kg has no effect: uncertainty.enabled = False, so no uncertainty run is "
+                      "made and the scorecard shows no bands; it is set in over.yaml: remove it there, or set "
+                      "uncertainty.enabled there too"]
+    assert ignored_values(config)[0] == []
+
+
+def test_uncertainty_ranges_are_ordered(config):
+    assert config_errors(edited(config, ("uncertainty", "gust_drag_coefficient"), [0.005, 0.002])) == [
+        "uncertainty.gust_drag_coefficient: lower bound 0.005 is above upper bound 0.002; expected [lower, upper]"]

@@ -78,7 +78,8 @@ def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
     ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_fig05", "ufm_optimize",
            "ufm_tension_grid", "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt",
            "ufm_disturbance_seeds_tilt", "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings",
-           "ufm_fig_disturbance", "ufm_fig09"}
+           "ufm_fig_disturbance", "ufm_fig09", "ufm_mass_scan_shard", "ufm_optimize_restarts",
+           "uncertainty_ufm_tension_grid"}  # the mass band's tension grid is at the configured mass's optimum
     assert set(jobs) == ufm | {"scorecard", "report_tables", "all"}, jobs
 
 

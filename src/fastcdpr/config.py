@@ -310,6 +310,9 @@ def check_config(config: dict) -> None:
         errors += _aas_errors(config["aas"])
     if "cdfp" in config:
         errors += _cdfp_errors(config["cdfp"])
+    if "uncertainty" in config:
+        u = config["uncertainty"]
+        errors += _bounds_ordered({k: u[k] for k in ("ufm_mass_kg", "gust_drag_coefficient")}, "uncertainty")
     if errors:
         raise ConfigError(errors)
 
@@ -350,6 +353,9 @@ IGNORED_UNDER = [
     (("cdfp", "sweep", "servo_noise_kind"), "none", [("cdfp", "sweep", "servo_noise_N")],
      "there is no servo noise, in the sweep or under wind",
      lambda c: _no_reading_sets(c, "servo_noise_kind", "none")),
+    (("uncertainty", "enabled"), False,
+     [("uncertainty", k) for k in ("ufm_mass_kg", "cdfp_geometry", "gust_drag_coefficient")],
+     "no uncertainty run is made and the scorecard shows no bands", lambda c: True),
     (("cdfp", "auxiliary", "slsqp", "zeniths_deg"), [],
      [("cdfp", "auxiliary", "slsqp", k) for k in ("start_mg", "maxiter", "ftol")],
      "no SLSQP ring is computed", lambda c: True),
