@@ -72,6 +72,23 @@ def scorecard_tables(results: Path) -> dict:
     return tables
 
 
+def band_variants(results: Path) -> dict:
+    """The uncertainty runs' tables below ``results``/uncertainty/<value>_<point>/ (the
+    SCORECARD_TABLES paths they rewrite) as :func:`fastcdpr.scorecard.with_bands` takes them:
+    {value: {point: {table: frame}}}, each with its provenance."""
+    from fastcdpr.io import read_parquet
+
+    variants = {}
+    for run in sorted((results / "uncertainty").glob("*_*")):
+        value, point = run.name.rsplit("_", 1)
+        for name, rel in SCORECARD_TABLES.items():
+            if (run / f"{rel}.parquet").exists():
+                frame, provenance = read_parquet(run / f"{rel}.parquet")
+                frame.attrs["provenance"] = provenance
+                variants.setdefault(value, {}).setdefault(point, {})[name] = frame
+    return variants
+
+
 PAPER_INPUTS = ROOT / "config" / "paper_inputs.yaml"
 NO_EFFECT = ("timing.repeats", "auxiliary.lp.workers", "auxiliary.timing_repeats")  # config keys that change no number
 PAPER_INPUTS_HEADER = """\

@@ -174,13 +174,14 @@ def test_bands_recompute_the_fed_rows_on_the_rerun_tables(baseline):
         frame[["phi_max_deg"]] += shift  # every azimuth's limit moves, so phi_Max moves with it
         frame.attrs["provenance"] = phimax.attrs["provenance"]
     variants = {"mass": {"low": {"ufm_phimax": lower}, "high": {"ufm_phimax": higher}}}
-    banded = scorecard.with_bands(card, entries, tables, variants).set_index("id")
-    numeric = {e["id"] for e in entries if "ufm_phimax" in scorecard.MEASURES[e.get("measure", e["id"])].inputs
-               and not isinstance(e.get("value"), bool) and np.isfinite(banded.loc[e["id"], "ours"])}  # yes/no claims: no band
-    assert numeric and set(banded.index[banded["band_from"] != ""]) == numeric
+    banded = scorecard.with_bands(card, entries, tables, variants, {"mass": {"ufm_phimax"}}).set_index("id")
+    fed = {e["id"] for e in entries if "ufm_phimax" in scorecard.MEASURES[e.get("measure", e["id"])].inputs
+           and np.isfinite(banded.loc[e["id"], "ours"])}
+    assert fed and set(banded.index[banded["band_from"] != ""]) == fed
     row = banded.loc["ufm.phi_max_preliminary"]
     assert row["band_low"] == pytest.approx(row["ours"] - 0.5) and row["band_high"] == pytest.approx(row["ours"] + 0.25)
     assert row["band_from"] == "mass"
+    assert banded.loc["ufm.fig04_threefold", ["band_low", "band_high"]].tolist() == [1.0, 1.0]  # a claim as 0 or 1
     unfed = banded[banded["band_from"] == ""]
     assert unfed["band_low"].isna().all() and unfed["band_high"].isna().all()
     pd.testing.assert_frame_equal(banded.reset_index()[card.columns], card)  # nothing else changes
@@ -188,10 +189,35 @@ def test_bands_recompute_the_fed_rows_on_the_rerun_tables(baseline):
     assert f"[{row['band_low']:.5g}, {row['band_high']:.5g}] (mass)" in md
 
 
-def test_a_band_includes_the_configured_value(baseline):
+def test_a_row_that_would_mix_runs_gets_no_band(baseline):
+    """A value that also feeds a table it does not rerun bands none of the rows reading that table."""
     tables, entries = baseline
     card = scorecard.build(entries, tables, load("paper_inputs.yaml"))
     same = {"ufm_phimax": tables["ufm_phimax"]}
-    banded = scorecard.with_bands(card, entries, tables, {"mass": {"low": same, "high": same}}).set_index("id")
-    row = banded.loc["ufm.phi_max_preliminary"]
-    assert row["band_low"] == row["band_high"] == row["ours"]
+    feeds = {"mass": {"ufm_phimax", "ufm_mass_matches"}}  # phi_max_preliminary reads both, the others one
+    banded = scorecard.with_bands(card, entries, tables, {"mass": {"low": same, "high": same}}, feeds).set_index("id")
+    assert banded.loc["ufm.phi_max_preliminary", "band_from"] == ""
+    row = banded.loc["ufm.phi_max_preliminary_pso"]
+    assert row["band_from"] == "mass" and row["band_low"] == row["band_high"] == row["ours"]  # the configured value
+
+
+def test_bands_of_the_baseline_uncertainty_runs(baseline):
+    """The baseline scorecard's bands are those of the baseline uncertainty runs, and every band
+    holds the configured value."""
+    from fastcdpr.uncertainty import FEEDS, inferred_value
+    from tests.regression import band_variants
+
+    tables, entries = baseline
+    stored = pd.read_parquet(ROOT / "tests" / "baseline" / "scorecard.parquet")
+    variants = band_variants(BASELINE)
+    if "band_from" not in stored or not variants:
+        pytest.skip("the baselines predate the uncertainty bands: run tests/update_baselines.py")
+    feeds = {name: FEEDS[inferred_value(name)] for name in variants}
+    card = scorecard.with_bands(scorecard.build(entries, tables, load("paper_inputs.yaml")), entries, tables, variants,
+                                feeds)
+    stored = stored.set_index("id").loc[card["id"]]
+    assert (stored["band_from"].to_numpy() == card["band_from"].to_numpy()).all()
+    np.testing.assert_allclose(card["band_low"], stored["band_low"], rtol=1e-6, equal_nan=True)
+    np.testing.assert_allclose(card["band_high"], stored["band_high"], rtol=1e-6, equal_nan=True)
+    banded = card[card["band_from"] != ""]
+    assert len(banded) and ((banded["band_low"] <= banded["ours"]) & (banded["ours"] <= banded["band_high"])).all()

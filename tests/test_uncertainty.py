@@ -38,3 +38,10 @@ def test_fit_table_is_read_back_as_the_adopted_geometry():
     adopted = adopted_geometry("fitted", read_parquet(BASELINE / "geometry_fit.parquet")[0])
     changed = adopted | {"distance_m": 1.95}
     assert adopted_geometry("fitted", fit_table(changed)) == changed
+
+
+def test_every_variant_names_its_inferred_value_and_reruns_only_what_it_feeds():
+    from fastcdpr.uncertainty import FEEDS, RERUN, inferred_value
+
+    assert inferred_value("cdfp_geometry_phi1_deg") == "cdfp_geometry" and inferred_value("ufm_mass") == "ufm_mass"
+    assert all(set(RERUN[v]) <= FEEDS[v] for v in FEEDS) and set(RERUN) == set(FEEDS)

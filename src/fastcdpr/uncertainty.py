@@ -8,6 +8,29 @@ from fastcdpr.studies.cdfp import FIT_KEYS, pairing_text
 
 POINTS = ("low", "high")  # the two ends of every range
 
+# The scorecard tables (by the scorecard rule's input names) whose numbers each inferred value
+# changes, traced through the rules' params and inputs, and the ones its uncertainty runs
+# rewrite (paths below results/uncertainty/<value>_<point>/). A row gets a band from a value
+# only when every table of the row that the value feeds is rerun.
+FEEDS = {
+    "ufm_mass": {"ufm_phimax", "ufm_sensitivity", "ufm_optimum", "ufm_tension_grid", "ufm_disturbance",
+                 "ufm_disturbance_seeds"},  # the mass scan and the readings set their own masses
+    "cdfp_geometry": {"cdfp_margins", "cdfp_residuals", "cdfp_hulls", "cdfp_aws", "cdfp_timings", "cdfp_aux_margins",
+                      "cdfp_sweep", "cdfp_force_jump", "cdfp_wind", "cdfp_wind_ensemble", "cdfp_wind_readings"},
+    "cdfp_gust_k": {"cdfp_davenport", "cdfp_wind", "cdfp_wind_ensemble", "cdfp_wind_readings"},
+}
+RERUN = {
+    "ufm_mass": {"ufm_phimax": "ufm/phimax_preliminary", "ufm_tension_grid": "ufm/tension_grid"},
+    "cdfp_geometry": {"cdfp_margins": "cdfp/margins"},
+    "cdfp_gust_k": {"cdfp_davenport": "cdfp/davenport_fit", "cdfp_wind": "cdfp/wind",
+                    "cdfp_wind_ensemble": "cdfp/wind_ensemble"},
+}
+
+
+def inferred_value(variant: str) -> str:
+    """The key of FEEDS of a variant name (the geometry's are cdfp_geometry_<parameter>)."""
+    return max((k for k in FEEDS if variant == k or variant.startswith(k + "_")), key=len)
+
 
 def range_end(bounds: list[float], point: str) -> float:
     """The ``point`` ("low" or "high") end of a [low, high] range from the config."""

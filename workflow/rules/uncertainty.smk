@@ -1,16 +1,16 @@
 # Beyond the papers (config `uncertainty:`): the studies an INFERRED value feeds, rerun at the two
 # ends of its plausible range, one job per value x end (and per shard of a sharded study). The
 # scorecard shows the smallest and largest of our value over these runs as each fed row's band.
-from fastcdpr.uncertainty import POINTS, range_end
+from fastcdpr.uncertainty import POINTS, RERUN, range_end
 
 UNCERTAINTY = config["uncertainty"]
 BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]
 BAND_DIR = "results/uncertainty/{value}_{point}"
-# The scorecard tables each inferred value's runs rewrite, by name: their paths below BAND_DIR.
+# The scorecard tables each varied value's runs rewrite, by name: their paths below BAND_DIR.
 BAND_TABLES = {
-    "ufm_mass": {"ufm_phimax": "ufm/phimax_preliminary", "ufm_tension_grid": "ufm/tension_grid"},
-    **{f"cdfp_{p}": {"cdfp_margins": "cdfp/margins"} for p in BAND_GEOMETRY},
-    "cdfp_gust_k": {"cdfp_davenport": "cdfp/davenport_fit", "cdfp_wind": "cdfp/wind", "cdfp_wind_ensemble": "cdfp/wind_ensemble"},
+    "ufm_mass": RERUN["ufm_mass"],
+    **{f"cdfp_geometry_{p}": RERUN["cdfp_geometry"] for p in BAND_GEOMETRY},
+    "cdfp_gust_k": RERUN["cdfp_gust_k"],
 }
 
 
@@ -70,9 +70,9 @@ rule uncertainty_cdfp_geometry:
         unpack(cdfp_geometry_input),
         profiles=rules.cdfp_geometry_profiles.output[0],
     output:
-        "results/uncertainty/cdfp_{parameter}_{point}/cdfp/geometry_fit.parquet",
+        "results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet",
     log:
-        "results/logs/uncertainty/cdfp_{parameter}_{point}_geometry.log",
+        "results/logs/uncertainty/cdfp_geometry_{parameter}_{point}_geometry.log",
     benchmark:
         "results/benchmarks/uncertainty_cdfp_geometry_{parameter}_{point}.tsv"
     threads: 1
@@ -88,11 +88,11 @@ rule uncertainty_cdfp_geometry:
 
 use rule cdfp_margins as uncertainty_cdfp_margins with:
     input:
-        fit="results/uncertainty/cdfp_{parameter}_{point}/cdfp/geometry_fit.parquet",
+        fit="results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet",
     output:
-        "results/uncertainty/cdfp_{parameter}_{point}/cdfp/margins.parquet",
+        "results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/margins.parquet",
     log:
-        "results/logs/uncertainty/cdfp_{parameter}_{point}_margins.log",
+        "results/logs/uncertainty/cdfp_geometry_{parameter}_{point}_margins.log",
     benchmark:
         "results/benchmarks/uncertainty_cdfp_margins_{parameter}_{point}.tsv"
     params:

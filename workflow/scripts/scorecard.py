@@ -5,6 +5,7 @@ import yaml
 from fastcdpr import scorecard
 from fastcdpr.io import atomic_path, read_parquet, write_parquet
 from fastcdpr.logs import log_to
+from fastcdpr.uncertainty import FEEDS, inferred_value
 
 log = log_to(snakemake.log[0])
 with open(snakemake.input.paper_values) as f:
@@ -21,7 +22,8 @@ for name, path in snakemake.input.items():
             variants.setdefault(value, {}).setdefault(point, {})[table] = frame
         else:
             tables[name] = frame
-card = scorecard.with_bands(scorecard.build(entries, tables, paper_inputs), entries, tables, variants)
+feeds = {name: FEEDS[inferred_value(name)] for name in variants}
+card = scorecard.with_bands(scorecard.build(entries, tables, paper_inputs), entries, tables, variants, feeds)
 log.info("bands on %d rows", (card["band_from"] != "").sum())
 log.info("scorecard: %s", card["status"].value_counts().to_dict())
 write_parquet(card, snakemake.output.parquet, {"paper_values": snakemake.input.paper_values, "paper_inputs": snakemake.input.paper_inputs})

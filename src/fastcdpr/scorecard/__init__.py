@@ -238,13 +238,15 @@ def build(entries: list[dict], tables: dict[str, pd.DataFrame], paper_inputs: di
 
 
 def with_bands(card: pd.DataFrame, entries: list[dict], tables: dict[str, pd.DataFrame],
-               variants: dict[str, dict[str, dict[str, pd.DataFrame]]]) -> pd.DataFrame:
+               variants: dict[str, dict[str, dict[str, pd.DataFrame]]], feeds: dict[str, set[str]]) -> pd.DataFrame:
     """``card`` (from :func:`build`) with the band columns ``band_low``, ``band_high`` (ours at
-    the configured values and at every variant that reruns one of the row's tables: the
-    smallest and the largest) and ``band_from`` (the inferred values of those variants).
-    ``variants`` maps an inferred value to its points (e.g. "low", "high") and each point to the
-    result tables rerun there, by the names of ``tables``. Rows no variant feeds, and rows whose
-    ours is not a number, have NaN and ""."""
+    the configured values and at every point of every variant that feeds the row: the smallest
+    and the largest) and ``band_from`` (those variants). ``variants`` maps a variant (an
+    inferred value, varied) to its points (e.g. "low", "high") and each point to the result
+    tables rerun there, by the names of ``tables``; ``feeds`` maps it to every table whose
+    numbers it changes. A variant feeds a row when it feeds one of the row's tables and all of
+    them are rerun (else the row would mix runs). Rows no variant feeds, and rows whose ours is
+    not a number, have NaN and ""; a yes/no claim counts as 0 or 1."""
     register_all()
     low, high, sources = [], [], []
     for entry, nominal in zip(entries, card["ours"]):
@@ -252,7 +254,8 @@ def with_bands(card: pd.DataFrame, entries: list[dict], tables: dict[str, pd.Dat
         args = dict(entry.get("args", {}), **({"paper": entry.get("value")} if m.wants_paper else {}))
         values, fed = [float(nominal)], []
         for name, points in variants.items():
-            if not any(t in m.inputs for rerun in points.values() for t in rerun):
+            mine = set(m.inputs) & feeds[name]
+            if not mine or any(not mine <= set(rerun) for rerun in points.values()):
                 continue
             for rerun in points.values():
                 merged = tables | rerun
@@ -260,7 +263,7 @@ def with_bands(card: pd.DataFrame, entries: list[dict], tables: dict[str, pd.Dat
                     ours = m.compute(*(merged[t] for t in m.inputs), **args)
                 except NotComputed:
                     continue
-                if _number(ours.value):
+                if _number(ours.value) or isinstance(ours.value, bool):
                     values.append(float(ours.value))
                     fed += [] if name in fed else [name]
         shown = fed and not np.isnan(nominal)
