@@ -397,6 +397,8 @@ uncertainty:  # ours: bands on the scorecard rows an INFERRED value feeds (workf
   # (results/ufm/mass_matches.parquet); the Fig. 6 in-bounds range starts inside them (3246 kg).
   # Reruns rules ufm_phimax and ufm_tension_grid (at the configured mass's optimum).
   ufm_mass_kg: [3082.0, 3791.0]
+  ufm_design_search: false   # also rerun the design search of eq. (16) at both masses (rule ufm_optimize, about
+                             #   a CPU minute each) for the optimised-design rows, and Fig. 6's grid at that optimum
   cdfp_geometry:             # the fitted cdfp geometry: reruns rule cdfp_margins with each parameter at the
     # ends of its profile range (results/cdfp/geometry_profiles.parquet: the profile points whose fit
     # cost is within cost_ratio x the best, the other parameters refitted there)

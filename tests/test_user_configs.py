@@ -71,8 +71,9 @@ def test_numbers_wherever_the_shipped_run_has_numbers(run):
     _, work = run
     parquet, _ = result_files(work / "results")
     base, _ = result_files(BASELINE)
-    assert set(parquet) == set(base)
-    for rel in parquet:
+    extra = {rel for rel in set(parquet) - set(base) if rel.parts[0] == "uncertainty"}  # uncertainty.ufm_design_search
+    assert set(parquet) - extra == set(base)
+    for rel in set(parquet) - extra:
         ours, expected = read_parquet(work / "results" / rel)[0], read_parquet(BASELINE / rel)[0]
         assert list(ours.columns) == list(expected.columns), rel
         assert len(ours) > 0 or rel.as_posix() in MAY_BE_EMPTY, rel

@@ -354,7 +354,7 @@ IGNORED_UNDER = [
      "there is no servo noise, in the sweep or under wind",
      lambda c: _no_reading_sets(c, "servo_noise_kind", "none")),
     (("uncertainty", "enabled"), False,
-     [("uncertainty", k) for k in ("ufm_mass_kg", "cdfp_geometry", "gust_drag_coefficient")],
+     [("uncertainty", k) for k in ("ufm_mass_kg", "ufm_design_search", "cdfp_geometry", "gust_drag_coefficient")],
      "no uncertainty run is made and the scorecard shows no bands", lambda c: True),
     (("cdfp", "auxiliary", "slsqp", "zeniths_deg"), [],
      [("cdfp", "auxiliary", "slsqp", k) for k in ("start_mg", "maxiter", "ftol")],

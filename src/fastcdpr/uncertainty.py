@@ -19,8 +19,9 @@ FEEDS = {
                       "cdfp_sweep", "cdfp_force_jump", "cdfp_wind", "cdfp_wind_ensemble", "cdfp_wind_readings"},
     "cdfp_gust_k": {"cdfp_davenport", "cdfp_wind", "cdfp_wind_ensemble", "cdfp_wind_readings"},
 }
-RERUN = {
-    "ufm_mass": {"ufm_phimax": "ufm/phimax_preliminary", "ufm_tension_grid": "ufm/tension_grid"},
+RERUN = {  # the design search (ufm_optimum) only with uncertainty.ufm_design_search
+    "ufm_mass": {"ufm_phimax": "ufm/phimax_preliminary", "ufm_tension_grid": "ufm/tension_grid",
+                 "ufm_optimum": "ufm/optimum"},
     "cdfp_geometry": {"cdfp_margins": "cdfp/margins"},
     "cdfp_gust_k": {"cdfp_davenport": "cdfp/davenport_fit", "cdfp_wind": "cdfp/wind",
                     "cdfp_wind_ensemble": "cdfp/wind_ensemble"},

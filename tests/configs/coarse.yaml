@@ -13,6 +13,7 @@ ufm:
   sensitivity: {n_values: 4}
   optimize:
     pso: {n_particles: 6, iterations: 4}
+    restarts: 2
     verify: {polish_max_evaluations: 10, edge_samples: 3}
   tension_grid: {theta_step_deg: 10.0, phi_step_deg: 5.0}
   mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
@@ -52,3 +53,5 @@ cdfp:
     readings:
       - {name: as configured}
       - {name: linearised drag, law: linear}
+uncertainty: {ufm_design_search: true}  # the design search at both masses too (cheap at these budgets)
+shards: {ufm_mass_scan_masses: 2, ufm_optimize_restarts: 1}  # more, smaller jobs: the gathers across shards run

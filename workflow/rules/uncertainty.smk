@@ -7,8 +7,9 @@ UNCERTAINTY = config["uncertainty"]
 BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]
 BAND_DIR = "results/uncertainty/{value}_{point}"
 # The scorecard tables each varied value's runs rewrite, by name: their paths below BAND_DIR.
+BAND_SEARCH = UNCERTAINTY["ufm_design_search"]  # rerun the design search at each mass too
 BAND_TABLES = {
-    "ufm_mass": RERUN["ufm_mass"],
+    "ufm_mass": {k: v for k, v in RERUN["ufm_mass"].items() if BAND_SEARCH or k != "ufm_optimum"},
     **{f"cdfp_geometry_{p}": RERUN["cdfp_geometry"] for p in BAND_GEOMETRY},
     "cdfp_gust_k": RERUN["cdfp_gust_k"],
 }
@@ -36,7 +37,7 @@ localrules:
     uncertainty_cdfp_wind_ensemble,
 
 
-# --- ufm.model.mass_kg at the ends of uncertainty.ufm_mass_kg
+# --- ufm.model.mass_kg at the ends of uncertainty.ufm_mass_kg (the design search with uncertainty.ufm_design_search)
 
 
 use rule ufm_phimax as uncertainty_ufm_phimax with:
@@ -50,7 +51,46 @@ use rule ufm_phimax as uncertainty_ufm_phimax with:
         model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
 
 
+use rule ufm_optimize_restarts as uncertainty_ufm_optimize_restarts with:
+    output:
+        runs=temp("results/uncertainty/ufm_mass_{point}/ufm/optimize_restarts_from{start}.parquet"),
+        histories=temp("results/uncertainty/ufm_mass_{point}/ufm/optimize_histories_from{start}.parquet"),
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_optimize_restarts_from{start}.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_optimize_restarts_{point}_from{start}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
+use rule ufm_optimize as uncertainty_ufm_optimize with:
+    input:
+        runs=expand(
+            "results/uncertainty/ufm_mass_{{point}}/ufm/optimize_restarts_from{start}.parquet",
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
+        histories=expand(
+            "results/uncertainty/ufm_mass_{{point}}/ufm/optimize_histories_from{start}.parquet",
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
+    output:
+        history="results/uncertainty/ufm_mass_{point}/ufm/optimization_history.parquet",
+        optimum="results/uncertainty/ufm_mass_{point}/ufm/optimum.parquet",
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_optimize.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_optimize_{point}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
 use rule ufm_tension_grid as uncertainty_ufm_tension_grid with:
+    input:  # the optimum at this mass when the design search is rerun, else the configured mass's
+        optimum=(
+            "results/uncertainty/ufm_mass_{point}/ufm/optimum.parquet"
+            if BAND_SEARCH
+            else rules.ufm_optimize.output.optimum
+        ),
     output:
         "results/uncertainty/ufm_mass_{point}/ufm/tension_grid.parquet",
     log:

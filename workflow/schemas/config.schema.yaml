@@ -746,9 +746,10 @@ properties:
     description: bands on the scorecard rows fed by inferred values (workflow/rules/uncertainty.smk)
     type: object
     additionalProperties: false
-    required: [enabled, ufm_mass_kg, cdfp_geometry, gust_drag_coefficient]
+    required: [enabled, ufm_mass_kg, ufm_design_search, cdfp_geometry, gust_drag_coefficient]
     properties:
       enabled: {type: boolean}
+      ufm_design_search: {type: boolean}
       ufm_mass_kg:
         type: array
         minItems: 2
