@@ -12,6 +12,18 @@ RULES = [(m.group(1), m.group(2)) for f in RULE_FILES
          for m in re.finditer(r"^rule (\w+):\n(.*?)(?=^rule |\Z)", f.read_text(), re.M | re.S)]
 
 
+USED = [(m.group(1), m.group(2)) for f in RULE_FILES
+        for m in re.finditer(r"^use rule \w+ as (\w+) with:\n(.*?)(?=^\S|\Z)", f.read_text(), re.M | re.S)]
+
+
+@pytest.mark.parametrize("name, body", USED, ids=[n for n, _ in USED])
+def test_a_rule_used_under_another_name_writes_its_own_log_and_benchmark(name, body):
+    """A `use rule ... as NAME` (the uncertainty runs) keeps the resources of the rule it reuses,
+    and writes its own log and a benchmark named after itself."""
+    assert re.search(r"^    log:\n        \"results/logs/", body, re.M), "no log of its own"
+    assert re.search(rf'^    benchmark:\n        "results/benchmarks/{name}(_[\w{{}}]+)?\.tsv",?$', body, re.M), "no benchmark"
+
+
 def test_rules_found():
     assert len(RULES) > 50
 

@@ -287,6 +287,9 @@ def to_markdown(card: pd.DataFrame) -> str:
         "",
         ", ".join(f"{counts.get(s, 0)} {s}" for s in STATUSES) + f" of {len(card)} rows.",
         "",
+        "*band*: the smallest and largest of ours over the plausible range of the inferred values named "
+        "(config `uncertainty:`, a yes/no claim as 0 or 1; see docs/inferences.md); empty where none feeds the row.",
+        "",
         "| paper | where | quantity | paper | ours | band | difference | tolerance | status | why / note |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
