@@ -221,6 +221,7 @@ rule ufm_fig06:
 
 
 MASS_SCAN = UFM["mass_scan"]
+MASS_DESIGNS = {k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")}
 MASS_SHARD = SHARDS["ufm_mass_scan_masses"]
 MASS_COUNT = n_arange(MASS_SCAN["mass_kg"][0], MASS_SCAN["mass_kg"][1] + MASS_SCAN["step_kg"] / 2, MASS_SCAN["step_kg"])
 
@@ -239,7 +240,7 @@ rule ufm_mass_scan_shard:
         runtime=5,
     params:
         model=UFM["model"],
-        designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
+        designs=MASS_DESIGNS,
         scan=MASS_SCAN,
         search=UFM["design_search"],
         rows=lambda w: shard_rows(w.start, MASS_SHARD, MASS_COUNT),
@@ -265,7 +266,7 @@ rule ufm_mass_scan:
         runtime=5,
     params:
         model=UFM["model"],
-        designs={k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")},
+        designs=MASS_DESIGNS,
         scan=MASS_SCAN,
         search=UFM["design_search"],
     script:
