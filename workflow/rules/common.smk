@@ -6,6 +6,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 
 from fastcdpr.config import ConfigError, check_workflow_config
+from fastcdpr.uncertainty import POINTS, RERUN
 from fastcdpr.config_files import read_config_file
 
 
@@ -117,3 +118,29 @@ def servo_params():
 def robot_file(name):
     """The robot file of config robots.<name>.file (relative to the repository)."""
     return str(Path(workflow.basedir) / config["robots"][name]["file"])
+
+
+# --- uncertainty: the runs of workflow/rules/uncertainty.smk that the scorecard reads
+
+UNCERTAINTY = config["uncertainty"]
+BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]
+BAND_DIR = "results/uncertainty/{value}_{point}"
+BAND_SEARCH = UNCERTAINTY["ufm_design_search"]  # rerun the design search at each mass too
+# The scorecard tables each varied value's runs rewrite, by name: their paths below BAND_DIR.
+BAND_TABLES = {
+    "ufm_mass": {k: v for k, v in RERUN["ufm_mass"].items() if BAND_SEARCH or k != "ufm_optimum"},
+    **{f"cdfp_geometry_{p}": RERUN["cdfp_geometry"] for p in BAND_GEOMETRY},
+    "cdfp_gust_k": RERUN["cdfp_gust_k"],
+}
+
+
+def band_inputs(wildcards):
+    """The scorecard's inputs band__<value>__<point>__<table> (none when uncertainty.enabled is false)."""
+    if not UNCERTAINTY["enabled"]:
+        return {}
+    return {
+        f"band__{value}__{point}__{table}": f"{BAND_DIR.format(value=value, point=point)}/{path}.parquet"
+        for value, tables in BAND_TABLES.items()
+        for point in POINTS
+        for table, path in tables.items()
+    }

@@ -1,30 +1,7 @@
 # Beyond the papers (config `uncertainty:`): the studies an INFERRED value feeds, rerun at the two
 # ends of its plausible range, one job per value x end (and per shard of a sharded study). The
 # scorecard shows the smallest and largest of our value over these runs as each fed row's band.
-from fastcdpr.uncertainty import POINTS, RERUN, range_end
-
-UNCERTAINTY = config["uncertainty"]
-BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]
-BAND_DIR = "results/uncertainty/{value}_{point}"
-# The scorecard tables each varied value's runs rewrite, by name: their paths below BAND_DIR.
-BAND_SEARCH = UNCERTAINTY["ufm_design_search"]  # rerun the design search at each mass too
-BAND_TABLES = {
-    "ufm_mass": {k: v for k, v in RERUN["ufm_mass"].items() if BAND_SEARCH or k != "ufm_optimum"},
-    **{f"cdfp_geometry_{p}": RERUN["cdfp_geometry"] for p in BAND_GEOMETRY},
-    "cdfp_gust_k": RERUN["cdfp_gust_k"],
-}
-
-
-def band_inputs(wildcards):
-    """The scorecard's inputs band__<value>__<point>__<table> (none when uncertainty.enabled is false)."""
-    if not UNCERTAINTY["enabled"]:
-        return {}
-    return {
-        f"band__{value}__{point}__{table}": f"{BAND_DIR.format(value=value, point=point)}/{path}.parquet"
-        for value, tables in BAND_TABLES.items()
-        for point in POINTS
-        for table, path in tables.items()
-    }
+from fastcdpr.uncertainty import range_end
 
 
 wildcard_constraints:
