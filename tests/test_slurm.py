@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 
+import pandas as pd
 import pytest
 
 from tests.regression import BASELINE, ROOT, compare_frames, make_workdir, planned_jobs
@@ -139,3 +140,33 @@ def test_sobol_study_at_reduced_size(tmp_path):
     np.testing.assert_array_equal(designs[names].to_numpy(), expected[names].to_numpy())  # every row once, in order
     indices = read_parquet(work / "results" / "ufm" / "sobol.parquet")[0]
     assert len(indices) == 2 * len(names) and indices["total"].notna().all() and (indices["samples"] == 8).all()
+
+
+SHARDED = """\
+ufm:
+  design_search: {azimuth_step_deg: 10.0, scan_step_deg: 4.0, tolerance_deg: 1.0e-2}
+  optimize: {pso: {n_particles: 6, iterations: 4}, verify: {polish_max_evaluations: 10, edge_samples: 3}, restarts: 2}
+  mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
+shards: {ufm_mass_scan_masses: %d, ufm_optimize_restarts: %d}
+"""
+SHARDED_TABLES = ["ufm/mass_scan", "ufm/mass_in_bounds", "ufm/mass_matches", "ufm/optimum", "ufm/optimization_history"]
+
+
+def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(tmp_path):
+    """The mass scan in two mass blocks and the design search in two PSO restarts, each shard a
+    Slurm job, gather to the tables of one job per study (a local run with whole shards)."""
+    from fastcdpr.io import read_parquet
+    from tests.regression import snakemake
+
+    targets = ["results/ufm/mass_scan.parquet", "results/ufm/optimum.parquet"]
+    sharded, whole = make_workdir(tmp_path / "sharded"), make_workdir(tmp_path / "whole")
+    (sharded / "small.yaml").write_text(SHARDED % (3, 1))
+    (whole / "small.yaml").write_text(SHARDED % (100, 2))
+    run = slurm_snakemake(sharded, "--configfile", str(sharded / "small.yaml"), "--", *targets)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-5000:]
+    rules = [rule for rule, _ in submitted(run.stdout + run.stderr)]
+    assert rules.count("ufm_mass_scan_shard") == 2 and rules.count("ufm_optimize_restarts") == 2, rules
+    snakemake(whole, "-c2", "--configfile", str(whole / "small.yaml"), "--", *targets)
+    for rel in SHARDED_TABLES:
+        ours, one = (read_parquet(w / "results" / f"{rel}.parquet")[0] for w in (sharded, whole))
+        pd.testing.assert_frame_equal(ours, one, check_exact=True, obj=rel)
