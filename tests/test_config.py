@@ -279,3 +279,10 @@ def test_uncertainty_ranges_without_the_runs(config):
 def test_uncertainty_ranges_are_ordered(config):
     assert config_errors(edited(config, ("uncertainty", "gust_drag_coefficient"), [0.005, 0.002])) == [
         "uncertainty.gust_drag_coefficient: lower bound 0.005 is above upper bound 0.002; expected [lower, upper]"]
+
+
+def test_a_band_of_a_parameter_that_is_not_fitted_is_refused(config):
+    c = edited(config, ("cdfp", "fit", "bounds", "distance_m"), [2.0, 2.0])
+    assert config_errors(c) == ["uncertainty.cdfp_geometry.parameters: distance_m is not fitted (cdfp.fit.bounds."
+                                "distance_m = [2.0, 2.0]), so it has no profile range; fit it (lower < upper) or leave "
+                                "it out"]

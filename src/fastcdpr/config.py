@@ -313,6 +313,10 @@ def check_config(config: dict) -> None:
     if "uncertainty" in config:
         u = config["uncertainty"]
         errors += _bounds_ordered({k: u[k] for k in ("ufm_mass_kg", "gust_drag_coefficient")}, "uncertainty")
+        bounds = config.get("cdfp", {}).get("fit", {}).get("bounds", {})
+        errors += [f"uncertainty.cdfp_geometry.parameters: {k} is not fitted (cdfp.fit.bounds.{k} = {bounds[k]}), so it "
+                   f"has no profile range; fit it (lower < upper) or leave it out"
+                   for k in u["cdfp_geometry"]["parameters"] if k in bounds and not bounds[k][0] < bounds[k][1]]
     if errors:
         raise ConfigError(errors)
 
