@@ -31,8 +31,8 @@ def run_restarts(problem: DesignProblem, settings: PSOSettings, restarts: list[i
         position, history = optimise_pso(problem, replace(settings, seed=seed))
         rows.append({"restart": restart, "seed": seed, "cost": float(history["best_cost"].iloc[-1]),
                      **{n: float(v) for n, v in zip(problem.names, position)}})
-        histories.append(history.assign(restart=restart))
-    return pd.DataFrame(rows), pd.concat(histories, ignore_index=True)[["restart", *histories[0].columns[:-1]]]
+        histories.append(history.assign(restart=restart)[["restart", *history.columns]])
+    return pd.DataFrame(rows), pd.concat(histories, ignore_index=True)
 
 
 def best_restart(runs: pd.DataFrame, histories: pd.DataFrame, names: list[str]) -> tuple[np.ndarray, pd.DataFrame]:
