@@ -71,6 +71,7 @@ ufm:  # upgraded feed mechanism, the ufm paper (Wang, Zhang et al.; full citatio
       c1: 1.5
       c2: 1.5
       bound_handling: nearest  # particles stay inside the Table I box
+    restarts: 1  # ours: independent PSO runs, the best kept (restart 0 = pso.seed; the others' seeds derived from it)
     verify:  # independent checks of the PSO answer (ours)
       polish_max_evaluations: 300  # bounded Nelder-Mead from the PSO point
       edge_samples: 21             # samples along each edge r - r_p = min gap
@@ -388,6 +389,25 @@ cdfp:  # cable-driven fine-tuning platform, the cdfp paper (Duan et al., MMT 197
       - {name: mean speed 18 m/s (20.7 read as a gust peak), mean_speed_ms: 18.0}
       - {name: branch forces re-optimised under wind, reoptimize_branch_forces: true, seeds: 4}
 
+uncertainty:  # ours: bands on the scorecard rows an INFERRED value feeds (workflow/rules/uncertainty.smk, docs/inferences.md)
+  # Each value's studies are rerun at both ends of its plausible range (one job per value x end);
+  # a fed row shows the smallest and largest of our value over those runs and the configured one.
+  enabled: true              # 26 jobs of a few seconds each on the shipped config
+  # ufm.model.mass_kg: the masses at which the preliminary design gives the paper's phi_Max
+  # (results/ufm/mass_matches.parquet); the Fig. 6 in-bounds range starts inside them (3246 kg).
+  # Reruns rules ufm_phimax and ufm_tension_grid (at the configured mass's optimum).
+  ufm_mass_kg: [3082.0, 3791.0]
+  ufm_design_search: false   # also rerun the design search of eq. (16) at both masses (rule ufm_optimize, about
+                             #   a CPU minute each) for the optimised-design rows, and Fig. 6's grid at that optimum
+  cdfp_geometry:             # the fitted cdfp geometry: reruns rule cdfp_margins with each parameter at the
+    # ends of its profile range (results/cdfp/geometry_profiles.parquet: the profile points whose fit
+    # cost is within cost_ratio x the best, the other parameters refitted there)
+    parameters: [distance_m, phi1_deg, phi2_deg]  # r1_m ends on its bound (r2_m is held)
+    cost_ratio: 2.0          # as the scorecard's profile row
+  # cdfp.wind.davenport.drag_coefficient (the gust constant k): 0.002 to Davenport's open-country
+  # 0.005 (the readings of cdfp.wind.readings). Reruns cdfp_davenport_fit, cdfp_wind, cdfp_wind_ensemble.
+  gust_drag_coefficient: [0.002, 0.005]
+
 shards:  # how the heavy studies split into jobs (execution only: no result depends on these).
   # Sized for two local cores (about two jobs per study: each job pays ~2 s of start-up);
   # on a cluster, smaller shards spread a study over more nodes.
@@ -395,6 +415,8 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
   ufm_disturbance_seeds: 10       # seed-study seeds per job, per tilt
   cdfp_wind_ensemble_seeds: 100   # wind-ensemble seeds per job
   ufm_sobol_designs: 4096         # Sobol-study designs (phi_Max evaluations) per job
+  ufm_mass_scan_masses: 41        # mass-scan masses per job (both designs)
+  ufm_optimize_restarts: 1        # PSO restarts of eq. (16) per job
 
 robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_fig_workspace, part of rule all
   cogiro:

@@ -142,7 +142,7 @@ def test_markdown_escapes_pipes_and_counts():
     )
     md = scorecard.to_markdown(card)
     assert "1 pass, 0 known deviation, 0 reported, 0 not comparable, 0 FAIL of 1 rows" in md and "max \\|d\\| = 0" in md
-    assert all(line.count("|") - line.count("\\|") == 10 for line in md.splitlines() if line.startswith("| ufm"))
+    assert all(line.count("|") - line.count("\\|") == 11 for line in md.splitlines() if line.startswith("| ufm"))
 
 
 @pytest.mark.parametrize(
@@ -161,3 +161,63 @@ def test_rows_about_unconfigured_values_are_not_computed(baseline, measure_id, t
     m = scorecard.MEASURES[measure_id]
     with pytest.raises(NotComputed):
         m.compute(*(tables[t] for t in m.inputs), **args)
+
+
+def test_bands_recompute_the_fed_rows_on_the_rerun_tables(baseline):
+    """A variant that rewrites a table bands exactly the rows reading it, by recomputing their
+    measure on it; status and value stay those of the configured run."""
+    tables, entries = baseline
+    card = scorecard.build(entries, tables, load("paper_inputs.yaml"))
+    phimax = tables["ufm_phimax"]
+    lower, higher = phimax.copy(), phimax.copy()
+    for frame, shift in ((lower, -0.5), (higher, 0.25)):
+        frame[["phi_max_deg"]] += shift  # every azimuth's limit moves, so phi_Max moves with it
+        frame.attrs["provenance"] = phimax.attrs["provenance"]
+    variants = {"mass": {"low": {"ufm_phimax": lower}, "high": {"ufm_phimax": higher}}}
+    banded = scorecard.with_bands(card, entries, tables, variants, {"mass": {"ufm_phimax"}}).set_index("id")
+    fed = {e["id"] for e in entries if "ufm_phimax" in scorecard.MEASURES[e.get("measure", e["id"])].inputs
+           and np.isfinite(banded.loc[e["id"], "ours"])}
+    assert fed and set(banded.index[banded["band_from"] != ""]) == fed
+    row = banded.loc["ufm.phi_max_preliminary"]
+    assert row["band_low"] == pytest.approx(row["ours"] - 0.5) and row["band_high"] == pytest.approx(row["ours"] + 0.25)
+    assert row["band_from"] == "mass"
+    assert banded.loc["ufm.fig04_threefold", ["band_low", "band_high"]].tolist() == [1.0, 1.0]  # a claim as 0 or 1
+    unfed = banded[banded["band_from"] == ""]
+    assert unfed["band_low"].isna().all() and unfed["band_high"].isna().all()
+    pd.testing.assert_frame_equal(banded.reset_index()[card.columns], card)  # nothing else changes
+    md = scorecard.to_markdown(banded.reset_index())
+    assert f"[{row['band_low']:.5g}, {row['band_high']:.5g}] (mass)" in md
+
+
+def test_a_row_that_would_mix_runs_gets_no_band(baseline):
+    """A value that also feeds a table it does not rerun bands none of the rows reading that table."""
+    tables, entries = baseline
+    card = scorecard.build(entries, tables, load("paper_inputs.yaml"))
+    same = {"ufm_phimax": tables["ufm_phimax"]}
+    feeds = {"mass": {"ufm_phimax", "ufm_mass_matches"}}  # phi_max_preliminary reads both, the others one
+    banded = scorecard.with_bands(card, entries, tables, {"mass": {"low": same, "high": same}}, feeds).set_index("id")
+    assert banded.loc["ufm.phi_max_preliminary", "band_from"] == ""
+    row = banded.loc["ufm.phi_max_preliminary_pso"]
+    assert row["band_from"] == "mass" and row["band_low"] == row["band_high"] == row["ours"]  # the configured value
+
+
+def test_bands_of_the_baseline_uncertainty_runs(baseline):
+    """The baseline scorecard's bands are those of the baseline uncertainty runs, and every band
+    holds the configured value."""
+    from fastcdpr.uncertainty import FEEDS, inferred_value
+    from tests.regression import band_variants
+
+    tables, entries = baseline
+    stored = pd.read_parquet(ROOT / "tests" / "baseline" / "scorecard.parquet")
+    variants = band_variants(BASELINE)
+    if "band_from" not in stored or not variants:
+        pytest.skip("the baselines predate the uncertainty bands: run tests/update_baselines.py")
+    feeds = {name: FEEDS[inferred_value(name)] for name in variants}
+    card = scorecard.with_bands(scorecard.build(entries, tables, load("paper_inputs.yaml")), entries, tables, variants,
+                                feeds)
+    stored = stored.set_index("id").loc[card["id"]]
+    assert (stored["band_from"].to_numpy() == card["band_from"].to_numpy()).all()
+    np.testing.assert_allclose(card["band_low"], stored["band_low"], rtol=1e-6, equal_nan=True)
+    np.testing.assert_allclose(card["band_high"], stored["band_high"], rtol=1e-6, equal_nan=True)
+    banded = card[card["band_from"] != ""]
+    assert len(banded) and ((banded["band_low"] <= banded["ours"]) & (banded["ours"] <= banded["band_high"])).all()

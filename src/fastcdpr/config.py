@@ -310,6 +310,13 @@ def check_config(config: dict) -> None:
         errors += _aas_errors(config["aas"])
     if "cdfp" in config:
         errors += _cdfp_errors(config["cdfp"])
+    if "uncertainty" in config:
+        u = config["uncertainty"]
+        errors += _bounds_ordered({k: u[k] for k in ("ufm_mass_kg", "gust_drag_coefficient")}, "uncertainty")
+        bounds = config.get("cdfp", {}).get("fit", {}).get("bounds", {})
+        errors += [f"uncertainty.cdfp_geometry.parameters: {k} is not fitted (cdfp.fit.bounds.{k} = {bounds[k]}), so it "
+                   f"has no profile range; fit it (lower < upper) or leave it out"
+                   for k in u["cdfp_geometry"]["parameters"] if k in bounds and not bounds[k][0] < bounds[k][1]]
     if errors:
         raise ConfigError(errors)
 
@@ -350,6 +357,9 @@ IGNORED_UNDER = [
     (("cdfp", "sweep", "servo_noise_kind"), "none", [("cdfp", "sweep", "servo_noise_N")],
      "there is no servo noise, in the sweep or under wind",
      lambda c: _no_reading_sets(c, "servo_noise_kind", "none")),
+    (("uncertainty", "enabled"), False,
+     [("uncertainty", k) for k in ("ufm_mass_kg", "ufm_design_search", "cdfp_geometry", "gust_drag_coefficient")],
+     "no uncertainty run is made and the scorecard shows no bands", lambda c: True),
     (("cdfp", "auxiliary", "slsqp", "zeniths_deg"), [],
      [("cdfp", "auxiliary", "slsqp", k) for k in ("start_mg", "maxiter", "ftol")],
      "no SLSQP ring is computed", lambda c: True),

@@ -5,18 +5,26 @@ import yaml
 from fastcdpr import scorecard
 from fastcdpr.io import atomic_path, read_parquet, write_parquet
 from fastcdpr.logs import log_to
+from fastcdpr.uncertainty import FEEDS, inferred_value
 
 log = log_to(snakemake.log[0])
 with open(snakemake.input.paper_values) as f:
     entries = yaml.safe_load(f)
 with open(snakemake.input.paper_inputs) as f:
     paper_inputs = yaml.safe_load(f)
-tables = {}
+tables, variants = {}, {}
 for name, path in snakemake.input.items():
     if name not in ("paper_values", "paper_inputs"):
-        tables[name], provenance = read_parquet(path)
-        tables[name].attrs["provenance"] = provenance
-card = scorecard.build(entries, tables, paper_inputs)
+        frame, provenance = read_parquet(path)
+        frame.attrs["provenance"] = provenance
+        if name.startswith("band__"):  # band__<inferred value>__<point>__<table> (rules uncertainty_*)
+            value, point, table = name.removeprefix("band__").split("__")
+            variants.setdefault(value, {}).setdefault(point, {})[table] = frame
+        else:
+            tables[name] = frame
+feeds = {name: FEEDS[inferred_value(name)] for name in variants}
+card = scorecard.with_bands(scorecard.build(entries, tables, paper_inputs), entries, tables, variants, feeds)
+log.info("bands on %d rows", (card["band_from"] != "").sum())
 log.info("scorecard: %s", card["status"].value_counts().to_dict())
 write_parquet(card, snakemake.output.parquet, {"paper_values": snakemake.input.paper_values, "paper_inputs": snakemake.input.paper_inputs})
 with atomic_path(snakemake.output.markdown) as tmp:

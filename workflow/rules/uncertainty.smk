@@ -1,0 +1,172 @@
+# Beyond the papers (config `uncertainty:`): the studies an INFERRED value feeds, rerun at the two
+# ends of its plausible range, one job per value x end (and per shard of a sharded study). The
+# scorecard shows the smallest and largest of our value over these runs as each fed row's band.
+from fastcdpr.uncertainty import range_end
+
+
+wildcard_constraints:
+    point="|".join(POINTS),
+    parameter="|".join(BAND_GEOMETRY) or "-",
+
+
+localrules:
+    uncertainty_cdfp_geometry,
+    uncertainty_cdfp_wind_ensemble,
+
+
+# --- ufm.model.mass_kg at the ends of uncertainty.ufm_mass_kg (the design search with uncertainty.ufm_design_search)
+
+
+use rule ufm_phimax as uncertainty_ufm_phimax with:
+    output:
+        "results/uncertainty/ufm_mass_{point}/ufm/phimax_preliminary.parquet",
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_phimax.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_phimax_{point}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
+use rule ufm_optimize_restarts as uncertainty_ufm_optimize_restarts with:
+    output:
+        runs=temp("results/uncertainty/ufm_mass_{point}/ufm/optimize_restarts_from{start}.parquet"),
+        histories=temp("results/uncertainty/ufm_mass_{point}/ufm/optimize_histories_from{start}.parquet"),
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_optimize_restarts_from{start}.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_optimize_restarts_{point}_from{start}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
+use rule ufm_optimize as uncertainty_ufm_optimize with:
+    input:
+        runs=expand(
+            "results/uncertainty/ufm_mass_{{point}}/ufm/optimize_restarts_from{start}.parquet",
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
+        histories=expand(
+            "results/uncertainty/ufm_mass_{{point}}/ufm/optimize_histories_from{start}.parquet",
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
+    output:
+        history="results/uncertainty/ufm_mass_{point}/ufm/optimization_history.parquet",
+        optimum="results/uncertainty/ufm_mass_{point}/ufm/optimum.parquet",
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_optimize.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_optimize_{point}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
+use rule ufm_tension_grid as uncertainty_ufm_tension_grid with:
+    input:  # the optimum at this mass when the design search is rerun, else the configured mass's
+        optimum=(
+            "results/uncertainty/ufm_mass_{point}/ufm/optimum.parquet"
+            if BAND_SEARCH
+            else rules.ufm_optimize.output.optimum
+        ),
+    output:
+        "results/uncertainty/ufm_mass_{point}/ufm/tension_grid.parquet",
+    log:
+        "results/logs/uncertainty/ufm_mass_{point}_tension_grid.log",
+    benchmark:
+        "results/benchmarks/uncertainty_ufm_tension_grid_{point}.tsv"
+    params:
+        model=lambda w: UFM["model"] | {"mass_kg": range_end(UNCERTAINTY["ufm_mass_kg"], w.point)},
+
+
+# --- the CDFP geometry: each of uncertainty.cdfp_geometry.parameters at the ends of its profile range
+
+
+rule uncertainty_cdfp_geometry:
+    """The adopted CDFP geometry refitted with {parameter} at the {point} end of its profile range."""
+    input:
+        unpack(cdfp_geometry_input),
+        profiles=rules.cdfp_geometry_profiles.output[0],
+    output:
+        "results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_geometry_{parameter}_{point}_geometry.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_geometry_{parameter}_{point}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        geometry=cdfp_geometry_param(),
+        cost_ratio=UNCERTAINTY["cdfp_geometry"]["cost_ratio"],
+    script:
+        "../scripts/uncertainty_cdfp_geometry.py"
+
+
+use rule cdfp_margins as uncertainty_cdfp_margins with:
+    input:
+        fit="results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet",
+    output:
+        "results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/margins.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_geometry_{parameter}_{point}_margins.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_margins_{parameter}_{point}.tsv"
+    params:
+        geometry="fitted",
+
+
+# --- cdfp.wind.davenport.drag_coefficient (the gust constant k) at the ends of uncertainty.gust_drag_coefficient
+
+
+use rule cdfp_davenport_fit as uncertainty_cdfp_davenport_fit with:
+    output:
+        "results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_davenport_fit.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_davenport_fit_{point}.tsv"
+    params:
+        wind=lambda w: {
+            "mean_speed_ms": WIND["mean_speed_ms"],
+            "davenport": WIND["davenport"]
+            | {"drag_coefficient": range_end(UNCERTAINTY["gust_drag_coefficient"], w.point)},
+        },
+
+
+use rule cdfp_wind as uncertainty_cdfp_wind with:
+    input:
+        unpack(cdfp_geometry_input),
+        davenport="results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+    output:
+        "results/uncertainty/cdfp_gust_k_{point}/cdfp/wind.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_wind.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_wind_{point}.tsv"
+
+
+use rule cdfp_wind_ensemble_shard as uncertainty_cdfp_wind_ensemble_shard with:
+    input:
+        unpack(cdfp_geometry_input),
+        davenport="results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+    output:
+        temp("results/uncertainty/cdfp_gust_k_{point}/cdfp/wind_ensemble_from{start}.parquet"),
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_wind_ensemble_from{start}.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_wind_ensemble_shard_{point}_from{start}.tsv"
+
+
+use rule cdfp_wind_ensemble as uncertainty_cdfp_wind_ensemble with:
+    input:
+        expand(
+            "results/uncertainty/cdfp_gust_k_{{point}}/cdfp/wind_ensemble_from{start}.parquet",
+            start=shard_starts(ENSEMBLE_SEEDS, ENSEMBLE_SHARD),
+        ),
+    output:
+        "results/uncertainty/cdfp_gust_k_{point}/cdfp/wind_ensemble.parquet",
+    log:
+        "results/logs/uncertainty/cdfp_gust_k_{point}_wind_ensemble.log",
+    benchmark:
+        "results/benchmarks/uncertainty_cdfp_wind_ensemble_{point}.tsv"
