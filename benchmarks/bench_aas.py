@@ -20,7 +20,9 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 from common import CONFIG, REFERENCE_REVISION, best_of_many, reference  # noqa: E402
 
-from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_aas, solve_iteration  # noqa: E402
+from fastcdpr.mechanisms.six_tower import attitude_towards_point  # noqa: E402
+from fastcdpr.robots.catenary import solve_aas, solve_iteration  # noqa: E402
+from fastcdpr.robots.model import Poses  # noqa: E402
 from fastcdpr.studies.aas import mechanism_from_config, trajectory_poses  # noqa: E402
 
 
@@ -43,6 +45,7 @@ def main() -> None:
     args = parser.parse_args()
     aas = yaml.safe_load(CONFIG.read_text())["aas"]
     mech = mechanism_from_config(aas["mechanism"])
+    robot = mech.robot
     centre = mech.curvature_centre
     rng = np.random.default_rng(0)
     # cabin positions on the focal surface (radius 160.5 m about the centre), zenith <= 40 deg
@@ -65,10 +68,10 @@ def main() -> None:
         n = int(np.prod(pos.shape[:-1]))
         times = {}
         for method, fn in (("iteration", solve_iteration), ("AAS", solve_aas)):
-            times[method] = best_time(lambda: fn(mech, pos, rot), args.repeat, number)
+            times[method] = best_time(lambda: fn(robot, Poses(pos, rot)), args.repeat, number)
             print(f"{name:38s} {method:9s} {times[method] * 1e3:9.3f} ms {n / times[method]:10.0f}")
         print(f"{'':38s} {'ratio':9s} iteration/AAS time = {times['iteration'] / times['AAS']:.2f}")
-    sol = solve_iteration(mech, batch, attitude_towards_point(batch, centre, args.factor))
+    sol = solve_iteration(robot, Poses(batch, attitude_towards_point(batch, centre, args.factor)))
     print(f"Newton iterations over the batch: {np.bincount(sol.iterations.ravel()).tolist()} (count per number)")
     old = reference("mechanisms.six_tower")
     old_mech = reference("studies.aas").mechanism_from_config(aas["mechanism"])
@@ -76,7 +79,7 @@ def main() -> None:
     for name, pos in (("straight line", line), ("half circle", circle)):
         rot = attitude_towards_point(pos, centre, args.factor)
         for method, fn, old_fn in (("iteration", solve_iteration, old.solve_iteration), ("AAS", solve_aas, old.solve_aas)):
-            now = best_of_many(lambda: fn(mech, pos, rot))
+            now = best_of_many(lambda: fn(robot, Poses(pos, rot)))
             then = best_of_many(lambda: old_fn(old_mech, pos, rot))
             print(f"{name:38s} {method:9s} {now * 1e3:6.2f} ms {then * 1e3:6.2f} ms {then / now:8.2f}x")
 

@@ -149,7 +149,7 @@ aas:  # six-tower FAST CDPR with catenary cables, the aas paper (Yin, Jiang & Ya
     table3_kN:
       iteration: [181.5009, 190.7462, 200.7024, 119.5531, 119.8599, 191.0149]
       aas: [181.3146, 190.5478, 200.6720, 119.3861, 119.6912, 190.9943]
-  aas:  # -> six_tower.solve_aas
+  aas:  # -> robots.catenary.solve_aas
     length_factors: [0.99, 1.01]     # s_0 = 0.99 k and 1.01 k, sec. 3 above eq. (19)
   solver:  # ours; the paper does not state its iteration settings
     catenary_tol_m: 1.0e-9           # inverse catenary end-point error (AAS)

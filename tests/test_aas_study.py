@@ -12,7 +12,9 @@ from snakemake.utils import validate
 
 from fastcdpr import scorecard
 from fastcdpr.config import ConfigError, check_config
-from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_iteration
+from fastcdpr.mechanisms.six_tower import attitude_towards_point
+from fastcdpr.robots.catenary import solve_iteration
+from fastcdpr.robots.model import Poses
 from fastcdpr.studies import aas as study
 from tests.conftest import ROOT, SCHEMA, edited
 
@@ -69,7 +71,7 @@ def test_r_squared_matches_numpy_corrcoef():
 def test_attitude_fit_recovers_a_known_factor(mech, cfg):
     k2 = np.asarray(cfg["poses"]["K2_m"])
     factor = 0.35
-    synthetic = solve_iteration(mech, k2, attitude_towards_point(k2, mech.curvature_centre, factor)).tension / 1e3
+    synthetic = solve_iteration(mech.robot, Poses(k2, attitude_towards_point(k2, mech.curvature_centre, factor))).tension / 1e3
     table3 = {"iteration": synthetic.tolist(), "aas": synthetic.tolist()}
     attitude = {"initial_factor": 0.4, "fit_to": "iteration"}
     fit = study.attitude_fit_table(mech, k2, table3, attitude, cfg["aas"]["length_factors"])
@@ -158,9 +160,9 @@ def test_linearity_table_against_corrcoef(mech, small):
     row = frame[(frame["s0_range"] == "paper") & (frame["zenith_deg"] == 40.0) & (frame["azimuth_deg"] == 90.0) & (frame["cable"] == 2)].iloc[0]
     pos = np.array([row["x_m"], row["y_m"], row["z_m"]])
     from fastcdpr.cables.catenary import solve_catenary_force
-    from fastcdpr.mechanisms.six_tower import cable_geometry
 
-    p, _ = cable_geometry(mech, pos, attitude_towards_point(pos, mech.curvature_centre, 0.39))
+    rot = attitude_towards_point(pos, mech.curvature_centre, 0.39)
+    p = mech.tower_points - (rot @ mech.anchor_points.T).T - pos  # eq (1)
     lo, hi = small["linearity"]["s0_factor_ranges"]["paper"]
     s0 = np.linalg.norm(p[1]) * np.linspace(lo, hi, small["linearity"]["s0_samples"])
     force = solve_catenary_force(np.broadcast_to(p[1], s0.shape + (3,)), s0, mech.ea, mech.linear_density, mech.gravity).force
@@ -213,7 +215,7 @@ def test_generic_iteration_solves_the_same_equations(mech, cfg):
     k2 = np.asarray(cfg["poses"]["K2_m"])
     rot = attitude_towards_point(k2, mech.curvature_centre, 0.39)
     generic = study.solve_iteration_generic(mech, k2, rot, cfg["solver"])
-    np.testing.assert_allclose(generic, solve_iteration(mech, k2, rot).tension, rtol=1e-9)
+    np.testing.assert_allclose(generic, solve_iteration(mech.robot, Poses(k2, rot)).tension, rtol=1e-9)
 
 
 def test_tables_markdown_sets_ours_beside_the_paper(small_results):

@@ -10,6 +10,7 @@ from fastcdpr.mechanisms import six_tower as T
 from fastcdpr.mechanisms import ufm as U
 from fastcdpr.robots import RobotFileError, robot_from_text
 from fastcdpr.robots.caspr import read_caspr_cables
+from fastcdpr.robots.catenary import solve_aas, solve_iteration
 from fastcdpr.robots.generate import (
     cdfp_poses,
     cdfp_robot,
@@ -165,14 +166,16 @@ def test_generated_cdfp_branch_matches_the_auxiliary_module(config):
     assert bot.branch_force_max[0] == pytest.approx(0.3 * cdfp.weight_N)
 
 
-@pytest.mark.parametrize("method, solver", [("iteration", T.solve_iteration), ("aas", T.solve_aas)])
-def test_generated_six_tower_gives_todays_cable_forces(config, method, solver):
+@pytest.mark.parametrize("method, solver", [("iteration", solve_iteration), ("aas", solve_aas)])
+def test_generated_six_tower_file_gives_the_studys_cable_forces(config, method, solver):
+    # the robot file written by the generator, read back, gives the forces of the robot the
+    # aas study solves (mech.robot, built from the same generator without the file)
     mech = mechanism_from_config(config["aas"]["mechanism"])
     bot = robot_from_text(robot_yaml(six_tower_robot(mech), "test"))
     positions = np.array([config["aas"]["poses"]["K1_m"], config["aas"]["poses"]["K2_m"], [50.0, 0.0, 150.0]])
-    rotation = T.attitude_towards_point(positions, mech.curvature_centre, 0.5)
-    ours = fc.tensions(bot, fc.Poses(positions, rotation), method=method)
-    np.testing.assert_allclose(ours.tension, solver(mech, positions, rotation).tension, rtol=1e-12)
+    poses = fc.Poses(positions, T.attitude_towards_point(positions, mech.curvature_centre, 0.5))
+    ours = fc.tensions(bot, poses, method=method)
+    np.testing.assert_array_equal(ours.tension, solver(mech.robot, poses).tension)
     assert ours.feasible.all()
 
 

@@ -1,4 +1,5 @@
-"""Six-tower FAST CDPR of paper aas: iteration method, AAS method, attitude rule."""
+"""Six-tower FAST CDPR of paper aas on its generated robot: iteration method, AAS method
+(fastcdpr.robots.catenary), attitude rule."""
 
 import numpy as np
 import pytest
@@ -6,19 +7,28 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
 from fastcdpr.cables.catenary import ConvergenceError, catenary_end_point
-from fastcdpr.mechanisms.six_tower import (
-    SixTowerCDPR,
-    _schur_step,
-    _wrench_matrices,
-    attitude_towards_point,
-    cable_geometry,
-    fit_attitude_factor,
-    iteration_residual_and_jacobian,
-    solve_aas,
-    solve_iteration,
-    straight_cable_initial_guess,
-    zenith_angle,
-)
+from fastcdpr.cables.straight import cable_geometry
+from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
+from fastcdpr.robots import catenary as cat
+from fastcdpr.robots.model import Poses
+
+
+def solve_iteration(mech, position, rotation=None, **kwargs):
+    return cat.solve_iteration(mech.robot, _poses(position, rotation), **kwargs)
+
+
+def solve_aas(mech, position, rotation=None, **kwargs):
+    return cat.solve_aas(mech.robot, _poses(position, rotation), **kwargs)
+
+
+def _poses(position, rotation):
+    return Poses(np.asarray(position, dtype=float), np.eye(3) if rotation is None else np.asarray(rotation))
+
+
+def chords(mech, position, rotation=np.eye(3)):
+    """Cable vectors P_i (anchor to tower top) and arms R r_A, written out from eqs (1)-(2)."""
+    arms = np.einsum("...jk,ik->...ij", rotation, mech.anchor_points)
+    return mech.tower_points - (arms + np.asarray(position)[..., None, :]), arms
 
 
 def make_mech(pi_value=3.1415, rotate_mass_centre=False, mass_centre=(0.0, 0.0, 0.5)):
@@ -66,8 +76,17 @@ def test_geometry_eq_1_2(mech):
     np.testing.assert_allclose(np.degrees(np.arctan2(b[:, 1], b[:, 0])) % 360, np.arange(6) * 60.0, atol=0.01)
     a = mech.anchor_points
     np.testing.assert_allclose(np.degrees(np.arctan2(a[:, 1], a[:, 0])) % 360, [30, 30, 150, 150, 270, 270], atol=0.01)
-    p, arms = cable_geometry(mech, K1)
+    p, arms = chords(mech, K1)
     np.testing.assert_allclose(p + arms + K1, np.broadcast_to(b, (6, 3)), atol=1e-12)
+    # the generated robot carries the same points, EA, weight per length and load
+    robot = mech.robot
+    np.testing.assert_array_equal(robot.frame_points, b)
+    np.testing.assert_array_equal(robot.platform_points, a)
+    geo = cable_geometry(robot.frame_points, robot.platform_points, K1, np.eye(3))
+    np.testing.assert_array_equal(geo.vector, p)
+    assert robot.models == ("catenary",) * 6 and (robot.ea == mech.ea).all()
+    np.testing.assert_array_equal(-robot.weight_per_length, mech.linear_density * mech.gravity)
+    assert robot.mass == mech.mass and robot.com_in_base is not mech.rotate_mass_centre
 
 
 def test_table2_iteration_and_aas(mech):
@@ -94,7 +113,7 @@ def test_exact_pi_gives_six_equal_forces():
 
 def _independent_balance(mech, position, rotation, force):
     """Net force and moment on the cabin from eqs (20)-(25) written with np.cross."""
-    _, arms = cable_geometry(mech, position, rotation)
+    _, arms = chords(mech, position, rotation)
     e = np.asarray(mech.mass_centre)
     if mech.rotate_mass_centre:
         e = rotation @ e
@@ -112,7 +131,7 @@ def test_iteration_solution_is_in_equilibrium(rotate, k2_attitude):
     # round-off of sums of ~2e5 N terms is ~1e-10 N; forces and moments (arms 7.5 m) balance
     assert np.abs(net_f).max() < 1e-8
     assert np.abs(net_m).max() < 1e-7
-    p, _ = cable_geometry(m, K2, k2_attitude)
+    p, _ = chords(m, K2, k2_attitude)
     np.testing.assert_allclose(catenary_end_point(sol.force, sol.unstrained_length, m.ea, m.linear_density, m.gravity), p, atol=1e-10)
     # each cable, integrated from its ODE (8)-(10), reaches its tower top
     fx, fy, fz = sol.force[2]
@@ -128,12 +147,13 @@ def test_iteration_solution_is_in_equilibrium(rotate, k2_attitude):
 
 def test_iteration_matches_scipy_root(mech, k2_attitude):
     ours = solve_iteration(mech, K2, k2_attitude, tol_length=1e-11, tol_force=1e-8)
-    f0, s0 = straight_cable_initial_guess(mech, K2, k2_attitude)
+    poses = _poses(K2, k2_attitude)
+    f0, s0 = cat.straight_cable_initial_guess(mech.robot, poses)
     x0 = np.concatenate([f0 / 1e5, s0[:, None]], axis=-1).ravel()
 
     def fun(x):
         x = x.reshape(6, 4)
-        res, _ = iteration_residual_and_jacobian(mech, K2, k2_attitude, x[:, :3] * 1e5, x[:, 3])
+        res, _ = cat.iteration_residual_and_jacobian(mech.robot, poses, x[:, :3] * 1e5, x[:, 3])
         return res * np.r_[np.ones(18), np.full(6, 1e-5)]
 
     ref = root(fun, x0, method="hybr", options={"xtol": 1e-13})
@@ -143,9 +163,10 @@ def test_iteration_matches_scipy_root(mech, k2_attitude):
     np.testing.assert_allclose(ours.unstrained_length, ref[:, 3], rtol=1e-11)
 
 
-def test_dense_jacobian_and_schur_step(mech, k2_attitude):
-    f0, s0 = straight_cable_initial_guess(mech, K2, k2_attitude)
-    res, jac = iteration_residual_and_jacobian(mech, K2, k2_attitude, f0, s0)
+def test_dense_jacobian_and_in_plane_newton_step(mech, k2_attitude):
+    poses = _poses(K2, k2_attitude)
+    f0, s0 = cat.straight_cable_initial_guess(mech.robot, poses)
+    res, jac = cat.iteration_residual_and_jacobian(mech.robot, poses, f0, s0)
     x = np.concatenate([f0, s0[:, None]], axis=-1).ravel()
     num = np.empty_like(jac)
     for j in range(24):
@@ -153,20 +174,21 @@ def test_dense_jacobian_and_schur_step(mech, k2_attitude):
         xp, xm = x.copy(), x.copy()
         xp[j] += h
         xm[j] -= h
-        rp = iteration_residual_and_jacobian(mech, K2, k2_attitude, xp.reshape(6, 4)[:, :3], xp.reshape(6, 4)[:, 3])[0]
-        rm = iteration_residual_and_jacobian(mech, K2, k2_attitude, xm.reshape(6, 4)[:, :3], xm.reshape(6, 4)[:, 3])[0]
+        rp = cat.iteration_residual_and_jacobian(mech.robot, poses, xp.reshape(6, 4)[:, :3], xp.reshape(6, 4)[:, 3])[0]
+        rm = cat.iteration_residual_and_jacobian(mech.robot, poses, xm.reshape(6, 4)[:, :3], xm.reshape(6, 4)[:, 3])[0]
         num[:, j] = (rp - rm) / (2 * h)
     scale = np.abs(jac).max(axis=0, keepdims=True)
     assert (np.abs(jac - num) / scale).max() < 1e-6
-    # the Schur-complement step used by solve_iteration is the dense Newton step
+    # the start lies in the chords' vertical planes, and so does the dense 24-unknown Newton
+    # step from it: the in-plane (18-unknown) Newton of solve_iteration takes the same steps
+    p, _ = chords(mech, K2, k2_attitude)
+    across = np.stack([-p[:, 1], p[:, 0]], axis=-1) / np.hypot(p[:, 0], p[:, 1])[:, None]
+    assert np.abs((f0[:, :2] * across).sum(-1)).max() < 1e-9 * np.abs(f0).max()
     dense = np.linalg.solve(jac, -res).reshape(6, 4)
-    _, arms = cable_geometry(mech, K2, k2_attitude)
-    from fastcdpr.cables.catenary import catenary_jacobian
-
-    cj = catenary_jacobian(f0, s0, mech.ea, mech.linear_density, mech.gravity)
-    df, ds = _schur_step(cj[None], res[:18].reshape(1, 6, 3), res[None, 18:], _wrench_matrices(arms)[None])
-    np.testing.assert_allclose(df[0], dense[:, :3], rtol=1e-8, atol=1e-6)
-    np.testing.assert_allclose(ds[0], dense[:, 3], rtol=1e-8, atol=1e-10)
+    assert np.abs((dense[:, :2] * across).sum(-1)).max() < 1e-9 * np.abs(dense[:, :3]).max()
+    one = solve_iteration(mech, K2, k2_attitude, max_iter=1, raise_on_failure=False)
+    np.testing.assert_allclose(one.force, f0 + dense[:, :3], rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(one.unstrained_length, s0 + dense[:, 3], rtol=1e-12)
 
 
 def test_aas_agrees_with_iteration(mech, k2_attitude):

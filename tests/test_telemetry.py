@@ -12,11 +12,13 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from fastcdpr.cables.catenary import catenary_tensions
-from fastcdpr.mechanisms.six_tower import attitude_towards_point, solve_aas, solve_iteration
+from fastcdpr.mechanisms.six_tower import attitude_towards_point
+from fastcdpr.robots.catenary import solve_aas, solve_iteration
+from fastcdpr.robots.model import Poses
 from fastcdpr.studies.aas import mechanism_from_config
 from fastcdpr.telemetry.compare import COMPARISONS, compare
 from fastcdpr.telemetry.fit import identifiable_parameters
-from fastcdpr.telemetry.model import end_tensions, model_forces
+from fastcdpr.telemetry.model import end_tensions, model_forces, with_mass_centre
 from fastcdpr.telemetry.reader import read_telemetry
 from fastcdpr.telemetry.settings import config_errors, solver_settings
 from fastcdpr.telemetry.synthetic import circle_positions, smooth_noise, synthetic_telemetry
@@ -64,8 +66,9 @@ def run(mech, solver, section, tmp_path, fit=None, **synthetic):
 def test_tower_end_tension_is_the_iteration_methods_own(mech, solver, poses):
     pos, rot = poses
     e = (0.22, 0.11, 0.5)
-    tension, _ = end_tensions(mech, model_forces(mech, "iteration", pos, rot, e, solver), pos, rot)
-    sol = solve_iteration(dataclasses.replace(mech, mass_centre=e), pos, rot)
+    robot = mech.robot
+    tension, _ = end_tensions(robot, model_forces(robot, "iteration", pos, rot, e, solver), pos, rot)
+    sol = solve_iteration(with_mass_centre(robot, e), Poses(pos, rot))
     both = catenary_tensions(sol.force, sol.unstrained_length, mech.linear_density, mech.gravity)
     assert np.allclose(tension, both, rtol=1e-10)
     assert (tension[..., 1] > tension[..., 0]).all()  # the upper end also carries the cable's weight
@@ -74,8 +77,8 @@ def test_tower_end_tension_is_the_iteration_methods_own(mech, solver, poses):
 def test_aas_is_affine_in_the_mass_centre(mech, solver, poses):
     pos, rot = poses
     e = (0.3, -0.2, 0.7)
-    forces = model_forces(mech, "aas", pos, rot, e, solver)
-    direct = solve_aas(dataclasses.replace(mech, mass_centre=e), pos, rot, **solver["aas"])
+    forces = model_forces(mech.robot, "aas", pos, rot, e, solver)
+    direct = solve_aas(with_mass_centre(mech.robot, e), Poses(pos, rot), **solver["aas"])
     assert np.allclose(forces.force, direct.force, rtol=1e-9, atol=1e-6)
 
 
@@ -83,7 +86,7 @@ def test_aas_is_affine_in_the_mass_centre(mech, solver, poses):
 @pytest.mark.parametrize("rotate", [False, True])
 def test_mass_centre_derivative_matches_finite_differences(mech, solver, poses, method, rotate):
     pos, rot = poses
-    m = dataclasses.replace(mech, rotate_mass_centre=rotate)
+    m = dataclasses.replace(mech, rotate_mass_centre=rotate).robot
     e = np.array([0.22, 0.11, 0.5])
     tension, grad = end_tensions(m, model_forces(m, method, pos, rot, e, solver), pos, rot)
     h = 1e-4
@@ -100,8 +103,9 @@ def test_mass_centre_derivative_matches_finite_differences(mech, solver, poses, 
 def test_both_methods_agree_at_both_ends(mech, solver, poses):
     pos, rot = poses
     e = (0.22, 0.11, 0.5)
-    it, _ = end_tensions(mech, model_forces(mech, "iteration", pos, rot, e, solver), pos, rot)
-    aas, _ = end_tensions(mech, model_forces(mech, "aas", pos, rot, e, solver), pos, rot)
+    robot = mech.robot
+    it, _ = end_tensions(robot, model_forces(robot, "iteration", pos, rot, e, solver), pos, rot)
+    aas, _ = end_tensions(robot, model_forces(robot, "aas", pos, rot, e, solver), pos, rot)
     assert np.abs(aas / it - 1.0).max() < 3e-3  # AAS's approximation, about 0.1-0.2 % here
 
 

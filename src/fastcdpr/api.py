@@ -34,8 +34,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr import elastic
-from fastcdpr.mechanisms.six_tower import solve_aas, solve_iteration
-from fastcdpr.robots.catenary import catenary_mechanism
+from fastcdpr.robots.catenary import solve_aas, solve_iteration
 from fastcdpr.robots.load import load_robot  # noqa: F401 (the doctests use it)
 from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 from fastcdpr.statics import solve_batched
@@ -144,14 +143,11 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
     if method == "auto":
         method = "iteration" if catenary else "square" if robot.m == 6 else "closed_form"
     if method in ("iteration", "aas"):
-        if p.base_rotation is not None:
-            raise ValueError("the catenary solvers work in the world frame: give no base_rotation")
-        mech = catenary_mechanism(robot)
         if method == "iteration":
-            sol = solve_iteration(mech, p.position, p.rotation, raise_on_failure=False)
+            sol = solve_iteration(robot, p, raise_on_failure=False)
             t, ok = sol.tension, sol.converged
         else:
-            sol = solve_aas(mech, p.position, p.rotation)
+            sol = solve_aas(robot, p)
             t, ok = sol.tension, sol.valid
         inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
         return Tensions(np.where(ok[..., None], t, np.nan), ok & inside)

@@ -5,7 +5,10 @@ ends at the upper end ``(X, Y, Z)``. ``force = (F_x, F_y, F_z)`` is the force ap
 cable* at the lower end (for a cable pulling a cabin it points down and towards the cabin,
 ``F_z < 0``); ``s`` is the unstrained (original) length; ``linear_density`` is rho in kg/m of
 unstrained cable; ``gravity`` is the signed acceleration along z (``-9.8`` m/s^2 with z up);
-``ea`` is E*A in N. All quantities SI.
+``ea`` is E*A in N. All quantities SI. Only the product ``rho g`` (the signed weight per
+unstrained length, N/m) enters, so a robot file's ``weight_per_length_N_per_m`` w is passed as
+``linear_density = w``, ``gravity = -1``. ``ea`` and ``linear_density`` broadcast against the
+batch (one value per cable, say).
 
 Closed form (eqs (14)-(16), the z equation being the integral of (10))::
 
@@ -69,46 +72,60 @@ def _terms(force, s, ea, linear_density, gravity):
 
 
 def _plane_terms(fl2, fz, s, ea, linear_density, gravity):
-    """The intermediates of :func:`_terms` from F_l^2 and F_z (the cable's vertical plane)."""
+    """The intermediates of :func:`_terms` from F_l^2 and F_z (the cable's vertical plane).
+    Callers ignore divide and invalid floating-point warnings (``np.errstate``): the
+    branches that would divide by zero are replaced."""
     s = np.asarray(s, dtype=float)
-    w = float(linear_density) * float(gravity)  # rho*g, N/m, negative with z up
+    w = np.asarray(linear_density, dtype=float) * gravity  # rho*g, N/m, negative with z up
     ws = w * s
     fz1 = fz + ws
     t0 = np.sqrt(fl2 + fz * fz)
     t1 = np.sqrt(fl2 + fz1 * fz1)
     zsum = fz + fz1
     tsum = t0 + t1
-    with np.errstate(divide="ignore", invalid="ignore"):
-        # I = int ds/T. Same-sign branch (F_z, F_z1 not of opposite sign): with
-        # sigma = sign(F_z + F_z1), asinh(a) - asinh(b) = log1p(q) for a = sigma u_1, b = sigma u_0,
-        # q = sigma rho g s c / (|F_z| + T_0), c = 1 + |F_z + F_z1| / (T_0 + T_1), so
-        # I = s c L(q) / (|F_z| + T_0) with L(q) = log1p(q)/q. Opposite-sign branch: the printed
-        # difference of asinh, which has no cancellation there.
-        sigma = np.where(zsum >= 0.0, 1.0, -1.0)
-        c = 1.0 + np.abs(zsum) / tsum
-        d = np.abs(fz) + t0
-        q = sigma * ws * c / d
-        lq = np.where(np.abs(q) < 1e-8, 1.0 - 0.5 * q, np.log1p(q) / q)
-        integral = s * c * lq / d
-        delta = sigma * q * lq  # asinh(u_1) - asinh(u_0)
-        same = fz * fz1 >= 0.0
-        if not same.all():
-            fl = np.sqrt(fl2)
-            delta_opp = np.arcsinh(fz1 / fl) - np.arcsinh(fz / fl)
-            delta = np.where(same, delta, delta_opp)
-            integral = np.where(same, integral, delta_opp / (w if w != 0.0 else 1.0))
-        z_weight = s * zsum / tsum  # (T_1 - T_0)/(rho g) = int (F_z + rho g sigma)/T
-    return fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, float(ea), w
+    # I = int ds/T. Same-sign branch (F_z, F_z1 not of opposite sign): with
+    # sigma = sign(F_z + F_z1), asinh(a) - asinh(b) = log1p(q) for a = sigma u_1, b = sigma u_0,
+    # q = sigma rho g s c / (|F_z| + T_0), c = 1 + |F_z + F_z1| / (T_0 + T_1), so
+    # I = s c L(q) / (|F_z| + T_0) with L(q) = log1p(q)/q, and the asinh difference is
+    # Delta = rho g I. Opposite-sign branch: the printed difference of asinh, which has no
+    # cancellation there.
+    c = 1.0 + np.abs(zsum) / tsum
+    d = np.abs(fz) + t0
+    q = np.where(zsum >= 0.0, ws, -ws) * c / d
+    lq = np.log1p(q) / q
+    small = np.abs(q) < 1e-8
+    if small.any():
+        lq = np.where(small, 1.0 - 0.5 * q, lq)
+    integral = s * c * lq / d
+    delta = w * integral  # asinh(u_1) - asinh(u_0)
+    same = fz * fz1 >= 0.0
+    if not same.all():
+        fl = np.sqrt(fl2)
+        delta_opp = np.arcsinh(fz1 / fl) - np.arcsinh(fz / fl)
+        delta = np.where(same, delta, delta_opp)
+        integral = np.where(same, integral, delta_opp / np.where(w != 0.0, w, 1.0))
+    z_weight = s * zsum / tsum  # (T_1 - T_0)/(rho g) = int (F_z + rho g sigma)/T
+    return fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, np.asarray(ea, dtype=float), w
+
+
+_QUIET = {"divide": "ignore", "invalid": "ignore"}
 
 
 def catenary_end_point(force, unstrained_length, ea, linear_density, gravity) -> np.ndarray:
     """Upper end point ``(X, Y, Z)`` (..., 3) in m of a cable with lower-end force ``force``
     (..., 3) N and unstrained length ``unstrained_length`` (...) m; aas eqs (14)-(16)."""
-    fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
-        force, unstrained_length, ea, linear_density, gravity
-    )
-    g = s / ea + integral
-    return np.stack([-fx * g, -fy * g, -(fz * s + 0.5 * w * s * s) / ea - z_weight], axis=-1)
+    with np.errstate(**_QUIET):
+        fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
+            force, unstrained_length, ea, linear_density, gravity
+        )
+    se = s / ea
+    g = se + integral
+    return np.stack([-fx * g, -fy * g, _height(fz, w * s, se, z_weight)], axis=-1)
+
+
+def _height(fz, ws, se, z_weight):
+    """Z of eq (16): ``-(F_z s + rho g s^2/2)/EA - (T_1 - T_0)/(rho g)``."""
+    return -(fz + 0.5 * ws) * se - z_weight
 
 
 def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density, gravity):
@@ -122,16 +139,18 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
         dZ/dF_z = -s/EA - F_l^2 J          dZ/dF_x = F_x K       dX/ds = -F_x (1/EA + 1/T_1)
         dZ/ds = -F_z1 (1/EA + 1/T_1)       (Y likewise with F_y).
     """
-    fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
-        force, unstrained_length, ea, linear_density, gravity
-    )
-    g = s / ea + integral
+    with np.errstate(**_QUIET):
+        fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
+            force, unstrained_length, ea, linear_density, gravity
+        )
+        jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
+    se = s / ea
+    g = se + integral
     out_shape = np.broadcast_shapes(fx.shape, s.shape)
     point = np.empty(out_shape + (3,))
     point[..., 0] = -fx * g
     point[..., 1] = -fy * g
-    point[..., 2] = -(fz * s + 0.5 * w * s * s) / ea - z_weight
-    jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
+    point[..., 2] = _height(fz, w * s, se, z_weight)
     jac = np.empty(out_shape + (3, 4))
     fxj = fx * jj
     jac[..., 0, 0] = fx * fxj - g
@@ -141,15 +160,17 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
     jac[..., 1, 1] = fy * fy * jj - g
     jac[..., 1, 2] = jac[..., 2, 1] = fy * kk
     jac[..., 1, 3] = -fy * ds_factor
-    jac[..., 2, 2] = -s / ea - fl2 * jj
+    jac[..., 2, 2] = -se - fl2 * jj
     jac[..., 2, 3] = -fz1 * ds_factor
     return point, jac
 
 
 def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea):
-    """J, K and 1/EA + 1/T_1 of :func:`catenary_end_point_and_jacobian`."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        shc = np.where(np.abs(delta) < 1e-6, 1.0 + delta * delta / 6.0, np.sinh(delta) / delta)
+    """J, K and 1/EA + 1/T_1 of :func:`catenary_end_point_and_jacobian` (under ``_QUIET``)."""
+    shc = np.sinh(delta) / delta
+    small = np.abs(delta) < 1e-6
+    if small.any():
+        shc = np.where(small, 1.0 + delta * delta / 6.0, shc)
     t01 = t0 * t1
     return shc * integral / t01, s * zsum / (t01 * tsum), 1.0 / ea + 1.0 / t1
 
@@ -164,22 +185,24 @@ def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_lengt
     ``horizontal`` F_l and ``vertical`` F_z (...) N. Returns (L_h, Z) (..., 2) m and the
     Jacobian (..., 2, 3) with respect to (F_l, F_z, s), the 3-D one restricted to the plane."""
     fl = np.asarray(horizontal, dtype=float)
-    fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _plane_terms(
-        fl * fl, vertical, unstrained_length, ea, linear_density, gravity
-    )
-    g = s / ea + integral
+    with np.errstate(**_QUIET):
+        fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _plane_terms(
+            fl * fl, vertical, unstrained_length, ea, linear_density, gravity
+        )
+        jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
+    se = s / ea
     out_shape = np.broadcast_shapes(fl.shape, s.shape)
     point = np.empty(out_shape + (2,))
-    point[..., 0] = fl * g
-    point[..., 1] = -(fz * s + 0.5 * w * s * s) / ea - z_weight
-    jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
     jac = np.empty(out_shape + (2, 3))
-    flk = fl * kk
-    jac[..., 0, 0] = g - fl2 * jj
+    g = jac[..., 0, 0] = se + integral
+    point[..., 0] = fl * g
+    point[..., 1] = _height(fz, w * s, se, z_weight)
+    fl2jj = fl2 * jj
+    jac[..., 0, 0] -= fl2jj
+    flk = jac[..., 1, 0] = fl * kk
     jac[..., 0, 1] = -flk
     jac[..., 0, 2] = fl * ds_factor
-    jac[..., 1, 0] = flk
-    jac[..., 1, 1] = -s / ea - fl2 * jj
+    jac[..., 1, 1] = -se - fl2jj
     jac[..., 1, 2] = -fz1 * ds_factor
     return point, jac
 
@@ -193,7 +216,7 @@ def catenary_jacobian(force, unstrained_length, ea, linear_density, gravity) -> 
 def catenary_tensions(force, unstrained_length, linear_density, gravity) -> np.ndarray:
     """Tensions (..., 2) in N at the lower and upper end, eq (6) at ``s = 0`` and ``s = s_0``."""
     force = np.asarray(force, dtype=float)
-    fz1 = force[..., 2] + float(linear_density) * float(gravity) * np.asarray(unstrained_length, dtype=float)
+    fz1 = force[..., 2] + np.asarray(linear_density, dtype=float) * gravity * np.asarray(unstrained_length, dtype=float)
     fl2 = force[..., 0] ** 2 + force[..., 1] ** 2
     return np.stack([np.sqrt(fl2 + force[..., 2] ** 2), np.sqrt(fl2 + fz1**2)], axis=-1)
 
@@ -209,19 +232,20 @@ def catenary_initial_force(end_point, unstrained_length, ea, linear_density, gra
     """
     p = np.asarray(end_point, dtype=float)
     s = np.asarray(unstrained_length, dtype=float)
-    w = float(linear_density) * float(gravity)
+    w = np.asarray(linear_density, dtype=float) * gravity
+    ea = np.asarray(ea, dtype=float)
     lh = np.hypot(p[..., 0], p[..., 1])
     k = np.sqrt(lh * lh + p[..., 2] ** 2)
     lh_safe = np.where(lh > 0.0, lh, 1.0)
     ratio = (s * s - p[..., 2] ** 2) / (lh_safe * lh_safe) - 1.0
     lam = np.maximum(np.where(ratio > 0.0, np.sqrt(np.abs(3.0 * ratio)), 0.2), 0.2)
-    h_cat = abs(w) * lh / (2.0 * lam)
-    h_el = float(ea) * (k / s - 1.0) * lh / np.where(k > 0.0, k, 1.0)
+    h_cat = np.abs(w) * lh / (2.0 * lam)
+    h_el = ea * (k / s - 1.0) * lh / np.where(k > 0.0, k, 1.0)
     h = np.maximum(h_cat, h_el)
     vertical = lh == 0.0
     fx = np.where(vertical, 0.0, -p[..., 0] / lh_safe * h)
     fy = np.where(vertical, 0.0, -p[..., 1] / lh_safe * h)
-    t_vert = np.maximum(float(ea) * (np.abs(p[..., 2]) / s - 1.0), abs(w) * s)
+    t_vert = np.maximum(ea * (np.abs(p[..., 2]) / s - 1.0), np.abs(w) * s)
     fz = np.where(vertical, -np.sign(p[..., 2]) * t_vert, -h * p[..., 2] / lh_safe) - 0.5 * w * s
     return np.stack([fx, fy, fz], axis=-1)
 
@@ -280,45 +304,63 @@ def _solution(what: str, newton, shape, tol: float, raise_on_failure: bool) -> C
 
 def _damped_newton(evaluate, solve, x, target, tol, max_iter):
     """Newton's method on ``evaluate(x, rows) -> (value, Jacobian)`` = ``target`` for a flat
-    batch (rows index it), halving steps where the error norm does not drop; elements stop
-    when converged (norm <= tol) or stalled. ``solve(J, r)`` solves the batched J dx = r.
-    Returns x, the iterations per element and the final error norms."""
-    point, jac = evaluate(x, np.arange(len(x)))
+    batch (``rows`` a slice or index array into it), halving steps where the error norm does
+    not drop; elements stop when converged (norm <= tol) or stalled. Every step evaluates the
+    whole batch (stopped elements stay where they are: gathering costs more than the
+    arithmetic at these sizes). ``solve(J, r)`` solves the batched J dx = r. Returns x,
+    the iterations per element and the final error norms."""
+    everything = slice(None)
+    point, jac = evaluate(x, everything)
     r = point - target
-    norm = np.sqrt(np.einsum("ni,ni->n", r, r))
+    norm = _norm(r)
     iterations = np.zeros(len(x), dtype=int)
     active = ~(norm <= tol)
     for _ in range(max_iter):
-        idx = np.flatnonzero(active)
-        if idx.size == 0:
+        if not active.any():
             break
-        full = idx.size == len(x)  # no gathering while every element is active
-        x_a, t_a, n_a, j_a, r_a = (x, target, norm, jac, r) if full else (x[idx], target[idx], norm[idx], jac[idx], r[idx])
-        step = -solve(j_a, r_a)
-        lam = np.ones(idx.size)
-        new_x = x_a + step
-        new_p, new_j = evaluate(new_x, idx)
-        new_r = new_p - t_a
-        new_n = np.sqrt(np.einsum("ni,ni->n", new_r, new_r))
-        for _ in range(30):  # backtracking: halve the step where the error did not drop
-            bad = ~(new_n < n_a)
-            if not bad.any():
-                break
-            lam[bad] *= 0.5
-            bx = x_a[bad] + lam[bad, None] * step[bad]
-            bp, bj = evaluate(bx, idx[bad])
-            new_x[bad], new_j[bad] = bx, bj
-            new_r[bad] = bp - t_a[bad]
-            new_n[bad] = np.sqrt(np.einsum("ni,ni->n", new_r[bad], new_r[bad]))
-        improved = new_n < n_a
-        if full and improved.all():
+        if active.all():
+            step = solve(jac, r)
+        else:  # stopped elements do not move (and their Jacobian may be singular)
+            step = np.zeros_like(x)
+            step[active] = solve(jac[active], r[active])
+        new_x = x - step
+        new_p, new_j = evaluate(new_x, everything)
+        new_r = new_p - target
+        new_n = _norm(new_r)
+        bad = active & ~(new_n < norm)
+        if bad.any():  # backtracking: halve the step where the error did not drop
+            idx = np.flatnonzero(bad)
+            lam = np.ones(idx.size)
+            for _ in range(30):
+                lam *= 0.5
+                bx = x[idx] - lam[:, None] * step[idx]
+                bp, bj = evaluate(bx, idx)
+                br = bp - target[idx]
+                bn = _norm(br)
+                done = bn < norm[idx]
+                new_x[idx], new_j[idx], new_r[idx], new_n[idx] = bx, bj, br, bn
+                idx, lam = idx[~done], lam[~done]
+                if idx.size == 0:
+                    break
+        improved = active & (new_n < norm)
+        if improved.all():
             x, jac, r, norm = new_x, new_j, new_r, new_n
         else:
-            keep = idx[improved]
-            x[keep], jac[keep], r[keep], norm[keep] = new_x[improved], new_j[improved], new_r[improved], new_n[improved]
-        iterations[idx] += 1
-        active[idx] = improved & ~(new_n <= tol)  # stalled elements stop (and fail below)
+            x = np.where(improved[:, None], new_x, x)
+            jac = np.where(improved[:, None, None], new_j, jac)
+            r = np.where(improved[:, None], new_r, r)
+            norm = np.where(improved, new_n, norm)
+        iterations += active
+        active = improved & ~(new_n <= tol)  # stalled elements stop (and fail below)
     return x, iterations, norm
+
+
+def _norm(r):
+    """Euclidean norms (n,) of the rows of r (n, k), k small (faster than a reduction)."""
+    total = r[:, 0] * r[:, 0]
+    for i in range(1, r.shape[1]):
+        total += r[:, i] * r[:, i]
+    return np.sqrt(total)
 
 
 def _solve_2x2(jac, r):
@@ -347,16 +389,14 @@ def solve_catenary_plane(
     with backtracking, start and convergence test (|end point error| <= tol, m)."""
     lh = np.asarray(horizontal_distance, dtype=float)
     s = np.asarray(unstrained_length, dtype=float)
-    shape = np.broadcast_shapes(lh.shape, np.shape(height), s.shape)
+    shape = np.broadcast_shapes(lh.shape, np.shape(height), s.shape, np.shape(ea), np.shape(linear_density))
     target = np.stack([np.broadcast_to(lh, shape).ravel(), np.broadcast_to(height, shape).ravel()], axis=-1)
-    s = np.broadcast_to(s, shape).reshape(-1)
-    start = catenary_initial_force(np.stack([target[:, 0], np.zeros(len(s)), target[:, 1]], -1), s, ea,
-                                   linear_density, gravity)
+    s, ea, density = (np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in (s, ea, linear_density))
+    start = catenary_initial_force(np.stack([target[:, 0], np.zeros(len(s)), target[:, 1]], -1), s, ea, density, gravity)
     x = np.stack([-start[:, 0], start[:, 2]], axis=-1)
-    args = (ea, linear_density, gravity)
 
     def evaluate(force, rows):
-        point, jac = catenary_plane_end_point_and_jacobian(force[:, 0], force[:, 1], s[rows], *args)
+        point, jac = catenary_plane_end_point_and_jacobian(force[:, 0], force[:, 1], s[rows], ea[rows], density[rows], gravity)
         return point, jac[..., :2]
 
     newton = _damped_newton(evaluate, _solve_2x2, x, target, tol, max_iter)

@@ -1,53 +1,352 @@
-"""Six catenary cables: a robot's cable forces by the aas paper's two solvers
-(:func:`fastcdpr.mechanisms.six_tower.solve_iteration` and ``solve_aas``), which read the
-tower tops and cabin anchors of a :class:`~fastcdpr.mechanisms.six_tower.SixTowerCDPR`;
-:func:`catenary_mechanism` gives them the robot's own points instead."""
+"""Cable forces of a robot with six catenary cables by the aas paper's two solvers, batched
+over poses: the iteration method (:func:`solve_iteration`) and the approximately analytical
+solution AAS (:func:`solve_aas`). SI units; the base frame is the world frame (z up).
 
-from dataclasses import dataclass
-from functools import cached_property
+Each cable is the elastic catenary of :mod:`fastcdpr.cables.catenary` from its platform point
+(lower end) to its frame point, with the robot's ``ea_N`` and ``weight_per_length_N_per_m``
+(one value per cable). ``force`` ``F_i`` is the force applied to cable i at its platform end,
+i.e. minus the cable's pull on the platform. With the chord ``P_i`` (platform point to frame
+point, :func:`fastcdpr.cables.straight.cable_geometry`), ``L_h = |(P_x, P_y)|``, the horizontal
+unit vector ``h_i = (P_x, P_y, 0) / L_h`` and ``F_i = -F_l h_i + F_z e_z`` (the catenary lies
+in the vertical plane of its chord, aas eqs (17)-(18)), the platform balance (aas eqs
+(20)-(25), the sign of ``m g e_x`` in (24) corrected) reads::
+
+    gravity wrench + G_l F_l + G_z F_z = 0,
+
+``G_l`` and ``G_z`` (6, 6) the structure matrices (:func:`fastcdpr.cables.straight.wrench_matrix`)
+of the directions ``h_i`` and ``-e_z`` at the arms ``R a_i``, and the gravity wrench that of
+:func:`fastcdpr.robots.model.gravity_wrench`.
+
+* :func:`solve_iteration`: the catenary end-point equations (14)-(16) and the balance solved
+  together by Newton's method with the analytic Jacobian, in the plane of each chord (per
+  cable the unknowns ``F_l``, ``F_z`` and the unstrained length ``s_0``: 18 unknowns, the
+  paper's 24 less the six force components across the planes, which vanish at the solution
+  and in every Newton step of the 24-unknown form from an in-plane start). Each step is solved
+  exactly through the Schur complement of the 2 x 2 cable blocks (one 6 x 6 solve per pose).
+  :func:`iteration_residual_and_jacobian` is the paper's 24-unknown form.
+* :func:`solve_aas`: per cable the catenary is solved for the two unstrained lengths
+  ``f_1 k`` and ``f_2 k`` (``k = |P_i|``, paper 0.99 and 1.01), giving the line
+  ``F_z = a F_l + b`` of eq (19); the balance becomes linear in the six ``F_l``,
+  ``(G_l + G_z diag(a)) F_l = -(gravity wrench) - G_z b``, the paper's eqs (26)-(29) (rows 3,
+  4 and 6 of eq (27) with the opposite sign).
+
+Paper: J.-N. Yin, P. Jiang, R. Yao, "An approximately analytical solution method for the
+cable-driven parallel robot in FAST", Research in Astronomy and Astrophysics 21 (2021).
+"""
+
+from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.mechanisms.six_tower import SixTowerCDPR
-from fastcdpr.robots.model import Robot
+from fastcdpr.cables.catenary import (
+    catenary_end_point_and_jacobian,
+    catenary_plane_end_point_and_jacobian,
+    failure_message,
+    solve_catenary_plane,
+)
+from fastcdpr.cables.straight import cable_geometry, wrench_matrix
+from fastcdpr.robots.model import Poses, Robot, as_poses, gravity_wrench
+
+DOWN = -1.0  # the catenary model's "gravity": the weight per length acts along -z
 
 
-@dataclass(frozen=True)
-class _PointsCDPR(SixTowerCDPR):
-    frame: tuple = ()
-    platform: tuple = ()
+class IterationSolution(NamedTuple):
+    """Result of :func:`solve_iteration` (batch shape ``...``): ``force`` (..., 6, 3) N at the
+    platform ends, ``unstrained_length`` (..., 6) m, ``tension`` (..., 6) N = |force|,
+    ``converged`` (...) bool, ``iterations`` (...) int, ``residual`` (...) largest residual
+    in units of the tolerances (<= 1 when converged)."""
 
-    @cached_property
-    def tower_points(self) -> np.ndarray:
-        return np.array(self.frame)
+    force: np.ndarray
+    unstrained_length: np.ndarray
+    tension: np.ndarray
+    converged: np.ndarray
+    iterations: np.ndarray
+    residual: np.ndarray
 
-    @cached_property
-    def anchor_points(self) -> np.ndarray:
-        return np.array(self.platform)
+
+class AASSolution(NamedTuple):
+    """Result of :func:`solve_aas`: ``force`` (..., 6, 3) N, ``tension`` (..., 6) N,
+    ``horizontal_force`` F_l (..., 6) N, and the line coefficients ``a`` (..., 6) (1) and
+    ``b`` (..., 6) (N) of eq (19). ``valid`` (...) is False where some ``F_l <= 0`` (a cable
+    would have to push: no cable equilibrium; AAS itself has no convergence to fail)."""
+
+    force: np.ndarray
+    tension: np.ndarray
+    horizontal_force: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    valid: np.ndarray
 
 
-def catenary_mechanism(robot: Robot) -> SixTowerCDPR:
-    """The six-cable catenary robot as the aas solvers' mechanism (one EA and one weight per
-    length for all cables; the base frame is the world frame, z up)."""
+class _Setup(NamedTuple):
+    """The poses flattened to (n,) and what the solvers need of them."""
+
+    shape: tuple
+    poses: Poses  # flat (n, 3) and (n, 3, 3)
+    chord: np.ndarray  # P_i (n, 6, 3), m
+    arm: np.ndarray  # R a_i (n, 6, 3), m
+    gravity: np.ndarray  # gravity wrench (n, 6)
+
+
+def check_catenary_robot(robot: Robot) -> None:
+    """Refuse a robot the two solvers do not apply to (they need six catenary cables)."""
     if robot.m != 6 or not robot.is_("catenary").all():
-        raise ValueError(f"{robot.name}: the catenary solvers need six catenary cables")
-    ea, w = np.unique(robot.ea), np.unique(robot.weight_per_length)
-    if ea.size != 1 or w.size != 1:
-        raise ValueError(f"{robot.name}: the catenary solvers need one ea_N and one weight_per_length_N_per_m for all cables")
-    g = robot.gravity
-    return _PointsCDPR(
-        anchor_radius=float(np.max(np.linalg.norm(robot.platform_points, axis=-1))),
-        tower_radius=np.nan,
-        tower_height=np.nan,
-        elastic_modulus=float(ea[0]),
-        cross_section=1.0,
-        linear_density=float(w[0]) / g,
-        gravity=-g,
-        mass=robot.mass,
-        mass_centre=tuple(float(v) for v in robot.centre_of_mass),
-        reflector_radius=np.nan,
-        pi_value=np.pi,
-        rotate_mass_centre=not robot.com_in_base,
-        frame=tuple(map(tuple, robot.frame_points.tolist())),
-        platform=tuple(map(tuple, robot.platform_points.tolist())),
+        raise ValueError(f"{robot.name}: the catenary solvers need six catenary cables, got {', '.join(robot.models)}")
+
+
+def _setup(robot: Robot, poses) -> _Setup:
+    check_catenary_robot(robot)
+    p = as_poses(robot, poses)
+    if p.base_rotation is not None:
+        raise ValueError("the catenary solvers work in the world frame: give no base_rotation")
+    shape = p.shape
+    flat = Poses(
+        np.broadcast_to(p.position, shape + (3,)).reshape(-1, 3), np.broadcast_to(p.rotation, shape + (3, 3)).reshape(-1, 3, 3)
+    )
+    geo = cable_geometry(robot.frame_points, robot.platform_points, flat.position, flat.rotation)
+    return _Setup(shape, flat, geo.vector, geo.arm, gravity_wrench(robot, flat))
+
+
+def _plane_matrices(chord, arm):
+    """Horizontal length L_h (n, 6) m and unit vector (c, d) of the chords, and the structure
+    matrices (n, 6, 6) of the directions h_i and -e_z and of the chords, at the arms."""
+    lh = np.sqrt(chord[..., 0] * chord[..., 0] + chord[..., 1] * chord[..., 1])
+    c, d = chord[..., 0] / lh, chord[..., 1] / lh
+    h = np.stack([c, d, np.zeros_like(c)], axis=-1)
+    down = np.broadcast_to(np.array([0.0, 0.0, -1.0]), arm.shape)
+    u = chord / np.linalg.norm(chord, axis=-1, keepdims=True)
+    gl, gz, gu = wrench_matrix(np.stack([h, down, u]), arm)
+    return lh, c, d, gl, gz, gu
+
+
+def moment_scale(robot: Robot) -> float:
+    """Largest platform-point radius (m): moment residuals are compared with the force
+    tolerance times this arm."""
+    return float(np.max(np.linalg.norm(robot.platform_points, axis=-1)))
+
+
+def equilibrium_residual(robot: Robot, poses, force) -> np.ndarray:
+    """Net force and moment about the platform origin on the platform (..., 6), N and N m,
+    of gravity and the cables whose platform-end forces are ``force`` (..., 6, 3), eqs (20)-(25)."""
+    st = _setup(robot, poses)
+    f = np.broadcast_to(np.asarray(force, dtype=float), st.shape + (6, 3)).reshape(-1, 6, 3)
+    return (st.gravity + wrench_matrix(-f, st.arm).sum(axis=-1)).reshape(st.shape + (6,))
+
+
+def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_length):
+    """The paper's 24-unknown form of the iteration method: residual (..., 24) and dense
+    Jacobian (..., 24, 24).
+
+    Unknown order: cable-major ``[F_x1, F_y1, F_z1, s_01, ..., s_06]``; equation order: the
+    18 end-point errors (14)-(16) in m (cable-major x, y, z), then (20)-(25) in N and N m.
+    """
+    st = _setup(robot, poses)
+    n = st.chord.shape[0]
+    f = np.broadcast_to(np.asarray(force, dtype=float), st.shape + (6, 3)).reshape(n, 6, 3)
+    s = np.broadcast_to(np.asarray(unstrained_length, dtype=float), st.shape + (6,)).reshape(n, 6)
+    pt, cj = catenary_end_point_and_jacobian(f, s, robot.ea, robot.weight_per_length, DOWN)
+    balance = st.gravity + wrench_matrix(-f, st.arm).sum(axis=-1)
+    res = np.concatenate([(pt - st.chord).reshape(n, 18), balance], axis=-1)
+    top = np.einsum("niab,ij->niajb", cj, np.eye(6)).reshape(n, 18, 24)
+    minus = np.broadcast_to(-np.eye(3), (n, 6, 3, 3))  # d(-F_i)/dF_i, one direction per component
+    g = np.swapaxes(wrench_matrix(minus, st.arm[:, :, None, :]), -1, -2)  # (n, cable, component, 6)
+    blk = np.concatenate([g, np.zeros((n, 6, 1, 6))], axis=-2)  # (n, cable, unknown, equation)
+    bottom = np.swapaxes(blk.reshape(n, 24, 6), -1, -2)
+    return res.reshape(st.shape + (24,)), np.concatenate([top, bottom], axis=-2).reshape(st.shape + (24, 24))
+
+
+def _initial_guess(robot: Robot, st: _Setup, lh, gz, gu):
+    """Straight-cable start in the chord planes: rigid cables along ``P_i`` with half of each
+    cable's weight hung on the platform (a 6 x 6 solve for the tensions t_i), then
+    ``F_l = t_i L_h/k``, ``F_z = -t_i Z/k + w k/2`` and
+    ``s_0 = (k + w_perp^2 k^3/(24 t_i^2))/(1 + t_i/EA)`` (elastic stretch and parabolic sag;
+    ``w`` the weight per length, ``w_perp`` its part across the chord)."""
+    k = np.linalg.norm(st.chord, axis=-1)
+    w = robot.weight_per_length
+    half = 0.5 * w * k  # N, carried at the platform end
+    rhs = -st.gravity - (gz @ half[..., None])[..., 0]
+    t = np.linalg.solve(gu, rhs[..., None])[..., 0]
+    with np.errstate(divide="ignore"):
+        sag = (w * lh / k) ** 2 * k**3 / (24.0 * t * t)
+    s0 = (k + np.where(np.isfinite(sag), sag, 0.0)) / (1.0 + t / robot.ea)
+    return t * lh / k, -t * st.chord[..., 2] / k + half, s0
+
+
+def straight_cable_initial_guess(robot: Robot, poses):
+    """The start of :func:`solve_iteration` (see :func:`_initial_guess`): force (..., 6, 3) N
+    and unstrained length (..., 6) m."""
+    st = _setup(robot, poses)
+    lh, c, d, _, gz, gu = _plane_matrices(st.chord, st.arm)
+    fl, fz, s0 = _initial_guess(robot, st, lh, gz, gu)
+    force = np.stack([-fl * c, -fl * d, fz], axis=-1)
+    return force.reshape(st.shape + (6, 3)), s0.reshape(st.shape + (6,))
+
+
+def solve_iteration(
+    robot: Robot,
+    poses,
+    *,
+    tol_length: float = 1e-9,
+    tol_force: float = 1e-6,
+    max_iter: int = 50,
+    raise_on_failure: bool = True,
+) -> IterationSolution:
+    """Cable forces by the paper's iteration method (eqs (14)-(16), (20)-(25)).
+
+    Newton's method with the analytic Jacobian and backtracking on the tolerance-scaled
+    residual, batched over ``poses`` (a :class:`~fastcdpr.robots.model.Poses` or pose
+    vectors). Converged means every end-point error component <= ``tol_length`` (m), every
+    force residual <= ``tol_force`` (N), every moment residual <= ``tol_force`` times
+    :func:`moment_scale` (N m) and every unstrained length positive (steps to ``s_0 <= 0``
+    are rejected). Non-converged poses raise
+    :class:`~fastcdpr.cables.catenary.ConvergenceError` naming their indices unless
+    ``raise_on_failure=False`` (then check ``converged``).
+    """
+    st = _setup(robot, poses)
+    n = st.chord.shape[0]
+    lh, c, d, gl, gz, gu = _plane_matrices(st.chord, st.arm)
+    target = np.stack([lh, st.chord[..., 2]], axis=-1)
+    fl, fz, s = _initial_guess(robot, st, lh, gz, gu)
+    cross = np.maximum(np.abs(c), np.abs(d))  # largest horizontal error component per unit error along h
+    inv_len = 1.0 / tol_length
+    inv_eq = 1.0 / np.array([tol_force] * 3 + [tol_force * moment_scale(robot)] * 3)
+    ea, w = robot.ea, robot.weight_per_length
+
+    def evaluate(fl, fz, s, rows):
+        """Catenary Jacobians (m, 6, 2, 3), end-point errors (m, 6, 2) m, balance (m, 6),
+        merit (largest scaled residual) and score (sum of squared scaled residuals)."""
+        point, jac = catenary_plane_end_point_and_jacobian(fl, fz, s, ea, w, DOWN)
+        err = point - target[rows]
+        bal = st.gravity[rows] + (gl[rows] @ fl[..., None])[..., 0] + (gz[rows] @ fz[..., None])[..., 0]
+        sb = bal * inv_eq
+        se = np.abs(err) * inv_len
+        merit = np.maximum(np.maximum(se[..., 0] * cross[rows], se[..., 1]).max(axis=-1), np.abs(sb).max(axis=-1))
+        score = (se * se).sum(axis=(-1, -2)) + (sb * sb).sum(axis=-1)
+        if not (s > 0.0).all():  # s_0 <= 0 solves the equations formally but is no cable
+            bad = ~(s > 0.0).all(axis=-1)
+            merit, score = np.where(bad, np.inf, merit), np.where(bad, np.inf, score)
+        return jac, err, bal, merit, score
+
+    def step(jac, err, bal, rows):
+        """Exact Newton step through the Schur complement of the 2 x 2 cable blocks
+        ``A_i (dF_l, dF_z) + b_i ds_i = -err_i``, ``G_l dF_l + G_z dF_z = -bal``:
+        ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 err``,
+        ``q = A^-1 b``."""
+        a11, a12, b1 = jac[..., 0, 0], jac[..., 0, 1], jac[..., 0, 2]
+        a21, a22, b2 = jac[..., 1, 0], jac[..., 1, 1], jac[..., 1, 2]
+        inv_det = 1.0 / (a11 * a22 - a12 * a21)
+        e1, e2 = err[..., 0], err[..., 1]
+        p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
+        q1, q2 = (a22 * b1 - a12 * b2) * inv_det, (a11 * b2 - a21 * b1) * inv_det
+        g_l, g_z = gl[rows], gz[rows]
+        schur = g_l * q1[:, None, :] + g_z * q2[:, None, :]
+        rhs = bal - (g_l @ p1[..., None])[..., 0] - (g_z @ p2[..., None])[..., 0]
+        ds = np.linalg.solve(schur, rhs[..., None])[..., 0]
+        return -p1 - q1 * ds, -p2 - q2 * ds, ds
+
+    jac, err, bal, merit, score = evaluate(fl, fz, s, slice(None))
+    iterations = np.zeros(n, dtype=int)
+    active = ~(merit <= 1.0)
+    for _ in range(max_iter):
+        idx = np.flatnonzero(active)
+        if idx.size == 0:
+            break
+        full = idx.size == n  # no gathering while every pose is active
+        rows = slice(None) if full else idx
+        x_a = (fl, fz, s, score) if full else (fl[idx], fz[idx], s[idx], score[idx])
+        dx = step(*((jac, err, bal) if full else (jac[idx], err[idx], bal[idx])), rows)
+        new = [x + dxi for x, dxi in zip(x_a[:3], dx)]
+        out = list(evaluate(*new, rows))
+        lam = None
+        for _ in range(30):  # backtracking where the scaled residual did not drop
+            bad = ~(out[4] < x_a[3])
+            if not bad.any():
+                break
+            lam = np.ones(idx.size) if lam is None else lam
+            lam[bad] *= 0.5
+            trial = [x[bad] + lam[bad, None] * dxi[bad] for x, dxi in zip(x_a[:3], dx)]
+            for k, v in enumerate(trial):
+                new[k][bad] = v
+            for k, v in enumerate(evaluate(*trial, idx[bad])):
+                out[k][bad] = v
+        ok = out[4] < x_a[3]
+        if full and ok.all():
+            (fl, fz, s), (jac, err, bal, merit, score) = new, out
+        else:
+            keep = idx[ok]
+            for target, value in zip((fl, fz, s, jac, err, bal, merit, score), (*new, *out)):
+                target[keep] = value[ok]
+        iterations[idx] += 1
+        active[idx] = ok & ~(out[3] <= 1.0)
+    converged = merit <= 1.0
+    force = np.stack([-fl * c, -fl * d, fz], axis=-1)
+    result = IterationSolution(
+        force.reshape(st.shape + (6, 3)),
+        s.reshape(st.shape + (6,)),
+        np.sqrt(fl * fl + fz * fz).reshape(st.shape + (6,)),
+        converged.reshape(st.shape),
+        iterations.reshape(st.shape),
+        merit.reshape(st.shape),
+    )
+    if raise_on_failure and not converged.all():
+        raise failure_message("solve_iteration", result.converged, result.residual, "x tolerance")
+    return result
+
+
+def aas_coefficients(
+    robot: Robot,
+    poses,
+    *,
+    length_factors: tuple[float, float] = (0.99, 1.01),
+    tol: float = 1e-9,
+    max_iter: int = 50,
+):
+    """Line coefficients ``a`` (1) and ``b`` (N), each (..., 6), of eq (19) ``F_z = a F_l + b``
+    through the in-plane catenary solutions (eqs (14)-(16)) at ``s_0 = f_1 k`` and ``f_2 k``,
+    ``k = |P_i|``. Raises :class:`~fastcdpr.cables.catenary.ConvergenceError` if a catenary
+    solve fails."""
+    st = _setup(robot, poses)
+    a, b = _aas_lines(robot, st.chord, length_factors, tol, max_iter)
+    return a.reshape(st.shape + (6,)), b.reshape(st.shape + (6,))
+
+
+def _aas_lines(robot: Robot, chord, length_factors, tol, max_iter):
+    fac = np.asarray(length_factors, dtype=float)
+    if fac.shape != (2,) or fac[0] == fac[1]:
+        raise ValueError("length_factors must be two different numbers")
+    k = np.linalg.norm(chord, axis=-1)
+    sol = solve_catenary_plane(
+        np.sqrt(chord[..., 0] * chord[..., 0] + chord[..., 1] * chord[..., 1])[..., None], chord[..., 2, None], k[..., None] * fac,
+        robot.ea[:, None], robot.weight_per_length[:, None], DOWN, tol=tol, max_iter=max_iter,
+    )
+    fl, fz = sol.force[..., 0], sol.force[..., 1]
+    a = (fz[..., 1] - fz[..., 0]) / (fl[..., 1] - fl[..., 0])
+    return a, fz[..., 0] - a * fl[..., 0]
+
+
+def solve_aas(
+    robot: Robot,
+    poses,
+    *,
+    length_factors: tuple[float, float] = (0.99, 1.01),
+    tol: float = 1e-9,
+    max_iter: int = 50,
+) -> AASSolution:
+    """Cable forces by the AAS method, eqs (17)-(19) and (26)-(30) (see the module
+    docstring), batched over ``poses``."""
+    st = _setup(robot, poses)
+    a, b = _aas_lines(robot, st.chord, length_factors, tol, max_iter)
+    _, c, d, gl, gz, _ = _plane_matrices(st.chord, st.arm)
+    rhs = -st.gravity - (gz @ b[..., None])[..., 0]
+    fl = np.linalg.solve(gl + gz * a[:, None, :], rhs[..., None])[..., 0]
+    fz = a * fl + b
+    force = np.stack([-c * fl, -d * fl, fz], axis=-1)
+    shape = st.shape
+    return AASSolution(
+        force.reshape(shape + (6, 3)),
+        np.sqrt(fl * fl + fz * fz).reshape(shape + (6,)),
+        fl.reshape(shape + (6,)),
+        a.reshape(shape + (6,)),
+        b.reshape(shape + (6,)),
+        (fl > 0.0).all(axis=-1).reshape(shape),
     )

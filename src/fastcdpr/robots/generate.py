@@ -14,13 +14,17 @@ Each takes the config section of its paper (the same keys the studies read) and 
 robot-file data; :func:`robot_yaml` writes it with a header saying it was generated.
 """
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import yaml
 
 from fastcdpr.mechanisms.cdfp import CDFP, rotations
-from fastcdpr.mechanisms.six_tower import SixTowerCDPR
 from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets
 from fastcdpr.robots.model import Poses
+
+if TYPE_CHECKING:  # the six-tower mechanism builds its robot here
+    from fastcdpr.mechanisms.six_tower import SixTowerCDPR
 
 # The public FAST model's tension limits (CASPR's FAST model; the aas paper states none).
 FAST_TENSION_BOUNDS_N = (120000.0, 1200000.0)
@@ -64,7 +68,7 @@ def ufm_poses(design: dict, theta, phi) -> Poses:
     return Poses(position, rot.s_R_m, rot.g_R_s)
 
 
-def six_tower_robot(mech: SixTowerCDPR, tension_bounds_N=FAST_TENSION_BOUNDS_N, name: str = "fast_six_tower") -> dict:
+def six_tower_robot(mech: "SixTowerCDPR", tension_bounds_N=FAST_TENSION_BOUNDS_N, name: str = "fast_six_tower") -> dict:
     """Robot data of the six-tower FAST CDPR (see :func:`fastcdpr.studies.aas.mechanism_from_config`):
     catenary cables from the tower tops B_i to the cabin anchors. The aas paper states no
     tension limits; ``tension_bounds_N`` defaults to the public FAST model's 120-1200 kN."""

@@ -17,18 +17,18 @@ import pandas as pd
 from scipy.optimize import root
 
 from fastcdpr.cables.catenary import solve_catenary_plane
-from fastcdpr.mechanisms.six_tower import (
-    SixTowerCDPR,
+from fastcdpr.cables.straight import cable_geometry
+from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
+from fastcdpr.robots.catenary import (
+    DOWN,
     aas_coefficients,
-    attitude_towards_point,
-    cable_geometry,
-    fit_attitude_factor,
     iteration_residual_and_jacobian,
+    moment_scale,
     solve_aas,
     solve_iteration,
     straight_cable_initial_guess,
-    zenith_angle,
 )
+from fastcdpr.robots.model import Poses
 
 CABLES = np.arange(1, 7)
 METHODS = ("iteration", "aas")
@@ -70,9 +70,10 @@ def _aas_kwargs(solver: dict, length_factors) -> dict:
 
 
 def solve_both(mech: SixTowerCDPR, positions, rotations, length_factors, solver: dict):
-    """Iteration and AAS solutions at the poses (batched)."""
-    it = solve_iteration(mech, positions, rotations, **_iteration_kwargs(solver))
-    aas = solve_aas(mech, positions, rotations, **_aas_kwargs(solver, length_factors))
+    """Iteration and AAS solutions at the poses (batched), on the mechanism's robot."""
+    poses = Poses(np.asarray(positions, dtype=float), np.asarray(rotations, dtype=float))
+    it = solve_iteration(mech.robot, poses, **_iteration_kwargs(solver))
+    aas = solve_aas(mech.robot, poses, **_aas_kwargs(solver, length_factors))
     if not np.all(aas.valid):
         raise ValueError("AAS gives a pushing cable (F_l <= 0) at some pose")
     return it, aas
@@ -273,17 +274,18 @@ def solve_iteration_generic(mech: SixTowerCDPR, position, rotation, solver: dict
     """The iteration method as a general-purpose solver would run it, for timing only: the
     24 equations (14)-(16), (20)-(25) of one pose solved by MINPACK's hybrid method
     (``scipy.optimize.root``, 'hybr') with a finite-difference Jacobian, from the same
-    straight-cable start as :func:`~fastcdpr.mechanisms.six_tower.solve_iteration`.
+    straight-cable start as :func:`~fastcdpr.robots.catenary.solve_iteration`.
     Returns the lower-end tensions (6,) in N; raises if it does not converge."""
-    f0, s0 = straight_cable_initial_guess(mech, position, rotation)
+    robot, poses = mech.robot, Poses(np.asarray(position, dtype=float), np.asarray(rotation, dtype=float))
+    f0, s0 = straight_cable_initial_guess(robot, poses)
     x0 = np.concatenate([f0 / FORCE_SCALE, s0[:, None]], axis=-1).ravel()
     # residuals in units of the tolerances of solve_iteration (converged: all <= 1)
     tol_f = solver["iteration_tol_force_N"]
-    scale = 1.0 / np.r_[np.full(18, solver["iteration_tol_length_m"]), np.full(3, tol_f), np.full(3, tol_f * mech.anchor_radius)]
+    scale = 1.0 / np.r_[np.full(18, solver["iteration_tol_length_m"]), np.full(3, tol_f), np.full(3, tol_f * moment_scale(robot))]
 
     def residual(x):
         x = x.reshape(6, 4)
-        return iteration_residual_and_jacobian(mech, position, rotation, x[:, :3] * FORCE_SCALE, x[:, 3])[0] * scale
+        return iteration_residual_and_jacobian(robot, poses, x[:, :3] * FORCE_SCALE, x[:, 3])[0] * scale
 
     sol = root(residual, x0, method="hybr", options={"xtol": 1e-13})
     if not (np.abs(residual(sol.x)) <= 1.0).all():
@@ -320,9 +322,10 @@ def timings_table(
         rot = attitude_towards_point(pos, centre, factor)
         jobs.append((case, "node_by_node", pos, rot, False))
         jobs.append((case, "batched", pos, rot, True))
+    robot = mech.robot
     solvers = {
-        "iteration": lambda p, r: solve_iteration(mech, p, r, **it_kw),
-        "aas": lambda p, r: solve_aas(mech, p, r, **aas_kw),
+        "iteration": lambda p, r: solve_iteration(robot, Poses(p, r), **it_kw),
+        "aas": lambda p, r: solve_aas(robot, Poses(p, r), **aas_kw),
         "iteration_generic": lambda p, r: solve_iteration_generic(mech, p, r, solver),
     }
     rows = []
@@ -355,12 +358,19 @@ def r_squared(x, y) -> np.ndarray:
     return sxy * sxy / ((xc * xc).sum(axis=-1) * (yc * yc).sum(axis=-1))
 
 
+def _chords(mech: SixTowerCDPR, position, rotation) -> np.ndarray:
+    """Cable chords P_i (..., 6, 3) m of the mechanism's robot, platform point to tower top."""
+    robot = mech.robot
+    return cable_geometry(robot.frame_points, robot.platform_points, position, rotation).vector
+
+
 def _horizontal_vertical(mech: SixTowerCDPR, p, factors, tol, max_iter):
-    """F_l and F_z (N) of the cables with vectors ``p`` (..., 3) for ``s_0 = factors k``
-    (..., n), by the inverse catenary (eqs (14)-(16))."""
+    """F_l and F_z (N) of the cables with vectors ``p`` (..., 6, 3) for ``s_0 = factors k``
+    (..., 6, n), by the inverse catenary (eqs (14)-(16))."""
     k = np.linalg.norm(p, axis=-1)
+    robot = mech.robot
     sol = solve_catenary_plane(np.hypot(p[..., 0], p[..., 1])[..., None], p[..., 2, None], k[..., None] * factors,
-                               mech.ea, mech.linear_density, mech.gravity, tol=tol, max_iter=max_iter)
+                               robot.ea[:, None], robot.weight_per_length[:, None], DOWN, tol=tol, max_iter=max_iter)
     return sol.force[..., 0], sol.force[..., 1], k
 
 
@@ -371,9 +381,10 @@ def force_vs_length_table(mech: SixTowerCDPR, position, rotation, force_vs_lengt
     to the cable (negative: downwards)."""
     lo, hi = force_vs_length["s0_factor_range"]
     factors = np.linspace(lo, hi, force_vs_length["samples"])
-    p, _ = cable_geometry(mech, position, rotation)
+    p = _chords(mech, np.asarray(position, dtype=float), np.asarray(rotation, dtype=float))
     fl, fz, k = _horizontal_vertical(mech, p, factors, solver["catenary_tol_m"], solver["max_iter"])
-    a, b, _, _ = aas_coefficients(mech, position, rotation, **_aas_kwargs(solver, length_factors))
+    a, b = aas_coefficients(mech.robot, Poses(np.asarray(position, dtype=float), np.asarray(rotation, dtype=float)),
+                            **_aas_kwargs(solver, length_factors))
     n = factors.size
     return pd.DataFrame(
         {
@@ -407,7 +418,7 @@ def linearity_table(mech: SixTowerCDPR, linearity: dict, factor: float, solver: 
     range of ``s0_factor_ranges``. One row per (s0_range, zenith, azimuth, cable)."""
     pos, zen, az = focal_surface_grid(mech, linearity)
     rot = attitude_towards_point(pos, mech.curvature_centre, factor)
-    p, _ = cable_geometry(mech, pos, rot)
+    p = _chords(mech, pos, rot)
     frames = []
     zz, aa = np.meshgrid(zen, az, indexing="ij")
     for name, (lo, hi) in linearity["s0_factor_ranges"].items():

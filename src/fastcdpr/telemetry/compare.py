@@ -10,7 +10,6 @@ equilibrium at the nominal mass centre, are left out of the fit and the RMS and 
 the outputs (``exclusion``), never dropped.
 """
 
-import dataclasses
 from typing import NamedTuple
 
 import numpy as np
@@ -18,7 +17,7 @@ import pandas as pd
 
 from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point
 from fastcdpr.telemetry.fit import AXES, MassCentreFit, fit_mass_centre
-from fastcdpr.telemetry.model import ENDS, METHODS, end_tensions, model_forces
+from fastcdpr.telemetry.model import ENDS, METHODS, end_tensions, model_forces, with_mass_centre
 from fastcdpr.telemetry.reader import CABLES, Telemetry
 
 COMPARISONS = ("model_attitude", "measured_attitude", "fitted_mass_centre")
@@ -39,7 +38,7 @@ def _exclusions(tel: Telemetry, mech: SixTowerCDPR, solver: dict) -> np.ndarray:
     method finds none at the measured attitude and nominal mass centre)."""
     valid = np.ones(tel.time.size, dtype=bool)
     for method in METHODS:
-        valid &= model_forces(mech, method, tel.position, tel.rotation, mech.mass_centre, solver).valid
+        valid &= model_forces(mech.robot, method, tel.position, tel.rotation, mech.mass_centre, solver).valid
     return np.where(tel.excluded, "flagged", np.where(valid, "", "no equilibrium"))
 
 
@@ -135,7 +134,7 @@ def compare(tel: Telemetry, mech: SixTowerCDPR, factor: float, solver: dict, fit
                          f"{np.count_nonzero(exclusion == 'no equilibrium')} without equilibrium)")
     method = fit_settings["fit_method"]
     fit = fit_mass_centre(
-        mech, method, tel.position[use], tel.rotation[use], tel.end[use], tel.force[use], solver,
+        mech.robot, method, tel.position[use], tel.rotation[use], tel.end[use], tel.force[use], solver,
         confidence=fit_settings["confidence"], rank_tol=fit_settings["rank_tol"],
     )
     rule = attitude_towards_point(tel.position, mech.curvature_centre, factor)
@@ -147,8 +146,8 @@ def compare(tel: Telemetry, mech: SixTowerCDPR, factor: float, solver: dict, fit
     frames = []
     for comparison, (rotation, centre) in cases.items():
         for m in METHODS:
-            forces = model_forces(mech, m, tel.position, rotation, centre, solver)
-            tension, _ = end_tensions(dataclasses.replace(mech, mass_centre=tuple(centre)), forces, tel.position, rotation)
+            forces = model_forces(mech.robot, m, tel.position, rotation, centre, solver)
+            tension, _ = end_tensions(with_mass_centre(mech.robot, centre), forces, tel.position, rotation)
             frames.append(_sample_rows(tel, comparison, m, tension, forces.valid, exclusion))
     samples = pd.concat(frames, ignore_index=True)
     return Comparison(samples, table6(samples), mass_centre_table(fit, mech.mass_centre, method, fit_settings["confidence"], truth), fit)

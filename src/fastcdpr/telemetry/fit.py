@@ -21,7 +21,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.stats import t as student_t
 
-from fastcdpr.mechanisms.six_tower import SixTowerCDPR
+from fastcdpr.robots.model import Robot
 from fastcdpr.telemetry.model import ENDS, end_tensions, model_forces
 
 AXES = ("x", "y", "z")
@@ -47,11 +47,11 @@ class MassCentreFit(NamedTuple):
     iterations: int
 
 
-def measured_end_model(mech, method, positions, rotations, ends, mass_centre, solver):
+def measured_end_model(robot: Robot, method, positions, rotations, ends, mass_centre, solver):
     """Model tensions (n, 6) N at each sample's measured end and their derivative (n, 6, 3)
     in r_e, plus the model's validity (n)."""
-    forces = model_forces(mech, method, positions, rotations, mass_centre, solver)
-    tension, grad = end_tensions(mech, forces, positions, rotations)
+    forces = model_forces(robot, method, positions, rotations, mass_centre, solver)
+    tension, grad = end_tensions(robot, forces, positions, rotations)
     pick = np.asarray([ENDS.index(e) for e in ends])[:, None, None]
     return np.take_along_axis(tension, pick, -1)[..., 0], np.take_along_axis(grad, pick[..., None], -2)[..., 0, :], forces.valid
 
@@ -69,7 +69,7 @@ def identifiable_parameters(jac: np.ndarray, rank_tol: float) -> np.ndarray:
 
 
 def fit_mass_centre(
-    mech: SixTowerCDPR,
+    robot: Robot,
     method: str,
     positions,
     rotations,
@@ -81,15 +81,15 @@ def fit_mass_centre(
     rank_tol: float,
 ) -> MassCentreFit:
     """Fit r_e (m) to ``measured`` (n, 6) N tensions at ``ends`` (n) from the poses
-    ``positions`` (n, 3) m and ``rotations`` (n, 3, 3), starting from ``mech.mass_centre``."""
-    nominal = np.asarray(mech.mass_centre, dtype=float)
+    ``positions`` (n, 3) m and ``rotations`` (n, 3, 3), starting from the robot's centre of mass."""
+    nominal = np.array(robot.centre_of_mass, dtype=float)
     measured = np.asarray(measured, dtype=float)
 
     def evaluate(x, keep):
         """Relative residuals and their Jacobian in the free parameters ``keep``."""
         e = nominal.copy()
         e[keep] = x
-        tension, grad, valid = measured_end_model(mech, method, positions, rotations, ends, e, solver)
+        tension, grad, valid = measured_end_model(robot, method, positions, rotations, ends, e, solver)
         if not valid.all():
             raise ValueError(f"{method}: no cable equilibrium at {np.count_nonzero(~valid)} samples for r_e = {e}")
         return (tension / measured - 1.0).ravel(), (grad[..., keep] / measured[..., None]).reshape(-1, int(keep.sum()))

@@ -19,13 +19,9 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.cables.catenary import catenary_end_point_and_jacobian, failure_message
-from fastcdpr.mechanisms.six_tower import (
-    SixTowerCDPR,
-    cable_geometry,
-    iteration_residual_and_jacobian,
-    solve_aas,
-    solve_iteration,
-)
+from fastcdpr.cables.straight import cable_geometry
+from fastcdpr.robots.catenary import DOWN, iteration_residual_and_jacobian, solve_aas, solve_iteration
+from fastcdpr.robots.model import Poses, Robot, gravity_wrench, read_only
 
 ENDS = ("cabin", "tower")
 METHODS = ("iteration", "aas")
@@ -41,53 +37,61 @@ class ModelForces(NamedTuple):
     valid: np.ndarray
 
 
-def _mass_centre_gradient(mech: SixTowerCDPR, rotation) -> np.ndarray:
-    """d e / d r_e (n, 3, 3): ``R`` when the mass centre turns with the cabin, else ``I``."""
-    if mech.rotate_mass_centre:
-        return np.asarray(rotation, dtype=float)
-    return np.broadcast_to(np.eye(3), np.shape(rotation))
+def with_mass_centre(robot: Robot, mass_centre) -> Robot:
+    """The robot with its centre of mass r_e (3,) m replaced."""
+    return dataclasses.replace(robot, centre_of_mass=read_only(mass_centre))
 
 
-def aas_forces(mech: SixTowerCDPR, positions, rotations, mass_centre, aas_kwargs: dict) -> ModelForces:
+def _mass_centre_gradient(robot: Robot, rotation) -> np.ndarray:
+    """d arm / d r_e (n, 3, 3) of gravity's moment: ``R`` when the mass centre turns with the
+    cabin, else ``I``."""
+    if robot.com_in_base:
+        return np.broadcast_to(np.eye(3), np.shape(rotation))
+    return np.asarray(rotation, dtype=float)
+
+
+def aas_forces(robot: Robot, positions, rotations, mass_centre, aas_kwargs: dict) -> ModelForces:
     """AAS lower-end forces at r_e = ``mass_centre`` (3,) m and their exact derivative in r_e,
     from the affine dependence: one solve at r_e = 0 and one per unit vector of r_e."""
-    base = solve_aas(dataclasses.replace(mech, mass_centre=(0.0, 0.0, 0.0)), positions, rotations, **aas_kwargs)
-    unit = [solve_aas(dataclasses.replace(mech, mass_centre=tuple(e)), positions, rotations, **aas_kwargs) for e in np.eye(3)]
+    poses = Poses(positions, rotations)
+    base = solve_aas(with_mass_centre(robot, np.zeros(3)), poses, **aas_kwargs)
+    unit = [solve_aas(with_mass_centre(robot, e), poses, **aas_kwargs) for e in np.eye(3)]
     d_force = np.stack([u.force - base.force for u in unit], axis=-1)
     force = base.force + d_force @ np.asarray(mass_centre, dtype=float)
     return ModelForces(force, d_force, np.hypot(force[..., 0], force[..., 1]).min(axis=-1) > 0.0)
 
 
-def iteration_forces(mech: SixTowerCDPR, positions, rotations, iteration_kwargs: dict) -> ModelForces:
-    """Iteration-method lower-end forces at ``mech.mass_centre`` and their implicit derivative
-    in r_e: gravity's moment about O' (rows (23)-(24) of the residual) is ``m g (e_y, -e_x)``."""
-    sol = solve_iteration(mech, positions, rotations, raise_on_failure=False, **iteration_kwargs)
-    _, jac = iteration_residual_and_jacobian(mech, positions, rotations, sol.force, sol.unstrained_length)
-    de = _mass_centre_gradient(mech, rotations)
+def iteration_forces(robot: Robot, positions, rotations, iteration_kwargs: dict) -> ModelForces:
+    """Iteration-method lower-end forces at the robot's centre of mass and their implicit
+    derivative in r_e: gravity's moment about O' (rows (23)-(25) of the residual) is
+    ``arm x (0, 0, -m g)``, linear in r_e."""
+    poses = Poses(positions, rotations)
+    sol = solve_iteration(robot, poses, raise_on_failure=False, **iteration_kwargs)
+    _, jac = iteration_residual_and_jacobian(robot, poses, sol.force, sol.unstrained_length)
+    de = _mass_centre_gradient(robot, rotations)
+    weight = gravity_wrench(robot, poses)[..., None, :3]  # (n, 1, 3)
     d_res = np.zeros(jac.shape[:-2] + (24, 3))
-    d_res[..., 21, :] = mech.weight * de[..., 1, :]
-    d_res[..., 22, :] = -mech.weight * de[..., 0, :]
+    d_res[..., 21:, :] = np.swapaxes(np.cross(np.swapaxes(de, -1, -2), weight), -1, -2)
     dx = -np.linalg.solve(jac, d_res).reshape(jac.shape[:-2] + (6, 4, 3))
     return ModelForces(sol.force, dx[..., :3, :], sol.converged)
 
 
-def model_forces(mech: SixTowerCDPR, method: str, positions, rotations, mass_centre, solver: dict) -> ModelForces:
+def model_forces(robot: Robot, method: str, positions, rotations, mass_centre, solver: dict) -> ModelForces:
     """Lower-end forces by ``method`` ('iteration' or 'aas') at r_e = ``mass_centre``, with
     ``solver`` = ``{'iteration': kwargs of solve_iteration, 'aas': kwargs of solve_aas}``."""
     if method == "aas":
-        return aas_forces(mech, positions, rotations, mass_centre, solver["aas"])
+        return aas_forces(robot, positions, rotations, mass_centre, solver["aas"])
     if method == "iteration":
-        mech = dataclasses.replace(mech, mass_centre=tuple(float(v) for v in mass_centre))
-        return iteration_forces(mech, positions, rotations, solver["iteration"])
+        return iteration_forces(with_mass_centre(robot, mass_centre), positions, rotations, solver["iteration"])
     raise ValueError(f"unknown method {method!r}; expected one of {METHODS}")
 
 
-def spanning_length(mech: SixTowerCDPR, force, chord, *, tol: float = 1e-9, max_iter: int = 50):
+def spanning_length(robot: Robot, force, chord, *, tol: float = 1e-9, max_iter: int = 50):
     """Unstrained length s_0 (n, 6) m at which the catenary with lower-end force ``force``
     (n, 6, 3) N spans the horizontal length of ``chord`` (n, 6, 3) m, eqs (14)-(15) (Newton;
     the span grows with s_0 at the rate ``F_l (1/EA + 1/T_1)``), and ``d s_0 / d F`` (n, 6, 3)
     by implicit differentiation."""
-    args = (mech.ea, mech.linear_density, mech.gravity)
+    args = (robot.ea, robot.weight_per_length, DOWN)
     target = np.hypot(chord[..., 0], chord[..., 1])
     s = np.linalg.norm(chord, axis=-1)
     for _ in range(max_iter):
@@ -103,19 +107,19 @@ def spanning_length(mech: SixTowerCDPR, force, chord, *, tol: float = 1e-9, max_
     return s, -d_span[..., :3] / d_span[..., 3:]
 
 
-def end_tensions(mech: SixTowerCDPR, forces: ModelForces, positions, rotations, tol: float = 1e-9):
+def end_tensions(robot: Robot, forces: ModelForces, positions, rotations, tol: float = 1e-9):
     """Tensions (n, 6, 2) N at the cabin and tower ends (order of ``ENDS``) and their
     derivatives (n, 6, 2, 3) N/m with respect to r_e."""
-    chord, _ = cable_geometry(mech, positions, rotations)
+    chord = cable_geometry(robot.frame_points, robot.platform_points, positions, rotations).vector
     f = forces.force
-    s, ds_df = spanning_length(mech, f, chord, tol=tol)
-    w = mech.linear_density * mech.gravity
+    s, ds_df = spanning_length(robot, f, chord, tol=tol)
+    w = -robot.weight_per_length
     t0 = np.linalg.norm(f, axis=-1)
     upper = f.copy()
     upper[..., 2] += w * s
     t1 = np.linalg.norm(upper, axis=-1)
     dt0_df = f / t0[..., None]
-    dt1_df = (upper + upper[..., 2:3] * w * ds_df) / t1[..., None]
+    dt1_df = (upper + (upper[..., 2] * w)[..., None] * ds_df) / t1[..., None]
     tension = np.stack([t0, t1], axis=-1)
     grad = np.stack([np.einsum("...k,...kj->...j", dt0_df, forces.d_force), np.einsum("...k,...kj->...j", dt1_df, forces.d_force)], axis=-2)
     return tension, grad

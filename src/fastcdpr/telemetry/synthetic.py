@@ -7,14 +7,12 @@ tensions with a relative Gaussian error (the paper: "about 3 %"). All random num
 from one seeded generator.
 """
 
-import dataclasses
-
 import numpy as np
 import pandas as pd
 
 from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point
 from fastcdpr.rotations import euler_matrix, zyx_angles
-from fastcdpr.telemetry.model import ENDS, end_tensions, iteration_forces
+from fastcdpr.telemetry.model import ENDS, end_tensions, iteration_forces, with_mass_centre
 from fastcdpr.telemetry.reader import CABLES
 
 
@@ -47,7 +45,7 @@ def synthetic_telemetry(mech: SixTowerCDPR, factor: float, synthetic: dict, iter
     rule = attitude_towards_point(pos, mech.curvature_centre, factor)
     noise = smooth_noise(rng, n, synthetic["attitude_noise_harmonics"], np.radians(synthetic["attitude_noise_deg"]))
     rotation = euler_matrix("ZYX", zyx_angles(rule) + noise)
-    truth = dataclasses.replace(mech, mass_centre=tuple(float(v) for v in synthetic["true_mass_centre_m"]))
+    truth = with_mass_centre(mech.robot, synthetic["true_mass_centre_m"])
     tension, _ = end_tensions(truth, iteration_forces(truth, pos, rotation, iteration_kwargs), pos, rotation)
     measured = tension[..., ENDS.index(synthetic["force_end"])] * (1.0 + synthetic["force_error_relative"] * rng.standard_normal((n, 6)))
     angles = np.degrees(zyx_angles(rotation))
