@@ -42,12 +42,16 @@ platform:
 cables:
 - {name: c1, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
 - {name: c2, model: straight, frame_point: B2, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c3, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c4, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c5, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c6, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
 """
 
 
 def test_a_small_robot_file_loads():
     robot = robot_from_text(SMALL)
-    assert robot.m == 2 and robot.models == ("straight", "straight")
+    assert robot.m == 6 and robot.models == ("straight",) * 6
     np.testing.assert_array_equal(robot.frame_points[1], [-1.0, 0.0, 3.0])
     assert not robot.frame_points.flags.writeable
 
@@ -71,6 +75,15 @@ def test_bad_robot_files_are_refused_naming_line_and_key(old, new, message):
     with pytest.raises(RobotFileError) as err:
         robot_from_text(SMALL.replace(old, new), "my.yaml")
     assert str(err.value).startswith("my.yaml") and message in str(err.value), str(err.value)
+
+
+def test_fewer_than_six_cables_are_refused_at_load_time():
+    # a 6-DOF platform needs m >= 6 cables for every analysis (square solve, distribution,
+    # wrench set): the file is refused before any analysis, naming the key
+    five = SMALL[: SMALL.index("- {name: c6")]
+    with pytest.raises(RobotFileError) as err:
+        robot_from_text(five, "five.yaml")
+    assert str(err.value).startswith("five.yaml:12: cables: 5 cables cannot hold a 6-DOF platform"), str(err.value)
 
 
 def test_oversized_and_non_mapping_files_are_refused(tmp_path):
@@ -240,11 +253,11 @@ CABLE = """    <cable_ideal name="cable {i}" attachment_reference="joint">
     </cable_ideal>"""
 
 
-def _fast_xml(tmp_path, name="FAST_cables.xml"):
+def _fast_xml(tmp_path, name="FAST_cables.xml", count=6):
     fast = fc.load_robot(fc.shipped_robot("fast_straight"))
     cables = "\n".join(
         CABLE.format(i=i + 1, b=" ".join(map(repr, fast.frame_points[i].tolist())), a=" ".join(map(repr, fast.platform_points[i].tolist())))
-        for i in range(6)
+        for i in range(count)
     )
     path = tmp_path / name
     path.write_text(CASPR.replace("{cables}", cables))
@@ -263,6 +276,9 @@ def test_caspr_cable_file_gives_the_same_robot(tmp_path):
     x[:, 2] = [140.0, 200.0]
     bot = fc.robots.robot_from_dict(data)
     np.testing.assert_allclose(fc.margins(bot, x).fmi, fc.margins(fast, x).fmi, rtol=1e-12)
+    five, _ = _fast_xml(tmp_path, "five.xml", count=5)
+    with pytest.raises(RobotFileError, match="five.xml:1: cables: 5 cables cannot hold a 6-DOF platform"):
+        fc.load_robot(five)
 
 
 @pytest.mark.parametrize("text, message", [

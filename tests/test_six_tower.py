@@ -1,16 +1,19 @@
 """Six-tower FAST CDPR of paper aas on its generated robot: iteration method, AAS method
 (fastcdpr.robots.catenary), attitude rule."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
+import fastcdpr as fc
 from fastcdpr.cables.catenary import ConvergenceError, catenary_end_point
 from fastcdpr.cables.straight import cable_geometry
 from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
 from fastcdpr.robots import catenary as cat
-from fastcdpr.robots.model import Poses
+from fastcdpr.robots.model import Poses, read_only
 
 
 def solve_iteration(mech, position, rotation=None, **kwargs):
@@ -262,3 +265,33 @@ def test_table3_needs_the_tilted_attitude(mech):
     # the AAS-iteration relative errors of Table 3 (0.01-0.14 %) to within 0.003 points
     paper = (TABLE3_AAS - TABLE3_ITERATION) / TABLE3_ITERATION
     np.testing.assert_allclose((aas.tension - it.tension) / it.tension, paper, atol=3e-5)
+
+
+def test_a_robot_with_its_own_cable_per_cable_is_solved_cable_by_cable(mech, k2_attitude):
+    # a user's catenary robot may give every cable its own EA and weight per length: each
+    # cable then reaches its frame point under its own parameters, and the platform balances
+    robot = dataclasses.replace(
+        mech.robot,
+        ea=read_only(mech.ea * np.array([1.0, 0.5, 2.0, 1.0, 0.8, 1.5])),
+        weight_per_length=read_only(mech.robot.weight_per_length * np.array([1.0, 1.3, 0.7, 2.0, 1.0, 0.5])),
+    )
+    poses = _poses(K2, k2_attitude)
+    sol = cat.solve_iteration(robot, poses, tol_length=1e-11, tol_force=1e-8)
+    p, arms = chords(mech, K2, k2_attitude)
+    for i in range(6):
+        end = catenary_end_point(sol.force[i], sol.unstrained_length[i], robot.ea[i], robot.weight_per_length[i], -1.0)
+        np.testing.assert_allclose(end, p[i], atol=1e-10)
+    w = np.array([0.0, 0.0, -robot.mass * robot.gravity])
+    assert np.abs(w - sol.force.sum(axis=0)).max() < 1e-8
+    assert np.abs(np.cross(mech.mass_centre, w) - np.cross(arms, sol.force).sum(axis=0)).max() < 1e-7
+    # the uniform robot's forces differ: the parameters are really used per cable
+    assert np.abs(sol.tension / solve_iteration(mech, K2, k2_attitude).tension - 1).max() > 1e-3
+    aas = cat.solve_aas(robot, poses)
+    assert aas.valid and np.abs(aas.tension / sol.tension - 1).max() < 3e-3
+
+
+def test_catenary_solvers_refuse_other_robots():
+    cogiro = fc.load_robot(fc.shipped_robot("cogiro"))
+    for solve in (cat.solve_iteration, cat.solve_aas):
+        with pytest.raises(ValueError, match="cogiro: the catenary solvers need six catenary cables"):
+            solve(cogiro, np.zeros(6))

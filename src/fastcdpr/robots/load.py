@@ -9,6 +9,7 @@ import numpy as np
 from fastcdpr.robots.model import Robot, read_only
 from fastcdpr.robots.schema import RobotFileError, _where, load_text, read_robot_file, validate
 
+MIN_CABLES = 6  # the platform has 6 degrees of freedom; every analysis needs m >= 6 cables
 NEEDS = {
     "straight": ("frame_point", "platform_point", "tension_min_N", "tension_max_N"),
     "pulley": ("frame_points", "platform_point", "radius_m", "tension_min_N", "tension_max_N"),
@@ -69,6 +70,8 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         t_lo.append(cable["tension_min_N"])
         t_hi.append(cable["tension_max_N"])
 
+    if len(names) < MIN_CABLES:
+        fail(("cables",), f"{len(names)} cables cannot hold a 6-DOF platform: the analyses need at least {MIN_CABLES}")
     sets = {}
     for set_name, members in data.get("cable_sets", {}).items():
         for j, member in enumerate(members):
