@@ -107,16 +107,16 @@ def _setup(robot: Robot, poses) -> _Setup:
     return _Setup(shape, flat, geo.vector, geo.arm, gravity_wrench(robot, flat))
 
 
-def _plane_matrices(chord, arm):
+def _plane_matrices(chord, arm, with_chords: bool = False):
     """Horizontal length L_h (n, 6) m and unit vector (c, d) of the chords, and the structure
-    matrices (n, 6, 6) of the directions h_i and -e_z and of the chords, at the arms."""
+    matrices (n, 6, 6) of the directions h_i and -e_z (and of the chords if ``with_chords``)
+    at the arms."""
     lh = np.sqrt(chord[..., 0] * chord[..., 0] + chord[..., 1] * chord[..., 1])
     c, d = chord[..., 0] / lh, chord[..., 1] / lh
-    h = np.stack([c, d, np.zeros_like(c)], axis=-1)
-    down = np.broadcast_to(np.array([0.0, 0.0, -1.0]), arm.shape)
-    u = chord / np.linalg.norm(chord, axis=-1, keepdims=True)
-    gl, gz, gu = wrench_matrix(np.stack([h, down, u]), arm)
-    return lh, c, d, gl, gz, gu
+    directions = [np.stack([c, d, np.zeros_like(c)], axis=-1), np.broadcast_to(np.array([0.0, 0.0, -1.0]), arm.shape)]
+    if with_chords:
+        directions.append(chord / np.linalg.norm(chord, axis=-1, keepdims=True))
+    return (lh, c, d, *wrench_matrix(np.stack(directions), arm))
 
 
 def moment_scale(robot: Robot) -> float:
@@ -176,7 +176,7 @@ def straight_cable_initial_guess(robot: Robot, poses):
     """The start of :func:`solve_iteration` (see :func:`_initial_guess`): force (..., 6, 3) N
     and unstrained length (..., 6) m."""
     st = _setup(robot, poses)
-    lh, c, d, _, gz, gu = _plane_matrices(st.chord, st.arm)
+    lh, c, d, _, gz, gu = _plane_matrices(st.chord, st.arm, with_chords=True)
     fl, fz, s0 = _initial_guess(robot, st, lh, gz, gu)
     force = np.stack([-fl * c, -fl * d, fz], axis=-1)
     return force.reshape(st.shape + (6, 3)), s0.reshape(st.shape + (6,))
@@ -204,7 +204,7 @@ def solve_iteration(
     """
     st = _setup(robot, poses)
     n = st.chord.shape[0]
-    lh, c, d, gl, gz, gu = _plane_matrices(st.chord, st.arm)
+    lh, c, d, gl, gz, gu = _plane_matrices(st.chord, st.arm, with_chords=True)
     target = np.stack([lh, st.chord[..., 2]], axis=-1)
     fl, fz, s = _initial_guess(robot, st, lh, gz, gu)
     cross = np.maximum(np.abs(c), np.abs(d))  # largest horizontal error component per unit error along h
@@ -336,7 +336,7 @@ def solve_aas(
     docstring), batched over ``poses``."""
     st = _setup(robot, poses)
     a, b = _aas_lines(robot, st.chord, length_factors, tol, max_iter)
-    _, c, d, gl, gz, _ = _plane_matrices(st.chord, st.arm)
+    _, c, d, gl, gz = _plane_matrices(st.chord, st.arm)
     rhs = -st.gravity - (gz @ b[..., None])[..., 0]
     fl = np.linalg.solve(gl + gz * a[:, None, :], rhs[..., None])[..., 0]
     fz = a * fl + b
