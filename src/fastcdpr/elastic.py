@@ -13,6 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from fastcdpr.cables.outlet import outlet_cable
 from fastcdpr.cables.pulley import pulley_cable
 from fastcdpr.disturbance import _critical_direction
 from fastcdpr.rotations import axis_angle_matrix
@@ -22,7 +23,8 @@ FD_STEP = 1e-6  # m and rad
 
 
 def cable_lengths(robot: Robot, poses) -> np.ndarray:
-    """Cable lengths (..., m), m: chords, or the wrapped length of pulley cables (eq (9) of the ufm paper)."""
+    """Cable lengths (..., m), m: chords, the wrapped length of pulley cables (eq (9) of the
+    ufm paper), or from the entry point over the outlet pulley (:mod:`fastcdpr.cables.outlet`)."""
     poses = as_poses(robot, poses)
     st = statics(robot, poses)
     length = np.linalg.norm(st.chords, axis=-1)
@@ -32,6 +34,11 @@ def cable_lengths(robot: Robot, poses) -> np.ndarray:
         cable = pulley_cable(robot.frame_points[pulley], robot.far_frame_points[pulley], centres, robot.pulley_radius[pulley])
         length = length.copy()
         length[..., pulley] = cable.length
+    outlet = robot.has_outlet()
+    if outlet.any():
+        anchors = st.arms[..., outlet, :] + np.asarray(poses.position)[..., None, :]
+        length = length.copy()
+        length[..., outlet] = outlet_cable(robot.frame_points[outlet], robot.outlet_axis[outlet], robot.outlet_radius[outlet], anchors).length
     return length
 
 

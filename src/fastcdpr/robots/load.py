@@ -17,8 +17,8 @@ NEEDS = {
 }
 FORBIDS = {
     "straight": ("frame_points", "radius_m", "weight_per_length_N_per_m"),
-    "pulley": ("frame_point", "weight_per_length_N_per_m"),
-    "catenary": ("frame_points", "radius_m"),
+    "pulley": ("frame_point", "weight_per_length_N_per_m", "outlet"),
+    "catenary": ("frame_points", "radius_m", "outlet"),
 }
 
 
@@ -37,7 +37,7 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         return table[name]
 
     defaults = data.get("cable_defaults", {})
-    names, models, b, d, a, radius, ea, w, t_lo, t_hi = ([] for _ in range(10))
+    names, models, b, d, a, radius, ea, w, t_lo, t_hi, outlet_r, outlet_axis = ([] for _ in range(12))
     for i, given in enumerate(data["cables"]):
         path = ("cables", i)
         cable = {**defaults, **given}
@@ -69,6 +69,12 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         w.append(cable["weight_per_length_N_per_m"] if model == "catenary" else 0.0)
         t_lo.append(cable["tension_min_N"])
         t_hi.append(cable["tension_max_N"])
+        outlet = cable.get("outlet") if model == "straight" else None  # a default applies to straight cables
+        axis = np.asarray(outlet["axis"] if outlet else [np.nan] * 3, dtype=float)
+        if outlet and not np.linalg.norm(axis) > 0:
+            fail(path + ("outlet", "axis"), "the swivel axis must not be zero")
+        outlet_r.append(outlet["radius_m"] if outlet else np.nan)
+        outlet_axis.append(axis / np.linalg.norm(axis))
 
     if len(names) < MIN_CABLES:
         fail(("cables",), f"{len(names)} cables cannot hold a 6-DOF platform: the analyses need at least {MIN_CABLES}")
@@ -118,6 +124,8 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         branch_force_max=read_only([br["force_max_N"] for br in branches]),
         description=data.get("description", ""),
         source=data.get("source", ""),
+        outlet_radius=read_only(outlet_r),
+        outlet_axis=read_only(outlet_axis),
     )
 
 

@@ -20,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.auxiliary import auxiliary_matrix
+from fastcdpr.cables.outlet import outlet_cable
 from fastcdpr.cables.pulley import pulley_cable
 from fastcdpr.cables.straight import cable_geometry, wrench_matrix
 from fastcdpr.rotations import elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
@@ -46,7 +47,9 @@ class Robot:
     ``pulley_radius`` (NaN unless pulley), ``ea`` (N, inf where not given),
     ``weight_per_length`` (N/m of unstrained cable, 0 unless catenary) and the tension
     bounds (N). ``com_in_base``: the centre-of-mass offset is held in base axes instead of
-    turning with the platform.
+    turning with the platform. A straight cable may leave the frame over an outlet pulley
+    (:mod:`fastcdpr.cables.outlet`): ``outlet_radius`` (m; NaN for none) and the unit swivel
+    ``outlet_axis``, its frame point then the entry point on that axis.
     """
 
     name: str
@@ -74,6 +77,8 @@ class Robot:
     branch_force_max: np.ndarray = field(default_factory=lambda: read_only(np.zeros(0)))
     description: str = ""
     source: str = ""
+    outlet_radius: np.ndarray | None = None  # (m,) m, NaN where the cable has no outlet pulley
+    outlet_axis: np.ndarray | None = None  # (m, 3) unit swivel axes, NaN where none
 
     @property
     def m(self) -> int:
@@ -88,6 +93,10 @@ class Robot:
     def is_(self, model: str) -> np.ndarray:
         """Boolean mask (m,) of the cables of ``model``."""
         return np.array([k == model for k in self.models])
+
+    def has_outlet(self) -> np.ndarray:
+        """Boolean mask (m,) of the cables that leave the frame over an outlet pulley."""
+        return np.zeros(self.m, dtype=bool) if self.outlet_radius is None else np.isfinite(self.outlet_radius)
 
     def subset(self, cable_set: str) -> "Robot":
         """The robot with only the cables of the named cable set (in the set's order)."""
@@ -118,6 +127,8 @@ class Robot:
             branch_force_max=self.branch_force_max,
             description=self.description,
             source=self.source,
+            outlet_radius=None if self.outlet_radius is None else take(self.outlet_radius),
+            outlet_axis=None if self.outlet_axis is None else take(self.outlet_axis),
         )
 
 
@@ -189,7 +200,9 @@ def statics(robot: Robot, poses) -> Statics:
     """Structure matrix and state point at batched poses. Straight and catenary cables use
     the chord (a catenary's straight-cable limit; see :mod:`fastcdpr.wrench_set_sag` for
     sag); pulley cables the force direction of :func:`fastcdpr.cables.pulley.pulley_cable`
-    (the resultant on the pulley per newton, eqs (7)-(11) of the ufm paper)."""
+    (the resultant on the pulley per newton, eqs (7)-(11) of the ufm paper); cables over an
+    outlet pulley the direction from the attachment to the tangent point
+    (:func:`fastcdpr.cables.outlet.outlet_cable`)."""
     poses = as_poses(robot, poses)
     shape = poses.shape
     position = np.broadcast_to(poses.position, shape + (3,))
@@ -202,6 +215,11 @@ def statics(robot: Robot, poses) -> Statics:
         cable = pulley_cable(robot.frame_points[pulley], robot.far_frame_points[pulley], centres, robot.pulley_radius[pulley])
         direction = direction.copy()
         direction[..., pulley, :] = cable.direction
+    outlet = robot.has_outlet()
+    if outlet.any():
+        anchors = geo.arm[..., outlet, :] + position[..., None, :]
+        direction = direction.copy()
+        direction[..., outlet, :] = outlet_cable(robot.frame_points[outlet], robot.outlet_axis[outlet], robot.outlet_radius[outlet], anchors).direction
     A = wrench_matrix(direction, geo.arm)
     return Statics(A, -gravity_wrench(robot, poses), geo.arm, geo.vector)
 

@@ -33,6 +33,16 @@ $defs:
       frame_points: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
       platform_point: {type: string}
       radius_m: {type: number, exclusiveMinimum: 0}
+      outlet:
+        type: object
+        additionalProperties: false
+        required: [radius_m, axis]
+        description: >-
+          straight cables: the cable leaves the frame over a pulley of radius_m that swivels
+          about axis (pointing from frame_point, the entry point on the axis, towards the winch)
+        properties:
+          radius_m: {type: number, exclusiveMinimum: 0}
+          axis: {$ref: "#/$defs/point"}
       ea_N: {type: number, exclusiveMinimum: 0, description: axial stiffness E A (catenary; optional elsewhere, for stiffness)}
       weight_per_length_N_per_m: {type: number, minimum: 0}
       tension_min_N: {$ref: "#/$defs/tension"}

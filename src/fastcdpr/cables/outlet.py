@@ -1,0 +1,50 @@
+"""A straight cable that leaves the frame over a swivelling outlet pulley (as on real winches
+and in CASPR-style models), batched over leading axes; lengths in m, angles in rad.
+
+The cable arrives along the pulley's swivel axis ``a`` (unit, pointing from the entry point
+towards the winch) at the entry point B on that axis, wraps round the pulley of radius r and
+leaves it tangentially towards the platform attachment A. The pulley swivels about ``a`` so
+that its plane contains A: with ``v = A - B``, ``h = v . a`` and ``e`` the unit vector of
+``v - h a`` (the direction from the axis towards A, undefined when A lies on the axis), the
+pulley centre is ``C = B + r e``. In the pulley plane (coordinates along ``e`` and ``a``
+from C), ``A - C = (rho - r, h)`` with ``rho = |v - h a|``, at angle ``phi_A`` and distance
+``D``; the cable leaves at the tangent point ``T`` at angle ``phi_T = phi_A - arccos(r/D)``,
+after wrapping ``beta = (phi_T - pi) mod 2 pi`` from B (angle pi), and runs ``sqrt(D^2 - r^2)``
+to A. Its length is ``r beta + sqrt(D^2 - r^2)`` (from B), and it pulls A towards T: the unit
+vector from A to T is the force direction per newton of tension, and (the tangent property)
+minus the derivative of the length with respect to A. With ``r -> 0`` the cable is the
+straight chord from A to B.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+
+class OutletCable(NamedTuple):
+    """Geometry of cables over outlet pulleys (batched like the inputs)."""
+
+    tangent: np.ndarray  # T, where the cable leaves the pulley (..., 3), m
+    wrap: np.ndarray  # beta, wrap angle from the entry point (...), rad
+    length: np.ndarray  # r beta + |A - T| (...), m
+    direction: np.ndarray  # unit vector from A towards T (..., 3)
+
+
+def outlet_cable(entry, axis, radius, anchor) -> OutletCable:
+    """Tangent point, wrap angle, length and force direction of cables from the entry points
+    ``entry`` B (..., 3) over pulleys of radius ``radius`` r (...) swivelling about the unit
+    axes ``axis`` (..., 3), to the attachment points ``anchor`` A (..., 3), all in one frame."""
+    entry, axis, anchor = (np.asarray(x, dtype=float) for x in (entry, axis, anchor))
+    radius = np.asarray(radius, dtype=float)
+    v = anchor - entry
+    h = np.sum(v * axis, axis=-1)
+    radial = v - h[..., None] * axis
+    rho = np.linalg.norm(radial, axis=-1)
+    e = radial / rho[..., None]
+    x, dist = rho - radius, np.hypot(rho - radius, h)
+    phi_t = np.arctan2(h, x) - np.arccos(radius / dist)
+    wrap = np.mod(phi_t - np.pi, 2.0 * np.pi)
+    tangent = entry + (radius * (1.0 + np.cos(phi_t)))[..., None] * e + (radius * np.sin(phi_t))[..., None] * axis
+    free = np.sqrt(dist * dist - radius * radius)
+    direction = (tangent - anchor) / free[..., None]
+    return OutletCable(tangent, wrap, radius * wrap + free, direction)
