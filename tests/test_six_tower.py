@@ -295,3 +295,17 @@ def test_catenary_solvers_refuse_other_robots():
     for solve in (cat.solve_iteration, cat.solve_aas):
         with pytest.raises(ValueError, match="cogiro: the catenary solvers need six catenary cables"):
             solve(cogiro, np.zeros(6))
+
+
+def test_poses_that_stop_early_leave_the_others_unchanged(mech):
+    # level cabin: these poses converge after 3, 4 and 6 steps, and the one above the towers
+    # never; each converged pose of the batch equals its own solve
+    pos = np.array([[0.0, -29.9, 174.3], [0.0, 0.0, 400.0], [46.2, -46.5, 119.0], [69.3, 27.3, 160.4]])
+    batch = solve_iteration(mech, pos, raise_on_failure=False, max_iter=20)
+    assert batch.converged.tolist() == [True, False, True, True]
+    assert batch.iterations[[0, 2, 3]].tolist() == [3, 4, 6]
+    for i in (0, 2, 3):
+        one = solve_iteration(mech, pos[i])
+        np.testing.assert_allclose(batch.tension[i], one.tension, rtol=1e-12)
+        np.testing.assert_allclose(batch.unstrained_length[i], one.unstrained_length, rtol=1e-14)
+        assert batch.iterations[i] == one.iterations

@@ -175,15 +175,17 @@ def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea):
     return shc * integral / t01, s * zsum / (t01 * tsum), 1.0 / ea + 1.0 / t1
 
 
-def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
+def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
     """The cable in its vertical plane: with the lower-end force F = (-F_l e_h, F_z), F_l >= 0
     and e_h the horizontal unit vector from the lower end towards the upper end, the upper end
     is (L_h e_h, Z) with (eqs (14)-(16))::
 
         L_h = F_l (s/EA + I),   Z as in :func:`catenary_end_point`.
 
-    ``horizontal`` F_l and ``vertical`` F_z (...) N. Returns (L_h, Z) (..., 2) m and the
-    Jacobian (..., 2, 3) with respect to (F_l, F_z, s), the 3-D one restricted to the plane."""
+    ``horizontal`` F_l and ``vertical`` F_z (...) N. Returns the eight arrays (...) L_h, Z (m)
+    and their derivatives with respect to (F_l, F_z, s): dL_h/dF_l, dL_h/dF_z, dL_h/ds,
+    dZ/dF_l, dZ/dF_z, dZ/ds (the 3-D Jacobian restricted to the plane), kept apart for
+    solvers that use them entry by entry."""
     fl = np.asarray(horizontal, dtype=float)
     with np.errstate(**_QUIET):
         fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _plane_terms(
@@ -191,20 +193,17 @@ def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_lengt
         )
         jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
     se = s / ea
-    out_shape = np.broadcast_shapes(fl.shape, s.shape)
-    point = np.empty(out_shape + (2,))
-    jac = np.empty(out_shape + (2, 3))
-    g = jac[..., 0, 0] = se + integral
-    point[..., 0] = fl * g
-    point[..., 1] = _height(fz, w * s, se, z_weight)
+    g = se + integral
     fl2jj = fl2 * jj
-    jac[..., 0, 0] -= fl2jj
-    flk = jac[..., 1, 0] = fl * kk
-    jac[..., 0, 1] = -flk
-    jac[..., 0, 2] = fl * ds_factor
-    jac[..., 1, 1] = -se - fl2jj
-    jac[..., 1, 2] = -fz1 * ds_factor
-    return point, jac
+    flk = fl * kk
+    return fl * g, _height(fz, w * s, se, z_weight), g - fl2jj, -flk, fl * ds_factor, flk, -se - fl2jj, -fz1 * ds_factor
+
+
+def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
+    """:func:`catenary_plane_partials` as the end point (L_h, Z) (..., 2) m and the Jacobian
+    (..., 2, 3) with respect to (F_l, F_z, s)."""
+    lh, z, *partials = catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_density, gravity)
+    return np.stack([lh, z], axis=-1), np.stack(partials, axis=-1).reshape(lh.shape + (2, 3))
 
 
 def catenary_jacobian(force, unstrained_length, ea, linear_density, gravity) -> np.ndarray:
@@ -235,19 +234,24 @@ def catenary_initial_force(end_point, unstrained_length, ea, linear_density, gra
     w = np.asarray(linear_density, dtype=float) * gravity
     ea = np.asarray(ea, dtype=float)
     lh = np.hypot(p[..., 0], p[..., 1])
-    k = np.sqrt(lh * lh + p[..., 2] ** 2)
-    lh_safe = np.where(lh > 0.0, lh, 1.0)
-    ratio = (s * s - p[..., 2] ** 2) / (lh_safe * lh_safe) - 1.0
-    lam = np.maximum(np.where(ratio > 0.0, np.sqrt(np.abs(3.0 * ratio)), 0.2), 0.2)
-    h_cat = np.abs(w) * lh / (2.0 * lam)
-    h_el = ea * (k / s - 1.0) * lh / np.where(k > 0.0, k, 1.0)
-    h = np.maximum(h_cat, h_el)
     vertical = lh == 0.0
+    lh_safe = np.where(vertical, 1.0, lh)
+    h, fz = _plane_start(lh, p[..., 2], s, ea, w, lh_safe)
     fx = np.where(vertical, 0.0, -p[..., 0] / lh_safe * h)
     fy = np.where(vertical, 0.0, -p[..., 1] / lh_safe * h)
-    t_vert = np.maximum(ea * (np.abs(p[..., 2]) / s - 1.0), np.abs(w) * s)
-    fz = np.where(vertical, -np.sign(p[..., 2]) * t_vert, -h * p[..., 2] / lh_safe) - 0.5 * w * s
+    if vertical.any():
+        t_vert = np.maximum(ea * (np.abs(p[..., 2]) / s - 1.0), np.abs(w) * s)
+        fz = np.where(vertical, -np.sign(p[..., 2]) * t_vert - 0.5 * w * s, fz)
     return np.stack([fx, fy, fz], axis=-1)
+
+
+def _plane_start(lh, z, s, ea, w, lh_safe):
+    """H and F_z of :func:`catenary_initial_force` from the span ``lh`` (``lh_safe`` where it is
+    0), height ``z``, unstrained length ``s``, ``ea`` and ``w = rho g``."""
+    k = np.sqrt(lh * lh + z * z)
+    lam = np.sqrt(np.maximum(3.0 * ((s * s - z * z) / (lh_safe * lh_safe) - 1.0), 0.04))  # >= 0.2
+    h = np.maximum(np.abs(w) * lh / (2.0 * lam), ea * (k / s - 1.0) * lh / np.where(k > 0.0, k, 1.0))
+    return h, -h * z / lh_safe - 0.5 * w * s
 
 
 def solve_catenary_force(
@@ -282,11 +286,11 @@ def solve_catenary_force(
     args = (ea, linear_density, gravity)
 
     def evaluate(force, rows):
-        point, jac = catenary_end_point_and_jacobian(force, s[rows], *args)
-        return point, jac[..., :3]
+        point, jac = catenary_end_point_and_jacobian(force.T, s[rows], *args)
+        return point.T, np.transpose(jac[..., :3], (1, 2, 0))
 
-    solve = lambda j, r: np.linalg.solve(j, r[..., None])[..., 0]  # noqa: E731
-    newton = _damped_newton(evaluate, solve, f, target, tol, max_iter)
+    solve = lambda j, r: np.linalg.solve(np.transpose(j, (2, 0, 1)), r.T[..., None])[..., 0].T  # noqa: E731
+    newton = _damped_newton(evaluate, solve, f.T.copy(), target.T, tol, max_iter)
     return _solution("solve_catenary_force", newton, shape, tol, raise_on_failure)
 
 
@@ -295,7 +299,7 @@ def _solution(what: str, newton, shape, tol: float, raise_on_failure: bool) -> C
     x, iterations, norm = newton
     converged = norm <= tol
     result = CatenarySolution(
-        x.reshape(shape + x.shape[-1:]), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
+        x.T.reshape(shape + x.shape[:1]), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
     )
     if raise_on_failure and not converged.all():
         raise failure_message(what, result.converged, result.residual, "m")
@@ -304,16 +308,18 @@ def _solution(what: str, newton, shape, tol: float, raise_on_failure: bool) -> C
 
 def _damped_newton(evaluate, solve, x, target, tol, max_iter):
     """Newton's method on ``evaluate(x, rows) -> (value, Jacobian)`` = ``target`` for a flat
-    batch (``rows`` a slice or index array into it), halving steps where the error norm does
-    not drop; elements stop when converged (norm <= tol) or stalled. Every step evaluates the
-    whole batch (stopped elements stay where they are: gathering costs more than the
-    arithmetic at these sizes). ``solve(J, r)`` solves the batched J dx = r. Returns x,
-    the iterations per element and the final error norms."""
+    batch, component-major (x and values (k, n), Jacobians (k, k, n); ``rows`` a slice or
+    index array into the batch), halving steps where the error norm does not drop; elements
+    stop when converged (norm <= tol) or stalled. Every step evaluates the whole batch
+    (stopped elements stay where they are: gathering costs more than the arithmetic at these
+    sizes, as do numpy's reductions and broadcasts over a short last axis, hence the layout).
+    ``solve(J, r)`` solves the batched J dx = r. Returns x, the iterations per element and
+    the final error norms."""
     everything = slice(None)
     point, jac = evaluate(x, everything)
     r = point - target
     norm = _norm(r)
-    iterations = np.zeros(len(x), dtype=int)
+    iterations = np.zeros(x.shape[1], dtype=int)
     active = ~(norm <= tol)
     for _ in range(max_iter):
         if not active.any():
@@ -322,7 +328,7 @@ def _damped_newton(evaluate, solve, x, target, tol, max_iter):
             step = solve(jac, r)
         else:  # stopped elements do not move (and their Jacobian may be singular)
             step = np.zeros_like(x)
-            step[active] = solve(jac[active], r[active])
+            step[:, active] = solve(jac[..., active], r[:, active])
         new_x = x - step
         new_p, new_j = evaluate(new_x, everything)
         new_r = new_p - target
@@ -333,12 +339,12 @@ def _damped_newton(evaluate, solve, x, target, tol, max_iter):
             lam = np.ones(idx.size)
             for _ in range(30):
                 lam *= 0.5
-                bx = x[idx] - lam[:, None] * step[idx]
+                bx = x[:, idx] - lam * step[:, idx]
                 bp, bj = evaluate(bx, idx)
-                br = bp - target[idx]
+                br = bp - target[:, idx]
                 bn = _norm(br)
                 done = bn < norm[idx]
-                new_x[idx], new_j[idx], new_r[idx], new_n[idx] = bx, bj, br, bn
+                new_x[:, idx], new_j[..., idx], new_r[:, idx], new_n[idx] = bx, bj, br, bn
                 idx, lam = idx[~done], lam[~done]
                 if idx.size == 0:
                     break
@@ -346,28 +352,22 @@ def _damped_newton(evaluate, solve, x, target, tol, max_iter):
         if improved.all():
             x, jac, r, norm = new_x, new_j, new_r, new_n
         else:
-            x = np.where(improved[:, None], new_x, x)
-            jac = np.where(improved[:, None, None], new_j, jac)
-            r = np.where(improved[:, None], new_r, r)
-            norm = np.where(improved, new_n, norm)
+            x, jac, r, norm = (np.where(improved, new, old) for new, old in ((new_x, x), (new_j, jac), (new_r, r), (new_n, norm)))
         iterations += active
         active = improved & ~(new_n <= tol)  # stalled elements stop (and fail below)
     return x, iterations, norm
 
 
 def _norm(r):
-    """Euclidean norms (n,) of the rows of r (n, k), k small (faster than a reduction)."""
-    total = r[:, 0] * r[:, 0]
-    for i in range(1, r.shape[1]):
-        total += r[:, i] * r[:, i]
-    return np.sqrt(total)
+    """Euclidean norms (n,) of the columns of r (k, n)."""
+    return np.sqrt((r * r).sum(axis=0))
 
 
 def _solve_2x2(jac, r):
-    """Batched 2 x 2 solves by Cramer's rule, (n, 2, 2) and (n, 2)."""
-    a, b, c, d = jac[:, 0, 0], jac[:, 0, 1], jac[:, 1, 0], jac[:, 1, 1]
+    """Batched 2 x 2 solves by Cramer's rule, (2, 2, n) and (2, n)."""
+    (a, b), (c, d) = jac
     det = a * d - b * c
-    return np.stack([(d * r[:, 0] - b * r[:, 1]) / det, (a * r[:, 1] - c * r[:, 0]) / det], axis=-1)
+    return np.stack([(d * r[0] - b * r[1]) / det, (a * r[1] - c * r[0]) / det])
 
 
 def solve_catenary_plane(
@@ -390,14 +390,13 @@ def solve_catenary_plane(
     lh = np.asarray(horizontal_distance, dtype=float)
     s = np.asarray(unstrained_length, dtype=float)
     shape = np.broadcast_shapes(lh.shape, np.shape(height), s.shape, np.shape(ea), np.shape(linear_density))
-    target = np.stack([np.broadcast_to(lh, shape).ravel(), np.broadcast_to(height, shape).ravel()], axis=-1)
+    target = np.stack([np.broadcast_to(lh, shape).ravel(), np.broadcast_to(height, shape).ravel()])
     s, ea, density = (np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in (s, ea, linear_density))
-    start = catenary_initial_force(np.stack([target[:, 0], np.zeros(len(s)), target[:, 1]], -1), s, ea, density, gravity)
-    x = np.stack([-start[:, 0], start[:, 2]], axis=-1)
+    x = np.stack(_plane_start(target[0], target[1], s, ea, density * gravity, target[0]))
 
     def evaluate(force, rows):
-        point, jac = catenary_plane_end_point_and_jacobian(force[:, 0], force[:, 1], s[rows], ea[rows], density[rows], gravity)
-        return point, jac[..., :2]
+        lh_end, z_end, a11, a12, _, a21, a22, _ = catenary_plane_partials(force[0], force[1], s[rows], ea[rows], density[rows], gravity)
+        return np.stack([lh_end, z_end]), np.stack([a11, a12, a21, a22]).reshape(2, 2, -1)
 
     newton = _damped_newton(evaluate, _solve_2x2, x, target, tol, max_iter)
     return _solution("solve_catenary_plane", newton, shape, tol, raise_on_failure)

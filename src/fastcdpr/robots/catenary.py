@@ -40,7 +40,7 @@ import numpy as np
 
 from fastcdpr.cables.catenary import (
     catenary_end_point_and_jacobian,
-    catenary_plane_end_point_and_jacobian,
+    catenary_plane_partials,
     failure_message,
     solve_catenary_plane,
 )
@@ -86,6 +86,12 @@ class _Setup(NamedTuple):
     chord: np.ndarray  # P_i (n, 6, 3), m
     arm: np.ndarray  # R a_i (n, 6, 3), m
     gravity: np.ndarray  # gravity wrench (n, 6)
+
+
+def _row_max(a) -> np.ndarray:
+    """``a.max(axis=-1)`` of a (n, k) array, k small: numpy's maximum over a short last axis
+    costs some 20 times more than over the first axis of the transposed copy."""
+    return np.ascontiguousarray(a.T).max(axis=0)
 
 
 def check_catenary_robot(robot: Robot) -> None:
@@ -205,7 +211,8 @@ def solve_iteration(
     st = _setup(robot, poses)
     n = st.chord.shape[0]
     lh, c, d, gl, gz, gu = _plane_matrices(st.chord, st.arm, with_chords=True)
-    target = np.stack([lh, st.chord[..., 2]], axis=-1)
+    height = st.chord[..., 2]
+    g2 = np.concatenate([gl, gz], axis=-1)  # the balance is gravity + g2 @ [F_l; F_z]
     fl, fz, s = _initial_guess(robot, st, lh, gz, gu)
     cross = np.maximum(np.abs(c), np.abs(d))  # largest horizontal error component per unit error along h
     inv_len = 1.0 / tol_length
@@ -213,38 +220,36 @@ def solve_iteration(
     ea, w = robot.ea, robot.weight_per_length
 
     def evaluate(fl, fz, s, rows):
-        """Catenary Jacobians (m, 6, 2, 3), end-point errors (m, 6, 2) m, balance (m, 6),
+        """The state at (F_l, F_z, s_0) (poses ``rows``): the cable blocks' partials
+        (a11, a12, b1, a21, a22, b2), end-point errors (e1, e2) m and the balance (m, 6); its
         merit (largest scaled residual) and score (sum of squared scaled residuals)."""
-        point, jac = catenary_plane_end_point_and_jacobian(fl, fz, s, ea, w, DOWN)
-        err = point - target[rows]
-        bal = st.gravity[rows] + (gl[rows] @ fl[..., None])[..., 0] + (gz[rows] @ fz[..., None])[..., 0]
+        lh_end, z_end, *partials = catenary_plane_partials(fl, fz, s, ea, w, DOWN)
+        e1, e2 = lh_end - lh[rows], z_end - height[rows]
+        bal = st.gravity[rows] + (g2[rows] @ np.concatenate([fl, fz], axis=-1)[..., None])[..., 0]
         sb = bal * inv_eq
-        se = np.abs(err) * inv_len
-        merit = np.maximum(np.maximum(se[..., 0] * cross[rows], se[..., 1]).max(axis=-1), np.abs(sb).max(axis=-1))
-        score = (se * se).sum(axis=(-1, -2)) + (sb * sb).sum(axis=-1)
+        merit = _row_max(np.concatenate([np.maximum(np.abs(e1) * cross[rows], np.abs(e2)) * inv_len, np.abs(sb)], axis=-1))
+        score = (e1 * e1 + e2 * e2).sum(axis=-1) * (inv_len * inv_len) + (sb * sb).sum(axis=-1)
         if not (s > 0.0).all():  # s_0 <= 0 solves the equations formally but is no cable
             bad = ~(s > 0.0).all(axis=-1)
             merit, score = np.where(bad, np.inf, merit), np.where(bad, np.inf, score)
-        return jac, err, bal, merit, score
+        return [*partials, e1, e2, bal], merit, score
 
-    def step(jac, err, bal, rows):
+    def step(state, rows):
         """Exact Newton step through the Schur complement of the 2 x 2 cable blocks
-        ``A_i (dF_l, dF_z) + b_i ds_i = -err_i``, ``G_l dF_l + G_z dF_z = -bal``:
-        ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 err``,
+        ``A_i (dF_l, dF_z) + b_i ds_i = -e_i``, ``G_l dF_l + G_z dF_z = -bal``:
+        ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 e``,
         ``q = A^-1 b``."""
-        a11, a12, b1 = jac[..., 0, 0], jac[..., 0, 1], jac[..., 0, 2]
-        a21, a22, b2 = jac[..., 1, 0], jac[..., 1, 1], jac[..., 1, 2]
+        a11, a12, b1, a21, a22, b2, e1, e2, bal = state
         inv_det = 1.0 / (a11 * a22 - a12 * a21)
-        e1, e2 = err[..., 0], err[..., 1]
         p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
         q1, q2 = (a22 * b1 - a12 * b2) * inv_det, (a11 * b2 - a21 * b1) * inv_det
-        g_l, g_z = gl[rows], gz[rows]
-        schur = g_l * q1[:, None, :] + g_z * q2[:, None, :]
-        rhs = bal - (g_l @ p1[..., None])[..., 0] - (g_z @ p2[..., None])[..., 0]
+        schur = gl[rows] * q1[:, None, :] + gz[rows] * q2[:, None, :]
+        rhs = bal - (g2[rows] @ np.concatenate([p1, p2], axis=-1)[..., None])[..., 0]
         ds = np.linalg.solve(schur, rhs[..., None])[..., 0]
         return -p1 - q1 * ds, -p2 - q2 * ds, ds
 
-    jac, err, bal, merit, score = evaluate(fl, fz, s, slice(None))
+    x = [fl, fz, s]
+    state, merit, score = evaluate(*x, slice(None))
     iterations = np.zeros(n, dtype=int)
     active = ~(merit <= 1.0)
     for _ in range(max_iter):
@@ -253,31 +258,33 @@ def solve_iteration(
             break
         full = idx.size == n  # no gathering while every pose is active
         rows = slice(None) if full else idx
-        x_a = (fl, fz, s, score) if full else (fl[idx], fz[idx], s[idx], score[idx])
-        dx = step(*((jac, err, bal) if full else (jac[idx], err[idx], bal[idx])), rows)
-        new = [x + dxi for x, dxi in zip(x_a[:3], dx)]
-        out = list(evaluate(*new, rows))
+        x_a, score_a = (x, score) if full else ([v[idx] for v in x], score[idx])
+        dx = step(state if full else [v[idx] for v in state], rows)
+        new = [v + dv for v, dv in zip(x_a, dx)]
+        new_state, new_merit, new_score = evaluate(*new, rows)
         lam = None
         for _ in range(30):  # backtracking where the scaled residual did not drop
-            bad = ~(out[4] < x_a[3])
+            bad = ~(new_score < score_a)
             if not bad.any():
                 break
             lam = np.ones(idx.size) if lam is None else lam
             lam[bad] *= 0.5
-            trial = [x[bad] + lam[bad, None] * dxi[bad] for x, dxi in zip(x_a[:3], dx)]
+            trial = [v[bad] + lam[bad, None] * dv[bad] for v, dv in zip(x_a, dx)]
+            trial_state, new_merit[bad], new_score[bad] = evaluate(*trial, idx[bad])
             for k, v in enumerate(trial):
                 new[k][bad] = v
-            for k, v in enumerate(evaluate(*trial, idx[bad])):
-                out[k][bad] = v
-        ok = out[4] < x_a[3]
+            for k, v in enumerate(trial_state):
+                new_state[k][bad] = v
+        ok = new_score < score_a
         if full and ok.all():
-            (fl, fz, s), (jac, err, bal, merit, score) = new, out
+            x, state, merit, score = new, new_state, new_merit, new_score
         else:
             keep = idx[ok]
-            for target, value in zip((fl, fz, s, jac, err, bal, merit, score), (*new, *out)):
-                target[keep] = value[ok]
+            for old, value in zip((*x, *state, merit, score), (*new, *new_state, new_merit, new_score)):
+                old[keep] = value[ok]
         iterations[idx] += 1
-        active[idx] = ok & ~(out[3] <= 1.0)
+        active[idx] = ok & ~(new_merit <= 1.0)
+    fl, fz, s = x
     converged = merit <= 1.0
     force = np.stack([-fl * c, -fl * d, fz], axis=-1)
     result = IterationSolution(
