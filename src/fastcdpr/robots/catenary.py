@@ -94,14 +94,9 @@ def _row_max(a) -> np.ndarray:
     return np.ascontiguousarray(a.T).max(axis=0)
 
 
-def check_catenary_robot(robot: Robot) -> None:
-    """Refuse a robot the two solvers do not apply to (they need six catenary cables)."""
+def _setup(robot: Robot, poses) -> _Setup:
     if robot.m != 6 or not robot.is_("catenary").all():
         raise ValueError(f"{robot.name}: the catenary solvers need six catenary cables, got {', '.join(robot.models)}")
-
-
-def _setup(robot: Robot, poses) -> _Setup:
-    check_catenary_robot(robot)
     p = as_poses(robot, poses)
     if p.base_rotation is not None:
         raise ValueError("the catenary solvers work in the world frame: give no base_rotation")
@@ -129,14 +124,6 @@ def moment_scale(robot: Robot) -> float:
     """Largest platform-point radius (m): moment residuals are compared with the force
     tolerance times this arm."""
     return float(np.max(np.linalg.norm(robot.platform_points, axis=-1)))
-
-
-def equilibrium_residual(robot: Robot, poses, force) -> np.ndarray:
-    """Net force and moment about the platform origin on the platform (..., 6), N and N m,
-    of gravity and the cables whose platform-end forces are ``force`` (..., 6, 3), eqs (20)-(25)."""
-    st = _setup(robot, poses)
-    f = np.broadcast_to(np.asarray(force, dtype=float), st.shape + (6, 3)).reshape(-1, 6, 3)
-    return (st.gravity + wrench_matrix(-f, st.arm).sum(axis=-1)).reshape(st.shape + (6,))
 
 
 def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_length):
