@@ -39,6 +39,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.cables.catenary import (
+    catenary_end_point,
     catenary_end_point_and_jacobian,
     catenary_plane_partials,
     failure_message,
@@ -126,26 +127,42 @@ def moment_scale(robot: Robot) -> float:
     return float(np.max(np.linalg.norm(robot.platform_points, axis=-1)))
 
 
-def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_length):
-    """The paper's 24-unknown form of the iteration method: residual (..., 24) and dense
-    Jacobian (..., 24, 24).
+def iteration_residual(robot: Robot, poses, force, unstrained_length) -> np.ndarray:
+    """The paper's 24-unknown form of the iteration method: residual (..., 24) at platform-end
+    forces ``force`` (..., 6, 3) N and unstrained lengths (..., 6) m.
 
     Unknown order: cable-major ``[F_x1, F_y1, F_z1, s_01, ..., s_06]``; equation order: the
     18 end-point errors (14)-(16) in m (cable-major x, y, z), then (20)-(25) in N and N m.
     """
-    st = _setup(robot, poses)
-    n = st.chord.shape[0]
-    f = np.broadcast_to(np.asarray(force, dtype=float), st.shape + (6, 3)).reshape(n, 6, 3)
-    s = np.broadcast_to(np.asarray(unstrained_length, dtype=float), st.shape + (6,)).reshape(n, 6)
+    st, f, s = _unknowns(robot, poses, force, unstrained_length)
+    return _residual(st, f, catenary_end_point(f, s, robot.ea, robot.weight_per_length, DOWN))
+
+
+def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_length):
+    """:func:`iteration_residual` (..., 24) and its dense Jacobian (..., 24, 24)."""
+    st, f, s = _unknowns(robot, poses, force, unstrained_length)
+    n = f.shape[0]
     pt, cj = catenary_end_point_and_jacobian(f, s, robot.ea, robot.weight_per_length, DOWN)
-    balance = st.gravity + wrench_matrix(-f, st.arm).sum(axis=-1)
-    res = np.concatenate([(pt - st.chord).reshape(n, 18), balance], axis=-1)
     top = np.einsum("niab,ij->niajb", cj, np.eye(6)).reshape(n, 18, 24)
     minus = np.broadcast_to(-np.eye(3), (n, 6, 3, 3))  # d(-F_i)/dF_i, one direction per component
     g = np.swapaxes(wrench_matrix(minus, st.arm[:, :, None, :]), -1, -2)  # (n, cable, component, 6)
     blk = np.concatenate([g, np.zeros((n, 6, 1, 6))], axis=-2)  # (n, cable, unknown, equation)
     bottom = np.swapaxes(blk.reshape(n, 24, 6), -1, -2)
-    return res.reshape(st.shape + (24,)), np.concatenate([top, bottom], axis=-2).reshape(st.shape + (24, 24))
+    return _residual(st, f, pt), np.concatenate([top, bottom], axis=-2).reshape(st.shape + (24, 24))
+
+
+def _unknowns(robot: Robot, poses, force, unstrained_length):
+    """The setup and the unknowns of the 24-unknown form, flattened to (n, 6, 3) and (n, 6)."""
+    st = _setup(robot, poses)
+    n = st.chord.shape[0]
+    f = np.broadcast_to(np.asarray(force, dtype=float), st.shape + (6, 3)).reshape(n, 6, 3)
+    s = np.broadcast_to(np.asarray(unstrained_length, dtype=float), st.shape + (6,)).reshape(n, 6)
+    return st, f, s
+
+
+def _residual(st: _Setup, f, end_point):
+    balance = st.gravity + wrench_matrix(-f, st.arm).sum(axis=-1)
+    return np.concatenate([(end_point - st.chord).reshape(f.shape[0], 18), balance], axis=-1).reshape(st.shape + (24,))
 
 
 def _initial_guess(robot: Robot, st: _Setup, lh, gz, gu):

@@ -22,7 +22,7 @@ from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, 
 from fastcdpr.robots.catenary import (
     DOWN,
     aas_coefficients,
-    iteration_residual_and_jacobian,
+    iteration_residual,
     moment_scale,
     solve_aas,
     solve_iteration,
@@ -285,7 +285,7 @@ def solve_iteration_generic(mech: SixTowerCDPR, position, rotation, solver: dict
 
     def residual(x):
         x = x.reshape(6, 4)
-        return iteration_residual_and_jacobian(robot, poses, x[:, :3] * FORCE_SCALE, x[:, 3])[0] * scale
+        return iteration_residual(robot, poses, x[:, :3] * FORCE_SCALE, x[:, 3]) * scale
 
     sol = root(residual, x0, method="hybr", options={"xtol": 1e-13})
     if not (np.abs(residual(sol.x)) <= 1.0).all():
