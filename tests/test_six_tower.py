@@ -170,7 +170,7 @@ def test_dense_jacobian_and_in_plane_newton_step(mech, k2_attitude):
     poses = _poses(K2, k2_attitude)
     f0, s0 = cat.straight_cable_initial_guess(mech.robot, poses)
     res, jac = cat.iteration_residual_and_jacobian(mech.robot, poses, f0, s0)
-    np.testing.assert_array_equal(cat.iteration_residual(mech.robot, poses, f0, s0), res)
+    np.testing.assert_array_equal(cat.iteration_residual(mech.robot, poses)(f0, s0), res)
     x = np.concatenate([f0, s0[:, None]], axis=-1).ravel()
     num = np.empty_like(jac)
     for j in range(24):

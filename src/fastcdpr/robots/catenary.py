@@ -127,20 +127,28 @@ def moment_scale(robot: Robot) -> float:
     return float(np.max(np.linalg.norm(robot.platform_points, axis=-1)))
 
 
-def iteration_residual(robot: Robot, poses, force, unstrained_length) -> np.ndarray:
-    """The paper's 24-unknown form of the iteration method: residual (..., 24) at platform-end
-    forces ``force`` (..., 6, 3) N and unstrained lengths (..., 6) m.
+def iteration_residual(robot: Robot, poses):
+    """The paper's 24-unknown form of the iteration method at fixed ``poses``: a function of
+    the platform-end forces (..., 6, 3) N and unstrained lengths (..., 6) m returning the
+    residual (..., 24) (the poses' geometry computed once, for solvers that call it often).
 
     Unknown order: cable-major ``[F_x1, F_y1, F_z1, s_01, ..., s_06]``; equation order: the
     18 end-point errors (14)-(16) in m (cable-major x, y, z), then (20)-(25) in N and N m.
     """
-    st, f, s = _unknowns(robot, poses, force, unstrained_length)
-    return _residual(st, f, catenary_end_point(f, s, robot.ea, robot.weight_per_length, DOWN))
+    st = _setup(robot, poses)
+
+    def residual(force, unstrained_length):
+        f, s = _unknowns(st, force, unstrained_length)
+        return _residual(st, f, catenary_end_point(f, s, robot.ea, robot.weight_per_length, DOWN))
+
+    return residual
 
 
 def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_length):
-    """:func:`iteration_residual` (..., 24) and its dense Jacobian (..., 24, 24)."""
-    st, f, s = _unknowns(robot, poses, force, unstrained_length)
+    """The residual of :func:`iteration_residual` (..., 24) and its dense Jacobian
+    (..., 24, 24) at ``poses``, forces ``force`` (..., 6, 3) N and unstrained lengths (..., 6) m."""
+    st = _setup(robot, poses)
+    f, s = _unknowns(st, force, unstrained_length)
     n = f.shape[0]
     pt, cj = catenary_end_point_and_jacobian(f, s, robot.ea, robot.weight_per_length, DOWN)
     top = np.einsum("niab,ij->niajb", cj, np.eye(6)).reshape(n, 18, 24)
@@ -151,13 +159,12 @@ def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_lengt
     return _residual(st, f, pt), np.concatenate([top, bottom], axis=-2).reshape(st.shape + (24, 24))
 
 
-def _unknowns(robot: Robot, poses, force, unstrained_length):
-    """The setup and the unknowns of the 24-unknown form, flattened to (n, 6, 3) and (n, 6)."""
-    st = _setup(robot, poses)
+def _unknowns(st: _Setup, force, unstrained_length):
+    """The unknowns of the 24-unknown form, flattened to (n, 6, 3) and (n, 6)."""
     n = st.chord.shape[0]
     f = np.broadcast_to(np.asarray(force, dtype=float), st.shape + (6, 3)).reshape(n, 6, 3)
     s = np.broadcast_to(np.asarray(unstrained_length, dtype=float), st.shape + (6,)).reshape(n, 6)
-    return st, f, s
+    return f, s
 
 
 def _residual(st: _Setup, f, end_point):

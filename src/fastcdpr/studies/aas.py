@@ -283,9 +283,11 @@ def solve_iteration_generic(mech: SixTowerCDPR, position, rotation, solver: dict
     tol_f = solver["iteration_tol_force_N"]
     scale = 1.0 / np.r_[np.full(18, solver["iteration_tol_length_m"]), np.full(3, tol_f), np.full(3, tol_f * moment_scale(robot))]
 
+    equations = iteration_residual(robot, poses)
+
     def residual(x):
         x = x.reshape(6, 4)
-        return iteration_residual(robot, poses, x[:, :3] * FORCE_SCALE, x[:, 3]) * scale
+        return equations(x[:, :3] * FORCE_SCALE, x[:, 3]) * scale
 
     sol = root(residual, x0, method="hybr", options={"xtol": 1e-13})
     if not (np.abs(residual(sol.x)) <= 1.0).all():
