@@ -10,6 +10,7 @@ from fastcdpr.mechanisms import six_tower as T
 from fastcdpr.mechanisms import ufm as U
 from fastcdpr.robots import RobotFileError, robot_from_text
 from fastcdpr.robots.caspr import read_caspr_cables
+from fastcdpr.robots.catenary import solve_aas, solve_iteration
 from fastcdpr.robots.generate import (
     cdfp_poses,
     cdfp_robot,
@@ -41,12 +42,16 @@ platform:
 cables:
 - {name: c1, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
 - {name: c2, model: straight, frame_point: B2, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c3, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c4, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c5, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
+- {name: c6, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
 """
 
 
 def test_a_small_robot_file_loads():
     robot = robot_from_text(SMALL)
-    assert robot.m == 2 and robot.models == ("straight", "straight")
+    assert robot.m == 6 and robot.models == ("straight",) * 6
     np.testing.assert_array_equal(robot.frame_points[1], [-1.0, 0.0, 3.0])
     assert not robot.frame_points.flags.writeable
 
@@ -70,6 +75,15 @@ def test_bad_robot_files_are_refused_naming_line_and_key(old, new, message):
     with pytest.raises(RobotFileError) as err:
         robot_from_text(SMALL.replace(old, new), "my.yaml")
     assert str(err.value).startswith("my.yaml") and message in str(err.value), str(err.value)
+
+
+def test_fewer_than_six_cables_are_refused_at_load_time():
+    # a 6-DOF platform needs m >= 6 cables for every analysis (square solve, distribution,
+    # wrench set): the file is refused before any analysis, naming the key
+    five = SMALL[: SMALL.index("- {name: c6")]
+    with pytest.raises(RobotFileError) as err:
+        robot_from_text(five, "five.yaml")
+    assert str(err.value).startswith("five.yaml:12: cables: 5 cables cannot hold a 6-DOF platform"), str(err.value)
 
 
 def test_oversized_and_non_mapping_files_are_refused(tmp_path):
@@ -167,14 +181,16 @@ def test_generated_cdfp_branch_matches_the_auxiliary_module(config):
     assert bot.branch_force_max[0] == pytest.approx(0.3 * cdfp.weight_N)
 
 
-@pytest.mark.parametrize("method, solver", [("iteration", T.solve_iteration), ("aas", T.solve_aas)])
-def test_generated_six_tower_gives_todays_cable_forces(config, method, solver):
+@pytest.mark.parametrize("method, solver", [("iteration", solve_iteration), ("aas", solve_aas)])
+def test_generated_six_tower_file_gives_the_studys_cable_forces(config, method, solver):
+    # the robot file written by the generator, read back, gives the forces of the robot the
+    # aas study solves (mech.robot, built from the same generator without the file)
     mech = mechanism_from_config(config["aas"]["mechanism"])
     bot = robot_from_text(robot_yaml(six_tower_robot(mech), "test"))
     positions = np.array([config["aas"]["poses"]["K1_m"], config["aas"]["poses"]["K2_m"], [50.0, 0.0, 150.0]])
-    rotation = T.attitude_towards_point(positions, mech.curvature_centre, 0.5)
-    ours = fc.tensions(bot, fc.Poses(positions, rotation), method=method)
-    np.testing.assert_allclose(ours.tension, solver(mech, positions, rotation).tension, rtol=1e-12)
+    poses = fc.Poses(positions, T.attitude_towards_point(positions, mech.curvature_centre, 0.5))
+    ours = fc.tensions(bot, poses, method=method)
+    np.testing.assert_array_equal(ours.tension, solver(mech.robot, poses).tension)
     assert ours.feasible.all()
 
 
@@ -239,11 +255,11 @@ CABLE = """    <cable_ideal name="cable {i}" attachment_reference="joint">
     </cable_ideal>"""
 
 
-def _fast_xml(tmp_path, name="FAST_cables.xml"):
+def _fast_xml(tmp_path, name="FAST_cables.xml", count=6):
     fast = fc.load_robot(fc.shipped_robot("fast_straight"))
     cables = "\n".join(
         CABLE.format(i=i + 1, b=" ".join(map(repr, fast.frame_points[i].tolist())), a=" ".join(map(repr, fast.platform_points[i].tolist())))
-        for i in range(6)
+        for i in range(count)
     )
     path = tmp_path / name
     path.write_text(CASPR.replace("{cables}", cables))
@@ -262,6 +278,9 @@ def test_caspr_cable_file_gives_the_same_robot(tmp_path):
     x[:, 2] = [140.0, 200.0]
     bot = fc.robots.robot_from_dict(data)
     np.testing.assert_allclose(fc.margins(bot, x).fmi, fc.margins(fast, x).fmi, rtol=1e-12)
+    five, _ = _fast_xml(tmp_path, "five.xml", count=5)
+    with pytest.raises(RobotFileError, match="five.xml:1: cables: 5 cables cannot hold a 6-DOF platform"):
+        fc.load_robot(five)
 
 
 @pytest.mark.parametrize("text, message", [
