@@ -2,9 +2,11 @@
 
     taskset -c 0 .venv/bin/python benchmarks/bench_ufm.py [--quick]
 
-Batched tension solves [>= 1 000 000 poses/s on one core], timed as the best of many
-calls of one chunk (``ufm.CHUNK`` poses: a shared machine interrupts long calls), against the
-same at the reference revision and a plain per-pose loop; the 361-azimuth phi_max profile at 1e-4 deg [< 0.5 s]; the eq. (16) PSO with the
+Batched tension solves [>= 1 000 000 poses/s on one core] through the UFM's robot (the
+square solve of any robot), timed as the best of many calls of one chunk (``CHUNK`` poses: a
+shared machine interrupts long calls), against the same at the reference revision, the
+hand-written eq. (13) kernel this path replaced (revision 70a7a15, in the same run) and a
+plain per-pose loop; the 361-azimuth phi_max profile at 1e-4 deg [< 0.5 s]; the eq. (16) PSO with the
 paper's 1-deg azimuth resolution inside [< 2 min on one core]; the Fig. 6 tension grid
 [< 2 s]; one disturbance map (36 azimuths, k = 150, n = 20) by the paper's method [both
 maps < 30 s on two cores, i.e. one map < 30 s per core] and the exact worst-case maps
@@ -22,11 +24,21 @@ import sys  # noqa: E402
 import numpy as np  # noqa: E402
 from common import REFERENCE_REVISION, best_of, best_of_many, config, reference  # noqa: E402
 
+KERNEL_REVISION = "70a7a15"  # the hand-written UFM kernel, before the robot path replaced it
+
 from fastcdpr.disturbance import worst_case  # noqa: E402
-from fastcdpr.mechanisms.ufm import CHUNK, UFM, pose_margins, tensions  # noqa: E402
+from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
 from fastcdpr.optimize import PSOSettings  # noqa: E402
 from fastcdpr.stiffness import rest_state  # noqa: E402
-from fastcdpr.studies.ufm import DesignProblem, azimuth_grid_deg, optimise_pso, tension_grid_table  # noqa: E402
+from fastcdpr.studies.ufm import (  # noqa: E402
+    CHUNK,
+    DesignProblem,
+    azimuth_grid_deg,
+    optimise_pso,
+    pose_margins,
+    tension_grid_table,
+    tensions,
+)
 from fastcdpr.studies.ufm_disturbance import disturbance_table, elastic_model  # noqa: E402
 from fastcdpr.workspace import tilt_limits  # noqa: E402
 
@@ -44,6 +56,9 @@ def main():
     old = reference("mechanisms.ufm")
     old_ufm = old.UFM.from_config(cfg["model"], cfg["designs"]["preliminary"])
     old_chunk = best_of_many(lambda: old.tensions(old_ufm, theta[:CHUNK], phi[:CHUNK]), 2.0) / CHUNK
+    kernel = reference("mechanisms.ufm", KERNEL_REVISION)
+    kernel_ufm = kernel.UFM.from_config(cfg["model"], cfg["designs"]["preliminary"])
+    kernel_chunk = best_of_many(lambda: kernel.tensions(kernel_ufm, theta[:CHUNK], phi[:CHUNK]), 2.0) / CHUNK
     m = 2000
     loop = best_of(lambda: [tensions(ufm, theta[i], phi[i]) for i in range(m)], repeat=3) / m
 
@@ -80,6 +95,8 @@ def main():
     rows = [
         (f"batched tension solves, {CHUNK}-pose calls", f"{1 / chunk:,.0f} poses/s", ">= 1,000,000 poses/s"),
         (f"  the same at {REFERENCE_REVISION}", f"{1 / old_chunk:,.0f} poses/s", f"now {old_chunk / chunk:.2f}x faster"),
+        (f"  the eq. (13) kernel at {KERNEL_REVISION}", f"{1 / kernel_chunk:,.0f} poses/s",
+         f"now {kernel_chunk / chunk:.2f}x as fast"),
         (f"batched tension solves, one call of {n:,}", f"{n / batched:,.0f} poses/s", ""),
         ("per-pose Python loop, same model", f"{1 / loop:,.0f} poses/s", f"batched is {loop * n / batched:.0f}x faster"),
         (f"phi_max profile, {az.size} azimuths, 1e-4 deg", f"{profile_1e4:.3f} s", "< 0.5 s"),

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from fastcdpr import disturbance as D
-from fastcdpr.mechanisms.ufm import structure_matrix
+from fastcdpr.robots.generate import ufm_model, ufm_poses
+from fastcdpr.robots.model import statics
 from fastcdpr.rotations import elementary_matrix, zyx_matrix_and_derivatives
 from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
 
@@ -84,7 +85,8 @@ def test_first_order_worst_case_tends_to_the_rigid_cable_limit(optimised):
     theta, phi = np.radians([20.0, 90.0]), np.radians(50.0)
     rest = rest_state(stiff, theta, phi)
     wc = D.worst_case(stiff, rest, RATIO, iterations=1)
-    inv = np.linalg.inv(structure_matrix(optimised.design, theta, phi, frame="S"))  # dT/dDeltaF = -N^-1
+    a = statics(ufm_model(optimised), ufm_poses({"z_p": optimised.design.z_p}, theta, phi)).A
+    inv = np.linalg.inv(a)  # dT/dDeltaF = -N^-1
     s_rigid, _, _ = D._critical_direction(-inv, rest.tension, RATIO)
     np.testing.assert_allclose(wc.first_order_N, s_rigid, rtol=1e-4)
     np.testing.assert_allclose(wc.exact_N, s_rigid, rtol=1e-3)

@@ -61,6 +61,8 @@ def test_a_small_robot_file_loads():
         ("tension_max_N: 10.0}\n- {name: c2", "tension_max_N: -1.0}\n- {name: c2", ":12: cables[0].tension_max_N: -1.0 is less than"),
         ("model: straight, frame_point: B2", "model: pulley, frame_point: B2", ":13: cables[1]: a pulley cable needs frame_points, radius_m"),
         ("{name: c2,", "{name: c1,", ":13: cables[1].name: cable name 'c1' is used twice"),
+        ("model: straight, frame_point: B2", "model: pulley, radius_m: 0.1, frame_points: [B1, B2]",
+         ":13: cables[1].frame_points: the pulley model needs B1 and B2 on one vertical line"),
         ("  A1: [0.1, 0.0, 0.0]", "  A1: [0.1, 0.0, 0.0", ":9: not valid YAML"),
         ("platform:\n  mass_kg: 1.0", "platform:\n  mass_kg: 1.0\n  colour: red", ":10: platform: Additional properties are not allowed"),
     ],
@@ -111,7 +113,7 @@ def ufm_bot(config, ufm_design):
 def test_generated_ufm_gives_todays_tensions(ufm_bot, ufm_design, preliminary):
     theta, phi = np.meshgrid(np.radians(np.arange(0.0, 360.0, 5.0)), np.radians(np.arange(0.0, 55.0, 2.5)), indexing="ij")
     t = fc.tensions(ufm_bot, ufm_poses(ufm_design, theta, phi))
-    ref = U.tensions(preliminary, theta, phi)
+    ref = S.tensions(preliminary, theta, phi)
     np.testing.assert_allclose(t.tension, ref, rtol=1e-11, atol=1e-9)
     inside = np.all((ref >= 1000.0) & (ref <= 10000.0), axis=-1)
     np.testing.assert_array_equal(t.feasible, inside)
@@ -129,7 +131,7 @@ def test_generated_ufm_gives_todays_phi_max(ufm_bot, ufm_design, preliminary, co
 
     args = (np.radians(search["tilt_upper_deg"]), np.radians(search["scan_step_deg"]), np.radians(search["tolerance_deg"]))
     ours = tilt_limits(margins, theta, *args)
-    ref = tilt_limits(lambda th, ph: U.pose_margins(preliminary, th, ph), theta, *args)
+    ref = tilt_limits(lambda th, ph: S.pose_margins(preliminary, th, ph), theta, *args)
     np.testing.assert_allclose(ours.largest, ref.largest, atol=np.radians(search["tolerance_deg"]))
     np.testing.assert_array_equal(ours.binding, ref.binding)
     phi_max_deg, _, _ = S.phi_Max(preliminary, search)

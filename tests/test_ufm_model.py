@@ -1,10 +1,14 @@
-"""The UFM static model, eqs (1)-(13): balance, frames, symmetry, limits."""
+"""The UFM static model, eqs (1)-(13), through its generated robot: balance, frames,
+symmetry, limits, and the one pulley cable model against eqs (7)-(11) as printed."""
 
 import numpy as np
 import pytest
 
 from fastcdpr.cables.pulley import pulley_cable
 from fastcdpr.mechanisms import ufm as U
+from fastcdpr.robots.generate import ufm_model, ufm_poses
+from fastcdpr.robots.model import statics
+from fastcdpr.studies import ufm as S
 
 DEG = np.pi / 180
 rng = np.random.default_rng(11)
@@ -21,49 +25,65 @@ def test_star_tilt_eq1_is_continuous_and_as_printed():
     assert np.all(at(np.linspace(0.1, 89.9, 500)) < np.linspace(0.1, 89.9, 500))  # phi_s < phi
 
 
+def _printed_cables(design: U.UFMDesign, s_R_m):
+    """Pulley centres sp_i (..., 6, 3) and force directions su_i in S by eqs (6)-(11) as
+    printed: the law of cosines for alpha and beta, their cosines and sines for eq (10)."""
+    b, d = U.anchors(design)
+    p = U.pulley_offsets(design) @ np.swapaxes(s_R_m, -1, -2) + [0.0, 0.0, design.z_p]
+    bp, dp, bd = b - p, d - p, b - d
+    nbp, ndp, nbd = (np.linalg.norm(v, axis=-1) for v in (bp, dp, bd))
+    r_u = design.r_u
+    alpha = np.arcsin(r_u / nbp) + np.arccos((nbd**2 + nbp**2 - ndp**2) / (2 * nbd * nbp))
+    beta = np.arcsin(r_u / ndp) + np.arccos((nbd**2 + ndp**2 - nbp**2) / (2 * nbd * ndp))
+    lam = bp[..., :2] / np.linalg.norm(bp[..., :2], axis=-1, keepdims=True)  # eq (10)
+    t_a = np.concatenate([-r_u * np.cos(alpha)[..., None] * lam, r_u * np.sin(alpha)[..., None]], -1)
+    t_b = np.concatenate([-r_u * np.cos(beta)[..., None] * lam, -r_u * np.sin(beta)[..., None]], -1)
+    u, v = bp - t_a, dp - t_b  # tangent point -> B and -> D, eq (11)
+    return p, u / np.linalg.norm(u, axis=-1, keepdims=True) + v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
 def _balance_in_g(ufm: U.UFM, theta, phi, tension):
-    """Net force and moment about M on the platform, built from positions in G (not from the
-    rotated arms the model uses)."""
+    """Net force and moment about M on the platform, built from positions in G by eqs
+    (6)-(11) as printed (not from the robot the model uses)."""
     rot = U.orientation(theta, phi)
-    geo = U.geometry(ufm.design, rot.s_R_m)
+    pulleys, directions = _printed_cables(ufm.design, rot.s_R_m)
     to_g = lambda v: np.einsum("...ij,...cj->...ci", rot.g_R_s, v)  # noqa: E731
     centre = np.einsum("...ij,j->...i", rot.g_R_s, [0.0, 0.0, ufm.design.z_p])
-    forces = to_g(geo.directions) * tension[..., None]
+    forces = to_g(directions) * tension[..., None]
     weight = np.array([0.0, 0.0, -ufm.weight_N])
     net_force = forces.sum(-2) + weight
-    net_moment = np.cross(to_g(geo.pulleys) - centre[..., None, :], forces).sum(-2)
+    net_moment = np.cross(to_g(pulleys) - centre[..., None, :], forces).sum(-2)
     # the same balance about the origin of S must close too (weight acts at M)
-    net_moment_origin = np.cross(to_g(geo.pulleys), forces).sum(-2) + np.cross(centre, weight)
+    net_moment_origin = np.cross(to_g(pulleys), forces).sum(-2) + np.cross(centre, weight)
     return net_force, net_moment, net_moment_origin
 
 
-def test_tensions_balance_the_platform_in_g(preliminary):
-    t = U.tensions(preliminary, THETA, PHI)
-    f, m, m0 = _balance_in_g(preliminary, THETA, PHI, t)
-    scale = preliminary.weight_N
+@pytest.mark.parametrize("h_B", [0.0, -0.9])  # above and below the fixed anchors D_i
+def test_tensions_balance_the_platform_in_g(preliminary, h_B):
+    from dataclasses import replace
+
+    ufm = replace(preliminary, design=replace(preliminary.design, h_B=h_B))
+    t = S.tensions(ufm, THETA, PHI)
+    f, m, m0 = _balance_in_g(ufm, THETA, PHI, t)
+    scale = ufm.weight_N
     assert np.abs(f).max() < 1e-9 * scale
     assert np.abs(m).max() < 1e-9 * scale
     assert np.abs(m0).max() < 1e-9 * scale
 
 
-def test_solve_in_s_equals_solve_in_g(preliminary):
-    np.testing.assert_allclose(
-        U.tensions(preliminary, THETA, PHI, frame="S"), U.tensions(preliminary, THETA, PHI, frame="G"), rtol=1e-11
-    )
-
-
-@pytest.mark.parametrize("h_B", [0.0, -0.9])  # above and below the fixed anchors D_i
-def test_fast_tensions_equal_the_pulley_geometry_and_a_generic_solve(preliminary, h_B):
-    """The trigonometry-free S-frame path against eqs (7)-(11) as written (pulley_cable) and
-    np.linalg.solve of the S-frame structure matrix, pose by pose."""
+@pytest.mark.parametrize("h_B", [0.0, -0.9])
+def test_robot_statics_equal_the_printed_equations_and_a_generic_solve(preliminary, h_B):
+    """The robot's trigonometry-free structure matrix against eqs (7)-(11) as printed, and
+    its chunked square solve against np.linalg.solve pose by pose."""
     from dataclasses import replace
 
     ufm = replace(preliminary, design=replace(preliminary.design, h_B=h_B))
-    fast = U.tensions(ufm, THETA, PHI)
+    st = statics(ufm_model(ufm), ufm_poses({"z_p": ufm.design.z_p}, THETA, PHI))
+    _, directions = _printed_cables(ufm.design, U.orientation(THETA, PHI).s_R_m)
+    np.testing.assert_allclose(np.swapaxes(st.A[..., :3, :], -1, -2), directions, atol=1e-13)
+    fast = S.tensions(ufm, THETA, PHI)
     for i in range(0, len(THETA), 20):
-        n = U.structure_matrix(ufm.design, THETA[i], PHI[i], frame="S")
-        w = U.gravity_wrench(ufm, THETA[i], PHI[i], frame="S")
-        np.testing.assert_allclose(fast[i], -np.linalg.solve(n, w), rtol=1e-10, atol=1e-9 * ufm.weight_N)
+        np.testing.assert_allclose(fast[i], np.linalg.solve(st.A[i], st.q[i]), rtol=1e-10, atol=1e-9 * ufm.weight_N)
 
 
 def test_printed_mixed_frame_matrix_does_not_balance(preliminary):
@@ -71,13 +91,13 @@ def test_printed_mixed_frame_matrix_does_not_balance(preliminary):
     later force columns; its tensions leave the platform far out of balance in G."""
     theta, phi = THETA[:20], PHI[:20]
     rot = U.orientation(theta, phi)
-    geo = U.geometry(preliminary.design, rot.s_R_m)
-    u_s = geo.directions
+    _, u_s = _printed_cables(preliminary.design, rot.s_R_m)
     arm_g = np.einsum("...ij,cj->...ci", rot.g_R_m, U.pulley_offsets(preliminary.design))
     force_cols = u_s.copy()
     force_cols[..., 0, :] = np.einsum("...ij,...j->...i", rot.g_R_s, u_s[..., 0, :])
     n_printed = np.concatenate([force_cols, np.cross(arm_g, u_s)], axis=-1).swapaxes(-1, -2)
-    w = U.gravity_wrench(preliminary, theta, phi, "G")
+    w = np.zeros(theta.shape + (6,))
+    w[..., 2] = -preliminary.weight_N
     t_printed = -np.linalg.solve(n_printed, w[..., None])[..., 0]
     f, m, _ = _balance_in_g(preliminary, theta, phi, t_printed)
     residual = np.hypot(np.linalg.norm(f, axis=-1), np.linalg.norm(m, axis=-1))
@@ -85,37 +105,44 @@ def test_printed_mixed_frame_matrix_does_not_balance(preliminary):
 
 
 def test_level_platform_shares_the_weight_equally(preliminary):
-    t = U.tensions(preliminary, 0.0, 0.0)
+    t = S.tensions(preliminary, 0.0, 0.0)
     np.testing.assert_allclose(t, t[0], rtol=1e-12)
-    u = U.geometry(preliminary.design, np.eye(3)).directions
+    _, u = _printed_cables(preliminary.design, np.eye(3))
     assert t.sum() * u[0, 2] == pytest.approx(preliminary.weight_N, rel=1e-12)
 
 
 def test_three_fold_and_mirror_symmetry(preliminary):
-    t = U.tensions(preliminary, THETA, PHI)
-    np.testing.assert_allclose(U.tensions(preliminary, THETA + 2 * np.pi / 3, PHI), np.roll(t, 2, axis=-1), rtol=1e-10)
+    t = S.tensions(preliminary, THETA, PHI)
+    np.testing.assert_allclose(S.tensions(preliminary, THETA + 2 * np.pi / 3, PHI), np.roll(t, 2, axis=-1), rtol=1e-10)
     # mirror about the 90-deg axis swaps the anchors 60<->120, 0<->180, 240<->300
     mirror = [1, 0, 5, 4, 3, 2]
-    np.testing.assert_allclose(U.tensions(preliminary, np.pi - THETA, PHI), t[..., mirror], rtol=1e-10)
+    np.testing.assert_allclose(S.tensions(preliminary, np.pi - THETA, PHI), t[..., mirror], rtol=1e-10)
 
 
 def test_tensions_positive_over_the_paper_workspace(preliminary):
     theta, phi = np.meshgrid(np.radians(np.arange(0, 360, 5.0)), np.radians(np.arange(0, 36, 2.0)))
-    assert np.all(U.tensions(preliminary, theta, phi) > 0)
+    assert np.all(S.tensions(preliminary, theta, phi) > 0)
 
 
 def test_batched_equals_pose_by_pose(preliminary):
-    batched = U.tensions(preliminary, THETA[:, None], PHI[None, :12])
+    batched = S.tensions(preliminary, THETA[:, None], PHI[None, :12])
     for i in range(0, 200, 37):
         for j in range(12):
-            np.testing.assert_allclose(batched[i, j], U.tensions(preliminary, THETA[i], PHI[j]), rtol=1e-12)
-    chunked = U.tensions(preliminary, np.repeat(THETA, 30), np.repeat(PHI, 30))  # > one CHUNK
-    np.testing.assert_allclose(chunked[::30], U.tensions(preliminary, THETA, PHI), rtol=1e-12)
+            np.testing.assert_allclose(batched[i, j], S.tensions(preliminary, THETA[i], PHI[j]), rtol=1e-12)
+    chunked = S.tensions(preliminary, np.repeat(THETA, 30), np.repeat(PHI, 30))  # > one CHUNK
+    assert chunked.shape[0] > S.CHUNK
+    np.testing.assert_allclose(chunked[::30], S.tensions(preliminary, THETA, PHI), rtol=1e-12)
+
+
+def _vertical_pairs(n: int):
+    """Frame points B, D on vertical lines (the pulley model's restriction) and centres P."""
+    b = rng.normal(size=(n, 3)) + [0, 0, 3]
+    d = b + np.stack([np.zeros(n), np.zeros(n), rng.uniform(-2.0, 2.0, n)], -1)
+    return b, d, rng.normal(size=(n, 3)) * 0.3
 
 
 def test_pulley_wrap_is_the_deflection_plus_tangent_offsets():
-    b, d = rng.normal(size=(40, 3)) + [0, 0, 3], rng.normal(size=(40, 3)) + [0, 0, 3]
-    p = rng.normal(size=(40, 3)) * 0.3
+    b, d, p = _vertical_pairs(40)
     cable = pulley_cable(b, d, p, 0.1)
     bp, dp = b - p, d - p
     angle_p = np.arccos(np.sum(bp * dp, -1) / np.linalg.norm(bp, axis=-1) / np.linalg.norm(dp, axis=-1))
@@ -124,7 +151,7 @@ def test_pulley_wrap_is_the_deflection_plus_tangent_offsets():
 
 
 def test_pulley_of_zero_radius_is_a_straight_cable():
-    b, d, p = rng.normal(size=(40, 3)), rng.normal(size=(40, 3)), rng.normal(size=(40, 3))
+    b, d, p = _vertical_pairs(40)
     cable = pulley_cable(b, d, p, 0.0)
     nb, nd = np.linalg.norm(b - p, axis=-1), np.linalg.norm(d - p, axis=-1)
     np.testing.assert_allclose(cable.length, nb + nd, rtol=1e-14)
@@ -147,7 +174,7 @@ def test_tensions_of_many_designs_in_one_call_equal_one_design_at_a_time(prelimi
     h_b = np.array([0.0, 0.4, -0.3])[:, None]
     r = np.array([2.8, 3.1, 2.6])[:, None]
     many = replace(preliminary, design=replace(preliminary.design, h_B=h_b, r=r))
-    t = U.tensions(many, THETA[None, :50], PHI[None, :50])
+    t = S.tensions(many, THETA[None, :50], PHI[None, :50])
     for i in range(3):
         one = replace(preliminary, design=replace(preliminary.design, h_B=float(h_b[i, 0]), r=float(r[i, 0])))
-        np.testing.assert_array_equal(t[i], U.tensions(one, THETA[:50], PHI[:50]))
+        np.testing.assert_array_equal(t[i], S.tensions(one, THETA[:50], PHI[:50]))

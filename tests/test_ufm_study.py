@@ -5,7 +5,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from fastcdpr.mechanisms.ufm import UFMDesign, orientation, pose_margins, suspension_margin, tensions
+from fastcdpr.mechanisms.ufm import UFMDesign, orientation, suspension_margin
+from fastcdpr.studies.ufm import pose_margins, tensions
 from fastcdpr.optimize import PSOSettings
 from fastcdpr.studies import ufm as S
 from fastcdpr.workspace import tilt_limits

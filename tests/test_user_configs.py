@@ -15,7 +15,9 @@ import yaml
 
 from fastcdpr import scorecard
 from fastcdpr.io import read_parquet
-from fastcdpr.mechanisms.ufm import UFM, gravity_wrench, structure_matrix
+from fastcdpr.mechanisms.ufm import UFM
+from fastcdpr.robots.generate import ufm_model, ufm_poses
+from fastcdpr.robots.model import statics
 from tests.regression import (BASELINE, ROOT, make_workdir, planned_jobs, result_files, scorecard_tables,
                               snakemake)
 
@@ -82,8 +84,9 @@ def test_numbers_wherever_the_shipped_run_has_numbers(run):
 
 
 def test_ufm_tensions_balance_the_weight_at_round_off(run):
-    """The stored tensions (solved in the star frame) put the platform in equilibrium in the
-    ground frame: |N t + W| at round-off of the weight, for every design on the grid."""
+    """The stored tensions put the platform in equilibrium: |A t - q| of the UFM's robot (in
+    the star frame; a balance holds in every frame) at round-off of the weight, for every
+    design on the grid."""
     name, work = run
     grid, provenance = read_parquet(work / "results" / "ufm" / "tension_grid.parquet")
     designs = {"paper": provenance["config"]["paper_design"], "ours": provenance["config"]["ours"]}
@@ -93,7 +96,8 @@ def test_ufm_tensions_balance_the_weight_at_round_off(run):
         t = f["tension_N"].to_numpy().reshape(-1, 6)
         poses = f[f["cable"] == 1]
         theta, phi = np.radians(poses["theta_deg"].to_numpy()), np.radians(poses["phi_deg"].to_numpy())
-        residual = np.einsum("pij,pj->pi", structure_matrix(ufm.design, theta, phi, "G"), t) + gravity_wrench(ufm, theta, phi)
+        st = statics(ufm_model(ufm), ufm_poses(designs[design], theta, phi))  # balance in S, as in G
+        residual = np.einsum("pij,pj->pi", st.A, t) - st.q
         assert np.abs(residual).max() < 1e-9 * ufm.weight_N, (name, design)
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fastcdpr.mechanisms.ufm import pose_margins
+from fastcdpr.studies.ufm import pose_margins
 from fastcdpr.optimize import PSOSettings
 from fastcdpr.workspace import tilt_limit_pso, tilt_limits
 

@@ -37,9 +37,8 @@ from fastcdpr import elastic
 from fastcdpr.mechanisms.six_tower import solve_aas, solve_iteration
 from fastcdpr.robots.catenary import catenary_mechanism
 from fastcdpr.robots.load import load_robot  # noqa: F401 (the doctests use it)
-from fastcdpr.robots.model import Poses, Robot, as_poses, statics
-from fastcdpr.statics import solve_batched
-from fastcdpr.tension_distribution import balances, closed_form, minimum_norm
+from fastcdpr.robots.model import Poses, Robot, as_poses, square_tensions, statics
+from fastcdpr.tension_distribution import closed_form, minimum_norm
 from fastcdpr.wrench_set_sag import SagMargins, sag_margins as _sag_margins
 from fastcdpr.wrench_set import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
 
@@ -155,14 +154,10 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
             t, ok = sol.tension, sol.valid
         inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
         return Tensions(np.where(ok[..., None], t, np.nan), ok & inside)
-    st = statics(robot, p)
     if method == "square":
-        if robot.m != 6:
-            raise ValueError(f"method 'square' needs six cables, {robot.name} has {robot.m}")
-        t = solve_batched(st.A, st.q)
-        ok = balances(st.A, t, st.q, robot.tension_max)
-        t = np.where(ok[..., None], t, np.nan)
-        return Tensions(t, ok & np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1))
+        t = square_tensions(robot, p)  # NaN where nothing balances: not feasible
+        return Tensions(t, np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1))
+    st = statics(robot, p)
     if method == "closed_form":
         out = closed_form(st.A, st.q, robot.tension_min, robot.tension_max)
     else:

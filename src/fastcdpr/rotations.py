@@ -30,12 +30,19 @@ def axis_angle_matrix(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
 
 def tilt_matrix(azimuth: np.ndarray, tilt: np.ndarray) -> np.ndarray:
     """Tilt-and-torsion rotation with zero torsion (Bonev): tilt about the horizontal axis
-    ``[sin(azimuth), -cos(azimuth), 0]``, eq (3) of ufm as printed. The tilted z axis leans
-    towards ``azimuth + pi`` (Bonev's convention, whose axis is the opposite one, leans it
-    towards ``azimuth``)."""
-    azimuth = np.asarray(azimuth, dtype=float)
-    axis = np.stack([np.sin(azimuth), -np.cos(azimuth), np.zeros_like(azimuth)], axis=-1)
-    return axis_angle_matrix(axis, tilt)
+    ``k = [sin(azimuth), -cos(azimuth), 0]``, eq (3) of ufm as printed, written out by
+    Rodrigues' formula R = c I + (1 - c) k k^T + s [k]x. The tilted z axis leans towards
+    ``azimuth + pi`` (Bonev's convention, whose axis is the opposite one, leans it towards
+    ``azimuth``)."""
+    azimuth, tilt = np.broadcast_arrays(np.asarray(azimuth, dtype=float), np.asarray(tilt, dtype=float))
+    sa, ca = np.sin(azimuth), np.cos(azimuth)
+    c, s = np.cos(tilt), np.sin(tilt)
+    omc = 1.0 - c
+    r = np.empty(azimuth.shape + (3, 3))
+    r[..., 0, 0], r[..., 0, 1], r[..., 0, 2] = c + omc * sa * sa, -omc * sa * ca, -s * ca
+    r[..., 1, 0], r[..., 1, 1], r[..., 1, 2] = r[..., 0, 1], c + omc * ca * ca, -s * sa
+    r[..., 2, 0], r[..., 2, 1], r[..., 2, 2] = s * ca, s * sa, c
+    return r
 
 
 def elementary_matrix(axis: str, angle: np.ndarray) -> np.ndarray:

@@ -13,3 +13,23 @@ def solve_batched(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         out = np.full(rhs.shape, np.nan)
         out[det_ok] = np.linalg.solve(matrix[det_ok], rhs[det_ok][..., None])[..., 0]
         return out
+
+
+def last_axis_max(a: np.ndarray) -> np.ndarray:
+    """``a.max(axis=-1)`` (NaN propagates) as a chain of elementwise maxima: numpy reduces a
+    short last axis row by row, several times slower on the (poses, 6) arrays of a solve."""
+    out = a[..., 0].copy()
+    for k in range(1, a.shape[-1]):
+        np.maximum(out, a[..., k], out=out)
+    return out
+
+
+def balances(A, t, q, t_max) -> np.ndarray:
+    """True (...) where ``A t = q`` holds to round-off (relative to the largest wrench the
+    bounds allow); False for NaN tensions, e.g. at singular poses whose ``q`` is not in the
+    range of ``A`` (a NaN residual compares False)."""
+    residual = np.einsum("...ij,...j->...i", A, t) - q
+    residual = last_axis_max(np.abs(residual, out=residual))
+    abs_a = np.abs(A)
+    scale = last_axis_max(last_axis_max(abs_a)) * np.max(np.abs(t_max)) + last_axis_max(np.abs(q))
+    return residual <= 1e-9 * scale

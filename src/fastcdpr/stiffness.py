@@ -16,8 +16,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.cables.pulley import pulley_cable
-from fastcdpr.mechanisms.ufm import UFM, anchors, geometry, orientation, pulley_offsets, star_tilt, tensions
+from fastcdpr.cables.pulley import PulleyCable, pulley_cable
+from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, orientation, pulley_offsets, star_tilt
+from fastcdpr.studies.ufm import tensions
 from fastcdpr.rotations import euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
 
 MOMENT_POINTS = ("platform", "star")
@@ -39,6 +40,14 @@ class ElasticUFM:
             raise ValueError(f"ea_N must be positive, got {self.ea_N}")
 
 
+def _cables(design: UFMDesign, s_R_m: np.ndarray, s_t_p: np.ndarray) -> tuple[PulleyCable, np.ndarray]:
+    """The pulley cables (eqs (7)-(11)) at platform attitudes (..., 3, 3) and positions (..., 3)
+    in S, and the arms sRm mp_i (..., 6, 3)."""
+    arms = pulley_offsets(design) @ np.swapaxes(s_R_m, -1, -2)
+    b, d = anchors(design)
+    return pulley_cable(b, d, arms + np.asarray(s_t_p)[..., None, :], design.r_u), arms
+
+
 class RestState(NamedTuple):
     """The undisturbed pose and what the elastic model needs from it (batched)."""
 
@@ -56,7 +65,7 @@ def rest_state(model: ElasticUFM, theta, phi) -> RestState:
     t_p = np.zeros(theta.shape + (3,))
     t_p[..., 2] = ufm.design.z_p
     pose = np.concatenate([t_p, zyx_angles(s_R_m)], axis=-1)
-    length = geometry(ufm.design, s_R_m, t_p).lengths
+    length = _cables(ufm.design, s_R_m, t_p)[0].length
     t0 = tensions(ufm, theta, phi)
     weight = -ufm.weight_N * tilt_matrix(theta, star_tilt(phi))[..., 2, :]
     return RestState(pose, length * model.ea_N / (t0 + model.ea_N), weight, t0)
@@ -64,17 +73,18 @@ def rest_state(model: ElasticUFM, theta, phi) -> RestState:
 
 def cable_tensions(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> np.ndarray:
     """T_i = EA (L_i(X) / L_i0 - 1), eq (19), N (..., 6); negative means slack."""
-    geo = geometry(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
-    return model.ea_N * (geo.lengths / rest.unstrained - 1.0)
+    cable, _ = _cables(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    return model.ea_N * (cable.length / rest.unstrained - 1.0)
 
 
 def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Net wrench of the cables and the weight on the platform at ``pose`` (..., 6), in S about
     the moment point, and the cable tensions (..., 6). Zero at the rest pose."""
-    geo = geometry(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
-    t = model.ea_N * (geo.lengths / rest.unstrained - 1.0)
-    forces = geo.directions * t[..., None]
-    arms = geo.arms if model.moment_point == "platform" else geo.pulleys
+    cable, arms = _cables(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    t = model.ea_N * (cable.length / rest.unstrained - 1.0)
+    forces = cable.direction * t[..., None]
+    if model.moment_point == "star":
+        arms = arms + pose[..., None, :3]
     force = forces.sum(-2) + rest.weight
     moment = np.cross(arms, forces).sum(-2)
     if model.moment_point == "star":

@@ -29,7 +29,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import linprog
 
-from fastcdpr.statics import solve_batched
+from fastcdpr.statics import balances, solve_batched
 from fastcdpr.wrench_set import hyperplane_shifting, membership
 
 FEASIBILITY_TOL = 1e-9  # relative to the largest bound: how far out of the box still counts as in it
@@ -48,16 +48,6 @@ def _bounds(A, t_min, t_max):
     lo = np.broadcast_to(np.asarray(t_min, dtype=float), batch + (m,))
     hi = np.broadcast_to(np.asarray(t_max, dtype=float), batch + (m,))
     return lo, hi, FEASIBILITY_TOL * float(np.max(np.abs(hi))) if hi.size else 0.0
-
-
-def balances(A, t, q, t_max) -> np.ndarray:
-    """True (...) where ``A t = q`` holds to round-off (relative to the largest wrench the
-    bounds allow); False for NaN tensions, e.g. at singular poses whose ``q`` is not in the
-    range of ``A``."""
-    finite = np.all(np.isfinite(t), axis=-1)
-    residual = np.max(np.abs((A @ np.where(np.isfinite(t), t, 0.0)[..., None])[..., 0] - q), axis=-1)
-    scale = np.max(np.abs(A), axis=(-1, -2)) * np.max(np.abs(t_max), axis=-1) + np.max(np.abs(q), axis=-1)
-    return finite & (residual <= 1e-9 * scale)
 
 
 def _min_norm_update(A, free, rhs):

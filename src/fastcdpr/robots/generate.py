@@ -14,13 +14,18 @@ Each takes the config section of its paper (the same keys the studies read) and 
 robot-file data; :func:`robot_yaml` writes it with a header saying it was generated.
 """
 
+from dataclasses import replace
+from functools import lru_cache
+
 import numpy as np
 import yaml
 
 from fastcdpr.mechanisms.cdfp import CDFP, rotations
 from fastcdpr.mechanisms.six_tower import SixTowerCDPR
-from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets
-from fastcdpr.robots.model import Poses
+from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, pulley_offsets, star_tilt
+from fastcdpr.robots.load import robot_from_dict
+from fastcdpr.robots.model import Poses, Robot, read_only
+from fastcdpr.rotations import tilt_matrix
 
 # The public FAST model's tension limits (CASPR's FAST model; the aas paper states none).
 FAST_TENSION_BOUNDS_N = (120000.0, 1200000.0)
@@ -58,10 +63,42 @@ def ufm_robot(model: dict, design: dict, name: str = "ufm") -> dict:
 
 def ufm_poses(design: dict, theta, phi) -> Poses:
     """UFM poses at azimuth ``theta`` and total tilt ``phi`` (rad, broadcast): the platform at
-    (0, 0, z_p) in S with attitude sRm, the star frame tilted by gRs (eqs (1)-(3))."""
-    rot = orientation(theta, phi)
-    position = np.broadcast_to(np.array([0.0, 0.0, float(design["z_p"])]), rot.s_R_m.shape[:-2] + (3,))
-    return Poses(position, rot.s_R_m, rot.g_R_s)
+    (0, 0, z_p) in S with attitude sRm, the star frame tilted by gRs (eqs (1)-(3)). ``z_p``
+    may be an array that broadcasts with the poses."""
+    theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
+    phi_s = star_tilt(phi)
+    # Both tilts share one axis, so sRm = gRs^T gRm is the tilt by phi - phi_s (eq (3)).
+    s_R_m, g_R_s = tilt_matrix(theta, phi - phi_s), tilt_matrix(theta, phi_s)
+    z_p = np.asarray(design["z_p"], dtype=float)
+    position = np.zeros(np.broadcast_shapes(theta.shape, z_p.shape) + (3,))
+    position[..., 2] = z_p
+    return Poses(position, s_R_m, g_R_s)
+
+
+@lru_cache(maxsize=256)
+def _ufm_file_robot(ufm: UFM) -> Robot:
+    """The loaded robot of :func:`ufm_robot`'s data for a UFM with scalar fields."""
+    design = {n: float(getattr(ufm.design, n)) for n in UFMDesign.names()}
+    model = {"mass_kg": ufm.mass_kg, "gravity": ufm.gravity, "tension_min_N": ufm.tension_min_N,
+             "tension_max_N": ufm.tension_max_N}
+    return robot_from_dict(ufm_robot(model, design))
+
+
+def ufm_model(ufm: UFM) -> Robot:
+    """The :class:`Robot` of a UFM, loaded from :func:`ufm_robot`'s data. The design's fields
+    and the mass may be arrays that broadcast with the poses (one design per pose, e.g. a
+    whole PSO swarm in one solve): the robot is then batched (:attr:`Robot.batch_shape`),
+    its points from the same eqs (4)-(5) as the file's."""
+    fields = [getattr(ufm.design, n) for n in UFMDesign.names()]
+    if all(np.ndim(v) == 0 for v in (*fields, ufm.mass_kg)):
+        return _ufm_file_robot(ufm)
+    first = lambda v: float(np.ravel(v)[0])  # noqa: E731
+    template = _ufm_file_robot(replace(ufm, design=UFMDesign(*map(first, fields)), mass_kg=first(ufm.mass_kg)))
+    b, d = anchors(ufm.design)
+    radius = np.broadcast_to(np.asarray(ufm.design.r_u, dtype=float)[..., None], b.shape[:-1])
+    return replace(template, frame_points=read_only(b), far_frame_points=read_only(d),
+                   platform_points=read_only(pulley_offsets(ufm.design)), pulley_radius=read_only(radius),
+                   mass=read_only(ufm.mass_kg))
 
 
 def six_tower_robot(mech: SixTowerCDPR, tension_bounds_N=FAST_TENSION_BOUNDS_N, name: str = "fast_six_tower") -> dict:

@@ -6,6 +6,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from fastcdpr.cables.pulley import check_vertical
 from fastcdpr.robots.model import Robot, read_only
 from fastcdpr.robots.schema import RobotFileError, _where, load_text, read_robot_file, validate
 
@@ -59,6 +60,9 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
             first, second = cable["frame_points"]
             b.append(point(frame, first, path + ("frame_points", 0), "frame point"))
             d.append(point(frame, second, path + ("frame_points", 1), "frame point"))
+            if check_vertical(np.array(b[-1:], float), np.array(d[-1:], float)).size:
+                fail(path + ("frame_points",), f"the pulley model needs {first} and {second} on one vertical line "
+                     "(the same x and y; see fastcdpr.cables.pulley)")
         else:
             b.append(point(frame, cable["frame_point"], path + ("frame_point",), "frame point"))
             d.append([np.nan] * 3)

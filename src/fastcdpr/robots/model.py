@@ -20,9 +20,10 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.auxiliary import auxiliary_matrix
-from fastcdpr.cables.pulley import pulley_cable
+from fastcdpr.cables.pulley import pulley_direction
 from fastcdpr.cables.straight import cable_geometry, wrench_matrix
 from fastcdpr.rotations import elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
+from fastcdpr.statics import balances, solve_batched
 
 MODELS = ("straight", "pulley", "catenary")
 ORIENTATIONS = {"tilt_torsion": 3, "zyz": 3, "zyx": 3, "xyz": 3, "quaternion": 4}
@@ -84,6 +85,14 @@ class Robot:
     def weight(self) -> float:
         """m g, N."""
         return self.mass * self.gravity
+
+    @property
+    def batch_shape(self) -> tuple:
+        """Leading axes of a batched robot (one geometry per pose; ``()`` for a robot file):
+        its frame and platform points (..., m, 3), pulley radii (..., m) and mass (...)."""
+        return np.broadcast_shapes(np.shape(self.frame_points)[:-2], np.shape(self.far_frame_points)[:-2],
+                                   np.shape(self.platform_points)[:-2], np.shape(self.pulley_radius)[:-1],
+                                   np.shape(self.mass))
 
     def is_(self, model: str) -> np.ndarray:
         """Boolean mask (m,) of the cables of ``model``."""
@@ -174,36 +183,69 @@ class Statics(NamedTuple):
 
 def gravity_wrench(robot: Robot, poses: Poses) -> np.ndarray:
     """Gravity force and moment about the platform origin in the base frame (..., 6)."""
-    shape = poses.shape
-    down = np.array([0.0, 0.0, -robot.gravity * robot.mass])
+    shape = np.broadcast_shapes(poses.shape, np.shape(robot.mass))
+    down = -robot.gravity * np.asarray(robot.mass, dtype=float)[..., None]  # (..., 1)
+    wrench = np.zeros(shape + (6,))
     if poses.base_rotation is None:
-        force = np.broadcast_to(down, shape + (3,))
-    else:
-        force = np.einsum("...ji,j->...i", np.broadcast_to(poses.base_rotation, shape + (3, 3)), down)
+        wrench[..., 2:3] = down
+    else:  # R^T [0, 0, -m g]: the third row of R
+        wrench[..., :3] = down * np.asarray(poses.base_rotation)[..., 2, :]
     com = robot.centre_of_mass
-    arm = np.broadcast_to(com, shape + (3,)) if robot.com_in_base else np.einsum("...ij,j->...i", poses.rotation, com)
-    return np.concatenate([force, np.cross(arm, force)], axis=-1)
+    if com.any():
+        arm = np.broadcast_to(com, shape + (3,)) if robot.com_in_base else np.einsum("...ij,j->...i", poses.rotation, com)
+        wrench[..., 3:] = np.cross(arm, wrench[..., :3])
+    return wrench
 
 
 def statics(robot: Robot, poses) -> Statics:
-    """Structure matrix and state point at batched poses. Straight and catenary cables use
-    the chord (a catenary's straight-cable limit; see :mod:`fastcdpr.wrench_set_sag` for
-    sag); pulley cables the force direction of :func:`fastcdpr.cables.pulley.pulley_cable`
-    (the resultant on the pulley per newton, eqs (7)-(11) of the ufm paper)."""
+    """Structure matrix and state point at batched poses, the one structure matrix of every
+    cable model. Straight and catenary cables use the chord (a catenary's straight-cable
+    limit; see :mod:`fastcdpr.wrench_set_sag` for sag); pulley cables the force direction of
+    :func:`fastcdpr.cables.pulley.pulley_direction` (the resultant on the pulley per newton,
+    eqs (7)-(11) of the ufm paper). The robot may be batched (:attr:`Robot.batch_shape`):
+    its points, radii and mass broadcast with the poses (one geometry per pose).
+
+    Vectors are held as (..., 3, m) arrays, the layout of A's rows: this is the inner loop
+    of every study."""
     poses = as_poses(robot, poses)
-    shape = poses.shape
-    position = np.broadcast_to(poses.position, shape + (3,))
-    rotation = np.broadcast_to(poses.rotation, shape + (3, 3))
-    geo = cable_geometry(robot.frame_points, robot.platform_points, position, rotation)
-    direction = geo.direction
+    shape = np.broadcast_shapes(poses.shape, robot.batch_shape)
+    m = robot.m
+    points = np.ascontiguousarray(np.swapaxes(robot.platform_points, -1, -2))  # contiguous: a faster matmul
+    arms = np.asarray(poses.rotation) @ points  # R a_i, (..., 3, m)
+    centres = arms + np.asarray(poses.position)[..., None]
+    chords = np.swapaxes(robot.frame_points, -1, -2) - centres
     pulley = robot.is_("pulley")
-    if pulley.any():
-        centres = geo.arm[..., pulley, :] + position[..., None, :]
-        cable = pulley_cable(robot.frame_points[pulley], robot.far_frame_points[pulley], centres, robot.pulley_radius[pulley])
-        direction = direction.copy()
-        direction[..., pulley, :] = cable.direction
-    A = wrench_matrix(direction, geo.arm)
-    return Statics(A, -gravity_wrench(robot, poses), geo.arm, geo.vector)
+    if pulley.all():
+        u = pulley_direction(robot.frame_points, robot.far_frame_points, np.swapaxes(centres, -1, -2), robot.pulley_radius)
+    else:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            u = chords / np.sqrt(np.sum(chords * chords, axis=-2, keepdims=True))
+        u = np.broadcast_to(u, shape + (3, m)).copy()
+        if pulley.any():
+            pick = lambda v, tail: np.broadcast_to(v, shape + (m,) + tail)[..., pulley, *(slice(None),) * len(tail)]  # noqa: E731
+            centre = np.swapaxes(np.broadcast_to(centres, shape + (3, m))[..., pulley], -1, -2)
+            u[..., pulley] = np.stack(pulley_direction(pick(robot.frame_points, (3,)), pick(robot.far_frame_points, (3,)),
+                                                       centre, pick(robot.pulley_radius, ())), axis=-2)
+        u = (u[..., 0, :], u[..., 1, :], u[..., 2, :])
+    arms = np.broadcast_to(arms, shape + (3, m))
+    ax, ay, az = arms[..., 0, :], arms[..., 1, :], arms[..., 2, :]
+    A = np.empty(shape + (6, m))
+    A[..., 0, :], A[..., 1, :], A[..., 2, :] = u
+    A[..., 3, :] = ay * u[2] - az * u[1]  # arm x u
+    A[..., 4, :] = az * u[0] - ax * u[2]
+    A[..., 5, :] = ax * u[1] - ay * u[0]
+    chords = np.broadcast_to(chords, shape + (3, m))
+    return Statics(A, -gravity_wrench(robot, poses), np.swapaxes(arms, -1, -2), np.swapaxes(chords, -1, -2))
+
+
+def square_tensions(robot: Robot, poses) -> np.ndarray:
+    """The tensions (..., 6) N that hold the weight when there are six cables: the unique
+    solution of A t = q, NaN where no tensions balance it (singular poses)."""
+    if robot.m != 6:
+        raise ValueError(f"the square solve needs six cables, {robot.name} has {robot.m}")
+    st = statics(robot, poses)
+    t = solve_batched(st.A, st.q)
+    return np.where(balances(st.A, t, st.q, robot.tension_max)[..., None], t, np.nan)
 
 
 def branch_matrix(robot: Robot, poses) -> np.ndarray:

@@ -9,17 +9,48 @@ import pandas as pd
 from scipy.optimize import minimize, minimize_scalar
 
 from fastcdpr.logs import progress
-from fastcdpr.mechanisms.ufm import (
-    N_CABLES,
-    SYMMETRY_SECTOR_DEG,
-    UFM,
-    UFMDesign,
-    pose_margins,
-    suspension_margin,
-    tensions,
-)
+from fastcdpr.mechanisms.ufm import N_CABLES, SYMMETRY_SECTOR_DEG, UFM, UFMDesign, suspension_margin, tension_margins
 from fastcdpr.optimize import PSOSettings, particle_swarm
+from fastcdpr.robots.generate import ufm_model, ufm_poses
+from fastcdpr.robots.model import square_tensions
 from fastcdpr.workspace import tilt_limit_pso, tilt_limits
+
+CHUNK = 1024  # poses per square solve: keeps the temporaries in cache
+
+
+def tensions(ufm: UFM, theta, phi) -> np.ndarray:
+    """Cable tensions T = A^-1 q of eq (13), in N (..., 6), by the square solve of any robot
+    (:func:`fastcdpr.robots.model.square_tensions`) on the UFM's robot and poses
+    (:func:`fastcdpr.robots.generate.ufm_model`, ``ufm_poses``); NaN where nothing balances.
+
+    The design's fields and the mass may be arrays that broadcast with the poses (one design
+    per pose: many designs in one call). Poses are solved in chunks that fit the cache,
+    which is several times faster on large grids."""
+    theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
+    fields = {name: np.asarray(getattr(ufm.design, name), dtype=float) for name in UFMDesign.names()}
+    mass = np.asarray(ufm.mass_kg, dtype=float)
+    per_pose = mass.ndim > 0 or any(v.ndim for v in fields.values())
+    shape = np.broadcast_shapes(theta.shape, mass.shape, *(v.shape for v in fields.values()))
+    flat = lambda a: np.broadcast_to(a, shape).ravel()  # noqa: E731
+    theta, phi = flat(theta), flat(phi)
+    if per_pose:
+        fields, mass = {name: flat(v) for name, v in fields.items()}, flat(mass)
+    else:
+        robot = ufm_model(ufm)
+    out = np.empty((theta.size, N_CABLES))
+    for start in range(0, theta.size, CHUNK):
+        chunk = slice(start, start + CHUNK)
+        at = ufm
+        if per_pose:
+            at = replace(ufm, design=UFMDesign(**{k: v[chunk] for k, v in fields.items()}), mass_kg=mass[chunk])
+            robot = ufm_model(at)
+        out[chunk] = square_tensions(robot, ufm_poses({"z_p": at.design.z_p}, theta[chunk], phi[chunk]))
+    return out.reshape(shape + (N_CABLES,))
+
+
+def pose_margins(ufm: UFM, theta, phi) -> np.ndarray:
+    """Tension margins (..., 12) of the poses (theta, phi) (see ``tension_margins``)."""
+    return tension_margins(ufm, tensions(ufm, theta, phi))
 
 
 def azimuth_grid_deg(step_deg: float) -> np.ndarray:
