@@ -1,43 +1,45 @@
 """fastcdpr: cable mechanisms of the FAST feed support, statics to anti-disturbance, and the
-same analyses for any cable robot (:mod:`fastcdpr.api`)."""
+same analyses for any cable robot (:mod:`fastcdpr.api`).
+
+The public names below are imported on first use, so that ``import fastcdpr.plotting.ufm``
+(a figure job) does not pay for scipy and the whole API. The API's ``workspace`` and
+``stiffness`` functions share their names with library modules: the package always answers
+those names with the functions (``from fastcdpr.workspace import ...`` keeps working)."""
+
+import sys
+from importlib import import_module
+from types import ModuleType
 
 __version__ = "0.1.0"
 
-# The API's ``workspace`` and ``stiffness`` functions share their names with library modules:
-# import those modules first, so that importing them later does not rebind the package
-# attributes to the modules (``from fastcdpr.workspace import ...`` keeps working).
-from importlib import import_module  # noqa: E402
+_PUBLIC = {
+    "available_wrench_set": "fastcdpr.api",
+    "disturbance_worst_case": "fastcdpr.api",
+    "margins": "fastcdpr.api",
+    "poses": "fastcdpr.api",
+    "sag_margins": "fastcdpr.api",
+    "shipped_robot": "fastcdpr.api",
+    "stiffness": "fastcdpr.api",
+    "tensions": "fastcdpr.api",
+    "workspace": "fastcdpr.api",
+    "interference": "fastcdpr.interference",
+    "Poses": "fastcdpr.robots",
+    "Robot": "fastcdpr.robots",
+    "load_robot": "fastcdpr.robots",
+}
+__all__ = sorted(_PUBLIC)
 
-for _module in ("fastcdpr.stiffness", "fastcdpr.workspace"):
-    import_module(_module)
-del import_module, _module
 
-from fastcdpr.api import (  # noqa: E402
-    available_wrench_set,
-    disturbance_worst_case,
-    margins,
-    poses,
-    sag_margins,
-    shipped_robot,
-    stiffness,
-    tensions,
-    workspace,
-)
-from fastcdpr.interference import interference  # noqa: E402
-from fastcdpr.robots import Poses, Robot, load_robot  # noqa: E402
+class _Package(ModuleType):
+    """The package module: public names resolve to the API's objects, imported lazily."""
 
-__all__ = [
-    "available_wrench_set",
-    "Poses",
-    "Robot",
-    "disturbance_worst_case",
-    "interference",
-    "load_robot",
-    "margins",
-    "poses",
-    "sag_margins",
-    "shipped_robot",
-    "stiffness",
-    "tensions",
-    "workspace",
-]
+    def __getattribute__(self, name: str):
+        if name in _PUBLIC:
+            return getattr(import_module(_PUBLIC[name]), name)
+        return super().__getattribute__(name)
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(_PUBLIC))
+
+
+sys.modules[__name__].__class__ = _Package
