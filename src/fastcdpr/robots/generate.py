@@ -84,6 +84,12 @@ def _ufm_file_robot(ufm: UFM) -> Robot:
     return robot_from_dict(ufm_robot(model, design))
 
 
+@lru_cache(maxsize=16)
+def _ufm_template(gravity: float, tension_min_N: float, tension_max_N: float) -> Robot:
+    """A UFM robot whose points, radii and mass a batched robot replaces (any design: unit one)."""
+    return _ufm_file_robot(UFM(UFMDesign(*[1.0] * len(UFMDesign.names())), 1.0, gravity, tension_min_N, tension_max_N))
+
+
 def ufm_model(ufm: UFM) -> Robot:
     """The :class:`Robot` of a UFM, loaded from :func:`ufm_robot`'s data. The design's fields
     and the mass may be arrays that broadcast with the poses (one design per pose, e.g. a
@@ -92,8 +98,7 @@ def ufm_model(ufm: UFM) -> Robot:
     fields = [getattr(ufm.design, n) for n in UFMDesign.names()]
     if all(np.ndim(v) == 0 for v in (*fields, ufm.mass_kg)):
         return _ufm_file_robot(ufm)
-    first = lambda v: float(np.ravel(v)[0])  # noqa: E731
-    template = _ufm_file_robot(replace(ufm, design=UFMDesign(*map(first, fields)), mass_kg=first(ufm.mass_kg)))
+    template = _ufm_template(ufm.gravity, ufm.tension_min_N, ufm.tension_max_N)
     b, d = anchors(ufm.design)
     radius = np.broadcast_to(np.asarray(ufm.design.r_u, dtype=float)[..., None], b.shape[:-1])
     return replace(template, frame_points=read_only(b), far_frame_points=read_only(d),
