@@ -2,7 +2,7 @@
 constraint margin non-negative (Definition 1 and eq (14) of the ufm paper).
 
 Mechanism-agnostic: the mechanism enters as ``margins(theta, phi) -> (..., n_constraints)``,
-feasible where every margin is >= 0 (see ``fastcdpr.mechanisms.ufm.pose_margins``).
+feasible where every margin is >= 0 (see ``fastcdpr.studies.ufm.pose_margins``).
 Angles in rad.
 """
 

@@ -13,7 +13,7 @@ from scipy.stats import qmc
 
 from fastcdpr.logs import progress
 from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.studies.ufm import phi_Max, with_design
+from fastcdpr.studies.ufm import phi_Max_many, with_design
 
 OUTPUTS = ("phi_Max_deg", "phi_Max_connected_deg")
 
@@ -34,11 +34,15 @@ def saltelli_designs(names: list[str], bounds: dict, base_log2: int, seed: int) 
     return out
 
 
-def evaluate_designs(ufm: UFM, designs: pd.DataFrame, names: list[str], search: dict) -> pd.DataFrame:
-    """``designs`` with phi_Max (deg, both readings) of ``ufm`` changed to each row's parameters."""
-    values = [phi_Max(with_design(ufm, **{n: float(row[n]) for n in names}), search)[:2]
-              for _, row in progress(designs.iterrows(), "Sobol designs", every=max(1, len(designs) // 10))]
-    return designs.assign(**dict(zip(OUTPUTS, np.array(values, float).reshape(-1, 2).T)))
+def evaluate_designs(ufm: UFM, designs: pd.DataFrame, names: list[str], search: dict, block: int = 32) -> pd.DataFrame:
+    """``designs`` with phi_Max (deg, both readings) of ``ufm`` changed to each row's
+    parameters, ``block`` designs per exact search (:func:`phi_Max_many`, the same numbers
+    as one design at a time)."""
+    ufms = [with_design(ufm, **{n: float(v) for n, v in zip(names, row)}) for row in designs[names].to_numpy()]
+    values = np.empty((len(ufms), 2))
+    for start in progress(range(0, len(ufms), block), "Sobol designs", every=max(1, len(ufms) // block // 10)):
+        values[start:start + block] = np.stack(phi_Max_many(ufms[start:start + block], search)[:2], axis=-1)
+    return designs.assign(**dict(zip(OUTPUTS, values.T)))
 
 
 def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
