@@ -53,6 +53,46 @@ def test_stiff_cables_tend_to_the_rigid_limit(setting):
     np.testing.assert_allclose(ours.force_N, s_rigid, rtol=1e-3)
 
 
+def _net_wrench(robot, poses, rest_length, dx):
+    """W = A T - q at the poses displaced by dx = [dp; small rotation about the base axes]."""
+    from fastcdpr.elastic import cable_lengths
+    from fastcdpr.rotations import axis_angle_matrix
+
+    angle = np.linalg.norm(dx[..., 3:], axis=-1)
+    axis = np.where(angle[..., None] > 0, dx[..., 3:] / np.where(angle > 0, angle, 1.0)[..., None], [1.0, 0.0, 0.0])
+    moved = fc.Poses(poses.position + dx[..., :3], axis_angle_matrix(axis, angle) @ poses.rotation, poses.base_rotation)
+    t = robot.ea * (cable_lengths(robot, moved) / rest_length - 1.0)
+    st = fc.robots.statics(robot, moved)
+    return (st.A @ t[..., None])[..., 0] - st.q, t
+
+
+@pytest.mark.parametrize("name", ["cogiro", "ufm_optimised_paper"])  # straight and pulley cables
+def test_analytic_stiffness_equals_central_differences(setting, name):
+    """K = -dW/dX and dT/dX against central differences of the full nonlinear model, with
+    a centre of mass off the platform origin (its moment turns with the platform)."""
+    from dataclasses import replace
+
+    from fastcdpr.elastic import cable_lengths
+
+    robot = fc.load_robot(fc.shipped_robot(name))
+    robot = replace(robot, ea=np.full(robot.m, 1e5 if name == "cogiro" else setting[5]),
+                    centre_of_mass=np.array([0.1, -0.05, 0.2]), com_in_base=False)
+    poses = setting[1] if name != "cogiro" else fc.poses(robot, [[0, 0, 2, 0, 0, 0], [1, 0.5, 2.5, 0.05, 0.02, 0.1]])
+    poses = fc.Poses(np.broadcast_to(poses.position, poses.shape + (3,)), poses.rotation, poses.base_rotation)
+    tension = fc.tensions(robot, poses, "square" if robot.m == 6 else "closed_form").tension
+    ours = fc.elastic.elastic_stiffness(robot, poses, tension)
+    rest_length = cable_lengths(robot, poses) * robot.ea / (tension + robot.ea)
+    step = 1e-6
+    k_fd, dt_fd = np.empty_like(ours.stiffness), np.empty_like(ours.tension_gradient)
+    for j in range(6):
+        dx = np.zeros(poses.shape + (6,))
+        dx[..., j] = step
+        (w1, t1), (w0, t0) = _net_wrench(robot, poses, rest_length, dx), _net_wrench(robot, poses, rest_length, -dx)
+        k_fd[..., j], dt_fd[..., j] = -(w1 - w0) / (2 * step), (t1 - t0) / (2 * step)
+    np.testing.assert_allclose(ours.stiffness, k_fd, atol=1e-7 * np.abs(k_fd).max())
+    np.testing.assert_allclose(ours.tension_gradient, dt_fd, atol=1e-7 * np.abs(dt_fd).max())
+
+
 def test_stiffness_needs_ea():
     with pytest.raises(ValueError, match="needs ea_N"):
         fc.stiffness(fc.load_robot(fc.shipped_robot("cogiro")), [0.0, 0.0, 2.0, 0.0, 0.0, 0.0])

@@ -178,3 +178,19 @@ def test_tensions_of_many_designs_in_one_call_equal_one_design_at_a_time(prelimi
     for i in range(3):
         one = replace(preliminary, design=replace(preliminary.design, h_B=float(h_b[i, 0]), r=float(r[i, 0])))
         np.testing.assert_array_equal(t[i], S.tensions(one, THETA[:50], PHI[:50]))
+
+
+def test_pulley_gradient_equals_central_differences():
+    from fastcdpr.cables.pulley import pulley_gradient
+
+    for shift in (-1.5, 1.5):  # D below and above B
+        b, d, p = _vertical_pairs(40)
+        d[:, 2] = b[:, 2] + shift + rng.uniform(-0.2, 0.2, 40)
+        grad, step = pulley_gradient(b, d, p, 0.1), 1e-6
+        for j in range(3):
+            e = np.eye(3)[j] * step
+            hi, lo = pulley_cable(b, d, p + e, 0.1), pulley_cable(b, d, p - e, 0.1)
+            np.testing.assert_allclose(grad.length[:, j], (hi.length - lo.length) / (2 * step), atol=1e-7)
+            np.testing.assert_allclose(grad.direction[:, :, j], (hi.direction - lo.direction) / (2 * step), atol=1e-7)
+        if shift < 0:  # B above D, true tangents: the length falls at the rate of the force (virtual work)
+            np.testing.assert_allclose(grad.length, -pulley_cable(b, d, p, 0.1).direction, atol=1e-12)

@@ -6,19 +6,20 @@ and at a displaced pose T_i = EA (L_i(X)/L_i0 - 1) (eqs (18)-(19) of the ufm pap
 cable model of :func:`fastcdpr.robots.model.statics`). The displacement X = [dp; dtheta] is
 a platform translation dp (m) and a small rotation dtheta (rad) about the base axes,
 R = exp([dtheta]x) R0. W(X) = A(X) T(X) - q(X) is the net wrench (cables and gravity) about
-the platform origin, zero at rest; K = -dW/dX and dT/dX are central differences (batched).
+the platform origin, zero at rest; K = -dW/dX and dT/dX are analytic (batched): per cable
+the derivatives of its length and force direction with respect to its platform point
+(straight: -e and -(I - e e^T)/L; pulley: :func:`fastcdpr.cables.pulley.pulley_gradient`),
+chained through dc/dX = [I, -[R a]x], plus the moving arms and centre of mass.
 """
 
 from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.cables.pulley import pulley_cable
+from fastcdpr.cables.pulley import pulley_cable, pulley_gradient
 from fastcdpr.disturbance import _critical_direction
-from fastcdpr.rotations import axis_angle_matrix
+from fastcdpr.rotations import skew
 from fastcdpr.robots.model import Poses, Robot, as_poses, statics
-
-FD_STEP = 1e-6  # m and rad
 
 
 def cable_lengths(robot: Robot, poses) -> np.ndarray:
@@ -33,13 +34,6 @@ def cable_lengths(robot: Robot, poses) -> np.ndarray:
         length = length.copy()
         length[..., pulley] = cable.length
     return length
-
-
-def _displaced(poses: Poses, dx: np.ndarray) -> Poses:
-    angle = np.linalg.norm(dx[..., 3:], axis=-1)
-    axis = np.where(angle[..., None] > 0, dx[..., 3:] / np.where(angle > 0, angle, 1.0)[..., None], [1.0, 0.0, 0.0])
-    rot = axis_angle_matrix(axis, angle) @ poses.rotation
-    return Poses(np.asarray(poses.position) + dx[..., :3], rot, poses.base_rotation)
 
 
 class Elastic(NamedTuple):
@@ -59,20 +53,34 @@ def elastic_stiffness(robot: Robot, poses, tension: np.ndarray) -> Elastic:
     shape = np.broadcast_shapes(poses.shape, np.shape(tension)[:-1])
     poses = Poses(np.broadcast_to(poses.position, shape + (3,)), np.broadcast_to(poses.rotation, shape + (3, 3)),
                   None if poses.base_rotation is None else np.broadcast_to(poses.base_rotation, shape + (3, 3)))
-    rest = cable_lengths(robot, poses) * robot.ea / (tension + robot.ea)
-    cols_w, cols_t = [], []
-    for k in range(6):
-        pair = []
-        for sign in (1.0, -1.0):
-            dx = np.zeros(shape + (6,))
-            dx[..., k] = sign * FD_STEP
-            moved = _displaced(poses, dx)
-            t = robot.ea * (cable_lengths(robot, moved) / rest - 1.0)
-            st = statics(robot, moved)
-            pair.append(((st.A @ t[..., None])[..., 0] - st.q, t))
-        cols_w.append((pair[0][0] - pair[1][0]) / (2 * FD_STEP))
-        cols_t.append((pair[0][1] - pair[1][1]) / (2 * FD_STEP))
-    return Elastic(-np.stack(cols_w, axis=-1), np.stack(cols_t, axis=-1), np.asarray(tension, float))
+    st = statics(robot, poses)
+    length = np.linalg.norm(st.chords, axis=-1)
+    u = st.A[..., :3, :].swapaxes(-1, -2)  # force directions (..., m, 3)
+    with np.errstate(invalid="ignore", divide="ignore"):  # straight cables: dL/dc = -e, de/dc = -(I - e e^T)/L
+        d_length = -u
+        d_dir = -(np.eye(3) - u[..., :, None] * u[..., None, :]) / length[..., None, None]
+    pulley = robot.is_("pulley")
+    if pulley.any():
+        centres = st.arms[..., pulley, :] + poses.position[..., None, :]
+        near, far = robot.frame_points[pulley], robot.far_frame_points[pulley]
+        grad = pulley_gradient(near, far, centres, robot.pulley_radius[pulley])
+        length[..., pulley] = pulley_cable(near, far, centres, robot.pulley_radius[pulley]).length
+        d_length[..., pulley, :], d_dir[..., pulley, :, :] = grad.length, grad.direction
+    tension = np.asarray(tension, float)
+    k = robot.ea / (length * robot.ea / (tension + robot.ea))  # EA / L0 (eq (18)), N/m
+    arm_skew = skew(st.arms)  # (..., m, 3, 3)
+    dc = np.concatenate([np.broadcast_to(np.eye(3), arm_skew.shape), -arm_skew], axis=-1)  # dc_i/dX (..., m, 3, 6)
+    dt = k[..., None] * (d_length[..., None, :] @ dc)[..., 0, :]  # (..., m, 6)
+    d_force = u[..., :, None] * dt[..., None, :] + tension[..., None, None] * (d_dir @ dc)  # (..., m, 3, 6)
+    d_arm = np.concatenate([np.zeros_like(arm_skew), -arm_skew], axis=-1)
+    dw = np.empty(shape + (6, 6))
+    dw[..., :3, :] = d_force.sum(-3)
+    dw[..., 3:, :] = (arm_skew @ d_force - skew(u * tension[..., None]) @ d_arm).sum(-3)
+    if not robot.com_in_base:  # the weight's moment (R c) x F_g turns with the platform
+        force = -st.q[..., :3]  # the gravity force (q is the wrench the cables supply)
+        com = np.einsum("...ij,j->...i", poses.rotation, robot.centre_of_mass)
+        dw[..., 3:, 3:] += skew(force) @ skew(com)  # d(r x F) = (dtheta x r) x F = [F]x [r]x dtheta
+    return Elastic(-dw, dt, tension)
 
 
 class WorstDisturbance(NamedTuple):

@@ -57,19 +57,77 @@ def _tangents(b, d, p, r_u) -> _Tangents:
     return _Tangents(hx, hy, np.sqrt(h2), bz, dz, bp2, dp2, np.sqrt(bp2 - r2), np.sqrt(dp2 - r2), sign, r_u)
 
 
+class _Dual:
+    """A value with its partial derivatives along the two variables of one side of the wrap,
+    the horizontal distance h and the height z (forward mode, numpy arrays)."""
+
+    __slots__ = ("v", "dh", "dz")
+    __array_ufunc__ = None  # numpy arrays defer to the reflected operators below
+
+    def __init__(self, v, dh, dz):
+        self.v, self.dh, self.dz = v, dh, dz
+
+    def __add__(self, o):
+        return _Dual(self.v + o.v, self.dh + o.dh, self.dz + o.dz) if isinstance(o, _Dual) else _Dual(self.v + o, self.dh, self.dz)
+
+    def __sub__(self, o):
+        return self + (-o)
+
+    def __rsub__(self, o):
+        return -self + o
+
+    def __neg__(self):
+        return _Dual(-self.v, -self.dh, -self.dz)
+
+    def __mul__(self, o):
+        if isinstance(o, _Dual):
+            return _Dual(self.v * o.v, self.dh * o.v + self.v * o.dh, self.dz * o.v + self.v * o.dz)
+        return _Dual(self.v * o, self.dh * o, self.dz * o)
+
+    def __truediv__(self, o):
+        if isinstance(o, _Dual):
+            q = self.v / o.v
+            return _Dual(q, (self.dh - q * o.dh) / o.v, (self.dz - q * o.dz) / o.v)
+        return _Dual(self.v / o, self.dh / o, self.dz / o)
+
+    def __rtruediv__(self, o):
+        q = o / self.v
+        return _Dual(q, -q * self.dh / self.v, -q * self.dz / self.v)
+
+    __radd__, __rmul__ = __add__, __mul__
+
+    def chain(self, value, slope):
+        """f(self) from f = ``value`` and f' = ``slope`` at self.v."""
+        return _Dual(value, slope * self.dh, slope * self.dz)
+
+
+def _sqrt(x):
+    if isinstance(x, _Dual):
+        root = np.sqrt(x.v)
+        return x.chain(root, 0.5 / root)
+    return np.sqrt(x)
+
+
+def _side(h, z, r_u, sign, up):
+    """One side of the wrap, B (``sign`` = s, ``up`` = 1) or D (-s, -1), from the horizontal
+    distance h and the height z of the frame point above P: the horizontal and vertical parts
+    of the unit vector from the tangent point towards it (eqs (10)-(11); the vector is
+    [|T-frame| sin(alpha), z - up r_u sin(alpha)], alpha the wrap angle of eq (7) or (8)),
+    the tangent length and |frame - P|^2."""
+    p2 = h * h + z * z
+    tangent = _sqrt(p2 - r_u * r_u)
+    sin = (r_u * sign * z + tangent * h) / p2
+    across, along = tangent * sin, z - up * r_u * sin
+    norm = _sqrt(across * across + along * along)
+    return across / norm, along / norm, tangent, p2
+
+
 def _direction(g: _Tangents) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Components of u_i, eq (11): the unit vectors from the tangent points (eq (10), whose
-    vectors run from the tangent point to P) towards B and D, summed. Towards B the vector
-    is [h_xy (1 + r_u cos(alpha) / h), bz - r_u sin(alpha)], whose horizontal length
-    h + r_u cos(alpha) is |BT| sin(alpha) (|BT| the tangent length); likewise towards D."""
-    r_u = g.r_u
-    sin_a = (r_u * g.sign * g.bz + g.lb * g.h) / g.bp2
-    sin_b = (g.ld * g.h - r_u * g.sign * g.dz) / g.dp2
-    ua, uz = g.lb * sin_a, g.bz - r_u * sin_a  # horizontal length and height of T_alpha -> B
-    va, vz = g.ld * sin_b, g.dz + r_u * sin_b
-    iu, iv = 1.0 / np.sqrt(ua * ua + uz * uz), 1.0 / np.sqrt(va * va + vz * vz)
-    k = (ua * iu + va * iv) / g.h
-    return g.hx * k, g.hy * k, uz * iu + vz * iv
+    """Components of u_i, eq (11): the unit vectors from the tangent points towards B and D, summed."""
+    across_b, along_b, _, _ = _side(g.h, g.bz, g.r_u, g.sign, 1.0)
+    across_d, along_d, _, _ = _side(g.h, g.dz, g.r_u, -g.sign, -1.0)
+    k = (across_b + across_d) / g.h
+    return g.hx * k, g.hy * k, along_b + along_d
 
 
 def pulley_direction(b, d, p, r_u) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -87,6 +145,41 @@ def pulley_cable(b, d, p, r_u) -> PulleyCable:
     beta = np.arcsin(g.r_u / root_d) + np.arccos(np.clip(-g.sign * g.dz / root_d, -1.0, 1.0))
     length = g.lb + g.ld + g.r_u * (alpha + beta)
     return PulleyCable(alpha, beta, length, np.stack(_direction(g), axis=-1))
+
+
+class PulleyGradient(NamedTuple):
+    """Derivatives of a pulley cable with respect to its pulley centre P (batched)."""
+
+    length: np.ndarray  # dL/dP, (..., 3)
+    direction: np.ndarray  # du_i/dP_j, (..., 3 [i], 3 [j])
+
+
+def pulley_gradient(b, d, p, r_u) -> PulleyGradient:
+    """dL/dP and du/dP of :func:`pulley_cable` (the same equations, differentiated exactly
+    by forward mode along h and the heights; tested against central differences)."""
+    g = _tangents(b, d, p, r_u)
+    one, zero = np.ones_like(g.h), np.zeros_like(g.h)
+    h = _Dual(g.h, one, zero)
+    sides = []
+    for z, sign, up in ((g.bz, g.sign, 1.0), (g.dz, -g.sign, -1.0)):
+        zd = _Dual(z, zero, one)
+        across, along, tangent, p2 = _side(h, zd, g.r_u, sign, up)
+        root = _sqrt(p2)
+        x, y = g.r_u / root, zd * sign / root  # the wrap angle asin(x) + acos(y), eqs (7)-(8)
+        angle = x.chain(np.arcsin(x.v), 1.0 / np.sqrt(1.0 - x.v**2)) + y.chain(np.arccos(y.v), -1.0 / np.sqrt(1.0 - y.v**2))
+        sides.append((across, along, tangent + angle * g.r_u))
+    (ab, lb, len_b), (ad, ld, len_d) = sides
+    ex, ey = g.hx / g.h, g.hy / g.h
+    # P moves h by -(ex, ey) . dP and both heights by -dP_z.
+    grad = lambda dh, dz: np.stack([-dh * ex, -dh * ey, -dz], axis=-1)  # noqa: E731
+    across = ab.v + ad.v
+    d_across = grad(ab.dh + ad.dh, ab.dz + ad.dz)
+    d_ex = np.stack([-(1.0 - ex * ex), ex * ey, zero], axis=-1) / g.h[..., None]
+    d_ey = np.stack([ex * ey, -(1.0 - ey * ey), zero], axis=-1) / g.h[..., None]
+    direction = np.stack([ex[..., None] * d_across + across[..., None] * d_ex,
+                          ey[..., None] * d_across + across[..., None] * d_ey,
+                          grad(lb.dh + ld.dh, lb.dz + ld.dz)], axis=-2)
+    return PulleyGradient(grad(len_b.dh + len_d.dh, len_b.dz + len_d.dz), direction)
 
 
 def check_vertical(b: np.ndarray, d: np.ndarray) -> np.ndarray:
