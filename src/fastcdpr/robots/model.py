@@ -21,7 +21,7 @@ import numpy as np
 
 from fastcdpr.auxiliary import auxiliary_matrix
 from fastcdpr.cables.pulley import pulley_direction
-from fastcdpr.cables.straight import cable_geometry, wrench_matrix
+from fastcdpr.cables.straight import cable_geometry
 from fastcdpr.rotations import elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
 from fastcdpr.statics import balances, solve_batched
 
