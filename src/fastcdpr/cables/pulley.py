@@ -108,24 +108,22 @@ def _sqrt(x):
     return np.sqrt(x)
 
 
-def _side(h, z, r_u, sign, up):
+def _side(h, z, p2, tangent, r_u, sign, up):
     """One side of the wrap, B (``sign`` = s, ``up`` = 1) or D (-s, -1), from the horizontal
-    distance h and the height z of the frame point above P: the horizontal and vertical parts
-    of the unit vector from the tangent point towards it (eqs (10)-(11); the vector is
-    [|T-frame| sin(alpha), z - up r_u sin(alpha)], alpha the wrap angle of eq (7) or (8)),
-    the tangent length and |frame - P|^2."""
-    p2 = h * h + z * z
-    tangent = _sqrt(p2 - r_u * r_u)
+    distance h and the height z of the frame point above P, p2 = h^2 + z^2 and the tangent
+    length sqrt(p2 - r_u^2): the horizontal and vertical parts of the unit vector from the
+    tangent point towards the frame point (eqs (10)-(11); the vector is
+    [tangent sin(alpha), z - up r_u sin(alpha)], alpha the wrap angle of eq (7) or (8))."""
     sin = (r_u * sign * z + tangent * h) / p2
     across, along = tangent * sin, z - up * r_u * sin
-    norm = _sqrt(across * across + along * along)
-    return across / norm, along / norm, tangent, p2
+    inverse = 1.0 / _sqrt(across * across + along * along)
+    return across * inverse, along * inverse
 
 
 def _direction(g: _Tangents) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Components of u_i, eq (11): the unit vectors from the tangent points towards B and D, summed."""
-    across_b, along_b, _, _ = _side(g.h, g.bz, g.r_u, g.sign, 1.0)
-    across_d, along_d, _, _ = _side(g.h, g.dz, g.r_u, -g.sign, -1.0)
+    across_b, along_b = _side(g.h, g.bz, g.bp2, g.lb, g.r_u, g.sign, 1.0)
+    across_d, along_d = _side(g.h, g.dz, g.dp2, g.ld, g.r_u, -g.sign, -1.0)
     k = (across_b + across_d) / g.h
     return g.hx * k, g.hy * k, along_b + along_d
 
@@ -163,7 +161,9 @@ def pulley_gradient(b, d, p, r_u) -> PulleyGradient:
     sides = []
     for z, sign, up in ((g.bz, g.sign, 1.0), (g.dz, -g.sign, -1.0)):
         zd = _Dual(z, zero, one)
-        across, along, tangent, p2 = _side(h, zd, g.r_u, sign, up)
+        p2 = h * h + zd * zd
+        tangent = _sqrt(p2 - g.r_u * g.r_u)
+        across, along = _side(h, zd, p2, tangent, g.r_u, sign, up)
         root = _sqrt(p2)
         x, y = g.r_u / root, zd * sign / root  # the wrap angle asin(x) + acos(y), eqs (7)-(8)
         angle = x.chain(np.arcsin(x.v), 1.0 / np.sqrt(1.0 - x.v**2)) + y.chain(np.arccos(y.v), -1.0 / np.sqrt(1.0 - y.v**2))
