@@ -113,22 +113,21 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.
     dlen = (probe.length[..., :3] - probe.length[..., 3:]) / (2 * FD_STEP)  # (..., 6, 3)
     ddir = np.swapaxes(probe.direction[..., :3, :] - probe.direction[..., 3:, :], -1, -2) / (2 * FD_STEP)  # (..., 6, 3, 3)
 
-    eye = np.broadcast_to(np.eye(3), arms.shape[:-1] + (3, 3))
-    dp = np.concatenate([eye, darm], axis=-1)  # d p_i / dX: (..., 6, 3, 6)
-    t = model.ea_N * (base.length / rest.unstrained - 1.0)
-    dt = model.ea_N / rest.unstrained[..., None] * np.einsum("...ci,...cix->...cx", dlen, dp)  # (..., 6, 6)
+    # Per cable, J = dF/dp = u (dT/dp)^T + T du/dp (3 x 3) and dp/dX = [I | darm], so
+    # dF/dX = [J | J darm]; the moment a x F has d/dX = [a]x dF/dX - [F]x da/dX.
+    k = model.ea_N / rest.unstrained  # dT/dL, (..., 6)
+    t = model.ea_N * (base.length / rest.unstrained - 1.0)  # eq (19), as cable_tensions
     u = base.direction
-    force = u * t[..., None]
-    dforce = u[..., :, None] * dt[..., None, :] + t[..., None, None] * (ddir @ dp)  # (..., 6, 3, 6)
-    if model.moment_point == "platform":
-        lever, dlever = arms, np.concatenate([np.zeros_like(eye), darm], axis=-1)
-    else:
-        lever, dlever = pulleys, dp
-    # d(a x F) = da x F + a x dF, column by column of X
-    dmoment = np.cross(np.swapaxes(dlever, -1, -2), force[..., None, :]) + np.cross(
-        lever[..., None, :], np.swapaxes(dforce, -1, -2)
-    )  # (..., 6, 6 [X], 3)
-    dw = np.concatenate([dforce.sum(-3), np.swapaxes(dmoment.sum(-3), -1, -2)], axis=-2)  # (..., 6, 6)
-    if model.moment_point == "star":  # the weight's moment t_p x F_g moves with t_p
-        dw[..., 3:, :3] += -skew(rest.weight)
+    jac = u[..., :, None] * (k[..., None] * dlen)[..., None, :] + t[..., None, None] * ddir  # (..., 6, 3, 3)
+    jac_darm = jac @ darm
+    f_skew = skew(u * t[..., None])
+    lever = skew(arms if model.moment_point == "platform" else pulleys)
+    dw = np.empty(pose.shape[:-1] + (6, 6))
+    dw[..., :3, :3], dw[..., :3, 3:] = jac.sum(-3), jac_darm.sum(-3)
+    dw[..., 3:, :3] = (lever @ jac).sum(-3)
+    dw[..., 3:, 3:] = (lever @ jac_darm - f_skew @ darm).sum(-3)
+    if model.moment_point == "star":  # the pulley centres move with t_p, and so does the weight's moment
+        dw[..., 3:, :3] -= f_skew.sum(-3) + skew(rest.weight)
+    dlen_darm = (dlen[..., None, :] @ darm)[..., 0, :]
+    dt = k[..., None] * np.concatenate([dlen, dlen_darm], axis=-1)  # (..., 6, 6)
     return -dw, dt, t
