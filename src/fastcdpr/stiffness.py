@@ -7,7 +7,7 @@ T_i = EA (L_i(X) / L_i0 - 1) (eq (19)), L_i(X) from eq (9). Wrenches are in S, a
 platform's centre of gravity M (``moment_point='platform'``) or about the origin of S
 (``'star'``). The stiffness is K(X) = -dW/dX of the net wrench W (cables and weight) of the
 full nonlinear model, so it holds both the elastic and the
-geometric (tension) terms; it is computed through the pulley centres (see ``stiffness``).
+geometric (tension) terms; it is computed exactly through the pulley centres (see ``stiffness``).
 Everything is batched over leading axes.
 """
 
@@ -16,13 +16,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.cables.pulley import PulleyCable, pulley_cable
+from fastcdpr.cables.pulley import PulleyCable, pulley_cable, pulley_gradient
 from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, orientation, pulley_offsets, star_tilt
 from fastcdpr.studies.ufm import tensions
 from fastcdpr.rotations import euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
 
 MOMENT_POINTS = ("platform", "star")
-FD_STEP = 1e-6  # m and rad: central-difference step (truncation ~1e-12, round-off ~1e-11 relative)
 
 
 @dataclass(frozen=True)
@@ -95,11 +94,10 @@ def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np
 def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """K = -dW/dX (..., 6, 6), eq (22), with dT/dX (..., 6, 6) and the tensions at ``pose``.
 
-    Semi-analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with
-    the derivatives of each pulley cable's length and force direction with respect to its
-    pulley centre by central differences (eqs (7)-(11) are used as printed, so they are
-    differentiated numerically). Holds the elastic term (dT/dX) and the geometric terms
-    (T du/dX and the moving arms)."""
+    Analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with the
+    exact derivatives of each pulley cable's length and force direction with respect to its
+    pulley centre (:func:`fastcdpr.cables.pulley.pulley_gradient`, eqs (7)-(11) as printed).
+    Holds the elastic term (dT/dX) and the geometric terms (T du/dX and the moving arms)."""
     design = model.ufm.design
     r, dr = zyx_matrix_and_derivatives(pose[..., 3:])
     mp = pulley_offsets(design)
@@ -107,12 +105,9 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.
     darm = np.einsum("...kij,cj->...cik", dr, mp)  # d arm / d angles: (..., 6, 3, 3 [angle])
     pulleys = arms + pose[..., None, :3]
     b, d = anchors(design)
-    steps = FD_STEP * np.concatenate([np.eye(3), -np.eye(3)])  # (6, 3)
-    probe = pulley_cable(b[:, None, :], d[:, None, :], pulleys[..., :, None, :] + steps, design.r_u)
     base = pulley_cable(b, d, pulleys, design.r_u)
-    dlen = (probe.length[..., :3] - probe.length[..., 3:]) / (2 * FD_STEP)  # (..., 6, 3)
-    ddir = np.swapaxes(probe.direction[..., :3, :] - probe.direction[..., 3:, :], -1, -2) / (2 * FD_STEP)  # (..., 6, 3, 3)
-
+    grad = pulley_gradient(b, d, pulleys, design.r_u)
+    dlen, ddir = grad.length, grad.direction  # (..., 6, 3) and (..., 6, 3, 3)
     # Per cable, J = dF/dp = u (dT/dp)^T + T du/dp (3 x 3) and dp/dX = [I | darm], so
     # dF/dX = [J | J darm]; the moment a x F has d/dX = [a]x dF/dX - [F]x da/dX.
     k = model.ea_N / rest.unstrained  # dT/dL, (..., 6)
