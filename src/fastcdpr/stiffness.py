@@ -7,7 +7,7 @@ T_i = EA (L_i(X) / L_i0 - 1) (eq (19)), L_i(X) from eq (9). Wrenches are in S, a
 platform's centre of gravity M (``moment_point='platform'``) or about the origin of S
 (``'star'``). The stiffness is K(X) = -dW/dX of the net wrench W (cables and weight) of the
 full nonlinear model, so it holds both the elastic and the
-geometric (tension) terms; it is computed through the pulley centres (see ``stiffness``).
+geometric (tension) terms; it is computed exactly through the pulley centres (see ``stiffness``).
 Everything is batched over leading axes.
 """
 
@@ -16,12 +16,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.cables.pulley import pulley_cable
-from fastcdpr.mechanisms.ufm import UFM, anchors, geometry, orientation, pulley_offsets, star_tilt, tensions
+from fastcdpr.cables.pulley import PulleyCable, pulley_cable, pulley_gradient
+from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, orientation, pulley_offsets, star_tilt
+from fastcdpr.studies.ufm import tensions
 from fastcdpr.rotations import euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
 
 MOMENT_POINTS = ("platform", "star")
-FD_STEP = 1e-6  # m and rad: central-difference step (truncation ~1e-12, round-off ~1e-11 relative)
 
 
 @dataclass(frozen=True)
@@ -37,6 +37,14 @@ class ElasticUFM:
             raise ValueError(f"moment_point must be one of {MOMENT_POINTS}, got {self.moment_point!r}")
         if not self.ea_N > 0:
             raise ValueError(f"ea_N must be positive, got {self.ea_N}")
+
+
+def _cables(design: UFMDesign, s_R_m: np.ndarray, s_t_p: np.ndarray) -> tuple[PulleyCable, np.ndarray]:
+    """The pulley cables (eqs (7)-(11)) at platform attitudes (..., 3, 3) and positions (..., 3)
+    in S, and the arms sRm mp_i (..., 6, 3)."""
+    arms = pulley_offsets(design) @ np.swapaxes(s_R_m, -1, -2)
+    b, d = anchors(design)
+    return pulley_cable(b, d, arms + np.asarray(s_t_p)[..., None, :], design.r_u), arms
 
 
 class RestState(NamedTuple):
@@ -56,7 +64,7 @@ def rest_state(model: ElasticUFM, theta, phi) -> RestState:
     t_p = np.zeros(theta.shape + (3,))
     t_p[..., 2] = ufm.design.z_p
     pose = np.concatenate([t_p, zyx_angles(s_R_m)], axis=-1)
-    length = geometry(ufm.design, s_R_m, t_p).lengths
+    length = _cables(ufm.design, s_R_m, t_p)[0].length
     t0 = tensions(ufm, theta, phi)
     weight = -ufm.weight_N * tilt_matrix(theta, star_tilt(phi))[..., 2, :]
     return RestState(pose, length * model.ea_N / (t0 + model.ea_N), weight, t0)
@@ -64,17 +72,18 @@ def rest_state(model: ElasticUFM, theta, phi) -> RestState:
 
 def cable_tensions(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> np.ndarray:
     """T_i = EA (L_i(X) / L_i0 - 1), eq (19), N (..., 6); negative means slack."""
-    geo = geometry(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
-    return model.ea_N * (geo.lengths / rest.unstrained - 1.0)
+    cable, _ = _cables(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    return model.ea_N * (cable.length / rest.unstrained - 1.0)
 
 
 def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Net wrench of the cables and the weight on the platform at ``pose`` (..., 6), in S about
     the moment point, and the cable tensions (..., 6). Zero at the rest pose."""
-    geo = geometry(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
-    t = model.ea_N * (geo.lengths / rest.unstrained - 1.0)
-    forces = geo.directions * t[..., None]
-    arms = geo.arms if model.moment_point == "platform" else geo.pulleys
+    cable, arms = _cables(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    t = model.ea_N * (cable.length / rest.unstrained - 1.0)
+    forces = cable.direction * t[..., None]
+    if model.moment_point == "star":
+        arms = arms + pose[..., None, :3]
     force = forces.sum(-2) + rest.weight
     moment = np.cross(arms, forces).sum(-2)
     if model.moment_point == "star":
@@ -85,11 +94,10 @@ def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np
 def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """K = -dW/dX (..., 6, 6), eq (22), with dT/dX (..., 6, 6) and the tensions at ``pose``.
 
-    Semi-analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with
-    the derivatives of each pulley cable's length and force direction with respect to its
-    pulley centre by central differences (eqs (7)-(11) are used as printed, so they are
-    differentiated numerically). Holds the elastic term (dT/dX) and the geometric terms
-    (T du/dX and the moving arms)."""
+    Analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with the
+    exact derivatives of each pulley cable's length and force direction with respect to its
+    pulley centre (:func:`fastcdpr.cables.pulley.pulley_gradient`, eqs (7)-(11) as printed).
+    Holds the elastic term (dT/dX) and the geometric terms (T du/dX and the moving arms)."""
     design = model.ufm.design
     r, dr = zyx_matrix_and_derivatives(pose[..., 3:])
     mp = pulley_offsets(design)
@@ -97,28 +105,24 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.
     darm = np.einsum("...kij,cj->...cik", dr, mp)  # d arm / d angles: (..., 6, 3, 3 [angle])
     pulleys = arms + pose[..., None, :3]
     b, d = anchors(design)
-    steps = FD_STEP * np.concatenate([np.eye(3), -np.eye(3)])  # (6, 3)
-    probe = pulley_cable(b[:, None, :], d[:, None, :], pulleys[..., :, None, :] + steps, design.r_u)
     base = pulley_cable(b, d, pulleys, design.r_u)
-    dlen = (probe.length[..., :3] - probe.length[..., 3:]) / (2 * FD_STEP)  # (..., 6, 3)
-    ddir = np.swapaxes(probe.direction[..., :3, :] - probe.direction[..., 3:, :], -1, -2) / (2 * FD_STEP)  # (..., 6, 3, 3)
-
-    eye = np.broadcast_to(np.eye(3), arms.shape[:-1] + (3, 3))
-    dp = np.concatenate([eye, darm], axis=-1)  # d p_i / dX: (..., 6, 3, 6)
-    t = model.ea_N * (base.length / rest.unstrained - 1.0)
-    dt = model.ea_N / rest.unstrained[..., None] * np.einsum("...ci,...cix->...cx", dlen, dp)  # (..., 6, 6)
+    grad = pulley_gradient(b, d, pulleys, design.r_u)
+    dlen, ddir = grad.length, grad.direction  # (..., 6, 3) and (..., 6, 3, 3)
+    # Per cable, J = dF/dp = u (dT/dp)^T + T du/dp (3 x 3) and dp/dX = [I | darm], so
+    # dF/dX = [J | J darm]; the moment a x F has d/dX = [a]x dF/dX - [F]x da/dX.
+    k = model.ea_N / rest.unstrained  # dT/dL, (..., 6)
+    t = model.ea_N * (base.length / rest.unstrained - 1.0)  # eq (19), as cable_tensions
     u = base.direction
-    force = u * t[..., None]
-    dforce = u[..., :, None] * dt[..., None, :] + t[..., None, None] * (ddir @ dp)  # (..., 6, 3, 6)
-    if model.moment_point == "platform":
-        lever, dlever = arms, np.concatenate([np.zeros_like(eye), darm], axis=-1)
-    else:
-        lever, dlever = pulleys, dp
-    # d(a x F) = da x F + a x dF, column by column of X
-    dmoment = np.cross(np.swapaxes(dlever, -1, -2), force[..., None, :]) + np.cross(
-        lever[..., None, :], np.swapaxes(dforce, -1, -2)
-    )  # (..., 6, 6 [X], 3)
-    dw = np.concatenate([dforce.sum(-3), np.swapaxes(dmoment.sum(-3), -1, -2)], axis=-2)  # (..., 6, 6)
-    if model.moment_point == "star":  # the weight's moment t_p x F_g moves with t_p
-        dw[..., 3:, :3] += -skew(rest.weight)
+    jac = u[..., :, None] * (k[..., None] * dlen)[..., None, :] + t[..., None, None] * ddir  # (..., 6, 3, 3)
+    jac_darm = jac @ darm
+    f_skew = skew(u * t[..., None])
+    lever = skew(arms if model.moment_point == "platform" else pulleys)
+    dw = np.empty(pose.shape[:-1] + (6, 6))
+    dw[..., :3, :3], dw[..., :3, 3:] = jac.sum(-3), jac_darm.sum(-3)
+    dw[..., 3:, :3] = (lever @ jac).sum(-3)
+    dw[..., 3:, 3:] = (lever @ jac_darm - f_skew @ darm).sum(-3)
+    if model.moment_point == "star":  # the pulley centres move with t_p, and so does the weight's moment
+        dw[..., 3:, :3] -= f_skew.sum(-3) + skew(rest.weight)
+    dlen_darm = (dlen[..., None, :] @ darm)[..., 0, :]
+    dt = k[..., None] * np.concatenate([dlen, dlen_darm], axis=-1)  # (..., 6, 6)
     return -dw, dt, t

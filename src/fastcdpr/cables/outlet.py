@@ -48,3 +48,23 @@ def outlet_cable(entry, axis, radius, anchor) -> OutletCable:
     free = np.sqrt(dist * dist - radius * radius)
     direction = (tangent - anchor) / free[..., None]
     return OutletCable(tangent, wrap, radius * wrap + free, direction)
+
+
+def outlet_direction_gradient(entry, axis, radius, anchor) -> np.ndarray:
+    """d(direction)/dA (..., 3, 3) of :func:`outlet_cable`: with d the direction, l the free
+    length, w = a x e the normal of the pulley plane and t = r (1 + cos phi_T) the tangent
+    point's distance from the swivel axis, dd/dA = (t / rho w w^T - (I - d d^T)) / l (the
+    tangent point slides along d, which d's derivative does not see, and swings with the
+    plane by (w . dA) / rho about the axis). With r -> 0: -(I - d d^T) / l, the chord's."""
+    entry, axis, anchor = (np.asarray(x, dtype=float) for x in (entry, axis, anchor))
+    cable = outlet_cable(entry, axis, radius, anchor)
+    v = anchor - entry
+    radial = v - np.sum(v * axis, axis=-1)[..., None] * axis
+    rho = np.linalg.norm(radial, axis=-1)
+    w = np.cross(axis, radial / rho[..., None])
+    t = cable.tangent - entry
+    t_radial = np.linalg.norm(t - np.sum(t * axis, axis=-1)[..., None] * axis, axis=-1)
+    d = cable.direction
+    free = np.linalg.norm(cable.tangent - anchor, axis=-1)
+    swing = (t_radial / rho)[..., None, None] * w[..., :, None] * w[..., None, :]
+    return (swing - (np.eye(3) - d[..., :, None] * d[..., None, :])) / free[..., None, None]

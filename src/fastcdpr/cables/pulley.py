@@ -1,13 +1,24 @@
-"""A cable that runs from anchor B round a pulley of radius r_u centred at P to anchor D.
+"""A cable that runs from frame point B round a pulley of radius r_u centred at P to frame
+point D: the one pulley cable model (eqs (7)-(11) of the ufm paper).
 
-Geometry of the upgraded feed mechanism, eqs (7)-(11) of the ufm paper. All points are
-given in one frame (the star frame S in the paper), batched over leading axes; lengths in m,
-angles in rad.
+Restriction (that of eq (10) as printed, checked when a robot is loaded, see
+:func:`check_vertical`): B and D lie on one line parallel to the base z axis, and the cable
+wraps in the vertical plane through that line and P (a pulley free to swivel about it). All
+points in one frame (the base frame; the ufm paper's star frame S), batched over leading
+axes; lengths in m, angles in rad.
+
+Because B - P and D - P share their horizontal part h, the law-of-cosines terms of eqs
+(7)-(8) reduce to s bz / |BP| and -s dz / |DP| (bz, dz the heights of B and D above P, s
+the sign of bz - dz), and cos/sin of alpha = asin(r_u/|BP|) + acos(s bz/|BP|) (and of
+beta) follow from the angle-sum formulas with square roots only: the force direction needs
+no trigonometry (only the wrap angles and the length do).
 """
 
 from typing import NamedTuple
 
 import numpy as np
+
+VERTICAL_TOLERANCE_M = 1e-9  # horizontal offset allowed between B and D
 
 
 class PulleyCable(NamedTuple):
@@ -19,30 +30,160 @@ class PulleyCable(NamedTuple):
     direction: np.ndarray  # u_i, eq (11): force on the pulley per unit tension, (..., 3)
 
 
-def pulley_cable(b: np.ndarray, d: np.ndarray, p: np.ndarray, r_u: float) -> PulleyCable:
-    """Wrap angles, length and force direction of cables B -> pulley P -> D, eqs (7)-(11).
+class _Tangents(NamedTuple):
+    hx: np.ndarray  # horizontal part of B - P (= of D - P), m
+    hy: np.ndarray
+    h: np.ndarray  # its norm
+    bz: np.ndarray  # height of B above P, m
+    dz: np.ndarray  # height of D above P
+    bp2: np.ndarray  # |BP|^2, |DP|^2
+    dp2: np.ndarray
+    lb: np.ndarray  # tangent lengths, m
+    ld: np.ndarray
+    sign: np.ndarray  # s = sign(bz - dz) (NaN where B = D in height)
+    r_u: np.ndarray
 
-    ``b``, ``d``, ``p`` have shape ``(..., 3)`` (anchor B, anchor D, pulley centre P);
-    ``r_u`` is the pulley radius. The tangent points follow eq (10) as printed, whose
-    vectors run from the tangent point to P, and the force direction is the sum of the two
-    unit vectors from the tangent points towards B and D (eq (11)), so tensions come out
-    positive. Written component by component: this is the inner loop of every UFM study.
-    """
-    bx, by, bz = np.moveaxis(b - p, -1, 0)  # sBP_i
-    dx, dy, dz = np.moveaxis(d - p, -1, 0)  # sDP_i
-    ex, ey, ez = np.moveaxis(b - d, -1, 0)  # sBD_i
-    bp2, dp2, bd2 = bx * bx + by * by + bz * bz, dx * dx + dy * dy + dz * dz, ex * ex + ey * ey + ez * ez
-    bp, dp, bd = np.sqrt(bp2), np.sqrt(dp2), np.sqrt(bd2)
-    alpha = np.arcsin(r_u / bp) + np.arccos(np.clip((bd2 + bp2 - dp2) / (2 * bd * bp), -1.0, 1.0))
-    beta = np.arcsin(r_u / dp) + np.arccos(np.clip((bd2 + dp2 - bp2) / (2 * bd * dp), -1.0, 1.0))
-    length = np.sqrt(bp2 - r_u**2) + np.sqrt(dp2 - r_u**2) + r_u * (alpha + beta)
 
-    scale = r_u / np.sqrt(bx * bx + by * by)  # r_u [lambda_x, lambda_y] = scale [bx, by], eq (10)
-    ca, cb = np.cos(alpha) * scale, np.cos(beta) * scale
-    # sBP + sPT_alpha and sDP + sPT_beta: from the tangent points towards B and D.
-    ux, uy, uz = bx + ca * bx, by + ca * by, bz - r_u * np.sin(alpha)
-    vx, vy, vz = dx + cb * bx, dy + cb * by, dz + r_u * np.sin(beta)
-    iu = 1.0 / np.sqrt(ux * ux + uy * uy + uz * uz)
-    iv = 1.0 / np.sqrt(vx * vx + vy * vy + vz * vz)
-    direction = np.stack([ux * iu + vx * iv, uy * iu + vy * iv, uz * iu + vz * iv], axis=-1)
-    return PulleyCable(alpha, beta, length, direction)
+def _tangents(b, d, p, r_u) -> _Tangents:
+    b, d, p = (np.asarray(v, dtype=float) for v in (b, d, p))
+    r_u = np.asarray(r_u, dtype=float)
+    hx, hy = b[..., 0] - p[..., 0], b[..., 1] - p[..., 1]
+    bz, dz = b[..., 2] - p[..., 2], d[..., 2] - p[..., 2]
+    h2 = hx * hx + hy * hy
+    bp2, dp2 = h2 + bz * bz, h2 + dz * dz
+    r2 = r_u * r_u
+    diff = b[..., 2] - d[..., 2]
+    sign = np.where(diff != 0, np.sign(diff), np.nan)
+    return _Tangents(hx, hy, np.sqrt(h2), bz, dz, bp2, dp2, np.sqrt(bp2 - r2), np.sqrt(dp2 - r2), sign, r_u)
+
+
+class _Dual:
+    """A value with its partial derivatives along the two variables of one side of the wrap,
+    the horizontal distance h and the height z (forward mode, numpy arrays)."""
+
+    __slots__ = ("v", "dh", "dz")
+    __array_ufunc__ = None  # numpy arrays defer to the reflected operators below
+
+    def __init__(self, v, dh, dz):
+        self.v, self.dh, self.dz = v, dh, dz
+
+    def __add__(self, o):
+        return _Dual(self.v + o.v, self.dh + o.dh, self.dz + o.dz) if isinstance(o, _Dual) else _Dual(self.v + o, self.dh, self.dz)
+
+    def __sub__(self, o):
+        return self + (-o)
+
+    def __rsub__(self, o):
+        return -self + o
+
+    def __neg__(self):
+        return _Dual(-self.v, -self.dh, -self.dz)
+
+    def __mul__(self, o):
+        if isinstance(o, _Dual):
+            return _Dual(self.v * o.v, self.dh * o.v + self.v * o.dh, self.dz * o.v + self.v * o.dz)
+        return _Dual(self.v * o, self.dh * o, self.dz * o)
+
+    def __truediv__(self, o):
+        if isinstance(o, _Dual):
+            q = self.v / o.v
+            return _Dual(q, (self.dh - q * o.dh) / o.v, (self.dz - q * o.dz) / o.v)
+        return _Dual(self.v / o, self.dh / o, self.dz / o)
+
+    def __rtruediv__(self, o):
+        q = o / self.v
+        return _Dual(q, -q * self.dh / self.v, -q * self.dz / self.v)
+
+    __radd__, __rmul__ = __add__, __mul__
+
+    def chain(self, value, slope):
+        """f(self) from f = ``value`` and f' = ``slope`` at self.v."""
+        return _Dual(value, slope * self.dh, slope * self.dz)
+
+
+def _sqrt(x):
+    if isinstance(x, _Dual):
+        root = np.sqrt(x.v)
+        return x.chain(root, 0.5 / root)
+    return np.sqrt(x)
+
+
+def _side(h, z, p2, tangent, r_u, sign, up):
+    """One side of the wrap, B (``sign`` = s, ``up`` = 1) or D (-s, -1), from the horizontal
+    distance h and the height z of the frame point above P, p2 = h^2 + z^2 and the tangent
+    length sqrt(p2 - r_u^2): the horizontal and vertical parts of the unit vector from the
+    tangent point towards the frame point (eqs (10)-(11); the vector is
+    [tangent sin(alpha), z - up r_u sin(alpha)], alpha the wrap angle of eq (7) or (8))."""
+    sin = (r_u * sign * z + tangent * h) / p2
+    across, along = tangent * sin, z - up * r_u * sin
+    inverse = 1.0 / _sqrt(across * across + along * along)
+    return across * inverse, along * inverse
+
+
+def _direction(g: _Tangents) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Components of u_i, eq (11): the unit vectors from the tangent points towards B and D, summed."""
+    across_b, along_b = _side(g.h, g.bz, g.bp2, g.lb, g.r_u, g.sign, 1.0)
+    across_d, along_d = _side(g.h, g.dz, g.dp2, g.ld, g.r_u, -g.sign, -1.0)
+    k = (across_b + across_d) / g.h
+    return g.hx * k, g.hy * k, along_b + along_d
+
+
+def pulley_direction(b, d, p, r_u) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Force direction u_i of eq (11) as its three components (each (...)): ``b``, ``d``,
+    ``p`` (..., 3) are B, D and the pulley centre P, ``r_u`` the radius (broadcasts)."""
+    return _direction(_tangents(b, d, p, r_u))
+
+
+def pulley_cable(b, d, p, r_u) -> PulleyCable:
+    """Wrap angles, length and force direction of cables B -> pulley P -> D, eqs (7)-(11),
+    arguments as for :func:`pulley_direction`."""
+    g = _tangents(b, d, p, r_u)
+    root_b, root_d = np.sqrt(g.bp2), np.sqrt(g.dp2)
+    alpha = np.arcsin(g.r_u / root_b) + np.arccos(np.clip(g.sign * g.bz / root_b, -1.0, 1.0))
+    beta = np.arcsin(g.r_u / root_d) + np.arccos(np.clip(-g.sign * g.dz / root_d, -1.0, 1.0))
+    length = g.lb + g.ld + g.r_u * (alpha + beta)
+    return PulleyCable(alpha, beta, length, np.stack(_direction(g), axis=-1))
+
+
+class PulleyGradient(NamedTuple):
+    """Derivatives of a pulley cable with respect to its pulley centre P (batched)."""
+
+    length: np.ndarray  # dL/dP, (..., 3)
+    direction: np.ndarray  # du_i/dP_j, (..., 3 [i], 3 [j])
+
+
+def pulley_gradient(b, d, p, r_u) -> PulleyGradient:
+    """dL/dP and du/dP of :func:`pulley_cable` (the same equations, differentiated exactly
+    by forward mode along h and the heights; tested against central differences)."""
+    g = _tangents(b, d, p, r_u)
+    one, zero = np.ones_like(g.h), np.zeros_like(g.h)
+    h = _Dual(g.h, one, zero)
+    sides = []
+    for z, sign, up in ((g.bz, g.sign, 1.0), (g.dz, -g.sign, -1.0)):
+        zd = _Dual(z, zero, one)
+        p2 = h * h + zd * zd
+        tangent = _sqrt(p2 - g.r_u * g.r_u)
+        across, along = _side(h, zd, p2, tangent, g.r_u, sign, up)
+        root = _sqrt(p2)
+        x, y = g.r_u / root, zd * sign / root  # the wrap angle asin(x) + acos(y), eqs (7)-(8)
+        angle = x.chain(np.arcsin(x.v), 1.0 / np.sqrt(1.0 - x.v**2)) + y.chain(np.arccos(y.v), -1.0 / np.sqrt(1.0 - y.v**2))
+        sides.append((across, along, tangent + angle * g.r_u))
+    (ab, lb, len_b), (ad, ld, len_d) = sides
+    ex, ey = g.hx / g.h, g.hy / g.h
+    # P moves h by -(ex, ey) . dP and both heights by -dP_z.
+    grad = lambda dh, dz: np.stack([-dh * ex, -dh * ey, -dz], axis=-1)  # noqa: E731
+    across = ab.v + ad.v
+    d_across = grad(ab.dh + ad.dh, ab.dz + ad.dz)
+    d_ex = np.stack([-(1.0 - ex * ex), ex * ey, zero], axis=-1) / g.h[..., None]
+    d_ey = np.stack([ex * ey, -(1.0 - ey * ey), zero], axis=-1) / g.h[..., None]
+    direction = np.stack([ex[..., None] * d_across + across[..., None] * d_ex,
+                          ey[..., None] * d_across + across[..., None] * d_ey,
+                          grad(lb.dh + ld.dh, lb.dz + ld.dz)], axis=-2)
+    return PulleyGradient(grad(len_b.dh + len_d.dh, len_b.dz + len_d.dz), direction)
+
+
+def check_vertical(b: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Indices of pulley cables whose frame points B, D (m, 3) are not on one vertical line
+    (the restriction of this model)."""
+    offset = np.hypot(b[..., 0] - d[..., 0], b[..., 1] - d[..., 1])
+    return np.flatnonzero(~(offset <= VERTICAL_TOLERANCE_M * np.maximum(1.0, np.abs(b).max(axis=-1))))
