@@ -162,3 +162,11 @@ def test_bad_model_arguments_are_rejected(optimised):
         ElasticUFM(optimised, EA, "elsewhere")
     with pytest.raises(ValueError, match="ea_N"):
         ElasticUFM(replace(optimised), -1.0)
+
+
+def test_tied_cables_go_to_the_lowest_index_not_to_round_off():
+    from fastcdpr.disturbance import first_minimum
+
+    values = np.array([[1.0 + 1e-12, 1.0, 2.0], [3.0, 1.0, 1.0 - 1e-13], [2.0, 1.0, 1.0 - 1e-6], [-1.0, -1.0 - 1e-12, 0.0]])
+    np.testing.assert_array_equal(first_minimum(values), [0, 1, 2, 0])  # 1e-6 apart is no tie
+    assert first_minimum(np.array([[1.0, np.nan, 0.5]]))[0] == np.argmin([1.0, np.nan, 0.5])

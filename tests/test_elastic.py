@@ -53,14 +53,20 @@ def test_stiff_cables_tend_to_the_rigid_limit(setting):
     np.testing.assert_allclose(ours.force_N, s_rigid, rtol=1e-3)
 
 
-def _net_wrench(robot, poses, rest_length, dx):
-    """W = A T - q at the poses displaced by dx = [dp; small rotation about the base axes]."""
-    from fastcdpr.elastic import cable_lengths
+def displaced(poses, dx):
+    """The poses moved by dx (..., 6) = [dp (m); a rotation vector about the base axes (rad)]."""
     from fastcdpr.rotations import axis_angle_matrix
 
     angle = np.linalg.norm(dx[..., 3:], axis=-1)
     axis = np.where(angle[..., None] > 0, dx[..., 3:] / np.where(angle > 0, angle, 1.0)[..., None], [1.0, 0.0, 0.0])
-    moved = fc.Poses(poses.position + dx[..., :3], axis_angle_matrix(axis, angle) @ poses.rotation, poses.base_rotation)
+    return fc.Poses(np.asarray(poses.position) + dx[..., :3], axis_angle_matrix(axis, angle) @ poses.rotation, poses.base_rotation)
+
+
+def _net_wrench(robot, poses, rest_length, dx):
+    """W = A T - q at the poses displaced by dx = [dp; small rotation about the base axes]."""
+    from fastcdpr.elastic import cable_lengths
+
+    moved = displaced(poses, dx)
     t = robot.ea * (cable_lengths(robot, moved) / rest_length - 1.0)
     st = fc.robots.statics(robot, moved)
     return (st.A @ t[..., None])[..., 0] - st.q, t

@@ -7,9 +7,10 @@ import pytest
 
 import fastcdpr as fc
 from fastcdpr.cables.outlet import outlet_cable
-from fastcdpr.elastic import _displaced, cable_lengths
+from fastcdpr.elastic import cable_lengths
 from fastcdpr.robots import RobotFileError, robot_from_text
 from fastcdpr.robots.model import statics
+from tests.test_elastic import displaced
 
 RNG = np.random.default_rng(7)
 
@@ -83,8 +84,8 @@ def test_structure_matrix_is_minus_the_derivative_of_the_lengths():
     poses = fc.poses(robot, POSES)
     a = statics(robot, poses).A
     h = 1e-6
-    grad = np.stack([(cable_lengths(robot, _displaced(poses, np.broadcast_to(h * e, (3, 6))))
-                      - cable_lengths(robot, _displaced(poses, np.broadcast_to(-h * e, (3, 6))))) / (2 * h) for e in np.eye(6)], axis=-2)
+    grad = np.stack([(cable_lengths(robot, displaced(poses, np.broadcast_to(h * e, (3, 6))))
+                      - cable_lengths(robot, displaced(poses, np.broadcast_to(-h * e, (3, 6))))) / (2 * h) for e in np.eye(6)], axis=-2)
     np.testing.assert_allclose(grad, -a, atol=1e-7)
     # the pulleys change the matrix (by about radius / cable length), and r -> 0 removes them
     straight = fc.load_robot(fc.shipped_robot("cogiro"))

@@ -16,6 +16,19 @@ from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench
 SAMPLINGS = ("angles", "sphere")
 
 
+TIE_RTOL = 1e-9  # values this close (relative) are tied: the lowest index wins, not round-off
+
+
+def first_minimum(values: np.ndarray) -> np.ndarray:
+    """Index of the smallest value along the last axis; among values within TIE_RTOL of it
+    the lowest index, so that round-off cannot choose between mirror-symmetric cables (as at
+    the UFM's mirror azimuths). Rows with a NaN minimum give np.argmin's index."""
+    values = np.asarray(values)
+    low = np.min(values, axis=-1, keepdims=True)
+    tied = values <= low + TIE_RTOL * np.abs(low)
+    return np.where(tied.any(axis=-1), np.argmax(tied, axis=-1), np.argmin(values, axis=-1))
+
+
 def unit_vectors(rng: np.random.Generator, shape: tuple, sampling: str) -> np.ndarray:
     """Random unit vectors [sin b cos a, sin b sin a, cos b] (shape + (3,)). ``'angles'`` draws
     a in [0, 2 pi) and b in [0, pi] uniformly, as the paper's parametrisation reads;
@@ -72,7 +85,7 @@ def apply_level(model: ElasticUFM, rest: RestState, directions: np.ndarray, norm
         t = cable_tensions(model, sub, pose[live])
         slack = np.any(t <= 0.0, axis=-1)
         first[live[slack]] = j
-        cable[live[slack]] = np.argmin(t[slack], axis=-1)
+        cable[live[slack]] = first_minimum(t[slack])
     first, cable = first.reshape(n_pose, k), cable.reshape(n_pose, k)
     hit = first > 0
     wrench = np.where(hit.any(axis=1), np.argmax(hit, axis=1), -1)
@@ -181,7 +194,7 @@ def _critical_direction(sensitivity: np.ndarray, tension: np.ndarray, ratio: flo
     g_f, g_m = sensitivity[..., :3], sensitivity[..., 3:]
     nf, nm = np.linalg.norm(g_f, axis=-1), np.linalg.norm(g_m, axis=-1)
     s = np.where(tension > 0, tension, 0.0) / (nf + ratio * nm)
-    c = np.argmin(s, axis=-1)
+    c = first_minimum(s)
     pick = lambda a: np.take_along_axis(a, c[..., None, None], axis=-2)[..., 0, :]  # noqa: E731
     f = -pick(g_f) / np.take_along_axis(nf, c[..., None], -1)
     m = -pick(g_m) / np.take_along_axis(nm, c[..., None], -1)
@@ -256,7 +269,7 @@ def worst_case(model: ElasticUFM, rest: RestState, ratio: float, iterations: int
         better = s < best_s
         best_s, best_w = np.where(better, s, best_s), np.where(better[..., None], w, best_w)
         k, dt, t = stiffness(model, rest, pose)
-        slack_cable = np.argmin(t, axis=-1)
+        slack_cable = first_minimum(t)
         best_c = np.where(better, slack_cable, best_c)
         g = np.take_along_axis(dt @ np.linalg.inv(k), slack_cable[..., None, None], axis=-2)[..., 0, :]
         f, m = -g[..., :3], -g[..., 3:]
