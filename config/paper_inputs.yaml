@@ -65,6 +65,7 @@ ufm_optimum:
       min_radius_gap_m: 0.8
       parameters: [z_p, h_B, h_D, r_p, r]
       pso: {bound_handling: nearest, c1: 1.5, c2: 1.5, iterations: 100, n_particles: 30, seed: 16, w: 0.73}
+      restarts: 1
       verify: {edge_samples: 21, polish_max_evaluations: 300}
     paper_design: {h_B: 1.0, h_D: -0.7, r: 2.5, r_p: 1.7, r_u: 0.1, z_p: -2.3}
     search: {azimuth_step_deg: 1.0, scan_step_deg: 1.0, tilt_upper_deg: 90.0, tolerance_deg: 0.0001}
@@ -312,7 +313,7 @@ aas_attitude_fit:
   seed: null
 aas_point_cases:
   config:
-    attitude_factor: 0.3919870290607148
+    attitude_factor: 0.3919870290627845
     length_factors: [0.99, 1.01]
     mechanism:
       anchor_radius_m: 7.5
@@ -344,7 +345,7 @@ aas_point_cases:
   seed: null
 aas_trajectories:
   config:
-    attitude_factor: 0.3919870290607148
+    attitude_factor: 0.3919870290627845
     length_factors: [0.99, 1.01]
     mechanism:
       anchor_radius_m: 7.5
@@ -376,7 +377,7 @@ aas_trajectories:
   seed: null
 aas_linearity:
   config:
-    attitude_factor: 0.3919870290607148
+    attitude_factor: 0.3919870290627845
     linearity:
       azimuth_step_deg: 10.0
       focal_radius_m: 160.0
@@ -394,10 +395,10 @@ cdfp_margins:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     geometry: fitted
@@ -468,10 +469,10 @@ cdfp_profiles:
   config:
     best:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     constraints: {distance_m: 2.0, distance_tolerance_m: 0.2, min_spacing_m: 0.3, r1_max_m: 3.3, r2_max_m: 2.6}
@@ -495,10 +496,10 @@ cdfp_hulls:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     geometry: fitted
@@ -510,10 +511,10 @@ cdfp_aws:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     geometry: fitted
@@ -540,10 +541,10 @@ cdfp_timings:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     geometry: fitted
@@ -559,10 +560,10 @@ cdfp_aux_margins:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     auxiliary:
@@ -613,10 +614,10 @@ cdfp_sweep:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     auxiliary:
@@ -649,10 +650,10 @@ cdfp_force_jump:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     auxiliary:
@@ -692,10 +693,10 @@ cdfp_wind:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     auxiliary:
@@ -722,10 +723,10 @@ cdfp_wind_ensemble:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     auxiliary:
@@ -761,10 +762,10 @@ cdfp_wind_readings:
   config:
     adopted_geometry:
       anchor_offset_deg: 59.99999999999999
-      distance_m: 1.9783346362060727
+      distance_m: 1.9783346362049445
       pairing: [5, 0, 1, 2, 3, 4]
-      phi1_deg: 7.062047649353456
-      phi2_deg: 11.668376808336824
+      phi1_deg: 7.062047649409481
+      phi2_deg: 11.668376808311738
       r1_m: 3.2999999999998257
       r2_m: 2.6
     auxiliary:
@@ -818,7 +819,7 @@ cdfp_wind_readings:
   seed: null
 aas_telemetry_table6:
   config:
-    attitude_factor: 0.3919870290607148
+    attitude_factor: 0.3919870290627845
     fit: {confidence: 0.95, fit_method: aas, rank_tol: 1.0e-06}
     limits:
       max_megabytes: 200.0
@@ -849,7 +850,7 @@ aas_telemetry_table6:
   seed: null
 aas_telemetry_mass_centre:
   config:
-    attitude_factor: 0.3919870290607148
+    attitude_factor: 0.3919870290627845
     fit: {confidence: 0.95, fit_method: aas, rank_tol: 1.0e-06}
     limits:
       max_megabytes: 200.0
