@@ -595,7 +595,11 @@ def limit_errors(config: dict, reference: dict | None = None) -> list[str]:
                       f"{_describe(part, config, over_memory)}: {' and '.join(found)} (estimated) [set by {keys}]")
     if total > run_limit and not errors:
         worst = sorted(mine, key=lambda e: e.seconds * e.jobs, reverse=True)[:3]
-        top = "; ".join(f"{e.rule}: {e.jobs} job(s) x {_fmt_seconds(e.seconds)}" for e in worst)
+        def named(e):  # the keys that set its number of jobs and its largest part
+            keys = list(dict.fromkeys([*e.jobs_keys, *(k for f in e.largest("time").factors for k in f.keys)]))
+            return ", ".join(_value_text(config, k) for k in keys)
+
+        top = "; ".join(f"rule {e.rule}: {e.jobs} job(s) x {_fmt_seconds(e.seconds)} ({named(e)})" for e in worst)
         errors.append(f"limits.run_hours: all jobs together need about {_fmt_seconds(total)} of CPU (estimated) "
                       f"> limits.run_hours = {limits['run_hours']:g}; the largest: {top}")
     return errors
