@@ -87,7 +87,7 @@ def test_first_order_worst_case_tends_to_the_rigid_cable_limit(optimised):
     wc = D.worst_case(stiff, rest, RATIO, iterations=1)
     a = statics(ufm_model(optimised), ufm_poses({"z_p": optimised.design.z_p}, theta, phi)).A
     inv = np.linalg.inv(a)  # dT/dDeltaF = -N^-1
-    s_rigid, _, _ = D._critical_direction(-inv, rest.tension, RATIO)
+    s_rigid, _, _ = D.critical_direction(-inv, rest.tension, RATIO)
     np.testing.assert_allclose(wc.first_order_N, s_rigid, rtol=1e-4)
     np.testing.assert_allclose(wc.exact_N, s_rigid, rtol=1e-3)
     nominal = D.worst_case(ElasticUFM(optimised, EA), rest_state(ElasticUFM(optimised, EA), theta, phi), RATIO, 1)

@@ -187,7 +187,7 @@ def increment_method(model: ElasticUFM, rest: RestState, directions: np.ndarray,
 # --- The exact worst case -----------------------------------------------------------------
 
 
-def _critical_direction(sensitivity: np.ndarray, tension: np.ndarray, ratio: float):
+def critical_direction(sensitivity: np.ndarray, tension: np.ndarray, ratio: float):
     """First-order worst case from dT/dDeltaF = dT/dX K^-1 (..., 6, 6): per cable i the
     smallest s with T_i + s min_{f,m} (G_iF f + N_r G_iM m) = 0 is
     s_i = T_i / (|G_iF| + N_r |G_iM|); returns (s, direction, cable) of the smallest."""
@@ -261,7 +261,7 @@ def worst_case(model: ElasticUFM, rest: RestState, ratio: float, iterations: int
     equilibrium, eq (19) tensions), and the direction re-aligned with -G at the onset pose,
     which is the optimality condition of min s subject to T_c = 0. The smallest s seen wins."""
     k0, dt0, t0 = stiffness(model, rest, rest.pose)
-    s1, w1, c1 = _critical_direction(dt0 @ np.linalg.inv(k0), t0, ratio)
+    s1, w1, c1 = critical_direction(dt0 @ np.linalg.inv(k0), t0, ratio)
     best_s, best_w, best_c = np.full_like(s1, np.inf), w1.copy(), c1.copy()
     w = w1
     for _ in range(iterations):

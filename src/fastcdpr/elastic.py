@@ -19,7 +19,7 @@ import numpy as np
 
 from fastcdpr.cables.outlet import outlet_cable, outlet_direction_gradient
 from fastcdpr.cables.pulley import pulley_cable, pulley_gradient
-from fastcdpr.disturbance import _critical_direction
+from fastcdpr.disturbance import critical_direction
 from fastcdpr.rotations import skew
 from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 
@@ -110,5 +110,5 @@ def worst_disturbance(elastic: Elastic, ratio: float) -> WorstDisturbance:
     """s_i = T_i / (|G_iF| + N_r |G_iM|) with G = dT/dX K^-1 (the ufm paper's disturbance
     increment method to first order; :mod:`fastcdpr.disturbance`), smallest over cables."""
     sensitivity = elastic.tension_gradient @ np.linalg.inv(elastic.stiffness)
-    s, direction, cable = _critical_direction(sensitivity, elastic.tension, ratio)
+    s, direction, cable = critical_direction(sensitivity, elastic.tension, ratio)
     return WorstDisturbance(s, direction, cable)
