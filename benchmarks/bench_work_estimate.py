@@ -74,7 +74,7 @@ def main(full: str) -> None:
             print(f"{rule:24s} failed")
             continue
         config = copy.deepcopy(base)
-        we._merge(config, overlay)
+        we.merge_config(config, overlay)
         (est,) = [e for e in we.estimates(config) if e.rule == rule]
         mem, cpu = est.memory_bytes / we.MIB, est.seconds
         print(f"{rule:24s} {str(overlay)[:60]:60s} {got[0]:6.0f} {mem:6.0f} {mem / got[0]:5.2f} {got[1]:7.1f} {cpu:7.1f} "

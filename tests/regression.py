@@ -42,51 +42,29 @@ def planned_jobs(dry_run_output: str) -> dict[str, int]:
     return {name: int(n) for name, n in (line.split() for line in match.group(1).strip().splitlines())}
 
 
-# The scorecard rule's input tables (workflow/rules/report.smk) by name: their paths below results/.
-SCORECARD_TABLES = dict(
-    ufm_phimax="ufm/phimax_preliminary", ufm_sensitivity="ufm/sensitivity", ufm_optimum="ufm/optimum",
-    ufm_tension_grid="ufm/tension_grid", ufm_mass_scan="ufm/mass_scan", ufm_mass_in_bounds="ufm/mass_in_bounds",
-    ufm_mass_matches="ufm/mass_matches", ufm_disturbance="ufm/disturbance", ufm_disturbance_seeds="ufm/disturbance_seeds",
-    ufm_disturbance_readings="ufm/disturbance_readings", aas_attitude_fit="aas/attitude_fit",
-    aas_point_cases="aas/point_cases", aas_trajectories="aas/trajectories", aas_linearity="aas/linearity",
-    cdfp_margins="cdfp/margins", cdfp_fit="cdfp/geometry_fit", cdfp_residuals="cdfp/geometry_residuals",
-    cdfp_profiles="cdfp/geometry_profiles", cdfp_hulls="cdfp/hulls", cdfp_aws="cdfp/aws_summary",
-    cdfp_planar="cdfp/planar_example", cdfp_timings="cdfp/timings", cdfp_aux_margins="cdfp/aux_margins",
-    cdfp_planar_aux="cdfp/planar_aux", cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump",
-    cdfp_davenport="cdfp/davenport_fit", cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble",
-    cdfp_wind_readings="cdfp/wind_readings", aas_telemetry_table6="aas_telemetry/table6",
-    aas_telemetry_mass_centre="aas_telemetry/mass_centre",
-)  # fmt: skip
 
 
 def scorecard_tables(results: Path) -> dict:
     """The scorecard's input tables below ``results`` that exist, each with its provenance in
     ``attrs['provenance']`` (tests/baseline/ holds all but the timings, which vary)."""
-    from fastcdpr.io import read_parquet
+    from fastcdpr.scorecard import TABLES, read_inputs
 
-    tables = {}
-    for name, rel in SCORECARD_TABLES.items():
-        if (results / f"{rel}.parquet").exists():
-            tables[name], provenance = read_parquet(results / f"{rel}.parquet")
-            tables[name].attrs["provenance"] = provenance
-    return tables
+    return read_inputs({name: results / f"{rel}.parquet" for name, rel in TABLES.items()
+                        if (results / f"{rel}.parquet").exists()})[0]
 
 
 def band_variants(results: Path) -> dict:
     """The uncertainty runs' tables below ``results``/uncertainty/<value>_<point>/ (the
-    SCORECARD_TABLES paths they rewrite) as :func:`fastcdpr.scorecard.with_bands` takes them:
+    scorecard tables they rewrite) as :func:`fastcdpr.scorecard.with_bands` takes them:
     {value: {point: {table: frame}}}, each with its provenance."""
-    from fastcdpr.io import read_parquet
+    from fastcdpr.scorecard import TABLES, read_inputs
 
-    variants = {}
+    paths = {}
     for run in sorted((results / "uncertainty").glob("*_*")):
         value, point = run.name.rsplit("_", 1)
-        for name, rel in SCORECARD_TABLES.items():
-            if (run / f"{rel}.parquet").exists():
-                frame, provenance = read_parquet(run / f"{rel}.parquet")
-                frame.attrs["provenance"] = provenance
-                variants.setdefault(value, {}).setdefault(point, {})[name] = frame
-    return variants
+        paths |= {f"band__{value}__{point}__{name}": run / f"{rel}.parquet" for name, rel in TABLES.items()
+                  if (run / f"{rel}.parquet").exists()}
+    return read_inputs(paths)[1]
 
 
 PAPER_INPUTS = ROOT / "config" / "paper_inputs.yaml"

@@ -4,6 +4,7 @@ functions of the branch forces, the exact one-branch optimum, the LP, SLSQP, the
 import numpy as np
 import pytest
 
+import fastcdpr as fc
 from fastcdpr import auxiliary as aux
 from fastcdpr import wrench_sets as ws
 from fastcdpr.cables.straight import wrench_matrix
@@ -12,6 +13,8 @@ from fastcdpr.mechanisms.cdfp import (
     CDFPGeometry,
     PitchSchedule,
     cdfp_index_map,
+    cdfp_model,
+    cdfp_poses,
     cdfp_statics,
     rotations,
 )
@@ -219,8 +222,7 @@ def test_sweep_seeded_and_noise_free_limits():
     tr = aux.zenith_sweep(D(30.0), 0.0, D(50.0), D(0.1), 5.0)
     assert tr.time[-1] == pytest.approx(500.0) and np.rad2deg(tr.zenith[-1]) == pytest.approx(50.0)
     r0 = aux.sweep_tensions(CD, tr, None, MMI_MIN, 0.0, None)
-    A, q = cdfp_statics(CD, tr.theta, tr.zenith)[:2]
-    t_ref = np.linalg.solve(A, q[..., None])[..., 0]
+    t_ref = fc.tensions(cdfp_model(CD), cdfp_poses(CD, tr.theta, tr.zenith), "square").tension  # the public route
     np.testing.assert_allclose(r0.tensions, t_ref)
     a = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
     b = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))

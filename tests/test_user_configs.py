@@ -21,6 +21,7 @@ from fastcdpr.io import read_parquet
 from fastcdpr.mechanisms.ufm import UFM
 from fastcdpr.robots.generate import ufm_model, ufm_poses
 from fastcdpr.robots.model import statics
+from fastcdpr.work_estimate import merge_config
 from tests.regression import (BASELINE, ROOT, make_workdir, planned_jobs, result_files, scorecard_tables,
                               snakemake)
 
@@ -70,14 +71,9 @@ def run(request, tmp_path_factory):
 
 def merged_config(name: str) -> dict:
     """config/config.yaml with the overlays merged over it, as Snakemake merges them."""
-    def merge(base, over):
-        for k, v in over.items():
-            base[k] = merge(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
-        return base
-
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     for f in OVERLAYS[name]:
-        config = merge(config, yaml.safe_load((CONFIGS / f).read_text()))
+        merge_config(config, yaml.safe_load((CONFIGS / f).read_text()))
     return config
 
 

@@ -9,15 +9,17 @@ from tests.regression import DOCS_SCORECARD, README, compare_with_baseline, make
 
 pytestmark = pytest.mark.workflow
 
+# the ufm paper's rules (a dry run plans them all; an edit of ufm.model reruns them)
+UFM_RULES = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_fig05", "ufm_optimize",
+             "ufm_tension_grid", "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt",
+             "ufm_disturbance_seeds_tilt", "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings",
+             "ufm_fig_disturbance", "ufm_fig09"}
+
 
 def test_dry_run_plans_every_rule(tmp_path):
     run = snakemake(make_workdir(tmp_path), "-n")
     jobs = planned_jobs(run.stdout + run.stderr)
-    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_fig05", "ufm_optimize",
-           "ufm_tension_grid", "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt",
-           "ufm_disturbance_seeds_tilt", "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings",
-           "ufm_fig_disturbance", "ufm_fig09"}
-    assert ufm | {"scorecard", "report_tables", "all"} <= jobs.keys(), ufm - jobs.keys()
+    assert UFM_RULES | {"scorecard", "report_tables", "all"} <= jobs.keys(), UFM_RULES - jobs.keys()
     aas = {"aas_attitude_fit", "aas_tables", "aas_tables_md", "aas_force_vs_length", "aas_linearity",
            "aas_fig05", "aas_fig06", "aas_fig09", "aas_fig10", "aas_linearity_map"}
     assert aas <= jobs.keys(), aas - jobs.keys()
@@ -75,11 +77,8 @@ def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
     finally:
         cfg.write_text(original)
     # the rules that read ufm.model, and what consumes their outputs; no other study's rule
-    ufm = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_fig05", "ufm_optimize",
-           "ufm_tension_grid", "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt",
-           "ufm_disturbance_seeds_tilt", "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings",
-           "ufm_fig_disturbance", "ufm_fig09", "ufm_mass_scan_shard", "ufm_optimize_restarts",
-           "uncertainty_ufm_tension_grid"}  # the mass band's tension grid is at the configured mass's optimum
+    ufm = UFM_RULES | {"ufm_mass_scan_shard", "ufm_optimize_restarts",
+                       "uncertainty_ufm_tension_grid"}  # the mass band's tension grid is at the configured mass's optimum
     assert set(jobs) == ufm | {"scorecard", "report_tables", "all"}, jobs
 
 

@@ -30,10 +30,9 @@ from typing import NamedTuple, Sequence
 import numpy as np
 from scipy.optimize import linprog, minimize
 
-from fastcdpr import api
 from fastcdpr.mechanisms.cdfp import CDFP, cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.robots.model import branch_matrix, statics
-from fastcdpr.wrench_sets import PARALLEL_TOL, Facets, aws_vertices
+from fastcdpr.wrench_sets import PARALLEL_TOL, Facets, aws_vertices, hyperplane_shifting
 
 # --------------------------------------------------------------------------- eq (11), AAS
 
@@ -187,13 +186,14 @@ def cdfp_affine_margins(
 ) -> tuple[AffineMargins, np.ndarray, np.ndarray]:
     """(AffineMargins, Wa, A) of the CDFP with branches at broadcast poses; ``extra_wrench``
     (..., 6) is any other external wrench on the end effector in the base frame (e.g. wind).
-    The facets are :func:`fastcdpr.api.wrench_set` of the CDFP robot."""
+    The facets are those of :func:`fastcdpr.api.wrench_set` of the CDFP robot (one statics)."""
     theta, zenith = np.broadcast_arrays(np.asarray(theta, float), np.asarray(zenith, float))
     robot, poses = cdfp_model(cdfp, branches), cdfp_poses(cdfp, theta, zenith)
     st = statics(robot, poses)
     q0 = st.q if extra_wrench is None else st.q - np.asarray(extra_wrench, float)
     Wa = branch_matrix(robot, poses)
-    return affine_margins(api.wrench_set(robot, poses), q0, Wa), Wa, st.A
+    facets = hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
+    return affine_margins(facets, q0, Wa), Wa, st.A
 
 
 # --------------------------------------------------------------------------- one branch: exact

@@ -627,7 +627,7 @@ def main(argv=None) -> int:
     config: dict = {}
     for p in paths:
         data = read_config_file(p).data or {}
-        _merge(config, data)
+        merge_config(config, data)
     print(summary(config))
     if "limits" in config:
         errs = limit_errors(config)
@@ -636,10 +636,11 @@ def main(argv=None) -> int:
     return 0
 
 
-def _merge(base: dict, new: dict) -> None:
+def merge_config(base: dict, new: dict) -> None:
+    """Merge the overlay ``new`` into ``base`` in place, as Snakemake merges --configfile overlays."""
     for k, v in new.items():
         if isinstance(v, dict) and isinstance(base.get(k), dict):
-            _merge(base[k], v)
+            merge_config(base[k], v)
         else:
             base[k] = v
 

@@ -6,6 +6,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 
 from fastcdpr.config import ConfigError, check_workflow_config
+from fastcdpr.scorecard import TABLES as SCORECARD_TABLES
 from fastcdpr.uncertainty import POINTS, RERUN
 from fastcdpr.config_files import read_config_file
 
@@ -122,6 +123,8 @@ def robot_file(name):
 
 # --- uncertainty: the runs of workflow/rules/uncertainty.smk that the scorecard reads
 
+# rule scorecard's tables, by the names its measures read them by (fastcdpr.scorecard.TABLES)
+SCORECARD_INPUTS = {name: f"results/{path}.parquet" for name, path in SCORECARD_TABLES.items()}
 UNCERTAINTY = config["uncertainty"]
 BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]
 BAND_DIR = "results/uncertainty/{value}_{point}"

@@ -10,4 +10,6 @@ from fastcdpr.plotting.style import save
 log_to(snakemake.log[0])
 with open(snakemake.input.paper_values) as f:
     paper = paper_wind_values(yaml.safe_load(f))
-save(fig_wind_ensemble(read_parquet(snakemake.input.ensemble)[0], paper), snakemake.output[0])
+frame, provenance = read_parquet(snakemake.input.ensemble)
+bound_kN = provenance["config"]["model"]["tension_min_N"] / 1e3  # cdfp.model, as the scorecard's rows
+save(fig_wind_ensemble(frame, paper, bound_kN), snakemake.output[0])

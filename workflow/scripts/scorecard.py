@@ -3,7 +3,7 @@
 import yaml
 
 from fastcdpr import scorecard
-from fastcdpr.io import atomic_path, read_parquet, write_parquet
+from fastcdpr.io import atomic_path, write_parquet
 from fastcdpr.logs import log_to
 from fastcdpr.uncertainty import FEEDS, inferred_value
 
@@ -12,16 +12,7 @@ with open(snakemake.input.paper_values) as f:
     entries = yaml.safe_load(f)
 with open(snakemake.input.paper_inputs) as f:
     paper_inputs = yaml.safe_load(f)
-tables, variants = {}, {}
-for name, path in snakemake.input.items():
-    if name not in ("paper_values", "paper_inputs"):
-        frame, provenance = read_parquet(path)
-        frame.attrs["provenance"] = provenance
-        if name.startswith("band__"):  # band__<inferred value>__<point>__<table> (rules uncertainty_*)
-            value, point, table = name.removeprefix("band__").split("__")
-            variants.setdefault(value, {}).setdefault(point, {})[table] = frame
-        else:
-            tables[name] = frame
+tables, variants = scorecard.read_inputs({k: v for k, v in snakemake.input.items() if k not in ("paper_values", "paper_inputs")})
 feeds = {name: FEEDS[inferred_value(name)] for name in variants}
 card = scorecard.with_bands(scorecard.build(entries, tables, paper_inputs), entries, tables, variants, feeds)
 log.info("bands on %d rows", (card["band_from"] != "").sum())

@@ -53,11 +53,6 @@ class SixTowerCDPR:
         """E*A in N."""
         return self.elastic_modulus * self.cross_section
 
-    @property
-    def weight(self) -> float:
-        """m*g in N (signed, negative with z up)."""
-        return self.mass * self.gravity
-
     @cached_property
     def tower_points(self) -> np.ndarray:
         """Tower tops B_i (6, 3), eq (1)."""

@@ -248,7 +248,7 @@ def fig_davenport_fit(frame: pd.DataFrame) -> Figure:
     return fig
 
 
-ENSEMBLE_PANELS = (("min_tension_kN", "minimum tension (kN)"), ("share_below_pct", "time with a cable below 1 kN (%)"),
+ENSEMBLE_PANELS = (("min_tension_kN", "minimum tension (kN)"), ("share_below_pct", "time with a cable below {bound:g} kN (%)"),
                    ("max_tension_kN", "maximum tension (kN)"),
                    ("mean_tension_increase_pct", "mean tension increase over no branch (%)"))  # fmt: skip
 WIND_IDS = {"min_tension": "min_tension_kN", "share_below": "share_below_pct", "max_tension": "max_tension_kN",
@@ -271,13 +271,14 @@ def paper_wind_values(entries: list[dict]) -> dict:
     return out
 
 
-def fig_wind_ensemble(frame: pd.DataFrame, paper: dict) -> Figure:
+def fig_wind_ensemble(frame: pd.DataFrame, paper: dict, bound_kN: float) -> Figure:
     """Beyond the paper: box plots over seeds (whiskers 5-95 %) of each sec. 5 statistic per
-    scheme, the paper's value as a red diamond."""
+    scheme, the paper's value as a red diamond, the lower tension bound ``bound_kN`` dashed."""
     fig, axes = figure("grid", nrows=2, ncols=2)
     schemes = sorted(frame["branches"].unique())
     n = frame["seed"].nunique()
     for k, (ax, (col, label)) in enumerate(zip(axes.ravel(), ENSEMBLE_PANELS)):
+        label = label.format(bound=bound_kN)
         data = [frame.loc[frame["branches"] == b, col].to_numpy(float) for b in schemes]
         ax.boxplot(data, whis=(5, 95), showfliers=False, widths=0.5)
         ax.set_xticks(range(1, len(schemes) + 1), [SCHEME_LABELS.get(int(b), str(b)) for b in schemes])
@@ -286,7 +287,7 @@ def fig_wind_ensemble(frame: pd.DataFrame, paper: dict) -> Figure:
                 ax.plot(i + 1, paper[(col, int(b))], "D", color="red", ms=6, label="paper" if i == 0 or
                         not any((col, int(s)) in paper for s in schemes[:i]) else None)
         if col == "min_tension_kN":
-            ax.axhline(1.0, color="k", ls="--", lw=0.8, label="1 kN bound")
+            ax.axhline(bound_kN, color="k", ls="--", lw=0.8, label=f"{bound_kN:g} kN bound")
         ax.set_xlabel("scheme")
         ax.set_ylabel(label)
         ax.set_title(f"({'abcd'[k]}) {label} over {n} seeds", fontsize=9)

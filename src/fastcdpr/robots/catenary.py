@@ -47,6 +47,7 @@ from fastcdpr.cables.catenary import (
 )
 from fastcdpr.cables.straight import cable_geometry, wrench_matrix
 from fastcdpr.robots.model import Poses, Robot, as_poses, gravity_wrench
+from fastcdpr.statics import last_axis_max
 
 DOWN = -1.0  # the catenary model's "gravity": the weight per length acts along -z
 
@@ -87,12 +88,6 @@ class _Setup(NamedTuple):
     chord: np.ndarray  # P_i (n, 6, 3), m
     arm: np.ndarray  # R a_i (n, 6, 3), m
     gravity: np.ndarray  # gravity wrench (n, 6)
-
-
-def _row_max(a) -> np.ndarray:
-    """``a.max(axis=-1)`` of a (n, k) array, k small: numpy's maximum over a short last axis
-    costs some 20 times more than over the first axis of the transposed copy."""
-    return np.ascontiguousarray(a.T).max(axis=0)
 
 
 def _setup(robot: Robot, poses) -> _Setup:
@@ -238,7 +233,7 @@ def solve_iteration(
         e1, e2 = lh_end - lh[rows], z_end - height[rows]
         bal = st.gravity[rows] + (g2[rows] @ np.concatenate([fl, fz], axis=-1)[..., None])[..., 0]
         sb = bal * inv_eq
-        merit = _row_max(np.concatenate([np.maximum(np.abs(e1) * cross[rows], np.abs(e2)) * inv_len, np.abs(sb)], axis=-1))
+        merit = last_axis_max(np.concatenate([np.maximum(np.abs(e1) * cross[rows], np.abs(e2)) * inv_len, np.abs(sb)], axis=-1))
         score = (e1 * e1 + e2 * e2).sum(axis=-1) * (inv_len * inv_len) + (sb * sb).sum(axis=-1)
         if not (s > 0.0).all():  # s_0 <= 0 solves the equations formally but is no cable
             bad = ~(s > 0.0).all(axis=-1)

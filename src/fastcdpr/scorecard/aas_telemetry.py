@@ -7,8 +7,7 @@ import pandas as pd
 
 from fastcdpr.scorecard import Measured, measure
 from fastcdpr.telemetry.compare import COMPARISONS
-
-CABLES = range(1, 7)
+from fastcdpr.telemetry.reader import CABLES
 
 
 def _rms(table6: pd.DataFrame, comparison: str, method: str = "aas") -> pd.Series:

@@ -6,6 +6,7 @@ configured (``ufm.disturbance.tilts_deg``)."""
 import numpy as np
 import pandas as pd
 
+from fastcdpr.disturbance import first_minimum
 from fastcdpr.scorecard import Measured, NotComputed, measure
 
 
@@ -141,10 +142,9 @@ def tensions_in_bounds(grid: pd.DataFrame, ranges: pd.DataFrame, matches: pd.Dat
              "matched_kg": _masses(holds["mass_kg"])}
     if bad.empty:
         return Measured(True, f"all {len(f)} cable-cells in bounds", facts=facts)
-    # symmetric cells tie to round-off: the first in (theta, phi) order within 1e-9 relative
-    lowest = bad["tension_N"].min()
-    ties = bad[bad["tension_N"] <= lowest + 1e-9 * abs(lowest)]
-    worst = ties.sort_values(["theta_deg", "phi_deg"]).iloc[0]
+    # symmetric cells tie to round-off: the first in (theta, phi) order (disturbance.first_minimum)
+    in_order = bad.sort_values(["theta_deg", "phi_deg"])
+    worst = in_order.iloc[int(first_minimum(in_order["tension_N"].to_numpy()))]
     cables = ", ".join(str(c) for c in sorted(bad["cable"].unique()))
     return Measured(False, (
         f"{len(bad)} of {len(f)} cable-cells out of bounds (cables {cables}), phi {bad['phi_deg'].min():.0f}-"

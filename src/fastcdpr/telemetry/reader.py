@@ -61,13 +61,12 @@ class TelemetryError(ValueError):
 @dataclass(frozen=True)
 class Telemetry:
     """A checked telemetry table in SI units: ``time`` (n) s, ``position`` (n, 3) m,
-    ``rotation`` (n, 3, 3), ``angles`` (n, 3) rad (yaw, pitch, roll), ``force`` (n, 6) N,
+    ``rotation`` (n, 3, 3) (from the yaw, pitch, roll columns), ``force`` (n, 6) N,
     ``end`` (n) str in ``ENDS``, ``excluded`` (n) bool, and the source file name."""
 
     time: np.ndarray
     position: np.ndarray
     rotation: np.ndarray
-    angles: np.ndarray
     force: np.ndarray
     end: np.ndarray
     excluded: np.ndarray
@@ -212,7 +211,6 @@ def read_telemetry(path, limits: dict) -> Telemetry:
         time=t,
         position=np.stack([values["x"], values["y"], values["z"]], axis=-1),
         rotation=euler_matrix("ZYX", angles),
-        angles=angles,
         force=np.stack([values[f"force_{c}"] for c in CABLES], axis=-1),
         end=end,
         excluded=excluded,
