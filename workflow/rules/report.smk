@@ -12,9 +12,9 @@ rule scorecard:
     (with the bands of the uncertainty runs, workflow/rules/uncertainty.smk)."""
     input:
         unpack(band_inputs),
+        **SCORECARD_INPUTS,
         paper_values="config/paper_values.yaml",
         paper_inputs="config/paper_inputs.yaml",
-        **SCORECARD_INPUTS,
     output:
         parquet="results/scorecard.parquet",
         markdown="results/scorecard.md",
