@@ -52,12 +52,21 @@ TABLES = dict(
 )  # fmt: skip
 
 
+class Provenance(dict):
+    """A table's provenance as read from its file. Never modified, so the deep copy of
+    ``attrs`` that pandas makes on every operation (``__finalize__``) shares it instead of
+    copying the whole config each time (that copying was a third of the scorecard's time)."""
+
+    def __deepcopy__(self, memo):
+        return self
+
+
 def read_table(path) -> pd.DataFrame:
     """A scorecard input table with its provenance in ``attrs['provenance']``."""
     from fastcdpr.io import read_parquet
 
     frame, provenance = read_parquet(path)
-    frame.attrs["provenance"] = provenance
+    frame.attrs["provenance"] = Provenance(provenance)
     return frame
 
 

@@ -15,8 +15,19 @@ CABLES = range(1, 7)
 POINT_TABLES = {"table2": "K1", "table3_fitted": "K2_fitted", "table3_level": "K2_level"}
 
 
+_LAST_RELATIVE: list = [None, None]  # the last table and its relative_errors
+
+
+def _relative_errors(cases: pd.DataFrame) -> pd.DataFrame:
+    """relative_errors(cases), computed once for the 54 point measures that read one table in a
+    row (the cache holds that table, so it is the same object, not one that reuses its id)."""
+    if _LAST_RELATIVE[0] is not cases:
+        _LAST_RELATIVE[:] = [cases, relative_errors(cases)]
+    return _LAST_RELATIVE[1]
+
+
 def _point(cases: pd.DataFrame, case: str, cable: int) -> pd.Series:
-    rel = relative_errors(cases)
+    rel = _relative_errors(cases)
     return rel[(rel["case"] == case) & (rel["cable"] == cable)].iloc[0]
 
 
