@@ -33,12 +33,11 @@ class Comparison(NamedTuple):
     fit: MassCentreFit
 
 
-def _exclusions(tel: Telemetry, mech: SixTowerCDPR, solver: dict) -> np.ndarray:
+def _exclusions(tel: Telemetry, nominal: dict) -> np.ndarray:
     """Per sample: '' (used), 'flagged' (telemetry column exclude) or 'no equilibrium' (some
-    method finds none at the measured attitude and nominal mass centre)."""
-    valid = np.ones(tel.time.size, dtype=bool)
-    for method in METHODS:
-        valid &= model_forces(mech.robot, method, tel.position, tel.rotation, mech.mass_centre, solver).valid
+    method finds none at the measured attitude and nominal mass centre: ``nominal``, the
+    forces of each method there)."""
+    valid = np.logical_and.reduce([forces.valid for forces in nominal.values()])
     return np.where(tel.excluded, "flagged", np.where(valid, "", "no equilibrium"))
 
 
@@ -127,7 +126,8 @@ def compare(tel: Telemetry, mech: SixTowerCDPR, factor: float, solver: dict, fit
     """All outputs of the comparison of the telemetry ``tel`` with the model ``mech`` (its
     mass centre the nominal one) under the attitude rule ``factor``; ``fit_settings`` =
     ``fit_method``, ``confidence``, ``rank_tol``; ``truth`` the true r_e if known."""
-    exclusion = _exclusions(tel, mech, solver)
+    nominal = {m: model_forces(mech.robot, m, tel.position, tel.rotation, mech.mass_centre, solver) for m in METHODS}
+    exclusion = _exclusions(tel, nominal)
     use = exclusion == ""
     if use.sum() < 2:
         raise ValueError(f"{tel.source}: fewer than 2 usable samples ({np.count_nonzero(exclusion == 'flagged')} flagged, "
@@ -146,7 +146,10 @@ def compare(tel: Telemetry, mech: SixTowerCDPR, factor: float, solver: dict, fit
     frames = []
     for comparison, (rotation, centre) in cases.items():
         for m in METHODS:
-            forces = model_forces(mech.robot, m, tel.position, rotation, centre, solver)
+            if comparison == "measured_attitude":  # solved once, for the exclusions
+                forces = nominal[m]
+            else:
+                forces = model_forces(mech.robot, m, tel.position, rotation, centre, solver)
             tension, _ = end_tensions(with_mass_centre(mech.robot, centre), forces, tel.position, rotation)
             frames.append(_sample_rows(tel, comparison, m, tension, forces.valid, exclusion))
     samples = pd.concat(frames, ignore_index=True)
