@@ -88,18 +88,18 @@ def _plane_terms(fl2, fz, s, ea, linear_density, gravity):
     # q = sigma rho g s c / (|F_z| + T_0), c = 1 + |F_z + F_z1| / (T_0 + T_1), so
     # I = s c L(q) / (|F_z| + T_0) with L(q) = log1p(q)/q, and the asinh difference is
     # Delta = rho g I. Opposite-sign branch: the printed difference of asinh, which has no
-    # cancellation there.
+    # cancellation there. The branch tests are reductions (a NaN takes the exact branch).
     c = 1.0 + np.abs(zsum) / tsum
     d = np.abs(fz) + t0
     q = np.where(zsum >= 0.0, ws, -ws) * c / d
     lq = np.log1p(q) / q
-    small = np.abs(q) < 1e-8
-    if small.any():
-        lq = np.where(small, 1.0 - 0.5 * q, lq)
+    if not np.abs(q).min(initial=np.inf) >= 1e-8:
+        lq = np.where(np.abs(q) < 1e-8, 1.0 - 0.5 * q, lq)
     integral = s * c * lq / d
     delta = w * integral  # asinh(u_1) - asinh(u_0)
-    same = fz * fz1 >= 0.0
-    if not same.all():
+    same = fz * fz1
+    if not same.min(initial=0.0) >= 0.0:
+        same = same >= 0.0
         fl = np.sqrt(fl2)
         delta_opp = np.arcsinh(fz1 / fl) - np.arcsinh(fz / fl)
         delta = np.where(same, delta, delta_opp)
@@ -143,7 +143,8 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
         fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
             force, unstrained_length, ea, linear_density, gravity
         )
-        jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
+        jj, kk = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s)
+        ds_factor = 1.0 / ea + 1.0 / t1
     se = s / ea
     g = se + integral
     out_shape = np.broadcast_shapes(fx.shape, s.shape)
@@ -165,17 +166,16 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
     return point, jac
 
 
-def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea):
-    """J, K and 1/EA + 1/T_1 of :func:`catenary_end_point_and_jacobian` (under ``_QUIET``)."""
+def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s):
+    """J and K of :func:`catenary_end_point_and_jacobian` (under ``_QUIET``)."""
     shc = np.sinh(delta) / delta
-    small = np.abs(delta) < 1e-6
-    if small.any():
-        shc = np.where(small, 1.0 + delta * delta / 6.0, shc)
+    if not np.abs(delta).min(initial=np.inf) >= 1e-6:
+        shc = np.where(np.abs(delta) < 1e-6, 1.0 + delta * delta / 6.0, shc)
     t01 = t0 * t1
-    return shc * integral / t01, s * zsum / (t01 * tsum), 1.0 / ea + 1.0 / t1
+    return shc * integral / t01, s * zsum / (t01 * tsum)
 
 
-def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
+def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_density, gravity, *, lengths: bool = True):
     """The cable in its vertical plane: with the lower-end force F = (-F_l e_h, F_z), F_l >= 0
     and e_h the horizontal unit vector from the lower end towards the upper end, the upper end
     is (L_h e_h, Z) with (eqs (14)-(16))::
@@ -185,18 +185,23 @@ def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_
     ``horizontal`` F_l and ``vertical`` F_z (...) N. Returns the eight arrays (...) L_h, Z (m)
     and their derivatives with respect to (F_l, F_z, s): dL_h/dF_l, dL_h/dF_z, dL_h/ds,
     dZ/dF_l, dZ/dF_z, dZ/ds (the 3-D Jacobian restricted to the plane), kept apart for
-    solvers that use them entry by entry."""
+    solvers that use them entry by entry; with ``lengths=False`` the six arrays without the
+    two derivatives with respect to s."""
     fl = np.asarray(horizontal, dtype=float)
     with np.errstate(**_QUIET):
         fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _plane_terms(
             fl * fl, vertical, unstrained_length, ea, linear_density, gravity
         )
-        jj, kk, ds_factor = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s, ea)
-    se = s / ea
-    g = se + integral
-    fl2jj = fl2 * jj
-    flk = fl * kk
-    return fl * g, _height(fz, w * s, se, z_weight), g - fl2jj, -flk, fl * ds_factor, flk, -se - fl2jj, -fz1 * ds_factor
+        jj, kk = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s)
+        se = s / ea
+        g = se + integral
+        fl2jj = fl2 * jj
+        flk = fl * kk
+        lh, z = fl * g, _height(fz, w * s, se, z_weight)
+        if not lengths:
+            return lh, z, g - fl2jj, -flk, flk, -se - fl2jj
+        ds_factor = 1.0 / ea + 1.0 / t1
+        return lh, z, g - fl2jj, -flk, fl * ds_factor, flk, -se - fl2jj, -fz1 * ds_factor
 
 
 def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
@@ -285,18 +290,24 @@ def solve_catenary_force(
         f = np.broadcast_to(np.asarray(initial_force, dtype=float), shape + (3,)).reshape(-1, 3).copy()
     args = (ea, linear_density, gravity)
 
-    def evaluate(force, rows):
-        point, jac = catenary_end_point_and_jacobian(force.T, s[rows], *args)
-        return point.T, np.transpose(jac[..., :3], (1, 2, 0))
+    target = target.T
 
-    solve = lambda j, r: np.linalg.solve(np.transpose(j, (2, 0, 1)), r.T[..., None])[..., 0].T  # noqa: E731
-    newton = _damped_newton(evaluate, solve, f.T.copy(), target.T, tol, max_iter)
-    return _solution("solve_catenary_force", newton, shape, tol, raise_on_failure)
+    def evaluate(x, cols):
+        point, jac = catenary_end_point_and_jacobian(x[0].T, s[cols], *args)
+        r = point.T - target[:, cols]
+        norm = _norm(r)
+        return [r, np.transpose(jac[..., :3], (1, 2, 0))], norm, norm
+
+    def step(state, cols):
+        r, jac = state
+        return [np.linalg.solve(np.transpose(jac, (2, 0, 1)), r.T[..., None])[..., 0].T]
+
+    x, _, norm, iterations = damped_newton(evaluate, step, [f.T.copy()], tol, max_iter)
+    return _solution("solve_catenary_force", x[0], iterations, norm, shape, tol, raise_on_failure)
 
 
-def _solution(what: str, newton, shape, tol: float, raise_on_failure: bool) -> CatenarySolution:
-    """The flat Newton result (x, iterations, norm) reshaped to the batch, checked."""
-    x, iterations, norm = newton
+def _solution(what: str, x, iterations, norm, shape, tol: float, raise_on_failure: bool) -> CatenarySolution:
+    """The flat Newton result (unknowns (k, n), iterations, norms) reshaped to the batch, checked."""
     converged = norm <= tol
     result = CatenarySolution(
         x.T.reshape(shape + x.shape[:1]), converged.reshape(shape), iterations.reshape(shape), norm.reshape(shape)
@@ -306,68 +317,64 @@ def _solution(what: str, newton, shape, tol: float, raise_on_failure: bool) -> C
     return result
 
 
-def _damped_newton(evaluate, solve, x, target, tol, max_iter):
-    """Newton's method on ``evaluate(x, rows) -> (value, Jacobian)`` = ``target`` for a flat
-    batch, component-major (x and values (k, n), Jacobians (k, k, n); ``rows`` a slice or
-    index array into the batch), halving steps where the error norm does not drop; elements
-    stop when converged (norm <= tol) or stalled. Every step evaluates the whole batch
-    (stopped elements stay where they are: gathering costs more than the arithmetic at these
-    sizes, as do numpy's reductions and broadcasts over a short last axis, hence the layout).
-    ``solve(J, r)`` solves the batched J dx = r. Returns x, the iterations per element and
-    the final error norms."""
+def damped_newton(evaluate, step, x, tol, max_iter):
+    """Newton's method with backtracking for a flat batch, the batch on the last axis of
+    every array (numpy's reductions and broadcasts over a short last axis cost more than the
+    arithmetic at these sizes, hence the layout).
+
+    ``x`` is a list of the unknowns (..., n); ``evaluate(x, cols)`` returns ``(state, merit,
+    score)`` at the batch columns ``cols`` (a slice or an index array): ``state`` a list of
+    arrays (..., n) from which ``step(state, cols)`` returns the Newton step ``dx`` (a list
+    like ``x``; the new unknowns are ``x - dx``). An element has converged when ``merit <= tol``; a step is accepted where
+    ``score`` drops, else halved (up to 30 times); elements stop when converged or stalled.
+    Every step evaluates the whole batch (stopped elements stay where they are: gathering
+    costs more than the arithmetic), and only the active elements' steps are solved (a
+    stopped element's Jacobian may be singular). Returns x, state, merit and the iterations
+    per element."""
     everything = slice(None)
-    point, jac = evaluate(x, everything)
-    r = point - target
-    norm = _norm(r)
-    iterations = np.zeros(x.shape[1], dtype=int)
-    active = ~(norm <= tol)
+    state, merit, score = evaluate(x, everything)
+    iterations = np.zeros(merit.shape[-1], dtype=int)
+    active = ~(merit <= tol)
     for _ in range(max_iter):
         if not active.any():
             break
         if active.all():
-            step = solve(jac, r)
-        else:  # stopped elements do not move (and their Jacobian may be singular)
-            step = np.zeros_like(x)
-            step[:, active] = solve(jac[..., active], r[:, active])
-        new_x = x - step
-        new_p, new_j = evaluate(new_x, everything)
-        new_r = new_p - target
-        new_n = _norm(new_r)
-        bad = active & ~(new_n < norm)
-        if bad.any():  # backtracking: halve the step where the error did not drop
+            dx = step(state, everything)
+        else:
+            idx = np.flatnonzero(active)
+            dx = [np.zeros_like(v) for v in x]
+            for full, part in zip(dx, step([v[..., idx] for v in state], idx)):
+                full[..., idx] = part
+        new_x = [v - d for v, d in zip(x, dx)]
+        new_state, new_merit, new_score = evaluate(new_x, everything)
+        bad = active & ~(new_score < score)
+        if bad.any():  # backtracking: halve the step where the score did not drop
             idx = np.flatnonzero(bad)
             lam = np.ones(idx.size)
             for _ in range(30):
                 lam *= 0.5
-                bx = x[:, idx] - lam * step[:, idx]
-                bp, bj = evaluate(bx, idx)
-                br = bp - target[:, idx]
-                bn = _norm(br)
-                done = bn < norm[idx]
-                new_x[:, idx], new_j[..., idx], new_r[:, idx], new_n[idx] = bx, bj, br, bn
+                trial = [v[..., idx] - lam * d[..., idx] for v, d in zip(x, dx)]
+                trial_state, new_merit[idx], new_score[idx] = evaluate(trial, idx)
+                for full, part in zip((*new_x, *new_state), (*trial, *trial_state)):
+                    full[..., idx] = part
+                done = new_score[idx] < score[idx]
                 idx, lam = idx[~done], lam[~done]
                 if idx.size == 0:
                     break
-        improved = active & (new_n < norm)
+        improved = active & (new_score < score)
         if improved.all():
-            x, jac, r, norm = new_x, new_j, new_r, new_n
+            x, state, merit, score = new_x, new_state, new_merit, new_score
         else:
-            x, jac, r, norm = (np.where(improved, new, old) for new, old in ((new_x, x), (new_j, jac), (new_r, r), (new_n, norm)))
+            x, state = ([np.where(improved, new, old) for new, old in zip(a, b)] for a, b in ((new_x, x), (new_state, state)))
+            merit, score = np.where(improved, new_merit, merit), np.where(improved, new_score, score)
         iterations += active
-        active = improved & ~(new_n <= tol)  # stalled elements stop (and fail below)
-    return x, iterations, norm
+        active = improved & ~(new_merit <= tol)  # stalled elements stop (and fail)
+    return x, state, merit, iterations
 
 
 def _norm(r):
     """Euclidean norms (n,) of the columns of r (k, n)."""
     return np.sqrt((r * r).sum(axis=0))
-
-
-def _solve_2x2(jac, r):
-    """Batched 2 x 2 solves by Cramer's rule, (2, 2, n) and (2, n)."""
-    (a, b), (c, d) = jac
-    det = a * d - b * c
-    return np.stack([(d * r[0] - b * r[1]) / det, (a * r[1] - c * r[0]) / det])
 
 
 def solve_catenary_plane(
@@ -392,11 +399,18 @@ def solve_catenary_plane(
     shape = np.broadcast_shapes(lh.shape, np.shape(height), s.shape, np.shape(ea), np.shape(linear_density))
     target = np.stack([np.broadcast_to(lh, shape).ravel(), np.broadcast_to(height, shape).ravel()])
     s, ea, density = (np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in (s, ea, linear_density))
-    x = np.stack(_plane_start(target[0], target[1], s, ea, density * gravity, target[0]))
+    x = list(_plane_start(target[0], target[1], s, ea, density * gravity, target[0]))
 
-    def evaluate(force, rows):
-        lh_end, z_end, a11, a12, _, a21, a22, _ = catenary_plane_partials(force[0], force[1], s[rows], ea[rows], density[rows], gravity)
-        return np.stack([lh_end, z_end]), np.stack([a11, a12, a21, a22]).reshape(2, 2, -1)
+    def evaluate(x, cols):
+        lh_end, z_end, *jac = catenary_plane_partials(x[0], x[1], s[cols], ea[cols], density[cols], gravity, lengths=False)
+        e1, e2 = lh_end - target[0, cols], z_end - target[1, cols]
+        norm = np.sqrt(e1 * e1 + e2 * e2)
+        return [e1, e2, *jac], norm, norm
 
-    newton = _damped_newton(evaluate, _solve_2x2, x, target, tol, max_iter)
-    return _solution("solve_catenary_plane", newton, shape, tol, raise_on_failure)
+    def step(state, cols):  # Cramer's rule
+        e1, e2, a11, a12, a21, a22 = state
+        det = a11 * a22 - a12 * a21
+        return [(a22 * e1 - a12 * e2) / det, (a11 * e2 - a21 * e1) / det]
+
+    x, _, norm, iterations = damped_newton(evaluate, step, x, tol, max_iter)
+    return _solution("solve_catenary_plane", np.stack(x), iterations, norm, shape, tol, raise_on_failure)

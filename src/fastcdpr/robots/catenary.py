@@ -40,14 +40,14 @@ import numpy as np
 
 from fastcdpr.cables.catenary import (
     catenary_end_point,
+    damped_newton,
     catenary_end_point_and_jacobian,
     catenary_plane_partials,
     failure_message,
     solve_catenary_plane,
 )
-from fastcdpr.cables.straight import cable_geometry, wrench_matrix
+from fastcdpr.cables.straight import wrench_matrix
 from fastcdpr.robots.model import Poses, Robot, as_poses, gravity_wrench
-from fastcdpr.statics import last_axis_max
 
 DOWN = -1.0  # the catenary model's "gravity": the weight per length acts along -z
 
@@ -100,20 +100,53 @@ def _setup(robot: Robot, poses) -> _Setup:
     flat = Poses(
         np.broadcast_to(p.position, shape + (3,)).reshape(-1, 3), np.broadcast_to(p.rotation, shape + (3, 3)).reshape(-1, 3, 3)
     )
-    geo = cable_geometry(robot.frame_points, robot.platform_points, flat.position, flat.rotation)
-    return _Setup(shape, flat, geo.vector, geo.arm, gravity_wrench(robot, flat))
+    # the vectors and arms of fastcdpr.cables.straight.cable_geometry, without its unit vectors
+    arm = np.einsum("...jk,ik->...ij", flat.rotation, robot.platform_points)
+    chord = robot.frame_points - (flat.position[..., None, :] + arm)
+    return _Setup(shape, flat, chord, arm, gravity_wrench(robot, flat))
 
 
-def _plane_matrices(chord, arm, with_chords: bool = False):
-    """Horizontal length L_h (n, 6) m and unit vector (c, d) of the chords, and the structure
-    matrices (n, 6, 6) of the directions h_i and -e_z (and of the chords if ``with_chords``)
-    at the arms."""
-    lh = np.sqrt(chord[..., 0] * chord[..., 0] + chord[..., 1] * chord[..., 1])
-    c, d = chord[..., 0] / lh, chord[..., 1] / lh
-    directions = [np.stack([c, d, np.zeros_like(c)], axis=-1), np.broadcast_to(np.array([0.0, 0.0, -1.0]), arm.shape)]
-    if with_chords:
-        directions.append(chord / np.linalg.norm(chord, axis=-1, keepdims=True))
-    return (lh, c, d, *wrench_matrix(np.stack(directions), arm))
+class _Plane(NamedTuple):
+    """The chord planes of the poses, batch last (cable, pose): what the solvers use."""
+
+    lh: np.ndarray  # L_h (6, n), m
+    height: np.ndarray  # Z (6, n), m
+    k: np.ndarray  # |P_i| (6, n), m
+    c: np.ndarray  # (c, d): horizontal unit vector h_i (6, n) each
+    d: np.ndarray
+    g: np.ndarray  # [G_l | G_z] (6, 12, n): wrench rows, then F_l and F_z of the six cables
+    gravity: np.ndarray  # gravity wrench (6, n)
+
+
+def _plane(st: _Setup) -> _Plane:
+    """The chord planes of ``st``: the structure matrices of the directions ``h_i`` and
+    ``-e_z`` at the arms, column i ``[e; arm x e]`` (:func:`fastcdpr.cables.straight.wrench_matrix`
+    written out for these directions)."""
+    x, y, z = np.transpose(st.chord, (2, 1, 0))
+    rx, ry, rz = np.transpose(st.arm, (2, 1, 0))
+    lh = np.sqrt(x * x + y * y)
+    c, d = x / lh, y / lh
+    g = np.zeros((6, 12, x.shape[-1]))
+    g[0, :6], g[1, :6], g[3, :6], g[4, :6], g[5, :6] = c, d, -(rz * d), rz * c, rx * d - ry * c
+    g[2, 6:], g[3, 6:], g[4, 6:] = -1.0, -ry, rx
+    return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, st.gravity.T)
+
+
+def _chord_matrix(st: _Setup, plane: _Plane) -> np.ndarray:
+    """The structure matrix (6, 6, n) of the chords (straight cables) at the arms."""
+    u = np.transpose(st.chord, (2, 1, 0)) / plane.k
+    rx, ry, rz = np.transpose(st.arm, (2, 1, 0))
+    return np.stack([*u, ry * u[2] - rz * u[1], rz * u[0] - rx * u[2], rx * u[1] - ry * u[0]])
+
+
+def _wrench(g, x):
+    """``g`` (6, k, n) applied to ``x`` (k, n): the wrenches (6, n)."""
+    return np.einsum("ekn,kn->en", g, x)
+
+
+def _solve(matrix, rhs):
+    """Batched solves of ``matrix`` (k, k, n) and ``rhs`` (k, n), batch last."""
+    return np.linalg.solve(np.transpose(matrix, (2, 0, 1)), rhs.T[..., None])[..., 0].T
 
 
 def moment_scale(robot: Robot) -> float:
@@ -167,31 +200,34 @@ def _residual(st: _Setup, f, end_point):
     return np.concatenate([(end_point - st.chord).reshape(f.shape[0], 18), balance], axis=-1).reshape(st.shape + (24,))
 
 
-def _initial_guess(robot: Robot, st: _Setup, lh, gz, gu):
+def _initial_guess(robot: Robot, st: _Setup, plane: _Plane):
     """Straight-cable start in the chord planes: rigid cables along ``P_i`` with half of each
     cable's weight hung on the platform (a 6 x 6 solve for the tensions t_i), then
     ``F_l = t_i L_h/k``, ``F_z = -t_i Z/k + w k/2`` and
     ``s_0 = (k + w_perp^2 k^3/(24 t_i^2))/(1 + t_i/EA)`` (elastic stretch and parabolic sag;
-    ``w`` the weight per length, ``w_perp`` its part across the chord)."""
-    k = np.linalg.norm(st.chord, axis=-1)
-    w = robot.weight_per_length
+    ``w`` the weight per length, ``w_perp`` its part across the chord). Batch last (6, n)."""
+    k, lh = plane.k, plane.lh
+    w, ea = robot.weight_per_length[:, None], robot.ea[:, None]
     half = 0.5 * w * k  # N, carried at the platform end
-    rhs = -st.gravity - (gz @ half[..., None])[..., 0]
-    t = np.linalg.solve(gu, rhs[..., None])[..., 0]
+    t = _solve(_chord_matrix(st, plane), -plane.gravity - _wrench(plane.g[:, 6:], half))
     with np.errstate(divide="ignore"):
         sag = (w * lh / k) ** 2 * k**3 / (24.0 * t * t)
-    s0 = (k + np.where(np.isfinite(sag), sag, 0.0)) / (1.0 + t / robot.ea)
-    return t * lh / k, -t * st.chord[..., 2] / k + half, s0
+    s0 = (k + np.where(np.isfinite(sag), sag, 0.0)) / (1.0 + t / ea)
+    return [t * lh / k, -t * plane.height / k + half, s0]
+
+
+def _forces(plane: _Plane, fl, fz, shape) -> np.ndarray:
+    """Platform-end forces (..., 6, 3) N from F_l and F_z (6, n): ``-F_l h_i + F_z e_z``."""
+    return np.stack([-fl * plane.c, -fl * plane.d, fz], axis=-1).transpose(1, 0, 2).reshape(shape + (6, 3))
 
 
 def straight_cable_initial_guess(robot: Robot, poses):
     """The start of :func:`solve_iteration` (see :func:`_initial_guess`): force (..., 6, 3) N
     and unstrained length (..., 6) m."""
     st = _setup(robot, poses)
-    lh, c, d, _, gz, gu = _plane_matrices(st.chord, st.arm, with_chords=True)
-    fl, fz, s0 = _initial_guess(robot, st, lh, gz, gu)
-    force = np.stack([-fl * c, -fl * d, fz], axis=-1)
-    return force.reshape(st.shape + (6, 3)), s0.reshape(st.shape + (6,))
+    plane = _plane(st)
+    fl, fz, s0 = _initial_guess(robot, st, plane)
+    return _forces(plane, fl, fz, st.shape), s0.T.reshape(st.shape + (6,))
 
 
 def solve_iteration(
@@ -215,88 +251,50 @@ def solve_iteration(
     ``raise_on_failure=False`` (then check ``converged``).
     """
     st = _setup(robot, poses)
-    n = st.chord.shape[0]
-    lh, c, d, gl, gz, gu = _plane_matrices(st.chord, st.arm, with_chords=True)
-    height = st.chord[..., 2]
-    g2 = np.concatenate([gl, gz], axis=-1)  # the balance is gravity + g2 @ [F_l; F_z]
-    fl, fz, s = _initial_guess(robot, st, lh, gz, gu)
-    cross = np.maximum(np.abs(c), np.abs(d))  # largest horizontal error component per unit error along h
+    plane = _plane(st)
+    lh, height, g = plane.lh, plane.height, plane.g
+    cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
     inv_len = 1.0 / tol_length
-    inv_eq = 1.0 / np.array([tol_force] * 3 + [tol_force * moment_scale(robot)] * 3)
-    ea, w = robot.ea, robot.weight_per_length
+    inv_eq = 1.0 / np.array([tol_force] * 3 + [tol_force * moment_scale(robot)] * 3)[:, None]
+    ea, w = robot.ea[:, None], robot.weight_per_length[:, None]
 
-    def evaluate(fl, fz, s, rows):
-        """The state at (F_l, F_z, s_0) (poses ``rows``): the cable blocks' partials
-        (a11, a12, b1, a21, a22, b2), end-point errors (e1, e2) m and the balance (m, 6); its
-        merit (largest scaled residual) and score (sum of squared scaled residuals)."""
+    def evaluate(x, cols):
+        """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the cable blocks'
+        partials (a11, a12, b1, a21, a22, b2), end-point errors (e1, e2) m and the balance
+        (6, m); its merit (largest scaled residual) and score (sum of squared scaled
+        residuals)."""
+        fl, fz, s = x
         lh_end, z_end, *partials = catenary_plane_partials(fl, fz, s, ea, w, DOWN)
-        e1, e2 = lh_end - lh[rows], z_end - height[rows]
-        bal = st.gravity[rows] + (g2[rows] @ np.concatenate([fl, fz], axis=-1)[..., None])[..., 0]
+        e1, e2 = lh_end - lh[:, cols], z_end - height[:, cols]
+        bal = plane.gravity[:, cols] + _wrench(g[..., cols], np.concatenate([fl, fz]))
         sb = bal * inv_eq
-        merit = last_axis_max(np.concatenate([np.maximum(np.abs(e1) * cross[rows], np.abs(e2)) * inv_len, np.abs(sb)], axis=-1))
-        score = (e1 * e1 + e2 * e2).sum(axis=-1) * (inv_len * inv_len) + (sb * sb).sum(axis=-1)
-        if not (s > 0.0).all():  # s_0 <= 0 solves the equations formally but is no cable
-            bad = ~(s > 0.0).all(axis=-1)
+        merit = np.maximum(np.maximum(np.abs(e1) * cross[:, cols], np.abs(e2)).max(axis=0) * inv_len, np.abs(sb).max(axis=0))
+        score = (e1 * e1 + e2 * e2).sum(axis=0) * (inv_len * inv_len) + (sb * sb).sum(axis=0)
+        if not s.min(initial=np.inf) > 0.0:  # s_0 <= 0 solves the equations formally but is no cable
+            bad = ~(s > 0.0).all(axis=0)
             merit, score = np.where(bad, np.inf, merit), np.where(bad, np.inf, score)
         return [*partials, e1, e2, bal], merit, score
 
-    def step(state, rows):
+    def step(state, cols):
         """Exact Newton step through the Schur complement of the 2 x 2 cable blocks
         ``A_i (dF_l, dF_z) + b_i ds_i = -e_i``, ``G_l dF_l + G_z dF_z = -bal``:
         ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 e``,
-        ``q = A^-1 b``."""
+        ``q = A^-1 b``; returned as minus the step, (p_l + q_l ds, p_z + q_z ds, -ds)."""
         a11, a12, b1, a21, a22, b2, e1, e2, bal = state
         inv_det = 1.0 / (a11 * a22 - a12 * a21)
         p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
         q1, q2 = (a22 * b1 - a12 * b2) * inv_det, (a11 * b2 - a21 * b1) * inv_det
-        schur = gl[rows] * q1[:, None, :] + gz[rows] * q2[:, None, :]
-        rhs = bal - (g2[rows] @ np.concatenate([p1, p2], axis=-1)[..., None])[..., 0]
-        ds = np.linalg.solve(schur, rhs[..., None])[..., 0]
-        return -p1 - q1 * ds, -p2 - q2 * ds, ds
+        gc = g[..., cols]
+        minus_ds = _solve(gc[:, :6] * q1 + gc[:, 6:] * q2, _wrench(gc, np.concatenate([p1, p2])) - bal)
+        return [p1 - q1 * minus_ds, p2 - q2 * minus_ds, minus_ds]
 
-    x = [fl, fz, s]
-    state, merit, score = evaluate(*x, slice(None))
-    iterations = np.zeros(n, dtype=int)
-    active = ~(merit <= 1.0)
-    for _ in range(max_iter):
-        idx = np.flatnonzero(active)
-        if idx.size == 0:
-            break
-        full = idx.size == n  # no gathering while every pose is active
-        rows = slice(None) if full else idx
-        x_a, score_a = (x, score) if full else ([v[idx] for v in x], score[idx])
-        dx = step(state if full else [v[idx] for v in state], rows)
-        new = [v + dv for v, dv in zip(x_a, dx)]
-        new_state, new_merit, new_score = evaluate(*new, rows)
-        lam = None
-        for _ in range(30):  # backtracking where the scaled residual did not drop
-            bad = ~(new_score < score_a)
-            if not bad.any():
-                break
-            lam = np.ones(idx.size) if lam is None else lam
-            lam[bad] *= 0.5
-            trial = [v[bad] + lam[bad, None] * dv[bad] for v, dv in zip(x_a, dx)]
-            trial_state, new_merit[bad], new_score[bad] = evaluate(*trial, idx[bad])
-            for k, v in enumerate(trial):
-                new[k][bad] = v
-            for k, v in enumerate(trial_state):
-                new_state[k][bad] = v
-        ok = new_score < score_a
-        if full and ok.all():
-            x, state, merit, score = new, new_state, new_merit, new_score
-        else:
-            keep = idx[ok]
-            for old, value in zip((*x, *state, merit, score), (*new, *new_state, new_merit, new_score)):
-                old[keep] = value[ok]
-        iterations[idx] += 1
-        active[idx] = ok & ~(new_merit <= 1.0)
+    x, _, merit, iterations = damped_newton(evaluate, step, _initial_guess(robot, st, plane), 1.0, max_iter)
     fl, fz, s = x
     converged = merit <= 1.0
-    force = np.stack([-fl * c, -fl * d, fz], axis=-1)
     result = IterationSolution(
-        force.reshape(st.shape + (6, 3)),
-        s.reshape(st.shape + (6,)),
-        np.sqrt(fl * fl + fz * fz).reshape(st.shape + (6,)),
+        _forces(plane, fl, fz, st.shape),
+        s.T.reshape(st.shape + (6,)),
+        np.sqrt(fl * fl + fz * fz).T.reshape(st.shape + (6,)),
         converged.reshape(st.shape),
         iterations.reshape(st.shape),
         merit.reshape(st.shape),
@@ -319,22 +317,22 @@ def aas_coefficients(
     ``k = |P_i|``. Raises :class:`~fastcdpr.cables.catenary.ConvergenceError` if a catenary
     solve fails."""
     st = _setup(robot, poses)
-    a, b = _aas_lines(robot, st.chord, length_factors, tol, max_iter)
-    return a.reshape(st.shape + (6,)), b.reshape(st.shape + (6,))
+    a, b = _aas_lines(robot, _plane(st), length_factors, tol, max_iter)
+    return a.T.reshape(st.shape + (6,)), b.T.reshape(st.shape + (6,))
 
 
-def _aas_lines(robot: Robot, chord, length_factors, tol, max_iter):
+def _aas_lines(robot: Robot, plane: _Plane, length_factors, tol, max_iter):
+    """The lines ``F_z = a F_l + b`` (a, b (6, n)) of the chord planes."""
     fac = np.asarray(length_factors, dtype=float)
     if fac.shape != (2,) or fac[0] == fac[1]:
         raise ValueError("length_factors must be two different numbers")
-    k = np.linalg.norm(chord, axis=-1)
     sol = solve_catenary_plane(
-        np.sqrt(chord[..., 0] * chord[..., 0] + chord[..., 1] * chord[..., 1])[..., None], chord[..., 2, None], k[..., None] * fac,
-        robot.ea[:, None], robot.weight_per_length[:, None], DOWN, tol=tol, max_iter=max_iter,
+        plane.lh, plane.height, plane.k * fac[:, None, None], robot.ea[:, None], robot.weight_per_length[:, None], DOWN,
+        tol=tol, max_iter=max_iter,
     )
     fl, fz = sol.force[..., 0], sol.force[..., 1]
-    a = (fz[..., 1] - fz[..., 0]) / (fl[..., 1] - fl[..., 0])
-    return a, fz[..., 0] - a * fl[..., 0]
+    a = (fz[1] - fz[0]) / (fl[1] - fl[0])
+    return a, fz[0] - a * fl[0]
 
 
 def solve_aas(
@@ -348,18 +346,17 @@ def solve_aas(
     """Cable forces by the AAS method, eqs (17)-(19) and (26)-(30) (see the module
     docstring), batched over ``poses``."""
     st = _setup(robot, poses)
-    a, b = _aas_lines(robot, st.chord, length_factors, tol, max_iter)
-    _, c, d, gl, gz = _plane_matrices(st.chord, st.arm)
-    rhs = -st.gravity - (gz @ b[..., None])[..., 0]
-    fl = np.linalg.solve(gl + gz * a[:, None, :], rhs[..., None])[..., 0]
+    plane = _plane(st)
+    a, b = _aas_lines(robot, plane, length_factors, tol, max_iter)
+    gl, gz = plane.g[:, :6], plane.g[:, 6:]
+    fl = _solve(gl + gz * a, -plane.gravity - _wrench(gz, b))
     fz = a * fl + b
-    force = np.stack([-c * fl, -d * fl, fz], axis=-1)
     shape = st.shape
     return AASSolution(
-        force.reshape(shape + (6, 3)),
-        np.sqrt(fl * fl + fz * fz).reshape(shape + (6,)),
-        fl.reshape(shape + (6,)),
-        a.reshape(shape + (6,)),
-        b.reshape(shape + (6,)),
-        (fl > 0.0).all(axis=-1).reshape(shape),
+        _forces(plane, fl, fz, shape),
+        np.sqrt(fl * fl + fz * fz).T.reshape(shape + (6,)),
+        fl.T.reshape(shape + (6,)),
+        a.T.reshape(shape + (6,)),
+        b.T.reshape(shape + (6,)),
+        (fl > 0.0).all(axis=0).reshape(shape),
     )
