@@ -100,10 +100,13 @@ def _setup(robot: Robot, poses) -> _Setup:
     flat = Poses(
         np.broadcast_to(p.position, shape + (3,)).reshape(-1, 3), np.broadcast_to(p.rotation, shape + (3, 3)).reshape(-1, 3, 3)
     )
-    # the vectors and arms of fastcdpr.cables.straight.cable_geometry, without its unit vectors
-    arm = np.einsum("...jk,ik->...ij", flat.rotation, robot.platform_points)
-    chord = robot.frame_points - (flat.position[..., None, :] + arm)
-    return _Setup(shape, flat, chord, arm, gravity_wrench(robot, flat))
+    # the vectors and arms of fastcdpr.cables.straight.cable_geometry (without its unit
+    # vectors), held as (n, 3, 6): the layout of one matmul and of the solvers' batch-last views
+    arm = flat.rotation @ np.ascontiguousarray(robot.platform_points.T)
+    chord = robot.frame_points.T - (flat.position[..., None] + arm)
+    constant = robot.com_in_base and np.ndim(robot.mass) == 0  # the same gravity wrench at every pose
+    gravity = gravity_wrench(robot, Poses(flat.position[:1], flat.rotation[:1]) if constant else flat)
+    return _Setup(shape, flat, chord.transpose(0, 2, 1), arm.transpose(0, 2, 1), np.broadcast_to(gravity, (len(flat.position), 6)))
 
 
 class _Plane(NamedTuple):
@@ -132,13 +135,6 @@ def _plane(st: _Setup) -> _Plane:
     return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, st.gravity.T)
 
 
-def _chord_matrix(st: _Setup, plane: _Plane) -> np.ndarray:
-    """The structure matrix (6, 6, n) of the chords (straight cables) at the arms."""
-    u = np.transpose(st.chord, (2, 1, 0)) / plane.k
-    rx, ry, rz = np.transpose(st.arm, (2, 1, 0))
-    return np.stack([*u, ry * u[2] - rz * u[1], rz * u[0] - rx * u[2], rx * u[1] - ry * u[0]])
-
-
 def _wrench(g, x):
     """``g`` (6, k, n) applied to ``x`` (k, n): the wrenches (6, n)."""
     return np.einsum("ekn,kn->en", g, x)
@@ -164,10 +160,11 @@ def iteration_residual(robot: Robot, poses):
     18 end-point errors (14)-(16) in m (cable-major x, y, z), then (20)-(25) in N and N m.
     """
     st = _setup(robot, poses)
+    chord, balance = np.ascontiguousarray(st.chord), _balance_matrix(st)
 
     def residual(force, unstrained_length):
         f, s = _unknowns(st, force, unstrained_length)
-        return _residual(st, f, catenary_end_point(f, s, robot.ea, robot.weight_per_length, DOWN))
+        return _residual(st, chord, balance, f, catenary_end_point(f, s, robot.ea, robot.weight_per_length, DOWN))
 
     return residual
 
@@ -180,11 +177,21 @@ def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_lengt
     n = f.shape[0]
     pt, cj = catenary_end_point_and_jacobian(f, s, robot.ea, robot.weight_per_length, DOWN)
     top = np.einsum("niab,ij->niajb", cj, np.eye(6)).reshape(n, 18, 24)
+    balance = _balance_matrix(st)
+    bottom = np.zeros((n, 6, 6, 4))  # (n, equation, cable, unknown): no s_0 in the balance
+    bottom[..., :3] = balance.reshape(n, 6, 6, 3)
+    jacobian = np.concatenate([top, bottom.reshape(n, 6, 24)], axis=-2).reshape(st.shape + (24, 24))
+    return _residual(st, st.chord, balance, f, pt), jacobian
+
+
+def _balance_matrix(st: _Setup) -> np.ndarray:
+    """The balance's derivative (n, 6, 18) with respect to the forces (cable-major
+    ``F_x1, F_y1, F_z1, ...``): the structure matrices of the directions -e_x, -e_y, -e_z
+    (the cable pulls with -F_i) at each arm."""
+    n = st.chord.shape[0]
     minus = np.broadcast_to(-np.eye(3), (n, 6, 3, 3))  # d(-F_i)/dF_i, one direction per component
-    g = np.swapaxes(wrench_matrix(minus, st.arm[:, :, None, :]), -1, -2)  # (n, cable, component, 6)
-    blk = np.concatenate([g, np.zeros((n, 6, 1, 6))], axis=-2)  # (n, cable, unknown, equation)
-    bottom = np.swapaxes(blk.reshape(n, 24, 6), -1, -2)
-    return _residual(st, f, pt), np.concatenate([top, bottom], axis=-2).reshape(st.shape + (24, 24))
+    g = wrench_matrix(minus, st.arm[:, :, None, :])  # (n, cable, equation, component)
+    return np.ascontiguousarray(np.transpose(g, (0, 2, 1, 3))).reshape(n, 6, 18)
 
 
 def _unknowns(st: _Setup, force, unstrained_length):
@@ -195,12 +202,15 @@ def _unknowns(st: _Setup, force, unstrained_length):
     return f, s
 
 
-def _residual(st: _Setup, f, end_point):
-    balance = st.gravity + wrench_matrix(-f, st.arm).sum(axis=-1)
-    return np.concatenate([(end_point - st.chord).reshape(f.shape[0], 18), balance], axis=-1).reshape(st.shape + (24,))
+def _residual(st: _Setup, chord, balance, f, end_point):
+    """The residual (..., 24) from the chords (n, 6, 3), :func:`_balance_matrix`, the forces and
+    the end points (n, 6, 3)."""
+    n = f.shape[0]
+    wrench = st.gravity + (balance @ f.reshape(n, 18, 1))[..., 0]
+    return np.concatenate([(end_point - chord).reshape(n, 18), wrench], axis=-1).reshape(st.shape + (24,))
 
 
-def _initial_guess(robot: Robot, st: _Setup, plane: _Plane):
+def _initial_guess(robot: Robot, plane: _Plane):
     """Straight-cable start in the chord planes: rigid cables along ``P_i`` with half of each
     cable's weight hung on the platform (a 6 x 6 solve for the tensions t_i), then
     ``F_l = t_i L_h/k``, ``F_z = -t_i Z/k + w k/2`` and
@@ -209,7 +219,9 @@ def _initial_guess(robot: Robot, st: _Setup, plane: _Plane):
     k, lh = plane.k, plane.lh
     w, ea = robot.weight_per_length[:, None], robot.ea[:, None]
     half = 0.5 * w * k  # N, carried at the platform end
-    t = _solve(_chord_matrix(st, plane), -plane.gravity - _wrench(plane.g[:, 6:], half))
+    # the chord's unit vector is (L_h h_i - Z (-e_z))/k: its structure matrix G_l L_h/k - G_z Z/k
+    chords = plane.g[:, :6] * (lh / k) - plane.g[:, 6:] * (plane.height / k)
+    t = _solve(chords, -plane.gravity - _wrench(plane.g[:, 6:], half))
     with np.errstate(divide="ignore"):
         sag = (w * lh / k) ** 2 * k**3 / (24.0 * t * t)
     s0 = (k + np.where(np.isfinite(sag), sag, 0.0)) / (1.0 + t / ea)
@@ -226,7 +238,7 @@ def straight_cable_initial_guess(robot: Robot, poses):
     and unstrained length (..., 6) m."""
     st = _setup(robot, poses)
     plane = _plane(st)
-    fl, fz, s0 = _initial_guess(robot, st, plane)
+    fl, fz, s0 = _initial_guess(robot, plane)
     return _forces(plane, fl, fz, st.shape), s0.T.reshape(st.shape + (6,))
 
 
@@ -288,7 +300,7 @@ def solve_iteration(
         minus_ds = _solve(gc[:, :6] * q1 + gc[:, 6:] * q2, _wrench(gc, np.concatenate([p1, p2])) - bal)
         return [p1 - q1 * minus_ds, p2 - q2 * minus_ds, minus_ds]
 
-    x, _, merit, iterations = damped_newton(evaluate, step, _initial_guess(robot, st, plane), 1.0, max_iter)
+    x, _, merit, iterations = damped_newton(evaluate, step, _initial_guess(robot, plane), 1.0, max_iter)
     fl, fz, s = x
     converged = merit <= 1.0
     result = IterationSolution(
