@@ -302,7 +302,7 @@ def solve_catenary_force(
         r, jac = state
         return [np.linalg.solve(np.transpose(jac, (2, 0, 1)), r.T[..., None])[..., 0].T]
 
-    x, _, norm, iterations = damped_newton(evaluate, step, [f.T.copy()], tol, max_iter)
+    x, norm, iterations = damped_newton(evaluate, step, [f.T.copy()], tol, max_iter)
     return _solution("solve_catenary_force", x[0], iterations, norm, shape, tol, raise_on_failure)
 
 
@@ -329,47 +329,52 @@ def damped_newton(evaluate, step, x, tol, max_iter):
     ``score`` drops, else halved (up to 30 times); elements stop when converged or stalled.
     Every step evaluates the whole batch (stopped elements stay where they are: gathering
     costs more than the arithmetic), and only the active elements' steps are solved (a
-    stopped element's Jacobian may be singular). Returns x, state, merit and the iterations
-    per element."""
+    stopped element's Jacobian may be singular). Returns x, merit and the iterations per
+    element."""
     everything = slice(None)
     state, merit, score = evaluate(x, everything)
     iterations = np.zeros(merit.shape[-1], dtype=int)
     active = ~(merit <= tol)
     for _ in range(max_iter):
-        if not active.any():
+        full = active.all()
+        if not (full or active.any()):
             break
-        if active.all():
+        if full:
             dx = step(state, everything)
         else:
             idx = np.flatnonzero(active)
             dx = [np.zeros_like(v) for v in x]
-            for full, part in zip(dx, step([v[..., idx] for v in state], idx)):
-                full[..., idx] = part
+            for whole, part in zip(dx, step([v[..., idx] for v in state], idx)):
+                whole[..., idx] = part
         new_x = [v - d for v, d in zip(x, dx)]
         new_state, new_merit, new_score = evaluate(new_x, everything)
-        bad = active & ~(new_score < score)
-        if bad.any():  # backtracking: halve the step where the score did not drop
-            idx = np.flatnonzero(bad)
-            lam = np.ones(idx.size)
-            for _ in range(30):
-                lam *= 0.5
-                trial = [v[..., idx] - lam * d[..., idx] for v, d in zip(x, dx)]
-                trial_state, new_merit[idx], new_score[idx] = evaluate(trial, idx)
-                for full, part in zip((*new_x, *new_state), (*trial, *trial_state)):
-                    full[..., idx] = part
-                done = new_score[idx] < score[idx]
-                idx, lam = idx[~done], lam[~done]
-                if idx.size == 0:
-                    break
-        improved = active & (new_score < score)
-        if improved.all():
-            x, state, merit, score = new_x, new_state, new_merit, new_score
+        lower = new_score < score
+        if not (full and lower.all()):
+            bad = active & ~lower
+            if bad.any():  # backtracking: halve the step where the score did not drop
+                idx = np.flatnonzero(bad)
+                lam = np.ones(idx.size)
+                for _ in range(30):
+                    lam *= 0.5
+                    trial = [v[..., idx] - lam * d[..., idx] for v, d in zip(x, dx)]
+                    trial_state, new_merit[idx], new_score[idx] = evaluate(trial, idx)
+                    for whole, part in zip((*new_x, *new_state), (*trial, *trial_state)):
+                        whole[..., idx] = part
+                    done = new_score[idx] < score[idx]
+                    idx, lam = idx[~done], lam[~done]
+                    if idx.size == 0:
+                        break
+                lower = new_score < score
+            improved = active & lower
+            # where the step failed the element stops: its state is not used again
+            x = [np.where(improved, new, old) for new, old in zip(new_x, x)]
+            merit = np.where(improved, new_merit, merit)
         else:
-            x, state = ([np.where(improved, new, old) for new, old in zip(a, b)] for a, b in ((new_x, x), (new_state, state)))
-            merit, score = np.where(improved, new_merit, merit), np.where(improved, new_score, score)
+            improved, x, merit = active, new_x, new_merit
+        state, score = new_state, new_score
         iterations += active
         active = improved & ~(new_merit <= tol)  # stalled elements stop (and fail)
-    return x, state, merit, iterations
+    return x, merit, iterations
 
 
 def _norm(r):
@@ -412,5 +417,5 @@ def solve_catenary_plane(
         det = a11 * a22 - a12 * a21
         return [(a22 * e1 - a12 * e2) / det, (a11 * e2 - a21 * e1) / det]
 
-    x, _, norm, iterations = damped_newton(evaluate, step, x, tol, max_iter)
+    x, norm, iterations = damped_newton(evaluate, step, x, tol, max_iter)
     return _solution("solve_catenary_plane", np.stack(x), iterations, norm, shape, tol, raise_on_failure)

@@ -125,14 +125,14 @@ def _plane(st: _Setup) -> _Plane:
     """The chord planes of ``st``: the structure matrices of the directions ``h_i`` and
     ``-e_z`` at the arms, column i ``[e; arm x e]`` (:func:`fastcdpr.cables.straight.wrench_matrix`
     written out for these directions)."""
-    x, y, z = np.transpose(st.chord, (2, 1, 0))
-    rx, ry, rz = np.transpose(st.arm, (2, 1, 0))
+    x, y, z = np.ascontiguousarray(np.transpose(st.chord, (2, 1, 0)))  # C order: the arithmetic runs contiguous
+    rx, ry, rz = np.ascontiguousarray(np.transpose(st.arm, (2, 1, 0)))
     lh = np.sqrt(x * x + y * y)
     c, d = x / lh, y / lh
     g = np.zeros((6, 12, x.shape[-1]))
     g[0, :6], g[1, :6], g[3, :6], g[4, :6], g[5, :6] = c, d, -(rz * d), rz * c, rx * d - ry * c
     g[2, 6:], g[3, 6:], g[4, 6:] = -1.0, -ry, rx
-    return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, st.gravity.T)
+    return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, np.ascontiguousarray(st.gravity.T))
 
 
 def _wrench(g, x):
@@ -266,41 +266,45 @@ def solve_iteration(
     plane = _plane(st)
     lh, height, g = plane.lh, plane.height, plane.g
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
-    inv_len = 1.0 / tol_length
-    inv_eq = 1.0 / np.array([tol_force] * 3 + [tol_force * moment_scale(robot)] * 3)[:, None]
+    # the residual rows (end-point errors along h and z, balance) in units of the tolerances
+    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * moment_scale(robot)] * 3)[:, None]
     ea, w = robot.ea[:, None], robot.weight_per_length[:, None]
 
     def evaluate(x, cols):
         """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the cable blocks'
-        partials (a11, a12, b1, a21, a22, b2), end-point errors (e1, e2) m and the balance
-        (6, m); its merit (largest scaled residual) and score (sum of squared scaled
-        residuals)."""
+        partials (a11, a12, b1, a21, a22, b2) and the residual (18, m) (end-point errors e1
+        along h_i and e2 along z in m, the balance in N and N m); its merit (largest scaled
+        residual, e1 counted by its largest horizontal component) and score (sum of squared
+        scaled residuals)."""
         fl, fz, s = x
         lh_end, z_end, *partials = catenary_plane_partials(fl, fz, s, ea, w, DOWN)
-        e1, e2 = lh_end - lh[:, cols], z_end - height[:, cols]
         bal = plane.gravity[:, cols] + _wrench(g[..., cols], np.concatenate([fl, fz]))
-        sb = bal * inv_eq
-        merit = np.maximum(np.maximum(np.abs(e1) * cross[:, cols], np.abs(e2)).max(axis=0) * inv_len, np.abs(sb).max(axis=0))
-        score = (e1 * e1 + e2 * e2).sum(axis=0) * (inv_len * inv_len) + (sb * sb).sum(axis=0)
+        res = np.concatenate([lh_end - lh[:, cols], z_end - height[:, cols], bal])
+        scaled = res * scale
+        score = (scaled * scaled).sum(axis=0)
+        scaled = np.abs(scaled, out=scaled)
+        scaled[:6] *= cross[:, cols]
+        merit = scaled.max(axis=0)
         if not s.min(initial=np.inf) > 0.0:  # s_0 <= 0 solves the equations formally but is no cable
             bad = ~(s > 0.0).all(axis=0)
             merit, score = np.where(bad, np.inf, merit), np.where(bad, np.inf, score)
-        return [*partials, e1, e2, bal], merit, score
+        return [*partials, res], merit, score
 
     def step(state, cols):
         """Exact Newton step through the Schur complement of the 2 x 2 cable blocks
         ``A_i (dF_l, dF_z) + b_i ds_i = -e_i``, ``G_l dF_l + G_z dF_z = -bal``:
         ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 e``,
         ``q = A^-1 b``; returned as minus the step, (p_l + q_l ds, p_z + q_z ds, -ds)."""
-        a11, a12, b1, a21, a22, b2, e1, e2, bal = state
+        a11, a12, b1, a21, a22, b2, res = state
+        e1, e2 = res[:6], res[6:12]
         inv_det = 1.0 / (a11 * a22 - a12 * a21)
         p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
         q1, q2 = (a22 * b1 - a12 * b2) * inv_det, (a11 * b2 - a21 * b1) * inv_det
         gc = g[..., cols]
-        minus_ds = _solve(gc[:, :6] * q1 + gc[:, 6:] * q2, _wrench(gc, np.concatenate([p1, p2])) - bal)
+        minus_ds = _solve(gc[:, :6] * q1 + gc[:, 6:] * q2, _wrench(gc, np.concatenate([p1, p2])) - res[12:])
         return [p1 - q1 * minus_ds, p2 - q2 * minus_ds, minus_ds]
 
-    x, _, merit, iterations = damped_newton(evaluate, step, _initial_guess(robot, plane), 1.0, max_iter)
+    x, merit, iterations = damped_newton(evaluate, step, _initial_guess(robot, plane), 1.0, max_iter)
     fl, fz, s = x
     converged = merit <= 1.0
     result = IterationSolution(
