@@ -399,11 +399,13 @@ def solve_catenary_plane(
     at horizontal distance ``horizontal_distance`` L_h > 0 and height ``height`` Z (...) m.
     Two unknowns instead of three (the force lies in the plane of the chord), the same Newton
     with backtracking, start and convergence test (|end point error| <= tol, m)."""
-    lh = np.asarray(horizontal_distance, dtype=float)
-    s = np.asarray(unstrained_length, dtype=float)
-    shape = np.broadcast_shapes(lh.shape, np.shape(height), s.shape, np.shape(ea), np.shape(linear_density))
-    target = np.stack([np.broadcast_to(lh, shape).ravel(), np.broadcast_to(height, shape).ravel()])
-    s, ea, density = (np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in (s, ea, linear_density))
+    inputs = (horizontal_distance, height, unstrained_length, ea, linear_density)
+    shape = np.broadcast_shapes(*(np.shape(v) for v in inputs))
+    flat = np.empty((5,) + shape)
+    for row, v in zip(flat, inputs):
+        row[...] = v
+    flat = flat.reshape(5, -1)
+    target, s, ea, density = flat[:2], flat[2], flat[3], flat[4]
     x = list(_plane_start(target[0], target[1], s, ea, density * gravity, target[0]))
 
     def evaluate(x, cols):
