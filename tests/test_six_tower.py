@@ -10,10 +10,10 @@ from scipy.optimize import root
 
 import fastcdpr as fc
 from fastcdpr.cables.catenary import ConvergenceError, catenary_end_point
-from fastcdpr.cables.straight import cable_geometry
+from fastcdpr.cables.straight import cable_geometry, wrench_matrix
 from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
 from fastcdpr.robots import catenary as cat
-from fastcdpr.robots.model import Poses, read_only
+from fastcdpr.robots.model import Poses, gravity_wrench, read_only
 
 
 def solve_iteration(mech, position, rotation=None, **kwargs):
@@ -193,6 +193,26 @@ def test_dense_jacobian_and_in_plane_newton_step(mech, k2_attitude):
     one = solve_iteration(mech, K2, k2_attitude, max_iter=1, raise_on_failure=False)
     np.testing.assert_allclose(one.force, f0 + dense[:, :3], rtol=1e-9, atol=1e-6)
     np.testing.assert_allclose(one.unstrained_length, s0 + dense[:, 3], rtol=1e-12)
+
+
+def test_chord_plane_matrices_are_the_structure_matrices(mech, k2_attitude):
+    """The solvers' written-out matrices (batch last) against wrench_matrix of the directions
+    h_i, -e_z and the chords, and against the chords of eqs (1)-(2)."""
+    poses = Poses(np.stack([K1, K2, K2]), np.stack([np.eye(3), np.eye(3), k2_attitude]))
+    plane = cat._plane(cat._setup(mech.robot, poses))
+    p, arms = chords(mech, poses.position[:, None, :], poses.rotation[:, None])
+    p, arms = p[:, 0], arms[:, 0]
+    h = p * [1.0, 1.0, 0.0] / np.hypot(p[..., 0], p[..., 1])[..., None]
+    down = np.broadcast_to([0.0, 0.0, -1.0], p.shape)
+    batch_first = lambda a: np.moveaxis(a, -1, 0)  # noqa: E731
+    np.testing.assert_allclose(batch_first(plane.lh), np.hypot(p[..., 0], p[..., 1]), rtol=1e-14)
+    np.testing.assert_allclose(batch_first(plane.height), p[..., 2], rtol=1e-14)
+    np.testing.assert_allclose(batch_first(plane.k), np.linalg.norm(p, axis=-1), rtol=1e-14)
+    np.testing.assert_allclose(batch_first(plane.g[:, :6]), wrench_matrix(h, arms), atol=1e-13)
+    np.testing.assert_allclose(batch_first(plane.g[:, 6:]), wrench_matrix(down, arms), atol=1e-13)
+    unit = p / np.linalg.norm(p, axis=-1, keepdims=True)
+    np.testing.assert_allclose(batch_first(cat._chord_matrix(plane)), wrench_matrix(unit, arms), atol=1e-13)
+    np.testing.assert_allclose(batch_first(plane.gravity), gravity_wrench(mech.robot, poses), rtol=1e-14)
 
 
 def test_aas_agrees_with_iteration(mech, k2_attitude):

@@ -135,6 +135,12 @@ def _plane(st: _Setup) -> _Plane:
     return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, np.ascontiguousarray(st.gravity.T))
 
 
+def _chord_matrix(plane: _Plane) -> np.ndarray:
+    """The structure matrix (6, 6, n) of the chords: their unit vector is
+    ``(L_h h_i - Z (-e_z))/k``, so the matrix is ``G_l L_h/k - G_z Z/k``."""
+    return plane.g[:, :6] * (plane.lh / plane.k) - plane.g[:, 6:] * (plane.height / plane.k)
+
+
 def _wrench(g, x):
     """``g`` (6, k, n) applied to ``x`` (k, n): the wrenches (6, n)."""
     return np.einsum("ekn,kn->en", g, x)
@@ -219,9 +225,7 @@ def _initial_guess(robot: Robot, plane: _Plane):
     k, lh = plane.k, plane.lh
     w, ea = robot.weight_per_length[:, None], robot.ea[:, None]
     half = 0.5 * w * k  # N, carried at the platform end
-    # the chord's unit vector is (L_h h_i - Z (-e_z))/k: its structure matrix G_l L_h/k - G_z Z/k
-    chords = plane.g[:, :6] * (lh / k) - plane.g[:, 6:] * (plane.height / k)
-    t = _solve(chords, -plane.gravity - _wrench(plane.g[:, 6:], half))
+    t = _solve(_chord_matrix(plane), -plane.gravity - _wrench(plane.g[:, 6:], half))
     with np.errstate(divide="ignore"):
         sag = (w * lh / k) ** 2 * k**3 / (24.0 * t * t)
     s0 = (k + np.where(np.isfinite(sag), sag, 0.0)) / (1.0 + t / ea)
