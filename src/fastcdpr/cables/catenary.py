@@ -120,7 +120,9 @@ def catenary_end_point(force, unstrained_length, ea, linear_density, gravity) ->
         )
     se = s / ea
     g = se + integral
-    return np.stack([-fx * g, -fy * g, _height(fz, w * s, se, z_weight)], axis=-1)
+    point = np.empty(np.broadcast_shapes(fx.shape, s.shape) + (3,))
+    point[..., 0], point[..., 1], point[..., 2] = -fx * g, -fy * g, _height(fz, w * s, se, z_weight)
+    return point
 
 
 def _height(fz, ws, se, z_weight):
