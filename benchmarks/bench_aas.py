@@ -6,7 +6,7 @@ poses/second (best of R runs) for a batch of N workspace poses, a single pose an
 depend on the machine and its load. Targets: iteration >= 2000 poses/s batched and one pose
 well under 1 ms; AAS >= 5000 poses/s; a 101-node trajectory under 50 ms. Then, per method on
 the two trajectories, the best of many calls against the same code at the reference revision
-(issue 12 target: >= 3x faster).
+(issue 12 target: >= 3x faster), the two called in turn (:func:`best_interleaved`).
 """
 
 import argparse
@@ -18,12 +18,26 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
-from common import CONFIG, REFERENCE_REVISION, best_of_many, reference  # noqa: E402
+from common import CONFIG, REFERENCE_REVISION, reference  # noqa: E402
 
 from fastcdpr.mechanisms.six_tower import attitude_towards_point  # noqa: E402
 from fastcdpr.robots.catenary import solve_aas, solve_iteration  # noqa: E402
 from fastcdpr.robots.model import Poses  # noqa: E402
 from fastcdpr.studies.aas import mechanism_from_config, trajectory_poses  # noqa: E402
+
+
+def best_interleaved(fns: dict, seconds: float = 4.0, seed: int = 0) -> dict:
+    """The shortest wall time (s) of each function of ``fns``, called in turn (in a random
+    order each round) for about ``seconds``: a load spike on a shared machine then slows
+    all of them alike instead of one, and the ratio of two minima stays honest."""
+    rng = np.random.default_rng(seed)
+    best, names, start = dict.fromkeys(fns, np.inf), list(fns), time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        for name in rng.permutation(names):
+            t0 = time.perf_counter()
+            fns[name]()
+            best[name] = min(best[name], time.perf_counter() - t0)
+    return best
 
 
 def best_time(fn, repeat: int, number: int = 1) -> float:
@@ -79,8 +93,8 @@ def main() -> None:
     for name, pos in (("straight line", line), ("half circle", circle)):
         rot = attitude_towards_point(pos, centre, args.factor)
         for method, fn, old_fn in (("iteration", solve_iteration, old.solve_iteration), ("AAS", solve_aas, old.solve_aas)):
-            now = best_of_many(lambda: fn(robot, Poses(pos, rot)))
-            then = best_of_many(lambda: old_fn(old_mech, pos, rot))
+            best = best_interleaved({"now": lambda: fn(robot, Poses(pos, rot)), "then": lambda: old_fn(old_mech, pos, rot)})
+            now, then = best["now"], best["then"]
             print(f"{name:38s} {method:9s} {now * 1e3:6.2f} ms {then * 1e3:6.2f} ms {then / now:8.2f}x")
 
 
