@@ -338,9 +338,9 @@ def damped_newton(evaluate, step, x, tol, max_iter):
     iterations = np.zeros(merit.shape[-1], dtype=int)
     active = ~(merit <= tol)
     for _ in range(max_iter):
-        full = active.all()
-        if not (full or active.any()):
+        if not active.any():
             break
+        full = active.all()
         if full:
             dx = step(state, everything)
         else:

@@ -40,9 +40,9 @@ import numpy as np
 
 from fastcdpr.cables.catenary import (
     catenary_end_point,
-    damped_newton,
     catenary_end_point_and_jacobian,
     catenary_plane_partials,
+    damped_newton,
     failure_message,
     solve_catenary_plane,
 )
