@@ -203,9 +203,12 @@ def _balance_matrix(st: _Setup) -> np.ndarray:
 def _unknowns(st: _Setup, force, unstrained_length):
     """The unknowns of the 24-unknown form, flattened to (n, 6, 3) and (n, 6)."""
     n = st.chord.shape[0]
-    f = np.broadcast_to(np.asarray(force, dtype=float), st.shape + (6, 3)).reshape(n, 6, 3)
-    s = np.broadcast_to(np.asarray(unstrained_length, dtype=float), st.shape + (6,)).reshape(n, 6)
-    return f, s
+    f, s = np.asarray(force, dtype=float), np.asarray(unstrained_length, dtype=float)
+    if f.shape != st.shape + (6, 3):  # (broadcasting costs more than a general solver's residual)
+        f = np.broadcast_to(f, st.shape + (6, 3))
+    if s.shape != st.shape + (6,):
+        s = np.broadcast_to(s, st.shape + (6,))
+    return f.reshape(n, 6, 3), s.reshape(n, 6)
 
 
 def _residual(st: _Setup, chord, balance, f, end_point):
