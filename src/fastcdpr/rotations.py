@@ -88,11 +88,18 @@ def skew(v: np.ndarray) -> np.ndarray:
 
 def zyx_matrix_and_derivatives(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """R = Rz(a) Ry(b) Rx(c) of ``angles`` = [a, b, c] (..., 3) and dR/d[a, b, c] (..., 3, 3, 3),
-    the derivative index first; d/dq R_q(q) = R_q(q) [e_q]_x."""
-    angles = np.asarray(angles, dtype=float)
-    rz, ry, rx = (elementary_matrix(k, angles[..., i]) for i, k in enumerate("zyx"))
-    sx, sy, sz = skew(np.eye(3))
-    ry_rx = ry @ rx
-    r = rz @ ry_rx
-    d = np.stack([rz @ sz @ ry_rx, rz @ ry @ sy @ rx, r @ sx], axis=-3)
+    the derivative index first, written out: dR/da = [e_z]x R, dR/dc = R [e_x]x and dR/db
+    = Rz(a) dRy/db Rx(c)."""
+    a, b, c = np.moveaxis(np.asarray(angles, dtype=float), -1, 0)
+    ca, sa, cb, sb, cc, sc = np.cos(a), np.sin(a), np.cos(b), np.sin(b), np.cos(c), np.sin(c)
+    r, d = np.empty(a.shape + (3, 3)), np.empty(a.shape + (3, 3, 3))
+    sb_sc, sb_cc, cb_sc, cb_cc = sb * sc, sb * cc, cb * sc, cb * cc
+    r[..., 0, 0], r[..., 0, 1], r[..., 0, 2] = ca * cb, ca * sb_sc - sa * cc, ca * sb_cc + sa * sc
+    r[..., 1, 0], r[..., 1, 1], r[..., 1, 2] = sa * cb, sa * sb_sc + ca * cc, sa * sb_cc - ca * sc
+    r[..., 2, 0], r[..., 2, 1], r[..., 2, 2] = -sb, cb_sc, cb_cc
+    d[..., 0, 0, :], d[..., 0, 1, :], d[..., 0, 2, :] = -r[..., 1, :], r[..., 0, :], 0.0
+    d[..., 1, 0, 0], d[..., 1, 0, 1], d[..., 1, 0, 2] = -ca * sb, ca * cb_sc, ca * cb_cc
+    d[..., 1, 1, 0], d[..., 1, 1, 1], d[..., 1, 1, 2] = -sa * sb, sa * cb_sc, sa * cb_cc
+    d[..., 1, 2, 0], d[..., 1, 2, 1], d[..., 1, 2, 2] = -cb, -sb_sc, -sb_cc
+    d[..., 2, :, 0], d[..., 2, :, 1], d[..., 2, :, 2] = 0.0, r[..., :, 2], -r[..., :, 1]
     return r, d

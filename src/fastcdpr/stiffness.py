@@ -97,32 +97,42 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.
     Analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with the
     exact derivatives of each pulley cable's length and force direction with respect to its
     pulley centre (:func:`fastcdpr.cables.pulley.pulley_gradient`, eqs (7)-(11) as printed).
-    Holds the elastic term (dT/dX) and the geometric terms (T du/dX and the moving arms)."""
+    Holds the elastic term (dT/dX) and the geometric terms (T du/dX and the moving arms).
+
+    Per cable, J_i = dF_i/dp_i = u_i (dT_i/dp_i)^T + T_i du_i/dp_i (3 x 3). The pulley offsets
+    mp_i = (x_i, y_i, 0) lie in the platform plane (eq (5)), so the arm R mp_i = x_i R_x + y_i R_y
+    (R_x, R_y the first two columns of R) and its derivative darm_i = x_i G_x + y_i G_y
+    (G_c[:, k] = dR/dangle_k [:, c]) are linear in (x_i, y_i): the sums over cables of
+    J_i, [arm_i]x J_i, J_i darm_i, [arm_i]x J_i darm_i and [F_i]x darm_i reduce to the sums of
+    J_i and F_i weighted by 1, x_i, y_i, x_i^2, x_i y_i, y_i^2 (one matrix product) and a few
+    3 x 3 products per pose."""
     design = model.ufm.design
     r, dr = zyx_matrix_and_derivatives(pose[..., 3:])
-    mp = pulley_offsets(design)
-    arms = mp @ np.swapaxes(r, -1, -2)  # (..., 6, 3)
-    darm = np.einsum("...kij,cj->...cik", dr, mp)  # d arm / d angles: (..., 6, 3, 3 [angle])
-    pulleys = arms + pose[..., None, :3]
+    mp = pulley_offsets(design)  # (6, 3), z = 0
+    pulleys = mp @ np.swapaxes(r, -1, -2) + pose[..., None, :3]
     b, d = anchors(design)
     base = pulley_cable(b, d, pulleys, design.r_u)
     grad = pulley_gradient(b, d, pulleys, design.r_u)
-    dlen, ddir = grad.length, grad.direction  # (..., 6, 3) and (..., 6, 3, 3)
-    # Per cable, J = dF/dp = u (dT/dp)^T + T du/dp (3 x 3) and dp/dX = [I | darm], so
-    # dF/dX = [J | J darm]; the moment a x F has d/dX = [a]x dF/dX - [F]x da/dX.
-    k = model.ea_N / rest.unstrained  # dT/dL, (..., 6)
     t = model.ea_N * (base.length / rest.unstrained - 1.0)  # eq (19), as cable_tensions
-    u = base.direction
-    jac = u[..., :, None] * (k[..., None] * dlen)[..., None, :] + t[..., None, None] * ddir  # (..., 6, 3, 3)
-    jac_darm = jac @ darm
-    f_skew = skew(u * t[..., None])
-    lever = skew(arms if model.moment_point == "platform" else pulleys)
+    dt_dp = (model.ea_N / rest.unstrained)[..., None] * grad.length  # dT_i/dp_i (..., 6, 3)
+    force = base.direction * t[..., None]
+    jac = base.direction[..., :, None] * dt_dp[..., None, :] + t[..., None, None] * grad.direction
+    x, y = mp[:, 0], mp[:, 1]
+    weights = np.stack([np.ones_like(x), x, y, x * x, x * y, y * y], axis=-1)  # (6 cables, 6)
+    per_cable = np.concatenate([jac.reshape(jac.shape[:-2] + (9,)), force], axis=-1)  # (..., 6, 12)
+    sums = np.moveaxis(np.tensordot(per_cable, weights, axes=([-2], [0])), -1, 0)  # (6, ..., 12)
+    s1, sx, sy, sxx, sxy, syy = (np.ascontiguousarray(w[..., :9]).reshape(w.shape[:-1] + (3, 3)) for w in sums)
+    gx, gy = (np.ascontiguousarray(np.swapaxes(dr[..., c], -1, -2)) for c in (0, 1))
+    rx, ry = skew(r[..., :, 0]), skew(r[..., :, 1])
     dw = np.empty(pose.shape[:-1] + (6, 6))
-    dw[..., :3, :3], dw[..., :3, 3:] = jac.sum(-3), jac_darm.sum(-3)
-    dw[..., 3:, :3] = (lever @ jac).sum(-3)
-    dw[..., 3:, 3:] = (lever @ jac_darm - f_skew @ darm).sum(-3)
-    if model.moment_point == "star":  # the pulley centres move with t_p, and so does the weight's moment
-        dw[..., 3:, :3] -= f_skew.sum(-3) + skew(rest.weight)
-    dlen_darm = (dlen[..., None, :] @ darm)[..., 0, :]
-    dt = k[..., None] * np.concatenate([dlen, dlen_darm], axis=-1)  # (..., 6, 6)
+    dw[..., :3, :3] = s1
+    dw[..., :3, 3:] = f_angles = sx @ gx + sy @ gy
+    dw[..., 3:, :3] = rx @ sx + ry @ sy
+    dw[..., 3:, 3:] = (rx @ (sxx @ gx + sxy @ gy) + ry @ (sxy @ gx + syy @ gy)
+                       - skew(sums[1][..., 9:]) @ gx - skew(sums[2][..., 9:]) @ gy)
+    if model.moment_point == "star":  # the lever is the pulley centre t_p + arm, and the weight has a moment
+        lever = skew(pose[..., :3])
+        dw[..., 3:, :3] += lever @ s1 - skew(sums[0][..., 9:] + rest.weight)
+        dw[..., 3:, 3:] += lever @ f_angles
+    dt = np.concatenate([dt_dp, (x[:, None] * dt_dp) @ gx + (y[:, None] * dt_dp) @ gy], axis=-1)  # (..., 6, 6)
     return -dw, dt, t
