@@ -67,25 +67,34 @@ class LevelOutcome(NamedTuple):
 def apply_level(model: ElasticUFM, rest: RestState, directions: np.ndarray, norms: np.ndarray, n: int) -> LevelOutcome:
     """Steps 2-4 at force norms ``norms`` (P,) N: every wrench norms * directions, divided into
     n sub-increments, each moving the pose by dX = K(X)^-1 dF with K updated each step
-    (eq (22)); the first sub-increment with some T_i <= 0 (eq (19)) ends that wrench."""
+    (eq (22)); the first sub-increment with some T_i <= 0 (eq (19)) ends that wrench.
+
+    Each sub-increment evaluates the cables once: the stiffness at the new pose gives both its
+    tensions (the slack test of this step) and the K of the next step; K at the rest pose is
+    shared by the k wrenches of a pose, and the last step needs the tensions only."""
     n_pose, k = directions.shape[:2]
     owner = np.repeat(np.arange(n_pose), k)  # pose of each (pose, wrench) pair
-    flat_rest = _take(rest, owner)
-    pose = flat_rest.pose.copy()
+    k_mat = stiffness(model, rest, rest.pose)[0][owner]
+    live = np.arange(owner.size)  # the pairs not yet slack, and their state:
+    sub = _take(rest, owner)
+    pose = sub.pose.copy()
     increment = (directions * (norms / n)[:, None, None]).reshape(-1, 6)
     first = np.zeros(owner.size, dtype=int)
     cable = np.full(owner.size, -1)
     for j in range(1, n + 1):
-        live = np.flatnonzero(first == 0)
-        if live.size == 0:
-            break
-        sub = _take(flat_rest, live)
-        k_mat, _, _ = stiffness(model, sub, pose[live])
-        pose[live] += np.linalg.solve(k_mat, increment[live][..., None])[..., 0]
-        t = cable_tensions(model, sub, pose[live])
+        pose += np.linalg.solve(k_mat, increment[..., None])[..., 0]
+        if j < n:
+            k_mat, _, t = stiffness(model, sub, pose)
+        else:
+            t = cable_tensions(model, sub, pose)
         slack = np.any(t <= 0.0, axis=-1)
-        first[live[slack]] = j
-        cable[live[slack]] = first_minimum(t[slack])
+        if slack.any():
+            first[live[slack]] = j
+            cable[live[slack]] = first_minimum(t[slack])
+            taut = ~slack
+            live, sub, pose, increment, k_mat = live[taut], _take(sub, taut), pose[taut], increment[taut], k_mat[taut]
+            if live.size == 0:
+                break
     first, cable = first.reshape(n_pose, k), cable.reshape(n_pose, k)
     hit = first > 0
     wrench = np.where(hit.any(axis=1), np.argmax(hit, axis=1), -1)

@@ -1,0 +1,85 @@
+"""The UFM disturbance study (paper ufm sec. IV): its kernels and a seed-study job, now against
+the same code before the speed work (git revision ``BEFORE``), in one run.
+
+Run: ``.venv/bin/python benchmarks/bench_disturbance.py [--seeds S]``. Prints, for the shipped
+config, the best-of-many time of the elastic stiffness K over a batch of poses, of one rung
+of the increment method (``apply_level``, 150 wrenches x 20 sub-increments at the 9 azimuths
+of the 30 deg seed study) and of ``seed_study_table`` for S seeds, each with the speed-up.
+Also checks that both revisions give the same rung outcomes and paper norms (the exact worst
+case, a bisection to rtol 1e-8, moves by round-off only). Not a
+test: timings depend on the machine and its load (issue 12 target: the disturbance jobs at
+least 2x faster).
+"""
+
+import argparse
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+from common import best_of, best_of_many, config, reference  # noqa: E402
+
+from fastcdpr import disturbance  # noqa: E402
+from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
+from fastcdpr.shards import seed_study_shard  # noqa: E402
+from fastcdpr.stiffness import rest_state, stiffness  # noqa: E402
+from fastcdpr.studies import ufm_disturbance as study  # noqa: E402
+
+BEFORE = "c477206"  # the disturbance study before its speed work (issue 12)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=2, help="seeds of the seed-study job timed")
+    parser.add_argument("--phi", type=float, default=30.0, help="tilt, deg")
+    args = parser.parse_args()
+    ufm_config = config()["ufm"]
+    settings = ufm_config["disturbance"]
+    old = {name: reference(name, BEFORE) for name in ("disturbance", "stiffness", "studies.ufm_disturbance")}
+    ufm = UFM.from_config(ufm_config["model"], ufm_config["designs"][settings["design"]])
+    old_ufm = reference("mechanisms.ufm", BEFORE).UFM.from_config(ufm_config["model"],
+                                                                   ufm_config["designs"][settings["design"]])
+    model = study.elastic_model(ufm, settings)
+    old_model = old["studies.ufm_disturbance"].elastic_model(old_ufm, settings)
+
+    theta = np.radians(np.arange(0.0, 360.0, 1.0))
+    rest = rest_state(model, theta, np.radians(args.phi))
+    pose = rest.pose + np.random.default_rng(0).normal(scale=1e-3, size=rest.pose.shape)
+    old_rest = old["stiffness"].RestState(*rest)
+    new_k = best_of_many(lambda: stiffness(model, rest, pose))
+    old_k = best_of_many(lambda: old["stiffness"].stiffness(old_model, old_rest, pose))
+    print(f"{'kernel':44s} {'now':>10s} {BEFORE:>10s} {'speed-up':>9s}")
+    print(f"{f'stiffness K, {theta.size} poses':44s} {new_k * 1e3:7.2f} ms {old_k * 1e3:7.2f} ms {old_k / new_k:8.2f}x")
+
+    # one rung of the seed study: its azimuths, one seed's wrench sets, the rung of the answer
+    seeded = seed_study_shard(settings, 0, args.seeds)
+    table = study.seed_study_table(ufm, seeded, args.phi)
+    first = table[table.seed == settings["seed"]]
+    theta_deg = first.theta_deg.to_numpy()
+    rest = rest_state(model, np.radians(theta_deg), np.radians(args.phi))
+    old_rest = old["stiffness"].RestState(*rest)
+    directions = disturbance.wrench_directions(study.pose_seeds(settings["seed"], args.phi, theta_deg),
+                                               settings["wrenches"], settings["moment_ratio"], settings["sampling"])
+    norms = first.norm_F_mg.to_numpy() * ufm.weight_N
+    n = settings["sub_increments"]
+    new_rung = disturbance.apply_level(model, rest, directions, norms, n)
+    old_rung = old["disturbance"].apply_level(old_model, old_rest, directions, norms, n)
+    same = all(np.array_equal(a, b) for a, b in zip(new_rung, old_rung))
+    new_t = best_of(lambda: disturbance.apply_level(model, rest, directions, norms, n), 3)
+    old_t = best_of(lambda: old["disturbance"].apply_level(old_model, old_rest, directions, norms, n), 3)
+    label = f"apply_level, {theta_deg.size} x {settings['wrenches']} wrenches"
+    print(f"{label:44s} {new_t * 1e3:7.1f} ms {old_t * 1e3:7.1f} ms {old_t / new_t:8.2f}x  same outcome: {same}")
+
+    old_table = old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi)
+    new_t = best_of(lambda: study.seed_study_table(ufm, seeded, args.phi), 2)
+    old_t = best_of(lambda: old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi), 2)
+    label = f"seed_study_table, {args.seeds} seeds at {args.phi:g} deg"
+    same = table.drop(columns="worst_case_norm_F_mg").equals(old_table.drop(columns="worst_case_norm_F_mg"))
+    worst = np.max(np.abs(table.worst_case_norm_F_mg / old_table.worst_case_norm_F_mg - 1))
+    print(f"{label:44s} {new_t:8.2f} s {old_t:8.2f} s {old_t / new_t:8.2f}x  same norms: {same}, "
+          f"worst case within {worst:.1e}")
+
+
+if __name__ == "__main__":
+    main()
