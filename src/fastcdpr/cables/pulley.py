@@ -153,9 +153,16 @@ class PulleyGradient(NamedTuple):
 
 
 def pulley_gradient(b, d, p, r_u) -> PulleyGradient:
-    """dL/dP and du/dP of :func:`pulley_cable` (the same equations, differentiated exactly
-    by forward mode along h and the heights; tested against central differences)."""
+    """dL/dP and du/dP of :func:`pulley_cable` (tested against central differences). Where B
+    is above D everywhere (s = 1, as on the UFM) eqs (7)-(11) are the true tangent geometry and
+    the derivatives follow from it (:func:`_tangent_gradient`); otherwise the same equations
+    are differentiated exactly by forward mode along h and the heights (:func:`_forward_gradient`)."""
     g = _tangents(b, d, p, r_u)
+    return _tangent_gradient(g) if np.all(g.sign > 0) else _forward_gradient(g)
+
+
+def _forward_gradient(g: _Tangents) -> PulleyGradient:
+    """dL/dP and du/dP of eqs (7)-(11) as printed, by forward mode along h and the heights."""
     one, zero = np.ones_like(g.h), np.zeros_like(g.h)
     h = _Dual(g.h, one, zero)
     sides = []
@@ -174,12 +181,37 @@ def pulley_gradient(b, d, p, r_u) -> PulleyGradient:
     grad = lambda dh, dz: np.stack([-dh * ex, -dh * ey, -dz], axis=-1)  # noqa: E731
     across = ab.v + ad.v
     d_across = grad(ab.dh + ad.dh, ab.dz + ad.dz)
-    d_ex = np.stack([-(1.0 - ex * ex), ex * ey, zero], axis=-1) / g.h[..., None]
-    d_ey = np.stack([ex * ey, -(1.0 - ey * ey), zero], axis=-1) / g.h[..., None]
-    direction = np.stack([ex[..., None] * d_across + across[..., None] * d_ex,
-                          ey[..., None] * d_across + across[..., None] * d_ey,
-                          grad(lb.dh + ld.dh, lb.dz + ld.dz)], axis=-2)
-    return PulleyGradient(grad(len_b.dh + len_d.dh, len_b.dz + len_d.dz), direction)
+    return PulleyGradient(grad(len_b.dh + len_d.dh, len_b.dz + len_d.dz),
+                          _direction_gradient(ex, ey, g.h, across, d_across, grad(lb.dh + ld.dh, lb.dz + ld.dz)))
+
+
+def _direction_gradient(ex, ey, h, across, d_across, d_along) -> np.ndarray:
+    """du/dP (..., 3, 3) of u = [ex across, ey across, along] from the gradients (..., 3) of
+    its horizontal and vertical parts; (ex, ey) = (B - P)_xy / h turns as P moves."""
+    zero = np.zeros_like(ex)
+    d_ex = np.stack([-(1.0 - ex * ex), ex * ey, zero], axis=-1) / h[..., None]
+    d_ey = np.stack([ex * ey, -(1.0 - ey * ey), zero], axis=-1) / h[..., None]
+    return np.stack([ex[..., None] * d_across + across[..., None] * d_ex,
+                     ey[..., None] * d_across + across[..., None] * d_ey, d_along], axis=-2)
+
+
+def _tangent_gradient(g: _Tangents) -> PulleyGradient:
+    """dL/dP and du/dP where the wrap is a true tangent geometry (B above D): by virtual work
+    dL/dP = -u, and each side's unit vector e from its tangent point towards B or D turns as
+    a straight cable of the tangent length l would, de/d(h, z) = (I - e e^T) / l (the tangent
+    point slides along e), with h and both heights falling as P moves out and up."""
+    across = along = d_across_h = d_across_z = d_along_h = d_along_z = 0.0
+    for z, p2, tangent, sign, up in ((g.bz, g.bp2, g.lb, g.sign, 1.0), (g.dz, g.dp2, g.ld, -g.sign, -1.0)):
+        e_h, e_z = _side(g.h, z, p2, tangent, g.r_u, sign, up)
+        across, along = across + e_h, along + e_z
+        inverse = 1.0 / tangent
+        mixed = e_h * e_z * inverse
+        d_across_h, d_across_z = d_across_h + e_z * e_z * inverse, d_across_z - mixed
+        d_along_h, d_along_z = d_along_h - mixed, d_along_z + e_h * e_h * inverse
+    ex, ey = g.hx / g.h, g.hy / g.h
+    grad = lambda dh, dz: np.stack([-dh * ex, -dh * ey, -dz], axis=-1)  # noqa: E731
+    direction = _direction_gradient(ex, ey, g.h, across, grad(d_across_h, d_across_z), grad(d_along_h, d_along_z))
+    return PulleyGradient(-np.stack([ex * across, ey * across, along], axis=-1), direction)
 
 
 def check_vertical(b: np.ndarray, d: np.ndarray) -> np.ndarray:
