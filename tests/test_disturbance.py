@@ -8,7 +8,9 @@ import pytest
 from fastcdpr import disturbance as D
 from fastcdpr.robots.generate import ufm_model, ufm_poses
 from fastcdpr.robots.model import statics
-from fastcdpr.rotations import elementary_matrix, zyx_matrix_and_derivatives
+from fastcdpr.cables.pulley import _forward_gradient, _tangent_gradient, _tangents, pulley_cable, pulley_gradient
+from fastcdpr.mechanisms.ufm import anchors, pulley_offsets
+from fastcdpr.rotations import elementary_matrix, skew, zyx_matrix_and_derivatives
 from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
 
 EA = 1.6e11 * 5.94e-5
@@ -56,6 +58,79 @@ def test_stiffness_equals_full_finite_difference_of_the_wrench(model, rest):
     np.testing.assert_allclose(k_mat, -np.stack(fd_w, -1), rtol=0, atol=1e-7 * np.abs(k_mat).max())
     np.testing.assert_allclose(dt, np.stack(fd_t, -1), rtol=0, atol=1e-7 * np.abs(dt).max())
     np.testing.assert_allclose(t, cable_tensions(model, rest, pose), rtol=1e-12)
+
+
+def _plain_stiffness(model, rest, pose):
+    """K = -dW/dX assembled cable by cable: dF_i/dX = J_i [I | darm_i] with J_i = dF_i/dp_i,
+    dM_i/dX = [lever_i]x dF_i/dX - [F_i]x dlever_i/dX (the straightforward chain rule)."""
+    design = model.ufm.design
+    r, dr = zyx_matrix_and_derivatives(pose[3:])
+    b, d = anchors(design)
+    k_mat = np.zeros((6, 6))
+    for i, offset in enumerate(pulley_offsets(design)):
+        arm = r @ offset
+        centre = pose[:3] + arm
+        cable = pulley_cable(b[i], d[i], centre, design.r_u)
+        grad = pulley_gradient(b[i], d[i], centre, design.r_u)
+        t = model.ea_N * (cable.length / rest.unstrained[i] - 1.0)
+        jac = np.outer(cable.direction, model.ea_N / rest.unstrained[i] * grad.length) + t * grad.direction
+        d_centre = np.hstack([np.eye(3), np.stack([dr[k] @ offset for k in range(3)], axis=-1)])
+        lever, d_lever = (arm, d_centre - np.hstack([np.eye(3), np.zeros((3, 3))])) if model.moment_point == "platform" \
+            else (centre, d_centre)
+        d_force = jac @ d_centre
+        k_mat[:3] -= d_force
+        k_mat[3:] -= skew(lever) @ d_force - skew(t * cable.direction) @ d_lever
+    if model.moment_point == "star":
+        k_mat[3:, :3] += skew(rest.weight)
+    return k_mat
+
+
+def test_stiffness_equals_the_cable_by_cable_chain_rule(model, rest):
+    """The weighted cable sums of ``stiffness`` against the plain per-cable assembly."""
+    poses = rest.pose + np.random.default_rng(1).normal(size=rest.pose.shape) * 1e-2
+    k_mat, _, _ = stiffness(model, rest, poses)
+    for p in range(poses.shape[0]):
+        one = RestState(*(a[p] for a in rest))
+        plain = _plain_stiffness(model, one, poses[p])
+        np.testing.assert_allclose(k_mat[p], plain, rtol=0, atol=1e-12 * np.abs(plain).max())
+
+
+def test_tangent_gradient_equals_forward_mode_where_b_is_above_d():
+    """pulley_gradient's tangent-geometry path (B above D) against the forward-mode path."""
+    rng = np.random.default_rng(5)
+    b = rng.normal(size=(200, 3)) + [0.0, 0.0, 1.0]
+    d = b - np.stack([np.zeros(200), np.zeros(200), rng.uniform(0.1, 2.0, 200)], -1)
+    g = _tangents(b, d, rng.normal(size=(200, 3)) * 0.5 + [0.0, 0.0, -1.0], 0.1)
+    tangent, forward = _tangent_gradient(g), _forward_gradient(g)
+    np.testing.assert_allclose(tangent.length, forward.length, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(tangent.direction, forward.direction, rtol=0, atol=1e-12)
+
+
+def test_rung_outcomes_equal_the_plain_loop_as_wrenches_slacken_at_different_steps(optimised):
+    """One wrench per pose (its exact worst direction), norms spread so that cables slacken at
+    different sub-increments or not at all: the live set shrinks step by step, and each pose's
+    step and cable must match a plain loop."""
+    model = ElasticUFM(optimised, EA)
+    theta = np.radians(np.repeat([30.0, 100.0, 250.0], 8))
+    rest = rest_state(model, theta, np.radians(50.0))
+    wc = D.worst_case(model, rest, RATIO, iterations=1)
+    directions = wc.direction[:, None, :]  # slack at about norm * j / n = the exact worst case
+    norms = wc.exact_N * np.tile([0.9, 1.05, 1.3, 1.6, 2.1, 2.6, 3.5, 5.5], 3)
+    n = 6
+    out = D.apply_level(model, rest, directions, norms, n)
+    steps = []
+    for p in range(theta.size):
+        one = RestState(*(a[p] for a in rest))
+        pose, step, cable = one.pose.copy(), 0, -1
+        for j in range(1, n + 1):
+            pose = pose + np.linalg.solve(stiffness(model, one, pose)[0], directions[p, 0] * norms[p] / n)
+            t = cable_tensions(model, one, pose)
+            if np.any(t <= 0):
+                step, cable = j, int(D.first_minimum(t))
+                break
+        steps.append(step)
+        assert (out.step[p], out.cable[p], out.wrench[p], out.slack[p]) == (step, cable, 0 if step else -1, step > 0)
+    assert len(set(steps) - {0}) >= 3  # slack at several different sub-increments
 
 
 def test_stiffness_predicts_the_equilibrium_shift(model, rest):
