@@ -50,7 +50,8 @@ def main() -> None:
     new_k = best_of_many(lambda: stiffness(model, rest, pose))
     old_k = best_of_many(lambda: old["stiffness"].stiffness(old_model, old_rest, pose))
     print(f"{'kernel':44s} {'now':>10s} {BEFORE:>10s} {'speed-up':>9s}")
-    print(f"{f'stiffness K, {theta.size} poses':44s} {new_k * 1e3:7.2f} ms {old_k * 1e3:7.2f} ms {old_k / new_k:8.2f}x")
+    label = f"stiffness K, {theta.size} poses"
+    print(f"{label:44s} {new_k * 1e3:7.2f} ms {old_k * 1e3:7.2f} ms {old_k / new_k:8.2f}x")
 
     # one rung of the seed study: its azimuths, one seed's wrench sets, the rung of the answer
     seeded = seed_study_shard(settings, 0, args.seeds)

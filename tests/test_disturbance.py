@@ -75,8 +75,10 @@ def _plain_stiffness(model, rest, pose):
         t = model.ea_N * (cable.length / rest.unstrained[i] - 1.0)
         jac = np.outer(cable.direction, model.ea_N / rest.unstrained[i] * grad.length) + t * grad.direction
         d_centre = np.hstack([np.eye(3), np.stack([dr[k] @ offset for k in range(3)], axis=-1)])
-        lever, d_lever = (arm, d_centre - np.hstack([np.eye(3), np.zeros((3, 3))])) if model.moment_point == "platform" \
-            else (centre, d_centre)
+        if model.moment_point == "platform":
+            lever, d_lever = arm, np.hstack([np.zeros((3, 3)), d_centre[:, 3:]])
+        else:
+            lever, d_lever = centre, d_centre
         d_force = jac @ d_centre
         k_mat[:3] -= d_force
         k_mat[3:] -= skew(lever) @ d_force - skew(t * cable.direction) @ d_lever

@@ -92,7 +92,8 @@ def apply_level(model: ElasticUFM, rest: RestState, directions: np.ndarray, norm
             first[live[slack]] = j
             cable[live[slack]] = first_minimum(t[slack])
             taut = ~slack
-            live, sub, pose, increment, k_mat = live[taut], _take(sub, taut), pose[taut], increment[taut], k_mat[taut]
+            live, sub, pose = live[taut], _take(sub, taut), pose[taut]
+            increment, k_mat = increment[taut], k_mat[taut]
             if live.size == 0:
                 break
     first, cable = first.reshape(n_pose, k), cable.reshape(n_pose, k)
