@@ -142,8 +142,8 @@ def test_stiffness_predicts_the_equilibrium_shift(model, rest):
     eps = 1e-3 * model.ufm.weight_N
     for k in range(6):
         load = np.eye(6)[k][None] * eps
-        plus = D.equilibrium(model, one, load, one.pose)
-        minus = D.equilibrium(model, one, -load, one.pose)
+        plus, _ = D.equilibrium(model, one, load, one.pose)
+        minus, _ = D.equilibrium(model, one, -load, one.pose)
         np.testing.assert_allclose((plus - minus)[0] / (2 * eps), np.linalg.solve(k_mat[0], np.eye(6)[k]),
                                    rtol=1e-4, atol=1e-12)
 
@@ -176,8 +176,8 @@ def test_exact_worst_case_slackens_a_cable_and_beats_sampling(optimised):
     theta = np.radians(np.arange(0.0, 360.0, 60.0))
     rest = rest_state(model, theta, np.radians(50.0))
     wc = D.worst_case(model, rest, RATIO)
-    pose = D.equilibrium(model, rest, wc.exact_N[:, None] * wc.direction, rest.pose)
-    t = cable_tensions(model, rest, pose)
+    pose, t = D.equilibrium(model, rest, wc.exact_N[:, None] * wc.direction, rest.pose)
+    np.testing.assert_array_equal(t, cable_tensions(model, rest, pose))
     assert np.abs(t.min(axis=-1)).max() < 1e-4 * optimised.tension_min_N
     np.testing.assert_allclose(np.linalg.norm(wc.direction[:, :3], axis=1), 1.0)
     np.testing.assert_allclose(np.linalg.norm(wc.direction[:, 3:], axis=1), RATIO)
@@ -185,8 +185,8 @@ def test_exact_worst_case_slackens_a_cable_and_beats_sampling(optimised):
     dirs = D.wrench_directions(np.array([[7, i] for i in range(theta.size)]), 300, RATIO, "sphere")
     for i in range(theta.size):
         one = RestState(*(np.repeat(a[i:i + 1], 300, 0) for a in rest))
-        below = D.equilibrium(model, one, dirs[i] * wc.exact_N[i] * (1 - 1e-4), one.pose)
-        assert cable_tensions(model, one, below).min() > 0
+        _, below = D.equilibrium(model, one, dirs[i] * wc.exact_N[i] * (1 - 1e-4), one.pose)
+        assert below.min() > 0
     # three-fold symmetry of the map
     np.testing.assert_allclose(wc.exact_N[::2], wc.exact_N[0], rtol=1e-6)
 

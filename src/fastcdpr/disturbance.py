@@ -74,7 +74,7 @@ def apply_level(model: ElasticUFM, rest: RestState, directions: np.ndarray, norm
     shared by the k wrenches of a pose, and the last step needs the tensions only."""
     n_pose, k = directions.shape[:2]
     owner = np.repeat(np.arange(n_pose), k)  # pose of each (pose, wrench) pair
-    k_mat = stiffness(model, rest, rest.pose)[0][owner]
+    k_mat = stiffness(model, rest, rest.pose, tension_gradient=False)[0][owner]
     live = np.arange(owner.size)  # the pairs not yet slack, and their state:
     sub = _take(rest, owner)
     pose = sub.pose.copy()
@@ -84,7 +84,7 @@ def apply_level(model: ElasticUFM, rest: RestState, directions: np.ndarray, norm
     for j in range(1, n + 1):
         pose += np.linalg.solve(k_mat, increment[..., None])[..., 0]
         if j < n:
-            k_mat, _, t = stiffness(model, sub, pose)
+            k_mat, _, t = stiffness(model, sub, pose, tension_gradient=False)
         else:
             t = cable_tensions(model, sub, pose)
         slack = np.any(t <= 0.0, axis=-1)
@@ -212,16 +212,17 @@ def critical_direction(sensitivity: np.ndarray, tension: np.ndarray, ratio: floa
 
 
 def equilibrium(model: ElasticUFM, rest: RestState, load: np.ndarray, start: np.ndarray,
-                tol: float = 1e-9, max_iter: int = 30) -> np.ndarray:
+                tol: float = 1e-9, max_iter: int = 30) -> tuple[np.ndarray, np.ndarray]:
     """The pose X where the net wrench balances the disturbance ``load`` (..., 6):
-    W(X) + load = 0, by Newton with K (X <- X + K^-1 (W + load)); raises if it does not converge."""
+    W(X) + load = 0, by Newton with K (X <- X + K^-1 (W + load)), and its tensions (eq (19));
+    raises if it does not converge."""
     pose = start.copy()
     for _ in range(max_iter):
-        w, _ = net_wrench(model, rest, pose)
+        w, t = net_wrench(model, rest, pose)
         residual = w + load
         if np.max(np.abs(residual)) < tol * model.ufm.weight_N:
-            return pose
-        k_mat, _, _ = stiffness(model, rest, pose)
+            return pose, t
+        k_mat, _, _ = stiffness(model, rest, pose, tension_gradient=False)
         pose = pose + np.linalg.solve(k_mat, residual[..., None])[..., 0]
     raise RuntimeError(f"equilibrium: Newton did not converge in {max_iter} iterations "
                        f"(largest residual {np.max(np.abs(residual)):.3g} N)")
@@ -233,8 +234,8 @@ def onset_scale(model: ElasticUFM, rest: RestState, direction: np.ndarray, guess
     and that pose, per pose: the bracket [0, 2 guess] is widened until min_i T_i changes
     sign, then bisected (Newton warm-started from the taut side) to ``rtol``."""
     def lowest(s, start):
-        pose = equilibrium(model, rest, s[..., None] * direction, start)
-        return cable_tensions(model, rest, pose).min(axis=-1), pose
+        pose, t = equilibrium(model, rest, s[..., None] * direction, start)
+        return t.min(axis=-1), pose
 
     lo, pose_lo = np.zeros_like(guess), rest.pose.copy()
     hi = 2.0 * guess

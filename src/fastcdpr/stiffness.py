@@ -91,8 +91,9 @@ def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np
     return np.concatenate([force, moment], axis=-1), t
 
 
-def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """K = -dW/dX (..., 6, 6), eq (22), with dT/dX (..., 6, 6) and the tensions at ``pose``.
+def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray, tension_gradient: bool = True):
+    """K = -dW/dX (..., 6, 6), eq (22), with dT/dX (..., 6, 6; None unless ``tension_gradient``)
+    and the tensions at ``pose``.
 
     Analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with the
     exact derivatives of each pulley cable's length and force direction with respect to its
@@ -134,5 +135,7 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.
         lever = skew(pose[..., :3])
         dw[..., 3:, :3] += lever @ s1 - skew(sums[0][..., 9:] + rest.weight)
         dw[..., 3:, 3:] += lever @ f_angles
+    if not tension_gradient:
+        return -dw, None, t
     dt = np.concatenate([dt_dp, (x[:, None] * dt_dp) @ gx + (y[:, None] * dt_dp) @ gy], axis=-1)  # (..., 6, 6)
     return -dw, dt, t
