@@ -48,14 +48,12 @@ def tilt_matrix(azimuth: np.ndarray, tilt: np.ndarray) -> np.ndarray:
 def elementary_matrix(axis: str, angle: np.ndarray) -> np.ndarray:
     """Rotation about the coordinate axis ``'x'``, ``'y'`` or ``'z'``."""
     angle = np.asarray(angle, dtype=float)
+    i, j = {"x": (1, 2), "y": (2, 0), "z": (0, 1)}[axis]  # the plane turned, i -> j
     c, s = np.cos(angle), np.sin(angle)
-    o, z = np.ones_like(angle), np.zeros_like(angle)
-    rows = {
-        "x": [[o, z, z], [z, c, -s], [z, s, c]],
-        "y": [[c, z, s], [z, o, z], [-s, z, c]],
-        "z": [[c, -s, z], [s, c, z], [z, z, o]],
-    }[axis]
-    return np.stack([np.stack(r, -1) for r in rows], -2)
+    r = np.zeros(angle.shape + (3, 3))
+    r[..., 3 - i - j, 3 - i - j] = 1.0
+    r[..., i, i], r[..., i, j], r[..., j, i], r[..., j, j] = c, -s, s, c
+    return r
 
 
 def euler_matrix(sequence: str, angles: np.ndarray) -> np.ndarray:
@@ -81,9 +79,10 @@ def zyx_angles(rotation: np.ndarray) -> np.ndarray:
 def skew(v: np.ndarray) -> np.ndarray:
     """Cross-product matrices [v]_x (..., 3, 3): skew(v) @ w = v x w."""
     v = np.asarray(v, dtype=float)
-    x, y, z = np.moveaxis(v, -1, 0)
-    o = np.zeros_like(x)
-    return np.stack([np.stack([o, -z, y], -1), np.stack([z, o, -x], -1), np.stack([-y, x, o], -1)], -2)
+    m = np.zeros(v.shape + (3,))
+    m[..., 0, 1], m[..., 0, 2], m[..., 1, 2] = -v[..., 2], v[..., 1], -v[..., 0]
+    m[..., 1, 0], m[..., 2, 0], m[..., 2, 1] = v[..., 2], -v[..., 1], v[..., 0]
+    return m
 
 
 def zyx_matrix_and_derivatives(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
