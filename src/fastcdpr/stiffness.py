@@ -12,16 +12,26 @@ Everything is batched over leading axes.
 """
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import NamedTuple
 
 import numpy as np
 
 from fastcdpr.cables.pulley import PulleyCable, pulley_cable, pulley_gradient
-from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, orientation, pulley_offsets, star_tilt
+from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets, star_tilt
 from fastcdpr.studies.ufm import tensions
 from fastcdpr.rotations import euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
 
 MOMENT_POINTS = ("platform", "star")
+
+
+class Frame(NamedTuple):
+    """What the cables of one design keep between poses (eqs (4)-(5))."""
+
+    b: np.ndarray  # sb_i, the frame points above the pulleys (6, 3), m
+    d: np.ndarray  # sd_i, those below (6, 3), m
+    offsets: np.ndarray  # mp_i, the pulley centres in M (6, 3), m; z = 0
+    r_u: float  # pulley radius, m
 
 
 @dataclass(frozen=True)
@@ -38,13 +48,22 @@ class ElasticUFM:
         if not self.ea_N > 0:
             raise ValueError(f"ea_N must be positive, got {self.ea_N}")
 
+    @cached_property
+    def frame(self) -> Frame:
+        """The design's anchors and pulley offsets, the same at every pose (read-only)."""
+        b, d = anchors(self.ufm.design)
+        frame = Frame(b, d, pulley_offsets(self.ufm.design), self.ufm.design.r_u)
+        for a in frame[:3]:
+            a.flags.writeable = False
+        return frame
 
-def _cables(design: UFMDesign, s_R_m: np.ndarray, s_t_p: np.ndarray) -> tuple[PulleyCable, np.ndarray]:
+
+def _cables(model: ElasticUFM, s_R_m: np.ndarray, s_t_p: np.ndarray) -> tuple[PulleyCable, np.ndarray]:
     """The pulley cables (eqs (7)-(11)) at platform attitudes (..., 3, 3) and positions (..., 3)
     in S, and the arms sRm mp_i (..., 6, 3)."""
-    arms = pulley_offsets(design) @ np.swapaxes(s_R_m, -1, -2)
-    b, d = anchors(design)
-    return pulley_cable(b, d, arms + np.asarray(s_t_p)[..., None, :], design.r_u), arms
+    f = model.frame
+    arms = f.offsets @ np.swapaxes(s_R_m, -1, -2)
+    return pulley_cable(f.b, f.d, arms + np.asarray(s_t_p)[..., None, :], f.r_u), arms
 
 
 class RestState(NamedTuple):
@@ -64,7 +83,7 @@ def rest_state(model: ElasticUFM, theta, phi) -> RestState:
     t_p = np.zeros(theta.shape + (3,))
     t_p[..., 2] = ufm.design.z_p
     pose = np.concatenate([t_p, zyx_angles(s_R_m)], axis=-1)
-    length = _cables(ufm.design, s_R_m, t_p)[0].length
+    length = _cables(model, s_R_m, t_p)[0].length
     t0 = tensions(ufm, theta, phi)
     weight = -ufm.weight_N * tilt_matrix(theta, star_tilt(phi))[..., 2, :]
     return RestState(pose, length * model.ea_N / (t0 + model.ea_N), weight, t0)
@@ -72,7 +91,7 @@ def rest_state(model: ElasticUFM, theta, phi) -> RestState:
 
 def cable_tensions(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> np.ndarray:
     """T_i = EA (L_i(X) / L_i0 - 1), eq (19), N (..., 6); negative means slack."""
-    cable, _ = _cables(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    cable, _ = _cables(model, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
     return model.ea_N * (cable.length / rest.unstrained - 1.0)
 
 
@@ -89,7 +108,7 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Net wrench of the cables and the weight on the platform at ``pose`` (..., 6), in S about
     the moment point, and the cable tensions (..., 6). Zero at the rest pose."""
-    cable, arms = _cables(model.ufm.design, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
+    cable, arms = _cables(model, euler_matrix("ZYX", pose[..., 3:]), pose[..., :3])
     t = model.ea_N * (cable.length / rest.unstrained - 1.0)
     forces = cable.direction * t[..., None]
     if model.moment_point == "star":
@@ -117,13 +136,11 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray, tension_grad
     J_i, [arm_i]x J_i, J_i darm_i, [arm_i]x J_i darm_i and [F_i]x darm_i reduce to the sums of
     J_i and F_i weighted by 1, x_i, y_i, x_i^2, x_i y_i, y_i^2 (one matrix product) and a few
     3 x 3 products per pose."""
-    design = model.ufm.design
+    b, d, mp, r_u = model.frame
     r, dr = zyx_matrix_and_derivatives(pose[..., 3:])
-    mp = pulley_offsets(design)  # (6, 3), z = 0
     pulleys = mp @ np.swapaxes(r, -1, -2) + pose[..., None, :3]
-    b, d = anchors(design)
-    base = pulley_cable(b, d, pulleys, design.r_u)
-    grad = pulley_gradient(b, d, pulleys, design.r_u)
+    base = pulley_cable(b, d, pulleys, r_u)
+    grad = pulley_gradient(b, d, pulleys, r_u)
     t = model.ea_N * (base.length / rest.unstrained - 1.0)  # eq (19), as cable_tensions
     dt_dp = (model.ea_N / rest.unstrained)[..., None] * grad.length  # dT_i/dp_i (..., 6, 3)
     force = base.direction * t[..., None]
