@@ -148,8 +148,8 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray, tension_grad
     x, y = mp[:, 0], mp[:, 1]
     weights = np.stack([np.ones_like(x), x, y, x * x, x * y, y * y], axis=-1)  # (6 cables, 6)
     per_cable = np.concatenate([jac.reshape(jac.shape[:-2] + (9,)), force], axis=-1)  # (..., 6, 12)
-    sums = np.moveaxis(np.tensordot(per_cable, weights, axes=([-2], [0])), -1, 0)  # (6, ..., 12)
-    s1, sx, sy, sxx, sxy, syy = (np.ascontiguousarray(w[..., :9]).reshape(w.shape[:-1] + (3, 3)) for w in sums)
+    sums = np.moveaxis(weights.T @ per_cable, -2, 0)  # (6, ..., 12)
+    s1, sx, sy, sxx, sxy, syy = (w[..., :9].reshape(w.shape[:-1] + (3, 3)) for w in sums)
     gx, gy = (np.ascontiguousarray(np.swapaxes(dr[..., c], -1, -2)) for c in (0, 1))
     rx, ry = skew(r[..., :, 0]), skew(r[..., :, 1])
     dw = np.empty(pose.shape[:-1] + (6, 6))
