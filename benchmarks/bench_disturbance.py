@@ -1,24 +1,24 @@
-"""The UFM disturbance study (paper ufm sec. IV): its kernels and a seed-study job, now against
-the same code before the speed work (git revision ``BEFORE``), in one run.
+"""The UFM disturbance study (paper ufm sec. IV): its kernels and a seed-study job against the
+same code before the speed work (git revision ``BEFORE``), in one run.
 
-Run: ``.venv/bin/python benchmarks/bench_disturbance.py [--seeds S]``. Prints, for the shipped
-config, the best-of-many time of the elastic stiffness K over a batch of poses, of one rung
-of the increment method (``apply_level``, 150 wrenches x 20 sub-increments at the 9 azimuths
-of the 30 deg seed study) and of ``seed_study_table`` for S seeds, each with the speed-up.
-Also checks that both revisions give the same rung outcomes and paper norms (the exact worst
-case, a bisection to rtol 1e-8, moves by round-off only). Not a
-test: timings depend on the machine and its load (issue 12 target: the disturbance jobs at
-least 2x faster).
+Run: ``.venv/bin/python benchmarks/bench_disturbance.py [--seeds S] [--phi DEG]``. Prints the
+best CPU time, old and new alternated, of the elastic stiffness K over 360 poses, of one rung
+of the increment method (``apply_level``: 150 wrenches x 20 sub-increments at the azimuths of
+the seed study, at the rung of its answer) and of ``seed_study_table`` for S seeds, each with
+the speed-up, and checks that both revisions give the same rung outcomes and paper norms (the
+exact worst case, a bisection to rtol 1e-8, moves by round-off only). Not a test: timings
+depend on the machine and its load (issue 12: the disturbance jobs at least 2x faster).
 """
 
 import argparse
 import os
+import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
-from common import best_of, best_of_many, config, reference  # noqa: E402
+from common import config, reference  # noqa: E402
 
 from fastcdpr import disturbance  # noqa: E402
 from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
@@ -27,6 +27,19 @@ from fastcdpr.stiffness import rest_state, stiffness  # noqa: E402
 from fastcdpr.studies import ufm_disturbance as study  # noqa: E402
 
 BEFORE = "c477206"  # the disturbance study before its speed work (issue 12)
+
+
+def interleaved(new, old, repeat: int) -> tuple[float, float]:
+    """The best CPU time (s) of ``repeat`` alternating calls of each: on a shared machine CPU
+    time, alternated, is far steadier than wall time taken one after the other."""
+    best_new = best_old = float("inf")
+    for _ in range(repeat):
+        for fn, which in ((new, 0), (old, 1)):
+            t0 = time.process_time()
+            fn()
+            spent = time.process_time() - t0
+            best_new, best_old = (min(best_new, spent), best_old) if which == 0 else (best_new, min(best_old, spent))
+    return best_new, best_old
 
 
 def main() -> None:
@@ -47,8 +60,8 @@ def main() -> None:
     rest = rest_state(model, theta, np.radians(args.phi))
     pose = rest.pose + np.random.default_rng(0).normal(scale=1e-3, size=rest.pose.shape)
     old_rest = old["stiffness"].RestState(*rest)
-    new_k = best_of_many(lambda: stiffness(model, rest, pose))
-    old_k = best_of_many(lambda: old["stiffness"].stiffness(old_model, old_rest, pose))
+    new_k, old_k = interleaved(lambda: stiffness(model, rest, pose),
+                               lambda: old["stiffness"].stiffness(old_model, old_rest, pose), 100)
     print(f"{'kernel':44s} {'now':>10s} {BEFORE:>10s} {'speed-up':>9s}")
     label = f"stiffness K, {theta.size} poses"
     print(f"{label:44s} {new_k * 1e3:7.2f} ms {old_k * 1e3:7.2f} ms {old_k / new_k:8.2f}x")
@@ -67,14 +80,14 @@ def main() -> None:
     new_rung = disturbance.apply_level(model, rest, directions, norms, n)
     old_rung = old["disturbance"].apply_level(old_model, old_rest, directions, norms, n)
     same = all(np.array_equal(a, b) for a, b in zip(new_rung, old_rung))
-    new_t = best_of(lambda: disturbance.apply_level(model, rest, directions, norms, n), 3)
-    old_t = best_of(lambda: old["disturbance"].apply_level(old_model, old_rest, directions, norms, n), 3)
+    new_t, old_t = interleaved(lambda: disturbance.apply_level(model, rest, directions, norms, n),
+                               lambda: old["disturbance"].apply_level(old_model, old_rest, directions, norms, n), 5)
     label = f"apply_level, {theta_deg.size} x {settings['wrenches']} wrenches"
     print(f"{label:44s} {new_t * 1e3:7.1f} ms {old_t * 1e3:7.1f} ms {old_t / new_t:8.2f}x  same outcome: {same}")
 
     old_table = old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi)
-    new_t = best_of(lambda: study.seed_study_table(ufm, seeded, args.phi), 2)
-    old_t = best_of(lambda: old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi), 2)
+    new_t, old_t = interleaved(lambda: study.seed_study_table(ufm, seeded, args.phi),
+                               lambda: old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi), 2)
     label = f"seed_study_table, {args.seeds} seeds at {args.phi:g} deg"
     same = table.drop(columns="worst_case_norm_F_mg").equals(old_table.drop(columns="worst_case_norm_F_mg"))
     worst = np.max(np.abs(table.worst_case_norm_F_mg / old_table.worst_case_norm_F_mg - 1))
