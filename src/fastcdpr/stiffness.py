@@ -53,6 +53,8 @@ class ElasticUFM:
         """The design's anchors and pulley offsets, the same at every pose (read-only)."""
         b, d = anchors(self.ufm.design)
         frame = Frame(b, d, pulley_offsets(self.ufm.design), self.ufm.design.r_u)
+        if frame.offsets.shape != (6, 3) or np.any(frame.offsets[:, 2] != 0.0):
+            raise ValueError("the elastic model takes one design whose pulley centres lie in the platform plane")
         for a in frame[:3]:
             a.flags.writeable = False
         return frame
