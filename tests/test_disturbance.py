@@ -239,6 +239,9 @@ def test_bad_model_arguments_are_rejected(optimised):
         ElasticUFM(optimised, EA, "elsewhere")
     with pytest.raises(ValueError, match="ea_N"):
         ElasticUFM(replace(optimised), -1.0)
+    many = replace(optimised, design=replace(optimised.design, r_p=np.array([1.6, 1.7])))
+    with pytest.raises(ValueError, match="one design"):
+        ElasticUFM(many, EA).frame
 
 
 def test_tied_cables_go_to_the_lowest_index_not_to_round_off():
