@@ -8,7 +8,8 @@ import pytest
 from fastcdpr import disturbance as D
 from fastcdpr.robots.generate import ufm_model, ufm_poses
 from fastcdpr.robots.model import statics
-from fastcdpr.cables.pulley import _forward_gradient, _tangent_gradient, _tangents, pulley_cable, pulley_gradient
+from fastcdpr.cables.pulley import (_forward_gradient, _tangent_gradient, _tangents, pulley_cable,
+                                    pulley_cable_and_gradient, pulley_gradient)
 from fastcdpr.mechanisms.ufm import anchors, pulley_offsets
 from fastcdpr.rotations import elementary_matrix, skew, zyx_matrix_and_derivatives
 from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
@@ -106,6 +107,17 @@ def test_tangent_gradient_equals_forward_mode_where_b_is_above_d():
     tangent, forward = _tangent_gradient(g), _forward_gradient(g)
     np.testing.assert_allclose(tangent.length, forward.length, rtol=0, atol=1e-13)
     np.testing.assert_allclose(tangent.direction, forward.direction, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("shift", [-1.0, 1.0])  # D below B (tangent path) and above it (forward mode)
+def test_cable_and_gradient_in_one_pass_equal_the_separate_calls(shift):
+    rng = np.random.default_rng(6)
+    b = rng.normal(size=(50, 3)) + [0.0, 0.0, 1.0]
+    d = b + np.stack([np.zeros(50), np.zeros(50), shift * rng.uniform(0.1, 2.0, 50)], -1)
+    p = rng.normal(size=(50, 3)) * 0.5 + [0.0, 0.0, -1.0]
+    cable, grad = pulley_cable_and_gradient(b, d, p, 0.1)
+    for a, e in zip((*cable, *grad), (*pulley_cable(b, d, p, 0.1), *pulley_gradient(b, d, p, 0.1))):
+        np.testing.assert_array_equal(a, e)
 
 
 def test_rung_outcomes_equal_the_plain_loop_as_wrenches_slacken_at_different_steps(optimised):

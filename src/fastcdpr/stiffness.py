@@ -17,7 +17,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.cables.pulley import PulleyCable, pulley_cable, pulley_gradient
+from fastcdpr.cables.pulley import PulleyCable, pulley_cable, pulley_cable_and_gradient
 from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets, star_tilt
 from fastcdpr.studies.ufm import tensions
 from fastcdpr.rotations import euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
@@ -128,7 +128,7 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray, tension_grad
 
     Analytic: the chain rule through the pulley centres p_i = t_p + R(angles) mp_i, with the
     exact derivatives of each pulley cable's length and force direction with respect to its
-    pulley centre (:func:`fastcdpr.cables.pulley.pulley_gradient`, eqs (7)-(11) as printed).
+    pulley centre (:func:`fastcdpr.cables.pulley.pulley_cable_and_gradient`, eqs (7)-(11) as printed).
     Holds the elastic term (dT/dX) and the geometric terms (T du/dX and the moving arms).
 
     Per cable, J_i = dF_i/dp_i = u_i (dT_i/dp_i)^T + T_i du_i/dp_i (3 x 3). The pulley offsets
@@ -141,8 +141,7 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray, tension_grad
     b, d, mp, r_u = model.frame
     r, dr = zyx_matrix_and_derivatives(pose[..., 3:])
     pulleys = mp @ np.swapaxes(r, -1, -2) + pose[..., None, :3]
-    base = pulley_cable(b, d, pulleys, r_u)
-    grad = pulley_gradient(b, d, pulleys, r_u)
+    base, grad = pulley_cable_and_gradient(b, d, pulleys, r_u)
     t = model.ea_N * (base.length / rest.unstrained - 1.0)  # eq (19), as cable_tensions
     dt_dp = (model.ea_N / rest.unstrained)[..., None] * grad.length  # dT_i/dp_i (..., 6, 3)
     force = base.direction * t[..., None]

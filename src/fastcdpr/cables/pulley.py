@@ -138,11 +138,16 @@ def pulley_cable(b, d, p, r_u) -> PulleyCable:
     """Wrap angles, length and force direction of cables B -> pulley P -> D, eqs (7)-(11),
     arguments as for :func:`pulley_direction`."""
     g = _tangents(b, d, p, r_u)
+    return _wrap(g, np.stack(_direction(g), axis=-1))
+
+
+def _wrap(g: _Tangents, direction: np.ndarray) -> PulleyCable:
+    """The wrap angles and length (eqs (7)-(9)) of the cables of ``g``, with their direction."""
     root_b, root_d = np.sqrt(g.bp2), np.sqrt(g.dp2)
     alpha = np.arcsin(g.r_u / root_b) + np.arccos(np.clip(g.sign * g.bz / root_b, -1.0, 1.0))
     beta = np.arcsin(g.r_u / root_d) + np.arccos(np.clip(-g.sign * g.dz / root_d, -1.0, 1.0))
     length = g.lb + g.ld + g.r_u * (alpha + beta)
-    return PulleyCable(alpha, beta, length, np.stack(_direction(g), axis=-1))
+    return PulleyCable(alpha, beta, length, direction)
 
 
 class PulleyGradient(NamedTuple):
@@ -159,6 +164,16 @@ def pulley_gradient(b, d, p, r_u) -> PulleyGradient:
     are differentiated exactly by forward mode along h and the heights (:func:`_forward_gradient`)."""
     g = _tangents(b, d, p, r_u)
     return _tangent_gradient(g) if np.all(g.sign > 0) else _forward_gradient(g)
+
+
+def pulley_cable_and_gradient(b, d, p, r_u) -> tuple[PulleyCable, PulleyGradient]:
+    """:func:`pulley_cable` and :func:`pulley_gradient` from one evaluation of the geometry
+    (where B is above D, the force direction is -dL/dP of the gradient, the same numbers)."""
+    g = _tangents(b, d, p, r_u)
+    if np.all(g.sign > 0):
+        grad = _tangent_gradient(g)
+        return _wrap(g, -grad.length), grad
+    return _wrap(g, np.stack(_direction(g), axis=-1)), _forward_gradient(g)
 
 
 def _forward_gradient(g: _Tangents) -> PulleyGradient:
@@ -211,7 +226,8 @@ def _tangent_gradient(g: _Tangents) -> PulleyGradient:
     ex, ey = g.hx / g.h, g.hy / g.h
     grad = lambda dh, dz: np.stack([-dh * ex, -dh * ey, -dz], axis=-1)  # noqa: E731
     direction = _direction_gradient(ex, ey, g.h, across, grad(d_across_h, d_across_z), grad(d_along_h, d_along_z))
-    return PulleyGradient(-np.stack([ex * across, ey * across, along], axis=-1), direction)
+    k = across / g.h  # u as _direction writes it
+    return PulleyGradient(-np.stack([g.hx * k, g.hy * k, along], axis=-1), direction)
 
 
 def check_vertical(b: np.ndarray, d: np.ndarray) -> np.ndarray:
