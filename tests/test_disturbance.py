@@ -8,7 +8,10 @@ import pytest
 from fastcdpr import disturbance as D
 from fastcdpr.robots.generate import ufm_model, ufm_poses
 from fastcdpr.robots.model import statics
-from fastcdpr.rotations import elementary_matrix, zyx_matrix_and_derivatives
+from fastcdpr.cables.pulley import (_forward_gradient, _tangent_gradient, _tangents, pulley_cable,
+                                    pulley_cable_and_gradient, pulley_gradient)
+from fastcdpr.mechanisms.ufm import anchors, pulley_offsets
+from fastcdpr.rotations import elementary_matrix, skew, zyx_matrix_and_derivatives
 from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
 
 EA = 1.6e11 * 5.94e-5
@@ -58,6 +61,92 @@ def test_stiffness_equals_full_finite_difference_of_the_wrench(model, rest):
     np.testing.assert_allclose(t, cable_tensions(model, rest, pose), rtol=1e-12)
 
 
+def _plain_stiffness(model, rest, pose):
+    """K = -dW/dX assembled cable by cable: dF_i/dX = J_i [I | darm_i] with J_i = dF_i/dp_i,
+    dM_i/dX = [lever_i]x dF_i/dX - [F_i]x dlever_i/dX (the straightforward chain rule)."""
+    design = model.ufm.design
+    r, dr = zyx_matrix_and_derivatives(pose[3:])
+    b, d = anchors(design)
+    k_mat = np.zeros((6, 6))
+    for i, offset in enumerate(pulley_offsets(design)):
+        arm = r @ offset
+        centre = pose[:3] + arm
+        cable = pulley_cable(b[i], d[i], centre, design.r_u)
+        grad = pulley_gradient(b[i], d[i], centre, design.r_u)
+        t = model.ea_N * (cable.length / rest.unstrained[i] - 1.0)
+        jac = np.outer(cable.direction, model.ea_N / rest.unstrained[i] * grad.length) + t * grad.direction
+        d_centre = np.hstack([np.eye(3), np.stack([dr[k] @ offset for k in range(3)], axis=-1)])
+        if model.moment_point == "platform":
+            lever, d_lever = arm, np.hstack([np.zeros((3, 3)), d_centre[:, 3:]])
+        else:
+            lever, d_lever = centre, d_centre
+        d_force = jac @ d_centre
+        k_mat[:3] -= d_force
+        k_mat[3:] -= skew(lever) @ d_force - skew(t * cable.direction) @ d_lever
+    if model.moment_point == "star":
+        k_mat[3:, :3] += skew(rest.weight)
+    return k_mat
+
+
+def test_stiffness_equals_the_cable_by_cable_chain_rule(model, rest):
+    """The weighted cable sums of ``stiffness`` against the plain per-cable assembly."""
+    poses = rest.pose + np.random.default_rng(1).normal(size=rest.pose.shape) * 1e-2
+    k_mat, _, _ = stiffness(model, rest, poses)
+    for p in range(poses.shape[0]):
+        one = RestState(*(a[p] for a in rest))
+        plain = _plain_stiffness(model, one, poses[p])
+        np.testing.assert_allclose(k_mat[p], plain, rtol=0, atol=1e-12 * np.abs(plain).max())
+
+
+def test_tangent_gradient_equals_forward_mode_where_b_is_above_d():
+    """pulley_gradient's tangent-geometry path (B above D) against the forward-mode path."""
+    rng = np.random.default_rng(5)
+    b = rng.normal(size=(200, 3)) + [0.0, 0.0, 1.0]
+    d = b - np.stack([np.zeros(200), np.zeros(200), rng.uniform(0.1, 2.0, 200)], -1)
+    g = _tangents(b, d, rng.normal(size=(200, 3)) * 0.5 + [0.0, 0.0, -1.0], 0.1)
+    tangent, forward = _tangent_gradient(g), _forward_gradient(g)
+    np.testing.assert_allclose(tangent.length, forward.length, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(tangent.direction, forward.direction, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("shift", [-1.0, 1.0])  # D below B (tangent path) and above it (forward mode)
+def test_cable_and_gradient_in_one_pass_equal_the_separate_calls(shift):
+    rng = np.random.default_rng(6)
+    b = rng.normal(size=(50, 3)) + [0.0, 0.0, 1.0]
+    d = b + np.stack([np.zeros(50), np.zeros(50), shift * rng.uniform(0.1, 2.0, 50)], -1)
+    p = rng.normal(size=(50, 3)) * 0.5 + [0.0, 0.0, -1.0]
+    cable, grad = pulley_cable_and_gradient(b, d, p, 0.1)
+    for a, e in zip((*cable, *grad), (*pulley_cable(b, d, p, 0.1), *pulley_gradient(b, d, p, 0.1))):
+        np.testing.assert_array_equal(a, e)
+
+
+def test_rung_outcomes_equal_the_plain_loop_as_wrenches_slacken_at_different_steps(optimised):
+    """One wrench per pose (its exact worst direction), norms spread so that cables slacken at
+    different sub-increments or not at all: the live set shrinks step by step, and each pose's
+    step and cable must match a plain loop."""
+    model = ElasticUFM(optimised, EA)
+    theta = np.radians(np.repeat([30.0, 100.0, 250.0], 8))
+    rest = rest_state(model, theta, np.radians(50.0))
+    wc = D.worst_case(model, rest, RATIO, iterations=1)
+    directions = wc.direction[:, None, :]  # slack at about norm * j / n = the exact worst case
+    norms = wc.exact_N * np.tile([0.9, 1.05, 1.3, 1.6, 2.1, 2.6, 3.5, 5.5], 3)
+    n = 6
+    out = D.apply_level(model, rest, directions, norms, n)
+    steps = []
+    for p in range(theta.size):
+        one = RestState(*(a[p] for a in rest))
+        pose, step, cable = one.pose.copy(), 0, -1
+        for j in range(1, n + 1):
+            pose = pose + np.linalg.solve(stiffness(model, one, pose)[0], directions[p, 0] * norms[p] / n)
+            t = cable_tensions(model, one, pose)
+            if np.any(t <= 0):
+                step, cable = j, int(D.first_minimum(t))
+                break
+        steps.append(step)
+        assert (out.step[p], out.cable[p], out.wrench[p], out.slack[p]) == (step, cable, 0 if step else -1, step > 0)
+    assert len(set(steps) - {0}) >= 3  # slack at several different sub-increments
+
+
 def test_stiffness_predicts_the_equilibrium_shift(model, rest):
     """K^-1 is the derivative of the equilibrium pose with respect to the disturbance."""
     one = RestState(*(a[:1] for a in rest))
@@ -65,8 +154,8 @@ def test_stiffness_predicts_the_equilibrium_shift(model, rest):
     eps = 1e-3 * model.ufm.weight_N
     for k in range(6):
         load = np.eye(6)[k][None] * eps
-        plus = D.equilibrium(model, one, load, one.pose)
-        minus = D.equilibrium(model, one, -load, one.pose)
+        plus, _ = D.equilibrium(model, one, load, one.pose)
+        minus, _ = D.equilibrium(model, one, -load, one.pose)
         np.testing.assert_allclose((plus - minus)[0] / (2 * eps), np.linalg.solve(k_mat[0], np.eye(6)[k]),
                                    rtol=1e-4, atol=1e-12)
 
@@ -99,8 +188,8 @@ def test_exact_worst_case_slackens_a_cable_and_beats_sampling(optimised):
     theta = np.radians(np.arange(0.0, 360.0, 60.0))
     rest = rest_state(model, theta, np.radians(50.0))
     wc = D.worst_case(model, rest, RATIO)
-    pose = D.equilibrium(model, rest, wc.exact_N[:, None] * wc.direction, rest.pose)
-    t = cable_tensions(model, rest, pose)
+    pose, t = D.equilibrium(model, rest, wc.exact_N[:, None] * wc.direction, rest.pose)
+    np.testing.assert_array_equal(t, cable_tensions(model, rest, pose))
     assert np.abs(t.min(axis=-1)).max() < 1e-4 * optimised.tension_min_N
     np.testing.assert_allclose(np.linalg.norm(wc.direction[:, :3], axis=1), 1.0)
     np.testing.assert_allclose(np.linalg.norm(wc.direction[:, 3:], axis=1), RATIO)
@@ -108,8 +197,8 @@ def test_exact_worst_case_slackens_a_cable_and_beats_sampling(optimised):
     dirs = D.wrench_directions(np.array([[7, i] for i in range(theta.size)]), 300, RATIO, "sphere")
     for i in range(theta.size):
         one = RestState(*(np.repeat(a[i:i + 1], 300, 0) for a in rest))
-        below = D.equilibrium(model, one, dirs[i] * wc.exact_N[i] * (1 - 1e-4), one.pose)
-        assert cable_tensions(model, one, below).min() > 0
+        _, below = D.equilibrium(model, one, dirs[i] * wc.exact_N[i] * (1 - 1e-4), one.pose)
+        assert below.min() > 0
     # three-fold symmetry of the map
     np.testing.assert_allclose(wc.exact_N[::2], wc.exact_N[0], rtol=1e-6)
 
@@ -162,6 +251,9 @@ def test_bad_model_arguments_are_rejected(optimised):
         ElasticUFM(optimised, EA, "elsewhere")
     with pytest.raises(ValueError, match="ea_N"):
         ElasticUFM(replace(optimised), -1.0)
+    many = replace(optimised, design=replace(optimised.design, r_p=np.array([1.6, 1.7])))
+    with pytest.raises(ValueError, match="one design"):
+        ElasticUFM(many, EA).frame
 
 
 def test_tied_cables_go_to_the_lowest_index_not_to_round_off():
