@@ -78,7 +78,9 @@ def test_cost_is_feasibility_first(problem):
 
 
 def test_swarm_costs_equal_costs_one_by_one(problem):
+    """The swarm's costs (largest reading only) equal the full evaluation of each design."""
     swarm = np.array([[-2.3, 1.0, -0.7, 1.7, 2.5], [-2.0, 0.0, -0.72, 2.2, 2.6], [-1.8, 0.5, -0.9, 1.6, 3.0]])
+    np.testing.assert_array_equal(problem.batch_cost(swarm), [problem.evaluate(x)["cost"] for x in swarm])
     np.testing.assert_array_equal(problem.batch_cost(swarm), [problem.cost(x) for x in swarm])
 
 

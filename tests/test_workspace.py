@@ -5,7 +5,7 @@ import pytest
 
 from fastcdpr.studies.ufm import pose_margins
 from fastcdpr.optimize import PSOSettings
-from fastcdpr.workspace import tilt_limit_pso, tilt_limits
+from fastcdpr.workspace import lowest_tilt_limits, tilt_limit_pso, tilt_limits
 
 DEG = np.pi / 180
 TOL = 1e-5 * DEG
@@ -61,3 +61,49 @@ def test_pso_agrees_with_exact_search(preliminary, azimuth_deg):
     pso = tilt_limit_pso(margins, azimuth_deg * DEG, 90 * DEG, SETTINGS)
     assert pso <= exact + TOL  # PSO returns a feasible point: never above the exact limit
     assert pso == pytest.approx(exact, abs=0.01 * DEG)
+
+
+def _random_islands(rows: int, seed: int):
+    """Per row r feasible on [0, a_r] and [b_r, c_r] (deg, drawn so that some rows have holes,
+    no feasible tilt, a feasible top or ties), as ``tilt_limits`` margins (theta = row index)."""
+    rng = np.random.default_rng(seed)
+    a = rng.choice([-1.0, 30.0, 30.5, 45.2, 90.0], rows) + rng.choice([0.0, 0.013], rows)
+    b, c = a + rng.uniform(0.3, 3.0, rows), rng.choice([0.0, 50.0, 95.0], rows) + rng.uniform(0, 10, rows)
+
+    def margins(theta, phi):
+        r = np.asarray(theta).astype(int)
+        phi_deg = np.asarray(phi) / DEG
+        inside = np.maximum(a[r] - phi_deg, np.minimum(phi_deg - b[r], c[r] - phi_deg))
+        return np.stack(np.broadcast_arrays(inside, 1.0 + 0 * phi_deg), axis=-1)
+
+    return margins
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("scan_step, tolerance", [(1.0, 1e-4), (0.25, 1e-5), (1.0, 1.0 / 1024)])
+def test_lowest_limits_equal_the_minimum_of_the_full_search(seed, scan_step, tolerance):
+    """Bit for bit the group minima (NaN as 0) and first argmin of tilt_limits, both readings,
+    on rows with holes, no feasible tilt, a feasible top and ties; 1/1024 deg puts the scan
+    step at a power of two of the tolerance (the step count then depends on the bracket)."""
+    groups, per = 7, 9
+    margins = _random_islands(groups * per, seed)
+    args = (90 * DEG, scan_step * DEG, tolerance * DEG)
+    full = tilt_limits(margins, np.arange(groups * per, dtype=float), *args)
+    largest = np.nan_to_num(full.largest).reshape(groups, per)
+    connected = np.nan_to_num(full.connected).reshape(groups, per)
+    calls = []
+
+    def row_margins(rows, phi):
+        calls.append(rows.size)
+        return margins(rows.astype(float), phi)
+
+    for want_connected in (True, False):
+        low = lowest_tilt_limits(row_margins, (groups, per), *args, connected=want_connected)
+        np.testing.assert_array_equal(low.largest, largest.min(axis=1))
+        np.testing.assert_array_equal(low.row, largest.argmin(axis=1))
+        if want_connected:
+            np.testing.assert_array_equal(low.connected, connected.min(axis=1))
+        else:
+            assert np.isnan(low.connected).all()
+    assert sum(calls) < 2 * groups * per * (90 / scan_step + 1)  # two searches, fewer poses than one full scan each
+

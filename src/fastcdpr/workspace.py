@@ -28,14 +28,30 @@ def _feasible(margins: Margins, theta, phi) -> np.ndarray:
     return np.all(margins(theta, phi) >= 0.0, axis=-1)
 
 
+def _steps(width, tolerance: float) -> int:
+    """Bisection steps that shrink brackets of ``width`` (the widest counts) to ``tolerance``."""
+    return int(np.ceil(np.log2(max(np.max(width, initial=0.0), tolerance) / tolerance)))
+
+
 def _bisect(margins: Margins, theta, lo, hi, tolerance: float) -> tuple[np.ndarray, np.ndarray]:
     """Shrink brackets [lo feasible, hi infeasible] to ``tolerance``; returns (lo, hi)."""
-    steps = int(np.ceil(np.log2(max(np.max(hi - lo, initial=0.0), tolerance) / tolerance)))
+    return _halve(lambda phi: _feasible(margins, theta, phi), lo, hi, _steps(hi - lo, tolerance))
+
+
+def _halve(feasible: Callable[[np.ndarray], np.ndarray], lo, hi, steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """``steps`` bisections of the brackets [lo feasible, hi infeasible]; returns (lo, hi)."""
     for _ in range(steps):
         mid = 0.5 * (lo + hi)
-        ok = _feasible(margins, theta, mid)
+        ok = feasible(mid)
         lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
     return lo, hi
+
+
+def _scan_grid(upper: float, scan_step: float, tolerance: float) -> np.ndarray:
+    """The scan tilts 0..upper (rad) of :func:`tilt_limits`, after checking the settings."""
+    if not 0 < tolerance <= scan_step <= upper:
+        raise ValueError(f"need 0 < tolerance <= scan_step <= upper, got {tolerance}, {scan_step}, {upper}")
+    return np.linspace(0.0, upper, int(np.ceil(upper / scan_step)) + 1)
 
 
 def tilt_limits(margins: Margins, azimuth, upper: float, scan_step: float, tolerance: float) -> TiltLimits:
@@ -44,10 +60,8 @@ def tilt_limits(margins: Margins, azimuth, upper: float, scan_step: float, toler
 
     Feasible islands narrower than ``scan_step`` can be missed; margins of cable robots are
     smooth in phi, so a step of a fraction of a degree resolves them."""
-    if not 0 < tolerance <= scan_step <= upper:
-        raise ValueError(f"need 0 < tolerance <= scan_step <= upper, got {tolerance}, {scan_step}, {upper}")
+    grid = _scan_grid(upper, scan_step, tolerance)
     azimuth = np.atleast_1d(np.asarray(azimuth, dtype=float))
-    grid = np.linspace(0.0, upper, int(np.ceil(upper / scan_step)) + 1)
     ok = _feasible(margins, azimuth[:, None], grid[None, :])
     index = np.arange(grid.size)
     any_ok = ok.any(axis=1)
@@ -69,6 +83,110 @@ def tilt_limits(margins: Margins, azimuth, upper: float, scan_step: float, toler
     lo, _ = _bisect(margins, azimuth, start, stop, tolerance)
     connected = np.where(first_bad == 0, np.nan, np.where(first_bad == grid.size, upper, lo))
     return TiltLimits(largest, connected, binding)
+
+
+class LowestTiltLimits(NamedTuple):
+    """Per group of rows: the smallest of each reading of :func:`tilt_limits` over the group
+    (a row with no feasible tilt counts as 0, rad) and the first row of the smallest ``largest``."""
+
+    largest: np.ndarray
+    connected: np.ndarray  # NaN when not asked for
+    row: np.ndarray  # index within the group
+
+
+RowMargins = Callable[[np.ndarray, np.ndarray], np.ndarray]  # (rows (k,), phi (k,)) -> (k, n_constraints)
+SCAN_BLOCK = 6  # scan levels per margins call of :func:`lowest_tilt_limits` (a few are wasted per row)
+
+
+class _Scan:
+    """Feasibility of (row, scan level) pairs, each pair evaluated once, many pairs per call."""
+
+    def __init__(self, margins: RowMargins, grid: np.ndarray, rows: int):
+        self.margins, self.grid = margins, grid
+        self.known = np.zeros((rows, grid.size), dtype=bool)
+        self.ok = np.zeros((rows, grid.size), dtype=bool)
+
+    def at(self, rows: np.ndarray, levels: np.ndarray, wanted: np.ndarray) -> np.ndarray:
+        """ok (k, b) at ``rows`` (k,) x ``levels`` (k, b) (in range where ``wanted``); False elsewhere."""
+        rows = np.broadcast_to(rows[:, None], levels.shape)
+        new = wanted & ~self.known[rows, levels]
+        if new.any():
+            r, lv = rows[new], levels[new]
+            self.ok[r, lv] = np.all(self.margins(r, self.grid[lv]) >= 0.0, axis=-1)
+            self.known[r, lv] = True
+        return wanted & self.ok[rows, levels]
+
+
+def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float, scan_step: float, tolerance: float,
+                       connected: bool = True) -> LowestTiltLimits:
+    """For ``shape`` = (groups, rows per group) rows (e.g. designs x azimuths; ``margins``
+    takes flat row indices g * rows + a): the minimum over each group's rows of
+    :func:`tilt_limits`' readings (NaN read as 0) and the row of the smallest ``largest``,
+    the same numbers bit for bit, with far fewer margins calls:
+
+    * ``largest``: each row's scan runs down from ``upper`` to its highest feasible level
+      (the levels above it are all infeasible, as the full scan would find), and only the
+      rows whose highest level is the group's lowest are bisected (any other row's limit is
+      at least one scan step higher);
+    * ``connected``: each row's scan runs up from 0 to its first infeasible level, but not
+      beyond the level above the group's lowest ``largest`` (a row feasible up to there is
+      no lower than that), and only the rows with the group's first failure are bisected.
+
+    The bisections take the step count of the full search; when that count could depend on
+    the levels of the brackets (``scan_step / tolerance`` at a power of two), every row is
+    scanned up to its first failure, as the full search does."""
+    grid = _scan_grid(upper, scan_step, tolerance)
+    n, (groups, per) = grid.size, shape
+    rows = groups * per
+    scan = _Scan(margins, grid, rows)
+    steps = np.array([_steps(w, tolerance) for w in np.diff(grid)])  # per bracket level
+    uniform = steps.min() == steps.max()
+    feasible = lambda r: lambda phi: np.all(margins(r, phi) >= 0.0, axis=-1)  # noqa: E731
+
+    last = np.full(rows, -1)  # highest feasible level, from the top down
+    todo = np.arange(rows)
+    for top in range(n - 1, -1, -SCAN_BLOCK):
+        levels = np.arange(top, max(top - SCAN_BLOCK, -1), -1)[None, :].repeat(todo.size, 0)
+        ok = scan.at(todo, levels, np.ones(levels.shape, dtype=bool))
+        hit = ok.any(axis=1)
+        last[todo[hit]] = levels[hit, np.argmax(ok[hit], axis=1)]
+        todo = todo[~hit]
+        if not todo.size:
+            break
+    lowest = last.reshape(groups, per).min(axis=1)
+    bracket = (last >= 0) & (last < n - 1)
+    value = np.where(last == n - 1, upper, 0.0)
+    pick = (last <= np.maximum(lowest, 0).repeat(per)) & bracket  # the rows that can hold the minimum
+    if pick.any():
+        r = np.flatnonzero(pick)
+        value[r] = _halve(feasible(r), grid[last[r]], grid[last[r] + 1], int(steps[last[bracket]].max()))[0]
+    value = np.where(last <= np.maximum(lowest, 0).repeat(per), value, np.inf).reshape(groups, per)
+    largest, row = value.min(axis=1), value.argmin(axis=1)
+    if not connected:
+        return LowestTiltLimits(largest, np.full(groups, np.nan), row)
+
+    limit = (np.minimum(lowest + 1, n - 1) if uniform else np.full(groups, n - 1)).repeat(per)
+    first_bad = np.full(rows, n)  # first infeasible level, from the bottom up (n: none up to ``limit``)
+    alive = np.arange(rows)
+    for bottom in range(0, n, SCAN_BLOCK):
+        levels = np.arange(bottom, min(bottom + SCAN_BLOCK, n))[None, :].repeat(alive.size, 0)
+        wanted = levels <= limit[alive, None]
+        bad = wanted & ~scan.at(alive, levels, wanted)
+        hit = bad.any(axis=1)
+        first_bad[alive[hit]] = levels[hit, np.argmax(bad[hit], axis=1)]
+        alive = alive[~hit & (levels[:, -1] < limit[alive])]
+        if not alive.size:
+            break
+    fb = first_bad.reshape(groups, per)
+    first = fb.min(axis=1).repeat(per)
+    conn = np.where(first_bad == n, upper, 0.0)
+    pick = (first_bad == first) & (first_bad > 0) & (first_bad < n)
+    if pick.any():
+        r = np.flatnonzero(pick)
+        inner = (first_bad > 0) & (first_bad < n)
+        conn[r] = _halve(feasible(r), grid[first_bad[r] - 1], grid[first_bad[r]], int(steps[first_bad[inner] - 1].max()))[0]
+    conn = np.where(first_bad == first, conn, np.inf).reshape(groups, per)
+    return LowestTiltLimits(largest, conn.min(axis=1), row)
 
 
 def tilt_limit_pso(margins: Margins, azimuth: float, upper: float, settings: PSOSettings) -> float:

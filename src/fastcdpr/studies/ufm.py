@@ -13,7 +13,7 @@ from fastcdpr.mechanisms.ufm import N_CABLES, SYMMETRY_SECTOR_DEG, UFM, UFMDesig
 from fastcdpr.optimize import PSOSettings, particle_swarm
 from fastcdpr.robots.generate import ufm_model, ufm_poses
 from fastcdpr.robots.model import square_tensions
-from fastcdpr.workspace import tilt_limit_pso, tilt_limits
+from fastcdpr.workspace import lowest_tilt_limits, tilt_limit_pso, tilt_limits
 
 CHUNK = 1024  # poses per square solve: keeps the temporaries in cache
 
@@ -102,11 +102,12 @@ def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
     return float(largest[0]), float(connected[0]), float(theta[0])
 
 
-def phi_Max_many(ufms: list[UFM], search: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`phi_Max` of many UFMs (designs and masses may differ; gravity and tension bounds
-    must not) in one exact search: every (UFM, azimuth) pair is one row of ``tilt_limits``, so
-    the scan and every bisection step are single batched tension solves. The same numbers,
-    bit for bit, as one UFM at a time (tested). Arrays (len(ufms),)."""
+    must not) in one exact search: every (UFM, azimuth) pair is one row of
+    :func:`fastcdpr.workspace.lowest_tilt_limits`, so each scan block and bisection step is one
+    batched tension solve. The same numbers, bit for bit, as ``tilt_limits`` on one UFM at a
+    time (tested). Arrays (len(ufms),); the connected reading is NaN unless ``connected``."""
     base = ufms[0]
     if any((u.gravity, u.tension_min_N, u.tension_max_N) != (base.gravity, base.tension_min_N, base.tension_max_N)
            for u in ufms):
@@ -115,22 +116,21 @@ def phi_Max_many(ufms: list[UFM], search: dict) -> tuple[np.ndarray, np.ndarray,
     theta_deg = np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"])
     rows = {n: np.repeat([getattr(u.design, n) for u in ufms], theta_deg.size) for n in UFMDesign.names()}
     mass = np.repeat([u.mass_kg for u in ufms], theta_deg.size)
+    theta = np.tile(np.radians(theta_deg), len(ufms))
 
-    def margins(theta, phi):
-        shape = (-1,) + (1,) * (np.broadcast(theta, phi).ndim - 1)  # rows of tilt_limits first
-        design = UFMDesign(**{n: v.reshape(shape) for n, v in rows.items()})
-        return pose_margins(replace(base, design=design, mass_kg=mass.reshape(shape)), theta, phi)
+    def margins(r, phi):
+        design = UFMDesign(**{n: v[r] for n, v in rows.items()})
+        return pose_margins(replace(base, design=design, mass_kg=mass[r]), theta[r], phi)
 
-    limits = tilt_limits(
+    limits = lowest_tilt_limits(
         margins,
-        np.tile(np.radians(theta_deg), len(ufms)),
+        (len(ufms), theta_deg.size),
         np.radians(search["tilt_upper_deg"]),
         np.radians(search["scan_step_deg"]),
         np.radians(search["tolerance_deg"]),
+        connected,
     )
-    largest = np.nan_to_num(limits.largest, nan=0.0).reshape(len(ufms), -1)
-    connected = np.nan_to_num(limits.connected, nan=0.0).reshape(len(ufms), -1)
-    return np.degrees(largest.min(axis=1)), np.degrees(connected.min(axis=1)), theta_deg[largest.argmin(axis=1)]
+    return np.degrees(limits.largest), np.degrees(limits.connected), theta_deg[limits.row]
 
 
 def with_design(ufm: UFM, **changes: float) -> UFM:
@@ -171,13 +171,14 @@ class DesignProblem:
         """phi_Max (both readings), the constraint margins and the cost of parameters ``x``."""
         return self.evaluate_many([x])[0]
 
-    def evaluate_many(self, positions) -> list[dict]:
+    def evaluate_many(self, positions, connected: bool = True) -> list[dict]:
         """:meth:`evaluate` of every row of ``positions``, with one exact search for all the
-        designs that meet the radius gap (e.g. a whole PSO swarm)."""
+        designs that meet the radius gap (e.g. a whole PSO swarm); phi_Max_connected_deg is
+        NaN unless ``connected`` (the cost does not need it)."""
         ufms = [self.design(x) for x in positions]
         gaps = [u.design.r - u.design.r_p - self.min_gap for u in ufms]
         ok = [k for k, gap in enumerate(gaps) if gap >= 0]
-        found = phi_Max_many([ufms[k] for k in ok], self.search) if ok else ([], [], [])
+        found = phi_Max_many([ufms[k] for k in ok], self.search, connected) if ok else ([], [], [])
         lo, hi = SYMMETRY_SECTOR_DEG
         theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
         out = [{"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
@@ -191,10 +192,10 @@ class DesignProblem:
         return out
 
     def cost(self, x) -> float:
-        return self.evaluate(x)["cost"]
+        return float(self.batch_cost([x])[0])
 
     def batch_cost(self, positions: np.ndarray) -> np.ndarray:
-        return np.array([e["cost"] for e in self.evaluate_many(positions)])
+        return np.array([e["cost"] for e in self.evaluate_many(positions, connected=False)])
 
 
 def optimise_pso(problem: DesignProblem, settings: PSOSettings) -> tuple[np.ndarray, pd.DataFrame]:
