@@ -34,11 +34,22 @@ def tilt_matrix(azimuth: np.ndarray, tilt: np.ndarray) -> np.ndarray:
     Rodrigues' formula R = c I + (1 - c) k k^T + s [k]x. The tilted z axis leans towards
     ``azimuth + pi`` (Bonev's convention, whose axis is the opposite one, leans it towards
     ``azimuth``)."""
-    azimuth, tilt = np.broadcast_arrays(np.asarray(azimuth, dtype=float), np.asarray(tilt, dtype=float))
+    return tilt_matrices(azimuth, (tilt,))[0]
+
+
+def tilt_matrices(azimuth: np.ndarray, tilts) -> list[np.ndarray]:
+    """:func:`tilt_matrix` of one azimuth array and each of ``tilts`` (broadcasting with it),
+    the azimuth's sine and cosine computed once."""
+    azimuth = np.asarray(azimuth, dtype=float)
     sa, ca = np.sin(azimuth), np.cos(azimuth)
+    return [_tilt_matrix(*np.broadcast_arrays(sa, ca, np.asarray(tilt, dtype=float))) for tilt in tilts]
+
+
+def _tilt_matrix(sa: np.ndarray, ca: np.ndarray, tilt: np.ndarray) -> np.ndarray:
+    """Rodrigues' formula of :func:`tilt_matrix` from the azimuth's sine and cosine."""
     c, s = np.cos(tilt), np.sin(tilt)
     omc = 1.0 - c
-    r = np.empty(azimuth.shape + (3, 3))
+    r = np.empty(tilt.shape + (3, 3))
     r[..., 0, 0], r[..., 0, 1], r[..., 0, 2] = c + omc * sa * sa, -omc * sa * ca, -s * ca
     r[..., 1, 0], r[..., 1, 1], r[..., 1, 2] = r[..., 0, 1], c + omc * ca * ca, -s * sa
     r[..., 2, 0], r[..., 2, 1], r[..., 2, 2] = s * ca, s * sa, c

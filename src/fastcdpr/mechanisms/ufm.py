@@ -25,7 +25,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.rotations import tilt_matrix
+from fastcdpr.rotations import tilt_matrices
 
 N_CABLES = 6
 CABLE_AZIMUTHS = np.arange(1, N_CABLES + 1) * np.pi / 3  # anchors B_i, D_i, eq (4)
@@ -98,23 +98,27 @@ def orientation(theta: np.ndarray, phi: np.ndarray) -> Orientation:
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
     phi_s = star_tilt(phi)
     # Both tilts share the axis k (the same in G and S), so sRm = gRs^T gRm is a tilt by phi - phi_s.
-    return Orientation(tilt_matrix(theta, phi_s), tilt_matrix(theta, phi), tilt_matrix(theta, phi - phi_s))
+    return Orientation(*tilt_matrices(theta, (phi_s, phi, phi - phi_s)))
 
 
 def anchors(design: UFMDesign) -> tuple[np.ndarray, np.ndarray]:
     """Anchors sb_i and sd_i in S, eq (4), each (..., 6, 3) (fields may be arrays (...))."""
     r, h_b, h_d = (a[..., None] for a in np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (design.r, design.h_B, design.h_D))))
-    c, s = r * _CABLE_COS, r * _CABLE_SIN
-    b = np.stack([c, s, np.broadcast_to(h_b, c.shape)], axis=-1)
-    d = np.stack([c, s, np.broadcast_to(h_d, c.shape)], axis=-1)
+    b = np.empty(r.shape[:-1] + (N_CABLES, 3))
+    np.multiply(r, _CABLE_COS, out=b[..., 0])
+    np.multiply(r, _CABLE_SIN, out=b[..., 1])
+    d = b.copy()
+    b[..., 2], d[..., 2] = h_b, h_d
     return b, d
 
 
 def pulley_offsets(design: UFMDesign) -> np.ndarray:
     """Pulley centres mp_i in M, eq (5), (..., 6, 3) (r_p may be an array (...))."""
     r_p = np.asarray(design.r_p, dtype=float)[..., None]
-    x, y = r_p * _PULLEY_COS, r_p * _PULLEY_SIN
-    return np.stack([x, y, np.zeros_like(x)], axis=-1)
+    p = np.zeros(r_p.shape[:-1] + (N_CABLES, 3))
+    np.multiply(r_p, _PULLEY_COS, out=p[..., 0])
+    np.multiply(r_p, _PULLEY_SIN, out=p[..., 1])
+    return p
 
 
 def tension_margins(ufm: UFM, tension: np.ndarray) -> np.ndarray:

@@ -25,7 +25,7 @@ from fastcdpr.mechanisms.cdfp import CDFP, cdfp_poses, cdfp_robot_data  # noqa: 
 from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, pulley_offsets, star_tilt
 from fastcdpr.robots.load import robot_from_dict
 from fastcdpr.robots.model import Poses, Robot, read_only
-from fastcdpr.rotations import tilt_matrix
+from fastcdpr.rotations import tilt_matrices
 
 if TYPE_CHECKING:  # the six-tower mechanism builds its robot here
     from fastcdpr.mechanisms.six_tower import SixTowerCDPR
@@ -71,7 +71,7 @@ def ufm_poses(design: dict, theta, phi) -> Poses:
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
     phi_s = star_tilt(phi)
     # Both tilts share one axis, so sRm = gRs^T gRm is the tilt by phi - phi_s (eq (3)).
-    s_R_m, g_R_s = tilt_matrix(theta, phi - phi_s), tilt_matrix(theta, phi_s)
+    s_R_m, g_R_s = tilt_matrices(theta, (phi - phi_s, phi_s))
     z_p = np.asarray(design["z_p"], dtype=float)
     position = np.zeros(np.broadcast_shapes(theta.shape, z_p.shape) + (3,))
     position[..., 2] = z_p
