@@ -1,5 +1,7 @@
 """Tilt-limit search: synthetic limits with known answers, the UFM profile, PSO agreement."""
 
+import importlib
+
 import numpy as np
 import pytest
 
@@ -91,12 +93,7 @@ def test_lowest_limits_equal_the_minimum_of_the_full_search(seed, scan_step, tol
     full = tilt_limits(margins, np.arange(groups * per, dtype=float), *args)
     largest = np.nan_to_num(full.largest).reshape(groups, per)
     connected = np.nan_to_num(full.connected).reshape(groups, per)
-    calls = []
-
-    def row_margins(rows, phi):
-        calls.append(rows.size)
-        return margins(rows.astype(float), phi)
-
+    row_margins = lambda rows, phi: margins(rows.astype(float), phi)  # noqa: E731
     for want_connected in (True, False):
         low = lowest_tilt_limits(row_margins, (groups, per), *args, connected=want_connected)
         np.testing.assert_array_equal(low.largest, largest.min(axis=1))
@@ -105,5 +102,16 @@ def test_lowest_limits_equal_the_minimum_of_the_full_search(seed, scan_step, tol
             np.testing.assert_array_equal(low.connected, connected.min(axis=1))
         else:
             assert np.isnan(low.connected).all()
-    assert sum(calls) < 2 * groups * per * (90 / scan_step + 1)  # two searches, fewer poses than one full scan each
 
+
+
+def test_bisection_tree_takes_the_steps_of_one_bisection_at_a_time(monkeypatch):
+    """Several steps per margins call (few rows) give the numbers of one step per call."""
+    margins = _random_islands(5, 1)
+    theta = np.arange(5, dtype=float)
+    deep = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
+    module = importlib.import_module("fastcdpr.workspace")  # (fastcdpr.workspace is also the API's function)
+    monkeypatch.setattr(module, "CALL_POSES", 1)  # depth 1: one step per call
+    plain = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
+    for a, b in zip(deep, plain):
+        np.testing.assert_array_equal(a, b)

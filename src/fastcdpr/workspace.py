@@ -14,6 +14,10 @@ import numpy as np
 from fastcdpr.optimize import PSOSettings, particle_swarm
 
 Margins = Callable[[np.ndarray, np.ndarray], np.ndarray]
+# Poses per margins call where asking for more saves calls (a call costs about as much as a
+# few hundred UFM poses): the bisections of few rows and the scan blocks of lowest_tilt_limits.
+CALL_POSES = 1024
+SCAN_BLOCK = 6  # fewest scan levels per row and call of lowest_tilt_limits (a few are wasted per row)
 
 
 class TiltLimits(NamedTuple):
@@ -35,15 +39,32 @@ def _steps(width, tolerance: float) -> int:
 
 def _bisect(margins: Margins, theta, lo, hi, tolerance: float) -> tuple[np.ndarray, np.ndarray]:
     """Shrink brackets [lo feasible, hi infeasible] to ``tolerance``; returns (lo, hi)."""
+    theta = np.asarray(theta)[:, None]
     return _halve(lambda phi: _feasible(margins, theta, phi), lo, hi, _steps(hi - lo, tolerance))
 
 
 def _halve(feasible: Callable[[np.ndarray], np.ndarray], lo, hi, steps: int) -> tuple[np.ndarray, np.ndarray]:
-    """``steps`` bisections of the brackets [lo feasible, hi infeasible]; returns (lo, hi)."""
-    for _ in range(steps):
-        mid = 0.5 * (lo + hi)
-        ok = feasible(mid)
-        lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+    """``steps`` bisections of the brackets [lo feasible, hi infeasible] (k,); returns (lo, hi).
+
+    ``feasible`` takes tilts (k, j), row by row. Each call asks for the mid-points of the next
+    few steps on every branch they can take (2^depth - 1 per row, up to :data:`CALL_POSES`
+    poses per call), so a few rows need few calls; the steps then taken are those of one
+    bisection at a time, the same numbers."""
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    while steps > 0:
+        depth = int(min(steps, max(1, np.log2(CALL_POSES / max(lo.size, 1) + 1))))
+        los, his, mids = lo[:, None], hi[:, None], []
+        for _ in range(depth):  # the tree of brackets: child 2i of [lo, hi] is [lo, mid], child 2i + 1 is [mid, hi]
+            mid = 0.5 * (los + his)
+            mids.append(mid)
+            los, his = np.stack([los, mid], -1).reshape(lo.size, -1), np.stack([mid, his], -1).reshape(lo.size, -1)
+        ok = np.split(feasible(np.concatenate(mids, axis=1)), np.cumsum([m.shape[1] for m in mids])[:-1], axis=1)
+        node, each = np.zeros(lo.size, dtype=int), np.arange(lo.size)
+        for mid, good in zip(mids, ok):
+            here, yes = mid[each, node], good[each, node]
+            lo, hi = np.where(yes, here, lo), np.where(yes, hi, here)
+            node = 2 * node + yes
+        steps -= depth
     return lo, hi
 
 
@@ -95,7 +116,6 @@ class LowestTiltLimits(NamedTuple):
 
 
 RowMargins = Callable[[np.ndarray, np.ndarray], np.ndarray]  # (rows (k,), phi (k,)) -> (k, n_constraints)
-SCAN_BLOCK = 6  # scan levels per margins call of :func:`lowest_tilt_limits` (a few are wasted per row)
 
 
 class _Scan:
@@ -141,12 +161,19 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
     scan = _Scan(margins, grid, rows)
     steps = np.array([_steps(w, tolerance) for w in np.diff(grid)])  # per bracket level
     uniform = steps.min() == steps.max()
-    feasible = lambda r: lambda phi: np.all(margins(r, phi) >= 0.0, axis=-1)  # noqa: E731
+
+    def feasible(r):
+        def at(phi):
+            return np.all(margins(np.repeat(r, phi.shape[1]), phi.ravel()) >= 0.0, axis=-1).reshape(phi.shape)
+        return at
 
     last = np.full(rows, -1)  # highest feasible level, from the top down
     todo = np.arange(rows)
-    for top in range(n - 1, -1, -SCAN_BLOCK):
-        levels = np.arange(top, max(top - SCAN_BLOCK, -1), -1)[None, :].repeat(todo.size, 0)
+    top = n - 1
+    while top >= 0:
+        block = max(SCAN_BLOCK, CALL_POSES // todo.size)
+        levels = np.arange(top, max(top - block, -1), -1)[None, :].repeat(todo.size, 0)
+        top -= block
         ok = scan.at(todo, levels, np.ones(levels.shape, dtype=bool))
         hit = ok.any(axis=1)
         last[todo[hit]] = levels[hit, np.argmax(ok[hit], axis=1)]
@@ -154,13 +181,13 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
         if not todo.size:
             break
     lowest = last.reshape(groups, per).min(axis=1)
+    candidate = last <= np.maximum(lowest, 0).repeat(per)  # the rows that can hold the minimum
     bracket = (last >= 0) & (last < n - 1)
     value = np.where(last == n - 1, upper, 0.0)
-    pick = (last <= np.maximum(lowest, 0).repeat(per)) & bracket  # the rows that can hold the minimum
-    if pick.any():
-        r = np.flatnonzero(pick)
+    if (candidate & bracket).any():
+        r = np.flatnonzero(candidate & bracket)
         value[r] = _halve(feasible(r), grid[last[r]], grid[last[r] + 1], int(steps[last[bracket]].max()))[0]
-    value = np.where(last <= np.maximum(lowest, 0).repeat(per), value, np.inf).reshape(groups, per)
+    value = np.where(candidate, value, np.inf).reshape(groups, per)
     largest, row = value.min(axis=1), value.argmin(axis=1)
     if not connected:
         return LowestTiltLimits(largest, np.full(groups, np.nan), row)
@@ -168,8 +195,11 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
     limit = (np.minimum(lowest + 1, n - 1) if uniform else np.full(groups, n - 1)).repeat(per)
     first_bad = np.full(rows, n)  # first infeasible level, from the bottom up (n: none up to ``limit``)
     alive = np.arange(rows)
-    for bottom in range(0, n, SCAN_BLOCK):
-        levels = np.arange(bottom, min(bottom + SCAN_BLOCK, n))[None, :].repeat(alive.size, 0)
+    bottom = 0
+    while bottom < n:
+        block = max(SCAN_BLOCK, CALL_POSES // alive.size)
+        levels = np.arange(bottom, min(bottom + block, n))[None, :].repeat(alive.size, 0)
+        bottom += block
         wanted = levels <= limit[alive, None]
         bad = wanted & ~scan.at(alive, levels, wanted)
         hit = bad.any(axis=1)
@@ -177,8 +207,7 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
         alive = alive[~hit & (levels[:, -1] < limit[alive])]
         if not alive.size:
             break
-    fb = first_bad.reshape(groups, per)
-    first = fb.min(axis=1).repeat(per)
+    first = first_bad.reshape(groups, per).min(axis=1).repeat(per)
     conn = np.where(first_bad == n, upper, 0.0)
     pick = (first_bad == first) & (first_bad > 0) & (first_bad < n)
     if pick.any():
