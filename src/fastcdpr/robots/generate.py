@@ -103,9 +103,11 @@ def ufm_model(ufm: UFM) -> Robot:
         return _ufm_file_robot(ufm)
     template = _ufm_template(ufm.gravity, ufm.tension_min_N, ufm.tension_max_N)
     b, d = anchors(ufm.design)
-    radius = np.broadcast_to(np.asarray(ufm.design.r_u, dtype=float)[..., None], b.shape[:-1])
-    return replace(template, frame_points=read_only(b), far_frame_points=read_only(d),
-                   platform_points=read_only(pulley_offsets(ufm.design)), pulley_radius=read_only(radius),
+    p = pulley_offsets(ufm.design)
+    for fresh in (b, d, p):  # new arrays: read-only without a copy (the inner loop of a design search)
+        fresh.flags.writeable = False
+    radius = np.broadcast_to(np.asarray(ufm.design.r_u, dtype=float)[..., None], b.shape[:-1])  # a read-only view
+    return replace(template, frame_points=b, far_frame_points=d, platform_points=p, pulley_radius=radius,
                    mass=read_only(ufm.mass_kg))
 
 
