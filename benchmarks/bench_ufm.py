@@ -6,7 +6,9 @@ Batched tension solves [>= 1 000 000 poses/s on one core] through the UFM's robo
 square solve of any robot), timed as the best of many calls of one chunk (``CHUNK`` poses: a
 shared machine interrupts long calls), against the same at the reference revision, the
 hand-written eq. (13) kernel this path replaced (revision 70a7a15, in the same run) and a
-plain per-pose loop; the 361-azimuth phi_max profile at 1e-4 deg [< 0.5 s]; the eq. (16) PSO with the
+plain per-pose loop; the 361-azimuth phi_max profile at 1e-4 deg [< 0.5 s]; phi_Max of 30 random
+designs as the eq. (16) cost asks for it (and with both readings) against the full scan of every
+azimuth at revision c477206 (same numbers, checked); the eq. (16) PSO with the
 paper's 1-deg azimuth resolution inside [< 2 min on one core]; the Fig. 6 tension grid
 [< 2 s]; one disturbance map (36 azimuths, k = 150, n = 20) by the paper's method [both
 maps < 30 s on two cores, i.e. one map < 30 s per core] and the exact worst-case maps
@@ -25,6 +27,7 @@ import numpy as np  # noqa: E402
 from common import REFERENCE_REVISION, best_of, best_of_many, config, reference  # noqa: E402
 
 KERNEL_REVISION = "70a7a15"  # the hand-written UFM kernel, before the robot path replaced it
+SEARCH_REVISION = "c477206"  # phi_Max of designs by the full scan and bisection of every azimuth
 
 from fastcdpr.disturbance import worst_case  # noqa: E402
 from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
@@ -35,6 +38,7 @@ from fastcdpr.studies.ufm import (  # noqa: E402
     DesignProblem,
     azimuth_grid_deg,
     optimise_pso,
+    phi_Max_many,
     pose_margins,
     tension_grid_table,
     tensions,
@@ -69,6 +73,21 @@ def main():
     profile = best_of(lambda: tilt_limits(margins, az, *args, np.radians(search["tolerance_deg"])))
     profile_1e4 = best_of(lambda: tilt_limits(margins, az, *args, np.radians(1e-4)))
 
+    opt = cfg["optimize"]
+    problem = DesignProblem(ufm, opt["parameters"], cfg["bounds"], opt["min_radius_gap_m"], cfg["design_search"])
+    swarm = problem.lower + rng.uniform(size=(200, len(problem.names))) * (problem.upper - problem.lower)
+    swarm = [problem.design(x) for x in swarm if x[problem.names.index("r")] - x[problem.names.index("r_p")] >= 0.8][:30]
+    old_search = reference("studies.ufm", SEARCH_REVISION)
+    old_swarm = [old_search.UFM(old_search.UFMDesign(**vars(u.design)), u.mass_kg, u.gravity, u.tension_min_N,
+                                u.tension_max_N) for u in swarm]
+    searches = {"new": lambda: phi_Max_many(swarm, cfg["design_search"], connected=False),
+                "both": lambda: phi_Max_many(swarm, cfg["design_search"]),
+                "old": lambda: old_search.phi_Max_many(old_swarm, cfg["design_search"])}
+    rounds = [{name: best_of(fn, repeat=1) for name, fn in searches.items()} for _ in range(3)]  # interleaved
+    design_search = {name: min(r[name] for r in rounds) for name in searches}
+    if not all(np.array_equal(a, b) for a, b in zip(searches["both"](), searches["old"]())):
+        raise AssertionError("phi_Max of the designs differs from the full search")
+
     optimised = UFM.from_config(cfg["model"], cfg["designs"]["optimised_paper"])
     grid_time = best_of(lambda: tension_grid_table({"paper": optimised}, cfg["tension_grid"]), repeat=3)
     dist = cfg["disturbance"]
@@ -78,8 +97,6 @@ def main():
     exact = best_of(lambda: [worst_case(model, r, dist["moment_ratio"], dist["worst_case_iterations"]) for r in rests], 3)
     rows_slow = []
     if "--quick" not in sys.argv:
-        opt = cfg["optimize"]
-        problem = DesignProblem(ufm, opt["parameters"], cfg["bounds"], opt["min_radius_gap_m"], cfg["design_search"])
         pso = best_of(lambda: optimise_pso(problem, PSOSettings.from_config(opt["pso"])), repeat=1)
         one_map = best_of(lambda: disturbance_table(optimised, dist, dist["tilts_deg"][-1]), repeat=1)
         rows_slow = [
@@ -101,6 +118,10 @@ def main():
         ("per-pose Python loop, same model", f"{1 / loop:,.0f} poses/s", f"batched is {loop * n / batched:.0f}x faster"),
         (f"phi_max profile, {az.size} azimuths, 1e-4 deg", f"{profile_1e4:.3f} s", "< 0.5 s"),
         (f"phi_max profile, {az.size} azimuths, {search['tolerance_deg']:g} deg (config)", f"{profile:.3f} s", ""),
+        (f"phi_Max of {len(swarm)} designs (eq. (16) cost: largest only)", f"{design_search['new']:.3f} s",
+         f"{design_search['old'] / design_search['new']:.2f}x faster than the full scan ({SEARCH_REVISION})"),
+        ("  the same, both readings", f"{design_search['both']:.3f} s",
+         f"{design_search['old'] / design_search['both']:.2f}x faster"),
         ("Fig. 6 tension grid (361 x 51 poses)", f"{grid_time:.3f} s", "< 2 s"),
         (f"exact worst-case maps ({len(rests)} x {theta.size} poses)", f"{exact:.2f} s", "< 1 s"),
         *rows_slow,
