@@ -378,7 +378,7 @@ def mass_matches(designs: dict[str, UFM], reference: str, target_deg: float, sca
     rows = []
     for k in np.flatnonzero(np.sign(excess[:-1]) * np.sign(excess[1:]) <= 0):
         a, b = masses[k], masses[k + 1]
-        f = lambda m: phi_Max(replace(designs[reference], mass_kg=m), search)[0] - target_deg  # noqa: E731
+        f = lambda m: phi_Max_many([replace(designs[reference], mass_kg=m)], search, connected=False)[0][0] - target_deg  # noqa: E731
         fa = f(a)
         while b - a > settings["mass_tolerance_kg"]:
             mid = 0.5 * (a + b)
