@@ -84,6 +84,32 @@ def test_swarm_costs_equal_costs_one_by_one(problem):
     np.testing.assert_array_equal(problem.batch_cost(swarm), [problem.cost(x) for x in swarm])
 
 
+def test_swarm_cost_moves_the_swarm_as_every_cost_computed(problem):
+    """The PSO's cost skips the costs that cannot beat their particle's best; the swarm's
+    path (every position, the history) is that of the plain batch cost."""
+    from fastcdpr.optimize import particle_swarm
+
+    settings = PSOSettings(n_particles=8, iterations=8, seed=3, w=0.73, c1=1.5, c2=1.5)
+    seen = {"plain": [], "skipping": []}
+    skipped = []
+
+    def plain(x):
+        seen["plain"].append(x.copy())
+        return problem.batch_cost(x)
+
+    def skipping(x, cost=problem.swarm_cost()):
+        seen["skipping"].append(x.copy())
+        out = cost(x)
+        skipped.append(np.isinf(out).sum())
+        return out
+
+    a, b = (particle_swarm(f, problem.lower, problem.upper, settings) for f in (plain, skipping))
+    np.testing.assert_array_equal(np.array(seen["plain"]), np.array(seen["skipping"]))
+    np.testing.assert_array_equal(a.history, b.history)
+    np.testing.assert_array_equal(a.position, b.position)
+    assert sum(skipped) > 0  # the skipping path was taken
+
+
 def test_pso_is_reproducible_and_verification_not_worse(problem):
     settings = PSOSettings(n_particles=6, iterations=4, seed=1, w=0.73, c1=1.5, c2=1.5)
     a, history = S.optimise_pso(problem, settings)

@@ -115,3 +115,23 @@ def test_bisection_tree_takes_the_steps_of_one_bisection_at_a_time(monkeypatch):
     plain = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
     for a, b in zip(deep, plain):
         np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_lowest_limits_skip_only_the_groups_below_their_bound(seed):
+    """A group is skipped (NaN) only when its minimum is below its bound; the others keep
+    the numbers of the full search."""
+    groups, per = 9, 7
+    margins = _random_islands(groups * per, seed)
+    args = (90 * DEG, DEG, 1e-4 * DEG)
+    full = np.nan_to_num(tilt_limits(margins, np.arange(groups * per, dtype=float), *args).largest).reshape(groups, per)
+    rng = np.random.default_rng(seed)
+    below = np.where(rng.uniform(size=groups) < 0.2, np.nan, full.min(axis=1) + rng.choice([-1e-3, 1e-3], groups))
+    first = np.where(rng.uniform(size=groups) < 0.6, full.argmin(axis=1), rng.integers(0, per, groups))
+    low = lowest_tilt_limits(lambda r, p: margins(r.astype(float), p), (groups, per), *args, connected=False,
+                             below=below, first=first)
+    skipped = np.isnan(low.largest)
+    assert np.all(full.min(axis=1)[skipped] < below[skipped]) and np.all(low.row[skipped] == first[skipped])
+    np.testing.assert_array_equal(low.largest[~skipped], full.min(axis=1)[~skipped])
+    np.testing.assert_array_equal(low.row[~skipped], full.argmin(axis=1)[~skipped])
+    assert skipped.any() and not skipped.all()

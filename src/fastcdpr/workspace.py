@@ -137,8 +137,24 @@ class _Scan:
         return wanted & self.ok[rows, levels]
 
 
+def _highest_feasible(scan: _Scan, rows: np.ndarray) -> np.ndarray:
+    """The highest feasible scan level of each of ``rows`` (-1: none), scanning down from the top."""
+    n = scan.grid.size
+    last, todo, top = np.full(rows.size, -1), np.arange(rows.size), n - 1
+    while top >= 0 and todo.size:
+        block = max(SCAN_BLOCK, CALL_POSES // todo.size)
+        levels = np.arange(top, max(top - block, -1), -1)[None, :].repeat(todo.size, 0)
+        top -= block
+        ok = scan.at(rows[todo], levels, np.ones(levels.shape, dtype=bool))
+        hit = ok.any(axis=1)
+        last[todo[hit]] = levels[hit, np.argmax(ok[hit], axis=1)]
+        todo = todo[~hit]
+    return last
+
+
 def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float, scan_step: float, tolerance: float,
-                       connected: bool = True) -> LowestTiltLimits:
+                       connected: bool = True, below: np.ndarray | None = None,
+                       first: np.ndarray | None = None) -> LowestTiltLimits:
     """For ``shape`` = (groups, rows per group) rows (e.g. designs x azimuths; ``margins``
     takes flat row indices g * rows + a): the minimum over each group's rows of
     :func:`tilt_limits`' readings (NaN read as 0) and the row of the smallest ``largest``,
@@ -154,7 +170,13 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
 
     The bisections take the step count of the full search; when that count could depend on
     the levels of the brackets (``scan_step / tolerance`` at a power of two), every row is
-    scanned up to its first failure, as the full search does."""
+    scanned up to its first failure, as the full search does.
+
+    ``below`` (groups,) rad, optional (NaN: none): a group whose row ``first[g]`` alone shows
+    its minimum ``largest`` to lie below ``below[g]`` (that row's own ``largest``, searched
+    first, is below it) is not searched further; its readings are NaN and its row is
+    ``first[g]`` (for a caller that only needs the groups that beat a bound, as a swarm's
+    personal bests)."""
     grid = _scan_grid(upper, scan_step, tolerance)
     n, (groups, per) = grid.size, shape
     rows = groups * per
@@ -167,19 +189,18 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
             return np.all(margins(np.repeat(r, phi.shape[1]), phi.ravel()) >= 0.0, axis=-1).reshape(phi.shape)
         return at
 
+    pruned = np.zeros(groups, dtype=bool)
+    if below is not None and uniform:  # (a prune must not change the step count of the others)
+        hope = np.flatnonzero(np.isfinite(below))
+        r = hope * per + np.asarray(first)[hope]
+        last = _highest_feasible(scan, r)
+        value, inner = np.where(last == n - 1, upper, 0.0), (last >= 0) & (last < n - 1)
+        if inner.any():  # that row's own limit, as the full search finds it
+            value[inner] = _halve(feasible(r[inner]), grid[last[inner]], grid[last[inner] + 1], int(steps[0]))[0]
+        pruned[hope] = value < below[hope]
+    searched = np.flatnonzero(~pruned.repeat(per))
     last = np.full(rows, -1)  # highest feasible level, from the top down
-    todo = np.arange(rows)
-    top = n - 1
-    while top >= 0:
-        block = max(SCAN_BLOCK, CALL_POSES // todo.size)
-        levels = np.arange(top, max(top - block, -1), -1)[None, :].repeat(todo.size, 0)
-        top -= block
-        ok = scan.at(todo, levels, np.ones(levels.shape, dtype=bool))
-        hit = ok.any(axis=1)
-        last[todo[hit]] = levels[hit, np.argmax(ok[hit], axis=1)]
-        todo = todo[~hit]
-        if not todo.size:
-            break
+    last[searched] = _highest_feasible(scan, searched)
     lowest = last.reshape(groups, per).min(axis=1)
     candidate = last <= np.maximum(lowest, 0).repeat(per)  # the rows that can hold the minimum
     bracket = (last >= 0) & (last < n - 1)
@@ -188,15 +209,17 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
         r = np.flatnonzero(candidate & bracket)
         value[r] = _halve(feasible(r), grid[last[r]], grid[last[r] + 1], int(steps[last[bracket]].max()))[0]
     value = np.where(candidate, value, np.inf).reshape(groups, per)
-    largest, row = value.min(axis=1), value.argmin(axis=1)
+    largest, row = np.where(pruned, np.nan, value.min(axis=1)), value.argmin(axis=1)
+    if pruned.any():
+        row[pruned] = np.asarray(first)[pruned]
     if not connected:
         return LowestTiltLimits(largest, np.full(groups, np.nan), row)
 
     limit = (np.minimum(lowest + 1, n - 1) if uniform else np.full(groups, n - 1)).repeat(per)
     first_bad = np.full(rows, n)  # first infeasible level, from the bottom up (n: none up to ``limit``)
-    alive = np.arange(rows)
+    alive = searched
     bottom = 0
-    while bottom < n:
+    while bottom < n and alive.size:
         block = max(SCAN_BLOCK, CALL_POSES // alive.size)
         levels = np.arange(bottom, min(bottom + block, n))[None, :].repeat(alive.size, 0)
         bottom += block
@@ -205,17 +228,15 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
         hit = bad.any(axis=1)
         first_bad[alive[hit]] = levels[hit, np.argmax(bad[hit], axis=1)]
         alive = alive[~hit & (levels[:, -1] < limit[alive])]
-        if not alive.size:
-            break
-    first = first_bad.reshape(groups, per).min(axis=1).repeat(per)
+    lowest_bad = first_bad.reshape(groups, per).min(axis=1).repeat(per)
     conn = np.where(first_bad == n, upper, 0.0)
-    pick = (first_bad == first) & (first_bad > 0) & (first_bad < n)
+    pick = (first_bad == lowest_bad) & (first_bad > 0) & (first_bad < n)
     if pick.any():
         r = np.flatnonzero(pick)
         inner = (first_bad > 0) & (first_bad < n)
         conn[r] = _halve(feasible(r), grid[first_bad[r] - 1], grid[first_bad[r]], int(steps[first_bad[inner] - 1].max()))[0]
-    conn = np.where(first_bad == first, conn, np.inf).reshape(groups, per)
-    return LowestTiltLimits(largest, conn.min(axis=1), row)
+    conn = np.where(first_bad == lowest_bad, conn, np.inf).reshape(groups, per)
+    return LowestTiltLimits(largest, np.where(pruned, np.nan, conn.min(axis=1)), row)
 
 
 def tilt_limit_pso(margins: Margins, azimuth: float, upper: float, settings: PSOSettings) -> float:

@@ -1,6 +1,7 @@
 """Tables of the UFM study (the ufm paper): tilt limits, sensitivity, dimensional optimisation,
 workspace tensions and the mass scan."""
 
+from collections.abc import Callable
 from dataclasses import replace
 from itertools import product
 
@@ -102,18 +103,25 @@ def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
     return float(largest[0]), float(connected[0]), float(theta[0])
 
 
-def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True, beat=None,
+                 theta_first=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`phi_Max` of many UFMs (designs and masses may differ; gravity and tension bounds
     must not) in one exact search: every (UFM, azimuth) pair is one row of
     :func:`fastcdpr.workspace.lowest_tilt_limits`, so each scan block and bisection step is one
     batched tension solve. The same numbers, bit for bit, as ``tilt_limits`` on one UFM at a
-    time (tested). Arrays (len(ufms),); the connected reading is NaN unless ``connected``."""
+    time (tested). Arrays (len(ufms),); the connected reading is NaN unless ``connected``.
+
+    ``beat`` (deg, NaN for none) with ``theta_first`` (deg): a UFM whose phi_Max is shown,
+    by the search at azimuth theta_first alone, to lie below beat (by a margin of 1e-12 of
+    it, so that no rounding of the degrees can matter) is not searched further; its outputs
+    are NaN and its azimuth theta_first."""
     base = ufms[0]
     if any((u.gravity, u.tension_min_N, u.tension_max_N) != (base.gravity, base.tension_min_N, base.tension_max_N)
            for u in ufms):
         raise ValueError("phi_Max_many: the UFMs must share gravity and tension bounds")
     lo, hi = SYMMETRY_SECTOR_DEG
-    theta_deg = np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"])
+    step = search["azimuth_step_deg"]
+    theta_deg = np.arange(lo, hi + step / 2, step)
     rows = {n: np.repeat([getattr(u.design, n) for u in ufms], theta_deg.size) for n in UFMDesign.names()}
     mass = np.repeat([u.mass_kg for u in ufms], theta_deg.size)
     theta = np.tile(np.radians(theta_deg), len(ufms))
@@ -122,6 +130,11 @@ def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True) -> tuple
         design = UFMDesign(**{n: v[r] for n, v in rows.items()})
         return pose_margins(replace(base, design=design, mass_kg=mass[r]), theta[r], phi)
 
+    below = first = None
+    if beat is not None:
+        below = np.radians(np.asarray(beat, dtype=float)) * (1.0 - 1e-12)
+        first = np.clip(np.rint((np.nan_to_num(np.asarray(theta_first, dtype=float), nan=lo) - lo) / step), 0,
+                        theta_deg.size - 1).astype(int)
     limits = lowest_tilt_limits(
         margins,
         (len(ufms), theta_deg.size),
@@ -129,6 +142,8 @@ def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True) -> tuple
         np.radians(search["scan_step_deg"]),
         np.radians(search["tolerance_deg"]),
         connected,
+        below,
+        first,
     )
     return np.degrees(limits.largest), np.degrees(limits.connected), theta_deg[limits.row]
 
@@ -175,21 +190,32 @@ class DesignProblem:
         """:meth:`evaluate` of every row of ``positions``, with one exact search for all the
         designs that meet the radius gap (e.g. a whole PSO swarm); phi_Max_connected_deg is
         NaN unless ``connected`` (the cost does not need it)."""
+        return self._evaluate_many(positions, connected)[0]
+
+    def _evaluate_many(self, positions, connected: bool, beat=None, theta_first=None) -> tuple[list[dict], np.ndarray]:
+        """:meth:`evaluate_many`, and the azimuth (deg) of each design's phi_Max; ``beat`` and
+        ``theta_first`` as :func:`phi_Max_many`'s (a design shown below beat: cost inf)."""
         ufms = [self.design(x) for x in positions]
         gaps = [u.design.r - u.design.r_p - self.min_gap for u in ufms]
         ok = [k for k, gap in enumerate(gaps) if gap >= 0]
-        found = phi_Max_many([ufms[k] for k in ok], self.search, connected) if ok else ([], [], [])
+        bound = {} if beat is None else {"beat": np.asarray(beat)[ok], "theta_first": np.asarray(theta_first)[ok]}
+        found = phi_Max_many([ufms[k] for k in ok], self.search, connected, **bound) if ok else ([], [], [])
         lo, hi = SYMMETRY_SECTOR_DEG
         theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
         out = [{"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
                 "suspension_margin_m": np.nan, "cost": -gap} for gap in gaps]
-        for k, largest, connected in zip(ok, found[0], found[1]):
-            largest, connected = float(largest), float(connected)
+        at = np.full(len(ufms), np.nan)
+        for k, largest, connected_deg, theta_min in zip(ok, *found):
+            at[k] = theta_min
+            if np.isnan(largest):  # below its bound: neither the suspension nor the cost can beat it
+                out[k]["cost"] = np.inf
+                continue
+            largest, connected_deg = float(largest), float(connected_deg)
             suspension = float(suspension_margin(ufms[k].design, theta, np.radians(largest)).min())
             cost = -suspension if suspension <= 0 else -largest
-            out[k] |= {"phi_Max_deg": largest, "phi_Max_connected_deg": connected,
+            out[k] |= {"phi_Max_deg": largest, "phi_Max_connected_deg": connected_deg,
                        "suspension_margin_m": suspension, "cost": cost}
-        return out
+        return out, at
 
     def cost(self, x) -> float:
         return float(self.batch_cost([x])[0])
@@ -197,11 +223,32 @@ class DesignProblem:
     def batch_cost(self, positions: np.ndarray) -> np.ndarray:
         return np.array([e["cost"] for e in self.evaluate_many(positions, connected=False)])
 
+    def swarm_cost(self) -> Callable[[np.ndarray], np.ndarray]:
+        """:meth:`batch_cost` for one PSO run, skipping what the swarm never uses: pyswarms
+        keeps a particle's cost only when it is strictly below the particle's personal best,
+        so where the tilt limit at the azimuth of the particle's last phi_Max already shows
+        phi_Max below that best (-best deg, feasible bests only), the cost is returned as inf
+        instead (either branch of the cost is then not below the best). The swarm moves as
+        with every cost computed (tested)."""
+        best, theta = None, None
+
+        def cost(positions: np.ndarray) -> np.ndarray:
+            nonlocal best, theta
+            if best is None:
+                best, theta = np.full(len(positions), np.inf), np.full(len(positions), np.nan)
+            beat = np.where(best < 0, -best, np.nan)
+            evaluations, at = self._evaluate_many(positions, False, beat, theta)
+            costs = np.array([e["cost"] for e in evaluations])
+            best, theta = np.minimum(best, costs), np.where(np.isnan(at), theta, at)
+            return costs
+
+        return cost
+
 
 def optimise_pso(problem: DesignProblem, settings: PSOSettings) -> tuple[np.ndarray, pd.DataFrame]:
     """eq (16) by global-best PSO as the paper did; returns the best parameters and the
     history (iteration, best cost, best phi_Max)."""
-    result = particle_swarm(problem.batch_cost, problem.lower, problem.upper, settings)
+    result = particle_swarm(problem.swarm_cost(), problem.lower, problem.upper, settings)
     history = pd.DataFrame(
         {"iteration": np.arange(1, len(result.history) + 1), "best_cost": result.history,
          "best_phi_Max_deg": np.where(result.history < 0, -result.history, np.nan)}
