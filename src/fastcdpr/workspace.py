@@ -3,7 +3,9 @@ constraint margin non-negative (Definition 1 and eq (14) of the ufm paper).
 
 Mechanism-agnostic: the mechanism enters as ``margins(theta, phi) -> (..., n_constraints)``,
 feasible where every margin is >= 0 (see ``fastcdpr.studies.ufm.pose_margins``).
-Angles in rad.
+Angles in rad. :func:`tilt_limits` gives every azimuth's limits; :func:`lowest_tilt_limits`
+only their minimum over groups of rows (a design's phi_Max, eq (15)), the same numbers from
+far fewer poses.
 """
 
 from collections.abc import Callable
