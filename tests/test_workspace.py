@@ -111,7 +111,7 @@ def test_bisection_tree_takes_the_steps_of_one_bisection_at_a_time(monkeypatch):
     theta = np.arange(5, dtype=float)
     deep = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
     module = importlib.import_module("fastcdpr.workspace")  # (fastcdpr.workspace is also the API's function)
-    monkeypatch.setattr(module, "CALL_POSES", 1)  # depth 1: one step per call
+    monkeypatch.setattr(module, "CALL_COST_POSES", 0)  # depth 1: one step per call
     plain = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
     for a, b in zip(deep, plain):
         np.testing.assert_array_equal(a, b)

@@ -16,9 +16,10 @@ import numpy as np
 from fastcdpr.optimize import PSOSettings, particle_swarm
 
 Margins = Callable[[np.ndarray, np.ndarray], np.ndarray]
-# Poses per margins call where asking for more saves calls (a call costs about as much as a
-# few hundred UFM poses): the bisections of few rows and the scan blocks of lowest_tilt_limits.
-CALL_POSES = 1024
+# What one margins call costs beyond its poses, in poses (a UFM call: about 240 us, a pose
+# 1.2 us): the bisections of few rows ask for several steps per call, and the scan blocks of
+# lowest_tilt_limits hold about five calls' worth of poses.
+CALL_COST_POSES = 200
 SCAN_BLOCK = 6  # fewest scan levels per row and call of lowest_tilt_limits (a few are wasted per row)
 
 
@@ -49,12 +50,14 @@ def _halve(feasible: Callable[[np.ndarray], np.ndarray], lo, hi, steps: int) -> 
     """``steps`` bisections of the brackets [lo feasible, hi infeasible] (k,); returns (lo, hi).
 
     ``feasible`` takes tilts (k, j), row by row. Each call asks for the mid-points of the next
-    few steps on every branch they can take (2^depth - 1 per row, up to :data:`CALL_POSES`
-    poses per call), so a few rows need few calls; the steps then taken are those of one
-    bisection at a time, the same numbers."""
+    few steps on every branch they can take (2^depth - 1 per row, the depth of the least cost
+    per step with :data:`CALL_COST_POSES`), so a few rows need few calls; the steps then
+    taken are those of one bisection at a time, the same numbers."""
     lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    depths = np.arange(1, 11)
+    best = int(depths[np.argmin((CALL_COST_POSES + lo.size * (2.0**depths - 1)) / depths)])
     while steps > 0:
-        depth = int(min(steps, max(1, np.log2(CALL_POSES / max(lo.size, 1) + 1))))
+        depth = min(steps, best)
         los, his, mids = lo[:, None], hi[:, None], []
         for _ in range(depth):  # the tree of brackets: child 2i of [lo, hi] is [lo, mid], child 2i + 1 is [mid, hi]
             mid = 0.5 * (los + his)
@@ -144,7 +147,7 @@ def _highest_feasible(scan: _Scan, rows: np.ndarray) -> np.ndarray:
     n = scan.grid.size
     last, todo, top = np.full(rows.size, -1), np.arange(rows.size), n - 1
     while top >= 0 and todo.size:
-        block = max(SCAN_BLOCK, CALL_POSES // todo.size)
+        block = max(SCAN_BLOCK, 5 * CALL_COST_POSES // todo.size)
         levels = np.arange(top, max(top - block, -1), -1)[None, :].repeat(todo.size, 0)
         top -= block
         ok = scan.at(rows[todo], levels, np.ones(levels.shape, dtype=bool))
@@ -222,7 +225,7 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
     alive = searched
     bottom = 0
     while bottom < n and alive.size:
-        block = max(SCAN_BLOCK, CALL_POSES // alive.size)
+        block = max(SCAN_BLOCK, 5 * CALL_COST_POSES // alive.size)
         levels = np.arange(bottom, min(bottom + block, n))[None, :].repeat(alive.size, 0)
         bottom += block
         wanted = levels <= limit[alive, None]
