@@ -1,11 +1,13 @@
 """Tilt-limit search: synthetic limits with known answers, the UFM profile, PSO agreement."""
 
+import importlib
+
 import numpy as np
 import pytest
 
 from fastcdpr.studies.ufm import pose_margins
 from fastcdpr.optimize import PSOSettings
-from fastcdpr.workspace import tilt_limit_pso, tilt_limits
+from fastcdpr.workspace import lowest_tilt_limits, tilt_limit_pso, tilt_limits
 
 DEG = np.pi / 180
 TOL = 1e-5 * DEG
@@ -61,3 +63,75 @@ def test_pso_agrees_with_exact_search(preliminary, azimuth_deg):
     pso = tilt_limit_pso(margins, azimuth_deg * DEG, 90 * DEG, SETTINGS)
     assert pso <= exact + TOL  # PSO returns a feasible point: never above the exact limit
     assert pso == pytest.approx(exact, abs=0.01 * DEG)
+
+
+def _random_islands(rows: int, seed: int):
+    """Per row r feasible on [0, a_r] and [b_r, c_r] (deg, drawn so that some rows have holes,
+    no feasible tilt, a feasible top or ties), as ``tilt_limits`` margins (theta = row index)."""
+    rng = np.random.default_rng(seed)
+    a = rng.choice([-1.0, 30.0, 30.5, 45.2, 90.0], rows) + rng.choice([0.0, 0.013], rows)
+    b, c = a + rng.uniform(0.3, 3.0, rows), rng.choice([0.0, 50.0, 95.0], rows) + rng.uniform(0, 10, rows)
+
+    def margins(theta, phi):
+        r = np.asarray(theta).astype(int)
+        phi_deg = np.asarray(phi) / DEG
+        inside = np.maximum(a[r] - phi_deg, np.minimum(phi_deg - b[r], c[r] - phi_deg))
+        return np.stack(np.broadcast_arrays(inside, 1.0 + 0 * phi_deg), axis=-1)
+
+    return margins
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("scan_step, tolerance", [(1.0, 1e-4), (0.25, 1e-5), (1.0, 1.0 / 1024)])
+def test_lowest_limits_equal_the_minimum_of_the_full_search(seed, scan_step, tolerance):
+    """Bit for bit the group minima (NaN as 0) and first argmin of tilt_limits, both readings,
+    on rows with holes, no feasible tilt, a feasible top and ties; 1/1024 deg puts the scan
+    step at a power of two of the tolerance (the step count then depends on the bracket)."""
+    groups, per = 7, 9
+    margins = _random_islands(groups * per, seed)
+    args = (90 * DEG, scan_step * DEG, tolerance * DEG)
+    full = tilt_limits(margins, np.arange(groups * per, dtype=float), *args)
+    largest = np.nan_to_num(full.largest).reshape(groups, per)
+    connected = np.nan_to_num(full.connected).reshape(groups, per)
+    row_margins = lambda rows, phi: margins(rows.astype(float), phi)  # noqa: E731
+    for want_connected in (True, False):
+        low = lowest_tilt_limits(row_margins, (groups, per), *args, connected=want_connected)
+        np.testing.assert_array_equal(low.largest, largest.min(axis=1))
+        np.testing.assert_array_equal(low.row, largest.argmin(axis=1))
+        if want_connected:
+            np.testing.assert_array_equal(low.connected, connected.min(axis=1))
+        else:
+            assert np.isnan(low.connected).all()
+
+
+
+def test_bisection_tree_takes_the_steps_of_one_bisection_at_a_time(monkeypatch):
+    """Several steps per margins call (few rows) give the numbers of one step per call."""
+    margins = _random_islands(5, 1)
+    theta = np.arange(5, dtype=float)
+    deep = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
+    module = importlib.import_module("fastcdpr.workspace")  # (fastcdpr.workspace is also the API's function)
+    monkeypatch.setattr(module, "CALL_COST_POSES", 0)  # depth 1: one step per call
+    plain = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
+    for a, b in zip(deep, plain):
+        np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_lowest_limits_skip_only_the_groups_below_their_bound(seed):
+    """A group is skipped (NaN) only when its minimum is below its bound; the others keep
+    the numbers of the full search."""
+    groups, per = 9, 7
+    margins = _random_islands(groups * per, seed)
+    args = (90 * DEG, DEG, 1e-4 * DEG)
+    full = np.nan_to_num(tilt_limits(margins, np.arange(groups * per, dtype=float), *args).largest).reshape(groups, per)
+    rng = np.random.default_rng(seed)
+    below = np.where(rng.uniform(size=groups) < 0.2, np.nan, full.min(axis=1) + rng.choice([-1e-3, 1e-3], groups))
+    first = np.where(rng.uniform(size=groups) < 0.6, full.argmin(axis=1), rng.integers(0, per, groups))
+    low = lowest_tilt_limits(lambda r, p: margins(r.astype(float), p), (groups, per), *args, connected=False,
+                             below=below, first=first)
+    skipped = np.isnan(low.largest)
+    assert np.all(full.min(axis=1)[skipped] < below[skipped]) and np.all(low.row[skipped] == first[skipped])
+    np.testing.assert_array_equal(low.largest[~skipped], full.min(axis=1)[~skipped])
+    np.testing.assert_array_equal(low.row[~skipped], full.argmin(axis=1)[~skipped])
+    assert skipped.any() and not skipped.all()

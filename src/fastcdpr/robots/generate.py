@@ -25,7 +25,7 @@ from fastcdpr.mechanisms.cdfp import CDFP, cdfp_poses, cdfp_robot_data  # noqa: 
 from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, pulley_offsets, star_tilt
 from fastcdpr.robots.load import robot_from_dict
 from fastcdpr.robots.model import Poses, Robot, read_only
-from fastcdpr.rotations import tilt_matrix
+from fastcdpr.rotations import tilt_matrices
 
 if TYPE_CHECKING:  # the six-tower mechanism builds its robot here
     from fastcdpr.mechanisms.six_tower import SixTowerCDPR
@@ -71,7 +71,7 @@ def ufm_poses(design: dict, theta, phi) -> Poses:
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
     phi_s = star_tilt(phi)
     # Both tilts share one axis, so sRm = gRs^T gRm is the tilt by phi - phi_s (eq (3)).
-    s_R_m, g_R_s = tilt_matrix(theta, phi - phi_s), tilt_matrix(theta, phi_s)
+    s_R_m, g_R_s = tilt_matrices(theta, (phi - phi_s, phi_s))
     z_p = np.asarray(design["z_p"], dtype=float)
     position = np.zeros(np.broadcast_shapes(theta.shape, z_p.shape) + (3,))
     position[..., 2] = z_p
@@ -103,9 +103,11 @@ def ufm_model(ufm: UFM) -> Robot:
         return _ufm_file_robot(ufm)
     template = _ufm_template(ufm.gravity, ufm.tension_min_N, ufm.tension_max_N)
     b, d = anchors(ufm.design)
-    radius = np.broadcast_to(np.asarray(ufm.design.r_u, dtype=float)[..., None], b.shape[:-1])
-    return replace(template, frame_points=read_only(b), far_frame_points=read_only(d),
-                   platform_points=read_only(pulley_offsets(ufm.design)), pulley_radius=read_only(radius),
+    p = pulley_offsets(ufm.design)
+    for fresh in (b, d, p):  # new arrays: read-only without a copy (the inner loop of a design search)
+        fresh.flags.writeable = False
+    radius = np.broadcast_to(np.asarray(ufm.design.r_u, dtype=float)[..., None], b.shape[:-1])  # a read-only view
+    return replace(template, frame_points=b, far_frame_points=d, platform_points=p, pulley_radius=radius,
                    mass=read_only(ufm.mass_kg))
 
 
