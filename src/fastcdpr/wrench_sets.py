@@ -33,7 +33,6 @@ from itertools import combinations
 from typing import NamedTuple, Sequence
 
 import numpy as np
-from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, QhullError
 
 RANK_TOL = 1e-9  # relative singular-value threshold for "rank deficient"
@@ -470,7 +469,8 @@ def _cut(points: np.ndarray, col: int, simplices: np.ndarray, eps: float) -> np.
     d = simplices.shape[1]
     pairs = np.array(list(combinations(range(d), 2)))
     edges = np.sort(simplices[:, pairs].reshape(-1, 2), axis=1)
-    edges = np.unique(edges, axis=0)
+    key = np.unique(edges[:, 0].astype(np.int64) * len(points) + edges[:, 1])  # the rows' lexicographic order
+    edges = np.stack([key // len(points), key % len(points)], axis=1)
     v = points[:, col]
     on = np.abs(v) <= eps
     vi, vj = v[edges[:, 0]], v[edges[:, 1]]
@@ -568,6 +568,8 @@ def margin_indices_method1(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: 
 
 
 def _lp(A, q, t_min, t_max, direction):
+    from scipy.optimize import linprog  # here: scipy.optimize costs a second of import
+
     A = np.asarray(A, dtype=float)
     q = np.asarray(q, dtype=float)
     n, m = A.shape
