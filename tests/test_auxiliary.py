@@ -205,6 +205,27 @@ def test_warm_started_lp_map_equals_cold_solves():
     assert warm.feasible.all() and cold.feasible.all()
 
 
+def test_certifying_ahead_equals_the_walk_one_pose_at_a_time(monkeypatch):
+    # a long ring (the wind's re-optimisation walks 9000 time steps) and a short map: the
+    # bases certified in batches give the same solves and the same forces, bit for bit
+    rng = np.random.default_rng(3)
+    T = 400
+    wind = np.zeros((T, 6))
+    wind[:, 0] = 8e3 * np.cos(np.arange(T) * 0.02) * (1 + 0.2 * rng.standard_normal(T))
+    wind[:, 1] = 8e3 * np.sin(np.arange(T) * 0.02)
+    ring, _, _ = aux.cdfp_affine_margins(CD, THREE, np.full(T, D(30.0)), np.full(T, D(50.0)), extra_wrench=wind)
+    TH, ZE = np.meshgrid(D(np.arange(0.0, 360.0, 40.0)), D(np.arange(0.0, 51.0, 2.0)), indexing="ij")
+    grid, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    for am in (ring, grid):
+        ahead, n_ahead = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
+        with monkeypatch.context() as m:
+            m.setattr(aux, "CERTIFY_AHEAD", 1)
+            walk, n_walk = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
+        assert 0 < n_ahead == n_walk < am.slack0[..., 0].size / 2
+        np.testing.assert_array_equal(ahead.forces, walk.forces)
+        np.testing.assert_array_equal(ahead.feasible, walk.feasible)
+
+
 # --------------------------------------------------------------------------- section 5 sweep
 
 

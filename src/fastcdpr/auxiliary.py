@@ -410,24 +410,39 @@ def _mmi_fallback(am_pose, force_min, force_max, scale):
 
 
 def _lp_block(args):
-    """Solve a block (N, M) of poses, continuing the LP basis along the last axis (M)."""
+    """Solve a block (N, M) of poses, continuing the LP basis along the last axis (M).
+
+    A ring's basis changes only where HiGHS solves, so the next poses of every ring are
+    certified with its current basis in one batched call (up to :data:`CERTIFY_AHEAD` at a
+    time); the ring then goes on from its first pose that fails, which HiGHS solves: the
+    same bases, the same solves and the same forces as a walk one pose at a time."""
     G, h, tol, warm = args
     N, M = G.shape[:2]
     n = G.shape[-1]
     x = np.full((N, M, n), np.nan)
     ok = np.zeros((N, M), dtype=bool)
     basis = np.full((N, n), -1)
+    at = np.zeros(N, dtype=int)  # each ring's next pose
     n_lp = 0
-    for j in range(M):
-        todo = np.ones(N, dtype=bool)
-        if warm and j > 0:
-            have = np.all(basis >= 0, axis=-1)
-            if np.any(have):
-                xs, good = _certify(G[have, j], h[have, j], basis[have], tol)
-                sel = np.flatnonzero(have)[good]
-                x[sel, j], ok[sel, j] = xs[good], True
-                todo[sel] = False
-        for i in np.flatnonzero(todo):
+    while np.any(at < M):
+        have = (at > 0) & (at < M) & np.all(basis >= 0, axis=-1) if warm else np.zeros(N, dtype=bool)
+        solve = (at < M) & ~have
+        if np.any(have):
+            rings = np.flatnonzero(have)
+            ahead = min(CERTIFY_AHEAD, M - int(at[rings].min()))
+            steps = at[rings, None] + np.arange(ahead)  # (P, ahead)
+            inside = steps < M
+            rr, ss = np.broadcast_to(rings[:, None], steps.shape)[inside], steps[inside]
+            xs, good = _certify(G[rr, ss], h[rr, ss], basis[rr], tol)
+            passed = np.zeros(steps.shape, dtype=bool)
+            passed[inside] = good
+            run = np.cumprod(passed, axis=-1).astype(bool)  # certified up to the first failure
+            take = run[inside]
+            x[rr[take], ss[take]], ok[rr[take], ss[take]] = xs[take], True
+            at[rings] += run.sum(axis=-1)
+            solve[rings] = run.sum(axis=-1) < inside.sum(axis=-1)  # stopped at a pose that failed
+        for i in np.flatnonzero(solve):  # the first pose the basis does not certify (or no basis)
+            j = at[i]
             n_lp += 1
             xi, act = _lp_solve(G[i, j], h[i, j])
             if xi is not None and xi[-1] >= 0:
@@ -435,7 +450,11 @@ def _lp_block(args):
                 basis[i] = act if act is not None else -1
             else:
                 basis[i] = -1
+            at[i] += 1
     return x, ok, n_lp
+
+
+CERTIFY_AHEAD = 16  # poses of a ring certified with its basis in one batched call
 
 
 def optimize_branches_lp(
