@@ -25,10 +25,11 @@ from __future__ import annotations
 import os
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from functools import cache
 from typing import NamedTuple, Sequence
 
 import numpy as np
-from scipy.optimize import linprog, minimize
+from scipy.optimize import minimize
 
 from fastcdpr.mechanisms.cdfp import CDFP, cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.robots.model import branch_matrix, statics
@@ -342,13 +343,10 @@ def _lp_solve(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarr
     keep = h < 1e29
     rows = np.flatnonzero(keep)
     n = G.shape[-1]
-    cost = np.zeros(n)
-    cost[-1] = -1.0
-    res = linprog(cost, A_ub=G[keep], b_ub=h[keep], bounds=[(None, None)] * n, method="highs")
-    if res.status != 0:
+    x, marginals = highs_max_last(G[keep], h[keep])
+    if x is None:
         return None, None
-    x = res.x
-    dual = np.abs(res.ineqlin.marginals)
+    dual = np.abs(marginals)
     slack = h[keep] - G[keep] @ x
     order = np.lexsort((slack, -dual))  # binding rows first, largest multiplier first
     chosen: list[int] = []
@@ -359,6 +357,57 @@ def _lp_solve(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarr
         if len(chosen) == n:
             break
     return x, (rows[chosen] if len(chosen) == n else None)
+
+
+def highs_max_last(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """max x[-1] s.t. G x <= h, x free, by HiGHS: (x, the rows' marginals) or (None, None)
+    where it finds no optimum. The model, options and status checks of
+    ``scipy.optimize.linprog(c, A_ub=G, b_ub=h, bounds=(None, None), method="highs")``, so
+    the same solution bit for bit (tested), without linprog's input checks and option
+    validation, which cost twice HiGHS's own solve on these 4-variable LPs. ``h`` finite."""
+    from scipy.optimize._highspy import _core as highs  # the HiGHS build that linprog runs
+
+    m, n = G.shape
+    inf = highs.kHighsInf
+    lp = highs.HighsLp()
+    lp.num_col_, lp.num_row_ = n, m
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, m
+    lp.a_matrix_.format_ = highs.MatrixFormat.kColwise
+    cost = np.zeros(n)
+    cost[-1] = -1.0
+    lp.col_cost_ = cost
+    lp.col_lower_, lp.col_upper_ = np.full(n, -inf), np.full(n, inf)
+    lp.row_lower_, lp.row_upper_ = np.full(m, -inf), np.asarray(h, float)
+    col, row = np.nonzero(G.T)  # compressed columns without the zeros, as scipy.sparse.csc_array(G)
+    lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(col, minlength=n))]).astype(np.int32)
+    lp.a_matrix_.index_ = row.astype(np.int32)
+    lp.a_matrix_.value_ = G.T[col, row]
+    solver = highs._Highs()
+    solver.passOptions(_highs_options())
+    solver.passModel(lp)
+    solver.run()
+    if solver.getModelStatus() != highs.HighsModelStatus.kOptimal:
+        return None, None
+    solution = solver.getSolution()
+    x = np.array(solution.col_value)
+    slack = h - np.asarray(solution.row_value)
+    if np.isnan(x).any() or np.isnan(slack).any() or (slack < -np.sqrt(1e-9) * 10).any():  # linprog's result check
+        return None, None
+    return x, np.array(solution.row_dual)
+
+
+@cache
+def _highs_options():
+    """linprog's options for method "highs": presolve, dual simplex, silent."""
+    from scipy.optimize._highspy import _core as highs
+
+    options = highs.HighsOptions()
+    options.presolve = "on"
+    options.simplex_strategy = highs.simplex_constants.SimplexStrategy.kSimplexStrategyDual
+    options.highs_debug_level = highs.HighsDebugLevel.kHighsDebugLevelNone
+    options.log_to_console = False
+    options.output_flag = False
+    return options
 
 
 def _certify(G: np.ndarray, h: np.ndarray, active: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
