@@ -223,6 +223,15 @@ def test_readings_table(cdfp_section, cdfp, small_wind):
     assert r.loc[r["order"] == 1, "overrides"].iloc[0] == "law = linear"
 
 
+
+def test_readings_share_a_filter_only_where_its_settings_agree(small_wind):
+    # the readings fit one filter per FILTER_KEYS value: fit_filter reads no other setting
+    s = sa.wind_settings(small_wind)
+    only = {k: s[k] for k in sa.FILTER_KEYS}
+    np.testing.assert_array_equal(sa.fit_filter(only).filter.den, sa.fit_filter(s).filter.den)
+    other = sa.fit_filter(dict(only, drag_coefficient=2 * only["drag_coefficient"])).filter
+    assert not np.array_equal(other.num, sa.fit_filter(only).filter.num)
+
 # --------------------------------------------------------------------------- planar example (Fig. 8)
 
 

@@ -36,9 +36,6 @@ from dataclasses import dataclass
 from typing import NamedTuple, Sequence
 
 import numpy as np
-from scipy.linalg import solve_continuous_lyapunov
-from scipy.optimize import least_squares
-from scipy.signal import cont2discrete, lfilter, tf2ss
 
 from fastcdpr.auxiliary import (
     UPSBranches,
@@ -156,6 +153,8 @@ def fit_davenport_filter(
     geometrically over [lo, hi] times the frequency of the peak of n S(n)), keeping the one
     with the smallest maximum error. Returns the filter and its error (in dB on the grid, and the
     variance ratio over all frequencies from the Lyapunov equation)."""
+    from scipy.optimize import least_squares
+
     if n_poles < 2:
         raise ValueError("n_poles >= 2")
     freqs = np.geomspace(f_min_hz, f_max_hz, n_freq)
@@ -193,6 +192,9 @@ def fit_davenport_filter(
 def filter_variance(filt: GustFilter) -> float:
     """Output variance of the filter for white noise of one-sided PSD 1 per Hz (two-sided
     autocorrelation delta/2): C P C^T with A P + P A^T + B B^T / 2 = 0."""
+    from scipy.linalg import solve_continuous_lyapunov
+    from scipy.signal import tf2ss
+
     a, b, c, _ = tf2ss(filt.num, filt.den)
     p = solve_continuous_lyapunov(a, -0.5 * b @ b.T)
     return float((c @ p @ c.T)[0, 0])
@@ -219,6 +221,8 @@ def gust_speed(
     dropped (start in the stationary regime). ``scaling``: ``"spectrum"`` multiplies the
     samples by 1/sqrt(2 dt) (one-sided PSD 1 per Hz: the gust PSD is the fitted spectrum);
     ``"unit_std"`` uses them as they are (the paper's literal wording)."""
+    from scipy.signal import cont2discrete, lfilter  # here: scipy.signal costs a second of import
+
     noise = np.asarray(noise, float)
     if noise.shape[-1] != burn_in_steps + n_steps:
         raise ValueError("noise must have burn_in_steps + n_steps samples on its last axis")

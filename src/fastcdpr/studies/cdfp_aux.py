@@ -287,6 +287,10 @@ def spectrum(s: dict) -> wd.DavenportSpectrum:
     return wd.DavenportSpectrum(float(s["mean_speed_ms"]), float(s["drag_coefficient"]), float(s["length_scale_m"]))
 
 
+FILTER_KEYS = ("mean_speed_ms", "drag_coefficient", "length_scale_m", "filter_poles", "fit_f_min_hz", "fit_f_max_hz",
+               "fit_points", "frequency_unit")  # fmt: skip  # the settings fit_filter reads
+
+
 def fit_filter(s: dict) -> wd.FilterFit:
     """The rational gust filter fitted to the Davenport spectrum of settings ``s``."""
     return wd.fit_davenport_filter(spectrum(s), int(s["filter_poles"]), float(s["fit_f_min_hz"]),
@@ -435,11 +439,14 @@ def readings_table(cdfp: CDFP, auxiliary: dict, wind: dict, servo: dict, seeds: 
     """Each reading of ``wind['readings']`` (overrides of the wind settings, optionally its own
     ``seeds`` count): the ensemble spread (:func:`spread`) of every statistic per scheme over
     seeds 0..n-1, and how the median moved from the first reading (``change``)."""
-    parts = []
+    parts, filters = [], {}
     for k, reading in enumerate(wind["readings"]):
         s = wind_settings(wind, servo, reading)
         n = int(reading.get("seeds", seeds))
-        run = run_wind(cdfp, auxiliary, s, fit_filter(s).filter, range(n), keep=False)
+        key = tuple(s[name] for name in FILTER_KEYS)
+        if key not in filters:  # readings that leave the spectrum and its fit alone share one filter
+            filters[key] = fit_filter(s).filter
+        run = run_wind(cdfp, auxiliary, s, filters[key], range(n), keep=False)
         sp = spread(ensemble_table(run, range(n)))
         overrides = ", ".join(f"{key} = {v}" for key, v in reading.items() if key not in ("name", "seeds"))
         sp.insert(0, "reading", reading["name"])
