@@ -13,6 +13,7 @@ from fastcdpr.mechanisms.cdfp import (
     GeometryBounds,
     PitchSchedule,
     PlanarCSPR,
+    StatisticsGrid,
     cdfp_index_map,
     cdfp_model,
     cdfp_poses,
@@ -156,6 +157,20 @@ def test_paper_statistics_reproduced(cdfp):
     # without the base tilt (gravity along the base's -z) the 50 deg poses are infeasible
     flat = make(schedule=PitchSchedule(0.0, 0.0, D(35.0), D(50.0)))
     assert not cdfp_statistics(flat, th[::10], ze[::10], D(30.0), D(50.0))["all_feasible"]
+
+
+def test_one_statistics_grid_for_many_geometries_equals_the_maps():
+    # the grid's rotations, computed once, serve every geometry: its statistics are those of
+    # the maps computed from scratch (cdfp_index_map), bit for bit
+    th, ze = grid_rad(6.0, 360.0, False), grid_rad(5.0, 50.0, True)
+    grid = StatisticsGrid(SCHEDULE, th, ze, D(30.0), D(50.0))
+    for geometry in (GEOMETRY, CDFPGeometry(3.0, 2.6, 2.1, D(20.0), D(25.0)), GEOMETRY):
+        cd = make(geometry)
+        s, mp, weak = grid.statistics(cd), cdfp_index_map(cd, th, ze), cdfp_index_map(cd, [D(30.0)], [D(50.0)])
+        assert s["fmi_max_mg"] == np.max(mp.fmi_mg) and s["mmi_max_mgr"] == np.max(mp.mmi_mgr)
+        assert s["fmi_std_50_mg"] == np.std(mp.fmi_mg[:, -1]) and s["mmi_min_50_mgr"] == np.min(mp.mmi_mgr[:, -1])
+        assert s["min_tension_N"] == np.min(weak.tensions_N) and s["all_feasible"] == bool(mp.feasible.all())
+        assert s["weak_gap_mg"] == weak.fmi_mg[0, 0] - np.min(mp.fmi_mg[:, -1])
 
 
 def test_outside_and_singular_cdfp_poses_are_flagged(cdfp):

@@ -228,7 +228,12 @@ def cdfp_poses(cdfp: "CDFP | dict", theta, zenith, offset=None) -> Poses:
     frame with attitude R_BP, the base pitched by R_OB (eq (1)). ``cdfp``: a CDFP or a
     ``cdfp`` config section."""
     cdfp = CDFP.from_config(cdfp) if isinstance(cdfp, dict) else cdfp
-    r_ob, r_bp = rotations(cdfp.schedule, theta, zenith)
+    return rotated_poses(cdfp, *rotations(cdfp.schedule, theta, zenith), offset)
+
+
+def rotated_poses(cdfp: CDFP, r_ob: np.ndarray, r_bp: np.ndarray, offset=None) -> Poses:
+    """:func:`cdfp_poses` from the :func:`rotations` (R_OB, R_BP) of its poses, which depend
+    on the pitch schedule only: a fit computes them once for all its geometries."""
     position = np.zeros(r_bp.shape[:-2] + (3,))
     position[..., 2] = -cdfp.geometry.distance
     if offset is not None:
@@ -270,9 +275,14 @@ def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap
     (:func:`cdfp_statics`), then :func:`fastcdpr.wrench_sets.margin_indices` as
     :func:`fastcdpr.api.margins` and the unique tensions A^-1 q (NaN where singular)."""
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
-    A, q = cdfp_statics(cdfp, th, ze)[:2]
+    return _index_map(cdfp, cdfp_poses(cdfp, th, ze))
+
+
+def _index_map(cdfp: CDFP, poses: Poses, tensions: bool = True) -> CDFPMap:
+    """:func:`cdfp_index_map` at ``poses``; ``tensions`` False leaves them out (None)."""
+    A, q = statics(cdfp_model(cdfp), poses)[:2]
     ind = margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
-    t = unique_tensions(A, q, ind.singular)
+    t = unique_tensions(A, q, ind.singular) if tensions else None
     return CDFPMap(ind.fmi / cdfp.weight_N, ind.mmi / cdfp.moment_unit_Nm, ind.fmi, ind.mmi, ind.feasible, ind.margin,
                    t, ind.singular)  # fmt: skip
 
@@ -341,27 +351,40 @@ def cdfp_statistics(
     tension at (weak_theta, zenith_max); the theta of the smallest FMI at zenith_max, and
     ``weak_gap_mg`` = FMI(weak_theta, zenith_max) - min_theta FMI(theta, zenith_max) (0 when
     weak_theta is a weakest direction). ``all_feasible`` flags infeasible or singular poses."""
-    theta = np.asarray(theta, float)
-    zenith = np.asarray(zenith, float)
-    mp = cdfp_index_map(cdfp, theta, zenith)
-    iz = int(np.argmin(np.abs(zenith - zenith_max)))
-    f50, m50 = mp.fmi_mg[:, iz], mp.mmi_mgr[:, iz]
-    weak = cdfp_index_map(cdfp, [weak_theta], [zenith_max])
-    t_weak, f_weak = weak.tensions_N[0, 0], weak.fmi_mg[0, 0]
-    return {
-        "fmi_max_mg": float(np.max(mp.fmi_mg)),
-        "mmi_max_mgr": float(np.max(mp.mmi_mgr)),
-        "fmi_mean_50_mg": float(np.mean(f50)),
-        "fmi_min_50_mg": float(np.min(f50)),
-        "fmi_std_50_mg": float(np.std(f50)),
-        "mmi_mean_50_mgr": float(np.mean(m50)),
-        "mmi_min_50_mgr": float(np.min(m50)),
-        "mmi_std_50_mgr": float(np.std(m50)),
-        "min_tension_N": float(np.min(t_weak)),
-        "weakest_theta": float(theta[np.argmin(f50)]),
-        "weak_gap_mg": float(f_weak - np.min(f50)),
-        "all_feasible": bool(np.all(mp.feasible)),
-    }
+    return StatisticsGrid(cdfp.schedule, theta, zenith, weak_theta, zenith_max).statistics(cdfp)
+
+
+class StatisticsGrid:
+    """The poses of :func:`cdfp_statistics` (the ``theta`` x ``zenith`` map and the pose
+    (weak_theta, zenith_max), rad) with their rotations under the pitch ``schedule``, which
+    no geometry changes: a fit evaluates all its geometries on one grid."""
+
+    def __init__(self, schedule: PitchSchedule, theta, zenith, weak_theta: float, zenith_max: float):
+        self.theta, zenith = np.asarray(theta, float), np.asarray(zenith, float)
+        self.iz = int(np.argmin(np.abs(zenith - zenith_max)))
+        self.map = rotations(schedule, *np.meshgrid(self.theta, zenith, indexing="ij"))
+        self.weak = rotations(schedule, *np.meshgrid([float(weak_theta)], [float(zenith_max)], indexing="ij"))
+
+    def statistics(self, cdfp: CDFP) -> dict:
+        """:func:`cdfp_statistics` of ``cdfp`` (its schedule must be the grid's)."""
+        mp = _index_map(cdfp, rotated_poses(cdfp, *self.map), tensions=False)
+        f50, m50 = mp.fmi_mg[:, self.iz], mp.mmi_mgr[:, self.iz]
+        weak = _index_map(cdfp, rotated_poses(cdfp, *self.weak))
+        t_weak, f_weak = weak.tensions_N[0, 0], weak.fmi_mg[0, 0]
+        return {
+            "fmi_max_mg": float(np.max(mp.fmi_mg)),
+            "mmi_max_mgr": float(np.max(mp.mmi_mgr)),
+            "fmi_mean_50_mg": float(np.mean(f50)),
+            "fmi_min_50_mg": float(np.min(f50)),
+            "fmi_std_50_mg": float(np.std(f50)),
+            "mmi_mean_50_mgr": float(np.mean(m50)),
+            "mmi_min_50_mgr": float(np.min(m50)),
+            "mmi_std_50_mgr": float(np.std(m50)),
+            "min_tension_N": float(np.min(t_weak)),
+            "weakest_theta": float(self.theta[np.argmin(f50)]),
+            "weak_gap_mg": float(f_weak - np.min(f50)),
+            "all_feasible": bool(np.all(mp.feasible)),
+        }
 
 
 @dataclass(frozen=True)
@@ -434,10 +457,14 @@ def fit_geometry(
         lengths_angles = dict(zip(names, map(float, full)))
         return replace(base.geometry, **lengths_angles, anchor_offset=float(layout[0]), pairing=tuple(layout[1]))
 
+    grid = StatisticsGrid(base.schedule, theta, zenith, targets.weak_theta, zenith_max)
+    evaluated = {}  # geometry -> (statistics, residuals): the best geometry was evaluated in its run
+
     def evaluate(geom):
-        cd = replace(base, geometry=geom)
-        stats = cdfp_statistics(cd, theta, zenith, targets.weak_theta, zenith_max)
-        return stats, _residuals(stats, targets, geom, bounds)
+        if geom not in evaluated:
+            stats = grid.statistics(replace(base, geometry=geom))
+            evaluated[geom] = stats, _residuals(stats, targets, geom, bounds)
+        return evaluated[geom]
 
     candidates, count = [], [0]
     for layout in layouts:
@@ -521,6 +548,8 @@ __all__ = [
     "CDFPMap",
     "CDFPTargets",
     "cdfp_statistics",
+    "StatisticsGrid",
+    "rotated_poses",
     "GeometryBounds",
     "FitResult",
     "fit_geometry",
