@@ -290,6 +290,28 @@ def test_servo_noise_kinds():
         aux.servo_noise(rng, (5,), 1.0, "pink")
 
 
+def test_penalised_fmi_is_indices_at_forces_bit_for_bit():
+    # at poses inside and outside the AWS, one branch and three, and a singular pose
+    rng = np.random.default_rng(5)
+    th, ze = D(np.array([30.0, 75.0, 200.0, 0.0])), D(np.array([50.0, 20.0, 45.0, 0.0]))
+    six_vertical = CDFPGeometry(2.0, 2.0, 2.0, D(10.0), D(10.0), anchor_offset=0.0, pairing=(0, 1, 2, 3, 4, 5))
+    flat = CDFP(six_vertical, 4300.0, 9.8, 1000.0, 42140.0, SCHEDULE)
+    cases = [aux.cdfp_affine_margins(CD, THREE, th, ze)[0], aux.cdfp_affine_margins(CD, ONE, th, ze)[0],
+             aux.cdfp_affine_margins(flat, THREE, th[-1:], ze[-1:])[0]]  # fmt: skip
+    assert cases[-1].singular.all()
+    # and facets parallel to the force section (none on the CDFP): two with no force part
+    parallel = cases[0]._replace(force_norm=np.where(np.arange(12) < 2, 0.0, cases[0].force_norm))
+    cases.append(parallel._replace(slack0=parallel.slack0 - np.where(np.arange(12) < 2, 0.05 * MG, 0.0)))
+    for am in cases:
+        for i in range(len(am.slack0)):
+            pose = aux.AffineMargins(*(np.asarray(v)[i] for v in am))
+            penalised = aux.PenalisedFMI(pose, MMI_MIN)
+            for f in rng.uniform(-0.6 * MG, 0.6 * MG, (6, am.gain.shape[-1])):
+                ref = aux.indices_at_forces(pose, f)
+                assert penalised.indices(f) == (ref.fmi, ref.mmi)
+                assert penalised.value(f) == (ref.fmi if ref.mmi >= MMI_MIN else 0.0)
+
+
 def test_penalty_gradient_is_the_objectives_slope_and_slsqp_respects_the_symmetry():
     """Away from kinks the exact gradient equals central differences of the penalised FMI;
     SLSQP with it gives the D3-equivalent directions 60, 180, 300 deg the same optimum (with

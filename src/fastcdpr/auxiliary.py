@@ -573,8 +573,7 @@ def lp_map_with_stats(
 
 def penalty_objective(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float) -> float:
     """Section 4.2's programming trick: FMI(F) (N), set to zero where MMI(F) < mmi_min."""
-    ind = indices_at_forces(am_pose, forces)
-    return float(np.where(ind.mmi >= mmi_min, ind.fmi, 0.0))
+    return PenalisedFMI(am_pose, mmi_min).value(forces)
 
 
 def penalty_gradient(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float) -> np.ndarray:
@@ -582,12 +581,52 @@ def penalty_gradient(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float)
     the binding facet of the force section over its force norm (the FMI is the smallest
     slack_k / |h_k,force|, affine in F), zero where MMI < mmi_min (the objective is 0 there).
     At a tie the first binding facet's (a subgradient). One pose."""
-    slack = am_pose.slack0 + am_pose.gain @ np.asarray(forces, float)
-    usable = am_pose.valid & (am_pose.force_norm > PARALLEL_TOL)
-    if not indices_at_forces(am_pose, forces).mmi >= mmi_min or not usable.any():
-        return np.zeros(am_pose.gain.shape[-1])
-    k = int(np.argmin(np.where(usable, slack / np.where(usable, am_pose.force_norm, 1.0), np.inf)))
-    return am_pose.gain[k] / am_pose.force_norm[k]
+    return PenalisedFMI(am_pose, mmi_min).gradient(forces)
+
+
+class PenalisedFMI:
+    """:func:`penalty_objective` and :func:`penalty_gradient` at one pose (``am_pose``
+    without batch axes) with what does not depend on the forces (which facets count, and
+    which are parallel to each section) sorted out once: SLSQP evaluates both some 70 times
+    a pose. The FMI and MMI are those of :func:`indices_at_forces`, bit for bit (tested)."""
+
+    def __init__(self, am_pose: AffineMargins, mmi_min: float):
+        self.am, self.mmi_min = am_pose, mmi_min
+        self.sections = [self._facets(am_pose.force_norm), self._facets(am_pose.moment_norm)]
+        self.usable = am_pose.valid & (am_pose.force_norm > PARALLEL_TOL)
+        self.last = None, None  # the forces (bytes) of the last indices and those indices
+
+    def _facets(self, norm):
+        """(facets crossing the section, their norms, facets parallel to it), valid ones."""
+        parallel = norm <= PARALLEL_TOL
+        across = np.flatnonzero(self.am.valid & ~parallel)
+        return across, norm[across], np.flatnonzero(self.am.valid & parallel)
+
+    def indices(self, forces: np.ndarray) -> tuple[float, float]:
+        """(FMI, MMI) at ``forces`` (s,) N, as :func:`indices_at_forces`."""
+        forces = np.asarray(forces, float)
+        if self.last[0] != forces.tobytes():
+            slack = self.am.slack0 + np.einsum("...ks,...s->...k", self.am.gain, forces)
+            out = []
+            for across, norm, parallel in self.sections:  # _radius over the valid facets
+                r = np.min(slack[across] / norm, initial=np.inf)
+                if not np.all(slack[parallel] >= 0):  # a violated facet parallel to the section
+                    r = np.minimum(r, -np.inf)
+                out.append(np.minimum(r, 0.0) if self.am.singular else r)
+            self.last = forces.tobytes(), tuple(out)
+        return self.last[1]
+
+    def value(self, forces: np.ndarray) -> float:
+        fmi, mmi = self.indices(forces)
+        return float(fmi if mmi >= self.mmi_min else 0.0)
+
+    def gradient(self, forces: np.ndarray) -> np.ndarray:
+        am = self.am
+        slack = am.slack0 + am.gain @ np.asarray(forces, float)
+        if not self.indices(forces)[1] >= self.mmi_min or not self.usable.any():
+            return np.zeros(am.gain.shape[-1])
+        k = int(np.argmin(np.where(self.usable, slack / np.where(self.usable, am.force_norm, 1.0), np.inf)))
+        return am.gain[k] / am.force_norm[k]
 
 
 def slsqp_branches_pose(
@@ -614,11 +653,13 @@ def slsqp_branches_pose(
     use = am_pose.valid & np.isfinite(am_pose.slack0)
     s0u, gu = am_pose.slack0[use] / scale, g[use]
 
+    penalised = PenalisedFMI(am_pose, mmi_min)
+
     def fun(x):
-        return -penalty_objective(am_pose, x * scale, mmi_min) / scale
+        return -penalised.value(x * scale) / scale
 
     def jac(x):
-        return -penalty_gradient(am_pose, x * scale, mmi_min)
+        return -penalised.gradient(x * scale)
 
     cons = [{"type": "ineq", "fun": lambda x: s0u + gu @ x, "jac": lambda x: gu}]
     bounds = [(force_min / scale, force_max / scale)] * g.shape[-1]
@@ -776,6 +817,7 @@ __all__ = [
     "lp_map_with_stats",
     "penalty_objective",
     "penalty_gradient",
+    "PenalisedFMI",
     "slsqp_branches_pose",
     "optimize_branches_slsqp",
     "Trajectory",
