@@ -555,6 +555,8 @@ def aux_timing_table(
     ``seeds``-seed ensemble; per pose where it applies, beside the paper's per-pose times
     (MATLAB fmincon, sec. 4.3) and the targets of :data:`SPEED_TARGETS`. Varies run to run:
     write it only to files named ``timings.parquet``."""
+    import scipy.signal  # noqa: F401  # imported before the clock starts (the wind's first run would time it)
+
     theta, zenith = maps_theta_zenith
     td, zd = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
