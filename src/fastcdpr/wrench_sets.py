@@ -468,16 +468,15 @@ def _cut(points: np.ndarray, col: int, simplices: np.ndarray, eps: float) -> np.
     of section 3.2), with that coordinate dropped."""
     d = simplices.shape[1]
     pairs = np.array(list(combinations(range(d), 2)))
-    edges = np.sort(simplices[:, pairs].reshape(-1, 2), axis=1)
-    key = np.unique(edges[:, 0].astype(np.int64) * len(points) + edges[:, 1])  # the rows' lexicographic order
-    edges = np.stack([key // len(points), key % len(points)], axis=1)
+    ends = simplices[:, pairs].astype(np.int64)  # (simplices, pairs, 2): every edge, each once per simplex
+    lo, hi = np.minimum(ends[..., 0], ends[..., 1]).ravel(), np.maximum(ends[..., 0], ends[..., 1]).ravel()
     v = points[:, col]
     on = np.abs(v) <= eps
-    vi, vj = v[edges[:, 0]], v[edges[:, 1]]
-    cross = (vi * vj < 0) & ~on[edges[:, 0]] & ~on[edges[:, 1]]
-    e = edges[cross]
-    lam = (vi[cross] / (vi[cross] - vj[cross]))[:, None]
-    inter = points[e[:, 0]] + lam * (points[e[:, 1]] - points[e[:, 0]])
+    cross = (v[lo] * v[hi] < 0) & ~on[lo] & ~on[hi]
+    key = np.unique(lo[cross] * len(points) + hi[cross])  # the crossing edges once, in lexicographic order
+    i, j = key // len(points), key % len(points)
+    lam = (v[i] / (v[i] - v[j]))[:, None]
+    inter = points[i] + lam * (points[j] - points[i])
     out = np.vstack([inter, points[on]])
     return np.delete(out, col, axis=1)
 
