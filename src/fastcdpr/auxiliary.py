@@ -343,16 +343,17 @@ def _lp_solve(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarr
     keep = h < 1e29
     rows = np.flatnonzero(keep)
     n = G.shape[-1]
-    x, marginals = highs_max_last(G[keep], h[keep])
+    G, h = G[keep], h[keep]
+    x, marginals = highs_max_last(G, h)
     if x is None:
         return None, None
     dual = np.abs(marginals)
-    slack = h[keep] - G[keep] @ x
+    slack = h - G @ x
     order = np.lexsort((slack, -dual))  # binding rows first, largest multiplier first
     chosen: list[int] = []
     for r in order:  # greedy full-rank choice of n rows (the basis)
         trial = chosen + [r]
-        if np.linalg.matrix_rank(G[keep][trial], tol=1e-10) == len(trial):
+        if np.linalg.matrix_rank(G[trial], tol=1e-10) == len(trial):
             chosen = trial
         if len(chosen) == n:
             break
