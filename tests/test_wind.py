@@ -127,3 +127,9 @@ def test_tension_statistics_by_hand():
     assert st.min_tension[0] == 500.0 and st.max_tension[0] == 30000.0
     assert st.share_below[0] == pytest.approx(0.25)
     assert st.mean_tension[0] == pytest.approx(t.mean())
+    # seeds x steps x cables, a NaN among them: the share as the straightforward reduction gives it
+    t = np.random.default_rng(4).normal(3000.0, 2000.0, (3, 500, 6))
+    t[1, 7, 4] = np.nan
+    st = W.tension_statistics(t, 1000.0)
+    np.testing.assert_array_equal(st.share_below, np.mean(t.min(axis=-1) < 1000.0, axis=-1))
+    np.testing.assert_array_equal(st.min_tension, t.min(axis=(-1, -2)))
