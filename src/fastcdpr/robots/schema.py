@@ -11,7 +11,6 @@ from functools import cache
 from importlib.resources import files
 from pathlib import Path
 
-import jsonschema
 import yaml
 
 MAX_BYTES = 1 << 20  # 1 MiB: a robot file is a few kB
@@ -95,6 +94,8 @@ def robot_schema() -> dict:
 def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> None:
     """Validate against the schema; the first error (by position in the file) is raised as
     :class:`RobotFileError` naming its line and key."""
+    import jsonschema  # here: a tenth of a second of import that robots built in code never need
+
     lines = lines or {}
     errors = list(jsonschema.Draft202012Validator(robot_schema()).iter_errors(data))
     if errors:
