@@ -8,8 +8,8 @@ batched 6 x 6 ``np.linalg.solve`` of the same poses, all in this process [target
 solve], the facet arithmetic (``hyperplane_shifting`` + ``indices_from_facets``) and the
 kernel at the reference revision; the same for the 8-cable CoGiRo over a 360 x 51 map
 [target: < 0.3 s]; then method II on the full CDFP map including the structure matrices, and
-per pose method I (Qhull, section 3.2), method II and the HiGHS LP check (one LP per
-direction).
+per pose method I (Qhull, section 3.2; also at the reference revision), method II and the
+HiGHS LP check (one LP per direction).
 One BLAS thread; run under ``taskset -c 0`` for one core.
 """
 
@@ -91,7 +91,11 @@ def main():
     rng = np.random.default_rng(0)
     poses = np.stack([rng.uniform(0, 2 * np.pi, 20), rng.uniform(0, d(50.0), 20)], axis=1)
     mats = [tuple(cdfp_statics(cdfp, a, b)[:2]) for a, b in poses]
-    t_m1 = best_of(lambda: [ws.margin_indices_method1(A, q, lo, hi) for A, q in mats], 2) / len(mats)
+    old = reference("wrench_set")
+    t_m1_old, t_m1 = 0.0, 0.0
+    for _ in range(2):  # alternately, so that both see the same load
+        t_m1_old = best_of(lambda: [old.margin_indices_method1(A, q, lo, hi) for A, q in mats], 1) / len(mats)
+        t_m1 = best_of(lambda: [ws.margin_indices_method1(A, q, lo, hi) for A, q in mats], 2) / len(mats)
     t_m2 = best_of(lambda: [ws.margin_indices(A, q, lo, hi) for A, q in mats], 3) / len(mats)
     dirs = rng.normal(size=(len(mats), 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
@@ -101,6 +105,7 @@ def main():
     rows = kernel_ratios(cdfp, th, ze) + cogiro_map() + [
         ("method II, full map (FMI+MMI+tensions)", f"{n_map} poses", t_map, t_map / n_map),
         ("method I (Qhull, FMI+MMI), per pose", "1 pose", t_m1, t_m1),
+        (f"  at {REFERENCE_REVISION}: {t_m1_old / t_m1:.1f}x", "1 pose", t_m1_old, t_m1_old),
         ("method II, unbatched, per pose", "1 pose", t_m2, t_m2),
         ("LP (HiGHS), one direction, per pose", "1 pose", t_lp, t_lp),
     ]

@@ -526,7 +526,7 @@ def optimize_branches_lp(
     leading poses over a process pool. Infeasible poses (MMI >= mmi_min out of reach) get
     the MMI-maximising forces and ``feasible`` False. FMI/MMI are recomputed from the forces.
     ``scale`` (N) scales the variables (m g). :func:`lp_map_with_stats` also returns the
-    number of HiGHS solves (about 1.5 % of the poses on the 360 x 51 map).
+    number of HiGHS solves (about 9 % of the poses on the 360 x 51 map).
     """
     return lp_map_with_stats(am, force_min, force_max, mmi_min, scale, workers, warm_start, tol)[0]
 
