@@ -611,7 +611,7 @@ class PenalisedFMI:
             out = []
             for across, norm, parallel in self.sections:  # _radius over the valid facets
                 r = np.min(slack[across] / norm, initial=np.inf)
-                if not np.all(slack[parallel] >= 0):  # a violated facet parallel to the section
+                if parallel.size and not np.all(slack[parallel] >= 0):  # a violated facet parallel to it
                     r = np.minimum(r, -np.inf)
                 out.append(np.minimum(r, 0.0) if self.am.singular else r)
             self.last = forces.tobytes(), tuple(out)
