@@ -171,6 +171,8 @@ def test_one_statistics_grid_for_many_geometries_equals_the_maps():
         assert s["fmi_std_50_mg"] == np.std(mp.fmi_mg[:, -1]) and s["mmi_min_50_mgr"] == np.min(mp.mmi_mgr[:, -1])
         assert s["min_tension_N"] == np.min(weak.tensions_N) and s["all_feasible"] == bool(mp.feasible.all())
         assert s["weak_gap_mg"] == weak.fmi_mg[0, 0] - np.min(mp.fmi_mg[:, -1])
+    with pytest.raises(ValueError, match="pitch schedule"):  # its rotations belong to one schedule
+        grid.statistics(make(schedule=PitchSchedule(0.0, 0.0, D(35.0), D(50.0))))
 
 
 def test_outside_and_singular_cdfp_poses_are_flagged(cdfp):

@@ -360,13 +360,15 @@ class StatisticsGrid:
     no geometry changes: a fit evaluates all its geometries on one grid."""
 
     def __init__(self, schedule: PitchSchedule, theta, zenith, weak_theta: float, zenith_max: float):
-        self.theta, zenith = np.asarray(theta, float), np.asarray(zenith, float)
+        self.schedule, self.theta, zenith = schedule, np.asarray(theta, float), np.asarray(zenith, float)
         self.iz = int(np.argmin(np.abs(zenith - zenith_max)))
         self.map = rotations(schedule, *np.meshgrid(self.theta, zenith, indexing="ij"))
         self.weak = rotations(schedule, *np.meshgrid([float(weak_theta)], [float(zenith_max)], indexing="ij"))
 
     def statistics(self, cdfp: CDFP) -> dict:
-        """:func:`cdfp_statistics` of ``cdfp`` (its schedule must be the grid's)."""
+        """:func:`cdfp_statistics` of ``cdfp`` (whose pitch schedule is the grid's)."""
+        if cdfp.schedule != self.schedule:
+            raise ValueError("the CDFP's pitch schedule is not the one the grid's rotations were computed for")
         mp = _index_map(cdfp, rotated_poses(cdfp, *self.map), tensions=False)
         f50, m50 = mp.fmi_mg[:, self.iz], mp.mmi_mgr[:, self.iz]
         weak = _index_map(cdfp, rotated_poses(cdfp, *self.weak))
