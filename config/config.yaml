@@ -287,7 +287,7 @@ cdfp:  # cable-driven fine-tuning platform, the cdfp paper (Duan et al., MMT 197
     zenith_step_deg: 1.0     # ours: zenith angle 0..50 deg inclusive (sec. 4.1 range [0, 50])
     zenith_max_deg: 50.0     # sec. 4.1: statistics "at the maximum zenith angle (50 deg)"
     method1_theta_step_deg: 30.0   # ours: method I cross-check on this coarser sub-grid
-    method1_zenith_step_deg: 25.0  # ours (0, 25, 50 deg: 36 poses, about 0.1 s each)
+    method1_zenith_step_deg: 25.0  # ours (0, 25, 50 deg: 36 poses, about 0.05 s each)
   hulls:                     # Fig. 10, rule cdfp_hulls
     theta_deg: 30.0          # sec. 4.1: "zenith angle of 50 deg and direction angle of 30 deg"
     zenith_deg: 50.0
