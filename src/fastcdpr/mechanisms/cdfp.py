@@ -275,12 +275,13 @@ def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap
     (:func:`cdfp_statics`), then :func:`fastcdpr.wrench_sets.margin_indices` as
     :func:`fastcdpr.api.margins` and the unique tensions A^-1 q (NaN where singular)."""
     th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
-    return _index_map(cdfp, cdfp_poses(cdfp, th, ze))
+    return _index_map(cdfp, cdfp_model(cdfp), cdfp_poses(cdfp, th, ze))
 
 
-def _index_map(cdfp: CDFP, poses: Poses, tensions: bool = True) -> CDFPMap:
-    """:func:`cdfp_index_map` at ``poses``; ``tensions`` False leaves them out (None)."""
-    A, q = statics(cdfp_model(cdfp), poses)[:2]
+def _index_map(cdfp: CDFP, robot: Robot, poses: Poses, tensions: bool = True) -> CDFPMap:
+    """:func:`cdfp_index_map` at ``poses`` (``robot``: :func:`cdfp_model` of ``cdfp``);
+    ``tensions`` False leaves them out (None)."""
+    A, q = statics(robot, poses)[:2]
     ind = margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
     t = unique_tensions(A, q, ind.singular) if tensions else None
     return CDFPMap(ind.fmi / cdfp.weight_N, ind.mmi / cdfp.moment_unit_Nm, ind.fmi, ind.mmi, ind.feasible, ind.margin,
@@ -369,9 +370,10 @@ class StatisticsGrid:
         """:func:`cdfp_statistics` of ``cdfp`` (whose pitch schedule is the grid's)."""
         if cdfp.schedule != self.schedule:
             raise ValueError("the CDFP's pitch schedule is not the one the grid's rotations were computed for")
-        mp = _index_map(cdfp, rotated_poses(cdfp, *self.map), tensions=False)
+        robot = cdfp_model(cdfp)
+        mp = _index_map(cdfp, robot, rotated_poses(cdfp, *self.map), tensions=False)
         f50, m50 = mp.fmi_mg[:, self.iz], mp.mmi_mgr[:, self.iz]
-        weak = _index_map(cdfp, rotated_poses(cdfp, *self.weak))
+        weak = _index_map(cdfp, robot, rotated_poses(cdfp, *self.weak))
         t_weak, f_weak = weak.tensions_N[0, 0], weak.fmi_mg[0, 0]
         return {
             "fmi_max_mg": float(np.max(mp.fmi_mg)),
