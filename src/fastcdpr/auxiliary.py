@@ -618,10 +618,12 @@ class PenalisedFMI:
         return self.last[1]
 
     def value(self, forces: np.ndarray) -> float:
+        """:func:`penalty_objective` at ``forces`` (s,) N."""
         fmi, mmi = self.indices(forces)
         return float(fmi if mmi >= self.mmi_min else 0.0)
 
     def gradient(self, forces: np.ndarray) -> np.ndarray:
+        """:func:`penalty_gradient` at ``forces`` (s,) N."""
         am = self.am
         slack = am.slack0 + am.gain @ np.asarray(forces, float)
         if not self.indices(forces)[1] >= self.mmi_min or not self.usable.any():
