@@ -103,6 +103,11 @@ def test_scheme_tensions_balance_gravity_branches_and_wind(schemes, model):
     # no wind: the static tensions of the pose
     still = W.scheme_tensions(CD, TH, ZE, np.zeros((4, 6)), schemes[:1], None, 0.0)["none"]
     np.testing.assert_allclose(still[0], aux.quasi_static_tensions(CD, TH, ZE))
+    # the held pose's statics, computed once for every seed: those of the pose, and read-only
+    q0, a_inv = W.held_pose(CD, TH, ZE)
+    np.testing.assert_array_equal(q0, cdfp_statics(CD, TH, ZE).q)
+    np.testing.assert_array_equal(a_inv, np.linalg.inv(A))
+    assert W.held_pose(CD, TH, ZE)[1] is a_inv and not a_inv.flags.writeable
 
 
 def test_seeded_runs_are_reproducible(fit, model, schemes):

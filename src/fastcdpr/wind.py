@@ -33,6 +33,7 @@ SI units; angles in rad.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import NamedTuple, Sequence
 
 import numpy as np
@@ -356,6 +357,17 @@ def _reoptimized_forces(cdfp, scheme, theta, zenith, wind_base, mmi_min):
     return optimize_branches_lp(am, br.force_min_N, br.force_max_N, mmi_min, cdfp.weight_N).forces
 
 
+@lru_cache(maxsize=8)
+def held_pose(cdfp: CDFP, theta: float, zenith: float) -> tuple[np.ndarray, np.ndarray]:
+    """The state point q0 (6,) and A^-1 (6, 6) at the held pose (rad), read-only: computed
+    once for all the seeds and schemes of a wind study."""
+    A, q0 = cdfp_statics(cdfp, theta, zenith)[:2]
+    a_inv = np.linalg.inv(A)
+    q0.setflags(write=False)
+    a_inv.setflags(write=False)
+    return q0, a_inv
+
+
 def scheme_tensions(
     cdfp: CDFP,
     theta: float,
@@ -374,8 +386,7 @@ def scheme_tensions(
     the scheme's pre-calculated forces (``reoptimize`` False, the paper's reading) or
     re-optimised at every step with the wind (needs ``mmi_min``; exact for one branch, one LP
     per step for three: slow), plus servo noise from ``rng`` (None: none)."""
-    A, q0 = cdfp_statics(cdfp, theta, zenith)[:2]
-    a_inv = np.linalg.inv(A)
+    q0, a_inv = held_pose(cdfp, float(theta), float(zenith))
     shape = wind_base.shape[:-1]
     base = q0 - wind_base  # (..., T, 6)
     out = {}
@@ -489,6 +500,7 @@ __all__ = [
     "tension_statistics",
     "Scheme",
     "prepare_schemes",
+    "held_pose",
     "scheme_tensions",
     "WindRun",
     "simulate_wind",
