@@ -205,6 +205,52 @@ def test_warm_started_lp_map_equals_cold_solves():
     assert warm.feasible.all() and cold.feasible.all()
 
 
+def test_direct_highs_call_equals_linprog():
+    # the section 4.3 LPs at 48 poses, with the MMI target met and out of reach (no optimum)
+    from scipy.optimize import linprog
+
+    TH, ZE = np.meshgrid(D(np.arange(0.0, 360.0, 45.0)), D(np.arange(0.0, 51.0, 10.0)), indexing="ij")
+    am, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    solved = failed = 0
+    for mmi_min in (MMI_MIN, 0.45 * MGR):
+        G, h = aux.lp_rows(am, THREE.force_min_N, THREE.force_max_N, mmi_min, MG)
+        for Gi, hi in zip(G.reshape(-1, *G.shape[-2:]), h.reshape(-1, h.shape[-1])):
+            keep = hi < 1e29
+            cost = np.zeros(Gi.shape[-1])
+            cost[-1] = -1.0
+            ref = linprog(cost, A_ub=Gi[keep], b_ub=hi[keep], bounds=(None, None), method="highs")
+            x, marginals = aux.highs_max_last(Gi[keep], hi[keep])
+            if ref.status == 0:
+                solved += 1
+                np.testing.assert_array_equal(x, ref.x)
+                np.testing.assert_array_equal(marginals, ref.ineqlin.marginals)
+            else:
+                failed += 1
+                assert x is None and marginals is None
+    assert solved > 20 and failed > 5
+
+
+def test_certifying_ahead_equals_the_walk_one_pose_at_a_time(monkeypatch):
+    # a long ring (the wind's re-optimisation walks 9000 time steps) and a short map: the
+    # bases certified in batches give the same solves and the same forces, bit for bit
+    rng = np.random.default_rng(3)
+    T = 400
+    wind = np.zeros((T, 6))
+    wind[:, 0] = 8e3 * np.cos(np.arange(T) * 0.02) * (1 + 0.2 * rng.standard_normal(T))
+    wind[:, 1] = 8e3 * np.sin(np.arange(T) * 0.02)
+    ring, _, _ = aux.cdfp_affine_margins(CD, THREE, np.full(T, D(30.0)), np.full(T, D(50.0)), extra_wrench=wind)
+    TH, ZE = np.meshgrid(D(np.arange(0.0, 360.0, 40.0)), D(np.arange(0.0, 51.0, 2.0)), indexing="ij")
+    grid, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    for am in (ring, grid):
+        ahead, n_ahead = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
+        with monkeypatch.context() as m:
+            m.setattr(aux, "CERTIFY_AHEAD", 1)
+            walk, n_walk = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
+        assert 0 < n_ahead == n_walk < am.slack0[..., 0].size / 2
+        np.testing.assert_array_equal(ahead.forces, walk.forces)
+        np.testing.assert_array_equal(ahead.feasible, walk.feasible)
+
+
 # --------------------------------------------------------------------------- section 5 sweep
 
 
@@ -242,6 +288,28 @@ def test_servo_noise_kinds():
     assert not aux.servo_noise(rng, (5,), 1200.0, "none").any()
     with pytest.raises(ValueError):
         aux.servo_noise(rng, (5,), 1.0, "pink")
+
+
+def test_penalised_fmi_is_indices_at_forces_bit_for_bit():
+    # at poses inside and outside the AWS, one branch and three, and a singular pose
+    rng = np.random.default_rng(5)
+    th, ze = D(np.array([30.0, 75.0, 200.0, 0.0])), D(np.array([50.0, 20.0, 45.0, 0.0]))
+    six_vertical = CDFPGeometry(2.0, 2.0, 2.0, D(10.0), D(10.0), anchor_offset=0.0, pairing=(0, 1, 2, 3, 4, 5))
+    flat = CDFP(six_vertical, 4300.0, 9.8, 1000.0, 42140.0, SCHEDULE)
+    cases = [aux.cdfp_affine_margins(CD, THREE, th, ze)[0], aux.cdfp_affine_margins(CD, ONE, th, ze)[0],
+             aux.cdfp_affine_margins(flat, THREE, th[-1:], ze[-1:])[0]]  # fmt: skip
+    assert cases[-1].singular.all()
+    # and facets parallel to the force section (none on the CDFP): two with no force part
+    parallel = cases[0]._replace(force_norm=np.where(np.arange(12) < 2, 0.0, cases[0].force_norm))
+    cases.append(parallel._replace(slack0=parallel.slack0 - np.where(np.arange(12) < 2, 0.05 * MG, 0.0)))
+    for am in cases:
+        for i in range(len(am.slack0)):
+            pose = aux.AffineMargins(*(np.asarray(v)[i] for v in am))
+            penalised = aux.PenalisedFMI(pose, MMI_MIN)
+            for f in rng.uniform(-0.6 * MG, 0.6 * MG, (6, am.gain.shape[-1])):
+                ref = aux.indices_at_forces(pose, f)
+                assert penalised.indices(f) == (ref.fmi, ref.mmi)
+                assert penalised.value(f) == (ref.fmi if ref.mmi >= MMI_MIN else 0.0)
 
 
 def test_penalty_gradient_is_the_objectives_slope_and_slsqp_respects_the_symmetry():

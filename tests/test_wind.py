@@ -103,6 +103,11 @@ def test_scheme_tensions_balance_gravity_branches_and_wind(schemes, model):
     # no wind: the static tensions of the pose
     still = W.scheme_tensions(CD, TH, ZE, np.zeros((4, 6)), schemes[:1], None, 0.0)["none"]
     np.testing.assert_allclose(still[0], aux.quasi_static_tensions(CD, TH, ZE))
+    # the held pose's statics, computed once for every seed: those of the pose, and read-only
+    q0, a_inv = W.held_pose(CD, TH, ZE)
+    np.testing.assert_array_equal(q0, cdfp_statics(CD, TH, ZE).q)
+    np.testing.assert_array_equal(a_inv, np.linalg.inv(A))
+    assert W.held_pose(CD, TH, ZE)[1] is a_inv and not a_inv.flags.writeable
 
 
 def test_seeded_runs_are_reproducible(fit, model, schemes):
@@ -127,3 +132,9 @@ def test_tension_statistics_by_hand():
     assert st.min_tension[0] == 500.0 and st.max_tension[0] == 30000.0
     assert st.share_below[0] == pytest.approx(0.25)
     assert st.mean_tension[0] == pytest.approx(t.mean())
+    # seeds x steps x cables, a NaN among them: the share as the straightforward reduction gives it
+    t = np.random.default_rng(4).normal(3000.0, 2000.0, (3, 500, 6))
+    t[1, 7, 4] = np.nan
+    st = W.tension_statistics(t, 1000.0)
+    np.testing.assert_array_equal(st.share_below, np.mean(t.min(axis=-1) < 1000.0, axis=-1))
+    np.testing.assert_array_equal(st.min_tension, t.min(axis=(-1, -2)))

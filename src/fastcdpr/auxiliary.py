@@ -25,10 +25,11 @@ from __future__ import annotations
 import os
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from functools import cache
 from typing import NamedTuple, Sequence
 
 import numpy as np
-from scipy.optimize import linprog, minimize
+from scipy.optimize import minimize
 
 from fastcdpr.mechanisms.cdfp import CDFP, cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.robots.model import branch_matrix, statics
@@ -342,23 +343,72 @@ def _lp_solve(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarr
     keep = h < 1e29
     rows = np.flatnonzero(keep)
     n = G.shape[-1]
-    cost = np.zeros(n)
-    cost[-1] = -1.0
-    res = linprog(cost, A_ub=G[keep], b_ub=h[keep], bounds=[(None, None)] * n, method="highs")
-    if res.status != 0:
+    G, h = G[keep], h[keep]
+    x, marginals = highs_max_last(G, h)
+    if x is None:
         return None, None
-    x = res.x
-    dual = np.abs(res.ineqlin.marginals)
-    slack = h[keep] - G[keep] @ x
+    dual = np.abs(marginals)
+    slack = h - G @ x
     order = np.lexsort((slack, -dual))  # binding rows first, largest multiplier first
     chosen: list[int] = []
     for r in order:  # greedy full-rank choice of n rows (the basis)
         trial = chosen + [r]
-        if np.linalg.matrix_rank(G[keep][trial], tol=1e-10) == len(trial):
+        if np.linalg.matrix_rank(G[trial], tol=1e-10) == len(trial):
             chosen = trial
         if len(chosen) == n:
             break
     return x, (rows[chosen] if len(chosen) == n else None)
+
+
+def highs_max_last(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """max x[-1] s.t. G x <= h, x free, by HiGHS: (x, the rows' marginals) or (None, None)
+    where it finds no optimum. The model, options and status checks of
+    ``scipy.optimize.linprog(c, A_ub=G, b_ub=h, bounds=(None, None), method="highs")``, so
+    the same solution bit for bit (tested), without linprog's input checks and option
+    validation, which cost twice HiGHS's own solve on these 4-variable LPs. ``h`` finite."""
+    from scipy.optimize._highspy import _core as highs  # the HiGHS build that linprog runs
+
+    m, n = G.shape
+    inf = highs.kHighsInf
+    lp = highs.HighsLp()
+    lp.num_col_, lp.num_row_ = n, m
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, m
+    lp.a_matrix_.format_ = highs.MatrixFormat.kColwise
+    cost = np.zeros(n)
+    cost[-1] = -1.0
+    lp.col_cost_ = cost
+    lp.col_lower_, lp.col_upper_ = np.full(n, -inf), np.full(n, inf)
+    lp.row_lower_, lp.row_upper_ = np.full(m, -inf), np.asarray(h, float)
+    col, row = np.nonzero(G.T)  # compressed columns without the zeros, as scipy.sparse.csc_array(G)
+    lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(col, minlength=n))]).astype(np.int32)
+    lp.a_matrix_.index_ = row.astype(np.int32)
+    lp.a_matrix_.value_ = G.T[col, row]
+    solver = highs._Highs()
+    solver.passOptions(_highs_options())
+    solver.passModel(lp)
+    solver.run()
+    if solver.getModelStatus() != highs.HighsModelStatus.kOptimal:
+        return None, None
+    solution = solver.getSolution()
+    x = np.array(solution.col_value)
+    slack = h - np.asarray(solution.row_value)
+    if np.isnan(x).any() or np.isnan(slack).any() or (slack < -np.sqrt(1e-9) * 10).any():  # linprog's result check
+        return None, None
+    return x, np.array(solution.row_dual)
+
+
+@cache
+def _highs_options():
+    """linprog's options for method "highs": presolve, dual simplex, silent."""
+    from scipy.optimize._highspy import _core as highs
+
+    options = highs.HighsOptions()
+    options.presolve = "on"
+    options.simplex_strategy = highs.simplex_constants.SimplexStrategy.kSimplexStrategyDual
+    options.highs_debug_level = highs.HighsDebugLevel.kHighsDebugLevelNone
+    options.log_to_console = False
+    options.output_flag = False
+    return options
 
 
 def _certify(G: np.ndarray, h: np.ndarray, active: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
@@ -410,24 +460,39 @@ def _mmi_fallback(am_pose, force_min, force_max, scale):
 
 
 def _lp_block(args):
-    """Solve a block (N, M) of poses, continuing the LP basis along the last axis (M)."""
+    """Solve a block (N, M) of poses, continuing the LP basis along the last axis (M).
+
+    A ring's basis changes only where HiGHS solves, so the next poses of every ring are
+    certified with its current basis in one batched call (up to :data:`CERTIFY_AHEAD` at a
+    time); the ring then goes on from its first pose that fails, which HiGHS solves: the
+    same bases, the same solves and the same forces as a walk one pose at a time."""
     G, h, tol, warm = args
     N, M = G.shape[:2]
     n = G.shape[-1]
     x = np.full((N, M, n), np.nan)
     ok = np.zeros((N, M), dtype=bool)
     basis = np.full((N, n), -1)
+    at = np.zeros(N, dtype=int)  # each ring's next pose
     n_lp = 0
-    for j in range(M):
-        todo = np.ones(N, dtype=bool)
-        if warm and j > 0:
-            have = np.all(basis >= 0, axis=-1)
-            if np.any(have):
-                xs, good = _certify(G[have, j], h[have, j], basis[have], tol)
-                sel = np.flatnonzero(have)[good]
-                x[sel, j], ok[sel, j] = xs[good], True
-                todo[sel] = False
-        for i in np.flatnonzero(todo):
+    while np.any(at < M):
+        have = (at > 0) & (at < M) & np.all(basis >= 0, axis=-1) if warm else np.zeros(N, dtype=bool)
+        solve = (at < M) & ~have
+        if np.any(have):
+            rings = np.flatnonzero(have)
+            ahead = min(CERTIFY_AHEAD, M - int(at[rings].min()))
+            steps = at[rings, None] + np.arange(ahead)  # (P, ahead)
+            inside = steps < M
+            rr, ss = np.broadcast_to(rings[:, None], steps.shape)[inside], steps[inside]
+            xs, good = _certify(G[rr, ss], h[rr, ss], basis[rr], tol)
+            passed = np.zeros(steps.shape, dtype=bool)
+            passed[inside] = good
+            run = np.cumprod(passed, axis=-1).astype(bool)  # certified up to the first failure
+            take = run[inside]
+            x[rr[take], ss[take]], ok[rr[take], ss[take]] = xs[take], True
+            at[rings] += run.sum(axis=-1)
+            solve[rings] = run.sum(axis=-1) < inside.sum(axis=-1)  # stopped at a pose that failed
+        for i in np.flatnonzero(solve):  # the first pose the basis does not certify (or no basis)
+            j = at[i]
             n_lp += 1
             xi, act = _lp_solve(G[i, j], h[i, j])
             if xi is not None and xi[-1] >= 0:
@@ -435,7 +500,11 @@ def _lp_block(args):
                 basis[i] = act if act is not None else -1
             else:
                 basis[i] = -1
+            at[i] += 1
     return x, ok, n_lp
+
+
+CERTIFY_AHEAD = 16  # poses of a ring certified with its basis in one batched call
 
 
 def optimize_branches_lp(
@@ -457,7 +526,7 @@ def optimize_branches_lp(
     leading poses over a process pool. Infeasible poses (MMI >= mmi_min out of reach) get
     the MMI-maximising forces and ``feasible`` False. FMI/MMI are recomputed from the forces.
     ``scale`` (N) scales the variables (m g). :func:`lp_map_with_stats` also returns the
-    number of HiGHS solves (about 1.5 % of the poses on the 360 x 51 map).
+    number of HiGHS solves (about 9 % of the poses on the 360 x 51 map).
     """
     return lp_map_with_stats(am, force_min, force_max, mmi_min, scale, workers, warm_start, tol)[0]
 
@@ -505,8 +574,7 @@ def lp_map_with_stats(
 
 def penalty_objective(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float) -> float:
     """Section 4.2's programming trick: FMI(F) (N), set to zero where MMI(F) < mmi_min."""
-    ind = indices_at_forces(am_pose, forces)
-    return float(np.where(ind.mmi >= mmi_min, ind.fmi, 0.0))
+    return PenalisedFMI(am_pose, mmi_min).value(forces)
 
 
 def penalty_gradient(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float) -> np.ndarray:
@@ -514,12 +582,54 @@ def penalty_gradient(am_pose: AffineMargins, forces: np.ndarray, mmi_min: float)
     the binding facet of the force section over its force norm (the FMI is the smallest
     slack_k / |h_k,force|, affine in F), zero where MMI < mmi_min (the objective is 0 there).
     At a tie the first binding facet's (a subgradient). One pose."""
-    slack = am_pose.slack0 + am_pose.gain @ np.asarray(forces, float)
-    usable = am_pose.valid & (am_pose.force_norm > PARALLEL_TOL)
-    if not indices_at_forces(am_pose, forces).mmi >= mmi_min or not usable.any():
-        return np.zeros(am_pose.gain.shape[-1])
-    k = int(np.argmin(np.where(usable, slack / np.where(usable, am_pose.force_norm, 1.0), np.inf)))
-    return am_pose.gain[k] / am_pose.force_norm[k]
+    return PenalisedFMI(am_pose, mmi_min).gradient(forces)
+
+
+class PenalisedFMI:
+    """:func:`penalty_objective` and :func:`penalty_gradient` at one pose (``am_pose``
+    without batch axes) with what does not depend on the forces (which facets count, and
+    which are parallel to each section) sorted out once: SLSQP evaluates both some 70 times
+    a pose. The FMI and MMI are those of :func:`indices_at_forces`, bit for bit (tested)."""
+
+    def __init__(self, am_pose: AffineMargins, mmi_min: float):
+        self.am, self.mmi_min = am_pose, mmi_min
+        self.sections = [self._facets(am_pose.force_norm), self._facets(am_pose.moment_norm)]
+        self.usable = am_pose.valid & (am_pose.force_norm > PARALLEL_TOL)
+        self.last = None, None  # the forces (bytes) of the last indices and those indices
+
+    def _facets(self, norm):
+        """(facets crossing the section, their norms, facets parallel to it), valid ones."""
+        parallel = norm <= PARALLEL_TOL
+        across = np.flatnonzero(self.am.valid & ~parallel)
+        return across, norm[across], np.flatnonzero(self.am.valid & parallel)
+
+    def indices(self, forces: np.ndarray) -> tuple[float, float]:
+        """(FMI, MMI) at ``forces`` (s,) N, as :func:`indices_at_forces`."""
+        forces = np.asarray(forces, float)
+        if self.last[0] != forces.tobytes():
+            slack = self.am.slack0 + np.einsum("...ks,...s->...k", self.am.gain, forces)
+            out = []
+            for across, norm, parallel in self.sections:  # _radius over the valid facets
+                r = np.min(slack[across] / norm, initial=np.inf)
+                if parallel.size and not np.all(slack[parallel] >= 0):  # a violated facet parallel to it
+                    r = np.minimum(r, -np.inf)
+                out.append(np.minimum(r, 0.0) if self.am.singular else r)
+            self.last = forces.tobytes(), tuple(out)
+        return self.last[1]
+
+    def value(self, forces: np.ndarray) -> float:
+        """:func:`penalty_objective` at ``forces`` (s,) N."""
+        fmi, mmi = self.indices(forces)
+        return float(fmi if mmi >= self.mmi_min else 0.0)
+
+    def gradient(self, forces: np.ndarray) -> np.ndarray:
+        """:func:`penalty_gradient` at ``forces`` (s,) N."""
+        am = self.am
+        slack = am.slack0 + am.gain @ np.asarray(forces, float)
+        if not self.indices(forces)[1] >= self.mmi_min or not self.usable.any():
+            return np.zeros(am.gain.shape[-1])
+        k = int(np.argmin(np.where(self.usable, slack / np.where(self.usable, am.force_norm, 1.0), np.inf)))
+        return am.gain[k] / am.force_norm[k]
 
 
 def slsqp_branches_pose(
@@ -546,11 +656,13 @@ def slsqp_branches_pose(
     use = am_pose.valid & np.isfinite(am_pose.slack0)
     s0u, gu = am_pose.slack0[use] / scale, g[use]
 
+    penalised = PenalisedFMI(am_pose, mmi_min)
+
     def fun(x):
-        return -penalty_objective(am_pose, x * scale, mmi_min) / scale
+        return -penalised.value(x * scale) / scale
 
     def jac(x):
-        return -penalty_gradient(am_pose, x * scale, mmi_min)
+        return -penalised.gradient(x * scale)
 
     cons = [{"type": "ineq", "fun": lambda x: s0u + gu @ x, "jac": lambda x: gu}]
     bounds = [(force_min / scale, force_max / scale)] * g.shape[-1]
@@ -708,6 +820,7 @@ __all__ = [
     "lp_map_with_stats",
     "penalty_objective",
     "penalty_gradient",
+    "PenalisedFMI",
     "slsqp_branches_pose",
     "optimize_branches_slsqp",
     "Trajectory",

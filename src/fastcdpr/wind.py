@@ -33,12 +33,10 @@ SI units; angles in rad.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import NamedTuple, Sequence
 
 import numpy as np
-from scipy.linalg import solve_continuous_lyapunov
-from scipy.optimize import least_squares
-from scipy.signal import cont2discrete, lfilter, tf2ss
 
 from fastcdpr.auxiliary import (
     UPSBranches,
@@ -156,6 +154,8 @@ def fit_davenport_filter(
     geometrically over [lo, hi] times the frequency of the peak of n S(n)), keeping the one
     with the smallest maximum error. Returns the filter and its error (in dB on the grid, and the
     variance ratio over all frequencies from the Lyapunov equation)."""
+    from scipy.optimize import least_squares
+
     if n_poles < 2:
         raise ValueError("n_poles >= 2")
     freqs = np.geomspace(f_min_hz, f_max_hz, n_freq)
@@ -193,6 +193,9 @@ def fit_davenport_filter(
 def filter_variance(filt: GustFilter) -> float:
     """Output variance of the filter for white noise of one-sided PSD 1 per Hz (two-sided
     autocorrelation delta/2): C P C^T with A P + P A^T + B B^T / 2 = 0."""
+    from scipy.linalg import solve_continuous_lyapunov
+    from scipy.signal import tf2ss
+
     a, b, c, _ = tf2ss(filt.num, filt.den)
     p = solve_continuous_lyapunov(a, -0.5 * b @ b.T)
     return float((c @ p @ c.T)[0, 0])
@@ -219,6 +222,8 @@ def gust_speed(
     dropped (start in the stationary regime). ``scaling``: ``"spectrum"`` multiplies the
     samples by 1/sqrt(2 dt) (one-sided PSD 1 per Hz: the gust PSD is the fitted spectrum);
     ``"unit_std"`` uses them as they are (the paper's literal wording)."""
+    from scipy.signal import cont2discrete, lfilter  # here: scipy.signal costs a second of import
+
     noise = np.asarray(noise, float)
     if noise.shape[-1] != burn_in_steps + n_steps:
         raise ValueError("noise must have burn_in_steps + n_steps samples on its last axis")
@@ -295,9 +300,12 @@ class TensionStats(NamedTuple):
 def tension_statistics(tensions: np.ndarray, bound_N: float) -> TensionStats:
     """:class:`TensionStats` of ``tensions`` (..., T, 6) against the lower bound (1 kN)."""
     t = np.asarray(tensions, float)
+    lowest = t[..., 0].copy()  # the smallest tension at each step: cable by cable, 20x faster than a
+    for j in range(1, t.shape[-1]):  # reduction along the short cable axis, and the same numbers
+        np.minimum(lowest, t[..., j], out=lowest)
     return TensionStats(
         t.min(axis=(-1, -2)),
-        np.mean(t.min(axis=-1) < bound_N, axis=-1),
+        np.mean(lowest < bound_N, axis=-1),
         t.max(axis=(-1, -2)),
         t.mean(axis=(-1, -2)),
     )
@@ -349,6 +357,17 @@ def _reoptimized_forces(cdfp, scheme, theta, zenith, wind_base, mmi_min):
     return optimize_branches_lp(am, br.force_min_N, br.force_max_N, mmi_min, cdfp.weight_N).forces
 
 
+@lru_cache(maxsize=8)
+def held_pose(cdfp: CDFP, theta: float, zenith: float) -> tuple[np.ndarray, np.ndarray]:
+    """The state point q0 (6,) and A^-1 (6, 6) at the held pose (rad), read-only: computed
+    once for all the seeds and schemes of a wind study."""
+    A, q0 = cdfp_statics(cdfp, theta, zenith)[:2]
+    a_inv = np.linalg.inv(A)
+    q0.setflags(write=False)
+    a_inv.setflags(write=False)
+    return q0, a_inv
+
+
 def scheme_tensions(
     cdfp: CDFP,
     theta: float,
@@ -367,8 +386,7 @@ def scheme_tensions(
     the scheme's pre-calculated forces (``reoptimize`` False, the paper's reading) or
     re-optimised at every step with the wind (needs ``mmi_min``; exact for one branch, one LP
     per step for three: slow), plus servo noise from ``rng`` (None: none)."""
-    A, q0 = cdfp_statics(cdfp, theta, zenith)[:2]
-    a_inv = np.linalg.inv(A)
+    q0, a_inv = held_pose(cdfp, float(theta), float(zenith))
     shape = wind_base.shape[:-1]
     base = q0 - wind_base  # (..., T, 6)
     out = {}
@@ -482,6 +500,7 @@ __all__ = [
     "tension_statistics",
     "Scheme",
     "prepare_schemes",
+    "held_pose",
     "scheme_tensions",
     "WindRun",
     "simulate_wind",
