@@ -1,14 +1,13 @@
-import runpy
 from pathlib import Path
-from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from fastcdpr.plotting.style import figure, round_colorbar_ticks, save, unlabelled
 from fastcdpr.plotting.ufm import fig04_phimax, fig09_critical_wrenches
-from tests.regression import BASELINE, ROOT
+from tests.regression import BASELINE, FIGURE_RMS, ROOT
 
 
 def _frame():
@@ -26,73 +25,61 @@ def test_figures_are_byte_identical_on_rerun_and_untagged(tmp_path):
     assert b"Software" not in a and b"matplotlib" not in a.lower()
 
 
-# --- every figure of the workflow, drawn by its script from the baseline data
+# --- every figure of the workflow, made from the baseline tables as its figure rule makes it
 
 
-FIGURE_SCRIPTS = {  # figure -> (script, its inputs in tests/baseline/, params)
-    "ufm_fig04_phimax": ("ufm_fig04", ["ufm/phimax_preliminary.parquet"], {}),
-    "ufm_fig05_sensitivity": ("ufm_fig05", ["ufm/sensitivity.parquet"], {}),
-    "ufm_fig06_tensions": ("ufm_fig06", ["ufm/tension_grid.parquet"], {}),
-    **{f"ufm_fig_disturbance_phi{phi:g}": ("ufm_fig_disturbance", ["ufm/disturbance.parquet"], {"phi": phi})
-       for phi in (30.0, 50.0)},
-    **{f"ufm_fig09_critical_wrenches_phi{phi:g}": ("ufm_fig09", ["ufm/disturbance.parquet"], {"phi": phi})
-       for phi in (30.0, 50.0)},
-    "ufm_mass_scan": ("ufm_fig_mass", {"scan": "ufm/mass_scan.parquet", "ranges": "ufm/mass_in_bounds.parquet"}, {}),
-    "aas_fig05_force_vs_length": ("aas_fig05", ["aas/force_vs_length.parquet"], {}),
-    "aas_fig06_fz_vs_fl": ("aas_fig06", ["aas/force_vs_length.parquet"], {}),
-    "aas_fig09_line": ("aas_fig09", ["aas/trajectories.parquet"], {}),
-    "aas_fig10_circle": ("aas_fig10", ["aas/trajectories.parquet"], {}),
-    "aas_linearity_map": ("aas_linearity_map", ["aas/linearity.parquet"], {}),
-    "cdfp_fig06_planar_decomposition": ("cdfp_fig06", ["cdfp/planar_example.parquet"], {}),
-    "cdfp_fig07_planar_hyperplanes": ("cdfp_fig07", ["cdfp/planar_example.parquet"], {}),
-    "cdfp_fig08_planar_aux": ("cdfp_aux_fig08", {"aux": "cdfp/planar_aux.parquet", "planar": "cdfp/planar_example.parquet"}, {}),
-    "cdfp_fig09_fmi_mmi": ("cdfp_fig09", ["cdfp/margins.parquet"], {}),
-    "cdfp_fig10_hulls": ("cdfp_fig10", ["cdfp/hulls.parquet"], {}),
-    "cdfp_fig12_one_branch": ("cdfp_aux_fig12", ["cdfp/aux_margins.parquet"], {}),
-    "cdfp_fig14_three_branches": ("cdfp_aux_fig14", ["cdfp/aux_margins.parquet"], {}),
-    "cdfp_fig15abc_sweep": ("cdfp_sweep_fig15abc", {"sweep": "cdfp/rotation_sweep.parquet", "jump": "cdfp/force_jump.parquet"}, {}),
-    "cdfp_fig15def_wind_tensions": ("cdfp_wind_fig15def", ["cdfp/wind.parquet"], {}),
-    "cdfp_fig16_wind_force": ("cdfp_wind_fig16", ["cdfp/wind.parquet"], {}),
-    "cdfp_geometry_profiles": ("cdfp_fig_profiles", {"profiles": "cdfp/geometry_profiles.parquet"}, {}),
-    "cdfp_davenport_fit": ("cdfp_wind_fig_davenport", ["cdfp/davenport_fit.parquet"], {}),
-    "cdfp_wind_ensemble": ("cdfp_wind_fig_ensemble", {"ensemble": "cdfp/wind_ensemble.parquet", "paper_values": None}, {}),
-    **{f"aas_telemetry_{name}": ("aas_telemetry_figure", {"samples": "aas_telemetry/samples.parquet"},
-                                 {"comparison": name.split("_", 1)[1]})
-       for name in ("fig12_model_attitude", "fig13_measured_attitude", "fig14_fitted_mass_centre")},
-    **{f"robots_{robot}_workspace": ("robots_fig_workspace", [f"robots/{robot}/margins.parquet"], {})
-       for robot in ("cogiro", "fast_straight")},
-}
+def baseline_file(path: str) -> Path:
+    """The baseline of a workflow input path (results/... -> tests/baseline/...; config/ as shipped)."""
+    return BASELINE / path.removeprefix("results/") if path.startswith("results/") else ROOT / path
 
 
-class Namedlist(list):
-    """Like Snakemake's input/output lists: positional, and by name when built from a dict."""
-
-    def __init__(self, items=(), fromdict=None):
-        super().__init__(fromdict.values() if fromdict else items)
-        self.__dict__.update(fromdict or {})
+BASELINE_FIGURES = sorted(p.stem for p in (BASELINE / "figures").glob("*.png"))
 
 
-def test_every_figure_of_the_workflow_is_drawn_here():
-    assert set(FIGURE_SCRIPTS) == {p.stem for p in (BASELINE / "figures").glob("*.png")}
+def test_every_figure_of_the_workflow_is_made_here():
+    from fastcdpr.plotting.figures import output_path
+
+    assert BASELINE_FIGURES and all(output_path(name) == f"results/figures/{name}.png" for name in BASELINE_FIGURES)
 
 
-@pytest.mark.parametrize("name", sorted(FIGURE_SCRIPTS))
-def test_figure_has_labelled_axes_and_titles(name, tmp_path):
-    """Each figure script on the baseline data: save() refuses a figure with an unlabelled
-    axis, colour bar or a missing title, so drawing it is the check."""
-    script, inputs, params = FIGURE_SCRIPTS[name]
+@pytest.mark.parametrize("name", BASELINE_FIGURES)
+def test_figure_from_the_baseline_tables_is_the_baseline_figure(name, tmp_path):
+    """Each figure made from the baseline tables, one after the other in one process as a
+    figure rule makes them, equals the baseline figure (the tolerance of the baseline check); save() refuses a figure
+    with an unlabelled axis, colour bar or a missing title, so making it is that check too."""
+    from matplotlib.testing.compare import compare_images
 
-    def path(rel):
-        return str(ROOT / "config" / "paper_values.yaml") if rel is None else str(BASELINE / rel)
+    from fastcdpr.plotting.figures import make
 
-    if isinstance(inputs, dict):
-        named = Namedlist(fromdict={k: path(v) for k, v in inputs.items()})
-    else:
-        named = Namedlist([path(v) for v in inputs])
-    fake = SimpleNamespace(input=named, output=Namedlist([str(tmp_path / f"{name}.png")]),
-                           log=Namedlist([str(tmp_path / "log")]), params=SimpleNamespace(**params))
-    runpy.run_path(str(ROOT / "workflow" / "scripts" / f"{script}.py"), init_globals={"snakemake": fake})
-    assert (tmp_path / f"{name}.png").stat().st_size > 10_000
+    make(name, tmp_path / f"{name}.png", baseline_file)
+    assert compare_images(str(BASELINE / "figures" / f"{name}.png"), str(tmp_path / f"{name}.png"), tol=FIGURE_RMS) is None
+
+
+def test_a_markdown_table_is_made_beside_the_figures(tmp_path):
+    """Table 6 from the baseline tables (results/aas/tables.md needs the timings, which vary)."""
+    from fastcdpr.io import read_parquet
+    from fastcdpr.plotting.figures import make, output_path
+    from fastcdpr.telemetry.report import table6_markdown
+
+    make("aas_telemetry_table6", tmp_path / "table6.md", baseline_file)
+    table6, provenance = read_parquet(BASELINE / "aas_telemetry" / "table6.parquet")
+    paper = yaml.safe_load((ROOT / "config" / "paper_values.yaml").read_text())
+    expected = table6_markdown(table6, read_parquet(BASELINE / "aas_telemetry" / "mass_centre.parquet")[0], paper,
+                               provenance["config"]["telemetry"])
+    assert (tmp_path / "table6.md").read_text() == expected and output_path("aas_telemetry_table6").endswith("table6.md")
+
+
+def test_a_figure_made_from_a_file_its_rule_does_not_declare_is_refused(tmp_path):
+    """The figure script reads only its rule's inputs (so Snakemake reruns it when one changes)."""
+    import runpy
+    from types import SimpleNamespace
+
+    from snakemake.io import Namedlist
+
+    fake = SimpleNamespace(input=Namedlist([]), output=Namedlist(fromdict={"ufm_fig04_phimax": str(tmp_path / "f.png")}),
+                           log=Namedlist([str(tmp_path / "log")]), rule="some_figures")
+    with pytest.raises(KeyError, match="results/ufm/phimax_preliminary.parquet is not an input of rule some_figures"):
+        runpy.run_path(str(ROOT / "workflow" / "scripts" / "figures.py"), init_globals={"snakemake": fake})
 
 
 def test_unlabelled_axes_are_named():

@@ -25,7 +25,7 @@ def test_a_rule_used_under_another_name_writes_its_own_log_and_benchmark(name, b
 
 
 def test_rules_found():
-    assert len(RULES) > 50
+    assert len(RULES) > 40
 
 
 @pytest.mark.parametrize("name, body", RULES, ids=[n for n, _ in RULES])

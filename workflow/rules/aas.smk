@@ -5,16 +5,6 @@ AAS_CABLES = {k: v for k, v in AAS["mechanism"].items() if k not in ("mass_kg", 
 AAS_CATENARY_SOLVER = {k: AAS["solver"][k] for k in ("catenary_tol_m", "max_iter")}
 
 
-# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
-localrules:
-    aas_tables_md,
-    aas_fig05,
-    aas_fig06,
-    aas_fig09,
-    aas_fig10,
-    aas_linearity_map,
-
-
 rule aas_attitude_fit:
     """Attitude-rule factor (tilt towards the centre of curvature) fitted to Table 3, with residuals."""
     output:
@@ -65,28 +55,6 @@ rule aas_tables:
         "../scripts/aas_tables.py"
 
 
-rule aas_tables_md:
-    """results/aas/tables.md: Tables 2-5 and the wall times beside the paper's."""
-    input:
-        paper_values="config/paper_values.yaml",
-        attitude_fit=rules.aas_attitude_fit.output[0],
-        point_cases=rules.aas_tables.output.point_cases,
-        trajectories=rules.aas_tables.output.trajectories,
-        timings=rules.aas_tables.output.timings,
-    output:
-        target("results/aas/tables.md"),
-    log:
-        "results/logs/aas_tables_md.log",
-    benchmark:
-        "results/benchmarks/aas_tables_md.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/aas_tables_md.py"
-
-
 rule aas_force_vs_length:
     """F_l and F_z of the six cables against s_0 over [0.95k, 1.05k] at one pose (Figs. 5-6)."""
     input:
@@ -131,93 +99,3 @@ rule aas_linearity:
         solver=AAS_CATENARY_SOLVER,
     script:
         "../scripts/aas_linearity.py"
-
-
-rule aas_fig05:
-    """Fig. 5: F_l and F_z against s_0."""
-    input:
-        rules.aas_force_vs_length.output,
-    output:
-        figure("aas_fig05_force_vs_length"),
-    log:
-        "results/logs/aas_fig05.log",
-    benchmark:
-        "results/benchmarks/aas_fig05.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/aas_fig05.py"
-
-
-rule aas_fig06:
-    """Fig. 6: F_z against F_l, near-linear, with the AAS line."""
-    input:
-        rules.aas_force_vs_length.output,
-    output:
-        figure("aas_fig06_fz_vs_fl"),
-    log:
-        "results/logs/aas_fig06.log",
-    benchmark:
-        "results/benchmarks/aas_fig06.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/aas_fig06.py"
-
-
-rule aas_fig09:
-    """Fig. 9: six cable forces along the straight line, both methods."""
-    input:
-        rules.aas_tables.output.trajectories,
-    output:
-        figure("aas_fig09_line"),
-    log:
-        "results/logs/aas_fig09.log",
-    benchmark:
-        "results/benchmarks/aas_fig09.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/aas_fig09.py"
-
-
-rule aas_fig10:
-    """Fig. 10: six cable forces along the half circle, both methods."""
-    input:
-        rules.aas_tables.output.trajectories,
-    output:
-        figure("aas_fig10_circle"),
-    log:
-        "results/logs/aas_fig10.log",
-    benchmark:
-        "results/benchmarks/aas_fig10.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/aas_fig10.py"
-
-
-rule aas_linearity_map:
-    """Map of 1 - R^2 of F_z vs F_l over the focal surface, per s_0 range."""
-    input:
-        rules.aas_linearity.output,
-    output:
-        figure("aas_linearity_map"),
-    log:
-        "results/logs/aas_linearity_map.log",
-    benchmark:
-        "results/benchmarks/aas_linearity_map.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/aas_linearity_map.py"

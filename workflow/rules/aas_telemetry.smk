@@ -11,11 +11,6 @@ SYNTHETIC_TELEMETRY = "results/aas_telemetry/synthetic_telemetry.parquet"
 TELEMETRY_SOLVER = {"solver": AAS["solver"], "aas": AAS["aas"]}
 
 
-localrules:
-    aas_telemetry_fig,
-    aas_telemetry_table6_md,
-
-
 rule aas_telemetry_synthetic:
     """Synthetic telemetry of the Fig. 11 circle: iteration-method tensions with a known mass
     centre, the attitude rule plus noise as measured attitude, seeded relative sensor error."""
@@ -65,57 +60,3 @@ rule aas_telemetry_compare:
         truth=None if TELEMETRY["telemetry_file"] else TELEMETRY["synthetic"]["true_mass_centre_m"],
     script:
         "../scripts/aas_telemetry_compare.py"
-
-
-TELEMETRY_FIGURES = {
-    "fig12_model_attitude": "model_attitude",
-    "fig13_measured_attitude": "measured_attitude",
-    "fig14_fitted_mass_centre": "fitted_mass_centre",
-}  # figure -> comparison of Table 6
-
-
-rule aas_telemetry_fig:
-    """Figs. 12-14 analogues: measured and model forces and their relative errors along the
-    trajectory, for one comparison of Table 6."""
-    input:
-        samples=rules.aas_telemetry_compare.output.samples,
-    output:
-        figure("aas_telemetry_{figure}"),
-    log:
-        "results/logs/aas_telemetry_fig_{figure}.log",
-    benchmark:
-        "results/benchmarks/aas_telemetry_fig_{figure}.tsv"
-    wildcard_constraints:
-        figure="|".join(TELEMETRY_FIGURES),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    params:
-        comparison=lambda w: TELEMETRY_FIGURES[w.figure],
-    script:
-        "../scripts/aas_telemetry_figure.py"
-
-
-for _figure in TELEMETRY_FIGURES:
-    target(f"results/figures/aas_telemetry_{_figure}.png")
-
-
-rule aas_telemetry_table6_md:
-    """results/aas_telemetry/table6.md: Table 6 beside the paper's, and the fitted mass centre."""
-    input:
-        paper_values="config/paper_values.yaml",
-        table6=rules.aas_telemetry_compare.output.table6,
-        mass_centre=rules.aas_telemetry_compare.output.mass_centre,
-    output:
-        target("results/aas_telemetry/table6.md"),
-    log:
-        "results/logs/aas_telemetry_table6_md.log",
-    benchmark:
-        "results/benchmarks/aas_telemetry_table6_md.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/aas_telemetry_table6_md.py"

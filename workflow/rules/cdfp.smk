@@ -2,15 +2,6 @@
 CDFP = config["cdfp"]
 
 
-# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
-localrules:
-    cdfp_fig06,
-    cdfp_fig07,
-    cdfp_fig_profiles,
-    cdfp_fig09,
-    cdfp_fig10,
-
-
 rule cdfp_planar_example:
     """Figs. 5-7: the planar 3-cable robot's AWS by both methods and its force polygon."""
     output:
@@ -27,42 +18,6 @@ rule cdfp_planar_example:
         example=CDFP["planar_example"],
     script:
         "../scripts/cdfp_planar_example.py"
-
-
-rule cdfp_fig06:
-    """Fig. 6 (a-d): AWS vertices, simplices, cut points and the force polygon (method I)."""
-    input:
-        rules.cdfp_planar_example.output,
-    output:
-        figure("cdfp_fig06_planar_decomposition"),
-    log:
-        "results/logs/cdfp_fig06.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig06.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_fig06.py"
-
-
-rule cdfp_fig07:
-    """Fig. 7: the hyperplanes of the planar AWS and their traces in the force plane (method II)."""
-    input:
-        rules.cdfp_planar_example.output,
-    output:
-        figure("cdfp_fig07_planar_hyperplanes"),
-    log:
-        "results/logs/cdfp_fig07.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig07.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_fig07.py"
 
 
 rule cdfp_geometry_fit:
@@ -112,24 +67,6 @@ rule cdfp_geometry_profiles:
         "../scripts/cdfp_geometry_profiles.py"
 
 
-rule cdfp_fig_profiles:
-    """Beyond the paper: the fit-cost profile of each geometry parameter."""
-    input:
-        profiles=rules.cdfp_geometry_profiles.output[0],
-    output:
-        figure("cdfp_geometry_profiles"),
-    log:
-        "results/logs/cdfp_fig_profiles.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig_profiles.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_fig_profiles.py"
-
-
 rule cdfp_margins:
     """Fig. 9: FMI and MMI over direction x zenith without branch (method II; method I sub-grid)."""
     input:
@@ -151,24 +88,6 @@ rule cdfp_margins:
         maps=CDFP["maps"],
     script:
         "../scripts/cdfp_margins.py"
-
-
-rule cdfp_fig09:
-    """Fig. 9: polar maps of FMI (mg) and MMI (mgr); infeasible poses hatched."""
-    input:
-        rules.cdfp_margins.output,
-    output:
-        figure("cdfp_fig09_fmi_mmi"),
-    log:
-        "results/logs/cdfp_fig09.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig09.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_fig09.py"
 
 
 rule cdfp_hulls:
@@ -193,24 +112,6 @@ rule cdfp_hulls:
         hulls=CDFP["hulls"],
     script:
         "../scripts/cdfp_hulls.py"
-
-
-rule cdfp_fig10:
-    """Fig. 10: the two 3-D hulls with state points, tangent points and inscribed spheres."""
-    input:
-        rules.cdfp_hulls.output.hulls,
-    output:
-        figure("cdfp_fig10_hulls"),
-    log:
-        "results/logs/cdfp_fig10.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig10.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_fig10.py"
 
 
 rule cdfp_timings:

@@ -4,17 +4,9 @@ AUX = CDFP["auxiliary"]
 WIND = CDFP["wind"]
 
 
-# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
+# Small jobs (gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
-    cdfp_fig12,
-    cdfp_fig14,
-    cdfp_fig08,
-    cdfp_fig15abc,
-    cdfp_fig_davenport,
-    cdfp_fig16,
-    cdfp_fig15def,
     cdfp_wind_ensemble,
-    cdfp_fig_wind_ensemble,
 
 
 rule cdfp_aux_margins:
@@ -41,42 +33,6 @@ rule cdfp_aux_margins:
         "../scripts/cdfp_aux_margins.py"
 
 
-rule cdfp_fig12:
-    """Fig. 12 (a-c): FMI, MMI and the optimal force of one UPS branch as polar maps."""
-    input:
-        rules.cdfp_aux_margins.output,
-    output:
-        figure("cdfp_fig12_one_branch"),
-    log:
-        "results/logs/cdfp_fig12.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig12.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_aux_fig12.py"
-
-
-rule cdfp_fig14:
-    """Fig. 14: FMI, MMI and the force of branch 1 with three branches (LP), and LP vs SLSQP at the largest zenith."""
-    input:
-        rules.cdfp_aux_margins.output,
-    output:
-        figure("cdfp_fig14_three_branches"),
-    log:
-        "results/logs/cdfp_fig14.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig14.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_aux_fig14.py"
-
-
 rule cdfp_planar_aux:
     """Fig. 8: the planar 3-cable robot with one RPR branch; the AAS segment and the FMI along it."""
     output:
@@ -94,25 +50,6 @@ rule cdfp_planar_aux:
         branch=AUX["planar_branch"],
     script:
         "../scripts/cdfp_aux_planar.py"
-
-
-rule cdfp_fig08:
-    """Fig. 8: robot with the branch, AWS with the AAS segment and the force polygons, FMI along the segment."""
-    input:
-        aux=rules.cdfp_planar_aux.output[0],
-        planar=rules.cdfp_planar_example.output[0],
-    output:
-        figure("cdfp_fig08_planar_aux"),
-    log:
-        "results/logs/cdfp_fig08.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig08.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_aux_fig08.py"
 
 
 rule cdfp_rotation_sweep:
@@ -140,25 +77,6 @@ rule cdfp_rotation_sweep:
         "../scripts/cdfp_sweep.py"
 
 
-rule cdfp_fig15abc:
-    """Fig. 15(a-c): cable tensions along the sweep for each scheme and rate, the force jump marked."""
-    input:
-        sweep=rules.cdfp_rotation_sweep.output.sweep,
-        jump=rules.cdfp_rotation_sweep.output.jump,
-    output:
-        figure("cdfp_fig15abc_sweep"),
-    log:
-        "results/logs/cdfp_fig15abc.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig15abc.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_sweep_fig15abc.py"
-
-
 rule cdfp_davenport_fit:
     """Sec. 5: the Davenport gust spectrum and the rational filter fitted to it (coefficients, poles, errors)."""
     output:
@@ -175,24 +93,6 @@ rule cdfp_davenport_fit:
         wind={"mean_speed_ms": WIND["mean_speed_ms"], "davenport": WIND["davenport"]},
     script:
         "../scripts/cdfp_wind_davenport.py"
-
-
-rule cdfp_fig_davenport:
-    """Beyond the paper: the Davenport spectrum beside the fitted filter's spectrum, and the fit error."""
-    input:
-        rules.cdfp_davenport_fit.output,
-    output:
-        figure("cdfp_davenport_fit"),
-    log:
-        "results/logs/cdfp_fig_davenport.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig_davenport.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_wind_fig_davenport.py"
 
 
 rule cdfp_wind:
@@ -219,42 +119,6 @@ rule cdfp_wind:
         servo=servo_params(),
     script:
         "../scripts/cdfp_wind.py"
-
-
-rule cdfp_fig16:
-    """Fig. 16: the wind force on the end effector (magnitude, components) and the gust speed."""
-    input:
-        rules.cdfp_wind.output,
-    output:
-        figure("cdfp_fig16_wind_force"),
-    log:
-        "results/logs/cdfp_fig16.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig16.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_wind_fig16.py"
-
-
-rule cdfp_fig15def:
-    """Fig. 15(d-f): the six cable tensions under wind for each scheme, with the 1 kN bound."""
-    input:
-        rules.cdfp_wind.output,
-    output:
-        figure("cdfp_fig15def_wind_tensions"),
-    log:
-        "results/logs/cdfp_fig15def.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig15def.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_wind_fig15def.py"
 
 
 ENSEMBLE_SEEDS = WIND["ensemble_seeds"]
@@ -310,25 +174,6 @@ rule cdfp_wind_ensemble:
         merge_provenance=True,
     script:
         "../scripts/concat_parquet.py"
-
-
-rule cdfp_fig_wind_ensemble:
-    """Beyond the paper: the spread over seeds of each sec. 5 statistic, the paper's value marked."""
-    input:
-        ensemble=rules.cdfp_wind_ensemble.output[0],
-        paper_values="config/paper_values.yaml",
-    output:
-        figure("cdfp_wind_ensemble"),
-    log:
-        "results/logs/cdfp_fig_wind_ensemble.log",
-    benchmark:
-        "results/benchmarks/cdfp_fig_wind_ensemble.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/cdfp_wind_fig_ensemble.py"
 
 
 rule cdfp_wind_readings:

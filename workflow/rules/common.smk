@@ -9,6 +9,7 @@ from fastcdpr.config import ConfigError, check_workflow_config
 from fastcdpr.scorecard import TABLES as SCORECARD_TABLES
 from fastcdpr.uncertainty import POINTS, RERUN
 from fastcdpr.config_files import read_config_file
+from fastcdpr.plotting.figures import input_paths, match, output_path
 
 
 def _check_config():
@@ -55,25 +56,23 @@ def caption_stem(name):
     return name.replace("{", "").replace("}", "")
 
 
-def figure(name):
-    """Path of a regenerated figure (``name`` may hold wildcards such as {phi}), registered for
-    `rule all` when it holds none, and marked for the report with its caption
-    workflow/report/<name>.rst as listed in workflow/report/figures.yaml. A figure not listed
-    there is shown under "Not yet captioned" (tests/test_report.py fails until it is listed)."""
-    path = f"results/figures/{name}.png"
-    if "{" not in name:
-        target(path)
-    entry = REPORT_FIGURES.get(name)
-    if entry is None:
-        return report(
-            path, caption="../report/uncaptioned.rst", category=name.split("_")[0], subcategory="Not yet captioned"
-        )
-    return report(
-        path,
-        caption=f"../report/{caption_stem(name)}.rst",
-        category=entry["category"],
-        subcategory=entry["subcategory"],
-    )
+def products(names):
+    """The outputs of a figure rule (workflow/rules/figures.smk): name -> path of each figure
+    or Markdown table of fastcdpr.plotting.figures, registered for `rule all`; a figure is
+    marked for the report with its caption workflow/report/<key>.rst, its key in
+    workflow/report/figures.yaml being its name or a pattern it fills (``..._phi{phi}``). A
+    figure not listed there is shown under "Not yet captioned" (tests/test_report.py fails
+    until it is listed)."""
+    out = {}
+    for name in names:
+        path = target(output_path(name))
+        if path.endswith(".png"):
+            key = (match(name, REPORT_FIGURES) or (None,))[0]
+            entry = REPORT_FIGURES.get(key, {"category": name.split("_")[0], "subcategory": "Not yet captioned"})
+            caption = f"../report/{caption_stem(key)}.rst" if key else "../report/uncaptioned.rst"
+            path = report(path, caption=caption, category=entry["category"], subcategory=entry["subcategory"])
+        out[name] = path
+    return out
 
 
 # --- cdfp: the adopted geometry and the parameter groups of the auxiliary-branch rules

@@ -4,12 +4,13 @@
 # Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
     scorecard,
-    report_tables,
 
 
 rule scorecard:
     """results/scorecard.{parquet,md} from config/paper_values.yaml, config/paper_inputs.yaml and the results
-    (with the bands of the uncertainty runs, workflow/rules/uncertainty.smk)."""
+    (with the bands of the uncertainty runs, workflow/rules/uncertainty.smk); for the report
+    (`snakemake --report report.html`) the scorecard as a sortable HTML table, its status counts
+    (front page) and each figure's scorecard rows (its caption)."""
     input:
         unpack(band_inputs),
         **SCORECARD_INPUTS,
@@ -18,24 +19,6 @@ rule scorecard:
     output:
         parquet="results/scorecard.parquet",
         markdown="results/scorecard.md",
-    log:
-        "results/logs/scorecard.log",
-    benchmark:
-        "results/benchmarks/scorecard.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/scorecard.py"
-
-
-rule report_tables:
-    """The scorecard as a sortable HTML table (in the report), its status counts (front page)
-    and each figure's scorecard rows (its caption): `snakemake --report report.html`."""
-    input:
-        scorecard=rules.scorecard.output.parquet,
-    output:
         html=report(
             target("results/report/scorecard.html"),
             caption="../report/scorecard.rst",
@@ -44,9 +27,9 @@ rule report_tables:
         counts=target("results/report/counts.rst"),
         rows=[target(f"results/report/rows/{caption_stem(n)}.rst") for n, e in REPORT_FIGURES.items() if "rows" in e],
     log:
-        "results/logs/report_tables.log",
+        "results/logs/scorecard.log",
     benchmark:
-        "results/benchmarks/report_tables.tsv"
+        "results/benchmarks/scorecard.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -54,4 +37,4 @@ rule report_tables:
     params:
         rows={caption_stem(n): e["rows"] for n, e in REPORT_FIGURES.items() if "rows" in e},
     script:
-        "../scripts/report_tables.py"
+        "../scripts/scorecard.py"

@@ -1,5 +1,6 @@
 # Any cable robot (issue 13): the analyses of the robot files named in config `robots:`,
-# one rule per analysis, results/robots/{robot}/*.parquet and one figure per robot.
+# one job per robot for its four analyses (results/robots/{robot}/*.parquet) and one figure per
+# robot (rule robots_figures).
 from fastcdpr.robots import load_robot
 from fastcdpr.studies.robots import grid_poses
 
@@ -23,53 +24,29 @@ ROBOT_ANALYSES = ("tensions", "margins", "interference", "stiffness")
 
 wildcard_constraints:
     robot="|".join(ROBOTS) or "no-robot",
-    analysis="|".join(ROBOT_ANALYSES),
 
 
 rule robots_analysis:
-    """Tensions, wrench-feasible workspace with FMI/MMI, interference, or stiffness and
-    worst disturbance of one robot over its configured pose grid."""
+    """Tensions, wrench-feasible workspace with FMI/MMI, interference, and stiffness and worst
+    disturbance of one robot over its configured pose grid (one job per robot)."""
     input:
         lambda wc: robot_file(wc.robot),
     output:
-        "results/robots/{robot}/{analysis}.parquet",
+        **{analysis: f"results/robots/{{robot}}/{analysis}.parquet" for analysis in ROBOT_ANALYSES},
     log:
-        "results/logs/robots_{robot}_{analysis}.log",
+        "results/logs/robots_{robot}.log",
     benchmark:
-        "results/benchmarks/robots_analysis_{robot}_{analysis}.tsv"
+        "results/benchmarks/robots_analysis_{robot}.tsv"
     threads: 1
     resources:
         mem_mb=2000,
-        runtime=10,
+        runtime=20,
     params:
         settings=lambda wc: ROBOTS[wc.robot],
     script:
         "../scripts/robots_analysis.py"
 
 
-rule robots_fig_workspace:
-    """The robot's FMI over x-y at up to four heights, outside the workspace blank."""
-    input:
-        "results/robots/{robot}/margins.parquet",
-    output:
-        figure("robots_{robot}_workspace"),
-    log:
-        "results/logs/robots_fig_workspace_{robot}.log",
-    benchmark:
-        "results/benchmarks/robots_fig_workspace_{robot}.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/robots_fig_workspace.py"
-
-
-localrules:
-    robots_fig_workspace,
-
-
-for _name in ROBOTS:  # every robot's tables and figure are part of `rule all`
+for _name in ROBOTS:  # every robot's tables are part of `rule all` (its figure: rule robots_figures)
     for _analysis in ROBOT_ANALYSES:
         target(f"results/robots/{_name}/{_analysis}.parquet")
-    target(f"results/figures/robots_{_name}_workspace.png")

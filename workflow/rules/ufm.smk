@@ -2,17 +2,11 @@
 UFM = config["ufm"]
 
 
-# Small jobs (figures, gathers) run on the submitting node: a cluster job costs seconds to start.
+# Small jobs (gathers) run on the submitting node: a cluster job costs seconds to start.
 localrules:
-    ufm_fig04,
     ufm_sensitivity,
-    ufm_fig05,
-    ufm_fig06,
-    ufm_fig_mass,
     ufm_disturbance,
     ufm_disturbance_seeds,
-    ufm_fig_disturbance,
-    ufm_fig09,
     ufm_sobol,
 
 
@@ -34,24 +28,6 @@ rule ufm_phimax:
         search=UFM["phimax"],
     script:
         "../scripts/ufm_phimax.py"
-
-
-rule ufm_fig04:
-    """Fig. 4: polar plot of phi_max(theta) with phi_Max marked."""
-    input:
-        rules.ufm_phimax.output,
-    output:
-        figure("ufm_fig04_phimax"),
-    log:
-        "results/logs/ufm_fig04.log",
-    benchmark:
-        "results/benchmarks/ufm_fig04.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/ufm_fig04.py"
 
 
 SENSITIVITY = UFM["sensitivity"]["parameters"]
@@ -99,24 +75,6 @@ rule ufm_sensitivity:
         runtime=5,
     script:
         "../scripts/concat_parquet.py"
-
-
-rule ufm_fig05:
-    """Fig. 5: six panels of phi_Max against one parameter."""
-    input:
-        rules.ufm_sensitivity.output,
-    output:
-        figure("ufm_fig05_sensitivity"),
-    log:
-        "results/logs/ufm_fig05.log",
-    benchmark:
-        "results/benchmarks/ufm_fig05.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/ufm_fig05.py"
 
 
 OPTIMIZE = UFM["optimize"]
@@ -202,24 +160,6 @@ rule ufm_tension_grid:
         "../scripts/ufm_tension_grid.py"
 
 
-rule ufm_fig06:
-    """Fig. 6: six panels of tension (mg) over theta x phi, the paper's optimised design."""
-    input:
-        rules.ufm_tension_grid.output,
-    output:
-        figure("ufm_fig06_tensions"),
-    log:
-        "results/logs/ufm_fig06.log",
-    benchmark:
-        "results/benchmarks/ufm_fig06.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/ufm_fig06.py"
-
-
 MASS_SCAN = UFM["mass_scan"]
 MASS_DESIGNS = {k: UFM["designs"][k] for k in ("preliminary", "optimised_paper")}
 MASS_SHARD = SHARDS["ufm_mass_scan_masses"]
@@ -271,25 +211,6 @@ rule ufm_mass_scan:
         search=UFM["design_search"],
     script:
         "../scripts/ufm_mass_scan.py"
-
-
-rule ufm_fig_mass:
-    """phi_Max against mass, both designs and readings, with the in-bounds mass range."""
-    input:
-        scan=rules.ufm_mass_scan.output.scan,
-        ranges=rules.ufm_mass_scan.output.ranges,
-    output:
-        figure("ufm_mass_scan"),
-    log:
-        "results/logs/ufm_fig_mass.log",
-    benchmark:
-        "results/benchmarks/ufm_fig_mass.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/ufm_fig_mass.py"
 
 
 DISTURBANCE = UFM["disturbance"]
@@ -400,53 +321,6 @@ rule ufm_disturbance_readings:
         settings=DISTURBANCE,
     script:
         "../scripts/ufm_disturbance_readings.py"
-
-
-rule ufm_fig_disturbance:
-    """Figs. 7 and 8 (the paper's tilts 30 and 50 deg) at each configured tilt: disturbance norms
-    and minimum tensions."""
-    input:
-        rules.ufm_disturbance.output,
-    output:
-        figure("ufm_fig_disturbance_phi{phi}"),
-    log:
-        "results/logs/ufm_fig_disturbance_phi{phi}.log",
-    benchmark:
-        "results/benchmarks/ufm_fig_disturbance_phi{phi}.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    params:
-        phi=lambda w: float(w.phi),
-    script:
-        "../scripts/ufm_fig_disturbance.py"
-
-
-rule ufm_fig09:
-    """Fig. 9 (the paper's tilt 50 deg) at each configured tilt: the critical disturbance forces
-    and moments."""
-    input:
-        rules.ufm_disturbance.output,
-    output:
-        figure("ufm_fig09_critical_wrenches_phi{phi}"),
-    log:
-        "results/logs/ufm_fig09_phi{phi}.log",
-    benchmark:
-        "results/benchmarks/ufm_fig09_phi{phi}.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    params:
-        phi=lambda w: float(w.phi),
-    script:
-        "../scripts/ufm_fig09.py"
-
-
-for _phi in TILTS:
-    target(f"results/figures/ufm_fig_disturbance_phi{_phi}.png")
-    target(f"results/figures/ufm_fig09_critical_wrenches_phi{_phi}.png")
 
 
 SOBOL = {k: v for k, v in UFM["sobol"].items() if k != "enabled"}

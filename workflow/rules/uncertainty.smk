@@ -81,17 +81,24 @@ use rule ufm_tension_grid as uncertainty_ufm_tension_grid with:
 # --- the CDFP geometry: each of uncertainty.cdfp_geometry.parameters at the ends of its profile range
 
 
+BAND_GEOMETRY_RUNS = [(parameter, point) for parameter in BAND_GEOMETRY for point in POINTS]
+
+
 rule uncertainty_cdfp_geometry:
-    """The adopted CDFP geometry refitted with {parameter} at the {point} end of its profile range."""
+    """The adopted CDFP geometry refitted with each parameter of uncertainty.cdfp_geometry at
+    each end of its profile range (one job: each refit takes well under a second)."""
     input:
         unpack(cdfp_geometry_input),
         profiles=rules.cdfp_geometry_profiles.output[0],
     output:
-        "results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet",
+        [
+            f"results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet"
+            for parameter, point in BAND_GEOMETRY_RUNS
+        ],
     log:
-        "results/logs/uncertainty/cdfp_geometry_{parameter}_{point}_geometry.log",
+        "results/logs/uncertainty/cdfp_geometry.log",
     benchmark:
-        "results/benchmarks/uncertainty_cdfp_geometry_{parameter}_{point}.tsv"
+        "results/benchmarks/uncertainty_cdfp_geometry.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -99,6 +106,7 @@ rule uncertainty_cdfp_geometry:
     params:
         geometry=cdfp_geometry_param(),
         cost_ratio=UNCERTAINTY["cdfp_geometry"]["cost_ratio"],
+        runs=BAND_GEOMETRY_RUNS,  # (parameter, point) of each output, in order
     script:
         "../scripts/uncertainty_cdfp_geometry.py"
 

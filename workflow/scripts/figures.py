@@ -1,0 +1,19 @@
+"""Figure rules (workflow/rules/figures.smk): each named output, a figure or Markdown table of
+fastcdpr.plotting.figures, made from the rule's inputs."""
+
+from fastcdpr.logs import log_to
+from fastcdpr.plotting.figures import make
+
+log = log_to(snakemake.log[0])
+inputs = set(snakemake.input)
+
+
+def locate(path: str) -> str:
+    if path not in inputs:
+        raise KeyError(f"{path} is not an input of rule {snakemake.rule}")
+    return path
+
+
+for name, out in snakemake.output.items():
+    make(name, out, locate)
+    log.info("wrote %s", out)
