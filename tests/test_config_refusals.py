@@ -164,13 +164,13 @@ def test_the_shipped_config_warns_about_its_value_without_effect(tmp_path):
 
 def test_a_crashing_job_leaves_its_traceback_in_its_log(tmp_path):
     work = make_workdir(tmp_path)
-    table = work / "results" / "cdfp" / "planar_example.parquet"
-    table.parent.mkdir(parents=True)
-    table.write_text("not a parquet file")  # fig06 reads it and dies
-    run = snakemake(work, "-c1", "--allowed-rules", "cdfp_fig06", "--", "results/figures/cdfp_fig06_planar_decomposition.png",
-                    check=False)
+    (work / "results" / "cdfp").mkdir(parents=True)
+    for name in ("planar_example", "planar_aux"):  # the inputs of Figs. 6-8: Fig. 6 reads the first and dies
+        (work / "results" / "cdfp" / f"{name}.parquet").write_text("not a parquet file")
+    run = snakemake(work, "-c1", "--allowed-rules", "cdfp_figures_planar", "--",
+                    "results/figures/cdfp_fig06_planar_decomposition.png", check=False)
     assert run.returncode != 0
-    log = (work / "results" / "logs" / "cdfp_fig06.log").read_text()
+    log = (work / "results" / "logs" / "cdfp_figures_planar.log").read_text()
     assert "the step failed" in log and "Traceback (most recent call last)" in log, log
     assert "ArrowInvalid" in log or "Parquet" in log, log
 
@@ -183,5 +183,5 @@ def test_outputs_are_written_with_the_users_umask(tmp_path, umask, mode):
         snakemake(work, "-c1", "results/figures/cdfp_fig06_planar_decomposition.png")
     finally:
         os.umask(old)
-    for rel in ("cdfp/planar_example.parquet", "figures/cdfp_fig06_planar_decomposition.png", "logs/cdfp_fig06.log"):
+    for rel in ("cdfp/planar_example.parquet", "figures/cdfp_fig06_planar_decomposition.png", "logs/cdfp_figures_planar.log"):
         assert stat.S_IMODE((work / "results" / rel).stat().st_mode) == mode, rel

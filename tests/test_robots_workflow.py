@@ -27,8 +27,8 @@ def test_study_tables_share_the_pose_columns_and_agree(config):
 @pytest.mark.workflow
 def test_dry_run_plans_every_robot_analysis(tmp_path):
     jobs = planned_jobs(snakemake(make_workdir(tmp_path), "-n").stdout)
-    n = 2  # robots in the shipped config
-    assert jobs.get("robots_analysis") == 4 * n and jobs.get("robots_fig_workspace") == n
+    n = 2  # robots in the shipped config: one analysis job each, one figure job for all
+    assert jobs.get("robots_analysis") == n and jobs.get("robots_figures") == 1
 
 
 @pytest.mark.workflow

@@ -22,9 +22,9 @@ if shutil.which("sbatch") is None or subprocess.run(["scontrol", "ping"], captur
         raise RuntimeError("no running Slurm: .ci/run must call .ci/slurm-up before the tests")
     pytest.skip("no running Slurm (start one with `bash .ci/slurm-up`)", allow_module_level=True)
 
-# A quick subset of the shipped config's rules: two Slurm jobs and their local figures.
-TARGETS = ["results/figures/ufm_fig04_phimax.png", "results/figures/cdfp_fig06_planar_decomposition.png"]
-SLURM_RULES = {"ufm_phimax", "cdfp_planar_example"}
+# A quick subset of the shipped config's rules: three Slurm jobs, and the local figure job of two of them.
+TARGETS = ["results/ufm/phimax_preliminary.parquet", "results/figures/cdfp_fig06_planar_decomposition.png"]
+SLURM_RULES = {"ufm_phimax", "cdfp_planar_example", "cdfp_planar_aux"}
 TIMEOUT_S = 600  # a hang fails the test instead of the CI run
 
 
@@ -78,11 +78,10 @@ def test_outputs_equal_a_local_run(slurm_run):
     from tests.regression import FIGURE_RMS
 
     work, _ = slurm_run
-    for rel in ("ufm/phimax_preliminary.parquet", "cdfp/planar_example.parquet"):
+    for rel in ("ufm/phimax_preliminary.parquet", "cdfp/planar_example.parquet", "cdfp/planar_aux.parquet"):
         assert not compare_frames(read_parquet(work / "results" / rel)[0], read_parquet(BASELINE / rel)[0]), rel
-    for target in TARGETS:
-        name = target.removeprefix("results/figures/")
-        assert compare_images(str(BASELINE / "figures" / name), str(work / target), tol=FIGURE_RMS) is None
+    for name in ("cdfp_fig06_planar_decomposition.png", "cdfp_fig07_planar_hyperplanes.png", "cdfp_fig08_planar_aux.png"):
+        assert compare_images(str(BASELINE / "figures" / name), str(work / "results" / "figures" / name), tol=FIGURE_RMS) is None
 
 
 def test_job_over_its_memory_fails_with_its_log(tmp_path):
@@ -117,7 +116,7 @@ def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(tmp_path):
 
     rerun = slurm_snakemake(work, *TARGETS)
     assert rerun.returncode == 0, rerun.stdout[-3000:] + rerun.stderr[-5000:]
-    assert set(planned_jobs(rerun.stdout + rerun.stderr)) == {"ufm_phimax", "ufm_fig04"}, rerun.stdout[-3000:]
+    assert set(planned_jobs(rerun.stdout + rerun.stderr)) == {"ufm_phimax"}, rerun.stdout[-3000:]
 
 
 def test_sobol_study_at_reduced_size(tmp_path):

@@ -14,7 +14,7 @@ from tests.regression import make_workdir, planned_jobs, snakemake
 pytestmark = pytest.mark.workflow
 
 FIGURES = [f"results/figures/aas_telemetry_{f}.png" for f in ("fig12_model_attitude", "fig13_measured_attitude", "fig14_fitted_mass_centre")]
-RULES = {"aas_telemetry_synthetic", "aas_telemetry_compare", "aas_telemetry_fig"}
+RULES = {"aas_telemetry_synthetic", "aas_telemetry_compare", "aas_telemetry_figures"}
 
 
 def set_key(work, keys, value):
@@ -36,7 +36,7 @@ def telemetry_run(tmp_path_factory):
 
 def test_rule_all_plans_the_telemetry_rules(tmp_path):
     run = snakemake(make_workdir(tmp_path), "-n")
-    assert RULES | {"aas_telemetry_table6_md"} <= planned_jobs(run.stdout + run.stderr).keys()
+    assert RULES <= planned_jobs(run.stdout + run.stderr).keys()
 
 
 def test_seed_edit_reruns_exactly_the_dependent_rules(telemetry_run, tmp_path):

@@ -10,26 +10,23 @@ from tests.regression import DOCS_SCORECARD, README, compare_with_baseline, make
 pytestmark = pytest.mark.workflow
 
 # the ufm paper's rules (a dry run plans them all; an edit of ufm.model reruns them)
-UFM_RULES = {"ufm_phimax", "ufm_fig04", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_fig05", "ufm_optimize",
-             "ufm_tension_grid", "ufm_fig06", "ufm_mass_scan", "ufm_fig_mass", "ufm_disturbance_tilt",
-             "ufm_disturbance_seeds_tilt", "ufm_disturbance", "ufm_disturbance_seeds", "ufm_disturbance_readings",
-             "ufm_fig_disturbance", "ufm_fig09"}
+UFM_RULES = {"ufm_phimax", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_optimize", "ufm_tension_grid",
+             "ufm_mass_scan", "ufm_disturbance_tilt", "ufm_disturbance_seeds_tilt", "ufm_disturbance",
+             "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_figures_design", "ufm_figures_disturbance"}
 
 
 def test_dry_run_plans_every_rule(tmp_path):
     run = snakemake(make_workdir(tmp_path), "-n")
     jobs = planned_jobs(run.stdout + run.stderr)
-    assert UFM_RULES | {"scorecard", "report_tables", "all"} <= jobs.keys(), UFM_RULES - jobs.keys()
-    aas = {"aas_attitude_fit", "aas_tables", "aas_tables_md", "aas_force_vs_length", "aas_linearity",
-           "aas_fig05", "aas_fig06", "aas_fig09", "aas_fig10", "aas_linearity_map"}
+    assert UFM_RULES | {"scorecard", "all"} <= jobs.keys(), UFM_RULES - jobs.keys()
+    aas = {"aas_attitude_fit", "aas_tables", "aas_force_vs_length", "aas_linearity", "aas_figures"}
     assert aas <= jobs.keys(), aas - jobs.keys()
-    cdfp = {"cdfp_planar_example", "cdfp_fig06", "cdfp_fig07", "cdfp_geometry_fit", "cdfp_geometry_profiles",
-            "cdfp_fig_profiles", "cdfp_margins", "cdfp_fig09", "cdfp_hulls", "cdfp_fig10", "cdfp_timings"}
+    cdfp = {"cdfp_planar_example", "cdfp_geometry_fit", "cdfp_geometry_profiles", "cdfp_margins", "cdfp_hulls",
+            "cdfp_timings", "cdfp_figures_planar", "cdfp_figures_maps"}
     assert cdfp <= jobs.keys(), cdfp - jobs.keys()
-    cdfp_aux = {"cdfp_aux_margins", "cdfp_fig12", "cdfp_fig14", "cdfp_planar_aux", "cdfp_fig08", "cdfp_rotation_sweep",
-                "cdfp_fig15abc", "cdfp_davenport_fit", "cdfp_fig_davenport", "cdfp_wind", "cdfp_fig16", "cdfp_fig15def",
-                "cdfp_wind_ensemble_shard", "cdfp_wind_ensemble", "cdfp_fig_wind_ensemble", "cdfp_wind_readings",
-                "cdfp_aux_timings"}
+    cdfp_aux = {"cdfp_aux_margins", "cdfp_planar_aux", "cdfp_rotation_sweep", "cdfp_davenport_fit", "cdfp_wind",
+                "cdfp_wind_ensemble_shard", "cdfp_wind_ensemble", "cdfp_wind_readings", "cdfp_aux_timings",
+                "cdfp_figures_simulation"}
     assert cdfp_aux <= jobs.keys(), cdfp_aux - jobs.keys()
 
 
@@ -79,7 +76,7 @@ def test_editing_the_mass_reruns_exactly_the_dependent_rules(full_run):
     # the rules that read ufm.model, and what consumes their outputs; no other study's rule
     ufm = UFM_RULES | {"ufm_mass_scan_shard", "ufm_optimize_restarts",
                        "uncertainty_ufm_tension_grid"}  # the mass band's tension grid is at the configured mass's optimum
-    assert set(jobs) == ufm | {"scorecard", "report_tables", "all"}, jobs
+    assert set(jobs) == ufm | {"scorecard", "all"}, jobs
 
 
 def test_docs_show_the_current_scorecard(full_run):
