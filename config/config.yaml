@@ -418,7 +418,7 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
   ufm_mass_scan_masses: 41        # mass-scan masses per job (both designs)
   ufm_optimize_restarts: 1        # PSO restarts of eq. (16) per job
 
-robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_fig_workspace, part of rule all
+robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_figures, part of rule all
   cogiro:
     file: robots/cogiro.yaml        # relative to the repository; CoGiRo, 8 cables (Gouttefarde et al. 2015)
     grid: {x_m: [-6.0, 6.0, 25], y_m: [-4.5, 4.5, 19], z_m: [0.5, 3.5, 4]}  # [first, last, count]
