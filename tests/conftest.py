@@ -21,6 +21,16 @@ def full_run(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
+def shipped_dry_run(tmp_path_factory) -> str:
+    """The output of one `snakemake -n` of the shipped config in a fresh folder (the plan of
+    `rule all`), read by every test that checks what a run would do."""
+    from tests.regression import make_workdir, snakemake
+
+    run = snakemake(make_workdir(tmp_path_factory.mktemp("dry_run")), "-n")
+    return run.stdout + run.stderr
+
+
+@pytest.fixture(scope="session")
 def config() -> dict:
     with open(ROOT / "config" / "config.yaml") as f:
         return yaml.safe_load(f)

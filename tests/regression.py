@@ -27,11 +27,39 @@ def make_workdir(path: Path) -> Path:
 
 
 def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    """`snakemake -s Snakefile -d workdir *args`; a dry run (``-n``) runs Snakemake's command line
+    in this process (a fifth of the CPU time of a fresh interpreter, which imports Snakemake
+    and its plugins each time), its whole output in ``stdout``."""
     cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir), *args]
-    run = subprocess.run(cmd, capture_output=True, text=True)
+    run = _in_process(cmd) if "-n" in args else subprocess.run(cmd, capture_output=True, text=True)
     if check and run.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} failed:\n{run.stdout[-3000:]}\n{run.stderr[-5000:]}")
     return run
+
+
+def _in_process(cmd: list[str]) -> subprocess.CompletedProcess:
+    """``cmd`` (python -m snakemake ...) through snakemake.cli's parse_args and args_to_api, as
+    snakemake.cli.main runs them, with stdout and stderr captured; the working folder is restored."""
+    import contextlib
+    import io
+    import os
+
+    from snakemake.cli import args_to_api, parse_args
+    from snakemake.exceptions import print_exception
+
+    out, cwd = io.StringIO(), os.getcwd()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+        try:
+            parser, args = parse_args(cmd[3:])
+            code = 0 if args_to_api(args, parser) else 1
+        except SystemExit as e:  # the argument parser's refusals
+            code = e.code if isinstance(e.code, int) else 1
+        except Exception as e:  # as snakemake.cli.main
+            print_exception(e)
+            code = 1
+        finally:
+            os.chdir(cwd)
+    return subprocess.CompletedProcess(cmd, code, out.getvalue(), "")
 
 
 def planned_jobs(dry_run_output: str) -> dict[str, int]:

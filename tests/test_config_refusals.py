@@ -151,10 +151,9 @@ def test_an_overlay_value_without_effect_is_refused_naming_both_keys(tmp_path):
     assert_refused(work, run, out, "cdfp.geometry has no effect: cdfp.geometry_source = 'fitted'", "bad.yaml")
 
 
-def test_the_shipped_config_warns_about_its_value_without_effect(tmp_path):
-    _, run, out = dry_run(tmp_path, None)
-    assert run.returncode == 0, out[-3000:]
-    assert "CONFIG WARNING: cdfp.geometry has no effect: cdfp.geometry_source = 'fitted'" in out
+def test_the_shipped_config_warns_about_its_value_without_effect(shipped_dry_run, tmp_path):
+    assert "Job stats:" in shipped_dry_run, shipped_dry_run[-3000:]  # it ran
+    assert "CONFIG WARNING: cdfp.geometry has no effect: cdfp.geometry_source = 'fitted'" in shipped_dry_run
     _, run, out = dry_run(tmp_path / "b", "cdfp: {geometry_source: config}")
     assert run.returncode == 0 and "CONFIG WARNING" not in out, out[-3000:]
 

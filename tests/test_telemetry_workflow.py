@@ -34,9 +34,8 @@ def telemetry_run(tmp_path_factory):
     return work
 
 
-def test_rule_all_plans_the_telemetry_rules(tmp_path):
-    run = snakemake(make_workdir(tmp_path), "-n")
-    assert RULES <= planned_jobs(run.stdout + run.stderr).keys()
+def test_rule_all_plans_the_telemetry_rules(shipped_dry_run):
+    assert RULES <= planned_jobs(shipped_dry_run).keys()
 
 
 def test_seed_edit_reruns_exactly_the_dependent_rules(telemetry_run, tmp_path):

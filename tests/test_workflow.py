@@ -15,9 +15,8 @@ UFM_RULES = {"ufm_phimax", "ufm_sensitivity_shard", "ufm_sensitivity", "ufm_opti
              "ufm_disturbance_seeds", "ufm_disturbance_readings", "ufm_figures_design", "ufm_figures_disturbance"}
 
 
-def test_dry_run_plans_every_rule(tmp_path):
-    run = snakemake(make_workdir(tmp_path), "-n")
-    jobs = planned_jobs(run.stdout + run.stderr)
+def test_dry_run_plans_every_rule(shipped_dry_run):
+    jobs = planned_jobs(shipped_dry_run)
     assert UFM_RULES | {"scorecard", "all"} <= jobs.keys(), UFM_RULES - jobs.keys()
     aas = {"aas_attitude_fit", "aas_tables", "aas_force_vs_length", "aas_linearity", "aas_figures"}
     assert aas <= jobs.keys(), aas - jobs.keys()
