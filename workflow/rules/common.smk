@@ -57,7 +57,7 @@ def caption_stem(name):
 
 
 def products(names):
-    """The outputs of a figure rule (workflow/rules/figures.smk): name -> path of each figure
+    """The outputs of a figure rule of workflow/rules/figures.smk, name -> path of each figure
     or Markdown table of fastcdpr.plotting.figures, registered for `rule all`; a figure is
     marked for the report with its caption workflow/report/<key>.rst, its key in
     workflow/report/figures.yaml being its name or a pattern it fills (``..._phi{phi}``). A
