@@ -51,3 +51,14 @@ def test_cost_summary_lists_jobs_by_wall_time(tmp_path):
     text = (tmp_path / "summary.md").read_text()
     assert "| slow_phi30 | 20.0 | 10.0 | 300 |" in text and text.index("slow_phi30") < text.index("| fast |")
     assert "2 jobs, 21.5 s" in text
+
+
+def test_the_work_estimate_names_rules_of_the_workflow(config):
+    """Every rule that fastcdpr.work_estimate estimates (with the optional studies on) is a rule
+    of workflow/rules/, so a renamed or merged rule cannot leave its estimate behind."""
+    from fastcdpr.work_estimate import estimates
+    from tests.conftest import edited
+
+    c = edited(edited(config, ("ufm", "sobol", "enabled"), True), ("uncertainty", "ufm_design_search"), True)
+    defined = {name for name, _ in RULES} | {name for name, _ in USED}
+    assert {e.rule for e in estimates(c)} - defined == set()

@@ -156,3 +156,15 @@ def test_estimated_memory_is_within_a_factor_of_two_of_the_peak(config, tmp_path
     print(f"{rule}: estimated {est_mib:.0f} MiB, peak {peak_mib:.0f} MiB")
     assert est_mib / 2 <= peak_mib <= est_mib * 2, (rule, est_mib, peak_mib)
     assert peak_mib > 300  # the case is large enough for the held arrays, not the imports, to dominate
+
+
+def test_a_figure_rule_is_one_estimate_of_all_its_figures(config):
+    """The figures of one figure rule are made one after another in one job: one estimate whose
+    time is one job's imports plus every figure, and whose memory is that of its largest figure."""
+    est = [e for e in we.estimates(config) if e.rule == "cdfp_figures_simulation"]
+    assert len(est) == 1
+    (e,) = est
+    drawings = [p for p in e.parts if p.unit == "figure"]
+    assert len(drawings) == 3  # Figs. 15(a-c), 15(d-f), 16: those whose size the config sets
+    assert e.seconds == pytest.approx(we.BASE_S + sum(p.seconds for p in e.parts))
+    assert e.memory_bytes == pytest.approx(e.base_bytes + max(p.bytes for p in e.parts))
