@@ -36,6 +36,22 @@ def baseline_file(path: str) -> Path:
 BASELINE_FIGURES = sorted(p.stem for p in (BASELINE / "figures").glob("*.png"))
 
 
+def test_every_figure_and_table_is_made_by_one_figure_rule():
+    from fastcdpr.plotting.figures import PRODUCTS, SECTIONS, match
+
+    made = [name for names in SECTIONS.values() for name in names]
+    assert len(made) == len(set(made)) and {match(name, PRODUCTS)[0] for name in made} == set(PRODUCTS)
+
+
+def test_a_section_fills_each_pattern_with_every_configured_value():
+    from fastcdpr.plotting.figures import section
+
+    assert section("ufm_figures_disturbance", phi=["30", "50"]) == [
+        "ufm_fig_disturbance_phi30", "ufm_fig_disturbance_phi50",
+        "ufm_fig09_critical_wrenches_phi30", "ufm_fig09_critical_wrenches_phi50"]
+    assert section("robots_figures", robot=[]) == []
+
+
 def test_every_figure_of_the_workflow_is_made_here():
     from fastcdpr.plotting.figures import output_path
 
@@ -74,7 +90,7 @@ def test_a_figure_made_from_a_file_its_rule_does_not_declare_is_refused(tmp_path
     import runpy
     from types import SimpleNamespace
 
-    from snakemake.io import Namedlist
+    from snakemake.iocontainers import Namedlist
 
     fake = SimpleNamespace(input=Namedlist([]), output=Namedlist(fromdict={"ufm_fig04_phimax": str(tmp_path / "f.png")}),
                            log=Namedlist([str(tmp_path / "log")]), rule="some_figures")

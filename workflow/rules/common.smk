@@ -9,7 +9,7 @@ from fastcdpr.config import ConfigError, check_workflow_config
 from fastcdpr.scorecard import TABLES as SCORECARD_TABLES
 from fastcdpr.uncertainty import POINTS, RERUN
 from fastcdpr.config_files import read_config_file
-from fastcdpr.plotting.figures import input_paths, match, output_path
+from fastcdpr.plotting.figures import SECTIONS, input_paths, match, output_path, section
 
 
 def _check_config():

@@ -1,48 +1,8 @@
 # Every figure (and the Markdown tables beside them), one job per paper section: a job's
-# imports cost about a second, its figures about half a second each. What each figure is made
-# from, and how, is fastcdpr.plotting.figures; `snakemake results/figures/<name>.png` runs the
-# job of its section. The figures need no cluster node.
-FIGURE_RULES = {
-    "ufm_figures_design": ["ufm_fig04_phimax", "ufm_fig05_sensitivity", "ufm_fig06_tensions", "ufm_mass_scan"],
-    "ufm_figures_disturbance": [
-        *(f"ufm_fig_disturbance_phi{phi}" for phi in TILTS),
-        *(f"ufm_fig09_critical_wrenches_phi{phi}" for phi in TILTS),
-    ],
-    "aas_figures": [
-        "aas_fig05_force_vs_length",
-        "aas_fig06_fz_vs_fl",
-        "aas_fig09_line",
-        "aas_fig10_circle",
-        "aas_linearity_map",
-        "aas_tables",
-    ],
-    "aas_telemetry_figures": [
-        "aas_telemetry_fig12_model_attitude",
-        "aas_telemetry_fig13_measured_attitude",
-        "aas_telemetry_fig14_fitted_mass_centre",
-        "aas_telemetry_table6",
-    ],
-    "cdfp_figures_planar": [
-        "cdfp_fig06_planar_decomposition",
-        "cdfp_fig07_planar_hyperplanes",
-        "cdfp_fig08_planar_aux",
-    ],
-    "cdfp_figures_maps": [
-        "cdfp_fig09_fmi_mmi",
-        "cdfp_fig10_hulls",
-        "cdfp_geometry_profiles",
-        "cdfp_fig12_one_branch",
-        "cdfp_fig14_three_branches",
-    ],
-    "cdfp_figures_simulation": [
-        "cdfp_fig15abc_sweep",
-        "cdfp_fig15def_wind_tensions",
-        "cdfp_fig16_wind_force",
-        "cdfp_davenport_fit",
-        "cdfp_wind_ensemble",
-    ],
-    "robots_figures": [f"robots_{robot}_workspace" for robot in ROBOTS],
-}
+# imports cost about a second, its figures about half a second each. Which rule makes which
+# figure, what each is made from and how: fastcdpr.plotting.figures (SECTIONS, PRODUCTS).
+# `snakemake results/figures/<name>.png` runs the job of its section. No cluster node needed.
+FIGURES = {rule: section(rule, phi=TILTS, robot=list(ROBOTS)) for rule in SECTIONS}  # rule -> its figures
 
 
 localrules:
@@ -60,9 +20,9 @@ rule ufm_figures_design:
     """ufm III: Fig. 4 (phi_max of the preliminary design), Fig. 5 (sensitivity), Fig. 6
     (tensions of the optimised design) and, beyond the paper, phi_Max against mass."""
     input:
-        input_paths(FIGURE_RULES["ufm_figures_design"]),
+        input_paths(FIGURES["ufm_figures_design"]),
     output:
-        **products(FIGURE_RULES["ufm_figures_design"]),
+        **products(FIGURES["ufm_figures_design"]),
     log:
         "results/logs/ufm_figures_design.log",
     benchmark:
@@ -79,9 +39,9 @@ rule ufm_figures_disturbance:
     """ufm IV at each configured tilt: Figs. 7 and 8 (disturbance norms and minimum tensions) and
     Fig. 9 (critical disturbance forces and moments)."""
     input:
-        input_paths(FIGURE_RULES["ufm_figures_disturbance"]),
+        input_paths(FIGURES["ufm_figures_disturbance"]),
     output:
-        **products(FIGURE_RULES["ufm_figures_disturbance"]),
+        **products(FIGURES["ufm_figures_disturbance"]),
     log:
         "results/logs/ufm_figures_disturbance.log",
     benchmark:
@@ -98,9 +58,9 @@ rule aas_figures:
     """aas 3-4: Figs. 5, 6 (F_l, F_z against s_0), 9, 10 (forces along the line and the half
     circle), the map of 1 - R^2, and results/aas/tables.md (Tables 2-5 and the wall times)."""
     input:
-        input_paths(FIGURE_RULES["aas_figures"]),
+        input_paths(FIGURES["aas_figures"]),
     output:
-        **products(FIGURE_RULES["aas_figures"]),
+        **products(FIGURES["aas_figures"]),
     log:
         "results/logs/aas_figures.log",
     benchmark:
@@ -117,9 +77,9 @@ rule aas_telemetry_figures:
     """aas 4, measured forces: Figs. 12-14 analogues (forces and relative errors along the
     trajectory, per comparison of Table 6) and results/aas_telemetry/table6.md."""
     input:
-        input_paths(FIGURE_RULES["aas_telemetry_figures"]),
+        input_paths(FIGURES["aas_telemetry_figures"]),
     output:
-        **products(FIGURE_RULES["aas_telemetry_figures"]),
+        **products(FIGURES["aas_telemetry_figures"]),
     log:
         "results/logs/aas_telemetry_figures.log",
     benchmark:
@@ -135,9 +95,9 @@ rule aas_telemetry_figures:
 rule cdfp_figures_planar:
     """cdfp 3: Figs. 6 and 7 (the planar AWS by methods I and II) and Fig. 8 (with one branch)."""
     input:
-        input_paths(FIGURE_RULES["cdfp_figures_planar"]),
+        input_paths(FIGURES["cdfp_figures_planar"]),
     output:
-        **products(FIGURE_RULES["cdfp_figures_planar"]),
+        **products(FIGURES["cdfp_figures_planar"]),
     log:
         "results/logs/cdfp_figures_planar.log",
     benchmark:
@@ -154,9 +114,9 @@ rule cdfp_figures_maps:
     """cdfp 4: Fig. 9 (FMI and MMI maps), Fig. 10 (hulls), Figs. 12 and 14 (one and three
     branches) and, beyond the paper, the fit-cost profiles of the geometry."""
     input:
-        input_paths(FIGURE_RULES["cdfp_figures_maps"]),
+        input_paths(FIGURES["cdfp_figures_maps"]),
     output:
-        **products(FIGURE_RULES["cdfp_figures_maps"]),
+        **products(FIGURES["cdfp_figures_maps"]),
     log:
         "results/logs/cdfp_figures_maps.log",
     benchmark:
@@ -173,9 +133,9 @@ rule cdfp_figures_simulation:
     """cdfp 5: Fig. 15 (a-c: the sweep; d-f: tensions under wind), Fig. 16 (the wind force) and,
     beyond the paper, the Davenport fit and the spread over the wind ensemble's seeds."""
     input:
-        input_paths(FIGURE_RULES["cdfp_figures_simulation"]),
+        input_paths(FIGURES["cdfp_figures_simulation"]),
     output:
-        **products(FIGURE_RULES["cdfp_figures_simulation"]),
+        **products(FIGURES["cdfp_figures_simulation"]),
     log:
         "results/logs/cdfp_figures_simulation.log",
     benchmark:
@@ -191,9 +151,9 @@ rule cdfp_figures_simulation:
 rule robots_figures:
     """Each robot's FMI over x-y at up to four heights, outside the workspace blank (config `robots:`)."""
     input:
-        input_paths(FIGURE_RULES["robots_figures"]),
+        input_paths(FIGURES["robots_figures"]),
     output:
-        **products(FIGURE_RULES["robots_figures"]),
+        **products(FIGURES["robots_figures"]),
     log:
         "results/logs/robots_figures.log",
     benchmark:

@@ -32,6 +32,37 @@ class Product:
 
 PRODUCTS: dict[str, Product] = {}
 
+# The figure rules (workflow/rules/figures.smk), one job per paper section, and what each makes;
+# {phi} stands for each tilt of ufm.disturbance.tilts_deg, {robot} for each robot of `robots:`.
+SECTIONS = {
+    "ufm_figures_design": ["ufm_fig04_phimax", "ufm_fig05_sensitivity", "ufm_fig06_tensions", "ufm_mass_scan"],
+    "ufm_figures_disturbance": ["ufm_fig_disturbance_phi{phi}", "ufm_fig09_critical_wrenches_phi{phi}"],
+    "aas_figures": ["aas_fig05_force_vs_length", "aas_fig06_fz_vs_fl", "aas_fig09_line", "aas_fig10_circle",
+                    "aas_linearity_map", "aas_tables"],
+    "aas_telemetry_figures": ["aas_telemetry_fig12_model_attitude", "aas_telemetry_fig13_measured_attitude",
+                              "aas_telemetry_fig14_fitted_mass_centre", "aas_telemetry_table6"],
+    "cdfp_figures_planar": ["cdfp_fig06_planar_decomposition", "cdfp_fig07_planar_hyperplanes", "cdfp_fig08_planar_aux"],
+    "cdfp_figures_maps": ["cdfp_fig09_fmi_mmi", "cdfp_fig10_hulls", "cdfp_geometry_profiles", "cdfp_fig12_one_branch",
+                          "cdfp_fig14_three_branches"],
+    "cdfp_figures_simulation": ["cdfp_fig15abc_sweep", "cdfp_fig15def_wind_tensions", "cdfp_fig16_wind_force",
+                                "cdfp_davenport_fit", "cdfp_wind_ensemble"],
+    "robots_figures": ["robots_{robot}_workspace"],
+}
+
+
+def section(rule: str, **values) -> list[str]:
+    """The names that figure rule ``rule`` makes, each pattern of SECTIONS[rule] filled with every
+    value of its wildcard (``phi=["30", "50"]``), patterns in order, values within."""
+    names = []
+    for name in SECTIONS[rule]:
+        keys = re.findall(r"\{(\w+)\}", name)
+        if not keys:
+            names.append(name)
+        else:
+            (key,) = keys
+            names += [name.format(**{key: v}) for v in values[key]]
+    return names
+
 
 def _product(name: str, path: str = Product.path, **inputs: str):
     def register(make: Callable) -> Callable:
