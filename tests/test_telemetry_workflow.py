@@ -1,6 +1,7 @@
-"""The aas_telemetry rules in a scratch folder: planned by `rule all`, switched to a user's
-telemetry file by one config key, bad telemetry stopping the comparison with the column named
-and nothing half-written, and a seed edit rerunning exactly the dependent rules."""
+"""The aas_telemetry rules in scratch folders started from the session's full run: planned by
+`rule all`, switched to a user's telemetry file by one config key, bad telemetry stopping the
+comparison with the column named and nothing half-written, and a seed edit rerunning exactly
+the dependent rules."""
 
 import shutil
 
@@ -28,10 +29,10 @@ def set_key(work, keys, value):
 
 
 @pytest.fixture(scope="module")
-def telemetry_run(tmp_path_factory):
-    work = make_workdir(tmp_path_factory.mktemp("telemetry"))
-    snakemake(work, "-c1", *FIGURES)
-    return work
+def telemetry_run(full_run):
+    """A finished telemetry run: the session's full run (`rule all` runs the telemetry rules);
+    the tests copy from it and never change it."""
+    return full_run
 
 
 def test_rule_all_plans_the_telemetry_rules(shipped_dry_run):
