@@ -92,14 +92,22 @@ def read_config_file(path) -> ConfigFile:
     except UnicodeDecodeError as e:
         out.problems.append(f"{path}: not UTF-8 text (byte {e.start})")
         return out
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.load(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as e:
-        out.problems.append(syntax_message(path, e))
-        return out
-    if node is not None:
-        _walk(node, (), out)
+    try:  # libyaml's parser where present (a tenth of the time; the same nodes, marks and data)
+        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)(text)
+        try:
+            node = loader.get_single_node()
+            if node is not None:
+                _walk(node, (), out)  # before construction, which merges `<<:` keys into the node
+            data = loader.construct_document(node) if node is not None else None
+        finally:
+            loader.dispose()
+    except yaml.YAMLError:
+        try:  # the pure-Python loader's message, the one the refusals quote
+            yaml.load(text, Loader=yaml.SafeLoader)
+        except yaml.YAMLError as e:
+            out.problems = [syntax_message(path, e)]
+            return out
+        raise
     out.data = data
     if data is not None and not isinstance(data, dict):
         out.problems.append(f"{path}: the top level must be a mapping of keys (ufm:, aas:, cdfp:, ...), "
