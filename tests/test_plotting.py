@@ -93,7 +93,7 @@ def test_a_figure_made_from_a_file_its_rule_does_not_declare_is_refused(tmp_path
     from snakemake.iocontainers import Namedlist
 
     fake = SimpleNamespace(input=Namedlist([]), output=Namedlist(fromdict={"ufm_fig04_phimax": str(tmp_path / "f.png")}),
-                           log=Namedlist([str(tmp_path / "log")]), rule="some_figures")
+                           log=Namedlist([str(tmp_path / "log")]), wildcards=Namedlist(), rule="some_figures")
     with pytest.raises(KeyError, match="results/ufm/phimax_preliminary.parquet is not an input of rule some_figures"):
         runpy.run_path(str(ROOT / "workflow" / "scripts" / "figures.py"), init_globals={"snakemake": fake})
 

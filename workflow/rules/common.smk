@@ -58,14 +58,13 @@ def caption_stem(name):
 
 def products(names):
     """The outputs of a figure rule of workflow/rules/figures.smk, name -> path of each figure
-    or Markdown table of fastcdpr.plotting.figures, registered for `rule all`; a figure is
-    marked for the report with its caption workflow/report/<key>.rst, its key in
-    workflow/report/figures.yaml being its name or a pattern it fills (``..._phi{phi}``). A
-    figure not listed there is shown under "Not yet captioned" (tests/test_report.py fails
-    until it is listed)."""
+    or Markdown table of fastcdpr.plotting.figures (names may hold the rule's wildcards); a
+    figure is marked for the report with its caption workflow/report/<key>.rst, its key in
+    workflow/report/figures.yaml being its name or a pattern it fills. A figure not listed there
+    is shown under "Not yet captioned" (tests/test_report.py fails until it is listed)."""
     out = {}
     for name in names:
-        path = target(output_path(name))
+        path = output_path(name)
         if path.endswith(".png"):
             key = (match(name, REPORT_FIGURES) or (None,))[0]
             entry = REPORT_FIGURES.get(key, {"category": name.split("_")[0], "subcategory": "Not yet captioned"})

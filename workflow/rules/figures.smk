@@ -2,7 +2,9 @@
 # imports cost about a second, its figures about half a second each. Which rule makes which
 # figure, what each is made from and how: fastcdpr.plotting.figures (SECTIONS, PRODUCTS).
 # `snakemake results/figures/<name>.png` runs the job of its section. No cluster node needed.
-FIGURES = {rule: section(rule, phi=TILTS, robot=list(ROBOTS)) for rule in SECTIONS}  # rule -> its figures
+for _rule in SECTIONS:  # every figure and table is part of `rule all`
+    for _name in section(_rule, phi=TILTS, robot=list(ROBOTS)):
+        target(output_path(_name))
 
 
 localrules:
@@ -20,9 +22,9 @@ rule ufm_figures_design:
     """ufm III: Fig. 4 (phi_max of the preliminary design), Fig. 5 (sensitivity), Fig. 6
     (tensions of the optimised design) and, beyond the paper, phi_Max against mass."""
     input:
-        input_paths(FIGURES["ufm_figures_design"]),
+        input_paths(SECTIONS["ufm_figures_design"]),
     output:
-        **products(FIGURES["ufm_figures_design"]),
+        **products(SECTIONS["ufm_figures_design"]),
     log:
         "results/logs/ufm_figures_design.log",
     benchmark:
@@ -36,16 +38,16 @@ rule ufm_figures_design:
 
 
 rule ufm_figures_disturbance:
-    """ufm IV at each configured tilt: Figs. 7 and 8 (disturbance norms and minimum tensions) and
-    Fig. 9 (critical disturbance forces and moments)."""
+    """ufm IV at tilt {phi} (one job per configured tilt): Figs. 7 and 8 (disturbance norms and
+    minimum tensions) and Fig. 9 (critical disturbance forces and moments)."""
     input:
-        input_paths(FIGURES["ufm_figures_disturbance"]),
+        input_paths(SECTIONS["ufm_figures_disturbance"]),
     output:
-        **products(FIGURES["ufm_figures_disturbance"]),
+        **products(SECTIONS["ufm_figures_disturbance"]),
     log:
-        "results/logs/ufm_figures_disturbance.log",
+        "results/logs/ufm_figures_disturbance_phi{phi}.log",
     benchmark:
-        "results/benchmarks/ufm_figures_disturbance.tsv"
+        "results/benchmarks/ufm_figures_disturbance_phi{phi}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -58,9 +60,9 @@ rule aas_figures:
     """aas 3-4: Figs. 5, 6 (F_l, F_z against s_0), 9, 10 (forces along the line and the half
     circle), the map of 1 - R^2, and results/aas/tables.md (Tables 2-5 and the wall times)."""
     input:
-        input_paths(FIGURES["aas_figures"]),
+        input_paths(SECTIONS["aas_figures"]),
     output:
-        **products(FIGURES["aas_figures"]),
+        **products(SECTIONS["aas_figures"]),
     log:
         "results/logs/aas_figures.log",
     benchmark:
@@ -77,9 +79,9 @@ rule aas_telemetry_figures:
     """aas 4, measured forces: Figs. 12-14 analogues (forces and relative errors along the
     trajectory, per comparison of Table 6) and results/aas_telemetry/table6.md."""
     input:
-        input_paths(FIGURES["aas_telemetry_figures"]),
+        input_paths(SECTIONS["aas_telemetry_figures"]),
     output:
-        **products(FIGURES["aas_telemetry_figures"]),
+        **products(SECTIONS["aas_telemetry_figures"]),
     log:
         "results/logs/aas_telemetry_figures.log",
     benchmark:
@@ -95,9 +97,9 @@ rule aas_telemetry_figures:
 rule cdfp_figures_planar:
     """cdfp 3: Figs. 6 and 7 (the planar AWS by methods I and II) and Fig. 8 (with one branch)."""
     input:
-        input_paths(FIGURES["cdfp_figures_planar"]),
+        input_paths(SECTIONS["cdfp_figures_planar"]),
     output:
-        **products(FIGURES["cdfp_figures_planar"]),
+        **products(SECTIONS["cdfp_figures_planar"]),
     log:
         "results/logs/cdfp_figures_planar.log",
     benchmark:
@@ -114,9 +116,9 @@ rule cdfp_figures_maps:
     """cdfp 4: Fig. 9 (FMI and MMI maps), Fig. 10 (hulls), Figs. 12 and 14 (one and three
     branches) and, beyond the paper, the fit-cost profiles of the geometry."""
     input:
-        input_paths(FIGURES["cdfp_figures_maps"]),
+        input_paths(SECTIONS["cdfp_figures_maps"]),
     output:
-        **products(FIGURES["cdfp_figures_maps"]),
+        **products(SECTIONS["cdfp_figures_maps"]),
     log:
         "results/logs/cdfp_figures_maps.log",
     benchmark:
@@ -133,9 +135,9 @@ rule cdfp_figures_simulation:
     """cdfp 5: Fig. 15 (a-c: the sweep; d-f: tensions under wind), Fig. 16 (the wind force) and,
     beyond the paper, the Davenport fit and the spread over the wind ensemble's seeds."""
     input:
-        input_paths(FIGURES["cdfp_figures_simulation"]),
+        input_paths(SECTIONS["cdfp_figures_simulation"]),
     output:
-        **products(FIGURES["cdfp_figures_simulation"]),
+        **products(SECTIONS["cdfp_figures_simulation"]),
     log:
         "results/logs/cdfp_figures_simulation.log",
     benchmark:
@@ -149,15 +151,16 @@ rule cdfp_figures_simulation:
 
 
 rule robots_figures:
-    """Each robot's FMI over x-y at up to four heights, outside the workspace blank (config `robots:`)."""
+    """Robot {robot}'s FMI over x-y at up to four heights, outside the workspace blank (one job per
+    robot of config `robots:`)."""
     input:
-        input_paths(FIGURES["robots_figures"]),
+        input_paths(SECTIONS["robots_figures"]),
     output:
-        **products(FIGURES["robots_figures"]),
+        **products(SECTIONS["robots_figures"]),
     log:
-        "results/logs/robots_figures.log",
+        "results/logs/robots_figures_{robot}.log",
     benchmark:
-        "results/benchmarks/robots_figures.tsv"
+        "results/benchmarks/robots_figures_{robot}.tsv"
     threads: 1
     resources:
         mem_mb=1000,

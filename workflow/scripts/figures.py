@@ -14,6 +14,6 @@ def locate(path: str) -> str:
     return path
 
 
-for name, out in snakemake.output.items():
-    make(name, out, locate)
+for name, out in snakemake.output.items():  # names as the rule writes them: {phi}, {robot} of its job
+    make(name.format(**dict(snakemake.wildcards.items())), out, locate)
     log.info("wrote %s", out)

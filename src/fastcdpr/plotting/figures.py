@@ -33,7 +33,8 @@ class Product:
 PRODUCTS: dict[str, Product] = {}
 
 # The figure rules (workflow/rules/figures.smk), one job per paper section, and what each makes;
-# {phi} stands for each tilt of ufm.disturbance.tilts_deg, {robot} for each robot of `robots:`.
+# a rule whose figures hold {phi} (each tilt of ufm.disturbance.tilts_deg) or {robot} (each robot
+# of `robots:`) runs once per value: their captions name it.
 SECTIONS = {
     "ufm_figures_design": ["ufm_fig04_phimax", "ufm_fig05_sensitivity", "ufm_fig06_tensions", "ufm_mass_scan"],
     "ufm_figures_disturbance": ["ufm_fig_disturbance_phi{phi}", "ufm_fig09_critical_wrenches_phi{phi}"],
@@ -94,11 +95,14 @@ def match(name: str, keys) -> tuple[str, dict[str, str]] | None:
 
 
 def product(name: str) -> tuple[Product, dict[str, str]]:
-    """The product made as ``name`` and its wildcards; KeyError if none is registered."""
+    """The product made as ``name`` and its wildcards (a pattern's own: ``{phi}`` stays
+    ``{phi}``, for a rule with wildcards); KeyError if none is registered."""
     found = match(name, PRODUCTS)
     if found is None:
         raise KeyError(f"no figure or table {name!r} in fastcdpr.plotting.figures")
     key, wildcards = found
+    if key == name:
+        wildcards = {w: f"{{{w}}}" for w in re.findall(r"\{(\w+)\}", key)}
     return PRODUCTS[key], wildcards
 
 
