@@ -1,6 +1,7 @@
-"""The aas_telemetry rules in a scratch folder: planned by `rule all`, switched to a user's
-telemetry file by one config key, bad telemetry stopping the comparison with the column named
-and nothing half-written, and a seed edit rerunning exactly the dependent rules."""
+"""The aas_telemetry rules in scratch folders started from the session's full run: planned by
+`rule all`, switched to a user's telemetry file by one config key, bad telemetry stopping the
+comparison with the column named and nothing half-written, and a seed edit rerunning exactly
+the dependent rules."""
 
 import shutil
 
@@ -14,7 +15,7 @@ from tests.regression import make_workdir, planned_jobs, snakemake
 pytestmark = pytest.mark.workflow
 
 FIGURES = [f"results/figures/aas_telemetry_{f}.png" for f in ("fig12_model_attitude", "fig13_measured_attitude", "fig14_fitted_mass_centre")]
-RULES = {"aas_telemetry_synthetic", "aas_telemetry_compare", "aas_telemetry_fig"}
+RULES = {"aas_telemetry_synthetic", "aas_telemetry_compare", "aas_telemetry_figures"}
 
 
 def set_key(work, keys, value):
@@ -28,15 +29,14 @@ def set_key(work, keys, value):
 
 
 @pytest.fixture(scope="module")
-def telemetry_run(tmp_path_factory):
-    work = make_workdir(tmp_path_factory.mktemp("telemetry"))
-    snakemake(work, "-c1", *FIGURES)
-    return work
+def telemetry_run(full_run):
+    """A finished telemetry run: the session's full run (`rule all` runs the telemetry rules);
+    the tests copy from it and never change it."""
+    return full_run
 
 
-def test_rule_all_plans_the_telemetry_rules(tmp_path):
-    run = snakemake(make_workdir(tmp_path), "-n")
-    assert RULES | {"aas_telemetry_table6_md"} <= planned_jobs(run.stdout + run.stderr).keys()
+def test_rule_all_plans_the_telemetry_rules(shipped_dry_run):
+    assert RULES <= planned_jobs(shipped_dry_run).keys()
 
 
 def test_seed_edit_reruns_exactly_the_dependent_rules(telemetry_run, tmp_path):
