@@ -409,11 +409,11 @@ uncertainty:  # ours: bands on the scorecard rows an INFERRED value feeds (workf
   gust_drag_coefficient: [0.002, 0.005]
 
 shards:  # how the heavy studies split into jobs (execution only: no result depends on these).
-  # Sized for two local cores (about two jobs per study: each job pays ~2 s of start-up);
+  # Sized for two local cores (about two jobs per study: each job pays ~1 s of start-up);
   # on a cluster, smaller shards spread a study over more nodes.
   ufm_sensitivity_parameters: 3   # ufm.sensitivity parameters per job
   ufm_disturbance_seeds: 10       # seed-study seeds per job, per tilt
-  cdfp_wind_ensemble_seeds: 100   # wind-ensemble seeds per job
+  cdfp_wind_ensemble_seeds: 200   # wind-ensemble seeds per job (the whole ensemble: ~1 s of work)
   ufm_sobol_designs: 4096         # Sobol-study designs (phi_Max evaluations) per job
   ufm_mass_scan_masses: 41        # mass-scan masses per job (both designs)
   ufm_optimize_restarts: 1        # PSO restarts of eq. (16) per job
