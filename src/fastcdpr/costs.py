@@ -1,15 +1,31 @@
 """What each workflow job cost: the Snakemake benchmark files (results/benchmarks/*.tsv) in
 one table and one Markdown summary, most expensive first."""
 
+import re
 from pathlib import Path
 
 import pandas as pd
 
 
-def cost_table(folder: Path) -> pd.DataFrame:
-    """One row per benchmark file (job): wall and CPU time (s), max RSS (MB) of its last run."""
+def _matcher(patterns):
+    """A test of a file name against the rules' benchmark patterns (``{wildcard}`` matches
+    any non-empty text); None: every file."""
+    if patterns is None:
+        return lambda name: True
+    regex = re.compile("|".join("".join(".+" if part.startswith("{") else re.escape(part)
+                                        for part in re.split(r"(\{[^}]*\})", Path(p).name)) for p in patterns))
+    return lambda name: regex.fullmatch(name) is not None
+
+
+def cost_table(folder: Path, patterns=None) -> pd.DataFrame:
+    """One row per benchmark file (job): wall and CPU time (s), max RSS (MB) of its last run;
+    only the files that match one of ``patterns`` (the rules' ``benchmark:`` paths) if given,
+    so the files of rules a newer workflow no longer has are left out."""
     rows = []
+    keep = _matcher(patterns)
     for f in sorted(Path(folder).glob("*.tsv")):
+        if not keep(f.name):
+            continue
         b = pd.read_csv(f, sep="\t").iloc[-1]
         rows.append({"job": f.stem, "wall_s": float(b["s"]), "cpu_s": float(b["cpu_time"]),
                      "max_rss_MB": float(b["max_rss"])})
@@ -17,9 +33,10 @@ def cost_table(folder: Path) -> pd.DataFrame:
         "wall_s", ascending=False, ignore_index=True)
 
 
-def write_cost_summary(folder: Path) -> None:
-    """``folder``/summary.md from the benchmark files in ``folder`` (nothing if there are none)."""
-    table = cost_table(folder)
+def write_cost_summary(folder: Path, patterns=None) -> None:
+    """``folder``/summary.md from the benchmark files in ``folder`` that match ``patterns``
+    (see :func:`cost_table`; nothing if there are none)."""
+    table = cost_table(folder, patterns)
     if table.empty:
         return
     lines = [
