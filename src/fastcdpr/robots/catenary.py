@@ -34,6 +34,7 @@ Paper: J.-N. Yin, P. Jiang, R. Yao, "An approximately analytical solution method
 cable-driven parallel robot in FAST", Research in Astronomy and Astrophysics 21 (2021).
 """
 
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -90,9 +91,37 @@ class _Setup(NamedTuple):
     gravity: np.ndarray  # gravity wrench (n, 6)
 
 
-def _setup(robot: Robot, poses) -> _Setup:
+class _RobotTerms(NamedTuple):
+    """What the solvers need of a robot alone (:func:`_robot_terms`)."""
+
+    platform_points: np.ndarray  # a_i as (3, 6), contiguous: the layout of one matmul
+    frame_points: np.ndarray  # (3, 6), m
+    gravity: np.ndarray | None  # the gravity wrench (1, 6) when it is the same at every pose, else None
+    moment_scale: float  # m, :func:`moment_scale`
+    ea: np.ndarray  # (6, 1) N
+    weight_per_length: np.ndarray  # (6, 1) N/m
+
+
+@lru_cache(maxsize=8)
+def _robot_terms(robot: Robot) -> _RobotTerms:
+    """The checks and pose-independent terms of ``robot``, computed once per robot (a
+    :class:`~fastcdpr.robots.model.Robot` is immutable and hashed by identity)."""
     if robot.m != 6 or not robot.is_("catenary").all():
         raise ValueError(f"{robot.name}: the catenary solvers need six catenary cables, got {', '.join(robot.models)}")
+    constant = robot.com_in_base and np.ndim(robot.mass) == 0  # the same gravity wrench at every pose
+    origin = Poses(np.zeros((1, 3)), np.eye(3)[None])
+    return _RobotTerms(
+        np.ascontiguousarray(robot.platform_points.T),
+        robot.frame_points.T,
+        gravity_wrench(robot, origin) if constant else None,
+        moment_scale(robot),
+        robot.ea[:, None],
+        robot.weight_per_length[:, None],
+    )
+
+
+def _setup(robot: Robot, poses) -> _Setup:
+    terms = _robot_terms(robot)
     p = as_poses(robot, poses)
     if p.base_rotation is not None:
         raise ValueError("the catenary solvers work in the world frame: give no base_rotation")
@@ -102,10 +131,9 @@ def _setup(robot: Robot, poses) -> _Setup:
     )
     # the vectors and arms of fastcdpr.cables.straight.cable_geometry (without its unit
     # vectors), held as (n, 3, 6): the layout of one matmul and of the solvers' batch-last views
-    arm = flat.rotation @ np.ascontiguousarray(robot.platform_points.T)
-    chord = robot.frame_points.T - (flat.position[..., None] + arm)
-    constant = robot.com_in_base and np.ndim(robot.mass) == 0  # the same gravity wrench at every pose
-    gravity = gravity_wrench(robot, Poses(flat.position[:1], flat.rotation[:1]) if constant else flat)
+    arm = flat.rotation @ terms.platform_points
+    chord = terms.frame_points - (flat.position[..., None] + arm)
+    gravity = gravity_wrench(robot, flat) if terms.gravity is None else terms.gravity
     return _Setup(shape, flat, chord.transpose(0, 2, 1), arm.transpose(0, 2, 1), np.broadcast_to(gravity, (len(flat.position), 6)))
 
 
@@ -274,8 +302,9 @@ def solve_iteration(
     lh, height, g = plane.lh, plane.height, plane.g
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
     # the residual rows (end-point errors along h and z, balance) in units of the tolerances
-    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * moment_scale(robot)] * 3)[:, None]
-    ea, w = robot.ea[:, None], robot.weight_per_length[:, None]
+    terms = _robot_terms(robot)
+    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * terms.moment_scale] * 3)[:, None]
+    ea, w = terms.ea, terms.weight_per_length
 
     def evaluate(x, cols):
         """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the cable blocks'
