@@ -189,21 +189,36 @@ def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_
     dZ/dF_l, dZ/dF_z, dZ/ds (the 3-D Jacobian restricted to the plane), kept apart for
     solvers that use them entry by entry; with ``lengths=False`` the six arrays without the
     two derivatives with respect to s."""
+    lh, z, terms = catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear_density, gravity)
+    return lh, z, *catenary_plane_derivatives(terms, ea, lengths=lengths)
+
+
+def catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
+    """L_h and Z (...) m of :func:`catenary_plane_partials` and the intermediates (a tuple of
+    arrays of the batch's shape) from which :func:`catenary_plane_derivatives` gives their
+    partials: Newton solvers take the derivatives only where they step."""
     fl = np.asarray(horizontal, dtype=float)
     with np.errstate(**_QUIET):
         fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _plane_terms(
             fl * fl, vertical, unstrained_length, ea, linear_density, gravity
         )
-        jj, kk = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s)
         se = s / ea
         g = se + integral
+        return fl * g, _height(fz, w * s, se, z_weight), (fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g)
+
+
+def catenary_plane_derivatives(terms, ea, *, lengths: bool = True):
+    """The six (``lengths=False``: four) partials of :func:`catenary_plane_partials` from the
+    intermediates of :func:`catenary_plane_end_point` and ``ea`` (N)."""
+    fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g = terms
+    with np.errstate(**_QUIET):
+        jj, kk = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s)
         fl2jj = fl2 * jj
         flk = fl * kk
-        lh, z = fl * g, _height(fz, w * s, se, z_weight)
         if not lengths:
-            return lh, z, g - fl2jj, -flk, flk, -se - fl2jj
-        ds_factor = 1.0 / ea + 1.0 / t1
-        return lh, z, g - fl2jj, -flk, fl * ds_factor, flk, -se - fl2jj, -fz1 * ds_factor
+            return g - fl2jj, -flk, flk, -se - fl2jj
+        ds_factor = 1.0 / np.asarray(ea, dtype=float) + 1.0 / t1
+        return g - fl2jj, -flk, fl * ds_factor, flk, -se - fl2jj, -fz1 * ds_factor
 
 
 def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
@@ -411,13 +426,14 @@ def solve_catenary_plane(
     x = list(_plane_start(target[0], target[1], s, ea, density * gravity, target[0]))
 
     def evaluate(x, cols):
-        lh_end, z_end, *jac = catenary_plane_partials(x[0], x[1], s[cols], ea[cols], density[cols], gravity, lengths=False)
+        lh_end, z_end, terms = catenary_plane_end_point(x[0], x[1], s[cols], ea[cols], density[cols], gravity)
         e1, e2 = lh_end - target[0, cols], z_end - target[1, cols]
         norm = np.sqrt(e1 * e1 + e2 * e2)
-        return [e1, e2, *jac], norm, norm
+        return [e1, e2, *terms], norm, norm
 
     def step(state, cols):  # Cramer's rule
-        e1, e2, a11, a12, a21, a22 = state
+        e1, e2, *terms = state
+        a11, a12, a21, a22 = catenary_plane_derivatives(terms, ea[cols], lengths=False)
         det = a11 * a22 - a12 * a21
         return [(a22 * e1 - a12 * e2) / det, (a11 * e2 - a21 * e1) / det]
 

@@ -42,7 +42,8 @@ import numpy as np
 from fastcdpr.cables.catenary import (
     catenary_end_point,
     catenary_end_point_and_jacobian,
-    catenary_plane_partials,
+    catenary_plane_derivatives,
+    catenary_plane_end_point,
     damped_newton,
     failure_message,
     solve_catenary_plane,
@@ -307,13 +308,13 @@ def solve_iteration(
     ea, w = terms.ea, terms.weight_per_length
 
     def evaluate(x, cols):
-        """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the cable blocks'
-        partials (a11, a12, b1, a21, a22, b2) and the residual (18, m) (end-point errors e1
-        along h_i and e2 along z in m, the balance in N and N m); its merit (largest scaled
-        residual, e1 counted by its largest horizontal component) and score (sum of squared
-        scaled residuals)."""
+        """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the catenary
+        intermediates of its partials (:func:`~fastcdpr.cables.catenary.catenary_plane_end_point`)
+        and the residual (18, m) (end-point errors e1 along h_i and e2 along z in m, the
+        balance in N and N m); its merit (largest scaled residual, e1 counted by its largest
+        horizontal component) and score (sum of squared scaled residuals)."""
         fl, fz, s = x
-        lh_end, z_end, *partials = catenary_plane_partials(fl, fz, s, ea, w, DOWN)
+        lh_end, z_end, terms = catenary_plane_end_point(fl, fz, s, ea, w, DOWN)
         bal = plane.gravity[:, cols] + _wrench(g[..., cols], np.concatenate([fl, fz]))
         res = np.concatenate([lh_end - lh[:, cols], z_end - height[:, cols], bal])
         scaled = res * scale
@@ -324,14 +325,15 @@ def solve_iteration(
         if not s.min(initial=np.inf) > 0.0:  # s_0 <= 0 solves the equations formally but is no cable
             bad = ~(s > 0.0).all(axis=0)
             merit, score = np.where(bad, np.inf, merit), np.where(bad, np.inf, score)
-        return [*partials, res], merit, score
+        return [*terms, res], merit, score
 
     def step(state, cols):
         """Exact Newton step through the Schur complement of the 2 x 2 cable blocks
         ``A_i (dF_l, dF_z) + b_i ds_i = -e_i``, ``G_l dF_l + G_z dF_z = -bal``:
         ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 e``,
         ``q = A^-1 b``; returned as minus the step, (p_l + q_l ds, p_z + q_z ds, -ds)."""
-        a11, a12, b1, a21, a22, b2, res = state
+        *terms, res = state
+        a11, a12, b1, a21, a22, b2 = catenary_plane_derivatives(terms, ea)
         e1, e2 = res[:6], res[6:12]
         inv_det = 1.0 / (a11 * a22 - a12 * a21)
         p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
