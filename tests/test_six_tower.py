@@ -311,6 +311,21 @@ def test_a_robot_with_its_own_cable_per_cable_is_solved_cable_by_cable(mech, k2_
     assert aas.valid and np.abs(aas.tension / sol.tension - 1).max() < 3e-3
 
 
+def test_each_robot_balances_its_own_weight(mech, k2_attitude):
+    # the solvers keep a robot's pose-independent terms (gravity wrench, points) per robot: a
+    # heavier copy solved after the original balances its own weight, not the original's
+    poses = _poses(K2, k2_attitude)
+    light = cat.solve_iteration(mech.robot, poses)
+    heavy_robot = dataclasses.replace(mech.robot, mass=2.0 * mech.robot.mass)
+    heavy = cat.solve_iteration(heavy_robot, poses, tol_length=1e-11, tol_force=1e-8)
+    p, arms = chords(mech, K2, k2_attitude)
+    w = np.array([0.0, 0.0, -heavy_robot.mass * heavy_robot.gravity])
+    assert np.abs(w - heavy.force.sum(axis=0)).max() < 1e-8
+    assert np.abs(np.cross(mech.mass_centre, w) - np.cross(arms, heavy.force).sum(axis=0)).max() < 1e-7
+    assert heavy.tension.sum() > 1.5 * light.tension.sum()
+    np.testing.assert_array_equal(cat.solve_iteration(mech.robot, poses).force, light.force)
+
+
 def test_catenary_solvers_refuse_other_robots():
     cogiro = fc.load_robot(fc.shipped_robot("cogiro"))
     for solve in (cat.solve_iteration, cat.solve_aas):
