@@ -303,9 +303,9 @@ def solve_iteration(
     lh, height, g = plane.lh, plane.height, plane.g
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
     # the residual rows (end-point errors along h and z, balance) in units of the tolerances
-    terms = _robot_terms(robot)
-    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * terms.moment_scale] * 3)[:, None]
-    ea, w = terms.ea, terms.weight_per_length
+    robot_terms = _robot_terms(robot)
+    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * robot_terms.moment_scale] * 3)[:, None]
+    ea, w = robot_terms.ea, robot_terms.weight_per_length
 
     def evaluate(x, cols):
         """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the catenary
