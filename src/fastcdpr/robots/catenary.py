@@ -34,6 +34,7 @@ Paper: J.-N. Yin, P. Jiang, R. Yao, "An approximately analytical solution method
 cable-driven parallel robot in FAST", Research in Astronomy and Astrophysics 21 (2021).
 """
 
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -41,7 +42,8 @@ import numpy as np
 from fastcdpr.cables.catenary import (
     catenary_end_point,
     catenary_end_point_and_jacobian,
-    catenary_plane_partials,
+    catenary_plane_derivatives,
+    catenary_plane_end_point,
     damped_newton,
     failure_message,
     solve_catenary_plane,
@@ -90,9 +92,37 @@ class _Setup(NamedTuple):
     gravity: np.ndarray  # gravity wrench (n, 6)
 
 
-def _setup(robot: Robot, poses) -> _Setup:
+class _RobotTerms(NamedTuple):
+    """What the solvers need of a robot alone (:func:`_robot_terms`)."""
+
+    platform_points: np.ndarray  # a_i as (3, 6), contiguous: the layout of one matmul
+    frame_points: np.ndarray  # (3, 6), m
+    gravity: np.ndarray | None  # the gravity wrench (1, 6) when it is the same at every pose, else None
+    moment_scale: float  # m, :func:`moment_scale`
+    ea: np.ndarray  # (6, 1) N
+    weight_per_length: np.ndarray  # (6, 1) N/m
+
+
+@lru_cache(maxsize=8)
+def _robot_terms(robot: Robot) -> _RobotTerms:
+    """The checks and pose-independent terms of ``robot``, computed once per robot (a
+    :class:`~fastcdpr.robots.model.Robot` is immutable and hashed by identity)."""
     if robot.m != 6 or not robot.is_("catenary").all():
         raise ValueError(f"{robot.name}: the catenary solvers need six catenary cables, got {', '.join(robot.models)}")
+    constant = robot.com_in_base and np.ndim(robot.mass) == 0  # the same gravity wrench at every pose
+    origin = Poses(np.zeros((1, 3)), np.eye(3)[None])
+    return _RobotTerms(
+        np.ascontiguousarray(robot.platform_points.T),
+        robot.frame_points.T,
+        gravity_wrench(robot, origin) if constant else None,
+        moment_scale(robot),
+        robot.ea[:, None],
+        robot.weight_per_length[:, None],
+    )
+
+
+def _setup(robot: Robot, poses) -> _Setup:
+    terms = _robot_terms(robot)
     p = as_poses(robot, poses)
     if p.base_rotation is not None:
         raise ValueError("the catenary solvers work in the world frame: give no base_rotation")
@@ -102,10 +132,9 @@ def _setup(robot: Robot, poses) -> _Setup:
     )
     # the vectors and arms of fastcdpr.cables.straight.cable_geometry (without its unit
     # vectors), held as (n, 3, 6): the layout of one matmul and of the solvers' batch-last views
-    arm = flat.rotation @ np.ascontiguousarray(robot.platform_points.T)
-    chord = robot.frame_points.T - (flat.position[..., None] + arm)
-    constant = robot.com_in_base and np.ndim(robot.mass) == 0  # the same gravity wrench at every pose
-    gravity = gravity_wrench(robot, Poses(flat.position[:1], flat.rotation[:1]) if constant else flat)
+    arm = flat.rotation @ terms.platform_points
+    chord = terms.frame_points - (flat.position[..., None] + arm)
+    gravity = gravity_wrench(robot, flat) if terms.gravity is None else terms.gravity
     return _Setup(shape, flat, chord.transpose(0, 2, 1), arm.transpose(0, 2, 1), np.broadcast_to(gravity, (len(flat.position), 6)))
 
 
@@ -274,17 +303,18 @@ def solve_iteration(
     lh, height, g = plane.lh, plane.height, plane.g
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
     # the residual rows (end-point errors along h and z, balance) in units of the tolerances
-    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * moment_scale(robot)] * 3)[:, None]
-    ea, w = robot.ea[:, None], robot.weight_per_length[:, None]
+    robot_terms = _robot_terms(robot)
+    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * robot_terms.moment_scale] * 3)[:, None]
+    ea, w = robot_terms.ea, robot_terms.weight_per_length
 
     def evaluate(x, cols):
-        """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the cable blocks'
-        partials (a11, a12, b1, a21, a22, b2) and the residual (18, m) (end-point errors e1
-        along h_i and e2 along z in m, the balance in N and N m); its merit (largest scaled
-        residual, e1 counted by its largest horizontal component) and score (sum of squared
-        scaled residuals)."""
+        """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the catenary
+        intermediates of its partials (:func:`~fastcdpr.cables.catenary.catenary_plane_end_point`)
+        and the residual (18, m) (end-point errors e1 along h_i and e2 along z in m, the
+        balance in N and N m); its merit (largest scaled residual, e1 counted by its largest
+        horizontal component) and score (sum of squared scaled residuals)."""
         fl, fz, s = x
-        lh_end, z_end, *partials = catenary_plane_partials(fl, fz, s, ea, w, DOWN)
+        lh_end, z_end, terms = catenary_plane_end_point(fl, fz, s, ea, w, DOWN)
         bal = plane.gravity[:, cols] + _wrench(g[..., cols], np.concatenate([fl, fz]))
         res = np.concatenate([lh_end - lh[:, cols], z_end - height[:, cols], bal])
         scaled = res * scale
@@ -295,14 +325,15 @@ def solve_iteration(
         if not s.min(initial=np.inf) > 0.0:  # s_0 <= 0 solves the equations formally but is no cable
             bad = ~(s > 0.0).all(axis=0)
             merit, score = np.where(bad, np.inf, merit), np.where(bad, np.inf, score)
-        return [*partials, res], merit, score
+        return [*terms, res], merit, score
 
     def step(state, cols):
         """Exact Newton step through the Schur complement of the 2 x 2 cable blocks
         ``A_i (dF_l, dF_z) + b_i ds_i = -e_i``, ``G_l dF_l + G_z dF_z = -bal``:
         ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 e``,
         ``q = A^-1 b``; returned as minus the step, (p_l + q_l ds, p_z + q_z ds, -ds)."""
-        a11, a12, b1, a21, a22, b2, res = state
+        *terms, res = state
+        a11, a12, b1, a21, a22, b2 = catenary_plane_derivatives(terms, ea)
         e1, e2 = res[:6], res[6:12]
         inv_det = 1.0 / (a11 * a22 - a12 * a21)
         p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
