@@ -22,7 +22,7 @@ from common import config, reference  # noqa: E402
 
 from fastcdpr import disturbance  # noqa: E402
 from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
-from fastcdpr.shards import seed_study_shard  # noqa: E402
+from fastcdpr.shards import seed_study_shard, shard_key  # noqa: E402
 from fastcdpr.stiffness import rest_state, stiffness  # noqa: E402
 from fastcdpr.studies import ufm_disturbance as study  # noqa: E402
 
@@ -67,7 +67,7 @@ def main() -> None:
     print(f"{label:44s} {new_k * 1e3:7.2f} ms {old_k * 1e3:7.2f} ms {old_k / new_k:8.2f}x")
 
     # one rung of the seed study: its azimuths, one seed's wrench sets, the rung of the answer
-    seeded = seed_study_shard(settings, 0, args.seeds)
+    seeded = seed_study_shard(settings, shard_key(0, args.seeds, settings["seed_study"]["seeds"]))
     table = study.seed_study_table(ufm, seeded, args.phi)
     first = table[table.seed == settings["seed"]]
     theta_deg = first.theta_deg.to_numpy()

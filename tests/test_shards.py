@@ -6,12 +6,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from fastcdpr.shards import seed_study_shard, shard, shard_rows, shard_starts
+from fastcdpr.shards import gathered_config, seed_study_shard, shard_key, shard_starts, shard_units
 
 
 def test_shards_cover_every_unit_once():
     for count, size in [(20, 5), (7, 3), (6, 1), (3, 10)]:
-        parts = [shard(range(count), s, size) for s in shard_starts(count, size)]
+        parts = [shard_units(range(count), shard_key(s, size, count)) for s in shard_starts(count, size)]
         assert sum(parts, []) == list(range(count)) and all(1 <= len(p) <= size for p in parts)
     with pytest.raises(ValueError, match="shard size"):
         shard_starts(5, 0)
@@ -19,7 +19,7 @@ def test_shards_cover_every_unit_once():
 
 def test_seed_study_shard_settings(config):
     settings = config["ufm"]["disturbance"] | {"seed": 7, "seed_study": {"seeds": 5, "window": 0.1}}
-    parts = [seed_study_shard(settings, s, 2) for s in shard_starts(5, 2)]
+    parts = [seed_study_shard(settings, shard_key(s, 2, 5)) for s in shard_starts(5, 2)]
     assert [(p["seed"], p["seed_study"]["seeds"]) for p in parts] == [(7, 2), (9, 2), (11, 1)]
     assert all(p["seed_study"]["window"] == 0.1 for p in parts) and settings["seed"] == 7  # no side effect
 
@@ -30,7 +30,7 @@ def test_seed_study_in_shards_equals_one_job(optimised, config):
     settings = dict(config["ufm"]["disturbance"], wrenches=5, azimuth_step_deg=120.0, sub_increments=3,
                     seed_study={"seeds": 3, "window": 0.0})
     whole = seed_study_table(optimised, settings, 50.0)
-    parts = [seed_study_table(optimised, seed_study_shard(settings, s, 2), 50.0) for s in shard_starts(3, 2)]
+    parts = [seed_study_table(optimised, seed_study_shard(settings, shard_key(s, 2, 3)), 50.0) for s in shard_starts(3, 2)]
     pd.testing.assert_frame_equal(pd.concat(parts, ignore_index=True), whole)
 
 
@@ -47,15 +47,17 @@ def test_wind_ensemble_in_shards_equals_one_job(cdfp_section, cdfp):
         return sa.ensemble_table(sa.run_wind(cdfp, cdfp_section["auxiliary"], s, filt, seeds, keep=False), seeds)
 
     seeds = range(5)
-    parts = [table(shard(seeds, start, 2)) for start in shard_starts(len(seeds), 2)]
+    parts = [table(shard_units(seeds, shard_key(start, 2, len(seeds)))) for start in shard_starts(len(seeds), 2)]
     # the gather concatenates shard by shard; one job lists seed by seed within each scheme
     gathered = pd.concat(parts, ignore_index=True).sort_values(["branches", "seed"], kind="stable")
     pd.testing.assert_frame_equal(gathered.reset_index(drop=True), table(list(seeds)), check_exact=False, rtol=1e-12)
 
 
-def test_shard_rows_cover_every_row_once():
-    assert [shard_rows(s, 4, 10) for s in shard_starts(10, 4)] == [[0, 4], [4, 8], [8, 10]]
-    assert shard_rows("3", 5, 4) == [3, 4]
+def test_shard_keys_cover_every_row_once():
+    assert [(k["first"], k["stop"]) for k in (shard_key(s, 4, 10) for s in shard_starts(10, 4))] == [(0, 4), (4, 8), (8, 10)]
+    assert shard_key("3", 5, 4) == {"first": 3, "stop": 4, "count": 4}
+    with pytest.raises(ValueError, match="applied to"):  # a key of another study's size
+        shard_units(range(5), shard_key(0, 2, 4))
 
 
 COARSE_SEARCH = dict(azimuth_step_deg=2.0, tilt_upper_deg=90.0, scan_step_deg=2.0, tolerance_deg=1e-3)
@@ -69,7 +71,7 @@ def test_mass_scan_in_mass_blocks_equals_one_job(preliminary, optimised):
     designs = {"preliminary": preliminary, "optimised_paper": optimised}
     whole, ranges = S.mass_scan_tables(designs, scan, COARSE_SEARCH)
     masses = S.scan_masses_kg(scan)
-    blocks = [S.mass_scan_rows(designs, masses[slice(*shard_rows(s, 4, len(masses)))], scan, COARSE_SEARCH)
+    blocks = [S.mass_scan_rows(designs, shard_units(masses, shard_key(s, 4, len(masses))), scan, COARSE_SEARCH)
               for s in shard_starts(len(masses), 4)]
     gathered = S.gathered_mass_scan(blocks[::-1], designs)  # any order of the blocks
     pd.testing.assert_frame_equal(gathered, whole, check_exact=True)
@@ -96,7 +98,7 @@ def test_pso_restarts_in_blocks_equal_one_job(config):
     np.testing.assert_array_equal(first, alone)
     pd.testing.assert_frame_equal(first_history, alone_history, check_exact=True)
     # blocks of restarts gather to the same runs, and the best is the lowest cost
-    blocks = [run_restarts(problem, settings, list(range(*shard_rows(s, 2, 3)))) for s in shard_starts(3, 2)]
+    blocks = [run_restarts(problem, settings, shard_units(range(3), shard_key(s, 2, 3))) for s in shard_starts(3, 2)]
     pd.testing.assert_frame_equal(pd.concat([b[0] for b in blocks], ignore_index=True), runs, check_exact=True)
     best, history = best_restart(runs, histories, problem.names)
     k = int(runs["cost"].idxmin())

@@ -147,7 +147,8 @@ rule cdfp_wind_ensemble_shard:
         auxiliary=aux_branches(),
         wind=wind_params(),
         servo=servo_params(),
-        seeds=lambda w: shard(range(ENSEMBLE_SEEDS), w.start, ENSEMBLE_SHARD),
+        seeds=list(range(ENSEMBLE_SEEDS)),
+        shard=lambda w: shard_key(w.start, ENSEMBLE_SHARD, ENSEMBLE_SEEDS),
     script:
         "../scripts/cdfp_wind_ensemble.py"
 
@@ -171,7 +172,7 @@ rule cdfp_wind_ensemble:
         runtime=5,
     params:
         sort_by=["branches", "seed"],  # one job's order: scheme by scheme, seeds within
-        merge_provenance=True,
+        one_study=True,
     script:
         "../scripts/concat_parquet.py"
 

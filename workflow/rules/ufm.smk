@@ -50,8 +50,9 @@ rule ufm_sensitivity_shard:
         model=UFM["model"],
         design=UFM["designs"]["preliminary"],
         bounds=UFM["bounds"],
-        sensitivity=lambda w: UFM["sensitivity"] | {"parameters": shard(SENSITIVITY, w.start, SENSITIVITY_SHARD)},
+        sensitivity=UFM["sensitivity"],
         search=UFM["design_search"],
+        shard=lambda w: shard_key(w.start, SENSITIVITY_SHARD, len(SENSITIVITY)),
     script:
         "../scripts/ufm_sensitivity.py"
 
@@ -73,6 +74,8 @@ rule ufm_sensitivity:
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        one_study=True,
     script:
         "../scripts/concat_parquet.py"
 
@@ -100,7 +103,7 @@ rule ufm_optimize_restarts:
         bounds=UFM["bounds"],
         optimize=OPTIMIZE,
         search=UFM["design_search"],
-        restarts=lambda w: shard_rows(w.start, RESTARTS_SHARD, OPTIMIZE["restarts"]),
+        shard=lambda w: shard_key(w.start, RESTARTS_SHARD, OPTIMIZE["restarts"]),
     script:
         "../scripts/ufm_optimize_restarts.py"
 
@@ -183,7 +186,7 @@ rule ufm_mass_scan_shard:
         designs=MASS_DESIGNS,
         scan=MASS_SCAN,
         search=UFM["design_search"],
-        rows=lambda w: shard_rows(w.start, MASS_SHARD, MASS_COUNT),
+        shard=lambda w: shard_key(w.start, MASS_SHARD, MASS_COUNT),
     script:
         "../scripts/ufm_mass_scan_shard.py"
 
@@ -257,8 +260,9 @@ rule ufm_disturbance_seeds_tilt:
     params:
         model=UFM["model"],
         design=lambda w: UFM["designs"][DISTURBANCE["design"]],
-        settings=lambda w: seed_study_shard(DISTURBANCE, w.start, SEEDS_SHARD),
+        settings=DISTURBANCE,
         phi=lambda w: float(w.phi),
+        shard=lambda w: shard_key(w.start, SEEDS_SHARD, SEED_STUDY["seeds"]),
     script:
         "../scripts/ufm_disturbance_seeds.py"
 
@@ -348,7 +352,7 @@ rule ufm_sobol_shard:
         bounds=UFM["bounds"],
         sobol=SOBOL,
         search=UFM["design_search"],
-        rows=lambda w: shard_rows(w.start, SOBOL_SHARD, SOBOL_DESIGNS),
+        shard=lambda w: shard_key(w.start, SOBOL_SHARD, SOBOL_DESIGNS),
     script:
         "../scripts/ufm_sobol_shard.py"
 

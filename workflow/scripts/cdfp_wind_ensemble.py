@@ -1,16 +1,17 @@
-"""Rule cdfp_wind_ensemble_shard: the sec. 5 statistics for every seed of one shard of the ensemble."""
+"""Rule cdfp_wind_ensemble_shard: the sec. 5 statistics for the seeds of params.shard of the ensemble."""
 
 import time
 
 from fastcdpr.io import write_parquet
 from fastcdpr.logs import log_to
+from fastcdpr.shards import shard_units
 from fastcdpr.studies.cdfp_aux import ensemble_table, run_wind, spread, wind_rule_inputs
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
 # the fit's table is an input when geometry_source is "fitted"
 cdfp, geometry, s, filt = wind_rule_inputs(p, getattr(snakemake.input, "fit", None), snakemake.input.davenport)
-seeds = list(p.seeds)
+seeds = shard_units(p.seeds, p.shard)
 t0 = time.perf_counter()
 frame = ensemble_table(run_wind(cdfp, p.auxiliary, s, filt, seeds, keep=False), seeds)
 log.info("wall time of %d seeds: %.2f s (not stored: timings vary)", len(seeds), time.perf_counter() - t0)

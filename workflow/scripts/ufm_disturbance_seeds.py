@@ -1,11 +1,12 @@
-"""Rule ufm_disturbance_seeds_tilt: the paper's method for many seeds at one tilt."""
+"""Rule ufm_disturbance_seeds_tilt: the paper's method for the seeds of params.shard at one tilt."""
 
 from fastcdpr.io import write_parquet
 from fastcdpr.logs import log_to
 from fastcdpr.mechanisms.ufm import UFM
+from fastcdpr.shards import seed_study_shard
 from fastcdpr.studies.ufm_disturbance import seed_study_table
 
 log_to(snakemake.log[0])
 p = snakemake.params
-frame = seed_study_table(UFM.from_config(p.model, p.design), p.settings, p.phi)
+frame = seed_study_table(UFM.from_config(p.model, p.design), seed_study_shard(p.settings, p.shard), p.phi)
 write_parquet(frame, snakemake.output[0], dict(p.items()), seed=p.settings["seed"])

@@ -1,14 +1,14 @@
-"""Rule ufm_mass_scan_shard: phi_Max and the workspace tension range at one block of the scan's masses."""
+"""Rule ufm_mass_scan_shard: phi_Max and the workspace tension range at the scan's masses of params.shard."""
 
 from fastcdpr.io import write_parquet
 from fastcdpr.logs import log_to
 from fastcdpr.mechanisms.ufm import UFM
+from fastcdpr.shards import shard_units
 from fastcdpr.studies.ufm import mass_scan_rows, scan_masses_kg
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
 designs = {name: UFM.from_config(p.model, d) for name, d in p.designs.items()}
-first, stop = p.rows
-masses = scan_masses_kg(p.scan)[first:stop]
+masses = shard_units(scan_masses_kg(p.scan), p.shard)
 log.info("masses %s .. %s kg (%d)", masses[0], masses[-1], len(masses))
 write_parquet(mass_scan_rows(designs, masses, p.scan, p.search), snakemake.output[0], dict(p.items()))

@@ -1,9 +1,10 @@
-"""Rule ufm_optimize_restarts: the PSO runs of eq. (16) of one block of restarts."""
+"""Rule ufm_optimize_restarts: the PSO runs of eq. (16) of the restarts of params.shard."""
 
 from fastcdpr.io import write_parquet
 from fastcdpr.logs import log_to
 from fastcdpr.mechanisms.ufm import UFM
 from fastcdpr.optimize import PSOSettings
+from fastcdpr.shards import shard_units
 from fastcdpr.studies.ufm import DesignProblem
 from fastcdpr.studies.ufm_restarts import run_restarts
 
@@ -11,8 +12,9 @@ log = log_to(snakemake.log[0])
 p = snakemake.params
 opt = p.optimize
 problem = DesignProblem(UFM.from_config(p.model, p.design), opt["parameters"], p.bounds, opt["min_radius_gap_m"], p.search)
-log.info("PSO on eq. (16): %s, restarts %s", opt["pso"], p.restarts)
-runs, histories = run_restarts(problem, PSOSettings.from_config(opt["pso"]), list(range(*p.restarts)))
+restarts = shard_units(range(opt["restarts"]), p.shard)
+log.info("PSO on eq. (16): %s, restarts %s", opt["pso"], restarts)
+runs, histories = run_restarts(problem, PSOSettings.from_config(opt["pso"]), restarts)
 log.info("restarts:\n%s", runs.to_string())
 write_parquet(runs, snakemake.output.runs, dict(p.items()), seed=opt["pso"]["seed"])
 write_parquet(histories, snakemake.output.histories, dict(p.items()), seed=opt["pso"]["seed"])
