@@ -114,3 +114,25 @@ def test_best_restart_breaks_ties_by_the_lowest_restart():
                               "best_phi_Max_deg": [2.0, 2.0, 1.0]})
     best, history = best_restart(runs, histories, ["x"])
     assert best.tolist() == [0.0] and list(history.columns) == ["iteration", "best_cost", "best_phi_Max_deg"]
+
+
+def test_gathered_config_is_the_one_jobs_whatever_the_shards():
+    study = {"model": {"mass_kg": 3000.0}, "seeds": [0, 1, 2, 3, 4]}
+
+    def gathered(size, one_study=True, tilts=(None,)):
+        return gathered_config([(study | ({"phi": phi} if phi else {})) | {"shard": shard_key(s, size, 5)}
+                                for phi in tilts for s in shard_starts(5, size)], one_study)
+
+    assert gathered(2) == gathered(5) == study and "shard" not in gathered(1)
+    by_tilt = gathered(2, False, (30.0, 50.0))
+    assert by_tilt == gathered(5, False, (30.0, 50.0)) == {"parts": [study | {"phi": 30.0}, study | {"phi": 50.0}]}
+    assert gathered_config([{"phi": 30.0}, {"phi": 50.0}]) == {"parts": [{"phi": 30.0}, {"phi": 50.0}]}  # no shards
+
+
+def test_gathered_config_refuses_shards_that_miss_or_repeat_units_or_differ():
+    keys = [shard_key(s, 2, 5) for s in shard_starts(5, 2)]
+    for broken in (keys[:2], keys[1:], [keys[0], keys[0], keys[1], keys[2]], keys[::-1]):
+        with pytest.raises(ValueError, match="cover"):
+            gathered_config([{"a": 1, "shard": k} for k in broken], one_study=True)
+    with pytest.raises(ValueError, match="more than their shard key"):
+        gathered_config([{"a": 1, "shard": keys[0]}, {"a": 2, "shard": keys[1]}], one_study=True)

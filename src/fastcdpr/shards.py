@@ -51,12 +51,10 @@ def gathered_config(configs: list[dict], one_study: bool = False) -> dict:
             spans.append([])
         if SHARD_KEY in config:
             spans[studies.index(study)].append(config[SHARD_KEY])
-    for study, keys in zip(studies, spans):
+    if one_study and len(studies) != 1:
+        raise ValueError(f"parts of one study differ by more than their shard key: {len(studies)} configs")
+    for keys in spans:
         stops = [0] + [k["stop"] for k in keys]
         if keys and ([k["first"] for k in keys] != stops[:-1] or stops[-1] != keys[0]["count"]):
             raise ValueError(f"shards {keys} do not cover the study's units once, in order")
-    if not one_study:
-        return {"parts": studies}
-    if len(studies) != 1:
-        raise ValueError(f"parts of one study differ by more than their shard key: {len(studies)} configs")
-    return studies[0]
+    return studies[0] if one_study else {"parts": studies}
