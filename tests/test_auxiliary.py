@@ -207,8 +207,6 @@ def test_warm_started_lp_map_equals_cold_solves():
 
 def test_direct_highs_call_equals_linprog():
     # the section 4.3 LPs at 48 poses, with the MMI target met and out of reach (no optimum)
-    from scipy.optimize import linprog
-
     TH, ZE = np.meshgrid(D(np.arange(0.0, 360.0, 45.0)), D(np.arange(0.0, 51.0, 10.0)), indexing="ij")
     am, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
     solved = failed = 0
@@ -216,14 +214,12 @@ def test_direct_highs_call_equals_linprog():
         G, h = aux.lp_rows(am, THREE.force_min_N, THREE.force_max_N, mmi_min, MG)
         for Gi, hi in zip(G.reshape(-1, *G.shape[-2:]), h.reshape(-1, h.shape[-1])):
             keep = hi < 1e29
-            cost = np.zeros(Gi.shape[-1])
-            cost[-1] = -1.0
-            ref = linprog(cost, A_ub=Gi[keep], b_ub=hi[keep], bounds=(None, None), method="highs")
+            ref_x, ref_marginals = aux.linprog_max_last(Gi[keep], hi[keep])
             x, marginals = aux.highs_max_last(Gi[keep], hi[keep])
-            if ref.status == 0:
+            if ref_x is not None:
                 solved += 1
-                np.testing.assert_array_equal(x, ref.x)
-                np.testing.assert_array_equal(marginals, ref.ineqlin.marginals)
+                np.testing.assert_array_equal(x, ref_x)
+                np.testing.assert_array_equal(marginals, ref_marginals)
             else:
                 failed += 1
                 assert x is None and marginals is None

@@ -91,7 +91,9 @@ def _plain_stiffness(model, rest, pose):
 def test_stiffness_equals_the_cable_by_cable_chain_rule(model, rest):
     """The weighted cable sums of ``stiffness`` against the plain per-cable assembly."""
     poses = rest.pose + np.random.default_rng(1).normal(size=rest.pose.shape) * 1e-2
-    k_mat, _, _ = stiffness(model, rest, poses)
+    k_mat, _, t = stiffness(model, rest, poses)
+    # the increment method's slack test reads these tensions: exactly those of eq (19)
+    np.testing.assert_array_equal(t, cable_tensions(model, rest, poses))
     for p in range(poses.shape[0]):
         one = RestState(*(a[p] for a in rest))
         plain = _plain_stiffness(model, one, poses[p])
@@ -109,15 +111,20 @@ def test_tangent_gradient_equals_forward_mode_where_b_is_above_d():
     np.testing.assert_allclose(tangent.direction, forward.direction, rtol=0, atol=1e-12)
 
 
-@pytest.mark.parametrize("shift", [-1.0, 1.0])  # D below B (tangent path) and above it (forward mode)
+@pytest.mark.parametrize("shift", [-1.0, 1.0, "mixed"])  # D below B (tangent path), above it (forward mode), both
 def test_cable_and_gradient_in_one_pass_equal_the_separate_calls(shift):
     rng = np.random.default_rng(6)
     b = rng.normal(size=(50, 3)) + [0.0, 0.0, 1.0]
-    d = b + np.stack([np.zeros(50), np.zeros(50), shift * rng.uniform(0.1, 2.0, 50)], -1)
+    sign = np.where(np.arange(50) % 2, 1.0, -1.0) if shift == "mixed" else shift
+    d = b + np.stack([np.zeros(50), np.zeros(50), sign * rng.uniform(0.1, 2.0, 50)], -1)
     p = rng.normal(size=(50, 3)) * 0.5 + [0.0, 0.0, -1.0]
     cable, grad = pulley_cable_and_gradient(b, d, p, 0.1)
     for a, e in zip((*cable, *grad), (*pulley_cable(b, d, p, 0.1), *pulley_gradient(b, d, p, 0.1))):
         np.testing.assert_array_equal(a, e)
+    for i in (0, 1):  # each cable's numbers do not depend on the other cables of the batch
+        alone = pulley_gradient(b[i:i + 1], d[i:i + 1], p[i:i + 1], 0.1)
+        np.testing.assert_array_equal(grad.length[i:i + 1], alone.length)
+        np.testing.assert_array_equal(grad.direction[i:i + 1], alone.direction)
 
 
 def test_rung_outcomes_equal_the_plain_loop_as_wrenches_slacken_at_different_steps(optimised):

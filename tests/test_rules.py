@@ -50,12 +50,12 @@ def test_cost_summary_lists_jobs_by_wall_time(tmp_path):
     write_cost_summary(tmp_path)
     text = (tmp_path / "summary.md").read_text()
     assert "| slow_phi30 | 20.0 | 10.0 | 300 |" in text and text.index("slow_phi30") < text.index("| fast |")
-    assert "2 jobs, 21.5 s" in text
-    # with the rules' patterns, the file of a rule the workflow no longer has is left out
-    (tmp_path / "gone_rule.tsv").write_text((tmp_path / "fast.tsv").read_text())
-    patterns = ["results/benchmarks/fast.tsv", "results/benchmarks/slow_phi{phi}.tsv"]
-    assert list(cost_table(tmp_path, patterns)["job"]) == ["slow_phi30", "fast"]
-    assert "gone_rule" in set(cost_table(tmp_path)["job"])
+    assert "2 jobs (those of the last run's targets), 21.5 s" in text
+    # with the names of the run's jobs, the files of jobs the workflow no longer has are left out
+    for gone in ("gone_rule", "slow_phi30_old_shard"):
+        (tmp_path / f"{gone}.tsv").write_text((tmp_path / "fast.tsv").read_text())
+    assert list(cost_table(tmp_path, {"fast.tsv", "slow_phi30.tsv"})["job"]) == ["slow_phi30", "fast"]
+    assert {"gone_rule", "slow_phi30_old_shard"} <= set(cost_table(tmp_path)["job"])
 
 
 def test_the_work_estimate_names_rules_of_the_workflow(config):

@@ -365,8 +365,12 @@ def highs_max_last(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.
     where it finds no optimum. The model, options and status checks of
     ``scipy.optimize.linprog(c, A_ub=G, b_ub=h, bounds=(None, None), method="highs")``, so
     the same solution bit for bit (tested), without linprog's input checks and option
-    validation, which cost twice HiGHS's own solve on these 4-variable LPs. ``h`` finite."""
-    from scipy.optimize._highspy import _core as highs  # the HiGHS build that linprog runs
+    validation, which cost twice HiGHS's own solve on these 4-variable LPs. ``h`` finite.
+    With a scipy that lacks this (private) module, :func:`linprog_max_last` itself."""
+    try:
+        from scipy.optimize._highspy import _core as highs  # the HiGHS build that linprog runs
+    except ImportError:
+        return linprog_max_last(G, h)
 
     m, n = G.shape
     inf = highs.kHighsInf
@@ -395,6 +399,16 @@ def highs_max_last(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.
     if np.isnan(x).any() or np.isnan(slack).any() or (slack < -np.sqrt(1e-9) * 10).any():  # linprog's result check
         return None, None
     return x, np.array(solution.row_dual)
+
+
+def linprog_max_last(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """:func:`highs_max_last` through ``scipy.optimize.linprog`` (its reference and fallback)."""
+    from scipy.optimize import linprog
+
+    cost = np.zeros(G.shape[-1])
+    cost[-1] = -1.0
+    res = linprog(cost, A_ub=G, b_ub=h, bounds=(None, None), method="highs")
+    return (res.x, res.ineqlin.marginals) if res.status == 0 else (None, None)
 
 
 @cache

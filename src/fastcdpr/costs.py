@@ -1,30 +1,18 @@
 """What each workflow job cost: the Snakemake benchmark files (results/benchmarks/*.tsv) in
 one table and one Markdown summary, most expensive first."""
 
-import re
 from pathlib import Path
 
 import pandas as pd
 
 
-def _matcher(patterns):
-    """A test of a file name against the rules' benchmark patterns (``{wildcard}`` matches
-    any non-empty text); None: every file."""
-    if patterns is None:
-        return lambda name: True
-    regex = re.compile("|".join("".join(".+" if part.startswith("{") else re.escape(part)
-                                        for part in re.split(r"(\{[^}]*\})", Path(p).name)) for p in patterns))
-    return lambda name: regex.fullmatch(name) is not None
-
-
-def cost_table(folder: Path, patterns=None) -> pd.DataFrame:
+def cost_table(folder: Path, names=None) -> pd.DataFrame:
     """One row per benchmark file (job): wall and CPU time (s), max RSS (MB) of its last run;
-    only the files that match one of ``patterns`` (the rules' ``benchmark:`` paths) if given,
-    so the files of rules a newer workflow no longer has are left out."""
+    only the files named in ``names`` if given (the jobs of the workflow), so the files of
+    jobs an older workflow had are left out."""
     rows = []
-    keep = _matcher(patterns)
     for f in sorted(Path(folder).glob("*.tsv")):
-        if not keep(f.name):
+        if names is not None and f.name not in names:
             continue
         b = pd.read_csv(f, sep="\t").iloc[-1]
         rows.append({"job": f.stem, "wall_s": float(b["s"]), "cpu_s": float(b["cpu_time"]),
@@ -33,16 +21,17 @@ def cost_table(folder: Path, patterns=None) -> pd.DataFrame:
         "wall_s", ascending=False, ignore_index=True)
 
 
-def write_cost_summary(folder: Path, patterns=None) -> None:
-    """``folder``/summary.md from the benchmark files in ``folder`` that match ``patterns``
-    (see :func:`cost_table`; nothing if there are none)."""
-    table = cost_table(folder, patterns)
+def write_cost_summary(folder: Path, names=None) -> None:
+    """``folder``/summary.md from the benchmark files in ``folder`` named in ``names`` (see
+    :func:`cost_table`; nothing if there are none)."""
+    table = cost_table(folder, names)
     if table.empty:
         return
     lines = [
         "# Cost per job",
         "",
-        f"{len(table)} job{'s' * (len(table) > 1)}, {table['wall_s'].sum():.1f} s of wall time in all (each job's last run; "
+        f"{len(table)} job{'s' * (len(table) > 1)} (those of the last run's targets), {table['wall_s'].sum():.1f} s of wall time "
+        "in all (each job's last run; "
         "varies with the machine's load, never baseline-compared). The resources each rule declares "
         "(`threads`, `mem_mb`, `runtime`) are set from these numbers with headroom.",
         "",

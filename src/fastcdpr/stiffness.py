@@ -139,7 +139,8 @@ def stiffness(model: ElasticUFM, rest: RestState, pose: np.ndarray, tension_grad
     J_i and F_i weighted by 1, x_i, y_i, x_i^2, x_i y_i, y_i^2 (one matrix product) and a few
     3 x 3 products per pose."""
     b, d, mp, r_u = model.frame
-    r, dr = zyx_matrix_and_derivatives(pose[..., 3:])
+    _, dr = zyx_matrix_and_derivatives(pose[..., 3:])
+    r = euler_matrix("ZYX", pose[..., 3:])  # R as cable_tensions builds it: the same tensions, bit for bit
     pulleys = mp @ np.swapaxes(r, -1, -2) + pose[..., None, :3]
     base, grad = pulley_cable_and_gradient(b, d, pulleys, r_u)
     t = model.ea_N * (base.length / rest.unstrained - 1.0)  # eq (19), as cable_tensions

@@ -159,21 +159,37 @@ class PulleyGradient(NamedTuple):
 
 def pulley_gradient(b, d, p, r_u) -> PulleyGradient:
     """dL/dP and du/dP of :func:`pulley_cable` (tested against central differences). Where B
-    is above D everywhere (s = 1, as on the UFM) eqs (7)-(11) are the true tangent geometry and
-    the derivatives follow from it (:func:`_tangent_gradient`); otherwise the same equations
-    are differentiated exactly by forward mode along h and the heights (:func:`_forward_gradient`)."""
-    g = _tangents(b, d, p, r_u)
-    return _tangent_gradient(g) if np.all(g.sign > 0) else _forward_gradient(g)
+    is above D (s = 1, as on the UFM) eqs (7)-(11) are the true tangent geometry and the
+    derivatives follow from it (:func:`_tangent_gradient`); elsewhere the same equations are
+    differentiated exactly by forward mode along h and the heights (:func:`_forward_gradient`).
+    The choice is made cable by cable, so a cable's derivatives do not depend on the others
+    in the batch."""
+    return _gradient(_tangents(b, d, p, r_u))
 
 
 def pulley_cable_and_gradient(b, d, p, r_u) -> tuple[PulleyCable, PulleyGradient]:
     """:func:`pulley_cable` and :func:`pulley_gradient` from one evaluation of the geometry
     (where B is above D, the force direction is -dL/dP of the gradient, the same numbers)."""
     g = _tangents(b, d, p, r_u)
-    if np.all(g.sign > 0):
-        grad = _tangent_gradient(g)
+    grad = _gradient(g)
+    tangent = g.sign > 0
+    if tangent.all():
         return _wrap(g, -grad.length), grad
-    return _wrap(g, np.stack(_direction(g), axis=-1)), _forward_gradient(g)
+    return _wrap(g, np.where(tangent[..., None], -grad.length, np.stack(_direction(g), axis=-1))), grad
+
+
+def _gradient(g: _Tangents) -> PulleyGradient:
+    """The tangent-geometry derivatives where s = 1, forward mode elsewhere (element by element)."""
+    tangent = g.sign > 0
+    if tangent.all():
+        return _tangent_gradient(g)
+    forward = _forward_gradient(g)
+    if not tangent.any():
+        return forward
+    with np.errstate(invalid="ignore", divide="ignore"):
+        exact = _tangent_gradient(g)
+    return PulleyGradient(np.where(tangent[..., None], exact.length, forward.length),
+                          np.where(tangent[..., None, None], exact.direction, forward.direction))
 
 
 def _forward_gradient(g: _Tangents) -> PulleyGradient:
