@@ -219,16 +219,34 @@ def statics(robot: Robot, poses) -> Statics:
     Vectors are held as (..., 3, m) arrays, the layout of A's rows: this is the inner loop
     of every study."""
     poses = as_poses(robot, poses)
+    A, q, arms, centres, chords = _structure(robot, poses)
+    if chords is None:
+        chords = np.swapaxes(robot.frame_points, -1, -2) - centres
+    chords = np.broadcast_to(chords, arms.shape)
+    return Statics(A, q, np.swapaxes(arms, -1, -2), np.swapaxes(chords, -1, -2))
+
+
+def _structure(robot: Robot, poses: Poses) -> tuple:
+    """A, q, the arms (broadcast to the poses) and the attachment points (..., 3, m) of
+    :func:`statics`, and the chords: None for a robot of pulley cables only, whose A needs
+    no chords (the square solve of the UFM skips them)."""
     shape = np.broadcast_shapes(poses.shape, robot.batch_shape)
     m = robot.m
     points = np.ascontiguousarray(np.swapaxes(robot.platform_points, -1, -2))  # contiguous: a faster matmul
     arms = np.asarray(poses.rotation) @ points  # R a_i, (..., 3, m)
-    centres = arms + np.asarray(poses.position)[..., None]
-    chords = np.swapaxes(robot.frame_points, -1, -2) - centres
+    position = np.asarray(poses.position)[..., None]
     pulley = robot.is_("pulley")
     if pulley.all():
+        # The same numbers held component-first, (3, m, ...) in memory: each row of the pulley
+        # geometry and of arm x u is then one contiguous run instead of m-element pieces.
+        first = np.moveaxis(arms, (-2, -1), (0, 1)).copy()
+        arms = np.moveaxis(first, (0, 1), (-2, -1))
+        centres = np.moveaxis(first + np.moveaxis(position, (-2, -1), (0, 1)), (0, 1), (-2, -1))
         u = pulley_direction(robot.frame_points, robot.far_frame_points, np.swapaxes(centres, -1, -2), robot.pulley_radius)
+        chords = None
     else:
+        centres = arms + position
+        chords = np.swapaxes(robot.frame_points, -1, -2) - centres
         with np.errstate(invalid="ignore", divide="ignore"):
             u = chords / np.sqrt(np.sum(chords * chords, axis=-2, keepdims=True))
         u = np.broadcast_to(u, shape + (3, m)).copy()
@@ -251,8 +269,7 @@ def statics(robot: Robot, poses) -> Statics:
     A[..., 3, :] = ay * u[2] - az * u[1]  # arm x u
     A[..., 4, :] = az * u[0] - ax * u[2]
     A[..., 5, :] = ax * u[1] - ay * u[0]
-    chords = np.broadcast_to(chords, shape + (3, m))
-    return Statics(A, -gravity_wrench(robot, poses), np.swapaxes(arms, -1, -2), np.swapaxes(chords, -1, -2))
+    return A, -gravity_wrench(robot, poses), arms, centres, chords
 
 
 def square_tensions(robot: Robot, poses) -> np.ndarray:
@@ -260,9 +277,10 @@ def square_tensions(robot: Robot, poses) -> np.ndarray:
     solution of A t = q, NaN where no tensions balance it (singular poses)."""
     if robot.m != 6:
         raise ValueError(f"the square solve needs six cables, {robot.name} has {robot.m}")
-    st = statics(robot, poses)
-    t = solve_batched(st.A, st.q)
-    return np.where(balances(st.A, t, st.q, robot.tension_max)[..., None], t, np.nan)
+    A, q = _structure(robot, as_poses(robot, poses))[:2]
+    t = solve_batched(A, q)
+    t[~balances(A, t, q, robot.tension_max)] = np.nan
+    return t
 
 
 def branch_matrix(robot: Robot, poses) -> np.ndarray:
