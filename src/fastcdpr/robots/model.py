@@ -220,8 +220,8 @@ def statics(robot: Robot, poses) -> Statics:
     of every study."""
     poses = as_poses(robot, poses)
     A, q, arms, centres, chords = _structure(robot, poses)
-    if chords is None:
-        chords = np.swapaxes(robot.frame_points, -1, -2) - centres
+    if chords is None:  # in the memory layout of the other cable models
+        chords = np.ascontiguousarray(np.swapaxes(robot.frame_points, -1, -2) - centres)
     chords = np.broadcast_to(chords, arms.shape)
     return Statics(A, q, np.swapaxes(arms, -1, -2), np.swapaxes(chords, -1, -2))
 
@@ -229,7 +229,7 @@ def statics(robot: Robot, poses) -> Statics:
 def _structure(robot: Robot, poses: Poses) -> tuple:
     """A, q, the arms (broadcast to the poses) and the attachment points (..., 3, m) of
     :func:`statics`, and the chords: None for a robot of pulley cables only, whose A needs
-    no chords (the square solve of the UFM skips them)."""
+    none (the square solve of the UFM skips them; its centres are held component-first)."""
     shape = np.broadcast_shapes(poses.shape, robot.batch_shape)
     m = robot.m
     points = np.ascontiguousarray(np.swapaxes(robot.platform_points, -1, -2))  # contiguous: a faster matmul
@@ -240,11 +240,12 @@ def _structure(robot: Robot, poses: Poses) -> tuple:
         # The same numbers held component-first, (3, m, ...) in memory: each row of the pulley
         # geometry and of arm x u is then one contiguous run instead of m-element pieces.
         first = np.moveaxis(arms, (-2, -1), (0, 1)).copy()
-        arms = np.moveaxis(first, (0, 1), (-2, -1))
+        moment_arms = np.moveaxis(first, (0, 1), (-2, -1))
         centres = np.moveaxis(first + np.moveaxis(position, (-2, -1), (0, 1)), (0, 1), (-2, -1))
         u = pulley_direction(robot.frame_points, robot.far_frame_points, np.swapaxes(centres, -1, -2), robot.pulley_radius)
         chords = None
     else:
+        moment_arms = arms
         centres = arms + position
         chords = np.swapaxes(robot.frame_points, -1, -2) - centres
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -262,14 +263,14 @@ def _structure(robot: Robot, poses: Poses) -> tuple:
                                  robot.outlet_radius[..., outlet], anchor)
             u[..., outlet] = np.swapaxes(cable.direction, -1, -2)
         u = (u[..., 0, :], u[..., 1, :], u[..., 2, :])
-    arms = np.broadcast_to(arms, shape + (3, m))
-    ax, ay, az = arms[..., 0, :], arms[..., 1, :], arms[..., 2, :]
+    moment_arms = np.broadcast_to(moment_arms, shape + (3, m))
+    ax, ay, az = moment_arms[..., 0, :], moment_arms[..., 1, :], moment_arms[..., 2, :]
     A = np.empty(shape + (6, m))
     A[..., 0, :], A[..., 1, :], A[..., 2, :] = u
     A[..., 3, :] = ay * u[2] - az * u[1]  # arm x u
     A[..., 4, :] = az * u[0] - ax * u[2]
     A[..., 5, :] = ax * u[1] - ay * u[0]
-    return A, -gravity_wrench(robot, poses), arms, centres, chords
+    return A, -gravity_wrench(robot, poses), np.broadcast_to(arms, shape + (3, m)), centres, chords
 
 
 def square_tensions(robot: Robot, poses) -> np.ndarray:
