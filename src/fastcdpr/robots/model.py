@@ -198,13 +198,25 @@ def gravity_wrench(robot: Robot, poses: Poses) -> np.ndarray:
     wrench = np.zeros(shape + (6,))
     if poses.base_rotation is None:
         wrench[..., 2:3] = down
-    else:  # R^T [0, 0, -m g]: the third row of R
-        wrench[..., :3] = down * np.asarray(poses.base_rotation)[..., 2, :]
+    else:  # R^T [0, 0, -m g]: the third row of R (a component at a time: one strided run each)
+        third_row = np.asarray(poses.base_rotation)[..., 2, :]
+        for k in range(3):
+            np.multiply(down[..., 0], third_row[..., k], out=wrench[..., k])
     com = robot.centre_of_mass
     if com.any():
         arm = np.broadcast_to(com, shape + (3,)) if robot.com_in_base else np.einsum("...ij,j->...i", poses.rotation, com)
         wrench[..., 3:] = np.cross(arm, wrench[..., :3])
     return wrench
+
+
+def _core_first(a: np.ndarray) -> np.ndarray:
+    """The view (3, m, ...) of a (..., 3, m) array."""
+    return a.transpose((a.ndim - 2, a.ndim - 1, *range(a.ndim - 2)))
+
+
+def _core_last(a: np.ndarray) -> np.ndarray:
+    """The view (..., 3, m) of a (3, m, ...) array (inverse of :func:`_core_first`)."""
+    return a.transpose((*range(2, a.ndim), 0, 1))
 
 
 def statics(robot: Robot, poses) -> Statics:
@@ -239,9 +251,9 @@ def _structure(robot: Robot, poses: Poses) -> tuple:
     if pulley.all():
         # The same numbers held component-first, (3, m, ...) in memory: each row of the pulley
         # geometry and of arm x u is then one contiguous run instead of m-element pieces.
-        first = np.moveaxis(arms, (-2, -1), (0, 1)).copy()
-        moment_arms = np.moveaxis(first, (0, 1), (-2, -1))
-        centres = np.moveaxis(first + np.moveaxis(position, (-2, -1), (0, 1)), (0, 1), (-2, -1))
+        first = _core_first(arms).copy()
+        moment_arms = _core_last(first)
+        centres = _core_last(first + _core_first(position))
         u = pulley_direction(robot.frame_points, robot.far_frame_points, np.swapaxes(centres, -1, -2), robot.pulley_radius)
         chords = None
     else:
