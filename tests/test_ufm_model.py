@@ -194,3 +194,30 @@ def test_pulley_gradient_equals_central_differences():
             np.testing.assert_allclose(grad.direction[:, :, j], (hi.direction - lo.direction) / (2 * step), atol=1e-7)
         if shift < 0:  # B above D, true tangents: the length falls at the rate of the force (virtual work)
             np.testing.assert_allclose(grad.length, -pulley_cable(b, d, p, 0.1).direction, atol=1e-12)
+
+
+def test_component_first_statics_equal_the_straightforward_assembly(preliminary):
+    """The all-pulley structure matrix (computed component-first in memory) and the square
+    solve without chords, bit for bit against eqs (10)-(11) and arm x u assembled from
+    C-ordered arrays, for a 2-d grid of poses and for a batched robot (one design per pose)."""
+    from dataclasses import replace
+
+    from fastcdpr.cables.pulley import pulley_direction
+    from fastcdpr.robots.model import square_tensions
+    from fastcdpr.statics import balances, solve_batched
+
+    designs = {n: getattr(preliminary.design, n) * rng.uniform(0.95, 1.05, (20, 10)) for n in U.UFMDesign.names()}
+    batched = replace(preliminary, design=U.UFMDesign(**designs))
+    for ufm in (preliminary, batched):
+        robot = ufm_model(ufm)
+        poses = ufm_poses({"z_p": ufm.design.z_p}, THETA[:20, None], PHI[None, :10])
+        arms = poses.rotation @ np.swapaxes(robot.platform_points, -1, -2)  # (..., 3, 6), C order
+        u = pulley_direction(robot.frame_points, robot.far_frame_points,
+                             np.swapaxes(arms + poses.position[..., None], -1, -2), robot.pulley_radius)
+        st = statics(robot, poses)
+        assert np.array_equal(st.A[..., :3, :], np.stack(u, axis=-2))
+        assert np.array_equal(st.A[..., 3:, :], np.cross(arms, np.stack(u, axis=-2), axis=-2))
+        assert np.array_equal(st.arms, np.swapaxes(arms, -1, -2))
+        t = solve_batched(st.A, st.q)
+        expected = np.where(balances(st.A, t, st.q, robot.tension_max)[..., None], t, np.nan)
+        assert np.array_equal(square_tensions(robot, poses), expected, equal_nan=True)
