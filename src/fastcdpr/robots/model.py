@@ -198,13 +198,25 @@ def gravity_wrench(robot: Robot, poses: Poses) -> np.ndarray:
     wrench = np.zeros(shape + (6,))
     if poses.base_rotation is None:
         wrench[..., 2:3] = down
-    else:  # R^T [0, 0, -m g]: the third row of R
-        wrench[..., :3] = down * np.asarray(poses.base_rotation)[..., 2, :]
+    else:  # R^T [0, 0, -m g]: the third row of R (a component at a time: one strided run each)
+        third_row = np.asarray(poses.base_rotation)[..., 2, :]
+        for k in range(3):
+            np.multiply(down[..., 0], third_row[..., k], out=wrench[..., k])
     com = robot.centre_of_mass
     if com.any():
         arm = np.broadcast_to(com, shape + (3,)) if robot.com_in_base else np.einsum("...ij,j->...i", poses.rotation, com)
         wrench[..., 3:] = np.cross(arm, wrench[..., :3])
     return wrench
+
+
+def _core_first(a: np.ndarray) -> np.ndarray:
+    """The view (3, m, ...) of a (..., 3, m) array."""
+    return a.transpose((a.ndim - 2, a.ndim - 1, *range(a.ndim - 2)))
+
+
+def _core_last(a: np.ndarray) -> np.ndarray:
+    """The view (..., 3, m) of a (3, m, ...) array (inverse of :func:`_core_first`)."""
+    return a.transpose((*range(2, a.ndim), 0, 1))
 
 
 def statics(robot: Robot, poses) -> Statics:
@@ -219,16 +231,35 @@ def statics(robot: Robot, poses) -> Statics:
     Vectors are held as (..., 3, m) arrays, the layout of A's rows: this is the inner loop
     of every study."""
     poses = as_poses(robot, poses)
+    A, q, arms, centres, chords = _structure(robot, poses)
+    if chords is None:  # in the memory layout of the other cable models
+        chords = np.ascontiguousarray(np.swapaxes(robot.frame_points, -1, -2) - centres)
+    chords = np.broadcast_to(chords, arms.shape)
+    return Statics(A, q, np.swapaxes(arms, -1, -2), np.swapaxes(chords, -1, -2))
+
+
+def _structure(robot: Robot, poses: Poses) -> tuple:
+    """A, q, the arms (broadcast to the poses) and the attachment points (..., 3, m) of
+    :func:`statics`, and the chords: None for a robot of pulley cables only, whose A needs
+    none (the square solve of the UFM skips them; its centres are held component-first)."""
     shape = np.broadcast_shapes(poses.shape, robot.batch_shape)
     m = robot.m
     points = np.ascontiguousarray(np.swapaxes(robot.platform_points, -1, -2))  # contiguous: a faster matmul
     arms = np.asarray(poses.rotation) @ points  # R a_i, (..., 3, m)
-    centres = arms + np.asarray(poses.position)[..., None]
-    chords = np.swapaxes(robot.frame_points, -1, -2) - centres
+    position = np.asarray(poses.position)[..., None]
     pulley = robot.is_("pulley")
     if pulley.all():
+        # The same numbers held component-first, (3, m, ...) in memory: each row of the pulley
+        # geometry and of arm x u is then one contiguous run instead of m-element pieces.
+        first = _core_first(arms).copy()
+        moment_arms = _core_last(first)
+        centres = _core_last(first + _core_first(position))
         u = pulley_direction(robot.frame_points, robot.far_frame_points, np.swapaxes(centres, -1, -2), robot.pulley_radius)
+        chords = None
     else:
+        moment_arms = arms
+        centres = arms + position
+        chords = np.swapaxes(robot.frame_points, -1, -2) - centres
         with np.errstate(invalid="ignore", divide="ignore"):
             u = chords / np.sqrt(np.sum(chords * chords, axis=-2, keepdims=True))
         u = np.broadcast_to(u, shape + (3, m)).copy()
@@ -244,15 +275,14 @@ def statics(robot: Robot, poses) -> Statics:
                                  robot.outlet_radius[..., outlet], anchor)
             u[..., outlet] = np.swapaxes(cable.direction, -1, -2)
         u = (u[..., 0, :], u[..., 1, :], u[..., 2, :])
-    arms = np.broadcast_to(arms, shape + (3, m))
-    ax, ay, az = arms[..., 0, :], arms[..., 1, :], arms[..., 2, :]
+    moment_arms = np.broadcast_to(moment_arms, shape + (3, m))
+    ax, ay, az = moment_arms[..., 0, :], moment_arms[..., 1, :], moment_arms[..., 2, :]
     A = np.empty(shape + (6, m))
     A[..., 0, :], A[..., 1, :], A[..., 2, :] = u
     A[..., 3, :] = ay * u[2] - az * u[1]  # arm x u
     A[..., 4, :] = az * u[0] - ax * u[2]
     A[..., 5, :] = ax * u[1] - ay * u[0]
-    chords = np.broadcast_to(chords, shape + (3, m))
-    return Statics(A, -gravity_wrench(robot, poses), np.swapaxes(arms, -1, -2), np.swapaxes(chords, -1, -2))
+    return A, -gravity_wrench(robot, poses), np.broadcast_to(arms, shape + (3, m)), centres, chords
 
 
 def square_tensions(robot: Robot, poses) -> np.ndarray:
@@ -260,9 +290,10 @@ def square_tensions(robot: Robot, poses) -> np.ndarray:
     solution of A t = q, NaN where no tensions balance it (singular poses)."""
     if robot.m != 6:
         raise ValueError(f"the square solve needs six cables, {robot.name} has {robot.m}")
-    st = statics(robot, poses)
-    t = solve_batched(st.A, st.q)
-    return np.where(balances(st.A, t, st.q, robot.tension_max)[..., None], t, np.nan)
+    A, q = _structure(robot, as_poses(robot, poses))[:2]
+    t = solve_batched(A, q)
+    t[~balances(A, t, q, robot.tension_max)] = np.nan
+    return t
 
 
 def branch_matrix(robot: Robot, poses) -> np.ndarray:
