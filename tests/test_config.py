@@ -162,6 +162,7 @@ def test_the_loader_allows_merge_keys(tmp_path):
     [
         ("a:\n  b: [1, 2\n  c: 3\n", ":3:4:", "started at line 2, column 6"),
         ("a:\n\tb: 1\n", ":2:1:", "found character '\\t'"),
+        ("a:\n  b:\t1\n", ":2:5:", "found character '\\t'"),  # a tab after a key: libyaml would accept it
         ("a: 1\n b: 2\n", ":2:3:", "mapping values are not allowed here"),
     ],
 )

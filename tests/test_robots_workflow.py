@@ -45,5 +45,5 @@ def test_bad_robot_config_stops_before_any_job(tmp_path, old, new, named):
     assert old in text
     cfg.write_text(text.replace(old, new, 1))
     run = snakemake(work, "-n", check=False)
-    assert run.returncode != 0 and named in run.stdout + run.stderr, run.stderr[-2000:]
+    assert run.returncode != 0 and named in run.stdout + run.stderr, (run.stdout + run.stderr)[-2000:]
     assert not (work / "results").exists()

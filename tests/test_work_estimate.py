@@ -166,5 +166,8 @@ def test_a_figure_rule_is_one_estimate_of_all_its_figures(config):
     (e,) = est
     drawings = [p for p in e.parts if p.unit == "figure"]
     assert len(drawings) == 3  # Figs. 15(a-c), 15(d-f), 16: those whose size the config sets
-    assert e.seconds == pytest.approx(we.BASE_S + sum(p.seconds for p in e.parts))
-    assert e.memory_bytes == pytest.approx(e.base_bytes + max(p.bytes for p in e.parts))
+    separate = [x for x in we.cdfp_estimates(config["cdfp"]) if x.rule == "cdfp_figures_simulation"]
+    assert len(separate) > 1 and e.parts == [p for x in separate for p in x.parts]  # every figure, in order
+    # one job's start-up, not one per figure; memory that of the largest figure
+    assert e.seconds == pytest.approx(sum(x.seconds for x in separate) - (len(separate) - 1) * we.BASE_S)
+    assert e.memory_bytes == pytest.approx(max(x.memory_bytes for x in separate))

@@ -92,8 +92,8 @@ def read_config_file(path) -> ConfigFile:
     except UnicodeDecodeError as e:
         out.problems.append(f"{path}: not UTF-8 text (byte {e.start})")
         return out
-    try:  # libyaml's parser where present (a tenth of the time; the same nodes, marks and data)
-        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)(text)
+    try:  # one pass of the pure-Python loader (libyaml accepts tabs that Snakemake's loader refuses)
+        loader = yaml.SafeLoader(text)
         try:
             node = loader.get_single_node()
             if node is not None:
@@ -101,13 +101,9 @@ def read_config_file(path) -> ConfigFile:
             data = loader.construct_document(node) if node is not None else None
         finally:
             loader.dispose()
-    except yaml.YAMLError:
-        try:  # the pure-Python loader's message, the one the refusals quote
-            yaml.load(text, Loader=yaml.SafeLoader)
-        except yaml.YAMLError as e:
-            out.problems = [syntax_message(path, e)]
-            return out
-        raise
+    except yaml.YAMLError as e:
+        out.problems = [syntax_message(path, e)]
+        return out
     out.data = data
     if data is not None and not isinstance(data, dict):
         out.problems.append(f"{path}: the top level must be a mapping of keys (ufm:, aas:, cdfp:, ...), "
