@@ -22,33 +22,19 @@ ufm_phimax:
   seed: 2024
 ufm_sensitivity:
   config:
-    parts:
-    - bounds:
-        h_B: [-0.5, 1.0]
-        h_D: [-1.0, -0.7]
-        r: [2.5, 3.5]
-        r_p: [1.5, 2.25]
-        r_u: [0.08, 0.15]
-        z_p: [-2.3, -1.4]
-      design: {h_B: 0.0, h_D: -0.72, r: 2.8, r_p: 1.8, r_u: 0.1, z_p: -2.0}
-      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
-      search: {azimuth_step_deg: 1.0, scan_step_deg: 1.0, tilt_upper_deg: 90.0, tolerance_deg: 0.0001}
-      sensitivity:
-        n_values: 31
-        parameters: [r_u, z_p, h_B]
-    - bounds:
-        h_B: [-0.5, 1.0]
-        h_D: [-1.0, -0.7]
-        r: [2.5, 3.5]
-        r_p: [1.5, 2.25]
-        r_u: [0.08, 0.15]
-        z_p: [-2.3, -1.4]
-      design: {h_B: 0.0, h_D: -0.72, r: 2.8, r_p: 1.8, r_u: 0.1, z_p: -2.0}
-      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
-      search: {azimuth_step_deg: 1.0, scan_step_deg: 1.0, tilt_upper_deg: 90.0, tolerance_deg: 0.0001}
-      sensitivity:
-        n_values: 31
-        parameters: [h_D, r_p, r]
+    bounds:
+      h_B: [-0.5, 1.0]
+      h_D: [-1.0, -0.7]
+      r: [2.5, 3.5]
+      r_p: [1.5, 2.25]
+      r_u: [0.08, 0.15]
+      z_p: [-2.3, -1.4]
+    design: {h_B: 0.0, h_D: -0.72, r: 2.8, r_p: 1.8, r_u: 0.1, z_p: -2.0}
+    model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
+    search: {azimuth_step_deg: 1.0, scan_step_deg: 1.0, tilt_upper_deg: 90.0, tolerance_deg: 0.0001}
+    sensitivity:
+      n_values: 31
+      parameters: [r_u, z_p, h_B, h_D, r_p, r]
   seed: null
 ufm_optimum:
   config:
@@ -193,29 +179,7 @@ ufm_disturbance_seeds:
         readings_masses_kg: [3000.0, 3791.0]
         sampling: angles
         seed: 2024
-        seed_study: {seeds: 10, window: 0.03}
-        sub_increments: 20
-        tilts_deg: [30.0, 50.0]
-        worst_case_iterations: 4
-        wrenches: 150
-    - design: {h_B: 1.0, h_D: -0.7, r: 2.5, r_p: 1.7, r_u: 0.1, z_p: -2.3}
-      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
-      phi: 30.0
-      settings:
-        azimuth_step_deg: 10.0
-        cable_area_m2: 5.94e-05
-        design: optimised_paper
-        elastic_modulus_Pa: 160000000000.0
-        initial_norm_mg: 0.034
-        ladder_search: bracket
-        max_levels: 400
-        moment_point: platform
-        moment_ratio: 0.2522
-        norm_step_mg: 0.0017
-        readings_masses_kg: [3000.0, 3791.0]
-        sampling: angles
-        seed: 2034
-        seed_study: {seeds: 10, window: 0.03}
+        seed_study: {seeds: 20, window: 0.03}
         sub_increments: 20
         tilts_deg: [30.0, 50.0]
         worst_case_iterations: 4
@@ -237,29 +201,7 @@ ufm_disturbance_seeds:
         readings_masses_kg: [3000.0, 3791.0]
         sampling: angles
         seed: 2024
-        seed_study: {seeds: 10, window: 0.03}
-        sub_increments: 20
-        tilts_deg: [30.0, 50.0]
-        worst_case_iterations: 4
-        wrenches: 150
-    - design: {h_B: 1.0, h_D: -0.7, r: 2.5, r_p: 1.7, r_u: 0.1, z_p: -2.3}
-      model: {gravity: 9.8, mass_kg: 3000.0, tension_max_N: 10000.0, tension_min_N: 1000.0}
-      phi: 50.0
-      settings:
-        azimuth_step_deg: 10.0
-        cable_area_m2: 5.94e-05
-        design: optimised_paper
-        elastic_modulus_Pa: 160000000000.0
-        initial_norm_mg: 0.034
-        ladder_search: bracket
-        max_levels: 400
-        moment_point: platform
-        moment_ratio: 0.2522
-        norm_step_mg: 0.0017
-        readings_masses_kg: [3000.0, 3791.0]
-        sampling: angles
-        seed: 2034
-        seed_study: {seeds: 10, window: 0.03}
+        seed_study: {seeds: 20, window: 0.03}
         sub_increments: 20
         tilts_deg: [30.0, 50.0]
         worst_case_iterations: 4
@@ -313,7 +255,7 @@ aas_attitude_fit:
   seed: null
 aas_point_cases:
   config:
-    attitude_factor: 0.3919870290627845
+    attitude_factor: 0.39198702906052846
     length_factors: [0.99, 1.01]
     mechanism:
       anchor_radius_m: 7.5
@@ -345,7 +287,7 @@ aas_point_cases:
   seed: null
 aas_trajectories:
   config:
-    attitude_factor: 0.3919870290627845
+    attitude_factor: 0.39198702906052846
     length_factors: [0.99, 1.01]
     mechanism:
       anchor_radius_m: 7.5
@@ -377,7 +319,7 @@ aas_trajectories:
   seed: null
 aas_linearity:
   config:
-    attitude_factor: 0.3919870290627845
+    attitude_factor: 0.39198702906052846
     linearity:
       azimuth_step_deg: 10.0
       focal_radius_m: 160.0
@@ -819,7 +761,7 @@ cdfp_wind_readings:
   seed: null
 aas_telemetry_table6:
   config:
-    attitude_factor: 0.3919870290627845
+    attitude_factor: 0.39198702906052846
     fit: {confidence: 0.95, fit_method: aas, rank_tol: 1.0e-06}
     limits:
       max_megabytes: 200.0
@@ -850,7 +792,7 @@ aas_telemetry_table6:
   seed: null
 aas_telemetry_mass_centre:
   config:
-    attitude_factor: 0.3919870290627845
+    attitude_factor: 0.39198702906052846
     fit: {confidence: 0.95, fit_method: aas, rank_tol: 1.0e-06}
     limits:
       max_megabytes: 200.0
