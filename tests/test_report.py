@@ -157,7 +157,7 @@ def test_report_lists_every_figure_in_its_category(report_page, full_run):
             entry["subcategory"],
         )
         try:  # React renders the new menu asynchronously
-            WebDriverWait(browser, 10).until(lambda b: name in b.find_element("css selector", "#app").text)
+            WebDriverWait(browser, 10, poll_frequency=0.05).until(lambda b: name in b.find_element("css selector", "#app").text)
         except TimeoutException:
             pytest.fail(f"{name} not listed under {entry['category']} / {entry['subcategory']}")
 

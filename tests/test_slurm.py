@@ -55,12 +55,53 @@ def slurm_state(job_id: str) -> str:
     return out.stdout.strip()
 
 
+SOBOL = "ufm:\n  sobol: {enabled: true, base_samples_log2: 3}\nshards:\n  ufm_sobol_designs: 32\n"
+SHARDED = """\
+ufm:
+  design_search: {azimuth_step_deg: 10.0, scan_step_deg: 4.0, tolerance_deg: 1.0e-2}
+  optimize: {pso: {n_particles: 6, iterations: 4}, verify: {polish_max_evaluations: 10, edge_samples: 3}, restarts: 2}
+  mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
+shards: {ufm_mass_scan_masses: %d, ufm_optimize_restarts: %d}
+"""
+SHARDED_TARGETS = ["results/ufm/mass_scan.parquet", "results/ufm/optimum.parquet"]
+
+
 @pytest.fixture(scope="module")
-def slurm_run(tmp_path_factory):
-    work = make_workdir(tmp_path_factory.mktemp("slurm"))
-    run = slurm_snakemake(work, *TARGETS)
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-5000:]
-    return work, run.stdout + run.stderr
+def started(tmp_path_factory):
+    """The module's independent Slurm workflows, started together: most of a Slurm test is
+    waiting for the plugin's status checks, and the waits overlap. {name: (workdir, process)};
+    the cancel test starts its own run (it must see its job appear)."""
+    runs = {}
+
+    def start(name, *args, overlay=None):
+        work = make_workdir(tmp_path_factory.mktemp(name))
+        if overlay is not None:
+            (work / "small.yaml").write_text(overlay)
+            args = ("--configfile", str(work / "small.yaml"), "--", *args)
+        runs[name] = (work, slurm_snakemake(work, *args, wait=False))
+
+    start("first", *TARGETS)
+    start("memory", "results/ufm/phimax_preliminary.parquet", "--set-resources", "ufm_phimax:mem_mb=40")
+    start("sobol", "results/ufm/sobol.parquet", overlay=SOBOL)
+    start("sharded", *SHARDED_TARGETS, overlay=SHARDED % (3, 1))
+    yield runs
+    for _, proc in runs.values():
+        if proc.poll() is None:
+            proc.kill()
+
+
+def finished(started, name) -> tuple:
+    """(workdir, return code, output) of the started run ``name``, once it has ended."""
+    work, proc = started[name]
+    output, _ = proc.communicate(timeout=TIMEOUT_S)
+    return work, proc.returncode, output
+
+
+@pytest.fixture(scope="module")
+def slurm_run(started):
+    work, code, output = finished(started, "first")
+    assert code == 0, output[-5000:]
+    return work, output
 
 
 def test_jobs_went_through_slurm(slurm_run):
@@ -84,11 +125,9 @@ def test_outputs_equal_a_local_run(slurm_run):
         assert compare_images(str(BASELINE / "figures" / name), str(work / "results" / "figures" / name), tol=FIGURE_RMS) is None
 
 
-def test_job_over_its_memory_fails_with_its_log(tmp_path):
-    work = make_workdir(tmp_path)
-    run = slurm_snakemake(work, "results/ufm/phimax_preliminary.parquet", "--set-resources", "ufm_phimax:mem_mb=40")
-    output = run.stdout + run.stderr
-    assert run.returncode != 0
+def test_job_over_its_memory_fails_with_its_log(started):
+    work, code, output = finished(started, "memory")
+    assert code != 0
     assert "Error in rule ufm_phimax" in output, output[-3000:]
     logs = list((work / ".snakemake" / "slurm_logs" / "rule_ufm_phimax").glob("*.log"))
     assert logs, "the failed job's Slurm log was not kept"
@@ -96,7 +135,9 @@ def test_job_over_its_memory_fails_with_its_log(tmp_path):
     assert not (work / "results" / "ufm" / "phimax_preliminary.parquet").exists()
 
 
-def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(tmp_path):
+def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(started, tmp_path):
+    for other in ("first", "memory"):  # the started runs that submit ufm_phimax jobs are over: the victim is ours
+        finished(started, other)
     work = make_workdir(tmp_path)
     proc = slurm_snakemake(work, "--keep-going", *TARGETS, wait=False)
     deadline = time.monotonic() + TIMEOUT_S
@@ -119,19 +160,16 @@ def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(tmp_path):
     assert set(planned_jobs(rerun.stdout + rerun.stderr)) == {"ufm_phimax"}, rerun.stdout[-3000:]
 
 
-def test_sobol_study_at_reduced_size(tmp_path):
+def test_sobol_study_at_reduced_size(started):
     """The cluster-sized study (off by default) at 2^3 base samples in two Slurm jobs."""
     import numpy as np
 
     from fastcdpr.io import read_parquet
     from fastcdpr.studies.ufm_sobol import saltelli_designs
 
-    work = make_workdir(tmp_path)
-    small = "ufm:\n  sobol: {enabled: true, base_samples_log2: 3}\nshards:\n  ufm_sobol_designs: 32\n"
-    (work / "small.yaml").write_text(small)
-    run = slurm_snakemake(work, "--configfile", str(work / "small.yaml"), "--", "results/ufm/sobol.parquet")
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-5000:]
-    assert [rule for rule, _ in submitted(run.stdout + run.stderr)] == ["ufm_sobol_shard"] * 2, run.stdout[-3000:]
+    work, code, output = finished(started, "sobol")
+    assert code == 0, output[-5000:]
+    assert [rule for rule, _ in submitted(output)] == ["ufm_sobol_shard"] * 2, output[-3000:]
     designs = read_parquet(work / "results" / "ufm" / "sobol_designs.parquet")[0]
     ufm = read_config(work)["ufm"]
     names = ufm["sobol"]["parameters"]
@@ -141,31 +179,22 @@ def test_sobol_study_at_reduced_size(tmp_path):
     assert len(indices) == 2 * len(names) and indices["total"].notna().all() and (indices["samples"] == 8).all()
 
 
-SHARDED = """\
-ufm:
-  design_search: {azimuth_step_deg: 10.0, scan_step_deg: 4.0, tolerance_deg: 1.0e-2}
-  optimize: {pso: {n_particles: 6, iterations: 4}, verify: {polish_max_evaluations: 10, edge_samples: 3}, restarts: 2}
-  mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
-shards: {ufm_mass_scan_masses: %d, ufm_optimize_restarts: %d}
-"""
 SHARDED_TABLES = ["ufm/mass_scan", "ufm/mass_in_bounds", "ufm/mass_matches", "ufm/optimum", "ufm/optimization_history"]
 
 
-def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(tmp_path):
+def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(started, tmp_path):
     """The mass scan in two mass blocks and the design search in two PSO restarts, each shard a
     Slurm job, gather to the tables of one job per study (a local run with whole shards)."""
     from fastcdpr.io import read_parquet
     from tests.regression import snakemake
 
-    targets = ["results/ufm/mass_scan.parquet", "results/ufm/optimum.parquet"]
-    sharded, whole = make_workdir(tmp_path / "sharded"), make_workdir(tmp_path / "whole")
-    (sharded / "small.yaml").write_text(SHARDED % (3, 1))
+    whole = make_workdir(tmp_path / "whole")
     (whole / "small.yaml").write_text(SHARDED % (100, 2))
-    run = slurm_snakemake(sharded, "--configfile", str(sharded / "small.yaml"), "--", *targets)
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-5000:]
-    rules = [rule for rule, _ in submitted(run.stdout + run.stderr)]
+    snakemake(whole, "-c2", "--configfile", str(whole / "small.yaml"), "--", *SHARDED_TARGETS)
+    sharded, code, output = finished(started, "sharded")
+    assert code == 0, output[-5000:]
+    rules = [rule for rule, _ in submitted(output)]
     assert rules.count("ufm_mass_scan_shard") == 2 and rules.count("ufm_optimize_restarts") == 2, rules
-    snakemake(whole, "-c2", "--configfile", str(whole / "small.yaml"), "--", *targets)
     for rel in SHARDED_TABLES:
         ours, one = (read_parquet(w / "results" / f"{rel}.parquet")[0] for w in (sharded, whole))
         pd.testing.assert_frame_equal(ours, one, check_exact=True, obj=rel)
