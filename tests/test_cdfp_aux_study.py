@@ -224,13 +224,15 @@ def test_readings_table(cdfp_section, cdfp, small_wind):
 
 
 
-def test_readings_share_a_filter_only_where_its_settings_agree(small_wind):
-    # the readings fit one filter per FILTER_KEYS value: fit_filter reads no other setting
+def test_readings_share_a_filter_only_where_its_inputs_agree(small_wind):
+    # the readings fit one filter per filter_inputs value, the arguments of the fit itself
     s = sa.wind_settings(small_wind)
-    only = {k: s[k] for k in sa.FILTER_KEYS}
-    np.testing.assert_array_equal(sa.fit_filter(only).filter.den, sa.fit_filter(s).filter.den)
-    other = sa.fit_filter(dict(only, drag_coefficient=2 * only["drag_coefficient"])).filter
-    assert not np.array_equal(other.num, sa.fit_filter(only).filter.num)
+    same = dict(s, law="linear")  # a reading the fit does not read
+    assert sa.filter_inputs(same) == sa.filter_inputs(s)
+    np.testing.assert_array_equal(sa.fit_filter(same).filter.den, sa.fit_filter(s).filter.den)
+    other = dict(s, drag_coefficient=2 * s["drag_coefficient"])
+    assert sa.filter_inputs(other) != sa.filter_inputs(s)
+    assert not np.array_equal(sa.fit_filter(other).filter.num, sa.fit_filter(s).filter.num)
 
 # --------------------------------------------------------------------------- planar example (Fig. 8)
 

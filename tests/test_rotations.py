@@ -37,3 +37,11 @@ def test_euler_matches_scipy_intrinsic_and_zyx_inverts():
             euler_matrix(seq, angles), Rotation.from_euler(seq, angles).as_matrix(), atol=1e-14
         )
     np.testing.assert_allclose(zyx_angles(euler_matrix("ZYX", angles)), angles, atol=1e-12)
+
+
+def test_cross_is_numpys_cross_bit_for_bit():
+    from fastcdpr.rotations import cross
+
+    rng = np.random.default_rng(3)
+    a, b = rng.normal(size=(40, 6, 3)), rng.normal(size=(6, 3))  # broadcasting, as the stiffness uses it
+    np.testing.assert_array_equal(cross(a, b), np.cross(a, b))

@@ -20,7 +20,7 @@ import numpy as np
 from fastcdpr.cables.pulley import PulleyCable, pulley_cable, pulley_cable_and_gradient
 from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets, star_tilt
 from fastcdpr.studies.ufm import tensions
-from fastcdpr.rotations import euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
+from fastcdpr.rotations import cross, euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
 
 MOMENT_POINTS = ("platform", "star")
 
@@ -97,16 +97,6 @@ def cable_tensions(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> np.n
     return model.ea_N * (cable.length / rest.unstrained - 1.0)
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b along the last axis (np.cross's arithmetic without its axis handling)."""
-    a, b = np.broadcast_arrays(a, b)
-    out = np.empty(a.shape)
-    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
-    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
-    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-    return out
-
-
 def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Net wrench of the cables and the weight on the platform at ``pose`` (..., 6), in S about
     the moment point, and the cable tensions (..., 6). Zero at the rest pose."""
@@ -116,9 +106,9 @@ def net_wrench(model: ElasticUFM, rest: RestState, pose: np.ndarray) -> tuple[np
     if model.moment_point == "star":
         arms = arms + pose[..., None, :3]
     force = forces.sum(-2) + rest.weight
-    moment = _cross(arms, forces).sum(-2)
+    moment = cross(arms, forces).sum(-2)
     if model.moment_point == "star":
-        moment = moment + _cross(pose[..., :3], rest.weight)
+        moment = moment + cross(pose[..., :3], rest.weight)
     return np.concatenate([force, moment], axis=-1), t
 
 

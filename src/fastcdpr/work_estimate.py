@@ -222,7 +222,7 @@ def ufm_estimates(ufm: dict, shards: dict | None = None) -> list[Estimate]:
     # at most two designs: the paper's, and ours when the optimum differs from it
     rows = (Factor("designs (at most)", 2), *cells, Factor("cables", 6))
     out.append(Estimate("ufm_tension_grid", [Part("the tension table", rows, "rows", TENSION_ROW_S, TENSION_ROW_B)]))
-    out.append(_read_back("ufm_figures_design", "Fig. 6: the tension table read back", rows))
+    out.append(_read_back("ufm_figures_design", "Fig. 6", "the tension table read back", rows))
     out.append(Estimate("scorecard", [Part("the tension table read back", rows, "rows", READ_ROW_S, READ_ROW_B)]))
 
     ms = ufm["mass_scan"]
@@ -323,7 +323,7 @@ def aas_estimates(aas: dict) -> list[Estimate]:
                                                "catenary solves", CATENARY_S, CATENARY_B,
                                                held=zen.count * az.count * 6 * s0.count,
                                                held_what="one s_0 range's catenaries")]))
-    out.append(_read_back("aas_figures", "the map of 1 - R^2: the R^2 table read back", (ranges, zen, az, Factor("cables", 6))))
+    out.append(_read_back("aas_figures", "the map of 1 - R^2", "the R^2 table read back", (ranges, zen, az, Factor("cables", 6))))
     return out
 
 
@@ -336,12 +336,12 @@ def _map_factors(maps: dict) -> tuple[Factor, Factor]:
                    ("cdfp.maps.zenith_step_deg", "cdfp.maps.zenith_max_deg")))
 
 
-def _read_back(rule: str, what: str, factors: tuple[Factor, ...], row_bytes: float = READ_ROW_B,
+def _read_back(rule: str, figure: str, what: str, factors: tuple[Factor, ...], row_bytes: float = READ_ROW_B,
                row_seconds: float = READ_ROW_S) -> Estimate:
     """One figure of a figure rule (workflow/rules/figures.smk): it reads a table back and
     draws it; :func:`estimates` joins the figures of one rule, made one after another in one job."""
-    return Estimate(rule, [Part(what, factors, "rows", row_seconds, row_bytes),
-                           Part(f"{what.split(':')[0]}: the drawing", (), "figure", FIGURE_S)])
+    return Estimate(rule, [Part(f"{figure}: {what}", factors, "rows", row_seconds, row_bytes),
+                           Part(f"{figure}: the drawing", (), "figure", FIGURE_S)])
 
 
 def cdfp_estimates(cdfp: dict) -> list[Estimate]:
@@ -354,7 +354,7 @@ def cdfp_estimates(cdfp: dict) -> list[Estimate]:
                  ("cdfp.maps.method1_zenith_step_deg",)))
     out.append(Estimate("cdfp_margins", [Part("the method II map", (th, ze), "poses", CDFP_POSE_S, CDFP_POSE_B),
                                          Part("the method I sub-grid", m1, "poses", CDFP_METHOD1_S)]))
-    out.append(_read_back("cdfp_figures_maps", "Fig. 9: the map read back", (th, ze)))
+    out.append(_read_back("cdfp_figures_maps", "Fig. 9", "the map read back", (th, ze)))
     timing = cdfp["timing"]
     out.append(Estimate("cdfp_timings", [
         Part("the timed map", (Factor("repeats", timing["repeats"], ("cdfp.timing.repeats",)), th, ze), "poses",
@@ -400,7 +400,7 @@ def cdfp_estimates(cdfp: dict) -> list[Estimate]:
         *_wind_parts(cdfp["wind"], cdfp["wind"]["ensemble_seeds"] + 1, ("cdfp.wind.ensemble_seeds",), keep=False,
                      repeats=aux["timing_repeats"])]))
     for fig in ("Fig. 12", "Fig. 14"):
-        out.append(_read_back("cdfp_figures_maps", f"{fig}: the branch maps read back", (Factor("maps", 2), th, ze)))
+        out.append(_read_back("cdfp_figures_maps", fig, "the branch maps read back", (Factor("maps", 2), th, ze)))
     pb = aux["planar_branch"]
     out.append(Estimate("cdfp_planar_aux", [Part(
         "the segment samples", (Factor("samples", pb["samples"], ("cdfp.auxiliary.planar_branch.samples",)),),
@@ -415,13 +415,13 @@ def cdfp_estimates(cdfp: dict) -> list[Estimate]:
     out.append(Estimate("cdfp_rotation_sweep", [
         Part("the sweep", (steps,), "time steps", SWEEP_STEP_S, SWEEP_STEP_B),
         Part("the force-jump grid", (jump,), "poses", CDFP_POSE_S, CDFP_POSE_B)]))
-    out.append(_read_back("cdfp_figures_simulation", "Fig. 15(a-c): the sweep read back", (steps, Factor("schemes", 3))))
+    out.append(_read_back("cdfp_figures_simulation", "Fig. 15(a-c)", "the sweep read back", (steps, Factor("schemes", 3))))
 
     w = cdfp["wind"]
     out.append(Estimate("cdfp_wind", _wind_parts(w, 1, (), keep=True)))
     for fig in ("Fig. 15(d-f)", "Fig. 16"):
         # every time step is drawn: the lines' vertices cost more than the table
-        out.append(_read_back("cdfp_figures_simulation", f"{fig}: the wind run read back and drawn",
+        out.append(_read_back("cdfp_figures_simulation", fig, "the wind run read back and drawn",
                               (_wind_steps(w)[0], Factor("schemes", 3)), WIND_DRAWN_B, WIND_DRAWN_S))
     out.append(Estimate("cdfp_wind_ensemble", _wind_parts(w, w["ensemble_seeds"], ("cdfp.wind.ensemble_seeds",),
                                                           keep=False)))

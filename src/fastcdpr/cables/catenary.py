@@ -177,7 +177,7 @@ def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s):
     return shc * integral / t01, s * zsum / (t01 * tsum)
 
 
-def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_density, gravity, *, lengths: bool = True):
+def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
     """The cable in its vertical plane: with the lower-end force F = (-F_l e_h, F_z), F_l >= 0
     and e_h the horizontal unit vector from the lower end towards the upper end, the upper end
     is (L_h e_h, Z) with (eqs (14)-(16))::
@@ -187,10 +187,9 @@ def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_
     ``horizontal`` F_l and ``vertical`` F_z (...) N. Returns the eight arrays (...) L_h, Z (m)
     and their derivatives with respect to (F_l, F_z, s): dL_h/dF_l, dL_h/dF_z, dL_h/ds,
     dZ/dF_l, dZ/dF_z, dZ/ds (the 3-D Jacobian restricted to the plane), kept apart for
-    solvers that use them entry by entry; with ``lengths=False`` the six arrays without the
-    two derivatives with respect to s."""
+    solvers that use them entry by entry."""
     lh, z, terms = catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear_density, gravity)
-    return lh, z, *catenary_plane_derivatives(terms, ea, lengths=lengths)
+    return lh, z, *catenary_plane_derivatives(terms, ea)
 
 
 def catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
@@ -317,7 +316,7 @@ def solve_catenary_force(
 
     def step(state, cols):
         r, jac = state
-        return [np.linalg.solve(np.transpose(jac, (2, 0, 1)), r.T[..., None])[..., 0].T]
+        return [solve_batch_last(jac, r)]
 
     x, norm, iterations = damped_newton(evaluate, step, [f.T.copy()], tol, max_iter)
     return _solution("solve_catenary_force", x[0], iterations, norm, shape, tol, raise_on_failure)
@@ -332,6 +331,12 @@ def _solution(what: str, x, iterations, norm, shape, tol: float, raise_on_failur
     if raise_on_failure and not converged.all():
         raise failure_message(what, result.converged, result.residual, "m")
     return result
+
+
+def solve_batch_last(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """Batched solves of ``matrix`` (k, k, n) and ``rhs`` (k, n), the batch on the last axis
+    (the layout of the Newton solvers here and in :mod:`fastcdpr.robots.catenary`)."""
+    return np.linalg.solve(np.transpose(matrix, (2, 0, 1)), rhs.T[..., None])[..., 0].T
 
 
 def damped_newton(evaluate, step, x, tol, max_iter):

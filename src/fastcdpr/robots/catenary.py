@@ -46,6 +46,7 @@ from fastcdpr.cables.catenary import (
     catenary_plane_end_point,
     damped_newton,
     failure_message,
+    solve_batch_last,
     solve_catenary_plane,
 )
 from fastcdpr.cables.straight import wrench_matrix
@@ -175,11 +176,6 @@ def _wrench(g, x):
     return np.einsum("ekn,kn->en", g, x)
 
 
-def _solve(matrix, rhs):
-    """Batched solves of ``matrix`` (k, k, n) and ``rhs`` (k, n), batch last."""
-    return np.linalg.solve(np.transpose(matrix, (2, 0, 1)), rhs.T[..., None])[..., 0].T
-
-
 def moment_scale(robot: Robot) -> float:
     """Largest platform-point radius (m): moment residuals are compared with the force
     tolerance times this arm."""
@@ -257,7 +253,7 @@ def _initial_guess(robot: Robot, plane: _Plane):
     k, lh = plane.k, plane.lh
     w, ea = robot.weight_per_length[:, None], robot.ea[:, None]
     half = 0.5 * w * k  # N, carried at the platform end
-    t = _solve(_chord_matrix(plane), -plane.gravity - _wrench(plane.g[:, 6:], half))
+    t = solve_batch_last(_chord_matrix(plane), -plane.gravity - _wrench(plane.g[:, 6:], half))
     with np.errstate(divide="ignore"):
         sag = (w * lh / k) ** 2 * k**3 / (24.0 * t * t)
     s0 = (k + np.where(np.isfinite(sag), sag, 0.0)) / (1.0 + t / ea)
@@ -339,7 +335,7 @@ def solve_iteration(
         p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
         q1, q2 = (a22 * b1 - a12 * b2) * inv_det, (a11 * b2 - a21 * b1) * inv_det
         gc = g[..., cols]
-        minus_ds = _solve(gc[:, :6] * q1 + gc[:, 6:] * q2, _wrench(gc, np.concatenate([p1, p2])) - res[12:])
+        minus_ds = solve_batch_last(gc[:, :6] * q1 + gc[:, 6:] * q2, _wrench(gc, np.concatenate([p1, p2])) - res[12:])
         return [p1 - q1 * minus_ds, p2 - q2 * minus_ds, minus_ds]
 
     x, merit, iterations = damped_newton(evaluate, step, _initial_guess(robot, plane), 1.0, max_iter)
@@ -403,7 +399,7 @@ def solve_aas(
     plane = _plane(st)
     a, b = _aas_lines(robot, plane, length_factors, tol, max_iter)
     gl, gz = plane.g[:, :6], plane.g[:, 6:]
-    fl = _solve(gl + gz * a, -plane.gravity - _wrench(gz, b))
+    fl = solve_batch_last(gl + gz * a, -plane.gravity - _wrench(gz, b))
     fz = a * fl + b
     shape = st.shape
     return AASSolution(

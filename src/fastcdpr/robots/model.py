@@ -22,7 +22,7 @@ import numpy as np
 from fastcdpr.cables.outlet import outlet_cable
 from fastcdpr.cables.pulley import pulley_direction
 from fastcdpr.cables.straight import cable_geometry, wrench_matrix
-from fastcdpr.rotations import elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
+from fastcdpr.rotations import cross, elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
 from fastcdpr.statics import balances, solve_batched
 
 MODELS = ("straight", "pulley", "catenary")
@@ -205,7 +205,7 @@ def gravity_wrench(robot: Robot, poses: Poses) -> np.ndarray:
     com = robot.centre_of_mass
     if com.any():
         arm = np.broadcast_to(com, shape + (3,)) if robot.com_in_base else np.einsum("...ij,j->...i", poses.rotation, com)
-        wrench[..., 3:] = np.cross(arm, wrench[..., :3])
+        wrench[..., 3:] = cross(arm, wrench[..., :3])
     return wrench
 
 

@@ -287,14 +287,16 @@ def spectrum(s: dict) -> wd.DavenportSpectrum:
     return wd.DavenportSpectrum(float(s["mean_speed_ms"]), float(s["drag_coefficient"]), float(s["length_scale_m"]))
 
 
-FILTER_KEYS = ("mean_speed_ms", "drag_coefficient", "length_scale_m", "filter_poles", "fit_f_min_hz", "fit_f_max_hz",
-               "fit_points", "frequency_unit")  # fmt: skip  # the settings fit_filter reads
+def filter_inputs(s: dict) -> tuple:
+    """The arguments of the gust-filter fit of settings ``s`` (hashable: settings with equal
+    inputs share one fit)."""
+    return (spectrum(s), int(s["filter_poles"]), float(s["fit_f_min_hz"]), float(s["fit_f_max_hz"]),
+            int(s["fit_points"]), s["frequency_unit"])
 
 
 def fit_filter(s: dict) -> wd.FilterFit:
     """The rational gust filter fitted to the Davenport spectrum of settings ``s``."""
-    return wd.fit_davenport_filter(spectrum(s), int(s["filter_poles"]), float(s["fit_f_min_hz"]),
-                                   float(s["fit_f_max_hz"]), int(s["fit_points"]), s["frequency_unit"])
+    return wd.fit_davenport_filter(*filter_inputs(s))
 
 
 def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
@@ -443,7 +445,7 @@ def readings_table(cdfp: CDFP, auxiliary: dict, wind: dict, servo: dict, seeds: 
     for k, reading in enumerate(wind["readings"]):
         s = wind_settings(wind, servo, reading)
         n = int(reading.get("seeds", seeds))
-        key = tuple(s[name] for name in FILTER_KEYS)
+        key = filter_inputs(s)
         if key not in filters:  # readings that leave the spectrum and its fit alone share one filter
             filters[key] = fit_filter(s).filter
         run = run_wind(cdfp, auxiliary, s, filters[key], range(n), keep=False)
