@@ -9,6 +9,12 @@ from fastcdpr.config_files import check_syntax
 
 check_syntax(["config/config.yaml"])
 
+# Jobs keep freed heap memory instead of handing it back to the system after every batched
+# call (fastcdpr.heap: 20-30 % of the UFM jobs).
+from fastcdpr.heap import keep_freed_memory
+
+keep_freed_memory()
+
 
 configfile: "config/config.yaml"
 

@@ -13,6 +13,10 @@ from pathlib import Path
 
 import yaml
 
+from fastcdpr.heap import keep_freed_memory
+
+keep_freed_memory()  # as the workflow's jobs run (fastcdpr.heap)
+
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "config" / "config.yaml"
 REFERENCE_REVISION = "7f956e9"  # the library before issue 12's kernels

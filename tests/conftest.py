@@ -4,7 +4,10 @@ from pathlib import Path
 import pytest
 import yaml
 
+from fastcdpr.heap import keep_freed_memory
 from fastcdpr.mechanisms.ufm import UFM
+
+keep_freed_memory()  # the test process and the workflows it starts run as the workflow's jobs do
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")

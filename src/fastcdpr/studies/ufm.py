@@ -16,7 +16,7 @@ from fastcdpr.robots.generate import ufm_model, ufm_poses
 from fastcdpr.robots.model import square_tensions
 from fastcdpr.workspace import lowest_tilt_limits, tilt_limit_pso, tilt_limits
 
-CHUNK = 1024  # poses per square solve: keeps the temporaries in cache
+CHUNK = 4096  # poses per square solve: its temporaries (about 6 MiB) stay in cache and in the heap (fastcdpr.heap)
 
 
 def tensions(ufm: UFM, theta, phi) -> np.ndarray:
