@@ -23,6 +23,18 @@ def full_run(tmp_path_factory) -> Path:
     return work
 
 
+@pytest.fixture(scope="session", autouse=True)
+def slurm_runs(request, tmp_path_factory):
+    """The Slurm tests' workflows (tests/slurm_runs.py), started with the first test of a
+    session that selects a Slurm test and Slurm is up: {name: (workdir, process)}, else {}."""
+    from tests import slurm_runs as runs
+
+    wanted = any(item.get_closest_marker("slurm") for item in request.session.items)
+    started = runs.start_all(tmp_path_factory) if wanted and runs.available() else {}
+    yield started
+    runs.stop_all(started)
+
+
 @pytest.fixture(scope="session")
 def shipped_dry_run(tmp_path_factory) -> str:
     """The output of one `snakemake -n` of the shipped config in a fresh folder (the plan of

@@ -4,38 +4,23 @@ a job over its memory and a cancelled job fail the workflow clearly, and a rerun
 
 import os
 import re
-import shutil
 import subprocess
-import sys
 import time
 
 import pandas as pd
 import pytest
 
-from tests.regression import BASELINE, ROOT, compare_frames, make_workdir, planned_jobs
+from tests.regression import BASELINE, compare_frames, make_workdir, planned_jobs
+from tests.slurm_runs import (SHARDED, SHARDED_TARGETS, SLURM_RULES, TARGETS, TIMEOUT_S, available, finished,
+                              slurm_snakemake)
 
 pytestmark = pytest.mark.slurm
 
-if shutil.which("sbatch") is None or subprocess.run(["scontrol", "ping"], capture_output=True).returncode != 0:
+if not available():
     # CI starts the cluster (.ci/run calls .ci/slurm-up): there a missing Slurm is a failure
     if os.environ.get("CI") == "true":
         raise RuntimeError("no running Slurm: .ci/run must call .ci/slurm-up before the tests")
     pytest.skip("no running Slurm (start one with `bash .ci/slurm-up`)", allow_module_level=True)
-
-# A quick subset of the shipped config's rules: three Slurm jobs, and the local figure job of two of them.
-TARGETS = ["results/ufm/phimax_preliminary.parquet", "results/figures/cdfp_fig06_planar_decomposition.png"]
-SLURM_RULES = {"ufm_phimax", "cdfp_planar_example", "cdfp_planar_aux"}
-TIMEOUT_S = 600  # a hang fails the test instead of the CI run
-
-
-def slurm_snakemake(workdir, *args, wait: bool = True):
-    """snakemake through the Slurm profile, with the CI cluster's status settings (no slurmdbd)."""
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
-           "--profile", str(ROOT / "workflow" / "profiles" / "slurm"), "--slurm-status-command", "squeue",
-           "--slurm-init-seconds-before-status-checks", "2", "--latency-wait", "5", *args]
-    if not wait:
-        return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S)
 
 
 def submitted(output: str) -> list[tuple[str, str]]:
@@ -55,46 +40,11 @@ def slurm_state(job_id: str) -> str:
     return out.stdout.strip()
 
 
-SOBOL = "ufm:\n  sobol: {enabled: true, base_samples_log2: 3}\nshards:\n  ufm_sobol_designs: 32\n"
-SHARDED = """\
-ufm:
-  design_search: {azimuth_step_deg: 10.0, scan_step_deg: 4.0, tolerance_deg: 1.0e-2}
-  optimize: {pso: {n_particles: 6, iterations: 4}, verify: {polish_max_evaluations: 10, edge_samples: 3}, restarts: 2}
-  mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
-shards: {ufm_mass_scan_masses: %d, ufm_optimize_restarts: %d}
-"""
-SHARDED_TARGETS = ["results/ufm/mass_scan.parquet", "results/ufm/optimum.parquet"]
-
-
 @pytest.fixture(scope="module")
-def started(tmp_path_factory):
-    """The module's independent Slurm workflows, started together: most of a Slurm test is
-    waiting for the plugin's status checks, and the waits overlap. {name: (workdir, process)};
-    the cancel test starts its own run (it must see its job appear)."""
-    runs = {}
-
-    def start(name, *args, overlay=None):
-        work = make_workdir(tmp_path_factory.mktemp(name))
-        if overlay is not None:
-            (work / "small.yaml").write_text(overlay)
-            args = ("--configfile", str(work / "small.yaml"), "--", *args)
-        runs[name] = (work, slurm_snakemake(work, *args, wait=False))
-
-    start("first", *TARGETS)
-    start("memory", "results/ufm/phimax_preliminary.parquet", "--set-resources", "ufm_phimax:mem_mb=40")
-    start("sobol", "results/ufm/sobol.parquet", overlay=SOBOL)
-    start("sharded", *SHARDED_TARGETS, overlay=SHARDED % (3, 1))
-    yield runs
-    for _, proc in runs.values():
-        if proc.poll() is None:
-            proc.kill()
-
-
-def finished(started, name) -> tuple:
-    """(workdir, return code, output) of the started run ``name``, once it has ended."""
-    work, proc = started[name]
-    output, _ = proc.communicate(timeout=TIMEOUT_S)
-    return work, proc.returncode, output
+def started(slurm_runs):
+    """The independent Slurm workflows, started with the session (tests/slurm_runs.py)."""
+    assert slurm_runs, "conftest's slurm_runs did not start the Slurm workflows"
+    return slurm_runs
 
 
 @pytest.fixture(scope="module")
