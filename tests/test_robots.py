@@ -47,6 +47,7 @@ cables:
 - {name: c5, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
 - {name: c6, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}
 """
+LAST_CABLE = SMALL.splitlines(keepends=True)[-1]
 
 
 def test_a_small_robot_file_loads():
@@ -70,6 +71,7 @@ def test_a_small_robot_file_loads():
          ":13: cables[1].frame_points: the pulley model needs B1 and B2 on one vertical line"),
         ("  A1: [0.1, 0.0, 0.0]", "  A1: [0.1, 0.0, 0.0", ":9: not valid YAML"),
         ("platform:\n  mass_kg: 1.0", "platform:\n  mass_kg: 1.0\n  colour: red", ":10: platform: Additional properties are not allowed"),
+        (LAST_CABLE, LAST_CABLE + "cable_sets:\n  pair: [c1, c2, c1]\n", ":19: cable_sets.pair[2]: cable 'c1' is listed twice"),
     ],
 )
 def test_bad_robot_files_are_refused_naming_line_and_key(old, new, message):
@@ -218,6 +220,16 @@ def test_cable_sets_select_cables():
     sub = robot.subset("lower_attachments")
     assert sub.cable_names == ("cable 1", "cable 3", "cable 5", "cable 7")
     np.testing.assert_array_equal(sub.platform_points, robot.platform_points[[0, 2, 4, 6]])
+
+
+@pytest.mark.parametrize("analysis", [fc.tensions, fc.wrench_set, fc.margins, fc.sag_margins, fc.workspace,
+                                      fc.stiffness, lambda robot, pose: fc.disturbance_worst_case(robot, pose, 1.0)])
+def test_a_cable_set_of_fewer_than_six_cables_is_refused_by_every_analysis_naming_it(analysis):
+    robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    home = [0.0, 0.0, 2.0, 0.0, 0.0, 0.0]
+    with pytest.raises(ValueError, match=r"cogiro\[lower_attachments\] has 4 cables: .* at least 6"):
+        analysis(robot.subset("lower_attachments"), home)
+    assert fc.tensions(robot.subset("all"), home).feasible  # a set of eight is analysed
 
 
 # --------------------------------------------------------------------------- CASPR

@@ -32,13 +32,21 @@ import numpy as np
 
 from fastcdpr import elastic
 from fastcdpr.robots.catenary import solve_aas, solve_iteration
-from fastcdpr.robots.load import load_robot  # noqa: F401 (the doctests use it)
+from fastcdpr.robots.load import MIN_CABLES, load_robot  # noqa: F401 (the doctests use load_robot)
 from fastcdpr.robots.model import Poses, Robot, as_poses, square_tensions, statics
 from fastcdpr.tension_distribution import closed_form, minimum_norm
 from fastcdpr.wrench_set_sag import SagMargins, sag_margins as _sag_margins
 from fastcdpr.wrench_sets import Facets, MarginIndices, Membership, hyperplane_shifting, margin_indices, membership
 
 METHODS = ("auto", "square", "closed_form", "minimum_norm", "iteration", "aas")
+
+
+def _analysable(robot: Robot) -> None:
+    """Refuse ``robot`` (naming it) when it has fewer cables than a 6-DOF platform needs: a
+    robot file always has enough, a cable set of :meth:`Robot.subset` may not."""
+    if robot.m < MIN_CABLES:
+        raise ValueError(f"{robot.name} has {robot.m} cables: the analyses of a 6-DOF platform need at least "
+                         f"{MIN_CABLES} (a cable set selects cables; analyse a set of {MIN_CABLES} or more)")
 
 
 def shipped_robot(name: str) -> Path:
@@ -132,6 +140,7 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
     >>> bool(np.all((t.tension >= 100.0) & (t.tension <= 5000.0)))
     True
     """
+    _analysable(robot)
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     p = as_poses(robot, poses)
@@ -182,6 +191,7 @@ def wrench_set(robot: Robot, poses) -> Facets:
     >>> wrench_set(robot, np.zeros(6)).normal.shape  # 2 C(8, 5) facets in 6 coordinates
     (112, 6)
     """
+    _analysable(robot)
     st = statics(robot, poses)
     return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
 
@@ -214,6 +224,7 @@ def margins(robot: Robot, poses, wrench=None) -> MarginIndices:
     >>> bool(m.feasible), bool(m.fmi > 0)
     (True, True)
     """
+    _analysable(robot)
     st = statics(robot, poses)
     q = st.q if wrench is None else st.q - np.asarray(wrench, dtype=float)
     return margin_indices(st.A, q, robot.tension_min, robot.tension_max)
@@ -249,6 +260,7 @@ def sag_margins(robot: Robot, poses, samples: int = 33) -> SagMargins:
     >>> bool(m.fmi[0] > m.fmi_chord[0] > 0)  # sag raises the tensions off their 120 kN floor
     True
     """
+    _analysable(robot)
     return _sag_margins(robot, poses, samples)
 
 
@@ -276,6 +288,7 @@ def workspace(robot: Robot, poses) -> Membership:
     >>> workspace(robot, x).feasible
     array([ True,  True, False])
     """
+    _analysable(robot)
     return membership(wrench_set(robot, poses), statics(robot, poses).q)
 
 
@@ -309,6 +322,7 @@ def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.E
     >>> bool(k[2, 2] > 0)  # pushing the platform up is resisted
     True
     """
+    _analysable(robot)
     if ea_N is not None:
         robot = replace(robot, ea=np.broadcast_to(np.asarray(ea_N, dtype=float), (robot.m,)))
     t = tensions(robot, poses, method).tension
@@ -343,4 +357,5 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
     >>> bool(0 < w.force_N < robot.weight)
     True
     """
+    _analysable(robot)
     return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N), ratio_m)

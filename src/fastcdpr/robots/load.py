@@ -87,6 +87,8 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         for j, member in enumerate(members):
             if member not in names:
                 fail(("cable_sets", set_name, j), f"cable {member!r} is not defined")
+            if member in members[:j]:
+                fail(("cable_sets", set_name, j), f"cable {member!r} is listed twice")
         sets[set_name] = tuple(names.index(member) for member in members)
 
     plat = data["platform"]
