@@ -287,6 +287,16 @@ def test_cross_key_checks(config, path, value, named):
     assert any(named in e for e in errors), errors
 
 
+def test_the_config_check_before_any_job_reports_them_with_the_other_sections(config):
+    from fastcdpr.config import config_errors as whole_config_errors
+
+    bad = edited(edited(config, ("aas_telemetry", "limits", "tension_bounds_kN"), [600.0, 1.0]),
+                 ("ufm", "model", "tension_min_N"), 1e9)
+    errors = whole_config_errors(bad)
+    assert any("aas_telemetry.limits.tension_bounds_kN" in e for e in errors), errors
+    assert any(e.startswith("ufm.model.tension_min_N") for e in errors), errors
+
+
 def test_table6_markdown_shows_the_paper_beside_ours(mech, solver, section, tmp_path):
     from fastcdpr.telemetry.report import table6_markdown
     from tests.conftest import ROOT

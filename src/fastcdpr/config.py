@@ -310,6 +310,10 @@ def check_config(config: dict) -> None:
         errors += _aas_errors(config["aas"])
     if "cdfp" in config:
         errors += _cdfp_errors(config["cdfp"])
+    if "aas_telemetry" in config:
+        from fastcdpr.telemetry.settings import config_errors as telemetry_errors
+
+        errors += telemetry_errors(config["aas_telemetry"])
     if "uncertainty" in config:
         u = config["uncertainty"]
         errors += _bounds_ordered({k: u[k] for k in ("ufm_mass_kg", "gust_drag_coefficient")}, "uncertainty")
