@@ -12,7 +12,7 @@ from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from scipy.spatial import ConvexHull
 
-from fastcdpr.plotting.style import figure, limits_3d, polar_axes
+from fastcdpr.plotting.style import figure, limits_3d, panels, polar_axes
 
 PLANAR_AXES = ("fx_N", "fz_N", "my_Nm")
 PLANAR_LABELS = ("F_x (N)", "F_z (N)", "M_y (N m)")
@@ -291,9 +291,8 @@ def fig10_hulls(frame: pd.DataFrame, pose: dict) -> Figure:
 def fig_geometry_profiles(frame: pd.DataFrame) -> Figure:
     """Beyond the paper: the fit cost (relative to the best) with one geometry parameter held
     at each value and the others refitted; flat = not pinned down by the statistics."""
-    names = list(dict.fromkeys(frame["parameter"]))
-    fig, axes = figure("grid", nrows=2, ncols=int(np.ceil(len(names) / 2)))
-    for k, (ax, name) in enumerate(zip(axes.ravel(), names)):
+    fig, grid = panels(list(dict.fromkeys(frame["parameter"])))
+    for ax, name, letter in grid:
         f = frame[frame["parameter"] == name].sort_values("value")
         ax.semilogy(f["value"], f["cost_ratio"], "-o", ms=3)
         best = f[f["is_best"]]
@@ -301,8 +300,6 @@ def fig_geometry_profiles(frame: pd.DataFrame) -> Figure:
         ax.axhline(2.0, color="0.5", ls=":", lw=0.8, label="twice the best cost")
         ax.set_xlabel(f"{name} held ({f['unit'].iloc[0]})")
         ax.set_ylabel("cost / best cost")
-        ax.set_title(f"({'abcdef'[k]}) profile of {name}")
-    axes.ravel()[0].legend()
-    for ax in axes.ravel()[len(names):]:
-        ax.set_visible(False)
+        ax.set_title(f"{letter} profile of {name}")
+    grid[0][0].legend()
     return fig

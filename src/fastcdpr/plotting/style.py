@@ -5,6 +5,9 @@ and DPI, no software tag or timestamp in the PNG, atomic save. Before saving, ev
 gets ticks at round values and the figure is checked for labelled axes and titles.
 """
 
+import math
+import string
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -42,6 +45,16 @@ def figure(size: str = "single", **subplot_kw) -> tuple[Figure, object]:
     matplotlib.rcdefaults()
     matplotlib.rcParams.update(STYLE)
     return plt.subplots(figsize=SIZES[size], layout="constrained", **subplot_kw)
+
+
+def panels(names: list[str], nrows: int = 2) -> tuple[Figure, list[tuple]]:
+    """A "grid" figure of one panel per name in ``nrows`` rows, the panels left over hidden:
+    (fig, [(ax, name, "(a)"), ...]), each with the letter of its title."""
+    fig, axes = figure("grid", nrows=nrows, ncols=max(1, math.ceil(len(names) / nrows)), squeeze=False)
+    axes = axes.ravel()
+    for ax in axes[len(names):]:
+        ax.set_visible(False)
+    return fig, [(ax, name, f"({string.ascii_lowercase[k]})") for k, (ax, name) in enumerate(zip(axes, names))]
 
 
 def polar_axes(ax, radial_label: str, angle_label: str | None = None, rmax: float | None = None) -> None:

@@ -9,7 +9,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from fastcdpr.plotting.style import figure, limits_3d, polar_axes
+from fastcdpr.plotting.style import figure, limits_3d, panels, polar_axes
 
 
 def fig04_phimax(frame: pd.DataFrame) -> Figure:
@@ -32,24 +32,18 @@ def fig04_phimax(frame: pd.DataFrame) -> Figure:
     return fig
 
 
-SENSITIVITY_LABELS = {"r_u": "r_u", "z_p": "z_p", "h_B": "h_B", "h_D": "h_D", "r_p": "r_p", "r": "r"}
-
-
 def fig05_sensitivity(frame: pd.DataFrame) -> Figure:
     """Fig. 5: phi_Max against each parameter, others at the preliminary design."""
-    names = list(dict.fromkeys(frame["parameter"]))
-    fig, axes = figure("grid", nrows=2, ncols=3)
-    for k, (ax, name) in enumerate(zip(axes.ravel(), names)):
+    fig, grid = panels(list(dict.fromkeys(frame["parameter"])))
+    for ax, name, letter in grid:
         f = frame[frame["parameter"] == name]
         ax.plot(f["value_m"], f["phi_Max_deg"], "-o", ms=2.5, label="largest feasible tilt")
         if not np.allclose(f["phi_Max_deg"], f["phi_Max_connected_deg"]):
             ax.plot(f["value_m"], f["phi_Max_connected_deg"], "--", color="C2", label="end of interval from 0")
-        ax.set_xlabel(f"{SENSITIVITY_LABELS.get(name, name)} (m)")
+        ax.set_xlabel(f"{name} (m)")
         ax.set_ylabel("phi_Max (deg)")
-        ax.set_title(f"({'abcdef'[k]}) only {name} changed")
-    axes.ravel()[0].legend()
-    for ax in axes.ravel()[len(names):]:
-        ax.set_visible(False)
+        ax.set_title(f"{letter} only {name} changed")
+    grid[0][0].legend()
     return fig
 
 
