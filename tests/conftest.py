@@ -25,14 +25,15 @@ def full_run(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session", autouse=True)
 def slurm_runs(request, tmp_path_factory):
-    """The Slurm tests' workflows (tests/slurm_runs.py), started with the first test of a
-    session that selects a Slurm test and Slurm is up: {name: (workdir, process)}, else {}."""
+    """The Slurm workflows (tests/slurm_runs.py) that the session's selected tests name in their
+    ``slurm_runs`` marker, started with its first test when Slurm is up: {name: (workdir,
+    process)}, else {}. Those still going at the end are stopped as Ctrl-C would."""
     from tests import slurm_runs as runs
 
-    wanted = any(item.get_closest_marker("slurm") for item in request.session.items)
-    started = runs.start_all(tmp_path_factory) if wanted and runs.available() else {}
+    names = {n for item in request.session.items for mark in item.iter_markers("slurm_runs") for n in mark.args}
+    started = runs.start(sorted(names), tmp_path_factory) if names and runs.available() else {}
     yield started
-    runs.stop_all(started)
+    runs.stop(started)
 
 
 @pytest.fixture(scope="session")

@@ -1,8 +1,10 @@
 """The independent Slurm workflows of tests/test_slurm.py, started when the test session starts
-(conftest's ``slurm_runs``): most of a Slurm run is waiting for the executor plugin's status
-checks, and those waits then overlap the other tests instead of adding to them."""
+(conftest's ``slurm_runs``, the runs that the selected tests name in their ``slurm_runs``
+marker): most of a Slurm run is waiting for the executor plugin's status checks, and those
+waits then overlap the other tests instead of adding to them."""
 
 import shutil
+import signal
 import subprocess
 import sys
 
@@ -29,43 +31,55 @@ def available() -> bool:
     return shutil.which("sbatch") is not None and subprocess.run(["scontrol", "ping"], capture_output=True).returncode == 0
 
 
-def slurm_snakemake(workdir, *args, wait: bool = True):
-    """snakemake through the Slurm profile, with the CI cluster's status settings (no slurmdbd)."""
+def slurm_snakemake(workdir, *args, wait: bool = True, log=None):
+    """snakemake through the Slurm profile, with the CI cluster's status settings (no slurmdbd);
+    ``wait=False``: the started process, its output to the file ``log`` (else a pipe)."""
     cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
            "--profile", str(ROOT / "workflow" / "profiles" / "slurm"), "--slurm-status-command", "squeue",
            "--slurm-init-seconds-before-status-checks", "2", "--latency-wait", "5", *args]
     if not wait:
-        return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        return subprocess.Popen(cmd, stdout=log or subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S)
 
 
-def start_all(tmp_path_factory) -> dict:
-    """Start the test module's independent runs: {name: (workdir, process)} (the cancel test
-    starts its own run: it must see its job appear)."""
+RUNS = {
+    "first": TARGETS,
+    "memory": ["results/ufm/phimax_preliminary.parquet", "--set-resources", "ufm_phimax:mem_mb=40"],
+    "sobol": ["--configfile", "{work}/small.yaml", "--", "results/ufm/sobol.parquet"],
+    "sharded": ["--configfile", "{work}/small.yaml", "--", *SHARDED_TARGETS],
+}
+OVERLAYS = {"sobol": SOBOL, "sharded": SHARDED % (3, 1)}
+
+
+def start(names, tmp_path_factory) -> dict:
+    """Start the runs ``names`` of :data:`RUNS` in fresh folders: {name: (workdir, process)},
+    each run's output in its folder's ``slurm_run.log`` (a pipe left unread for minutes could
+    fill and stall it). The cancel test starts its own run: it must see its job appear."""
     runs = {}
-
-    def start(name, *args, overlay=None):
+    for name in names:
         work = make_workdir(tmp_path_factory.mktemp(f"slurm_{name}"))
-        if overlay is not None:
-            (work / "small.yaml").write_text(overlay)
-            args = ("--configfile", str(work / "small.yaml"), "--", *args)
-        runs[name] = (work, slurm_snakemake(work, *args, wait=False))
-
-    start("first", *TARGETS)
-    start("memory", "results/ufm/phimax_preliminary.parquet", "--set-resources", "ufm_phimax:mem_mb=40")
-    start("sobol", "results/ufm/sobol.parquet", overlay=SOBOL)
-    start("sharded", *SHARDED_TARGETS, overlay=SHARDED % (3, 1))
+        if name in OVERLAYS:
+            (work / "small.yaml").write_text(OVERLAYS[name])
+        with open(work / "slurm_run.log", "w") as log:
+            runs[name] = (work, slurm_snakemake(work, *(a.format(work=work) for a in RUNS[name]), wait=False, log=log))
     return runs
 
 
 def finished(runs: dict, name: str) -> tuple:
     """(workdir, return code, output) of the started run ``name``, once it has ended."""
     work, proc = runs[name]
-    output, _ = proc.communicate(timeout=TIMEOUT_S)
-    return work, proc.returncode, output
+    proc.wait(timeout=TIMEOUT_S)
+    return work, proc.returncode, (work / "slurm_run.log").read_text()
 
 
-def stop_all(runs: dict) -> None:
+def stop(runs: dict) -> None:
+    """End the runs still going as Ctrl-C would: Snakemake then cancels its Slurm jobs."""
     for _, proc in runs.values():
         if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+    for _, proc in runs.values():
+        try:
+            proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
             proc.kill()
+            proc.wait()

@@ -41,19 +41,13 @@ def slurm_state(job_id: str) -> str:
 
 
 @pytest.fixture(scope="module")
-def started(slurm_runs):
-    """The independent Slurm workflows, started with the session (tests/slurm_runs.py)."""
-    assert slurm_runs, "conftest's slurm_runs did not start the Slurm workflows"
-    return slurm_runs
-
-
-@pytest.fixture(scope="module")
-def slurm_run(started):
-    work, code, output = finished(started, "first")
+def slurm_run(slurm_runs):
+    work, code, output = finished(slurm_runs, "first")
     assert code == 0, output[-5000:]
     return work, output
 
 
+@pytest.mark.slurm_runs("first")
 def test_jobs_went_through_slurm(slurm_run):
     _, output = slurm_run
     ids = submitted(output)
@@ -62,6 +56,7 @@ def test_jobs_went_through_slurm(slurm_run):
         assert slurm_state(job) == "COMPLETED"  # kept visible by MinJobAge
 
 
+@pytest.mark.slurm_runs("first")
 def test_outputs_equal_a_local_run(slurm_run):
     from matplotlib.testing.compare import compare_images
 
@@ -75,8 +70,9 @@ def test_outputs_equal_a_local_run(slurm_run):
         assert compare_images(str(BASELINE / "figures" / name), str(work / "results" / "figures" / name), tol=FIGURE_RMS) is None
 
 
-def test_job_over_its_memory_fails_with_its_log(started):
-    work, code, output = finished(started, "memory")
+@pytest.mark.slurm_runs("memory")
+def test_job_over_its_memory_fails_with_its_log(slurm_runs):
+    work, code, output = finished(slurm_runs, "memory")
     assert code != 0
     assert "Error in rule ufm_phimax" in output, output[-3000:]
     logs = list((work / ".snakemake" / "slurm_logs" / "rule_ufm_phimax").glob("*.log"))
@@ -85,9 +81,10 @@ def test_job_over_its_memory_fails_with_its_log(started):
     assert not (work / "results" / "ufm" / "phimax_preliminary.parquet").exists()
 
 
-def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(started, tmp_path):
+@pytest.mark.slurm_runs("first", "memory")
+def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(slurm_runs, tmp_path):
     for other in ("first", "memory"):  # the started runs that submit ufm_phimax jobs are over: the victim is ours
-        finished(started, other)
+        finished(slurm_runs, other)
     work = make_workdir(tmp_path)
     proc = slurm_snakemake(work, "--keep-going", *TARGETS, wait=False)
     deadline = time.monotonic() + TIMEOUT_S
@@ -110,14 +107,15 @@ def test_cancelled_job_fails_the_workflow_and_a_rerun_resumes(started, tmp_path)
     assert set(planned_jobs(rerun.stdout + rerun.stderr)) == {"ufm_phimax"}, rerun.stdout[-3000:]
 
 
-def test_sobol_study_at_reduced_size(started):
+@pytest.mark.slurm_runs("sobol")
+def test_sobol_study_at_reduced_size(slurm_runs):
     """The cluster-sized study (off by default) at 2^3 base samples in two Slurm jobs."""
     import numpy as np
 
     from fastcdpr.io import read_parquet
     from fastcdpr.studies.ufm_sobol import saltelli_designs
 
-    work, code, output = finished(started, "sobol")
+    work, code, output = finished(slurm_runs, "sobol")
     assert code == 0, output[-5000:]
     assert [rule for rule, _ in submitted(output)] == ["ufm_sobol_shard"] * 2, output[-3000:]
     designs = read_parquet(work / "results" / "ufm" / "sobol_designs.parquet")[0]
@@ -132,7 +130,8 @@ def test_sobol_study_at_reduced_size(started):
 SHARDED_TABLES = ["ufm/mass_scan", "ufm/mass_in_bounds", "ufm/mass_matches", "ufm/optimum", "ufm/optimization_history"]
 
 
-def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(started, tmp_path):
+@pytest.mark.slurm_runs("sharded")
+def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(slurm_runs, tmp_path):
     """The mass scan in two mass blocks and the design search in two PSO restarts, each shard a
     Slurm job, gather to the tables of one job per study (a local run with whole shards)."""
     from fastcdpr.io import read_parquet
@@ -141,7 +140,7 @@ def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(started, tmp_p
     whole = make_workdir(tmp_path / "whole")
     (whole / "small.yaml").write_text(SHARDED % (100, 2))
     snakemake(whole, "-c2", "--configfile", str(whole / "small.yaml"), "--", *SHARDED_TARGETS)
-    sharded, code, output = finished(started, "sharded")
+    sharded, code, output = finished(slurm_runs, "sharded")
     assert code == 0, output[-5000:]
     rules = [rule for rule, _ in submitted(output)]
     assert rules.count("ufm_mass_scan_shard") == 2 and rules.count("ufm_optimize_restarts") == 2, rules

@@ -12,6 +12,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from fastcdpr.cables.catenary import catenary_tensions
+from fastcdpr.config import config_errors as whole_config_errors
 from fastcdpr.mechanisms.six_tower import attitude_towards_point
 from fastcdpr.robots.catenary import solve_aas, solve_iteration
 from fastcdpr.robots.model import Poses
@@ -20,7 +21,7 @@ from fastcdpr.telemetry.compare import COMPARISONS, compare
 from fastcdpr.telemetry.fit import identifiable_parameters
 from fastcdpr.telemetry.model import end_tensions, model_forces, with_mass_centre
 from fastcdpr.telemetry.reader import read_telemetry
-from fastcdpr.telemetry.settings import config_errors, solver_settings
+from fastcdpr.telemetry.settings import config_errors, file_errors, solver_settings
 from fastcdpr.telemetry.synthetic import circle_positions, smooth_noise, synthetic_telemetry
 from tests.conftest import SCHEMA, edited
 
@@ -279,7 +280,6 @@ def test_schema_refuses(config, path, value, named):
         (("aas_telemetry", "limits", "tension_bounds_kN"), [600.0, 1.0], "tension_bounds_kN"),
         (("aas_telemetry", "limits", "workspace", "z_range_m"), [185.0, 135.0], "z_range_m"),
         (("aas_telemetry", "synthetic", "circle", "radius_m"), 150.0, "aas_telemetry.synthetic.circle"),
-        (("aas_telemetry", "telemetry_file"), "no/such/run.csv", "aas_telemetry.telemetry_file"),
     ],
 )
 def test_cross_key_checks(config, path, value, named):
@@ -287,9 +287,18 @@ def test_cross_key_checks(config, path, value, named):
     assert any(named in e for e in errors), errors
 
 
-def test_the_config_check_before_any_job_reports_them_with_the_other_sections(config):
-    from fastcdpr.config import config_errors as whole_config_errors
+def test_a_missing_telemetry_file_is_named_relative_to_the_working_folder(config, tmp_path):
+    section = edited(config, ("aas_telemetry", "telemetry_file"), "data/run.csv")["aas_telemetry"]
+    assert file_errors(section, tmp_path) == [
+        "aas_telemetry.telemetry_file: no such file 'data/run.csv' (relative to the working folder)"]
+    (tmp_path / "data").mkdir()
+    (tmp_path / "data" / "run.csv").write_text("t\n")
+    assert file_errors(section, tmp_path) == []
+    assert not any("telemetry_file" in e for e in whole_config_errors(edited(config, ("aas_telemetry", "telemetry_file"),
+                                                                             "data/run.csv")))  # any folder
 
+
+def test_the_config_check_before_any_job_reports_them_with_the_other_sections(config):
     bad = edited(edited(config, ("aas_telemetry", "limits", "tension_bounds_kN"), [600.0, 1.0]),
                  ("ufm", "model", "tension_min_N"), 1e9)
     errors = whole_config_errors(bad)

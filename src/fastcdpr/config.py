@@ -10,8 +10,9 @@ reports, in one ``ConfigError``:
   meaning;
 * every violation of the JSON Schema ``workflow/schemas/config.schema.yaml`` (not only the
   first);
-* the relations between keys that a schema cannot express (:func:`config_errors`), with
-  inclusive bounds checked up to round-off (:func:`exceeds`);
+* the relations between keys that a schema cannot express (:func:`config_errors`, the
+  ``aas_telemetry`` ones among them), with inclusive bounds checked up to round-off
+  (:func:`exceeds`), and a user's telemetry file that is not in the working folder;
 * values that have no effect under a switch (:func:`ignored_values`);
 * work sizes beyond the ``limits:`` section (:mod:`fastcdpr.work_estimate`).
 
@@ -432,6 +433,10 @@ def check_workflow_config(
         errors.append("(the checks between keys and of the work sizes run once the values above are fixed)")
     else:
         errors += config_errors(config)
+        if "aas_telemetry" in config:
+            from fastcdpr.telemetry.settings import file_errors
+
+            errors += file_errors(config["aas_telemetry"])
         overlays = [(f.path, f.data) for f in read if f.path in overlay_names and isinstance(f.data, dict)]
         if cli_config:
             overlays.append(("--config", cli_config))

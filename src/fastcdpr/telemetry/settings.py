@@ -8,7 +8,7 @@ import numpy as np
 from fastcdpr.studies.aas import _aas_kwargs, _iteration_kwargs
 
 
-def config_errors(section: dict, workdir=".") -> list[str]:
+def config_errors(section: dict) -> list[str]:
     """Inconsistent keys of ``aas_telemetry`` (each message names its key)."""
     errors = []
     limits = section["limits"]
@@ -22,10 +22,17 @@ def config_errors(section: dict, workdir=".") -> list[str]:
     centre = np.asarray(circle["centre_m"], dtype=float)
     if np.hypot(*centre[:2]) + circle["radius_m"] > limits["workspace"]["max_radius_m"] or not z_lo <= centre[2] <= z_hi:
         errors.append("aas_telemetry.synthetic.circle: the circle leaves the workspace of aas_telemetry.limits.workspace")
+    return errors
+
+
+def file_errors(section: dict, workdir=".") -> list[str]:
+    """``aas_telemetry.telemetry_file`` when it names no file below ``workdir`` (the workflow's
+    working folder: checked before any job, not by :func:`fastcdpr.config.check_config`,
+    which a user may call from any folder)."""
     path = section["telemetry_file"]
     if path is not None and not (Path(workdir) / path).is_file():
-        errors.append(f"aas_telemetry.telemetry_file: no such file {path!r} (relative to the working folder)")
-    return errors
+        return [f"aas_telemetry.telemetry_file: no such file {path!r} (relative to the working folder)"]
+    return []
 
 
 def solver_settings(aas: dict) -> dict:
