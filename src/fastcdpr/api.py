@@ -10,7 +10,9 @@ array([ True,  True])
 Every function takes a :class:`~fastcdpr.robots.model.Robot` and poses (a
 :class:`~fastcdpr.robots.model.Poses` or an array of pose vectors (..., 3 + k): position in m,
 then the robot's orientation convention in rad) and is batched over the leading axes.
-Forces in N, moments in N m about the platform origin, in the base frame.
+Forces in N, moments in N m about the platform origin, in the base frame. A robot of fewer
+than six cables (a cable set of :meth:`~fastcdpr.robots.model.Robot.subset` can be one) is
+refused, naming it.
 
 Papers cited as "ufm", "aas" and "cdfp" in the References sections:
 

@@ -107,7 +107,8 @@ class Robot:
         return np.zeros(self.m, dtype=bool) if self.outlet_radius is None else np.isfinite(self.outlet_radius)
 
     def subset(self, cable_set: str) -> "Robot":
-        """The robot with only the cables of the named cable set (in the set's order)."""
+        """The robot with only the cables of the named cable set (in the set's order); the
+        analyses of :mod:`fastcdpr.api` refuse it when the set has fewer than six."""
         idx = list(self.cable_sets[cable_set])
         take = lambda a: read_only(np.asarray(a)[idx])  # noqa: E731
         return Robot(
