@@ -68,34 +68,40 @@ def _terms(force, s, ea, linear_density, gravity):
     """Shared intermediate quantities of the closed form and its Jacobian."""
     force = np.asarray(force, dtype=float)
     fx, fy, fz = force[..., 0], force[..., 1], force[..., 2]
-    return (fx, fy) + _plane_terms(fx * fx + fy * fy, fz, s, ea, linear_density, gravity)
+    s, w = np.asarray(s, dtype=float), np.asarray(linear_density, dtype=float) * gravity
+    return (fx, fy, *_plane_terms(fx * fx + fy * fy, fz, s, w), s, np.asarray(ea, dtype=float), w)
 
 
-def _plane_terms(fl2, fz, s, ea, linear_density, gravity):
-    """The intermediates of :func:`_terms` from F_l^2 and F_z (the cable's vertical plane).
+def _plane_terms(fl2, fz, s, w):
+    """The intermediates of :func:`_terms` from F_l^2 and F_z (N^2, N), the unstrained length
+    s (m) and w = rho g (N/m, negative with z up), arrays (the cable's vertical plane).
     Callers ignore divide and invalid floating-point warnings (``np.errstate``): the
     branches that would divide by zero are replaced."""
-    s = np.asarray(s, dtype=float)
-    w = np.asarray(linear_density, dtype=float) * gravity  # rho*g, N/m, negative with z up
     ws = w * s
     fz1 = fz + ws
     t0 = np.sqrt(fl2 + fz * fz)
     t1 = np.sqrt(fl2 + fz1 * fz1)
     zsum = fz + fz1
-    tsum = t0 + t1
+    tsum = t0 + t1  # of the batch's whole shape, as is every array computed in place below
     # I = int ds/T. Same-sign branch (F_z, F_z1 not of opposite sign): with
     # sigma = sign(F_z + F_z1), asinh(a) - asinh(b) = log1p(q) for a = sigma u_1, b = sigma u_0,
     # q = sigma rho g s c / (|F_z| + T_0), c = 1 + |F_z + F_z1| / (T_0 + T_1), so
     # I = s c L(q) / (|F_z| + T_0) with L(q) = log1p(q)/q, and the asinh difference is
     # Delta = rho g I. Opposite-sign branch: the printed difference of asinh, which has no
     # cancellation there. The branch tests are reductions (a NaN takes the exact branch).
-    c = 1.0 + np.abs(zsum) / tsum
+    c = np.abs(zsum) / tsum
+    c += 1.0
     d = np.abs(fz) + t0
-    q = np.where(zsum >= 0.0, ws, -ws) * c / d
-    lq = np.log1p(q) / q
+    q = np.copysign(c, zsum)  # sigma c, c >= 1 (a zsum of -0 has ws = 0: its sign does not matter)
+    q *= ws
+    q /= d
+    lq = np.log1p(q)
+    lq /= q
     if not np.abs(q).min(initial=np.inf) >= 1e-8:
         lq = np.where(np.abs(q) < 1e-8, 1.0 - 0.5 * q, lq)
-    integral = s * c * lq / d
+    integral = s * c
+    integral *= lq
+    integral /= d
     delta = w * integral  # asinh(u_1) - asinh(u_0)
     same = fz * fz1
     if not same.min(initial=0.0) >= 0.0:
@@ -105,7 +111,7 @@ def _plane_terms(fl2, fz, s, ea, linear_density, gravity):
         delta = np.where(same, delta, delta_opp)
         integral = np.where(same, integral, delta_opp / np.where(w != 0.0, w, 1.0))
     z_weight = s * zsum / tsum  # (T_1 - T_0)/(rho g) = int (F_z + rho g sigma)/T
-    return fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, np.asarray(ea, dtype=float), w
+    return fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, ws
 
 
 _QUIET = {"divide": "ignore", "invalid": "ignore"}
@@ -115,19 +121,22 @@ def catenary_end_point(force, unstrained_length, ea, linear_density, gravity) ->
     """Upper end point ``(X, Y, Z)`` (..., 3) in m of a cable with lower-end force ``force``
     (..., 3) N and unstrained length ``unstrained_length`` (...) m; aas eqs (14)-(16)."""
     with np.errstate(**_QUIET):
-        fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
+        fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, ws, s, ea, w = _terms(
             force, unstrained_length, ea, linear_density, gravity
         )
     se = s / ea
     g = se + integral
     point = np.empty(np.broadcast_shapes(fx.shape, s.shape) + (3,))
-    point[..., 0], point[..., 1], point[..., 2] = -fx * g, -fy * g, _height(fz, w * s, se, z_weight)
+    point[..., 0], point[..., 1], point[..., 2] = -fx * g, -fy * g, _height(fz, ws, se, z_weight)
     return point
 
 
 def _height(fz, ws, se, z_weight):
     """Z of eq (16): ``-(F_z s + rho g s^2/2)/EA - (T_1 - T_0)/(rho g)``."""
-    return -(fz + 0.5 * ws) * se - z_weight
+    height = (fz + 0.5 * ws) * se
+    height += z_weight
+    height *= -1.0
+    return height
 
 
 def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density, gravity):
@@ -142,7 +151,7 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
         dZ/ds = -F_z1 (1/EA + 1/T_1)       (Y likewise with F_y).
     """
     with np.errstate(**_QUIET):
-        fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _terms(
+        fx, fy, fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, ws, s, ea, w = _terms(
             force, unstrained_length, ea, linear_density, gravity
         )
         jj, kk = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s)
@@ -153,7 +162,7 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
     point = np.empty(out_shape + (3,))
     point[..., 0] = -fx * g
     point[..., 1] = -fy * g
-    point[..., 2] = _height(fz, w * s, se, z_weight)
+    point[..., 2] = _height(fz, ws, se, z_weight)
     jac = np.empty(out_shape + (3, 4))
     fxj = fx * jj
     jac[..., 0, 0] = fx * fxj - g
@@ -170,11 +179,17 @@ def catenary_end_point_and_jacobian(force, unstrained_length, ea, linear_density
 
 def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s):
     """J and K of :func:`catenary_end_point_and_jacobian` (under ``_QUIET``)."""
-    shc = np.sinh(delta) / delta
+    shc = np.sinh(delta)
+    shc /= delta
     if not np.abs(delta).min(initial=np.inf) >= 1e-6:
         shc = np.where(np.abs(delta) < 1e-6, 1.0 + delta * delta / 6.0, shc)
     t01 = t0 * t1
-    return shc * integral / t01, s * zsum / (t01 * tsum)
+    shc *= integral
+    shc /= t01
+    t01 *= tsum
+    kk = s * zsum
+    kk /= t01
+    return shc, kk
 
 
 def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
@@ -196,28 +211,53 @@ def catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear
     """L_h and Z (...) m of :func:`catenary_plane_partials` and the intermediates (a tuple of
     arrays of the batch's shape) from which :func:`catenary_plane_derivatives` gives their
     partials: Newton solvers take the derivatives only where they step."""
-    fl = np.asarray(horizontal, dtype=float)
+    s, ea = np.asarray(unstrained_length, dtype=float), np.asarray(ea, dtype=float)
+    w = np.asarray(linear_density, dtype=float) * gravity
+    # the forces carry the batch's whole shape, as _plane_end_point's in-place arithmetic needs
+    fl, fz = np.broadcast_arrays(np.asarray(horizontal, dtype=float), np.asarray(vertical, dtype=float), s, ea, w)[:2]
     with np.errstate(**_QUIET):
-        fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, s, ea, w = _plane_terms(
-            fl * fl, vertical, unstrained_length, ea, linear_density, gravity
-        )
-        se = s / ea
-        g = se + integral
-        return fl * g, _height(fz, w * s, se, z_weight), (fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g)
+        return _plane_end_point(fl, fz, s, ea, w)
+
+
+def _plane_end_point(fl, fz, s, ea, w):
+    """:func:`catenary_plane_end_point` for float arrays F_l, F_z (N) of the batch's shape and
+    s (m), EA (N) and w = rho g (N/m) that broadcast to it, without its conversions and
+    ``np.errstate`` (for Newton solvers that set it once)."""
+    fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, ws = _plane_terms(fl * fl, fz, s, w)
+    se = s / ea
+    g = se + integral
+    return fl * g, _height(fz, ws, se, z_weight), (fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g)
 
 
 def catenary_plane_derivatives(terms, ea, *, lengths: bool = True):
     """The six (``lengths=False``: four) partials of :func:`catenary_plane_partials` from the
     intermediates of :func:`catenary_plane_end_point` and ``ea`` (N)."""
-    fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g = terms
     with np.errstate(**_QUIET):
-        jj, kk = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s)
-        fl2jj = fl2 * jj
-        flk = fl * kk
         if not lengths:
-            return g - fl2jj, -flk, flk, -se - fl2jj
-        ds_factor = 1.0 / np.asarray(ea, dtype=float) + 1.0 / t1
-        return g - fl2jj, -flk, fl * ds_factor, flk, -se - fl2jj, -fz1 * ds_factor
+            a11, k, m = _plane_derivatives(terms)
+            return a11, -k, k, -m
+        a11, k, b1, m, n = _plane_derivatives(terms, 1.0 / np.asarray(ea, dtype=float))
+        return a11, -k, b1, k, -m, -n
+
+
+def _plane_derivatives(terms, inverse_ea=None):
+    """The partials of :func:`catenary_plane_derivatives` as ``dL_h/dF_l``, ``k = dZ/dF_l =
+    -dL_h/dF_z``, ``dL_h/ds``, ``m = -dZ/dF_z`` and ``n = -dZ/ds`` (solvers fold the signs into
+    their arithmetic), from 1/EA (1/N; None: the three force terms only), without
+    ``np.errstate`` (for Newton solvers that set it once)."""
+    fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g = terms
+    jj, kk = _derivative_terms(t0, t1, tsum, zsum, delta, integral, s)
+    jj *= fl2  # F_l^2 J
+    kk *= fl
+    a11 = g - jj
+    jj += se
+    if inverse_ea is None:
+        return a11, kk, jj
+    ds_factor = 1.0 / t1
+    ds_factor += inverse_ea
+    b1 = fl * ds_factor
+    ds_factor *= fz1
+    return a11, kk, b1, jj, ds_factor
 
 
 def catenary_plane_end_point_and_jacobian(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
@@ -427,20 +467,28 @@ def solve_catenary_plane(
     for row, v in zip(flat, inputs):
         row[...] = v
     flat = flat.reshape(5, -1)
-    target, s, ea, density = flat[:2], flat[2], flat[3], flat[4]
-    x = list(_plane_start(target[0], target[1], s, ea, density * gravity, target[0]))
+    target, s, ea, w = flat[:2], flat[2], flat[3], flat[4] * gravity
+    x = list(_plane_start(target[0], target[1], s, ea, w, target[0]))
 
     def evaluate(x, cols):
-        lh_end, z_end, terms = catenary_plane_end_point(x[0], x[1], s[cols], ea[cols], density[cols], gravity)
+        lh_end, z_end, terms = _plane_end_point(x[0], x[1], s[cols], ea[cols], w[cols])
         e1, e2 = lh_end - target[0, cols], z_end - target[1, cols]
         norm = np.sqrt(e1 * e1 + e2 * e2)
         return [e1, e2, *terms], norm, norm
 
-    def step(state, cols):  # Cramer's rule
+    def step(state, cols):  # Cramer's rule on [[a11, -k], [k, -m]]
         e1, e2, *terms = state
-        a11, a12, a21, a22 = catenary_plane_derivatives(terms, ea[cols], lengths=False)
-        det = a11 * a22 - a12 * a21
-        return [(a22 * e1 - a12 * e2) / det, (a11 * e2 - a21 * e1) / det]
+        a11, k, m = _plane_derivatives(terms)
+        minus_det = a11 * m
+        minus_det -= k * k
+        dl = m * e1
+        dl -= k * e2
+        dz = k * e1
+        dz -= a11 * e2
+        dl /= minus_det
+        dz /= minus_det
+        return [dl, dz]
 
-    x, norm, iterations = damped_newton(evaluate, step, x, tol, max_iter)
+    with np.errstate(**_QUIET):  # once for the solve (see _plane_terms); a singular step fails the score test
+        x, norm, iterations = damped_newton(evaluate, step, x, tol, max_iter)
     return _solution("solve_catenary_plane", np.stack(x), iterations, norm, shape, tol, raise_on_failure)

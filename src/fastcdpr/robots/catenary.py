@@ -40,10 +40,11 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.cables.catenary import (
+    _QUIET,
+    _plane_derivatives,
+    _plane_end_point,
     catenary_end_point,
     catenary_end_point_and_jacobian,
-    catenary_plane_derivatives,
-    catenary_plane_end_point,
     damped_newton,
     failure_message,
     solve_batch_last,
@@ -101,7 +102,9 @@ class _RobotTerms(NamedTuple):
     gravity: np.ndarray | None  # the gravity wrench (1, 6) when it is the same at every pose, else None
     moment_scale: float  # m, :func:`moment_scale`
     ea: np.ndarray  # (6, 1) N
+    inverse_ea: np.ndarray  # 1/EA (6, 1), 1/N
     weight_per_length: np.ndarray  # (6, 1) N/m
+    rho_g: np.ndarray  # the catenary's signed weight per length along z (6, 1), N/m
 
 
 @lru_cache(maxsize=8)
@@ -118,7 +121,9 @@ def _robot_terms(robot: Robot) -> _RobotTerms:
         gravity_wrench(robot, origin) if constant else None,
         moment_scale(robot),
         robot.ea[:, None],
+        1.0 / robot.ea[:, None],
         robot.weight_per_length[:, None],
+        robot.weight_per_length[:, None] * DOWN,
     )
 
 
@@ -127,10 +132,12 @@ def _setup(robot: Robot, poses) -> _Setup:
     p = as_poses(robot, poses)
     if p.base_rotation is not None:
         raise ValueError("the catenary solvers work in the world frame: give no base_rotation")
-    shape = p.shape
-    flat = Poses(
-        np.broadcast_to(p.position, shape + (3,)).reshape(-1, 3), np.broadcast_to(p.rotation, shape + (3, 3)).reshape(-1, 3, 3)
-    )
+    position, rotation = np.asarray(p.position, dtype=float), np.asarray(p.rotation, dtype=float)
+    shape = position.shape[:-1]
+    if shape != rotation.shape[:-2]:
+        shape = p.shape
+        position, rotation = np.broadcast_to(position, shape + (3,)), np.broadcast_to(rotation, shape + (3, 3))
+    flat = Poses(position.reshape(-1, 3), rotation.reshape(-1, 3, 3))
     # the vectors and arms of fastcdpr.cables.straight.cable_geometry (without its unit
     # vectors), held as (n, 3, 6): the layout of one matmul and of the solvers' batch-last views
     arm = flat.rotation @ terms.platform_points
@@ -162,13 +169,16 @@ def _plane(st: _Setup) -> _Plane:
     g = np.zeros((6, 12, x.shape[-1]))
     g[0, :6], g[1, :6], g[3, :6], g[4, :6], g[5, :6] = c, d, -(rz * d), rz * c, rx * d - ry * c
     g[2, 6:], g[3, 6:], g[4, 6:] = -1.0, -ry, rx
-    return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, np.ascontiguousarray(st.gravity.T))
+    return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, st.gravity.T)
 
 
 def _chord_matrix(plane: _Plane) -> np.ndarray:
     """The structure matrix (6, 6, n) of the chords: their unit vector is
-    ``(L_h h_i - Z (-e_z))/k``, so the matrix is ``G_l L_h/k - G_z Z/k``."""
-    return plane.g[:, :6] * (plane.lh / plane.k) - plane.g[:, 6:] * (plane.height / plane.k)
+    ``(L_h h_i - Z (-e_z))/k``, so the matrix is ``G_l L_h/k - G_z Z/k`` (rows 2-4 of ``G_z``
+    are its only nonzero ones)."""
+    matrix = plane.g[:, :6] * (plane.lh / plane.k)
+    matrix[2:5] -= plane.g[2:5, 6:] * (plane.height / plane.k)
+    return matrix
 
 
 def _wrench(g, x):
@@ -244,25 +254,35 @@ def _residual(st: _Setup, chord, balance, f, end_point):
     return np.concatenate([(end_point - chord).reshape(n, 18), wrench], axis=-1).reshape(st.shape + (24,))
 
 
-def _initial_guess(robot: Robot, plane: _Plane):
+def _initial_guess(robot: Robot, plane: _Plane) -> np.ndarray:
     """Straight-cable start in the chord planes: rigid cables along ``P_i`` with half of each
     cable's weight hung on the platform (a 6 x 6 solve for the tensions t_i), then
     ``F_l = t_i L_h/k``, ``F_z = -t_i Z/k + w k/2`` and
     ``s_0 = (k + w_perp^2 k^3/(24 t_i^2))/(1 + t_i/EA)`` (elastic stretch and parabolic sag;
-    ``w`` the weight per length, ``w_perp`` its part across the chord). Batch last (6, n)."""
+    ``w`` the weight per length, ``w_perp`` its part across the chord). Batch last: the
+    unknowns ``[F_l; F_z; s_0]`` (18, n) of :func:`solve_iteration`."""
     k, lh = plane.k, plane.lh
     w, ea = robot.weight_per_length[:, None], robot.ea[:, None]
     half = 0.5 * w * k  # N, carried at the platform end
     t = solve_batch_last(_chord_matrix(plane), -plane.gravity - _wrench(plane.g[:, 6:], half))
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):
         sag = (w * lh / k) ** 2 * k**3 / (24.0 * t * t)
-    s0 = (k + np.where(np.isfinite(sag), sag, 0.0)) / (1.0 + t / ea)
-    return [t * lh / k, -t * plane.height / k + half, s0]
+    if not sag.max(initial=0.0) < np.inf:  # t_i = 0 (or NaN): no sag term
+        sag = np.where(np.isfinite(sag), sag, 0.0)
+    x = np.empty((18, k.shape[-1]))
+    x[:6], x[6:12], x[12:] = t * lh / k, -t * plane.height / k + half, (k + sag) / (1.0 + t / ea)
+    return x
 
 
 def _forces(plane: _Plane, fl, fz, shape) -> np.ndarray:
     """Platform-end forces (..., 6, 3) N from F_l and F_z (6, n): ``-F_l h_i + F_z e_z``."""
-    return np.stack([-fl * plane.c, -fl * plane.d, fz], axis=-1).transpose(1, 0, 2).reshape(shape + (6, 3))
+    force = np.empty((fl.shape[-1], 6, 3))
+    by_component = force.transpose(2, 1, 0)  # (3, 6, n) view
+    minus = -fl
+    np.multiply(minus, plane.c, out=by_component[0])
+    np.multiply(minus, plane.d, out=by_component[1])
+    by_component[2] = fz
+    return force.reshape(shape + (6, 3))
 
 
 def straight_cable_initial_guess(robot: Robot, poses):
@@ -270,8 +290,8 @@ def straight_cable_initial_guess(robot: Robot, poses):
     and unstrained length (..., 6) m."""
     st = _setup(robot, poses)
     plane = _plane(st)
-    fl, fz, s0 = _initial_guess(robot, plane)
-    return _forces(plane, fl, fz, st.shape), s0.T.reshape(st.shape + (6,))
+    x = _initial_guess(robot, plane)
+    return _forces(plane, x[:6], x[6:12], st.shape), x[12:].T.reshape(st.shape + (6,))
 
 
 def solve_iteration(
@@ -296,23 +316,25 @@ def solve_iteration(
     """
     st = _setup(robot, poses)
     plane = _plane(st)
-    lh, height, g = plane.lh, plane.height, plane.g
+    lh, height, g, gravity = plane.lh, plane.height, plane.g, plane.gravity
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
     # the residual rows (end-point errors along h and z, balance) in units of the tolerances
-    robot_terms = _robot_terms(robot)
-    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * robot_terms.moment_scale] * 3)[:, None]
-    ea, w = robot_terms.ea, robot_terms.weight_per_length
+    terms = _robot_terms(robot)
+    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * terms.moment_scale] * 3)[:, None]
 
     def evaluate(x, cols):
-        """The state at x = (F_l, F_z, s_0) (6, m) (poses ``cols``): the catenary
-        intermediates of its partials (:func:`~fastcdpr.cables.catenary.catenary_plane_end_point`)
+        """The state at the unknowns x = [F_l; F_z; s_0] (18, m) (poses ``cols``): the
+        catenary intermediates of its partials (:func:`~fastcdpr.cables.catenary.catenary_plane_end_point`)
         and the residual (18, m) (end-point errors e1 along h_i and e2 along z in m, the
         balance in N and N m); its merit (largest scaled residual, e1 counted by its largest
         horizontal component) and score (sum of squared scaled residuals)."""
-        fl, fz, s = x
-        lh_end, z_end, terms = catenary_plane_end_point(fl, fz, s, ea, w, DOWN)
-        bal = plane.gravity[:, cols] + _wrench(g[..., cols], np.concatenate([fl, fz]))
-        res = np.concatenate([lh_end - lh[:, cols], z_end - height[:, cols], bal])
+        (v,) = x
+        s = v[12:]
+        lh_end, z_end, catenary = _plane_end_point(v[:6], v[6:12], s, terms.ea, terms.rho_g)
+        res = np.empty_like(v)
+        np.subtract(lh_end, lh[:, cols], out=res[:6])
+        np.subtract(z_end, height[:, cols], out=res[6:12])
+        np.add(gravity[:, cols], _wrench(g[..., cols], v[:12]), out=res[12:])
         scaled = res * scale
         score = (scaled * scaled).sum(axis=0)
         scaled = np.abs(scaled, out=scaled)
@@ -321,25 +343,49 @@ def solve_iteration(
         if not s.min(initial=np.inf) > 0.0:  # s_0 <= 0 solves the equations formally but is no cable
             bad = ~(s > 0.0).all(axis=0)
             merit, score = np.where(bad, np.inf, merit), np.where(bad, np.inf, score)
-        return [*terms, res], merit, score
+        return [*catenary, res], merit, score
 
     def step(state, cols):
         """Exact Newton step through the Schur complement of the 2 x 2 cable blocks
         ``A_i (dF_l, dF_z) + b_i ds_i = -e_i``, ``G_l dF_l + G_z dF_z = -bal``:
         ``(G_l q_l + G_z q_z) ds = bal - G_l p_l - G_z p_z`` with ``p = A^-1 e``,
-        ``q = A^-1 b``; returned as minus the step, (p_l + q_l ds, p_z + q_z ds, -ds)."""
-        *terms, res = state
-        a11, a12, b1, a21, a22, b2 = catenary_plane_derivatives(terms, ea)
+        ``q = A^-1 b``; returned as minus the step, [p_l + q_l ds; p_z + q_z ds; -ds]."""
+        *catenary, res = state
+        # A = [[a11, -k], [k, -m]], b = (b1, -n): A^-1 = [[m, -k], [k, -a11]] / (a11 m - k^2)
+        a11, k, b1, m, n = _plane_derivatives(catenary, terms.inverse_ea)
         e1, e2 = res[:6], res[6:12]
-        inv_det = 1.0 / (a11 * a22 - a12 * a21)
-        p1, p2 = (a22 * e1 - a12 * e2) * inv_det, (a11 * e2 - a21 * e1) * inv_det
-        q1, q2 = (a22 * b1 - a12 * b2) * inv_det, (a11 * b2 - a21 * b1) * inv_det
+        inverse = a11 * m
+        inverse -= k * k
+        np.divide(1.0, inverse, out=inverse)  # -1/det
+        p = np.empty_like(res[:12])  # [p_l; p_z]
+        pl, pz = p[:6], p[6:]
+        np.multiply(m, e1, out=pl)
+        pl -= k * e2
+        np.multiply(k, e1, out=pz)
+        pz -= a11 * e2
+        ql = m * b1
+        ql += k * n
+        qz = a11 * n
+        qz += k * b1
+        p.reshape(2, -1, p.shape[-1]).__imul__(inverse)
+        ql *= inverse
+        qz *= inverse
         gc = g[..., cols]
-        minus_ds = solve_batch_last(gc[:, :6] * q1 + gc[:, 6:] * q2, _wrench(gc, np.concatenate([p1, p2])) - res[12:])
-        return [p1 - q1 * minus_ds, p2 - q2 * minus_ds, minus_ds]
+        schur = gc[:, :6] * ql
+        schur[2:5] += gc[2:5, 6:] * qz  # G_z's only nonzero rows
+        rhs = _wrench(gc, p)
+        rhs -= res[12:]
+        dx = np.empty_like(res)
+        minus_ds = dx[12:]
+        minus_ds[...] = solve_batch_last(schur, rhs)
+        np.multiply(ql, minus_ds, out=dx[:6])
+        np.multiply(qz, minus_ds, out=dx[6:12])
+        np.subtract(p, dx[:12], out=dx[:12])
+        return [dx]
 
-    x, merit, iterations = damped_newton(evaluate, step, _initial_guess(robot, plane), 1.0, max_iter)
-    fl, fz, s = x
+    with np.errstate(**_QUIET):  # once for the solve (the catenary's replaced branches); a singular step fails the score test
+        (v,), merit, iterations = damped_newton(evaluate, step, [_initial_guess(robot, plane)], 1.0, max_iter)
+    fl, fz, s = v[:6], v[6:12], v[12:]
     converged = merit <= 1.0
     result = IterationSolution(
         _forces(plane, fl, fz, st.shape),
