@@ -97,7 +97,7 @@ def _plane_terms(fl2, fz, s, w):
     q /= d
     lq = np.log1p(q)
     lq /= q
-    if not np.abs(q).min(initial=np.inf) >= 1e-8:
+    if not _all_beyond(q, 1e-8):
         lq = np.where(np.abs(q) < 1e-8, 1.0 - 0.5 * q, lq)
     integral = s * c
     integral *= lq
@@ -115,6 +115,11 @@ def _plane_terms(fl2, fz, s, w):
 
 
 _QUIET = {"divide": "ignore", "invalid": "ignore"}
+
+
+def _all_beyond(x, bound: float) -> bool:
+    """Whether every ``|x| >= bound`` (False for a NaN), in one reduction when x has one sign."""
+    return x.min(initial=np.inf) >= bound or x.max(initial=-np.inf) <= -bound
 
 
 def catenary_end_point(force, unstrained_length, ea, linear_density, gravity) -> np.ndarray:
@@ -181,7 +186,7 @@ def _derivative_terms(t0, t1, tsum, zsum, delta, integral, s):
     """J and K of :func:`catenary_end_point_and_jacobian` (under ``_QUIET``)."""
     shc = np.sinh(delta)
     shc /= delta
-    if not np.abs(delta).min(initial=np.inf) >= 1e-6:
+    if not _all_beyond(delta, 1e-6):
         shc = np.where(np.abs(delta) < 1e-6, 1.0 + delta * delta / 6.0, shc)
     t01 = t0 * t1
     shc *= integral
@@ -395,12 +400,14 @@ def damped_newton(evaluate, step, x, tol, max_iter):
     element."""
     everything = slice(None)
     state, merit, score = evaluate(x, everything)
-    iterations = np.zeros(merit.shape[-1], dtype=int)
+    n = merit.shape[-1]
+    iterations = np.zeros(n, dtype=int)
     active = ~(merit <= tol)
     for _ in range(max_iter):
-        if not active.any():
+        count = np.count_nonzero(active)
+        if count == 0:
             break
-        full = active.all()
+        full = count == n
         if full:
             dx = step(state, everything)
         else:
@@ -411,7 +418,11 @@ def damped_newton(evaluate, step, x, tol, max_iter):
         new_x = [v - d for v, d in zip(x, dx)]
         new_state, new_merit, new_score = evaluate(new_x, everything)
         lower = new_score < score
-        if not (full and lower.all()):
+        if full and np.count_nonzero(lower) == n:  # every element stepped and improved
+            x, merit = new_x, new_merit
+            iterations += 1
+            active = ~(new_merit <= tol)
+        else:
             bad = active & ~lower
             if bad.any():  # backtracking: halve the step where the score did not drop
                 idx = np.flatnonzero(bad)
@@ -431,11 +442,9 @@ def damped_newton(evaluate, step, x, tol, max_iter):
             # where the step failed the element stops: its state is not used again
             x = [np.where(improved, new, old) for new, old in zip(new_x, x)]
             merit = np.where(improved, new_merit, merit)
-        else:
-            improved, x, merit = active, new_x, new_merit
+            iterations += active
+            active = improved & ~(new_merit <= tol)  # stalled elements stop (and fail)
         state, score = new_state, new_score
-        iterations += active
-        active = improved & ~(new_merit <= tol)  # stalled elements stop (and fail)
     return x, merit, iterations
 
 

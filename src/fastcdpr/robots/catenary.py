@@ -142,8 +142,8 @@ def _setup(robot: Robot, poses) -> _Setup:
     # vectors), held as (n, 3, 6): the layout of one matmul and of the solvers' batch-last views
     arm = flat.rotation @ terms.platform_points
     chord = terms.frame_points - (flat.position[..., None] + arm)
-    gravity = gravity_wrench(robot, flat) if terms.gravity is None else terms.gravity
-    return _Setup(shape, flat, chord.transpose(0, 2, 1), arm.transpose(0, 2, 1), np.broadcast_to(gravity, (len(flat.position), 6)))
+    gravity = gravity_wrench(robot, flat) if terms.gravity is None else terms.gravity.repeat(len(arm), axis=0)
+    return _Setup(shape, flat, chord.transpose(0, 2, 1), arm.transpose(0, 2, 1), gravity)
 
 
 class _Plane(NamedTuple):
@@ -164,12 +164,23 @@ def _plane(st: _Setup) -> _Plane:
     written out for these directions)."""
     x, y, z = np.ascontiguousarray(np.transpose(st.chord, (2, 1, 0)))  # C order: the arithmetic runs contiguous
     rx, ry, rz = np.ascontiguousarray(np.transpose(st.arm, (2, 1, 0)))
-    lh = np.sqrt(x * x + y * y)
+    squares = x * x
+    squares += y * y
+    lh = np.sqrt(squares)
     c, d = x / lh, y / lh
     g = np.zeros((6, 12, x.shape[-1]))
-    g[0, :6], g[1, :6], g[3, :6], g[4, :6], g[5, :6] = c, d, -(rz * d), rz * c, rx * d - ry * c
-    g[2, 6:], g[3, 6:], g[4, 6:] = -1.0, -ry, rx
-    return _Plane(lh, z, np.sqrt(x * x + y * y + z * z), c, d, g, st.gravity.T)
+    gl, gz = g[:, :6], g[:, 6:]
+    gl[0], gl[1] = c, d
+    np.multiply(rz, d, out=gl[3])
+    gl[3] *= -1.0
+    np.multiply(rz, c, out=gl[4])
+    np.multiply(rx, d, out=gl[5])
+    gl[5] -= ry * c
+    gz[2] = -1.0
+    np.negative(ry, out=gz[3])
+    gz[4] = rx
+    squares += z * z
+    return _Plane(lh, z, np.sqrt(squares), c, d, g, st.gravity.T)
 
 
 def _chord_matrix(plane: _Plane) -> np.ndarray:
@@ -260,17 +271,33 @@ def _initial_guess(robot: Robot, plane: _Plane) -> np.ndarray:
     ``F_l = t_i L_h/k``, ``F_z = -t_i Z/k + w k/2`` and
     ``s_0 = (k + w_perp^2 k^3/(24 t_i^2))/(1 + t_i/EA)`` (elastic stretch and parabolic sag;
     ``w`` the weight per length, ``w_perp`` its part across the chord). Batch last: the
-    unknowns ``[F_l; F_z; s_0]`` (18, n) of :func:`solve_iteration`."""
+    unknowns ``[F_l; F_z; s_0]`` (18, n) of :func:`solve_iteration`. Under ``np.errstate``
+    (divide, invalid)."""
     k, lh = plane.k, plane.lh
     w, ea = robot.weight_per_length[:, None], robot.ea[:, None]
     half = 0.5 * w * k  # N, carried at the platform end
-    t = solve_batch_last(_chord_matrix(plane), -plane.gravity - _wrench(plane.g[:, 6:], half))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        sag = (w * lh / k) ** 2 * k**3 / (24.0 * t * t)
-    if not sag.max(initial=0.0) < np.inf:  # t_i = 0 (or NaN): no sag term
+    rhs = _wrench(plane.g[:, 6:], half)
+    rhs += plane.gravity
+    rhs *= -1.0
+    t = solve_batch_last(_chord_matrix(plane), rhs)
+    sag = w * lh
+    sag /= k
+    sag *= sag
+    sag *= k**3
+    sag /= 24.0 * t * t  # inf (or NaN) where t_i = 0: no sag term there
+    if not sag.max(initial=0.0) < np.inf:
         sag = np.where(np.isfinite(sag), sag, 0.0)
     x = np.empty((18, k.shape[-1]))
-    x[:6], x[6:12], x[12:] = t * lh / k, -t * plane.height / k + half, (k + sag) / (1.0 + t / ea)
+    fl, fz, s0 = x[:6], x[6:12], x[12:]
+    np.multiply(t, lh, out=fl)
+    fl /= k
+    np.multiply(t, plane.height, out=fz)
+    fz /= k
+    np.subtract(half, fz, out=fz)
+    sag += k
+    stretch = t / ea
+    stretch += 1.0
+    np.divide(sag, stretch, out=s0)
     return x
 
 
@@ -290,7 +317,8 @@ def straight_cable_initial_guess(robot: Robot, poses):
     and unstrained length (..., 6) m."""
     st = _setup(robot, poses)
     plane = _plane(st)
-    x = _initial_guess(robot, plane)
+    with np.errstate(**_QUIET):
+        x = _initial_guess(robot, plane)
     return _forces(plane, x[:6], x[6:12], st.shape), x[12:].T.reshape(st.shape + (6,))
 
 
@@ -357,30 +385,28 @@ def solve_iteration(
         inverse = a11 * m
         inverse -= k * k
         np.divide(1.0, inverse, out=inverse)  # -1/det
-        p = np.empty_like(res[:12])  # [p_l; p_z]
-        pl, pz = p[:6], p[6:]
+        pq = np.empty((4,) + e1.shape)  # [p_l, p_z, q_l, q_z]
+        pl, pz, ql, qz = pq
         np.multiply(m, e1, out=pl)
         pl -= k * e2
         np.multiply(k, e1, out=pz)
         pz -= a11 * e2
-        ql = m * b1
+        np.multiply(m, b1, out=ql)
         ql += k * n
-        qz = a11 * n
+        np.multiply(a11, n, out=qz)
         qz += k * b1
-        p.reshape(2, -1, p.shape[-1]).__imul__(inverse)
-        ql *= inverse
-        qz *= inverse
+        pq *= inverse
         gc = g[..., cols]
         schur = gc[:, :6] * ql
         schur[2:5] += gc[2:5, 6:] * qz  # G_z's only nonzero rows
-        rhs = _wrench(gc, p)
+        rhs = _wrench(gc, pq[:2].reshape(12, -1))
         rhs -= res[12:]
         dx = np.empty_like(res)
         minus_ds = dx[12:]
         minus_ds[...] = solve_batch_last(schur, rhs)
-        np.multiply(ql, minus_ds, out=dx[:6])
-        np.multiply(qz, minus_ds, out=dx[6:12])
-        np.subtract(p, dx[:12], out=dx[:12])
+        minus_df = dx[:12].reshape(pq[:2].shape)
+        np.multiply(pq[2:], minus_ds, out=minus_df)
+        np.subtract(pq[:2], minus_df, out=minus_df)
         return [dx]
 
     with np.errstate(**_QUIET):  # once for the solve (the catenary's replaced branches); a singular step fails the score test
