@@ -11,6 +11,7 @@ from fastcdpr.cables.catenary import (
     catenary_end_point_and_jacobian,
     catenary_jacobian,
     catenary_plane_end_point_and_jacobian,
+    catenary_plane_partials,
     catenary_tensions,
     solve_catenary_force,
     solve_catenary_plane,
@@ -147,6 +148,38 @@ def test_in_plane_jacobian_is_the_restricted_3d_jacobian():
         diff = (catenary_plane_end_point_and_jacobian(*up[:2], up[2], EA, RHO, G)[0]
                 - catenary_plane_end_point_and_jacobian(*down[:2], down[2], EA, RHO, G)[0]) / (2 * h[k])
         np.testing.assert_allclose(jac[:, k], diff, rtol=1e-6, atol=1e-12)
+
+
+def test_a_batch_equals_its_elements_one_by_one():
+    """The branch tests run once per batch: a batch mixing cables whose lowest point lies
+    beyond either end (q of either sign), cables with F_z crossing zero (the asinh branch)
+    and weightless or almost weightless ones (|q|, |Delta| below the series thresholds) gives
+    each cable the bits it gets alone, in 3-D and in the plane."""
+    f = np.array([c[0] for c in CASES[:3] + CASES[4:]] + [(-2.0e4, 1.0e4, -3.0e4)] * 2)
+    s = np.array([c[1] for c in CASES[:3] + CASES[4:]] + [150.0] * 2)
+    rho = np.array([RHO] * (len(f) - 2) + [1e-12, 0.0])
+    point, jac = catenary_end_point_and_jacobian(f, s, EA, rho, G)
+    fl = np.hypot(f[:, 0], f[:, 1])
+    plane = catenary_plane_partials(fl, f[:, 2], s, EA, rho, G)
+    for i in range(len(f)):
+        p_i, j_i = catenary_end_point_and_jacobian(f[i], s[i], EA, rho[i], G)
+        assert np.isfinite(p_i).all() and np.isfinite(j_i).all()
+        np.testing.assert_array_equal(point[i], p_i)
+        np.testing.assert_array_equal(jac[i], j_i)
+        for whole, alone in zip(plane, catenary_plane_partials(fl[i], f[i, 2], s[i], EA, rho[i], G)):
+            np.testing.assert_array_equal(whole[i], alone)
+
+
+def test_in_plane_partials_broadcast_their_arguments():
+    """F_l, F_z, s and EA of different shapes broadcast as numpy does (the arithmetic runs
+    in place on arrays of the whole batch)."""
+    fl, fz = np.array([4.0e4, 8.0e4]), np.array([[-6.0e4], [-1.0e4], [2.0e3]])
+    s, ea = 320.0, np.array([[[EA]], [[2.0 * EA]]])
+    partials = catenary_plane_partials(fl, fz, s, ea, RHO, G)
+    for k in np.ndindex(2, 3, 2):
+        alone = catenary_plane_partials(fl[k[2]], fz[k[1], 0], s, ea[k[0], 0, 0], RHO, G)
+        assert all(np.shape(v) == (2, 3, 2) for v in partials)
+        np.testing.assert_array_equal([v[k] for v in partials], alone)
 
 
 def test_tensions_are_end_force_magnitudes():

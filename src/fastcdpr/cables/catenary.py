@@ -381,7 +381,7 @@ def _solution(what: str, x, iterations, norm, shape, tol: float, raise_on_failur
 def solve_batch_last(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """Batched solves of ``matrix`` (k, k, n) and ``rhs`` (k, n), the batch on the last axis
     (the layout of the Newton solvers here and in :mod:`fastcdpr.robots.catenary`)."""
-    return np.linalg.solve(np.transpose(matrix, (2, 0, 1)), rhs.T[..., None])[..., 0].T
+    return np.linalg.solve(matrix.transpose(2, 0, 1), rhs.T[..., None])[..., 0].T
 
 
 def damped_newton(evaluate, step, x, tol, max_iter):

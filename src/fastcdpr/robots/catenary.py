@@ -162,8 +162,8 @@ def _plane(st: _Setup) -> _Plane:
     """The chord planes of ``st``: the structure matrices of the directions ``h_i`` and
     ``-e_z`` at the arms, column i ``[e; arm x e]`` (:func:`fastcdpr.cables.straight.wrench_matrix`
     written out for these directions)."""
-    x, y, z = np.ascontiguousarray(np.transpose(st.chord, (2, 1, 0)))  # C order: the arithmetic runs contiguous
-    rx, ry, rz = np.ascontiguousarray(np.transpose(st.arm, (2, 1, 0)))
+    x, y, z = np.ascontiguousarray(st.chord.transpose(2, 1, 0))  # C order: the arithmetic runs contiguous
+    rx, ry, rz = np.ascontiguousarray(st.arm.transpose(2, 1, 0))
     squares = x * x
     squares += y * y
     lh = np.sqrt(squares)
@@ -312,6 +312,15 @@ def _forces(plane: _Plane, fl, fz, shape) -> np.ndarray:
     return force.reshape(shape + (6, 3))
 
 
+@lru_cache(maxsize=8)
+def _residual_scale(tol_length: float, tol_force: float, moment_scale: float) -> np.ndarray:
+    """1 over the tolerances of :func:`solve_iteration`'s residual rows (18, 1): end-point errors
+    along h and z (m), forces (N) and moments (N m, the force tolerance times ``moment_scale``)."""
+    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * moment_scale] * 3)[:, None]
+    scale.flags.writeable = False
+    return scale
+
+
 def straight_cable_initial_guess(robot: Robot, poses):
     """The start of :func:`solve_iteration` (see :func:`_initial_guess`): force (..., 6, 3) N
     and unstrained length (..., 6) m."""
@@ -346,9 +355,8 @@ def solve_iteration(
     plane = _plane(st)
     lh, height, g, gravity = plane.lh, plane.height, plane.g, plane.gravity
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
-    # the residual rows (end-point errors along h and z, balance) in units of the tolerances
     terms = _robot_terms(robot)
-    scale = 1.0 / np.array([tol_length] * 12 + [tol_force] * 3 + [tol_force * terms.moment_scale] * 3)[:, None]
+    scale = _residual_scale(tol_length, tol_force, terms.moment_scale)
 
     def evaluate(x, cols):
         """The state at the unknowns x = [F_l; F_z; s_0] (18, m) (poses ``cols``): the
@@ -359,10 +367,11 @@ def solve_iteration(
         (v,) = x
         s = v[12:]
         lh_end, z_end, catenary = _plane_end_point(v[:6], v[6:12], s, terms.ea, terms.rho_g)
-        res = np.empty_like(v)
+        res = np.empty(v.shape)
         np.subtract(lh_end, lh[:, cols], out=res[:6])
         np.subtract(z_end, height[:, cols], out=res[6:12])
-        np.add(gravity[:, cols], _wrench(g[..., cols], v[:12]), out=res[12:])
+        np.einsum("ekn,kn->en", g[..., cols], v[:12], out=res[12:])  # _wrench
+        res[12:] += gravity[:, cols]
         scaled = res * scale
         score = (scaled * scaled).sum(axis=0)
         scaled = np.abs(scaled, out=scaled)
@@ -401,7 +410,7 @@ def solve_iteration(
         schur[2:5] += gc[2:5, 6:] * qz  # G_z's only nonzero rows
         rhs = _wrench(gc, pq[:2].reshape(12, -1))
         rhs -= res[12:]
-        dx = np.empty_like(res)
+        dx = np.empty(res.shape)
         minus_ds = dx[12:]
         minus_ds[...] = solve_batch_last(schur, rhs)
         minus_df = dx[:12].reshape(pq[:2].shape)
