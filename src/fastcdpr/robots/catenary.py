@@ -89,9 +89,9 @@ class _Setup(NamedTuple):
 
     shape: tuple
     poses: Poses  # flat (n, 3) and (n, 3, 3)
-    chord: np.ndarray  # P_i (n, 6, 3), m
-    arm: np.ndarray  # R a_i (n, 6, 3), m
-    gravity: np.ndarray  # gravity wrench (n, 6)
+    chord: np.ndarray  # P_i (3, 6, n) (component, cable, pose), m
+    arm: np.ndarray  # R a_i (3, 6, n), m
+    gravity: np.ndarray  # gravity wrench (6, n)
 
 
 class _RobotTerms(NamedTuple):
@@ -139,11 +139,12 @@ def _setup(robot: Robot, poses) -> _Setup:
         position, rotation = np.broadcast_to(position, shape + (3,)), np.broadcast_to(rotation, shape + (3, 3))
     flat = Poses(position.reshape(-1, 3), rotation.reshape(-1, 3, 3))
     # the vectors and arms of fastcdpr.cables.straight.cable_geometry (without its unit
-    # vectors), held as (n, 3, 6): the layout of one matmul and of the solvers' batch-last views
-    arm = flat.rotation @ terms.platform_points
-    chord = terms.frame_points - (flat.position[..., None] + arm)
-    gravity = gravity_wrench(robot, flat) if terms.gravity is None else terms.gravity.repeat(len(arm), axis=0)
-    return _Setup(shape, flat, chord.transpose(0, 2, 1), arm.transpose(0, 2, 1), gravity)
+    # vectors): the arms by one matmul, then batch last (C order: the arithmetic runs contiguous)
+    arm = np.ascontiguousarray((flat.rotation @ terms.platform_points).transpose(1, 2, 0))
+    chord = terms.frame_points[..., None] - (flat.position.T[:, None] + arm)
+    n = arm.shape[-1]
+    gravity = terms.gravity.T.repeat(n, axis=1) if terms.gravity is not None else np.ascontiguousarray(gravity_wrench(robot, flat).T)
+    return _Setup(shape, flat, chord, arm, gravity)
 
 
 class _Plane(NamedTuple):
@@ -162,8 +163,8 @@ def _plane(st: _Setup) -> _Plane:
     """The chord planes of ``st``: the structure matrices of the directions ``h_i`` and
     ``-e_z`` at the arms, column i ``[e; arm x e]`` (:func:`fastcdpr.cables.straight.wrench_matrix`
     written out for these directions)."""
-    x, y, z = np.ascontiguousarray(st.chord.transpose(2, 1, 0))  # C order: the arithmetic runs contiguous
-    rx, ry, rz = np.ascontiguousarray(st.arm.transpose(2, 1, 0))
+    x, y, z = st.chord
+    rx, ry, rz = st.arm
     squares = x * x
     squares += y * y
     lh = np.sqrt(squares)
@@ -180,7 +181,7 @@ def _plane(st: _Setup) -> _Plane:
     np.negative(ry, out=gz[3])
     gz[4] = rx
     squares += z * z
-    return _Plane(lh, z, np.sqrt(squares), c, d, g, st.gravity.T)
+    return _Plane(lh, z, np.sqrt(squares), c, d, g, st.gravity)
 
 
 def _chord_matrix(plane: _Plane) -> np.ndarray:
@@ -212,7 +213,7 @@ def iteration_residual(robot: Robot, poses):
     18 end-point errors (14)-(16) in m (cable-major x, y, z), then (20)-(25) in N and N m.
     """
     st = _setup(robot, poses)
-    chord, balance = np.ascontiguousarray(st.chord), _balance_matrix(st)
+    chord, balance = np.ascontiguousarray(st.chord.T), _balance_matrix(st)
 
     def residual(force, unstrained_length):
         f, s = _unknowns(st, force, unstrained_length)
@@ -233,22 +234,22 @@ def iteration_residual_and_jacobian(robot: Robot, poses, force, unstrained_lengt
     bottom = np.zeros((n, 6, 6, 4))  # (n, equation, cable, unknown): no s_0 in the balance
     bottom[..., :3] = balance.reshape(n, 6, 6, 3)
     jacobian = np.concatenate([top, bottom.reshape(n, 6, 24)], axis=-2).reshape(st.shape + (24, 24))
-    return _residual(st, st.chord, balance, f, pt), jacobian
+    return _residual(st, st.chord.T, balance, f, pt), jacobian
 
 
 def _balance_matrix(st: _Setup) -> np.ndarray:
     """The balance's derivative (n, 6, 18) with respect to the forces (cable-major
     ``F_x1, F_y1, F_z1, ...``): the structure matrices of the directions -e_x, -e_y, -e_z
     (the cable pulls with -F_i) at each arm."""
-    n = st.chord.shape[0]
+    n = st.chord.shape[-1]
     minus = np.broadcast_to(-np.eye(3), (n, 6, 3, 3))  # d(-F_i)/dF_i, one direction per component
-    g = wrench_matrix(minus, st.arm[:, :, None, :])  # (n, cable, equation, component)
+    g = wrench_matrix(minus, st.arm.T[:, :, None, :])  # (n, cable, equation, component)
     return np.ascontiguousarray(np.transpose(g, (0, 2, 1, 3))).reshape(n, 6, 18)
 
 
 def _unknowns(st: _Setup, force, unstrained_length):
     """The unknowns of the 24-unknown form, flattened to (n, 6, 3) and (n, 6)."""
-    n = st.chord.shape[0]
+    n = st.chord.shape[-1]
     f, s = np.asarray(force, dtype=float), np.asarray(unstrained_length, dtype=float)
     if f.shape != st.shape + (6, 3):  # (broadcasting costs more than a general solver's residual)
         f = np.broadcast_to(f, st.shape + (6, 3))
@@ -261,7 +262,7 @@ def _residual(st: _Setup, chord, balance, f, end_point):
     """The residual (..., 24) from the chords (n, 6, 3), :func:`_balance_matrix`, the forces and
     the end points (n, 6, 3)."""
     n = f.shape[0]
-    wrench = st.gravity + (balance @ f.reshape(n, 18, 1))[..., 0]
+    wrench = st.gravity.T + (balance @ f.reshape(n, 18, 1))[..., 0]
     return np.concatenate([(end_point - chord).reshape(n, 18), wrench], axis=-1).reshape(st.shape + (24,))
 
 
@@ -356,7 +357,11 @@ def solve_iteration(
     lh, height, g, gravity = plane.lh, plane.height, plane.g, plane.gravity
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
     terms = _robot_terms(robot)
-    scale = _residual_scale(tol_length, tol_force, terms.moment_scale)
+    # the per-cable constants and the residual scale as whole (k, n) arrays: numpy's loops over
+    # a broadcast column cost three times those over contiguous rows at these sizes
+    scale, ea, rho_g, inverse_ea = (
+        c.repeat(lh.shape[-1], axis=1) for c in (_residual_scale(tol_length, tol_force, terms.moment_scale), terms.ea, terms.rho_g, terms.inverse_ea)
+    )
 
     def evaluate(x, cols):
         """The state at the unknowns x = [F_l; F_z; s_0] (18, m) (poses ``cols``): the
@@ -366,13 +371,13 @@ def solve_iteration(
         horizontal component) and score (sum of squared scaled residuals)."""
         (v,) = x
         s = v[12:]
-        lh_end, z_end, catenary = _plane_end_point(v[:6], v[6:12], s, terms.ea, terms.rho_g)
+        lh_end, z_end, catenary = _plane_end_point(v[:6], v[6:12], s, ea[:, cols], rho_g[:, cols])
         res = np.empty(v.shape)
         np.subtract(lh_end, lh[:, cols], out=res[:6])
         np.subtract(z_end, height[:, cols], out=res[6:12])
         np.einsum("ekn,kn->en", g[..., cols], v[:12], out=res[12:])  # _wrench
         res[12:] += gravity[:, cols]
-        scaled = res * scale
+        scaled = res * scale[:, cols]
         score = (scaled * scaled).sum(axis=0)
         scaled = np.abs(scaled, out=scaled)
         scaled[:6] *= cross[:, cols]
@@ -389,7 +394,7 @@ def solve_iteration(
         ``q = A^-1 b``; returned as minus the step, [p_l + q_l ds; p_z + q_z ds; -ds]."""
         *catenary, res = state
         # A = [[a11, -k], [k, -m]], b = (b1, -n): A^-1 = [[m, -k], [k, -a11]] / (a11 m - k^2)
-        a11, k, b1, m, n = _plane_derivatives(catenary, terms.inverse_ea)
+        a11, k, b1, m, n = _plane_derivatives(catenary, inverse_ea[:, cols])
         e1, e2 = res[:6], res[6:12]
         inverse = a11 * m
         inverse -= k * k
