@@ -193,9 +193,9 @@ def _chord_matrix(plane: _Plane) -> np.ndarray:
     return matrix
 
 
-def _wrench(g, x):
-    """``g`` (6, k, n) applied to ``x`` (k, n): the wrenches (6, n)."""
-    return np.einsum("ekn,kn->en", g, x)
+def _wrench(g, x, out=None):
+    """``g`` (6, k, n) applied to ``x`` (k, n): the wrenches (6, n) (into ``out``, if given)."""
+    return np.einsum("ekn,kn->en", g, x, out=out)
 
 
 def moment_scale(robot: Robot) -> float:
@@ -275,7 +275,8 @@ def _initial_guess(robot: Robot, plane: _Plane) -> np.ndarray:
     unknowns ``[F_l; F_z; s_0]`` (18, n) of :func:`solve_iteration`. Under ``np.errstate``
     (divide, invalid)."""
     k, lh = plane.k, plane.lh
-    w, ea = robot.weight_per_length[:, None], robot.ea[:, None]
+    terms = _robot_terms(robot)
+    w, ea = terms.weight_per_length, terms.ea
     half = 0.5 * w * k  # N, carried at the platform end
     rhs = _wrench(plane.g[:, 6:], half)
     rhs += plane.gravity
@@ -357,11 +358,10 @@ def solve_iteration(
     lh, height, g, gravity = plane.lh, plane.height, plane.g, plane.gravity
     cross = np.maximum(np.abs(plane.c), np.abs(plane.d))  # largest horizontal error component per unit error along h
     terms = _robot_terms(robot)
-    # the per-cable constants and the residual scale as whole (k, n) arrays: numpy's loops over
+    # the residual scale and the per-cable constants as whole (k, n) arrays: numpy's loops over
     # a broadcast column cost three times those over contiguous rows at these sizes
-    scale, ea, rho_g, inverse_ea = (
-        c.repeat(lh.shape[-1], axis=1) for c in (_residual_scale(tol_length, tol_force, terms.moment_scale), terms.ea, terms.rho_g, terms.inverse_ea)
-    )
+    columns = (_residual_scale(tol_length, tol_force, terms.moment_scale), terms.ea, terms.rho_g, terms.inverse_ea)
+    scale, ea, rho_g, inverse_ea = (column.repeat(lh.shape[-1], axis=1) for column in columns)
 
     def evaluate(x, cols):
         """The state at the unknowns x = [F_l; F_z; s_0] (18, m) (poses ``cols``): the
@@ -375,7 +375,7 @@ def solve_iteration(
         res = np.empty(v.shape)
         np.subtract(lh_end, lh[:, cols], out=res[:6])
         np.subtract(z_end, height[:, cols], out=res[6:12])
-        np.einsum("ekn,kn->en", g[..., cols], v[:12], out=res[12:])  # _wrench
+        _wrench(g[..., cols], v[:12], out=res[12:])
         res[12:] += gravity[:, cols]
         scaled = res * scale[:, cols]
         score = (scaled * scaled).sum(axis=0)
@@ -423,7 +423,7 @@ def solve_iteration(
         np.subtract(pq[:2], minus_df, out=minus_df)
         return [dx]
 
-    with np.errstate(**_QUIET):  # once for the solve (the catenary's replaced branches); a singular step fails the score test
+    with np.errstate(**_QUIET):  # once (the catenary's replaced branches); a singular step fails the score test
         (v,), merit, iterations = damped_newton(evaluate, step, [_initial_guess(robot, plane)], 1.0, max_iter)
     fl, fz, s = v[:6], v[6:12], v[12:]
     converged = merit <= 1.0
