@@ -118,7 +118,10 @@ _QUIET = {"divide": "ignore", "invalid": "ignore"}
 
 
 def _all_beyond(x, bound: float) -> bool:
-    """Whether every ``|x| >= bound`` (False for a NaN), in one reduction when x has one sign."""
+    """Whether every ``|x| >= bound`` (False for a NaN), in one reduction when x has the sign
+    of its first element."""
+    if x.size and x.item(0) < 0.0:
+        return x.max(initial=-np.inf) <= -bound or x.min(initial=np.inf) >= bound
     return x.min(initial=np.inf) >= bound or x.max(initial=-np.inf) <= -bound
 
 
