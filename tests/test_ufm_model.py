@@ -158,12 +158,21 @@ def test_pulley_of_zero_radius_is_a_straight_cable():
     np.testing.assert_allclose(cable.direction, (b - p) / nb[:, None] + (d - p) / nd[:, None], atol=1e-14)
 
 
-def test_singular_structure_matrix_gives_nan_not_a_crash():
-    from fastcdpr.statics import solve_batched
+@pytest.mark.parametrize("solve", ["solve_batched", "solve_batched_public"])
+def test_singular_structure_matrix_gives_nan_not_a_crash(solve):
+    from fastcdpr import statics
 
     m = np.stack([np.eye(6), np.zeros((6, 6)), 2 * np.eye(6)])
-    x = solve_batched(m, np.ones((3, 6)))
+    x = getattr(statics, solve)(m, np.ones((3, 6)))
     assert np.isnan(x[1]).all() and np.allclose(x[0], 1) and np.allclose(x[2], 0.5)
+
+
+def test_the_solve_gufunc_gives_np_linalg_solves_numbers_bit_for_bit():
+    from fastcdpr.statics import solve_batched, solve_batched_public
+
+    m, b = rng.standard_normal((4, 50, 6, 6)), rng.standard_normal((4, 50, 6))
+    m[1, 3] = 0.0  # a singular matrix in the batch
+    assert np.array_equal(solve_batched(m, b), solve_batched_public(m, b), equal_nan=True)
 
 
 def test_tensions_of_many_designs_in_one_call_equal_one_design_at_a_time(preliminary):

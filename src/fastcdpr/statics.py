@@ -2,10 +2,23 @@
 
 import numpy as np
 
+try:  # numpy's solve gufunc itself (LAPACK gesv per matrix): np.linalg.solve calls it after checks
+    from numpy.linalg._umath_linalg import solve as _gesv  # that cost ~8 us a call on these batches
+except ImportError:  # a numpy without the private module: solve_batched_public, the same numbers
+    _gesv = None
+
 
 def solve_batched(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """Solve ``matrix @ x = rhs`` for stacks (..., n, n) and (..., n); NaN rows where the
-    matrix is singular (instead of failing the whole batch)."""
+    """Solve ``matrix @ x = rhs`` for stacks (..., n, n) and (..., n) (float); NaN rows where
+    the matrix is singular (instead of failing the whole batch)."""
+    if _gesv is None:
+        return solve_batched_public(matrix, rhs)
+    with np.errstate(invalid="ignore"):  # gesv's output of a singular matrix is NaN
+        return _gesv(matrix, rhs[..., None], signature="dd->d")[..., 0]
+
+
+def solve_batched_public(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """:func:`solve_batched` through ``np.linalg.solve`` (the fallback, and its test's reference)."""
     try:
         return np.linalg.solve(matrix, rhs[..., None])[..., 0]
     except np.linalg.LinAlgError:

@@ -32,6 +32,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from fastcdpr.statics import solve_batched
+
 
 class ConvergenceError(RuntimeError):
     """Newton did not converge; ``indices`` holds the offending batch index tuples."""
@@ -383,8 +385,9 @@ def _solution(what: str, x, iterations, norm, shape, tol: float, raise_on_failur
 
 def solve_batch_last(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """Batched solves of ``matrix`` (k, k, n) and ``rhs`` (k, n), the batch on the last axis
-    (the layout of the Newton solvers here and in :mod:`fastcdpr.robots.catenary`)."""
-    return np.linalg.solve(matrix.transpose(2, 0, 1), rhs.T[..., None])[..., 0].T
+    (the layout of the Newton solvers here and in :mod:`fastcdpr.robots.catenary`); NaN
+    columns where the matrix is singular (:func:`fastcdpr.statics.solve_batched`)."""
+    return solve_batched(matrix.transpose(2, 0, 1), rhs.T).T
 
 
 def damped_newton(evaluate, step, x, tol, max_iter):
