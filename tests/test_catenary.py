@@ -201,3 +201,31 @@ def test_non_convergence_is_reported_with_indices():
     assert "[(1,)]" in str(err.value)
     sol = solve_catenary_force(p, s, EA, RHO, G, initial_force=start, max_iter=1, raise_on_failure=False)
     np.testing.assert_array_equal(sol.converged, [True, False])
+
+
+def test_per_cable_ea_and_density_through_backtracking_equal_one_cable_at_a_time():
+    # a poor start makes the Newton steps backtrack on part of the batch, whose columns then
+    # carry their own EA and density
+    rng = np.random.default_rng(8)
+    p = rng.uniform([-300.0, -300.0, 100.0], [300.0, 300.0, 270.0], (30, 3))
+    s = np.linalg.norm(p, axis=-1) * rng.uniform(0.99, 1.03, 30)
+    ea, rho = EA * rng.uniform(0.5, 2.0, 30), RHO * rng.uniform(0.5, 2.0, 30)
+    start = np.tile([-1.0e3, 0.0, 1.0e5], (30, 1))
+    batch = solve_catenary_force(p, s, ea, rho, G, initial_force=start, tol=1e-10)
+    assert batch.converged.all() and batch.iterations.max() > 3
+    for i in range(30):
+        one = solve_catenary_force(p[i], s[i], ea[i], rho[i], G, initial_force=start[i], tol=1e-10)
+        np.testing.assert_allclose(batch.force[i], one.force, rtol=1e-12, atol=1e-6)
+    assert np.abs(catenary_end_point(batch.force, s, ea, rho, G) - p).max() < 1e-10
+
+
+def test_a_singular_step_matrix_gives_nan_for_its_pose_only():
+    from fastcdpr.cables.catenary import solve_batch_last
+
+    rng = np.random.default_rng(9)
+    m, b = rng.standard_normal((6, 6, 5)), rng.standard_normal((6, 5))
+    m[:, :, 2] = 0.0
+    x = solve_batch_last(m, b)
+    assert np.isnan(x[:, 2]).all()
+    keep = [0, 1, 3, 4]
+    np.testing.assert_array_equal(x[:, keep], np.linalg.solve(m[:, :, keep].transpose(2, 0, 1), b[:, keep].T[..., None])[..., 0].T)

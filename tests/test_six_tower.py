@@ -298,6 +298,8 @@ def test_a_robot_with_its_own_cable_per_cable_is_solved_cable_by_cable(mech, k2_
     )
     poses = _poses(K2, k2_attitude)
     sol = cat.solve_iteration(robot, poses, tol_length=1e-11, tol_force=1e-8)
+    same = cat.solve_iteration(robot, poses, tol_length=np.array(1e-11), tol_force=np.array(1e-8))  # 0-d arrays too
+    np.testing.assert_array_equal(same.force, sol.force)
     p, arms = chords(mech, K2, k2_attitude)
     for i in range(6):
         end = catenary_end_point(sol.force[i], sol.unstrained_length[i], robot.ea[i], robot.weight_per_length[i], -1.0)

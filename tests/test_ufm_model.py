@@ -168,11 +168,18 @@ def test_singular_structure_matrix_gives_nan_not_a_crash(solve):
 
 
 def test_the_solve_gufunc_gives_np_linalg_solves_numbers_bit_for_bit():
-    from fastcdpr.statics import solve_batched, solve_batched_public
+    from fastcdpr import statics
 
+    assert statics._gesv is not None, "this numpy has no solve gufunc: solve_batched is its fallback"
     m, b = rng.standard_normal((4, 50, 6, 6)), rng.standard_normal((4, 50, 6))
     m[1, 3] = 0.0  # a singular matrix in the batch
-    assert np.array_equal(solve_batched(m, b), solve_batched_public(m, b), equal_nan=True)
+    m[2, 7] = 1e-60 * np.eye(6)  # regular (its determinant underflows)
+    m[3, 9, 2] = m[3, 9, 4]  # two equal rows
+    x = statics.solve_batched(m, b)
+    assert np.array_equal(x, statics.solve_batched_public(m, b), equal_nan=True)
+    assert np.isnan(x[1, 3]).all() and np.isfinite(x[2, 7]).all()
+    single = statics.solve_batched(m.astype(np.float32), b.astype(np.float32))  # other types: np.linalg.solve
+    assert single.dtype == np.float32
 
 
 def test_tensions_of_many_designs_in_one_call_equal_one_design_at_a_time(preliminary):

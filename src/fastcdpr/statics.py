@@ -11,20 +11,21 @@ except ImportError:  # a numpy without the private module: solve_batched_public,
 def solve_batched(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """Solve ``matrix @ x = rhs`` for stacks (..., n, n) and (..., n) (float); NaN rows where
     the matrix is singular (instead of failing the whole batch)."""
-    if _gesv is None:
+    if _gesv is None or matrix.dtype != np.float64 or rhs.dtype != np.float64:
         return solve_batched_public(matrix, rhs)
     with np.errstate(invalid="ignore"):  # gesv's output of a singular matrix is NaN
         return _gesv(matrix, rhs[..., None], signature="dd->d")[..., 0]
 
 
 def solve_batched_public(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """:func:`solve_batched` through ``np.linalg.solve`` (the fallback, and its test's reference)."""
+    """:func:`solve_batched` through ``np.linalg.solve`` (the fallback, and its test's
+    reference): NaN rows where LU finds a zero pivot (``slogdet``'s sign 0), as gesv does."""
     try:
         return np.linalg.solve(matrix, rhs[..., None])[..., 0]
     except np.linalg.LinAlgError:
-        det_ok = np.isfinite(np.linalg.cond(matrix)) & (np.abs(np.linalg.det(matrix)) > 0)
-        out = np.full(rhs.shape, np.nan)
-        out[det_ok] = np.linalg.solve(matrix[det_ok], rhs[det_ok][..., None])[..., 0]
+        regular = np.linalg.slogdet(matrix)[0] != 0
+        out = np.full(rhs.shape, np.nan, dtype=np.result_type(matrix, rhs))
+        out[regular] = np.linalg.solve(matrix[regular], rhs[regular][..., None])[..., 0]
         return out
 
 

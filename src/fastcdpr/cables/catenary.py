@@ -120,8 +120,9 @@ _QUIET = {"divide": "ignore", "invalid": "ignore"}
 
 
 def _all_beyond(x, bound: float) -> bool:
-    """Whether every ``|x| >= bound`` (False for a NaN), in one reduction when x has the sign
-    of its first element."""
+    """True only if all ``x >= bound`` or all ``x <= -bound`` (a sufficient test that every
+    ``|x| >= bound``; False for a NaN and for values of both signs), in one reduction when x
+    has the sign of its first element."""
     if x.size and x.item(0) < 0.0:
         return x.max(initial=-np.inf) <= -bound or x.min(initial=np.inf) >= bound
     return x.min(initial=np.inf) >= bound or x.max(initial=-np.inf) <= -bound
@@ -219,8 +220,7 @@ def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_
 
 def catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
     """L_h and Z (...) m of :func:`catenary_plane_partials` and the intermediates (a tuple of
-    arrays of the batch's shape) from which :func:`catenary_plane_derivatives` gives their
-    partials: Newton solvers take the derivatives only where they step."""
+    arrays) from which :func:`catenary_plane_derivatives` gives their partials."""
     s, ea = np.asarray(unstrained_length, dtype=float), np.asarray(ea, dtype=float)
     w = np.asarray(linear_density, dtype=float) * gravity
     # the forces carry the batch's whole shape, as _plane_end_point's in-place arithmetic needs
@@ -239,13 +239,10 @@ def _plane_end_point(fl, fz, s, ea, w):
     return fl * g, _height(fz, ws, se, z_weight), (fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g)
 
 
-def catenary_plane_derivatives(terms, ea, *, lengths: bool = True):
-    """The six (``lengths=False``: four) partials of :func:`catenary_plane_partials` from the
-    intermediates of :func:`catenary_plane_end_point` and ``ea`` (N)."""
+def catenary_plane_derivatives(terms, ea):
+    """The six partials of :func:`catenary_plane_partials` from the intermediates of
+    :func:`catenary_plane_end_point` and ``ea`` (N)."""
     with np.errstate(**_QUIET):
-        if not lengths:
-            a11, k, m = _plane_derivatives(terms)
-            return a11, -k, k, -m
         a11, k, b1, m, n = _plane_derivatives(terms, 1.0 / np.asarray(ea, dtype=float))
         return a11, -k, b1, k, -m, -n
 
@@ -346,20 +343,19 @@ def solve_catenary_force(
     (then check ``converged``).
     """
     target = np.asarray(end_point, dtype=float)
-    s = np.asarray(unstrained_length, dtype=float)
-    shape = np.broadcast_shapes(target.shape[:-1], s.shape)
+    s, ea, rho = (np.asarray(v, dtype=float) for v in (unstrained_length, ea, linear_density))
+    shape = np.broadcast_shapes(target.shape[:-1], s.shape, ea.shape, rho.shape)
     target = np.broadcast_to(target, shape + (3,)).reshape(-1, 3)
-    s = np.broadcast_to(s, shape).reshape(-1)
+    s, ea, rho = (np.broadcast_to(v, shape).reshape(-1) for v in (s, ea, rho))  # per element: backtracking takes columns
     if initial_force is None:
-        f = catenary_initial_force(target, s, ea, linear_density, gravity)
+        f = catenary_initial_force(target, s, ea, rho, gravity)
     else:
         f = np.broadcast_to(np.asarray(initial_force, dtype=float), shape + (3,)).reshape(-1, 3).copy()
-    args = (ea, linear_density, gravity)
 
     target = target.T
 
     def evaluate(x, cols):
-        point, jac = catenary_end_point_and_jacobian(x[0].T, s[cols], *args)
+        point, jac = catenary_end_point_and_jacobian(x[0].T, s[cols], ea[cols], rho[cols], gravity)
         r = point.T - target[:, cols]
         norm = _norm(r)
         return [r, np.transpose(jac[..., :3], (1, 2, 0))], norm, norm

@@ -74,7 +74,8 @@ class AASSolution(NamedTuple):
     """Result of :func:`solve_aas`: ``force`` (..., 6, 3) N, ``tension`` (..., 6) N,
     ``horizontal_force`` F_l (..., 6) N, and the line coefficients ``a`` (..., 6) (1) and
     ``b`` (..., 6) (N) of eq (19). ``valid`` (...) is False where some ``F_l <= 0`` (a cable
-    would have to push: no cable equilibrium; AAS itself has no convergence to fail)."""
+    would have to push: no cable equilibrium; AAS itself has no convergence to fail) or is NaN
+    (a singular pose: its forces are NaN, the other poses' are solved)."""
 
     force: np.ndarray
     tension: np.ndarray
@@ -360,7 +361,7 @@ def solve_iteration(
     terms = _robot_terms(robot)
     # the residual scale and the per-cable constants as whole (k, n) arrays: numpy's loops over
     # a broadcast column cost three times those over contiguous rows at these sizes
-    columns = (_residual_scale(tol_length, tol_force, terms.moment_scale), terms.ea, terms.rho_g, terms.inverse_ea)
+    columns = (_residual_scale(float(tol_length), float(tol_force), terms.moment_scale), terms.ea, terms.rho_g, terms.inverse_ea)
     scale, ea, rho_g, inverse_ea = (column.repeat(lh.shape[-1], axis=1) for column in columns)
 
     def evaluate(x, cols):
