@@ -1,6 +1,8 @@
 """Auxiliary branches of the cdfp paper (sections 3.4, 4.2, 4.3, 5): eq (11), FMI/MMI as
 functions of the branch forces, the exact one-branch optimum, the LP, SLSQP, the sweep."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -291,7 +293,7 @@ def test_penalised_fmi_is_indices_at_forces_bit_for_bit():
     rng = np.random.default_rng(5)
     th, ze = D(np.array([30.0, 75.0, 200.0, 0.0])), D(np.array([50.0, 20.0, 45.0, 0.0]))
     six_vertical = CDFPGeometry(2.0, 2.0, 2.0, D(10.0), D(10.0), anchor_offset=0.0, pairing=(0, 1, 2, 3, 4, 5))
-    flat = CDFP(six_vertical, 4300.0, 9.8, 1000.0, 42140.0, SCHEDULE)
+    flat = dataclasses.replace(CD, geometry=six_vertical)  # the CDFP's load and bounds
     cases = [aux.cdfp_affine_margins(CD, THREE, th, ze)[0], aux.cdfp_affine_margins(CD, ONE, th, ze)[0],
              aux.cdfp_affine_margins(flat, THREE, th[-1:], ze[-1:])[0]]  # fmt: skip
     assert cases[-1].singular.all()

@@ -72,7 +72,9 @@ def test_figure_from_the_baseline_tables_is_the_baseline_figure(name, tmp_path):
 
 
 def test_a_markdown_table_is_made_beside_the_figures(tmp_path):
-    """Table 6 from the baseline tables (results/aas/tables.md needs the timings, which vary)."""
+    """The registry's wiring of a Markdown product: Table 6 made from the baseline tables, as
+    table6_markdown makes it from the files the registry names (its content is tested in
+    tests/test_telemetry.py; results/aas/tables.md needs the timings, which vary)."""
     from fastcdpr.io import read_parquet
     from fastcdpr.plotting.figures import make, output_path
     from fastcdpr.telemetry.report import table6_markdown

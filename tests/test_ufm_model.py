@@ -219,8 +219,8 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
     from dataclasses import replace
 
     from fastcdpr.cables.pulley import pulley_direction
-    from fastcdpr.robots.model import square_tensions
-    from fastcdpr.statics import balances, solve_batched
+    from fastcdpr.robots.model import gravity_wrench, square_tensions
+    from fastcdpr.statics import balances, solve_batched_public
 
     designs = {n: getattr(preliminary.design, n) * rng.uniform(0.95, 1.05, (20, 10)) for n in U.UFMDesign.names()}
     batched = replace(preliminary, design=U.UFMDesign(**designs))
@@ -234,6 +234,8 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
         assert np.array_equal(st.A[..., :3, :], np.stack(u, axis=-2))
         assert np.array_equal(st.A[..., 3:, :], np.cross(arms, np.stack(u, axis=-2), axis=-2))
         assert np.array_equal(st.arms, np.swapaxes(arms, -1, -2))
-        t = solve_batched(st.A, st.q)
-        expected = np.where(balances(st.A, t, st.q, robot.tension_max)[..., None], t, np.nan)
+        A = np.concatenate([np.stack(u, axis=-2), np.cross(arms, np.stack(u, axis=-2), axis=-2)], axis=-2)
+        q = -gravity_wrench(robot, poses)
+        t = solve_batched_public(A, q)  # np.linalg.solve on the straightforward assembly
+        expected = np.where(balances(A, t, q, robot.tension_max)[..., None], t, np.nan)
         assert np.array_equal(square_tensions(robot, poses), expected, equal_nan=True)

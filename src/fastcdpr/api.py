@@ -290,7 +290,6 @@ def workspace(robot: Robot, poses) -> Membership:
     >>> workspace(robot, x).feasible
     array([ True,  True, False])
     """
-    _analysable(robot)
     return membership(wrench_set(robot, poses), statics(robot, poses).q)
 
 
@@ -324,7 +323,6 @@ def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.E
     >>> bool(k[2, 2] > 0)  # pushing the platform up is resisted
     True
     """
-    _analysable(robot)
     if ea_N is not None:
         robot = replace(robot, ea=np.broadcast_to(np.asarray(ea_N, dtype=float), (robot.m,)))
     t = tensions(robot, poses, method).tension
@@ -359,5 +357,4 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
     >>> bool(0 < w.force_N < robot.weight)
     True
     """
-    _analysable(robot)
     return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N), ratio_m)

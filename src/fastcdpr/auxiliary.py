@@ -29,7 +29,7 @@ from functools import cache
 from typing import NamedTuple, Sequence
 
 import numpy as np
-from scipy.optimize import minimize
+from scipy.optimize import linprog, minimize
 
 from fastcdpr.mechanisms.cdfp import CDFP, cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.robots.model import branch_matrix, statics
@@ -403,8 +403,6 @@ def highs_max_last(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.
 
 def linprog_max_last(G: np.ndarray, h: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
     """:func:`highs_max_last` through ``scipy.optimize.linprog`` (its reference and fallback)."""
-    from scipy.optimize import linprog
-
     cost = np.zeros(G.shape[-1])
     cost[-1] = -1.0
     res = linprog(cost, A_ub=G, b_ub=h, bounds=(None, None), method="highs")
@@ -608,7 +606,6 @@ class PenalisedFMI:
     def __init__(self, am_pose: AffineMargins, mmi_min: float):
         self.am, self.mmi_min = am_pose, mmi_min
         self.sections = [self._facets(am_pose.force_norm), self._facets(am_pose.moment_norm)]
-        self.usable = am_pose.valid & (am_pose.force_norm > PARALLEL_TOL)
         self.last = None, None  # the forces (bytes) of the last indices and those indices
 
     def _facets(self, norm):
@@ -626,7 +623,7 @@ class PenalisedFMI:
             for across, norm, parallel in self.sections:  # _radius over the valid facets
                 r = np.min(slack[across] / norm, initial=np.inf)
                 if parallel.size and not np.all(slack[parallel] >= 0):  # a violated facet parallel to it
-                    r = np.minimum(r, -np.inf)
+                    r = -np.inf
                 out.append(np.minimum(r, 0.0) if self.am.singular else r)
             self.last = forces.tobytes(), tuple(out)
         return self.last[1]
@@ -640,9 +637,10 @@ class PenalisedFMI:
         """:func:`penalty_gradient` at ``forces`` (s,) N."""
         am = self.am
         slack = am.slack0 + am.gain @ np.asarray(forces, float)
-        if not self.indices(forces)[1] >= self.mmi_min or not self.usable.any():
+        across, norm, _ = self.sections[0]  # the valid facets that cross the force section
+        if not self.indices(forces)[1] >= self.mmi_min or not across.size:
             return np.zeros(am.gain.shape[-1])
-        k = int(np.argmin(np.where(self.usable, slack / np.where(self.usable, am.force_norm, 1.0), np.inf)))
+        k = across[np.argmin(slack[across] / norm)]  # the first binding one
         return am.gain[k] / am.force_norm[k]
 
 

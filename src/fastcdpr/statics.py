@@ -29,12 +29,13 @@ def solve_batched_public(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         return out
 
 
-def last_axis_max(a: np.ndarray) -> np.ndarray:
-    """``a.max(axis=-1)`` (NaN propagates) as a chain of elementwise maxima: numpy reduces a
-    short last axis row by row, several times slower on the (poses, 6) arrays of a solve."""
+def last_axis_max(a: np.ndarray, pairwise=np.maximum) -> np.ndarray:
+    """``a.max(axis=-1)`` (NaN propagates) as a chain of elementwise maxima (``pairwise=
+    np.minimum``: the minimum): numpy reduces a short last axis row by row, several times
+    slower on the (poses, 6) arrays of a solve."""
     out = a[..., 0].copy()
     for k in range(1, a.shape[-1]):
-        np.maximum(out, a[..., k], out=out)
+        pairwise(out, a[..., k], out=out)
     return out
 
 

@@ -18,9 +18,9 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.cables.pulley import PulleyCable, pulley_cable, pulley_cable_and_gradient
-from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets, star_tilt
+from fastcdpr.mechanisms.ufm import UFM, anchors, orientation, pulley_offsets
 from fastcdpr.studies.ufm import tensions
-from fastcdpr.rotations import cross, euler_matrix, skew, tilt_matrix, zyx_angles, zyx_matrix_and_derivatives
+from fastcdpr.rotations import cross, euler_matrix, skew, zyx_angles, zyx_matrix_and_derivatives
 
 MOMENT_POINTS = ("platform", "star")
 
@@ -81,13 +81,14 @@ def rest_state(model: ElasticUFM, theta, phi) -> RestState:
     """X0, L_i0 = L_i EA / (T_i + EA) (eq (18)) and the weight in S at the poses (theta, phi)."""
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
     ufm = model.ufm
-    s_R_m = orientation(theta, phi).s_R_m
+    attitude = orientation(theta, phi)
+    s_R_m = attitude.s_R_m
     t_p = np.zeros(theta.shape + (3,))
     t_p[..., 2] = ufm.design.z_p
     pose = np.concatenate([t_p, zyx_angles(s_R_m)], axis=-1)
     length = _cables(model, s_R_m, t_p)[0].length
     t0 = tensions(ufm, theta, phi)
-    weight = -ufm.weight_N * tilt_matrix(theta, star_tilt(phi))[..., 2, :]
+    weight = -ufm.weight_N * attitude.g_R_s[..., 2, :]
     return RestState(pose, length * model.ea_N / (t0 + model.ea_N), weight, t0)
 
 

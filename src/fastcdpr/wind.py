@@ -37,6 +37,7 @@ from functools import lru_cache
 from typing import NamedTuple, Sequence
 
 import numpy as np
+from scipy.optimize import least_squares
 
 from fastcdpr.auxiliary import (
     UPSBranches,
@@ -47,6 +48,7 @@ from fastcdpr.auxiliary import (
     servo_noise,
 )
 from fastcdpr.mechanisms.cdfp import CDFP, cdfp_statics, rotations
+from fastcdpr.statics import last_axis_max
 
 # --------------------------------------------------------------------------- drag
 
@@ -154,8 +156,6 @@ def fit_davenport_filter(
     geometrically over [lo, hi] times the frequency of the peak of n S(n)), keeping the one
     with the smallest maximum error. Returns the filter and its error (in dB on the grid, and the
     variance ratio over all frequencies from the Lyapunov equation)."""
-    from scipy.optimize import least_squares
-
     if n_poles < 2:
         raise ValueError("n_poles >= 2")
     freqs = np.geomspace(f_min_hz, f_max_hz, n_freq)
@@ -300,9 +300,7 @@ class TensionStats(NamedTuple):
 def tension_statistics(tensions: np.ndarray, bound_N: float) -> TensionStats:
     """:class:`TensionStats` of ``tensions`` (..., T, 6) against the lower bound (1 kN)."""
     t = np.asarray(tensions, float)
-    lowest = t[..., 0].copy()  # the smallest tension at each step: cable by cable, 20x faster than a
-    for j in range(1, t.shape[-1]):  # reduction along the short cable axis, and the same numbers
-        np.minimum(lowest, t[..., j], out=lowest)
+    lowest = last_axis_max(t, np.minimum)  # the smallest tension at each step (20x faster than min(axis=-1))
     return TensionStats(
         t.min(axis=(-1, -2)),
         np.mean(lowest < bound_N, axis=-1),

@@ -141,10 +141,6 @@ def bisections(span: float, tolerance: float) -> int:
     return max(0, math.ceil(math.log2(max(span, tolerance) / tolerance)))
 
 
-def _k(*parts: str) -> str:
-    return ".".join(parts)
-
-
 # --------------------------------------------------------------------------- ufm
 
 

@@ -137,7 +137,7 @@ class _Scan:
         new = wanted & ~self.known[rows, levels]
         if new.any():
             r, lv = rows[new], levels[new]
-            self.ok[r, lv] = np.all(self.margins(r, self.grid[lv]) >= 0.0, axis=-1)
+            self.ok[r, lv] = _feasible(self.margins, r, self.grid[lv])
             self.known[r, lv] = True
         return wanted & self.ok[rows, levels]
 
@@ -191,7 +191,7 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
 
     def feasible(r):
         def at(phi):
-            return np.all(margins(np.repeat(r, phi.shape[1]), phi.ravel()) >= 0.0, axis=-1).reshape(phi.shape)
+            return _feasible(margins, np.repeat(r, phi.shape[1]), phi.ravel()).reshape(phi.shape)
         return at
 
     pruned = np.zeros(groups, dtype=bool)

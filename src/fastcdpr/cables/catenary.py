@@ -214,41 +214,29 @@ def catenary_plane_partials(horizontal, vertical, unstrained_length, ea, linear_
     and their derivatives with respect to (F_l, F_z, s): dL_h/dF_l, dL_h/dF_z, dL_h/ds,
     dZ/dF_l, dZ/dF_z, dZ/ds (the 3-D Jacobian restricted to the plane), kept apart for
     solvers that use them entry by entry."""
-    lh, z, terms = catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear_density, gravity)
-    return lh, z, *catenary_plane_derivatives(terms, ea)
-
-
-def catenary_plane_end_point(horizontal, vertical, unstrained_length, ea, linear_density, gravity):
-    """L_h and Z (...) m of :func:`catenary_plane_partials` and the intermediates (a tuple of
-    arrays) from which :func:`catenary_plane_derivatives` gives their partials."""
     s, ea = np.asarray(unstrained_length, dtype=float), np.asarray(ea, dtype=float)
     w = np.asarray(linear_density, dtype=float) * gravity
     # the forces carry the batch's whole shape, as _plane_end_point's in-place arithmetic needs
     fl, fz = np.broadcast_arrays(np.asarray(horizontal, dtype=float), np.asarray(vertical, dtype=float), s, ea, w)[:2]
     with np.errstate(**_QUIET):
-        return _plane_end_point(fl, fz, s, ea, w)
+        lh, z, terms = _plane_end_point(fl, fz, s, ea, w)
+        a11, k, b1, m, n = _plane_derivatives(terms, 1.0 / ea)
+    return lh, z, a11, -k, b1, k, -m, -n
 
 
 def _plane_end_point(fl, fz, s, ea, w):
-    """:func:`catenary_plane_end_point` for float arrays F_l, F_z (N) of the batch's shape and
-    s (m), EA (N) and w = rho g (N/m) that broadcast to it, without its conversions and
-    ``np.errstate`` (for Newton solvers that set it once)."""
+    """L_h and Z (...) m of :func:`catenary_plane_partials` and the intermediates (a tuple of
+    arrays) from which :func:`_plane_derivatives` gives their partials, for float arrays F_l,
+    F_z (N) of the batch's shape and s (m), EA (N) and w = rho g (N/m) that broadcast to it
+    (no conversions and no ``np.errstate``: the Newton solvers set it once)."""
     fz, fz1, fl2, t0, t1, tsum, zsum, delta, integral, z_weight, ws = _plane_terms(fl * fl, fz, s, w)
     se = s / ea
     g = se + integral
     return fl * g, _height(fz, ws, se, z_weight), (fl, fz1, fl2, t0, t1, tsum, zsum, delta, integral, s, se, g)
 
 
-def catenary_plane_derivatives(terms, ea):
-    """The six partials of :func:`catenary_plane_partials` from the intermediates of
-    :func:`catenary_plane_end_point` and ``ea`` (N)."""
-    with np.errstate(**_QUIET):
-        a11, k, b1, m, n = _plane_derivatives(terms, 1.0 / np.asarray(ea, dtype=float))
-        return a11, -k, b1, k, -m, -n
-
-
 def _plane_derivatives(terms, inverse_ea=None):
-    """The partials of :func:`catenary_plane_derivatives` as ``dL_h/dF_l``, ``k = dZ/dF_l =
+    """The partials of :func:`catenary_plane_partials` as ``dL_h/dF_l``, ``k = dZ/dF_l =
     -dL_h/dF_z``, ``dL_h/ds``, ``m = -dZ/dF_z`` and ``n = -dZ/ds`` (solvers fold the signs into
     their arithmetic), from 1/EA (1/N; None: the three force terms only), without
     ``np.errstate`` (for Newton solvers that set it once)."""

@@ -25,7 +25,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.rotations import tilt_matrices
+from fastcdpr.rotations import tilt_matrices, tilt_matrix
 
 N_CABLES = 6
 CABLE_AZIMUTHS = np.arange(1, N_CABLES + 1) * np.pi / 3  # anchors B_i, D_i, eq (4)
@@ -95,10 +95,17 @@ class Orientation(NamedTuple):
 
 def orientation(theta: np.ndarray, phi: np.ndarray) -> Orientation:
     """Rotations of the star frame and the platform at azimuth theta, total tilt phi, eq (3)."""
+    g_R_s, s_R_m = star_and_platform(theta, phi)
+    return Orientation(g_R_s, tilt_matrix(theta, phi), s_R_m)
+
+
+def star_and_platform(theta: np.ndarray, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """gRs and sRm of :func:`orientation` (each (..., 3, 3)), without gRm."""
     theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
     phi_s = star_tilt(phi)
     # Both tilts share the axis k (the same in G and S), so sRm = gRs^T gRm is a tilt by phi - phi_s.
-    return Orientation(*tilt_matrices(theta, (phi_s, phi, phi - phi_s)))
+    g_R_s, s_R_m = tilt_matrices(theta, (phi_s, phi - phi_s))
+    return g_R_s, s_R_m
 
 
 def anchors(design: UFMDesign) -> tuple[np.ndarray, np.ndarray]:

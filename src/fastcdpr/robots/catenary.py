@@ -89,7 +89,6 @@ class _Setup(NamedTuple):
     """The poses flattened to (n,) and what the solvers need of them."""
 
     shape: tuple
-    poses: Poses  # flat (n, 3) and (n, 3, 3)
     chord: np.ndarray  # P_i (3, 6, n) (component, cable, pose), m
     arm: np.ndarray  # R a_i (3, 6, n), m
     gravity: np.ndarray  # gravity wrench (6, n)
@@ -145,7 +144,7 @@ def _setup(robot: Robot, poses) -> _Setup:
     chord = terms.frame_points[..., None] - (flat.position.T[:, None] + arm)
     n = arm.shape[-1]
     gravity = terms.gravity.T.repeat(n, axis=1) if terms.gravity is not None else np.ascontiguousarray(gravity_wrench(robot, flat).T)
-    return _Setup(shape, flat, chord, arm, gravity)
+    return _Setup(shape, chord, arm, gravity)
 
 
 class _Plane(NamedTuple):
@@ -366,7 +365,7 @@ def solve_iteration(
 
     def evaluate(x, cols):
         """The state at the unknowns x = [F_l; F_z; s_0] (18, m) (poses ``cols``): the
-        catenary intermediates of its partials (:func:`~fastcdpr.cables.catenary.catenary_plane_end_point`)
+        catenary intermediates of its partials (:func:`~fastcdpr.cables.catenary._plane_end_point`)
         and the residual (18, m) (end-point errors e1 along h_i and e2 along z in m, the
         balance in N and N m); its merit (largest scaled residual, e1 counted by its largest
         horizontal component) and score (sum of squared scaled residuals)."""

@@ -22,10 +22,9 @@ import numpy as np
 import yaml
 
 from fastcdpr.mechanisms.cdfp import CDFP, cdfp_poses, cdfp_robot_data  # noqa: F401 (cdfp_poses: the CDFP's poses)
-from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, pulley_offsets, star_tilt
+from fastcdpr.mechanisms.ufm import UFM, UFMDesign, anchors, pulley_offsets, star_and_platform
 from fastcdpr.robots.load import robot_from_dict
 from fastcdpr.robots.model import Poses, Robot, read_only
-from fastcdpr.rotations import tilt_matrices
 
 if TYPE_CHECKING:  # the six-tower mechanism builds its robot here
     from fastcdpr.mechanisms.six_tower import SixTowerCDPR
@@ -68,12 +67,9 @@ def ufm_poses(design: dict, theta, phi) -> Poses:
     """UFM poses at azimuth ``theta`` and total tilt ``phi`` (rad, broadcast): the platform at
     (0, 0, z_p) in S with attitude sRm, the star frame tilted by gRs (eqs (1)-(3)). ``z_p``
     may be an array that broadcasts with the poses."""
-    theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
-    phi_s = star_tilt(phi)
-    # Both tilts share one axis, so sRm = gRs^T gRm is the tilt by phi - phi_s (eq (3)).
-    s_R_m, g_R_s = tilt_matrices(theta, (phi - phi_s, phi_s))
+    g_R_s, s_R_m = star_and_platform(theta, phi)
     z_p = np.asarray(design["z_p"], dtype=float)
-    position = np.zeros(np.broadcast_shapes(theta.shape, z_p.shape) + (3,))
+    position = np.zeros(np.broadcast_shapes(s_R_m.shape[:-2], z_p.shape) + (3,))
     position[..., 2] = z_p
     return Poses(position, s_R_m, g_R_s)
 

@@ -257,8 +257,6 @@ def sweep_table(cdfp: CDFP, auxiliary: dict, sweep: dict, workers: int = 1) -> p
 
 # --------------------------------------------------------------------------- wind (sec. 5, Figs. 15(d)-(f), 16)
 
-WIND_KEYS = ("drag_coefficient", "length_scale_m", "frequency_unit", "filter_poles", "fit_f_min_hz", "fit_f_max_hz",
-             "fit_points")  # fmt: skip
 READING_KEYS = ("drag_coefficient", "frequency_unit", "filter_poles", "scaling", "law", "dt_s", "servo_noise",
                 "servo_noise_kind", "reoptimize_branch_forces", "burn_in_s", "mean_speed_ms")  # fmt: skip
 
