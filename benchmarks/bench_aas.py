@@ -18,26 +18,12 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
-from common import CONFIG, REFERENCE_REVISION, reference  # noqa: E402
+from common import CONFIG, REFERENCE_REVISION, best_interleaved, reference  # noqa: E402
 
 from fastcdpr.mechanisms.six_tower import attitude_towards_point  # noqa: E402
 from fastcdpr.robots.catenary import solve_aas, solve_iteration  # noqa: E402
 from fastcdpr.robots.model import Poses  # noqa: E402
 from fastcdpr.studies.aas import mechanism_from_config, trajectory_poses  # noqa: E402
-
-
-def best_interleaved(fns: dict, seconds: float = 4.0, seed: int = 0) -> dict:
-    """The shortest wall time (s) of each function of ``fns``, called in turn (in a random
-    order each round) for about ``seconds``: a load spike on a shared machine then slows
-    all of them alike instead of one, and the ratio of two minima stays honest."""
-    rng = np.random.default_rng(seed)
-    best, names, start = dict.fromkeys(fns, np.inf), list(fns), time.perf_counter()
-    while time.perf_counter() - start < seconds:
-        for name in rng.permutation(names):
-            t0 = time.perf_counter()
-            fns[name]()
-            best[name] = min(best[name], time.perf_counter() - t0)
-    return best
 
 
 def best_time(fn, repeat: int, number: int = 1) -> float:

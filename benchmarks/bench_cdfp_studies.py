@@ -2,8 +2,7 @@
 
     .venv/bin/python benchmarks/bench_cdfp_studies.py [--revision c477206] [--repeat 3] [--only margins ...]
 
-For each job of rules cdfp_margins (and the six uncertainty_cdfp_margins_* at other
-geometries), cdfp_geometry_fit, cdfp_geometry_profiles, cdfp_aux_margins, cdfp_aux_timings,
+For each job of rules cdfp_margins, cdfp_geometry_fit, cdfp_geometry_profiles, cdfp_aux_margins, cdfp_aux_timings,
 cdfp_wind_readings, cdfp_wind and cdfp_wind_ensemble_shard: the library call of its script
 on the shipped config (the config geometry in place of the fitted one), today's code and the
 code at ``--revision`` (the start of issue 12's CDFP work) alternately in this process, the
@@ -23,7 +22,7 @@ import sys  # noqa: E402
 import time  # noqa: E402
 
 import pandas as pd  # noqa: E402
-from common import ROOT, config, reference  # noqa: E402
+from common import ROOT, STUDIES_REVISION, config, reference  # noqa: E402
 
 from fastcdpr.studies import cdfp as new_cdfp  # noqa: E402
 from fastcdpr.studies import cdfp_aux as new_aux  # noqa: E402
@@ -46,7 +45,8 @@ def jobs(study, aux, c: dict) -> dict:
     filt = aux.fit_filter(aux.wind_settings(c["wind"], servo)).filter
     fit = {k: v for k, v in c["fit"].items() if k != "profiles"}
     best = {k: c["geometry"][k] for k in study.GEOMETRY_KEYS}
-    lp = branches | {"slsqp": c["auxiliary"]["slsqp"], "lp": dict(c["auxiliary"]["lp"]) | {"workers": 2}}
+    shard_seeds = range(min(int(c["wind"]["ensemble_seeds"]), config()["shards"]["cdfp_wind_ensemble_seeds"]))  # the first job
+    lp = branches | {"slsqp": c["auxiliary"]["slsqp"], "lp": c["auxiliary"]["lp"]}
     return {
         "cdfp_margins": lambda: study.margins_study(cd, c["maps"]),
         "cdfp_geometry_fit": lambda: study.geometry_fit_tables(c["model"], c["pitch_schedule"], c["constraints"], fit, grid),
@@ -55,12 +55,12 @@ def jobs(study, aux, c: dict) -> dict:
         "cdfp_aux_margins": lambda: aux.aux_margins_study(cd, lp, *study.pose_grid_deg(grid)),
         "cdfp_aux_timings": lambda: aux.aux_timing_table(
             cd, branches, study.pose_grid_deg(grid), s, filt, int(c["wind"]["ensemble_seeds"]),
-            int(c["auxiliary"]["timing_repeats"]), 2),
+            int(c["auxiliary"]["timing_repeats"]), c["auxiliary"]["lp"]["workers"]),
         "cdfp_wind_readings": lambda: aux.readings_table(
             cd, branches, c["wind"], servo, int(c["wind"]["readings_seeds"])),
         "cdfp_wind": lambda: aux.wind_table(aux.run_wind(cd, branches, s, filt, [0], keep=True), aux.wind_model(s)),
         "cdfp_wind_ensemble_shard": lambda: aux.ensemble_table(
-            aux.run_wind(cd, branches, s, filt, range(100), keep=False), range(100)),
+            aux.run_wind(cd, branches, s, filt, shard_seeds, keep=False), shard_seeds),
     }  # fmt: skip
 
 
@@ -82,7 +82,7 @@ def import_time(modules: str, path: str, repeat: int) -> float:
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--revision", default="c477206")
+    ap.add_argument("--revision", default=STUDIES_REVISION)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--only", nargs="*")
     args = ap.parse_args()

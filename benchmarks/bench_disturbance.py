@@ -1,5 +1,5 @@
 """The UFM disturbance study (paper ufm sec. IV): its kernels and a seed-study job against the
-same code before the speed work (git revision ``BEFORE``), in one run.
+same code before the speed work (git revision ``STUDIES_REVISION``), in one run.
 
 Run: ``.venv/bin/python benchmarks/bench_disturbance.py [--seeds S] [--phi DEG]``. Prints the
 best CPU time, old and new alternated, of the elastic stiffness K over 360 poses, of one rung
@@ -18,7 +18,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
-from common import config, reference  # noqa: E402
+from common import STUDIES_REVISION, best_interleaved, config, reference  # noqa: E402
 
 from fastcdpr import disturbance  # noqa: E402
 from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
@@ -26,21 +26,7 @@ from fastcdpr.shards import seed_study_shard, shard_key  # noqa: E402
 from fastcdpr.stiffness import rest_state, stiffness  # noqa: E402
 from fastcdpr.studies import ufm_disturbance as study  # noqa: E402
 
-BEFORE = "c477206"  # the disturbance study before its speed work (issue 12)
-
-
-def interleaved(new, old, repeat: int) -> tuple[float, float]:
-    """The best CPU time (s) of ``repeat`` alternating calls of each: on a shared machine CPU
-    time, alternated, is far steadier than wall time taken one after the other."""
-    best_new = best_old = float("inf")
-    for _ in range(repeat):
-        for fn, which in ((new, 0), (old, 1)):
-            t0 = time.process_time()
-            fn()
-            spent = time.process_time() - t0
-            best_new, best_old = (min(best_new, spent), best_old) if which == 0 else (best_new, min(best_old, spent))
-    return best_new, best_old
-
+CPU = time.process_time  # on a shared machine CPU time, alternated, is far steadier than wall time
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -49,10 +35,10 @@ def main() -> None:
     args = parser.parse_args()
     ufm_config = config()["ufm"]
     settings = ufm_config["disturbance"]
-    old = {name: reference(name, BEFORE) for name in ("disturbance", "stiffness", "studies.ufm_disturbance")}
+    old = {name: reference(name, STUDIES_REVISION) for name in ("disturbance", "stiffness", "studies.ufm_disturbance")}
     ufm = UFM.from_config(ufm_config["model"], ufm_config["designs"][settings["design"]])
-    old_ufm = reference("mechanisms.ufm", BEFORE).UFM.from_config(ufm_config["model"],
-                                                                   ufm_config["designs"][settings["design"]])
+    old_ufm = reference("mechanisms.ufm", STUDIES_REVISION).UFM.from_config(ufm_config["model"],
+                                                                             ufm_config["designs"][settings["design"]])
     model = study.elastic_model(ufm, settings)
     old_model = old["studies.ufm_disturbance"].elastic_model(old_ufm, settings)
 
@@ -60,9 +46,10 @@ def main() -> None:
     rest = rest_state(model, theta, np.radians(args.phi))
     pose = rest.pose + np.random.default_rng(0).normal(scale=1e-3, size=rest.pose.shape)
     old_rest = old["stiffness"].RestState(*rest)
-    new_k, old_k = interleaved(lambda: stiffness(model, rest, pose),
-                               lambda: old["stiffness"].stiffness(old_model, old_rest, pose), 100)
-    print(f"{'kernel':44s} {'now':>10s} {BEFORE:>10s} {'speed-up':>9s}")
+    new_k, old_k = best_interleaved({"new": lambda: stiffness(model, rest, pose),
+                                    "old": lambda: old["stiffness"].stiffness(old_model, old_rest, pose)},
+                                    rounds=100, clock=CPU).values()
+    print(f"{'kernel':44s} {'now':>10s} {STUDIES_REVISION:>10s} {'speed-up':>9s}")
     label = f"stiffness K, {theta.size} poses"
     print(f"{label:44s} {new_k * 1e3:7.2f} ms {old_k * 1e3:7.2f} ms {old_k / new_k:8.2f}x")
 
@@ -80,14 +67,16 @@ def main() -> None:
     new_rung = disturbance.apply_level(model, rest, directions, norms, n)
     old_rung = old["disturbance"].apply_level(old_model, old_rest, directions, norms, n)
     same = all(np.array_equal(a, b) for a, b in zip(new_rung, old_rung))
-    new_t, old_t = interleaved(lambda: disturbance.apply_level(model, rest, directions, norms, n),
-                               lambda: old["disturbance"].apply_level(old_model, old_rest, directions, norms, n), 5)
+    new_t, old_t = best_interleaved({"new": lambda: disturbance.apply_level(model, rest, directions, norms, n),
+                                    "old": lambda: old["disturbance"].apply_level(old_model, old_rest, directions, norms, n)},
+                                    rounds=5, clock=CPU).values()
     label = f"apply_level, {theta_deg.size} x {settings['wrenches']} wrenches"
     print(f"{label:44s} {new_t * 1e3:7.1f} ms {old_t * 1e3:7.1f} ms {old_t / new_t:8.2f}x  same outcome: {same}")
 
     old_table = old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi)
-    new_t, old_t = interleaved(lambda: study.seed_study_table(ufm, seeded, args.phi),
-                               lambda: old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi), 2)
+    new_t, old_t = best_interleaved({"new": lambda: study.seed_study_table(ufm, seeded, args.phi),
+                                    "old": lambda: old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi)},
+                                    rounds=2, clock=CPU).values()
     label = f"seed_study_table, {args.seeds} seeds at {args.phi:g} deg"
     same = table.drop(columns="worst_case_norm_F_mg").equals(old_table.drop(columns="worst_case_norm_F_mg"))
     worst = np.max(np.abs(table.worst_case_norm_F_mg / old_table.worst_case_norm_F_mg - 1))

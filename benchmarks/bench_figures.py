@@ -18,6 +18,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from common import config  # noqa: E402
+
 from fastcdpr.plotting.figures import SECTIONS, section  # noqa: E402
 from tests.regression import BASELINE  # noqa: E402
 
@@ -47,7 +49,8 @@ def run(groups: list[list[str]], out: Path) -> float:
 def main() -> None:
     rounds = int(sys.argv[1]) if len(sys.argv) > 1 else 3
     made = {p.stem for p in (BASELINE / "figures").glob("*.png")}
-    values = {"phi": ["30", "50"], "robot": ["cogiro", "fast_straight"]}  # the shipped config's
+    cfg = config()
+    values = {"phi": [f"{phi:g}" for phi in cfg["ufm"]["disturbance"]["tilts_deg"]], "robot": list(cfg["robots"])}
     rules = [[n for n in section(rule, **values) if n in made] for rule in SECTIONS]
     figures = [[name] for names in rules for name in names]
     with tempfile.TemporaryDirectory() as a, tempfile.TemporaryDirectory() as b:

@@ -24,10 +24,18 @@ import resource  # noqa: E402
 import sys  # noqa: E402
 
 import numpy as np  # noqa: E402
-from common import REFERENCE_REVISION, best_of, best_of_many, config, reference  # noqa: E402
+from common import (  # noqa: E402
+    REFERENCE_REVISION,
+    STUDIES_REVISION,
+    best_interleaved,
+    best_of,
+    best_of_many,
+    config,
+    reference,
+)
 
 KERNEL_REVISION = "70a7a15"  # the hand-written UFM kernel, before the robot path replaced it
-SEARCH_REVISION = "c477206"  # phi_Max of designs by the full scan and bisection of every azimuth
+SEARCH_REVISION = STUDIES_REVISION  # phi_Max of designs by the full scan and bisection of every azimuth
 
 from fastcdpr.disturbance import worst_case  # noqa: E402
 from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
@@ -76,15 +84,14 @@ def main():
     opt = cfg["optimize"]
     problem = DesignProblem(ufm, opt["parameters"], cfg["bounds"], opt["min_radius_gap_m"], cfg["design_search"])
     swarm = problem.lower + rng.uniform(size=(200, len(problem.names))) * (problem.upper - problem.lower)
-    swarm = [problem.design(x) for x in swarm if x[problem.names.index("r")] - x[problem.names.index("r_p")] >= 0.8][:30]
+    swarm = [problem.design(x) for x in swarm if x[problem.names.index("r")] - x[problem.names.index("r_p")] >= problem.min_gap][:30]
     old_search = reference("studies.ufm", SEARCH_REVISION)
     old_swarm = [old_search.UFM(old_search.UFMDesign(**vars(u.design)), u.mass_kg, u.gravity, u.tension_min_N,
                                 u.tension_max_N) for u in swarm]
     searches = {"new": lambda: phi_Max_many(swarm, cfg["design_search"], connected=False),
                 "both": lambda: phi_Max_many(swarm, cfg["design_search"]),
                 "old": lambda: old_search.phi_Max_many(old_swarm, cfg["design_search"])}
-    rounds = [{name: best_of(fn, repeat=1) for name, fn in searches.items()} for _ in range(3)]  # interleaved
-    design_search = {name: min(r[name] for r in rounds) for name in searches}
+    design_search = best_interleaved(searches, rounds=3)
     if not all(np.array_equal(a, b) for a, b in zip(searches["both"](), searches["old"]())):
         raise AssertionError("phi_Max of the designs differs from the full search")
 

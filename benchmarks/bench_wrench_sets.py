@@ -19,7 +19,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
-from common import REFERENCE_REVISION, best_of, best_of_many, config_cdfp, reference  # noqa: E402
+from common import REFERENCE_REVISION, best_interleaved, best_of, best_of_many, config_cdfp, reference  # noqa: E402
 
 from fastcdpr import wrench_sets as ws  # noqa: E402
 from fastcdpr.mechanisms.cdfp import (  # noqa: E402
@@ -92,10 +92,9 @@ def main():
     poses = np.stack([rng.uniform(0, 2 * np.pi, 20), rng.uniform(0, d(50.0), 20)], axis=1)
     mats = [tuple(cdfp_statics(cdfp, a, b)[:2]) for a, b in poses]
     old = reference("wrench_set")
-    t_m1_old, t_m1 = 0.0, 0.0
-    for _ in range(2):  # alternately, so that both see the same load
-        t_m1_old = best_of(lambda: [old.margin_indices_method1(A, q, lo, hi) for A, q in mats], 1) / len(mats)
-        t_m1 = best_of(lambda: [ws.margin_indices_method1(A, q, lo, hi) for A, q in mats], 2) / len(mats)
+    method1 = best_interleaved({"old": lambda: [old.margin_indices_method1(A, q, lo, hi) for A, q in mats],
+                                "new": lambda: [ws.margin_indices_method1(A, q, lo, hi) for A, q in mats]}, rounds=3)
+    t_m1_old, t_m1 = method1["old"] / len(mats), method1["new"] / len(mats)
     t_m2 = best_of(lambda: [ws.margin_indices(A, q, lo, hi) for A, q in mats], 3) / len(mats)
     dirs = rng.normal(size=(len(mats), 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)

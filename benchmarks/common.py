@@ -20,6 +20,7 @@ keep_freed_memory()  # as the workflow's jobs run (fastcdpr.heap)
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "config" / "config.yaml"
 REFERENCE_REVISION = "7f956e9"  # the library before issue 12's kernels
+STUDIES_REVISION = "c477206"  # the studies before issue 12's second round (search, disturbance, CDFP jobs)
 
 
 def config() -> dict:
@@ -54,6 +55,25 @@ def best_of_many(fn, seconds: float = 2.0, max_repeat: int = 1000) -> float:
         best = min(best, time.perf_counter() - t0)
         if t0 - start > seconds:
             break
+    return best
+
+
+def best_interleaved(fns: dict, seconds: float = 4.0, rounds: int | None = None, clock=time.perf_counter,
+                     seed: int = 0) -> dict:
+    """The shortest time (s, by ``clock``) of each function of ``fns``, called in turn (in a
+    random order each round) for about ``seconds``, or for exactly ``rounds`` rounds: a load
+    spike on a shared machine then slows all of them alike instead of one, and the ratio of
+    two minima stays honest."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    best, names, start, done = dict.fromkeys(fns, float("inf")), list(fns), time.perf_counter(), 0
+    while (done < rounds) if rounds is not None else (time.perf_counter() - start < seconds):
+        for name in rng.permutation(names):
+            t0 = clock()
+            fns[name]()
+            best[name] = min(best[name], clock() - t0)
+        done += 1
     return best
 
 
