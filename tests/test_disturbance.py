@@ -13,6 +13,7 @@ from fastcdpr.cables.pulley import (_forward_gradient, _tangent_gradient, _tange
 from fastcdpr.mechanisms.ufm import anchors, pulley_offsets
 from fastcdpr.rotations import elementary_matrix, skew, zyx_matrix_and_derivatives
 from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
+from fastcdpr.ties import first_minimum
 
 EA = 1.6e11 * 5.94e-5
 RATIO = 0.2522
@@ -147,7 +148,7 @@ def test_rung_outcomes_equal_the_plain_loop_as_wrenches_slacken_at_different_ste
             pose = pose + np.linalg.solve(stiffness(model, one, pose)[0], directions[p, 0] * norms[p] / n)
             t = cable_tensions(model, one, pose)
             if np.any(t <= 0):
-                step, cable = j, int(D.first_minimum(t))
+                step, cable = j, int(first_minimum(t))
                 break
         steps.append(step)
         assert (out.step[p], out.cable[p], out.wrench[p], out.slack[p]) == (step, cable, 0 if step else -1, step > 0)
@@ -261,11 +262,3 @@ def test_bad_model_arguments_are_rejected(optimised):
     many = replace(optimised, design=replace(optimised.design, r_p=np.array([1.6, 1.7])))
     with pytest.raises(ValueError, match="one design"):
         ElasticUFM(many, EA).frame
-
-
-def test_tied_cables_go_to_the_lowest_index_not_to_round_off():
-    from fastcdpr.disturbance import first_minimum
-
-    values = np.array([[1.0 + 1e-12, 1.0, 2.0], [3.0, 1.0, 1.0 - 1e-13], [2.0, 1.0, 1.0 - 1e-6], [-1.0, -1.0 - 1e-12, 0.0]])
-    np.testing.assert_array_equal(first_minimum(values), [0, 1, 2, 0])  # 1e-6 apart is no tie
-    assert first_minimum(np.array([[1.0, np.nan, 0.5]]))[0] == np.argmin([1.0, np.nan, 0.5])

@@ -12,21 +12,9 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, stiffness
+from fastcdpr.ties import first_minimum
 
 SAMPLINGS = ("angles", "sphere")
-
-
-TIE_RTOL = 1e-9  # values this close (relative) are tied: the lowest index wins, not round-off
-
-
-def first_minimum(values: np.ndarray) -> np.ndarray:
-    """Index of the smallest value along the last axis; among values within TIE_RTOL of it
-    the lowest index, so that round-off cannot choose between mirror-symmetric cables (as at
-    the UFM's mirror azimuths). Rows with a NaN minimum give np.argmin's index."""
-    values = np.asarray(values)
-    low = np.min(values, axis=-1, keepdims=True)
-    tied = values <= low + TIE_RTOL * np.abs(low)
-    return np.where(tied.any(axis=-1), np.argmax(tied, axis=-1), np.argmin(values, axis=-1))
 
 
 def unit_vectors(rng: np.random.Generator, shape: tuple, sampling: str) -> np.ndarray:

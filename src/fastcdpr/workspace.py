@@ -14,6 +14,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fastcdpr.optimize import PSOSettings, particle_swarm
+from fastcdpr.ties import first_minimum
 
 Margins = Callable[[np.ndarray, np.ndarray], np.ndarray]
 # What one margins call costs beyond its poses, in poses (a UFM call: about 240 us, a pose
@@ -99,7 +100,7 @@ def tilt_limits(margins: Margins, azimuth, upper: float, scan_step: float, toler
     lo, hi = _bisect(margins, azimuth, below, above, tolerance)
     at_top = last == grid.size - 1
     largest = np.where(any_ok, np.where(at_top, upper, lo), np.nan)
-    binding = np.argmin(margins(azimuth, hi), axis=-1)
+    binding = first_minimum(margins(azimuth, hi))
     binding = np.where(any_ok & ~at_top, binding, -1)
 
     # Connected: the first infeasible scan point, bisected back towards the one before it.

@@ -44,6 +44,7 @@ from fastcdpr.cables.straight import planar_structure_matrix
 from fastcdpr.robots.load import robot_from_dict
 from fastcdpr.robots.model import Poses, Robot, Statics, statics
 from fastcdpr.rotations import euler_matrix
+from fastcdpr.ties import first_minimum
 from fastcdpr.wrench_sets import MarginIndices, margin_indices
 
 # --------------------------------------------------------------------------- eq (1)
@@ -385,7 +386,7 @@ class StatisticsGrid:
             "mmi_min_50_mgr": float(np.min(m50)),
             "mmi_std_50_mgr": float(np.std(m50)),
             "min_tension_N": float(np.min(t_weak)),
-            "weakest_theta": float(self.theta[np.argmin(f50)]),
+            "weakest_theta": float(self.theta[first_minimum(f50)]),
             "weak_gap_mg": float(f_weak - np.min(f50)),
             "all_feasible": bool(np.all(mp.feasible)),
         }

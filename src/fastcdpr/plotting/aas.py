@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from fastcdpr import ties
 from fastcdpr.plotting.style import figure, polar_axes
 from fastcdpr.studies.aas import r_squared
 
@@ -102,7 +103,7 @@ def linearity_map(frame: pd.DataFrame) -> Figure:
         values = np.log10(worst.to_numpy())
         mesh = ax.pcolormesh(az_edges, z_edges, values, shading="flat")
         lo, hi = part["s0_factor_min"].iloc[0], part["s0_factor_max"].iloc[0]
-        k = part["one_minus_r_squared"].idxmax()
+        k = ties.idxmax(part["one_minus_r_squared"])
         ax.plot(np.radians(part.loc[k, "azimuth_deg"]), part.loc[k, "zenith_deg"], "*", color="r", ms=10,
                 clip_on=False, zorder=10)  # on the rim, not clipped
         ax.set_title(f"s_0 in [{lo:g}k, {hi:g}k]: min R^2 = {part['r_squared'].min():.10f}\n(star: minimum)")

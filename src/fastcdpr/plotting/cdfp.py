@@ -13,6 +13,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from scipy.spatial import ConvexHull
 
 from fastcdpr.plotting.style import figure, limits_3d, panels, polar_axes
+from fastcdpr.ties import first_minimum
 
 PLANAR_AXES = ("fx_N", "fz_N", "my_Nm")
 PLANAR_LABELS = ("F_x (N)", "F_z (N)", "M_y (N m)")
@@ -187,7 +188,7 @@ def fig07_planar_hyperplanes(frame: pd.DataFrame) -> Figure:
 def polar_map(fig, ax, theta, zenith, v, name: str, unit: str, hatched=None, clip0: bool = True, cmap=None):
     """The polar map of the cdfp figures: ``v`` (direction ``theta`` x ``zenith``, deg) as
     filled contours (angle: direction, radius: zenith), poses where ``hatched`` is true
-    cross-hatched and outlined, the minimum at the largest zenith starred on the rim, and a
+    cross-hatched and outlined, the minimum at the largest zenith starred on the rim (the first of tied directions, fastcdpr.ties), and a
     colour bar. Values below 0 share the lowest colour when ``clip0``."""
     th_closed = np.radians(np.append(theta, 360.0))
     v_closed = np.vstack([v, v[:1]]).T
@@ -200,7 +201,7 @@ def polar_map(fig, ax, theta, zenith, v, name: str, unit: str, hatched=None, cli
         ax.contour(th_closed, zenith, bad, levels=[0.5], colors="red", linewidths=0.8)
     zmax = zenith.max()
     last = v[:, -1]
-    k = int(np.nanargmin(last))
+    k = int(first_minimum(np.where(np.isnan(last), np.inf, last)))
     ax.plot(np.radians(theta[k]), zmax, "*", color="red", mec="k", mew=0.5, ms=11, clip_on=False, zorder=10,
             label=f"minimum at zenith {zmax:g} deg:\n{last[k]:.3f} {unit}, direction {theta[k]:.0f} deg")
     polar_axes(ax, "zenith (deg)", "direction (deg)", rmax=zmax)

@@ -7,6 +7,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from fastcdpr import ties
 from fastcdpr.plotting.cdfp import PLANAR_AXES, _label_3d, _polygons, polar_map
 from fastcdpr.plotting.style import figure, limits_3d
 
@@ -161,7 +162,7 @@ def fig15abc_sweep(sweep: pd.DataFrame, jump: pd.DataFrame) -> Figure:
             f = sweep[(sweep["rate_deg_s"] == rate) & (sweep["branches"] == b)].sort_values("time_s")
             for c in range(6):
                 ax.plot(f["time_s"], f[f"t{c + 1}_kN"], lw=0.8, label=f"cable {c + 1}")
-            k = f["min_tension_kN"].idxmin()
+            k = ties.idxmin(f["min_tension_kN"])
             ax.plot(f.loc[k, "time_s"], f.loc[k, "min_tension_kN"], "v", color="k", ms=5)
             ax.annotate(f"min {f.loc[k, 'min_tension_kN']:.2f} kN", (f.loc[k, "time_s"], f.loc[k, "min_tension_kN"]),
                         textcoords="offset points", xytext=(-70, 6), fontsize=7)

@@ -9,6 +9,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from fastcdpr import ties
 from fastcdpr.plotting.style import figure, limits_3d, panels, polar_axes
 
 
@@ -21,7 +22,7 @@ def fig04_phimax(frame: pd.DataFrame) -> Figure:
         ax.plot(theta, frame["phi_max_connected_deg"], "--", color="C2", label="end of interval from 0")
     pso = frame.dropna(subset=["phi_max_pso_deg"])
     ax.plot(np.radians(pso["theta_deg"]), pso["phi_max_pso_deg"], "o", ms=3.5, mfc="none", color="C1", label="PSO on eq. (14)")
-    k = int(frame["phi_max_deg"].idxmin())
+    k = ties.idxmin(frame["phi_max_deg"])
     low = frame.loc[k]
     ax.plot(np.radians(frame["theta_deg"]), np.full(len(frame), low["phi_max_deg"]), ":", color="C3", lw=1)
     ax.plot(np.radians(low["theta_deg"]), low["phi_max_deg"], "*", ms=11, color="C3",

@@ -9,6 +9,7 @@ timing number appears here: the timing rows are text-only and point to
 import numpy as np
 import pandas as pd
 
+from fastcdpr import ties
 from fastcdpr.scorecard import Measured, NotComputed, measure
 from fastcdpr.studies.cdfp import fundamental_direction
 
@@ -30,7 +31,7 @@ def _at_zenith(margins: pd.DataFrame, zenith_deg: float | None = None) -> pd.Dat
 
 
 def _where_max(f: pd.DataFrame, col: str) -> str:
-    r = f.loc[f[col].idxmax()]
+    r = f.loc[ties.idxmax(f[col])]
     return f"direction {r['theta_deg']:.0f} deg, zenith {r['zenith_deg']:.0f} deg"
 
 
@@ -68,7 +69,7 @@ for _name, _col, _unit, _si, _si_unit in (("fmi", "fmi_mg", "mg", "fmi_kN", "kN"
 def weakest_direction(margins: pd.DataFrame, paper: float) -> Measured:
     f = _at_zenith(margins)
     v = f["fmi_mg"].to_numpy()
-    where = f["theta_deg"].to_numpy()[np.isclose(v, v.min(), rtol=1e-9, atol=0)]
+    where = f["theta_deg"].to_numpy()[np.isclose(v, v.min(), rtol=ties.TIE_RTOL, atol=0)]
     at = f[np.isclose(f["theta_deg"], paper)]["fmi_mg"]
     gap = f" FMI at {paper:g} deg is {float(at.iloc[0]) - v.min():.4f} mg above the minimum." if len(at) else ""
     value = fundamental_direction(where[0])
@@ -86,7 +87,7 @@ def min_tension_30_50(margins: pd.DataFrame, residuals: pd.DataFrame, theta_deg:
     if r.empty:
         raise NotComputed(f"pose ({theta_deg:g}, {zenith_deg:g}) deg not on the cdfp.maps grid")
     v = float(r["min_tension_kN"].iloc[0])
-    low = f.loc[f[np.isclose(f["zenith_deg"], zenith_deg)]["min_tension_kN"].idxmin()]
+    low = f.loc[f[np.isclose(f["zenith_deg"], zenith_deg)]["min_tension_kN"].pipe(ties.idxmin)]
     return Measured(v, f"{v:.3f} kN (unique tensions of the square system; lowest at zenith {zenith_deg:g} deg: "
                        f"{low['min_tension_kN']:.3f} kN at direction {low['theta_deg']:.0f} deg)", predicted=fitted)
 
@@ -179,7 +180,7 @@ def table_a1(fit: pd.DataFrame, residuals: pd.DataFrame) -> Measured:
     b = fit[fit["best"]].iloc[0]
     res = residuals.dropna(subset=["residual_map"])
     stats = res[res["statistic"] != "weak_direction_gap"]
-    worst = stats.loc[stats["residual_map"].abs().idxmax()]
+    worst = stats.loc[ties.idxmax(stats["residual_map"].abs())]
     return Measured(None, f"fitted: r1 {b['r1_m']:.3f} m, r2 {b['r2_m']:.3f} m, distance {b['distance_m']:.3f} m, "
                           f"phi1 {b['phi1_deg']:.2f} deg, phi2 {b['phi2_deg']:.2f} deg, anchor offset "
                           f"{b['anchor_offset_deg']:.0f} deg, pairing ({b['pairing']}); cost {b['cost']:.2e} "

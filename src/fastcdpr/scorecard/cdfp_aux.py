@@ -9,6 +9,7 @@ lies inside our 5-95 % band over seeds. No timing number appears here.
 import numpy as np
 import pandas as pd
 
+from fastcdpr import ties
 from fastcdpr.scorecard import Measured, NotComputed, measure
 from fastcdpr.studies.cdfp_aux import gains, ring_statistics
 
@@ -99,7 +100,7 @@ def _sweep_min(scheme: str):
         f = sweep[sweep["branches"] == b]
         first = f[f["rate_deg_s"] == rates[0]]
         v = float(first["min_tension_kN"].min())
-        k = first["min_tension_kN"].idxmin()
+        k = ties.idxmin(first["min_tension_kN"])
         others = ", ".join(f"{f[f['rate_deg_s'] == r]['min_tension_kN'].min():.2f} kN at {r:g} deg/s" for r in rates[1:])
         return Measured(v, f"{v:.3f} kN at {rates[0]:g} deg/s (zenith {first.loc[k, 'zenith_deg']:.1f} deg, with servo "
                            f"noise); without noise {first['min_tension_noiseless_kN'].min():.3f} kN"
@@ -193,7 +194,7 @@ def wind_readings(readings: pd.DataFrame) -> Measured:
         f = readings[(readings["statistic"] == col) & (readings["branches"] == SCHEMES[scheme]) & (readings["order"] > 0)]
         if f.empty:
             continue
-        r = f.loc[f["change"].abs().idxmax()]
+        r = f.loc[ties.idxmax(f["change"].abs())]
         b = base[(base["statistic"] == col) & (base["branches"] == SCHEMES[scheme])]["median"].iloc[0]
         parts.append(f"{col} ({scheme}) {b:.3g}: most moved by '{r['reading']}' ({r['change']:+.3g})")
     n = readings["reading"].nunique()

@@ -6,7 +6,7 @@ configured (``ufm.disturbance.tilts_deg``)."""
 import numpy as np
 import pandas as pd
 
-from fastcdpr.disturbance import first_minimum
+from fastcdpr import ties
 from fastcdpr.scorecard import Measured, NotComputed, measure
 
 
@@ -27,7 +27,7 @@ def _periodic(frame: pd.DataFrame, column: str) -> pd.Series:
 
 @measure("ufm.phi_max_preliminary", "ufm_phimax", "ufm_mass_matches")
 def phi_max_preliminary(phimax: pd.DataFrame, matches: pd.DataFrame) -> Measured:
-    k = phimax["phi_max_deg"].idxmin()
+    k = ties.idxmin(phimax["phi_max_deg"])
     value = float(phimax.loc[k, "phi_max_deg"])
     cfg = _config(phimax)
     facts = {"mass_kg": cfg["model"]["mass_kg"], "tolerance_deg": cfg["search"]["tolerance_deg"],
@@ -73,7 +73,7 @@ def phi_max_optimised(optimum: pd.DataFrame, scan: pd.DataFrame) -> Measured:
     best = _best(optimum)
     methods = ", ".join(f"{r.method} {r.phi_Max_deg:.3f}" for r in optimum.itertuples())
     own = scan[scan["design"] == "optimised_paper"]
-    peak = own.loc[own["phi_Max_deg"].idxmax()]
+    peak = own.loc[ties.idxmax(own["phi_Max_deg"])]
     facts = {"gap_m": _config(optimum)["optimize"]["min_radius_gap_m"], "peak_deg": peak["phi_Max_deg"],
              "peak_kg": peak["mass_kg"]}
     return Measured(float(best["phi_Max_deg"]), f"{best['phi_Max_deg']:.3f} (best of: {methods})", facts=facts)
@@ -142,9 +142,9 @@ def tensions_in_bounds(grid: pd.DataFrame, ranges: pd.DataFrame, matches: pd.Dat
              "matched_kg": _masses(holds["mass_kg"])}
     if bad.empty:
         return Measured(True, f"all {len(f)} cable-cells in bounds", facts=facts)
-    # symmetric cells tie to round-off: the first in (theta, phi) order (disturbance.first_minimum)
+    # symmetric cells tie to round-off: the first in (theta, phi) order (fastcdpr.ties)
     in_order = bad.sort_values(["theta_deg", "phi_deg"])
-    worst = in_order.iloc[int(first_minimum(in_order["tension_N"].to_numpy()))]
+    worst = in_order.loc[ties.idxmin(in_order["tension_N"])]
     cables = ", ".join(str(c) for c in sorted(bad["cable"].unique()))
     return Measured(False, (
         f"{len(bad)} of {len(f)} cable-cells out of bounds (cables {cables}), phi {bad['phi_deg'].min():.0f}-"
@@ -178,7 +178,7 @@ def mass_in_bounds_range(ranges: pd.DataFrame, scan: pd.DataFrame) -> Measured:
 def mass_used(scan: pd.DataFrame, optimum: pd.DataFrame) -> Measured:
     mass = scan.attrs["provenance"]["config"]["model"]["mass_kg"]
     return Measured(None, f"config uses {mass:.0f} kg (INFERRED, see config/config.yaml); phi_Max(m) peaks at "
-                          + ", ".join(f"{f.phi_Max_deg.max():.2f} deg near {f.loc[f.phi_Max_deg.idxmax(), 'mass_kg']:.0f} kg ({n})"
+                          + ", ".join(f"{f.phi_Max_deg.max():.2f} deg near {f.loc[ties.idxmax(f.phi_Max_deg), 'mass_kg']:.0f} kg ({n})"
                                       for n, f in scan.groupby("design", sort=False)))
 
 
@@ -220,7 +220,7 @@ def disturbance_min(dist: pd.DataFrame, seeds: pd.DataFrame, readings: pd.DataFr
     spread = seeds[np.isclose(seeds["phi_deg"], phi_deg)].groupby("seed")["norm_F_mg"].min()
     star = readings[np.isclose(readings["phi_deg"], phi_deg) & (readings["moment_point"] == "star")
                     & np.isclose(readings["mass_kg"], _config(readings)["model"]["mass_kg"])]["min_norm_F_mg"]
-    k = paper["norm_F_mg"].idxmin()
+    k = ties.idxmin(paper["norm_F_mg"])
     worst = float(exact["norm_F_mg"].min())
     facts = {"seeds": spread.size, "seed_min": spread.min(), "seed_max": spread.max(), "wrenches": _settings(dist)["wrenches"],
              "star": float(star.iloc[0]) if len(star) else np.nan}

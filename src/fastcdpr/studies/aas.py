@@ -16,6 +16,7 @@ import pandas as pd
 
 from scipy.optimize import root
 
+from fastcdpr import ties
 from fastcdpr.cables.catenary import solve_catenary_plane
 from fastcdpr.cables.straight import cable_geometry
 from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
@@ -454,7 +455,7 @@ def linearity_table(mech: SixTowerCDPR, linearity: dict, factor: float, solver: 
 def linearity_minimum(linearity: pd.DataFrame, s0_range: str) -> pd.Series:
     """The row of the smallest R^2 over the workspace grid for one named s_0 range."""
     part = linearity[linearity["s0_range"] == s0_range]
-    return part.loc[part["r_squared"].idxmin()]
+    return part.loc[ties.idxmin(part["r_squared"])]
 
 
 # ---------------------------------------------------------------- tables.md

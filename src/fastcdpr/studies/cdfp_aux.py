@@ -23,6 +23,7 @@ from fastcdpr import wind as wd
 from fastcdpr import wrench_sets as ws
 from fastcdpr.mechanisms.cdfp import CDFP
 from fastcdpr.studies.cdfp import adopted_geometry, build_cdfp, margins_table, planar_robot
+from fastcdpr.ties import first_maximum
 
 SCHEMES = (("none", 0), ("one", 1), ("three", 3))  # scheme name, branch count
 MAX_BRANCHES = 3
@@ -183,7 +184,7 @@ def force_jump_table(
     grid = np.linspace(z0, z1, n)
     f = one_branch_forces(cdfp, branch, theta, np.deg2rad(grid), mmi_min_Nm)
     steps = np.abs(np.diff(f))
-    k = int(np.argmax(steps))
+    k = int(first_maximum(steps))
     a, b = grid[k], grid[k + 1]
     fa, fb = f[k], f[k + 1]
     for _ in range(iterations):

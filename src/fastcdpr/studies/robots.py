@@ -9,6 +9,7 @@ import pandas as pd
 import fastcdpr as fc
 from fastcdpr.robots import Robot
 from fastcdpr.robots.model import ORIENTATIONS
+from fastcdpr.ties import first_minimum
 
 
 def grid_poses(robot: Robot, grid: dict, orientation_deg) -> np.ndarray:
@@ -47,7 +48,7 @@ def interference_table(robot: Robot, x: np.ndarray) -> pd.DataFrame:
     compare) and the closest cable pair (1-based) at each pose."""
     res = fc.interference(robot, x)
     cc = np.where(np.isnan(res.cable_cable), np.inf, res.cable_cable).reshape(len(x), -1)
-    pair = np.argmin(cc, axis=-1)
+    pair = first_minimum(cc)
     return _frame(x, {
         "min_cable_cable_m": res.min_cable_cable,
         "closest_cable_a": pair // robot.m + 1,

@@ -1,0 +1,24 @@
+"""The one tie rule (fastcdpr.ties): round-off never chooses between tied extremes."""
+
+import numpy as np
+import pandas as pd
+
+from fastcdpr import ties
+from fastcdpr.ties import first_maximum, first_minimum
+
+
+def test_tied_values_go_to_the_lowest_index_not_to_round_off():
+    values = np.array([[1.0 + 1e-12, 1.0, 2.0], [3.0, 1.0, 1.0 - 1e-13], [2.0, 1.0, 1.0 - 1e-6], [-1.0, -1.0 - 1e-12, 0.0]])
+    np.testing.assert_array_equal(first_minimum(values), [0, 1, 2, 0])  # 1e-6 apart is no tie
+    np.testing.assert_array_equal(first_maximum(-values), [0, 1, 2, 0])
+    assert first_minimum(np.array([[1.0, np.nan, 0.5]]))[0] == np.argmin([1.0, np.nan, 0.5])
+
+
+def test_a_mirror_pair_moved_by_round_off_keeps_its_marker():
+    """Two mirror-symmetric minima perturbed at the last bits either way pick the same label."""
+    base = np.array([0.5, 0.365053702943817, 0.4, 0.365053702943817, 0.6])
+    for eps in (-3e-16, 3e-16):
+        s = pd.Series(base + np.array([0, 0, 0, eps, 0]), index=[10, 20, 30, 40, 50])
+        assert ties.idxmin(s) == 20
+        assert ties.idxmax(-s) == 20
+    assert ties.idxmin(pd.Series([np.nan, 2.0, 1.0])) == 2  # NaN skipped, as Series.idxmin
