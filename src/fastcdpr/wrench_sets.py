@@ -489,6 +489,17 @@ def simplex_cut(points: np.ndarray, col: int, simplices: np.ndarray, eps: float 
     return _cut(np.asarray(points, dtype=float), col, np.asarray(simplices), eps)
 
 
+def _hull_of_cuts(points: np.ndarray) -> ConvexHull:
+    """Qhull's hull of cut points; where its post-processing check fails (QH6297: cuts of
+    coplanar facets' diagonals lie within round-off of one another, and their last bits
+    decide, as with numpy's AVX-512 kernels off), again with joggled input ('QJ'): a
+    simplicial hull whose ``points`` are still the cut points themselves."""
+    try:
+        return ConvexHull(points)
+    except QhullError:
+        return ConvexHull(points, qhull_options="QJ")
+
+
 def cross_section_method1(
     A: np.ndarray, q: np.ndarray, t_min, t_max, free: Sequence[int], rel_eps: float = 1e-12
 ) -> CrossSection:
@@ -512,7 +523,7 @@ def cross_section_method1(
     qf = q[free] / scale
     for c in fixed:
         try:
-            hull = ConvexHull(pts)
+            hull = _hull_of_cuts(pts)
         except (QhullError, ValueError):
             return CrossSection(np.empty((0, len(free))), None, -np.inf)
         j = cols.index(c)
