@@ -1,7 +1,10 @@
 """Running the workflow in a scratch folder and comparing its results with tests/baseline/.
 
-Data are compared numerically (tolerances, not bytes: the Parquet footer records library
-versions); figures with matplotlib's RMS image comparison.
+Data are compared numerically, each column to its tolerance (fastcdpr.tolerances: derived from
+the precision of the computation, so that another CPU passes and a change of the code does
+not); not bytes: the Parquet footer records library versions. The workflow's figures are
+compared through their data (the tables they are drawn from); tests/test_plotting.py tests
+the drawing, pixel by pixel, from the baseline tables.
 """
 
 import json
@@ -16,8 +19,7 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 BASELINE = ROOT / "tests" / "baseline"
-RTOL, ATOL = 1e-6, 1e-9  # numeric data; the same machine kind and locked versions reproduce far better
-FIGURE_RMS = 1.0  # matplotlib compare_images tolerance (RMS on the 0-255 scale)
+FIGURE_RMS = 1.0  # matplotlib compare_images tolerance (RMS on the 0-255 scale) of the drawing tests
 
 
 def make_workdir(path: Path) -> Path:
@@ -146,30 +148,52 @@ def result_files(results: Path) -> tuple[list[Path], list[Path]]:
     return parquet, figures
 
 
-def compare_frames(actual: pd.DataFrame, expected: pd.DataFrame) -> list[str]:
+def column_differences(actual: pd.DataFrame, expected: pd.DataFrame, rel: str) -> dict[str, tuple]:
+    """Float column -> (largest |a - e|, largest |a - e| / |e|, largest |a - e| / allowed, rows
+    beyond their tolerance, first such row) of table ``rel`` (same columns and rows)."""
+    from fastcdpr.tolerances import allowed, differing
+
+    out = {}
+    for col in expected.columns:
+        if pd.api.types.is_float_dtype(expected[col]) or pd.api.types.is_float_dtype(actual[col]):
+            a = actual[col].to_numpy(dtype=float, na_value=np.nan)
+            e = expected[col].to_numpy(dtype=float, na_value=np.nan)
+            bad = differing(rel, col, actual, expected)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                d = np.where((a == e) | (np.isnan(a) & np.isnan(e)), 0.0, np.abs(a - e))
+                d = np.where(np.isnan(d) & ~bad, 0.0, d)
+                r = np.where(d > 0, d / np.abs(e), 0.0)
+                m = np.where(d > 0, d / allowed(rel, col, expected), 0.0)
+            out[col] = (np.nanmax(d, initial=0.0), np.nanmax(r, initial=0.0), np.nanmax(m, initial=0.0), int(bad.sum()),
+                        int(np.flatnonzero(bad)[0]) if bad.any() else None)
+    return out
+
+
+def compare_frames(actual: pd.DataFrame, expected: pd.DataFrame, rel: str) -> list[str]:
+    """The differences of table ``rel`` beyond its tolerances (fastcdpr.tolerances), as lines."""
     if list(actual.columns) != list(expected.columns):
         return [f"columns differ: {list(actual.columns)} vs baseline {list(expected.columns)}"]
     if len(actual) != len(expected):
         return [f"{len(actual)} rows vs baseline {len(expected)}"]
     problems = []
+    floats = column_differences(actual, expected, rel)
     for col in expected.columns:
         a, e = actual[col], expected[col]
-        if pd.api.types.is_float_dtype(e) or pd.api.types.is_float_dtype(a):
-            av, ev = a.to_numpy(dtype=float, na_value=np.nan), e.to_numpy(dtype=float, na_value=np.nan)
-            bad = ~np.isclose(av, ev, rtol=RTOL, atol=ATOL, equal_nan=True)
-            if bad.any():
-                i = int(np.flatnonzero(bad)[0])
-                problems.append(f"{col}: {bad.sum()} values differ, first at row {i}: {av[i]!r} vs baseline {ev[i]!r}")
+        if col in floats:
+            n, i = floats[col][3:]
+            if n:
+                problems.append(f"{col}: {n} values beyond tolerance, first at row {i}: {a.iloc[i]!r} vs baseline {e.iloc[i]!r}")
         elif not a.astype(object).where(a.notna(), None).equals(e.astype(object).where(e.notna(), None)):
             problems.append(f"{col}: values differ")
     return problems
 
 
 def compare_with_baseline(results: Path) -> list[str]:
-    """Every difference between ``results`` and tests/baseline/, as readable lines."""
-    from matplotlib.testing.compare import compare_images
-
+    """Every difference between ``results`` and tests/baseline/, as readable lines: tables
+    beyond their tolerances, and each figure whose tables differ (figures are compared
+    through their data; made or not, by name)."""
     from fastcdpr.io import read_parquet
+    from fastcdpr.plotting.figures import input_paths
 
     problems = []
     parquet, figures = result_files(results)
@@ -180,12 +204,15 @@ def compare_with_baseline(results: Path) -> list[str]:
     for rel in sorted(set(base_figures) ^ set(figures)):
         where = "baseline only" if rel in base_figures else "no baseline (regenerate baselines on purpose)"
         problems.append(f"figures/{rel}: {where}")
+    differ = set()
     for rel in sorted(set(parquet) & set(base_parquet)):
-        problems += [f"{rel}: {p}" for p in compare_frames(read_parquet(results / rel)[0], read_parquet(BASELINE / rel)[0])]
+        found = compare_frames(read_parquet(results / rel)[0], read_parquet(BASELINE / rel)[0], str(rel))
+        problems += [f"{rel}: {p}" for p in found]
+        differ |= {f"results/{rel}"} if found else set()
     for rel in sorted(set(figures) & set(base_figures)):
-        diff = compare_images(str(BASELINE / "figures" / rel), str(results / "figures" / rel), tol=FIGURE_RMS)
-        if diff:
-            problems.append(f"figures/{rel}: {diff}")
+        data = sorted(set(input_paths([rel.stem])) & differ)
+        if data:
+            problems.append(f"figures/{rel}: drawn from tables that differ: {', '.join(data)}")
     return problems
 
 

@@ -22,7 +22,7 @@ from tests.regression import (BASELINE, PAPER_INPUTS, compare_frames, make_workd
 
 
 def unchanged(new: Path, old: Path) -> bool:
-    """Keep a baseline whose data (Parquet, within the regression tolerance, computed from the
+    """Keep a baseline whose data (Parquet, within its tolerances, computed from the
     same config and seed) or bytes (PNG) are the same, so that regenerating does not churn files
     whose version or commit alone changed."""
     if not old.exists():
@@ -31,7 +31,7 @@ def unchanged(new: Path, old: Path) -> bool:
         return new.read_bytes() == old.read_bytes()
     (a, meta_a), (b, meta_b) = read_parquet(new), read_parquet(old)
     same_inputs = all(meta_a.get(k) == meta_b.get(k) for k in ("config", "seed"))
-    return same_inputs and not compare_frames(a, b)
+    return same_inputs and not compare_frames(a, b, str(old.relative_to(BASELINE)))
 
 
 def main() -> None:

@@ -688,8 +688,44 @@ def slsqp_branches_pose(
         options={"maxiter": maxiter, "ftol": ftol},
     )
     x = np.clip(res.x, force_min / scale, force_max / scale) * scale
+    x = canonical_forces(am_pose, force_min, force_max, mmi_min, scale, x)
     ind = indices_at_forces(am_pose, x)
     return x, float(ind.fmi), float(ind.mmi)
+
+
+def canonical_forces(
+    am_pose: AffineMargins, force_min: float, force_max: float, mmi_min: float, scale: float, forces: np.ndarray
+) -> np.ndarray:
+    """The one point of the optimal face: the minimum-norm branch forces (s,) N, in the box and
+    the AWS, whose FMI is at least the FMI at ``forces`` and whose MMI is at least
+    min(MMI at ``forces``, ``mmi_min``). Where the binding facet changes (a kink of the FMI,
+    where the optimum lies) the FMI is flat along a face, and a local solver stops anywhere on
+    it (on an AMD EPYC, SLSQP swapped two forces at their bound between CPUs); the level set is
+    convex (affine slacks) and the squared norm strictly convex, so this point is unique and
+    moves continuously with the level. A convex QP solved by SLSQP from ``forces`` (a feasible
+    start). ``forces`` unchanged at singular poses or outside the AWS."""
+    ind = indices_at_forces(am_pose, forces)
+    if am_pose.singular or not ind.margin >= 0 or not np.isfinite(ind.fmi):
+        return forces
+    use = am_pose.valid & np.isfinite(am_pose.slack0)
+    s0, g = am_pose.slack0 / scale, am_pose.gain
+    sections = PenalisedFMI(am_pose, mmi_min).sections
+    rows = [(np.flatnonzero(use), np.ones(int(use.sum())), 0.0)]  # membership: slack >= 0
+    for (across, norm, _), level in zip(sections, (ind.fmi, min(ind.mmi, mmi_min))):
+        if across.size and np.isfinite(level):
+            rows.append((across, norm, level / scale))  # slack_k / |h_k| >= level on each crossing facet
+    k = np.concatenate([r[0] for r in rows])
+    w = np.concatenate([1.0 / r[1] for r in rows])
+    c = np.concatenate([np.full(r[0].size, r[2]) for r in rows])
+    A, b = g[k] * w[:, None], s0[k] * w - c  # A x + b >= 0
+    res = minimize(lambda x: 0.5 * x @ x, forces / scale, jac=lambda x: x, method="SLSQP",
+                   bounds=[(force_min / scale, force_max / scale)] * g.shape[-1],
+                   constraints=[{"type": "ineq", "fun": lambda x: A @ x + b, "jac": lambda x: A}],
+                   options={"maxiter": 100, "ftol": CANONICAL_FTOL})
+    return np.clip(res.x, force_min / scale, force_max / scale) * scale if res.success else forces
+
+
+CANONICAL_FTOL = 1e-12  # SLSQP stop of the minimum-norm QP (squared norm in (m g)^2)
 
 
 def optimize_branches_slsqp(

@@ -1,0 +1,195 @@
+"""How closely each result table reproduces on any CPU: one tolerance per table column, derived
+from the precision of the computation that produces it, written once here per table (keyed by
+its path below results/) and listed in results/README.md.
+
+A value v reproduces its reference r when |v - r| <= atol + rtol |r| (numpy.isclose, NaN equal
+to NaN). ``atol=None`` is the floor on the column's scale: rtol x the largest |r| of the column,
+because a value computed from larger ones (a tension near zero, a gust crossing zero) carries
+their absolute error, not its own relative one. Columns that are not floats compare exactly.
+
+Derivations, in short: float64 round-off is 2.2e-16; the batched solves and closed forms
+amplify it by the conditioning of their matrices (structure matrices, catenary Jacobians:
+below 1e6), so ROUND_OFF = 1e-9 leaves a margin of 10 or more. Columns that come out of an
+iteration take its stopping tolerance (bisection, Newton, SLSQP ftol, least_squares xtol).
+A rerun on the same machine is bit-identical; the second numeric path of .ci/run (AVX-512 off,
+a lower OpenBLAS core type, one thread) measures the margins (tests/compare_runs.py).
+"""
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """``rtol``, ``atol`` (None: rtol x the column's scale) and ``why`` (the derivation).
+    ``rows`` (column, value) limits it to those rows (the column's first tolerance holds
+    elsewhere); ``relative_to`` takes rtol of another column's magnitude (a difference of it)."""
+
+    rtol: float
+    atol: float | None = None
+    why: str = ""
+    rows: tuple[str, str] | None = None
+    relative_to: str | None = None
+
+
+ROUND_OFF = Tolerance(1e-9, None, "closed forms and batched solves: round-off x conditioning (< 1e6)")
+CATENARY = Tolerance(1e-9, 1e-6, "catenary Newton: end-point error 1e-9 m, force residual 1e-6 N (config aas.solver); "
+                                 "1e-6 in kN is 1e3 x the force stop")
+LP = Tolerance(1e-8, None, "LP optimum (HiGHS / certified basis), tolerance 1e-9 in m g units (config auxiliary.lp.tol) x 10")
+SLSQP_VALUE = 1e-5  # mg (mgr): 10 x SLSQP's ftol 1e-6 on the penalised FMI in m g (config auxiliary.slsqp.ftol)
+SLSQP_FORCES = 2e-4  # mg: SLSQP_VALUE x 20; the minimum-norm forces move by <= 10.2 x the value's change (measured)
+MG_KN, MGR_KNM = 42.14, 109.564  # the CDFP's m g (kN) and m g r2 (kN m), config cdfp.model
+SLSQP = ("optimizer", "slsqp")
+WIND = Tolerance(1e-7, None, "wind run: the rational filter's coefficients are fitted (least_squares, xtol 1e-8) and "
+                             "their variance normalised (variance_ratio to 1e-9); 1e-7 of the column's scale")
+DISTURBANCE = Tolerance(1e-8, None, "exact worst case bisected to rtol 1e-8 (disturbance.exact_worst_case)")
+
+# The tolerance of each column; "*" for the table's columns not named.
+TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
+    "ufm/phimax_preliminary": {
+        "*": ROUND_OFF,
+        "phi_max_deg": Tolerance(0.0, 1e-5, "bisection stop ufm.phimax.tolerance_deg = 1e-5 deg"),
+        "phi_max_connected_deg": Tolerance(0.0, 1e-5, "bisection stop ufm.phimax.tolerance_deg = 1e-5 deg"),
+    },
+    "ufm/sensitivity": {
+        "*": ROUND_OFF,
+        "phi_Max_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+        "phi_Max_connected_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+    },
+    "ufm/optimization_history": {"*": Tolerance(0.0, 1e-4, "phi_Max of each design to the bisection stop 1e-4 deg "
+                                                           "(ufm.design_search.tolerance_deg); the cost is phi_Max in deg")},
+    "ufm/optimum": {"*": Tolerance(0.0, 1e-4, "Nelder-Mead xatol 1e-5 m and bounded line search xatol 1e-5 on the "
+                                              "design; phi_Max to the bisection stop 1e-4 deg")},
+    "ufm/tension_grid": {"*": ROUND_OFF},
+    "ufm/mass_scan": {
+        "*": ROUND_OFF,
+        "phi_Max_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+        "phi_Max_connected_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+    },
+    "ufm/mass_in_bounds": {"*": Tolerance(0.0, 1.0, "ends bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg")},
+    "ufm/mass_matches": {
+        "*": Tolerance(0.0, 1.0, "masses bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg"),
+        "phi_Max_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+        "phi_Max_connected_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+    },
+    "ufm/disturbance": {"*": DISTURBANCE},
+    "ufm/disturbance_seeds": {"*": DISTURBANCE},
+    "ufm/disturbance_readings": {"*": DISTURBANCE},
+    "ufm/sobol": {"*": ROUND_OFF},
+    "ufm/sobol_designs": {"*": Tolerance(0.0, 1e-4, "phi_Max to the bisection stop 1e-4 deg")},
+    "aas/attitude_fit": {
+        "*": Tolerance(1e-9, None, "least_squares xtol = ftol = 1e-12 on the factor, catenary forces (CATENARY)"),
+        "factor_std": Tolerance(1e-6, None, "from least_squares' 2-point finite-difference Jacobian (error ~ sqrt(eps) = 1.5e-8)"),
+        "residual_N": Tolerance(1e-9, 3e-4, "paper - fitted force: the fitted force's 1e-9 of its ~300 kN, in N"),
+        "relative_residual_pct": Tolerance(1e-9, 2e-7, "residual_N's 3e-4 N over forces of ~180 kN, in %"),
+    },
+    "aas/point_cases": {"*": CATENARY},
+    "aas/trajectories": {"*": CATENARY},
+    "aas/force_vs_length": {"*": CATENARY},
+    "aas/linearity": {
+        "*": ROUND_OFF,
+        "one_minus_r_squared": Tolerance(1e-9, 1e-13, "1 - R^2 cancels at 1: round-off of the sums over ~100 points (n eps)"),
+    },
+    "aas_telemetry/synthetic_telemetry": {"*": CATENARY},
+    "aas_telemetry/samples": {"*": CATENARY},
+    "aas_telemetry/table6": {"*": CATENARY},
+    "aas_telemetry/mass_centre": {"*": Tolerance(1e-9, None, "linear least squares of catenary forces (CATENARY)")},
+    "cdfp/planar_example": {"*": ROUND_OFF},
+    "cdfp/geometry_fit": {"*": Tolerance(1e-8, None, "least_squares stopped after max_nfev evaluations: no convergence "
+                                                     "stop; its iterate carries round-off x the fit's conditioning")},
+    "cdfp/geometry_residuals": {"*": Tolerance(1e-8, None, "statistics of the fitted geometry (cdfp/geometry_fit)")},
+    "cdfp/geometry_profiles": {"*": Tolerance(1e-8, None, "refits of the geometry (cdfp/geometry_fit)")},
+    "cdfp/margins": {"*": ROUND_OFF},
+    "cdfp/hulls": {"*": ROUND_OFF},
+    "cdfp/aws_summary": {"*": ROUND_OFF, "facet_mismatch": Tolerance(0.0, 1e-12, "a round-off measure of unit normals")},
+    "cdfp/aux_margins": {
+        "*": (LP,),
+        **{c: (LP, Tolerance(0.0, SLSQP_VALUE, "SLSQP ring: ftol 1e-6 m g on the FMI (x 10)", SLSQP))
+           for c in ("fmi_mg", "mmi_mgr")},
+        "fmi_kN": (LP, Tolerance(0.0, SLSQP_VALUE * MG_KN, "SLSQP ring: SLSQP_VALUE in kN", SLSQP)),
+        "mmi_kNm": (LP, Tolerance(0.0, SLSQP_VALUE * MGR_KNM, "SLSQP ring: SLSQP_VALUE in kN m", SLSQP)),
+        "margin": (LP, Tolerance(0.0, SLSQP_VALUE * MGR_KNM * 1e3, "SLSQP ring: SLSQP_VALUE in N m (the larger unit)",
+                                 SLSQP)),
+        **{f"force{i}_mg": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP ring: minimum-norm forces at the value's level", SLSQP))
+           for i in (1, 2, 3)},
+        **{f"force{i}_kN": (LP, Tolerance(0.0, SLSQP_FORCES * MG_KN, "SLSQP_FORCES in kN", SLSQP)) for i in (1, 2, 3)},
+        "min_tension_kN": (LP, Tolerance(0.0, SLSQP_FORCES * MG_KN, "SLSQP ring: tensions move with the forces", SLSQP)),
+    },
+    "cdfp/planar_aux": {"*": ROUND_OFF},
+    "cdfp/rotation_sweep": {"*": LP},
+    "cdfp/force_jump": {"*": LP},
+    "cdfp/davenport_fit": {"*": Tolerance(1e-6, None, "least_squares (trf) default xtol = ftol = 1e-8 x the rational "
+                                                      "fit's conditioning (~1e2)")},
+    "cdfp/wind": {"*": WIND},
+    "cdfp/wind_ensemble": {
+        "*": WIND,
+        "share_below_pct": Tolerance(0.0, 0.02, "a count of time steps below 1 kN: one step (1/9000 = 0.011 %) may "
+                                                "change side within WIND"),
+    },
+    "cdfp/wind_readings": {"*": Tolerance(1e-7, None, "statistics over seeds of cdfp/wind_ensemble (WIND)")},
+    "robots/*/tensions": {"*": ROUND_OFF},
+    "robots/*/margins": {"*": ROUND_OFF},
+    "robots/*/interference": {"*": ROUND_OFF},
+    "robots/*/stiffness": {"*": Tolerance(1e-7, None, "catenary cables (robots/catenary, Newton tol 1e-9 m on ~10 m) "
+                                                      "differentiated for the stiffness: 1e-7")},
+    "scorecard": {
+        "*": Tolerance(SLSQP_VALUE, None, "its loosest input: the SLSQP ring's FMI (1e-5 m g on values ~0.5 m g)"),
+        "ours": Tolerance(2 * SLSQP_VALUE, 0.0, "its loosest input: the SLSQP ring's FMI, relative (2e-5)"),
+        "difference": Tolerance(2 * SLSQP_VALUE, 0.0, "ours - paper: ours' tolerance", relative_to="ours"),
+    },
+}
+
+
+def table_key(rel: str) -> str:
+    """The TABLES key of a results-relative Parquet path: ``uncertainty/<run>/`` (a rerun of
+    the same table) and ``.parquet`` dropped, a robot's name as ``*``."""
+    rel = re.sub(r"^uncertainty/[^/]+/", "", str(rel)).removesuffix(".parquet")
+    return re.sub(r"^robots/[^/]+/", "robots/*/", rel)
+
+
+def column_tolerances(rel: str, column: str) -> tuple[Tolerance, ...]:
+    """The tolerances of ``column`` of table ``rel`` (KeyError if the table has none)."""
+    table = TABLES[table_key(rel)]
+    tol = table.get(column, table["*"])
+    return tol if isinstance(tol, tuple) else (tol,)
+
+
+def allowed(rel: str, column: str, expected: pd.DataFrame) -> np.ndarray:
+    """The largest |actual - expected| each row of ``column`` allows (expected's rows): the
+    column's first tolerance, then each with ``rows`` on its rows."""
+    ref = expected[column].to_numpy(dtype=float, na_value=np.nan)
+    finite = np.abs(ref[np.isfinite(ref)])
+    scale = finite.max(initial=0.0)
+    out = np.zeros(len(expected))
+    for tol in column_tolerances(rel, column):
+        base = expected[tol.relative_to].to_numpy(dtype=float, na_value=np.nan) if tol.relative_to else ref
+        bound = (tol.rtol * scale if tol.atol is None else tol.atol) + tol.rtol * np.nan_to_num(np.abs(base))
+        rows = True if tol.rows is None else (expected[tol.rows[0]] == tol.rows[1]).to_numpy(bool)
+        out = np.where(rows, bound, out)
+    return out
+
+
+def differing(rel: str, column: str, actual: pd.DataFrame, expected: pd.DataFrame) -> np.ndarray:
+    """Rows where float ``column`` of ``actual`` is not within its tolerance of ``expected``
+    (NaN equal to NaN, infinities equal to themselves)."""
+    a = actual[column].to_numpy(dtype=float, na_value=np.nan)
+    e = expected[column].to_numpy(dtype=float, na_value=np.nan)
+    with np.errstate(invalid="ignore"):
+        close = (np.abs(a - e) <= allowed(rel, column, expected)) | (a == e) | (np.isnan(a) & np.isnan(e))
+    return ~close
+
+
+def markdown() -> str:
+    """The tolerances as the Markdown table of results/README.md."""
+    lines = ["| table | column | rtol | atol | why |", "|---|---|---|---|---|"]
+    for name, table in TABLES.items():
+        for column, tols in table.items():
+            for tol in tols if isinstance(tols, tuple) else (tols,):
+                where = f" ({tol.rows[0]} = {tol.rows[1]})" if tol.rows else ""
+                atol = "rtol x column scale" if tol.atol is None else f"{tol.atol:.3g}"
+                rel = f"{tol.rtol:g}" + (f" of `{tol.relative_to}`" if tol.relative_to else "")
+                lines.append(f"| `{name}` | `{column}`{where} | {rel} | {atol} | {tol.why} |")
+    return "\n".join(lines) + "\n"

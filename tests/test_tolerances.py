@@ -1,0 +1,66 @@
+"""The tolerances of the baseline comparison (fastcdpr.tolerances): every baseline table has
+them, the results catalogue lists them, and a comparison fails beyond them and only there."""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from fastcdpr import tolerances as T
+from fastcdpr.io import read_parquet
+from tests.regression import BASELINE, compare_frames, result_files
+
+ROOT = Path(__file__).resolve().parents[1]
+TABLES = [str(p) for p in result_files(BASELINE)[0]]
+
+
+def test_every_baseline_table_has_its_tolerances_with_their_derivation():
+    assert TABLES
+    for rel in TABLES:
+        frame = read_parquet(BASELINE / rel)[0]
+        for col in frame.columns:
+            if pd.api.types.is_float_dtype(frame[col]):
+                tols = T.column_tolerances(rel, col)
+                assert tols[0].rows is None, (rel, col)  # the column's own first, row subsets after
+                assert all(t.why and t.rtol >= 0 and (t.atol is None or t.atol >= 0) for t in tols), (rel, col)
+    used = {T.table_key(rel) for rel in TABLES}
+    assert used <= T.TABLES.keys()
+
+
+def test_the_results_catalogue_lists_the_tolerances():
+    assert T.markdown() in (ROOT / "results" / "README.md").read_text(), "results/README.md: paste tolerances.markdown()"
+
+
+@pytest.mark.parametrize("rel", ["cdfp/aux_margins.parquet", "cdfp/wind.parquet", "ufm/phimax_preliminary.parquet"])
+def test_a_change_beyond_its_tolerance_fails_and_one_within_passes(rel):
+    expected = read_parquet(BASELINE / rel)[0]
+    col = next(c for c in expected.columns if pd.api.types.is_float_dtype(expected[c]) and expected[c].notna().all())
+    bound = T.allowed(rel, col, expected)
+    for factor, fails in ((0.5, False), (2.0, True)):
+        actual = expected.copy()
+        actual.loc[actual.index[7], col] += factor * bound[7]
+        assert bool(compare_frames(actual, expected, rel)) is fails, (col, factor)
+
+
+def test_the_slsqp_rows_alone_take_the_slsqp_tolerance():
+    frame = pd.DataFrame({"optimizer": ["lp", "slsqp"], "fmi_mg": [0.5, 0.5]})
+    lp, slsqp = T.allowed("cdfp/aux_margins.parquet", "fmi_mg", frame)
+    assert lp == pytest.approx(2 * T.LP.rtol * 0.5)  # rtol x |value| + rtol x column scale
+    assert slsqp == T.SLSQP_VALUE
+
+
+def test_a_floor_on_the_column_scale_for_values_near_zero():
+    frame = pd.DataFrame({"gust_ms": [10.0, 1e-3, -5.0]})
+    bound = T.allowed("cdfp/wind.parquet", "gust_ms", frame)
+    np.testing.assert_allclose(bound, T.WIND.rtol * (10.0 + np.abs(frame["gust_ms"])))
+
+
+def test_a_difference_takes_the_tolerance_of_what_it_differences():
+    frame = pd.DataFrame({"ours": [447.0, 0.46], "difference": [1e-3, 4.7e-3]})
+    np.testing.assert_allclose(T.allowed("scorecard.parquet", "difference", frame), 2 * T.SLSQP_VALUE * frame["ours"])
+
+
+def test_uncertainty_reruns_and_robots_share_their_table_tolerances():
+    assert T.table_key("uncertainty/cdfp_gust_k_low/cdfp/wind.parquet") == "cdfp/wind"
+    assert T.table_key("robots/cogiro/stiffness.parquet") == "robots/*/stiffness"
