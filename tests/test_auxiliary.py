@@ -328,3 +328,27 @@ def test_penalty_gradient_is_the_objectives_slope_and_slsqp_respects_the_symmetr
     lp = aux.optimize_branches_lp(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
     np.testing.assert_allclose(sl.fmi, sl.fmi[0], rtol=1e-5)
     assert np.all(sl.fmi <= lp.fmi + 1e-6 * MG) and np.all(sl.fmi >= 0.98 * lp.fmi)  # a local solver stops short
+
+
+def test_slsqp_reports_one_point_of_its_optimal_face(monkeypatch):
+    """At a kink the FMI is flat along a face: SLSQP from different starts stops at different
+    forces of the same FMI. The canonical point (largest MMI on the face, then least norm) is
+    the same from each, keeps the FMI and does not lower the MMI; the D3-equivalent direction
+    120 deg gets permuted forces of it."""
+    th, ze = D(np.array([0.0, 120.0])), np.full(2, D(50.0))
+    am, _, _ = aux.cdfp_affine_margins(CD, THREE, th, ze)
+    pose, pose120 = (aux.AffineMargins(*(np.asarray(v)[i] for v in am)) for i in (0, 1))
+    lo, hi = THREE.force_min_N, THREE.force_max_N
+    canonical_forces = aux.canonical_forces
+    with monkeypatch.context() as m:
+        m.setattr(aux, "canonical_forces", lambda am_pose, lo, hi, scale, forces: forces)  # SLSQP's own end points
+        raw = np.array([aux.slsqp_branches_pose(pose, lo, hi, MMI_MIN, MG, np.full(3, s * MG))[0] for s in (0.0, 0.02, 0.05)])
+    canonical = np.array([canonical_forces(pose, lo, hi, MG, x) for x in raw])
+    fmi = [float(aux.indices_at_forces(pose, x).fmi) for x in raw]
+    assert np.ptp(fmi) < 1e-5 * MG and np.ptp(raw, axis=0).max() > 0.05 * MG  # one FMI, forces far apart
+    np.testing.assert_allclose(canonical, np.tile(canonical[0], (3, 1)), rtol=0, atol=1e-6 * MG)
+    for x, c in zip(raw, canonical):
+        before, after = aux.indices_at_forces(pose, x), aux.indices_at_forces(pose, c)
+        assert after.fmi >= before.fmi - 1e-9 * MG and after.mmi >= before.mmi - 1e-9 * MGR and after.margin >= 0
+    x120 = aux.slsqp_branches_pose(pose120, lo, hi, MMI_MIN, MG, np.zeros(3))[0]
+    np.testing.assert_allclose(np.sort(x120), np.sort(canonical[0]), rtol=0, atol=1e-4 * MG)

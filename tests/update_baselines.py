@@ -17,20 +17,21 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fastcdpr.io import read_parquet  # noqa: E402
+from fastcdpr.scorecard import input_differences  # noqa: E402
 from tests.regression import (BASELINE, PAPER_INPUTS, compare_frames, make_workdir, publish_scorecard,  # noqa: E402
                               result_files, snakemake, write_paper_inputs)
 
 
 def unchanged(new: Path, old: Path) -> bool:
-    """Keep a baseline whose data (Parquet, within its tolerances, computed from the
-    same config and seed) or bytes (PNG) are the same, so that regenerating does not churn files
-    whose version or commit alone changed."""
+    """Keep a baseline whose data (Parquet, within its tolerances, computed from the same
+    config and seed, fitted upstream values to round-off) or bytes (PNG) are the same, so
+    that regenerating does not churn files whose version, commit or last bits alone changed."""
     if not old.exists():
         return False
     if new.suffix == ".png":
         return new.read_bytes() == old.read_bytes()
     (a, meta_a), (b, meta_b) = read_parquet(new), read_parquet(old)
-    same_inputs = all(meta_a.get(k) == meta_b.get(k) for k in ("config", "seed"))
+    same_inputs = not input_differences(meta_a, meta_b) and not input_differences(meta_b, meta_a)  # fitted inputs to round-off
     return same_inputs and not compare_frames(a, b, str(old.relative_to(BASELINE)))
 
 

@@ -657,7 +657,8 @@ def slsqp_branches_pose(
     """The paper's formulation solved locally, as fmincon would (scipy SLSQP): maximise the
     penalised FMI (:func:`penalty_objective`) from ``start`` (s,) N, with the box bounds and
     the membership inequalities slack_k(F) >= 0 (all facets). One pose (``am_pose`` without
-    batch axes). Returns (forces N, FMI N, MMI N m).
+    batch axes). Returns (forces N, FMI N, MMI N m): the forces are the canonical point of the
+    optimal face SLSQP reaches (:func:`canonical_forces`), not wherever on it SLSQP stopped.
 
     The gradient is the exact one of :func:`penalty_gradient`: finite differences straddle
     the kinks of the piecewise-linear FMI (where the binding facet changes, which is where
@@ -688,43 +689,46 @@ def slsqp_branches_pose(
         options={"maxiter": maxiter, "ftol": ftol},
     )
     x = np.clip(res.x, force_min / scale, force_max / scale) * scale
-    x = canonical_forces(am_pose, force_min, force_max, mmi_min, scale, x)
+    x = canonical_forces(am_pose, force_min, force_max, scale, x)
     ind = indices_at_forces(am_pose, x)
     return x, float(ind.fmi), float(ind.mmi)
 
 
-def canonical_forces(
-    am_pose: AffineMargins, force_min: float, force_max: float, mmi_min: float, scale: float, forces: np.ndarray
-) -> np.ndarray:
-    """The one point of the optimal face: the minimum-norm branch forces (s,) N, in the box and
-    the AWS, whose FMI is at least the FMI at ``forces`` and whose MMI is at least
-    min(MMI at ``forces``, ``mmi_min``). Where the binding facet changes (a kink of the FMI,
-    where the optimum lies) the FMI is flat along a face, and a local solver stops anywhere on
-    it (on an AMD EPYC, SLSQP swapped two forces at their bound between CPUs); the level set is
-    convex (affine slacks) and the squared norm strictly convex, so this point is unique and
-    moves continuously with the level. A convex QP solved by SLSQP from ``forces`` (a feasible
-    start). ``forces`` unchanged at singular poses or outside the AWS."""
+def canonical_forces(am_pose: AffineMargins, force_min: float, force_max: float, scale: float,
+                     forces: np.ndarray) -> np.ndarray:
+    """The one point of the optimal face: among the branch forces (s,) N in the box and the
+    AWS whose FMI is at least the FMI at ``forces``, those of the largest MMI (an LP), and of
+    them the minimum-norm ones (a convex QP, by SLSQP). Where the binding facet changes (a kink
+    of the FMI, where the optimum lies) the FMI is flat along a face and a local solver stops
+    anywhere on it (on an AMD EPYC, SLSQP swapped two forces at their bound between numeric
+    paths); the slacks are affine, so the face is convex, the largest MMI on it unique and the
+    squared norm strictly convex: the point is unique and moves continuously with the FMI
+    level. ``forces`` unchanged at singular poses, outside the AWS, or if a stage fails."""
     ind = indices_at_forces(am_pose, forces)
     if am_pose.singular or not ind.margin >= 0 or not np.isfinite(ind.fmi):
         return forces
-    use = am_pose.valid & np.isfinite(am_pose.slack0)
-    s0, g = am_pose.slack0 / scale, am_pose.gain
-    sections = PenalisedFMI(am_pose, mmi_min).sections
-    rows = [(np.flatnonzero(use), np.ones(int(use.sum())), 0.0)]  # membership: slack >= 0
-    for (across, norm, _), level in zip(sections, (ind.fmi, min(ind.mmi, mmi_min))):
-        if across.size and np.isfinite(level):
-            rows.append((across, norm, level / scale))  # slack_k / |h_k| >= level on each crossing facet
-    k = np.concatenate([r[0] for r in rows])
-    w = np.concatenate([1.0 / r[1] for r in rows])
-    c = np.concatenate([np.full(r[0].size, r[2]) for r in rows])
-    A, b = g[k] * w[:, None], s0[k] * w - c  # A x + b >= 0
-    res = minimize(lambda x: 0.5 * x @ x, forces / scale, jac=lambda x: x, method="SLSQP",
-                   bounds=[(force_min / scale, force_max / scale)] * g.shape[-1],
+    use = np.flatnonzero(am_pose.valid & np.isfinite(am_pose.slack0))
+    (f_across, f_norm, _), (m_across, m_norm, _) = PenalisedFMI(am_pose, 0.0).sections
+    s0, g, s = am_pose.slack0 / scale, am_pose.gain, am_pose.gain.shape[-1]
+    # rows r of  A x + b >= 0: membership, then FMI >= its level on each facet crossing the force section
+    A = np.vstack([g[use], g[f_across] / f_norm[:, None]])
+    b = np.concatenate([s0[use], s0[f_across] / f_norm - ind.fmi / scale])
+    box = [(force_min / scale, force_max / scale)] * s
+    if m_across.size:  # the largest MMI m: maximise m with slack_k / |h_k,moment| >= m
+        Am = np.hstack([-g[m_across] / m_norm[:, None], np.ones((m_across.size, 1))])
+        lp = linprog(np.r_[np.zeros(s), -1.0], A_ub=np.vstack([Am, np.hstack([-A, np.zeros((len(A), 1))])]),
+                     b_ub=np.concatenate([s0[m_across] / m_norm, b]), bounds=box + [(None, None)], method="highs")
+        if lp.status != 0:
+            return forces
+        A = np.vstack([A, g[m_across] / m_norm[:, None]])
+        b = np.concatenate([b, s0[m_across] / m_norm - (lp.x[-1] - CANONICAL_SLACK)])
+    res = minimize(lambda x: 0.5 * x @ x, lp.x[:s] if m_across.size else forces / scale, jac=lambda x: x, method="SLSQP", bounds=box,
                    constraints=[{"type": "ineq", "fun": lambda x: A @ x + b, "jac": lambda x: A}],
                    options={"maxiter": 100, "ftol": CANONICAL_FTOL})
     return np.clip(res.x, force_min / scale, force_max / scale) * scale if res.success else forces
 
 
+CANONICAL_SLACK = 1e-9  # m g r: the MMI level of the QP below the LP's largest MMI (HiGHS' feasibility tolerance)
 CANONICAL_FTOL = 1e-12  # SLSQP stop of the minimum-norm QP (squared norm in (m g)^2)
 
 
