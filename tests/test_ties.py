@@ -14,6 +14,13 @@ def test_tied_values_go_to_the_lowest_index_not_to_round_off():
     assert first_minimum(np.array([[1.0, np.nan, 0.5]]))[0] == np.argmin([1.0, np.nan, 0.5])
 
 
+def test_values_near_zero_tie_on_the_scale_of_their_row():
+    """Tensions of 20 kN carry round-off of ~1e-11 kN: two minima near zero 1e-12 apart tie,
+    1e-6 apart do not; an infinite entry (nothing to compare) sets no scale."""
+    np.testing.assert_array_equal(first_minimum(np.array([[20.0, 1e-3 + 1e-12, 1e-3], [20.0, 1e-3 + 1e-6, 1e-3]])), [1, 2])
+    np.testing.assert_array_equal(first_minimum(np.array([[np.inf, 2.0, 2.0 - 1e-13, np.inf]])), [1])
+
+
 def test_a_mirror_pair_moved_by_round_off_keeps_its_marker():
     """Two mirror-symmetric minima perturbed at the last bits either way pick the same label."""
     base = np.array([0.5, 0.365053702943817, 0.4, 0.365053702943817, 0.6])

@@ -1,6 +1,6 @@
 """The one tie rule of every arg-min and arg-max that a table, note or figure reports (figure
 markers, scorecard notes, worst cables, critical directions): among the values within TIE_RTOL
-(relative) of the extreme, the first in order wins, so that round-off cannot choose between
+of the extreme (relative to the values' scale), the first in order wins, so that round-off cannot choose between
 points that symmetry or a flat optimum makes equal (the UFM's mirror azimuths, the CDFP's
 D3-symmetric directions)."""
 
@@ -11,11 +11,14 @@ TIE_RTOL = 1e-9  # values this close (relative) are tied; far above round-off, f
 
 
 def first_minimum(values: np.ndarray) -> np.ndarray:
-    """Index of the smallest value along the last axis; among values within TIE_RTOL of it
-    the lowest index. Rows with a NaN minimum give np.argmin's index."""
+    """Index of the smallest value along the last axis; among values within TIE_RTOL of it,
+    relative to the largest finite magnitude along that axis (the scale of their round-off,
+    so that values near zero tie too), the lowest index. Rows with a NaN minimum give
+    np.argmin's index."""
     values = np.asarray(values)
     low = np.min(values, axis=-1, keepdims=True)
-    tied = values <= low + TIE_RTOL * np.abs(low)
+    scale = np.max(np.abs(np.where(np.isfinite(values), values, 0.0)), axis=-1, keepdims=True)
+    tied = values <= low + TIE_RTOL * scale
     return np.where(tied.any(axis=-1), np.argmax(tied, axis=-1), np.argmin(values, axis=-1))
 
 

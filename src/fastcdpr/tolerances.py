@@ -136,8 +136,9 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
     "robots/*/stiffness": {"*": Tolerance(1e-7, None, "catenary cables (robots/catenary, Newton tol 1e-9 m on ~10 m) "
                                                       "differentiated for the stiffness: 1e-7")},
     "scorecard": {
-        "*": Tolerance(SLSQP_VALUE, None, "its loosest input: the SLSQP ring's FMI (1e-5 m g on values ~0.5 m g)"),
-        "ours": Tolerance(2 * SLSQP_VALUE, 0.0, "its loosest input: the SLSQP ring's FMI, relative (2e-5)"),
+        "*": Tolerance(0.0, 0.0, "the paper's values and tolerances, copied from config/paper_values.yaml: exact"),
+        **{c: Tolerance(2 * SLSQP_VALUE, 0.0, "its loosest input, the SLSQP ring's FMI (1e-5 m g on ~0.5 m g), relative")
+           for c in ("ours", "band_low", "band_high")},
         "difference": Tolerance(2 * SLSQP_VALUE, 0.0, "ours - paper: ours' tolerance", relative_to="ours"),
     },
 }

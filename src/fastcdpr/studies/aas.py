@@ -453,9 +453,10 @@ def linearity_table(mech: SixTowerCDPR, linearity: dict, factor: float, solver: 
 
 
 def linearity_minimum(linearity: pd.DataFrame, s0_range: str) -> pd.Series:
-    """The row of the smallest R^2 over the workspace grid for one named s_0 range."""
+    """The row of the smallest R^2 over the workspace grid for one named s_0 range: the largest
+    1 - R^2 (R^2 lies within 1e-6 of 1, too close for a tie rule relative to its scale)."""
     part = linearity[linearity["s0_range"] == s0_range]
-    return part.loc[ties.idxmin(part["r_squared"])]
+    return part.loc[ties.idxmax(part["one_minus_r_squared"])]
 
 
 # ---------------------------------------------------------------- tables.md
