@@ -182,7 +182,8 @@ def compare_frames(actual: pd.DataFrame, expected: pd.DataFrame, rel: str) -> li
         if col in floats:
             n, i = floats[col][3:]
             if n:
-                problems.append(f"{col}: {n} values beyond tolerance, first at row {i}: {a.iloc[i]!r} vs baseline {e.iloc[i]!r}")
+                problems.append(f"{col}: {n} values beyond tolerance, first at row {i}: {a.iloc[i]!r} "
+                                f"vs baseline {e.iloc[i]!r}")
         elif not a.astype(object).where(a.notna(), None).equals(e.astype(object).where(e.notna(), None)):
             problems.append(f"{col}: values differ")
     return problems

@@ -722,13 +722,14 @@ def canonical_forces(am_pose: AffineMargins, force_min: float, force_max: float,
             return forces
         A = np.vstack([A, g[m_across] / m_norm[:, None]])
         b = np.concatenate([b, s0[m_across] / m_norm - (lp.x[-1] - CANONICAL_SLACK)])
-    res = minimize(lambda x: 0.5 * x @ x, lp.x[:s] if m_across.size else forces / scale, jac=lambda x: x, method="SLSQP", bounds=box,
+    start = lp.x[:s] if m_across.size else forces / scale  # a feasible start
+    res = minimize(lambda x: 0.5 * x @ x, start, jac=lambda x: x, method="SLSQP", bounds=box,
                    constraints=[{"type": "ineq", "fun": lambda x: A @ x + b, "jac": lambda x: A}],
                    options={"maxiter": 100, "ftol": CANONICAL_FTOL})
     return np.clip(res.x, force_min / scale, force_max / scale) * scale if res.success else forces
 
 
-CANONICAL_SLACK = 1e-9  # m g r: the MMI level of the QP below the LP's largest MMI (HiGHS' feasibility tolerance)
+CANONICAL_SLACK = 1e-9  # the QP's MMI level below the LP's largest MMI (scaled: N m over m g; HiGHS' feasibility tolerance)
 CANONICAL_FTOL = 1e-12  # SLSQP stop of the minimum-norm QP (squared norm in (m g)^2)
 
 

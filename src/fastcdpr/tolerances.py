@@ -38,14 +38,15 @@ class Tolerance:
 ROUND_OFF = Tolerance(1e-9, None, "closed forms and batched solves: round-off x conditioning (< 1e6)")
 CATENARY = Tolerance(1e-9, 1e-6, "catenary Newton: end-point error 1e-9 m, force residual 1e-6 N (config aas.solver); "
                                  "1e-6 in kN is 1e3 x the force stop")
-LP = Tolerance(1e-8, None, "LP optimum (HiGHS / certified basis), tolerance 1e-9 in m g units (config auxiliary.lp.tol) x 10")
-SLSQP_VALUE = 1e-5  # mg (mgr): 10 x SLSQP's ftol 1e-6 on the penalised FMI in m g (config auxiliary.slsqp.ftol)
+LP = Tolerance(1e-8, None, "LP optimum (HiGHS / certified basis): tolerance 1e-9 in m g units "
+                           "(config cdfp.auxiliary.lp.tol) x 10")
+SLSQP_VALUE = 1e-5  # mg (mgr): 10 x SLSQP's ftol 1e-6 on the FMI in m g (config cdfp.auxiliary.slsqp.ftol)
 SLSQP_FORCES = 2e-4  # mg: SLSQP_VALUE x 20; the minimum-norm forces move by <= 10.2 x the value's change (measured)
 MG_KN, MGR_KNM = 42.14, 109.564  # the CDFP's m g (kN) and m g r2 (kN m), config cdfp.model
 SLSQP = ("optimizer", "slsqp")
 WIND = Tolerance(1e-7, None, "wind run: the rational filter's coefficients are fitted (least_squares, xtol 1e-8) and "
                              "their variance normalised (variance_ratio to 1e-9); 1e-7 of the column's scale")
-DISTURBANCE = Tolerance(1e-8, None, "exact worst case bisected to rtol 1e-8 (disturbance.exact_worst_case)")
+DISTURBANCE = Tolerance(1e-8, None, "exact worst case: the onset of slack bisected to rtol 1e-8 (disturbance.onset_scale)")
 
 # The tolerance of each column; "*" for the table's columns not named.
 TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
@@ -82,7 +83,8 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
     "ufm/sobol_designs": {"*": Tolerance(0.0, 1e-4, "phi_Max to the bisection stop 1e-4 deg")},
     "aas/attitude_fit": {
         "*": Tolerance(1e-9, None, "least_squares xtol = ftol = 1e-12 on the factor, catenary forces (CATENARY)"),
-        "factor_std": Tolerance(1e-6, None, "from least_squares' 2-point finite-difference Jacobian (error ~ sqrt(eps) = 1.5e-8)"),
+        "factor_std": Tolerance(1e-6, None, "from least_squares' 2-point finite-difference Jacobian "
+                                            "(error ~ sqrt(eps) = 1.5e-8)"),
         "residual_N": Tolerance(1e-9, 3e-4, "paper - fitted force: the fitted force's 1e-9 of its ~300 kN, in N"),
         "relative_residual_pct": Tolerance(1e-9, 2e-7, "residual_N's 3e-4 N over forces of ~180 kN, in %"),
     },
