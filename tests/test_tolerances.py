@@ -64,3 +64,17 @@ def test_a_difference_takes_the_tolerance_of_what_it_differences():
 def test_uncertainty_reruns_and_robots_share_their_table_tolerances():
     assert T.table_key("uncertainty/cdfp_gust_k_low/cdfp/wind.parquet") == "cdfp/wind"
     assert T.table_key("robots/cogiro/stiffness.parquet") == "robots/*/stiffness"
+
+
+def test_the_margin_table_of_two_runs_names_what_is_beyond_its_tolerance(tmp_path):
+    from fastcdpr.io import write_parquet
+    from tests.compare_runs import margins
+
+    base = pd.DataFrame({"theta_deg": [0.0, 1.0], "phi_max_deg": [30.0, 31.0], "binding_cable": [1, 2]})
+    for name, shift in (("a", 2e-6), ("b", 0.0), ("c", 2e-5)):
+        frame = base.assign(phi_max_deg=base["phi_max_deg"] + shift)
+        write_parquet(frame, tmp_path / name / "ufm" / "phimax_preliminary.parquet", {})
+    rows, beyond = margins(tmp_path / "a", tmp_path / "b")
+    assert beyond == 0 and len(rows) == 1 and "`phi_max_deg` | 2.00e-06" in rows[0] and "| 0.2 | 0 |" in rows[0]
+    rows, beyond = margins(tmp_path / "c", tmp_path / "b")
+    assert beyond == 1 and "| 2 | 2 |" in rows[0]  # 2e-5 deg against the bisection stop 1e-5 deg, both rows
