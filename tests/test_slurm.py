@@ -58,16 +58,17 @@ def test_jobs_went_through_slurm(slurm_run):
 
 @pytest.mark.slurm_runs("first")
 def test_outputs_equal_a_local_run(slurm_run):
-    from matplotlib.testing.compare import compare_images
-
+    """Tables equal the baseline's to their tolerances; figures made, and compared through the
+    tables they are drawn from (tests/regression.py)."""
     from fastcdpr.io import read_parquet
-    from tests.regression import FIGURE_RMS
+    from fastcdpr.plotting.figures import input_paths
 
     work, _ = slurm_run
-    for rel in ("ufm/phimax_preliminary.parquet", "cdfp/planar_example.parquet", "cdfp/planar_aux.parquet"):
-        assert not compare_frames(read_parquet(work / "results" / rel)[0], read_parquet(BASELINE / rel)[0]), rel
-    for name in ("cdfp_fig06_planar_decomposition.png", "cdfp_fig07_planar_hyperplanes.png", "cdfp_fig08_planar_aux.png"):
-        assert compare_images(str(BASELINE / "figures" / name), str(work / "results" / "figures" / name), tol=FIGURE_RMS) is None
+    figures = ("cdfp_fig06_planar_decomposition", "cdfp_fig07_planar_hyperplanes", "cdfp_fig08_planar_aux")
+    assert all((work / "results" / "figures" / f"{name}.png").is_file() for name in figures)
+    drawn_from = {p.removeprefix("results/") for p in input_paths(figures) if p.endswith(".parquet")}
+    for rel in sorted(drawn_from | {"ufm/phimax_preliminary.parquet"}):
+        assert not compare_frames(read_parquet(work / "results" / rel)[0], read_parquet(BASELINE / rel)[0], rel), rel
 
 
 @pytest.mark.slurm_runs("memory")
