@@ -1,11 +1,10 @@
-"""Bring a CASPR cable model over: write a small CASPR cable XML file and analyse it."""
+"""Bring a CASPR cable model over: write a small CASPR cables file and analyse it (a model with
+its <Model>_bodies.xml beside it needs no mass: fc.load_robot("X_cables.xml") reads it)."""
 
 import tempfile
 from pathlib import Path
 
 import fastcdpr as fc
-from fastcdpr.robots import robot_from_dict
-from fastcdpr.robots.caspr import read_caspr_cables
 
 CABLE = """<cable_ideal name="cable {i}" attachment_reference="joint">
   <properties><force_min>10</force_min><force_max>500</force_max></properties>
@@ -22,7 +21,7 @@ cables = "\n".join(CABLE.format(i=i + 1, b=b, a=a) for i, (b, a) in enumerate(zi
 with tempfile.TemporaryDirectory() as tmp:
     path = Path(tmp) / "cube_cables.xml"
     path.write_text(f'<?xml version="1.0"?>\n<cables default_cable_set="s"><cable_set id="s">{cables}</cable_set></cables>\n')
-    robot = robot_from_dict(read_caspr_cables(path, mass_kg=2.0))
+    robot = fc.load_robot(path, mass_kg=2.0)  # no cube_bodies.xml beside it: the mass is given
 pose = [0.1, 0.1, 0.9, 0.1, 0.05, 0.1]  # off the centre: the centred level pose of this symmetric robot is singular
 print(robot.name, robot.m, "cables;", "tensions (N):", fc.tensions(robot, pose).tension.round(2))
 print("FMI:", round(float(fc.margins(robot, pose).fmi), 2), "N")

@@ -9,7 +9,6 @@ from fastcdpr.mechanisms import cdfp as C
 from fastcdpr.mechanisms import six_tower as T
 from fastcdpr.mechanisms import ufm as U
 from fastcdpr.robots import RobotFileError, robot_from_text
-from fastcdpr.robots.caspr import read_caspr_cables
 from fastcdpr.robots.catenary import solve_aas, solve_iteration
 from fastcdpr.robots.generate import (
     cdfp_poses,
@@ -238,13 +237,7 @@ CASPR = """<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE cables SYSTEM "../../../../templates/cables.dtd">
 <cables default_cable_set="original">
   <cable_set id="other">
-    <cable_ideal name="x" attachment_reference="joint">
-      <properties><force_min>1</force_min><force_max>2</force_max></properties>
-      <attachments>
-        <attachment><link>0</link><location>0 0 0</location></attachment>
-        <attachment><link>1</link><location>0 0 0</location></attachment>
-      </attachments>
-    </cable_ideal>
+{other}
   </cable_set>
   <cable_set id="original">
 {cables}
@@ -276,25 +269,27 @@ def _fast_xml(tmp_path, name="FAST_cables.xml", count=6):
         for i in range(count)
     )
     path = tmp_path / name
-    path.write_text(CASPR.replace("{cables}", cables))
+    path.write_text(CASPR.replace("{cables}", cables).replace("{other}", cables.replace("<force_max>1200000<", "<force_max>2e6<")))
     return path, fast
 
 
 def test_caspr_cable_file_gives_the_same_robot(tmp_path):
     path, fast = _fast_xml(tmp_path)
-    robot = fc.load_robot(path)
+    robot = fc.load_robot(path, mass_kg=fast.mass)
     assert robot.name == "FAST" and robot.m == 6  # the default set, not the first
     np.testing.assert_array_equal(robot.frame_points, fast.frame_points)
     np.testing.assert_array_equal(robot.platform_points, fast.platform_points)
     np.testing.assert_array_equal(robot.tension_max, fast.tension_max)
-    data = read_caspr_cables(path, mass_kg=fast.mass)
     x = np.zeros((2, 6))
     x[:, 2] = [140.0, 200.0]
-    bot = fc.robots.robot_from_dict(data)
-    np.testing.assert_allclose(fc.margins(bot, x).fmi, fc.margins(fast, x).fmi, rtol=1e-12)
+    np.testing.assert_allclose(fc.margins(robot, x).fmi, fc.margins(fast, x).fmi, rtol=1e-12)
+    other = robot.subset("other")  # the other <cable_set>: other cables (here other bounds)
+    assert other.name == "FAST[other]" and other.subset("original").subset("other") is other
+    np.testing.assert_array_equal(other.tension_max, 2e6)
+    np.testing.assert_array_equal(robot.subset("original").tension_max, fast.tension_max)
     five, _ = _fast_xml(tmp_path, "five.xml", count=5)
-    with pytest.raises(RobotFileError, match="five.xml:1: cables: 5 cables cannot hold a 6-DOF platform"):
-        fc.load_robot(five)
+    with pytest.raises(RobotFileError, match="five.xml:4: cables: 5 cables cannot hold a 6-DOF platform"):
+        fc.load_robot(five, mass_kg=1.0)
 
 
 @pytest.mark.parametrize("text, message", [
@@ -302,10 +297,10 @@ def test_caspr_cable_file_gives_the_same_robot(tmp_path):
      "refused: EntitiesForbidden"),
     ('<?xml version="1.0"?>\n<!DOCTYPE c [<!ENTITY e SYSTEM "file:///etc/passwd">]>\n<cables>&e;</cables>\n', "refused"),
     ("<cables>\n  <cable_set id='a'>\n    <cable_ideal name='c'>\n      <properties><force_min>1</force_min></properties>\n"
-     "    </cable_ideal>\n  </cable_set>\n</cables>\n", "x.xml:4: <properties> has no <force_max>"),
+     "    </cable_ideal>\n  </cable_set>\n</cables>\n", "x.xml:4: <properties> needs <force_max> with 1 number"),
     ("<cables>\n<cable_set id='a'>\n<cable_ideal name='c'><properties><force_min>1</force_min><force_max>2</force_max>"
      "</properties>\n<attachments><attachment><link>0</link><location>1 2</location></attachment></attachments>"
-     "</cable_ideal></cable_set></cables>", "x.xml:4: <attachment> needs <location> with three numbers"),
+     "</cable_ideal></cable_set></cables>", "x.xml:4: <attachment> needs <location> with 3 numbers"),
     ("<cables><cable_set id='a'>\n<cable_ideal></cable_set></cables>", "x.xml:2: not well-formed XML"),
     ("<bodies_system/>", "x.xml:1: the root element is <bodies_system>"),
 ])
@@ -313,5 +308,5 @@ def test_caspr_reader_refuses_bad_and_malicious_files(tmp_path, text, message):
     path = tmp_path / "x.xml"
     path.write_text(text)
     with pytest.raises(RobotFileError) as err:
-        read_caspr_cables(path)
+        fc.load_robot(path, mass_kg=1.0)
     assert message in str(err.value), str(err.value)

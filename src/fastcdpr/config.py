@@ -423,6 +423,8 @@ def check_workflow_config(
     ordered = [f for f in map(str, files) if f not in overlay_names] + [f for f in overlay_names if f in map(str, files)]
     read = [read_config_file(f) for f in ordered]
     file_problems = [p for f in read for p in f.problems]
+    if any(f.data is None and f.problems for f in read):  # unreadable or unbounded: the merged config is not walked
+        raise ConfigError(file_problems)
     origins = key_origins([f for f in read if f.data is not None], cli_config)
     errors = non_finite_errors(config)
     bad_numbers = {key_path(m) for m in errors}

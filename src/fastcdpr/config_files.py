@@ -19,6 +19,8 @@ from pathlib import Path
 
 import yaml
 
+from fastcdpr.safe_yaml import BoundedLoader, NotTextError, decode_text, error_line, problem
+
 MERGE_TAG = "tag:yaml.org,2002:merge"
 
 
@@ -65,35 +67,36 @@ def _walk(node: yaml.Node, path: tuple, out: ConfigFile) -> None:
             _walk(item, path + (k,), out)
 
 
-def syntax_message(path: str, error: yaml.YAMLError) -> str:
+def syntax_message(path: str, error: yaml.YAMLError, text: str = "") -> str:
     """'file:line:column: YAML syntax error: ...' from a PyYAML error (marks are 0-based)."""
     mark = getattr(error, "problem_mark", None) or getattr(error, "context_mark", None)
-    where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark is not None else path
-    problem = getattr(error, "problem", None) or str(error)
+    line = error_line(error, text)
+    where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark is not None else f"{path}:{line}" if line else path
     context = getattr(error, "context", None)
     cmark = getattr(error, "context_mark", None)
     if context and cmark is not None and mark is not None and (cmark.line, cmark.column) != (mark.line, mark.column):
         context += f" started at line {cmark.line + 1}, column {cmark.column + 1}"
-    detail = f"{problem} ({context})" if context else problem
+    detail = f"{problem(error)} ({context})" if context else problem(error)
     return f"{where}: YAML syntax error: {detail}"
 
 
 def read_config_file(path) -> ConfigFile:
-    """Read ``path`` (YAML, or JSON, which YAML reads too) with ``yaml.SafeLoader``: the data,
-    the line of every key, and as problems every key written twice and a syntax error
+    """Read ``path`` (YAML, or JSON, which YAML reads too) with the bounded ``yaml.SafeLoader`` of
+    :mod:`fastcdpr.safe_yaml`: the data, the line of every key, and as problems every key
+    written twice and a file that is not UTF-8 text, breaks a bound or has a syntax error
     (file:line:column; then ``data`` is None)."""
     path = str(path)
     out = ConfigFile(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        text = decode_text(Path(path).read_bytes(), path)
     except OSError as e:
         out.problems.append(f"{path}: cannot be read ({e.strerror or e})")
         return out
-    except UnicodeDecodeError as e:
-        out.problems.append(f"{path}: not UTF-8 text (byte {e.start})")
+    except NotTextError as e:
+        out.problems.append(str(e))
         return out
     try:  # one pass of the pure-Python loader (libyaml accepts tabs that Snakemake's loader refuses)
-        loader = yaml.SafeLoader(text)
+        loader = BoundedLoader(text)
         try:
             node = loader.get_single_node()
             if node is not None:
@@ -102,7 +105,7 @@ def read_config_file(path) -> ConfigFile:
         finally:
             loader.dispose()
     except yaml.YAMLError as e:
-        out.problems = [syntax_message(path, e)]
+        out.problems = [syntax_message(path, e, text)]
         return out
     out.data = data
     if data is not None and not isinstance(data, dict):

@@ -2,13 +2,14 @@
 :mod:`fastcdpr.robots.schema`, then the checks a schema cannot make (names that exist, the
 keys each cable model needs, ordered bounds), each naming the file, line and key."""
 
+from dataclasses import replace
 from types import MappingProxyType
 
 import numpy as np
 
 from fastcdpr.cables.pulley import check_vertical
 from fastcdpr.robots.model import Robot, read_only
-from fastcdpr.robots.schema import RobotFileError, _where, load_text, read_robot_file, validate
+from fastcdpr.robots.schema import RobotFileError, _located, _where, load_text, read_robot_file, validate
 
 MIN_CABLES = 6  # the platform has 6 degrees of freedom; every analysis needs m >= 6 cables
 NEEDS = {
@@ -38,12 +39,15 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         return table[name]
 
     defaults = data.get("cable_defaults", {})
+    if defaults.get("model") in FORBIDS and (extra := [k for k in FORBIDS[defaults["model"]] if k in defaults]):
+        fail(("cable_defaults", extra[0]), f"{extra[0]} has no meaning for a {defaults['model']} cable (cable_defaults.model)")
     names, models, b, d, a, radius, ea, w, t_lo, t_hi, outlet_r, outlet_axis = ([] for _ in range(12))
     for i, given in enumerate(data["cables"]):
         path = ("cables", i)
         cable = {**defaults, **given}
         if cable["name"] in names:
-            fail(path + ("name",), f"cable name {cable['name']!r} is used twice")
+            first = names.index(cable["name"])
+            fail(path + ("name",), f"cable name {cable['name']!r} is used twice (first on line {_located(source, lines, ('cables', first))[1]}, cables[{first}])")
         model = cable.get("model")
         if model is None:
             fail(path, "no model (straight, pulley or catenary) here or in cable_defaults")
@@ -135,17 +139,32 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
     )
 
 
-def load_robot(path) -> Robot:
-    """Read, validate and build the robot of a YAML robot file (or a CASPR cable XML file,
-    ``.xml``, see :func:`fastcdpr.robots.caspr.read_caspr_cables`)."""
+def load_robot(path, *, bodies=None, mass_kg=None) -> Robot:
+    """Read, validate and build the robot of a YAML robot file, or of a CASPR model given by
+    its cables file (``.xml``, see :func:`caspr_robot`; ``bodies`` and ``mass_kg`` are its
+    platform)."""
     if str(path).lower().endswith(".xml"):
-        from fastcdpr.robots.caspr import read_caspr_cables
-
-        data = read_caspr_cables(path)
-        validate(data, None, str(path))
-        return robot_from_dict(data, None, str(path))
+        return caspr_robot(path, bodies=bodies, mass_kg=mass_kg)
+    if bodies is not None or mass_kg is not None:
+        raise TypeError("bodies= and mass_kg= are for CASPR cables files (.xml); a robot file holds its platform")
     data, lines, source = read_robot_file(path)
     return robot_from_dict(data, lines, source)
+
+
+def caspr_robot(path, *, bodies=None, mass_kg=None) -> Robot:
+    """The robot of a CASPR model's default cable set, named after the model; every cable set of
+    the file is one of its cable sets (``robot.subset(name)``, the robot of that set). The
+    platform comes from the bodies file beside the cables file, or ``bodies``, or, without one,
+    ``mass_kg`` (:func:`fastcdpr.robots.caspr.read_caspr`)."""
+    from fastcdpr.robots.caspr import read_caspr
+
+    model = read_caspr(path, bodies=bodies, mass_kg=mass_kg)
+    robots: dict[str, Robot] = {}
+    sets = MappingProxyType(robots)  # filled below: each set's robot reaches every other set
+    for set_id, (data, lines) in model.sets.items():
+        validate(data, lines, model.source)
+        robots[set_id] = replace(robot_from_dict(data, lines, model.source), other_cable_sets=sets)
+    return replace(robots[model.default], name=robots[model.default].name.split("[")[0])
 
 
 def robot_from_text(text: str, source: str = "<robot>") -> Robot:

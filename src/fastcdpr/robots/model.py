@@ -36,6 +36,13 @@ def read_only(a) -> np.ndarray:
     return a
 
 
+class UnknownCableSet(KeyError):
+    """A cable set name the robot does not know; the message names the known ones."""
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
 @dataclass(frozen=True, eq=False)
 class Robot:
     """A cable robot with m cables and a 6-DOF platform (SI units, arrays read-only).
@@ -49,7 +56,9 @@ class Robot:
     bounds (N). ``com_in_base``: the centre-of-mass offset is held in base axes instead of
     turning with the platform. A straight cable may leave the frame over an outlet pulley
     (:mod:`fastcdpr.cables.outlet`): ``outlet_radius`` (m; NaN for none) and the unit swivel
-    ``outlet_axis``, its frame point then the entry point on that axis.
+    ``outlet_axis``, its frame point then the entry point on that axis. ``cable_sets`` name
+    subsets of these cables (indices); ``other_cable_sets`` the robots of cable sets made of
+    other cables (a CASPR model's ``<cable_set>``s), by name.
     """
 
     name: str
@@ -79,6 +88,7 @@ class Robot:
     source: str = ""
     outlet_radius: np.ndarray | None = None  # (m,) m, NaN where the cable has no outlet pulley
     outlet_axis: np.ndarray | None = None  # (m, 3) unit swivel axes, NaN where none
+    other_cable_sets: MappingProxyType = field(default_factory=lambda: MappingProxyType({}))  # name -> Robot
 
     @property
     def m(self) -> int:
@@ -107,8 +117,14 @@ class Robot:
         return np.zeros(self.m, dtype=bool) if self.outlet_radius is None else np.isfinite(self.outlet_radius)
 
     def subset(self, cable_set: str) -> "Robot":
-        """The robot with only the cables of the named cable set (in the set's order); the
-        analyses of :mod:`fastcdpr.api` refuse it when the set has fewer than six."""
+        """The robot with only the cables of the named cable set (in the set's order), or the
+        robot of a set in ``other_cable_sets``; the analyses of :mod:`fastcdpr.api` refuse it
+        when the set has fewer than six. An unknown name raises :class:`UnknownCableSet`."""
+        if cable_set not in self.cable_sets:
+            if cable_set in self.other_cable_sets:
+                return self.other_cable_sets[cable_set]
+            known = sorted({*self.cable_sets, *self.other_cable_sets})
+            raise UnknownCableSet(f"{self.name} has no cable set {cable_set!r} (known: {', '.join(known) or 'none'})")
         idx = list(self.cable_sets[cable_set])
         take = lambda a: read_only(np.asarray(a)[idx])  # noqa: E731
         return Robot(

@@ -5,18 +5,24 @@ title: fastcdpr robot
 type: object
 additionalProperties: false
 required: [name, gravity_m_per_s2, pose, frame_points_m, platform_points_m, platform, cables]
+# Every number is bounded to a physically meaningful range (NaN, infinity and integers too
+# large for a float are refused by the loader), so that no product or square of them
+# overflows: coordinates within +-1e6 m, tensions and forces up to 1e15 N (CASPR writes 1e10 N
+# for "no limit"), masses up to 1e9 kg, radii up to 1e3 m (docs/robots.md).
 $defs:
-  finite: {type: number}  # NaN and infinity are refused by the loader, naming the key
+  coordinate: {type: number, minimum: -1.0e+6, maximum: 1.0e+6}
+  force: {type: number, minimum: -1.0e+15, maximum: 1.0e+15}
+  radius: {type: number, exclusiveMinimum: 0, maximum: 1.0e+3}
   point:
     type: array
-    items: {$ref: "#/$defs/finite"}
+    items: {$ref: "#/$defs/coordinate"}
     minItems: 3
     maxItems: 3
   points:
     type: object
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/point"}
-  tension: {$ref: "#/$defs/finite", minimum: 0}
+  tension: {$ref: "#/$defs/force", minimum: 0}
   cable_keys:
     type: object
     additionalProperties: false
@@ -32,7 +38,7 @@ $defs:
       frame_point: {type: string}
       frame_points: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
       platform_point: {type: string}
-      radius_m: {type: number, exclusiveMinimum: 0}
+      radius_m: {$ref: "#/$defs/radius"}
       outlet:
         type: object
         additionalProperties: false
@@ -41,10 +47,10 @@ $defs:
           straight cables: the cable leaves the frame over a pulley of radius_m that swivels
           about axis (pointing from frame_point, the entry point on the axis, towards the winch)
         properties:
-          radius_m: {type: number, exclusiveMinimum: 0}
+          radius_m: {$ref: "#/$defs/radius"}
           axis: {$ref: "#/$defs/point"}
-      ea_N: {type: number, exclusiveMinimum: 0, description: axial stiffness E A (catenary; optional elsewhere, for stiffness)}
-      weight_per_length_N_per_m: {type: number, minimum: 0}
+      ea_N: {$ref: "#/$defs/force", exclusiveMinimum: 0, description: axial stiffness E A (catenary; optional elsewhere, for stiffness)}
+      weight_per_length_N_per_m: {type: number, minimum: 0, maximum: 1.0e+6}
       tension_min_N: {$ref: "#/$defs/tension"}
       tension_max_N: {$ref: "#/$defs/tension"}
 properties:
@@ -54,6 +60,7 @@ properties:
   gravity_m_per_s2:
     type: number
     minimum: 0
+    maximum: 1.0e+3
     description: magnitude of gravity, acting along -z of the world frame (the base frame unless a pose gives the base rotation)
   pose:
     type: object
@@ -73,7 +80,7 @@ properties:
     additionalProperties: false
     required: [mass_kg]
     properties:
-      mass_kg: {$ref: "#/$defs/finite", minimum: 0}
+      mass_kg: {type: number, minimum: 0, maximum: 1.0e+9}
       centre_of_mass_m: {$ref: "#/$defs/point"}
       centre_of_mass_frame:
         enum: [platform, base]
@@ -108,5 +115,5 @@ properties:
         name: {type: string}
         frame_point: {type: string}
         platform_point: {type: string}
-        force_min_N: {$ref: "#/$defs/finite"}
-        force_max_N: {$ref: "#/$defs/finite"}
+        force_min_N: {$ref: "#/$defs/force"}
+        force_max_N: {$ref: "#/$defs/force"}

@@ -1,9 +1,11 @@
 """Reading robot files: a strict, size-limited YAML loader and JSON Schema validation whose
 errors name the file, the line and the key.
 
-The loader is ``yaml.safe_load``'s (no Python objects) with three refusals on top: a file
-larger than :data:`MAX_BYTES`, a mapping key written twice, and a number that is NaN or
-infinite. The schema is ``robot.schema.yaml`` beside this module (package data).
+The loader is :class:`fastcdpr.safe_yaml.BoundedLoader` (``yaml.safe_load``'s, no Python
+objects, with nesting, alias expansion and size bounded at parse time) with refusals on top: a
+file larger than :data:`MAX_BYTES` or not UTF-8 text, a mapping key written twice, and a number
+that is NaN, infinite or too large for a float. The schema, ``robot.schema.yaml`` beside this
+module (package data), bounds every number to a physically meaningful range (docs/robots.md).
 """
 
 import math
@@ -13,24 +15,35 @@ from pathlib import Path
 
 import yaml
 
+from fastcdpr.safe_yaml import BoundedLoader, NotTextError, decode_text, error_line, problem
+
 MAX_BYTES = 1 << 20  # 1 MiB: a robot file is a few kB
+MAX_INTEGER = 10**18  # larger integers are refused by the loader (the schema bounds every number far below)
 
 
 class RobotFileError(ValueError):
     """A robot file that cannot be used; the message starts with ``file:line: key:``."""
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(BoundedLoader):
     pass
 
 
 def _where(source: str, lines: dict, path: tuple) -> str:
-    """``file:line: a.b[2].c`` for the deepest part of ``path`` that has a known line."""
+    """``file:line: a.b[2].c`` for the deepest part of ``path`` that has a known line (a line
+    or, for data read from another file, a ``(file, line)`` pair)."""
     key = ".".join(str(p) if not isinstance(p, int) else f"[{p}]" for p in path).replace(".[", "[")
+    source, line = _located(source, lines, path)
+    return f"{source}:{line}: {key or '(top level)'}"
+
+
+def _located(source: str, lines: dict, path: tuple) -> tuple[str, int]:
+    """(file, line) of the deepest part of ``path`` that has a known line (see :func:`_where`)."""
     probe = tuple(path)
     while probe and probe not in lines:
         probe = probe[:-1]
-    return f"{source}:{lines.get(probe, 1)}: {key or '(top level)'}"
+    line = lines.get(probe, 1)
+    return line if isinstance(line, tuple) else (source, line)
 
 
 def _walk(node, path: tuple, lines: dict, source: str) -> None:
@@ -39,7 +52,7 @@ def _walk(node, path: tuple, lines: dict, source: str) -> None:
     if isinstance(node, yaml.MappingNode):
         seen = {}
         for key_node, value_node in node.value:
-            key = key_node.value
+            key = key_node.value if isinstance(key_node, yaml.ScalarNode) else f"<{key_node.tag}>"
             if key in seen:
                 raise RobotFileError(
                     f"{source}:{key_node.start_mark.line + 1}: {key!r} is written twice "
@@ -55,6 +68,8 @@ def _walk(node, path: tuple, lines: dict, source: str) -> None:
 def _finite(data, path: tuple, lines: dict, source: str) -> None:
     if isinstance(data, float) and not math.isfinite(data):
         raise RobotFileError(f"{_where(source, lines, path)}: {data} is not a finite number")
+    if isinstance(data, int) and not isinstance(data, bool) and abs(data) > MAX_INTEGER:
+        raise RobotFileError(f"{_where(source, lines, path)}: an integer of {len(str(abs(data)))} digits is too large")
     items = data.items() if isinstance(data, dict) else enumerate(data) if isinstance(data, list) else ()
     for key, value in items:
         _finite(value, path + (key,), lines, source)
@@ -65,8 +80,9 @@ def load_text(text: str, source: str = "<robot>") -> tuple[dict, dict]:
     (tuples) to line numbers."""
     if len(text.encode("utf-8", "replace")) > MAX_BYTES:
         raise RobotFileError(f"{source}: larger than {MAX_BYTES} bytes; not a robot file")
-    loader = _Loader(text)
+    loader = None
     try:
+        loader = _Loader(text)
         node = loader.get_single_node()
         if node is None:
             raise RobotFileError(f"{source}:1: the file is empty")
@@ -74,11 +90,12 @@ def load_text(text: str, source: str = "<robot>") -> tuple[dict, dict]:
         _walk(node, (), lines, source)
         data = loader.construct_document(node)
     except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        line = f":{mark.line + 1}" if mark is not None else ""
-        raise RobotFileError(f"{source}{line}: not valid YAML: {getattr(err, 'problem', err)}") from None
+        line = error_line(err, text)
+        where = f"{source}:{line}" if line else source
+        raise RobotFileError(f"{where}: not valid YAML: {problem(err)}") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     if not isinstance(data, dict):
         raise RobotFileError(f"{source}:1: a robot file is a mapping of keys, got {type(data).__name__}")
     _finite(data, (), lines, source)
@@ -99,7 +116,11 @@ def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> 
     lines = lines or {}
     errors = list(jsonschema.Draft202012Validator(robot_schema()).iter_errors(data))
     if errors:
-        err = min(errors, key=lambda e: (lines.get(tuple(e.absolute_path), 0), len(e.absolute_path)))
+        def position(e) -> tuple:
+            line = lines.get(tuple(e.absolute_path), 0)
+            return (line[1] if isinstance(line, tuple) else line, len(e.absolute_path))
+
+        err = min(errors, key=position)
         raise RobotFileError(f"{_where(source, lines, tuple(err.absolute_path))}: {err.message}")
 
 
@@ -109,6 +130,10 @@ def read_robot_file(path) -> tuple[dict, dict, str]:
     size = path.stat().st_size
     if size > MAX_BYTES:
         raise RobotFileError(f"{path}: {size} bytes, larger than {MAX_BYTES}; not a robot file")
-    data, lines = load_text(path.read_text(encoding="utf-8"), str(path))
+    try:
+        text = decode_text(path.read_bytes(), str(path))
+    except NotTextError as err:
+        raise RobotFileError(str(err)) from None
+    data, lines = load_text(text, str(path))
     validate(data, lines, str(path))
     return data, lines, str(path)
