@@ -9,10 +9,13 @@ against).
 
 import atexit
 import logging
+import os
 import resource
 import sys
 import time
 from collections.abc import Iterable, Iterator
+
+from fastcdpr.refusals import FileRefused
 
 _START = time.monotonic()
 _installed = False
@@ -28,7 +31,15 @@ def peak_rss_mib() -> tuple[float, float]:
 
 
 def _log_uncaught(exc_type, exc, tb, previous=sys.excepthook) -> None:
-    """sys.excepthook: the traceback goes to the step's log, then to stderr as usual."""
+    """sys.excepthook: the traceback goes to the step's log, then to stderr as usual; a refused
+    input file (:class:`fastcdpr.refusals.FileRefused`) is one line in both, without traceback
+    unless ``FASTCDPR_TRACEBACK`` is set."""
+    if issubclass(exc_type, FileRefused) and not os.environ.get("FASTCDPR_TRACEBACK"):
+        logging.getLogger("fastcdpr").critical("refused: %s", exc)
+        for handler in logging.getLogger().handlers:
+            handler.flush()
+        print(f"refused: {exc}", file=sys.stderr)
+        return
     if not issubclass(exc_type, KeyboardInterrupt):
         logging.getLogger("fastcdpr").critical("the step failed:", exc_info=(exc_type, exc, tb))
         for handler in logging.getLogger().handlers:

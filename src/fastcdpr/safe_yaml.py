@@ -10,12 +10,14 @@ text or refuses them (not UTF-8, UTF-16/32, a NUL byte) naming the line.
 
 import yaml
 
+from fastcdpr.refusals import FileRefused
+
 MAX_DEPTH = 50  # nesting levels of mappings and sequences (the config has 7, a robot file 4)
 MAX_NODES = 200_000  # values after alias expansion (the config has about 3 000, a robot file a few hundred)
 BOMS = {b"\xff\xfe\x00\x00": "UTF-32", b"\x00\x00\xfe\xff": "UTF-32", b"\xff\xfe": "UTF-16", b"\xfe\xff": "UTF-16"}
 
 
-class NotTextError(ValueError):
+class NotTextError(FileRefused):
     """Bytes that are not UTF-8 text; the message names the file and the line."""
 
 

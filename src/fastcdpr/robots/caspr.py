@@ -1,5 +1,5 @@
 """CASPR models (``<Model>_cables.xml`` and ``<Model>_bodies.xml``) -> robot-file data, so that
-a CASPR user brings a spatial single-link model over as CASPR loads it (docs/robots.md).
+a CASPR user brings a spatial single-link model over as CASPR loads it (docs/input_files.md).
 
 Cables file: every ``<cable_set id=...>`` (the ``default_cable_set`` of ``<cables>``, else the
 first, is the robot; the others are its cable sets), each ``<cable_ideal name=...>`` with

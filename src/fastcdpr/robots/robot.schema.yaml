@@ -8,7 +8,7 @@ required: [name, gravity_m_per_s2, pose, frame_points_m, platform_points_m, plat
 # Every number is bounded to a physically meaningful range (NaN, infinity and integers too
 # large for a float are refused by the loader), so that no product or square of them
 # overflows: coordinates within +-1e6 m, tensions and forces up to 1e15 N (CASPR writes 1e10 N
-# for "no limit"), masses up to 1e9 kg, radii up to 1e3 m (docs/robots.md).
+# for "no limit"), masses up to 1e9 kg, radii up to 1e3 m (docs/input_files.md).
 $defs:
   coordinate: {type: number, minimum: -1.0e+6, maximum: 1.0e+6}
   force: {type: number, minimum: -1.0e+15, maximum: 1.0e+15}

@@ -5,7 +5,7 @@ The loader is :class:`fastcdpr.safe_yaml.BoundedLoader` (``yaml.safe_load``'s, n
 objects, with nesting, alias expansion and size bounded at parse time) with refusals on top: a
 file larger than :data:`MAX_BYTES` or not UTF-8 text, a mapping key written twice, and a number
 that is NaN, infinite or too large for a float. The schema, ``robot.schema.yaml`` beside this
-module (package data), bounds every number to a physically meaningful range (docs/robots.md).
+module (package data), bounds every number to a physically meaningful range (docs/input_files.md).
 """
 
 import math
@@ -15,13 +15,14 @@ from pathlib import Path
 
 import yaml
 
+from fastcdpr.refusals import FileRefused
 from fastcdpr.safe_yaml import BoundedLoader, NotTextError, decode_text, error_line, problem
 
 MAX_BYTES = 1 << 20  # 1 MiB: a robot file is a few kB
 MAX_INTEGER = 10**18  # larger integers are refused by the loader (the schema bounds every number far below)
 
 
-class RobotFileError(ValueError):
+class RobotFileError(FileRefused):
     """A robot file that cannot be used; the message starts with ``file:line: key:``."""
 
 

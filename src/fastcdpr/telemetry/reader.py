@@ -15,22 +15,30 @@ column                 meaning
 ``exclude``            optional: true/1 for a sample left out on purpose (counted, not dropped)
 =====================  =========================================================================
 
-Anything else is refused with a :class:`TelemetryError` naming the column (and the rows): a
-missing, misnamed or unknown column, a unit that does not fit, non-numeric or NaN values,
-time not increasing, a force <= 0 or outside the tension bounds, a position outside the
-workspace, a file or table over the size limits. The file is only parsed as data.
+Anything else is refused with a :class:`TelemetryError`, one line naming the file and the
+column (and the rows): a missing, misnamed or unknown column, a unit that does not fit,
+non-numeric or NaN values, time not increasing, a force <= 0 or outside the tension bounds, a
+position outside the workspace, a file or table over the size limits, and a file that is not
+the table its suffix says (empty, not UTF-8 text, unterminated quotes, Parquet bytes in a
+.csv, a truncated or damaged Parquet file, a column name written twice). The file is only
+parsed as data.
 """
 
+import io
 import os
 import re
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pyarrow as pa
 import pyarrow.parquet as pq
 
+from fastcdpr.refusals import FileRefused
 from fastcdpr.rotations import euler_matrix
+from fastcdpr.safe_yaml import NotTextError, decode_text
 from fastcdpr.telemetry.model import ENDS
 
 CABLES = range(1, 7)
@@ -52,10 +60,18 @@ QUANTITIES = {
 }
 TEXT_COLUMNS = ("force_end", "exclude")
 SHOWN_ROWS = 5
+SHOWN_PROBLEMS = 10  # of a refusal's problems; SHOWN_ROWS of unknown columns
+PARQUET_MAGIC = b"PAR1"  # the first and last four bytes of a Parquet file
 
 
-class TelemetryError(ValueError):
-    """Bad telemetry; the message names the file, the column and the rows."""
+class TelemetryError(FileRefused):
+    """Bad telemetry; the message (one line) names the file, the column and the rows."""
+
+
+def _refuse(path: Path, what: str, problems: list[str]):
+    shown = "; ".join(problems[:SHOWN_PROBLEMS])
+    more = f"; and {len(problems) - SHOWN_PROBLEMS} more problems" if len(problems) > SHOWN_PROBLEMS else ""
+    raise TelemetryError(f"{path}: {what}: {shown}{more}")
 
 
 @dataclass(frozen=True)
@@ -83,14 +99,17 @@ def _rows(mask: np.ndarray, csv: bool) -> str:
 def resolve_columns(names: list[str]) -> tuple[dict[str, tuple[str, float]], list[str]]:
     """Map each quantity of the schema to its column and SI factor; also the list of problems
     (missing, misnamed or unknown columns, units that do not fit)."""
-    problems, found = [], {}
+    problems, found, unknown = [], {}, []
     pattern = re.compile(r"^(time|x|y|z|yaw|pitch|roll|force_[1-6])_(.+)$")
+    for name, count in Counter(names).items():
+        if count > 1:
+            problems.append(f"column {name!r}: written {count} times")
     for name in names:
         match = pattern.match(name)
         if name in TEXT_COLUMNS:
             continue
         if not match:
-            problems.append(f"column {name!r}: not in the telemetry schema (misnamed?)")
+            unknown.append(name)
             continue
         quantity, unit = match.groups()
         units = UNITS[QUANTITIES[quantity]]
@@ -108,22 +127,56 @@ def resolve_columns(names: list[str]) -> tuple[dict[str, tuple[str, float]], lis
             problems.append(f"missing column {quantity}_<unit> ({kind}; unit {' or '.join(UNITS[kind])})")
     if "force_end" not in names:
         problems.append(f"missing column 'force_end' (where the forces are measured: {' or '.join(ENDS)})")
+    if unknown:
+        more = f" and {len(unknown) - SHOWN_ROWS} more" if len(unknown) > SHOWN_ROWS else ""
+        problems.insert(0, f"column{'s' if len(unknown) > 1 else ''} {', '.join(map(repr, unknown[:SHOWN_ROWS]))}{more}: "
+                        "not in the telemetry schema (misnamed?)")
     return found, problems
+
+
+def _load_parquet(path: Path, raw: bytes, max_samples: int) -> pd.DataFrame:
+    if len(raw) < 12 or not (raw.startswith(PARQUET_MAGIC) and raw.endswith(PARQUET_MAGIC)):
+        text = " (ASCII text: a CSV file?)" if raw and raw[:256].isascii() else ""
+        raise TelemetryError(f"{path}: not a Parquet file: {len(raw)} bytes without the PAR1 marker at both ends{text}")
+    try:
+        file = pq.ParquetFile(io.BytesIO(raw))
+        names = file.schema_arrow.names
+        if twice := [n for n, k in Counter(names).items() if k > 1]:
+            raise TelemetryError(f"{path}: column {twice[0]!r} is written {Counter(names)[twice[0]]} times")
+        if file.metadata.num_rows > max_samples:
+            raise TelemetryError(f"{path}: {file.metadata.num_rows} samples, more than the limit of {max_samples} samples")
+        return file.read().to_pandas()
+    except (pa.ArrowException, OSError, ValueError) as err:
+        if isinstance(err, TelemetryError):
+            raise
+        raise TelemetryError(f"{path}: a damaged Parquet file: {str(err).splitlines()[0]}") from None
+
+
+def _load_csv(path: Path, raw: bytes, max_samples: int) -> pd.DataFrame:
+    if raw.startswith(PARQUET_MAGIC):
+        raise TelemetryError(f"{path}: Parquet bytes in a .csv file: name it .parquet")
+    try:
+        text = decode_text(raw, str(path))
+    except NotTextError as err:
+        raise TelemetryError(str(err)) from None
+    if not text.strip():
+        raise TelemetryError(f"{path}:1: empty: no header line (time_s, x_m, ...)")
+    try:
+        frame = pd.read_csv(io.StringIO(text), dtype=str, keep_default_na=False, nrows=max_samples + 1, comment=None)
+    except (pd.errors.ParserError, ValueError) as err:
+        raise TelemetryError(f"{path}: not a readable CSV table: {str(err).splitlines()[0]}") from None
+    if len(frame) > max_samples:
+        raise TelemetryError(f"{path}: more than the limit of {max_samples} samples")
+    return frame
 
 
 def _load(path: Path, max_samples: int) -> tuple[pd.DataFrame, bool]:
     """The raw table; CSV values are read as text (converted and checked by the caller)."""
-    if path.suffix.lower() == ".parquet":
-        rows = pq.ParquetFile(path).metadata.num_rows
-        if rows > max_samples:
-            raise TelemetryError(f"{path.name}: {rows} samples, more than the limit of {max_samples} samples")
-        return pq.read_table(path).to_pandas(), False
-    if path.suffix.lower() == ".csv":
-        frame = pd.read_csv(path, dtype=str, keep_default_na=False, nrows=max_samples + 1, comment=None)
-        if len(frame) > max_samples:
-            raise TelemetryError(f"{path.name}: more than the limit of {max_samples} samples")
-        return frame, True
-    raise TelemetryError(f"{path.name}: telemetry must be a .parquet or .csv file")
+    loaders = {".parquet": (_load_parquet, False), ".csv": (_load_csv, True)}
+    if path.suffix.lower() not in loaders:
+        raise TelemetryError(f"{path}: telemetry must be a .parquet or .csv file")
+    load, csv = loaders[path.suffix.lower()]
+    return load(path, path.read_bytes(), max_samples), csv
 
 
 def _numeric(frame: pd.DataFrame, column: str, csv: bool, problems: list[str]) -> np.ndarray:
@@ -168,13 +221,17 @@ def read_telemetry(path, limits: dict) -> Telemetry:
         raise TelemetryError(f"telemetry file {str(path)!r} does not exist")
     size_mb = os.stat(path).st_size / 1e6
     if size_mb > limits["max_megabytes"]:
-        raise TelemetryError(f"{path.name}: {size_mb:.1f} MB, more than the limit of {limits['max_megabytes']} MB")
+        raise TelemetryError(f"{path}: {size_mb:.1f} MB, more than the limit of {limits['max_megabytes']} MB")
     frame, csv = _load(path, limits["max_samples"])
     found, problems = resolve_columns([str(c) for c in frame.columns])
+    if not found and "force_end" not in frame:
+        first = f" (first: {str(frame.columns[0])[:40]!r})" if frame.shape[1] else ""
+        raise TelemetryError(f"{path}: not a telemetry table: none of its {frame.shape[1]} columns{first} "
+                             "is in the telemetry schema (time_s, x_m, ..., force_end)")
     if problems:
-        raise TelemetryError(f"{path.name}: bad columns:\n  " + "\n  ".join(problems))
+        _refuse(path, "bad columns", problems)
     if len(frame) < 2:
-        raise TelemetryError(f"{path.name}: {len(frame)} samples; at least 2 are needed")
+        raise TelemetryError(f"{path}: {len(frame)} samples; at least 2 are needed")
     values = {q: _numeric(frame, name, csv, problems) * factor for q, (name, factor) in found.items()}
     end = frame["force_end"].astype(str).str.strip().to_numpy()
     bad_end = ~np.isin(end, ENDS)
@@ -205,7 +262,7 @@ def read_telemetry(path, limits: dict) -> Telemetry:
     if (off := (values["z"] < z_lo) | (values["z"] > z_hi)).any():
         problems.append(f"column {found['z'][0]!r}: position outside the workspace (z not in {ws['z_range_m']} m) at {_rows(off, csv)}")
     if problems:
-        raise TelemetryError(f"{path.name}: bad values:\n  " + "\n  ".join(problems))
+        _refuse(path, "bad values", problems)
     angles = np.stack([values["yaw"], values["pitch"], values["roll"]], axis=-1)
     return Telemetry(
         time=t,

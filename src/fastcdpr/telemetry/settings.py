@@ -26,9 +26,12 @@ def config_errors(section: dict) -> list[str]:
 
 
 def file_errors(section: dict, workdir=".") -> list[str]:
-    """``aas_telemetry.telemetry_file`` when it names no file below ``workdir`` (the workflow's
-    working folder: checked before any job, not by :func:`fastcdpr.config.check_config`,
-    which a user may call from any folder)."""
+    """``aas_telemetry.telemetry_file`` when it names no file. The path is the user's own input,
+    read where it points: relative to ``workdir`` (the workflow's working folder), or absolute,
+    through symbolic links, outside the folder too. It is only read, and the telemetry job
+    validates it as telemetry (:func:`fastcdpr.telemetry.reader.read_telemetry`), which refuses
+    a file that is not (``/etc/passwd`` under any name) in one line. Checked before any job,
+    not by :func:`fastcdpr.config.check_config`, which a user may call from any folder."""
     path = section["telemetry_file"]
     if path is not None and not (Path(workdir) / path).is_file():
         return [f"aas_telemetry.telemetry_file: no such file {path!r} (relative to the working folder)"]
