@@ -37,6 +37,24 @@ def test_an_uncaught_exception_goes_to_the_log_and_to_stderr(tmp_path):
     assert "ValueError: the solver diverged at pose 17" in run.stderr  # Python's own report is kept
 
 
+def test_a_refused_input_file_is_one_line_without_traceback_unless_asked(tmp_path):
+    body = """
+        from fastcdpr.telemetry.reader import TelemetryError
+        raise TelemetryError("data/run.csv: bad values: column 'x_m': not a number at row 3 (line 5)")
+    """
+    run, log = run_step(tmp_path, body)
+    assert run.returncode == 1
+    assert "CRITICAL refused: data/run.csv: bad values: column 'x_m': not a number at row 3 (line 5)" in log
+    assert "Traceback" not in log + run.stderr
+    assert run.stderr.strip() == "refused: data/run.csv: bad values: column 'x_m': not a number at row 3 (line 5)"
+    os.environ["FASTCDPR_TRACEBACK"] = "1"
+    try:
+        run, log = run_step(tmp_path, body)
+    finally:
+        del os.environ["FASTCDPR_TRACEBACK"]
+    assert "Traceback (most recent call last)" in log and "TelemetryError" in run.stderr
+
+
 def test_a_finished_step_logs_its_wall_time_cpu_and_peak_memory(tmp_path):
     run, log = run_step(tmp_path, "import numpy as np; np.ones(50_000_000).sum()\n")
     assert run.returncode == 0

@@ -163,3 +163,24 @@ def test_unknown_format_and_missing_file(good, tmp_path, limits):
         read_telemetry(path, limits)
     with pytest.raises(TelemetryError, match="does not exist"):
         read_telemetry(tmp_path / "none.csv", limits)
+
+
+def test_the_telemetry_file_is_read_where_it_points_and_validated_as_telemetry(good, tmp_path, limits, monkeypatch):
+    """The decided path policy (fastcdpr.telemetry.settings.file_errors): a path written in the
+    user's own config is read relative to the working folder, outside it too, or absolute,
+    through symbolic links; it is only read, then validated, so /etc/passwd is not telemetry."""
+    from fastcdpr.telemetry.settings import file_errors
+
+    work = tmp_path / "work"
+    work.mkdir()
+    good.to_csv(tmp_path / "outside.csv", index=False)
+    (work / "passwd.csv").symlink_to("/etc/passwd")
+    monkeypatch.chdir(work)
+    for path in ("../outside.csv", str(tmp_path / "outside.csv"), "passwd.csv"):
+        assert file_errors({"telemetry_file": path}) == [], path  # the pre-job check: the file exists
+    assert read_telemetry("../outside.csv", limits).force.shape == (len(good), 6)
+    assert read_telemetry(tmp_path / "outside.csv", limits).time.size == len(good)
+    with pytest.raises(TelemetryError, match=r"^passwd.csv: not a (telemetry table|readable CSV table)"):
+        read_telemetry("passwd.csv", limits)
+    assert file_errors({"telemetry_file": "../none.csv"}) == [
+        "aas_telemetry.telemetry_file: no such file '../none.csv' (relative to the working folder)"]

@@ -76,6 +76,8 @@ def test_bad_user_telemetry_stops_with_the_column_named(telemetry_run, tmp_path)
     assert run.returncode != 0
     log = (work / "results" / "logs" / "aas_telemetry_compare.log").read_text() + run.stderr + run.stdout
     assert "'force_5_kN': NaN or infinite sample at row 17" in log
+    job_log = (work / "results" / "logs" / "aas_telemetry_compare.log").read_text()
+    assert "refused: data/run.parquet: bad values:" in job_log and "Traceback" not in job_log  # one line
     assert not (work / "results" / "aas_telemetry").exists() or not any((work / "results" / "aas_telemetry").glob("*.parquet"))
 
 

@@ -14,6 +14,7 @@ from fastcdpr.refusals import FileRefused
 
 MAX_DEPTH = 50  # nesting levels of mappings and sequences (the config has 7, a robot file 4)
 MAX_NODES = 200_000  # values after alias expansion (the config has about 3 000, a robot file a few hundred)
+MAX_INTEGER_DIGITS = 18  # a longer integer is refused (Python would build it, a float not hold it exactly)
 BOMS = {b"\xff\xfe\x00\x00": "UTF-32", b"\x00\x00\xfe\xff": "UTF-32", b"\xff\xfe": "UTF-16", b"\xfe\xff": "UTF-16"}
 
 
@@ -102,3 +103,11 @@ class BoundedLoader(yaml.SafeLoader):
         if node is not None:
             _expanded_size(node, {}, set())
         return node
+
+    def construct_yaml_int(self, node):
+        if sum(c.isdigit() for c in node.value) > MAX_INTEGER_DIGITS:
+            _refuse(f"an integer of more than {MAX_INTEGER_DIGITS} digits", node)
+        return super().construct_yaml_int(node)
+
+
+BoundedLoader.add_constructor("tag:yaml.org,2002:int", BoundedLoader.construct_yaml_int)

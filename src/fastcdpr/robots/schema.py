@@ -4,7 +4,7 @@ errors name the file, the line and the key.
 The loader is :class:`fastcdpr.safe_yaml.BoundedLoader` (``yaml.safe_load``'s, no Python
 objects, with nesting, alias expansion and size bounded at parse time) with refusals on top: a
 file larger than :data:`MAX_BYTES` or not UTF-8 text, a mapping key written twice, and a number
-that is NaN, infinite or too large for a float. The schema, ``robot.schema.yaml`` beside this
+that is NaN or infinite. The schema, ``robot.schema.yaml`` beside this
 module (package data), bounds every number to a physically meaningful range (docs/input_files.md).
 """
 
@@ -19,7 +19,6 @@ from fastcdpr.refusals import FileRefused
 from fastcdpr.safe_yaml import BoundedLoader, NotTextError, decode_text, error_line, problem
 
 MAX_BYTES = 1 << 20  # 1 MiB: a robot file is a few kB
-MAX_INTEGER = 10**18  # larger integers are refused by the loader (the schema bounds every number far below)
 
 
 class RobotFileError(FileRefused):
@@ -69,8 +68,6 @@ def _walk(node, path: tuple, lines: dict, source: str) -> None:
 def _finite(data, path: tuple, lines: dict, source: str) -> None:
     if isinstance(data, float) and not math.isfinite(data):
         raise RobotFileError(f"{_where(source, lines, path)}: {data} is not a finite number")
-    if isinstance(data, int) and not isinstance(data, bool) and abs(data) > MAX_INTEGER:
-        raise RobotFileError(f"{_where(source, lines, path)}: an integer of {len(str(abs(data)))} digits is too large")
     items = data.items() if isinstance(data, dict) else enumerate(data) if isinstance(data, list) else ()
     for key, value in items:
         _finite(value, path + (key,), lines, source)
