@@ -1,0 +1,88 @@
+"""The Robot and its statics where no other test looks (issue 22, part 4): a robot mixing pulley
+and straight cables (its own branch of the structure matrix) against the all-pulley and
+all-straight branches, the chords of an all-pulley robot, and that a Robot cannot be changed."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import fastcdpr as fc
+from fastcdpr.cables.pulley import pulley_direction
+from fastcdpr.robots.model import statics
+
+from .test_caspr_models import MODELS
+
+
+@pytest.fixture(scope="module")
+def ufm():
+    robot = fc.load_robot(fc.shipped_robot("ufm"))
+    assert robot.is_("pulley").all() and robot.m >= 6
+    return robot
+
+
+def _poses(robot, n=5, seed=3):
+    rng = np.random.default_rng(seed)
+    x = np.zeros((n, 3 + (4 if robot.orientation == "quaternion" else 3)))
+    x[:, :3] = rng.normal(0.0, 0.2, (n, 3)) + np.mean(robot.frame_points, axis=0) * [1, 1, 0.5]
+    x[:, 3:6] = rng.normal(0.0, 0.05, (n, 3))
+    return x
+
+
+def test_a_robot_mixing_pulley_and_straight_cables_takes_each_column_from_its_model(ufm):
+    mixed_models = tuple("straight" if i % 2 else "pulley" for i in range(ufm.m))
+    mixed = dataclasses.replace(ufm, models=mixed_models)
+    straight = dataclasses.replace(ufm, models=("straight",) * ufm.m)
+    x = _poses(ufm)
+    got, pulleys, chords = statics(mixed, x), statics(ufm, x), statics(straight, x)
+    pick = mixed.is_("pulley")
+    assert pick.any() and not pick.all()
+    np.testing.assert_allclose(got.A[..., pick], pulleys.A[..., pick], rtol=0, atol=1e-13)
+    np.testing.assert_allclose(got.A[..., ~pick], chords.A[..., ~pick], rtol=0, atol=1e-13)
+    assert not np.allclose(pulleys.A[..., ~pick], chords.A[..., ~pick])  # the two models differ here
+    np.testing.assert_array_equal(got.q, pulleys.q)
+    np.testing.assert_allclose(got.chords, chords.chords, atol=1e-13)
+
+
+def test_the_pulley_columns_are_the_resultant_direction_of_the_pulley_model(ufm):
+    poses = fc.poses(ufm, _poses(ufm, n=3))
+    s = statics(ufm, poses)
+    arms = np.einsum("nij,mj->nmi", poses.rotation, ufm.platform_points)
+    u = np.stack(pulley_direction(ufm.frame_points, ufm.far_frame_points, arms + poses.position[:, None, :], ufm.pulley_radius), axis=-1)
+    np.testing.assert_allclose(np.swapaxes(s.A[:, :3, :], -1, -2), u, atol=1e-13)
+    np.testing.assert_allclose(np.swapaxes(s.A[:, 3:, :], -1, -2), np.cross(arms, u), atol=1e-12)
+
+
+def test_the_chords_of_an_all_pulley_robot_run_from_the_pulley_centre_to_the_first_frame_point(ufm):
+    x = _poses(ufm, n=4)
+    poses = fc.poses(ufm, x)
+    s = statics(ufm, poses)
+    centres = np.einsum("nij,mj->nmi", poses.rotation, ufm.platform_points) + poses.position[:, None, :]
+    np.testing.assert_allclose(s.chords, ufm.frame_points - centres, atol=1e-12)
+    np.testing.assert_allclose(s.arms, centres - poses.position[:, None, :], atol=1e-12)
+    assert s.chords.shape == (4, ufm.m, 3)
+
+
+def _robots():
+    yaml_robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    caspr = fc.load_robot(MODELS / "IPAnema_1" / "IPAnema_1_cables.xml")
+    return [yaml_robot, yaml_robot.subset("all"), caspr, caspr.subset("IROS_CASPR_2016")]
+
+
+@pytest.mark.parametrize("robot", _robots(), ids=lambda r: r.name)
+def test_a_robot_cannot_be_changed(robot):
+    arrays = [f.name for f in dataclasses.fields(robot) if isinstance(getattr(robot, f.name), np.ndarray)]
+    assert {"frame_points", "platform_points", "tension_min", "tension_max", "centre_of_mass"} <= set(arrays)
+    for name in arrays:
+        a = getattr(robot, name)
+        assert not a.flags.writeable, name
+        if a.size:
+            with pytest.raises(ValueError, match="read-only"):
+                a.flat[0] = 1.0
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        robot.mass = 2.0
+    with pytest.raises(TypeError):
+        robot.cable_sets["mine"] = (0, 1, 2, 3, 4, 5)
+    with pytest.raises(TypeError):
+        robot.other_cable_sets["mine"] = robot
+    assert isinstance(robot.cable_names, tuple) and isinstance(robot.models, tuple)
