@@ -213,7 +213,7 @@ def _robot_faults(robot) -> list[str]:
     return faults
 
 
-def _telemetry_faults(tel, limits) -> list[str]:
+def _telemetry_faults(tel) -> list[str]:
     arrays = (tel.time, tel.position, tel.force)
     if not all(np.isfinite(a).all() for a in arrays):
         return ["non-finite values"]
@@ -316,7 +316,7 @@ def _telemetry(raw: bytes, suffix: str):
             from fastcdpr.telemetry.reader import read_telemetry
 
             limits = _shipped_config()["aas_telemetry"]["limits"]
-            return _telemetry_faults(read_telemetry(path, limits), limits)
+            return _telemetry_faults(read_telemetry(path, limits))
 
         return run, path.name
     return write

@@ -24,8 +24,7 @@ from typing import NamedTuple
 import defusedxml.ElementTree as safe_et
 from defusedxml import DefusedXmlException
 
-from fastcdpr.robots.schema import MAX_BYTES, RobotFileError
-from fastcdpr.safe_yaml import NotTextError, decode_text
+from fastcdpr.robots.schema import RobotFileError, read_text
 
 JOINTS = {"SPATIAL_EULER_XYZ": "xyz"}  # CASPR joint type -> our pose orientation
 REFERENCES = ("joint", "com")  # attachment_reference: platform locations from the link frame or the centre of mass
@@ -55,13 +54,7 @@ class _LineParser(safe_et.DefusedXMLParser):
 
 
 def _parse(path: Path, root_tag: str):
-    size = path.stat().st_size
-    if size > MAX_BYTES:
-        raise RobotFileError(f"{path}: {size} bytes, larger than {MAX_BYTES}; not a CASPR model file")
-    try:
-        text = decode_text(path.read_bytes(), str(path))
-    except NotTextError as err:
-        raise RobotFileError(str(err)) from None
+    text = read_text(path, "CASPR model file")
     parser = _LineParser(forbid_dtd=False, forbid_entities=True, forbid_external=True)
     try:
         parser.feed(text)

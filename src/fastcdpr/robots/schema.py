@@ -122,16 +122,20 @@ def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> 
         raise RobotFileError(f"{_where(source, lines, tuple(err.absolute_path))}: {err.message}")
 
 
+def read_text(path: Path, what: str = "robot file") -> str:
+    """The UTF-8 text of a file of at most :data:`MAX_BYTES`, or :class:`RobotFileError`."""
+    size = path.stat().st_size
+    if size > MAX_BYTES:
+        raise RobotFileError(f"{path}: {size} bytes, larger than {MAX_BYTES}; not a {what}")
+    try:
+        return decode_text(path.read_bytes(), str(path))
+    except NotTextError as err:
+        raise RobotFileError(str(err)) from None
+
+
 def read_robot_file(path) -> tuple[dict, dict, str]:
     """Read, parse and validate a robot file; returns (data, lines, source name)."""
     path = Path(path)
-    size = path.stat().st_size
-    if size > MAX_BYTES:
-        raise RobotFileError(f"{path}: {size} bytes, larger than {MAX_BYTES}; not a robot file")
-    try:
-        text = decode_text(path.read_bytes(), str(path))
-    except NotTextError as err:
-        raise RobotFileError(str(err)) from None
-    data, lines = load_text(text, str(path))
+    data, lines = load_text(read_text(path), str(path))
     validate(data, lines, str(path))
     return data, lines, str(path)
