@@ -74,7 +74,8 @@ def _robot_refused(tmp_path, raw: bytes) -> str:
     ((COGIRO + F.ALIAS_BOMB).encode(), ": not valid YAML: more than 200000 values once aliases are expanded"),
     ((COGIRO + "loop: &a [*a]\n").encode(), ": not valid YAML: an alias refers to a node that contains it"),
     ((COGIRO + "deep: " + "[" * 100_000 + "\n").encode(), ": not valid YAML: nesting deeper than 50 levels"),
-    (COGIRO.replace("mass_kg: 91.058", "mass_kg: 1" + "0" * 400).encode(), ": not valid YAML: an integer of more than 18 digits"),
+    (COGIRO.replace("mass_kg: 91.058", "mass_kg: 1" + "0" * 400).encode(), ": not valid YAML: an integer longer than 300 characters"),
+    (COGIRO.replace("mass_kg: 91.058", "mass_kg: 0x" + "f" * 280).encode(), ":33: not valid YAML: an integer too large for a float"),
     (COGIRO.replace("mass_kg: 91.058", "mass_kg: 1.0e+400").encode(), ": platform.mass_kg: inf is not a finite number"),
     (COGIRO.replace("mass_kg: 91.058", "mass_kg: 1.0e+12").encode(), ": platform.mass_kg: 1000000000000.0 is greater than the maximum"),
     (COGIRO.replace("tension_max_N: 5000.0", "tension_max_N: 1.0e+300", 1).encode(),
@@ -211,3 +212,12 @@ def test_a_bad_overlay_is_refused_before_anything_walks_it(tmp_path, raw, messag
     assert time.perf_counter() - start < 5.0
     assert f"{overlay}{message}" in str(err.value), str(err.value)
 
+
+
+def test_an_overlay_with_a_128_bit_seed_is_read(tmp_path):
+    """The integer bound refuses numbers no float holds, not the large seeds numpy recommends
+    (``secrets.randbits(128)``: up to 39 digits)."""
+    overlay = tmp_path / "my.yaml"
+    overlay.write_text(f"ufm:\n  sobol:\n    seed: {2**128 - 1}\n")
+    assert read_config_file(overlay).data == {"ufm": {"sobol": {"seed": 2**128 - 1}}}
+    _check(overlay)

@@ -4,8 +4,9 @@
 parse time: nesting deeper than :data:`MAX_DEPTH` levels, a document of more than
 :data:`MAX_NODES` values once its aliases are expanded (an alias bomb) and an alias that
 refers to a node containing it (``&a [*a]``) are refused as ``yaml.MarkedYAMLError`` with
-the line, before anything walks the document. :func:`decode_text` turns the file's bytes into
-text or refuses them (not UTF-8, UTF-16/32, a NUL byte) naming the line.
+the line, before anything walks the document; an integer too long to parse or too large for
+a float is refused, with its line, when the document is built. :func:`decode_text` turns the
+file's bytes into text or refuses them (not UTF-8, UTF-16/32, a NUL byte) naming the line.
 """
 
 import yaml
@@ -14,7 +15,8 @@ from fastcdpr.refusals import FileRefused
 
 MAX_DEPTH = 50  # nesting levels of mappings and sequences (the config has 7, a robot file 4)
 MAX_NODES = 200_000  # values after alias expansion (the config has about 3 000, a robot file a few hundred)
-MAX_INTEGER_DIGITS = 18  # a longer integer is refused (Python would build it, a float not hold it exactly)
+MAX_INTEGER_LENGTH = 300  # characters of an integer, refused before Python parses it (a 128-bit seed,
+# as numpy recommends, has 39); an integer too large for a float (above 1.8e308, in hex too) is refused
 BOMS = {b"\xff\xfe\x00\x00": "UTF-32", b"\x00\x00\xfe\xff": "UTF-32", b"\xff\xfe": "UTF-16", b"\xfe\xff": "UTF-16"}
 
 
@@ -105,9 +107,14 @@ class BoundedLoader(yaml.SafeLoader):
         return node
 
     def construct_yaml_int(self, node):
-        if sum(c.isdigit() for c in node.value) > MAX_INTEGER_DIGITS:
-            _refuse(f"an integer of more than {MAX_INTEGER_DIGITS} digits", node)
-        return super().construct_yaml_int(node)
+        if len(node.value) > MAX_INTEGER_LENGTH:
+            _refuse(f"an integer longer than {MAX_INTEGER_LENGTH} characters", node)
+        value = super().construct_yaml_int(node)
+        try:
+            float(value)
+        except OverflowError:
+            _refuse("an integer too large for a float (above 1.8e308)", node)
+        return value
 
 
 BoundedLoader.add_constructor("tag:yaml.org,2002:int", BoundedLoader.construct_yaml_int)
