@@ -5,7 +5,7 @@ import pytest
 
 import fastcdpr as fc
 from fastcdpr.studies import robots as study
-from tests.regression import make_workdir, planned_jobs, snakemake
+from tests.regression import ROOT, make_workdir, planned_jobs, snakemake
 
 
 def test_study_tables_share_the_pose_columns_and_agree(config):
@@ -47,3 +47,16 @@ def test_bad_robot_config_stops_before_any_job(tmp_path, old, new, named):
     run = snakemake(work, "-n", check=False)
     assert run.returncode != 0 and named in run.stdout + run.stderr, (run.stdout + run.stderr)[-2000:]
     assert not (work / "results").exists()
+
+
+@pytest.mark.workflow
+def test_a_caspr_robot_has_its_bodies_file_as_an_input(tmp_path):
+    """The platform of a CASPR model is in its bodies file: a change of it reruns the analyses."""
+    work = make_workdir(tmp_path)
+    (work / "caspr.yaml").write_text(
+        "robots:\n  cogiro_caspr:\n    file: tests/data/caspr/models/CoGiRo/CoGiRo_cables.xml\n"
+        "    grid: {x_m: [-2.0, 2.0, 3], y_m: [-2.0, 2.0, 3], z_m: [1.0, 2.0, 2]}\n"
+        "    orientation_deg: [0.0, 0.0, 0.0]\n    tension_method: closed_form\n    ea_N: 2.0e+5\n    moment_ratio_m: 0.1\n")
+    run = snakemake(work, "-n", "results/robots/cogiro_caspr/tensions.parquet", "--configfile", str(work / "caspr.yaml"))
+    inputs = next(line for line in run.stdout.splitlines() if "CoGiRo_cables.xml" in line and "input:" in line)
+    assert inputs.strip().endswith("CoGiRo/CoGiRo_cables.xml, " + str(ROOT / "tests/data/caspr/models/CoGiRo/CoGiRo_bodies.xml"))

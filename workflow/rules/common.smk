@@ -9,6 +9,7 @@ from fastcdpr.config import ConfigError, check_workflow_config
 from fastcdpr.scorecard import TABLES as SCORECARD_TABLES
 from fastcdpr.uncertainty import POINTS, RERUN
 from fastcdpr.config_files import read_config_file
+from fastcdpr.robots.caspr import bodies_beside
 from fastcdpr.plotting.figures import SECTIONS, input_paths, match, output_path, section
 
 
@@ -117,6 +118,14 @@ def servo_params():
 def robot_file(name):
     """The robot file of config robots.<name>.file (relative to the repository)."""
     return str(Path(workflow.basedir) / config["robots"][name]["file"])
+
+
+def robot_inputs(name):
+    """The robot file and, for a CASPR cables file, the bodies file beside it that holds the
+    platform (fastcdpr.robots.caspr.bodies_beside), so that a change of either reruns the robot."""
+    path = robot_file(name)
+    bodies = bodies_beside(path)
+    return [path, str(bodies)] if path.lower().endswith(".xml") and bodies.is_file() else [path]
 
 
 # --- uncertainty: the runs of workflow/rules/uncertainty.smk that the scorecard reads

@@ -30,7 +30,7 @@ rule robots_analysis:
     """Tensions, wrench-feasible workspace with FMI/MMI, interference, and stiffness and worst
     disturbance of one robot over its configured pose grid (one job per robot)."""
     input:
-        lambda wc: robot_file(wc.robot),
+        lambda wc: robot_inputs(wc.robot),
     output:
         **{analysis: f"results/robots/{{robot}}/{analysis}.parquet" for analysis in ROBOT_ANALYSES},
     log:

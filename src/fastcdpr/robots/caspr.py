@@ -117,14 +117,19 @@ def read_bodies(path) -> tuple[dict, str, dict]:
     return platform, JOINTS[kind], lines
 
 
+def bodies_beside(cables) -> Path:
+    """CASPR's place of a model's bodies file: ``<Model>_bodies.xml`` beside ``<Model>_cables.xml``."""
+    cables = Path(cables)
+    return cables.with_name(cables.name.removesuffix("_cables.xml") + "_bodies.xml")
+
+
 def _platform(path: Path, bodies, mass_kg) -> tuple[dict, str, dict, str]:
     """Platform data, orientation, lines and a note of where they come from (see read_caspr)."""
     if mass_kg is not None:
         if bodies is not None:
             raise TypeError("give the bodies file or mass_kg, not both")
         return {"mass_kg": float(mass_kg), "centre_of_mass_m": [0.0, 0.0, 0.0]}, "xyz", {}, f"mass {mass_kg} kg given"
-    beside = path.with_name(path.name.removesuffix("_cables.xml") + "_bodies.xml")
-    bodies = Path(bodies) if bodies is not None else beside
+    bodies = Path(bodies) if bodies is not None else bodies_beside(path)
     if not bodies.is_file():
         raise RobotFileError(f"{path}: no bodies file {bodies.name} (mass, centre of mass) beside it: "
                              "give bodies= (its path) or mass_kg= (the platform mass, centre of mass at the platform origin)")
