@@ -185,9 +185,9 @@ def _cable(path, cable, i: int, frame: dict, platform: dict, com: list, lines: d
 def read_caspr(path, *, bodies=None, mass_kg=None, gravity_m_per_s2: float = 9.81) -> CasprModel:
     """Robot-file data of every cable set of a CASPR cables file (validate each, then
     :func:`fastcdpr.robots.load.robot_from_dict`). The platform comes from ``bodies`` (a bodies
-    file; default: ``<Model>_bodies.xml`` beside ``<Model>_cables.xml``), or, when there is no
-    bodies file, from ``mass_kg`` (centre of mass at the platform origin, CASPR's
-    SPATIAL_EULER_XYZ pose); without either the file is refused. Frame and platform points are
+    file; default: ``<Model>_bodies.xml`` beside ``<Model>_cables.xml``), or from ``mass_kg``
+    instead (centre of mass at the platform origin, CASPR's SPATIAL_EULER_XYZ pose; a bodies
+    file beside is then not read); without either the file is refused. Frame and platform points are
     named ``<cable> frame`` / ``<cable> platform``; the robot of set ``s`` is named
     ``<Model>[s]``."""
     path = Path(path)

@@ -154,8 +154,8 @@ def load_robot(path, *, bodies=None, mass_kg=None) -> Robot:
 def caspr_robot(path, *, bodies=None, mass_kg=None) -> Robot:
     """The robot of a CASPR model's default cable set, named after the model; every cable set of
     the file is one of its cable sets (``robot.subset(name)``, the robot of that set). The
-    platform comes from the bodies file beside the cables file, or ``bodies``, or, without one,
-    ``mass_kg`` (:func:`fastcdpr.robots.caspr.read_caspr`)."""
+    platform comes from the bodies file beside the cables file, or ``bodies``, or ``mass_kg``
+    instead of a bodies file (:func:`fastcdpr.robots.caspr.read_caspr`)."""
     from fastcdpr.robots.caspr import read_caspr
 
     model = read_caspr(path, bodies=bodies, mass_kg=mass_kg)
