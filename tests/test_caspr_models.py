@@ -27,6 +27,26 @@ def _expected(cables: Path) -> tuple[dict, float, list, list]:
     return counts, float(link.findtext("physical/mass")), com, [float(v) for v in link.find("joint").get("q_initial").split()]
 
 
+def _cables_of(cable_set, com) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Frame points, platform points (link frame) and [force_min, force_max] of a <cable_set>,
+    read with the standard parser."""
+    def vector(element, tag):
+        return [float(v) for v in element.findtext(tag).split()]
+
+    frame, platform, bounds = [], [], []
+    for cable in cable_set.findall("cable_ideal"):
+        for att in cable.find("attachments"):
+            if att.tag == "base_rotating_pulley":
+                frame.append(vector(att, "fixed_location"))
+            elif att.findtext("link").strip() == "0":
+                frame.append(vector(att, "location"))
+            else:
+                shift = com if cable.get("attachment_reference") == "com" else [0.0, 0.0, 0.0]
+                platform.append(np.add(vector(att, "location"), shift))
+        bounds.append([float(cable.findtext("properties/force_min")), float(cable.findtext("properties/force_max"))])
+    return np.array(frame), np.array(platform), np.array(bounds)
+
+
 def test_the_test_copies_are_all_eleven_models_with_the_licence():
     assert len(CABLE_FILES) == 11
     assert "BSD 3-Clause" in (MODELS.parent / "LICENSE-CASPR").read_text()
@@ -49,6 +69,10 @@ def test_every_model_loads_with_its_bodies_and_every_cable_set(cables):
     for name, count in counts.items():
         sub = robot.subset(name)
         assert sub.m == count and sub.mass == mass and sub.name == f"{robot.name}[{name}]"
+        frame, platform, bounds = _cables_of(plain_et.parse(cables).getroot().find(f"cable_set[@id='{name}']"), com)
+        np.testing.assert_array_equal(sub.frame_points, frame)
+        np.testing.assert_allclose(sub.platform_points, platform, rtol=0, atol=1e-15)
+        np.testing.assert_array_equal(np.stack([sub.tension_min, sub.tension_max], axis=-1), bounds)
         s = statics(sub, q_initial)  # the load at CASPR's initial pose: the weight, at the centre of mass
         np.testing.assert_allclose(s.q[:3], [0.0, 0.0, 9.81 * mass], rtol=1e-15)
         np.testing.assert_allclose(s.q[3:], np.cross(com, [0.0, 0.0, 9.81 * mass]), atol=1e-12)
