@@ -9,7 +9,7 @@ overlays): mutants of good files, each read as the library reads it and classed 
 * ``accepted``: loaded and sound (a mutation that kept the file valid).
 
 Deterministic: the mutants depend on the seed only. ``tests/test_fuzz_inputs.py`` runs it;
-``python -m tests.fuzz_inputs [--seed N] [--per-kind N]`` prints the counts by file kind (it
+``python -m tests.fuzz_inputs [--seed N] [--show]`` prints the counts by file kind (it
 runs against whatever ``fastcdpr`` is importable, so against an older checkout too).
 """
 
