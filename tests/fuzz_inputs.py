@@ -322,25 +322,30 @@ def _telemetry(raw: bytes, suffix: str):
     return write
 
 
+def check_overlay(path: Path) -> None:
+    """The workflow's check of the shipped config with the overlay ``path`` (ConfigError)."""
+    from fastcdpr.config import ConfigError, check_workflow_config
+    from fastcdpr.config_files import read_config_file
+
+    shipped = ROOT / "config" / "config.yaml"
+    over = read_config_file(path)
+    if over.data is None and over.problems:
+        raise ConfigError(over.problems)
+    base = _shipped_config()
+    merged = _merge(base, over.data) if isinstance(over.data, dict) else base
+    with open(ROOT / "workflow" / "schemas" / "config.schema.yaml") as f:
+        schema = yaml.safe_load(f)
+    check_workflow_config(copy.deepcopy(merged), schema, files=[str(shipped), str(path)],
+                          overlay_files=[str(path)], reference=base)
+
+
 def _overlay(raw: bytes):
     def write(folder: Path):
         path = folder / "overlay.yaml"
         path.write_bytes(raw)
 
         def run():
-            from fastcdpr.config import ConfigError, check_workflow_config
-            from fastcdpr.config_files import read_config_file
-
-            shipped = ROOT / "config" / "config.yaml"
-            over = read_config_file(path)
-            if over.data is None and over.problems:
-                raise ConfigError(over.problems)
-            base = _shipped_config()
-            merged = _merge(base, over.data) if isinstance(over.data, dict) else base
-            with open(ROOT / "workflow" / "schemas" / "config.schema.yaml") as f:
-                schema = yaml.safe_load(f)
-            check_workflow_config(copy.deepcopy(merged), schema, files=[str(shipped), str(path)],
-                                  overlay_files=[str(path)], reference=base)
+            check_overlay(path)
             return []
 
         return run, path.name

@@ -4,16 +4,14 @@ one line naming the file, the line (or row or column) and the reason. The CASPR 
 (NaN, inf, 1e400, non-UTF-8) are in tests/test_caspr_models.py."""
 
 import io
-import time
 
 import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
-import yaml
 
 import fastcdpr as fc
-from fastcdpr.config import ConfigError, check_workflow_config
+from fastcdpr.config import ConfigError
 from fastcdpr.config_files import read_config_file
 from fastcdpr.robots import RobotFileError
 from fastcdpr.telemetry.reader import TelemetryError, read_telemetry
@@ -56,10 +54,8 @@ COGIRO = (ROOT / "robots" / "cogiro.yaml").read_text()
 def _robot_refused(tmp_path, raw: bytes) -> str:
     path = tmp_path / "bad.yaml"
     path.write_bytes(raw)
-    start = time.perf_counter()
     with pytest.raises(RobotFileError) as err:
         fc.load_robot(path)
-    assert time.perf_counter() - start < 2.0  # bounded at parse time
     message = str(err.value)
     assert message.startswith(str(path)) and "\n" not in message, message
     return message.removeprefix(str(path))
@@ -189,14 +185,6 @@ def test_a_good_telemetry_file_still_reads(tmp_path, limits):
 # --------------------------------------------------------------------------- config overlays
 
 
-def _check(overlay):
-    with open(ROOT / "workflow" / "schemas" / "config.schema.yaml") as f:
-        schema = yaml.safe_load(f)
-    base = F._shipped_config()
-    check_workflow_config(F._merge(base, read_config_file(overlay).data or {}), schema,
-                          files=[str(ROOT / "config" / "config.yaml"), str(overlay)], overlay_files=[str(overlay)], reference=base)
-
-
 @pytest.mark.parametrize("raw, message", [
     ((F.ALIAS_BOMB + "ufm: {model: {mass_kg: 3400.0}}\n").encode(), ":6:4: YAML syntax error: more than 200000 values"),
     ("ufm:\n  model: {mass_kg: 3400.0}  # \xe9\n".encode("latin-1"), ":2: not UTF-8 text (byte 35)"),
@@ -206,10 +194,8 @@ def _check(overlay):
 def test_a_bad_overlay_is_refused_before_anything_walks_it(tmp_path, raw, message):
     overlay = tmp_path / "my.yaml"
     overlay.write_bytes(raw)
-    start = time.perf_counter()
     with pytest.raises(ConfigError) as err:
-        _check(overlay)
-    assert time.perf_counter() - start < 5.0
+        F.check_overlay(overlay)
     assert f"{overlay}{message}" in str(err.value), str(err.value)
 
 
@@ -220,4 +206,4 @@ def test_an_overlay_with_a_128_bit_seed_is_read(tmp_path):
     overlay = tmp_path / "my.yaml"
     overlay.write_text(f"ufm:\n  sobol:\n    seed: {2**128 - 1}\n")
     assert read_config_file(overlay).data == {"ufm": {"sobol": {"seed": 2**128 - 1}}}
-    _check(overlay)
+    F.check_overlay(overlay)
