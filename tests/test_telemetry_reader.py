@@ -74,6 +74,14 @@ def test_missing_column(good, tmp_path, limits, kind):
     assert "missing column force_3_<unit>" in msg
 
 
+def test_every_missing_column_is_named_in_the_one_line(good, tmp_path, limits):
+    msg = refused(good[["time_s", "x_m"]], tmp_path, limits)
+    assert ("missing columns y_<unit>, z_<unit> (length; unit m); missing columns yaw_<unit>, pitch_<unit>, roll_<unit> "
+            "(angle; unit deg or rad); missing columns force_1_<unit>, force_2_<unit>, force_3_<unit>, force_4_<unit>, "
+            "force_5_<unit>, force_6_<unit> (force; unit kN or N); missing column 'force_end'") in msg
+    assert "more problems" not in msg and "\n" not in msg
+
+
 def test_misnamed_column(good, tmp_path, limits):
     msg = refused(good.rename(columns={"pitch_deg": "Pitch_deg"}), tmp_path, limits)
     assert "'Pitch_deg': not in the telemetry schema" in msg and "missing column pitch_<unit>" in msg

@@ -122,9 +122,10 @@ def resolve_columns(names: list[str]) -> tuple[dict[str, tuple[str, float]], lis
             problems.append(f"column {name!r}: {quantity} is already given by column {found[quantity][0]!r}")
         else:
             found[quantity] = (name, units[unit])
-    for quantity, kind in QUANTITIES.items():
-        if quantity not in found and not any(p.startswith(f"column '{quantity}_") for p in problems):
-            problems.append(f"missing column {quantity}_<unit> ({kind}; unit {' or '.join(UNITS[kind])})")
+    missing = [q for q in QUANTITIES if q not in found and not any(p.startswith(f"column '{q}_") for p in problems)]
+    for kind in dict.fromkeys(QUANTITIES[q] for q in missing):  # one problem per kind: none hidden by SHOWN_PROBLEMS
+        columns = [f"{q}_<unit>" for q in missing if QUANTITIES[q] == kind]
+        problems.append(f"missing column{'s' if len(columns) > 1 else ''} {', '.join(columns)} ({kind}; unit {' or '.join(UNITS[kind])})")
     if "force_end" not in names:
         problems.append(f"missing column 'force_end' (where the forces are measured: {' or '.join(ENDS)})")
     if unknown:
