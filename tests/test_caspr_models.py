@@ -264,6 +264,8 @@ def test_without_a_bodies_file_the_mass_must_be_given(tmp_path):
     assert fc.load_robot(path, bodies=MODELS / "CoGiRo" / "CoGiRo_bodies.xml").centre_of_mass[2] == 0.264
     given = fc.load_robot(MODELS / "CoGiRo" / "CoGiRo_cables.xml", mass_kg=5.0)  # instead of the bodies file beside
     assert given.mass == 5.0 and not given.centre_of_mass.any()
+    with pytest.raises(RobotFileError, match=r"^/nowhere/X_bodies.xml: no such bodies file \(bodies= of .*CoGiRo_cables.xml\)$"):
+        fc.load_robot(path, bodies="/nowhere/X_bodies.xml")
     with pytest.raises(TypeError, match="not both"):
         fc.load_robot(path, bodies=MODELS / "CoGiRo" / "CoGiRo_bodies.xml", mass_kg=1.0)
     with pytest.raises(TypeError, match="for CASPR cables files"):

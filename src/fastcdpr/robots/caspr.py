@@ -129,7 +129,10 @@ def _platform(path: Path, bodies, mass_kg) -> tuple[dict, str, dict, str]:
         if bodies is not None:
             raise TypeError("give the bodies file or mass_kg, not both")
         return {"mass_kg": float(mass_kg), "centre_of_mass_m": [0.0, 0.0, 0.0]}, "xyz", {}, f"mass {mass_kg} kg given"
-    bodies = Path(bodies) if bodies is not None else bodies_beside(path)
+    given = bodies is not None
+    bodies = Path(bodies) if given else bodies_beside(path)
+    if given and not bodies.is_file():
+        raise RobotFileError(f"{bodies}: no such bodies file (bodies= of {path})")
     if not bodies.is_file():
         raise RobotFileError(f"{path}: no bodies file {bodies.name} (mass, centre of mass) beside it: "
                              "give bodies= (its path) or mass_kg= (the platform mass, centre of mass at the platform origin)")
