@@ -69,7 +69,7 @@ def test_a_small_robot_file_loads():
         ("model: straight, frame_point: B2", "model: pulley, radius_m: 0.1, frame_points: [B1, B2]",
          ":13: cables[1].frame_points: the pulley model needs B1 and B2 on one vertical line"),
         ("  A1: [0.1, 0.0, 0.0]", "  A1: [0.1, 0.0, 0.0", ":9: not valid YAML"),
-        ("platform:\n  mass_kg: 1.0", "platform:\n  mass_kg: 1.0\n  colour: red", ":10: platform: Additional properties are not allowed"),
+        ("platform:\n  mass_kg: 1.0", "platform:\n  mass_kg: 1.0\n  colour: red", ":11: platform.colour: Additional properties are not allowed"),
         (LAST_CABLE, LAST_CABLE + "cable_sets:\n  pair: [c1, c2, c1]\n", ":19: cable_sets.pair[2]: cable 'c1' is listed twice"),
     ],
 )

@@ -114,12 +114,19 @@ def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> 
     lines = lines or {}
     errors = list(jsonschema.Draft202012Validator(robot_schema()).iter_errors(data))
     if errors:
+        def key_path(e) -> tuple:  # an unknown key: its own path (and line), not its mapping's
+            path = tuple(e.absolute_path)
+            if e.validator == "additionalProperties" and isinstance(e.instance, dict):
+                known = e.schema.get("properties", {})
+                path += next(((k,) for k in e.instance if k not in known), ())
+            return path
+
         def position(e) -> tuple:
-            line = lines.get(tuple(e.absolute_path), 0)
+            line = lines.get(key_path(e), 0)
             return (line[1] if isinstance(line, tuple) else line, len(e.absolute_path))
 
         err = min(errors, key=position)
-        raise RobotFileError(f"{_where(source, lines, tuple(err.absolute_path))}: {err.message}")
+        raise RobotFileError(f"{_where(source, lines, key_path(err))}: {err.message}")
 
 
 def read_text(path: Path, what: str = "robot file") -> str:
