@@ -237,5 +237,5 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
         A = np.concatenate([np.stack(u, axis=-2), np.cross(arms, np.stack(u, axis=-2), axis=-2)], axis=-2)
         q = -gravity_wrench(robot, poses)
         t = solve_batched_public(A, q)  # np.linalg.solve on the straightforward assembly
-        expected = np.where(balances(A, t, q, robot.tension_max)[..., None], t, np.nan)
+        expected = np.where(balances(A, t, q)[..., None], t, np.nan)
         assert np.array_equal(square_tensions(robot, poses), expected, equal_nan=True)

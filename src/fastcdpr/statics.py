@@ -39,12 +39,32 @@ def last_axis_max(a: np.ndarray, pairwise=np.maximum) -> np.ndarray:
     return out
 
 
-def balances(A, t, q, t_max) -> np.ndarray:
-    """True (...) where ``A t = q`` holds to round-off (relative to the largest wrench the
-    bounds allow); False for NaN tensions, e.g. at singular poses whose ``q`` is not in the
-    range of ``A`` (a NaN residual compares False)."""
+BALANCE_TOL = 1e-9  # |A t - q| allowed, relative to the round-off scale of A t - q
+FEASIBILITY_TOL = 1e-9  # how far out of its bound a tension still counts as in it, relative to that bound
+# plus the pose's largest tension (the round-off of a solution scales with its own tensions, not
+# with a bound that is not reached: a huge or infinite t_max behaves as no bound)
+
+
+def balances(A, t, q) -> np.ndarray:
+    """True (...) where ``A t = q`` holds to round-off: max_i |A t - q|_i <= :data:`BALANCE_TOL`
+    max_i (sum_j |A_ij| |t_j| + |q_i|), the pose's own wrench scale (the load and the
+    tensions found, whatever the bounds). False for NaN or infinite tensions, e.g. at singular
+    poses whose ``q`` is not in the range of ``A`` (a NaN residual compares False)."""
     residual = np.einsum("...ij,...j->...i", A, t) - q
     residual = last_axis_max(np.abs(residual, out=residual))
-    abs_a = np.abs(A)
-    scale = last_axis_max(last_axis_max(abs_a)) * np.max(np.abs(t_max)) + last_axis_max(np.abs(q))
-    return residual <= 1e-9 * scale
+    scale = last_axis_max(np.einsum("...ij,...j->...i", np.abs(A), np.abs(t)) + np.abs(q))
+    return residual <= BALANCE_TOL * scale
+
+
+def bound_tolerances(t, t_min, t_max) -> tuple[np.ndarray, np.ndarray]:
+    """Tolerances (..., m) N of the lower and upper tension bounds: :data:`FEASIBILITY_TOL`
+    times the bound's size plus the pose's largest finite |t| (``t`` (..., m))."""
+    scale = last_axis_max(np.where(np.isfinite(t), np.abs(t), 0.0))[..., None]
+    return FEASIBILITY_TOL * (np.abs(t_min) + scale), FEASIBILITY_TOL * (np.abs(t_max) + scale)
+
+
+def within_bounds(t, t_min, t_max) -> np.ndarray:
+    """True (...) where every tension (..., m) is inside its bounds to
+    :func:`bound_tolerances` (False for NaN)."""
+    tol_lo, tol_hi = bound_tolerances(t, t_min, t_max)
+    return np.all((t >= t_min - tol_lo) & (t <= t_max + tol_hi), axis=-1)

@@ -35,6 +35,8 @@ from typing import NamedTuple, Sequence
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
+from fastcdpr.statics import balances, within_bounds
+
 RANK_TOL = 1e-9  # relative singular-value threshold for "rank deficient"
 PARALLEL_TOL = 1e-9  # |normal restricted to the section| below which a facet is parallel to it
 
@@ -129,8 +131,22 @@ def is_singular(A: np.ndarray, rank_tol: float = RANK_TOL) -> np.ndarray:
 
 
 def _svd_singular(A: np.ndarray, rank_tol: float) -> np.ndarray:
-    s = np.linalg.svd(A, compute_uv=False)
-    return s[..., -1] <= rank_tol * s[..., 0]
+    """s_min <= rank_tol s_max for a flat stack (k, n, m); a matrix that is not finite (or
+    whose SVD fails) counts as singular."""
+    out = np.ones(len(A), dtype=bool)
+    finite = np.isfinite(A).all(axis=(-2, -1))
+    for i in [np.flatnonzero(finite)] if finite.any() else []:
+        try:
+            s = np.linalg.svd(A[i], compute_uv=False)
+            out[i] = s[..., -1] <= rank_tol * s[..., 0]
+        except np.linalg.LinAlgError:  # e.g. entries near the overflow limit: one matrix at a time
+            for j in i:
+                try:
+                    s = np.linalg.svd(A[j], compute_uv=False)
+                    out[j] = s[-1] <= rank_tol * s[0]
+                except np.linalg.LinAlgError:
+                    pass
+    return out
 
 
 class _DualBasis(NamedTuple):
@@ -158,7 +174,7 @@ def _dual_basis(A: np.ndarray, rank_tol: float) -> _DualBasis:
         inv[regular] = np.linalg.inv(B[regular])
     with np.errstate(invalid="ignore", over="ignore"):
         kappa = np.sqrt(np.einsum("kij,kij->k", A, A) * np.einsum("kij,kij->k", inv, inv))
-    proven = kappa < 1.0 / rank_tol
+    proven = kappa < 1.0 / rank_tol  # False where A is not finite (NaN kappa): singular by _svd_singular
     singular = np.zeros(k, dtype=bool)
     if not proven.all():
         singular[~proven] = _svd_singular(A[~proven], rank_tol)
@@ -295,8 +311,9 @@ def _members(subsets: np.ndarray, m: int) -> np.ndarray:
 def _box_extremes(proj: np.ndarray, t_min: np.ndarray, t_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """max and min of sum_j proj_j t_j over the tension box (bounds broadcast to ``proj``),
     summed over the last axis."""
-    lo, hi = proj * t_min, proj * t_max
-    return np.maximum(lo, hi).sum(axis=-1), np.minimum(lo, hi).sum(axis=-1)
+    with np.errstate(invalid="ignore"):  # 0 x inf: the cable does not move the facet (fmax/fmin drop the NaN)
+        lo, hi = proj * t_min, proj * t_max
+    return np.fmax(lo, hi).sum(axis=-1), np.fmin(lo, hi).sum(axis=-1)
 
 
 def facet_slack(facets: Facets, q: np.ndarray) -> np.ndarray:
@@ -409,14 +426,18 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
             c, p, valid = _dual_normals(basis, complements, rank_tol)
             t0 = np.zeros((len(A), m))
             t0[:, :n] = np.einsum("kij,kj->ki", basis.inv, q)  # A t0 = q
-            mid, half = 0.5 * (t_max + t_min), 0.5 * (t_max - t_min)
-            spread = np.einsum("kct,kct->ck", np.abs(p), half[:, complements])  # box extremes: p . mid +- |p| . half
-            cq = np.einsum("kct,kct->ck", p, (t0 - mid)[:, complements])  # relative to p . mid
-            upper, lower = spread, -spread
+            below, above = (t0 - t_min)[:, complements], (t_max - t0)[:, complements]  # room to each bound
+            # b+ - c.q = sum_t max(p_t above_t, -p_t below_t), c.q - b- = sum_t max(p_t below_t, -p_t above_t):
+            # no cancellation against the bounds themselves, so a huge or infinite t_max is no bound
+            pa, pb = p * above, p * below
+            to_upper = np.fmax(pa, -pb).sum(axis=-1).T
+            to_lower = np.fmax(pb, -pa).sum(axis=-1).T
             norm_f = np.einsum("kci,kci->ck", c[..., :n_force], c[..., :n_force])
             norm_m = np.einsum("kci,kci->ck", c[..., n_force:], c[..., n_force:])
             valid = valid.T
-        slack = np.where(valid, np.minimum(upper - cq, cq - lower), np.inf)  # (C, k)
+        if m == n:
+            to_upper, to_lower = upper - cq, cq - lower
+        slack = np.where(valid, np.minimum(to_upper, to_lower), np.inf)  # (C, k)
         norm = norm_f + norm_m
         margin = (slack / np.sqrt(norm)).min(axis=0)
 
@@ -434,8 +455,11 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
         facets = hyperplane_shifting(A[other], t_min[other], t_max[other], rank_tol, general=True)
         ref = indices_from_facets(facets, q[other], n, n_force)
         fmi[other], mmi[other], margin[other] = ref.fmi, ref.mmi, ref.margin
+    broken = ~(np.isfinite(A).all(axis=(-2, -1)) & np.isfinite(q).all(axis=-1))
+    if broken.any():  # no wrench set to measure (e.g. a zero-length cable's NaN direction)
+        fmi[broken], mmi[broken], margin[broken] = np.nan, np.nan, np.nan
     feasible = (margin >= 0.0) & ~basis.singular
-    return MarginIndices(fmi, mmi, feasible, margin, basis.singular)
+    return MarginIndices(fmi, mmi, feasible, margin, basis.singular | broken)
 
 
 def indices_from_facets(facets: Facets, q: np.ndarray, n: int, n_force: int = 3) -> MarginIndices:
@@ -566,35 +590,59 @@ def margin_indices_method1(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: 
 # --------------------------------------------------------------------------- LP check
 
 
-def _lp(A, q, t_min, t_max, direction):
+def lp_scale(A: np.ndarray, q: np.ndarray, t_min) -> float:
+    """The tension scale of one pose that its LPs are solved in, N: the larger of the tension
+    that carries the load, |q|_inf / max |A_ij|, and the largest finite |t_min| (1 if both
+    are 0). Not the largest bound: a huge t_max then is no bound, and HiGHS's absolute
+    tolerances (1e-10 here) are relative to the pose's own forces."""
+    A, q = np.asarray(A, dtype=float), np.asarray(q, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        load = np.max(np.abs(q), initial=0.0) / np.max(np.abs(A), initial=0.0)
+    lower = np.max(np.abs(np.asarray(t_min, dtype=float)), initial=0.0, where=np.isfinite(t_min))
+    scale = max(load if np.isfinite(load) else 0.0, float(lower))
+    return scale if scale > 0 else 1.0
+
+
+LP_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+def lp_solve(A, q, t_min, t_max, cost, direction=None):
+    """HiGHS on min cost . t s.t. A t = q (+ s direction, s >= 0 the last variable when a
+    direction is given), t_min <= t <= t_max, in the units of :func:`lp_scale`; the result's
+    ``x`` is in N (``status`` 0 solved, 2 infeasible, 3 unbounded). One pose."""
     from scipy.optimize import linprog  # here: scipy.optimize costs a second of import
 
     A = np.asarray(A, dtype=float)
     q = np.asarray(q, dtype=float)
-    n, m = A.shape
+    m = A.shape[-1]
     t_min = np.broadcast_to(np.asarray(t_min, dtype=float), (m,))
     t_max = np.broadcast_to(np.asarray(t_max, dtype=float), (m,))
-    tau = float(np.max(np.abs(t_max))) or 1.0  # scale tensions to ~1
-    if direction is None:
-        bounds = list(zip(t_min / tau, t_max / tau))
-        res = linprog(np.zeros(m), A_eq=A, b_eq=q / tau, bounds=bounds, method="highs")
-        return res, tau
-    d = np.asarray(direction, dtype=float)
-    a_eq = np.hstack([A, -d[:, None]])
-    cost = np.zeros(m + 1)
-    cost[-1] = -1.0
-    bounds = list(zip(t_min / tau, t_max / tau)) + [(0.0, None)]
-    res = linprog(cost, A_eq=a_eq, b_eq=q / tau, bounds=bounds, method="highs")
-    return res, tau
+    if not (np.isfinite(A).all() and np.isfinite(q).all()):
+        from scipy.optimize import OptimizeResult
+
+        return OptimizeResult(status=2, x=None, message="structure matrix or load not finite")
+    tau = lp_scale(A, q, t_min)
+    bounds = list(zip(t_min / tau, t_max / tau))
+    if direction is not None:
+        A = np.hstack([A, -np.asarray(direction, dtype=float)[:, None]])
+        bounds.append((0.0, None))
+    res = linprog(cost, A_eq=A, b_eq=q / tau, bounds=bounds, method="highs", options=LP_OPTIONS)
+    if res.x is not None:
+        res.x = res.x * tau
+    return res
 
 
 def lp_feasible(A: np.ndarray, q: np.ndarray, t_min, t_max) -> tuple[bool, np.ndarray]:
     """Independent membership check (HiGHS): is there ``t_min <= t <= t_max`` with ``A t = q``?
-    Returns (feasible, tensions or NaN). One pose."""
-    res, tau = _lp(A, q, t_min, t_max, None)
+    Returns (feasible, tensions or NaN). The solution is checked as the solvers' are
+    (:func:`fastcdpr.statics.balances`, :func:`fastcdpr.statics.within_bounds`). One pose."""
+    m = np.shape(A)[-1]
+    res = lp_solve(A, q, t_min, t_max, np.zeros(m))
     if res.status != 0:
-        return False, np.full(np.shape(A)[-1], np.nan)
-    return True, res.x * tau
+        return False, np.full(m, np.nan)
+    t = res.x
+    ok = bool(balances(np.asarray(A, float), t, np.asarray(q, float)) & within_bounds(t, t_min, t_max))
+    return ok, (t if ok else np.full(m, np.nan))
 
 
 def lp_max_step(A: np.ndarray, q: np.ndarray, direction: np.ndarray, t_min, t_max) -> tuple[bool, float]:
@@ -603,8 +651,14 @@ def lp_max_step(A: np.ndarray, q: np.ndarray, direction: np.ndarray, t_min, t_ma
     With ``direction = [u; 0]`` (u a unit force, moments held) this is how much force the
     cables can add along u: the ray length from the state point to the boundary of the force
     cross-section, whose minimum over u is the FMI. Returns (False, NaN) when ``q`` is
-    outside the AWS (the LP is infeasible). One pose; N (or N m)."""
-    res, tau = _lp(A, q, t_min, t_max, direction)
+    outside the AWS (the LP is infeasible), (True, inf) when no bound limits s. One pose;
+    N (or N m)."""
+    m = np.shape(A)[-1]
+    cost = np.zeros(m + 1)
+    cost[-1] = -1.0
+    res = lp_solve(A, q, t_min, t_max, cost, direction)
+    if res.status == 3:
+        return True, float("inf")
     if res.status != 0:
         return False, float("nan")
-    return True, float(res.x[-1] * tau)
+    return True, float(res.x[-1])

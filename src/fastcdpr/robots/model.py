@@ -293,7 +293,7 @@ def square_tensions(robot: Robot, poses) -> np.ndarray:
         raise ValueError(f"the square solve needs six cables, {robot.name} has {robot.m}")
     A, q = _structure(robot, as_poses(robot, poses))[:2]
     t = solve_batched(A, q)
-    t[~balances(A, t, q, robot.tension_max)] = np.nan
+    t[~balances(A, t, q)] = np.nan
     return t
 
 
