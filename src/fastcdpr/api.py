@@ -198,7 +198,7 @@ def wrench_set(robot: Robot, poses) -> Facets:
     return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
 
 
-def margins(robot: Robot, poses, wrench=None) -> MarginIndices:
+def margins(robot: Robot, poses, wrench=None, limits=None) -> MarginIndices:
     """Force and moment margin indices FMI (N) and MMI (N m) of the platform's weight.
 
     Parameters
@@ -209,11 +209,17 @@ def margins(robot: Robot, poses, wrench=None) -> MarginIndices:
         Any other external wrench on the platform (N, N m about the platform origin, base
         frame), e.g. auxiliary branches or wind: the cables must then supply
         -(gravity + wrench).
+    limits : dict, optional
+        Work-size limits ``{memory_gib, job_hours}`` (default the shipped config's): a robot
+        whose 2 C(m, 5) facets pass them is refused before anything is allocated
+        (:class:`fastcdpr.work_estimate.WorkLimitError`, naming the number of facets).
 
     Returns
     -------
     fastcdpr.wrench_sets.MarginIndices
-        ``fmi``, ``mmi``, ``feasible``, ``margin``, ``singular``, each (...).
+        ``fmi``, ``mmi``, ``feasible``, ``margin``, ``singular``, each (...); NaN indices,
+        ``feasible`` False and ``singular`` True where the structure matrix is not finite
+        (e.g. a cable of zero length).
 
     References
     ----------
@@ -229,7 +235,7 @@ def margins(robot: Robot, poses, wrench=None) -> MarginIndices:
     _analysable(robot)
     st = statics(robot, poses)
     q = st.q if wrench is None else st.q - np.asarray(wrench, dtype=float)
-    return margin_indices(st.A, q, robot.tension_min, robot.tension_max)
+    return margin_indices(st.A, q, robot.tension_min, robot.tension_max, limits=limits)
 
 
 def sag_margins(robot: Robot, poses, samples: int = 33) -> SagMargins:

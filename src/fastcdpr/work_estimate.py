@@ -65,6 +65,15 @@ WIND_KEPT_B = 1400.0  # bytes per kept time step (three schemes' histories and t
 WIND_REOPT_STEP_S = 3.0e-4  # one seed x step with the branch forces re-optimised (an LP per step)
 
 
+MARGIN_ENTRY_S = 1.0e-8  # one (pose, cable subset, complement cable) entry of method II (bench_margins_cables:
+# 13 and 54 us per pose for 10 and 12 cables, 1260 and 5544 entries; 2-core machine, 2026-12)
+MARGIN_ENTRY_B = 160.0  # bytes per entry of a block held at once (products, slacks, normals, the index tables)
+MARGIN_PLAN_S = 4.0e-6  # method II's index tables, per entry of a pose, built once (Python; 3.3 us at 20 cables)
+MARGIN_PLAN_B = 100.0  # bytes of those tables per entry (the minors' Python keys and the index arrays)
+MARGIN_BLOCK_ENTRIES = 2048 * 56 * 3  # fastcdpr.wrench_sets.BLOCK_ENTRIES: the entries of one block
+LIBRARY_LIMITS = {"memory_gib": 4.0, "job_hours": 2.0}  # the shipped config's limits, for a library call given none
+
+
 @dataclass(frozen=True)
 class Factor:
     """One factor of a work size: how many of ``what``, set by the config ``keys``."""
@@ -642,6 +651,42 @@ def main(argv=None) -> int:
         print("\n".join(errs) if errs else f"within limits: {yaml.safe_dump(config['limits'], default_flow_style=True).strip()}")
         return 1 if errs else 0
     return 0
+
+
+class WorkLimitError(ValueError):
+    """A computation that would pass the work-size limits, refused before it allocates."""
+
+
+def margins_estimate(m: int, n: int, poses: int) -> Estimate:
+    """The work of the wrench set by hyperplane shifting / method II (fastcdpr.wrench_sets)
+    for ``poses`` poses of an ``m``-cable robot with ``n`` DOF: C(m, n-1) cable subsets (2 C
+    facets) per pose, each with the m - n + 1 cables outside it, held a block at a time."""
+    subsets, outside = math.comb(m, n - 1), m - n + 1
+    entries = subsets * outside
+    held = max(MARGIN_BLOCK_ENTRIES, entries) if poses > 0 else 0
+    part = Part("the wrench set's facet pairs (method II)",
+                (Factor("poses", poses), Factor(f"cable subsets C({m}, {n - 1})", subsets), Factor("cables outside each", outside)),
+                "entries", MARGIN_ENTRY_S, MARGIN_ENTRY_B, held=held, held_what="one block")  # fmt: skip
+    plan = Part("its index tables (once)", (Factor("entries per pose", entries),), "entries", MARGIN_PLAN_S, MARGIN_PLAN_B)
+    return Estimate("margins", [part, plan], base_bytes=0.0)
+
+
+def check_margins_work(m: int, n: int, poses: int, limits: dict | None = None) -> None:
+    """Raise :class:`WorkLimitError` (naming the number of facets) when
+    :func:`margins_estimate` passes ``limits`` (``memory_gib``, ``job_hours``; default
+    :data:`LIBRARY_LIMITS`, the shipped config's)."""
+    limits = LIBRARY_LIMITS | (limits or {})
+    e = margins_estimate(m, n, poses)
+    memory = sum(p.bytes for p in e.parts)  # the tables and a block are held together
+    found = []
+    if memory > limits["memory_gib"] * GIB:
+        found.append(f"about {_fmt_bytes(memory)} of memory > limits.memory_gib = {limits['memory_gib']:g}")
+    if e.seconds > limits["job_hours"] * 3600:
+        found.append(f"about {_fmt_seconds(e.seconds)} of CPU > limits.job_hours = {limits['job_hours']:g}")
+    if found:
+        raise WorkLimitError(f"the available wrench set of {m} cables has {2 * math.comb(m, n - 1):,} facets "
+                             f"(2 C({m}, {n - 1})) per pose; at {poses:,} poses: {' and '.join(found)} (estimated). "
+                             f"Analyse a cable set of fewer cables, or raise the limits on purpose")
 
 
 def merge_config(base: dict, new: dict) -> None:

@@ -29,13 +29,16 @@ violated facet is parallel to the section, i.e. the cross-section is empty), and
 gives ``singular`` True, ``feasible`` False and radii <= 0.
 """
 
+from functools import lru_cache
 from itertools import combinations
+from math import comb
 from typing import NamedTuple, Sequence
 
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from fastcdpr.statics import balances, within_bounds
+from fastcdpr.work_estimate import MARGIN_BLOCK_ENTRIES as BLOCK_ENTRIES, check_margins_work
 
 RANK_TOL = 1e-9  # relative singular-value threshold for "rank deficient"
 PARALLEL_TOL = 1e-9  # |normal restricted to the section| below which a facet is parallel to it
@@ -184,11 +187,13 @@ def _dual_basis(A: np.ndarray, rank_tol: float) -> _DualBasis:
     return _DualBasis(inv, null, proven, singular)
 
 
+@lru_cache(maxsize=None)
 def _subsets(m: int, n: int) -> tuple[np.ndarray, np.ndarray]:
     """The cable subsets of size n-1 in ``itertools.combinations`` order (C, n-1) and their
     complements (C, m-n+1), each sorted."""
     subsets = np.array(list(combinations(range(m), n - 1)), dtype=int).reshape(-1, n - 1)
     complements = np.array([[j for j in range(m) if j not in s] for s in subsets], dtype=int)
+    subsets.flags.writeable = complements.flags.writeable = False  # cached: shared by every call
     return subsets, complements
 
 
@@ -209,9 +214,10 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
     of the rows T of the null basis (p_T = 1 for m = n), and c = B^-T p_B (its block
     entries). Rank n-1 test of S: |p_T| > rank_tol prod_l |N_T e_l| (Hadamard's bound;
     always true for m = n)."""
-    N = basis.null[:, complements]  # (k, C, r+1, r)
-    k, C, _, r = N.shape
-    n = basis.inv.shape[1]
+    k, m, r = basis.null.shape
+    C, n = len(complements), basis.inv.shape[1]
+    if r in (1, 2):
+        N = basis.null[:, complements]  # (k, C, r+1, r)
     if r == 0:
         p = np.ones((k, C, 1))
     elif r == 1:
@@ -221,16 +227,68 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
         p = np.stack([u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1], u[..., 2] * v[..., 0] - u[..., 0] * v[..., 2],
                       u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]], axis=-1)  # fmt: skip
     else:
-        keep = [np.array([j for j in range(r + 1) if j != i]) for i in range(r + 1)]
-        p = np.stack([(-1) ** i * np.linalg.det(N[..., keep[i], :]) for i in range(r + 1)], axis=-1)
+        p = _null_cross_products(basis.null[:, :n], n, r)
     if r == 0:
         valid = np.ones((k, C), dtype=bool)
     else:
-        ref = np.prod(np.sqrt(np.einsum("kctl,kctl->kcl", N, N)), axis=-1)
-        valid = np.einsum("kct,kct->kc", p, p) > (rank_tol * ref) ** 2
-    block = (complements[:, :, None] == np.arange(n)).astype(float)  # (C, r+1, n): T_t as a block column
-    p_block = np.ascontiguousarray(np.einsum("kct,ctj->kcj", p, block, optimize=True))  # p on the block columns
+        member = np.zeros((C, m))  # T's indicator: the column norms over T as one product, not a gather
+        member[np.arange(C)[:, None], complements] = 1.0
+        ref2 = np.prod(np.tensordot(basis.null * basis.null, member, axes=(1, 1)), axis=1)  # one gemm, (k, C)
+        valid = np.einsum("kct,kct->kc", p, p) > rank_tol**2 * ref2
+    face, slot = np.nonzero(complements < n)  # p on the block columns
+    p_block = np.zeros((k, C, n))
+    p_block[:, face, complements[face, slot]] = p[:, face, slot]
     return _DualNormals(np.matmul(p_block, basis.inv), p, valid)
+
+
+@lru_cache(maxsize=None)
+def _minor_plan(n: int, r: int):
+    """Index tables for :func:`_null_cross_products`: per size s = 1 ... min(n, r) the s x s
+    minors of an (n, r) matrix Y as a Laplace expansion along their first column,
+    (rows (M_s, s), first column (M_s,), sub-minor indices into size s-1 (M_s, s), signs
+    (M_s, s)); and for every complement T (r+1 of the m = n + r cables, in
+    :func:`_subsets` order) and i, where its minor det(N_{T \\ t_i}) of N = [Y; I] sits in
+    the concatenated minors and its sign, including the (-1)^i of the cross product."""
+    levels, local, index = [], {((), ()): 0}, {((), ()): 0}  # position in its size / in all sizes
+    for size in range(1, min(n, r) + 1):
+        keys = [(rows, cols) for rows in combinations(range(n), size) for cols in combinations(range(r), size)]
+        rows = np.array([k[0] for k in keys], dtype=int).reshape(-1, size)
+        col0 = np.array([k[1][0] for k in keys], dtype=int)
+        sub = np.array([[local[(k[0][:l] + k[0][l + 1:], k[1][1:])] for l in range(size)] for k in keys], dtype=int)
+        levels.append((rows, col0, sub, np.tile((-1.0) ** np.arange(size), (len(keys), 1))))
+        local = {key: j for j, key in enumerate(keys)}
+        index.update({key: len(index) + j for j, key in enumerate(keys)})
+    m = n + r
+    gather, signs = [], []
+    for S in combinations(range(m), n - 1):
+        T = tuple(j for j in range(m) if j not in S)
+        g, sg = [], []
+        for i in range(r + 1):
+            U = T[:i] + T[i + 1:]
+            top = tuple(u for u in U if u < n)
+            bottom = [u - n for u in U if u >= n]
+            cols = tuple(col for col in range(r) if col not in bottom)
+            # det(N_U) = sign(cols + bottom) det(Y[top, cols]): the inversions are the columns in
+            # cols after each of bottom
+            parity = sum(r - 1 - j - (len(bottom) - 1 - a) for a, j in enumerate(bottom))
+            g.append(index[(top, cols)])
+            sg.append((-1.0) ** (parity + i))
+        gather.append(g)
+        signs.append(sg)
+    return levels, np.array(gather, dtype=int), np.array(signs)
+
+
+def _null_cross_products(Y: np.ndarray, n: int, r: int) -> np.ndarray:
+    """p_T (k, C, r+1) of :func:`_dual_normals` for r >= 3: the generalised cross products
+    of the rows T of the null basis N = [Y; I] (Y (k, n, r)), from all the minors of Y at
+    once (C(m, n) of them instead of (r+1) C(m, n-1) determinants; Jacobi: every r x r minor
+    of [Y; I] is a minor of Y), each size by a Laplace expansion of the one below."""
+    levels, gather, sign = _minor_plan(n, r)
+    values = [np.ones((len(Y), 1))]
+    for rows, col0, sub, sgn in levels:
+        entries = Y[:, rows, col0[:, None]]  # (k, M_s, s)
+        values.append(np.einsum("kms,kms->km", entries * sgn, values[-1][:, sub]))
+    return np.concatenate(values, axis=1)[:, gather] * sign
 
 
 def _normals_general(A: np.ndarray, subsets: np.ndarray, rank_tol: float) -> tuple[np.ndarray, np.ndarray]:
@@ -261,7 +319,8 @@ def _flat(A, t_min, t_max, q=None):
     return flat(A, (n, m)), flat(t_min, (m,)), flat(t_max, (m,)), qf, batch
 
 
-def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL, general: bool = False) -> Facets:
+def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL, general: bool = False,
+                        limits: dict | None = None) -> Facets:
     """Facets of the AWS by hyperplane shifting (section 3.1, eqs (4)-(5)), batched.
 
     For each of the C(m, n-1) cable subsets (``itertools.combinations`` order) the unit
@@ -270,10 +329,13 @@ def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL,
     ``[C, 2C)`` the "-" sides. The normals come from the null space of A
     (:func:`_dual_normals`; for m = n the rows of A^-1, so the facets are
     t_min <= A^-1 x <= t_max); poses of unproven rank, or all with ``general=True``, take
-    cofactors. ``A`` (..., n, m), ``t_min``/``t_max`` scalars or (..., m), N.
+    cofactors. ``A`` (..., n, m), ``t_min``/``t_max`` scalars or (..., m), N. Refused
+    (:class:`fastcdpr.work_estimate.WorkLimitError`) before anything is allocated when the
+    facets pass the work-size ``limits`` (default the shipped config's).
     """
     A, t_min, t_max, _, batch = _flat(A, t_min, t_max)
     n, m = A.shape[-2:]
+    check_margins_work(m, n, len(A), limits)
     subsets, complements = _subsets(m, n)
     basis = _dual_basis(A, rank_tol)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -387,7 +449,8 @@ class MarginIndices(NamedTuple):
     singular: np.ndarray
 
 
-def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3, rank_tol: float = RANK_TOL) -> MarginIndices:
+def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3, rank_tol: float = RANK_TOL,
+                   limits: dict | None = None) -> MarginIndices:
     """FMI and MMI by method II for batched poses (section 3.3): force section at the state
     moment, moment section at the state force. ``A`` (..., n, m), ``q`` (..., n), the first
     ``n_force`` coordinates are forces; any m >= n.
@@ -398,14 +461,19 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
     with A t0 = q (t0 = B^-1 q, 0), and its distance within a section (eq (7)) is
     s / |c restricted to the free coordinates|. One n x n inverse per pose and O(C (m - n + 1))
     products; poses of unproven rank take the facets of :func:`hyperplane_shifting`, so every
-    result equals :func:`indices_from_facets` to round-off."""
+    result equals :func:`indices_from_facets` to round-off. Refused as
+    :func:`hyperplane_shifting` is when the facets pass the work-size ``limits``."""
     A, t_min, t_max, q, batch = _flat(A, t_min, t_max, q)
-    parts = [_margin_block(A[i : i + BLOCK], q[i : i + BLOCK], t_min[i : i + BLOCK], t_max[i : i + BLOCK], n_force,
-                           rank_tol) for i in range(0, max(len(A), 1), BLOCK)]  # fmt: skip
+    n, m = A.shape[-2:]
+    check_margins_work(m, n, len(A), limits)
+    block = min(BLOCK, max(1, BLOCK_ENTRIES // (comb(m, n - 1) * (m - n + 1))))
+    parts = [_margin_block(A[i : i + block], q[i : i + block], t_min[i : i + block], t_max[i : i + block], n_force,
+                           rank_tol) for i in range(0, max(len(A), 1), block)]  # fmt: skip
     return MarginIndices(*(np.concatenate(a).reshape(batch) for a in zip(*parts)))
 
 
-BLOCK = 2048  # poses per block of margin_indices: its (poses, subsets, n) arrays stay in cache
+BLOCK = 2048  # poses per block of margin_indices at most, and at most BLOCK_ENTRIES (poses, subsets,
+# m - n + 1) entries (2048 poses of an 8-cable robot, fewer of more cables): its arrays stay in cache
 
 
 def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
