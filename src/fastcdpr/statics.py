@@ -58,9 +58,10 @@ def balances(A, t, q) -> np.ndarray:
 
 def bound_tolerances(t, t_min, t_max) -> tuple[np.ndarray, np.ndarray]:
     """Tolerances (..., m) N of the lower and upper tension bounds: :data:`FEASIBILITY_TOL`
-    times the bound's size plus the pose's largest finite |t| (``t`` (..., m))."""
-    scale = last_axis_max(np.where(np.isfinite(t), np.abs(t), 0.0))[..., None]
-    return FEASIBILITY_TOL * (np.abs(t_min) + scale), FEASIBILITY_TOL * (np.abs(t_max) + scale)
+    times the bound's size (0 if infinite) plus the pose's largest finite |t| (``t`` (..., m))."""
+    size = lambda a: np.where(np.isfinite(a), np.abs(a), 0.0)  # noqa: E731 (an infinite bound: no tolerance needed)
+    scale = last_axis_max(size(t))[..., None]
+    return FEASIBILITY_TOL * (size(t_min) + scale), FEASIBILITY_TOL * (size(t_max) + scale)
 
 
 def within_bounds(t, t_min, t_max) -> np.ndarray:

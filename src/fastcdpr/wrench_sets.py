@@ -346,8 +346,9 @@ def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL,
     valid = dual.valid.copy()
     other = ~basis.proven | general
     if other.any():
-        cs, vs = _normals_general(A[other], subsets, rank_tol)
-        ps = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", cs, A[other]))
+        with np.errstate(invalid="ignore"):  # a structure matrix that is not finite: invalid facets
+            cs, vs = _normals_general(A[other], subsets, rank_tol)
+            ps = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", cs, A[other]))
         c[other], valid[other] = cs, vs
         upper[other], lower[other] = _box_extremes(ps, t_min[other][:, None], t_max[other][:, None])
     normal = np.concatenate([c, -c], axis=-2)
