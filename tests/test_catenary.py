@@ -229,3 +229,28 @@ def test_a_singular_step_matrix_gives_nan_for_its_pose_only():
     assert np.isnan(x[:, 2]).all()
     keep = [0, 1, 3, 4]
     np.testing.assert_array_equal(x[:, keep], np.linalg.solve(m[:, :, keep].transpose(2, 0, 1), b[:, keep].T[..., None])[..., 0].T)
+
+
+def test_a_level_span_is_symmetric():
+    """Z = 0 (both ends at one height): each end carries half the cable weight, from the
+    start force on (whose F_z = -H Z / L_h - w s / 2 must not divide by Z), in 3-D and in the
+    cable's plane alike; the horizontal force is the same as the plane solve's."""
+    from fastcdpr.cables.catenary import catenary_initial_force
+
+    s = np.array([305.0, 320.0, 400.0])
+    end = np.array([[300.0, 0.0, 0.0], [180.0, 240.0, 0.0], [0.0, 300.0, 0.0]])
+    w = RHO * G
+    start = catenary_initial_force(end, s, EA, RHO, G)
+    assert np.isfinite(start).all()
+    np.testing.assert_allclose(start[:, 2], -0.5 * w * s, rtol=1e-12)
+    sol = solve_catenary_force(end, s, EA, RHO, G)
+    assert sol.converged.all()
+    np.testing.assert_allclose(sol.force[:, 2], -0.5 * w * s, rtol=1e-9)  # F_z(0) = -F_z(s) = -w s / 2
+    np.testing.assert_allclose(catenary_end_point(sol.force, s, EA, RHO, G), end, atol=1e-8)
+    horizontal = np.hypot(sol.force[:, 0], sol.force[:, 1])
+    np.testing.assert_allclose(sol.force[:, :2] / horizontal[:, None], -end[:, :2] / 300.0, atol=1e-12)
+    plane = solve_catenary_plane(np.hypot(end[:, 0], end[:, 1]), end[:, 2], s, EA, RHO, G)
+    assert plane.converged.all()
+    np.testing.assert_allclose(plane.force, np.stack([horizontal, sol.force[:, 2]], -1), rtol=1e-9)
+    t = catenary_tensions(sol.force, s, RHO, G)
+    np.testing.assert_allclose(t[..., 0], t[..., 1], rtol=1e-9)  # equal tensions at the two ends

@@ -12,7 +12,7 @@ import pytest
 
 from fastcdpr import work_estimate as we
 from fastcdpr.mechanisms.cdfp import grid_rad
-from tests.conftest import edited
+from tests.conftest import ROOT, edited
 
 
 @pytest.mark.parametrize("step", [1.0, 0.25, 0.1, 0.7, 3e-3, 7.0, 0.3])
@@ -171,3 +171,21 @@ def test_a_figure_rule_is_one_estimate_of_all_its_figures(config):
     # one job's start-up, not one per figure; memory that of the largest figure
     assert e.seconds == pytest.approx(sum(x.seconds for x in separate) - (len(separate) - 1) * we.BASE_S)
     assert e.memory_bytes == pytest.approx(max(x.memory_bytes for x in separate))
+
+
+def test_library_limits_are_the_shipped_config_s():
+    import yaml
+
+    from fastcdpr.work_estimate import LIBRARY_LIMITS
+
+    limits = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["limits"]
+    assert LIBRARY_LIMITS == {k: limits[k] for k in LIBRARY_LIMITS}
+
+
+def test_the_margins_estimate_grows_with_the_facets():
+    from fastcdpr.work_estimate import check_margins_work, margins_estimate
+
+    small, large = margins_estimate(8, 6, 10_000), margins_estimate(12, 6, 10_000)
+    assert large.seconds > 10 * (small.seconds - 1.0)  # 5544 against 168 entries per pose
+    check_margins_work(12, 6, 10**6)  # a million poses of 12 cables are within the shipped limits
+    check_margins_work(40, 6, 3, {"memory_gib": 64.0})  # raised on purpose

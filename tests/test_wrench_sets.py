@@ -263,3 +263,78 @@ def test_method1_section_is_its_vertices_whatever_the_round_off():
         assert cs.radius == pytest.approx(ref.radius, rel=1e-9)
     r2 = ws.margin_indices(A, q, T_MIN, T_MAX)
     assert ref.radius == pytest.approx(float(r2.fmi), rel=1e-9)
+
+
+# --------------------------------------------------------------------------- batches (issue 22, part 4)
+
+
+def test_weakest_direction_of_a_batch_is_each_pose_s():
+    """Batched weakest directions equal the pose-by-pose ones, are unit vectors, and the ray
+    along each from q reaches the section boundary at the section radius (LP)."""
+    rng = np.random.default_rng(11)
+    A = rng.normal(size=(5, 6, 8))
+    q = np.einsum("kij,kj->ki", A, rng.uniform(0.3 * T_MAX, 0.7 * T_MAX, (5, 8)))
+    lo, hi = rng.uniform(0.5, 2.0, (5, 8)), rng.uniform(35.0, 45.0, (5, 8))  # per-pose bounds
+    facets = ws.hyperplane_shifting(A, lo, hi)
+    for free in ([0, 1, 2], [3, 4, 5]):
+        batch = ws.weakest_direction(facets, q, free)
+        radius = ws.section_radius(facets, q, free)
+        assert batch.shape == (5, 3)
+        np.testing.assert_allclose(np.linalg.norm(batch, axis=-1), 1.0, rtol=1e-12)
+        for k in range(5):
+            one = ws.hyperplane_shifting(A[k], lo[k], hi[k])
+            np.testing.assert_allclose(batch[k], ws.weakest_direction(one, q[k], free), rtol=1e-9, atol=1e-12)
+            d = np.zeros(6)
+            d[free] = batch[k]
+            ok, s = ws.lp_max_step(A[k], q[k], d, lo[k], hi[k])
+            assert ok and s == pytest.approx(float(radius[k]), rel=1e-6)
+
+
+def test_aws_vertices_take_per_pose_bounds():
+    rng = np.random.default_rng(12)
+    A = rng.normal(size=(3, 6, 7))
+    lo, hi = rng.uniform(0.0, 2.0, (3, 7)), rng.uniform(10.0, 50.0, (3, 7))
+    nodes = ws.aws_vertices(A, lo, hi)
+    assert nodes.shape == (3, 2**7, 6)
+    alpha = ws.tension_combinations(7)
+    for k in range(3):
+        np.testing.assert_allclose(nodes[k], ws.aws_vertices(A[k], lo[k], hi[k]), rtol=1e-14)
+        corner = 37  # binary 0100101: cables 0, 2, 5 at t_max
+        t = np.where(alpha[corner] == 1.0, hi[k], lo[k])
+        np.testing.assert_allclose(nodes[k, corner], A[k] @ t, rtol=1e-13)
+    assert not np.allclose(nodes[0], ws.aws_vertices(A[0], lo[1], hi[1]))
+
+
+@pytest.mark.parametrize("m", [9, 10, 12])
+def test_cross_products_from_all_minors_equal_the_determinants(m):
+    """m - n >= 3: the facet products p_T from every minor of the null basis at once equal
+    the generalised cross products by (r+1) determinants each, and the margins the cofactor
+    facets'."""
+    rng = np.random.default_rng(m)
+    A = rng.normal(size=(4, 6, m))
+    basis = ws._dual_basis(A, ws.RANK_TOL)
+    _, complements = ws._subsets(m, 6)
+    N = basis.null[:, complements]
+    r = m - 6
+    rows = [np.array([j for j in range(r + 1) if j != i]) for i in range(r + 1)]
+    dets = np.stack([(-1) ** i * np.linalg.det(N[..., rows[i], :]) for i in range(r + 1)], axis=-1)
+    np.testing.assert_allclose(ws._null_cross_products(basis.null[:, :6], 6, r), dets, rtol=1e-9,
+                               atol=1e-12 * np.abs(dets).max())
+    q = np.einsum("kij,kj->ki", A, rng.uniform(5.0, 35.0, (4, m)))
+    fast = ws.margin_indices(A, q, T_MIN, T_MAX)
+    ref = ws.indices_from_facets(ws.hyperplane_shifting(A, T_MIN, T_MAX, general=True), q, 6)
+    np.testing.assert_allclose(fast.fmi, ref.fmi, rtol=1e-8)
+    np.testing.assert_allclose(fast.mmi, ref.mmi, rtol=1e-8)
+    assert fast.feasible.all()
+
+
+def test_forty_cables_are_refused_before_the_allocation():
+    from fastcdpr.work_estimate import WorkLimitError
+
+    A = np.random.default_rng(0).normal(size=(3, 6, 40))
+    with pytest.raises(WorkLimitError, match=r"40 cables has 1,316,016 facets \(2 C\(40, 5\)\) per pose.*limits.memory_gib"):
+        ws.margin_indices(A, np.zeros((3, 6)), T_MIN, T_MAX)
+    with pytest.raises(WorkLimitError, match="1,316,016 facets"):
+        ws.hyperplane_shifting(A, T_MIN, T_MAX)
+    with pytest.raises(WorkLimitError, match="job_hours"):  # 12 cables are cheap, but not 10^9 poses of them
+        ws.margin_indices(np.broadcast_to(A[0, :, :12], (10**9, 6, 12)), np.zeros(6), T_MIN, T_MAX)
