@@ -18,6 +18,14 @@ conventions). Three methods:
 
 For m = n all three give the unique solution ``A^-1 q``.
 
+Tolerances are the pose's own (:mod:`fastcdpr.statics`): a solution balances when
+|A t - q| <= 1e-9 (|A| |t| + |q|), a tension is in its bounds to 1e-9 (|bound| + max |t|),
+and accepted tensions are clipped into the box; so scaling every force by 10^k scales the
+answers only, and a huge or infinite t_max is no bound for :func:`minimum_norm` and
+:func:`tension_range`. (The closed form's reference is the mean of the bounds: with a huge
+t_max its tensions are huge too, and with an infinite one it finds none.) A structure matrix
+or load that is not finite makes its pose infeasible.
+
 References: A. Pott, "An improved force distribution algorithm for over-constrained
 cable-driven parallel robots", Computational Kinematics (Mechanisms and Machine Science 15),
 Springer, 2014, pp. 139-146; R. L. Dykstra, "An algorithm for restricted least squares
@@ -27,7 +35,6 @@ regression", J. Amer. Statist. Assoc. 78 (1983) 837-842.
 from typing import NamedTuple
 
 import numpy as np
-from scipy.optimize import linprog
 
 from fastcdpr.statics import FEASIBILITY_TOL, balances, bound_tolerances, last_axis_max, solve_batched, within_bounds
 from fastcdpr.wrench_sets import hyperplane_shifting, lp_solve, membership
@@ -181,7 +188,7 @@ def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10)
     system, repeated as an active-set method (free cables out of bounds are fixed, fixed ones
     with a multiplier of the wrong sign freed) until the KKT conditions hold; where that
     cycles (nearly degenerate poses) every active set of at most m - n cables is tried.
-    Tolerances are relative to each pose's own tensions and bounds (:func:`within_bounds`,
+    Tolerances are relative to each pose's own tensions and bounds (:func:`fastcdpr.statics.within_bounds`,
     :func:`fastcdpr.statics.balances`), so a huge or infinite t_max is no bound.
     ``kkt`` says where the KKT conditions hold (optimal). ``iterations`` is the largest
     number of sweeps any pose needed."""
