@@ -254,3 +254,35 @@ def test_a_level_span_is_symmetric():
     np.testing.assert_allclose(plane.force, np.stack([horizontal, sol.force[:, 2]], -1), rtol=1e-9)
     t = catenary_tensions(sol.force, s, RHO, G)
     np.testing.assert_allclose(t[..., 0], t[..., 1], rtol=1e-9)  # equal tensions at the two ends
+
+
+def test_a_light_cable_takes_the_series_branch_to_ode_accuracy():
+    """|rho g s / T| < 1e-8: log1p(q)/q is taken as its series 1 - q/2; still the ODE's end
+    point to 1e-9 m (the series' error would be ~ s q, 1e-6 m, if it were wrong)."""
+    rho = 2e-8  # kg/m: rho g s / |F| ~ 1e-9 on these spans
+    for force, s in (((-1.0e5, -5.0e4, -1.2e5), 330.0), ((-3.0e4, 2.0e3, 2.0e4), 400.0)):
+        assert abs(rho * G * s) / np.linalg.norm(force) < 1e-8
+        np.testing.assert_allclose(catenary_end_point(np.array(force), s, EA, rho, G),
+                                   _ode_end_point(force, s, rho=rho), atol=1e-9)
+
+
+def test_a_vertical_cable_and_the_mirrored_gravity():
+    """A vertical end point (L_h = 0: the start force has no horizontal part) is solved to the
+    ODE's end point; with gravity and heights mirrored (z down) the forces mirror too."""
+    from fastcdpr.cables.catenary import catenary_initial_force
+
+    end = np.array([[0.0, 0.0, 100.5], [0.0, 0.0, -100.5], [120.0, -50.0, 30.0]])
+    s = np.array([100.0, 100.0, 150.0])
+    start = catenary_initial_force(end, s, EA, RHO, G)
+    assert np.all(start[:2, :2] == 0.0) and np.isfinite(start).all()
+    sol = solve_catenary_force(end, s, EA, RHO, G)
+    assert sol.converged.all()
+    assert np.all(sol.force[:2, :2] == 0.0)
+    for f, s0, e in zip(sol.force, s, end):
+        np.testing.assert_allclose(_ode_end_point(f, s0), e, atol=1e-8)
+    flipped = end * [1.0, 1.0, -1.0]
+    mirror = solve_catenary_force(flipped, s, EA, RHO, -G)
+    np.testing.assert_allclose(mirror.force, sol.force * [1.0, 1.0, -1.0], rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(catenary_end_point(mirror.force, s, EA, RHO, -G), flipped, atol=1e-8)
+    plane = solve_catenary_plane(np.hypot(flipped[2:, 0], flipped[2:, 1]), flipped[2:, 2], s[2:], EA, RHO, -G)
+    np.testing.assert_allclose(plane.force[:, 1], mirror.force[2:, 2], rtol=1e-9)
