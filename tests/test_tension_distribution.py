@@ -412,3 +412,26 @@ def test_tension_ranges_equal_the_vertices_of_the_feasible_polygon(cogiro, grid)
         ref = _vertex_ranges(grid.A[i], grid.q[i], cogiro.tension_min, cogiro.tension_max)
         np.testing.assert_allclose(lp[i], ref, atol=1e-6 * cogiro.tension_max[0])
     assert np.isfinite(lp).all(axis=(1, 2)).sum() >= 8 and np.isnan(lp).all(axis=(1, 2)).sum() >= 1
+
+
+@pytest.mark.parametrize("t_max", [1e15, 1e300])
+def test_no_feasible_tension_below_t_min_whatever_t_max(cogiro, t_max):
+    """Issue 22's fuzz cases: CoGiRo with t_max 1e15 gave a feasible 74.9 N (t_min 100 N), with
+    1e300 feasible tensions of -1.5e284 N. Now every feasible tension is in its bounds and
+    balances; the QP's tensions do not depend on the huge bound."""
+    from dataclasses import replace
+
+    from fastcdpr.robots.model import read_only
+
+    robot = replace(cogiro, tension_max=read_only(np.full(8, t_max)))
+    x = np.array([[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [1.0, 0.5, 2.5, 0.0, 0.0, 0.1], [-3.0, 2.0, 1.0, 0.1, 0.0, 0.0]])
+    st = statics(robot, x)
+    for method in ("closed_form", "minimum_norm"):
+        t = fc.tensions(robot, x, method=method)
+        ok = t.feasible
+        assert np.all(t.tension[ok] >= 100.0) and np.all(t.tension[ok] <= t_max)
+        scale = np.einsum("kij,kj->ki", np.abs(st.A[ok]), t.tension[ok]).max(-1) + np.abs(st.q[ok]).max(-1)
+        assert np.all(_residual(st.A[ok], t.tension[ok], st.q[ok]) <= 1e-9 * scale)
+    unbounded = minimum_norm(st.A, st.q, 100.0, np.inf)
+    assert unbounded.feasible.all()
+    np.testing.assert_allclose(fc.tensions(robot, x, method="minimum_norm").tension, unbounded.tension, rtol=1e-12)
