@@ -108,3 +108,15 @@ def test_bad_outlets_are_refused(old, new, message):
     with pytest.raises(RobotFileError) as err:
         robot_from_text(text.replace(old, new), "o.yaml")
     assert message in str(err.value), str(err.value)
+
+
+def test_an_outlet_pulley_larger_than_the_cable_gives_no_wrench_set():
+    """radius_m 1e6 (issue 22's fuzz case): the cable cannot leave the pulley (NaN geometry);
+    fc.margins raised LinAlgError 'SVD did not converge', now every such pose is infeasible
+    with NaN margins, and no method finds tensions."""
+    robot = robot_from_text(outlet_robot(1e6))
+    with np.errstate(invalid="ignore"):
+        m = fc.margins(robot, POSES)
+        t = [fc.tensions(robot, POSES, method=k) for k in ("closed_form", "minimum_norm")]
+    assert not m.feasible.any() and np.isnan(m.fmi).all() and m.singular.all()
+    assert not any(x.feasible.any() for x in t)
