@@ -435,3 +435,33 @@ def test_no_feasible_tension_below_t_min_whatever_t_max(cogiro, t_max):
     unbounded = minimum_norm(st.A, st.q, 100.0, np.inf)
     assert unbounded.feasible.all()
     np.testing.assert_allclose(fc.tensions(robot, x, method="minimum_norm").tension, unbounded.tension, rtol=1e-12)
+
+
+def test_the_polish_alone_finds_the_optimum(cogiro, grid, monkeypatch):
+    """Without the exhaustive fallback the active-set polish itself must give the optimum
+    (the fallback would hide a broken polish): the same tensions and KKT on nearly every pose."""
+    from fastcdpr import tension_distribution as td
+
+    ref = minimum_norm(grid.A, grid.q, cogiro.tension_min, cogiro.tension_max)
+    monkeypatch.setattr(td, "_enumerate_active_sets", lambda A, q, lo, hi: (None, False))
+    alone = minimum_norm(grid.A, grid.q, cogiro.tension_min, cogiro.tension_max)
+    both = alone.kkt & ref.feasible
+    assert both.sum() >= 0.99 * ref.feasible.sum()
+    np.testing.assert_allclose(alone.tension[both], ref.tension[both], rtol=1e-9, atol=1e-9)
+    assert not np.any(alone.feasible & ~ref.feasible)
+
+
+def test_dykstra_stops_when_its_steps_stop(config):
+    """A square robot: the first projection is the solution, the next steps are 0, and each
+    pose stops at the first convergence test (after 10 sweeps), not at max_iter."""
+    from fastcdpr.robots.generate import cdfp_poses
+    from fastcdpr.tension_distribution import _dykstra
+
+    robot = fc.load_robot(fc.shipped_robot("cdfp"))
+    st = statics(robot, cdfp_poses(config["cdfp"], np.radians([0.0, 90.0, 200.0]), np.radians([10.0, 30.0, 45.0])))
+    res = minimum_norm(st.A, st.q, robot.tension_min, robot.tension_max)
+    assert res.feasible.all() and res.iterations == 11
+    lo, hi = np.broadcast_to(robot.tension_min, (3, 6)), np.broadcast_to(robot.tension_max, (3, 6))
+    x, sweeps = _dykstra(st.A, st.q, lo, hi, 20000, 1e-10)
+    assert sweeps == 11
+    np.testing.assert_allclose(x, np.linalg.solve(st.A, st.q[..., None])[..., 0], rtol=1e-12)
