@@ -338,3 +338,33 @@ def test_forty_cables_are_refused_before_the_allocation():
         ws.hyperplane_shifting(A, T_MIN, T_MAX)
     with pytest.raises(WorkLimitError, match="job_hours"):  # 12 cables are cheap, but not 10^9 poses of them
         ws.margin_indices(np.broadcast_to(A[0, :, :12], (10**9, 6, 12)), np.zeros(6), T_MIN, T_MAX)
+
+
+def test_one_structure_matrix_against_a_batch_of_state_points():
+    A, q = random_robot(6, 8, seed=13)
+    qs = q + np.random.default_rng(13).normal(scale=5.0, size=(4, 6))
+    batch = ws.margin_indices(A, qs, T_MIN, T_MAX)
+    assert batch.fmi.shape == (4,)
+    for k in range(4):
+        one = ws.margin_indices(A, qs[k], T_MIN, T_MAX)
+        np.testing.assert_allclose([batch.fmi[k], batch.mmi[k], batch.margin[k]], [one.fmi, one.mmi, one.margin],
+                                   rtol=1e-12)
+
+
+@pytest.mark.parametrize("tilt", [0.0, 1e-12])
+def test_a_state_point_on_a_facet_parallel_to_the_section(tilt):
+    """A = I / 2 (the moment row of cable 4 tilted by less than PARALLEL_TOL into the force
+    coordinates): the facets t_4 = t_min, t_max are parallel to the force section. On such a
+    facet (t_4 = t_min exactly) the point is feasible and the FMI is the distance to the force
+    facets; just outside it the force section is empty (-inf), however small the tilt."""
+    A = 0.5 * np.eye(6)
+    A[3, 0] = tilt
+    t = np.array([20.0, 20.0, 20.0, T_MIN, 20.0, 20.0])
+    cases = [(t - [0, 0, 0, 0.5, 0, 0], -np.inf)] + ([(t, 9.5)] if tilt == 0 else [])
+    for t_point, expected in cases:
+        q = A @ t_point
+        facets = ws.hyperplane_shifting(A, T_MIN, T_MAX)
+        mi = ws.margin_indices(A, q, T_MIN, T_MAX)
+        for fmi in (ws.section_radius(facets, q, [0, 1, 2]), mi.fmi):
+            assert fmi == pytest.approx(expected, rel=1e-9) if np.isfinite(expected) else fmi == expected
+        assert bool(mi.feasible) == np.isfinite(expected)

@@ -134,21 +134,15 @@ def is_singular(A: np.ndarray, rank_tol: float = RANK_TOL) -> np.ndarray:
 
 
 def _svd_singular(A: np.ndarray, rank_tol: float) -> np.ndarray:
-    """s_min <= rank_tol s_max for a flat stack (k, n, m); a matrix that is not finite (or
-    whose SVD fails) counts as singular."""
+    """s_min <= rank_tol s_max for a flat stack (k, n, m), each matrix scaled by its largest
+    entry first (the ratio does not change; no overflow near 1e308); a matrix that is not
+    finite counts as singular."""
     out = np.ones(len(A), dtype=bool)
-    finite = np.isfinite(A).all(axis=(-2, -1))
-    for i in [np.flatnonzero(finite)] if finite.any() else []:
-        try:
-            s = np.linalg.svd(A[i], compute_uv=False)
-            out[i] = s[..., -1] <= rank_tol * s[..., 0]
-        except np.linalg.LinAlgError:  # e.g. entries near the overflow limit: one matrix at a time
-            for j in i:
-                try:
-                    s = np.linalg.svd(A[j], compute_uv=False)
-                    out[j] = s[-1] <= rank_tol * s[0]
-                except np.linalg.LinAlgError:
-                    pass
+    finite = np.flatnonzero(np.isfinite(A).all(axis=(-2, -1)))
+    if finite.size:
+        scale = np.abs(A[finite]).max(axis=(-2, -1), keepdims=True)
+        s = np.linalg.svd(A[finite] / np.where(scale > 0, scale, 1.0), compute_uv=False)
+        out[finite] = ~(s[..., -1] > rank_tol * s[..., 0])  # a zero matrix is singular too
     return out
 
 
@@ -228,13 +222,10 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
                       u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]], axis=-1)  # fmt: skip
     else:
         p = _null_cross_products(basis.null[:, :n], n, r)
-    if r == 0:
-        valid = np.ones((k, C), dtype=bool)
-    else:
-        member = np.zeros((C, m))  # T's indicator: the column norms over T as one product, not a gather
-        member[np.arange(C)[:, None], complements] = 1.0
-        ref2 = np.prod(np.tensordot(basis.null * basis.null, member, axes=(1, 1)), axis=1)  # one gemm, (k, C)
-        valid = np.einsum("kct,kct->kc", p, p) > rank_tol**2 * ref2
+    member = np.zeros((C, m))  # T's indicator: the column norms over T as one product, not a gather
+    member[np.arange(C)[:, None], complements] = 1.0
+    ref2 = np.prod(np.tensordot(basis.null * basis.null, member, axes=(1, 1)), axis=1)  # one gemm, (k, C); 1 if r = 0
+    valid = np.einsum("kct,kct->kc", p, p) > rank_tol**2 * ref2
     face, slot = np.nonzero(complements < n)  # p on the block columns
     p_block = np.zeros((k, C, n))
     p_block[:, face, complements[face, slot]] = p[:, face, slot]
