@@ -22,6 +22,10 @@ def test_study_tables_share_the_pose_columns_and_agree(config):
     np.testing.assert_array_equal(np.isfinite(stiff["worst_disturbance_N"]), tensions["feasible"])
     with pytest.raises(ValueError, match="orientation needs 3 numbers"):
         study.grid_poses(robot, {"x_m": [0, 0, 1], "y_m": [0, 0, 1], "z_m": [1, 1, 1]}, [0.0, 0.0])
+    from fastcdpr.work_estimate import WorkLimitError
+
+    with pytest.raises(WorkLimitError, match="8 cables has 112 facets"):  # the rule passes the config's limits
+        study.margins_table(robot, x, config["limits"] | {"memory_gib": 1e-3})
 
 
 @pytest.mark.workflow

@@ -11,7 +11,7 @@ robot = load_robot(snakemake.input[0])
 x = study.grid_poses(robot, s["grid"], s["orientation_deg"])
 tables = {
     "tensions": lambda: study.tension_table(robot, x, s["tension_method"]),
-    "margins": lambda: study.margins_table(robot, x),
+    "margins": lambda: study.margins_table(robot, x, snakemake.config["limits"]),
     "interference": lambda: study.interference_table(robot, x),
     "stiffness": lambda: study.stiffness_table(robot, x, s["tension_method"], s["ea_N"], s["moment_ratio_m"]),
 }

@@ -36,9 +36,10 @@ def tension_table(robot: Robot, x: np.ndarray, method: str) -> pd.DataFrame:
     return _frame(x, cols | {"feasible": t.feasible})
 
 
-def margins_table(robot: Robot, x: np.ndarray) -> pd.DataFrame:
-    """Wrench-feasible workspace and FMI (N) / MMI (N m) at each pose (cdfp paper, method II)."""
-    m = fc.margins(robot, x)
+def margins_table(robot: Robot, x: np.ndarray, limits: dict | None = None) -> pd.DataFrame:
+    """Wrench-feasible workspace and FMI (N) / MMI (N m) at each pose (cdfp paper, method II);
+    refused past the work-size ``limits`` (the config's ``limits:``, see :func:`fastcdpr.margins`)."""
+    m = fc.margins(robot, x, limits=limits)
     return _frame(x, {"fmi_N": m.fmi, "mmi_Nm": m.mmi, "feasible": m.feasible, "margin": m.margin, "singular": m.singular})
 
 
