@@ -263,7 +263,7 @@ def test_a_light_cable_takes_the_series_branch_to_ode_accuracy():
     for force, s in (((-1.0e5, -5.0e4, -1.2e5), 330.0), ((-3.0e4, 2.0e3, 2.0e4), 400.0)):
         assert abs(rho * G * s) / np.linalg.norm(force) < 1e-8
         np.testing.assert_allclose(catenary_end_point(np.array(force), s, EA, rho, G),
-                                   _ode_end_point(force, s, rho=rho), atol=1e-9)
+                                   _ode_end_point(force, s, rho=rho), rtol=0.0, atol=1e-9)
 
 
 def test_a_vertical_cable_and_the_mirrored_gravity():

@@ -368,3 +368,32 @@ def test_a_state_point_on_a_facet_parallel_to_the_section(tilt):
         for fmi in (ws.section_radius(facets, q, [0, 1, 2]), mi.fmi):
             assert fmi == pytest.approx(expected, rel=1e-9) if np.isfinite(expected) else fmi == expected
         assert bool(mi.feasible) == np.isfinite(expected)
+
+
+def test_subsets_of_lower_rank_make_no_facets():
+    """Two cables along one line (column 7 = 3 x column 6): every subset holding both has rank
+    n - 2, its cross products are round-off, and it must not become a facet; the dual path
+    gives the cofactor facets' margins."""
+    rng = np.random.default_rng(14)
+    A = rng.normal(size=(3, 6, 8))
+    A[:, :, 7] = 3.0 * A[:, :, 6]  # (3 x: not exact in binary, so their minors are round-off, not 0)
+    q = np.einsum("kij,kj->ki", A, rng.uniform(10.0, 30.0, (3, 8)))
+    fast = ws.margin_indices(A, q, T_MIN, T_MAX)
+    facets = ws.hyperplane_shifting(A, T_MIN, T_MAX, general=True)
+    ref = ws.indices_from_facets(facets, q, 6)
+    both = np.array([6 in s and 7 in s for s in combinations(range(8), 5)])
+    assert not facets.valid[:, :len(both)][:, both].any()
+    assert not ws.hyperplane_shifting(A, T_MIN, T_MAX).valid[:, :len(both)][:, both].any()
+    np.testing.assert_allclose(fast.fmi, ref.fmi, rtol=1e-9)
+    np.testing.assert_allclose(fast.mmi, ref.mmi, rtol=1e-9)
+
+
+def test_a_pose_without_a_wrench_set_is_singular_with_nan_margins():
+    A, q = random_robot(6, 7, seed=15)
+    A, q = np.stack([A, A, A]), np.stack([q, q, q])
+    A[1, 2, 3] = np.nan
+    q[2, 0] = np.inf
+    m = ws.margin_indices(A, q, T_MIN, T_MAX)
+    np.testing.assert_array_equal(m.singular, [False, True, True])
+    np.testing.assert_array_equal(m.feasible, [True, False, False])
+    assert np.isfinite(m.fmi[0]) and np.isnan(m.fmi[1:]).all() and np.isnan(m.margin[1:]).all()
