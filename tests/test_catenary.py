@@ -229,3 +229,60 @@ def test_a_singular_step_matrix_gives_nan_for_its_pose_only():
     assert np.isnan(x[:, 2]).all()
     keep = [0, 1, 3, 4]
     np.testing.assert_array_equal(x[:, keep], np.linalg.solve(m[:, :, keep].transpose(2, 0, 1), b[:, keep].T[..., None])[..., 0].T)
+
+
+def test_a_level_span_is_symmetric():
+    """Z = 0 (both ends at one height): each end carries half the cable weight, from the
+    start force on (whose F_z = -H Z / L_h - w s / 2 must not divide by Z), in 3-D and in the
+    cable's plane alike; the horizontal force is the same as the plane solve's."""
+    from fastcdpr.cables.catenary import catenary_initial_force
+
+    s = np.array([305.0, 320.0, 400.0])
+    end = np.array([[300.0, 0.0, 0.0], [180.0, 240.0, 0.0], [0.0, 300.0, 0.0]])
+    w = RHO * G
+    start = catenary_initial_force(end, s, EA, RHO, G)
+    assert np.isfinite(start).all()
+    np.testing.assert_allclose(start[:, 2], -0.5 * w * s, rtol=1e-12)
+    sol = solve_catenary_force(end, s, EA, RHO, G)
+    assert sol.converged.all()
+    np.testing.assert_allclose(sol.force[:, 2], -0.5 * w * s, rtol=1e-9)  # F_z(0) = -F_z(s) = -w s / 2
+    np.testing.assert_allclose(catenary_end_point(sol.force, s, EA, RHO, G), end, atol=1e-8)
+    horizontal = np.hypot(sol.force[:, 0], sol.force[:, 1])
+    np.testing.assert_allclose(sol.force[:, :2] / horizontal[:, None], -end[:, :2] / 300.0, atol=1e-12)
+    plane = solve_catenary_plane(np.hypot(end[:, 0], end[:, 1]), end[:, 2], s, EA, RHO, G)
+    assert plane.converged.all()
+    np.testing.assert_allclose(plane.force, np.stack([horizontal, sol.force[:, 2]], -1), rtol=1e-9)
+    t = catenary_tensions(sol.force, s, RHO, G)
+    np.testing.assert_allclose(t[..., 0], t[..., 1], rtol=1e-9)  # equal tensions at the two ends
+
+
+def test_a_light_cable_takes_the_series_branch_to_ode_accuracy():
+    """|rho g s / T| < 1e-8: log1p(q)/q is taken as its series 1 - q/2; still the ODE's end
+    point to 1e-9 m (the series' error would be ~ s q, 1e-6 m, if it were wrong)."""
+    rho = 2e-8  # kg/m: rho g s / |F| ~ 1e-9 on these spans
+    for force, s in (((-1.0e5, -5.0e4, -1.2e5), 330.0), ((-3.0e4, 2.0e3, 2.0e4), 400.0)):
+        assert abs(rho * G * s) / np.linalg.norm(force) < 1e-8
+        np.testing.assert_allclose(catenary_end_point(np.array(force), s, EA, rho, G),
+                                   _ode_end_point(force, s, rho=rho), rtol=0.0, atol=1e-9)
+
+
+def test_a_vertical_cable_and_the_mirrored_gravity():
+    """A vertical end point (L_h = 0: the start force has no horizontal part) is solved to the
+    ODE's end point; with gravity and heights mirrored (z down) the forces mirror too."""
+    from fastcdpr.cables.catenary import catenary_initial_force
+
+    end = np.array([[0.0, 0.0, 100.5], [0.0, 0.0, -100.5], [120.0, -50.0, 30.0]])
+    s = np.array([100.0, 100.0, 150.0])
+    start = catenary_initial_force(end, s, EA, RHO, G)
+    assert np.all(start[:2, :2] == 0.0) and np.isfinite(start).all()
+    sol = solve_catenary_force(end, s, EA, RHO, G)
+    assert sol.converged.all()
+    assert np.all(sol.force[:2, :2] == 0.0)
+    for f, s0, e in zip(sol.force, s, end):
+        np.testing.assert_allclose(_ode_end_point(f, s0), e, atol=1e-8)
+    flipped = end * [1.0, 1.0, -1.0]
+    mirror = solve_catenary_force(flipped, s, EA, RHO, -G)
+    np.testing.assert_allclose(mirror.force, sol.force * [1.0, 1.0, -1.0], rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(catenary_end_point(mirror.force, s, EA, RHO, -G), flipped, atol=1e-8)
+    plane = solve_catenary_plane(np.hypot(flipped[2:, 0], flipped[2:, 1]), flipped[2:, 2], s[2:], EA, RHO, -G)
+    np.testing.assert_allclose(plane.force[:, 1], mirror.force[2:, 2], rtol=1e-9)

@@ -29,11 +29,16 @@ violated facet is parallel to the section, i.e. the cross-section is empty), and
 gives ``singular`` True, ``feasible`` False and radii <= 0.
 """
 
+from functools import lru_cache
 from itertools import combinations
+from math import comb
 from typing import NamedTuple, Sequence
 
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
+
+from fastcdpr.statics import balances, within_bounds
+from fastcdpr.work_estimate import MARGIN_BLOCK_ENTRIES as BLOCK_ENTRIES, check_margins_work
 
 RANK_TOL = 1e-9  # relative singular-value threshold for "rank deficient"
 PARALLEL_TOL = 1e-9  # |normal restricted to the section| below which a facet is parallel to it
@@ -129,8 +134,16 @@ def is_singular(A: np.ndarray, rank_tol: float = RANK_TOL) -> np.ndarray:
 
 
 def _svd_singular(A: np.ndarray, rank_tol: float) -> np.ndarray:
-    s = np.linalg.svd(A, compute_uv=False)
-    return s[..., -1] <= rank_tol * s[..., 0]
+    """s_min <= rank_tol s_max for a flat stack (k, n, m), each matrix scaled by its largest
+    entry first (the ratio does not change; no overflow near 1e308); a matrix that is not
+    finite counts as singular."""
+    out = np.ones(len(A), dtype=bool)
+    finite = np.flatnonzero(np.isfinite(A).all(axis=(-2, -1)))
+    if finite.size:
+        scale = np.abs(A[finite]).max(axis=(-2, -1), keepdims=True)
+        s = np.linalg.svd(A[finite] / np.where(scale > 0, scale, 1.0), compute_uv=False)
+        out[finite] = ~(s[..., -1] > rank_tol * s[..., 0])  # a zero matrix is singular too
+    return out
 
 
 class _DualBasis(NamedTuple):
@@ -158,7 +171,7 @@ def _dual_basis(A: np.ndarray, rank_tol: float) -> _DualBasis:
         inv[regular] = np.linalg.inv(B[regular])
     with np.errstate(invalid="ignore", over="ignore"):
         kappa = np.sqrt(np.einsum("kij,kij->k", A, A) * np.einsum("kij,kij->k", inv, inv))
-    proven = kappa < 1.0 / rank_tol
+    proven = kappa < 1.0 / rank_tol  # False where A is not finite (NaN kappa): singular by _svd_singular
     singular = np.zeros(k, dtype=bool)
     if not proven.all():
         singular[~proven] = _svd_singular(A[~proven], rank_tol)
@@ -168,11 +181,13 @@ def _dual_basis(A: np.ndarray, rank_tol: float) -> _DualBasis:
     return _DualBasis(inv, null, proven, singular)
 
 
+@lru_cache(maxsize=None)
 def _subsets(m: int, n: int) -> tuple[np.ndarray, np.ndarray]:
     """The cable subsets of size n-1 in ``itertools.combinations`` order (C, n-1) and their
     complements (C, m-n+1), each sorted."""
     subsets = np.array(list(combinations(range(m), n - 1)), dtype=int).reshape(-1, n - 1)
     complements = np.array([[j for j in range(m) if j not in s] for s in subsets], dtype=int)
+    subsets.flags.writeable = complements.flags.writeable = False  # cached: shared by every call
     return subsets, complements
 
 
@@ -193,9 +208,10 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
     of the rows T of the null basis (p_T = 1 for m = n), and c = B^-T p_B (its block
     entries). Rank n-1 test of S: |p_T| > rank_tol prod_l |N_T e_l| (Hadamard's bound;
     always true for m = n)."""
-    N = basis.null[:, complements]  # (k, C, r+1, r)
-    k, C, _, r = N.shape
-    n = basis.inv.shape[1]
+    k, m, r = basis.null.shape
+    C, n = len(complements), basis.inv.shape[1]
+    if r in (1, 2):
+        N = basis.null[:, complements]  # (k, C, r+1, r)
     if r == 0:
         p = np.ones((k, C, 1))
     elif r == 1:
@@ -205,16 +221,65 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
         p = np.stack([u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1], u[..., 2] * v[..., 0] - u[..., 0] * v[..., 2],
                       u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]], axis=-1)  # fmt: skip
     else:
-        keep = [np.array([j for j in range(r + 1) if j != i]) for i in range(r + 1)]
-        p = np.stack([(-1) ** i * np.linalg.det(N[..., keep[i], :]) for i in range(r + 1)], axis=-1)
-    if r == 0:
-        valid = np.ones((k, C), dtype=bool)
-    else:
-        ref = np.prod(np.sqrt(np.einsum("kctl,kctl->kcl", N, N)), axis=-1)
-        valid = np.einsum("kct,kct->kc", p, p) > (rank_tol * ref) ** 2
-    block = (complements[:, :, None] == np.arange(n)).astype(float)  # (C, r+1, n): T_t as a block column
-    p_block = np.ascontiguousarray(np.einsum("kct,ctj->kcj", p, block, optimize=True))  # p on the block columns
+        p = _null_cross_products(basis.null[:, :n], n, r)
+    member = np.zeros((C, m))  # T's indicator: the column norms over T as one product, not a gather
+    member[np.arange(C)[:, None], complements] = 1.0
+    ref2 = np.prod(np.tensordot(basis.null * basis.null, member, axes=(1, 1)), axis=1)  # one gemm, (k, C); 1 if r = 0
+    valid = np.einsum("kct,kct->kc", p, p) > rank_tol**2 * ref2
+    face, slot = np.nonzero(complements < n)  # p on the block columns
+    p_block = np.zeros((k, C, n))
+    p_block[:, face, complements[face, slot]] = p[:, face, slot]
     return _DualNormals(np.matmul(p_block, basis.inv), p, valid)
+
+
+@lru_cache(maxsize=None)
+def _minor_plan(n: int, r: int):
+    """Index tables for :func:`_null_cross_products`: per size s = 1 ... min(n, r) the s x s
+    minors of an (n, r) matrix Y as a Laplace expansion along their first column,
+    (rows (M_s, s), first column (M_s,), sub-minor indices into size s-1 (M_s, s), signs
+    (M_s, s)); and for every complement T (r+1 of the m = n + r cables, in
+    :func:`_subsets` order) and i, where its minor det(N_{T \\ t_i}) of N = [Y; I] sits in
+    the concatenated minors and its sign, including the (-1)^i of the cross product."""
+    levels, local, index = [], {((), ()): 0}, {((), ()): 0}  # position in its size / in all sizes
+    for size in range(1, min(n, r) + 1):
+        keys = [(rows, cols) for rows in combinations(range(n), size) for cols in combinations(range(r), size)]
+        rows = np.array([k[0] for k in keys], dtype=int).reshape(-1, size)
+        col0 = np.array([k[1][0] for k in keys], dtype=int)
+        sub = np.array([[local[(k[0][:l] + k[0][l + 1:], k[1][1:])] for l in range(size)] for k in keys], dtype=int)
+        levels.append((rows, col0, sub, np.tile((-1.0) ** np.arange(size), (len(keys), 1))))
+        local = {key: j for j, key in enumerate(keys)}
+        index.update({key: len(index) + j for j, key in enumerate(keys)})
+    m = n + r
+    gather, signs = [], []
+    for S in combinations(range(m), n - 1):
+        T = tuple(j for j in range(m) if j not in S)
+        g, sg = [], []
+        for i in range(r + 1):
+            U = T[:i] + T[i + 1:]
+            top = tuple(u for u in U if u < n)
+            bottom = [u - n for u in U if u >= n]
+            cols = tuple(col for col in range(r) if col not in bottom)
+            # det(N_U) = sign(cols + bottom) det(Y[top, cols]): the inversions are the columns in
+            # cols after each of bottom
+            parity = sum(r - 1 - j - (len(bottom) - 1 - a) for a, j in enumerate(bottom))
+            g.append(index[(top, cols)])
+            sg.append((-1.0) ** (parity + i))
+        gather.append(g)
+        signs.append(sg)
+    return levels, np.array(gather, dtype=int), np.array(signs)
+
+
+def _null_cross_products(Y: np.ndarray, n: int, r: int) -> np.ndarray:
+    """p_T (k, C, r+1) of :func:`_dual_normals` for r >= 3: the generalised cross products
+    of the rows T of the null basis N = [Y; I] (Y (k, n, r)), from all the minors of Y at
+    once (C(m, n) of them instead of (r+1) C(m, n-1) determinants; Jacobi: every r x r minor
+    of [Y; I] is a minor of Y), each size by a Laplace expansion of the one below."""
+    levels, gather, sign = _minor_plan(n, r)
+    values = [np.ones((len(Y), 1))]
+    for rows, col0, sub, sgn in levels:
+        entries = Y[:, rows, col0[:, None]]  # (k, M_s, s)
+        values.append(np.einsum("kms,kms->km", entries * sgn, values[-1][:, sub]))
+    return np.concatenate(values, axis=1)[:, gather] * sign
 
 
 def _normals_general(A: np.ndarray, subsets: np.ndarray, rank_tol: float) -> tuple[np.ndarray, np.ndarray]:
@@ -245,7 +310,8 @@ def _flat(A, t_min, t_max, q=None):
     return flat(A, (n, m)), flat(t_min, (m,)), flat(t_max, (m,)), qf, batch
 
 
-def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL, general: bool = False) -> Facets:
+def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL, general: bool = False,
+                        limits: dict | None = None) -> Facets:
     """Facets of the AWS by hyperplane shifting (section 3.1, eqs (4)-(5)), batched.
 
     For each of the C(m, n-1) cable subsets (``itertools.combinations`` order) the unit
@@ -254,10 +320,13 @@ def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL,
     ``[C, 2C)`` the "-" sides. The normals come from the null space of A
     (:func:`_dual_normals`; for m = n the rows of A^-1, so the facets are
     t_min <= A^-1 x <= t_max); poses of unproven rank, or all with ``general=True``, take
-    cofactors. ``A`` (..., n, m), ``t_min``/``t_max`` scalars or (..., m), N.
+    cofactors. ``A`` (..., n, m), ``t_min``/``t_max`` scalars or (..., m), N. Refused
+    (:class:`fastcdpr.work_estimate.WorkLimitError`) before anything is allocated when the
+    facets pass the work-size ``limits`` (default the shipped config's).
     """
     A, t_min, t_max, _, batch = _flat(A, t_min, t_max)
     n, m = A.shape[-2:]
+    check_margins_work(m, n, len(A), limits)
     subsets, complements = _subsets(m, n)
     basis = _dual_basis(A, rank_tol)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -268,8 +337,9 @@ def hyperplane_shifting(A: np.ndarray, t_min, t_max, rank_tol: float = RANK_TOL,
     valid = dual.valid.copy()
     other = ~basis.proven | general
     if other.any():
-        cs, vs = _normals_general(A[other], subsets, rank_tol)
-        ps = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", cs, A[other]))
+        with np.errstate(invalid="ignore"):  # a structure matrix that is not finite: invalid facets
+            cs, vs = _normals_general(A[other], subsets, rank_tol)
+            ps = np.where(_members(subsets, m), 0.0, np.einsum("...cn,...nm->...cm", cs, A[other]))
         c[other], valid[other] = cs, vs
         upper[other], lower[other] = _box_extremes(ps, t_min[other][:, None], t_max[other][:, None])
     normal = np.concatenate([c, -c], axis=-2)
@@ -295,8 +365,9 @@ def _members(subsets: np.ndarray, m: int) -> np.ndarray:
 def _box_extremes(proj: np.ndarray, t_min: np.ndarray, t_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """max and min of sum_j proj_j t_j over the tension box (bounds broadcast to ``proj``),
     summed over the last axis."""
-    lo, hi = proj * t_min, proj * t_max
-    return np.maximum(lo, hi).sum(axis=-1), np.minimum(lo, hi).sum(axis=-1)
+    with np.errstate(invalid="ignore"):  # 0 x inf: the cable does not move the facet (fmax/fmin drop the NaN)
+        lo, hi = proj * t_min, proj * t_max
+    return np.fmax(lo, hi).sum(axis=-1), np.fmin(lo, hi).sum(axis=-1)
 
 
 def facet_slack(facets: Facets, q: np.ndarray) -> np.ndarray:
@@ -370,7 +441,8 @@ class MarginIndices(NamedTuple):
     singular: np.ndarray
 
 
-def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3, rank_tol: float = RANK_TOL) -> MarginIndices:
+def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3, rank_tol: float = RANK_TOL,
+                   limits: dict | None = None) -> MarginIndices:
     """FMI and MMI by method II for batched poses (section 3.3): force section at the state
     moment, moment section at the state force. ``A`` (..., n, m), ``q`` (..., n), the first
     ``n_force`` coordinates are forces; any m >= n.
@@ -381,14 +453,19 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
     with A t0 = q (t0 = B^-1 q, 0), and its distance within a section (eq (7)) is
     s / |c restricted to the free coordinates|. One n x n inverse per pose and O(C (m - n + 1))
     products; poses of unproven rank take the facets of :func:`hyperplane_shifting`, so every
-    result equals :func:`indices_from_facets` to round-off."""
+    result equals :func:`indices_from_facets` to round-off. Refused as
+    :func:`hyperplane_shifting` is when the facets pass the work-size ``limits``."""
     A, t_min, t_max, q, batch = _flat(A, t_min, t_max, q)
-    parts = [_margin_block(A[i : i + BLOCK], q[i : i + BLOCK], t_min[i : i + BLOCK], t_max[i : i + BLOCK], n_force,
-                           rank_tol) for i in range(0, max(len(A), 1), BLOCK)]  # fmt: skip
+    n, m = A.shape[-2:]
+    check_margins_work(m, n, len(A), limits)
+    block = min(BLOCK, max(1, BLOCK_ENTRIES // (comb(m, n - 1) * (m - n + 1))))
+    parts = [_margin_block(A[i : i + block], q[i : i + block], t_min[i : i + block], t_max[i : i + block], n_force,
+                           rank_tol) for i in range(0, max(len(A), 1), block)]  # fmt: skip
     return MarginIndices(*(np.concatenate(a).reshape(batch) for a in zip(*parts)))
 
 
-BLOCK = 2048  # poses per block of margin_indices: its (poses, subsets, n) arrays stay in cache
+BLOCK = 2048  # poses per block of margin_indices at most, and at most BLOCK_ENTRIES (poses, subsets,
+# m - n + 1) entries (2048 poses of an 8-cable robot, fewer of more cables): its arrays stay in cache
 
 
 def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
@@ -409,14 +486,18 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
             c, p, valid = _dual_normals(basis, complements, rank_tol)
             t0 = np.zeros((len(A), m))
             t0[:, :n] = np.einsum("kij,kj->ki", basis.inv, q)  # A t0 = q
-            mid, half = 0.5 * (t_max + t_min), 0.5 * (t_max - t_min)
-            spread = np.einsum("kct,kct->ck", np.abs(p), half[:, complements])  # box extremes: p . mid +- |p| . half
-            cq = np.einsum("kct,kct->ck", p, (t0 - mid)[:, complements])  # relative to p . mid
-            upper, lower = spread, -spread
+            below, above = (t0 - t_min)[:, complements], (t_max - t0)[:, complements]  # room to each bound
+            # b+ - c.q = sum_t max(p_t above_t, -p_t below_t), c.q - b- = sum_t max(p_t below_t, -p_t above_t):
+            # no cancellation against the bounds themselves, so a huge or infinite t_max is no bound
+            pa, pb = p * above, p * below
+            to_upper = np.fmax(pa, -pb).sum(axis=-1).T
+            to_lower = np.fmax(pb, -pa).sum(axis=-1).T
             norm_f = np.einsum("kci,kci->ck", c[..., :n_force], c[..., :n_force])
             norm_m = np.einsum("kci,kci->ck", c[..., n_force:], c[..., n_force:])
             valid = valid.T
-        slack = np.where(valid, np.minimum(upper - cq, cq - lower), np.inf)  # (C, k)
+        if m == n:
+            to_upper, to_lower = upper - cq, cq - lower
+        slack = np.where(valid, np.minimum(to_upper, to_lower), np.inf)  # (C, k)
         norm = norm_f + norm_m
         margin = (slack / np.sqrt(norm)).min(axis=0)
 
@@ -434,8 +515,11 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
         facets = hyperplane_shifting(A[other], t_min[other], t_max[other], rank_tol, general=True)
         ref = indices_from_facets(facets, q[other], n, n_force)
         fmi[other], mmi[other], margin[other] = ref.fmi, ref.mmi, ref.margin
+    broken = ~(np.isfinite(A).all(axis=(-2, -1)) & np.isfinite(q).all(axis=-1))
+    if broken.any():  # no wrench set to measure (e.g. a zero-length cable's NaN direction)
+        fmi[broken], mmi[broken], margin[broken] = np.nan, np.nan, np.nan
     feasible = (margin >= 0.0) & ~basis.singular
-    return MarginIndices(fmi, mmi, feasible, margin, basis.singular)
+    return MarginIndices(fmi, mmi, feasible, margin, basis.singular | broken)
 
 
 def indices_from_facets(facets: Facets, q: np.ndarray, n: int, n_force: int = 3) -> MarginIndices:
@@ -577,35 +661,59 @@ def margin_indices_method1(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: 
 # --------------------------------------------------------------------------- LP check
 
 
-def _lp(A, q, t_min, t_max, direction):
+def lp_scale(A: np.ndarray, q: np.ndarray, t_min) -> float:
+    """The tension scale of one pose that its LPs are solved in, N: the larger of the tension
+    that carries the load, |q|_inf / max |A_ij|, and the largest finite |t_min| (1 if both
+    are 0). Not the largest bound: a huge t_max then is no bound, and HiGHS's absolute
+    tolerances (1e-10 here) are relative to the pose's own forces."""
+    A, q = np.asarray(A, dtype=float), np.asarray(q, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        load = np.max(np.abs(q), initial=0.0) / np.max(np.abs(A), initial=0.0)
+    lower = np.max(np.abs(np.asarray(t_min, dtype=float)), initial=0.0, where=np.isfinite(t_min))
+    scale = max(load if np.isfinite(load) else 0.0, float(lower))
+    return scale if scale > 0 else 1.0
+
+
+LP_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+def lp_solve(A, q, t_min, t_max, cost, direction=None):
+    """HiGHS on min cost . t s.t. A t = q (+ s direction, s >= 0 the last variable when a
+    direction is given), t_min <= t <= t_max, in the units of :func:`lp_scale`; the result's
+    ``x`` is in N (``status`` 0 solved, 2 infeasible, 3 unbounded). One pose."""
     from scipy.optimize import linprog  # here: scipy.optimize costs a second of import
 
     A = np.asarray(A, dtype=float)
     q = np.asarray(q, dtype=float)
-    n, m = A.shape
+    m = A.shape[-1]
     t_min = np.broadcast_to(np.asarray(t_min, dtype=float), (m,))
     t_max = np.broadcast_to(np.asarray(t_max, dtype=float), (m,))
-    tau = float(np.max(np.abs(t_max))) or 1.0  # scale tensions to ~1
-    if direction is None:
-        bounds = list(zip(t_min / tau, t_max / tau))
-        res = linprog(np.zeros(m), A_eq=A, b_eq=q / tau, bounds=bounds, method="highs")
-        return res, tau
-    d = np.asarray(direction, dtype=float)
-    a_eq = np.hstack([A, -d[:, None]])
-    cost = np.zeros(m + 1)
-    cost[-1] = -1.0
-    bounds = list(zip(t_min / tau, t_max / tau)) + [(0.0, None)]
-    res = linprog(cost, A_eq=a_eq, b_eq=q / tau, bounds=bounds, method="highs")
-    return res, tau
+    if not (np.isfinite(A).all() and np.isfinite(q).all()):
+        from scipy.optimize import OptimizeResult
+
+        return OptimizeResult(status=2, x=None, message="structure matrix or load not finite")
+    tau = lp_scale(A, q, t_min)
+    bounds = list(zip(t_min / tau, t_max / tau))
+    if direction is not None:
+        A = np.hstack([A, -np.asarray(direction, dtype=float)[:, None]])
+        bounds.append((0.0, None))
+    res = linprog(cost, A_eq=A, b_eq=q / tau, bounds=bounds, method="highs", options=LP_OPTIONS)
+    if res.x is not None:
+        res.x = res.x * tau
+    return res
 
 
 def lp_feasible(A: np.ndarray, q: np.ndarray, t_min, t_max) -> tuple[bool, np.ndarray]:
     """Independent membership check (HiGHS): is there ``t_min <= t <= t_max`` with ``A t = q``?
-    Returns (feasible, tensions or NaN). One pose."""
-    res, tau = _lp(A, q, t_min, t_max, None)
+    Returns (feasible, tensions or NaN). The solution is checked as the solvers' are
+    (:func:`fastcdpr.statics.balances`, :func:`fastcdpr.statics.within_bounds`). One pose."""
+    m = np.shape(A)[-1]
+    res = lp_solve(A, q, t_min, t_max, np.zeros(m))
     if res.status != 0:
-        return False, np.full(np.shape(A)[-1], np.nan)
-    return True, res.x * tau
+        return False, np.full(m, np.nan)
+    t = res.x
+    ok = bool(balances(np.asarray(A, float), t, np.asarray(q, float)) & within_bounds(t, t_min, t_max))
+    return ok, (t if ok else np.full(m, np.nan))
 
 
 def lp_max_step(A: np.ndarray, q: np.ndarray, direction: np.ndarray, t_min, t_max) -> tuple[bool, float]:
@@ -614,8 +722,14 @@ def lp_max_step(A: np.ndarray, q: np.ndarray, direction: np.ndarray, t_min, t_ma
     With ``direction = [u; 0]`` (u a unit force, moments held) this is how much force the
     cables can add along u: the ray length from the state point to the boundary of the force
     cross-section, whose minimum over u is the FMI. Returns (False, NaN) when ``q`` is
-    outside the AWS (the LP is infeasible). One pose; N (or N m)."""
-    res, tau = _lp(A, q, t_min, t_max, direction)
+    outside the AWS (the LP is infeasible), (True, inf) when no bound limits s. One pose;
+    N (or N m)."""
+    m = np.shape(A)[-1]
+    cost = np.zeros(m + 1)
+    cost[-1] = -1.0
+    res = lp_solve(A, q, t_min, t_max, cost, direction)
+    if res.status == 3:
+        return True, float("inf")
     if res.status != 0:
         return False, float("nan")
-    return True, float(res.x[-1] * tau)
+    return True, float(res.x[-1])
