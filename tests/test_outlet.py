@@ -111,10 +111,11 @@ def test_bad_outlets_are_refused(old, new, message):
 
 
 def test_an_outlet_pulley_larger_than_the_cable_gives_no_wrench_set():
-    """radius_m 1e6 (issue 22's fuzz case): the cable cannot leave the pulley (NaN geometry);
-    fc.margins raised LinAlgError 'SVD did not converge', now every such pose is infeasible
-    with NaN margins, and no method finds tensions."""
-    robot = robot_from_text(outlet_robot(1e6))
+    """A pulley far larger than the cables (radius_m 1e3, the robot schema's largest; issue
+    22's fuzz case of 1e6 is refused at load): the cable cannot leave the pulley (NaN
+    geometry); fc.margins raised LinAlgError 'SVD did not converge', now every such pose is
+    infeasible with NaN margins, and no method finds tensions."""
+    robot = robot_from_text(outlet_robot(1e3))
     with np.errstate(invalid="ignore"):
         m = fc.margins(robot, POSES)
         t = [fc.tensions(robot, POSES, method=k) for k in ("closed_form", "minimum_norm")]
