@@ -98,6 +98,14 @@ def test_oversized_and_non_mapping_files_are_refused(tmp_path):
         robot_from_text("- 1\n- 2\n")
 
 
+@pytest.mark.parametrize("name, message", [("missing.yaml", "missing.yaml: cannot read the robot file"),
+                                           ("missing_cables.xml", "missing_cables.xml: cannot read the CASPR"),
+                                           (".", ": not a file")])
+def test_a_path_that_names_no_file_is_refused_naming_it(tmp_path, name, message):
+    with pytest.raises(RobotFileError, match=message):
+        fc.load_robot(tmp_path / name)
+
+
 @pytest.mark.parametrize("orientation, values, expected", [
     ("quaternion", [np.cos(0.2), 0.0, np.sin(0.2), 0.0], euler_matrix("ZYX", [0.0, 0.4, 0.0])),
     ("zyz", [0.3, 0.5, -0.3], euler_matrix("ZYZ", [0.3, 0.5, -0.3])),

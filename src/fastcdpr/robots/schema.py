@@ -130,8 +130,14 @@ def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> 
 
 
 def read_text(path: Path, what: str = "robot file") -> str:
-    """The UTF-8 text of a file of at most :data:`MAX_BYTES`, or :class:`RobotFileError`."""
-    size = path.stat().st_size
+    """The UTF-8 text of a file of at most :data:`MAX_BYTES`, or :class:`RobotFileError`
+    (also for a path that names no readable file)."""
+    try:
+        size = path.stat().st_size
+    except OSError as err:
+        raise RobotFileError(f"{path}: cannot read the {what}: {err.strerror}") from None
+    if not path.is_file():
+        raise RobotFileError(f"{path}: not a file; not a {what}")
     if size > MAX_BYTES:
         raise RobotFileError(f"{path}: {size} bytes, larger than {MAX_BYTES}; not a {what}")
     try:
