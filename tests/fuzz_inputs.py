@@ -5,7 +5,9 @@ overlays): mutants of good files, each read as the library reads it and classed 
   the file;
 * ``crashed``: any other exception, or no answer within :data:`TIMEOUT_S`;
 * ``silent``: loaded, but what was loaded breaks an invariant of its kind (a non-finite or
-  unbounded number, unordered bounds, time not increasing);
+  unbounded number, unordered bounds, time not increasing), or a loaded robot's analyses at
+  three poses do (tensions flagged feasible but out of bounds or off balance, feasible margins
+  that are not finite); an analysis that raises is ``crashed``;
 * ``accepted``: loaded and sound (a mutation that kept the file valid).
 
 Deterministic: the mutants depend on the seed only. ``tests/test_fuzz_inputs.py`` runs it;
@@ -210,6 +212,41 @@ def _robot_faults(robot) -> list[str]:
     radii = np.asarray(robot.outlet_radius if robot.outlet_radius is not None else [], dtype=float)
     if (radii[np.isfinite(radii)] > 1e3).any() or not np.isfinite(robot.ea[np.isfinite(robot.ea)]).all():
         faults.append("outlet radius or EA out of range")
+    return faults or _analysis_faults(robot)
+
+
+# Platform positions below the frame points' centre, in units of their horizontal span: where
+# the three base robots (cogiro, ufm, fast_straight) hold their platforms feasibly
+ANALYSIS_OFFSETS = np.array([[0.0, 0.0, -0.12], [0.05, 0.03, -0.15], [-0.04, 0.02, -0.18]])
+
+
+def _analysis_faults(robot) -> list[str]:
+    """The faults of fc.tensions (its default method) and fc.margins at three level poses below
+    the frame points (:data:`ANALYSIS_OFFSETS`): feasible tensions outside their bounds or off
+    balance (1e-6 of the load and the tensions' scale), feasible margins that are not finite.
+    Exceptions propagate."""
+    import fastcdpr as fc
+    from fastcdpr.robots.model import statics
+
+    points = robot.frame_points
+    span = np.ptp(points[:, :2], axis=0).max()
+    rest = [1.0, 0.0, 0.0, 0.0] if robot.orientation == "quaternion" else [0.0, 0.0, 0.0]
+    poses = fc.poses(robot, np.hstack([points.mean(axis=0) + span * ANALYSIS_OFFSETS, np.tile(rest, (3, 1))]))
+    with np.errstate(all="ignore"):
+        t, m, st = fc.tensions(robot, poses), fc.margins(robot, poses), statics(robot, poses)
+    faults = []
+    ok = np.asarray(t.feasible, bool)
+    if ok.any():
+        ten = t.tension[ok]
+        scale = np.abs(ten).max(axis=-1, keepdims=True) + np.linalg.norm(st.q[ok], axis=-1, keepdims=True)
+        tol = 1e-6 * scale
+        if not np.isfinite(ten).all() or (ten < robot.tension_min - tol).any() or (ten > robot.tension_max + tol).any():
+            faults.append("feasible tensions out of bounds")
+        elif set(robot.models) <= {"straight", "pulley"} and \
+                (np.linalg.norm(np.einsum("...ij,...j->...i", st.A[ok], ten) - st.q[ok], axis=-1) > tol[:, 0]).any():
+            faults.append("feasible tensions off balance")
+    if (np.asarray(m.feasible, bool) & ~np.isfinite(m.fmi)).any():
+        faults.append("feasible margins not finite")
     return faults
 
 
@@ -300,8 +337,7 @@ def _caspr(cables: Path, bodies: Path, raw: bytes, on_bodies: bool):
             import fastcdpr as fc
 
             robot = fc.load_robot(path)
-            return _robot_faults(robot) + [f for name in robot.other_cable_sets for f in _robot_faults(robot.subset(name))] \
-                if hasattr(robot, "other_cable_sets") else _robot_faults(robot)
+            return _robot_faults(robot) + [f for name in robot.other_cable_sets for f in _robot_faults(robot.subset(name))]
 
         return run, (body if on_bodies else path).name
     return write

@@ -34,6 +34,24 @@ def test_no_mutant_crashes_or_is_accepted_unsound(fuzzed):
         assert sum(c.values()) == F.PER_KIND[kind] and c["refused"] >= 0.6 * F.PER_KIND[kind], (kind, c)
 
 
+def test_the_analysis_check_finds_feasible_tensions_out_of_bounds_or_off_balance(monkeypatch):
+    """The fuzzer's analysis step can fail: tensions flagged feasible at their bound, then 1 %
+    beyond it, then balanced wrongly (all at the upper bound), are each classed as faults."""
+    from fastcdpr import api
+
+    robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    assert F._analysis_faults(robot) == []
+    real = api.tensions
+    for change, fault in [(lambda t: t, None), (lambda t: t * 0 + robot.tension_max * 1.01, "out of bounds"),
+                          (lambda t: t * 0 + robot.tension_max, "off balance")]:
+        def fake(robot, poses, method="auto", change=change):
+            t = real(robot, poses, method)
+            return api.Tensions(change(t.tension), np.ones_like(t.feasible))
+        monkeypatch.setattr(api, "tensions", fake)  # fc.tensions answers with api.tensions
+        faults = F._analysis_faults(robot)
+        assert (faults == []) if fault is None else any(fault in f for f in faults), (fault, faults)
+
+
 def test_every_refusal_of_a_robot_caspr_or_telemetry_file_is_one_line_naming_the_file(fuzzed):
     for kind, label, outcome, message in fuzzed:
         if outcome == "refused" and kind != "config overlay":
