@@ -100,6 +100,23 @@ def test_the_crash_cases_of_robot_files_are_refused(tmp_path, raw, message):
     assert message in _robot_refused(tmp_path, raw)
 
 
+@pytest.mark.parametrize("levels, refused", [(24, False), (26, True)])
+def test_nesting_counts_the_levels_an_alias_brings_to_each_use(levels, refused):
+    """A list ``levels`` deep, anchored, used inside another ``levels`` deep: 2 levels + 1
+    (the mapping) in all, against the loader's 50, whether or not the anchor was walked first."""
+    import yaml
+
+    from fastcdpr.safe_yaml import BoundedLoader
+
+    deep = "[" * levels + "1" + "]" * levels
+    text = f"a: &d {deep}\nb: " + "[" * levels + "*d" + "]" * levels + "\n"
+    if refused:
+        with pytest.raises(yaml.MarkedYAMLError, match="nesting deeper than 50 levels once aliases are expanded"):
+            yaml.load(text, Loader=BoundedLoader)
+    else:
+        assert yaml.load(text, Loader=BoundedLoader)["b"] is not None
+
+
 def test_a_coordinate_of_1e300_is_refused_naming_its_key(tmp_path):
     text = COGIRO.replace("B1: [-7.1775, -5.4361, 5.3911]", "B1: [1.0e+300, -1.0e+300, 5.39]")
     assert _robot_refused(tmp_path, text.encode()).startswith(":15: frame_points_m.B1[0]: 1e+300 is greater than the maximum of 1000000.0")

@@ -62,25 +62,30 @@ def _refuse(problem: str, node: yaml.Node):
     raise yaml.MarkedYAMLError(problem=problem, problem_mark=node.start_mark)
 
 
-def _expanded_size(node: yaml.Node, memo: dict, open_nodes: set, depth: int = 1) -> int:
-    """Number of values below ``node`` with aliases expanded (each shared node counted once per
-    use, computed once: linear in the file)."""
-    if depth > MAX_DEPTH:
-        _refuse(f"nesting deeper than {MAX_DEPTH} levels once aliases are expanded", node)
+def _expanded_size(node: yaml.Node, memo: dict, open_nodes: set, depth: int = 1) -> tuple[int, int]:
+    """(number of values, nesting levels) below ``node`` with aliases expanded, ``node`` at
+    level ``depth``; each shared node is counted once per use and walked once (linear in the
+    file), and its levels are added to the depth of every use."""
     key = id(node)
     if key in memo:
-        return memo[key]
-    if key in open_nodes:
-        _refuse("an alias refers to a node that contains it (a structure without end)", node)
-    open_nodes.add(key)
-    children = [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else (
-        node.value if isinstance(node, yaml.SequenceNode) else [])
-    size = 1 + sum(_expanded_size(child, memo, open_nodes, depth + 1) for child in children)
-    open_nodes.discard(key)
-    if size > MAX_NODES:
-        _refuse(f"more than {MAX_NODES} values once aliases are expanded (an alias bomb?)", node)
-    memo[key] = size
-    return size
+        size, levels = memo[key]
+    else:
+        if depth > MAX_DEPTH:
+            _refuse(f"nesting deeper than {MAX_DEPTH} levels once aliases are expanded", node)
+        if key in open_nodes:
+            _refuse("an alias refers to a node that contains it (a structure without end)", node)
+        open_nodes.add(key)
+        children = [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else (
+            node.value if isinstance(node, yaml.SequenceNode) else [])
+        below = [_expanded_size(child, memo, open_nodes, depth + 1) for child in children]
+        open_nodes.discard(key)
+        size, levels = 1 + sum(n for n, _ in below), 1 + max((h for _, h in below), default=0)
+        if size > MAX_NODES:
+            _refuse(f"more than {MAX_NODES} values once aliases are expanded (an alias bomb?)", node)
+        memo[key] = size, levels
+    if depth + levels - 1 > MAX_DEPTH:
+        _refuse(f"nesting deeper than {MAX_DEPTH} levels once aliases are expanded", node)
+    return size, levels
 
 
 class BoundedLoader(yaml.SafeLoader):
