@@ -272,6 +272,16 @@ def test_without_a_bodies_file_the_mass_must_be_given(tmp_path):
         fc.load_robot(fc.shipped_robot("cogiro"), mass_kg=1.0)
 
 
+def test_a_cables_file_of_another_name_finds_its_bodies_file_by_its_stem(tmp_path):
+    """``robot.xml`` reads ``robot_bodies.xml`` beside it (not ``robot.xml_bodies.xml``)."""
+    path = tmp_path / "robot.xml"
+    path.write_bytes((MODELS / "CoGiRo" / "CoGiRo_cables.xml").read_bytes())
+    with pytest.raises(RobotFileError, match=r"robot.xml: no bodies file robot_bodies.xml "):
+        fc.load_robot(path)
+    (tmp_path / "robot_bodies.xml").write_bytes((MODELS / "CoGiRo" / "CoGiRo_bodies.xml").read_bytes())
+    assert fc.load_robot(path).mass == fc.load_robot(MODELS / "CoGiRo" / "CoGiRo_cables.xml").mass
+
+
 @pytest.mark.parametrize("encode, message", [
     (lambda t: t.encode("utf-16"), ":1: UTF-16 text; save the file as UTF-8"),
     (lambda t: t.replace("<cables ", "<!-- \xe9 -->\n<cables ").encode("latin-1"), ":4: not UTF-8 text (byte"),

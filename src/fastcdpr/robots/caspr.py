@@ -118,9 +118,11 @@ def read_bodies(path) -> tuple[dict, str, dict]:
 
 
 def bodies_beside(cables) -> Path:
-    """CASPR's place of a model's bodies file: ``<Model>_bodies.xml`` beside ``<Model>_cables.xml``."""
+    """CASPR's place of a model's bodies file: ``<Model>_bodies.xml`` beside ``<Model>_cables.xml``
+    (``<name>_bodies.xml`` beside a cables file of another name, ``<name>.xml``)."""
     cables = Path(cables)
-    return cables.with_name(cables.name.removesuffix("_cables.xml") + "_bodies.xml")
+    stem = cables.name.removesuffix(".xml").removesuffix(".XML").removesuffix("_cables")
+    return cables.with_name(stem + "_bodies.xml")
 
 
 def _platform(path: Path, bodies, mass_kg) -> tuple[dict, str, dict, str]:
