@@ -71,6 +71,15 @@ def test_a_small_robot_file_loads():
         ("  A1: [0.1, 0.0, 0.0]", "  A1: [0.1, 0.0, 0.0", ":9: not valid YAML"),
         ("platform:\n  mass_kg: 1.0", "platform:\n  mass_kg: 1.0\n  colour: red", ":11: platform.colour: Additional properties are not allowed"),
         (LAST_CABLE, LAST_CABLE + "cable_sets:\n  pair: [c1, c2, c1]\n", ":19: cable_sets.pair[2]: cable 'c1' is listed twice"),
+        # unordered bounds are named where they are written: the cable, else cable_defaults
+        ("tension_min_N: 0.0, tension_max_N: 10.0}\n- {name: c2", "tension_min_N: 20.0, tension_max_N: 10.0}\n- {name: c2",
+         ":12: cables[0].tension_min_N: tension_min_N 20.0 > tension_max_N 10.0"),
+        ("cables:\n- {name: c1, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}",
+         "cable_defaults: {tension_max_N: 50.0}\ncables:\n- {name: c1, model: straight, frame_point: B1, platform_point: A1, "
+         "tension_min_N: 60.0}", ":13: cables[0].tension_min_N: tension_min_N 60.0 > tension_max_N 50.0"),
+        ("cables:\n- {name: c1, model: straight, frame_point: B1, platform_point: A1, tension_min_N: 0.0, tension_max_N: 10.0}",
+         "cable_defaults: {tension_min_N: 60.0, tension_max_N: 50.0}\ncables:\n- {name: c1, model: straight, frame_point: B1, "
+         "platform_point: A1}", ":11: cable_defaults.tension_min_N: tension_min_N 60.0 > tension_max_N 50.0 (for cables[0])"),
     ],
 )
 def test_bad_robot_files_are_refused_naming_line_and_key(old, new, message):

@@ -57,8 +57,11 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         extra = [k for k in FORBIDS[model] if k in given]
         if extra:
             fail(path + (extra[0],), f"{extra[0]} has no meaning for a {model} cable")
-        if cable["tension_min_N"] > cable["tension_max_N"]:
-            fail(path + ("tension_min_N",), f"tension_min_N {cable['tension_min_N']} > tension_max_N {cable['tension_max_N']}")
+        if cable["tension_min_N"] > cable["tension_max_N"]:  # named where a bound is written: the cable, else its defaults
+            where = {k: path + (k,) if k in given else ("cable_defaults", k) for k in ("tension_min_N", "tension_max_N")}
+            key = "tension_min_N" if "tension_min_N" in given or "tension_max_N" not in given else "tension_max_N"
+            fail(where[key], f"tension_min_N {cable['tension_min_N']} > tension_max_N {cable['tension_max_N']}"
+                 + ("" if where[key][0] == "cables" else f" (for cables[{i}])"))
         names.append(cable["name"])
         models.append(model)
         if model == "pulley":
