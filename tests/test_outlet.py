@@ -111,12 +111,14 @@ def test_bad_outlets_are_refused(old, new, message):
 
 
 def test_an_outlet_pulley_larger_than_the_cable_gives_no_wrench_set():
-    """radius_m 1e6 (issue 22's fuzz case): the cable cannot leave the pulley (NaN geometry);
-    fc.margins raised LinAlgError 'SVD did not converge', now every such pose is infeasible
-    with NaN margins, and no method finds tensions."""
-    robot = robot_from_text(outlet_robot(1e6))
+    """radius_m 1000, the schema's largest (issue 22's fuzz case, 1e6, is now refused at load):
+    the cable cannot leave the pulley (NaN geometry); fc.margins raised LinAlgError 'SVD did not
+    converge', now every such pose is infeasible with NaN margins, and no method finds tensions."""
+    with pytest.raises(RobotFileError, match="radius_m: 1000000.0 is greater than the maximum"):
+        robot_from_text(outlet_robot(1e6))
+    robot = robot_from_text(outlet_robot(1000.0))
     with np.errstate(invalid="ignore"):
         m = fc.margins(robot, POSES)
-        t = [fc.tensions(robot, POSES, method=k) for k in ("closed_form", "minimum_norm")]
+        t = [fc.tensions(robot, POSES, method=k) for k in ("closed_form", "minimum_norm", "auto")]
     assert not m.feasible.any() and np.isnan(m.fmi).all() and m.singular.all()
     assert not any(x.feasible.any() for x in t)
