@@ -214,6 +214,44 @@ def test_a_huge_upper_bound_is_no_bound(spatial7):
         np.testing.assert_allclose(m.fmi[:2] / hi, margin_indices(st.A, st.q, lo, 1e300).fmi[:2] / 1e300, rtol=1e-6)
 
 
+@pytest.mark.parametrize("hi", [9999999999.0, 1e15, 1e300, np.inf])
+def test_auto_falls_back_to_the_qp_where_the_closed_form_fails(spatial7, hi):
+    """fc.tensions' "auto" gives the QP's feasibility at any t_max: the closed form where it
+    finds tensions, minimum_norm elsewhere (with an infinite t_max the closed form's
+    reference, the mean of the bounds, is infinite and it finds none); ``method`` says which."""
+    from dataclasses import replace
+
+    robot = replace(spatial7, tension_max=np.full(spatial7.m, hi))
+    rng = np.random.default_rng(21)
+    x = np.concatenate([rng.uniform(0.3, 0.7, (400, 3)), rng.uniform(-0.3, 0.3, (400, 3))], axis=-1)
+    cf, mn, auto = (fc.tensions(robot, x, method=k) for k in ("closed_form", "minimum_norm", "auto"))
+    assert mn.feasible.sum() >= 30 and not np.any(cf.feasible & ~mn.feasible)
+    np.testing.assert_array_equal(auto.feasible, mn.feasible)
+    np.testing.assert_array_equal(auto.method, np.where(cf.feasible, "closed_form", "minimum_norm"))
+    np.testing.assert_array_equal(auto.tension[cf.feasible], cf.tension[cf.feasible])
+    np.testing.assert_array_equal(auto.tension[~cf.feasible], mn.tension[~cf.feasible])
+    if np.isinf(hi):
+        assert not cf.feasible.any()
+    i = np.argmax(mn.feasible)  # one pose (no batch axis) the same way
+    single = fc.tensions(robot, x[i])
+    assert single.feasible and single.method == auto.method[i]
+    np.testing.assert_array_equal(single.tension, auto.tension[i])
+
+
+def test_auto_is_feasible_exactly_where_the_weight_is_in_the_wrench_set(cogiro):
+    """Beyond the closed form's limit (m - n fixed cables) "auto" asks the QP: feasible exactly
+    where the weight lies in the available wrench set, at CoGiRo's own bounds."""
+    axes = np.meshgrid(np.linspace(-6.0, 6.0, 25), np.linspace(-4.5, 4.5, 19), np.linspace(0.5, 3.5, 4), indexing="ij")
+    x = np.concatenate([np.stack(axes, -1).reshape(-1, 3), np.zeros((1900, 3))], axis=-1)  # the workflow's grid
+    cf, auto = fc.tensions(cogiro, x, method="closed_form"), fc.tensions(cogiro, x)
+    inside = fc.workspace(cogiro, x).feasible
+    np.testing.assert_array_equal(auto.feasible, inside)
+    assert (inside & ~cf.feasible).any()  # poses the closed form alone calls infeasible
+    np.testing.assert_array_equal(auto.method == "closed_form", cf.feasible)
+    st = statics(cogiro, x)
+    assert _residual(st.A[auto.feasible], auto.tension[auto.feasible], st.q[auto.feasible]).max() < 1e-9 * cogiro.weight
+
+
 def test_tension_range_with_no_upper_bound(spatial7):
     st = statics(spatial7, np.array(Q_INITIAL))
     mn = minimum_norm(st.A, st.q, spatial7.tension_min, np.inf)

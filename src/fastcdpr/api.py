@@ -102,10 +102,12 @@ def poses(robot: Robot, vectors, base_rotation=None) -> Poses:
 
 
 class Tensions(NamedTuple):
-    """Cable tensions (..., m) N (NaN where none) and ``feasible`` (...)."""
+    """Cable tensions (..., m) N (NaN where none), ``feasible`` (...) and the ``method``
+    (...) that decided each pose (one of :data:`METHODS` other than "auto")."""
 
     tension: np.ndarray
     feasible: np.ndarray
+    method: np.ndarray
 
 
 def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
@@ -122,12 +124,15 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
         tensions (QP); ``iteration`` / ``aas``: six catenary cables, the aas paper's
         iteration method and its approximately analytical solution (tensions at the
         platform end). ``auto``: ``iteration`` for catenary robots, ``square`` for six
-        cables, else ``closed_form``.
+        cables, else ``closed_form`` and, at the poses where the closed form finds no
+        feasible tensions, ``minimum_norm``, which decides feasibility exactly (the closed
+        form's reference, the mean of the bounds, fails with a huge or infinite t_max).
 
     Returns
     -------
     Tensions
-        ``feasible`` means inside the tension bounds (and, for catenary solvers, converged).
+        ``feasible`` means inside the tension bounds (and, for catenary solvers, converged);
+        ``method`` names the method used at each pose.
 
     References
     ----------
@@ -147,26 +152,38 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     p = as_poses(robot, poses)
     catenary = robot.is_("catenary").any()
-    if method == "auto":
+    auto = method == "auto"
+    if auto:
         method = "iteration" if catenary else "square" if robot.m == 6 else "closed_form"
-    if method in ("iteration", "aas"):
-        if method == "iteration":
-            sol = solve_iteration(robot, p, raise_on_failure=False)
-            t, ok = sol.tension, sol.converged
-        else:
-            sol = solve_aas(robot, p)
-            t, ok = sol.tension, sol.valid
-        inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
-        return Tensions(np.where(ok[..., None], t, np.nan), ok & inside)
+    if method not in ("closed_form", "minimum_norm"):
+        t, ok = _catenary_or_square(robot, p, method)
+        return Tensions(t, ok, np.full(ok.shape, method, dtype=object))
+    st = statics(robot, p)
+    solve = closed_form if method == "closed_form" else minimum_norm
+    out = solve(st.A, st.q, robot.tension_min, robot.tension_max)
+    t, ok = out.tension, np.array(out.feasible)  # a 0-d array for one pose, writable
+    used = np.full(ok.shape, method, dtype=object)
+    bad = ~ok
+    if auto and bad.any():  # the QP decides exactly the poses the closed form could not
+        q = np.broadcast_to(st.q, st.A.shape[:-1])
+        redo = minimum_norm(st.A[bad], q[bad], robot.tension_min, robot.tension_max)
+        t[bad], ok[bad], used[bad] = redo.tension, redo.feasible, "minimum_norm"
+    return Tensions(t, ok, used)
+
+
+def _catenary_or_square(robot: Robot, p: Poses, method: str) -> tuple[np.ndarray, np.ndarray]:
+    """(tension, feasible) of :func:`tensions` by ``iteration``, ``aas`` or ``square``."""
     if method == "square":
         t = square_tensions(robot, p)  # NaN where nothing balances: not feasible
-        return Tensions(t, np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1))
-    st = statics(robot, p)
-    if method == "closed_form":
-        out = closed_form(st.A, st.q, robot.tension_min, robot.tension_max)
+        return t, np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
+    if method == "iteration":
+        sol = solve_iteration(robot, p, raise_on_failure=False)
+        t, ok = sol.tension, sol.converged
     else:
-        out = minimum_norm(st.A, st.q, robot.tension_min, robot.tension_max)
-    return Tensions(out.tension, out.feasible)
+        sol = solve_aas(robot, p)
+        t, ok = sol.tension, sol.valid
+    inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
+    return np.where(ok[..., None], t, np.nan), ok & inside
 
 
 def wrench_set(robot: Robot, poses) -> Facets:
