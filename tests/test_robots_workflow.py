@@ -64,3 +64,21 @@ def test_a_caspr_robot_has_its_bodies_file_as_an_input(tmp_path):
     run = snakemake(work, "-n", "results/robots/cogiro_caspr/tensions.parquet", "--configfile", str(work / "caspr.yaml"))
     inputs = next(line for line in run.stdout.splitlines() if "CoGiRo_cables.xml" in line and "input:" in line)
     assert inputs.strip().endswith("CoGiRo/CoGiRo_cables.xml, " + str(ROOT / "tests/data/caspr/models/CoGiRo/CoGiRo_bodies.xml"))
+
+
+@pytest.mark.workflow
+def test_a_robot_of_forty_cables_stops_before_any_job(tmp_path):
+    """The margins of a 40-cable robot (2 C(40, 5) facets per pose) pass the memory limit: the
+    dry run stops at the pre-job check, naming robots.<name>.file, not inside the job."""
+    from tests.test_work_estimate import forty_cable_robot
+
+    work = make_workdir(tmp_path / "work")
+    (tmp_path / "scratch").mkdir()
+    (work / "forty.yaml").write_text(
+        f"robots:\n  forty:\n    file: {forty_cable_robot(tmp_path / 'scratch')}\n"
+        "    grid: {x_m: [0.0, 1.0, 2], y_m: [0.0, 0.0, 1], z_m: [3.0, 3.0, 1]}\n"
+        "    orientation_deg: [0.0, 0.0, 0.0]\n    tension_method: closed_form\n    ea_N: 2.0e+5\n    moment_ratio_m: 0.1\n")
+    run = snakemake(work, "-n", "--configfile", str(work / "forty.yaml"), check=False)
+    out = run.stdout + run.stderr
+    assert run.returncode != 0 and "robots.forty.file = " in out and "rule robots_analysis (forty) holds" in out, out[-2000:]
+    assert "C(40, 5)" in out and not (work / "results").exists()

@@ -189,3 +189,49 @@ def test_the_margins_estimate_grows_with_the_facets():
     assert large.seconds > 10 * (small.seconds - 1.0)  # 5544 against 168 entries per pose
     check_margins_work(12, 6, 10**6)  # a million poses of 12 cables are within the shipped limits
     check_margins_work(40, 6, 3, {"memory_gib": 64.0})  # raised on purpose
+
+
+def forty_cable_robot(folder) -> str:
+    """A generated robot file of 40 cables (frame corners on two rings, platform points on a
+    small cylinder) in ``folder``; its path."""
+    angles = np.linspace(0.0, 2 * np.pi, 20, endpoint=False)
+    frame = {f"B{i + 1}": [8.0 * np.cos(a), 8.0 * np.sin(a), 6.0 if i < 20 else 0.0] for i, a in enumerate(np.tile(angles, 2))}
+    platform = {f"A{i + 1}": [0.5 * np.cos(a), 0.5 * np.sin(a), 0.5 if i < 20 else -0.5] for i, a in enumerate(np.tile(angles, 2))}
+    points = lambda d: "\n".join(f"  {k}: [{', '.join(f'{v:.6f}' for v in p)}]" for k, p in d.items())  # noqa: E731
+    cables = "\n".join(f"- {{name: c{i}, frame_point: B{i}, platform_point: A{i}}}" for i in range(1, 41))
+    path = folder / "forty.yaml"
+    path.write_text(f"name: forty\ngravity_m_per_s2: 9.81\npose: {{orientation: xyz}}\nframe_points_m:\n{points(frame)}\n"
+                    f"platform_points_m:\n{points(platform)}\nplatform: {{mass_kg: 100.0}}\n"
+                    "cable_defaults: {model: straight, tension_min_N: 10.0, tension_max_N: 5000.0}\n"
+                    f"cables:\n{cables}\n")
+    return str(path)
+
+
+def test_a_robot_of_forty_cables_is_refused_before_any_job_naming_its_keys(config, tmp_path):
+    """Rule robots_analysis's margins grow as 2 C(m, 5) facets per pose: the pre-job check
+    (fastcdpr.config.check_workflow_config, with the cable counts of the loaded robot files)
+    refuses a 40-cable robot on a 2-pose grid, naming robots.<name>.file and the facets; the
+    shipped robots and an eight-cable one on the same grid pass."""
+    import yaml
+
+    from fastcdpr.config import ConfigError, check_workflow_config
+    from fastcdpr.robots import load_robot
+
+    robot = load_robot(forty_cable_robot(tmp_path))
+    assert robot.m == 40
+    c = edited(config, ("robots", "forty"), {**config["robots"]["cogiro"], "file": forty_cable_robot(tmp_path),
+                                                "grid": {"x_m": [0.0, 1.0, 2], "y_m": [0.0, 0.0, 1], "z_m": [3.0, 3.0, 1]}})
+    schema = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    cables = {"cogiro": 8, "fast_straight": 6}
+    assert not we.limit_errors(c, config, cables)  # without the robot's file read, nothing to estimate
+    with pytest.raises(ConfigError) as refused:
+        check_workflow_config(c, schema, reference=config, robot_cables=cables | {"forty": robot.m})
+    (msg,) = [e for e in refused.value.errors if "robots_analysis" in e]
+    assert msg.startswith(f"robots.forty.file = {c['robots']['forty']['file']}: rule robots_analysis (forty) holds ")
+    assert "2 poses x 658,008 cable subsets C(40, 5) x 35 cables outside each" in msg
+    assert "> limits.memory_gib = 4" in msg and "robots.forty.grid" in msg
+    e = we.estimates(c, {"forty": 40})[-1]  # the same sizes as the library's own check in fc.margins
+    assert e.memory_bytes - we.BASE_MIB * we.MIB == pytest.approx(we.margins_estimate(40, 6, 2).memory_bytes)
+    with pytest.raises(we.WorkLimitError, match="1,316,016 facets"):
+        we.check_margins_work(40, 6, 2, c["limits"])
+    assert not we.limit_errors(c, config, cables | {"forty": 8})

@@ -14,7 +14,8 @@ reports, in one ``ConfigError``:
   ``aas_telemetry`` ones among them), with inclusive bounds checked up to round-off
   (:func:`exceeds`), and a user's telemetry file that is not in the working folder;
 * values that have no effect under a switch (:func:`ignored_values`);
-* work sizes beyond the ``limits:`` section (:mod:`fastcdpr.work_estimate`).
+* work sizes beyond the ``limits:`` section (:mod:`fastcdpr.work_estimate`), the margins of
+  the robots of ``robots:`` among them (their files' cable counts).
 
 Each message also says where the value was written (file and line, or ``--config``).
 """
@@ -408,13 +409,16 @@ def check_workflow_config(
     overlay_files: list[str] = (),
     cli_config: dict | None = None,
     reference: dict | None = None,
+    robot_cables: dict[str, int] | None = None,
 ) -> list[str]:
     """Everything the workflow checks before any job (see the module docstring), for the
     merged ``config`` that Snakemake built from ``files`` (every config file it loaded; the
     command-line ones ``overlay_files`` among them) and the ``--config`` entries
     ``cli_config``. ``reference`` is the shipped config: a refused work size names the key
-    that grew most against it. Raises ``ConfigError`` listing every problem, each starting
-    with its key path and saying where the value was written; returns the warnings."""
+    that grew most against it. ``robot_cables`` gives the cable count of each robot of
+    ``robots:`` whose file loads (the margins' work grows as C(m, 5)). Raises ``ConfigError``
+    listing every problem, each starting with its key path and saying where the value was
+    written; returns the warnings."""
     from fastcdpr.config_files import key_origins, origin_of, read_config_file
     from fastcdpr.work_estimate import limit_errors
 
@@ -445,7 +449,7 @@ def check_workflow_config(
         ignored_errors, warnings = ignored_values(config, overlays)
         errors += ignored_errors
         try:  # the estimates need consistent values only where they look (a bad relation elsewhere is fine)
-            errors += limit_errors(config, reference)
+            errors += limit_errors(config, reference, robot_cables)
         except (ArithmeticError, ValueError, TypeError, KeyError, IndexError):
             if not errors:
                 raise

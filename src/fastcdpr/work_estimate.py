@@ -468,9 +468,10 @@ def _wind_parts(w: dict, seeds: int, seed_keys: tuple, keep: bool, repeats: int 
 # --------------------------------------------------------------------------- all rules, limits
 
 
-def estimates(config: dict) -> list[Estimate]:
+def estimates(config: dict, robot_cables: dict[str, int] | None = None) -> list[Estimate]:
     """The estimate of every rule whose work the config sets (rules of fixed, small work are
-    left out), for the ``ufm``, ``aas`` and ``cdfp`` sections present."""
+    left out), for the ``ufm``, ``aas`` and ``cdfp`` sections present, and for the robots of
+    ``robots:`` whose cable counts ``robot_cables`` gives (their files, read by the caller)."""
     out = []
     if "ufm" in config:
         out += ufm_estimates(config["ufm"], config.get("shards"))
@@ -480,6 +481,7 @@ def estimates(config: dict) -> list[Estimate]:
         out += cdfp_estimates(config["cdfp"])
     if config.get("uncertainty", {}).get("enabled"):
         out += uncertainty_estimates(out, config["uncertainty"])
+    out += robots_estimates(config.get("robots", {}), robot_cables or {})
     return _one_per_rule(out)
 
 
@@ -563,15 +565,16 @@ def _describe(part: Part, config: dict, held: bool) -> str:
     return f"{part.what}, {factors} = {_fmt_count(part.count)} {part.unit}{at_once}"
 
 
-def limit_errors(config: dict, reference: dict | None = None) -> list[str]:
+def limit_errors(config: dict, reference: dict | None = None, robot_cables: dict[str, int] | None = None) -> list[str]:
     """Messages for every rule whose estimate passes ``config['limits']``, each starting with
     the key whose value grew most against ``reference`` (the shipped config; without it, the
-    largest factor), then the rule, the counts with the keys that set them and the estimate."""
+    largest factor), then the rule, the counts with the keys that set them and the estimate;
+    ``robot_cables`` as for :func:`estimates`."""
     limits = config["limits"]
     mem_limit = limits["memory_gib"] * GIB
     job_limit = limits["job_hours"] * 3600
     run_limit = limits["run_hours"] * 3600
-    mine = estimates(config)
+    mine = estimates(config, robot_cables)
     ref = {e.rule: e for e in estimates(reference)} if reference is not None else {}
     errors = []
 
@@ -657,18 +660,35 @@ class WorkLimitError(ValueError):
     """A computation that would pass the work-size limits, refused before it allocates."""
 
 
-def margins_estimate(m: int, n: int, poses: int) -> Estimate:
+def margins_estimate(m: int, n: int, poses: int, poses_keys: tuple[str, ...] = (),
+                     cables_keys: tuple[str, ...] = ()) -> Estimate:
     """The work of the wrench set by hyperplane shifting / method II (fastcdpr.wrench_sets)
     for ``poses`` poses of an ``m``-cable robot with ``n`` DOF: C(m, n-1) cable subsets (2 C
-    facets) per pose, each with the m - n + 1 cables outside it, held a block at a time."""
+    facets) per pose, each with the m - n + 1 cables outside it, held a block at a time; the
+    index tables (built once) are held beside the blocks (``base_bytes``). ``poses_keys`` and
+    ``cables_keys`` are the config keys that set the poses and the cables, if any."""
     subsets, outside = math.comb(m, n - 1), m - n + 1
     entries = subsets * outside
     held = max(MARGIN_BLOCK_ENTRIES, entries) if poses > 0 else 0
     part = Part("the wrench set's facet pairs (method II)",
-                (Factor("poses", poses), Factor(f"cable subsets C({m}, {n - 1})", subsets), Factor("cables outside each", outside)),
+                (Factor("poses", poses, poses_keys), Factor(f"cable subsets C({m}, {n - 1})", subsets, cables_keys),
+                 Factor("cables outside each", outside, cables_keys)),
                 "entries", MARGIN_ENTRY_S, MARGIN_ENTRY_B, held=held, held_what="one block")  # fmt: skip
-    plan = Part("its index tables (once)", (Factor("entries per pose", entries),), "entries", MARGIN_PLAN_S, MARGIN_PLAN_B)
-    return Estimate("margins", [part, plan], base_bytes=0.0)
+    plan = Part("its index tables (once)", (Factor("entries per pose", entries, cables_keys),), "entries", MARGIN_PLAN_S)
+    return Estimate("margins", [part, plan], base_bytes=entries * MARGIN_PLAN_B)
+
+
+def robots_estimates(robots: dict, cables: dict[str, int]) -> list[Estimate]:
+    """The margins of rule robots_analysis (workflow/rules/robots.smk), one job per robot of
+    config ``robots:`` whose cable count ``cables[name]`` is known (its file loads): the
+    grid's poses by method II (:func:`margins_estimate`, six DOF)."""
+    out = []
+    for name, m in cables.items():
+        grid = robots[name]["grid"]
+        poses = math.prod(int(grid[k][2]) for k in ("x_m", "y_m", "z_m"))
+        e = margins_estimate(m, 6, poses, (f"robots.{name}.grid",), (f"robots.{name}.file",))
+        out.append(Estimate(f"robots_analysis ({name})", e.parts, base_bytes=BASE_MIB * MIB + e.base_bytes))
+    return out
 
 
 def check_margins_work(m: int, n: int, poses: int, limits: dict | None = None) -> None:
@@ -677,10 +697,9 @@ def check_margins_work(m: int, n: int, poses: int, limits: dict | None = None) -
     :data:`LIBRARY_LIMITS`, the shipped config's)."""
     limits = LIBRARY_LIMITS | (limits or {})
     e = margins_estimate(m, n, poses)
-    memory = sum(p.bytes for p in e.parts)  # the tables and a block are held together
     found = []
-    if memory > limits["memory_gib"] * GIB:
-        found.append(f"about {_fmt_bytes(memory)} of memory > limits.memory_gib = {limits['memory_gib']:g}")
+    if e.memory_bytes > limits["memory_gib"] * GIB:
+        found.append(f"about {_fmt_bytes(e.memory_bytes)} of memory > limits.memory_gib = {limits['memory_gib']:g}")
     if e.seconds > limits["job_hours"] * 3600:
         found.append(f"about {_fmt_seconds(e.seconds)} of CPU > limits.job_hours = {limits['job_hours']:g}")
     if found:

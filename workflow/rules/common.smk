@@ -13,6 +13,28 @@ from fastcdpr.robots.caspr import bodies_beside
 from fastcdpr.plotting.figures import SECTIONS, input_paths, match, output_path, section
 
 
+def robot_file(name):
+    """The robot file of config robots.<name>.file (relative to the repository)."""
+    return str(Path(workflow.basedir) / config["robots"][name]["file"])
+
+
+def _loaded_robots():
+    """The robots of config `robots:` whose files load, by name (for the work estimate of their
+    margins; a file that does not load is refused, naming its key, in robots.smk)."""
+    from fastcdpr.robots import load_robot
+
+    loaded = {}
+    for name in config.get("robots") or {}:
+        try:
+            loaded[name] = load_robot(robot_file(name))
+        except (ValueError, OSError, TypeError, KeyError):
+            continue
+    return loaded
+
+
+LOADED_ROBOTS = _loaded_robots()
+
+
 def _check_config():
     """Every problem of the config at once, before any job (fastcdpr.config.check_workflow_config):
     the files Snakemake read (re-read strictly: syntax, keys written twice), NaN and infinity, the
@@ -29,6 +51,7 @@ def _check_config():
             overlay_files=[str(p) for p in workflow.config_settings.configfiles],
             cli_config=dict(workflow.config_settings.config),
             reference=shipped if isinstance(shipped, dict) else None,
+            robot_cables={name: robot.m for name, robot in LOADED_ROBOTS.items()},
         )
     except ConfigError as e:
         raise WorkflowError(str(e)) from None
@@ -113,11 +136,6 @@ def servo_params():
 
 
 # --- robots: the robot files named in config `robots:`
-
-
-def robot_file(name):
-    """The robot file of config robots.<name>.file (relative to the repository)."""
-    return str(Path(workflow.basedir) / config["robots"][name]["file"])
 
 
 def robot_inputs(name):

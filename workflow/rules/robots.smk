@@ -15,7 +15,8 @@ for _name in ROBOTS:  # refuse bad robot files, orientations and grid sizes befo
     if _count > MAX_ROBOT_POSES:
         raise ValueError(f"config robots.{_name}.grid: {_count} poses, more than {MAX_ROBOT_POSES}")
     try:
-        grid_poses(load_robot(robot_file(_name)), ROBOTS[_name]["grid"], ROBOTS[_name]["orientation_deg"])
+        _robot = LOADED_ROBOTS[_name] if _name in LOADED_ROBOTS else load_robot(robot_file(_name))
+        grid_poses(_robot, ROBOTS[_name]["grid"], ROBOTS[_name]["orientation_deg"])
     except (ValueError, OSError) as err:
         raise ValueError(f"config robots.{_name}: {err}") from None
 
