@@ -503,3 +503,38 @@ def test_dykstra_stops_when_its_steps_stop(config):
     x, sweeps = _dykstra(st.A, st.q, lo, hi, 20000, 1e-10)
     assert sweeps == 11
     np.testing.assert_allclose(x, np.linalg.solve(st.A, st.q[..., None])[..., 0], rtol=1e-12)
+
+
+def test_every_wrench_set_call_takes_the_callers_limits(cogiro, monkeypatch):
+    """fc.wrench_set, fc.workspace, fc.tensions (minimum_norm, and auto where the QP decides),
+    fc.stiffness and minimum_norm use the ``limits`` they are given, as fc.margins does:
+    tight ones refuse CoGiRo's 112 facets, and generous ones pass even when the default
+    (the shipped config's) would refuse, also on margin_indices' cofactor path (rank 5)."""
+    from fastcdpr import work_estimate
+    from fastcdpr.robots import robot_from_text
+    from fastcdpr.work_estimate import WorkLimitError
+    from fastcdpr.wrench_sets import margin_indices
+
+    x = np.array([[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [9.0, 0.0, 2.0, 0.0, 0.0, 0.0]])  # the second: closed form fails
+    st = statics(cogiro, x)
+    calls = {
+        "wrench_set": lambda lim: fc.wrench_set(cogiro, x, limits=lim),
+        "workspace": lambda lim: fc.workspace(cogiro, x, limits=lim),
+        "tensions minimum_norm": lambda lim: fc.tensions(cogiro, x, method="minimum_norm", limits=lim),
+        "tensions auto": lambda lim: fc.tensions(cogiro, x, limits=lim),
+        "stiffness": lambda lim: fc.stiffness(cogiro, x, method="minimum_norm", ea_N=1e5, limits=lim),
+        "disturbance": lambda lim: fc.disturbance_worst_case(cogiro, x, 0.1, "minimum_norm", 1e5, limits=lim),
+        "minimum_norm": lambda lim: minimum_norm(st.A, st.q, cogiro.tension_min, cogiro.tension_max, limits=lim),
+    }
+    tight = {"memory_gib": 1e-3}
+    for name, call in calls.items():
+        with pytest.raises(WorkLimitError, match="8 cables has 112 facets"):
+            call(tight)
+    monkeypatch.setattr(work_estimate, "LIBRARY_LIMITS", {"memory_gib": 1e-3, "job_hours": 1e-9})
+    generous = {"memory_gib": 4.0, "job_hours": 2.0}
+    for name, call in calls.items():
+        call(generous)
+        with pytest.raises(WorkLimitError):  # the (patched) default applies without limits
+            call(None)
+    cube = statics(robot_from_text(CUBE), np.array([[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]))  # rank 5: cofactor facets
+    assert margin_indices(cube.A, cube.q, 10.0, 1000.0, limits=generous).singular.all()

@@ -110,7 +110,7 @@ class Tensions(NamedTuple):
     method: np.ndarray
 
 
-def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
+def tensions(robot: Robot, poses, method: str = "auto", limits=None) -> Tensions:
     """Cable tensions that hold the platform's weight at each pose.
 
     Parameters
@@ -127,6 +127,9 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
         cables, else ``closed_form`` and, at the poses where the closed form finds no
         feasible tensions, ``minimum_norm``, which decides feasibility exactly (the closed
         form's reference, the mean of the bounds, fails with a huge or infinite t_max).
+    limits : dict, optional
+        Work-size limits ``{memory_gib, job_hours}`` of ``minimum_norm``'s membership test
+        (default the shipped config's), as for :func:`margins`.
 
     Returns
     -------
@@ -159,14 +162,16 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
         t, ok = _catenary_or_square(robot, p, method)
         return Tensions(t, ok, np.full(ok.shape, method, dtype=object))
     st = statics(robot, p)
-    solve = closed_form if method == "closed_form" else minimum_norm
-    out = solve(st.A, st.q, robot.tension_min, robot.tension_max)
+    if method == "closed_form":
+        out = closed_form(st.A, st.q, robot.tension_min, robot.tension_max)
+    else:
+        out = minimum_norm(st.A, st.q, robot.tension_min, robot.tension_max, limits=limits)
     t, ok = out.tension, np.array(out.feasible)  # a 0-d array for one pose, writable
     used = np.full(ok.shape, method, dtype=object)
     bad = ~ok
     if auto and bad.any():  # the QP decides exactly the poses the closed form could not
         q = np.broadcast_to(st.q, st.A.shape[:-1])
-        redo = minimum_norm(st.A[bad], q[bad], robot.tension_min, robot.tension_max)
+        redo = minimum_norm(st.A[bad], q[bad], robot.tension_min, robot.tension_max, limits=limits)
         t[bad], ok[bad], used[bad] = redo.tension, redo.feasible, "minimum_norm"
     return Tensions(t, ok, used)
 
@@ -186,7 +191,7 @@ def _catenary_or_square(robot: Robot, p: Poses, method: str) -> tuple[np.ndarray
     return np.where(ok[..., None], t, np.nan), ok & inside
 
 
-def wrench_set(robot: Robot, poses) -> Facets:
+def wrench_set(robot: Robot, poses, limits=None) -> Facets:
     """Available wrench set (a zonotope) as facets ``normal . w <= offset``, by hyperplane
     shifting. Catenary cables enter as their chords (see :mod:`fastcdpr.wrench_set_sag`
     for the sag-aware set).
@@ -195,6 +200,9 @@ def wrench_set(robot: Robot, poses) -> Facets:
     ----------
     robot : Robot
     poses : Poses or array_like
+    limits : dict, optional
+        Work-size limits ``{memory_gib, job_hours}`` of the wrench set (default the shipped
+        config's), as for :func:`margins`.
 
     Returns
     -------
@@ -212,7 +220,7 @@ def wrench_set(robot: Robot, poses) -> Facets:
     """
     _analysable(robot)
     st = statics(robot, poses)
-    return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
+    return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max, limits=limits)
 
 
 def margins(robot: Robot, poses, wrench=None, limits=None) -> MarginIndices:
@@ -289,13 +297,16 @@ def sag_margins(robot: Robot, poses, samples: int = 33) -> SagMargins:
     return _sag_margins(robot, poses, samples)
 
 
-def workspace(robot: Robot, poses) -> Membership:
+def workspace(robot: Robot, poses, limits=None) -> Membership:
     """Wrench-feasible workspace: is the weight inside the available wrench set at each pose?
 
     Parameters
     ----------
     robot : Robot
     poses : Poses or array_like, e.g. a grid of shape (nx, ny, nz, 6)
+    limits : dict, optional
+        Work-size limits ``{memory_gib, job_hours}`` of the wrench set (default the shipped
+        config's), as for :func:`margins`.
 
     Returns
     -------
@@ -313,10 +324,10 @@ def workspace(robot: Robot, poses) -> Membership:
     >>> workspace(robot, x).feasible
     array([ True,  True, False])
     """
-    return membership(wrench_set(robot, poses), statics(robot, poses).q)
+    return membership(wrench_set(robot, poses, limits), statics(robot, poses).q)
 
 
-def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.Elastic:
+def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None, limits=None) -> elastic.Elastic:
     """Stiffness K = -dW/dX of elastic cables at rest poses whose tensions come from
     :func:`tensions` with ``method``.
 
@@ -328,6 +339,8 @@ def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.E
         Passed to :func:`tensions`.
     ea_N : float or array_like (m,), optional
         Axial stiffness E A of the cables (N); default the robot file's ``ea_N``.
+    limits : dict, optional
+        Passed to :func:`tensions`.
 
     Returns
     -------
@@ -348,11 +361,12 @@ def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.E
     """
     if ea_N is not None:
         robot = replace(robot, ea=np.broadcast_to(np.asarray(ea_N, dtype=float), (robot.m,)))
-    t = tensions(robot, poses, method).tension
+    t = tensions(robot, poses, method, limits).tension
     return elastic.elastic_stiffness(robot, poses, t)
 
 
-def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "auto", ea_N=None) -> elastic.WorstDisturbance:
+def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "auto", ea_N=None,
+                           limits=None) -> elastic.WorstDisturbance:
     """Smallest disturbance force norm (first order) that slackens a cable, over all
     directions of force f and moment N_r m (|f| = |m| = 1, ``ratio_m`` = N_r in m).
 
@@ -362,7 +376,7 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
     poses : Poses or array_like
     ratio_m : float
         Moment-to-force ratio N_r of the disturbance, m.
-    method, ea_N
+    method, ea_N, limits
         As for :func:`stiffness`.
 
     Returns
@@ -380,4 +394,4 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
     >>> bool(0 < w.force_N < robot.weight)
     True
     """
-    return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N), ratio_m)
+    return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N, limits), ratio_m)

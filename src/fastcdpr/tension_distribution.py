@@ -176,7 +176,7 @@ def _multiplier_tol(t):
     return FEASIBILITY_TOL * last_axis_max(np.abs(t))[..., None]
 
 
-def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10) -> MinimumNorm:
+def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10, limits: dict | None = None) -> MinimumNorm:
     """Minimum 2-norm feasible tensions (QP: min |t| s.t. A t = q, t_min <= t <= t_max).
 
     Poses whose state point is outside the available wrench set (exact test by hyperplane
@@ -191,13 +191,14 @@ def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10)
     Tolerances are relative to each pose's own tensions and bounds (:func:`fastcdpr.statics.within_bounds`,
     :func:`fastcdpr.statics.balances`), so a huge or infinite t_max is no bound.
     ``kkt`` says where the KKT conditions hold (optimal). ``iterations`` is the largest
-    number of sweeps any pose needed."""
+    number of sweeps any pose needed. ``limits`` are the work-size limits of the membership
+    test's facets (:func:`fastcdpr.wrench_sets.hyperplane_shifting`; default the shipped config's)."""
     A = np.asarray(A, dtype=float)
     q = np.asarray(q, dtype=float)
     n, m = A.shape[-2:]
     lo, hi = _bounds(A, t_min, t_max)
     batch = A.shape[:-2]
-    inside = membership(hyperplane_shifting(A, lo, hi), q).feasible.reshape(-1)
+    inside = membership(hyperplane_shifting(A, lo, hi, limits=limits), q).feasible.reshape(-1)
     lo_all, hi_all = lo.reshape(-1, m), hi.reshape(-1, m)
     out_t = np.full(lo_all.shape, np.nan)
     out_ok, out_kkt = np.zeros(len(lo_all), bool), np.zeros(len(lo_all), bool)

@@ -460,7 +460,7 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
     check_margins_work(m, n, len(A), limits)
     block = min(BLOCK, max(1, BLOCK_ENTRIES // (comb(m, n - 1) * (m - n + 1))))
     parts = [_margin_block(A[i : i + block], q[i : i + block], t_min[i : i + block], t_max[i : i + block], n_force,
-                           rank_tol) for i in range(0, max(len(A), 1), block)]  # fmt: skip
+                           rank_tol, limits) for i in range(0, max(len(A), 1), block)]  # fmt: skip
     return MarginIndices(*(np.concatenate(a).reshape(batch) for a in zip(*parts)))
 
 
@@ -468,8 +468,8 @@ BLOCK = 2048  # poses per block of margin_indices at most, and at most BLOCK_ENT
 # m - n + 1) entries (2048 poses of an 8-cable robot, fewer of more cables): its arrays stay in cache
 
 
-def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
-    """:func:`margin_indices` of a flat block of poses."""
+def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndices:
+    """:func:`margin_indices` of a flat block of poses (``limits`` for its cofactor facets)."""
     n, m = A.shape[-2:]
     subsets, complements = _subsets(m, n)
     basis = _dual_basis(A, rank_tol)
@@ -512,7 +512,7 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol) -> MarginIndices:
         mmi = radius(norm_m) if n_force < n else np.full(len(A), np.nan)
     other = ~basis.proven
     if other.any():  # rank not proven: the cofactor facets
-        facets = hyperplane_shifting(A[other], t_min[other], t_max[other], rank_tol, general=True)
+        facets = hyperplane_shifting(A[other], t_min[other], t_max[other], rank_tol, general=True, limits=limits)
         ref = indices_from_facets(facets, q[other], n, n_force)
         fmi[other], mmi[other], margin[other] = ref.fmi, ref.mmi, ref.margin
     broken = ~(np.isfinite(A).all(axis=(-2, -1)) & np.isfinite(q).all(axis=-1))

@@ -30,9 +30,10 @@ def _frame(x: np.ndarray, columns: dict) -> pd.DataFrame:
     return pd.DataFrame({"x_m": x[:, 0], "y_m": x[:, 1], "z_m": x[:, 2], **columns})
 
 
-def tension_table(robot: Robot, x: np.ndarray, method: str) -> pd.DataFrame:
-    """Cable tensions (N, NaN where none) and feasibility at each pose."""
-    t = fc.tensions(robot, x, method=method)
+def tension_table(robot: Robot, x: np.ndarray, method: str, limits: dict | None = None) -> pd.DataFrame:
+    """Cable tensions (N, NaN where none) and feasibility at each pose (``limits`` as for
+    :func:`margins_table`)."""
+    t = fc.tensions(robot, x, method=method, limits=limits)
     cols = {f"tension_{i + 1}_N": t.tension[:, i] for i in range(robot.m)}
     return _frame(x, cols | {"feasible": t.feasible})
 
@@ -58,11 +59,13 @@ def interference_table(robot: Robot, x: np.ndarray) -> pd.DataFrame:
     })
 
 
-def stiffness_table(robot: Robot, x: np.ndarray, method: str, ea_N: float, moment_ratio_m: float) -> pd.DataFrame:
+def stiffness_table(robot: Robot, x: np.ndarray, method: str, ea_N: float, moment_ratio_m: float,
+                    limits: dict | None = None) -> pd.DataFrame:
     """Diagonal of K = -dW/dX (N/m, N m/rad) and the first-order worst disturbance force (N),
-    its cable (1-based), at each pose where the tensions exist (NaN elsewhere)."""
-    k = fc.stiffness(robot, x, method=method, ea_N=ea_N)
-    w = fc.disturbance_worst_case(robot, x, moment_ratio_m, method=method, ea_N=ea_N)
+    its cable (1-based), at each pose where the tensions exist (NaN elsewhere; ``limits`` as
+    for :func:`margins_table`)."""
+    k = fc.stiffness(robot, x, method=method, ea_N=ea_N, limits=limits)
+    w = fc.disturbance_worst_case(robot, x, moment_ratio_m, method=method, ea_N=ea_N, limits=limits)
     diag = np.diagonal(k.stiffness, axis1=-2, axis2=-1)
     names = ("k_x_N_per_m", "k_y_N_per_m", "k_z_N_per_m", "k_rx_Nm_per_rad", "k_ry_Nm_per_rad", "k_rz_Nm_per_rad")
     cable = pd.array(w.cable + 1, dtype="Int64")
