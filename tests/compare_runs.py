@@ -56,6 +56,7 @@ def margins(a: Path, b: Path, show_all: bool = False) -> tuple[list[str], int]:
         if show_all or d > 0:
             tols = column_tolerances(table, col)
             stated = "; ".join(f"rtol {t.rtol:g}, atol {'scale' if t.atol is None else f'{t.atol:.2g}'}"
+                               + (f" x {t.units[1]} / {t.units[0]}" if t.units else "")
                                + (f" ({t.rows[1]})" if t.rows else "") for t in tols)
             rows.append(f"| `{table}` | `{col}` | {d:.2e} | {r:.2e} | {stated} | {m:.2g} | {n} |")
     return rows, beyond

@@ -50,6 +50,26 @@ def test_the_slsqp_rows_alone_take_the_slsqp_tolerance():
     assert slsqp == T.SLSQP_VALUE
 
 
+def test_the_slsqp_tolerances_in_kn_take_m_g_from_the_table_itself():
+    """The m g units of the SLSQP ring's tolerances become kN (kN m, N m) by the table's own
+    ratio of its kN and m g columns, no copy of config cdfp.model: the shipped table gives the
+    CDFP's m g = 42.14 kN and m g r2 = 109.564 kN m, a table of another mass its own."""
+    expected = read_parquet(BASELINE / "cdfp/aux_margins.parquet")[0]
+    slsqp = (expected["optimizer"] == "slsqp").to_numpy()
+    assert T.unit_ratio(expected, *T.MG) == pytest.approx(42.14, rel=1e-12)
+    assert T.unit_ratio(expected, *T.MGR) == pytest.approx(109.564, rel=1e-12)
+    for col, value in (("fmi_kN", T.SLSQP_VALUE * 42.14), ("mmi_kNm", T.SLSQP_VALUE * 109.564),
+                       ("margin", T.SLSQP_VALUE * 109.564e3), ("force2_kN", T.SLSQP_FORCES * 42.14),
+                       ("min_tension_kN", T.SLSQP_FORCES * 42.14)):
+        np.testing.assert_allclose(T.allowed("cdfp/aux_margins.parquet", col, expected)[slsqp], value, rtol=1e-12)
+    heavier = pd.DataFrame({"optimizer": ["slsqp", "slsqp", "lp"], "fmi_mg": [0.5, 0.0, 0.4],
+                            "fmi_kN": [0.5 * 50.0, 0.0, 0.4 * 50.0], "min_tension_kN": [3.0, 2.0, 1.0]})
+    np.testing.assert_allclose(T.allowed("cdfp/aux_margins.parquet", "fmi_kN", heavier)[:2], T.SLSQP_VALUE * 50.0)
+    np.testing.assert_allclose(T.allowed("cdfp/aux_margins.parquet", "min_tension_kN", heavier)[:2],
+                               T.SLSQP_FORCES * 50.0)
+    assert np.isnan(T.unit_ratio(heavier.iloc[1:2], *T.MG))  # no row to take the unit from: nothing passes but equality
+
+
 def test_a_floor_on_the_column_scale_for_values_near_zero():
     frame = pd.DataFrame({"gust_ms": [10.0, 1e-3, -5.0]})
     bound = T.allowed("cdfp/wind.parquet", "gust_ms", frame)

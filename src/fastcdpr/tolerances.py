@@ -26,13 +26,16 @@ import pandas as pd
 class Tolerance:
     """``rtol``, ``atol`` (None: rtol x the column's scale) and ``why`` (the derivation).
     ``rows`` (column, value) limits it to those rows (the column's first tolerance holds
-    elsewhere); ``relative_to`` takes rtol of another column's magnitude (a difference of it)."""
+    elsewhere); ``relative_to`` takes rtol of another column's magnitude (a difference of it);
+    ``units`` (a, b): ``atol`` is in the unit of column a, converted by the table's own ratio
+    b / a of two columns of one quantity (e.g. an FMI in m g and in kN)."""
 
     rtol: float
     atol: float | None = None
     why: str = ""
     rows: tuple[str, str] | None = None
     relative_to: str | None = None
+    units: tuple[str, str] | None = None
 
 
 ROUND_OFF = Tolerance(1e-9, None, "closed forms and batched solves: round-off x conditioning (< 1e6)")
@@ -42,7 +45,8 @@ LP = Tolerance(1e-8, None, "LP optimum (HiGHS / certified basis): tolerance 1e-9
                            "(config cdfp.auxiliary.lp.tol) x 10")
 SLSQP_VALUE = 1e-5  # mg (mgr): 10 x SLSQP's ftol 1e-6 on the FMI in m g (config cdfp.auxiliary.slsqp.ftol)
 SLSQP_FORCES = 2e-4  # mg: SLSQP_VALUE x 20; the minimum-norm forces move by <= 10.2 x the value's change (measured)
-MG_KN, MGR_KNM = 42.14, 109.564  # the CDFP's m g (kN) and m g r2 (kN m), config cdfp.model
+MG = ("fmi_mg", "fmi_kN")  # m g in kN: the table's ratio of its FMI columns
+MGR = ("mmi_mgr", "mmi_kNm")  # m g r2 in kN m
 SLSQP = ("optimizer", "slsqp")
 WIND = Tolerance(1e-7, None, "wind run: the rational filter's coefficients are fitted (least_squares, xtol 1e-8) and "
                              "their variance normalised (variance_ratio to 1e-9); 1e-7 of the column's scale")
@@ -111,14 +115,15 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
         "*": (LP,),
         **{c: (LP, Tolerance(0.0, SLSQP_VALUE, "SLSQP ring: ftol 1e-6 m g on the FMI (x 10)", SLSQP))
            for c in ("fmi_mg", "mmi_mgr")},
-        "fmi_kN": (LP, Tolerance(0.0, SLSQP_VALUE * MG_KN, "SLSQP ring: SLSQP_VALUE in kN", SLSQP)),
-        "mmi_kNm": (LP, Tolerance(0.0, SLSQP_VALUE * MGR_KNM, "SLSQP ring: SLSQP_VALUE in kN m", SLSQP)),
-        "margin": (LP, Tolerance(0.0, SLSQP_VALUE * MGR_KNM * 1e3, "SLSQP ring: SLSQP_VALUE in N m (the larger unit)",
-                                 SLSQP)),
+        "fmi_kN": (LP, Tolerance(0.0, SLSQP_VALUE, "SLSQP ring: SLSQP_VALUE in kN", SLSQP, units=MG)),
+        "mmi_kNm": (LP, Tolerance(0.0, SLSQP_VALUE, "SLSQP ring: SLSQP_VALUE in kN m", SLSQP, units=MGR)),
+        "margin": (LP, Tolerance(0.0, SLSQP_VALUE * 1e3, "SLSQP ring: SLSQP_VALUE in N m (the larger unit)", SLSQP,
+                                 units=MGR)),
         **{f"force{i}_mg": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP ring: minimum-norm forces at the value's level", SLSQP))
            for i in (1, 2, 3)},
-        **{f"force{i}_kN": (LP, Tolerance(0.0, SLSQP_FORCES * MG_KN, "SLSQP_FORCES in kN", SLSQP)) for i in (1, 2, 3)},
-        "min_tension_kN": (LP, Tolerance(0.0, SLSQP_FORCES * MG_KN, "SLSQP ring: tensions move with the forces", SLSQP)),
+        **{f"force{i}_kN": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP_FORCES in kN", SLSQP, units=MG)) for i in (1, 2, 3)},
+        "min_tension_kN": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP ring: tensions move with the forces", SLSQP,
+                                         units=MG)),
     },
     "cdfp/planar_aux": {"*": ROUND_OFF},
     "cdfp/rotation_sweep": {"*": LP},
@@ -160,6 +165,14 @@ def column_tolerances(rel: str, column: str) -> tuple[Tolerance, ...]:
     return tol if isinstance(tol, tuple) else (tol,)
 
 
+def unit_ratio(table: pd.DataFrame, a: str, b: str) -> float:
+    """The unit of column ``b`` per unit of column ``a``, two columns of one quantity: the
+    median of b / a over the rows where a is finite and not zero (NaN if there are none)."""
+    x, y = (table[c].to_numpy(dtype=float, na_value=np.nan) for c in (a, b))
+    ok = np.isfinite(x) & np.isfinite(y) & (x != 0.0)
+    return float(np.median(y[ok] / x[ok])) if ok.any() else np.nan
+
+
 def allowed(rel: str, column: str, expected: pd.DataFrame) -> np.ndarray:
     """The largest |actual - expected| each row of ``column`` allows (expected's rows): the
     column's first tolerance, then each with ``rows`` on its rows."""
@@ -169,7 +182,8 @@ def allowed(rel: str, column: str, expected: pd.DataFrame) -> np.ndarray:
     out = np.zeros(len(expected))
     for tol in column_tolerances(rel, column):
         base = expected[tol.relative_to].to_numpy(dtype=float, na_value=np.nan) if tol.relative_to else ref
-        bound = (tol.rtol * scale if tol.atol is None else tol.atol) + tol.rtol * np.nan_to_num(np.abs(base))
+        atol = tol.rtol * scale if tol.atol is None else tol.atol * (unit_ratio(expected, *tol.units) if tol.units else 1.0)
+        bound = atol + tol.rtol * np.nan_to_num(np.abs(base))
         rows = True if tol.rows is None else (expected[tol.rows[0]] == tol.rows[1]).to_numpy(bool)
         out = np.where(rows, bound, out)
     return out
@@ -193,6 +207,8 @@ def markdown() -> str:
             for tol in tols if isinstance(tols, tuple) else (tols,):
                 where = f" ({tol.rows[0]} = {tol.rows[1]})" if tol.rows else ""
                 atol = "rtol x column scale" if tol.atol is None else f"{tol.atol:.3g}"
+                if tol.units:
+                    atol += f" x `{tol.units[1]}` / `{tol.units[0]}`"
                 rel = f"{tol.rtol:g}" + (f" of `{tol.relative_to}`" if tol.relative_to else "")
                 lines.append(f"| `{name}` | `{column}`{where} | {rel} | {atol} | {tol.why} |")
     return "\n".join(lines) + "\n"
