@@ -176,7 +176,8 @@ def _multiplier_tol(t):
     return FEASIBILITY_TOL * last_axis_max(np.abs(t))[..., None]
 
 
-def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10, limits: dict | None = None) -> MinimumNorm:
+def minimum_norm(A, q, t_min, t_max, max_iter: int = 20000, rtol: float = 1e-10,
+                 limits: dict | None = None) -> MinimumNorm:
     """Minimum 2-norm feasible tensions (QP: min |t| s.t. A t = q, t_min <= t <= t_max).
 
     Poses whose state point is outside the available wrench set (exact test by hyperplane

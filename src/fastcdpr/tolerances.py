@@ -182,7 +182,8 @@ def allowed(rel: str, column: str, expected: pd.DataFrame) -> np.ndarray:
     out = np.zeros(len(expected))
     for tol in column_tolerances(rel, column):
         base = expected[tol.relative_to].to_numpy(dtype=float, na_value=np.nan) if tol.relative_to else ref
-        atol = tol.rtol * scale if tol.atol is None else tol.atol * (unit_ratio(expected, *tol.units) if tol.units else 1.0)
+        unit = unit_ratio(expected, *tol.units) if tol.units else 1.0
+        atol = tol.rtol * scale if tol.atol is None else tol.atol * unit
         bound = atol + tol.rtol * np.nan_to_num(np.abs(base))
         rows = True if tol.rows is None else (expected[tol.rows[0]] == tol.rows[1]).to_numpy(bool)
         out = np.where(rows, bound, out)
