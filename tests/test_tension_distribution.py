@@ -214,6 +214,44 @@ def test_a_huge_upper_bound_is_no_bound(spatial7):
         np.testing.assert_allclose(m.fmi[:2] / hi, margin_indices(st.A, st.q, lo, 1e300).fmi[:2] / 1e300, rtol=1e-6)
 
 
+@pytest.mark.parametrize("hi", [9999999999.0, 1e15, 1e300, np.inf])
+def test_auto_falls_back_to_the_qp_where_the_closed_form_fails(spatial7, hi):
+    """fc.tensions' "auto" gives the QP's feasibility at any t_max: the closed form where it
+    finds tensions, minimum_norm elsewhere (with an infinite t_max the closed form's
+    reference, the mean of the bounds, is infinite and it finds none); ``method`` says which."""
+    from dataclasses import replace
+
+    robot = replace(spatial7, tension_max=np.full(spatial7.m, hi))
+    rng = np.random.default_rng(21)
+    x = np.concatenate([rng.uniform(0.3, 0.7, (400, 3)), rng.uniform(-0.3, 0.3, (400, 3))], axis=-1)
+    cf, mn, auto = (fc.tensions(robot, x, method=k) for k in ("closed_form", "minimum_norm", "auto"))
+    assert mn.feasible.sum() >= 30 and not np.any(cf.feasible & ~mn.feasible)
+    np.testing.assert_array_equal(auto.feasible, mn.feasible)
+    np.testing.assert_array_equal(auto.method, np.where(cf.feasible, "closed_form", "minimum_norm"))
+    np.testing.assert_array_equal(auto.tension[cf.feasible], cf.tension[cf.feasible])
+    np.testing.assert_array_equal(auto.tension[~cf.feasible], mn.tension[~cf.feasible])
+    if np.isinf(hi):
+        assert not cf.feasible.any()
+    i = np.argmax(mn.feasible)  # one pose (no batch axis) the same way
+    single = fc.tensions(robot, x[i])
+    assert single.feasible and single.method == auto.method[i]
+    np.testing.assert_array_equal(single.tension, auto.tension[i])
+
+
+def test_auto_is_feasible_exactly_where_the_weight_is_in_the_wrench_set(cogiro):
+    """Beyond the closed form's limit (m - n fixed cables) "auto" asks the QP: feasible exactly
+    where the weight lies in the available wrench set, at CoGiRo's own bounds."""
+    axes = np.meshgrid(np.linspace(-6.0, 6.0, 25), np.linspace(-4.5, 4.5, 19), np.linspace(0.5, 3.5, 4), indexing="ij")
+    x = np.concatenate([np.stack(axes, -1).reshape(-1, 3), np.zeros((1900, 3))], axis=-1)  # the workflow's grid
+    cf, auto = fc.tensions(cogiro, x, method="closed_form"), fc.tensions(cogiro, x)
+    inside = fc.workspace(cogiro, x).feasible
+    np.testing.assert_array_equal(auto.feasible, inside)
+    assert (inside & ~cf.feasible).any()  # poses the closed form alone calls infeasible
+    np.testing.assert_array_equal(auto.method == "closed_form", cf.feasible)
+    st = statics(cogiro, x)
+    assert _residual(st.A[auto.feasible], auto.tension[auto.feasible], st.q[auto.feasible]).max() < 1e-9 * cogiro.weight
+
+
 def test_tension_range_with_no_upper_bound(spatial7):
     st = statics(spatial7, np.array(Q_INITIAL))
     mn = minimum_norm(st.A, st.q, spatial7.tension_min, np.inf)
@@ -465,3 +503,38 @@ def test_dykstra_stops_when_its_steps_stop(config):
     x, sweeps = _dykstra(st.A, st.q, lo, hi, 20000, 1e-10)
     assert sweeps == 11
     np.testing.assert_allclose(x, np.linalg.solve(st.A, st.q[..., None])[..., 0], rtol=1e-12)
+
+
+def test_every_wrench_set_call_takes_the_callers_limits(cogiro, monkeypatch):
+    """fc.wrench_set, fc.workspace, fc.tensions (minimum_norm, and auto where the QP decides),
+    fc.stiffness and minimum_norm use the ``limits`` they are given, as fc.margins does:
+    tight ones refuse CoGiRo's 112 facets, and generous ones pass even when the default
+    (the shipped config's) would refuse, also on margin_indices' cofactor path (rank 5)."""
+    from fastcdpr import work_estimate
+    from fastcdpr.robots import robot_from_text
+    from fastcdpr.work_estimate import WorkLimitError
+    from fastcdpr.wrench_sets import margin_indices
+
+    x = np.array([[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [9.0, 0.0, 2.0, 0.0, 0.0, 0.0]])  # the second: closed form fails
+    st = statics(cogiro, x)
+    calls = {
+        "wrench_set": lambda lim: fc.wrench_set(cogiro, x, limits=lim),
+        "workspace": lambda lim: fc.workspace(cogiro, x, limits=lim),
+        "tensions minimum_norm": lambda lim: fc.tensions(cogiro, x, method="minimum_norm", limits=lim),
+        "tensions auto": lambda lim: fc.tensions(cogiro, x, limits=lim),
+        "stiffness": lambda lim: fc.stiffness(cogiro, x, method="minimum_norm", ea_N=1e5, limits=lim),
+        "disturbance": lambda lim: fc.disturbance_worst_case(cogiro, x, 0.1, "minimum_norm", 1e5, limits=lim),
+        "minimum_norm": lambda lim: minimum_norm(st.A, st.q, cogiro.tension_min, cogiro.tension_max, limits=lim),
+    }
+    tight = {"memory_gib": 1e-3}
+    for name, call in calls.items():
+        with pytest.raises(WorkLimitError, match="8 cables has 112 facets"):
+            call(tight)
+    monkeypatch.setattr(work_estimate, "LIBRARY_LIMITS", {"memory_gib": 1e-3, "job_hours": 1e-9})
+    generous = {"memory_gib": 4.0, "job_hours": 2.0}
+    for name, call in calls.items():
+        call(generous)
+        with pytest.raises(WorkLimitError):  # the (patched) default applies without limits
+            call(None)
+    cube = statics(robot_from_text(CUBE), np.array([[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]))  # rank 5: cofactor facets
+    assert margin_indices(cube.A, cube.q, 10.0, 1000.0, limits=generous).singular.all()

@@ -102,13 +102,15 @@ def poses(robot: Robot, vectors, base_rotation=None) -> Poses:
 
 
 class Tensions(NamedTuple):
-    """Cable tensions (..., m) N (NaN where none) and ``feasible`` (...)."""
+    """Cable tensions (..., m) N (NaN where none), ``feasible`` (...) and the ``method``
+    (...) that decided each pose (one of :data:`METHODS` other than "auto")."""
 
     tension: np.ndarray
     feasible: np.ndarray
+    method: np.ndarray
 
 
-def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
+def tensions(robot: Robot, poses, method: str = "auto", limits=None) -> Tensions:
     """Cable tensions that hold the platform's weight at each pose.
 
     Parameters
@@ -122,12 +124,18 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
         tensions (QP); ``iteration`` / ``aas``: six catenary cables, the aas paper's
         iteration method and its approximately analytical solution (tensions at the
         platform end). ``auto``: ``iteration`` for catenary robots, ``square`` for six
-        cables, else ``closed_form``.
+        cables, else ``closed_form`` and, at the poses where the closed form finds no
+        feasible tensions, ``minimum_norm``, which decides feasibility exactly (the closed
+        form's reference, the mean of the bounds, fails with a huge or infinite t_max).
+    limits : dict, optional
+        Work-size limits ``{memory_gib, job_hours}`` of ``minimum_norm``'s membership test
+        (default the shipped config's), as for :func:`margins`.
 
     Returns
     -------
     Tensions
-        ``feasible`` means inside the tension bounds (and, for catenary solvers, converged).
+        ``feasible`` means inside the tension bounds (and, for catenary solvers, converged);
+        ``method`` names the method used at each pose.
 
     References
     ----------
@@ -147,29 +155,43 @@ def tensions(robot: Robot, poses, method: str = "auto") -> Tensions:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     p = as_poses(robot, poses)
     catenary = robot.is_("catenary").any()
-    if method == "auto":
+    auto = method == "auto"
+    if auto:
         method = "iteration" if catenary else "square" if robot.m == 6 else "closed_form"
-    if method in ("iteration", "aas"):
-        if method == "iteration":
-            sol = solve_iteration(robot, p, raise_on_failure=False)
-            t, ok = sol.tension, sol.converged
-        else:
-            sol = solve_aas(robot, p)
-            t, ok = sol.tension, sol.valid
-        inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
-        return Tensions(np.where(ok[..., None], t, np.nan), ok & inside)
-    if method == "square":
-        t = square_tensions(robot, p)  # NaN where nothing balances: not feasible
-        return Tensions(t, np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1))
+    if method not in ("closed_form", "minimum_norm"):
+        t, ok = _catenary_or_square(robot, p, method)
+        return Tensions(t, ok, np.full(ok.shape, method, dtype=object))
     st = statics(robot, p)
     if method == "closed_form":
         out = closed_form(st.A, st.q, robot.tension_min, robot.tension_max)
     else:
-        out = minimum_norm(st.A, st.q, robot.tension_min, robot.tension_max)
-    return Tensions(out.tension, out.feasible)
+        out = minimum_norm(st.A, st.q, robot.tension_min, robot.tension_max, limits=limits)
+    t, ok = out.tension, np.array(out.feasible)  # a 0-d array for one pose, writable
+    used = np.full(ok.shape, method, dtype=object)
+    bad = ~ok
+    if auto and bad.any():  # the QP decides exactly the poses the closed form could not
+        q = np.broadcast_to(st.q, st.A.shape[:-1])
+        redo = minimum_norm(st.A[bad], q[bad], robot.tension_min, robot.tension_max, limits=limits)
+        t[bad], ok[bad], used[bad] = redo.tension, redo.feasible, "minimum_norm"
+    return Tensions(t, ok, used)
 
 
-def wrench_set(robot: Robot, poses) -> Facets:
+def _catenary_or_square(robot: Robot, p: Poses, method: str) -> tuple[np.ndarray, np.ndarray]:
+    """(tension, feasible) of :func:`tensions` by ``iteration``, ``aas`` or ``square``."""
+    if method == "square":
+        t = square_tensions(robot, p)  # NaN where nothing balances: not feasible
+        return t, np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
+    if method == "iteration":
+        sol = solve_iteration(robot, p, raise_on_failure=False)
+        t, ok = sol.tension, sol.converged
+    else:
+        sol = solve_aas(robot, p)
+        t, ok = sol.tension, sol.valid
+    inside = np.all((t >= robot.tension_min) & (t <= robot.tension_max), axis=-1)
+    return np.where(ok[..., None], t, np.nan), ok & inside
+
+
+def wrench_set(robot: Robot, poses, limits=None) -> Facets:
     """Available wrench set (a zonotope) as facets ``normal . w <= offset``, by hyperplane
     shifting. Catenary cables enter as their chords (see :mod:`fastcdpr.wrench_set_sag`
     for the sag-aware set).
@@ -178,6 +200,9 @@ def wrench_set(robot: Robot, poses) -> Facets:
     ----------
     robot : Robot
     poses : Poses or array_like
+    limits : dict, optional
+        Work-size limits ``{memory_gib, job_hours}`` of the wrench set (default the shipped
+        config's), as for :func:`margins`.
 
     Returns
     -------
@@ -195,7 +220,7 @@ def wrench_set(robot: Robot, poses) -> Facets:
     """
     _analysable(robot)
     st = statics(robot, poses)
-    return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max)
+    return hyperplane_shifting(st.A, robot.tension_min, robot.tension_max, limits=limits)
 
 
 def margins(robot: Robot, poses, wrench=None, limits=None) -> MarginIndices:
@@ -272,13 +297,16 @@ def sag_margins(robot: Robot, poses, samples: int = 33) -> SagMargins:
     return _sag_margins(robot, poses, samples)
 
 
-def workspace(robot: Robot, poses) -> Membership:
+def workspace(robot: Robot, poses, limits=None) -> Membership:
     """Wrench-feasible workspace: is the weight inside the available wrench set at each pose?
 
     Parameters
     ----------
     robot : Robot
     poses : Poses or array_like, e.g. a grid of shape (nx, ny, nz, 6)
+    limits : dict, optional
+        Work-size limits ``{memory_gib, job_hours}`` of the wrench set (default the shipped
+        config's), as for :func:`margins`.
 
     Returns
     -------
@@ -296,10 +324,10 @@ def workspace(robot: Robot, poses) -> Membership:
     >>> workspace(robot, x).feasible
     array([ True,  True, False])
     """
-    return membership(wrench_set(robot, poses), statics(robot, poses).q)
+    return membership(wrench_set(robot, poses, limits), statics(robot, poses).q)
 
 
-def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.Elastic:
+def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None, limits=None) -> elastic.Elastic:
     """Stiffness K = -dW/dX of elastic cables at rest poses whose tensions come from
     :func:`tensions` with ``method``.
 
@@ -311,6 +339,8 @@ def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.E
         Passed to :func:`tensions`.
     ea_N : float or array_like (m,), optional
         Axial stiffness E A of the cables (N); default the robot file's ``ea_N``.
+    limits : dict, optional
+        Passed to :func:`tensions`.
 
     Returns
     -------
@@ -331,11 +361,12 @@ def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None) -> elastic.E
     """
     if ea_N is not None:
         robot = replace(robot, ea=np.broadcast_to(np.asarray(ea_N, dtype=float), (robot.m,)))
-    t = tensions(robot, poses, method).tension
+    t = tensions(robot, poses, method, limits).tension
     return elastic.elastic_stiffness(robot, poses, t)
 
 
-def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "auto", ea_N=None) -> elastic.WorstDisturbance:
+def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "auto", ea_N=None,
+                           limits=None) -> elastic.WorstDisturbance:
     """Smallest disturbance force norm (first order) that slackens a cable, over all
     directions of force f and moment N_r m (|f| = |m| = 1, ``ratio_m`` = N_r in m).
 
@@ -345,7 +376,7 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
     poses : Poses or array_like
     ratio_m : float
         Moment-to-force ratio N_r of the disturbance, m.
-    method, ea_N
+    method, ea_N, limits
         As for :func:`stiffness`.
 
     Returns
@@ -363,4 +394,4 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
     >>> bool(0 < w.force_N < robot.weight)
     True
     """
-    return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N), ratio_m)
+    return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N, limits), ratio_m)
