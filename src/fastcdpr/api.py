@@ -126,7 +126,10 @@ def tensions(robot: Robot, poses, method: str = "auto", limits=None) -> Tensions
         platform end). ``auto``: ``iteration`` for catenary robots, ``square`` for six
         cables, else ``closed_form`` and, at the poses where the closed form finds no
         feasible tensions, ``minimum_norm``, which decides feasibility exactly (the closed
-        form's reference, the mean of the bounds, fails with a huge or infinite t_max).
+        form's reference, the mean of the bounds, fails with an infinite t_max). The closed
+        form's tensions lie about the middle of the bounds: with an effectively unbounded
+        t_max (CASPR's 9 999 999 999 N) they are of that size, feasible but far from the
+        smallest; ask for ``minimum_norm`` there.
     limits : dict, optional
         Work-size limits ``{memory_gib, job_hours}`` of ``minimum_norm``'s membership test
         (default the shipped config's), as for :func:`margins`.
