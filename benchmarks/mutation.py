@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 MODULES = {  # module -> the test files that run against it
     "tension_distribution": ("src/fastcdpr/tension_distribution.py",
                              ["tests/test_tension_distribution.py", "tests/test_solver_properties.py"]),
-    "robots/model": ("src/fastcdpr/robots/model.py", ["tests/test_robots.py", "tests/test_robot_model.py", "tests/test_api.py"]),
+    "robots/model": ("src/fastcdpr/robots/model.py", ["tests/test_robots.py", "tests/test_robot_model.py", "tests/test_outlet.py", "tests/test_api.py"]),
     "wrench_sets": ("src/fastcdpr/wrench_sets.py", ["tests/test_wrench_sets.py"]),
     "cables/catenary": ("src/fastcdpr/cables/catenary.py", ["tests/test_catenary.py"]),
 }

@@ -86,3 +86,44 @@ def test_a_robot_cannot_be_changed(robot):
     with pytest.raises(TypeError):
         robot.other_cable_sets["mine"] = robot
     assert isinstance(robot.cable_names, tuple) and isinstance(robot.models, tuple)
+
+
+@pytest.mark.parametrize("robot_file", ["cogiro", "outlets", "ufm"])
+@pytest.mark.parametrize("field", ["frame_points", "platform_points"])
+def test_a_robot_batched_in_one_field_solves_each_geometry_as_its_own_robot(robot_file, field):
+    """A design batch (one geometry per pose, :attr:`Robot.batch_shape`) whose frame points
+    alone (with the far pulley points, shifted alike, for pulley cables), or platform points
+    alone, carry the batch axis: each geometry's structure matrix, state point and chords equal
+    those of the unbatched robot of that geometry (straight cables, cables over outlet pulleys,
+    pulley cables)."""
+    from .test_outlet import outlet_robot
+
+    base = fc.robots.robot_from_text(outlet_robot(0.15)) if robot_file == "outlets" else \
+        fc.load_robot(fc.shipped_robot(robot_file))
+    shift = np.random.default_rng(5).normal(0.0, 0.05, (3,) + base.frame_points.shape)
+    fields = {field: getattr(base, field) + shift}
+    if field == "frame_points" and base.is_("pulley").any():
+        fields["far_frame_points"] = base.far_frame_points + shift * [1.0, 1.0, 0.0]
+    batched = dataclasses.replace(base, **fields)
+    assert batched.batch_shape == (3,)
+    pose = fc.poses(base, np.r_[np.mean(base.frame_points, axis=0) * [1, 1, 0] + [0.1, -0.2, 2.0 if
+                                robot_file != "ufm" else -1.0], 0.05, 0.0, 0.1])
+    st = statics(batched, pose)
+    for k in range(3):
+        one = statics(dataclasses.replace(base, **{name: v[k] for name, v in fields.items()}), pose)
+        for got, expected in zip((st.A, st.q, st.chords), (one.A, one.q, one.chords)):  # q: the batch's or one
+            got = np.broadcast_to(got, (3,) + np.shape(expected))
+            np.testing.assert_allclose(got[k], expected, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("numbers", [5, 7])
+def test_a_pose_vector_of_the_wrong_length_is_refused_naming_the_convention(numbers):
+    robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    with pytest.raises(ValueError, match=rf"cogiro: a pose vector is \[x, y, z\] \+ 3 xyz numbers, got {numbers}"):
+        fc.poses(robot, np.zeros(numbers))
+
+
+def test_a_robot_without_bodies_or_branches_holds_empty_arrays_of_their_shapes():
+    robot = fc.load_robot(fc.shipped_robot("cogiro"))
+    assert robot.body_edges.shape == (0, 2, 3) and robot.branch_frame_points.shape == (0, 3)
+    assert robot.branch_platform_points.shape == (0, 3)

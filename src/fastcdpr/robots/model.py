@@ -263,12 +263,12 @@ def _structure(robot: Robot, poses: Poses) -> tuple:
     m = robot.m
     points = np.ascontiguousarray(np.swapaxes(robot.platform_points, -1, -2))  # contiguous: a faster matmul
     arms = np.asarray(poses.rotation) @ points  # R a_i, (..., 3, m)
-    position = np.asarray(poses.position)[..., None]
+    position = np.broadcast_to(np.asarray(poses.position)[..., None], shape + (3, 1))  # a pose for each geometry
     pulley = robot.is_("pulley")
     if pulley.all():
         # The same numbers held component-first, (3, m, ...) in memory: each row of the pulley
         # geometry and of arm x u is then one contiguous run instead of m-element pieces.
-        first = _core_first(arms).copy()
+        first = _core_first(np.broadcast_to(arms, shape + (3, m))).copy()
         moment_arms = _core_last(first)
         centres = _core_last(first + _core_first(position))
         u = pulley_direction(robot.frame_points, robot.far_frame_points, np.swapaxes(centres, -1, -2), robot.pulley_radius)
