@@ -330,25 +330,44 @@ def test_penalty_gradient_is_the_objectives_slope_and_slsqp_respects_the_symmetr
     assert np.all(sl.fmi <= lp.fmi + 1e-6 * MG) and np.all(sl.fmi >= 0.98 * lp.fmi)  # a local solver stops short
 
 
-def test_slsqp_reports_one_point_of_its_optimal_face(monkeypatch):
+def test_slsqp_reports_one_point_of_its_values(monkeypatch):
     """At a kink the FMI is flat along a face: SLSQP from different starts stops at different
-    forces of the same FMI. The canonical point (largest MMI on the face, then least norm) is
-    the same from each, keeps the FMI and does not lower the MMI; the D3-equivalent direction
-    120 deg gets permuted forces of it."""
+    forces. The canonical point (least norm with FMI and MMI at least SLSQP's) keeps SLSQP's
+    FMI and MMI to the slack (no second optimisation), is no longer than SLSQP's forces, and
+    is the same from any start of the same two levels: from SLSQP's forces and from the
+    canonical point itself, 0.09 mg away. The D3-equivalent direction 120 deg gets permuted
+    forces of it."""
     th, ze = D(np.array([0.0, 120.0])), np.full(2, D(50.0))
     am, _, _ = aux.cdfp_affine_margins(CD, THREE, th, ze)
     pose, pose120 = (aux.AffineMargins(*(np.asarray(v)[i] for v in am)) for i in (0, 1))
     lo, hi = THREE.force_min_N, THREE.force_max_N
     canonical_forces = aux.canonical_forces
     with monkeypatch.context() as m:
-        m.setattr(aux, "canonical_forces", lambda am_pose, lo, hi, scale, forces: forces)  # SLSQP's own end points
+        m.setattr(aux, "canonical_forces", lambda am_pose, lo, hi, scale, forces: (forces, True))  # SLSQP's own end points
         raw = np.array([aux.slsqp_branches_pose(pose, lo, hi, MMI_MIN, MG, np.full(3, s * MG))[0] for s in (0.0, 0.02, 0.05)])
-    canonical = np.array([canonical_forces(pose, lo, hi, MG, x) for x in raw])
-    fmi = [float(aux.indices_at_forces(pose, x).fmi) for x in raw]
-    assert np.ptp(fmi) < 1e-5 * MG and np.ptp(raw, axis=0).max() > 0.05 * MG  # one FMI, forces far apart
-    np.testing.assert_allclose(canonical, np.tile(canonical[0], (3, 1)), rtol=0, atol=1e-6 * MG)
-    for x, c in zip(raw, canonical):
+    assert np.ptp(raw, axis=0).max() > 0.05 * MG  # SLSQP's end points far apart
+    slack = aux.CANONICAL_SLACK * MG
+    for x in raw:
+        c, ok = canonical_forces(pose, lo, hi, MG, x)
         before, after = aux.indices_at_forces(pose, x), aux.indices_at_forces(pose, c)
-        assert after.fmi >= before.fmi - 1e-9 * MG and after.mmi >= before.mmi - 1e-9 * MGR and after.margin >= 0
-    x120 = aux.slsqp_branches_pose(pose120, lo, hi, MMI_MIN, MG, np.zeros(3))[0]
-    np.testing.assert_allclose(np.sort(x120), np.sort(canonical[0]), rtol=0, atol=1e-4 * MG)
+        assert ok and after.margin >= 0 and np.linalg.norm(c) <= np.linalg.norm(x) + 1e-9 * MG
+        np.testing.assert_allclose([after.fmi, after.mmi], [before.fmi, before.mmi], rtol=0, atol=2 * slack)
+        again, ok = canonical_forces(pose, lo, hi, MG, c)  # another start at the same two levels
+        assert ok and np.abs(again - c).max() < 1e-8 * MG
+    x0 = raw[0]
+    c0 = canonical_forces(pose, lo, hi, MG, x0)[0]
+    assert np.abs(c0 - x0).max() > 0.05 * MG  # SLSQP stopped far from the least-norm point of its levels
+    x120, fmi120, mmi120, ok = aux.slsqp_branches_pose(pose120, lo, hi, MMI_MIN, MG, np.zeros(3))
+    assert ok
+    np.testing.assert_allclose(np.sort(x120), np.sort(c0), rtol=0, atol=1e-4 * MG)
+
+
+def test_canonical_forces_falls_back_outside_the_aws():
+    """Outside the AWS (or at a singular pose) there are no levels to keep: SLSQP's forces are
+    returned unchanged and flagged (``canonical`` False), which the study counts."""
+    am, _, _ = aux.cdfp_affine_margins(CD, THREE, D(np.array([0.0])), D(np.array([50.0])))
+    pose = aux.AffineMargins(*(np.asarray(v)[0] for v in am))
+    far = np.full(3, THREE.force_min_N)
+    assert not aux.indices_at_forces(pose, far).margin >= 0
+    out, ok = aux.canonical_forces(pose, THREE.force_min_N, THREE.force_max_N, MG, far)
+    assert not ok and np.array_equal(out, far)

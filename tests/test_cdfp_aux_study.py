@@ -80,6 +80,30 @@ def test_lp_is_at_least_as_good_as_slsqp(cdfp_section, cdfp):
     assert (lp.loc[both, "fmi_mg"] >= sq.loc[both, "fmi_mg"] - 1e-6).all()
 
 
+def test_canonical_stage_never_falls_back_on_the_shipped_ring(cdfp_section):
+    """The SLSQP ring of the shipped config (fitted geometry of the baseline, every direction
+    at each cdfp.auxiliary.slsqp.zeniths_deg): the canonical stage (least-norm forces at
+    SLSQP's FMI and MMI) succeeds at every pose, so no row keeps SLSQP's arbitrary point."""
+    from fastcdpr import auxiliary as aux
+    from fastcdpr.io import read_parquet
+    from fastcdpr.studies.cdfp import pose_grid_deg
+
+    cdfp, _ = sa.adopted_cdfp(cdfp_section["model"], cdfp_section["pitch_schedule"], "fitted",
+                              read_parquet(ROOT / "tests/baseline/cdfp/geometry_fit.parquet")[0])
+    auxiliary, mg = cdfp_section["auxiliary"], cdfp.weight_N
+    br, slsqp = sa.branch_sets(auxiliary, mg)["three"], auxiliary["slsqp"]
+    td, zd = np.meshgrid(pose_grid_deg(cdfp_section["maps"])[0], slsqp["zeniths_deg"], indexing="ij")
+    am, _, _ = aux.cdfp_affine_margins(cdfp, br, np.deg2rad(td.ravel()), np.deg2rad(zd.ravel()))
+    mmi_min, start = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm, np.asarray(slsqp["start_mg"], float) * mg
+    fallbacks = 0
+    for i in range(td.size):
+        pose = aux.AffineMargins(*(np.asarray(v)[i] for v in am))
+        *_, canonical = aux.slsqp_branches_pose(pose, br.force_min_N, br.force_max_N, mmi_min, mg, start,
+                                                int(slsqp["maxiter"]), float(slsqp["ftol"]))
+        fallbacks += not canonical
+    assert td.size == 360 and fallbacks == 0
+
+
 def test_branch_map_table_rejects_unknown_optimizer(cdfp_section, cdfp):
     br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)["one"]
     with pytest.raises(ValueError, match="optimizer"):

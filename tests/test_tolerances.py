@@ -57,8 +57,20 @@ def test_a_floor_on_the_column_scale_for_values_near_zero():
 
 
 def test_a_difference_takes_the_tolerance_of_what_it_differences():
-    frame = pd.DataFrame({"ours": [447.0, 0.46], "difference": [1e-3, 4.7e-3]})
+    frame = pd.DataFrame({"id": ["ufm.x", "cdfp.y"], "ours": [447.0, 0.46], "difference": [1e-3, 4.7e-3]})
     np.testing.assert_allclose(T.allowed("scorecard.parquet", "difference", frame), 2 * T.SLSQP_VALUE * frame["ours"])
+
+
+def test_scorecard_rows_of_the_slsqp_ring_take_their_source_columns_tolerance():
+    """A std of ring values that may each move SLSQP_VALUE moves no more than that (not 2e-5 of
+    a 0.0144 std); an MMI row takes SLSQP_MMI; a gain 100 / 0.1 times it."""
+    ids = ["cdfp.aux3_slsqp_fmi_std_50", "cdfp.aux3_slsqp_mmi_mean_50", "cdfp.aux3_slsqp_gain_fmi_min", "ufm.x"]
+    frame = pd.DataFrame({"id": ids, "ours": [0.0144, 0.304, 203.0, 447.0], "difference": [0.002, -0.016, 17.0, 1.0]})
+    for column in ("ours", "difference"):
+        np.testing.assert_allclose(T.allowed("scorecard.parquet", column, frame),
+                                   [T.SLSQP_VALUE, T.SLSQP_MMI, 1e3 * T.SLSQP_VALUE, 2 * T.SLSQP_VALUE * 447.0])
+    ring = T.column_tolerances("cdfp/aux_margins.parquet", "mmi_mgr")[1]
+    assert ring.atol == T.SLSQP_MMI and ring.rows == T.SLSQP
 
 
 def test_uncertainty_reruns_and_robots_share_their_table_tolerances():

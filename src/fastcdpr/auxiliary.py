@@ -653,12 +653,13 @@ def slsqp_branches_pose(
     start: np.ndarray,
     maxiter: int = 100,
     ftol: float = 1e-6,
-) -> tuple[np.ndarray, float, float]:
+) -> tuple[np.ndarray, float, float, bool]:
     """The paper's formulation solved locally, as fmincon would (scipy SLSQP): maximise the
     penalised FMI (:func:`penalty_objective`) from ``start`` (s,) N, with the box bounds and
     the membership inequalities slack_k(F) >= 0 (all facets). One pose (``am_pose`` without
-    batch axes). Returns (forces N, FMI N, MMI N m): the forces are the canonical point of the
-    optimal face SLSQP reaches (:func:`canonical_forces`), not wherever on it SLSQP stopped.
+    batch axes). Returns (forces N, FMI N, MMI N m, canonical): the forces are the minimum-norm
+    ones at SLSQP's own FMI and MMI (:func:`canonical_forces`), not wherever SLSQP stopped on
+    the face of that FMI; ``canonical`` False where that stage fell back to SLSQP's forces.
 
     The gradient is the exact one of :func:`penalty_gradient`: finite differences straddle
     the kinks of the piecewise-linear FMI (where the binding facet changes, which is where
@@ -689,47 +690,44 @@ def slsqp_branches_pose(
         options={"maxiter": maxiter, "ftol": ftol},
     )
     x = np.clip(res.x, force_min / scale, force_max / scale) * scale
-    x = canonical_forces(am_pose, force_min, force_max, scale, x)
+    x, canonical = canonical_forces(am_pose, force_min, force_max, scale, x)
     ind = indices_at_forces(am_pose, x)
-    return x, float(ind.fmi), float(ind.mmi)
+    return x, float(ind.fmi), float(ind.mmi), canonical
 
 
 def canonical_forces(am_pose: AffineMargins, force_min: float, force_max: float, scale: float,
-                     forces: np.ndarray) -> np.ndarray:
-    """The one point of the optimal face: among the branch forces (s,) N in the box and the
-    AWS whose FMI is at least the FMI at ``forces``, those of the largest MMI (an LP), and of
-    them the minimum-norm ones (a convex QP, by SLSQP). Where the binding facet changes (a kink
-    of the FMI, where the optimum lies) the FMI is flat along a face and a local solver stops
-    anywhere on it (on an AMD EPYC, SLSQP swapped two forces at their bound between numeric
-    paths); the slacks are affine, so the face is convex, the largest MMI on it unique and the
-    squared norm strictly convex: the point is unique and moves continuously with the FMI
-    level. ``forces`` unchanged at singular poses, outside the AWS, or if a stage fails."""
+                     forces: np.ndarray) -> tuple[np.ndarray, bool]:
+    """One point for the values SLSQP reached: the minimum-norm branch forces (s,) N in the box
+    and the AWS whose FMI and MMI are at least those at ``forces`` (SLSQP's stopping point),
+    each less CANONICAL_SLACK (a convex QP, by SLSQP from ``forces``, which is feasible). No
+    second optimisation: the FMI and MMI stay SLSQP's own (to the slack, unless the least-norm
+    point lies above a level), only the point is made unique. Where the binding facet changes
+    (a kink of the FMI, where the optimum lies) the FMI is flat along a face and a local solver
+    stops anywhere on it (on an AMD EPYC, SLSQP swapped two forces at their bound between numeric
+    paths); the slacks are affine, so the set is convex and the squared norm strictly convex:
+    the point is unique and moves continuously with the two levels. Returns (forces N, True),
+    or (``forces`` unchanged, False) at singular poses, outside the AWS, or if the QP fails."""
     ind = indices_at_forces(am_pose, forces)
-    if am_pose.singular or not ind.margin >= 0 or not np.isfinite(ind.fmi):
-        return forces
+    if am_pose.singular or not ind.margin >= 0 or not np.isfinite(ind.fmi) or not np.isfinite(ind.mmi):
+        return forces, False
     use = np.flatnonzero(am_pose.valid & np.isfinite(am_pose.slack0))
     (f_across, f_norm, _), (m_across, m_norm, _) = PenalisedFMI(am_pose, 0.0).sections
     s0, g, s = am_pose.slack0 / scale, am_pose.gain, am_pose.gain.shape[-1]
-    # rows r of  A x + b >= 0: membership, then FMI >= its level on each facet crossing the force section
-    A = np.vstack([g[use], g[f_across] / f_norm[:, None]])
-    b = np.concatenate([s0[use], s0[f_across] / f_norm - ind.fmi / scale])
-    box = [(force_min / scale, force_max / scale)] * s
-    if m_across.size:  # the largest MMI m: maximise m with slack_k / |h_k,moment| >= m
-        Am = np.hstack([-g[m_across] / m_norm[:, None], np.ones((m_across.size, 1))])
-        lp = linprog(np.r_[np.zeros(s), -1.0], A_ub=np.vstack([Am, np.hstack([-A, np.zeros((len(A), 1))])]),
-                     b_ub=np.concatenate([s0[m_across] / m_norm, b]), bounds=box + [(None, None)], method="highs")
-        if lp.status != 0:
-            return forces
-        A = np.vstack([A, g[m_across] / m_norm[:, None]])
-        b = np.concatenate([b, s0[m_across] / m_norm - (lp.x[-1] - CANONICAL_SLACK)])
-    start = lp.x[:s] if m_across.size else forces / scale  # a feasible start
-    res = minimize(lambda x: 0.5 * x @ x, start, jac=lambda x: x, method="SLSQP", bounds=box,
+    # rows of  A x + b >= 0: membership, then FMI and MMI >= their levels on each facet crossing the section
+    A = np.vstack([g[use], g[f_across] / f_norm[:, None], g[m_across] / m_norm[:, None]])
+    b = np.concatenate([s0[use], s0[f_across] / f_norm - (ind.fmi / scale - CANONICAL_SLACK),
+                        s0[m_across] / m_norm - (ind.mmi / scale - CANONICAL_SLACK)])
+    lo, hi = force_min / scale, force_max / scale
+    res = minimize(lambda x: 0.5 * x @ x, forces / scale, jac=lambda x: x, method="SLSQP", bounds=[(lo, hi)] * s,
                    constraints=[{"type": "ineq", "fun": lambda x: A @ x + b, "jac": lambda x: A}],
                    options={"maxiter": 100, "ftol": CANONICAL_FTOL})
-    return np.clip(res.x, force_min / scale, force_max / scale) * scale if res.success else forces
+    x = np.clip(res.x, lo, hi)
+    if not res.success or not np.all(A @ x + b >= -CANONICAL_SLACK):
+        return forces, False
+    return x * scale, True
 
 
-CANONICAL_SLACK = 1e-9  # the QP's MMI level below the LP's largest MMI (scaled: N m over m g; HiGHS' feasibility tolerance)
+CANONICAL_SLACK = 1e-9  # the QP's FMI and MMI levels below SLSQP's (scaled: N and N m over m g), and its feasibility check
 CANONICAL_FTOL = 1e-12  # SLSQP stop of the minimum-norm QP (squared norm in (m g)^2)
 
 
@@ -743,7 +741,7 @@ def optimize_branches_slsqp(
     out = np.zeros(shape + (s,))
     for idx in np.ndindex(*shape):
         pose = AffineMargins(*_one_pose(am, idx))
-        out[idx], _, _ = slsqp_branches_pose(pose, force_min, force_max, mmi_min, scale, start)
+        out[idx] = slsqp_branches_pose(pose, force_min, force_max, mmi_min, scale, start)[0]
     ind = indices_at_forces(am, out)
     return BranchOptimum(out, ind.fmi, ind.mmi, ind.feasible & (ind.mmi >= mmi_min))
 

@@ -41,12 +41,25 @@ CATENARY = Tolerance(1e-9, 1e-6, "catenary Newton: end-point error 1e-9 m, force
 LP = Tolerance(1e-8, None, "LP optimum (HiGHS / certified basis): tolerance 1e-9 in m g units "
                            "(config cdfp.auxiliary.lp.tol) x 10")
 SLSQP_VALUE = 1e-5  # mg (mgr): 10 x SLSQP's ftol 1e-6 on the FMI in m g (config cdfp.auxiliary.slsqp.ftol)
-SLSQP_FORCES = 2e-4  # mg: SLSQP_VALUE x 20; the minimum-norm forces move by <= 10.2 x the value's change (measured)
+SLSQP_MMI = 2e-5  # mgr: SLSQP's own MMI at its stop (the canonical forces keep it); measured on the shipped ring: it
+#   moved <= 2.43e-6 mgr between the two numeric paths and under a 1e-13 input perturbation, <= 1.48 x the FMI's move
+#   (1.64e-6 mg); SLSQP_VALUE x 2
+SLSQP_FORCES = 2e-4  # mg: SLSQP_VALUE x 20; the minimum-norm forces moved <= 1.93e-5 mg, 11.7 x the FMI (measured, as SLSQP_MMI)
 MG_KN, MGR_KNM = 42.14, 109.564  # the CDFP's m g (kN) and m g r2 (kN m), config cdfp.model
 SLSQP = ("optimizer", "slsqp")
 WIND = Tolerance(1e-7, None, "wind run: the rational filter's coefficients are fitted (least_squares, xtol 1e-8) and "
                              "their variance normalised (variance_ratio to 1e-9); 1e-7 of the column's scale")
 DISTURBANCE = Tolerance(1e-8, None, "exact worst case: the onset of slack bisected to rtol 1e-8 (disturbance.onset_scale)")
+
+# The scorecard rows of the SLSQP ring, absolute from their column of cdfp/aux_margins: a mean or minimum moves no
+# more than the values it is taken over, a population std neither (|std(x + d) - std(x)| <= std(d) <= max |d|); a
+# gain 100 (x / x0 - 1) moves 100 / x0 times x, x0 the no-branch ring statistic (>= 0.10 mg, mgr at zenith 50 deg).
+RING_ROWS = tuple(
+    Tolerance(0.0, tol * (100 / 0.1 if stat.startswith("gain") else 1.0),
+              f"SLSQP ring's {index.upper()} ({tol:g} absolute)" + (": x 100 / 0.1, a gain" if stat.startswith("gain") else ""),
+              ("id", f"cdfp.aux3_slsqp_{stat}"))
+    for index, tol in (("fmi", SLSQP_VALUE), ("mmi", SLSQP_MMI))
+    for stat in (f"{index}_mean_50", f"{index}_min_50", f"{index}_std_50", f"gain_{index}_mean", f"gain_{index}_min"))
 
 # The tolerance of each column; "*" for the table's columns not named.
 TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
@@ -109,11 +122,11 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
     "cdfp/aws_summary": {"*": ROUND_OFF, "facet_mismatch": Tolerance(0.0, 1e-12, "a round-off measure of unit normals")},
     "cdfp/aux_margins": {
         "*": (LP,),
-        **{c: (LP, Tolerance(0.0, SLSQP_VALUE, "SLSQP ring: ftol 1e-6 m g on the FMI (x 10)", SLSQP))
-           for c in ("fmi_mg", "mmi_mgr")},
+        "fmi_mg": (LP, Tolerance(0.0, SLSQP_VALUE, "SLSQP ring: ftol 1e-6 m g on the FMI (x 10)", SLSQP)),
+        "mmi_mgr": (LP, Tolerance(0.0, SLSQP_MMI, "SLSQP ring: SLSQP's own MMI at its stop (measured)", SLSQP)),
         "fmi_kN": (LP, Tolerance(0.0, SLSQP_VALUE * MG_KN, "SLSQP ring: SLSQP_VALUE in kN", SLSQP)),
-        "mmi_kNm": (LP, Tolerance(0.0, SLSQP_VALUE * MGR_KNM, "SLSQP ring: SLSQP_VALUE in kN m", SLSQP)),
-        "margin": (LP, Tolerance(0.0, SLSQP_VALUE * MGR_KNM * 1e3, "SLSQP ring: SLSQP_VALUE in N m (the larger unit)",
+        "mmi_kNm": (LP, Tolerance(0.0, SLSQP_MMI * MGR_KNM, "SLSQP ring: SLSQP_MMI in kN m", SLSQP)),
+        "margin": (LP, Tolerance(0.0, SLSQP_MMI * MGR_KNM * 1e3, "SLSQP ring: SLSQP_MMI in N m (the larger unit)",
                                  SLSQP)),
         **{f"force{i}_mg": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP ring: minimum-norm forces at the value's level", SLSQP))
            for i in (1, 2, 3)},
@@ -139,9 +152,11 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
                                                       "differentiated for the stiffness: 1e-7")},
     "scorecard": {
         "*": Tolerance(0.0, 0.0, "the paper's values and tolerances, copied from config/paper_values.yaml: exact"),
-        **{c: Tolerance(2 * SLSQP_VALUE, 0.0, "its loosest input, the SLSQP ring's FMI (1e-5 m g on ~0.5 m g), relative")
-           for c in ("ours", "band_low", "band_high")},
-        "difference": Tolerance(2 * SLSQP_VALUE, 0.0, "ours - paper: ours' tolerance", relative_to="ours"),
+        **{c: Tolerance(2 * SLSQP_VALUE, 0.0, "the other rows (LP, bisection, fit, wind inputs; tighter), relative as before")
+           for c in ("band_low", "band_high")},  # the SLSQP ring's rows have no band
+        "ours": (Tolerance(2 * SLSQP_VALUE, 0.0, "the other rows (LP, bisection, fit, wind inputs; tighter), relative as before"),
+                 *RING_ROWS),
+        "difference": (Tolerance(2 * SLSQP_VALUE, 0.0, "ours - paper: ours' tolerance", relative_to="ours"), *RING_ROWS),
     },
 }
 
