@@ -1626,11 +1626,11 @@
     constraints, from zero force (cdfp.auxiliary.slsqp); only the rings of cdfp.auxiliary.slsqp.zeniths_deg (it is serial).
   known_deviation: >-
     Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
-    the LP optimum at every direction (ring FMI means within 1 %, MMI means within 3 % of the cdfp.aux3_lp_* rows), so
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
     ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
     elsewhere. A local solver's result depends on its start and settings, which the paper does
     not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.4743543513
+  predicted: 0.4743543457
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_fmi_min_50
@@ -1643,11 +1643,11 @@
   tolerance: 0.005
   known_deviation: >-
     Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
-    the LP optimum at every direction (ring FMI means within 1 %, MMI means within 3 % of the cdfp.aux3_lp_* rows), so
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
     ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
     elsewhere. A local solver's result depends on its start and settings, which the paper does
     not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.4538603069
+  predicted: 0.4538603059
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_fmi_std_50
@@ -1660,11 +1660,11 @@
   tolerance: 0.0005
   known_deviation: >-
     Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
-    the LP optimum at every direction (ring FMI means within 1 %, MMI means within 3 % of the cdfp.aux3_lp_* rows), so
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
     ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
     elsewhere. A local solver's result depends on its start and settings, which the paper does
     not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.01438232684
+  predicted: 0.01438233019
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_mmi_mean_50
@@ -1677,11 +1677,11 @@
   tolerance: 0.005
   known_deviation: >-
     Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
-    the LP optimum at every direction (ring FMI means within 1 %, MMI means within 3 % of the cdfp.aux3_lp_* rows), so
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
     ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
     elsewhere. A local solver's result depends on its start and settings, which the paper does
     not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.3116110955
+  predicted: 0.3041047961
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_mmi_min_50
@@ -1694,11 +1694,11 @@
   tolerance: 0.005
   known_deviation: >-
     Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
-    the LP optimum at every direction (ring FMI means within 1 %, MMI means within 3 % of the cdfp.aux3_lp_* rows), so
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
     ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
     elsewhere. A local solver's result depends on its start and settings, which the paper does
     not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.2708582680
+  predicted: 0.2615307910
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_mmi_std_50
@@ -1711,11 +1711,11 @@
   tolerance: 0.0005
   known_deviation: >-
     Ours is {relative:+.0%} off. With its exact gradient SLSQP from zero force ends at or near
-    the LP optimum at every direction (ring FMI means within 1 %, MMI means within 3 % of the cdfp.aux3_lp_* rows), so
+    the LP optimum at every direction (ring means within 1 % of the cdfp.aux3_lp_* rows), so
     ours follows them: a higher FMI and a lower MMI than the paper's fmincon run, which stops
     elsewhere. A local solver's result depends on its start and settings, which the paper does
     not give. The branch azimuths are not given (INFERRED, see docs/inferences.md).
-  predicted: 0.03015040144
+  predicted: 0.03371681023
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux1_gain_fmi_mean
@@ -1826,7 +1826,7 @@
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     ends near the LP optimum, like the cdfp.aux3_lp_* rows).
-  predicted: 147.8047758
+  predicted: 147.8047729
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_gain_fmi_min
@@ -1839,7 +1839,7 @@
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     ends near the LP optimum, like the cdfp.aux3_lp_* rows).
-  predicted: 203.1528036
+  predicted: 203.1528030
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_gain_mmi_mean
@@ -1852,7 +1852,7 @@
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     ends near the LP optimum, like the cdfp.aux3_lp_* rows).
-  predicted: 145.5772290
+  predicted: 139.6615982
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux3_slsqp_gain_mmi_min
@@ -1865,7 +1865,7 @@
   known_deviation: >-
     Ours is {difference:+.1f} points off: it follows the statistics of the cdfp.aux3_slsqp_* rows (SLSQP
     ends near the LP optimum, like the cdfp.aux3_lp_* rows).
-  predicted: 165.6414802
+  predicted: 156.4936525
   predicted_from: ours with the fitted geometry at the shipped inputs (tests/baseline/cdfp/aux_margins.parquet)
 
 - id: cdfp.aux1_requirement

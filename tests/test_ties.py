@@ -29,3 +29,12 @@ def test_a_mirror_pair_moved_by_round_off_keeps_its_marker():
         assert ties.idxmin(s) == 20
         assert ties.idxmax(-s) == 20
     assert ties.idxmin(pd.Series([np.nan, 2.0, 1.0])) == 2  # NaN skipped, as Series.idxmin
+
+
+def test_every_tied_minimum_is_marked_and_the_first_of_them_chosen():
+    """tied_to_minimum marks the values a note lists as minima (the scorecard's weakest
+    directions), on the values' scale; first_minimum is the first of them."""
+    v = np.array([0.7, 0.3 + 1e-12, 0.5, 0.3, 0.3 + 1e-6])
+    np.testing.assert_array_equal(ties.tied_to_minimum(v), [False, True, False, True, False])
+    assert first_minimum(v) == 1
+    assert not ties.tied_to_minimum(np.array([np.nan, 1.0])).any()

@@ -706,7 +706,8 @@ def canonical_forces(am_pose: AffineMargins, force_min: float, force_max: float,
     stops anywhere on it (on an AMD EPYC, SLSQP swapped two forces at their bound between numeric
     paths); the slacks are affine, so the set is convex and the squared norm strictly convex:
     the point is unique and moves continuously with the two levels. Returns (forces N, True),
-    or (``forces`` unchanged, False) at singular poses, outside the AWS, or if the QP fails."""
+    or (``forces`` unchanged, False) at singular poses, outside the AWS, or if the QP fails or
+    ends beyond the slack."""
     ind = indices_at_forces(am_pose, forces)
     if am_pose.singular or not ind.margin >= 0 or not np.isfinite(ind.fmi) or not np.isfinite(ind.mmi):
         return forces, False

@@ -10,15 +10,20 @@ import pandas as pd
 TIE_RTOL = 1e-9  # values this close (relative) are tied; far above round-off, far below any real gap
 
 
-def first_minimum(values: np.ndarray) -> np.ndarray:
-    """Index of the smallest value along the last axis; among values within TIE_RTOL of it,
-    relative to the largest finite magnitude along that axis (the scale of their round-off,
-    so that values near zero tie too), the lowest index. Rows with a NaN minimum give
-    np.argmin's index."""
+def tied_to_minimum(values: np.ndarray) -> np.ndarray:
+    """Mask of the values within TIE_RTOL of the smallest along the last axis, relative to the
+    largest finite magnitude along that axis (the scale of their round-off, so that values
+    near zero tie too). All False where the minimum is NaN."""
     values = np.asarray(values)
     low = np.min(values, axis=-1, keepdims=True)
     scale = np.max(np.abs(np.where(np.isfinite(values), values, 0.0)), axis=-1, keepdims=True)
-    tied = values <= low + TIE_RTOL * scale
+    return values <= low + TIE_RTOL * scale
+
+
+def first_minimum(values: np.ndarray) -> np.ndarray:
+    """Index of the smallest value along the last axis; among the values tied to it
+    (:func:`tied_to_minimum`), the lowest index. Rows with a NaN minimum give np.argmin's index."""
+    tied = tied_to_minimum(values)
     return np.where(tied.any(axis=-1), np.argmax(tied, axis=-1), np.argmin(values, axis=-1))
 
 

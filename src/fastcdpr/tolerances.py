@@ -128,7 +128,7 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
         "mmi_kNm": (LP, Tolerance(0.0, SLSQP_MMI * MGR_KNM, "SLSQP ring: SLSQP_MMI in kN m", SLSQP)),
         "margin": (LP, Tolerance(0.0, SLSQP_MMI * MGR_KNM * 1e3, "SLSQP ring: SLSQP_MMI in N m (the larger unit)",
                                  SLSQP)),
-        **{f"force{i}_mg": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP ring: minimum-norm forces at the value's level", SLSQP))
+        **{f"force{i}_mg": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP ring: minimum-norm forces at SLSQP's two levels", SLSQP))
            for i in (1, 2, 3)},
         **{f"force{i}_kN": (LP, Tolerance(0.0, SLSQP_FORCES * MG_KN, "SLSQP_FORCES in kN", SLSQP)) for i in (1, 2, 3)},
         "min_tension_kN": (LP, Tolerance(0.0, SLSQP_FORCES * MG_KN, "SLSQP ring: tensions move with the forces", SLSQP)),

@@ -38,6 +38,7 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from fastcdpr.statics import balances, within_bounds
+from fastcdpr.ties import first_minimum
 from fastcdpr.work_estimate import MARGIN_BLOCK_ENTRIES as BLOCK_ENTRIES, check_margins_work
 
 RANK_TOL = 1e-9  # relative singular-value threshold for "rank deficient"
@@ -425,7 +426,7 @@ def weakest_direction(facets: Facets, q: np.ndarray, free: Sequence[int]) -> np.
     wn = np.linalg.norm(wf, axis=-1)
     with np.errstate(divide="ignore", invalid="ignore"):
         dist = np.where((wn > PARALLEL_TOL) & facets.valid, slack / wn, np.inf)
-    k = np.argmin(dist, axis=-1)
+    k = first_minimum(dist)  # tied facets (the D3-symmetric ones): the first, whatever the round-off
     w = np.take_along_axis(wf, k[..., None, None], axis=-2)[..., 0, :]
     return w / np.linalg.norm(w, axis=-1, keepdims=True)
 

@@ -69,7 +69,7 @@ for _name, _col, _unit, _si, _si_unit in (("fmi", "fmi_mg", "mg", "fmi_kN", "kN"
 def weakest_direction(margins: pd.DataFrame, paper: float) -> Measured:
     f = _at_zenith(margins)
     v = f["fmi_mg"].to_numpy()
-    where = f["theta_deg"].to_numpy()[np.isclose(v, v.min(), rtol=ties.TIE_RTOL, atol=0)]
+    where = f["theta_deg"].to_numpy()[ties.tied_to_minimum(v)]
     at = f[np.isclose(f["theta_deg"], paper)]["fmi_mg"]
     gap = f" FMI at {paper:g} deg is {float(at.iloc[0]) - v.min():.4f} mg above the minimum." if len(at) else ""
     value = fundamental_direction(where[0])

@@ -31,6 +31,7 @@ from fastcdpr.mechanisms.cdfp import (
     targets_from_config,
     unique_tensions,
 )
+from fastcdpr.ties import idxmin
 
 GEOMETRY_KEYS = ("r1_m", "r2_m", "distance_m", "phi1_deg", "phi2_deg", "anchor_offset_deg", "pairing")
 FIT_NAMES = ("r1", "r2", "distance", "phi1", "phi2")  # CDFPGeometry fields the fit varies
@@ -271,7 +272,7 @@ def geometry_fit_tables(
     ok = cand[cand["satisfies_constraints"]]
     if ok.empty:
         raise ValueError("no fitted geometry satisfies the Appendix constraints:\n" + "\n".join(cand["violations"]))
-    cand["best"] = cand.index == ok["cost"].idxmin()
+    cand["best"] = cand.index == idxmin(ok["cost"])
     best = geometry_from_fit(cand)
     cd = build_cdfp(model, pitch_schedule, best)
     on_fit = cdfp_statistics(cd, theta, zenith, targets.weak_theta, zmax)

@@ -14,6 +14,7 @@ from fastcdpr.mechanisms.ufm import N_CABLES, SYMMETRY_SECTOR_DEG, UFM, UFMDesig
 from fastcdpr.optimize import PSOSettings, particle_swarm
 from fastcdpr.robots.generate import ufm_model, ufm_poses
 from fastcdpr.robots.model import square_tensions
+from fastcdpr.ties import idxmax
 from fastcdpr.workspace import lowest_tilt_limits, tilt_limit_pso, tilt_limits
 
 CHUNK = 4096  # poses per square solve: its temporaries (about 6 MiB) stay in cache and in the heap (fastcdpr.heap)
@@ -308,7 +309,7 @@ def optimum_table(problem: DesignProblem, solutions: dict[str, np.ndarray]) -> p
                      **{k: v for k, v in ev.items() if k != "cost"}})
     frame = pd.DataFrame(rows)
     candidates = frame[frame["method"] != "paper"]
-    frame["best"] = frame.index == candidates["phi_Max_deg"].idxmax()
+    frame["best"] = frame.index == idxmax(candidates["phi_Max_deg"])
     return frame
 
 
