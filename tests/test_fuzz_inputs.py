@@ -46,7 +46,7 @@ def test_the_analysis_check_finds_feasible_tensions_out_of_bounds_or_off_balance
                           (lambda t: t * 0 + robot.tension_max, "off balance")]:
         def fake(robot, poses, method="auto", change=change):
             t = real(robot, poses, method)
-            return api.Tensions(change(t.tension), np.ones_like(t.feasible))
+            return t._replace(tension=change(t.tension), feasible=np.ones_like(t.feasible))
         monkeypatch.setattr(api, "tensions", fake)  # fc.tensions answers with api.tensions
         faults = F._analysis_faults(robot)
         assert (faults == []) if fault is None else any(fault in f for f in faults), (fault, faults)

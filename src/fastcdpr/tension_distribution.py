@@ -164,7 +164,9 @@ def _enumerate_active_sets(A, q, lo, hi):
                 if np.isinf(hi[at_hi]).any():
                     continue  # no tension at an infinite bound
                 t, y = _reduced_least_norm(A, q, lo, hi, at_lo, at_hi)
-                if within_bounds(t, lo, hi) and balances(A, t, q) and (best is None or t @ t < best @ best):
+                with np.errstate(over="ignore"):  # a candidate at a bound of 1e300: its squared norm is inf
+                    better = best is None or t @ t < best @ best
+                if within_bounds(t, lo, hi) and balances(A, t, q) and better:
                     nu, tol = t - A.T @ y, _multiplier_tol(t)
                     best, best_kkt = t, bool(np.all(nu[at_lo] >= -tol) and np.all(nu[at_hi] <= tol))
     return best, best_kkt
