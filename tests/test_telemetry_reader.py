@@ -188,7 +188,7 @@ def test_the_telemetry_file_is_read_where_it_points_and_validated_as_telemetry(g
         assert file_errors({"telemetry_file": path}) == [], path  # the pre-job check: the file exists
     assert read_telemetry("../outside.csv", limits).force.shape == (len(good), 6)
     assert read_telemetry(tmp_path / "outside.csv", limits).time.size == len(good)
-    with pytest.raises(TelemetryError, match=r"^passwd.csv: not a (telemetry table|readable CSV table)"):
+    with pytest.raises(TelemetryError, match=r"^passwd.csv(:\d+)?: not a (telemetry table|readable CSV table)"):
         read_telemetry("passwd.csv", limits)
     assert file_errors({"telemetry_file": "../none.csv"}) == [
         "aas_telemetry.telemetry_file: no such file '../none.csv' (relative to the working folder)"]

@@ -96,6 +96,16 @@ def _rows(mask: np.ndarray, csv: bool) -> str:
     return f"row{'s' if idx.size > 1 else ''} {shown}{more}"
 
 
+def _csv_line(message: str) -> str:
+    """``:N`` for the file line a pandas parser error names ("in line N", 1-based, or "at row
+    N", 0-based from the header line), else ``""``."""
+    if found := re.search(r"\bin line (\d+)", message):
+        return f":{found.group(1)}"
+    if found := re.search(r"\bat row (\d+)", message):
+        return f":{int(found.group(1)) + 1}"
+    return ""
+
+
 def resolve_columns(names: list[str]) -> tuple[dict[str, tuple[str, float]], list[str]]:
     """Map each quantity of the schema to its column and SI factor; also the list of problems
     (missing, misnamed or unknown columns, units that do not fit)."""
@@ -165,7 +175,7 @@ def _load_csv(path: Path, raw: bytes, max_samples: int) -> pd.DataFrame:
     try:
         frame = pd.read_csv(io.StringIO(text), dtype=str, keep_default_na=False, nrows=max_samples + 1, comment=None)
     except (pd.errors.ParserError, ValueError) as err:
-        raise TelemetryError(f"{path}: not a readable CSV table: {str(err).splitlines()[0]}") from None
+        raise TelemetryError(f"{path}{_csv_line(str(err))}: not a readable CSV table: {str(err).splitlines()[0]}") from None
     if len(frame) > max_samples:
         raise TelemetryError(f"{path}: more than the limit of {max_samples} samples")
     return frame
