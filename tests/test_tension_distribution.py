@@ -464,9 +464,10 @@ def test_no_feasible_tension_below_t_min_whatever_t_max(cogiro, t_max):
     robot = replace(cogiro, tension_max=read_only(np.full(8, t_max)))
     x = np.array([[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [1.0, 0.5, 2.5, 0.0, 0.0, 0.1], [-3.0, 2.0, 1.0, 0.1, 0.0, 0.0]])
     st = statics(robot, x)
-    for method in ("closed_form", "minimum_norm"):
+    for method in ("closed_form", "minimum_norm", "auto"):  # the closed form finds none here (docs/solvers.md)
         t = fc.tensions(robot, x, method=method)
         ok = t.feasible
+        assert method == "closed_form" or ok.all(), (method, ok)  # the QP, and "auto" through it, at every pose
         assert np.all(t.tension[ok] >= 100.0) and np.all(t.tension[ok] <= t_max)
         scale = np.einsum("kij,kj->ki", np.abs(st.A[ok]), t.tension[ok]).max(-1) + np.abs(st.q[ok]).max(-1)
         assert np.all(_residual(st.A[ok], t.tension[ok], st.q[ok]) <= 1e-9 * scale)
