@@ -16,6 +16,8 @@ from fastcdpr.cables.straight import wrench_matrix
 from fastcdpr.tension_distribution import closed_form, minimum_norm
 from fastcdpr.wrench_sets import lp_feasible, margin_indices
 
+from .test_tension_distribution import _residual
+
 PROFILE = dict(derandomize=True, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 POSES = 6  # poses per random robot
 BORDER = 1e-7  # |margin| / force scale below which two exact methods may round a pose differently
@@ -45,10 +47,6 @@ robots = st.tuples(st.integers(0, 2**32 - 1), st.integers(6, 9), st.integers(-3,
                    st.sampled_from([3.0, 10.0, 100.0, 1e12]))  # fmt: skip
 
 
-def _balance(A, t, q):
-    return np.max(np.abs(np.einsum("...ij,...j->...i", A, t) - q), axis=-1)
-
-
 @settings(max_examples=150, **PROFILE)
 @given(robots)
 def test_minimum_norm_balances_stays_in_bounds_and_is_optimal(spec):
@@ -60,7 +58,7 @@ def test_minimum_norm_balances_stays_in_bounds_and_is_optimal(spec):
     assert np.isnan(mn.tension[~ok]).all()
     assert np.all((t >= lo) & (t <= hi))
     scale = np.einsum("kij,kj->ki", np.abs(A[ok]), np.abs(t)).max(axis=-1) + np.abs(q[ok]).max(axis=-1)
-    assert np.all(_balance(A[ok], t, q[ok]) <= 1e-9 * scale)
+    assert np.all(_residual(A[ok], t, q[ok]) <= 1e-9 * scale)
     for A_i, t_i in zip(A[ok], t):  # KKT, independently: t = A^T y + nu, nu >= 0 at t_min, <= 0 at t_max, 0 free
         size = np.abs(t_i).max()
         at_lo, at_hi = t_i <= lo + 1e-9 * size, t_i >= hi - 1e-9 * size

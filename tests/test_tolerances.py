@@ -110,3 +110,13 @@ def test_the_margin_table_of_two_runs_names_what_is_beyond_its_tolerance(tmp_pat
     assert beyond == 0 and len(rows) == 1 and "`phi_max_deg` | 2.00e-06" in rows[0] and "| 0.2 | 0 |" in rows[0]
     rows, beyond = margins(tmp_path / "c", tmp_path / "b")
     assert beyond == 1 and "| 2 | 2 |" in rows[0]  # 2e-5 deg against the bisection stop 1e-5 deg, both rows
+
+
+def test_the_stops_the_tolerances_name_are_the_shipped_configs(config):
+    """Each tolerance that a config value sets (a bisection stop, an optimiser's tolerance x 10)
+    is that value of config/config.yaml, so a change of the shipped stops shows here."""
+    ufm, aux = config["ufm"], config["cdfp"]["auxiliary"]
+    assert T.PHIMAX_STOP.atol == ufm["phimax"]["tolerance_deg"]
+    assert T.DESIGN_STOP.atol == ufm["design_search"]["tolerance_deg"]
+    assert T.MASS_STOP_KG == ufm["mass_scan"]["mass_tolerance_kg"]
+    assert T.LP.rtol == pytest.approx(10 * aux["lp"]["tol"]) and T.SLSQP_VALUE == pytest.approx(10 * aux["slsqp"]["ftol"])

@@ -9,7 +9,7 @@ their absolute error, not its own relative one. Columns that are not floats comp
 
 Derivations, in short: float64 round-off is 2.2e-16; the batched solves and closed forms
 amplify it by the conditioning of their matrices (structure matrices, catenary Jacobians:
-below 1e6), so ROUND_OFF = 1e-9 leaves a margin of 10 or more. Columns that come out of an
+below 1e6: 2.2e-10), so ROUND_OFF = 1e-9 leaves a margin of about 5. Columns that come out of an
 iteration take its stopping tolerance (bisection, Newton, SLSQP ftol, least_squares xtol).
 A rerun on the same machine is bit-identical; the second numeric path of .ci/run (AVX-512 off,
 a lower OpenBLAS core type, one thread) measures the margins (tests/compare_runs.py).
@@ -65,33 +65,38 @@ RING_ROWS = tuple(
     for index, tol in (("fmi", SLSQP_VALUE), ("mmi", SLSQP_MMI))
     for stat in (f"{index}_mean_50", f"{index}_min_50", f"{index}_std_50", f"gain_{index}_mean", f"gain_{index}_min"))
 
+# The stops of the bisections and searches, each the shipped config value it names (tests/test_tolerances.py)
+PHIMAX_STOP = Tolerance(0.0, 1e-5, "bisection stop ufm.phimax.tolerance_deg = 1e-5 deg")
+DESIGN_STOP = Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg")
+MASS_STOP_KG = 1.0  # ufm.mass_scan.mass_tolerance_kg
+
 # The tolerance of each column; "*" for the table's columns not named.
 TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
     "ufm/phimax_preliminary": {
         "*": ROUND_OFF,
-        "phi_max_deg": Tolerance(0.0, 1e-5, "bisection stop ufm.phimax.tolerance_deg = 1e-5 deg"),
-        "phi_max_connected_deg": Tolerance(0.0, 1e-5, "bisection stop ufm.phimax.tolerance_deg = 1e-5 deg"),
+        "phi_max_deg": PHIMAX_STOP,
+        "phi_max_connected_deg": PHIMAX_STOP,
     },
     "ufm/sensitivity": {
         "*": ROUND_OFF,
-        "phi_Max_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
-        "phi_Max_connected_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+        "phi_Max_deg": DESIGN_STOP,
+        "phi_Max_connected_deg": DESIGN_STOP,
     },
-    "ufm/optimization_history": {"*": Tolerance(0.0, 1e-4, "phi_Max of each design to the bisection stop 1e-4 deg "
+    "ufm/optimization_history": {"*": Tolerance(0.0, DESIGN_STOP.atol, "phi_Max of each design to the bisection stop 1e-4 deg "
                                                            "(ufm.design_search.tolerance_deg); the cost is phi_Max in deg")},
-    "ufm/optimum": {"*": Tolerance(0.0, 1e-4, "Nelder-Mead xatol 1e-5 m and bounded line search xatol 1e-5 on the "
+    "ufm/optimum": {"*": Tolerance(0.0, DESIGN_STOP.atol, "Nelder-Mead xatol 1e-5 m and bounded line search xatol 1e-5 on the "
                                               "design; phi_Max to the bisection stop 1e-4 deg")},
     "ufm/tension_grid": {"*": ROUND_OFF},
     "ufm/mass_scan": {
         "*": ROUND_OFF,
-        "phi_Max_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
-        "phi_Max_connected_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+        "phi_Max_deg": DESIGN_STOP,
+        "phi_Max_connected_deg": DESIGN_STOP,
     },
-    "ufm/mass_in_bounds": {"*": Tolerance(0.0, 1.0, "ends bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg")},
+    "ufm/mass_in_bounds": {"*": Tolerance(0.0, MASS_STOP_KG, "ends bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg")},
     "ufm/mass_matches": {
-        "*": Tolerance(0.0, 1.0, "masses bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg"),
-        "phi_Max_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
-        "phi_Max_connected_deg": Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg"),
+        "*": Tolerance(0.0, MASS_STOP_KG, "masses bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg"),
+        "phi_Max_deg": DESIGN_STOP,
+        "phi_Max_connected_deg": DESIGN_STOP,
     },
     "ufm/disturbance": {"*": DISTURBANCE},
     "ufm/disturbance_seeds": {"*": DISTURBANCE},

@@ -70,7 +70,7 @@ MARGIN_ENTRY_S = 1.0e-8  # one (pose, cable subset, complement cable) entry of m
 MARGIN_ENTRY_B = 160.0  # bytes per entry of a block held at once (products, slacks, normals, the index tables)
 MARGIN_PLAN_S = 4.0e-6  # method II's index tables, per entry of a pose, built once (Python; 3.3 us at 20 cables)
 MARGIN_PLAN_B = 100.0  # bytes of those tables per entry (the minors' Python keys and the index arrays)
-MARGIN_BLOCK_ENTRIES = 2048 * 56 * 3  # fastcdpr.wrench_sets.BLOCK_ENTRIES: the entries of one block
+MARGIN_BLOCK_ENTRIES = 2048 * 56 * 3  # entries of one block of method II (2048 poses, 8 cables)
 LIBRARY_LIMITS = {"memory_gib": 4.0, "job_hours": 2.0}  # the shipped config's limits, for a library call given none
 
 
