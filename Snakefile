@@ -5,13 +5,13 @@ min_version("9.0")
 
 
 # Snakemake reports a YAML syntax error in its config file without file or line: check first.
-from fastcdpr.config_files import check_syntax
+from fastcdpr.workflow.config_files import check_syntax
 
 check_syntax(["config/config.yaml"])
 
 # Jobs keep freed heap memory instead of handing it back to the system after every batched
-# call (fastcdpr.heap: 20-30 % of the UFM jobs).
-from fastcdpr.heap import keep_freed_memory
+# call (fastcdpr.workflow.heap: 20-30 % of the UFM jobs).
+from fastcdpr.workflow.heap import keep_freed_memory
 
 keep_freed_memory()
 

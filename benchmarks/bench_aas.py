@@ -20,10 +20,10 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 from common import CONFIG, REFERENCE_REVISION, best_interleaved, reference  # noqa: E402
 
-from fastcdpr.mechanisms.six_tower import attitude_towards_point  # noqa: E402
-from fastcdpr.robots.catenary import solve_aas, solve_iteration  # noqa: E402
-from fastcdpr.robots.model import Poses  # noqa: E402
-from fastcdpr.studies.aas import mechanism_from_config, trajectory_poses  # noqa: E402
+from fastcdpr.papers.aas.mechanism import attitude_towards_point  # noqa: E402
+from fastcdpr.core.robots.catenary_solvers import solve_aas, solve_iteration  # noqa: E402
+from fastcdpr.core.robots.model import Poses  # noqa: E402
+from fastcdpr.papers.aas.study import mechanism_from_config, trajectory_poses  # noqa: E402
 
 
 def best_time(fn, repeat: int, number: int = 1) -> float:

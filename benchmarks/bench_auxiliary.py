@@ -13,10 +13,11 @@ import time
 import numpy as np
 from common import config, config_cdfp
 
-from fastcdpr import auxiliary as aux
-from fastcdpr import wind as W
-from fastcdpr.mechanisms.cdfp import grid_rad
-from fastcdpr.studies.cdfp_aux import branch_sets
+from fastcdpr.core import auxiliary as aux
+from fastcdpr.papers.cdfp import branches as cb
+from fastcdpr.papers.cdfp import wind as W
+from fastcdpr.papers.cdfp.mechanism import grid_rad
+from fastcdpr.papers.cdfp.aux_study import branch_sets
 
 
 def timed(fn):
@@ -42,14 +43,14 @@ def main():
     rows = []
 
     def one_map():
-        am, _, _ = aux.cdfp_affine_margins(cdfp, one, TH, ZE)
+        am, _, _ = cb.cdfp_affine_margins(cdfp, one, TH, ZE)
         return aux.optimize_one_branch(am, one.force_min_N, one.force_max_N, mmi_min)
 
     _, t1 = timed(one_map)
     rows.append(("one branch, exact, full map", f"{n_map} poses", t1, t1 / n_map))
 
     if not args.skip_lp_map:
-        am3, _, _ = aux.cdfp_affine_margins(cdfp, three, TH, ZE)
+        am3, _, _ = cb.cdfp_affine_margins(cdfp, three, TH, ZE)
         _, t3 = timed(
             lambda: aux.optimize_branches_lp(
                 am3, three.force_min_N, three.force_max_N, mmi_min, mg, workers=args.workers

@@ -24,13 +24,13 @@ import time  # noqa: E402
 import pandas as pd  # noqa: E402
 from common import ROOT, STUDIES_REVISION, config, reference  # noqa: E402
 
-from fastcdpr.studies import cdfp as new_cdfp  # noqa: E402
-from fastcdpr.studies import cdfp_aux as new_aux  # noqa: E402
+from fastcdpr.papers.cdfp import study as new_cdfp  # noqa: E402
+from fastcdpr.papers.cdfp import aux_study as new_aux  # noqa: E402
 
 IMPORTS = {  # what each job's script imports before its library call
-    "cdfp_margins": "fastcdpr.io, fastcdpr.logs, fastcdpr.studies.cdfp",
-    "cdfp_aux_margins": "fastcdpr.io, fastcdpr.logs, fastcdpr.studies.cdfp, fastcdpr.studies.cdfp_aux",
-    "cdfp_wind_readings": "fastcdpr.io, fastcdpr.logs, fastcdpr.studies.cdfp_aux, scipy.signal",
+    "cdfp_margins": "fastcdpr.core.io, fastcdpr.workflow.logs, fastcdpr.papers.cdfp.study",
+    "cdfp_aux_margins": "fastcdpr.core.io, fastcdpr.workflow.logs, fastcdpr.papers.cdfp.study, fastcdpr.papers.cdfp.aux_study",
+    "cdfp_wind_readings": "fastcdpr.core.io, fastcdpr.workflow.logs, fastcdpr.papers.cdfp.aux_study, scipy.signal",
 }
 
 

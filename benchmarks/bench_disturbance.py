@@ -20,11 +20,11 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 from common import STUDIES_REVISION, best_interleaved, config, reference  # noqa: E402
 
-from fastcdpr import disturbance  # noqa: E402
-from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
-from fastcdpr.shards import seed_study_shard, shard_key  # noqa: E402
-from fastcdpr.stiffness import rest_state, stiffness  # noqa: E402
-from fastcdpr.studies import ufm_disturbance as study  # noqa: E402
+from fastcdpr.papers.ufm import disturbance  # noqa: E402
+from fastcdpr.papers.ufm.mechanism import UFM  # noqa: E402
+from fastcdpr.workflow.shards import seed_study_shard, shard_key  # noqa: E402
+from fastcdpr.papers.ufm.platform_stiffness import rest_state, stiffness  # noqa: E402
+from fastcdpr.papers.ufm import disturbance_study as study  # noqa: E402
 
 CPU = time.process_time  # on a shared machine CPU time, alternated, is far steadier than wall time
 

@@ -4,7 +4,7 @@ against one process per figure rule (workflow/rules/figures.smk), on the baselin
     .venv/bin/python benchmarks/bench_figures.py [rounds]
 
 Each process imports what a figure job imports and makes its figures with
-fastcdpr.plotting.figures.make, as workflow/scripts/figures.py does; the CPU time (user +
+fastcdpr.workflow.figures.make, as workflow/scripts/figures.py does; the CPU time (user +
 system) of the finished processes is summed, old and new interleaved, best of ``rounds``
 (default 3). The figures are byte-identical either way (the second half checks it).
 """
@@ -20,13 +20,13 @@ sys.path.insert(0, str(ROOT))
 
 from common import config  # noqa: E402
 
-from fastcdpr.plotting.figures import SECTIONS, section  # noqa: E402
+from fastcdpr.workflow.figures import SECTIONS, section  # noqa: E402
 from tests.regression import BASELINE  # noqa: E402
 
 CODE = """
 import sys
 sys.path.insert(0, {root!r})
-from fastcdpr.plotting.figures import make
+from fastcdpr.workflow.figures import make
 from tests.test_plotting import baseline_file
 for name in sys.argv[1:]:
     make(name, {out!r} + "/" + name + ".png", baseline_file)

@@ -20,9 +20,9 @@ import numpy as np  # noqa: E402
 from common import best_of  # noqa: E402
 
 import fastcdpr as fc  # noqa: E402
-from fastcdpr.robots import statics  # noqa: E402
-from fastcdpr.cables.straight import wrench_matrix  # noqa: E402
-from fastcdpr.wrench_sets import margin_indices  # noqa: E402
+from fastcdpr.core.robots import statics  # noqa: E402
+from fastcdpr.core.cables.straight import wrench_matrix  # noqa: E402
+from fastcdpr.core.wrench_sets import margin_indices  # noqa: E402
 
 POSES = 10_000
 

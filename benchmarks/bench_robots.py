@@ -16,11 +16,11 @@ import numpy as np  # noqa: E402
 from common import best_of, config  # noqa: E402
 
 import fastcdpr as fc  # noqa: E402
-from fastcdpr.robots import Poses, statics  # noqa: E402
-from fastcdpr.robots.generate import cdfp_poses  # noqa: E402
-from fastcdpr.tension_distribution import closed_form, minimum_norm  # noqa: E402
-from fastcdpr.wrench_sets import margin_indices  # noqa: E402
-from fastcdpr.wrench_set_sag import sag_margins  # noqa: E402
+from fastcdpr.core.robots import Poses, statics  # noqa: E402
+from fastcdpr.papers.cdfp.mechanism import cdfp_poses  # noqa: E402
+from fastcdpr.core.tension_distribution import closed_form, minimum_norm  # noqa: E402
+from fastcdpr.core.wrench_sets import margin_indices  # noqa: E402
+from fastcdpr.core.wrench_set_sag import sag_margins  # noqa: E402
 
 
 def cogiro_poses(n: int) -> Poses:

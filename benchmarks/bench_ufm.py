@@ -37,11 +37,11 @@ from common import (  # noqa: E402
 KERNEL_REVISION = "70a7a15"  # the hand-written UFM kernel, before the robot path replaced it
 SEARCH_REVISION = STUDIES_REVISION  # phi_Max of designs by the full scan and bisection of every azimuth
 
-from fastcdpr.disturbance import worst_case  # noqa: E402
-from fastcdpr.mechanisms.ufm import UFM  # noqa: E402
-from fastcdpr.optimize import PSOSettings  # noqa: E402
-from fastcdpr.stiffness import rest_state  # noqa: E402
-from fastcdpr.studies.ufm import (  # noqa: E402
+from fastcdpr.papers.ufm.disturbance import worst_case  # noqa: E402
+from fastcdpr.papers.ufm.mechanism import UFM  # noqa: E402
+from fastcdpr.core.pso import PSOSettings  # noqa: E402
+from fastcdpr.papers.ufm.platform_stiffness import rest_state  # noqa: E402
+from fastcdpr.papers.ufm.study import (  # noqa: E402
     CHUNK,
     DesignProblem,
     azimuth_grid_deg,
@@ -51,8 +51,8 @@ from fastcdpr.studies.ufm import (  # noqa: E402
     tension_grid_table,
     tensions,
 )
-from fastcdpr.studies.ufm_disturbance import disturbance_table, elastic_model  # noqa: E402
-from fastcdpr.workspace import tilt_limits  # noqa: E402
+from fastcdpr.papers.ufm.disturbance_study import disturbance_table, elastic_model  # noqa: E402
+from fastcdpr.core.tilt_search import tilt_limits  # noqa: E402
 
 
 

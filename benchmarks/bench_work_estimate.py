@@ -1,7 +1,7 @@
-"""The work estimates (fastcdpr.work_estimate) against real runs: each case reruns one rule with
+"""The work estimates (fastcdpr.workflow.work_estimate) against real runs: each case reruns one rule with
 an overlay in a scratch copy of a finished run and compares the peak memory and CPU time that
-its log ends with (fastcdpr.logs) with the estimate. Not a test (minutes); rerun after changing
-the library or the estimator, and refit the constants of fastcdpr/work_estimate.py if a ratio
+its log ends with (fastcdpr.workflow.logs) with the estimate. Not a test (minutes); rerun after changing
+the library or the estimator, and refit the constants of fastcdpr/workflow/work_estimate.py if a ratio
 leaves [0.5, 2].
 
     .venv/bin/snakemake -c2 -d /tmp/full        # once: a finished run whose results are the inputs
@@ -18,8 +18,8 @@ from pathlib import Path
 
 import yaml
 
-from fastcdpr import work_estimate as we
-from fastcdpr.config_files import read_config_file
+from fastcdpr.workflow import work_estimate as we
+from fastcdpr.workflow.config_files import read_config_file
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = [  # (rule, overlay): the shipped config and enlarged ones, every rule family

@@ -21,8 +21,8 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 from common import REFERENCE_REVISION, best_interleaved, best_of, best_of_many, config_cdfp, reference  # noqa: E402
 
-from fastcdpr import wrench_sets as ws  # noqa: E402
-from fastcdpr.mechanisms.cdfp import (  # noqa: E402
+from fastcdpr.core import wrench_sets as ws  # noqa: E402
+from fastcdpr.papers.cdfp.mechanism import (  # noqa: E402
     cdfp_index_map,
     cdfp_statics,
     grid_rad,
@@ -59,7 +59,7 @@ def cogiro_map() -> list[tuple[str, str, float, float]]:
     """FMI/MMI of the 8-cable CoGiRo over a 360 x 51 map (A, q given): the kernel in chunks
     (sum of the best chunk times), the whole map in one call, and the cofactor facets."""
     import fastcdpr as fc
-    from fastcdpr.robots import statics
+    from fastcdpr.core.robots import statics
 
     robot = fc.load_robot(fc.shipped_robot("cogiro"))
     th, ze = np.meshgrid(np.radians(np.arange(360.0)), np.radians(np.arange(51.0)), indexing="ij")

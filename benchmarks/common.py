@@ -13,9 +13,9 @@ from pathlib import Path
 
 import yaml
 
-from fastcdpr.heap import keep_freed_memory
+from fastcdpr.workflow.heap import keep_freed_memory
 
-keep_freed_memory()  # as the workflow's jobs run (fastcdpr.heap)
+keep_freed_memory()  # as the workflow's jobs run (fastcdpr.workflow.heap)
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "config" / "config.yaml"
@@ -29,7 +29,7 @@ def config() -> dict:
 
 def config_cdfp():
     """The CDFP with the geometry given in the config (cdfp.geometry, the adopted fit)."""
-    from fastcdpr.studies.cdfp_aux import adopted_cdfp
+    from fastcdpr.papers.cdfp.aux_study import adopted_cdfp
 
     c = config()["cdfp"]
     return adopted_cdfp(c["model"], c["pitch_schedule"], c["geometry"], None)[0]

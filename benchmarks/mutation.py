@@ -28,11 +28,11 @@ from pathlib import Path
 COSMIC_RAY = "cosmic-ray==8.7.0"
 ROOT = Path(__file__).resolve().parents[1]
 MODULES = {  # module -> the test files that run against it
-    "tension_distribution": ("src/fastcdpr/tension_distribution.py",
+    "tension_distribution": ("src/fastcdpr/core/tension_distribution.py",
                              ["tests/test_tension_distribution.py", "tests/test_solver_properties.py"]),
-    "robots/model": ("src/fastcdpr/robots/model.py", ["tests/test_robots.py", "tests/test_robot_model.py", "tests/test_outlet.py", "tests/test_api.py"]),
-    "wrench_sets": ("src/fastcdpr/wrench_sets.py", ["tests/test_wrench_sets.py"]),
-    "cables/catenary": ("src/fastcdpr/cables/catenary.py", ["tests/test_catenary.py"]),
+    "robots/model": ("src/fastcdpr/core/robots/model.py", ["tests/test_robots.py", "tests/test_robot_model.py", "tests/test_outlet.py", "tests/test_api.py"]),
+    "wrench_sets": ("src/fastcdpr/core/wrench_sets.py", ["tests/test_wrench_sets.py"]),
+    "cables/catenary": ("src/fastcdpr/core/cables/catenary.py", ["tests/test_catenary.py"]),
 }
 
 

@@ -4,7 +4,7 @@
 # Values a paper states carry their source; inferred values say "INFERRED" and from what.
 
 limits:  # Work-size limits. Before any job, the work of every rule (poses, grid cells, swarm
-  # evaluations, time steps, seeds) is estimated from this config (fastcdpr.work_estimate, within
+  # evaluations, time steps, seeds) is estimated from this config (fastcdpr.workflow.work_estimate, within
   # about a factor of 2); a config that passes a limit is refused, naming the keys that set the
   # size. The shipped config needs at most about 0.4 GiB and 1.5 CPU minutes per job. Raise a limit
   # on purpose, e.g. for a finer grid on a larger machine (`--configfile` overlay: limits: {memory_gib: 32}).
@@ -119,7 +119,7 @@ ufm:  # upgraded feed mechanism, the ufm paper (Wang, Zhang et al.; full citatio
     readings_masses_kg: [3000.0, 3791.0]  # masses tried as readings (3791: see mass_matches)
 
 aas:  # six-tower FAST CDPR with catenary cables, the aas paper (Yin, Jiang & Yao, RAA 2021)
-  mechanism:  # -> fastcdpr.mechanisms.six_tower.SixTowerCDPR (field names in brackets)
+  mechanism:  # -> fastcdpr.papers.aas.mechanism.SixTowerCDPR (field names in brackets)
     anchor_radius_m: 7.5             # [anchor_radius] r_a, Table 1
     tower_radius_m: 300.0            # [tower_radius] r_b, Table 1
     tower_height_m: 270.0            # [tower_height] H, Table 1
@@ -186,9 +186,9 @@ aas:  # six-tower FAST CDPR with catenary cables, the aas paper (Yin, Jiang & Ya
 
 aas_telemetry:  # measured cable forces vs the six-tower model (aas sec. 4, Figs. 11-14, Table 6)
   # A user's telemetry file (CSV or Parquet, relative to the working folder; schema in the
-  # README and in fastcdpr.telemetry.reader), or null for the synthetic telemetry below.
+  # README and in fastcdpr.core.telemetry.reader), or null for the synthetic telemetry below.
   telemetry_file: null
-  fit:  # least-squares fit of the mass centre r_e to the measured forces (fastcdpr.telemetry.fit)
+  fit:  # least-squares fit of the mass centre r_e to the measured forces (fastcdpr.core.telemetry.fit)
     fit_method: aas                  # model of the fit: aas (the paper's) or iteration
     confidence: 0.95                 # level of the stated confidence interval (ours)
     rank_tol: 1.0e-6                 # a parameter is unidentifiable below this singular-value ratio (ours)

@@ -1,6 +1,6 @@
 # What the papers report, for the scorecard (results/scorecard.md).
 # One entry per reproduced number or claim:
-#   id              the row (and the measure in fastcdpr.scorecard that computes ours, unless `measure` names it)
+#   id              the row (and the measure in fastcdpr.workflow.scorecard that computes ours, unless `measure` names it)
 #   paper, where    short paper name (ufm / aas / cdfp) and table / figure / section
 #   quantity, unit  what is compared
 #   value           the paper's number, true/false for a claim, or null for a figure-only feature
@@ -12,7 +12,7 @@
 #                   (predicted_from says where it comes from); predicted_tolerance (default: the
 #                   tolerance) how far ours may be from it before the row FAILS
 # Numbers in notes come from the data: {ours}, {paper}, {difference}, {relative}, {predicted},
-# {from_predicted}, the args and the facts the measure hands over (fastcdpr.scorecard); a note
+# {from_predicted}, the args and the facts the measure hands over (fastcdpr.workflow.scorecard); a note
 # types only the paper's own numbers, config keys and section references. Rows whose inputs differ from config/paper_inputs.yaml are
 # "not comparable".
 

@@ -4,7 +4,7 @@ import numpy as np
 import yaml
 
 import fastcdpr as fc
-from fastcdpr.robots.generate import cdfp_poses
+from fastcdpr.papers.cdfp.mechanism import cdfp_poses
 
 with open("config/config.yaml") as fh:
     section = yaml.safe_load(fh)["cdfp"]

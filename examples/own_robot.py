@@ -3,7 +3,7 @@
 import numpy as np
 
 import fastcdpr as fc
-from fastcdpr.robots import robot_from_text
+from fastcdpr.core.robots import robot_from_text
 
 TEXT = """
 name: my_crane

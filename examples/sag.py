@@ -4,7 +4,7 @@ the public FAST model's 120-1200 kN limits): FMI/MMI with catenary cables vs str
 import numpy as np
 
 import fastcdpr as fc
-from fastcdpr.robots import Poses
+from fastcdpr.core.robots import Poses
 
 robot = fc.load_robot(fc.shipped_robot("fast_six_tower"))
 heights = np.array([140.0, 145.0, 150.0, 155.0, 160.0])

@@ -4,7 +4,7 @@ import numpy as np
 import yaml
 
 import fastcdpr as fc
-from fastcdpr.robots.generate import ufm_poses
+from fastcdpr.papers.ufm.robot import ufm_poses
 
 with open("config/config.yaml") as fh:
     ufm = yaml.safe_load(fh)["ufm"]

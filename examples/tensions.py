@@ -3,8 +3,8 @@
 import numpy as np
 
 import fastcdpr as fc
-from fastcdpr.robots import statics
-from fastcdpr.tension_distribution import tension_range
+from fastcdpr.core.robots import statics
+from fastcdpr.core.tension_distribution import tension_range
 
 robot = fc.load_robot(fc.shipped_robot("cogiro"))
 x = np.zeros((3, 6))

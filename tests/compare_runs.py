@@ -1,6 +1,6 @@
 """The margins of two runs: per table and float column, the largest absolute and relative
 difference between two results folders beside the column's stated tolerance
-(fastcdpr.tolerances), and the worst ratio of difference to tolerance (above 1: beyond it).
+(fastcdpr.workflow.tolerances), and the worst ratio of difference to tolerance (above 1: beyond it).
 
     .venv/bin/python tests/compare_runs.py RESULTS_A RESULTS_B [--all]
 
@@ -15,8 +15,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from fastcdpr.io import read_parquet  # noqa: E402
-from fastcdpr.tolerances import column_tolerances, table_key  # noqa: E402
+from fastcdpr.core.io import read_parquet  # noqa: E402
+from fastcdpr.workflow.tolerances import column_tolerances, table_key  # noqa: E402
 from tests.regression import column_differences, result_files  # noqa: E402
 
 

@@ -4,8 +4,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from fastcdpr.heap import keep_freed_memory
-from fastcdpr.mechanisms.ufm import UFM
+from fastcdpr.workflow.heap import keep_freed_memory
+from fastcdpr.papers.ufm.mechanism import UFM
 
 keep_freed_memory()  # the test process and the workflows it starts run as the workflow's jobs do
 
@@ -61,7 +61,7 @@ def cdfp_section(config) -> dict:
 @pytest.fixture(scope="module")
 def cdfp(cdfp_section):
     """The CDFP of the config (model, pitch schedule, config geometry)."""
-    from fastcdpr.studies.cdfp import build_cdfp
+    from fastcdpr.papers.cdfp.study import build_cdfp
 
     return build_cdfp(cdfp_section["model"], cdfp_section["pitch_schedule"], cdfp_section["geometry"])
 

@@ -226,7 +226,7 @@ def _analysis_faults(robot) -> list[str]:
     balance (1e-6 of the load and the tensions' scale), feasible margins that are not finite.
     Exceptions propagate."""
     import fastcdpr as fc
-    from fastcdpr.robots.model import statics
+    from fastcdpr.core.robots.model import statics
 
     points = robot.frame_points
     span = np.ptp(points[:, :2], axis=0).max()
@@ -349,7 +349,7 @@ def _telemetry(raw: bytes, suffix: str):
         path.write_bytes(raw)
 
         def run():
-            from fastcdpr.telemetry.reader import read_telemetry
+            from fastcdpr.core.telemetry.reader import read_telemetry
 
             limits = _shipped_config()["aas_telemetry"]["limits"]
             return _telemetry_faults(read_telemetry(path, limits))
@@ -360,8 +360,8 @@ def _telemetry(raw: bytes, suffix: str):
 
 def check_overlay(path: Path) -> None:
     """The workflow's check of the shipped config with the overlay ``path`` (ConfigError)."""
-    from fastcdpr.config import ConfigError, check_workflow_config
-    from fastcdpr.config_files import read_config_file
+    from fastcdpr.workflow.config import ConfigError, check_workflow_config
+    from fastcdpr.workflow.config_files import read_config_file
 
     shipped = ROOT / "config" / "config.yaml"
     over = read_config_file(path)

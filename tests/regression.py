@@ -1,6 +1,6 @@
 """Running the workflow in a scratch folder and comparing its results with tests/baseline/.
 
-Data are compared numerically, each column to its tolerance (fastcdpr.tolerances: derived from
+Data are compared numerically, each column to its tolerance (fastcdpr.workflow.tolerances: derived from
 the precision of the computation, so that another CPU passes and a change of the code does
 not); not bytes: the Parquet footer records library versions. The workflow's figures are
 compared through their data (the tables they are drawn from); tests/test_plotting.py tests
@@ -77,7 +77,7 @@ def planned_jobs(dry_run_output: str) -> dict[str, int]:
 def scorecard_tables(results: Path) -> dict:
     """The scorecard's input tables below ``results`` that exist, each with its provenance in
     ``attrs['provenance']`` (tests/baseline/ holds all but the timings, which vary)."""
-    from fastcdpr.scorecard import TABLES, read_inputs
+    from fastcdpr.workflow.scorecard import TABLES, read_inputs
 
     return read_inputs({name: results / f"{rel}.parquet" for name, rel in TABLES.items()
                         if (results / f"{rel}.parquet").exists()})[0]
@@ -85,9 +85,9 @@ def scorecard_tables(results: Path) -> dict:
 
 def band_variants(results: Path) -> dict:
     """The uncertainty runs' tables below ``results``/uncertainty/<value>_<point>/ (the
-    scorecard tables they rewrite) as :func:`fastcdpr.scorecard.with_bands` takes them:
+    scorecard tables they rewrite) as :func:`fastcdpr.workflow.scorecard.with_bands` takes them:
     {value: {point: {table: frame}}}, each with its provenance."""
-    from fastcdpr.scorecard import TABLES, read_inputs
+    from fastcdpr.workflow.scorecard import TABLES, read_inputs
 
     paths = {}
     for run in sorted((results / "uncertainty").glob("*_*")):
@@ -151,7 +151,7 @@ def result_files(results: Path) -> tuple[list[Path], list[Path]]:
 def column_differences(actual: pd.DataFrame, expected: pd.DataFrame, rel: str) -> dict[str, tuple]:
     """Float column -> (largest |a - e|, largest |a - e| / |e|, largest |a - e| / allowed, rows
     beyond their tolerance, first such row) of table ``rel`` (same columns and rows)."""
-    from fastcdpr.tolerances import allowed, differing
+    from fastcdpr.workflow.tolerances import allowed, differing
 
     out = {}
     for col in expected.columns:
@@ -170,7 +170,7 @@ def column_differences(actual: pd.DataFrame, expected: pd.DataFrame, rel: str) -
 
 
 def compare_frames(actual: pd.DataFrame, expected: pd.DataFrame, rel: str) -> list[str]:
-    """The differences of table ``rel`` beyond its tolerances (fastcdpr.tolerances), as lines."""
+    """The differences of table ``rel`` beyond its tolerances (fastcdpr.workflow.tolerances), as lines."""
     if list(actual.columns) != list(expected.columns):
         return [f"columns differ: {list(actual.columns)} vs baseline {list(expected.columns)}"]
     if len(actual) != len(expected):
@@ -193,8 +193,8 @@ def compare_with_baseline(results: Path) -> list[str]:
     """Every difference between ``results`` and tests/baseline/, as readable lines: tables
     beyond their tolerances, and each figure whose tables differ (figures are compared
     through their data; made or not, by name)."""
-    from fastcdpr.io import read_parquet
-    from fastcdpr.plotting.figures import input_paths
+    from fastcdpr.core.io import read_parquet
+    from fastcdpr.workflow.figures import input_paths
 
     problems = []
     parquet, figures = result_files(results)

@@ -10,12 +10,12 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from fastcdpr import scorecard
-from fastcdpr.config import ConfigError, check_config
-from fastcdpr.mechanisms.six_tower import attitude_towards_point
-from fastcdpr.robots.catenary import solve_iteration
-from fastcdpr.robots.model import Poses
-from fastcdpr.studies import aas as study
+from fastcdpr.workflow import scorecard
+from fastcdpr.workflow.config import ConfigError, check_config
+from fastcdpr.papers.aas.mechanism import attitude_towards_point
+from fastcdpr.core.robots.catenary_solvers import solve_iteration
+from fastcdpr.core.robots.model import Poses
+from fastcdpr.papers.aas import study
 from tests.conftest import ROOT, SCHEMA, edited
 
 
@@ -159,7 +159,7 @@ def test_linearity_table_against_corrcoef(mech, small):
     # recompute one cable independently
     row = frame[(frame["s0_range"] == "paper") & (frame["zenith_deg"] == 40.0) & (frame["azimuth_deg"] == 90.0) & (frame["cable"] == 2)].iloc[0]
     pos = np.array([row["x_m"], row["y_m"], row["z_m"]])
-    from fastcdpr.cables.catenary import solve_catenary_force
+    from fastcdpr.core.cables.catenary import solve_catenary_force
 
     rot = attitude_towards_point(pos, mech.curvature_centre, 0.39)
     p = mech.tower_points - (rot @ mech.anchor_points.T).T - pos  # eq (1)
@@ -286,8 +286,8 @@ def test_cross_key_checks_of_aas(config, path, value, named):
 
 
 def test_figures_draw_from_the_tables_and_rerun_identically(small_results, mech, small, tmp_path):
-    from fastcdpr.plotting import aas as plots
-    from fastcdpr.plotting.style import save
+    from fastcdpr.papers.aas import figures as plots
+    from fastcdpr.core.plotting.style import save
 
     k2 = np.asarray(small["poses"]["K2_m"])
     rot = attitude_towards_point(k2, mech.curvature_centre, 0.39)

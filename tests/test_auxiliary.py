@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr import auxiliary as aux
-from fastcdpr import wrench_sets as ws
-from fastcdpr.cables.straight import wrench_matrix
-from fastcdpr.mechanisms.cdfp import (
+from fastcdpr.core import auxiliary as aux
+from fastcdpr.papers.cdfp import branches as cb
+from fastcdpr.core import wrench_sets as ws
+from fastcdpr.core.cables.straight import wrench_matrix
+from fastcdpr.papers.cdfp.mechanism import (
     CDFP,
     CDFPGeometry,
     PitchSchedule,
@@ -18,7 +19,7 @@ from fastcdpr.mechanisms.cdfp import (
     cdfp_model,
     cdfp_poses,
     cdfp_statics,
-    rotations,
+    pitch_rotations,
 )
 
 D = np.deg2rad
@@ -28,8 +29,8 @@ CD = CDFP(GEOMETRY, mass_kg=4300.0, gravity=9.8, tension_min_N=1000.0, tension_m
 MG = CD.weight_N
 MGR = CD.moment_unit_Nm
 MMI_MIN = 0.1 * MGR
-ONE = aux.single_branch(1.15, 1.9, -0.3 * MG, 0.3 * MG)
-THREE = aux.ring_branches(3.0, 1.15, 0.1, 1.9, D([0.0, 120, 240]), D([0.0, 120, 240]), -0.3 * MG, 0.3 * MG)
+ONE = cb.single_branch(1.15, 1.9, -0.3 * MG, 0.3 * MG)
+THREE = cb.ring_branches(3.0, 1.15, 0.1, 1.9, D([0.0, 120, 240]), D([0.0, 120, 240]), -0.3 * MG, 0.3 * MG)
 
 
 def poses():
@@ -56,11 +57,11 @@ def test_eq11_auxiliary_wrench_and_aas():
 
 def test_branch_geometry_one_ups():
     th, ze = D(30.0), D(0.0)
-    Wa = aux.branch_wrench_matrix(CD, ONE, th, ze)
+    Wa = cb.branch_wrench_matrix(CD, ONE, th, ze)
     # level pose: C0 at z = +1.15, C at z = -distance + 1.9: the branch pushes straight down
     np.testing.assert_allclose(Wa[:, 0], [0, 0, -1, 0, 0, 0], atol=1e-12)
-    Wa50 = aux.branch_wrench_matrix(CD, ONE, th, D(50.0))
-    _, r_bp = rotations(SCHEDULE, th, D(50.0))
+    Wa50 = cb.branch_wrench_matrix(CD, ONE, th, D(50.0))
+    _, r_bp = pitch_rotations(SCHEDULE, th, D(50.0))
     lever = r_bp @ np.array([0.0, 0.0, 1.9])
     c = np.array([0.0, 0.0, -GEOMETRY.distance]) + lever - np.array([0.0, 0.0, 1.15])
     e = c / np.linalg.norm(c)
@@ -70,7 +71,7 @@ def test_branch_geometry_one_ups():
 
 def test_indices_at_forces_match_wrench_set():
     TH, ZE = poses()
-    am, Wa, A = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    am, Wa, A = cb.cdfp_affine_margins(CD, THREE, TH, ZE)
     rng = np.random.default_rng(3)
     f = rng.uniform(-0.3 * MG, 0.3 * MG, TH.shape + (3,))
     got = aux.indices_at_forces(am, f)
@@ -86,7 +87,7 @@ def test_zero_forces_reproduce_the_no_branch_indices():
     mp = cdfp_index_map(CD, th, ze)
     TH, ZE = np.meshgrid(th, ze, indexing="ij")
     for br in (ONE, THREE):
-        am, _, _ = aux.cdfp_affine_margins(CD, br, TH, ZE)
+        am, _, _ = cb.cdfp_affine_margins(CD, br, TH, ZE)
         z = aux.indices_at_forces(am, np.zeros(TH.shape + (br.count,)))
         np.testing.assert_allclose(z.fmi, mp.fmi_N, rtol=1e-12, atol=1e-8)
         np.testing.assert_allclose(z.mmi, mp.mmi_Nm, rtol=1e-12, atol=1e-8)
@@ -97,7 +98,7 @@ def test_zero_forces_reproduce_the_no_branch_indices():
 
 def test_one_branch_exact_matches_dense_grid():
     TH, ZE = poses()
-    am, _, _ = aux.cdfp_affine_margins(CD, ONE, TH, ZE)
+    am, _, _ = cb.cdfp_affine_margins(CD, ONE, TH, ZE)
     opt = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
     assert opt.feasible.all()
     grid = np.linspace(ONE.force_min_N, ONE.force_max_N, 4001)
@@ -122,7 +123,7 @@ def test_one_branch_exact_matches_dense_grid():
 
 def test_one_branch_statistics_at_50_deg_and_force_jump():
     th = D(np.arange(360.0))
-    am, _, _ = aux.cdfp_affine_margins(CD, ONE, th, np.full(360, D(50.0)))
+    am, _, _ = cb.cdfp_affine_margins(CD, ONE, th, np.full(360, D(50.0)))
     opt = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
     f, m = opt.fmi / MG, opt.mmi / MGR
     # section 4.2: 0.40 / 0.36 mg and 0.25 / 0.21 mgr (not fitted: a check of the Table A1 fit)
@@ -130,7 +131,7 @@ def test_one_branch_statistics_at_50_deg_and_force_jump():
     assert m.mean() == pytest.approx(0.25, abs=0.01) and m.min() == pytest.approx(0.21, abs=0.01)
     # Fig. 12(c): full downward force near the centre, a jump to a smaller force further out
     z = D(np.linspace(0.0, 50.0, 501))
-    am30, _, _ = aux.cdfp_affine_margins(CD, ONE, np.full_like(z, D(30.0)), z)
+    am30, _, _ = cb.cdfp_affine_margins(CD, ONE, np.full_like(z, D(30.0)), z)
     F = aux.optimize_one_branch(am30, ONE.force_min_N, ONE.force_max_N, MMI_MIN).forces[:, 0] / MG
     assert F[0] == pytest.approx(0.3)
     jump = np.argmax(np.abs(np.diff(F)))
@@ -139,7 +140,7 @@ def test_one_branch_statistics_at_50_deg_and_force_jump():
 
 def test_one_branch_infeasible_flag_and_fallback():
     th, ze = D(np.array([30.0, 90.0])), D(np.array([50.0, 50.0]))
-    am, _, _ = aux.cdfp_affine_margins(CD, ONE, th, ze)
+    am, _, _ = cb.cdfp_affine_margins(CD, ONE, th, ze)
     opt = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, 10.0 * MGR)  # unreachable
     assert not opt.feasible.any()
     grid = np.linspace(ONE.force_min_N, ONE.force_max_N, 2001)
@@ -156,7 +157,7 @@ def test_one_branch_infeasible_flag_and_fallback():
 def lp50():
     th = D(np.arange(0.0, 360.0, 15.0))
     ze = np.full_like(th, D(50.0))
-    am, Wa, A = aux.cdfp_affine_margins(CD, THREE, th, ze)
+    am, Wa, A = cb.cdfp_affine_margins(CD, THREE, th, ze)
     opt = aux.optimize_branches_lp(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
     return th, ze, am, Wa, A, opt
 
@@ -181,14 +182,14 @@ def test_lp_beats_or_equals_slsqp(lp50):
         sl = aux.optimize_branches_slsqp(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG, start)
         assert np.all(opt.fmi >= np.where(sl.feasible, sl.fmi, -np.inf) - 1e-6 * MG)
     # three branches do better than one everywhere at 50 deg
-    am1, _, _ = aux.cdfp_affine_margins(CD, ONE, th, ze)
+    am1, _, _ = cb.cdfp_affine_margins(CD, ONE, th, ze)
     one = aux.optimize_one_branch(am1, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
     assert np.all(opt.fmi >= one.fmi - 1e-6)
 
 
 def test_lp_with_one_branch_equals_the_exact_optimum():
     TH, ZE = poses()
-    am, _, _ = aux.cdfp_affine_margins(CD, ONE, TH, ZE)
+    am, _, _ = cb.cdfp_affine_margins(CD, ONE, TH, ZE)
     exact = aux.optimize_one_branch(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN)
     lp = aux.optimize_branches_lp(am, ONE.force_min_N, ONE.force_max_N, MMI_MIN, MG, workers=2)
     np.testing.assert_allclose(lp.fmi, exact.fmi, rtol=0, atol=1e-6 * MG)
@@ -197,7 +198,7 @@ def test_lp_with_one_branch_equals_the_exact_optimum():
 def test_warm_started_lp_map_equals_cold_solves():
     th, ze = D(np.arange(0.0, 360.0, 20.0)), D(np.arange(0.0, 51.0, 2.0))
     TH, ZE = np.meshgrid(th, ze, indexing="ij")
-    am, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    am, _, _ = cb.cdfp_affine_margins(CD, THREE, TH, ZE)
     warm, n_warm = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
     cold, n_cold = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG, warm_start=False)
     assert n_cold == TH.size and n_warm < n_cold / 3
@@ -210,7 +211,7 @@ def test_warm_started_lp_map_equals_cold_solves():
 def test_direct_highs_call_equals_linprog():
     # the section 4.3 LPs at 48 poses, with the MMI target met and out of reach (no optimum)
     TH, ZE = np.meshgrid(D(np.arange(0.0, 360.0, 45.0)), D(np.arange(0.0, 51.0, 10.0)), indexing="ij")
-    am, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    am, _, _ = cb.cdfp_affine_margins(CD, THREE, TH, ZE)
     solved = failed = 0
     for mmi_min in (MMI_MIN, 0.45 * MGR):
         G, h = aux.lp_rows(am, THREE.force_min_N, THREE.force_max_N, mmi_min, MG)
@@ -236,9 +237,9 @@ def test_certifying_ahead_equals_the_walk_one_pose_at_a_time(monkeypatch):
     wind = np.zeros((T, 6))
     wind[:, 0] = 8e3 * np.cos(np.arange(T) * 0.02) * (1 + 0.2 * rng.standard_normal(T))
     wind[:, 1] = 8e3 * np.sin(np.arange(T) * 0.02)
-    ring, _, _ = aux.cdfp_affine_margins(CD, THREE, np.full(T, D(30.0)), np.full(T, D(50.0)), extra_wrench=wind)
+    ring, _, _ = cb.cdfp_affine_margins(CD, THREE, np.full(T, D(30.0)), np.full(T, D(50.0)), extra_wrench=wind)
     TH, ZE = np.meshgrid(D(np.arange(0.0, 360.0, 40.0)), D(np.arange(0.0, 51.0, 2.0)), indexing="ij")
-    grid, _, _ = aux.cdfp_affine_margins(CD, THREE, TH, ZE)
+    grid, _, _ = cb.cdfp_affine_margins(CD, THREE, TH, ZE)
     for am in (ring, grid):
         ahead, n_ahead = aux.lp_map_with_stats(am, THREE.force_min_N, THREE.force_max_N, MMI_MIN, MG)
         with monkeypatch.context() as m:
@@ -254,23 +255,23 @@ def test_certifying_ahead_equals_the_walk_one_pose_at_a_time(monkeypatch):
 
 def test_quasi_static_tensions_balance():
     th, ze = D(np.array([30.0, 100.0])), D(np.array([50.0, 20.0]))
-    Wa = aux.branch_wrench_matrix(CD, THREE, th, ze)
+    Wa = cb.branch_wrench_matrix(CD, THREE, th, ze)
     f = np.array([[1e3, 2e3, 3e3], [-1e3, 0.0, 5e3]])
-    t = aux.quasi_static_tensions(CD, th, ze, Wa, f)
+    t = cb.quasi_static_tensions(CD, th, ze, Wa, f)
     A = cdfp_statics(CD, th, ze).A
     q = cdfp_statics(CD, th, ze, extra_wrench=aux.auxiliary_wrench(Wa, f)).q
     np.testing.assert_allclose(np.einsum("...ij,...j->...i", A, t), q, atol=1e-6)
 
 
 def test_sweep_seeded_and_noise_free_limits():
-    tr = aux.zenith_sweep(D(30.0), 0.0, D(50.0), D(0.1), 5.0)
+    tr = cb.zenith_sweep(D(30.0), 0.0, D(50.0), D(0.1), 5.0)
     assert tr.time[-1] == pytest.approx(500.0) and np.rad2deg(tr.zenith[-1]) == pytest.approx(50.0)
-    r0 = aux.sweep_tensions(CD, tr, None, MMI_MIN, 0.0, None)
+    r0 = cb.sweep_tensions(CD, tr, None, MMI_MIN, 0.0, None)
     t_ref = fc.tensions(cdfp_model(CD), cdfp_poses(CD, tr.theta, tr.zenith), "square").tension  # the public route
     np.testing.assert_allclose(r0.tensions, t_ref)
-    a = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
-    b = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
-    c = aux.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(8))
+    a = cb.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
+    b = cb.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(7))
+    c = cb.sweep_tensions(CD, tr, ONE, MMI_MIN, 1200.0, np.random.default_rng(8))
     np.testing.assert_array_equal(a.tensions, b.tensions)
     assert not np.array_equal(a.tensions, c.tensions)
     assert np.all(np.abs(a.applied - a.commanded) <= 1200.0)
@@ -280,12 +281,12 @@ def test_sweep_seeded_and_noise_free_limits():
 
 def test_servo_noise_kinds():
     rng = np.random.default_rng(0)
-    x = aux.servo_noise(rng, (20000,), 1200.0, "clipped_gaussian")
+    x = cb.servo_noise(rng, (20000,), 1200.0, "clipped_gaussian")
     assert np.abs(x).max() <= 1200.0 and x.std() == pytest.approx(400.0, rel=0.05)
-    assert np.abs(aux.servo_noise(rng, (1000,), 1200.0, "uniform")).max() <= 1200.0
-    assert not aux.servo_noise(rng, (5,), 1200.0, "none").any()
+    assert np.abs(cb.servo_noise(rng, (1000,), 1200.0, "uniform")).max() <= 1200.0
+    assert not cb.servo_noise(rng, (5,), 1200.0, "none").any()
     with pytest.raises(ValueError):
-        aux.servo_noise(rng, (5,), 1.0, "pink")
+        cb.servo_noise(rng, (5,), 1.0, "pink")
 
 
 def test_penalised_fmi_is_indices_at_forces_bit_for_bit():
@@ -294,8 +295,8 @@ def test_penalised_fmi_is_indices_at_forces_bit_for_bit():
     th, ze = D(np.array([30.0, 75.0, 200.0, 0.0])), D(np.array([50.0, 20.0, 45.0, 0.0]))
     six_vertical = CDFPGeometry(2.0, 2.0, 2.0, D(10.0), D(10.0), anchor_offset=0.0, pairing=(0, 1, 2, 3, 4, 5))
     flat = dataclasses.replace(CD, geometry=six_vertical)  # the CDFP's load and bounds
-    cases = [aux.cdfp_affine_margins(CD, THREE, th, ze)[0], aux.cdfp_affine_margins(CD, ONE, th, ze)[0],
-             aux.cdfp_affine_margins(flat, THREE, th[-1:], ze[-1:])[0]]  # fmt: skip
+    cases = [cb.cdfp_affine_margins(CD, THREE, th, ze)[0], cb.cdfp_affine_margins(CD, ONE, th, ze)[0],
+             cb.cdfp_affine_margins(flat, THREE, th[-1:], ze[-1:])[0]]  # fmt: skip
     assert cases[-1].singular.all()
     # and facets parallel to the force section (none on the CDFP): two with no force part
     parallel = cases[0]._replace(force_norm=np.where(np.arange(12) < 2, 0.0, cases[0].force_norm))
@@ -315,7 +316,7 @@ def test_penalty_gradient_is_the_objectives_slope_and_slsqp_respects_the_symmetr
     SLSQP with it gives the D3-equivalent directions 60, 180, 300 deg the same optimum (with
     finite differences it stalled at some of them), within 2 % of the LP optimum."""
     th, ze = D(np.array([60.0, 180.0, 300.0])), np.full(3, D(50.0))
-    am, _, _ = aux.cdfp_affine_margins(CD, THREE, th, ze)
+    am, _, _ = cb.cdfp_affine_margins(CD, THREE, th, ze)
     pose = aux.AffineMargins(*(np.asarray(v)[0] for v in am))
     rng = np.random.default_rng(2)
     for _ in range(5):
@@ -338,7 +339,7 @@ def test_slsqp_reports_one_point_of_its_values(monkeypatch):
     canonical point itself, 0.09 mg away. The D3-equivalent direction 120 deg gets permuted
     forces of it."""
     th, ze = D(np.array([0.0, 120.0])), np.full(2, D(50.0))
-    am, _, _ = aux.cdfp_affine_margins(CD, THREE, th, ze)
+    am, _, _ = cb.cdfp_affine_margins(CD, THREE, th, ze)
     pose, pose120 = (aux.AffineMargins(*(np.asarray(v)[i] for v in am)) for i in (0, 1))
     lo, hi = THREE.force_min_N, THREE.force_max_N
     canonical_forces = aux.canonical_forces
@@ -365,7 +366,7 @@ def test_slsqp_reports_one_point_of_its_values(monkeypatch):
 def test_canonical_forces_falls_back_outside_the_aws():
     """Outside the AWS (or at a singular pose) there are no levels to keep: SLSQP's forces are
     returned unchanged and flagged (``canonical`` False), which the study counts."""
-    am, _, _ = aux.cdfp_affine_margins(CD, THREE, D(np.array([0.0])), D(np.array([50.0])))
+    am, _, _ = cb.cdfp_affine_margins(CD, THREE, D(np.array([0.0])), D(np.array([50.0])))
     pose = aux.AffineMargins(*(np.asarray(v)[0] for v in am))
     far = np.full(3, THREE.force_min_N)
     assert not aux.indices_at_forces(pose, far).margin >= 0

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.cables.outlet import outlet_cable
-from fastcdpr.robots import RobotFileError
-from fastcdpr.robots.model import UnknownCableSet, statics
+from fastcdpr.core.cables.outlet import outlet_cable
+from fastcdpr.core.robots import RobotFileError
+from fastcdpr.core.robots.model import UnknownCableSet, statics
 
 MODELS = Path(__file__).parent / "data" / "caspr" / "models"
 CABLE_FILES = sorted(MODELS.glob("*/*_cables.xml"))

@@ -5,7 +5,7 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
-from fastcdpr.cables.catenary import (
+from fastcdpr.core.cables.catenary import (
     ConvergenceError,
     catenary_end_point,
     catenary_end_point_and_jacobian,
@@ -220,7 +220,7 @@ def test_per_cable_ea_and_density_through_backtracking_equal_one_cable_at_a_time
 
 
 def test_a_singular_step_matrix_gives_nan_for_its_pose_only():
-    from fastcdpr.cables.catenary import solve_batch_last
+    from fastcdpr.core.cables.catenary import solve_batch_last
 
     rng = np.random.default_rng(9)
     m, b = rng.standard_normal((6, 6, 5)), rng.standard_normal((6, 5))
@@ -235,7 +235,7 @@ def test_a_level_span_is_symmetric():
     """Z = 0 (both ends at one height): each end carries half the cable weight, from the
     start force on (whose F_z = -H Z / L_h - w s / 2 must not divide by Z), in 3-D and in the
     cable's plane alike; the horizontal force is the same as the plane solve's."""
-    from fastcdpr.cables.catenary import catenary_initial_force
+    from fastcdpr.core.cables.catenary import catenary_initial_force
 
     s = np.array([305.0, 320.0, 400.0])
     end = np.array([[300.0, 0.0, 0.0], [180.0, 240.0, 0.0], [0.0, 300.0, 0.0]])
@@ -269,7 +269,7 @@ def test_a_light_cable_takes_the_series_branch_to_ode_accuracy():
 def test_a_vertical_cable_and_the_mirrored_gravity():
     """A vertical end point (L_h = 0: the start force has no horizontal part) is solved to the
     ODE's end point; with gravity and heights mirrored (z down) the forces mirror too."""
-    from fastcdpr.cables.catenary import catenary_initial_force
+    from fastcdpr.core.cables.catenary import catenary_initial_force
 
     end = np.array([[0.0, 0.0, 100.5], [0.0, 0.0, -100.5], [120.0, -50.0, 30.0]])
     s = np.array([100.0, 100.0, 150.0])

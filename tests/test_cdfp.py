@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr import wrench_sets as ws
-from fastcdpr.cables.straight import cable_geometry
-from fastcdpr.mechanisms.cdfp import (
+from fastcdpr.core import wrench_sets as ws
+from fastcdpr.core.cables.straight import cable_geometry
+from fastcdpr.papers.cdfp.mechanism import (
     CDFP,
     CDFPGeometry,
     CDFPTargets,
@@ -22,9 +22,9 @@ from fastcdpr.mechanisms.cdfp import (
     eq1_printed_deg,
     fit_geometry,
     grid_rad,
-    rotations,
+    pitch_rotations,
 )
-from fastcdpr.rotations import axis_angle_matrix, euler_matrix
+from fastcdpr.core.rotations import axis_angle_matrix, euler_matrix
 
 D = np.deg2rad
 SCHEDULE = PitchSchedule(phi_c=D(14.0), ratio=3 / 8, z_break=D(35.0), z_max=D(50.0))
@@ -73,7 +73,7 @@ def test_eq1_corrected_is_continuous_and_matches_the_printed_structure():
 
 def test_base_and_end_rotations_compose_to_the_zenith():
     th, ze = D(np.array([0.0, 30.0, 200.0])), D(np.array([10.0, 42.0, 50.0]))
-    r_ob, r_bp = rotations(SCHEDULE, th, ze)
+    r_ob, r_bp = pitch_rotations(SCHEDULE, th, ze)
     np.testing.assert_allclose(r_ob @ r_bp, euler_matrix("ZYZ", np.stack([th, ze, -th], -1)), atol=1e-14)
     # the end-effector axis makes the zenith angle with the global vertical
     np.testing.assert_allclose(np.arccos((r_ob @ r_bp)[:, 2, 2]), ze, atol=1e-12)
@@ -85,7 +85,7 @@ def test_base_and_end_rotations_compose_to_the_zenith():
 def test_structure_matrix_is_the_gradient_of_the_cable_lengths(cdfp):
     """Virtual work: d l_i = -(e_i . dp + (arm_i x e_i) . dw), i.e. dl = -A^T [dp; dw]."""
     g = cdfp.geometry
-    _, r = rotations(cdfp.schedule, D(30.0), D(45.0))
+    _, r = pitch_rotations(cdfp.schedule, D(30.0), D(45.0))
     p = np.array([0.01, -0.02, -g.distance])
     A = cdfp_statics(cdfp, D(30.0), D(45.0), offset=[0.01, -0.02, 0.0]).A  # the robot's statics
     rng = np.random.default_rng(0)

@@ -1,4 +1,4 @@
-"""cdfp study tables with auxiliary branches (src/fastcdpr/studies/cdfp_aux.py), their config
+"""cdfp study tables with auxiliary branches (src/fastcdpr/papers/cdfp/aux_study.py), their config
 checks, scorecard measures and plotting helpers, on small inputs. The physics (branch wrench,
 optima, LP, sweep, wind model) is tested in tests/test_auxiliary.py and tests/test_wind.py."""
 
@@ -11,11 +11,11 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from fastcdpr.config import ConfigError, check_config
-from fastcdpr.plotting.cdfp_aux import paper_wind_values
-from fastcdpr.scorecard import MEASURES, register_all
-from fastcdpr.studies import cdfp_aux as sa
-from fastcdpr.studies.cdfp import margins_table
+from fastcdpr.workflow.config import ConfigError, check_config
+from fastcdpr.papers.cdfp.aux_figures import paper_wind_values
+from fastcdpr.workflow.scorecard import MEASURES, register_all
+from fastcdpr.papers.cdfp import aux_study as sa
+from fastcdpr.papers.cdfp.study import margins_table
 from tests.conftest import ROOT, SCHEMA, edited
 
 
@@ -84,16 +84,17 @@ def test_canonical_stage_never_falls_back_on_the_shipped_ring(cdfp_section):
     """The SLSQP ring of the shipped config (fitted geometry of the baseline, every direction
     at each cdfp.auxiliary.slsqp.zeniths_deg): the canonical stage (least-norm forces at
     SLSQP's FMI and MMI) succeeds at every pose, so no row keeps SLSQP's arbitrary point."""
-    from fastcdpr import auxiliary as aux
-    from fastcdpr.io import read_parquet
-    from fastcdpr.studies.cdfp import pose_grid_deg
+    from fastcdpr.core import auxiliary as aux
+    from fastcdpr.papers.cdfp import branches as cb
+    from fastcdpr.core.io import read_parquet
+    from fastcdpr.papers.cdfp.study import pose_grid_deg
 
     cdfp, _ = sa.adopted_cdfp(cdfp_section["model"], cdfp_section["pitch_schedule"], "fitted",
                               read_parquet(ROOT / "tests/baseline/cdfp/geometry_fit.parquet")[0])
     auxiliary, mg = cdfp_section["auxiliary"], cdfp.weight_N
     br, slsqp = sa.branch_sets(auxiliary, mg)["three"], auxiliary["slsqp"]
     td, zd = np.meshgrid(pose_grid_deg(cdfp_section["maps"])[0], slsqp["zeniths_deg"], indexing="ij")
-    am, _, _ = aux.cdfp_affine_margins(cdfp, br, np.deg2rad(td.ravel()), np.deg2rad(zd.ravel()))
+    am, _, _ = cb.cdfp_affine_margins(cdfp, br, np.deg2rad(td.ravel()), np.deg2rad(zd.ravel()))
     mmi_min, start = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm, np.asarray(slsqp["start_mg"], float) * mg
     fallbacks = 0
     for i in range(td.size):
@@ -329,7 +330,7 @@ def paper_values():
 
 def test_every_aux_entry_has_a_measure_and_wind_values_are_numbers(paper_values):
     register_all()
-    from fastcdpr.scorecard.cdfp_aux import WIND_MEASURES, WIND_ROWS
+    from fastcdpr.papers.cdfp.aux_scorecard import WIND_MEASURES, WIND_ROWS
 
     ids = {e["id"]: e for e in paper_values}
     for mid in MEASURES:

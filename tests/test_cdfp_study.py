@@ -1,4 +1,4 @@
-"""cdfp study tables (src/fastcdpr/studies/cdfp.py), its config checks and scorecard measures,
+"""cdfp study tables (src/fastcdpr/papers/cdfp/study.py), its config checks and scorecard measures,
 on small inputs. The physics (wrench sets, the CDFP model, the fit itself) is tested in
 tests/test_wrench_sets.py and tests/test_cdfp.py."""
 
@@ -11,10 +11,10 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 import fastcdpr as fc
-from fastcdpr.config import ConfigError, cdfp_geometry_errors, check_config
-from fastcdpr.mechanisms.cdfp import cdfp_model, cdfp_poses, cdfp_statics
-from fastcdpr.scorecard import MEASURES, register_all
-from fastcdpr.studies import cdfp as st
+from fastcdpr.workflow.config import ConfigError, cdfp_geometry_errors, check_config
+from fastcdpr.papers.cdfp.mechanism import cdfp_model, cdfp_poses, cdfp_statics
+from fastcdpr.workflow.scorecard import MEASURES, register_all
+from fastcdpr.papers.cdfp import study as st
 from tests.conftest import SCHEMA, edited
 
 

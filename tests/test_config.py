@@ -7,7 +7,7 @@ import copy
 import pytest
 import yaml
 
-from fastcdpr.config import (
+from fastcdpr.workflow.config import (
     ConfigError,
     check_config,
     check_workflow_config,
@@ -19,7 +19,7 @@ from fastcdpr.config import (
     non_finite_errors,
     schema_errors,
 )
-from fastcdpr.config_files import check_syntax, key_origins, origin_of, read_config_file
+from fastcdpr.workflow.config_files import check_syntax, key_origins, origin_of, read_config_file
 from tests.conftest import ROOT, SCHEMA, edited
 
 

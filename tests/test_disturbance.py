@@ -5,15 +5,16 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from fastcdpr import disturbance as D
-from fastcdpr.robots.generate import ufm_model, ufm_poses
-from fastcdpr.robots.model import statics
-from fastcdpr.cables.pulley import (_forward_gradient, _tangent_gradient, _tangents, pulley_cable,
+from fastcdpr.papers.ufm import disturbance as D
+from fastcdpr.core.elastic import critical_direction
+from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
+from fastcdpr.core.robots.model import statics
+from fastcdpr.core.cables.pulley import (_forward_gradient, _tangent_gradient, _tangents, pulley_cable,
                                     pulley_cable_and_gradient, pulley_gradient)
-from fastcdpr.mechanisms.ufm import anchors, pulley_offsets
-from fastcdpr.rotations import elementary_matrix, skew, zyx_matrix_and_derivatives
-from fastcdpr.stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
-from fastcdpr.ties import first_minimum
+from fastcdpr.papers.ufm.mechanism import anchors, pulley_offsets
+from fastcdpr.core.rotations import elementary_matrix, skew, zyx_matrix_and_derivatives
+from fastcdpr.papers.ufm.platform_stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
+from fastcdpr.core.ties import first_minimum
 
 EA = 1.6e11 * 5.94e-5
 RATIO = 0.2522
@@ -184,7 +185,7 @@ def test_first_order_worst_case_tends_to_the_rigid_cable_limit(optimised):
     wc = D.worst_case(stiff, rest, RATIO, iterations=1)
     a = statics(ufm_model(optimised), ufm_poses({"z_p": optimised.design.z_p}, theta, phi)).A
     inv = np.linalg.inv(a)  # dT/dDeltaF = -N^-1
-    s_rigid, _, _ = D.critical_direction(-inv, rest.tension, RATIO)
+    s_rigid, _, _ = critical_direction(-inv, rest.tension, RATIO)
     np.testing.assert_allclose(wc.first_order_N, s_rigid, rtol=1e-4)
     np.testing.assert_allclose(wc.exact_N, s_rigid, rtol=1e-3)
     nominal = D.worst_case(ElasticUFM(optimised, EA), rest_state(ElasticUFM(optimised, EA), theta, phi), RATIO, 1)

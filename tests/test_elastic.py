@@ -5,9 +5,11 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.disturbance import worst_case
-from fastcdpr.robots.generate import ufm_poses
-from fastcdpr.stiffness import ElasticUFM, rest_state, stiffness
+from fastcdpr.core.elastic import elastic_stiffness
+from fastcdpr.core.robots.model import statics
+from fastcdpr.papers.ufm.disturbance import worst_case
+from fastcdpr.papers.ufm.robot import ufm_poses
+from fastcdpr.papers.ufm.platform_stiffness import ElasticUFM, rest_state, stiffness
 
 
 @pytest.fixture(scope="module")
@@ -46,7 +48,7 @@ def test_stiff_cables_tend_to_the_rigid_limit(setting):
     critical norm is T_i / (|G_iF| + N_r |G_iM|) with G = -A^-1."""
     robot, poses, _, _, _, ea, ratio = setting
     ours = fc.disturbance_worst_case(robot, poses, ratio, ea_N=ea * 1e4)
-    st = fc.robots.statics(robot, poses)
+    st = statics(robot, poses)
     g = np.linalg.inv(st.A)
     t = np.linalg.solve(st.A, st.q[..., None])[..., 0]
     s_rigid = np.min(t / (np.linalg.norm(g[..., :3], axis=-1) + ratio * np.linalg.norm(g[..., 3:], axis=-1)), axis=-1)
@@ -55,7 +57,7 @@ def test_stiff_cables_tend_to_the_rigid_limit(setting):
 
 def displaced(poses, dx):
     """The poses moved by dx (..., 6) = [dp (m); a rotation vector about the base axes (rad)]."""
-    from fastcdpr.rotations import axis_angle_matrix
+    from fastcdpr.core.rotations import axis_angle_matrix
 
     angle = np.linalg.norm(dx[..., 3:], axis=-1)
     axis = np.where(angle[..., None] > 0, dx[..., 3:] / np.where(angle > 0, angle, 1.0)[..., None], [1.0, 0.0, 0.0])
@@ -64,11 +66,11 @@ def displaced(poses, dx):
 
 def _net_wrench(robot, poses, rest_length, dx):
     """W = A T - q at the poses displaced by dx = [dp; small rotation about the base axes]."""
-    from fastcdpr.elastic import cable_lengths
+    from fastcdpr.core.elastic import cable_lengths
 
     moved = displaced(poses, dx)
     t = robot.ea * (cable_lengths(robot, moved) / rest_length - 1.0)
-    st = fc.robots.statics(robot, moved)
+    st = statics(robot, moved)
     return (st.A @ t[..., None])[..., 0] - st.q, t
 
 
@@ -78,7 +80,7 @@ def test_analytic_stiffness_equals_central_differences(setting, name):
     a centre of mass off the platform origin (its moment turns with the platform)."""
     from dataclasses import replace
 
-    from fastcdpr.elastic import cable_lengths
+    from fastcdpr.core.elastic import cable_lengths
 
     robot = fc.load_robot(fc.shipped_robot(name.removesuffix("_outlets")))
     if name.endswith("_outlets"):  # every cable over a 0.15 m outlet pulley swivelling about a tilted axis
@@ -90,7 +92,7 @@ def test_analytic_stiffness_equals_central_differences(setting, name):
     poses = setting[1] if name != "cogiro" else fc.poses(robot, [[0, 0, 2, 0, 0, 0], [1, 0.5, 2.5, 0.05, 0.02, 0.1]])
     poses = fc.Poses(np.broadcast_to(poses.position, poses.shape + (3,)), poses.rotation, poses.base_rotation)
     tension = fc.tensions(robot, poses, "square" if robot.m == 6 else "closed_form").tension
-    ours = fc.elastic.elastic_stiffness(robot, poses, tension)
+    ours = elastic_stiffness(robot, poses, tension)
     rest_length = cable_lengths(robot, poses) * robot.ea / (tension + robot.ea)
     step = 1e-6
     k_fd, dt_fd = np.empty_like(ours.stiffness), np.empty_like(ours.tension_gradient)

@@ -11,10 +11,10 @@ import pyarrow.parquet as pq
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.config import ConfigError
-from fastcdpr.config_files import read_config_file
-from fastcdpr.robots import RobotFileError
-from fastcdpr.telemetry.reader import TelemetryError, read_telemetry
+from fastcdpr.workflow.config import ConfigError
+from fastcdpr.workflow.config_files import read_config_file
+from fastcdpr.core.robots import RobotFileError, robot_from_text
+from fastcdpr.core.telemetry.reader import TelemetryError, read_telemetry
 
 from . import fuzz_inputs as F
 from .conftest import ROOT
@@ -37,7 +37,7 @@ def test_no_mutant_crashes_or_is_accepted_unsound(fuzzed):
 def test_the_analysis_check_finds_feasible_tensions_out_of_bounds_or_off_balance(monkeypatch):
     """The fuzzer's analysis step can fail: tensions flagged feasible at their bound, then 1 %
     beyond it, then balanced wrongly (all at the upper bound), are each classed as faults."""
-    from fastcdpr import api
+    from fastcdpr.core import api
 
     robot = fc.load_robot(fc.shipped_robot("cogiro"))
     assert F._analysis_faults(robot) == []
@@ -106,7 +106,7 @@ def test_nesting_counts_the_levels_an_alias_brings_to_each_use(levels, refused):
     (the mapping) in all, against the loader's 50, whether or not the anchor was walked first."""
     import yaml
 
-    from fastcdpr.safe_yaml import BoundedLoader
+    from fastcdpr.core.safe_yaml import BoundedLoader
 
     deep = "[" * levels + "1" + "]" * levels
     text = f"a: &d {deep}\nb: " + "[" * levels + "*d" + "]" * levels + "\n"
@@ -128,7 +128,7 @@ def test_an_outlet_radius_of_a_megametre_is_refused(tmp_path):
 
 
 def test_huge_finite_tension_bounds_up_to_1e15_stay_accepted():
-    robot = fc.robots.robot_from_text(COGIRO.replace("tension_max_N: 5000.0", "tension_max_N: 1.0e+15"))
+    robot = robot_from_text(COGIRO.replace("tension_max_N: 5000.0", "tension_max_N: 1.0e+15"))
     assert robot.tension_max.max() == 1e15
 
 
@@ -151,14 +151,14 @@ cables:
 
 
 def test_cable_defaults_refuse_a_key_their_own_model_does_not_read():
-    assert fc.robots.robot_from_text(SMALL).m == 6
+    assert robot_from_text(SMALL).m == 6
     bad = SMALL.replace("tension_max_N: 10.0}", "tension_max_N: 10.0, weight_per_length_N_per_m: 2.0}")
     with pytest.raises(RobotFileError, match=r"my.yaml:7: cable_defaults.weight_per_length_N_per_m: "
                                              r"weight_per_length_N_per_m has no meaning for a straight cable"):
-        fc.robots.robot_from_text(bad, "my.yaml")
+        robot_from_text(bad, "my.yaml")
     on_a_cable = SMALL.replace("{name: c1, frame_point: B1}", "{name: c1, frame_point: B1, weight_per_length_N_per_m: 2.0}")
     with pytest.raises(RobotFileError, match=r"my.yaml:9: cables\[0\].weight_per_length_N_per_m: .* no meaning for a straight"):
-        fc.robots.robot_from_text(on_a_cable, "my.yaml")
+        robot_from_text(on_a_cable, "my.yaml")
 
 
 # --------------------------------------------------------------------------- telemetry

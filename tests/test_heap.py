@@ -1,4 +1,4 @@
-"""fastcdpr.heap: freed heap memory stays in the process (glibc), in-process and in children."""
+"""fastcdpr.workflow.heap: freed heap memory stays in the process (glibc), in-process and in children."""
 
 import os
 import platform
@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from fastcdpr.heap import THRESHOLDS, keep_freed_memory
+from fastcdpr.workflow.heap import THRESHOLDS, keep_freed_memory
 
 glibc = pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="glibc's allocator only")
 
@@ -53,7 +53,7 @@ def test_glibc_hands_freed_blocks_back_by_default():
 
 @glibc
 def test_the_process_keeps_them_after_the_call():
-    setup = "from fastcdpr.heap import keep_freed_memory\nassert keep_freed_memory({})"
+    setup = "from fastcdpr.workflow.heap import keep_freed_memory\nassert keep_freed_memory({})"
     assert _released_mib(setup, _environ_without_tunables()) < 2.0
 
 
@@ -68,6 +68,6 @@ def test_children_keep_them_through_the_environment():
 
 @glibc
 def test_a_users_own_threshold_is_kept_in_the_process_too():
-    setup = ("from fastcdpr.heap import keep_freed_memory\n"
+    setup = ("from fastcdpr.workflow.heap import keep_freed_memory\n"
              "assert keep_freed_memory({'MALLOC_TRIM_THRESHOLD_': '65536', 'MALLOC_MMAP_THRESHOLD_': '16777216'})")
     assert _released_mib(setup, _environ_without_tunables()) > 8.0  # trimmed above 64 KiB free

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.interference import segment_distance
-from fastcdpr.robots import robot_from_text
+from fastcdpr.core.clearance import segment_distance
+from fastcdpr.core.robots import robot_from_text
 
 from .test_robots import SMALL
 

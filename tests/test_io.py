@@ -2,7 +2,7 @@ import pandas as pd
 import pytest
 
 from fastcdpr import __version__
-from fastcdpr.io import atomic_path, read_parquet, write_parquet
+from fastcdpr.core.io import atomic_path, read_parquet, write_parquet
 
 
 def test_parquet_round_trip_keeps_data_and_provenance(tmp_path):

@@ -1,5 +1,5 @@
-"""What a step leaves for a user to read: its traceback and its usage in its log (fastcdpr.logs,
-which every workflow script starts with), and files with the user's umask (fastcdpr.io)."""
+"""What a step leaves for a user to read: its traceback and its usage in its log (fastcdpr.workflow.logs,
+which every workflow script starts with), and files with the user's umask (fastcdpr.core.io)."""
 
 import os
 import stat
@@ -10,13 +10,13 @@ import textwrap
 import pandas as pd
 import pytest
 
-from fastcdpr.io import atomic_path, write_parquet
+from fastcdpr.core.io import atomic_path, write_parquet
 
 
 def run_step(tmp_path, body: str) -> tuple[subprocess.CompletedProcess, str]:
     log = tmp_path / "step.log"
     code = textwrap.dedent(f"""
-        from fastcdpr.logs import log_to
+        from fastcdpr.workflow.logs import log_to
         log = log_to({str(log)!r})
         log.info("started")
     """) + textwrap.dedent(body)
@@ -39,7 +39,7 @@ def test_an_uncaught_exception_goes_to_the_log_and_to_stderr(tmp_path):
 
 def test_a_refused_input_file_is_one_line_without_traceback_unless_asked(tmp_path):
     body = """
-        from fastcdpr.telemetry.reader import TelemetryError
+        from fastcdpr.core.telemetry.reader import TelemetryError
         raise TelemetryError("data/run.csv: bad values: column 'x_m': not a number at row 3 (line 5)")
     """
     run, log = run_step(tmp_path, body)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.spatial import ConvexHull, QhullError
 
-from fastcdpr import wrench_sets as ws
+from fastcdpr.core import wrench_sets as ws
 
 # the 291 cut points (5-D, scaled) of method I's second cut at direction 330, zenith 25 deg of
 # the CDFP with the uncertainty run's distance_m_high geometry, as the workflow computed them

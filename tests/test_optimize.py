@@ -1,6 +1,6 @@
 import numpy as np
 
-from fastcdpr.optimize import PSOSettings, particle_swarm
+from fastcdpr.core.pso import PSOSettings, particle_swarm
 
 SETTINGS = PSOSettings(n_particles=12, iterations=40, seed=3, w=0.73, c1=1.5, c2=1.5)
 

@@ -1,4 +1,4 @@
-"""Straight cables over swivelling outlet pulleys (fastcdpr.cables.outlet) and robots with
+"""Straight cables over swivelling outlet pulleys (fastcdpr.core.cables.outlet) and robots with
 them: the tangent geometry, the straight-cable limit, and the structure matrix as the
 derivative of the cable lengths."""
 
@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.cables.outlet import outlet_cable
-from fastcdpr.elastic import cable_lengths
-from fastcdpr.robots import RobotFileError, robot_from_text
-from fastcdpr.robots.model import statics
+from fastcdpr.core.cables.outlet import outlet_cable
+from fastcdpr.core.elastic import cable_lengths
+from fastcdpr.core.robots import RobotFileError, robot_from_text
+from fastcdpr.core.robots.model import statics
 from tests.test_elastic import displaced
 
 RNG = np.random.default_rng(7)

@@ -5,8 +5,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from fastcdpr.plotting.style import figure, round_colorbar_ticks, save, unlabelled
-from fastcdpr.plotting.ufm import fig04_phimax, fig09_critical_wrenches
+from fastcdpr.core.plotting.style import figure, round_colorbar_ticks, save, unlabelled
+from fastcdpr.papers.ufm.figures import fig04_phimax, fig09_critical_wrenches
 from tests.regression import BASELINE, FIGURE_RMS, ROOT
 
 
@@ -37,14 +37,14 @@ BASELINE_FIGURES = sorted(p.stem for p in (BASELINE / "figures").glob("*.png"))
 
 
 def test_every_figure_and_table_is_made_by_one_figure_rule():
-    from fastcdpr.plotting.figures import PRODUCTS, SECTIONS, match
+    from fastcdpr.workflow.figures import PRODUCTS, SECTIONS, match
 
     made = [name for names in SECTIONS.values() for name in names]
     assert len(made) == len(set(made)) and {match(name, PRODUCTS)[0] for name in made} == set(PRODUCTS)
 
 
 def test_a_section_fills_each_pattern_with_every_configured_value():
-    from fastcdpr.plotting.figures import section
+    from fastcdpr.workflow.figures import section
 
     assert section("ufm_figures_disturbance", phi=["30", "50"]) == [
         "ufm_fig_disturbance_phi30", "ufm_fig_disturbance_phi50",
@@ -53,7 +53,7 @@ def test_a_section_fills_each_pattern_with_every_configured_value():
 
 
 def test_every_figure_of_the_workflow_is_made_here():
-    from fastcdpr.plotting.figures import output_path
+    from fastcdpr.workflow.figures import output_path
 
     assert BASELINE_FIGURES and all(output_path(name) == f"results/figures/{name}.png" for name in BASELINE_FIGURES)
 
@@ -65,7 +65,7 @@ def test_figure_from_the_baseline_tables_is_the_baseline_figure(name, tmp_path):
     with an unlabelled axis, colour bar or a missing title, so making it is that check too."""
     from matplotlib.testing.compare import compare_images
 
-    from fastcdpr.plotting.figures import make
+    from fastcdpr.workflow.figures import make
 
     make(name, tmp_path / f"{name}.png", baseline_file)
     assert compare_images(str(BASELINE / "figures" / f"{name}.png"), str(tmp_path / f"{name}.png"), tol=FIGURE_RMS) is None
@@ -75,9 +75,9 @@ def test_a_markdown_table_is_made_beside_the_figures(tmp_path):
     """The registry's wiring of a Markdown product: Table 6 made from the baseline tables, as
     table6_markdown makes it from the files the registry names (its content is tested in
     tests/test_telemetry.py; results/aas/tables.md needs the timings, which vary)."""
-    from fastcdpr.io import read_parquet
-    from fastcdpr.plotting.figures import make, output_path
-    from fastcdpr.telemetry.report import table6_markdown
+    from fastcdpr.core.io import read_parquet
+    from fastcdpr.workflow.figures import make, output_path
+    from fastcdpr.papers.aas.telemetry_report import table6_markdown
 
     make("aas_telemetry_table6", tmp_path / "table6.md", baseline_file)
     table6, provenance = read_parquet(BASELINE / "aas_telemetry" / "table6.parquet")
@@ -128,7 +128,7 @@ def test_colorbar_ticks_are_round():
 def test_hull_edges_of_a_cube_are_its_twelve_edges():
     from scipy.spatial import ConvexHull
 
-    from fastcdpr.plotting.cdfp import _hull_edges
+    from fastcdpr.papers.cdfp.figures import _hull_edges
 
     cube = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=float)
     edges = _hull_edges(ConvexHull(cube))

@@ -15,7 +15,7 @@ NAMED = {"Snakefile", "bootstrap", "run"}
 # The team's private notes and paper copies, which a user of the repository does not have. The
 # names are assembled so that this file's own text cites none of them and passes its own check.
 PRIVATE_NOTES = ("FIND" + "INGS", "DES" + "IGN.md", "papers" + "/", "../" + "shared", "/work/" + "shared")
-OUTSIDE = re.compile("|".join(rf"(?<![\w]){re.escape(name)}" for name in PRIVATE_NOTES))
+OUTSIDE = re.compile("|".join(rf"(?<![\w/]){re.escape(name)}" for name in PRIVATE_NOTES))
 MD_LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)]*)?\)")
 TOP = r"(?:docs|config|workflow|src|tests|benchmarks|\.ci|results)"
 PATH = re.compile(rf"(?<![\w./-])({TOP}/[\w./-]*[\w/])")

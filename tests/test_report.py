@@ -12,7 +12,7 @@ import pytest
 import yaml
 from docutils.core import publish_parts
 
-from fastcdpr.report import STATUS_ORDER, figure_rows, rst_table, scorecard_html, status_counts
+from fastcdpr.workflow.report import STATUS_ORDER, figure_rows, rst_table, scorecard_html, status_counts
 from tests.regression import BASELINE, ROOT, snakemake
 
 FIGURES = yaml.safe_load((ROOT / "workflow" / "report" / "figures.yaml").read_text())
@@ -33,7 +33,7 @@ def entry_for(figure: str) -> str | None:
 
 @pytest.fixture(scope="module")
 def card() -> pd.DataFrame:
-    from fastcdpr.io import read_parquet
+    from fastcdpr.core.io import read_parquet
 
     return read_parquet(BASELINE / "scorecard.parquet")[0]
 
@@ -182,7 +182,7 @@ def test_report_renders_the_scorecard_table(report_page, full_run):
     browser.switch_to.frame(browser.find_element("css selector", "#app iframe"))
     try:
         rows = browser.find_elements("css selector", "#scorecard tbody tr")
-        from fastcdpr.io import read_parquet
+        from fastcdpr.core.io import read_parquet
 
         card = read_parquet(full_run / "results" / "scorecard.parquet")[0]
         assert len(rows) == len(card)

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.cables.pulley import pulley_direction
-from fastcdpr.robots.model import statics
+from fastcdpr.core.cables.pulley import pulley_direction
+from fastcdpr.core.robots import robot_from_text
+from fastcdpr.core.robots.model import statics
 
 from .test_caspr_models import MODELS
 
@@ -98,7 +99,7 @@ def test_a_robot_batched_in_one_field_solves_each_geometry_as_its_own_robot(robo
     pulley cables)."""
     from .test_outlet import outlet_robot
 
-    base = fc.robots.robot_from_text(outlet_robot(0.15)) if robot_file == "outlets" else \
+    base = robot_from_text(outlet_robot(0.15)) if robot_file == "outlets" else \
         fc.load_robot(fc.shipped_robot(robot_file))
     shift = np.random.default_rng(5).normal(0.0, 0.05, (3,) + base.frame_points.shape)
     fields = {field: getattr(base, field) + shift}

@@ -5,25 +5,22 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.mechanisms import cdfp as C
-from fastcdpr.mechanisms import six_tower as T
-from fastcdpr.mechanisms import ufm as U
-from fastcdpr.robots import RobotFileError, robot_from_text
-from fastcdpr.robots.catenary import solve_aas, solve_iteration
-from fastcdpr.robots.generate import (
-    cdfp_poses,
-    cdfp_robot,
-    robot_yaml,
-    six_tower_robot,
-    ufm_poses,
-    ufm_robot,
-    write_paper_robots,
-)
-from fastcdpr.robots.model import rotation_from_angles
-from fastcdpr.rotations import euler_matrix, quaternion_matrix, tilt_matrix
-from fastcdpr.studies import ufm as S
-from fastcdpr.studies.aas import mechanism_from_config
-from fastcdpr.workspace import tilt_limits
+from fastcdpr.papers.cdfp import mechanism as C
+from fastcdpr.papers.aas import mechanism as T
+from fastcdpr.papers.ufm import mechanism as U
+from fastcdpr.core.robots import RobotFileError, robot_from_text
+from fastcdpr.core.robots.catenary_solvers import solve_aas, solve_iteration
+from fastcdpr.papers.cdfp.mechanism import cdfp_poses
+from fastcdpr.papers.cdfp.robot import cdfp_robot
+from fastcdpr.core.robots.write import robot_yaml
+from fastcdpr.papers.aas.mechanism import six_tower_robot
+from fastcdpr.papers.ufm.robot import ufm_poses, ufm_robot
+from fastcdpr.workflow.paper_robots import write_paper_robots
+from fastcdpr.core.robots.model import rotation_from_angles
+from fastcdpr.core.rotations import euler_matrix, quaternion_matrix, tilt_matrix
+from fastcdpr.papers.ufm import study as S
+from fastcdpr.papers.aas.study import mechanism_from_config
+from fastcdpr.core.tilt_search import tilt_limits
 
 from .conftest import ROOT
 
@@ -185,14 +182,14 @@ def test_generated_cdfp_gives_todays_margin_map(config):
 
 
 def test_generated_cdfp_branch_matches_the_auxiliary_module(config):
-    from fastcdpr.robots.model import branch_matrix
+    from fastcdpr.core.robots.model import branch_matrix
 
     section = config["cdfp"]
     bot = robot_from_text(robot_yaml(cdfp_robot(section), "test"))
     cdfp = C.CDFP.from_config(section)
     one = section["auxiliary"]["one_branch"]
     theta, zenith = np.radians([0.0, 40.0, 200.0]), np.radians([10.0, 30.0, 50.0])
-    _, r_bp = C.rotations(cdfp.schedule, theta, zenith)
+    _, r_bp = C.pitch_rotations(cdfp.schedule, theta, zenith)
     lever = r_bp @ np.array([0.0, 0.0, one["ee_height_m"]])  # by hand: C0 -> C pushes C away from C0
     e = np.array([0.0, 0.0, -cdfp.geometry.distance]) + lever - np.array([0.0, 0.0, one["base_height_m"]])
     e /= np.linalg.norm(e, axis=-1, keepdims=True)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.studies import robots as study
+from fastcdpr.core import grid_analysis as study
 from tests.regression import ROOT, make_workdir, planned_jobs, snakemake
 
 
@@ -22,7 +22,7 @@ def test_study_tables_share_the_pose_columns_and_agree(config):
     np.testing.assert_array_equal(np.isfinite(stiff["worst_disturbance_N"]), tensions["feasible"])
     with pytest.raises(ValueError, match="orientation needs 3 numbers"):
         study.grid_poses(robot, {"x_m": [0, 0, 1], "y_m": [0, 0, 1], "z_m": [1, 1, 1]}, [0.0, 0.0])
-    from fastcdpr.work_estimate import WorkLimitError
+    from fastcdpr.core.work_limits import WorkLimitError
 
     with pytest.raises(WorkLimitError, match="8 cables has 112 facets"):  # the rule passes the config's limits
         study.margins_table(robot, x, config["limits"] | {"memory_gib": 1e-3})

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from fastcdpr.rotations import axis_angle_matrix, euler_matrix, quaternion_matrix, tilt_matrix, zyx_angles
+from fastcdpr.core.rotations import axis_angle_matrix, euler_matrix, quaternion_matrix, tilt_matrix, zyx_angles
 
 rng = np.random.default_rng(7)
 
@@ -40,7 +40,7 @@ def test_euler_matches_scipy_intrinsic_and_zyx_inverts():
 
 
 def test_cross_is_numpys_cross_bit_for_bit():
-    from fastcdpr.rotations import cross
+    from fastcdpr.core.rotations import cross
 
     rng = np.random.default_rng(3)
     a, b = rng.normal(size=(40, 6, 3)), rng.normal(size=(6, 3))  # broadcasting, as the stiffness uses it

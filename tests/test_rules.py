@@ -40,7 +40,7 @@ def test_rule_declares_resources_and_benchmark(name, body):
 
 
 def test_cost_summary_lists_jobs_by_wall_time(tmp_path):
-    from fastcdpr.costs import cost_table, write_cost_summary
+    from fastcdpr.workflow.costs import cost_table, write_cost_summary
 
     header = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
     for job, wall, rss in [("fast", 1.5, 100.0), ("slow_phi30", 20.0, 300.0)]:
@@ -59,9 +59,9 @@ def test_cost_summary_lists_jobs_by_wall_time(tmp_path):
 
 
 def test_the_work_estimate_names_rules_of_the_workflow(config):
-    """Every rule that fastcdpr.work_estimate estimates (with the optional studies on) is a rule
+    """Every rule that fastcdpr.workflow.work_estimate estimates (with the optional studies on) is a rule
     of workflow/rules/, so a renamed or merged rule cannot leave its estimate behind."""
-    from fastcdpr.work_estimate import estimates
+    from fastcdpr.workflow.work_estimate import estimates
     from tests.conftest import edited
 
     c = edited(edited(config, ("ufm", "sobol", "enabled"), True), ("uncertainty", "ufm_design_search"), True)

@@ -5,8 +5,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from fastcdpr import scorecard
-from fastcdpr.scorecard import Measured, NotComputed, _status, input_differences
+from fastcdpr.workflow import scorecard
+from fastcdpr.workflow.scorecard import Measured, NotComputed, _status, input_differences
 from tests.conftest import ROOT
 from tests.regression import BASELINE, scorecard_tables
 
@@ -204,7 +204,7 @@ def test_a_row_that_would_mix_runs_gets_no_band(baseline):
 def test_bands_of_the_baseline_uncertainty_runs(baseline):
     """The baseline scorecard's bands are those of the baseline uncertainty runs, and every band
     holds the configured value."""
-    from fastcdpr.uncertainty import FEEDS, inferred_value
+    from fastcdpr.workflow.uncertainty import FEEDS, inferred_value
     from tests.regression import band_variants
 
     tables, entries = baseline

@@ -6,8 +6,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from fastcdpr.io import read_parquet
-from fastcdpr.scorecard import input_differences
+from fastcdpr.core.io import read_parquet
+from fastcdpr.workflow.scorecard import input_differences
 from tests.regression import ROOT, make_workdir, snakemake
 
 pytestmark = pytest.mark.workflow

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from fastcdpr.shards import gathered_config, seed_study_shard, shard_key, shard_starts, shard_units
+from fastcdpr.workflow.shards import gathered_config, seed_study_shard, shard_key, shard_starts, shard_units
 
 
 def test_shards_cover_every_unit_once():
@@ -25,7 +25,7 @@ def test_seed_study_shard_settings(config):
 
 
 def test_seed_study_in_shards_equals_one_job(optimised, config):
-    from fastcdpr.studies.ufm_disturbance import seed_study_table
+    from fastcdpr.papers.ufm.disturbance_study import seed_study_table
 
     settings = dict(config["ufm"]["disturbance"], wrenches=5, azimuth_step_deg=120.0, sub_increments=3,
                     seed_study={"seeds": 3, "window": 0.0})
@@ -35,7 +35,7 @@ def test_seed_study_in_shards_equals_one_job(optimised, config):
 
 
 def test_wind_ensemble_in_shards_equals_one_job(cdfp_section, cdfp):
-    from fastcdpr.studies import cdfp_aux as sa
+    from fastcdpr.papers.cdfp import aux_study as sa
 
     wind = copy.deepcopy(cdfp_section["wind"])
     wind.update(duration_s=60.0, dt_s=0.5, burn_in_s=20.0)
@@ -64,7 +64,7 @@ COARSE_SEARCH = dict(azimuth_step_deg=2.0, tilt_upper_deg=90.0, scan_step_deg=2.
 
 
 def test_mass_scan_in_mass_blocks_equals_one_job(preliminary, optimised):
-    from fastcdpr.studies import ufm as S
+    from fastcdpr.papers.ufm import study as S
 
     scan = dict(mass_kg=[2900.0, 4000.0], step_kg=100.0, workspace_phi_deg=50.0, workspace_step_deg=2.0,
                 mass_tolerance_kg=20.0, match_design="preliminary", match_phi_Max_deg=38.35)
@@ -80,10 +80,10 @@ def test_mass_scan_in_mass_blocks_equals_one_job(preliminary, optimised):
 
 
 def test_pso_restarts_in_blocks_equal_one_job(config):
-    from fastcdpr.mechanisms.ufm import UFM
-    from fastcdpr.optimize import PSOSettings
-    from fastcdpr.studies.ufm import DesignProblem, optimise_pso
-    from fastcdpr.studies.ufm_restarts import best_restart, restart_seed, run_restarts
+    from fastcdpr.papers.ufm.mechanism import UFM
+    from fastcdpr.core.pso import PSOSettings
+    from fastcdpr.papers.ufm.study import DesignProblem, optimise_pso
+    from fastcdpr.papers.ufm.restarts import best_restart, restart_seed, run_restarts
 
     c = config["ufm"]
     problem = DesignProblem(UFM.from_config(c["model"], c["designs"]["preliminary"]), c["optimize"]["parameters"],
@@ -107,7 +107,7 @@ def test_pso_restarts_in_blocks_equal_one_job(config):
 
 
 def test_best_restart_breaks_ties_by_the_lowest_restart():
-    from fastcdpr.studies.ufm_restarts import best_restart
+    from fastcdpr.papers.ufm.restarts import best_restart
 
     runs = pd.DataFrame({"restart": [2, 0, 1], "seed": [5, 6, 7], "cost": [-1.0, -2.0, -2.0], "x": [0.2, 0.0, 0.1]})
     histories = pd.DataFrame({"restart": [0, 1, 2], "iteration": [1, 1, 1], "best_cost": [-2.0, -2.0, -1.0],

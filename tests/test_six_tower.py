@@ -1,5 +1,5 @@
 """Six-tower FAST CDPR of paper aas on its generated robot: iteration method, AAS method
-(fastcdpr.robots.catenary), attitude rule."""
+(fastcdpr.core.robots.catenary_solvers), attitude rule."""
 
 import dataclasses
 
@@ -9,11 +9,11 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
 import fastcdpr as fc
-from fastcdpr.cables.catenary import ConvergenceError, catenary_end_point
-from fastcdpr.cables.straight import cable_geometry, wrench_matrix
-from fastcdpr.mechanisms.six_tower import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
-from fastcdpr.robots import catenary as cat
-from fastcdpr.robots.model import Poses, gravity_wrench, read_only
+from fastcdpr.core.cables.catenary import ConvergenceError, catenary_end_point
+from fastcdpr.core.cables.straight import cable_geometry, wrench_matrix
+from fastcdpr.papers.aas.mechanism import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
+from fastcdpr.core.robots import catenary_solvers as cat
+from fastcdpr.core.robots.model import Poses, gravity_wrench, read_only
 
 
 def solve_iteration(mech, position, rotation=None, **kwargs):

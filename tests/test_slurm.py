@@ -60,8 +60,8 @@ def test_jobs_went_through_slurm(slurm_run):
 def test_outputs_equal_a_local_run(slurm_run):
     """Tables equal the baseline's to their tolerances; figures made, and compared through the
     tables they are drawn from (tests/regression.py)."""
-    from fastcdpr.io import read_parquet
-    from fastcdpr.plotting.figures import input_paths
+    from fastcdpr.core.io import read_parquet
+    from fastcdpr.workflow.figures import input_paths
 
     work, _ = slurm_run
     figures = ("cdfp_fig06_planar_decomposition", "cdfp_fig07_planar_hyperplanes", "cdfp_fig08_planar_aux")
@@ -113,8 +113,8 @@ def test_sobol_study_at_reduced_size(slurm_runs):
     """The cluster-sized study (off by default) at 2^3 base samples in two Slurm jobs."""
     import numpy as np
 
-    from fastcdpr.io import read_parquet
-    from fastcdpr.studies.ufm_sobol import saltelli_designs
+    from fastcdpr.core.io import read_parquet
+    from fastcdpr.papers.ufm.sobol import saltelli_designs
 
     work, code, output = finished(slurm_runs, "sobol")
     assert code == 0, output[-5000:]
@@ -135,7 +135,7 @@ SHARDED_TABLES = ["ufm/mass_scan", "ufm/mass_in_bounds", "ufm/mass_matches", "uf
 def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(slurm_runs, tmp_path):
     """The mass scan in two mass blocks and the design search in two PSO restarts, each shard a
     Slurm job, gather to the tables of one job per study (a local run with whole shards)."""
-    from fastcdpr.io import read_parquet
+    from fastcdpr.core.io import read_parquet
     from tests.regression import snakemake
 
     whole = make_workdir(tmp_path / "whole")

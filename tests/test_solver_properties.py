@@ -12,9 +12,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from fastcdpr.cables.straight import wrench_matrix
-from fastcdpr.tension_distribution import closed_form, minimum_norm
-from fastcdpr.wrench_sets import lp_feasible, margin_indices
+from fastcdpr.core.cables.straight import wrench_matrix
+from fastcdpr.core.tension_distribution import closed_form, minimum_norm
+from fastcdpr.core.wrench_sets import lp_feasible, margin_indices
 
 from .test_tension_distribution import _residual
 

@@ -11,18 +11,18 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from fastcdpr.cables.catenary import catenary_tensions
-from fastcdpr.config import config_errors as whole_config_errors
-from fastcdpr.mechanisms.six_tower import attitude_towards_point
-from fastcdpr.robots.catenary import solve_aas, solve_iteration
-from fastcdpr.robots.model import Poses
-from fastcdpr.studies.aas import mechanism_from_config
-from fastcdpr.telemetry.compare import COMPARISONS, compare
-from fastcdpr.telemetry.fit import identifiable_parameters
-from fastcdpr.telemetry.model import end_tensions, model_forces, with_mass_centre
-from fastcdpr.telemetry.reader import read_telemetry
-from fastcdpr.telemetry.settings import config_errors, file_errors, solver_settings
-from fastcdpr.telemetry.synthetic import circle_positions, smooth_noise, synthetic_telemetry
+from fastcdpr.core.cables.catenary import catenary_tensions
+from fastcdpr.workflow.config import config_errors as whole_config_errors
+from fastcdpr.papers.aas.mechanism import attitude_towards_point
+from fastcdpr.core.robots.catenary_solvers import solve_aas, solve_iteration
+from fastcdpr.core.robots.model import Poses
+from fastcdpr.papers.aas.study import mechanism_from_config
+from fastcdpr.papers.aas.telemetry_compare import COMPARISONS, compare
+from fastcdpr.core.telemetry.fit import identifiable_parameters
+from fastcdpr.core.telemetry.model import end_tensions, model_forces, with_mass_centre
+from fastcdpr.core.telemetry.reader import read_telemetry
+from fastcdpr.papers.aas.telemetry_settings import config_errors, file_errors, solver_settings
+from fastcdpr.papers.aas.telemetry_synthetic import circle_positions, smooth_noise, synthetic_telemetry
 from tests.conftest import SCHEMA, edited
 
 FACTOR = 0.4  # attitude rule of the tests (the workflow uses the fitted one, about this value)
@@ -177,7 +177,7 @@ def test_interval_is_calibrated_over_seeds(mech, solver, section, tmp_path):
 
 
 def test_scorecard_rows_are_reported_with_ours_beside_the_paper(mech, solver, section, tmp_path):
-    from fastcdpr import scorecard
+    from fastcdpr.workflow import scorecard
     from tests.conftest import ROOT
 
     c = run(mech, solver, section, tmp_path)
@@ -307,7 +307,7 @@ def test_the_config_check_before_any_job_reports_them_with_the_other_sections(co
 
 
 def test_table6_markdown_shows_the_paper_beside_ours(mech, solver, section, tmp_path):
-    from fastcdpr.telemetry.report import table6_markdown
+    from fastcdpr.papers.aas.telemetry_report import table6_markdown
     from tests.conftest import ROOT
 
     c = run(mech, solver, section, tmp_path)

@@ -7,8 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from fastcdpr.rotations import euler_matrix
-from fastcdpr.telemetry.reader import TelemetryError, read_telemetry
+from fastcdpr.core.rotations import euler_matrix
+from fastcdpr.core.telemetry.reader import TelemetryError, read_telemetry
 
 
 @pytest.fixture(scope="module")
@@ -174,10 +174,10 @@ def test_unknown_format_and_missing_file(good, tmp_path, limits):
 
 
 def test_the_telemetry_file_is_read_where_it_points_and_validated_as_telemetry(good, tmp_path, limits, monkeypatch):
-    """The decided path policy (fastcdpr.telemetry.settings.file_errors): a path written in the
+    """The decided path policy (fastcdpr.papers.aas.telemetry_settings.file_errors): a path written in the
     user's own config is read relative to the working folder, outside it too, or absolute,
     through symbolic links; it is only read, then validated, so /etc/passwd is not telemetry."""
-    from fastcdpr.telemetry.settings import file_errors
+    from fastcdpr.papers.aas.telemetry_settings import file_errors
 
     work = tmp_path / "work"
     work.mkdir()

@@ -6,9 +6,9 @@ import pytest
 from scipy.optimize import minimize
 
 import fastcdpr as fc
-from fastcdpr.robots import Poses, statics
-from fastcdpr.tension_distribution import closed_form, minimum_norm, tension_range
-from fastcdpr.wrench_sets import hyperplane_shifting, membership
+from fastcdpr.core.robots import Poses, statics
+from fastcdpr.core.tension_distribution import closed_form, minimum_norm, tension_range
+from fastcdpr.core.wrench_sets import hyperplane_shifting, membership
 
 
 @pytest.fixture(scope="module")
@@ -86,7 +86,7 @@ def test_closed_form_without_active_bounds_is_the_mean_plus_pseudo_inverse(cogir
 
 
 def test_square_robots_have_one_solution_every_method_finds(config):
-    from fastcdpr.robots.generate import cdfp_poses
+    from fastcdpr.papers.cdfp.mechanism import cdfp_poses
 
     robot = fc.load_robot(fc.shipped_robot("cdfp"))
     theta, zenith = np.meshgrid(np.radians(np.arange(0.0, 360.0, 30.0)), np.radians([0.0, 25.0, 50.0]), indexing="ij")
@@ -136,7 +136,7 @@ cables:
 def test_singular_poses_get_no_tensions():
     """At the centre the crossed cube cannot resist torsion (rank 5): the weight is not
     in the range of A, and no method may return tensions whose wrench is not the weight."""
-    from fastcdpr.robots import robot_from_text
+    from fastcdpr.core.robots import robot_from_text
 
     robot = robot_from_text(CUBE)
     x = np.array([[0.0, 0.0, 1.0, 0.0, 0.0, 0.0], [0.1, 0.1, 0.9, 0.1, 0.05, 0.1]])
@@ -178,13 +178,13 @@ INFEASIBLE = [[0.5, 0.5, 0.5, 0.0, 0.0, 0.3], [0.5, 0.5, 0.5, 0.3, 0.0, 0.0]]  #
 
 @pytest.fixture(scope="module")
 def spatial7():
-    from fastcdpr.robots import robot_from_text
+    from fastcdpr.core.robots import robot_from_text
 
     return robot_from_text(EXAMPLE_SPATIAL_7)
 
 
 def test_a_huge_upper_bound_is_no_bound(spatial7):
-    from fastcdpr.wrench_sets import lp_feasible, margin_indices
+    from fastcdpr.core.wrench_sets import lp_feasible, margin_indices
 
     st = statics(spatial7, np.array([ISSUE_POSE, Q_INITIAL] + INFEASIBLE))
     lo = spatial7.tension_min
@@ -275,7 +275,7 @@ def test_an_all_infeasible_batch_is_infeasible(cogiro):
 
 
 def test_a_singular_batch_gets_no_tensions():
-    from fastcdpr.robots import robot_from_text
+    from fastcdpr.core.robots import robot_from_text
 
     robot = robot_from_text(CUBE)
     st = statics(robot, np.array([[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]] * 3))  # rank 5 at the centre
@@ -287,7 +287,7 @@ def test_a_singular_batch_gets_no_tensions():
 def test_a_structure_matrix_that_is_not_finite_is_infeasible(cogiro, grid):
     """A NaN column (a zero-length cable's direction) or an infinite one (an overflow) makes
     its pose infeasible with NaN margins; the other poses of the batch are unchanged."""
-    from fastcdpr.wrench_sets import hyperplane_shifting, lp_feasible, margin_indices
+    from fastcdpr.core.wrench_sets import hyperplane_shifting, lp_feasible, margin_indices
 
     A, q = grid.A[:6].copy(), grid.q[:6].copy()
     A[1, :, 2], A[2, 4, 5], q[3, 0] = np.nan, np.inf, np.nan
@@ -341,7 +341,7 @@ def test_a_slight_overshoot_of_t_max_is_clipped_and_a_real_one_refused(config):
     """A square robot has one solution; with t_max a hair (1e-12) below its largest tension
     the closed form accepts it at the bound (round-off), with t_max 1e-6 below it refuses it.
     (minimum_norm's gate, the wrench set's facets, has no tolerance: it refuses both.)"""
-    from fastcdpr.robots.generate import cdfp_poses
+    from fastcdpr.papers.cdfp.mechanism import cdfp_poses
 
     robot = fc.load_robot(fc.shipped_robot("cdfp"))
     st = statics(robot, cdfp_poses(config["cdfp"], np.radians([0.0, 90.0]), np.radians([10.0, 30.0])))
@@ -357,7 +357,7 @@ def test_a_slight_overshoot_of_t_max_is_clipped_and_a_real_one_refused(config):
 
 
 def test_the_exhaustive_fallback_finds_the_optimum_at_t_max(cogiro, grid, monkeypatch):
-    from fastcdpr import tension_distribution as td
+    from fastcdpr.core import tension_distribution as td
 
     lo, hi = np.full(8, cogiro.tension_min[0]), np.full(8, 1000.0)
     mn = minimum_norm(grid.A, grid.q, lo, hi)
@@ -376,7 +376,7 @@ def test_the_exhaustive_fallback_finds_the_optimum_at_t_max(cogiro, grid, monkey
 def test_the_fallback_repairs_poses_the_polish_leaves(cogiro, grid, monkeypatch):
     """minimum_norm with the active-set polish made useless (every pose left non-KKT) still
     returns the optimum, through the enumeration."""
-    from fastcdpr import tension_distribution as td
+    from fastcdpr.core import tension_distribution as td
 
     k = slice(0, 12)
     ref = minimum_norm(grid.A[k], grid.q[k], cogiro.tension_min, cogiro.tension_max)
@@ -401,7 +401,7 @@ def _no_polish(td, A, q, lo, hi):
 def test_dykstra_alone_converges_to_the_minimum_norm_tensions(cogiro, grid):
     """The alternating projections themselves, without the polish: in the box, on A t = q to
     round-off of the step, and at the QP optimum; iterations counted and bounded."""
-    from fastcdpr.tension_distribution import _dykstra
+    from fastcdpr.core.tension_distribution import _dykstra
 
     mn = minimum_norm(grid.A, grid.q, cogiro.tension_min, cogiro.tension_max)
     ok = mn.feasible
@@ -459,7 +459,7 @@ def test_no_feasible_tension_below_t_min_whatever_t_max(cogiro, t_max):
     balances; the QP's tensions do not depend on the huge bound."""
     from dataclasses import replace
 
-    from fastcdpr.robots.model import read_only
+    from fastcdpr.core.robots.model import read_only
 
     robot = replace(cogiro, tension_max=read_only(np.full(8, t_max)))
     x = np.array([[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [1.0, 0.5, 2.5, 0.0, 0.0, 0.1], [-3.0, 2.0, 1.0, 0.1, 0.0, 0.0]])
@@ -479,7 +479,7 @@ def test_no_feasible_tension_below_t_min_whatever_t_max(cogiro, t_max):
 def test_the_polish_alone_finds_the_optimum(cogiro, grid, monkeypatch):
     """Without the exhaustive fallback the active-set polish itself must give the optimum
     (the fallback would hide a broken polish): the same tensions and KKT on nearly every pose."""
-    from fastcdpr import tension_distribution as td
+    from fastcdpr.core import tension_distribution as td
 
     ref = minimum_norm(grid.A, grid.q, cogiro.tension_min, cogiro.tension_max)
     monkeypatch.setattr(td, "_enumerate_active_sets", lambda A, q, lo, hi: (None, False))
@@ -493,8 +493,8 @@ def test_the_polish_alone_finds_the_optimum(cogiro, grid, monkeypatch):
 def test_dykstra_stops_when_its_steps_stop(config):
     """A square robot: the first projection is the solution, the next steps are 0, and each
     pose stops at the first convergence test (after 10 sweeps), not at max_iter."""
-    from fastcdpr.robots.generate import cdfp_poses
-    from fastcdpr.tension_distribution import _dykstra
+    from fastcdpr.papers.cdfp.mechanism import cdfp_poses
+    from fastcdpr.core.tension_distribution import _dykstra
 
     robot = fc.load_robot(fc.shipped_robot("cdfp"))
     st = statics(robot, cdfp_poses(config["cdfp"], np.radians([0.0, 90.0, 200.0]), np.radians([10.0, 30.0, 45.0])))
@@ -511,10 +511,10 @@ def test_every_wrench_set_call_takes_the_callers_limits(cogiro, monkeypatch):
     fc.stiffness and minimum_norm use the ``limits`` they are given, as fc.margins does:
     tight ones refuse CoGiRo's 112 facets, and generous ones pass even when the default
     (the shipped config's) would refuse, also on margin_indices' cofactor path (rank 5)."""
-    from fastcdpr import work_estimate
-    from fastcdpr.robots import robot_from_text
-    from fastcdpr.work_estimate import WorkLimitError
-    from fastcdpr.wrench_sets import margin_indices
+    from fastcdpr.core import work_limits
+    from fastcdpr.core.robots import robot_from_text
+    from fastcdpr.core.work_limits import WorkLimitError
+    from fastcdpr.core.wrench_sets import margin_indices
 
     x = np.array([[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [9.0, 0.0, 2.0, 0.0, 0.0, 0.0]])  # the second: closed form fails
     st = statics(cogiro, x)
@@ -531,7 +531,7 @@ def test_every_wrench_set_call_takes_the_callers_limits(cogiro, monkeypatch):
     for name, call in calls.items():
         with pytest.raises(WorkLimitError, match="8 cables has 112 facets"):
             call(tight)
-    monkeypatch.setattr(work_estimate, "LIBRARY_LIMITS", {"memory_gib": 1e-3, "job_hours": 1e-9})
+    monkeypatch.setattr(work_limits, "LIBRARY_LIMITS", {"memory_gib": 1e-3, "job_hours": 1e-9})
     generous = {"memory_gib": 4.0, "job_hours": 2.0}
     for name, call in calls.items():
         call(generous)

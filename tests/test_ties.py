@@ -1,10 +1,10 @@
-"""The one tie rule (fastcdpr.ties): round-off never chooses between tied extremes."""
+"""The one tie rule (fastcdpr.core.ties): round-off never chooses between tied extremes."""
 
 import numpy as np
 import pandas as pd
 
-from fastcdpr import ties
-from fastcdpr.ties import first_maximum, first_minimum
+from fastcdpr.core import ties
+from fastcdpr.core.ties import first_maximum, first_minimum
 
 
 def test_tied_values_go_to_the_lowest_index_not_to_round_off():

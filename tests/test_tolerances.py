@@ -1,4 +1,4 @@
-"""The tolerances of the baseline comparison (fastcdpr.tolerances): every baseline table has
+"""The tolerances of the baseline comparison (fastcdpr.workflow.tolerances): every baseline table has
 them, the results catalogue lists them, and a comparison fails beyond them and only there."""
 
 from pathlib import Path
@@ -7,8 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from fastcdpr import tolerances as T
-from fastcdpr.io import read_parquet
+from fastcdpr.workflow import tolerances as T
+from fastcdpr.core.io import read_parquet
 from tests.regression import BASELINE, compare_frames, result_files
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -99,7 +99,7 @@ def test_uncertainty_reruns_and_robots_share_their_table_tolerances():
 
 
 def test_the_margin_table_of_two_runs_names_what_is_beyond_its_tolerance(tmp_path):
-    from fastcdpr.io import write_parquet
+    from fastcdpr.core.io import write_parquet
     from tests.compare_runs import margins
 
     base = pd.DataFrame({"theta_deg": [0.0, 1.0], "phi_max_deg": [30.0, 31.0], "binding_cable": [1, 2]})

@@ -4,11 +4,11 @@ symmetry, limits, and the one pulley cable model against eqs (7)-(11) as printed
 import numpy as np
 import pytest
 
-from fastcdpr.cables.pulley import pulley_cable
-from fastcdpr.mechanisms import ufm as U
-from fastcdpr.robots.generate import ufm_model, ufm_poses
-from fastcdpr.robots.model import statics
-from fastcdpr.studies import ufm as S
+from fastcdpr.core.cables.pulley import pulley_cable
+from fastcdpr.papers.ufm import mechanism as U
+from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
+from fastcdpr.core.robots.model import statics
+from fastcdpr.papers.ufm import study as S
 
 DEG = np.pi / 180
 rng = np.random.default_rng(11)
@@ -160,7 +160,7 @@ def test_pulley_of_zero_radius_is_a_straight_cable():
 
 @pytest.mark.parametrize("solve", ["solve_batched", "solve_batched_public"])
 def test_singular_structure_matrix_gives_nan_not_a_crash(solve):
-    from fastcdpr import statics
+    from fastcdpr.core import balance as statics
 
     m = np.stack([np.eye(6), np.zeros((6, 6)), 2 * np.eye(6)])
     x = getattr(statics, solve)(m, np.ones((3, 6)))
@@ -168,7 +168,7 @@ def test_singular_structure_matrix_gives_nan_not_a_crash(solve):
 
 
 def test_the_solve_gufunc_gives_np_linalg_solves_numbers_bit_for_bit():
-    from fastcdpr import statics
+    from fastcdpr.core import balance as statics
 
     assert statics._gesv is not None, "this numpy has no solve gufunc: solve_batched is its fallback"
     m, b = rng.standard_normal((4, 50, 6, 6)), rng.standard_normal((4, 50, 6))
@@ -197,7 +197,7 @@ def test_tensions_of_many_designs_in_one_call_equal_one_design_at_a_time(prelimi
 
 
 def test_pulley_gradient_equals_central_differences():
-    from fastcdpr.cables.pulley import pulley_gradient
+    from fastcdpr.core.cables.pulley import pulley_gradient
 
     for shift in (-1.5, 1.5):  # D below and above B
         b, d, p = _vertical_pairs(40)
@@ -218,9 +218,9 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
     C-ordered arrays, for a 2-d grid of poses and for a batched robot (one design per pose)."""
     from dataclasses import replace
 
-    from fastcdpr.cables.pulley import pulley_direction
-    from fastcdpr.robots.model import gravity_wrench, square_tensions
-    from fastcdpr.statics import balances, solve_batched_public
+    from fastcdpr.core.cables.pulley import pulley_direction
+    from fastcdpr.core.robots.model import gravity_wrench, square_tensions
+    from fastcdpr.core.balance import balances, solve_batched_public
 
     designs = {n: getattr(preliminary.design, n) * rng.uniform(0.95, 1.05, (20, 10)) for n in U.UFMDesign.names()}
     batched = replace(preliminary, design=U.UFMDesign(**designs))

@@ -4,8 +4,8 @@ functions with known indices, and phi_Max evaluated as the study's other rules d
 import numpy as np
 import pytest
 
-from fastcdpr.studies import ufm_sobol as so
-from fastcdpr.studies.ufm import phi_Max, with_design
+from fastcdpr.papers.ufm import sobol as so
+from fastcdpr.papers.ufm.study import phi_Max, with_design
 
 NAMES = ["x1", "x2", "x3"]
 

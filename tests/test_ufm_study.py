@@ -5,11 +5,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from fastcdpr.mechanisms.ufm import UFMDesign, orientation, suspension_margin
-from fastcdpr.studies.ufm import pose_margins, tensions
-from fastcdpr.optimize import PSOSettings
-from fastcdpr.studies import ufm as S
-from fastcdpr.workspace import tilt_limits
+from fastcdpr.papers.ufm.mechanism import UFMDesign, orientation, suspension_margin
+from fastcdpr.papers.ufm.study import pose_margins, tensions
+from fastcdpr.core.pso import PSOSettings
+from fastcdpr.papers.ufm import study as S
+from fastcdpr.core.tilt_search import tilt_limits
 
 SEARCH = dict(azimuth_step_deg=1.0, tilt_upper_deg=90.0, scan_step_deg=1.0, tolerance_deg=1e-4)
 rng = np.random.default_rng(3)
@@ -63,7 +63,7 @@ def test_sensitivity_table_shape_and_trend(preliminary, config):
 
 @pytest.fixture(scope="module")
 def problem(config):
-    from fastcdpr.mechanisms.ufm import UFM
+    from fastcdpr.papers.ufm.mechanism import UFM
 
     c = config["ufm"]
     return S.DesignProblem(UFM.from_config(c["model"], c["designs"]["preliminary"]), c["optimize"]["parameters"],
@@ -87,7 +87,7 @@ def test_swarm_costs_equal_costs_one_by_one(problem):
 def test_swarm_cost_moves_the_swarm_as_every_cost_computed(problem):
     """The PSO's cost skips the costs that cannot beat their particle's best; the swarm's
     path (every position, the history) is that of the plain batch cost."""
-    from fastcdpr.optimize import particle_swarm
+    from fastcdpr.core.pso import particle_swarm
 
     settings = PSOSettings(n_particles=8, iterations=8, seed=3, w=0.73, c1=1.5, c2=1.5)
     seen = {"plain": [], "skipping": []}
@@ -155,7 +155,7 @@ def test_runs():
 
 
 def test_disturbance_tables_on_a_small_case(optimised, config):
-    from fastcdpr.studies import ufm_disturbance as SD
+    from fastcdpr.papers.ufm import disturbance_study as SD
 
     settings = dict(config["ufm"]["disturbance"], wrenches=5, azimuth_step_deg=120.0, sub_increments=3,
                     seed_study={"seeds": 2, "window": 0.0})

@@ -2,9 +2,9 @@
 
 import pytest
 
-from fastcdpr.io import read_parquet
-from fastcdpr.studies.cdfp import adopted_geometry
-from fastcdpr.uncertainty import fit_table, profile_end_geometry, range_end
+from fastcdpr.core.io import read_parquet
+from fastcdpr.papers.cdfp.study import adopted_geometry
+from fastcdpr.workflow.uncertainty import fit_table, profile_end_geometry, range_end
 from tests.conftest import ROOT
 
 BASELINE = ROOT / "tests" / "baseline" / "cdfp"
@@ -41,7 +41,7 @@ def test_fit_table_is_read_back_as_the_adopted_geometry():
 
 
 def test_every_variant_names_its_inferred_value_and_reruns_only_what_it_feeds():
-    from fastcdpr.uncertainty import FEEDS, RERUN, inferred_value
+    from fastcdpr.workflow.uncertainty import FEEDS, RERUN, inferred_value
 
     assert inferred_value("cdfp_geometry_phi1_deg") == "cdfp_geometry" and inferred_value("ufm_mass") == "ufm_mass"
     assert all(set(RERUN[v]) <= FEEDS[v] for v in FEEDS) and set(RERUN) == set(FEEDS)

@@ -16,12 +16,12 @@ import pandas as pd
 import pytest
 import yaml
 
-from fastcdpr import scorecard
-from fastcdpr.io import read_parquet
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.robots.generate import ufm_model, ufm_poses
-from fastcdpr.robots.model import statics
-from fastcdpr.work_estimate import merge_config
+from fastcdpr.workflow import scorecard
+from fastcdpr.core.io import read_parquet
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
+from fastcdpr.core.robots.model import statics
+from fastcdpr.workflow.work_estimate import merge_config
 from tests.regression import (BASELINE, ROOT, make_workdir, planned_jobs, result_files, scorecard_tables,
                               snakemake)
 

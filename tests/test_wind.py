@@ -6,9 +6,10 @@ import pytest
 from scipy.integrate import quad
 from scipy.signal import welch
 
-from fastcdpr import auxiliary as aux
-from fastcdpr import wind as W
-from fastcdpr.mechanisms.cdfp import CDFP, CDFPGeometry, PitchSchedule, cdfp_statics
+from fastcdpr.core import auxiliary as aux
+from fastcdpr.papers.cdfp import branches as cb
+from fastcdpr.papers.cdfp import wind as W
+from fastcdpr.papers.cdfp.mechanism import CDFP, CDFPGeometry, PitchSchedule, cdfp_statics
 
 D = np.deg2rad
 SCHEDULE = PitchSchedule(phi_c=D(14.0), ratio=3 / 8, z_break=D(35.0), z_max=D(50.0))
@@ -33,8 +34,8 @@ def model():
 
 @pytest.fixture(scope="module")
 def schemes():
-    one = aux.single_branch(1.15, 1.9, -0.3 * MG, 0.3 * MG)
-    three = aux.ring_branches(3.0, 1.15, 0.1, 1.9, D([0.0, 120, 240]), D([0.0, 120, 240]), -0.3 * MG, 0.3 * MG)
+    one = cb.single_branch(1.15, 1.9, -0.3 * MG, 0.3 * MG)
+    three = cb.ring_branches(3.0, 1.15, 0.1, 1.9, D([0.0, 120, 240]), D([0.0, 120, 240]), -0.3 * MG, 0.3 * MG)
     return W.prepare_schemes(CD, TH, ZE, [("none", None), ("one", one), ("three", three)], MMI_MIN)
 
 
@@ -102,7 +103,7 @@ def test_scheme_tensions_balance_gravity_branches_and_wind(schemes, model):
         np.testing.assert_allclose(out[sc.name] @ A.T, q, atol=1e-6)
     # no wind: the static tensions of the pose
     still = W.scheme_tensions(CD, TH, ZE, np.zeros((4, 6)), schemes[:1], None, 0.0)["none"]
-    np.testing.assert_allclose(still[0], aux.quasi_static_tensions(CD, TH, ZE))
+    np.testing.assert_allclose(still[0], cb.quasi_static_tensions(CD, TH, ZE))
     # the held pose's statics, computed once for every seed: those of the pose, and read-only
     q0, a_inv = W.held_pose(CD, TH, ZE)
     np.testing.assert_array_equal(q0, cdfp_statics(CD, TH, ZE).q)

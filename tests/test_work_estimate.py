@@ -1,4 +1,4 @@
-"""The work estimates (fastcdpr.work_estimate): grid sizes as the code builds them, every rule
+"""The work estimates (fastcdpr.workflow.work_estimate): grid sizes as the code builds them, every rule
 family covered, the shipped config within its limits, the key that grew named first, and the
 estimates against real peak memory (a subprocess that runs the library as the rule does)."""
 
@@ -10,8 +10,9 @@ import textwrap
 import numpy as np
 import pytest
 
-from fastcdpr import work_estimate as we
-from fastcdpr.mechanisms.cdfp import grid_rad
+from fastcdpr.core import work_limits
+from fastcdpr.workflow import work_estimate as we
+from fastcdpr.papers.cdfp.mechanism import grid_rad
 from tests.conftest import ROOT, edited
 
 
@@ -124,17 +125,17 @@ PEAK = textwrap.dedent("""
 CASES = {
     "ufm_phimax": (
         (("ufm", "phimax", "azimuth_step_deg"), 0.1),
-        "from fastcdpr.mechanisms.ufm import UFM\n"
-        "from fastcdpr.studies.ufm import phimax_table\n"
+        "from fastcdpr.papers.ufm.mechanism import UFM\n"
+        "from fastcdpr.papers.ufm.study import phimax_table\n"
         "u = config['ufm']; u['phimax']['pso']['iterations'] = 2\n"
         "phimax_table(UFM.from_config(u['model'], u['designs']['preliminary']), u['phimax'])",
     ),
     "ufm_tension_grid": (
         (("ufm", "tension_grid", "theta_step_deg"), 0.1),
         "import pandas as pd\n"
-        "from fastcdpr.io import write_parquet\n"
-        "from fastcdpr.mechanisms.ufm import UFM\n"
-        "from fastcdpr.studies.ufm import tension_grid_table\n"
+        "from fastcdpr.core.io import write_parquet\n"
+        "from fastcdpr.papers.ufm.mechanism import UFM\n"
+        "from fastcdpr.papers.ufm.study import tension_grid_table\n"
         "u = config['ufm']; d = {n: UFM.from_config(u['model'], u['designs'][k]) for n, k in "
         "(('paper', 'optimised_paper'), ('ours', 'preliminary'))}\n"
         "write_parquet(tension_grid_table(d, u['tension_grid']), sys.argv[3], {})",
@@ -169,21 +170,21 @@ def test_a_figure_rule_is_one_estimate_of_all_its_figures(config):
     separate = [x for x in we.cdfp_estimates(config["cdfp"]) if x.rule == "cdfp_figures_simulation"]
     assert len(separate) > 1 and e.parts == [p for x in separate for p in x.parts]  # every figure, in order
     # one job's start-up, not one per figure; memory that of the largest figure
-    assert e.seconds == pytest.approx(sum(x.seconds for x in separate) - (len(separate) - 1) * we.BASE_S)
+    assert e.seconds == pytest.approx(sum(x.seconds for x in separate) - (len(separate) - 1) * work_limits.BASE_S)
     assert e.memory_bytes == pytest.approx(max(x.memory_bytes for x in separate))
 
 
 def test_library_limits_are_the_shipped_config_s():
     import yaml
 
-    from fastcdpr.work_estimate import LIBRARY_LIMITS
+    from fastcdpr.core.work_limits import LIBRARY_LIMITS
 
     limits = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["limits"]
     assert LIBRARY_LIMITS == {k: limits[k] for k in LIBRARY_LIMITS}
 
 
 def test_the_margins_estimate_grows_with_the_facets():
-    from fastcdpr.work_estimate import check_margins_work, margins_estimate
+    from fastcdpr.core.work_limits import check_margins_work, margins_estimate
 
     small, large = margins_estimate(8, 6, 10_000), margins_estimate(12, 6, 10_000)
     assert large.seconds > 10 * (small.seconds - 1.0)  # 5544 against 168 entries per pose
@@ -209,13 +210,13 @@ def forty_cable_robot(folder) -> str:
 
 def test_a_robot_of_forty_cables_is_refused_before_any_job_naming_its_keys(config, tmp_path):
     """Rule robots_analysis's margins grow as 2 C(m, 5) facets per pose: the pre-job check
-    (fastcdpr.config.check_workflow_config, with the cable counts of the loaded robot files)
+    (fastcdpr.workflow.config.check_workflow_config, with the cable counts of the loaded robot files)
     refuses a 40-cable robot on a 2-pose grid, naming robots.<name>.file and the facets; the
     shipped robots and an eight-cable one on the same grid pass."""
     import yaml
 
-    from fastcdpr.config import ConfigError, check_workflow_config
-    from fastcdpr.robots import load_robot
+    from fastcdpr.workflow.config import ConfigError, check_workflow_config
+    from fastcdpr.core.robots import load_robot
 
     robot = load_robot(forty_cable_robot(tmp_path))
     assert robot.m == 40
@@ -231,7 +232,7 @@ def test_a_robot_of_forty_cables_is_refused_before_any_job_naming_its_keys(confi
     assert "2 poses x 658,008 cable subsets C(40, 5) x 35 cables outside each" in msg
     assert "> limits.memory_gib = 4" in msg and "robots.forty.grid" in msg
     e = we.estimates(c, {"forty": 40})[-1]  # the same sizes as the library's own check in fc.margins
-    assert e.memory_bytes - we.BASE_MIB * we.MIB == pytest.approx(we.margins_estimate(40, 6, 2).memory_bytes)
-    with pytest.raises(we.WorkLimitError, match="1,316,016 facets"):
-        we.check_margins_work(40, 6, 2, c["limits"])
+    assert e.memory_bytes - we.BASE_MIB * we.MIB == pytest.approx(work_limits.margins_estimate(40, 6, 2).memory_bytes)
+    with pytest.raises(work_limits.WorkLimitError, match="1,316,016 facets"):
+        work_limits.check_margins_work(40, 6, 2, c["limits"])
     assert not we.limit_errors(c, config, cables | {"forty": 8})

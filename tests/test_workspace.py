@@ -5,9 +5,9 @@ import importlib
 import numpy as np
 import pytest
 
-from fastcdpr.studies.ufm import pose_margins
-from fastcdpr.optimize import PSOSettings
-from fastcdpr.workspace import lowest_tilt_limits, tilt_limit_pso, tilt_limits
+from fastcdpr.papers.ufm.study import pose_margins
+from fastcdpr.core.pso import PSOSettings
+from fastcdpr.core.tilt_search import lowest_tilt_limits, tilt_limit_pso, tilt_limits
 
 DEG = np.pi / 180
 TOL = 1e-5 * DEG
@@ -110,7 +110,7 @@ def test_bisection_tree_takes_the_steps_of_one_bisection_at_a_time(monkeypatch):
     margins = _random_islands(5, 1)
     theta = np.arange(5, dtype=float)
     deep = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
-    module = importlib.import_module("fastcdpr.workspace")  # (fastcdpr.workspace is also the API's function)
+    module = importlib.import_module("fastcdpr.core.tilt_search")  # (fastcdpr.core.tilt_search is also the API's function)
     monkeypatch.setattr(module, "CALL_COST_POSES", 0)  # depth 1: one step per call
     plain = tilt_limits(margins, theta, 90 * DEG, DEG, 1e-6 * DEG)
     for a, b in zip(deep, plain):

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
-from fastcdpr.robots import Poses, statics
-from fastcdpr.wrench_set_sag import max_step_lp, sag_curves, sag_margins, section_radius_sag
-from fastcdpr.wrench_sets import hyperplane_shifting
+from fastcdpr.core.robots import Poses, statics
+from fastcdpr.core.wrench_set_sag import max_step_lp, sag_curves, sag_margins, section_radius_sag
+from fastcdpr.core.wrench_sets import hyperplane_shifting
 
 
 @pytest.fixture(scope="module")

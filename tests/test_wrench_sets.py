@@ -5,8 +5,8 @@ from itertools import combinations
 import numpy as np
 import pytest
 
-from fastcdpr import wrench_sets as ws
-from fastcdpr.cables.straight import planar_structure_matrix
+from fastcdpr.core import wrench_sets as ws
+from fastcdpr.core.cables.straight import planar_structure_matrix
 
 T_MIN, T_MAX = 1.0, 40.0
 
@@ -329,7 +329,7 @@ def test_cross_products_from_all_minors_equal_the_determinants(m):
 
 
 def test_forty_cables_are_refused_before_the_allocation():
-    from fastcdpr.work_estimate import WorkLimitError
+    from fastcdpr.core.work_limits import WorkLimitError
 
     A = np.random.default_rng(0).normal(size=(3, 6, 40))
     with pytest.raises(WorkLimitError, match=r"40 cables has 1,316,016 facets \(2 C\(40, 5\)\) per pose.*limits.memory_gib"):

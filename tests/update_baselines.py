@@ -16,8 +16,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from fastcdpr.io import read_parquet  # noqa: E402
-from fastcdpr.scorecard import input_differences  # noqa: E402
+from fastcdpr.core.io import read_parquet  # noqa: E402
+from fastcdpr.workflow.scorecard import input_differences  # noqa: E402
 from tests.regression import (BASELINE, PAPER_INPUTS, compare_frames, make_workdir, publish_scorecard,  # noqa: E402
                               result_files, snakemake, write_paper_inputs)
 

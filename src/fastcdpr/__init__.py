@@ -1,45 +1,46 @@
-"""fastcdpr: cable mechanisms of the FAST feed support, statics to anti-disturbance, and the
-same analyses for any cable robot (:mod:`fastcdpr.api`).
+"""fastcdpr: statics, wrench sets, stiffness and disturbance of any cable robot, and the cable
+mechanisms of the FAST feed support (three papers) as its clients.
 
-The public names below are imported on first use, so that ``import fastcdpr.plotting.ufm``
-(a figure job) does not pay for scipy and the whole API. The API's ``workspace`` and
-``stiffness`` functions share their names with library modules: the package always answers
-those names with the functions (``from fastcdpr.workspace import ...`` keeps working)."""
+Three layers, imports running one way only (docs/architecture.md; kept by import-linter):
 
-import sys
+* :mod:`fastcdpr.core`: any cable robot; knows no paper and no workflow. Its public API
+  (:mod:`fastcdpr.core.api`) is re-exported here: ``fc.tensions``, ``fc.margins``, ...
+* :mod:`fastcdpr.papers`: the ufm, aas and cdfp papers, each a slice built on the core.
+* :mod:`fastcdpr.workflow`: what the Snakemake workflow needs besides (config checks, work
+  estimates, logs, the scorecard engine, ...).
+
+The public names are imported on first use (a module ``__getattr__``), so that a figure job
+that imports one paper's figures does not pay for scipy and the whole API.
+"""
+
 from importlib import import_module
-from types import ModuleType
 
 __version__ = "0.1.0"
 
 _PUBLIC = {
-    "disturbance_worst_case": "fastcdpr.api",
-    "margins": "fastcdpr.api",
-    "poses": "fastcdpr.api",
-    "sag_margins": "fastcdpr.api",
-    "shipped_robot": "fastcdpr.api",
-    "stiffness": "fastcdpr.api",
-    "tensions": "fastcdpr.api",
-    "workspace": "fastcdpr.api",
-    "wrench_set": "fastcdpr.api",
-    "interference": "fastcdpr.interference",
-    "Poses": "fastcdpr.robots",
-    "Robot": "fastcdpr.robots",
-    "load_robot": "fastcdpr.robots",
+    "disturbance_worst_case": "fastcdpr.core.api",
+    "margins": "fastcdpr.core.api",
+    "poses": "fastcdpr.core.api",
+    "sag_margins": "fastcdpr.core.api",
+    "shipped_robot": "fastcdpr.core.api",
+    "stiffness": "fastcdpr.core.api",
+    "tensions": "fastcdpr.core.api",
+    "workspace": "fastcdpr.core.api",
+    "wrench_set": "fastcdpr.core.api",
+    "interference": "fastcdpr.core.clearance",
+    "Poses": "fastcdpr.core.robots",
+    "Robot": "fastcdpr.core.robots",
+    "load_robot": "fastcdpr.core.robots",
 }
 __all__ = sorted(_PUBLIC)
 
 
-class _Package(ModuleType):
-    """The package module: public names resolve to the API's objects, imported lazily."""
-
-    def __getattribute__(self, name: str):
-        if name in _PUBLIC:
-            return getattr(import_module(_PUBLIC[name]), name)
-        return super().__getattribute__(name)
-
-    def __dir__(self):
-        return sorted(set(super().__dir__()) | set(_PUBLIC))
+def __getattr__(name: str):
+    """A public name, imported from its module on first use (PEP 562)."""
+    if name not in _PUBLIC:
+        raise AttributeError(f"module 'fastcdpr' has no attribute {name!r}")
+    return getattr(import_module(_PUBLIC[name]), name)  # not cached: it follows its module
 
 
-sys.modules[__name__].__class__ = _Package
+def __dir__():
+    return sorted(set(globals()) | set(_PUBLIC))

@@ -1,6 +1,6 @@
 # Measured cable forces vs the six-tower model (aas sec. 4, Figs. 11-14, Table 6), on synthetic
 # telemetry or on a user's own file (aas_telemetry.telemetry_file).
-TELEMETRY = config["aas_telemetry"]  # checked with the whole config (fastcdpr.config.check_config)
+TELEMETRY = config["aas_telemetry"]  # checked with the whole config (fastcdpr.workflow.config.check_config)
 SYNTHETIC_TELEMETRY = "results/aas_telemetry/synthetic_telemetry.parquet"
 TELEMETRY_SOLVER = {"solver": AAS["solver"], "aas": AAS["aas"]}
 

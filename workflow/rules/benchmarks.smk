@@ -5,7 +5,7 @@
 # oversubscribed): mem_mb = 1000 where the max RSS was at most 330 MB (a cluster job also holds
 # its Snakemake process, ~200 MB), 2000 for the two LP-map rules (~810 MB); runtime (minutes)
 # = at least twice the wall time measured, and at least 5.
-from fastcdpr.costs import write_cost_summary
+from fastcdpr.workflow.costs import write_cost_summary
 
 
 onsuccess:

@@ -5,12 +5,12 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 
-from fastcdpr.config import ConfigError, check_workflow_config
-from fastcdpr.scorecard import TABLES as SCORECARD_TABLES
-from fastcdpr.uncertainty import POINTS, RERUN
-from fastcdpr.config_files import read_config_file
-from fastcdpr.robots.caspr import bodies_beside
-from fastcdpr.plotting.figures import SECTIONS, input_paths, match, output_path, section
+from fastcdpr.workflow.config import ConfigError, check_workflow_config
+from fastcdpr.workflow.scorecard import TABLES as SCORECARD_TABLES
+from fastcdpr.workflow.uncertainty import POINTS, RERUN
+from fastcdpr.workflow.config_files import read_config_file
+from fastcdpr.core.robots.caspr import bodies_beside
+from fastcdpr.workflow.figures import SECTIONS, input_paths, match, output_path, section
 
 
 def robot_file(name):
@@ -21,7 +21,7 @@ def robot_file(name):
 def _loaded_robots():
     """The robots of config `robots:` whose files load, by name (for the work estimate of their
     margins; a file that does not load is refused, naming its key, in robots.smk)."""
-    from fastcdpr.robots import load_robot
+    from fastcdpr.core.robots import load_robot
 
     loaded = {}
     for name in config.get("robots") or {}:
@@ -36,7 +36,7 @@ LOADED_ROBOTS = _loaded_robots()
 
 
 def _check_config():
-    """Every problem of the config at once, before any job (fastcdpr.config.check_workflow_config):
+    """Every problem of the config at once, before any job (fastcdpr.workflow.config.check_workflow_config):
     the files Snakemake read (re-read strictly: syntax, keys written twice), NaN and infinity, the
     schema, the relations between keys, values without effect and the work-size limits."""
     root = Path(workflow.basedir)
@@ -82,7 +82,7 @@ def caption_stem(name):
 
 def products(names):
     """The outputs of a figure rule of workflow/rules/figures.smk, name -> path of each figure
-    or Markdown table of fastcdpr.plotting.figures (names may hold the rule's wildcards); a
+    or Markdown table of fastcdpr.workflow.figures (names may hold the rule's wildcards); a
     figure is marked for the report with its caption workflow/report/<key>.rst, its key in
     workflow/report/figures.yaml being its name or a pattern it fills. A figure not listed there
     is shown under "Not yet captioned" (tests/test_report.py fails until it is listed)."""
@@ -140,7 +140,7 @@ def servo_params():
 
 def robot_inputs(name):
     """The robot file and, for a CASPR cables file, the bodies file beside it that holds the
-    platform (fastcdpr.robots.caspr.bodies_beside), so that a change of either reruns the robot."""
+    platform (fastcdpr.core.robots.caspr.bodies_beside), so that a change of either reruns the robot."""
     path = robot_file(name)
     bodies = bodies_beside(path)
     return [path, str(bodies)] if path.lower().endswith(".xml") and bodies.is_file() else [path]
@@ -148,7 +148,7 @@ def robot_inputs(name):
 
 # --- uncertainty: the runs of workflow/rules/uncertainty.smk that the scorecard reads
 
-# rule scorecard's tables, by the names its measures read them by (fastcdpr.scorecard.TABLES)
+# rule scorecard's tables, by the names its measures read them by (fastcdpr.workflow.scorecard.TABLES)
 SCORECARD_INPUTS = {name: f"results/{path}.parquet" for name, path in SCORECARD_TABLES.items()}
 UNCERTAINTY = config["uncertainty"]
 BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]

@@ -1,6 +1,6 @@
 # Every figure (and the Markdown tables beside them), one job per paper section: a job's
 # imports cost about a second, its figures about half a second each. Which rule makes which
-# figure, what each is made from and how: fastcdpr.plotting.figures (SECTIONS, PRODUCTS).
+# figure, what each is made from and how: fastcdpr.workflow.figures (SECTIONS, PRODUCTS).
 # `snakemake results/figures/<name>.png` runs the job of its section. No cluster node needed.
 for _rule in SECTIONS:  # every figure and table is part of `rule all`
     for _name in section(_rule, phi=TILTS, robot=list(ROBOTS)):

@@ -1,8 +1,8 @@
 # Any cable robot (issue 13): the analyses of the robot files named in config `robots:`,
 # one job per robot for its four analyses (results/robots/{robot}/*.parquet) and one figure per
 # robot (rule robots_figures).
-from fastcdpr.robots import load_robot
-from fastcdpr.studies.robots import grid_poses
+from fastcdpr.core.robots import load_robot
+from fastcdpr.core.grid_analysis import grid_poses
 
 ROBOTS = config.get("robots", {})
 MAX_ROBOT_POSES = 200_000  # per grid: the stiffness rule holds about 12 structure matrices per pose

@@ -1,7 +1,7 @@
 # Beyond the papers (config `uncertainty:`): the studies an INFERRED value feeds, rerun at the two
 # ends of its plausible range, one job per value x end (and per shard of a sharded study). The
 # scorecard shows the smallest and largest of our value over these runs as each fed row's band.
-from fastcdpr.uncertainty import range_end
+from fastcdpr.workflow.uncertainty import range_end
 
 
 wildcard_constraints:

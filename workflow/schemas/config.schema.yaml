@@ -58,7 +58,7 @@ $defs:
     maxItems: 2
 
 properties:
-  limits:  # work-size limits, checked before any job (fastcdpr.work_estimate)
+  limits:  # work-size limits, checked before any job (fastcdpr.workflow.work_estimate)
     type: object
     additionalProperties: false
     required: [memory_gib, job_hours, run_hours]

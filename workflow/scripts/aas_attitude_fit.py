@@ -1,8 +1,8 @@
 """Rule aas_attitude_fit: the attitude-rule factor fitted to the paper's Table 3."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.aas import attitude_fit_table, fitted_factor, mechanism_from_config
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.aas.study import attitude_fit_table, fitted_factor, mechanism_from_config
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

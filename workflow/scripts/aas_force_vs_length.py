@@ -1,9 +1,9 @@
 """Rule aas_force_vs_length: F_l and F_z of the six cables against s_0 at one pose (Figs. 5-6)."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.six_tower import attitude_towards_point
-from fastcdpr.studies.aas import fitted_factor, force_vs_length_table, mechanism_from_config
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.aas.mechanism import attitude_towards_point
+from fastcdpr.papers.aas.study import fitted_factor, force_vs_length_table, mechanism_from_config
 
 log_to(snakemake.log[0])
 p = snakemake.params

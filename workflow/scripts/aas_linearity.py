@@ -1,8 +1,8 @@
 """Rule aas_linearity: R^2 of F_z vs F_l over the workspace, for each s_0 range."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.aas import fitted_factor, linearity_minimum, linearity_table, mechanism_from_config
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.aas.study import fitted_factor, linearity_minimum, linearity_table, mechanism_from_config
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -1,9 +1,9 @@
 """Rule aas_tables: Tables 2-5 (both methods at K1, K2 and along the two trajectories) and
 the wall times of both methods (timings.parquet, kept apart: it varies run to run)."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.aas import (
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.aas.study import (
     fitted_factor,
     mechanism_from_config,
     point_cases_table,

@@ -1,11 +1,11 @@
 """Rule aas_telemetry_compare: Table 6 comparisons, per-sample forces, fitted mass centre."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.aas import fitted_factor, mechanism_from_config
-from fastcdpr.telemetry.compare import compare
-from fastcdpr.telemetry.reader import read_telemetry
-from fastcdpr.telemetry.settings import solver_settings
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.aas.study import fitted_factor, mechanism_from_config
+from fastcdpr.papers.aas.telemetry_compare import compare
+from fastcdpr.core.telemetry.reader import read_telemetry
+from fastcdpr.papers.aas.telemetry_settings import solver_settings
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

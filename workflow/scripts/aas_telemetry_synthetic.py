@@ -1,10 +1,10 @@
 """Rule aas_telemetry_synthetic: synthetic telemetry of the Fig. 11 circle."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.aas import fitted_factor, mechanism_from_config
-from fastcdpr.telemetry.settings import solver_settings
-from fastcdpr.telemetry.synthetic import synthetic_telemetry
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.aas.study import fitted_factor, mechanism_from_config
+from fastcdpr.papers.aas.telemetry_settings import solver_settings
+from fastcdpr.papers.aas.telemetry_synthetic import synthetic_telemetry
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

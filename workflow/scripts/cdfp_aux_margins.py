@@ -2,10 +2,10 @@
 
 import time
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import pose_grid_deg
-from fastcdpr.studies.cdfp_aux import adopted_cdfp, aux_margins_study
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import pose_grid_deg
+from fastcdpr.papers.cdfp.aux_study import adopted_cdfp, aux_margins_study
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

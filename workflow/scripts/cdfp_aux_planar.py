@@ -1,8 +1,8 @@
 """Rule cdfp_planar_aux: Fig. 8 data, the planar robot with one RPR branch."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp_aux import planar_aux_table
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.aux_study import planar_aux_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

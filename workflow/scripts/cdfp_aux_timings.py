@@ -1,9 +1,9 @@
 """Rule cdfp_aux_timings: wall times of the issue-7 computations (not baseline-compared)."""
 
-from fastcdpr.io import atomic_path, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import pose_grid_deg
-from fastcdpr.studies.cdfp_aux import aux_timing_markdown, aux_timing_table, wind_rule_inputs
+from fastcdpr.core.io import atomic_path, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import pose_grid_deg
+from fastcdpr.papers.cdfp.aux_study import aux_timing_markdown, aux_timing_table, wind_rule_inputs
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

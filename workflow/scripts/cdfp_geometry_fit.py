@@ -1,8 +1,8 @@
 """Rule cdfp_geometry_fit: reconstruct the missing Table A1 by fitting the geometry."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import geometry_fit_tables
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import geometry_fit_tables
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

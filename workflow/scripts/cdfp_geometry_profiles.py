@@ -1,8 +1,8 @@
 """Rule cdfp_geometry_profiles: the fit cost profile of each fitted geometry parameter."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import geometry_from_fit, geometry_profile_table
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import geometry_from_fit, geometry_profile_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

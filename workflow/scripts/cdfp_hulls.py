@@ -1,8 +1,8 @@
 """Rule cdfp_hulls: force and moment hulls at one pose (Fig. 10) and the six-cable AWS counts."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import adopted_geometry, aws_summary_table, build_cdfp, hulls_table
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import adopted_geometry, aws_summary_table, build_cdfp, hulls_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -1,8 +1,8 @@
 """Rule cdfp_margins: FMI / MMI over direction x zenith (Fig. 9), method II and a method I sub-grid."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import adopted_geometry, build_cdfp, margins_study
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_study
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

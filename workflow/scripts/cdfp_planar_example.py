@@ -1,8 +1,8 @@
 """Rule cdfp_planar_example: Figs. 5-7 data for the planar 3-cable suspended robot."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import planar_example_table
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import planar_example_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

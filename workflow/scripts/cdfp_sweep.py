@@ -2,9 +2,9 @@
 
 import time
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp_aux import adopted_cdfp, branch_sets, force_jump_table, sweep_table
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.aux_study import adopted_cdfp, branch_sets, force_jump_table, sweep_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -1,8 +1,8 @@
 """Rule cdfp_timings: wall time per pose of method I and method II (sec. 4.3)."""
 
-from fastcdpr.io import atomic_path, read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import adopted_geometry, build_cdfp, timing_markdown, timing_table
+from fastcdpr.core.io import atomic_path, read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, timing_markdown, timing_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

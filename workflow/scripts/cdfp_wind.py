@@ -2,9 +2,9 @@
 
 import time
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp_aux import run_wind, wind_model, wind_rule_inputs, wind_table
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.aux_study import run_wind, wind_model, wind_rule_inputs, wind_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

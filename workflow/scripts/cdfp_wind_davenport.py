@@ -1,8 +1,8 @@
 """Rule cdfp_davenport_fit: the Davenport spectrum and its fitted rational filter."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp_aux import davenport_fit_table, wind_settings
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.aux_study import davenport_fit_table, wind_settings
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -2,10 +2,10 @@
 
 import time
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.shards import shard_units
-from fastcdpr.studies.cdfp_aux import ensemble_table, run_wind, spread, wind_rule_inputs
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.workflow.shards import shard_units
+from fastcdpr.papers.cdfp.aux_study import ensemble_table, run_wind, spread, wind_rule_inputs
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -2,9 +2,9 @@
 
 import time
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp_aux import adopted_cdfp, readings_table
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.aux_study import adopted_cdfp, readings_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -1,13 +1,13 @@
 """Concatenate result tables (one per tilt or shard) into one; rows sorted (stably) by the
 columns of params.sort_by where the rule gives them. The provenance is the parts' configs
 without their shard keys, each study once ({"parts": [...]}), or, with params.one_study (the
-parts are shards of one study), that study's config: the one job's (fastcdpr.shards)."""
+parts are shards of one study), that study's config: the one job's (fastcdpr.workflow.shards)."""
 
 import pandas as pd
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.shards import gathered_config
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.workflow.shards import gathered_config
 
 log_to(snakemake.log[0])
 parts = [read_parquet(path) for path in snakemake.input]

@@ -1,8 +1,8 @@
 """Figure rules (workflow/rules/figures.smk): each named output, a figure or Markdown table of
-fastcdpr.plotting.figures, made from the rule's inputs."""
+fastcdpr.workflow.figures, made from the rule's inputs."""
 
-from fastcdpr.logs import log_to
-from fastcdpr.plotting.figures import make
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.workflow.figures import make
 
 log = log_to(snakemake.log[0])
 inputs = set(snakemake.input)

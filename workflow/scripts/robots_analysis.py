@@ -1,9 +1,9 @@
 """Rule robots_analysis: the four analysis tables of one robot over its pose grid."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.robots import load_robot
-from fastcdpr.studies import robots as study
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.core.robots import load_robot
+from fastcdpr.core import grid_analysis as study
 
 log = log_to(snakemake.log[0])
 s = snakemake.params.settings

@@ -5,11 +5,11 @@ from pathlib import Path
 
 import yaml
 
-from fastcdpr import scorecard
-from fastcdpr.io import atomic_path, read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.report import figure_rows, rst_table, scorecard_html, status_counts
-from fastcdpr.uncertainty import FEEDS, inferred_value
+from fastcdpr.workflow import scorecard
+from fastcdpr.core.io import atomic_path, read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.workflow.report import figure_rows, rst_table, scorecard_html, status_counts
+from fastcdpr.workflow.uncertainty import FEEDS, inferred_value
 
 log = log_to(snakemake.log[0])
 with open(snakemake.input.paper_values) as f:

@@ -1,9 +1,9 @@
 """Rule ufm_disturbance_readings: the exact worst case under other readings."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.studies.ufm_disturbance import readings_table
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.papers.ufm.disturbance_study import readings_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -1,10 +1,10 @@
 """Rule ufm_disturbance_seeds_tilt: the paper's method for the seeds of params.shard at one tilt."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.shards import seed_study_shard
-from fastcdpr.studies.ufm_disturbance import seed_study_table
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.workflow.shards import seed_study_shard
+from fastcdpr.papers.ufm.disturbance_study import seed_study_table
 
 log_to(snakemake.log[0])
 p = snakemake.params

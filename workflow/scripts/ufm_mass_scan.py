@@ -1,10 +1,10 @@
 """Rule ufm_mass_scan: the mass blocks gathered into the scan, the in-bounds mass ranges and
 the masses that give the paper's phi_Max."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.studies.ufm import gathered_mass_scan, in_bounds_ranges, mass_matches
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.papers.ufm.study import gathered_mass_scan, in_bounds_ranges, mass_matches
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

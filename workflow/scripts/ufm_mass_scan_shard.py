@@ -1,10 +1,10 @@
 """Rule ufm_mass_scan_shard: phi_Max and the workspace tension range at the scan's masses of params.shard."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.shards import shard_units
-from fastcdpr.studies.ufm import mass_scan_rows, scan_masses_kg
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.workflow.shards import shard_units
+from fastcdpr.papers.ufm.study import mass_scan_rows, scan_masses_kg
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -3,11 +3,11 @@ edge enumeration."""
 
 import pandas as pd
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.studies.ufm import DesignProblem, enumerate_active_edges, optimum_table, polish
-from fastcdpr.studies.ufm_restarts import best_restart
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.papers.ufm.study import DesignProblem, enumerate_active_edges, optimum_table, polish
+from fastcdpr.papers.ufm.restarts import best_restart
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -1,12 +1,12 @@
 """Rule ufm_optimize_restarts: the PSO runs of eq. (16) of the restarts of params.shard."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.optimize import PSOSettings
-from fastcdpr.shards import shard_units
-from fastcdpr.studies.ufm import DesignProblem
-from fastcdpr.studies.ufm_restarts import run_restarts
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.core.pso import PSOSettings
+from fastcdpr.workflow.shards import shard_units
+from fastcdpr.papers.ufm.study import DesignProblem
+from fastcdpr.papers.ufm.restarts import run_restarts
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

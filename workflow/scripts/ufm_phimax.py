@@ -1,9 +1,9 @@
 """Rule ufm_phimax: phi_max(theta) of the preliminary design."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.studies.ufm import phimax_table
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.papers.ufm.study import phimax_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

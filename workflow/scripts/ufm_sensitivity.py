@@ -1,10 +1,10 @@
 """Rule ufm_sensitivity_shard: Fig. 5 data of the parameters of params.shard."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.shards import shard_units
-from fastcdpr.studies.ufm import sensitivity_table
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.workflow.shards import shard_units
+from fastcdpr.papers.ufm.study import sensitivity_table
 
 log_to(snakemake.log[0])
 p = snakemake.params

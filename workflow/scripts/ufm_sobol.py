@@ -2,9 +2,9 @@
 
 import pandas as pd
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.ufm_sobol import sobol_table
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.sobol import sobol_table
 
 log = log_to(snakemake.log[0])
 s = snakemake.params.sobol

@@ -1,10 +1,10 @@
 """Rule ufm_sobol_shard: phi_Max of the Saltelli designs in the rows of params.shard."""
 
-from fastcdpr.io import write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM
-from fastcdpr.shards import shard_units
-from fastcdpr.studies.ufm_sobol import evaluate_designs, saltelli_designs
+from fastcdpr.core.io import write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.workflow.shards import shard_units
+from fastcdpr.papers.ufm.sobol import evaluate_designs, saltelli_designs
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

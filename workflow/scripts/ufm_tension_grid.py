@@ -2,10 +2,10 @@
 
 import numpy as np
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.mechanisms.ufm import UFM, UFMDesign
-from fastcdpr.studies.ufm import tension_grid_table
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.mechanism import UFM, UFMDesign
+from fastcdpr.papers.ufm.study import tension_grid_table
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

@@ -1,10 +1,10 @@
 """Rule uncertainty_cdfp_geometry: the adopted CDFP geometry refitted with each parameter at each
 end of its profile range, as fit tables the CDFP rules read."""
 
-from fastcdpr.io import read_parquet, write_parquet
-from fastcdpr.logs import log_to
-from fastcdpr.studies.cdfp import adopted_geometry
-from fastcdpr.uncertainty import fit_table, profile_end_geometry
+from fastcdpr.core.io import read_parquet, write_parquet
+from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.study import adopted_geometry
+from fastcdpr.workflow.uncertainty import fit_table, profile_end_geometry
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

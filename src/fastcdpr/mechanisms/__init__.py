@@ -1,1 +1,0 @@
-"""The configured mechanisms: UFM, six-tower FAST CDPR, CDFP."""

@@ -1,0 +1,447 @@
+"""Tables of the UFM study (the ufm paper): tilt limits, sensitivity, dimensional optimisation,
+workspace tensions and the mass scan."""
+
+from collections.abc import Callable
+from dataclasses import replace
+from itertools import product
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import minimize, minimize_scalar
+
+from fastcdpr.core.progress_bar import progress
+from fastcdpr.papers.ufm.mechanism import N_CABLES, SYMMETRY_SECTOR_DEG, UFM, UFMDesign, suspension_margin, tension_margins
+from fastcdpr.core.pso import PSOSettings, particle_swarm
+from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
+from fastcdpr.core.robots.model import square_tensions
+from fastcdpr.core.ties import idxmax
+from fastcdpr.core.tilt_search import lowest_tilt_limits, tilt_limit_pso, tilt_limits
+
+CHUNK = 4096  # poses per square solve: its temporaries (about 6 MiB) stay in cache and in the heap (fastcdpr.workflow.heap)
+
+
+def tensions(ufm: UFM, theta, phi) -> np.ndarray:
+    """Cable tensions T = A^-1 q of eq (13), in N (..., 6), by the square solve of any robot
+    (:func:`fastcdpr.core.robots.model.square_tensions`) on the UFM's robot and poses
+    (:func:`fastcdpr.papers.ufm.robot.ufm_model`, ``ufm_poses``); NaN where nothing balances.
+
+    The design's fields and the mass may be arrays that broadcast with the poses (one design
+    per pose: many designs in one call). Poses are solved in chunks that fit the cache,
+    which is several times faster on large grids."""
+    theta, phi = np.broadcast_arrays(np.asarray(theta, float), np.asarray(phi, float))
+    fields = {name: np.asarray(getattr(ufm.design, name), dtype=float) for name in UFMDesign.names()}
+    mass = np.asarray(ufm.mass_kg, dtype=float)
+    per_pose = mass.ndim > 0 or any(v.ndim for v in fields.values())
+    shape = np.broadcast_shapes(theta.shape, mass.shape, *(v.shape for v in fields.values()))
+    flat = lambda a: np.broadcast_to(a, shape).ravel()  # noqa: E731
+    theta, phi = flat(theta), flat(phi)
+    if per_pose:
+        fields, mass = {name: flat(v) for name, v in fields.items()}, flat(mass)
+    else:
+        robot = ufm_model(ufm)
+    out = np.empty((theta.size, N_CABLES))
+    for start in range(0, theta.size, CHUNK):
+        chunk = slice(start, start + CHUNK)
+        at = ufm
+        if per_pose:
+            at = replace(ufm, design=UFMDesign(**{k: v[chunk] for k, v in fields.items()}), mass_kg=mass[chunk])
+            robot = ufm_model(at)
+        out[chunk] = square_tensions(robot, ufm_poses({"z_p": at.design.z_p}, theta[chunk], phi[chunk]))
+    return out.reshape(shape + (N_CABLES,))
+
+
+def pose_margins(ufm: UFM, theta, phi) -> np.ndarray:
+    """Tension margins (..., 12) of the poses (theta, phi) (see ``tension_margins``)."""
+    return tension_margins(ufm, tensions(ufm, theta, phi))
+
+
+def azimuth_grid_deg(step_deg: float) -> np.ndarray:
+    """Azimuths 0..360 deg inclusive (360 repeats 0, as in the paper's Fig. 4)."""
+    return np.arange(0.0, 360.0 + step_deg / 2, step_deg)
+
+
+def phimax_table(ufm: UFM, search: dict) -> pd.DataFrame:
+    """phi_max(theta) by exact search (both definitions, with the binding cable and bound)
+    and by PSO on eq (14) at every ``search['pso']['azimuth_every_deg']``."""
+    theta_deg = azimuth_grid_deg(search["azimuth_step_deg"])
+    margins = lambda theta, phi: pose_margins(ufm, theta, phi)  # noqa: E731
+    upper = np.radians(search["tilt_upper_deg"])
+    limits = tilt_limits(
+        margins, np.radians(theta_deg), upper, np.radians(search["scan_step_deg"]), np.radians(search["tolerance_deg"])
+    )
+    bound = np.where(limits.binding < 0, None, np.where(limits.binding < N_CABLES, "lower", "upper"))
+    cable = pd.array(np.where(limits.binding < 0, 0, limits.binding % N_CABLES + 1), dtype="Int64")
+    cable[limits.binding < 0] = pd.NA
+
+    pso = search["pso"]
+    settings = PSOSettings.from_config(pso)
+    phi_pso = np.full(theta_deg.size, np.nan)
+    on_pso_grid = np.isclose(np.mod(theta_deg, pso["azimuth_every_deg"]), 0.0) | np.isclose(
+        np.mod(theta_deg, pso["azimuth_every_deg"]), pso["azimuth_every_deg"]
+    )
+    for k in progress(np.flatnonzero(on_pso_grid), "PSO on eq (14)"):
+        phi_pso[k] = tilt_limit_pso(margins, np.radians(theta_deg[k]), upper, settings)
+
+    return pd.DataFrame(
+        {
+            "theta_deg": theta_deg,
+            "phi_max_deg": np.degrees(limits.largest),
+            "phi_max_connected_deg": np.degrees(limits.connected),
+            "binding_cable": cable,
+            "binding_bound": pd.array(bound, dtype="string"),
+            "phi_max_pso_deg": np.degrees(phi_pso),
+        }
+    )
+
+
+# --- phi_Max of whole designs (Definition 2, eq (15)) -------------------------------------
+
+
+def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
+    """phi_Max = min over theta of phi_max (deg), both readings, and the azimuth of the
+    minimum (deg), by the exact search on the symmetry sector at the configured resolution."""
+    largest, connected, theta = phi_Max_many([ufm], search)
+    return float(largest[0]), float(connected[0]), float(theta[0])
+
+
+def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True, beat=None,
+                 theta_first=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`phi_Max` of many UFMs (designs and masses may differ; gravity and tension bounds
+    must not) in one exact search: every (UFM, azimuth) pair is one row of
+    :func:`fastcdpr.core.tilt_search.lowest_tilt_limits`, so each scan block and bisection step is one
+    batched tension solve. The same numbers, bit for bit, as ``tilt_limits`` on one UFM at a
+    time (tested). Arrays (len(ufms),); the connected reading is NaN unless ``connected``.
+
+    ``beat`` (deg, NaN for none) with ``theta_first`` (deg): a UFM whose phi_Max is shown,
+    by the search at azimuth theta_first alone, to lie below beat (by a margin of 1e-12 of
+    it, so that no rounding of the degrees can matter) is not searched further; its outputs
+    are NaN and its azimuth theta_first."""
+    base = ufms[0]
+    if any((u.gravity, u.tension_min_N, u.tension_max_N) != (base.gravity, base.tension_min_N, base.tension_max_N)
+           for u in ufms):
+        raise ValueError("phi_Max_many: the UFMs must share gravity and tension bounds")
+    lo, hi = SYMMETRY_SECTOR_DEG
+    step = search["azimuth_step_deg"]
+    theta_deg = np.arange(lo, hi + step / 2, step)
+    rows = {n: np.repeat([getattr(u.design, n) for u in ufms], theta_deg.size) for n in UFMDesign.names()}
+    mass = np.repeat([u.mass_kg for u in ufms], theta_deg.size)
+    theta = np.tile(np.radians(theta_deg), len(ufms))
+
+    def margins(r, phi):
+        design = UFMDesign(**{n: v[r] for n, v in rows.items()})
+        return pose_margins(replace(base, design=design, mass_kg=mass[r]), theta[r], phi)
+
+    below = first = None
+    if beat is not None:
+        below = np.radians(np.asarray(beat, dtype=float)) * (1.0 - 1e-12)
+        first = np.clip(np.rint((np.nan_to_num(np.asarray(theta_first, dtype=float), nan=lo) - lo) / step), 0,
+                        theta_deg.size - 1).astype(int)
+    limits = lowest_tilt_limits(
+        margins,
+        (len(ufms), theta_deg.size),
+        np.radians(search["tilt_upper_deg"]),
+        np.radians(search["scan_step_deg"]),
+        np.radians(search["tolerance_deg"]),
+        connected,
+        below,
+        first,
+    )
+    return np.degrees(limits.largest), np.degrees(limits.connected), theta_deg[limits.row]
+
+
+def with_design(ufm: UFM, **changes: float) -> UFM:
+    return replace(ufm, design=replace(ufm.design, **changes))
+
+
+def sensitivity_table(ufm: UFM, bounds: dict, settings: dict, search: dict) -> pd.DataFrame:
+    """Fig. 5: phi_Max as one parameter at a time sweeps its Table I bounds, the others at
+    the design of ``ufm``."""
+    rows = []
+    for name in progress(settings["parameters"], "sensitivity", every=1):
+        values = np.linspace(*bounds[name], settings["n_values"])
+        largest, connected, _ = phi_Max_many([with_design(ufm, **{name: float(value)}) for value in values], search)
+        rows += [{"parameter": name, "value_m": v, "phi_Max_deg": float(a), "phi_Max_connected_deg": float(c)}
+                 for v, a, c in zip(values, largest, connected)]
+    return pd.DataFrame(rows)
+
+
+# --- Dimensional optimisation, eq (16) ----------------------------------------------------
+
+
+class DesignProblem:
+    """eq (16): maximise phi_Max over the parameters ``names`` within ``bounds``, subject to
+    r - r_p >= ``min_gap`` and the suspended configuration over the reachable workspace.
+
+    ``cost(x)`` is feasibility-first: the total constraint violation (m) when a constraint
+    fails, else -phi_Max (deg), so any feasible design beats any infeasible one."""
+
+    def __init__(self, ufm: UFM, names: list[str], bounds: dict, min_gap: float, search: dict):
+        self.ufm, self.names, self.min_gap, self.search = ufm, list(names), min_gap, search
+        self.lower = np.array([bounds[n][0] for n in names], dtype=float)
+        self.upper = np.array([bounds[n][1] for n in names], dtype=float)
+
+    def design(self, x) -> UFM:
+        return with_design(self.ufm, **{n: float(v) for n, v in zip(self.names, x)})
+
+    def evaluate(self, x) -> dict:
+        """phi_Max (both readings), the constraint margins and the cost of parameters ``x``."""
+        return self.evaluate_many([x])[0]
+
+    def evaluate_many(self, positions, connected: bool = True) -> list[dict]:
+        """:meth:`evaluate` of every row of ``positions``, with one exact search for all the
+        designs that meet the radius gap (e.g. a whole PSO swarm); phi_Max_connected_deg is
+        NaN unless ``connected`` (the cost does not need it)."""
+        return self._evaluate_many(positions, connected)[0]
+
+    def _evaluate_many(self, positions, connected: bool, beat=None, theta_first=None) -> tuple[list[dict], np.ndarray]:
+        """:meth:`evaluate_many`, and the azimuth (deg) of each design's phi_Max; ``beat`` and
+        ``theta_first`` as :func:`phi_Max_many`'s (a design shown below beat: cost inf)."""
+        ufms = [self.design(x) for x in positions]
+        gaps = [u.design.r - u.design.r_p - self.min_gap for u in ufms]
+        ok = [k for k, gap in enumerate(gaps) if gap >= 0]
+        bound = {} if beat is None else {"beat": np.asarray(beat)[ok], "theta_first": np.asarray(theta_first)[ok]}
+        found = phi_Max_many([ufms[k] for k in ok], self.search, connected, **bound) if ok else ([], [], [])
+        lo, hi = SYMMETRY_SECTOR_DEG
+        theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
+        out = [{"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
+                "suspension_margin_m": np.nan, "cost": -gap} for gap in gaps]
+        at = np.full(len(ufms), np.nan)
+        for k, largest, connected_deg, theta_min in zip(ok, *found):
+            at[k] = theta_min
+            if np.isnan(largest):  # below its bound: neither the suspension nor the cost can beat it
+                out[k]["cost"] = np.inf
+                continue
+            largest, connected_deg = float(largest), float(connected_deg)
+            suspension = float(suspension_margin(ufms[k].design, theta, np.radians(largest)).min())
+            cost = -suspension if suspension <= 0 else -largest
+            out[k] |= {"phi_Max_deg": largest, "phi_Max_connected_deg": connected_deg,
+                       "suspension_margin_m": suspension, "cost": cost}
+        return out, at
+
+    def cost(self, x) -> float:
+        return float(self.batch_cost([x])[0])
+
+    def batch_cost(self, positions: np.ndarray) -> np.ndarray:
+        return np.array([e["cost"] for e in self.evaluate_many(positions, connected=False)])
+
+    def swarm_cost(self) -> Callable[[np.ndarray], np.ndarray]:
+        """:meth:`batch_cost` for one PSO run, skipping what the swarm never uses: pyswarms
+        keeps a particle's cost only when it is strictly below the particle's personal best,
+        so where the tilt limit at the azimuth of the particle's last phi_Max already shows
+        phi_Max below that best (-best deg, feasible bests only), the cost is returned as inf
+        instead (either branch of the cost is then not below the best). The swarm moves as
+        with every cost computed (tested)."""
+        best, theta = None, None
+
+        def cost(positions: np.ndarray) -> np.ndarray:
+            nonlocal best, theta
+            if best is None:
+                best, theta = np.full(len(positions), np.inf), np.full(len(positions), np.nan)
+            beat = np.where(best < 0, -best, np.nan)
+            evaluations, at = self._evaluate_many(positions, False, beat, theta)
+            costs = np.array([e["cost"] for e in evaluations])
+            best, theta = np.minimum(best, costs), np.where(np.isnan(at), theta, at)
+            return costs
+
+        return cost
+
+
+def optimise_pso(problem: DesignProblem, settings: PSOSettings) -> tuple[np.ndarray, pd.DataFrame]:
+    """eq (16) by global-best PSO as the paper did; returns the best parameters and the
+    history (iteration, best cost, best phi_Max)."""
+    result = particle_swarm(problem.swarm_cost(), problem.lower, problem.upper, settings)
+    history = pd.DataFrame(
+        {"iteration": np.arange(1, len(result.history) + 1), "best_cost": result.history,
+         "best_phi_Max_deg": np.where(result.history < 0, -result.history, np.nan)}
+    )
+    return result.position, history
+
+
+def polish(problem: DesignProblem, start: np.ndarray, max_evaluations: int) -> np.ndarray:
+    """Local refinement from ``start`` (bounded Nelder-Mead on the cost of eq (16))."""
+    res = minimize(problem.cost, start, method="Nelder-Mead", bounds=list(zip(problem.lower, problem.upper)),
+                   options={"maxfev": max_evaluations, "xatol": 1e-5, "fatol": 1e-6, "initial_simplex": None})
+    return res.x if res.fun <= problem.cost(start) else start
+
+
+def enumerate_active_edges(problem: DesignProblem, samples: int) -> np.ndarray:
+    """Independent check of eq (16): every box corner, and every edge on which r - r_p equals
+    the minimum gap with the other parameters at their bounds, sampled along r and refined by
+    a bounded 1-D search. Returns the best parameters found."""
+    names = problem.names
+    candidates = [np.array(c) for c in product(*zip(problem.lower, problem.upper))]
+    ir, irp = names.index("r"), names.index("r_p")
+    others = [k for k in range(len(names)) if k not in (ir, irp)]
+    r_lo = max(problem.lower[ir], problem.lower[irp] + problem.min_gap)
+    r_hi = min(problem.upper[ir], problem.upper[irp] + problem.min_gap)
+
+    def on_edge(corner, r):
+        x = np.array(corner, dtype=float)
+        x[ir], x[irp] = r, r - problem.min_gap
+        return x
+
+    best, best_cost = None, np.inf
+    for choice in product(*[(problem.lower[k], problem.upper[k]) for k in others]):
+        corner = np.zeros(len(names))
+        corner[others] = choice
+        edge_cost = lambda r: problem.cost(on_edge(corner, r))  # noqa: E731
+        rs = np.linspace(r_lo, r_hi, samples)
+        costs = list(problem.batch_cost([on_edge(corner, r) for r in rs]))
+        k = int(np.argmin(costs))
+        lo, hi = rs[max(k - 1, 0)], rs[min(k + 1, samples - 1)]
+        refined = minimize_scalar(edge_cost, bounds=(lo, hi), method="bounded", options={"xatol": 1e-5})
+        for r, c in ((rs[k], costs[k]), (refined.x, refined.fun)):
+            if c < best_cost:
+                best, best_cost = on_edge(corner, r), c
+    for x, c in zip(candidates, problem.batch_cost(candidates)):
+        if c < best_cost:
+            best, best_cost = x, c
+    return best
+
+
+def optimum_table(problem: DesignProblem, solutions: dict[str, np.ndarray]) -> pd.DataFrame:
+    """One row per method: the parameters, phi_Max (both readings) and constraint margins."""
+    rows = []
+    for method, x in solutions.items():
+        ev = problem.evaluate(x)
+        design = problem.design(x).design
+        rows.append({"method": method, **{n: getattr(design, n) for n in UFMDesign.names()},
+                     **{k: v for k, v in ev.items() if k != "cost"}})
+    frame = pd.DataFrame(rows)
+    candidates = frame[frame["method"] != "paper"]
+    frame["best"] = frame.index == idxmax(candidates["phi_Max_deg"])
+    return frame
+
+
+# --- Tension grid over the workspace (Fig. 6) ---------------------------------------------
+
+
+def tension_grid_table(designs: dict[str, UFM], grid: dict) -> pd.DataFrame:
+    """The six cable tensions on theta x phi (deg grid of ``grid``), for each named design."""
+    theta_deg = azimuth_grid_deg(grid["theta_step_deg"])
+    phi_deg = np.arange(0.0, grid["phi_max_deg"] + grid["phi_step_deg"] / 2, grid["phi_step_deg"])
+    th, ph = np.meshgrid(theta_deg, phi_deg, indexing="ij")
+    frames = []
+    for name, ufm in designs.items():
+        t = tensions(ufm, np.radians(th), np.radians(ph))
+        n = t.size
+        frames.append(pd.DataFrame({
+            "design": np.full(n, name),
+            "theta_deg": np.repeat(th.ravel(), N_CABLES),
+            "phi_deg": np.repeat(ph.ravel(), N_CABLES),
+            "cable": np.tile(np.arange(1, N_CABLES + 1), th.size),
+            "tension_N": t.ravel(),
+            "tension_mg": t.ravel() / ufm.weight_N,
+            "within_bounds": (t.ravel() >= ufm.tension_min_N) & (t.ravel() <= ufm.tension_max_N),
+        }))
+    return pd.concat(frames, ignore_index=True)
+
+
+# --- Mass scan (beyond the paper) ---------------------------------------------------------
+
+
+def workspace_tension_range(ufm: UFM, phi_top_deg: float, step_deg: float) -> tuple[float, float]:
+    """Smallest and largest tension (N) over theta in the symmetry sector x phi in [0, phi_top]."""
+    lo, hi = SYMMETRY_SECTOR_DEG
+    th, ph = np.meshgrid(np.arange(lo, hi + step_deg / 2, step_deg), np.arange(0, phi_top_deg + step_deg / 2, step_deg))
+    t = tensions(ufm, np.radians(th), np.radians(ph))
+    return float(np.nanmin(t)), float(np.nanmax(t))
+
+
+def in_bounds_on_workspace(ufm: UFM, phi_top_deg: float, step_deg: float) -> bool:
+    t_min, t_max = workspace_tension_range(ufm, phi_top_deg, step_deg)
+    return t_min >= ufm.tension_min_N and t_max <= ufm.tension_max_N
+
+
+def scan_masses_kg(scan: dict) -> np.ndarray:
+    """The masses of the scan (kg): scan['mass_kg'] ends inclusive, every scan['step_kg']."""
+    return np.arange(scan["mass_kg"][0], scan["mass_kg"][1] + scan["step_kg"] / 2, scan["step_kg"])
+
+
+def mass_scan_rows(designs: dict[str, UFM], masses: np.ndarray, scan: dict, search: dict) -> pd.DataFrame:
+    """phi_Max (both readings) and the workspace tension range (theta in the symmetry sector x
+    phi in [0, scan['workspace_phi_deg']]) of each design at each of ``masses`` (kg); every
+    row is computed on its own, so the rows of a block of masses are those of the whole scan."""
+    top, step = scan["workspace_phi_deg"], scan["workspace_step_deg"]
+    rows = []
+    for name, ufm in designs.items():
+        phi_max = phi_Max_many([replace(ufm, mass_kg=float(m)) for m in masses], search)
+        for m, largest, connected in zip(progress(masses, f"mass scan {name}", every=20), *phi_max[:2]):
+            at = replace(ufm, mass_kg=float(m))
+            t_min, t_max = workspace_tension_range(at, top, step)
+            rows.append({"design": name, "mass_kg": m, "phi_Max_deg": float(largest), "phi_Max_connected_deg": float(connected),
+                         "workspace_min_tension_N": t_min, "workspace_max_tension_N": t_max,
+                         "workspace_in_bounds": t_min >= at.tension_min_N and t_max <= at.tension_max_N})
+    return pd.DataFrame(rows)
+
+
+def gathered_mass_scan(blocks: list[pd.DataFrame], designs: dict[str, UFM]) -> pd.DataFrame:
+    """The rows of :func:`mass_scan_rows` over consecutive mass blocks as one scan: designs in
+    the order of ``designs``, masses ascending within each (the order of one whole-scan job)."""
+    frame = pd.concat(blocks, ignore_index=True)
+    order = frame["design"].map({name: k for k, name in enumerate(designs)})
+    return frame.iloc[np.lexsort((frame["mass_kg"].to_numpy(), order.to_numpy()))].reset_index(drop=True)
+
+
+def in_bounds_ranges(designs: dict[str, UFM], rows: pd.DataFrame, scan: dict) -> pd.DataFrame:
+    """Per design the mass intervals over which every tension stays in bounds on the workspace
+    phi in [0, scan['workspace_phi_deg']], from the scan ``rows`` (:func:`mass_scan_rows` of
+    every mass of the scan), their inner ends bisected to scan['mass_tolerance_kg']."""
+    top, step = scan["workspace_phi_deg"], scan["workspace_step_deg"]
+    ranges = []
+    for name, ufm in designs.items():
+        mine = rows[rows["design"] == name].sort_values("mass_kg")
+        masses, ok = mine["mass_kg"].to_numpy(), mine["workspace_in_bounds"].to_numpy(dtype=bool)
+
+        def edge(a: float, b: float) -> float:
+            """Bisect the mass between a (in bounds) and b (not) to the tolerance."""
+            while abs(b - a) > scan["mass_tolerance_kg"]:
+                mid = 0.5 * (a + b)
+                a, b = (mid, b) if in_bounds_on_workspace(replace(ufm, mass_kg=mid), top, step) else (a, mid)
+            return a
+
+        for start, stop in _runs(ok):
+            lower = masses[start] if start == 0 else edge(masses[start], masses[start - 1])
+            upper = masses[stop] if stop == len(masses) - 1 else edge(masses[stop], masses[stop + 1])
+            ranges.append({"design": name, "in_bounds_from_kg": lower, "in_bounds_to_kg": upper,
+                           "open_below": start == 0, "open_above": stop == len(masses) - 1})
+    return pd.DataFrame(ranges, columns=["design", "in_bounds_from_kg", "in_bounds_to_kg", "open_below", "open_above"])
+
+
+def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """phi_Max (both readings) and the workspace tension range against mass for each design
+    (:func:`mass_scan_rows` on :func:`scan_masses_kg`), and per design the in-bounds mass
+    intervals (:func:`in_bounds_ranges`); rule ufm_mass_scan computes the rows in mass blocks."""
+    rows = mass_scan_rows(designs, scan_masses_kg(scan), scan, search)
+    return rows, in_bounds_ranges(designs, rows, scan)
+
+
+def mass_matches(designs: dict[str, UFM], reference: str, target_deg: float, scan: pd.DataFrame,
+                 settings: dict, search: dict) -> pd.DataFrame:
+    """The masses at which design ``reference`` has phi_Max = ``target_deg`` (each sign change
+    on the scan grid bisected to the mass tolerance), with every design's phi_Max (both
+    readings) and the workspace in-bounds check there."""
+    ref = scan[scan["design"] == reference].sort_values("mass_kg")
+    masses, excess = ref["mass_kg"].to_numpy(), ref["phi_Max_deg"].to_numpy() - target_deg
+    rows = []
+    for k in np.flatnonzero(np.sign(excess[:-1]) * np.sign(excess[1:]) <= 0):
+        a, b = masses[k], masses[k + 1]
+        f = lambda m: phi_Max_many([replace(designs[reference], mass_kg=m)], search, connected=False)[0][0] - target_deg  # noqa: E731
+        fa = f(a)
+        while b - a > settings["mass_tolerance_kg"]:
+            mid = 0.5 * (a + b)
+            fm = f(mid)
+            a, b, fa = (mid, b, fm) if np.sign(fm) == np.sign(fa) else (a, mid, fa)
+        mass = 0.5 * (a + b)
+        for name, ufm in designs.items():
+            at = replace(ufm, mass_kg=mass)
+            largest, connected, _ = phi_Max(at, search)
+            rows.append({"mass_kg": mass, "design": name, "phi_Max_deg": largest, "phi_Max_connected_deg": connected,
+                         "workspace_in_bounds": in_bounds_on_workspace(at, settings["workspace_phi_deg"], settings["workspace_step_deg"])})
+    return pd.DataFrame(rows, columns=["mass_kg", "design", "phi_Max_deg", "phi_Max_connected_deg", "workspace_in_bounds"])
+
+
+def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+    """(first, last) index of every run of True in ``flags``."""
+    edges = np.diff(np.concatenate([[0], flags.astype(int), [0]]))
+    return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1))

@@ -1,1 +1,0 @@
-"""Studies: library pieces composed into the tidy tables that the workflow writes."""

@@ -1,0 +1,319 @@
+"""The scorecard: every number we reproduce beside the paper's.
+
+``config/paper_values.yaml`` lists what the papers report (value, unit, tolerance, where).
+Each entry's ``measure`` (default: its ``id``) names a function registered here with
+``@measure`` that computes our counterpart from the workflow's result tables (called with the
+entry's ``args``, e.g. the tilt a row is about). The status of a row:
+
+- ``not comparable``: a config value the row's result tables were computed from (their
+  Parquet provenance) differs from the paper's inputs in ``config/paper_inputs.yaml``, or the
+  configured values hold nothing for the row (e.g. a tilt that is not configured);
+- ``reported``: the paper gives no number (figure-only features), or ours is text only;
+- ``pass``: ours is within the tolerance of the paper's value (equal, for a yes/no claim);
+- ``known deviation``: ours is outside the tolerance, the entry explains why
+  (``known_deviation``) and ours is within ``predicted_tolerance`` of the value that
+  explanation predicts (the measure's ``predicted``, computed from the data, else the entry's
+  ``predicted``, with ``predicted_from`` saying where it comes from);
+- ``FAIL``: anything else, including a known deviation away from its own prediction.
+
+Bands (:func:`with_bands`): the smallest and largest of ours when an INFERRED config value
+(config ``uncertainty:``) is moved to the ends of its plausible range and the studies it feeds
+are rerun there; a row gets a band when one of its tables is among those rerun, and its status
+and value stay those of the configured run.
+
+Notes quote numbers only through ``{placeholders}`` filled from the data: ``ours``, ``paper``,
+``difference``, ``relative`` (difference / paper), ``predicted``, ``from_predicted`` (ours -
+predicted), the entry's ``args`` and the measure's ``facts``.
+"""
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from fastcdpr.papers.measures import MEASURES, Measured, NotComputed
+
+
+# The scorecard's input tables: the name the measures read each by, and its path below results/
+# (without .parquet). Rule scorecard (workflow/rules/report.smk) takes exactly these.
+TABLES = dict(
+    ufm_phimax="ufm/phimax_preliminary", ufm_sensitivity="ufm/sensitivity", ufm_optimum="ufm/optimum",
+    ufm_tension_grid="ufm/tension_grid", ufm_mass_scan="ufm/mass_scan", ufm_mass_in_bounds="ufm/mass_in_bounds",
+    ufm_mass_matches="ufm/mass_matches", ufm_disturbance="ufm/disturbance", ufm_disturbance_seeds="ufm/disturbance_seeds",
+    ufm_disturbance_readings="ufm/disturbance_readings", aas_attitude_fit="aas/attitude_fit",
+    aas_point_cases="aas/point_cases", aas_trajectories="aas/trajectories", aas_linearity="aas/linearity",
+    cdfp_margins="cdfp/margins", cdfp_fit="cdfp/geometry_fit", cdfp_residuals="cdfp/geometry_residuals",
+    cdfp_profiles="cdfp/geometry_profiles", cdfp_hulls="cdfp/hulls", cdfp_aws="cdfp/aws_summary",
+    cdfp_planar="cdfp/planar_example", cdfp_timings="cdfp/timings", cdfp_aux_margins="cdfp/aux_margins",
+    cdfp_planar_aux="cdfp/planar_aux", cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump",
+    cdfp_davenport="cdfp/davenport_fit", cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble",
+    cdfp_wind_readings="cdfp/wind_readings", aas_telemetry_table6="aas_telemetry/table6",
+    aas_telemetry_mass_centre="aas_telemetry/mass_centre",
+)  # fmt: skip
+
+
+class Provenance(dict):
+    """A table's provenance as read from its file. Never modified, so the deep copy of
+    ``attrs`` that pandas makes on every operation (``__finalize__``) shares it instead of
+    copying the whole config each time (that copying was a third of the scorecard's time)."""
+
+    def __deepcopy__(self, memo):
+        return self
+
+
+def read_table(path) -> pd.DataFrame:
+    """A scorecard input table with its provenance in ``attrs['provenance']``."""
+    from fastcdpr.core.io import read_parquet
+
+    frame, provenance = read_parquet(path)
+    frame.attrs["provenance"] = Provenance(provenance)
+    return frame
+
+
+def read_inputs(paths: dict) -> tuple[dict, dict]:
+    """The tables {name: frame} and the uncertainty runs' variants {value: {point: {name:
+    frame}}} (:func:`with_bands`) from {input name: path}, where an uncertainty run's input is
+    named band__<value>__<point>__<name> (rules uncertainty_*)."""
+    tables, variants = {}, {}
+    for name, path in paths.items():
+        if name.startswith("band__"):
+            value, point, table = name.removeprefix("band__").split("__")
+            variants.setdefault(value, {}).setdefault(point, {})[table] = read_table(path)
+        else:
+            tables[name] = read_table(path)
+    return tables, variants
+
+STATUSES = ("pass", "known deviation", "reported", "not comparable", "FAIL")
+SHOWN_DIFFERENCES = 6  # a not comparable row gives the values of this many differing keys, then names the rest
+
+
+def register_all() -> None:
+    """Import every paper's scorecard modules, which register their measures."""
+    from fastcdpr.papers.aas import scorecard, telemetry_scorecard  # noqa: F401
+    from fastcdpr.papers.cdfp import aux_scorecard, scorecard  # noqa: F401, F811
+    from fastcdpr.papers.ufm import scorecard  # noqa: F401, F811
+
+
+MISSING = "missing"
+
+
+def _pairs(paper, ours, key: str):
+    """(key, paper leaf, ours at the same place) for every leaf of the ``paper`` tree; ours may
+    be a subtree or MISSING there."""
+    if isinstance(paper, dict):
+        for k, v in paper.items():
+            yield from _pairs(v, ours.get(k, MISSING) if isinstance(ours, dict) else MISSING, f"{key}.{k}" if key else k)
+    elif isinstance(paper, list) and any(isinstance(v, (dict, list)) for v in paper):
+        for i, v in enumerate(paper):
+            yield from _pairs(v, ours[i] if isinstance(ours, list) and i < len(ours) else MISSING, f"{key}[{i}]")
+    else:
+        yield key, paper, ours
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, bool) or isinstance(b, bool) or not isinstance(a, (int, float)) or not isinstance(b, (int, float)):
+        return a == b
+    return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)  # fitted upstream values vary at round-off
+
+
+def input_differences(provenance: dict, paper: dict) -> list[str]:
+    """The config values of a result's ``provenance`` that differ from the ``paper`` inputs
+    (both as recorded: {"config": {...}, "seed": ...}), as "key = ours (paper: theirs)".
+    Keys the paper inputs do not list (settings without effect on the numbers) are not compared."""
+    pairs = _pairs({"config": paper.get("config"), "seed": paper.get("seed")},
+                   {"config": provenance.get("config"), "seed": provenance.get("seed")}, "")
+    return [f"{key.removeprefix('config.')} = {ours} (paper: {theirs})" for key, theirs, ours in pairs if not _same(ours, theirs)]
+
+
+def _within(value: float, target: float, tolerance: float, kind: str) -> bool:
+    return abs(value - target) <= tolerance * (abs(target) if kind == "rel" else 1.0)
+
+
+def _status(entry: dict, ours: Measured) -> tuple[str, float]:
+    """(status, ours - paper) for a row whose inputs are the paper's."""
+    paper = entry.get("value")
+    if paper is None or ours.value is None:
+        return "reported", np.nan
+    kind = entry.get("tolerance_kind", "abs")
+    if isinstance(paper, bool) or isinstance(ours.value, bool):
+        ok, diff = bool(paper) == bool(ours.value), np.nan
+    else:
+        diff = float(ours.value) - float(paper)
+        ok = _within(float(ours.value), float(paper), float(entry["tolerance"]), kind)
+    if ok:
+        return "pass", diff
+    predicted = _predicted(entry, ours)
+    if not entry.get("known_deviation") or predicted is None:
+        return "FAIL", diff
+    if isinstance(predicted, bool) or isinstance(ours.value, bool):
+        explained = bool(predicted) == bool(ours.value)
+    else:
+        tolerance = float(entry.get("predicted_tolerance", entry.get("tolerance")))
+        explained = _within(float(ours.value), float(predicted), tolerance, kind)
+    return ("known deviation" if explained else "FAIL"), diff
+
+
+def _number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _predicted(entry: dict, ours: Measured):
+    return ours.predicted if ours.predicted is not None else entry.get("predicted")
+
+
+def _note(template: str, entry: dict, ours: Measured, diff: float) -> str:
+    """``template`` with its {placeholders} filled from the data (see the module docstring)."""
+    paper = entry.get("value")
+    numeric = _number(paper) and _number(ours.value)
+    predicted = _predicted(entry, ours)
+    fields = {**entry.get("args", {}), "ours": ours.value, "paper": paper, "difference": diff, "predicted": predicted,
+              "relative": diff / abs(paper) if numeric and paper else np.nan,
+              "from_predicted": float(ours.value) - float(predicted) if numeric and _number(predicted) else np.nan,
+              **ours.facts}
+    try:
+        return template.format(**fields)
+    except (KeyError, IndexError, ValueError, TypeError) as err:
+        raise KeyError(f"paper_values.yaml entry {entry['id']!r}: note placeholder {err} has no value") from err
+
+
+def _differences_text(differences: dict[str, list[str]]) -> str:
+    """The differing inputs by table: the values of the first SHOWN_DIFFERENCES, then the names."""
+    budget, parts = SHOWN_DIFFERENCES, []
+    for table, diffs in differences.items():
+        shown, rest = diffs[:budget], diffs[budget:]
+        budget -= len(shown)
+        names = ", ".join(d.split(" = ", 1)[0] for d in rest)
+        parts.append(f"{table}: " + "; ".join(shown + ([f"also {names}" if shown else names] if rest else [])))
+    return "Config differs from the paper's inputs (" + " | ".join(parts) + ")"
+
+
+def _reason(entry: dict, status: str, ours: Measured, diff: float, differences: dict[str, list[str]]) -> str:
+    if status == "not comparable":
+        return _differences_text(differences)
+    if status == "known deviation" or (status == "FAIL" and entry.get("known_deviation")):
+        text = _note(entry["known_deviation"], entry, ours, diff)
+        predicted = _predicted(entry, ours)
+        if predicted is None:
+            return f"{text} [no predicted value for this deviation]"
+        tol = "" if isinstance(predicted, bool) else f" +- {entry.get('predicted_tolerance', entry.get('tolerance')):g}"
+        shown = predicted if isinstance(predicted, bool) else f"{predicted:.6g}"
+        where = "outside" if status == "FAIL" else "within"
+        return f"{text} [ours is {where} this explanation's prediction {shown}{tol}: {entry.get('predicted_from', '')}]"
+    return _note(entry.get("note", ""), entry, ours, diff)
+
+
+def build(entries: list[dict], tables: dict[str, pd.DataFrame], paper_inputs: dict[str, dict]) -> pd.DataFrame:
+    """The scorecard frame for ``entries`` (from paper_values.yaml), given the result tables
+    by name (each with its provenance in ``attrs['provenance']``) and the paper's inputs of
+    each table (config/paper_inputs.yaml). Raises KeyError naming an entry whose measure,
+    table or paper inputs are missing."""
+    register_all()
+    rows = []
+    for entry in entries:
+        name = entry.get("measure", entry["id"])
+        if name not in MEASURES:
+            raise KeyError(f"paper_values.yaml entry {entry['id']!r}: no measure {name!r}")
+        m = MEASURES[name]
+        missing = [t for t in m.inputs if t not in tables or t not in paper_inputs]
+        if missing:
+            raise KeyError(f"paper_values.yaml entry {entry['id']!r} needs result tables and paper inputs of {missing}")
+        differences = {t: d for t in m.inputs if (d := input_differences(tables[t].attrs.get("provenance", {}), paper_inputs[t]))}
+        args = dict(entry.get("args", {}), **({"paper": entry.get("value")} if m.wants_paper else {}))
+        try:
+            ours = m.compute(*(tables[t] for t in m.inputs), **args)
+        except NotComputed as why:
+            if not differences:
+                raise
+            ours = Measured(None, f"not computed: {why}")
+        status, diff = ("not comparable", np.nan) if differences else _status(entry, ours)
+        paper = entry.get("value")
+        rows.append(
+            {
+                "id": entry["id"],
+                "paper": entry["paper"],
+                "where": entry["where"],
+                "quantity": entry["quantity"],
+                "unit": entry.get("unit", ""),
+                "paper_value": float(paper) if paper is not None else np.nan,
+                "paper_text": entry.get("text", "" if paper is None else f"{paper}"),
+                "ours": float(ours.value) if ours.value is not None else np.nan,
+                "ours_text": ours.text,
+                "difference": diff,
+                "tolerance": float(entry.get("tolerance", np.nan)),
+                "tolerance_kind": entry.get("tolerance_kind", "abs"),
+                "status": status,
+                "reason": _reason(entry, status, ours, diff, differences),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def with_bands(card: pd.DataFrame, entries: list[dict], tables: dict[str, pd.DataFrame],
+               variants: dict[str, dict[str, dict[str, pd.DataFrame]]], feeds: dict[str, set[str]]) -> pd.DataFrame:
+    """``card`` (from :func:`build`) with the band columns ``band_low``, ``band_high`` (ours at
+    the configured values and at every point of every variant that feeds the row: the smallest
+    and the largest) and ``band_from`` (those variants). ``variants`` maps a variant (an
+    inferred value, varied) to its points (e.g. "low", "high") and each point to the result
+    tables rerun there, by the names of ``tables``; ``feeds`` maps it to every table whose
+    numbers it changes. A variant feeds a row when it feeds one of the row's tables and all of
+    them are rerun (else the row would mix runs). Rows no variant feeds, and rows whose ours is
+    not a number, have NaN and ""; a yes/no claim counts as 0 or 1."""
+    register_all()
+    low, high, sources = [], [], []
+    for entry, nominal in zip(entries, card["ours"]):
+        m = MEASURES[entry.get("measure", entry["id"])]
+        args = dict(entry.get("args", {}), **({"paper": entry.get("value")} if m.wants_paper else {}))
+        values, fed = [float(nominal)], []
+        for name, points in variants.items():
+            mine = set(m.inputs) & feeds[name]
+            if not mine or any(not mine <= set(rerun) for rerun in points.values()):
+                continue
+            for rerun in points.values():
+                merged = tables | rerun
+                try:
+                    ours = m.compute(*(merged[t] for t in m.inputs), **args)
+                except NotComputed:
+                    continue
+                if _number(ours.value) or isinstance(ours.value, bool):
+                    values.append(float(ours.value))
+                    fed += [] if name in fed else [name]
+        shown = fed and not np.isnan(nominal)
+        low.append(min(values) if shown else np.nan)
+        high.append(max(values) if shown else np.nan)
+        sources.append(", ".join(fed) if shown else "")
+    return card.assign(band_low=low, band_high=high, band_from=sources)
+
+
+def band_text(card: pd.DataFrame) -> list[str]:
+    """Each row's band as "[low, high] (inferred values)", or "" (no band)."""
+    return ["" if not r.band_from else f"[{r.band_low:.5g}, {r.band_high:.5g}] ({r.band_from})"
+            for r in card.itertuples()]
+
+
+def to_markdown(card: pd.DataFrame) -> str:
+    """The scorecard as a Markdown table (for results/scorecard.md and the README)."""
+    counts = card["status"].value_counts()
+    lines = [
+        "# Scorecard: ours beside the papers'",
+        "",
+        ", ".join(f"{counts.get(s, 0)} {s}" for s in STATUSES) + f" of {len(card)} rows.",
+        "",
+        "*band*: the smallest and largest of ours over the plausible range of the inferred values named "
+        "(config `uncertainty:`, a yes/no claim as 0 or 1; see docs/inferences.md); empty where none feeds the row.",
+        "",
+        "| paper | where | quantity | paper | ours | band | difference | tolerance | status | why / note |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    bands = band_text(card) if "band_from" in card else [""] * len(card)
+    cell = lambda text: str(text).strip().replace("|", "\\|")  # noqa: E731
+    for r, band in zip(card.itertuples(), bands):
+        tol = "" if np.isnan(r.tolerance) else f"{r.tolerance:g}{' (rel)' if r.tolerance_kind == 'rel' else ''}"
+        diff = "" if np.isnan(r.difference) else f"{r.difference:+.4g}"
+        unit = f" {r.unit}" if r.unit else ""
+        lines.append(
+            f"| {r.paper} | {cell(r.where)} | {cell(r.quantity)} | {cell(r.paper_text)}{unit if r.paper_text else ''} | "
+            f"{cell(r.ours_text)} | {cell(band)} | {diff} | {tol} | {r.status} | {cell(r.reason)} |"
+        )
+    return "\n".join(lines) + "\n"
