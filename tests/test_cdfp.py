@@ -226,3 +226,23 @@ def test_from_config_section():
     assert cd.geometry.phi1 == pytest.approx(GEOMETRY.phi1) and cd.geometry.pairing == GEOMETRY.pairing
     assert cd.schedule.phi_c == pytest.approx(SCHEDULE.phi_c) and cd.weight_N == pytest.approx(42140.0)
     assert cd.moment_unit_Nm == pytest.approx(109564.0)
+
+
+def test_the_cdfp_tensions_are_the_cores_square_solve_bit_for_bit(cdfp):
+    """The CDFP's unique tensions A^-1 q (map, quasi-static sweep) are
+    :func:`fastcdpr.core.balance.solve_batched`, bit for bit the former paper-side solves:
+    np.linalg.solve with the flagged-singular matrices swapped for I and their rows NaN."""
+    from fastcdpr.core.balance import solve_batched
+    from fastcdpr.papers.cdfp import branches as cb
+
+    th, ze = np.meshgrid(D(np.linspace(0.0, 360.0, 37)), D(np.linspace(0.0, 50.0, 11)), indexing="ij")
+    A, q = cdfp_statics(cdfp, th, ze)[:2]
+    singular = ws.is_singular(A)
+    singular[3, 4] = True  # a pose flagged singular by the caller's own test
+    safe = np.where(singular[..., None, None], np.eye(6), A)
+    former = np.where(singular[..., None], np.nan, np.linalg.solve(safe, q[..., None])[..., 0])
+    assert np.array_equal(solve_batched(A, q, singular), former, equal_nan=True)
+    assert np.isnan(former[3, 4]).all() and np.isfinite(former[~singular]).all()
+    assert np.array_equal(cdfp_index_map(cdfp, th[:, 0], ze[0]).tensions_N,
+                          np.where(ws.is_singular(A)[..., None], np.nan, np.linalg.solve(A, q[..., None])[..., 0]))
+    assert np.array_equal(cb.quasi_static_tensions(cdfp, th, ze), np.linalg.solve(A, q[..., None])[..., 0])

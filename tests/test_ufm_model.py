@@ -158,7 +158,7 @@ def test_pulley_of_zero_radius_is_a_straight_cable():
     np.testing.assert_allclose(cable.direction, (b - p) / nb[:, None] + (d - p) / nd[:, None], atol=1e-14)
 
 
-@pytest.mark.parametrize("solve", ["solve_batched", "solve_batched_public"])
+@pytest.mark.parametrize("solve", ["solve_batched", "_solve_public"])
 def test_singular_structure_matrix_gives_nan_not_a_crash(solve):
     from fastcdpr.core import balance as statics
 
@@ -176,7 +176,7 @@ def test_the_solve_gufunc_gives_np_linalg_solves_numbers_bit_for_bit():
     m[2, 7] = 1e-60 * np.eye(6)  # regular (its determinant underflows)
     m[3, 9, 2] = m[3, 9, 4]  # two equal rows
     x = statics.solve_batched(m, b)
-    assert np.array_equal(x, statics.solve_batched_public(m, b), equal_nan=True)
+    assert np.array_equal(x, statics._solve_public(m, b), equal_nan=True)
     assert np.isnan(x[1, 3]).all() and np.isfinite(x[2, 7]).all()
     single = statics.solve_batched(m.astype(np.float32), b.astype(np.float32))  # other types: np.linalg.solve
     assert single.dtype == np.float32
@@ -220,7 +220,7 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
 
     from fastcdpr.core.cables.pulley import pulley_direction
     from fastcdpr.core.robots.model import gravity_wrench, square_tensions
-    from fastcdpr.core.balance import balances, solve_batched_public
+    from fastcdpr.core.balance import balances, _solve_public
 
     designs = {n: getattr(preliminary.design, n) * rng.uniform(0.95, 1.05, (20, 10)) for n in U.UFMDesign.names()}
     batched = replace(preliminary, design=U.UFMDesign(**designs))
@@ -236,6 +236,6 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
         assert np.array_equal(st.arms, np.swapaxes(arms, -1, -2))
         A = np.concatenate([np.stack(u, axis=-2), np.cross(arms, np.stack(u, axis=-2), axis=-2)], axis=-2)
         q = -gravity_wrench(robot, poses)
-        t = solve_batched_public(A, q)  # np.linalg.solve on the straightforward assembly
+        t = _solve_public(A, q)  # np.linalg.solve on the straightforward assembly
         expected = np.where(balances(A, t, q)[..., None], t, np.nan)
         assert np.array_equal(square_tensions(robot, poses), expected, equal_nan=True)

@@ -30,6 +30,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import linprog, minimize
 
+from fastcdpr.core.balance import solve_batched
 from fastcdpr.core.wrench_sets import PARALLEL_TOL, Facets, aws_vertices
 
 # --------------------------------------------------------------------------- eq (11), AAS
@@ -348,10 +349,10 @@ def _certify(G: np.ndarray, h: np.ndarray, active: np.ndarray, tol: float) -> tu
     det = np.linalg.det(GS)
     ok = np.isfinite(det) & (np.abs(det) > 1e-12) & np.all(hS < 1e29, axis=-1)
     safe = np.where(ok[:, None, None], GS, np.eye(n))
-    x = np.linalg.solve(safe, np.where(ok[:, None], hS, 0.0)[..., None])[..., 0]
-    e = np.zeros((P, n, 1))
+    x = solve_batched(safe, np.where(ok[:, None], hS, 0.0))
+    e = np.zeros((P, n))
     e[:, -1] = 1.0
-    lam = np.linalg.solve(np.swapaxes(safe, -1, -2), e)[..., 0]
+    lam = solve_batched(np.swapaxes(safe, -1, -2), e)
     viol = np.max(np.einsum("prn,pn->pr", G, x) - h, axis=-1)
     ok &= (viol <= tol * (1.0 + np.abs(x).max(axis=-1))) & np.all(lam >= -tol, axis=-1) & (x[:, -1] >= 0)
     return x, ok

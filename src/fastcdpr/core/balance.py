@@ -4,20 +4,24 @@ import numpy as np
 
 try:  # numpy's solve gufunc itself (LAPACK gesv per matrix): np.linalg.solve calls it after checks
     from numpy.linalg._umath_linalg import solve as _gesv  # that cost ~8 us a call on these batches
-except ImportError:  # a numpy without the private module: solve_batched_public, the same numbers
+except ImportError:  # a numpy without the private module: _solve_public, the same numbers
     _gesv = None
 
 
-def solve_batched(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """Solve ``matrix @ x = rhs`` for stacks (..., n, n) and (..., n) (float); NaN rows where
-    the matrix is singular (instead of failing the whole batch)."""
+def solve_batched(matrix: np.ndarray, rhs: np.ndarray, singular: np.ndarray | None = None) -> np.ndarray:
+    """The library's one batched square solve: ``x`` (..., n) with ``matrix @ x = rhs`` for
+    stacks (..., n, n) and (..., n) (float), e.g. the tensions t = A^-1 q of six cables (N).
+    NaN rows where the matrix is singular (instead of failing the whole batch), and where
+    ``singular`` (..., bool; None: none) flags a pose the caller's own test calls singular."""
     if _gesv is None or matrix.dtype != np.float64 or rhs.dtype != np.float64:
-        return solve_batched_public(matrix, rhs)
-    with np.errstate(invalid="ignore"):  # gesv's output of a singular matrix is NaN
-        return _gesv(matrix, rhs[..., None], signature="dd->d")[..., 0]
+        x = _solve_public(matrix, rhs)
+    else:
+        with np.errstate(invalid="ignore"):  # gesv's output of a singular matrix is NaN
+            x = _gesv(matrix, rhs[..., None], signature="dd->d")[..., 0]
+    return x if singular is None else np.where(singular[..., None], np.nan, x)
 
 
-def solve_batched_public(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+def _solve_public(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """:func:`solve_batched` through ``np.linalg.solve`` (the fallback, and its test's
     reference): NaN rows where LU finds a zero pivot (``slogdet``'s sign 0), as gesv does."""
     try:

@@ -13,6 +13,7 @@ import numpy as np
 
 from fastcdpr.core.auxiliary import (AffineMargins, affine_margins, auxiliary_wrench, optimize_branches_lp,
                                      optimize_one_branch)
+from fastcdpr.core.balance import solve_batched
 from fastcdpr.core.robots.model import branch_matrix, statics
 from fastcdpr.core.wrench_sets import hyperplane_shifting
 from fastcdpr.papers.cdfp.mechanism import CDFP, cdfp_model, cdfp_poses, cdfp_statics
@@ -157,7 +158,7 @@ def quasi_static_tensions(
     A, q = cdfp_statics(cdfp, theta, zenith, extra_wrench=extra_wrench)[:2]
     if Wa is not None and forces is not None:
         q = q - auxiliary_wrench(Wa, forces)
-    return np.linalg.solve(A, q[..., None])[..., 0]
+    return solve_batched(A, q)
 
 
 class SweepResult(NamedTuple):

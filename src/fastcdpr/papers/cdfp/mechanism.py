@@ -40,6 +40,7 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
+from fastcdpr.core.balance import solve_batched
 from fastcdpr.core.cables.straight import planar_structure_matrix
 from fastcdpr.core.robots.load import robot_from_dict
 from fastcdpr.core.robots.model import Poses, Robot, Statics, statics
@@ -264,12 +265,6 @@ class CDFPMap(NamedTuple):
     singular: np.ndarray
 
 
-def unique_tensions(A: np.ndarray, q: np.ndarray, singular: np.ndarray) -> np.ndarray:
-    """A^-1 q (..., 6) for the square structure matrices, NaN where ``singular`` (N)."""
-    safe = np.where(singular[..., None, None], np.eye(A.shape[-1]), A)
-    return np.where(singular[..., None], np.nan, np.linalg.solve(safe, q[..., None])[..., 0])
-
-
 def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap:
     """FMI/MMI (normalised and in SI), feasibility and cable tensions over the grid
     theta x zenith (1-D arrays, rad), by method II (Fig. 9): the robot's statics
@@ -284,7 +279,7 @@ def _index_map(cdfp: CDFP, robot: Robot, poses: Poses, tensions: bool = True) ->
     ``tensions`` False leaves them out (None)."""
     A, q = statics(robot, poses)[:2]
     ind = margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
-    t = unique_tensions(A, q, ind.singular) if tensions else None
+    t = solve_batched(A, q, ind.singular) if tensions else None
     return CDFPMap(ind.fmi / cdfp.weight_N, ind.mmi / cdfp.moment_unit_Nm, ind.fmi, ind.mmi, ind.feasible, ind.margin,
                    t, ind.singular)  # fmt: skip
 
@@ -549,7 +544,6 @@ __all__ = [
     "cdfp_poses",
     "cdfp_statics",
     "cdfp_index_map",
-    "unique_tensions",
     "CDFPMap",
     "CDFPTargets",
     "cdfp_statistics",

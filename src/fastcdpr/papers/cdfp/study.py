@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 
 from fastcdpr.core import wrench_sets as ws
+from fastcdpr.core.balance import solve_batched
 from fastcdpr.papers.cdfp.constraints import cdfp_geometry_errors
 from fastcdpr.core.progress_bar import progress
 from fastcdpr.papers.cdfp.mechanism import (
@@ -29,7 +30,6 @@ from fastcdpr.papers.cdfp.mechanism import (
     fit_geometry,
     grid_rad,
     targets_from_config,
-    unique_tensions,
 )
 from fastcdpr.core.ties import idxmin
 
@@ -184,7 +184,7 @@ def planar_example_table(example: dict) -> pd.DataFrame:
                      "d_N": slack[i] / wf[i] if wf[i] > ws.PARALLEL_TOL else np.inf, "redundant": not touches})
     m2 = robot.indices()
     m1 = ws.margin_indices_method1(A, q, lo, hi, n_force=2)
-    t = np.linalg.solve(A, q) if not m2.singular else np.full(3, np.nan)
+    t = solve_batched(A, q, np.asarray(m2.singular))
     rows.append({"element": "state", "index": 1, "fx_N": q[0], "fz_N": q[1], "my_Nm": q[2],
                  "fmi_method1_N": float(m1.fmi), "fmi_method2_N": float(m2.fmi), "mmi_method1_Nm": float(m1.mmi),
                  "mmi_method2_Nm": float(m2.mmi), "feasible": bool(m2.feasible), "margin": float(m2.margin),
@@ -428,7 +428,7 @@ def method1_table(
 
 
 def _min_tension(A, q, singular):
-    return unique_tensions(A, q, singular).min(axis=-1)
+    return solve_batched(A, q, singular).min(axis=-1)
 
 
 def _margin_frame(cdfp, theta_deg, zenith_deg, branches, method, ind, t_min):
