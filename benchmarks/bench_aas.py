@@ -11,7 +11,6 @@ the two trajectories, the best of many calls against the same code at the refere
 
 import argparse
 import os
-import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -23,18 +22,8 @@ from common import CONFIG, REFERENCE_REVISION, best_interleaved, reference  # no
 from fastcdpr.papers.aas.mechanism import attitude_towards_point  # noqa: E402
 from fastcdpr.core.robots.catenary_solvers import solve_aas, solve_iteration  # noqa: E402
 from fastcdpr.core.robots.model import Poses  # noqa: E402
+from fastcdpr.core.timing import best_time  # noqa: E402
 from fastcdpr.papers.aas.study import mechanism_from_config, trajectory_poses  # noqa: E402
-
-
-def best_time(fn, repeat: int, number: int = 1) -> float:
-    fn()  # warm-up
-    best = np.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for _ in range(number):
-            fn()
-        best = min(best, (time.perf_counter() - t) / number)
-    return best
 
 
 def main() -> None:
@@ -68,6 +57,7 @@ def main() -> None:
         n = int(np.prod(pos.shape[:-1]))
         times = {}
         for method, fn in (("iteration", solve_iteration), ("AAS", solve_aas)):
+            fn(robot, Poses(pos, rot))  # warm-up
             times[method] = best_time(lambda: fn(robot, Poses(pos, rot)), args.repeat, number)
             print(f"{name:38s} {method:9s} {times[method] * 1e3:9.3f} ms {n / times[method]:10.0f}")
         print(f"{'':38s} {'ratio':9s} iteration/AAS time = {times['iteration'] / times['AAS']:.2f}")

@@ -17,7 +17,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 from math import comb  # noqa: E402
 
 import numpy as np  # noqa: E402
-from common import best_of  # noqa: E402
+from fastcdpr.core.timing import best_time  # noqa: E402
 
 import fastcdpr as fc  # noqa: E402
 from fastcdpr.core.robots import statics  # noqa: E402
@@ -47,11 +47,11 @@ def main():
     rng = np.random.default_rng(1)
     x[:, :3] = rng.uniform([-5.0, -3.5, 0.5], [5.0, 3.5, 3.0], (POSES, 3))
     st = statics(cogiro, x)
-    t_ref = best_of(lambda: margin_indices(st.A, st.q, cogiro.tension_min, cogiro.tension_max), 3) / POSES
+    t_ref = best_time(lambda: margin_indices(st.A, st.q, cogiro.tension_min, cogiro.tension_max), 3) / POSES
     rows.append(("CoGiRo", 8, 2 * comb(8, 5), t_ref))
     for m in (6, 8, 10, 12):
         A, q = random_structure(m, POSES)
-        t = best_of(lambda: margin_indices(A, q, 10.0, 5000.0), 3) / POSES
+        t = best_time(lambda: margin_indices(A, q, 10.0, 5000.0), 3) / POSES
         rows.append((f"random {m} cables", m, 2 * comb(m, 5), t))
     print(f"{'robot':<18} {'m':>3} {'facets':>7} {'us/pose':>9} {'x CoGiRo':>9}")
     for name, m, facets, t in rows:

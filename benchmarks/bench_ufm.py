@@ -28,8 +28,6 @@ from common import (  # noqa: E402
     REFERENCE_REVISION,
     STUDIES_REVISION,
     best_interleaved,
-    best_of,
-    best_of_many,
     config,
     reference,
 )
@@ -37,6 +35,7 @@ from common import (  # noqa: E402
 KERNEL_REVISION = "70a7a15"  # the hand-written UFM kernel, before the robot path replaced it
 SEARCH_REVISION = STUDIES_REVISION  # phi_Max of designs by the full scan and bisection of every azimuth
 
+from fastcdpr.core.timing import best_time  # noqa: E402
 from fastcdpr.papers.ufm.disturbance import worst_case  # noqa: E402
 from fastcdpr.papers.ufm.mechanism import UFM  # noqa: E402
 from fastcdpr.core.pso import PSOSettings  # noqa: E402
@@ -63,23 +62,23 @@ def main():
     n = 1_000_000
     theta, phi = rng.uniform(0, 2 * np.pi, n), rng.uniform(0, np.radians(60), n)
 
-    batched = best_of(lambda: tensions(ufm, theta, phi), repeat=3)
-    chunk = best_of_many(lambda: tensions(ufm, theta[:CHUNK], phi[:CHUNK]), 2.0) / CHUNK
+    batched = best_time(lambda: tensions(ufm, theta, phi), 3)
+    chunk = best_time(lambda: tensions(ufm, theta[:CHUNK], phi[:CHUNK]), 1000, seconds=2.0) / CHUNK
     old = reference("mechanisms.ufm")
     old_ufm = old.UFM.from_config(cfg["model"], cfg["designs"]["preliminary"])
-    old_chunk = best_of_many(lambda: old.tensions(old_ufm, theta[:CHUNK], phi[:CHUNK]), 2.0) / CHUNK
+    old_chunk = best_time(lambda: old.tensions(old_ufm, theta[:CHUNK], phi[:CHUNK]), 1000, seconds=2.0) / CHUNK
     kernel = reference("mechanisms.ufm", KERNEL_REVISION)
     kernel_ufm = kernel.UFM.from_config(cfg["model"], cfg["designs"]["preliminary"])
-    kernel_chunk = best_of_many(lambda: kernel.tensions(kernel_ufm, theta[:CHUNK], phi[:CHUNK]), 2.0) / CHUNK
+    kernel_chunk = best_time(lambda: kernel.tensions(kernel_ufm, theta[:CHUNK], phi[:CHUNK]), 1000, seconds=2.0) / CHUNK
     m = 2000
-    loop = best_of(lambda: [tensions(ufm, theta[i], phi[i]) for i in range(m)], repeat=3) / m
+    loop = best_time(lambda: [tensions(ufm, theta[i], phi[i]) for i in range(m)], 3) / m
 
     search = cfg["phimax"]
     az = np.radians(azimuth_grid_deg(search["azimuth_step_deg"]))
     margins = lambda t, p: pose_margins(ufm, t, p)  # noqa: E731
     args = (np.radians(search["tilt_upper_deg"]), np.radians(search["scan_step_deg"]))
-    profile = best_of(lambda: tilt_limits(margins, az, *args, np.radians(search["tolerance_deg"])))
-    profile_1e4 = best_of(lambda: tilt_limits(margins, az, *args, np.radians(1e-4)))
+    profile = best_time(lambda: tilt_limits(margins, az, *args, np.radians(search["tolerance_deg"])))
+    profile_1e4 = best_time(lambda: tilt_limits(margins, az, *args, np.radians(1e-4)))
 
     opt = cfg["optimize"]
     problem = DesignProblem(ufm, opt["parameters"], cfg["bounds"], opt["min_radius_gap_m"], cfg["design_search"])
@@ -96,16 +95,16 @@ def main():
         raise AssertionError("phi_Max of the designs differs from the full search")
 
     optimised = UFM.from_config(cfg["model"], cfg["designs"]["optimised_paper"])
-    grid_time = best_of(lambda: tension_grid_table({"paper": optimised}, cfg["tension_grid"]), repeat=3)
+    grid_time = best_time(lambda: tension_grid_table({"paper": optimised}, cfg["tension_grid"]), 3)
     dist = cfg["disturbance"]
     model = elastic_model(optimised, dist)
     theta = np.radians(np.arange(0.0, 360.0, dist["azimuth_step_deg"]))
     rests = [rest_state(model, theta, np.radians(phi)) for phi in dist["tilts_deg"]]
-    exact = best_of(lambda: [worst_case(model, r, dist["moment_ratio"], dist["worst_case_iterations"]) for r in rests], 3)
+    exact = best_time(lambda: [worst_case(model, r, dist["moment_ratio"], dist["worst_case_iterations"]) for r in rests], 3)
     rows_slow = []
     if "--quick" not in sys.argv:
-        pso = best_of(lambda: optimise_pso(problem, PSOSettings.from_config(opt["pso"])), repeat=1)
-        one_map = best_of(lambda: disturbance_table(optimised, dist, dist["tilts_deg"][-1]), repeat=1)
+        pso = best_time(lambda: optimise_pso(problem, PSOSettings.from_config(opt["pso"])), 1)
+        one_map = best_time(lambda: disturbance_table(optimised, dist, dist["tilts_deg"][-1]), 1)
         rows_slow = [
             (f"eq. (16) PSO, {opt['pso']['n_particles']} x {opt['pso']['iterations']}", f"{pso:.1f} s", "< 120 s"),
             (f"disturbance map phi = {dist['tilts_deg'][-1]:g} (paper's method + exact)", f"{one_map:.1f} s",

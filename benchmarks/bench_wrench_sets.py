@@ -19,7 +19,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
-from common import REFERENCE_REVISION, best_interleaved, best_of, best_of_many, config_cdfp, reference  # noqa: E402
+from common import REFERENCE_REVISION, best_interleaved, config_cdfp, reference  # noqa: E402
+
+from fastcdpr.core.timing import best_time  # noqa: E402
 
 from fastcdpr.core import wrench_sets as ws  # noqa: E402
 from fastcdpr.papers.cdfp.mechanism import (  # noqa: E402
@@ -41,7 +43,7 @@ def kernel_ratios(cdfp, theta, zenith) -> list[tuple[str, str, float, float]]:
     chunks = [(A[i : i + CHUNK], q[i : i + CHUNK]) for i in range(0, len(A), CHUNK)]
 
     def per_pose(fn):
-        return sum(best_of_many(lambda: fn(a, b), 1.0) for a, b in chunks) / len(A)
+        return sum(best_time(lambda: fn(a, b), 1000, seconds=1.0) for a, b in chunks) / len(A)
 
     solve = per_pose(lambda a, b: np.linalg.solve(a, b[..., None]))
     kernel = per_pose(lambda a, b: ws.margin_indices(a, b, lo, hi))
@@ -69,9 +71,9 @@ def cogiro_map() -> list[tuple[str, str, float, float]]:
     A, q = st.A.reshape(-1, 6, 8), st.q.reshape(-1, 6)
     lo, hi = robot.tension_min, robot.tension_max
     chunks = [(A[i : i + CHUNK], q[i : i + CHUNK]) for i in range(0, len(A), CHUNK)]
-    kernel = sum(best_of_many(lambda: ws.margin_indices(a, b, lo, hi), 1.0) for a, b in chunks)
-    whole = best_of(lambda: fc.margins(robot, x), 3)
-    general = best_of(lambda: ws.indices_from_facets(ws.hyperplane_shifting(A, lo, hi, general=True), q, 6, 3), 1)
+    kernel = sum(best_time(lambda: ws.margin_indices(a, b, lo, hi), 1000, seconds=1.0) for a, b in chunks)
+    whole = best_time(lambda: fc.margins(robot, x), 3)
+    general = best_time(lambda: ws.indices_from_facets(ws.hyperplane_shifting(A, lo, hi, general=True), q, 6, 3), 1)
     n = len(A)
     return [
         ("CoGiRo (8 cables) margin_indices, chunks", f"{n} poses", kernel, kernel / n),
@@ -86,7 +88,7 @@ def main():
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     th, ze = grid_rad(1.0, 360.0, False), grid_rad(1.0, 50.0, True)
     n_map = len(th) * len(ze)
-    t_map = best_of(lambda: cdfp_index_map(cdfp, th, ze), 5)
+    t_map = best_time(lambda: cdfp_index_map(cdfp, th, ze), 5)
 
     rng = np.random.default_rng(0)
     poses = np.stack([rng.uniform(0, 2 * np.pi, 20), rng.uniform(0, d(50.0), 20)], axis=1)
@@ -95,11 +97,11 @@ def main():
     method1 = best_interleaved({"old": lambda: [old.margin_indices_method1(A, q, lo, hi) for A, q in mats],
                                 "new": lambda: [ws.margin_indices_method1(A, q, lo, hi) for A, q in mats]}, rounds=3)
     t_m1_old, t_m1 = method1["old"] / len(mats), method1["new"] / len(mats)
-    t_m2 = best_of(lambda: [ws.margin_indices(A, q, lo, hi) for A, q in mats], 3) / len(mats)
+    t_m2 = best_time(lambda: [ws.margin_indices(A, q, lo, hi) for A, q in mats], 3) / len(mats)
     dirs = rng.normal(size=(len(mats), 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
     pairs = list(zip(mats, dirs))
-    t_lp = best_of(lambda: [ws.lp_max_step(A, q, np.r_[u, 0, 0, 0], lo, hi) for (A, q), u in pairs], 2) / len(pairs)
+    t_lp = best_time(lambda: [ws.lp_max_step(A, q, np.r_[u, 0, 0, 0], lo, hi) for (A, q), u in pairs], 2) / len(pairs)
 
     rows = kernel_ratios(cdfp, th, ze) + cogiro_map() + [
         ("method II, full map (FMI+MMI+tensions)", f"{n_map} poses", t_map, t_map / n_map),

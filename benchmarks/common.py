@@ -1,5 +1,6 @@
-"""What the benchmarks share: the config, the adopted CDFP, best-of timers and the library
-as it was before the speed work (issue 12), to measure speed-ups in one run."""
+"""What the benchmarks share: the config, the adopted CDFP, an interleaved timer (on the
+library's one timer, :mod:`fastcdpr.core.timing`, whose ``best_time`` the benchmarks call) and
+the library as it was before the speed work (issue 12), to measure speed-ups in one run."""
 
 import importlib
 import io
@@ -13,6 +14,7 @@ from pathlib import Path
 
 import yaml
 
+from fastcdpr.core.timing import call_times
 from fastcdpr.workflow.heap import keep_freed_memory
 
 keep_freed_memory()  # as the workflow's jobs run (fastcdpr.workflow.heap)
@@ -35,29 +37,6 @@ def config_cdfp():
     return adopted_cdfp(c["model"], c["pitch_schedule"], c["geometry"], None)[0]
 
 
-def best_of(fn, repeat: int = 5) -> float:
-    """The shortest wall time (s) of ``repeat`` calls of ``fn``."""
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
-
-
-def best_of_many(fn, seconds: float = 2.0, max_repeat: int = 1000) -> float:
-    """The shortest wall time (s) of repeated calls of ``fn`` for about ``seconds``: on a
-    shared machine the minimum of many short runs is the uninterrupted cost."""
-    best, start = float("inf"), time.perf_counter()
-    for _ in range(max_repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-        if t0 - start > seconds:
-            break
-    return best
-
-
 def best_interleaved(fns: dict, seconds: float = 4.0, rounds: int | None = None, clock=time.perf_counter,
                      seed: int = 0) -> dict:
     """The shortest time (s, by ``clock``) of each function of ``fns``, called in turn (in a
@@ -70,9 +49,7 @@ def best_interleaved(fns: dict, seconds: float = 4.0, rounds: int | None = None,
     best, names, start, done = dict.fromkeys(fns, float("inf")), list(fns), time.perf_counter(), 0
     while (done < rounds) if rounds is not None else (time.perf_counter() - start < seconds):
         for name in rng.permutation(names):
-            t0 = clock()
-            fns[name]()
-            best[name] = min(best[name], clock() - t0)
+            best[name] = min(best[name], float(call_times(fns[name], clock=clock)[0]))
         done += 1
     return best
 

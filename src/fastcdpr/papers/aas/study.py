@@ -9,7 +9,6 @@ kept apart (:func:`timings_table`) because they vary from run to run.
 
 import dataclasses
 import math
-import time
 
 import numpy as np
 import pandas as pd
@@ -30,6 +29,7 @@ from fastcdpr.core.robots.catenary_solvers import (
     straight_cable_initial_guess,
 )
 from fastcdpr.core.robots.model import Poses
+from fastcdpr.core.timing import median_time
 
 CABLES = np.arange(1, 7)
 METHODS = ("iteration", "aas")
@@ -298,13 +298,6 @@ def solve_iteration_generic(mech: SixTowerCDPR, position, rotation, solver: dict
 
 
 
-def _median_time(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
 
 
 def timings_table(
@@ -342,7 +335,7 @@ def timings_table(
                 run = lambda: [one(pos[k], rot[k]) for k in range(pos.shape[0])]  # noqa: E731
             one(pos[0], rot[0]) if not batched else run()  # warm-up
             rows.append(
-                {"case": case, "mode": mode, "poses": int(pos.shape[0]), "method": method, "wall_time_s": _median_time(run, repeats), "repeats": repeats}
+                {"case": case, "mode": mode, "poses": int(pos.shape[0]), "method": method, "wall_time_s": median_time(run, repeats), "repeats": repeats}
             )
     return pd.DataFrame(rows)
 

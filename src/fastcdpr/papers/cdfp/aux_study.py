@@ -25,6 +25,7 @@ from fastcdpr.core import wrench_sets as ws
 from fastcdpr.papers.cdfp.mechanism import CDFP
 from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_table, planar_robot
 from fastcdpr.core.ties import first_maximum
+from fastcdpr.core.timing import best_time
 
 SCHEMES = (("none", 0), ("one", 1), ("three", 3))  # scheme name, branch count
 MAX_BRANCHES = 3
@@ -537,17 +538,6 @@ SPEED_TARGETS = {"one-branch map": 1.0, "three-branch LP map": 60.0, "one wind r
                  "wind ensemble": 30.0}  # fmt: skip  # issue 7 targets, s (reported, not tested)
 
 
-def _best_time(call, repeats: int) -> float:
-    import time
-
-    best = np.inf
-    for _ in range(max(1, int(repeats))):
-        t0 = time.perf_counter()
-        call()
-        best = min(best, time.perf_counter() - t0)
-    return float(best)
-
-
 def aux_timing_table(
     cdfp: CDFP, auxiliary: dict, maps_theta_zenith: tuple, s: dict, filt: wd.GustFilter, seeds: int, repeats: int,
     workers: int,
@@ -575,11 +565,11 @@ def aux_timing_table(
         aux.optimize_branches_lp(am, three.force_min_N, three.force_max_N, mmi_min, cdfp.weight_N, workers=workers)
 
     n = th.size
-    rows = [("one-branch map", n, _best_time(one_map, repeats), 0.014),
-            ("three-branch LP map", n, _best_time(lp_map, repeats), 0.032),
-            ("one wind run, three schemes", 1, _best_time(lambda: run_wind(cdfp, auxiliary, s, filt, [0], True), repeats),
+    rows = [("one-branch map", n, best_time(one_map, repeats), 0.014),
+            ("three-branch LP map", n, best_time(lp_map, repeats), 0.032),
+            ("one wind run, three schemes", 1, best_time(lambda: run_wind(cdfp, auxiliary, s, filt, [0], True), repeats),
              np.nan),
-            ("wind ensemble", seeds, _best_time(lambda: run_wind(cdfp, auxiliary, s, filt, range(seeds), False), repeats),
+            ("wind ensemble", seeds, best_time(lambda: run_wind(cdfp, auxiliary, s, filt, range(seeds), False), repeats),
              np.nan)]  # fmt: skip
     return pd.DataFrame([{"task": task, "units": units, "unit": "poses" if "map" in task else "runs", "seconds": sec,
                           "seconds_per_unit": sec / units, "target_s": SPEED_TARGETS[task], "meets_target": sec < SPEED_TARGETS[task],

@@ -8,7 +8,6 @@ later study extends with auxiliary branches (sec. 3.4, 4.2, 4.3) take the branch
 the auxiliary wrench as arguments (``branches``, ``extra_wrench``).
 """
 
-import time
 from dataclasses import replace
 from typing import Sequence
 
@@ -19,6 +18,7 @@ from fastcdpr.core import wrench_sets as ws
 from fastcdpr.core.balance import solve_batched
 from fastcdpr.papers.cdfp.constraints import cdfp_geometry_errors
 from fastcdpr.core.progress_bar import progress
+from fastcdpr.core.timing import median_time
 from fastcdpr.papers.cdfp.mechanism import (
     CDFP,
     STAT_NAMES,
@@ -563,23 +563,13 @@ def timing_table(cdfp: CDFP, poses_deg: Sequence[Sequence[float]], maps: dict, r
             ("II", lambda: ws.margin_indices(A, q, lo, hi), 200),
         ):
             rows.append({"method": method, "variant": "one pose per call", "theta_deg": theta_deg,
-                         "zenith_deg": zenith_deg, "seconds_per_pose": _median_time(call, repeats, inner)})
+                         "zenith_deg": zenith_deg, "seconds_per_pose": median_time(call, repeats, inner)})
     theta, zenith = pose_grid_deg(maps)
     n = theta.size * zenith.size
     rows.append({"method": "II", "variant": f"batched over the {theta.size} x {zenith.size} map", "theta_deg": np.nan,
                  "zenith_deg": np.nan,
-                 "seconds_per_pose": _median_time(lambda: margins_table(cdfp, theta, zenith), repeats, 1) / n})
+                 "seconds_per_pose": median_time(lambda: margins_table(cdfp, theta, zenith), repeats, 1) / n})
     return pd.DataFrame(rows)
-
-
-def _median_time(call, repeats: int, inner: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        for _ in range(inner):
-            call()
-        times.append((time.perf_counter() - t0) / inner)
-    return float(np.median(times))
 
 
 PAPER_TIMINGS = [  # sec. 4.3 (MATLAB fmincon, i7-12700F): solving the auxiliary force(s) per pose
