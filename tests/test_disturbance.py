@@ -263,3 +263,40 @@ def test_bad_model_arguments_are_rejected(optimised):
     many = replace(optimised, design=replace(optimised.design, r_p=np.array([1.6, 1.7])))
     with pytest.raises(ValueError, match="one design"):
         ElasticUFM(many, EA).frame
+
+
+def test_zyx_rate_matrix_is_the_angular_velocity_of_the_angle_rates():
+    from fastcdpr.core.rotations import zyx_rate_matrix
+
+    angles = np.random.default_rng(3).uniform(-1.5, 1.5, (20, 3))
+    r, d = zyx_matrix_and_derivatives(angles)
+    spin = d @ np.swapaxes(r, -1, -2)[:, None]  # [omega_k]x = dR/dangle_k R^T
+    omega = np.stack([spin[..., 2, 1], spin[..., 0, 2], spin[..., 1, 0]], axis=-1)  # (20, k, 3)
+    np.testing.assert_allclose(zyx_rate_matrix(angles), np.swapaxes(omega, -1, -2), atol=1e-15)
+
+
+@pytest.mark.parametrize("displaced", [False, True])
+def test_the_generic_stiffness_in_zyx_angles_is_the_platform_stiffness(model, rest, displaced):
+    """The core's K (any robot, small rotations) of the UFM's robot, taken to [t_p; ZYX angles]
+    by :func:`fastcdpr.core.elastic.in_zyx_angles`, is the UFM's own eq (22) K and dT/dX, at
+    the rest poses and at displaced ones (tensions eq (19) of the pose). About the star origin
+    (moment point 'star') the moment is m_M + t_p x F: K_S = K_M + [t_p]x K_F, plus [F]x on the
+    translation columns where the net force F is not zero (displaced poses)."""
+    from fastcdpr.core.elastic import elastic_stiffness, in_zyx_angles
+    from fastcdpr.core.robots.model import Poses
+    from fastcdpr.core.rotations import euler_matrix
+
+    pose = rest.pose + displaced * np.random.default_rng(5).normal(0.0, [0.02] * 3 + [0.01] * 3, rest.pose.shape)
+    k_zyx, dt_zyx, t = stiffness(model, rest, pose)
+    robot = replace(ufm_model(model.ufm), ea=np.full(6, model.ea_N))
+    base = ufm_poses({"z_p": model.ufm.design.z_p}, THETA, np.radians(50.0)).base_rotation
+    small = elastic_stiffness(robot, Poses(pose[:, :3], euler_matrix("ZYX", pose[:, 3:]), base), t)
+    el = in_zyx_angles(small, pose[:, 3:])
+    k = el.stiffness.copy()
+    if model.moment_point == "star":
+        k[:, 3:] += skew(pose[:, :3]) @ el.stiffness[:, :3]
+        k[:, 3:, :3] += skew(net_wrench(model, rest, pose)[0][:, :3])
+        assert displaced or np.abs(net_wrench(model, rest, pose)[0][:, :3]).max() < 1e-6 * model.ufm.weight_N
+    np.testing.assert_allclose(k, k_zyx, rtol=0, atol=1e-12 * np.abs(k_zyx).max())
+    np.testing.assert_allclose(el.tension_gradient, dt_zyx, rtol=0, atol=1e-12 * np.abs(dt_zyx).max())
+    assert not np.allclose(small.stiffness[:, :, 3:], k_zyx[:, :, 3:], rtol=1e-3)  # the change of coordinates matters

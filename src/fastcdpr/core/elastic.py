@@ -19,7 +19,7 @@ import numpy as np
 
 from fastcdpr.core.cables.outlet import outlet_cable, outlet_direction_gradient
 from fastcdpr.core.cables.pulley import pulley_cable, pulley_gradient
-from fastcdpr.core.rotations import skew
+from fastcdpr.core.rotations import skew, zyx_rate_matrix
 from fastcdpr.core.ties import first_minimum
 from fastcdpr.core.robots.model import Poses, Robot, as_poses, statics
 
@@ -95,6 +95,18 @@ def elastic_stiffness(robot: Robot, poses, tension: np.ndarray) -> Elastic:
         com = np.einsum("...ij,j->...i", poses.rotation, robot.centre_of_mass)
         dw[..., 3:, 3:] += skew(force) @ skew(com)  # d(r x F) = (dtheta x r) x F = [F]x [r]x dtheta
     return Elastic(-dw, dt, tension)
+
+
+def in_zyx_angles(elastic: Elastic, angles: np.ndarray) -> Elastic:
+    """:func:`elastic_stiffness` in the coordinates X' = [p; ZYX angles (a, b, c)] of the pose
+    (rad; R = Rz(a) Ry(b) Rx(c), ``angles`` (..., 3) those of the pose's R), e.g. the ufm
+    paper's eq (22): dX = T dX' with T = diag(I, J), J = :func:`fastcdpr.core.rotations.
+    zyx_rate_matrix` (d(small rotation) = J d(angles)), so K' = -dW/dX' = K T and dT/dX' =
+    dT/dX T at any pose. The wrench W itself is unchanged (the same force and moment, N and
+    N m), so no dJ/dangles term enters; it would only for the generalised forces J^T m."""
+    t = zyx_rate_matrix(angles)
+    change = lambda m: np.concatenate([m[..., :3], m[..., 3:] @ t], axis=-1)  # noqa: E731  (M T, T block diagonal)
+    return Elastic(change(elastic.stiffness), change(elastic.tension_gradient), elastic.tension)
 
 
 def critical_direction(sensitivity: np.ndarray, tension: np.ndarray, ratio: float):

@@ -124,3 +124,16 @@ def zyx_matrix_and_derivatives(angles: np.ndarray) -> tuple[np.ndarray, np.ndarr
     d[..., 1, 2, 0], d[..., 1, 2, 1], d[..., 1, 2, 2] = -cb, -sb_sc, -sb_cc
     d[..., 2, :, 0], d[..., 2, :, 1], d[..., 2, :, 2] = 0.0, r[..., :, 2], -r[..., :, 1]
     return r, d
+
+
+def zyx_rate_matrix(angles: np.ndarray) -> np.ndarray:
+    """J (..., 3, 3) with omega = J d[a, b, c]/dt for R = Rz(a) Ry(b) Rx(c) (``angles`` (..., 3),
+    rad; omega the angular velocity in the base frame, [omega]x = dR/dt R^T): its columns are
+    e_z, Rz(a) e_y and Rz(a) Ry(b) e_x."""
+    a, b = np.moveaxis(np.asarray(angles, dtype=float), -1, 0)[:2]
+    ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
+    j = np.zeros(a.shape + (3, 3))
+    j[..., 2, 0] = 1.0
+    j[..., 0, 1], j[..., 1, 1] = -sa, ca
+    j[..., 0, 2], j[..., 1, 2], j[..., 2, 2] = ca * cb, sa * cb, -sb
+    return j
