@@ -8,7 +8,6 @@ later study extends with auxiliary branches (sec. 3.4, 4.2, 4.3) take the branch
 the auxiliary wrench as arguments (``branches``, ``extra_wrench``).
 """
 
-import time
 from dataclasses import replace
 from typing import Sequence
 
@@ -16,8 +15,10 @@ import numpy as np
 import pandas as pd
 
 from fastcdpr.core import wrench_sets as ws
+from fastcdpr.core.balance import solve_batched
 from fastcdpr.papers.cdfp.constraints import cdfp_geometry_errors
 from fastcdpr.core.progress_bar import progress
+from fastcdpr.core.timing import median_time
 from fastcdpr.papers.cdfp.mechanism import (
     CDFP,
     STAT_NAMES,
@@ -29,7 +30,6 @@ from fastcdpr.papers.cdfp.mechanism import (
     fit_geometry,
     grid_rad,
     targets_from_config,
-    unique_tensions,
 )
 from fastcdpr.core.ties import idxmin
 
@@ -184,7 +184,7 @@ def planar_example_table(example: dict) -> pd.DataFrame:
                      "d_N": slack[i] / wf[i] if wf[i] > ws.PARALLEL_TOL else np.inf, "redundant": not touches})
     m2 = robot.indices()
     m1 = ws.margin_indices_method1(A, q, lo, hi, n_force=2)
-    t = np.linalg.solve(A, q) if not m2.singular else np.full(3, np.nan)
+    t = solve_batched(A, q, np.asarray(m2.singular))
     rows.append({"element": "state", "index": 1, "fx_N": q[0], "fz_N": q[1], "my_Nm": q[2],
                  "fmi_method1_N": float(m1.fmi), "fmi_method2_N": float(m2.fmi), "mmi_method1_Nm": float(m1.mmi),
                  "mmi_method2_Nm": float(m2.mmi), "feasible": bool(m2.feasible), "margin": float(m2.margin),
@@ -428,7 +428,7 @@ def method1_table(
 
 
 def _min_tension(A, q, singular):
-    return unique_tensions(A, q, singular).min(axis=-1)
+    return solve_batched(A, q, singular).min(axis=-1)
 
 
 def _margin_frame(cdfp, theta_deg, zenith_deg, branches, method, ind, t_min):
@@ -563,23 +563,13 @@ def timing_table(cdfp: CDFP, poses_deg: Sequence[Sequence[float]], maps: dict, r
             ("II", lambda: ws.margin_indices(A, q, lo, hi), 200),
         ):
             rows.append({"method": method, "variant": "one pose per call", "theta_deg": theta_deg,
-                         "zenith_deg": zenith_deg, "seconds_per_pose": _median_time(call, repeats, inner)})
+                         "zenith_deg": zenith_deg, "seconds_per_pose": median_time(call, repeats, inner)})
     theta, zenith = pose_grid_deg(maps)
     n = theta.size * zenith.size
     rows.append({"method": "II", "variant": f"batched over the {theta.size} x {zenith.size} map", "theta_deg": np.nan,
                  "zenith_deg": np.nan,
-                 "seconds_per_pose": _median_time(lambda: margins_table(cdfp, theta, zenith), repeats, 1) / n})
+                 "seconds_per_pose": median_time(lambda: margins_table(cdfp, theta, zenith), repeats, 1) / n})
     return pd.DataFrame(rows)
-
-
-def _median_time(call, repeats: int, inner: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        for _ in range(inner):
-            call()
-        times.append((time.perf_counter() - t0) / inner)
-    return float(np.median(times))
 
 
 PAPER_TIMINGS = [  # sec. 4.3 (MATLAB fmincon, i7-12700F): solving the auxiliary force(s) per pose
