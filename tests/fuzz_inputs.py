@@ -209,9 +209,9 @@ def _robot_faults(robot) -> list[str]:
         faults.append("tension bounds unordered or negative")
     if robot.m < 6 or len(set(robot.cable_names)) != robot.m:
         faults.append("fewer than 6 cables or a name twice")
-    radii = np.asarray(robot.outlet_radius if robot.outlet_radius is not None else [], dtype=float)
-    if (radii[np.isfinite(radii)] > 1e3).any() or not np.isfinite(robot.ea[np.isfinite(robot.ea)]).all():
-        faults.append("outlet radius or EA out of range")
+    radii = [np.asarray(getattr(g, "radius", []), dtype=float) for g in robot.cables]  # outlet and pulley radii
+    if any((r > 1e3).any() or not np.isfinite(r).all() for r in radii) or not np.isfinite(robot.ea[np.isfinite(robot.ea)]).all():
+        faults.append("pulley radius or EA out of range")
     return faults or _analysis_faults(robot)
 
 

@@ -114,8 +114,9 @@ def _caspr_pulley_exit(r_f, v_f, r_b, radius):
 
 def test_carocas_rotating_pulleys_are_outlet_pulleys_as_caspr_computes_them():
     robot = fc.load_robot(MODELS / "CAROCA" / "CAROCA_cables.xml").subset("with_rotating_pulleys")
-    np.testing.assert_array_equal(robot.outlet_radius, 0.045)
-    np.testing.assert_array_equal(robot.outlet_axis, np.tile([0.0, 0.0, -1.0], (8, 1)))  # towards the winch
+    (outlets,) = robot.cables
+    np.testing.assert_array_equal(outlets.radius, 0.045)
+    np.testing.assert_array_equal(outlets.axis, np.tile([0.0, 0.0, -1.0], (8, 1)))  # towards the winch
     np.testing.assert_array_equal(robot.frame_points[0], [1.659, -2.850, 3.221])  # <fixed_location>
     pose = np.array([0.3, -0.2, 1.2, 0.1, -0.05, 0.2])
     s = statics(robot, pose)
@@ -152,7 +153,9 @@ def test_a_rotating_pulley_against_a_hand_computed_case(tmp_path):
     robot = fc.load_robot(path, mass_kg=1.0)
     pose = [2.0, 0.0, -1.0, 0.0, 0.0, 0.0]
     np.testing.assert_allclose(statics(robot, pose).A[:3, 0], [0.0, 0.0, 1.0], atol=1e-15)
-    cable = outlet_cable(robot.frame_points[0], robot.outlet_axis[0], robot.outlet_radius[0], [2.0, 0.0, -1.0])
+    outlets = next(g for g in robot.cables if 0 in g.index)
+    assert outlets.name == "outlet" and list(outlets.index) == [0]
+    cable = outlet_cable(robot.frame_points[0], outlets.axis[0], outlets.radius[0], [2.0, 0.0, -1.0])
     np.testing.assert_allclose(cable.tangent, [2.0, 0.0, 0.0], atol=1e-15)
     assert cable.wrap == pytest.approx(np.pi) and cable.length == pytest.approx(np.pi + 1.0)
 

@@ -83,7 +83,10 @@ def test_analytic_stiffness_equals_central_differences(setting, name):
     robot = fc.load_robot(fc.shipped_robot(name.removesuffix("_outlets")))
     if name.endswith("_outlets"):  # every cable over a 0.15 m outlet pulley swivelling about a tilted axis
         axis = np.array([0.3, -0.2, 1.0]) / np.linalg.norm([0.3, -0.2, 1.0])
-        robot = replace(robot, outlet_radius=np.full(robot.m, 0.15), outlet_axis=np.tile(axis, (robot.m, 1)))
+        from fastcdpr.cables.outlet import OutletCables
+
+        outlets = OutletCables.from_rows(range(robot.m), [{"radius": 0.15, "axis": axis}] * robot.m)
+        robot = replace(robot, cables=(outlets,))
     name = name.removesuffix("_outlets")
     robot = replace(robot, ea=np.full(robot.m, 1e5 if name == "cogiro" else setting[5]),
                     centre_of_mass=np.array([0.1, -0.05, 0.2]), com_in_base=False)

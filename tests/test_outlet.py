@@ -80,7 +80,7 @@ POSES = np.array([[0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [1.0, 0.5, 2.5, 0.1, -0.05, 0.
 
 def test_structure_matrix_is_minus_the_derivative_of_the_lengths():
     robot = robot_from_text(outlet_robot(0.15))
-    assert robot.has_outlet().all() and np.allclose(robot.outlet_axis, [0.0, 0.0, 1.0])
+    assert [g.name for g in robot.cables] == ["outlet"] and np.allclose(robot.cables[0].axis, [0.0, 0.0, 1.0])
     poses = fc.poses(robot, POSES)
     a = statics(robot, poses).A
     h = 1e-6

@@ -9,6 +9,7 @@ import pytest
 
 import fastcdpr as fc
 from fastcdpr.cables.pulley import pulley_direction
+from fastcdpr.cables.straight import StraightCables
 from fastcdpr.robots.model import statics
 
 from .test_caspr_models import MODELS
@@ -30,9 +31,10 @@ def _poses(robot, n=5, seed=3):
 
 
 def test_a_robot_mixing_pulley_and_straight_cables_takes_each_column_from_its_model(ufm):
-    mixed_models = tuple("straight" if i % 2 else "pulley" for i in range(ufm.m))
-    mixed = dataclasses.replace(ufm, models=mixed_models)
-    straight = dataclasses.replace(ufm, models=("straight",) * ufm.m)
+    odd, even = np.arange(1, ufm.m, 2), np.arange(0, ufm.m, 2)
+    mixed = dataclasses.replace(ufm, cables=(ufm.cables[0].take(even, even), StraightCables.from_rows(odd, [{}] * len(odd))))
+    assert mixed.models == tuple("straight" if i % 2 else "pulley" for i in range(ufm.m))
+    straight = dataclasses.replace(ufm, cables=(StraightCables.from_rows(range(ufm.m), [{}] * ufm.m),))
     x = _poses(ufm)
     got, pulleys, chords = statics(mixed, x), statics(ufm, x), statics(straight, x)
     pick = mixed.is_("pulley")
@@ -48,7 +50,8 @@ def test_the_pulley_columns_are_the_resultant_direction_of_the_pulley_model(ufm)
     poses = fc.poses(ufm, _poses(ufm, n=3))
     s = statics(ufm, poses)
     arms = np.einsum("nij,mj->nmi", poses.rotation, ufm.platform_points)
-    u = np.stack(pulley_direction(ufm.frame_points, ufm.far_frame_points, arms + poses.position[:, None, :], ufm.pulley_radius), axis=-1)
+    (pulleys,) = ufm.cables
+    u = np.stack(pulley_direction(ufm.frame_points, pulleys.far_frame_points, arms + poses.position[:, None, :], pulleys.radius), axis=-1)
     np.testing.assert_allclose(np.swapaxes(s.A[:, :3, :], -1, -2), u, atol=1e-13)
     np.testing.assert_allclose(np.swapaxes(s.A[:, 3:, :], -1, -2), np.cross(arms, u), atol=1e-12)
 
@@ -71,16 +74,19 @@ def _robots():
 
 @pytest.mark.parametrize("robot", _robots(), ids=lambda r: r.name)
 def test_a_robot_cannot_be_changed(robot):
-    arrays = [f.name for f in dataclasses.fields(robot) if isinstance(getattr(robot, f.name), np.ndarray)]
-    assert {"frame_points", "platform_points", "tension_min", "tension_max", "centre_of_mass"} <= set(arrays)
-    for name in arrays:
-        a = getattr(robot, name)
+    arrays = [(robot, f.name) for f in dataclasses.fields(robot) if isinstance(getattr(robot, f.name), np.ndarray)]
+    assert {"frame_points", "platform_points", "tension_min", "tension_max", "centre_of_mass"} <= {n for _, n in arrays}
+    arrays += [(group, f.name) for group in robot.cables for f in dataclasses.fields(group)]  # its models' data
+    for owner, name in arrays:
+        a = getattr(owner, name)
         assert not a.flags.writeable, name
         if a.size:
             with pytest.raises(ValueError, match="read-only"):
                 a.flat[0] = 1.0
     with pytest.raises(dataclasses.FrozenInstanceError):
         robot.mass = 2.0
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        robot.cables[0].index = np.arange(robot.m)
     with pytest.raises(TypeError):
         robot.cable_sets["mine"] = (0, 1, 2, 3, 4, 5)
     with pytest.raises(TypeError):
@@ -102,15 +108,21 @@ def test_a_robot_batched_in_one_field_solves_each_geometry_as_its_own_robot(robo
         fc.load_robot(fc.shipped_robot(robot_file))
     shift = np.random.default_rng(5).normal(0.0, 0.05, (3,) + base.frame_points.shape)
     fields = {field: getattr(base, field) + shift}
+    far = {}
     if field == "frame_points" and base.is_("pulley").any():
-        fields["far_frame_points"] = base.far_frame_points + shift * [1.0, 1.0, 0.0]
+        (pulleys,) = base.cables
+        far = {k: pulleys.far_frame_points + shift[k] * [1.0, 1.0, 0.0] for k in range(3)}
+        fields["cables"] = (dataclasses.replace(pulleys, far_frame_points=np.stack(list(far.values()))),)
     batched = dataclasses.replace(base, **fields)
     assert batched.batch_shape == (3,)
     pose = fc.poses(base, np.r_[np.mean(base.frame_points, axis=0) * [1, 1, 0] + [0.1, -0.2, 2.0 if
                                 robot_file != "ufm" else -1.0], 0.05, 0.0, 0.1])
     st = statics(batched, pose)
     for k in range(3):
-        one = statics(dataclasses.replace(base, **{name: v[k] for name, v in fields.items()}), pose)
+        one = {name: v[k] for name, v in fields.items() if name != "cables"}
+        if far:
+            one["cables"] = (dataclasses.replace(base.cables[0], far_frame_points=far[k]),)
+        one = statics(dataclasses.replace(base, **one), pose)
         for got, expected in zip((st.A, st.q, st.chords), (one.A, one.q, one.chords)):  # q: the batch's or one
             got = np.broadcast_to(got, (3,) + np.shape(expected))
             np.testing.assert_allclose(got[k], expected, rtol=1e-12, atol=1e-12)

@@ -294,7 +294,8 @@ def test_a_robot_with_its_own_cable_per_cable_is_solved_cable_by_cable(mech, k2_
     robot = dataclasses.replace(
         mech.robot,
         ea=read_only(mech.ea * np.array([1.0, 0.5, 2.0, 1.0, 0.8, 1.5])),
-        weight_per_length=read_only(mech.robot.weight_per_length * np.array([1.0, 1.3, 0.7, 2.0, 1.0, 0.5])),
+        cables=(dataclasses.replace(mech.robot.cables[0], weight_per_length=read_only(
+            mech.robot.weight_per_length * np.array([1.0, 1.3, 0.7, 2.0, 1.0, 0.5]))),),
     )
     poses = _poses(K2, k2_attitude)
     sol = cat.solve_iteration(robot, poses, tol_length=1e-11, tol_force=1e-8)

@@ -228,8 +228,9 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
         robot = ufm_model(ufm)
         poses = ufm_poses({"z_p": ufm.design.z_p}, THETA[:20, None], PHI[None, :10])
         arms = poses.rotation @ np.swapaxes(robot.platform_points, -1, -2)  # (..., 3, 6), C order
-        u = pulley_direction(robot.frame_points, robot.far_frame_points,
-                             np.swapaxes(arms + poses.position[..., None], -1, -2), robot.pulley_radius)
+        (pulleys,) = robot.cables
+        u = pulley_direction(robot.frame_points, pulleys.far_frame_points,
+                             np.swapaxes(arms + poses.position[..., None], -1, -2), pulleys.radius)
         st = statics(robot, poses)
         assert np.array_equal(st.A[..., :3, :], np.stack(u, axis=-2))
         assert np.array_equal(st.A[..., 3:, :], np.cross(arms, np.stack(u, axis=-2), axis=-2))

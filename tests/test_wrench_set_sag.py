@@ -24,7 +24,7 @@ def centre():
 
 
 def test_straight_cable_limit_is_the_zonotope(fast, centre):
-    stiff = replace(fast, ea=np.full(6, 1e12), weight_per_length=np.zeros(6))
+    stiff = replace(fast, ea=np.full(6, 1e12), cables=(replace(fast.cables[0], weight_per_length=np.zeros(6)),))
     curves = sag_curves(stiff, centre, samples=5)
     assert np.max(curves.deviation) < 1e-9 * np.max(np.abs(curves.wrench))  # straight segments
     st = statics(stiff, centre)

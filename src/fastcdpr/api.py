@@ -157,10 +157,10 @@ def tensions(robot: Robot, poses, method: str = "auto", limits=None) -> Tensions
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     p = as_poses(robot, poses)
-    catenary = robot.is_("catenary").any()
     auto = method == "auto"
-    if auto:
-        method = "iteration" if catenary else "square" if robot.m == 6 else "closed_form"
+    if auto:  # a cable model may name its own method (catenary cables: iteration)
+        own = [g.tension_method for g in robot.cables if g.tension_method]
+        method = own[0] if own else "square" if robot.m == 6 else "closed_form"
     if method not in ("closed_form", "minimum_norm"):
         t, ok = _catenary_or_square(robot, p, method)
         return Tensions(t, ok, np.full(ok.shape, method, dtype=object))

@@ -1,46 +1,36 @@
 """Elastic cables on any robot: stiffness K = -dW/dX and the first-order worst disturbance.
 
-Cables are elastic chords (or pulley cables) of axial stiffness EA (``Robot.ea``): the
-unstrained lengths come from the rest pose and its tensions t0, L_i0 = L_i EA/(t0_i + EA),
-and at a displaced pose T_i = EA (L_i(X)/L_i0 - 1) (eqs (18)-(19) of the ufm paper, any
-cable model of :func:`fastcdpr.robots.model.statics`). The displacement X = [dp; dtheta] is
-a platform translation dp (m) and a small rotation dtheta (rad) about the base axes,
+Cables are elastic (axial stiffness EA, ``Robot.ea``): the unstrained lengths come from the
+rest pose and its tensions t0, L_i0 = L_i EA/(t0_i + EA), and at a displaced pose
+T_i = EA (L_i(X)/L_i0 - 1) (eqs (18)-(19) of the ufm paper), so dT_i/dX = k_i dL_i/dX with
+k_i = EA/L_i0 (a cable model may define its own k_i,
+:meth:`~fastcdpr.cables.model.CableModel.axial_stiffness`). The displacement X = [dp; dtheta]
+is a platform translation dp (m) and a small rotation dtheta (rad) about the base axes,
 R = exp([dtheta]x) R0. W(X) = A(X) T(X) - q(X) is the net wrench (cables and gravity) about
-the platform origin, zero at rest; K = -dW/dX and dT/dX are analytic (batched): per cable
-the derivatives of its length and force direction with respect to its platform point
-(straight: -e and -(I - e e^T)/L; pulley: :func:`fastcdpr.cables.pulley.pulley_gradient`;
-over an outlet pulley: :func:`fastcdpr.cables.outlet.outlet_direction_gradient`),
-chained through dc/dX = [I, -[R a]x], plus the moving arms and centre of mass.
+the platform origin, zero at rest; K = -dW/dX = -(A dT/dX + sum_i T_i dA_i/dX - dq/dX) and
+dT/dX are analytic (batched), each cable model giving its lengths and the derivatives of its
+lengths and structure-matrix columns (:meth:`~fastcdpr.cables.model.CableModel.pose_derivatives`),
+plus the moving centre of mass.
 """
 
 from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.cables.outlet import outlet_cable, outlet_direction_gradient
-from fastcdpr.cables.pulley import pulley_cable, pulley_gradient
 from fastcdpr.disturbance import critical_direction
 from fastcdpr.rotations import skew
 from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 
 
 def cable_lengths(robot: Robot, poses) -> np.ndarray:
-    """Cable lengths (..., m), m: chords, the wrapped length of pulley cables (eq (9) of the
-    ufm paper), or from the entry point over the outlet pulley (:mod:`fastcdpr.cables.outlet`)."""
+    """Cable lengths (..., m), m, each by its model (:meth:`~fastcdpr.cables.model.CableModel.lengths`):
+    chords, the wrapped length of pulley cables (eq (9) of the ufm paper), or from the entry
+    point over the outlet pulley (:mod:`fastcdpr.cables.outlet`)."""
     poses = as_poses(robot, poses)
-    st = statics(robot, poses)
-    length = np.linalg.norm(st.chords, axis=-1)
-    pulley = robot.is_("pulley")
-    if pulley.any():
-        centres = st.arms[..., pulley, :] + np.asarray(poses.position)[..., None, :]
-        cable = pulley_cable(robot.frame_points[pulley], robot.far_frame_points[pulley], centres, robot.pulley_radius[pulley])
-        length = length.copy()
-        length[..., pulley] = cable.length
-    outlet = robot.has_outlet()
-    if outlet.any():
-        anchors = st.arms[..., outlet, :] + np.asarray(poses.position)[..., None, :]
-        length = length.copy()
-        length[..., outlet] = outlet_cable(robot.frame_points[outlet], robot.outlet_axis[outlet], robot.outlet_radius[outlet], anchors).length
+    attach = statics(robot, poses).arms + np.asarray(poses.position)[..., None, :]
+    length = np.empty(attach.shape[:-1])
+    for group in robot.cables:
+        length[..., group.index] = group.lengths(robot.frame_points[..., group.index, :], attach[..., group.index, :])
     return length
 
 
@@ -55,41 +45,25 @@ class Elastic(NamedTuple):
 
 def elastic_stiffness(robot: Robot, poses, tension: np.ndarray) -> Elastic:
     """K = -dW/dX and dT/dX at rest poses with rest tensions ``tension`` (..., m) N."""
-    if not np.all(np.isfinite(robot.ea)):
-        raise ValueError(f"{robot.name}: stiffness needs ea_N on every cable")
     poses = as_poses(robot, poses)
     shape = np.broadcast_shapes(poses.shape, np.shape(tension)[:-1])
     poses = Poses(np.broadcast_to(poses.position, shape + (3,)), np.broadcast_to(poses.rotation, shape + (3, 3)),
                   None if poses.base_rotation is None else np.broadcast_to(poses.base_rotation, shape + (3, 3)))
     st = statics(robot, poses)
-    length = np.linalg.norm(st.chords, axis=-1)
-    u = st.A[..., :3, :].swapaxes(-1, -2)  # force directions (..., m, 3)
-    with np.errstate(invalid="ignore", divide="ignore"):  # straight cables: dL/dc = -e, de/dc = -(I - e e^T)/L
-        d_length = -u
-        d_dir = -(np.eye(3) - u[..., :, None] * u[..., None, :]) / length[..., None, None]
-    pulley = robot.is_("pulley")
-    if pulley.any():
-        centres = st.arms[..., pulley, :] + poses.position[..., None, :]
-        near, far = robot.frame_points[pulley], robot.far_frame_points[pulley]
-        grad = pulley_gradient(near, far, centres, robot.pulley_radius[pulley])
-        length[..., pulley] = pulley_cable(near, far, centres, robot.pulley_radius[pulley]).length
-        d_length[..., pulley, :], d_dir[..., pulley, :, :] = grad.length, grad.direction
-    outlet = robot.has_outlet()
-    if outlet.any():  # dL/dA = -d (the tangent property), so d_length is already right
-        anchors = st.arms[..., outlet, :] + poses.position[..., None, :]
-        args = robot.frame_points[outlet], robot.outlet_axis[outlet], robot.outlet_radius[outlet], anchors
-        length[..., outlet] = outlet_cable(*args).length
-        d_dir[..., outlet, :, :] = outlet_direction_gradient(*args)
+    attach = st.arms + poses.position[..., None, :]
     tension = np.asarray(tension, float)
-    k = robot.ea / (length * robot.ea / (tension + robot.ea))  # EA / L0 (eq (18)), N/m
-    arm_skew = skew(st.arms)  # (..., m, 3, 3)
-    dc = np.concatenate([np.broadcast_to(np.eye(3), arm_skew.shape), -arm_skew], axis=-1)  # dc_i/dX (..., m, 3, 6)
-    dt = k[..., None] * (d_length[..., None, :] @ dc)[..., 0, :]  # (..., m, 6)
-    d_force = u[..., :, None] * dt[..., None, :] + tension[..., None, None] * (d_dir @ dc)  # (..., m, 3, 6)
-    d_arm = np.concatenate([np.zeros_like(arm_skew), -arm_skew], axis=-1)
-    dw = np.empty(shape + (6, 6))
-    dw[..., :3, :] = d_force.sum(-3)
-    dw[..., 3:, :] = (arm_skew @ d_force - skew(u * tension[..., None]) @ d_arm).sum(-3)
+    m = robot.m
+    dl, d_column, k = np.empty(shape + (m, 6)), np.empty(shape + (m, 6, 6)), np.empty(shape + (m,))
+    for group in robot.cables:
+        i = group.index
+        length, dl[..., i, :], d_column[..., i, :, :] = group.pose_derivatives(
+            robot.frame_points[..., i, :], attach[..., i, :], st.arms[..., i, :])
+        try:
+            k[..., i] = group.axial_stiffness(length, tension[..., i], robot.ea[i])
+        except ValueError as err:
+            raise ValueError(f"{robot.name}: {err}") from None
+    dt = k[..., None] * dl  # (..., m, 6)
+    dw = st.A @ dt + np.einsum("...i,...ijk->...jk", tension, d_column)  # d(A T) = A dT + sum_i T_i dA_i
     if not robot.com_in_base:  # the weight's moment (R c) x F_g turns with the platform
         force = -st.q[..., :3]  # the gravity force (q is the wrench the cables supply)
         com = np.einsum("...ij,j->...i", poses.rotation, robot.centre_of_mass)

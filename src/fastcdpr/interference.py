@@ -1,7 +1,8 @@
 """Cable-cable and cable-platform interference at batched poses: minimum distances between
 segments (the cdfp paper's design constraint (4) asks that cables do not touch the end
-effector). Straight and catenary cables are their chords (sag not included), pulley cables
-the two chords from the pulley centre to their frame points.
+effector). Each cable is the straight pieces its model gives: straight and catenary cables
+their chords (sag not included), pulley cables the two chords from the pulley centre to their
+frame points.
 """
 
 from typing import NamedTuple
@@ -44,29 +45,35 @@ class Interference(NamedTuple):
 
 
 def _segments(robot: Robot, poses):
+    """The poses and the cables' straight pieces (:meth:`~fastcdpr.cables.model.CableModel.segments`),
+    segment-major: start and end (..., S m, 3), piece s of cable i at s m + i (a cable of fewer
+    pieces than S repeats its last), and the number of pieces S."""
     poses = as_poses(robot, poses)
-    st = statics(robot, poses)
-    attach = st.arms + np.asarray(poses.position)[..., None, :]
-    far = np.where(robot.is_("pulley")[:, None], robot.far_frame_points, robot.frame_points)
-    start = np.concatenate([attach, attach], axis=-2)  # (..., 2m, 3): first chords, then second
-    end = np.concatenate([np.broadcast_to(robot.frame_points, attach.shape), np.broadcast_to(far, attach.shape)], axis=-2)
-    owner = np.concatenate([np.arange(robot.m), np.arange(robot.m)])
-    return poses, start, end, owner
+    attach = statics(robot, poses).arms + np.asarray(poses.position)[..., None, :]
+    pieces = [(g, g.segments(robot.frame_points[..., g.index, :], attach[..., g.index, :])) for g in robot.cables]
+    count = max(len(p) for _, p in pieces)
+    start, end = np.empty((2, count) + attach.shape)
+    for group, segs in pieces:
+        for s in range(count):
+            start[s][..., group.index, :], end[s][..., group.index, :] = segs[min(s, len(segs) - 1)]
+    flat = lambda a: np.moveaxis(a, 0, -3).reshape(attach.shape[:-2] + (count * robot.m, 3))  # noqa: E731
+    return poses, flat(start), flat(end), count
 
 
 def interference(robot: Robot, poses) -> Interference:
     """Minimum cable-cable and cable-platform distances at batched poses (see the class)."""
-    poses, start, end, owner = _segments(robot, poses)
+    poses, start, end, count = _segments(robot, poses)
     m = robot.m
+    owner = np.tile(np.arange(m), count)
     dist = segment_distance(start[..., :, None, :], end[..., :, None, :], start[..., None, :, :], end[..., None, :, :])
-    shared = np.zeros((2 * m, 2 * m), dtype=bool)
+    shared = np.zeros((count * m, count * m), dtype=bool)
     for pts in (robot.frame_points, robot.platform_points):
         same = np.all(np.isclose(pts[:, None, :], pts[None, :, :]), axis=-1)
-        shared |= np.tile(same, (2, 2))
+        shared |= np.tile(same, (count, count))
     dist = np.where(shared | (owner[:, None] == owner[None, :]), np.inf, dist)
     pair = np.full(dist.shape[:-2] + (m, m), np.inf)
-    for a in range(2):
-        for b in range(2):
+    for a in range(count):
+        for b in range(count):
             pair = np.minimum(pair, dist[..., a * m:(a + 1) * m, b * m:(b + 1) * m])
     pair = np.where(np.isinf(pair), np.nan, pair)
     edges = robot.body_edges
@@ -76,7 +83,7 @@ def interference(robot: Robot, poses) -> Interference:
         dp = segment_distance(start[..., :, None, :], end[..., :, None, :], e0[..., None, :, :], e1[..., None, :, :])
         own = np.any(np.all(np.isclose(robot.platform_points[owner][:, None, None, :], edges[None]), axis=-1), axis=-1)
         dp = np.where(own, np.inf, dp)
-        plat = np.minimum(dp[..., :m, :], dp[..., m:, :])
+        plat = np.min(dp.reshape(dp.shape[:-2] + (count, m, dp.shape[-1])), axis=-3)
         plat = np.where(np.isinf(plat), np.nan, plat)
     else:
         plat = np.zeros(pair.shape[:-1] + (0,))

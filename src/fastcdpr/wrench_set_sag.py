@@ -35,7 +35,6 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import linprog
 
-from fastcdpr.cables.catenary import catenary_end_point_and_jacobian, solve_catenary_force
 from fastcdpr.robots.model import Robot, as_poses, statics
 from fastcdpr.wrench_sets import hyperplane_shifting, section_radius
 
@@ -52,33 +51,10 @@ class SagCurves(NamedTuple):
     deviation: np.ndarray
 
 
-def _forces_at_tensions(chord, target, ea, weight, gravity, tol=1e-8, max_iter=40):
-    """Lower-end forces (..., 3) of catenaries spanning ``chord`` (..., 3) (lower end to upper
-    end, z up) whose lower-end tension is ``target`` (...) N: Newton on the unstrained length
-    s with dT0/ds = F . dF/ds / T0, dF/ds = -J_F^-1 J_s (the end point held fixed)."""
-    density = weight / gravity
-    k = np.linalg.norm(chord, axis=-1)
-    s = k / (1.0 + target / ea)
-    guess = None
-    for _ in range(max_iter):
-        sol = solve_catenary_force(chord, s, ea, density, -gravity, initial_force=guess, tol=1e-12 * float(np.max(k)))
-        f = sol.force
-        guess = f
-        t0 = np.linalg.norm(f, axis=-1)
-        err = t0 - target
-        if np.all(np.abs(err) <= tol * target + 1e-13 * ea):  # 1e-13 ea: relative length round-off
-            return f, s
-        _, jac = catenary_end_point_and_jacobian(f, s, ea, density, -gravity)
-        df_ds = -np.linalg.solve(jac[..., :3], jac[..., 3:])[..., 0]
-        dt_ds = np.einsum("...i,...i->...", f, df_ds) / t0
-        s = s - err / dt_ds
-    raise RuntimeError(f"sag_curves: tension not reached to {tol:g} relative in {max_iter} steps "
-                       f"(worst {np.max(np.abs(err) / target):.3g})")
-
-
 def sag_curves(robot: Robot, poses, samples: int = 33) -> SagCurves:
     """Sample every cable's wrench curve at ``samples`` tensions (see the module docstring).
-    Catenary cables get exact catenary end forces; straight cables their (straight) rays.
+    Each cable model gives its curve (:meth:`~fastcdpr.cables.model.CableModel.sag_forces`):
+    catenary cables exact catenary end forces, the others rays along their force directions.
     Poses are flattened to (P,)."""
     if samples < 2:
         raise ValueError("samples must be >= 2")
@@ -88,20 +64,15 @@ def sag_curves(robot: Robot, poses, samples: int = 33) -> SagCurves:
     st = statics(robot, p)
     chords = st.chords.reshape(-1, robot.m, 3)
     arms = st.arms.reshape(-1, robot.m, 3)
+    directions = np.swapaxes(st.A[..., :3, :], -1, -2).reshape(-1, robot.m, 3)
     u = np.linspace(0.0, 1.0, 2 * samples - 1)  # samples and their midpoints
     tension = robot.tension_min[:, None] + u * (robot.tension_max - robot.tension_min)[:, None]  # (m, 2K-1)
     tension = np.broadcast_to(tension, (len(chords),) + tension.shape)
     force = np.empty(tension.shape + (3,))  # pull on the platform
-    length = np.full(tension.shape, np.nan)
-    direction = chords / np.linalg.norm(chords, axis=-1, keepdims=True)
-    for i in range(robot.m):
-        if robot.models[i] == "catenary":
-            target = tension[:, i]
-            chord = np.broadcast_to(chords[:, i, None, :], target.shape + (3,))
-            f, s = _forces_at_tensions(chord, target, robot.ea[i], robot.weight_per_length[i], robot.gravity)
-            force[:, i], length[:, i] = -f, s
-        else:
-            force[:, i] = tension[:, i, :, None] * direction[:, i, None, :]
+    length = np.empty(tension.shape)
+    for group in robot.cables:
+        i = group.index
+        force[:, i], length[:, i] = group.sag_forces(chords[:, i], directions[:, i], tension[:, i], robot.ea[i], robot.gravity)
     wrench = np.concatenate([force, np.cross(arms[:, :, None, :], force)], axis=-1)  # (P, m, 2K-1, 6)
     nodes, mids = wrench[:, :, ::2], wrench[:, :, 1::2]
     deviation = np.max(np.linalg.norm(mids - 0.5 * (nodes[:, :, 1:] + nodes[:, :, :-1]), axis=-1), axis=-1)

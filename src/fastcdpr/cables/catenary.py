@@ -28,10 +28,14 @@ indices; with ``raise_on_failure=False`` the result carries a boolean ``converge
 instead and the caller must check it.
 """
 
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 
+from fastcdpr.cables.model import per_cable
+from fastcdpr.cables.registry import register
+from fastcdpr.cables.straight import StraightCables
 from fastcdpr.statics import solve_batched
 
 
@@ -491,3 +495,59 @@ def solve_catenary_plane(
     with np.errstate(**_QUIET):  # once for the solve (see _plane_terms); a singular step fails the score test
         x, norm, iterations = damped_newton(evaluate, step, x, tol, max_iter)
     return _solution("solve_catenary_plane", np.stack(x), iterations, norm, shape, tol, raise_on_failure)
+
+
+def catenary_forces_at_tensions(chord, target, ea, weight, gravity, tol=1e-8, max_iter=40):
+    """Lower-end forces (..., 3) of catenaries spanning ``chord`` (..., 3) (lower end to upper
+    end, z up) whose lower-end tension is ``target`` (...) N: Newton on the unstrained length
+    s with dT0/ds = F . dF/ds / T0, dF/ds = -J_F^-1 J_s (the end point held fixed)."""
+    density = weight / gravity
+    k = np.linalg.norm(chord, axis=-1)
+    s = k / (1.0 + target / ea)
+    guess = None
+    for _ in range(max_iter):
+        sol = solve_catenary_force(chord, s, ea, density, -gravity, initial_force=guess, tol=1e-12 * float(np.max(k)))
+        f = sol.force
+        guess = f
+        t0 = np.linalg.norm(f, axis=-1)
+        err = t0 - target
+        if np.all(np.abs(err) <= tol * target + 1e-13 * ea):  # 1e-13 ea: relative length round-off
+            return f, s
+        _, jac = catenary_end_point_and_jacobian(f, s, ea, density, -gravity)
+        df_ds = -np.linalg.solve(jac[..., :3], jac[..., 3:])[..., 0]
+        dt_ds = np.einsum("...i,...i->...", f, df_ds) / t0
+        s = s - err / dt_ds
+    raise RuntimeError(f"sag_curves: tension not reached to {tol:g} relative in {max_iter} steps "
+                       f"(worst {np.max(np.abs(err) / target):.3g})")
+
+
+@register
+@dataclass(frozen=True, eq=False)
+class CatenaryCables(StraightCables):
+    """Elastic catenary cables as a model of :mod:`fastcdpr.cables`. The structure matrix,
+    lengths, stiffness and interference take the chord (the straight-cable limit); the sag
+    enters the tensions (:mod:`fastcdpr.robots.catenary`, the method ``iteration`` of
+    ``fc.tensions``) and the sag-aware wrench set (:meth:`sag_forces`)."""
+
+    weight_per_length: np.ndarray = per_cable(doc="w (..., k), N/m of unstrained cable")
+
+    name = "catenary"
+    needs = ("frame_point", "platform_point", "ea_N", "weight_per_length_N_per_m", "tension_min_N", "tension_max_N")
+    forbids = ("frame_points", "radius_m", "outlet")
+    schema = {"frame_point": {"type": "string"},
+              "weight_per_length_N_per_m": {"type": "number", "minimum": 0, "maximum": 1.0e+6}}
+    summary = "catenary: elastic catenary (EA ea_N, weight weight_per_length_N_per_m of unstrained cable)"
+    tension_method = "iteration"
+
+    @classmethod
+    def read(cls, cable, point, fail):
+        return point(("frame_point",), cable["frame_point"]), {"weight_per_length": cable["weight_per_length_N_per_m"]}
+
+    def sag_forces(self, chords, directions, tension, ea, gravity):
+        """Exact catenary end forces at each tension (:func:`catenary_forces_at_tensions`), cable by cable."""
+        force, length = np.empty(tension.shape + (3,)), np.empty(tension.shape)
+        for j in range(tension.shape[1]):
+            chord = np.broadcast_to(chords[:, j, None, :], tension[:, j].shape + (3,))
+            f, length[:, j] = catenary_forces_at_tensions(chord, tension[:, j], ea[j], self.weight_per_length[j], gravity)
+            force[:, j] = -f
+        return force, length

@@ -16,9 +16,14 @@ minus the derivative of the length with respect to A. With ``r -> 0`` the cable 
 straight chord from A to B.
 """
 
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
+
+from fastcdpr.cables.model import per_cable
+from fastcdpr.cables.registry import register
+from fastcdpr.cables.straight import StraightCables
 
 
 class OutletCable(NamedTuple):
@@ -68,3 +73,48 @@ def outlet_direction_gradient(entry, axis, radius, anchor) -> np.ndarray:
     free = np.linalg.norm(cable.tangent - anchor, axis=-1)
     swing = (t_radial / rho)[..., None, None] * w[..., :, None] * w[..., None, :]
     return (swing - (np.eye(3) - d[..., :, None] * d[..., None, :])) / free[..., None, None]
+
+
+@register
+@dataclass(frozen=True, eq=False)
+class OutletCables(StraightCables):
+    """Straight cables over outlet pulleys as a model of :mod:`fastcdpr.cables`: a variant of
+    ``straight`` in a robot file (a straight cable with an ``outlet``), its frame point the
+    entry point B. Interference takes the chord from A to B (the pulley's few centimetres
+    left out)."""
+
+    radius: np.ndarray = per_cable(doc="pulley radius r (..., k), m")
+    axis: np.ndarray = per_cable(vector=True, doc="unit swivel axis a (..., k, 3), towards the winch")
+
+    name = "outlet"
+    file_model = "straight"
+    schema = {"outlet": {
+        "type": "object", "additionalProperties": False, "required": ["radius_m", "axis"],
+        "description": "straight cables: the cable leaves the frame over a pulley of radius_m that swivels "
+                       "about axis (pointing from frame_point, the entry point on the axis, towards the winch)",
+        "properties": {"radius_m": {"$ref": "#/$defs/radius"}, "axis": {"$ref": "#/$defs/point"}}}}
+
+    @classmethod
+    def selects(cls, cable):
+        return "outlet" in cable
+
+    @classmethod
+    def read(cls, cable, point, fail):
+        entry = point(("frame_point",), cable["frame_point"])
+        axis = np.asarray(cable["outlet"]["axis"], dtype=float)
+        if not np.linalg.norm(axis) > 0:
+            fail(("outlet", "axis"), "the swivel axis must not be zero")
+        return entry, {"radius": cable["outlet"]["radius_m"], "axis": axis / np.linalg.norm(axis)}
+
+    def directions(self, frame, centres, chords):
+        """The unit vectors from the attachment towards the tangent points (:func:`outlet_cable`)."""
+        d = outlet_cable(frame, self.axis, self.radius, np.swapaxes(centres, -1, -2)).direction
+        return d[..., 0], d[..., 1], d[..., 2]
+
+    def lengths(self, frame, attach):
+        return outlet_cable(frame, self.axis, self.radius, attach).length
+
+    def gradients(self, frame, attach):
+        """dL/dA = -d (the tangent property) and :func:`outlet_direction_gradient`."""
+        cable = outlet_cable(frame, self.axis, self.radius, attach)
+        return cable.length, cable.direction, -cable.direction, outlet_direction_gradient(frame, self.axis, self.radius, attach)

@@ -14,9 +14,13 @@ beta) follow from the angle-sum formulas with square roots only: the force direc
 no trigonometry (only the wrap angles and the length do).
 """
 
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
+
+from fastcdpr.cables.model import CableModel, per_cable
+from fastcdpr.cables.registry import register
 
 VERTICAL_TOLERANCE_M = 1e-9  # horizontal offset allowed between B and D
 
@@ -251,3 +255,46 @@ def check_vertical(b: np.ndarray, d: np.ndarray) -> np.ndarray:
     (the restriction of this model)."""
     offset = np.hypot(b[..., 0] - d[..., 0], b[..., 1] - d[..., 1])
     return np.flatnonzero(~(offset <= VERTICAL_TOLERANCE_M * np.maximum(1.0, np.abs(b).max(axis=-1))))
+
+
+@register
+@dataclass(frozen=True, eq=False)
+class PulleyCables(CableModel):
+    """Pulley cables as a model of :mod:`fastcdpr.cables`: the robot's frame point of each is
+    B, the first of its ``frame_points``, its platform point the pulley centre P."""
+
+    far_frame_points: np.ndarray = per_cable(vector=True, doc="D, the second frame point (..., k, 3), m")
+    radius: np.ndarray = per_cable(doc="pulley radius r_u (..., k), m")
+
+    name = "pulley"
+    needs = ("frame_points", "platform_point", "radius_m", "tension_min_N", "tension_max_N")
+    forbids = ("frame_point", "weight_per_length_N_per_m", "outlet")
+    schema = {"frame_points": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
+              "radius_m": {"$ref": "#/$defs/radius"}}
+    summary = ("pulley: the cable runs from frame_points[0] round a pulley of radius_m centred at "
+               "platform_point to frame_points[1] (the upgraded feed mechanism of FAST)")
+    component_first = True  # pulley_direction works a component at a time
+
+    @classmethod
+    def read(cls, cable, point, fail):
+        first, second = cable["frame_points"]
+        b, d = point(("frame_points", 0), first), point(("frame_points", 1), second)
+        if check_vertical(np.array([b], float), np.array([d], float)).size:
+            fail(("frame_points",), f"the pulley model needs {first} and {second} on one vertical line "
+                 "(the same x and y; see fastcdpr.cables.pulley)")
+        return b, {"far_frame_points": d, "radius": cable["radius_m"]}
+
+    def directions(self, frame, centres, chords):
+        return pulley_direction(frame, self.far_frame_points, np.swapaxes(centres, -1, -2), self.radius)
+
+    def lengths(self, frame, attach):
+        return pulley_cable(frame, self.far_frame_points, attach, self.radius).length
+
+    def gradients(self, frame, attach):
+        cable = pulley_cable(frame, self.far_frame_points, attach, self.radius)
+        grad = pulley_gradient(frame, self.far_frame_points, attach, self.radius)
+        return cable.length, cable.direction, grad.length, grad.direction
+
+    def segments(self, frame, attach):
+        """The two chords from the pulley centre to B and to D (the wrap left out)."""
+        return [(attach, np.broadcast_to(frame, attach.shape)), (attach, np.broadcast_to(self.far_frame_points, attach.shape))]

@@ -11,10 +11,13 @@ cables supply the wrench ``A @ t`` for tensions ``t``. Lengths in m, batched ove
 axes of ``position`` and ``rotation``.
 """
 
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 
+from fastcdpr.cables.model import CableModel
+from fastcdpr.cables.registry import register
 from fastcdpr.rotations import elementary_matrix
 
 
@@ -85,3 +88,41 @@ def planar_structure_matrix(
     anchors = np.asarray(anchors, dtype=float) * (dof == 3)
     A = structure_matrix(lift(outlets), lift(anchors), lift(position), elementary_matrix("y", angle))
     return A[..., [0, 2, 4][:dof], :]
+
+
+@register
+@dataclass(frozen=True, eq=False)
+class StraightCables(CableModel):
+    """Straight cables as a model of :mod:`fastcdpr.cables` (the chord from the platform point
+    to the frame point, eqs (A1)-(A3)): no per-cable data of its own."""
+
+    name = "straight"
+    needs = ("frame_point", "platform_point", "tension_min_N", "tension_max_N")
+    forbids = ("frame_points", "radius_m", "weight_per_length_N_per_m")
+    schema = {"frame_point": {"type": "string"}}
+    summary = "straight: massless chord from frame_point to platform_point"
+
+    @classmethod
+    def read(cls, cable, point, fail):
+        return point(("frame_point",), cable["frame_point"]), {}
+
+    def directions(self, frame, centres, chords):
+        """The unit chords (eq (A2)), normalised in the (..., 3, k) layout of ``chords``."""
+        with np.errstate(invalid="ignore", divide="ignore"):
+            u = chords / np.sqrt(np.sum(chords * chords, axis=-2, keepdims=True))
+        return u[..., 0, :], u[..., 1, :], u[..., 2, :]
+
+    def lengths(self, frame, attach):
+        return np.linalg.norm(frame - attach, axis=-1)
+
+    def gradients(self, frame, attach):
+        """dL/dA = -e and de/dA = -(I - e e^T)/L of the chord e = (B - A)/L."""
+        chord = frame - attach
+        length = np.linalg.norm(chord, axis=-1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            u = chord / length[..., None]
+            d_dir = -(np.eye(3) - u[..., :, None] * u[..., None, :]) / length[..., None, None]
+        return length, u, -u, d_dir
+
+    def segments(self, frame, attach):
+        return [(attach, np.broadcast_to(frame, attach.shape))]

@@ -41,6 +41,7 @@ import numpy as np
 
 from fastcdpr.cables.catenary import (
     _QUIET,
+    CatenaryCables,
     _plane_derivatives,
     _plane_end_point,
     catenary_end_point,
@@ -111,7 +112,7 @@ class _RobotTerms(NamedTuple):
 def _robot_terms(robot: Robot) -> _RobotTerms:
     """The checks and pose-independent terms of ``robot``, computed once per robot (a
     :class:`~fastcdpr.robots.model.Robot` is immutable and hashed by identity)."""
-    if robot.m != 6 or not robot.is_("catenary").all():
+    if robot.m != 6 or not all(isinstance(g, CatenaryCables) for g in robot.cables):
         raise ValueError(f"{robot.name}: the catenary solvers need six catenary cables, got {', '.join(robot.models)}")
     constant = robot.com_in_base and np.ndim(robot.mass) == 0  # the same gravity wrench at every pose
     origin = Poses(np.zeros((1, 3)), np.eye(3)[None])

@@ -103,8 +103,8 @@ def ufm_model(ufm: UFM) -> Robot:
     for fresh in (b, d, p):  # new arrays: read-only without a copy (the inner loop of a design search)
         fresh.flags.writeable = False
     radius = np.broadcast_to(np.asarray(ufm.design.r_u, dtype=float)[..., None], b.shape[:-1])  # a read-only view
-    return replace(template, frame_points=b, far_frame_points=d, platform_points=p, pulley_radius=radius,
-                   mass=read_only(ufm.mass_kg))
+    pulleys = replace(template.cables[0], far_frame_points=d, radius=radius)
+    return replace(template, frame_points=b, platform_points=p, cables=(pulleys,), mass=read_only(ufm.mass_kg))
 
 
 def six_tower_robot(mech: "SixTowerCDPR", tension_bounds_N=FAST_TENSION_BOUNDS_N, name: str = "fast_six_tower") -> dict:

@@ -7,25 +7,17 @@ from types import MappingProxyType
 
 import numpy as np
 
-from fastcdpr.cables.pulley import check_vertical
+from fastcdpr.cables.registry import file_models, model_of
 from fastcdpr.robots.model import Robot, read_only
 from fastcdpr.robots.schema import RobotFileError, _located, _where, load_text, read_robot_file, validate
 
 MIN_CABLES = 6  # the platform has 6 degrees of freedom; every analysis needs m >= 6 cables
-NEEDS = {
-    "straight": ("frame_point", "platform_point", "tension_min_N", "tension_max_N"),
-    "pulley": ("frame_points", "platform_point", "radius_m", "tension_min_N", "tension_max_N"),
-    "catenary": ("frame_point", "platform_point", "ea_N", "weight_per_length_N_per_m", "tension_min_N", "tension_max_N"),
-}
-FORBIDS = {
-    "straight": ("frame_points", "radius_m", "weight_per_length_N_per_m"),
-    "pulley": ("frame_point", "weight_per_length_N_per_m", "outlet"),
-    "catenary": ("frame_points", "radius_m", "outlet"),
-}
 
 
 def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot>") -> Robot:
-    """Build a :class:`Robot` from validated robot-file data (see ``robot.schema.yaml``)."""
+    """Build a :class:`Robot` from validated robot-file data (see ``robot.schema.yaml``): each
+    cable entry is read by its model (:func:`fastcdpr.cables.registry.model_of`), which names
+    the keys it needs and forbids."""
     lines = lines or {}
 
     def fail(path: tuple, message: str):
@@ -39,22 +31,24 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         return table[name]
 
     defaults = data.get("cable_defaults", {})
-    if defaults.get("model") in FORBIDS and (extra := [k for k in FORBIDS[defaults["model"]] if k in defaults]):
+    if (kind := model_of(defaults)) and (extra := [k for k in kind.forbids if k in defaults]):
         fail(("cable_defaults", extra[0]), f"{extra[0]} has no meaning for a {defaults['model']} cable (cable_defaults.model)")
-    names, models, b, d, a, radius, ea, w, t_lo, t_hi, outlet_r, outlet_axis = ([] for _ in range(12))
+    names, kinds, rows, b, a, ea, t_lo, t_hi = ([] for _ in range(8))
     for i, given in enumerate(data["cables"]):
         path = ("cables", i)
         cable = {**defaults, **given}
         if cable["name"] in names:
             first = names.index(cable["name"])
             fail(path + ("name",), f"cable name {cable['name']!r} is used twice (first on line {_located(source, lines, ('cables', first))[1]}, cables[{first}])")
-        model = cable.get("model")
-        if model is None:
-            fail(path, "no model (straight, pulley or catenary) here or in cable_defaults")
-        missing = [k for k in NEEDS[model] if k not in cable]
+        kind = model_of(cable)
+        if kind is None:
+            known = file_models()
+            fail(path, f"no model ({', '.join(known[:-1])} or {known[-1]}) here or in cable_defaults")
+        model = cable["model"]
+        missing = [k for k in kind.needs if k not in cable]
         if missing:
             fail(path, f"a {model} cable needs {', '.join(missing)}")
-        extra = [k for k in FORBIDS[model] if k in given]
+        extra = [k for k in kind.forbids if k in given]
         if extra:
             fail(path + (extra[0],), f"{extra[0]} has no meaning for a {model} cable")
         if cable["tension_min_N"] > cable["tension_max_N"]:  # named where a bound is written: the cable, else its defaults
@@ -62,30 +56,16 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
             key = "tension_min_N" if "tension_min_N" in given or "tension_max_N" not in given else "tension_max_N"
             fail(where[key], f"tension_min_N {cable['tension_min_N']} > tension_max_N {cable['tension_max_N']}"
                  + ("" if where[key][0] == "cables" else f" (for cables[{i}])"))
+        frame_point, row = kind.read(cable, lambda keys, name: point(frame, name, path + keys, "frame point"),
+                                     lambda keys, message: fail(path + keys, message))
         names.append(cable["name"])
-        models.append(model)
-        if model == "pulley":
-            first, second = cable["frame_points"]
-            b.append(point(frame, first, path + ("frame_points", 0), "frame point"))
-            d.append(point(frame, second, path + ("frame_points", 1), "frame point"))
-            if check_vertical(np.array(b[-1:], float), np.array(d[-1:], float)).size:
-                fail(path + ("frame_points",), f"the pulley model needs {first} and {second} on one vertical line "
-                     "(the same x and y; see fastcdpr.cables.pulley)")
-        else:
-            b.append(point(frame, cable["frame_point"], path + ("frame_point",), "frame point"))
-            d.append([np.nan] * 3)
+        kinds.append(kind)
+        rows.append(row)
+        b.append(frame_point)
         a.append(point(platform, cable["platform_point"], path + ("platform_point",), "platform point"))
-        radius.append(cable["radius_m"] if model == "pulley" else np.nan)
         ea.append(cable.get("ea_N", np.inf))
-        w.append(cable["weight_per_length_N_per_m"] if model == "catenary" else 0.0)
         t_lo.append(cable["tension_min_N"])
         t_hi.append(cable["tension_max_N"])
-        outlet = cable.get("outlet") if model == "straight" else None  # a default applies to straight cables
-        axis = np.asarray(outlet["axis"] if outlet else [np.nan] * 3, dtype=float)
-        if outlet and not np.linalg.norm(axis) > 0:
-            fail(path + ("outlet", "axis"), "the swivel axis must not be zero")
-        outlet_r.append(outlet["radius_m"] if outlet else np.nan)
-        outlet_axis.append(axis / np.linalg.norm(axis))
 
     if len(names) < MIN_CABLES:
         fail(("cables",), f"{len(names)} cables cannot hold a 6-DOF platform: the analyses need at least {MIN_CABLES}")
@@ -107,16 +87,17 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
     for k, br in enumerate(branches):
         if br["force_min_N"] > br["force_max_N"]:
             fail(("auxiliary_branches", k, "force_min_N"), "force_min_N > force_max_N")
+    groups = []
+    for kind in dict.fromkeys(kinds):  # one group per model, in the order of first use
+        index = [i for i, k in enumerate(kinds) if k is kind]
+        groups.append(kind.from_rows(index, [rows[i] for i in index]))
     return Robot(
         name=data["name"],
         cable_names=tuple(names),
-        models=tuple(models),
+        cables=tuple(groups),
         frame_points=read_only(b),
-        far_frame_points=read_only(d),
         platform_points=read_only(a),
-        pulley_radius=read_only(radius),
         ea=read_only(ea),
-        weight_per_length=read_only(w),
         tension_min=read_only(t_lo),
         tension_max=read_only(t_hi),
         mass=float(plat["mass_kg"]),
@@ -137,8 +118,6 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         branch_force_max=read_only([br["force_max_N"] for br in branches]),
         description=data.get("description", ""),
         source=data.get("source", ""),
-        outlet_radius=read_only(outlet_r),
-        outlet_axis=read_only(outlet_axis),
     )
 
 

@@ -2,7 +2,7 @@
 points, one cable model per cable, tension bounds, platform load, cable sets, auxiliary
 branches, pose convention), and its statics at batched poses.
 
-Conventions (those of :mod:`fastcdpr.cables.straight` and :mod:`fastcdpr.wrench_sets`):
+Conventions (those of :mod:`fastcdpr.cables` and :mod:`fastcdpr.wrench_sets`):
 vectors are in the base frame (the frame of the frame points); a pose is the platform origin
 ``position`` (..., 3) m and ``rotation`` (..., 3, 3) in the base frame, and optionally the
 rotation of the base frame in the world, ``base_rotation`` (..., 3, 3), gravity acting along
@@ -13,27 +13,18 @@ tension; the state point ``q`` (..., 6) is the wrench the cables must supply, mi
 gravity wrench, so that equilibrium is ``A t = q``.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.cables.outlet import outlet_cable
-from fastcdpr.cables.pulley import pulley_direction
+from fastcdpr.cables.model import CableModel, read_only
 from fastcdpr.cables.straight import cable_geometry, wrench_matrix
 from fastcdpr.rotations import cross, elementary_matrix, euler_matrix, quaternion_matrix, tilt_matrix
 from fastcdpr.statics import balances, solve_batched
 
-MODELS = ("straight", "pulley", "catenary")
 ORIENTATIONS = {"tilt_torsion": 3, "zyz": 3, "zyx": 3, "xyz": 3, "quaternion": 4}
-
-
-def read_only(a) -> np.ndarray:
-    """A float copy of ``a`` that cannot be written to (the Robot's arrays)."""
-    a = np.array(a, dtype=float)
-    a.flags.writeable = False
-    return a
 
 
 class UnknownCableSet(KeyError):
@@ -47,29 +38,25 @@ class UnknownCableSet(KeyError):
 class Robot:
     """A cable robot with m cables and a 6-DOF platform (SI units, arrays read-only).
 
-    Per cable i: ``models[i]`` in :data:`MODELS`; ``frame_points[i]`` the frame point it
-    leaves from (for a pulley cable the first of its two frame points,
-    ``far_frame_points[i]`` the second, NaN otherwise); ``platform_points[i]`` its platform
-    attachment point (a pulley cable's pulley centre) in the platform frame;
-    ``pulley_radius`` (NaN unless pulley), ``ea`` (N, inf where not given),
-    ``weight_per_length`` (N/m of unstrained cable, 0 unless catenary) and the tension
-    bounds (N). ``com_in_base``: the centre-of-mass offset is held in base axes instead of
-    turning with the platform. A straight cable may leave the frame over an outlet pulley
-    (:mod:`fastcdpr.cables.outlet`): ``outlet_radius`` (m; NaN for none) and the unit swivel
-    ``outlet_axis``, its frame point then the entry point on that axis. ``cable_sets`` name
-    subsets of these cables (indices); ``other_cable_sets`` the robots of cable sets made of
-    other cables (a CASPR model's ``<cable_set>``s), by name.
+    ``cables``: one group per cable model (:class:`fastcdpr.cables.model.CableModel`, the
+    registry :data:`fastcdpr.cables.registry.MODELS`), each with the positions of its cables
+    in the robot's cable order and the model's own per-cable data (a pulley cable's second
+    frame point and radius, an outlet pulley's radius and swivel axis, a catenary's weight).
+    Per cable i, whatever its model: ``frame_points[i]`` the frame point it leaves from (a
+    pulley cable's first), ``platform_points[i]`` its platform attachment point (a pulley
+    cable's pulley centre) in the platform frame, ``ea`` (N, inf where not given) and the
+    tension bounds (N). ``com_in_base``: the centre-of-mass offset is held in base axes
+    instead of turning with the platform. ``cable_sets`` name subsets of these cables
+    (indices); ``other_cable_sets`` the robots of cable sets made of other cables (a CASPR
+    model's ``<cable_set>``s), by name.
     """
 
     name: str
     cable_names: tuple[str, ...]
-    models: tuple[str, ...]
+    cables: tuple[CableModel, ...]
     frame_points: np.ndarray
-    far_frame_points: np.ndarray
     platform_points: np.ndarray
-    pulley_radius: np.ndarray
     ea: np.ndarray
-    weight_per_length: np.ndarray
     tension_min: np.ndarray
     tension_max: np.ndarray
     mass: float
@@ -86,9 +73,14 @@ class Robot:
     branch_force_max: np.ndarray = field(default_factory=lambda: read_only(np.zeros(0)))
     description: str = ""
     source: str = ""
-    outlet_radius: np.ndarray | None = None  # (m,) m, NaN where the cable has no outlet pulley
-    outlet_axis: np.ndarray | None = None  # (m, 3) unit swivel axes, NaN where none
     other_cable_sets: MappingProxyType = field(default_factory=lambda: MappingProxyType({}))  # name -> Robot
+
+    PER_CABLE = {"frame_points": -2, "platform_points": -2, "ea": -1, "tension_min": -1, "tension_max": -1}  # cable axis
+
+    def __post_init__(self):
+        owned = np.sort(np.concatenate([np.asarray(g.index, dtype=int) for g in self.cables] or [np.zeros(0, int)]))
+        if not np.array_equal(owned, np.arange(len(self.cable_names))):
+            raise ValueError(f"{self.name}: the cable groups must hold each of the {len(self.cable_names)} cables once")
 
     @property
     def m(self) -> int:
@@ -101,20 +93,34 @@ class Robot:
         return self.mass * self.gravity
 
     @property
-    def batch_shape(self) -> tuple:
-        """Leading axes of a batched robot (one geometry per pose; ``()`` for a robot file):
-        its frame and platform points (..., m, 3), pulley radii (..., m) and mass (...)."""
-        return np.broadcast_shapes(np.shape(self.frame_points)[:-2], np.shape(self.far_frame_points)[:-2],
-                                   np.shape(self.platform_points)[:-2], np.shape(self.pulley_radius)[:-1],
-                                   np.shape(self.mass))
+    def models(self) -> tuple[str, ...]:
+        """The model each cable's robot-file entry names (``straight`` for a cable over an
+        outlet pulley, a variant of it), in cable order."""
+        names = [""] * self.m
+        for group in self.cables:
+            for i in group.index:
+                names[i] = group.file_model
+        return tuple(names)
 
     def is_(self, model: str) -> np.ndarray:
-        """Boolean mask (m,) of the cables of ``model``."""
+        """Boolean mask (m,) of the cables whose entry names ``model``."""
         return np.array([k == model for k in self.models])
 
-    def has_outlet(self) -> np.ndarray:
-        """Boolean mask (m,) of the cables that leave the frame over an outlet pulley."""
-        return np.zeros(self.m, dtype=bool) if self.outlet_radius is None else np.isfinite(self.outlet_radius)
+    @property
+    def weight_per_length(self) -> np.ndarray:
+        """N/m of unstrained cable (m,): the catenary cables' weight, 0 for massless models."""
+        w = np.zeros(self.m)
+        for group in self.cables:
+            w[group.index] = getattr(group, "weight_per_length", 0.0)
+        w.flags.writeable = False
+        return w
+
+    @property
+    def batch_shape(self) -> tuple:
+        """Leading axes of a batched robot (one geometry per pose; ``()`` for a robot file):
+        its frame and platform points (..., m, 3), its models' per-cable data and mass (...)."""
+        return np.broadcast_shapes(np.shape(self.frame_points)[:-2], np.shape(self.platform_points)[:-2],
+                                   *(s for g in self.cables for s in g.batch_shapes()), np.shape(self.mass))
 
     def subset(self, cable_set: str) -> "Robot":
         """The robot with only the cables of the named cable set (in the set's order), or the
@@ -126,35 +132,16 @@ class Robot:
             known = sorted({*self.cable_sets, *self.other_cable_sets})
             raise UnknownCableSet(f"{self.name} has no cable set {cable_set!r} (known: {', '.join(known) or 'none'})")
         idx = list(self.cable_sets[cable_set])
-        take = lambda a: read_only(np.asarray(a)[idx])  # noqa: E731
-        return Robot(
-            name=f"{self.name}[{cable_set}]",
-            cable_names=tuple(self.cable_names[i] for i in idx),
-            models=tuple(self.models[i] for i in idx),
-            frame_points=take(self.frame_points),
-            far_frame_points=take(self.far_frame_points),
-            platform_points=take(self.platform_points),
-            pulley_radius=take(self.pulley_radius),
-            ea=take(self.ea),
-            weight_per_length=take(self.weight_per_length),
-            tension_min=take(self.tension_min),
-            tension_max=take(self.tension_max),
-            mass=self.mass,
-            centre_of_mass=self.centre_of_mass,
-            com_in_base=self.com_in_base,
-            gravity=self.gravity,
-            orientation=self.orientation,
-            body_edges=self.body_edges,
-            branch_names=self.branch_names,
-            branch_frame_points=self.branch_frame_points,
-            branch_platform_points=self.branch_platform_points,
-            branch_force_min=self.branch_force_min,
-            branch_force_max=self.branch_force_max,
-            description=self.description,
-            source=self.source,
-            outlet_radius=None if self.outlet_radius is None else take(self.outlet_radius),
-            outlet_axis=None if self.outlet_axis is None else take(self.outlet_axis),
-        )
+        groups = []
+        for group in self.cables:
+            mine = {int(i): row for row, i in enumerate(group.index)}
+            positions = [j for j, i in enumerate(idx) if i in mine]
+            if positions:
+                groups.append(group.take([mine[idx[j]] for j in positions], positions))
+        arrays = {name: read_only(np.take(getattr(self, name), idx, axis=axis)) for name, axis in self.PER_CABLE.items()}
+        return replace(self, name=f"{self.name}[{cable_set}]", cable_names=tuple(self.cable_names[i] for i in idx),
+                       cables=tuple(groups), cable_sets=MappingProxyType({}), other_cable_sets=MappingProxyType({}),
+                       **arrays)
 
 
 class Poses(NamedTuple):
@@ -238,12 +225,12 @@ def _core_last(a: np.ndarray) -> np.ndarray:
 
 def statics(robot: Robot, poses) -> Statics:
     """Structure matrix and state point at batched poses, the one structure matrix of every
-    cable model. Straight and catenary cables use the chord (a catenary's straight-cable
-    limit; see :mod:`fastcdpr.wrench_set_sag` for sag); pulley cables the force direction of
-    :func:`fastcdpr.cables.pulley.pulley_direction` (the resultant on the pulley per newton,
-    eqs (7)-(11) of the ufm paper); cables over an outlet pulley the direction from the
-    attachment to the tangent point (:func:`fastcdpr.cables.outlet.outlet_cable`). The robot may be batched (:attr:`Robot.batch_shape`):
-    its points, radii and mass broadcast with the poses (one geometry per pose).
+    cable model: each group of :attr:`Robot.cables` gives the force directions of its cables
+    (:meth:`~fastcdpr.cables.model.CableModel.directions`; straight and catenary cables
+    their chords, a catenary's straight-cable limit, see :mod:`fastcdpr.wrench_set_sag` for
+    sag; pulley cables the resultant on the pulley per newton, eqs (7)-(11) of the ufm paper;
+    cables over an outlet pulley the direction to the tangent point). The robot may be batched (:attr:`Robot.batch_shape`):
+    its points, per-cable data and mass broadcast with the poses (one geometry per pose).
 
     Vectors are held as (..., 3, m) arrays, the layout of A's rows: this is the inner loop
     of every study."""
@@ -257,41 +244,34 @@ def statics(robot: Robot, poses) -> Statics:
 
 def _structure(robot: Robot, poses: Poses) -> tuple:
     """A, q, the arms (broadcast to the poses) and the attachment points (..., 3, m) of
-    :func:`statics`, and the chords: None for a robot of pulley cables only, whose A needs
-    none (the square solve of the UFM skips them; its centres are held component-first)."""
+    :func:`statics`, and the chords: None for a robot of one model that asks for the
+    component-first layout (the pulley cables of the UFM, whose square solve needs no chords)."""
     shape = np.broadcast_shapes(poses.shape, robot.batch_shape)
     m = robot.m
     points = np.ascontiguousarray(np.swapaxes(robot.platform_points, -1, -2))  # contiguous: a faster matmul
     arms = np.asarray(poses.rotation) @ points  # R a_i, (..., 3, m)
     position = np.broadcast_to(np.asarray(poses.position)[..., None], shape + (3, 1))  # a pose for each geometry
-    pulley = robot.is_("pulley")
-    if pulley.all():
-        # The same numbers held component-first, (3, m, ...) in memory: each row of the pulley
+    groups = robot.cables
+    if len(groups) == 1 and groups[0].component_first:
+        # The same numbers held component-first, (3, m, ...) in memory: each row of the cable
         # geometry and of arm x u is then one contiguous run instead of m-element pieces.
         first = _core_first(np.broadcast_to(arms, shape + (3, m))).copy()
         moment_arms = _core_last(first)
         centres = _core_last(first + _core_first(position))
-        u = pulley_direction(robot.frame_points, robot.far_frame_points, np.swapaxes(centres, -1, -2), robot.pulley_radius)
+        u = groups[0].directions(robot.frame_points, centres, None)
         chords = None
     else:
         moment_arms = arms
         centres = arms + position
         chords = np.swapaxes(robot.frame_points, -1, -2) - centres
-        with np.errstate(invalid="ignore", divide="ignore"):
-            u = chords / np.sqrt(np.sum(chords * chords, axis=-2, keepdims=True))
-        u = np.broadcast_to(u, shape + (3, m)).copy()
-        if pulley.any():
-            pick = lambda v, tail: np.broadcast_to(v, shape + (m,) + tail)[..., pulley, *(slice(None),) * len(tail)]  # noqa: E731
-            centre = np.swapaxes(np.broadcast_to(centres, shape + (3, m))[..., pulley], -1, -2)
-            u[..., pulley] = np.stack(pulley_direction(pick(robot.frame_points, (3,)), pick(robot.far_frame_points, (3,)),
-                                                       centre, pick(robot.pulley_radius, ())), axis=-2)
-        outlet = robot.has_outlet()
-        if outlet.any():
-            anchor = np.swapaxes(np.broadcast_to(centres, shape + (3, m))[..., outlet], -1, -2)
-            cable = outlet_cable(robot.frame_points[..., outlet, :], robot.outlet_axis[..., outlet, :],
-                                 robot.outlet_radius[..., outlet], anchor)
-            u[..., outlet] = np.swapaxes(cable.direction, -1, -2)
-        u = (u[..., 0, :], u[..., 1, :], u[..., 2, :])
+        if len(groups) == 1:
+            u = groups[0].directions(robot.frame_points, centres, chords)
+        else:
+            u = np.empty(shape + (3, m))
+            for g in groups:
+                u[..., :, g.index] = np.stack(g.directions(robot.frame_points[..., g.index, :], centres[..., g.index],
+                                                           chords[..., g.index]), axis=-2)
+            u = (u[..., 0, :], u[..., 1, :], u[..., 2, :])
     moment_arms = np.broadcast_to(moment_arms, shape + (3, m))
     ax, ay, az = moment_arms[..., 0, :], moment_arms[..., 1, :], moment_arms[..., 2, :]
     A = np.empty(shape + (6, m))

@@ -24,33 +24,15 @@ $defs:
     additionalProperties: {$ref: "#/$defs/point"}
   tension: {$ref: "#/$defs/force", minimum: 0}
   cable_keys:
+    # the keys every cable model shares; fastcdpr.robots.schema.robot_schema adds the enum of
+    # ``model`` and each registered model's own keys (fastcdpr.cables.registry)
     type: object
     additionalProperties: false
     properties:
       name: {type: string, minLength: 1}
-      model:
-        enum: [straight, pulley, catenary]
-        description: >-
-          straight: massless chord from frame_point to platform_point;
-          pulley: the cable runs from frame_points[0] round a pulley of radius_m centred at
-          platform_point to frame_points[1] (the upgraded feed mechanism of FAST);
-          catenary: elastic catenary (EA ea_N, weight weight_per_length_N_per_m of unstrained cable)
-      frame_point: {type: string}
-      frame_points: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
+      model: {}
       platform_point: {type: string}
-      radius_m: {$ref: "#/$defs/radius"}
-      outlet:
-        type: object
-        additionalProperties: false
-        required: [radius_m, axis]
-        description: >-
-          straight cables: the cable leaves the frame over a pulley of radius_m that swivels
-          about axis (pointing from frame_point, the entry point on the axis, towards the winch)
-        properties:
-          radius_m: {$ref: "#/$defs/radius"}
-          axis: {$ref: "#/$defs/point"}
       ea_N: {$ref: "#/$defs/force", exclusiveMinimum: 0, description: axial stiffness E A (catenary; optional elsewhere, for stiffness)}
-      weight_per_length_N_per_m: {type: number, minimum: 0, maximum: 1.0e+6}
       tension_min_N: {$ref: "#/$defs/tension"}
       tension_max_N: {$ref: "#/$defs/tension"}
 properties:

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import yaml
 
+from fastcdpr.cables.registry import MODELS, file_models
 from fastcdpr.refusals import FileRefused
 from fastcdpr.safe_yaml import BoundedLoader, NotTextError, decode_text, error_line, problem
 
@@ -100,10 +101,25 @@ def load_text(text: str, source: str = "<robot>") -> tuple[dict, dict]:
     return data, lines
 
 
-@cache
 def robot_schema() -> dict:
-    """The JSON Schema of robot files (``robot.schema.yaml``)."""
-    return yaml.safe_load(files("fastcdpr.robots").joinpath("robot.schema.yaml").read_text())
+    """The JSON Schema of robot files: ``robot.schema.yaml`` with, in its cable keys, the
+    enum of ``model`` (the registered models' names) and each model's own keys
+    (:data:`fastcdpr.cables.registry.MODELS`)."""
+    return _schema(tuple(MODELS.values()))
+
+
+@cache
+def _schema(models: tuple) -> dict:
+    """:func:`robot_schema` for the registered ``models`` (built again when one is added)."""
+    schema = yaml.safe_load(files("fastcdpr.robots").joinpath("robot.schema.yaml").read_text())
+    keys = schema["$defs"]["cable_keys"]["properties"]
+    names = file_models()
+    keys["model"] = {"enum": names, "description": "; ".join(MODELS[n].summary for n in names)}
+    for model in models:
+        for key, fragment in model.schema.items():
+            if keys.setdefault(key, fragment) != fragment:
+                raise ValueError(f"cable model {model.name!r} gives key {key!r} a schema another model gives otherwise")
+    return schema
 
 
 def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> None:
