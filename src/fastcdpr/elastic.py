@@ -1,16 +1,18 @@
 """Elastic cables on any robot: stiffness K = -dW/dX and the first-order worst disturbance.
 
-Cables are elastic (axial stiffness EA, ``Robot.ea``): the unstrained lengths come from the
-rest pose and its tensions t0, L_i0 = L_i EA/(t0_i + EA), and at a displaced pose
-T_i = EA (L_i(X)/L_i0 - 1) (eqs (18)-(19) of the ufm paper), so dT_i/dX = k_i dL_i/dX with
-k_i = EA/L_i0 (a cable model may define its own k_i,
-:meth:`~fastcdpr.cables.model.CableModel.axial_stiffness`). The displacement X = [dp; dtheta]
-is a platform translation dp (m) and a small rotation dtheta (rad) about the base axes,
+Cables are elastic chords (or pulley cables) of axial stiffness EA (``Robot.ea``): the
+unstrained lengths come from the rest pose and its tensions t0, L_i0 = L_i EA/(t0_i + EA),
+and at a displaced pose T_i = EA (L_i(X)/L_i0 - 1) (eqs (18)-(19) of the ufm paper, any
+cable model of :func:`fastcdpr.robots.model.statics`; a model may give its own dT/dL,
+:meth:`~fastcdpr.cables.model.CableModel.axial_stiffness`). The displacement X = [dp; dtheta] is
+a platform translation dp (m) and a small rotation dtheta (rad) about the base axes,
 R = exp([dtheta]x) R0. W(X) = A(X) T(X) - q(X) is the net wrench (cables and gravity) about
-the platform origin, zero at rest; K = -dW/dX = -(A dT/dX + sum_i T_i dA_i/dX - dq/dX) and
-dT/dX are analytic (batched), each cable model giving its lengths and the derivatives of its
-lengths and structure-matrix columns (:meth:`~fastcdpr.cables.model.CableModel.pose_derivatives`),
-plus the moving centre of mass.
+the platform origin, zero at rest; K = -dW/dX and dT/dX are analytic (batched): per cable
+the derivatives of its length and force direction with respect to its platform point
+(straight: -e and -(I - e e^T)/L; pulley: :func:`fastcdpr.cables.pulley.pulley_gradient`;
+over an outlet pulley: :func:`fastcdpr.cables.outlet.outlet_direction_gradient`),
+chained through dc/dX = [I, -[R a]x] (:meth:`~fastcdpr.cables.model.CableModel.pose_derivatives`),
+plus the moving arms and centre of mass.
 """
 
 from typing import NamedTuple
@@ -23,9 +25,8 @@ from fastcdpr.robots.model import Poses, Robot, as_poses, statics
 
 
 def cable_lengths(robot: Robot, poses) -> np.ndarray:
-    """Cable lengths (..., m), m, each by its model (:meth:`~fastcdpr.cables.model.CableModel.lengths`):
-    chords, the wrapped length of pulley cables (eq (9) of the ufm paper), or from the entry
-    point over the outlet pulley (:mod:`fastcdpr.cables.outlet`)."""
+    """Cable lengths (..., m), m: chords, the wrapped length of pulley cables (eq (9) of the
+    ufm paper), or from the entry point over the outlet pulley (:mod:`fastcdpr.cables.outlet`)."""
     poses = as_poses(robot, poses)
     attach = statics(robot, poses).arms + np.asarray(poses.position)[..., None, :]
     length = np.empty(attach.shape[:-1])
