@@ -48,13 +48,13 @@ def margins(a: Path, b: Path, show_all: bool = False) -> tuple[list[str], int]:
             beyond += 1
             continue
         for col, (d, r, m, n, _) in column_differences(x, y, str(rel)).items():
-            key = (table_key(rel), col)
-            old = worst.get(key, (0.0, 0.0, 0.0, 0, 0))
-            worst[key] = (max(old[0], d), max(old[1], r), max(old[2], m), old[3] + n, old[4] + 1)
-    for (table, col), (d, r, m, n, runs) in worst.items():
+            key = (table_key(rel), col)  # an uncertainty run's or robot's table with its original's
+            old = worst.get(key, (0.0, 0.0, 0.0, 0, 0, str(rel)))
+            worst[key] = (max(old[0], d), max(old[1], r), max(old[2], m), old[3] + n, old[4] + 1, old[5])
+    for (table, col), (d, r, m, n, runs, rel) in worst.items():
         beyond += n > 0
         if show_all or d > 0:
-            tols = column_tolerances(table, col)
+            tols = column_tolerances(rel, col)
             stated = "; ".join(f"rtol {t.rtol:g}, atol {'scale' if t.atol is None else f'{t.atol:.2g}'}"
                                + (f" x {t.units[1]} / {t.units[0]}" if t.units else "")
                                + (f" ({t.rows[1]})" if t.rows else "") for t in tols)

@@ -77,23 +77,23 @@ def planned_jobs(dry_run_output: str) -> dict[str, int]:
 def scorecard_tables(results: Path) -> dict:
     """The scorecard's input tables below ``results`` that exist, each with its provenance in
     ``attrs['provenance']`` (tests/baseline/ holds all but the timings, which vary)."""
-    from fastcdpr.workflow.scorecard import TABLES, read_inputs
+    from fastcdpr.workflow.catalogue import SCORECARD
+    from fastcdpr.workflow.scorecard import read_inputs
 
-    return read_inputs({name: results / f"{rel}.parquet" for name, rel in TABLES.items()
-                        if (results / f"{rel}.parquet").exists()})[0]
+    return read_inputs({name: results / rel for name, rel in SCORECARD.items() if (results / rel).exists()})[0]
 
 
 def band_variants(results: Path) -> dict:
     """The uncertainty runs' tables below ``results``/uncertainty/<value>_<point>/ (the
     scorecard tables they rewrite) as :func:`fastcdpr.workflow.scorecard.with_bands` takes them:
     {value: {point: {table: frame}}}, each with its provenance."""
-    from fastcdpr.workflow.scorecard import TABLES, read_inputs
+    from fastcdpr.workflow.catalogue import SCORECARD
+    from fastcdpr.workflow.scorecard import read_inputs
 
     paths = {}
     for run in sorted((results / "uncertainty").glob("*_*")):
         value, point = run.name.rsplit("_", 1)
-        paths |= {f"band__{value}__{point}__{name}": run / f"{rel}.parquet" for name, rel in TABLES.items()
-                  if (run / f"{rel}.parquet").exists()}
+        paths |= {f"band__{value}__{point}__{name}": run / rel for name, rel in SCORECARD.items() if (run / rel).exists()}
     return read_inputs(paths)[1]
 
 
@@ -138,12 +138,20 @@ def write_paper_inputs(results: Path) -> None:
                                                                  default_flow_style=None))
 
 
-UNCOMPARED = {"timings.parquet"}  # wall-clock timings vary from run to run
+def _compared(rel: Path) -> bool:
+    """Whether table ``rel`` is compared with the baseline (one the catalogue lacks is, to be reported)."""
+    from fastcdpr.workflow.catalogue import OUTPUTS, name_of
+
+    try:
+        return OUTPUTS[name_of(str(rel))].compared
+    except KeyError:
+        return True
 
 
 def result_files(results: Path) -> tuple[list[Path], list[Path]]:
-    """Parquet files and figures below ``results`` (relative paths), logs and timings excluded."""
-    parquet = sorted(p.relative_to(results) for p in results.rglob("*.parquet") if p.name not in UNCOMPARED)
+    """Parquet files and figures below ``results`` (relative paths) that are compared with the
+    baseline (fastcdpr.workflow.catalogue: Output.compared; not the wall-clock timings)."""
+    parquet = sorted(rel for rel in (p.relative_to(results) for p in results.rglob("*.parquet")) if _compared(rel))
     figures = sorted(p.relative_to(results / "figures") for p in (results / "figures").glob("*.png"))
     return parquet, figures
 

@@ -94,8 +94,8 @@ def test_scorecard_rows_of_the_slsqp_ring_take_their_source_columns_tolerance():
 
 
 def test_uncertainty_reruns_and_robots_share_their_table_tolerances():
-    assert T.table_key("uncertainty/cdfp_gust_k_low/cdfp/wind.parquet") == "cdfp/wind"
-    assert T.table_key("robots/cogiro/stiffness.parquet") == "robots/*/stiffness"
+    assert T.table_key("uncertainty/cdfp_gust_k_low/cdfp/wind.parquet") == "cdfp_wind"
+    assert T.table_key("robots/cogiro/stiffness.parquet") == "robots_stiffness"
 
 
 def test_the_margin_table_of_two_runs_names_what_is_beyond_its_tolerance(tmp_path):

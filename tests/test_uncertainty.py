@@ -41,7 +41,8 @@ def test_fit_table_is_read_back_as_the_adopted_geometry():
 
 
 def test_every_variant_names_its_inferred_value_and_reruns_only_what_it_feeds():
-    from fastcdpr.workflow.uncertainty import FEEDS, RERUN, inferred_value
+    from fastcdpr.workflow.catalogue import RERUNS as RERUN
+    from fastcdpr.workflow.uncertainty import FEEDS, inferred_value
 
     assert inferred_value("cdfp_geometry_phi1_deg") == "cdfp_geometry" and inferred_value("ufm_mass") == "ufm_mass"
     assert all(set(RERUN[v]) <= FEEDS[v] for v in FEEDS) and set(RERUN) == set(FEEDS)

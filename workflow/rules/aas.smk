@@ -8,7 +8,7 @@ AAS_CATENARY_SOLVER = {k: AAS["solver"][k] for k in ("catenary_tol_m", "max_iter
 rule aas_attitude_fit:
     """Attitude-rule factor (tilt towards the centre of curvature) fitted to Table 3, with residuals."""
     output:
-        "results/aas/attitude_fit.parquet",
+        out("aas_attitude_fit"),
     log:
         "results/logs/aas_attitude_fit.log",
     benchmark:
@@ -33,9 +33,9 @@ rule aas_tables:
     input:
         attitude_fit=rules.aas_attitude_fit.output[0],
     output:
-        point_cases="results/aas/point_cases.parquet",
-        trajectories="results/aas/trajectories.parquet",
-        timings="results/aas/timings.parquet",
+        point_cases=out("aas_point_cases"),
+        trajectories=out("aas_trajectories"),
+        timings=out("aas_timings"),
     log:
         "results/logs/aas_tables.log",
     benchmark:
@@ -60,7 +60,7 @@ rule aas_force_vs_length:
     input:
         attitude_fit=rules.aas_attitude_fit.output[0],
     output:
-        "results/aas/force_vs_length.parquet",
+        out("aas_force_vs_length"),
     log:
         "results/logs/aas_force_vs_length.log",
     benchmark:
@@ -84,7 +84,7 @@ rule aas_linearity:
     input:
         attitude_fit=rules.aas_attitude_fit.output[0],
     output:
-        "results/aas/linearity.parquet",
+        out("aas_linearity"),
     log:
         "results/logs/aas_linearity.log",
     benchmark:

@@ -1,7 +1,7 @@
 # Measured cable forces vs the six-tower model (aas sec. 4, Figs. 11-14, Table 6), on synthetic
 # telemetry or on a user's own file (aas_telemetry.telemetry_file).
 TELEMETRY = config["aas_telemetry"]  # checked with the whole config (fastcdpr.workflow.config.check_config)
-SYNTHETIC_TELEMETRY = "results/aas_telemetry/synthetic_telemetry.parquet"
+SYNTHETIC_TELEMETRY = out("aas_telemetry_synthetic")
 TELEMETRY_SOLVER = {"solver": AAS["solver"], "aas": AAS["aas"]}
 
 
@@ -35,9 +35,9 @@ rule aas_telemetry_compare:
         telemetry=TELEMETRY["telemetry_file"] or SYNTHETIC_TELEMETRY,
         attitude_fit=rules.aas_attitude_fit.output[0],
     output:
-        samples="results/aas_telemetry/samples.parquet",
-        table6="results/aas_telemetry/table6.parquet",
-        mass_centre="results/aas_telemetry/mass_centre.parquet",
+        samples=out("aas_telemetry_samples"),
+        table6=out("aas_telemetry_table6"),
+        mass_centre=out("aas_telemetry_mass_centre"),
     log:
         "results/logs/aas_telemetry_compare.log",
     benchmark:

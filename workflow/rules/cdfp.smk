@@ -5,7 +5,7 @@ CDFP = config["cdfp"]
 rule cdfp_planar_example:
     """Figs. 5-7: the planar 3-cable robot's AWS by both methods and its force polygon."""
     output:
-        "results/cdfp/planar_example.parquet",
+        out("cdfp_planar"),
     log:
         "results/logs/cdfp_planar_example.log",
     benchmark:
@@ -23,8 +23,8 @@ rule cdfp_planar_example:
 rule cdfp_geometry_fit:
     """Table A1 (missing): the geometry fitted to the sec. 4.1 / 5 statistics, with residuals."""
     output:
-        fit="results/cdfp/geometry_fit.parquet",
-        residuals="results/cdfp/geometry_residuals.parquet",
+        fit=out("cdfp_fit"),
+        residuals=out("cdfp_residuals"),
     log:
         "results/logs/cdfp_geometry_fit.log",
     benchmark:
@@ -48,7 +48,7 @@ rule cdfp_geometry_profiles:
     input:
         fit=rules.cdfp_geometry_fit.output.fit,
     output:
-        "results/cdfp/geometry_profiles.parquet",
+        out("cdfp_profiles"),
     log:
         "results/logs/cdfp_geometry_profiles.log",
     benchmark:
@@ -72,7 +72,7 @@ rule cdfp_margins:
     input:
         unpack(cdfp_geometry_input),
     output:
-        "results/cdfp/margins.parquet",
+        out("cdfp_margins"),
     log:
         "results/logs/cdfp_margins.log",
     benchmark:
@@ -95,8 +95,8 @@ rule cdfp_hulls:
     input:
         unpack(cdfp_geometry_input),
     output:
-        hulls="results/cdfp/hulls.parquet",
-        aws="results/cdfp/aws_summary.parquet",
+        hulls=out("cdfp_hulls"),
+        aws=out("cdfp_aws"),
     log:
         "results/logs/cdfp_hulls.log",
     benchmark:
@@ -119,8 +119,8 @@ rule cdfp_timings:
     input:
         unpack(cdfp_geometry_input),
     output:
-        parquet="results/cdfp/timings.parquet",
-        markdown="results/cdfp/timings.md",
+        parquet=out("cdfp_timings"),
+        markdown=out("cdfp_timings_md"),
     log:
         "results/logs/cdfp_timings.log",
     benchmark:

@@ -14,7 +14,7 @@ rule cdfp_aux_margins:
     input:
         unpack(cdfp_geometry_input),
     output:
-        "results/cdfp/aux_margins.parquet",
+        out("cdfp_aux_margins"),
     log:
         "results/logs/cdfp_aux_margins.log",
     benchmark:
@@ -36,7 +36,7 @@ rule cdfp_aux_margins:
 rule cdfp_planar_aux:
     """Fig. 8: the planar 3-cable robot with one RPR branch; the AAS segment and the FMI along it."""
     output:
-        "results/cdfp/planar_aux.parquet",
+        out("cdfp_planar_aux"),
     log:
         "results/logs/cdfp_planar_aux.log",
     benchmark:
@@ -57,8 +57,8 @@ rule cdfp_rotation_sweep:
     input:
         unpack(cdfp_geometry_input),
     output:
-        sweep="results/cdfp/rotation_sweep.parquet",
-        jump="results/cdfp/force_jump.parquet",
+        sweep=out("cdfp_sweep"),
+        jump=out("cdfp_force_jump"),
     log:
         "results/logs/cdfp_rotation_sweep.log",
     benchmark:
@@ -80,7 +80,7 @@ rule cdfp_rotation_sweep:
 rule cdfp_davenport_fit:
     """Sec. 5: the Davenport gust spectrum and the rational filter fitted to it (coefficients, poles, errors)."""
     output:
-        "results/cdfp/davenport_fit.parquet",
+        out("cdfp_davenport"),
     log:
         "results/logs/cdfp_davenport_fit.log",
     benchmark:
@@ -101,7 +101,7 @@ rule cdfp_wind:
         unpack(cdfp_geometry_input),
         davenport=rules.cdfp_davenport_fit.output[0],
     output:
-        "results/cdfp/wind.parquet",
+        out("cdfp_wind"),
     log:
         "results/logs/cdfp_wind.log",
     benchmark:
@@ -131,7 +131,7 @@ rule cdfp_wind_ensemble_shard:
         unpack(cdfp_geometry_input),
         davenport=rules.cdfp_davenport_fit.output[0],
     output:
-        temp("results/cdfp/wind_ensemble_from{start}.parquet"),
+        temp(out("cdfp_wind_ensemble_shard")),
     log:
         "results/logs/cdfp_wind_ensemble_from{start}.log",
     benchmark:
@@ -157,11 +157,11 @@ rule cdfp_wind_ensemble:
     """Sec. 5 statistics over cdfp.wind.ensemble_seeds seeds (per seed and scheme), all shards."""
     input:
         expand(
-            "results/cdfp/wind_ensemble_from{start}.parquet",
+            out("cdfp_wind_ensemble_shard"),
             start=shard_starts(ENSEMBLE_SEEDS, ENSEMBLE_SHARD),
         ),
     output:
-        "results/cdfp/wind_ensemble.parquet",
+        out("cdfp_wind_ensemble"),
     log:
         "results/logs/cdfp_wind_ensemble.log",
     benchmark:
@@ -182,7 +182,7 @@ rule cdfp_wind_readings:
     input:
         unpack(cdfp_geometry_input),
     output:
-        "results/cdfp/wind_readings.parquet",
+        out("cdfp_wind_readings"),
     log:
         "results/logs/cdfp_wind_readings.log",
     benchmark:
@@ -208,8 +208,8 @@ rule cdfp_aux_timings:
         unpack(cdfp_geometry_input),
         davenport=rules.cdfp_davenport_fit.output[0],
     output:
-        parquet="results/cdfp/aux/timings.parquet",
-        markdown=target("results/cdfp/aux/timings.md"),
+        parquet=out("cdfp_aux_timings"),
+        markdown=target(out("cdfp_aux_timings_md")),
     log:
         "results/logs/cdfp_aux_timings.log",
     benchmark:

@@ -6,8 +6,8 @@ from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 
 from fastcdpr.workflow.config import ConfigError, check_workflow_config
-from fastcdpr.workflow.scorecard import TABLES as SCORECARD_TABLES
-from fastcdpr.workflow.uncertainty import POINTS, RERUN
+from fastcdpr.workflow.catalogue import RERUNS, SCORECARD, results_path as out
+from fastcdpr.workflow.uncertainty import POINTS
 from fastcdpr.workflow.config_files import read_config_file
 from fastcdpr.core.robots.caspr import bodies_beside
 from fastcdpr.workflow.figures import SECTIONS, input_paths, match, output_path, section
@@ -104,7 +104,7 @@ def products(names):
 def cdfp_geometry_input(wildcards):
     """The fit's table as a rule input when the adopted geometry is the fitted one."""
     if config["cdfp"]["geometry_source"] == "fitted":
-        return {"fit": "results/cdfp/geometry_fit.parquet"}
+        return {"fit": out("cdfp_fit")}
     return {}
 
 
@@ -148,17 +148,16 @@ def robot_inputs(name):
 
 # --- uncertainty: the runs of workflow/rules/uncertainty.smk that the scorecard reads
 
-# rule scorecard's tables, by the names its measures read them by (fastcdpr.workflow.scorecard.TABLES)
-SCORECARD_INPUTS = {name: f"results/{path}.parquet" for name, path in SCORECARD_TABLES.items()}
+# rule scorecard's tables, by the names its measures read them by (fastcdpr.workflow.catalogue.SCORECARD)
+SCORECARD_INPUTS = {name: out(name) for name in SCORECARD}
 UNCERTAINTY = config["uncertainty"]
 BAND_GEOMETRY = UNCERTAINTY["cdfp_geometry"]["parameters"]
-BAND_DIR = "results/uncertainty/{value}_{point}"
 BAND_SEARCH = UNCERTAINTY["ufm_design_search"]  # rerun the design search at each mass too
-# The scorecard tables each varied value's runs rewrite, by name: their paths below BAND_DIR.
+# The scorecard tables each varied value's runs rewrite, by name (fastcdpr.workflow.catalogue.RERUNS).
 BAND_TABLES = {
-    "ufm_mass": {k: v for k, v in RERUN["ufm_mass"].items() if BAND_SEARCH or k != "ufm_optimum"},
-    **{f"cdfp_geometry_{p}": RERUN["cdfp_geometry"] for p in BAND_GEOMETRY},
-    "cdfp_gust_k": RERUN["cdfp_gust_k"],
+    "ufm_mass": [k for k in RERUNS["ufm_mass"] if BAND_SEARCH or k != "ufm_optimum"],
+    **{f"cdfp_geometry_{p}": list(RERUNS["cdfp_geometry"]) for p in BAND_GEOMETRY},
+    "cdfp_gust_k": list(RERUNS["cdfp_gust_k"]),
 }
 
 
@@ -167,8 +166,8 @@ def band_inputs(wildcards):
     if not UNCERTAINTY["enabled"]:
         return {}
     return {
-        f"band__{value}__{point}__{table}": f"{BAND_DIR.format(value=value, point=point)}/{path}.parquet"
+        f"band__{value}__{point}__{table}": out(table, rerun=f"{value}_{point}")
         for value, tables in BAND_TABLES.items()
         for point in POINTS
-        for table, path in tables.items()
+        for table in tables
     }

@@ -17,15 +17,15 @@ rule scorecard:
         paper_values="config/paper_values.yaml",
         paper_inputs="config/paper_inputs.yaml",
     output:
-        parquet="results/scorecard.parquet",
-        markdown="results/scorecard.md",
+        parquet=out("scorecard"),
+        markdown=out("scorecard_md"),
         html=report(
-            target("results/report/scorecard.html"),
+            target(out("report_scorecard")),
             caption="../report/scorecard.rst",
             category="Scorecard",
         ),
-        counts=target("results/report/counts.rst"),
-        rows=[target(f"results/report/rows/{caption_stem(n)}.rst") for n, e in REPORT_FIGURES.items() if "rows" in e],
+        counts=target(out("report_counts")),
+        rows=[target(out("report_rows", figure=caption_stem(n))) for n, e in REPORT_FIGURES.items() if "rows" in e],
     log:
         "results/logs/scorecard.log",
     benchmark:

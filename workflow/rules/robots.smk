@@ -33,7 +33,7 @@ rule robots_analysis:
     input:
         lambda wc: robot_inputs(wc.robot),
     output:
-        **{analysis: f"results/robots/{{robot}}/{analysis}.parquet" for analysis in ROBOT_ANALYSES},
+        **{analysis: out(f"robots_{analysis}") for analysis in ROBOT_ANALYSES},
     log:
         "results/logs/robots_{robot}.log",
     benchmark:
@@ -50,4 +50,4 @@ rule robots_analysis:
 
 for _name in ROBOTS:  # every robot's tables are part of `rule all` (its figure: rule robots_figures)
     for _analysis in ROBOT_ANALYSES:
-        target(f"results/robots/{_name}/{_analysis}.parquet")
+        target(out(f"robots_{_analysis}", robot=_name))

@@ -13,7 +13,7 @@ localrules:
 rule ufm_phimax:
     """phi_max(theta) of the preliminary design, exact search and PSO (Fig. 4, eq. (14))."""
     output:
-        "results/ufm/phimax_preliminary.parquet",
+        out("ufm_phimax"),
     log:
         "results/logs/ufm_phimax.log",
     benchmark:
@@ -37,7 +37,7 @@ SENSITIVITY_SHARD = SHARDS["ufm_sensitivity_parameters"]
 rule ufm_sensitivity_shard:
     """Fig. 5 data for the shards.ufm_sensitivity_parameters parameters from index {start}."""
     output:
-        temp("results/ufm/sensitivity_from{start}.parquet"),
+        temp(out("ufm_sensitivity_shard")),
     log:
         "results/logs/ufm_sensitivity_from{start}.log",
     benchmark:
@@ -61,11 +61,11 @@ rule ufm_sensitivity:
     """Fig. 5: phi_Max as each parameter sweeps its Table I bounds (both readings), all shards."""
     input:
         expand(
-            "results/ufm/sensitivity_from{start}.parquet",
+            out("ufm_sensitivity_shard"),
             start=shard_starts(len(SENSITIVITY), SENSITIVITY_SHARD),
         ),
     output:
-        "results/ufm/sensitivity.parquet",
+        out("ufm_sensitivity"),
     log:
         "results/logs/ufm_sensitivity.log",
     benchmark:
@@ -87,8 +87,8 @@ RESTARTS_SHARD = SHARDS["ufm_optimize_restarts"]
 rule ufm_optimize_restarts:
     """eq. (16) by PSO: the independent runs of ufm.optimize.restarts from restart {start}."""
     output:
-        runs=temp("results/ufm/optimize_restarts_from{start}.parquet"),
-        histories=temp("results/ufm/optimize_histories_from{start}.parquet"),
+        runs=temp(out("ufm_optimize_runs")),
+        histories=temp(out("ufm_optimize_histories")),
     log:
         "results/logs/ufm_optimize_restarts_from{start}.log",
     benchmark:
@@ -112,16 +112,16 @@ rule ufm_optimize:
     """eq. (16): the best PSO restart as the paper did, verified by a polish and an active-edge enumeration."""
     input:
         runs=expand(
-            "results/ufm/optimize_restarts_from{start}.parquet",
+            out("ufm_optimize_runs"),
             start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
         ),
         histories=expand(
-            "results/ufm/optimize_histories_from{start}.parquet",
+            out("ufm_optimize_histories"),
             start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
         ),
     output:
-        history="results/ufm/optimization_history.parquet",
-        optimum="results/ufm/optimum.parquet",
+        history=out("ufm_optimization_history"),
+        optimum=out("ufm_optimum"),
     log:
         "results/logs/ufm_optimize.log",
     benchmark:
@@ -146,7 +146,7 @@ rule ufm_tension_grid:
     input:
         optimum=rules.ufm_optimize.output.optimum,
     output:
-        "results/ufm/tension_grid.parquet",
+        out("ufm_tension_grid"),
     log:
         "results/logs/ufm_tension_grid.log",
     benchmark:
@@ -172,7 +172,7 @@ MASS_COUNT = n_arange(MASS_SCAN["mass_kg"][0], MASS_SCAN["mass_kg"][1] + MASS_SC
 rule ufm_mass_scan_shard:
     """Beyond the paper: phi_Max and the workspace tensions at the scan's masses from index {start}."""
     output:
-        temp("results/ufm/mass_scan_from{start}.parquet"),
+        temp(out("ufm_mass_scan_shard")),
     log:
         "results/logs/ufm_mass_scan_from{start}.log",
     benchmark:
@@ -194,11 +194,11 @@ rule ufm_mass_scan_shard:
 rule ufm_mass_scan:
     """Beyond the paper: phi_Max and the in-bounds claim against the unstated mass (all mass shards)."""
     input:
-        expand("results/ufm/mass_scan_from{start}.parquet", start=shard_starts(MASS_COUNT, MASS_SHARD)),
+        expand(out("ufm_mass_scan_shard"), start=shard_starts(MASS_COUNT, MASS_SHARD)),
     output:
-        scan="results/ufm/mass_scan.parquet",
-        ranges="results/ufm/mass_in_bounds.parquet",
-        matches="results/ufm/mass_matches.parquet",
+        scan=out("ufm_mass_scan"),
+        ranges=out("ufm_mass_in_bounds"),
+        matches=out("ufm_mass_matches"),
     log:
         "results/logs/ufm_mass_scan.log",
     benchmark:
@@ -223,7 +223,7 @@ TILTS = [f"{phi:g}" for phi in DISTURBANCE["tilts_deg"]]
 rule ufm_disturbance_tilt:
     """Sec. IV at one tilt: the paper's increment method, the first-order and exact worst cases."""
     output:
-        temp("results/ufm/disturbance_phi{phi}.parquet"),
+        temp(out("ufm_disturbance_tilt")),
     log:
         "results/logs/ufm_disturbance_phi{phi}.log",
     benchmark:
@@ -248,7 +248,7 @@ SEEDS_SHARD = SHARDS["ufm_disturbance_seeds"]
 rule ufm_disturbance_seeds_tilt:
     """Seed study at one tilt: the paper's method for the seeds of one shard where its minimum lies."""
     output:
-        temp("results/ufm/disturbance_seeds_phi{phi}_from{start}.parquet"),
+        temp(out("ufm_disturbance_seeds_tilt")),
     log:
         "results/logs/ufm_disturbance_seeds_phi{phi}_from{start}.log",
     benchmark:
@@ -270,9 +270,9 @@ rule ufm_disturbance_seeds_tilt:
 rule ufm_disturbance:
     """Figs. 7-9 data: all tilts of the disturbance map in one table."""
     input:
-        expand("results/ufm/disturbance_phi{phi}.parquet", phi=TILTS),
+        expand(out("ufm_disturbance_tilt"), phi=TILTS),
     output:
-        "results/ufm/disturbance.parquet",
+        out("ufm_disturbance"),
     log:
         "results/logs/ufm_disturbance.log",
     benchmark:
@@ -289,12 +289,12 @@ rule ufm_disturbance_seeds:
     """The seed study of all tilts and seed shards in one table."""
     input:
         expand(
-            "results/ufm/disturbance_seeds_phi{phi}_from{start}.parquet",
+            out("ufm_disturbance_seeds_tilt"),
             phi=TILTS,
             start=shard_starts(SEED_STUDY["seeds"], SEEDS_SHARD),
         ),
     output:
-        "results/ufm/disturbance_seeds.parquet",
+        out("ufm_disturbance_seeds"),
     log:
         "results/logs/ufm_disturbance_seeds.log",
     benchmark:
@@ -310,7 +310,7 @@ rule ufm_disturbance_seeds:
 rule ufm_disturbance_readings:
     """The exact worst case under other readings (moment point, mass)."""
     output:
-        "results/ufm/disturbance_readings.parquet",
+        out("ufm_disturbance_readings"),
     log:
         "results/logs/ufm_disturbance_readings.log",
     benchmark:
@@ -331,13 +331,13 @@ SOBOL = {k: v for k, v in UFM["sobol"].items() if k != "enabled"}
 SOBOL_SHARD = SHARDS["ufm_sobol_designs"]
 SOBOL_DESIGNS = 2 ** SOBOL["base_samples_log2"] * (len(SOBOL["parameters"]) + 2)
 if UFM["sobol"]["enabled"]:
-    target("results/ufm/sobol.parquet")
+    target(out("ufm_sobol"))
 
 
 rule ufm_sobol_shard:
     """Beyond the paper (ufm.sobol): phi_Max of the Saltelli designs of one shard, from row {start}."""
     output:
-        temp("results/ufm/sobol_from{start}.parquet"),
+        temp(out("ufm_sobol_shard")),
     log:
         "results/logs/ufm_sobol_from{start}.log",
     benchmark:
@@ -360,10 +360,10 @@ rule ufm_sobol_shard:
 rule ufm_sobol:
     """Beyond the paper (ufm.sobol): Sobol indices of phi_Max over the Table I box, from all shards."""
     input:
-        expand("results/ufm/sobol_from{start}.parquet", start=shard_starts(SOBOL_DESIGNS, SOBOL_SHARD)),
+        expand(out("ufm_sobol_shard"), start=shard_starts(SOBOL_DESIGNS, SOBOL_SHARD)),
     output:
-        indices="results/ufm/sobol.parquet",
-        designs="results/ufm/sobol_designs.parquet",
+        indices=out("ufm_sobol"),
+        designs=out("ufm_sobol_designs"),
     log:
         "results/logs/ufm_sobol.log",
     benchmark:

@@ -19,7 +19,7 @@ localrules:
 
 use rule ufm_phimax as uncertainty_ufm_phimax with:
     output:
-        "results/uncertainty/ufm_mass_{point}/ufm/phimax_preliminary.parquet",
+        out("ufm_phimax", rerun="ufm_mass_{point}"),
     log:
         "results/logs/uncertainty/ufm_mass_{point}_phimax.log",
     benchmark:
@@ -30,8 +30,8 @@ use rule ufm_phimax as uncertainty_ufm_phimax with:
 
 use rule ufm_optimize_restarts as uncertainty_ufm_optimize_restarts with:
     output:
-        runs=temp("results/uncertainty/ufm_mass_{point}/ufm/optimize_restarts_from{start}.parquet"),
-        histories=temp("results/uncertainty/ufm_mass_{point}/ufm/optimize_histories_from{start}.parquet"),
+        runs=temp(out("ufm_optimize_runs", rerun="ufm_mass_{point}")),
+        histories=temp(out("ufm_optimize_histories", rerun="ufm_mass_{point}")),
     log:
         "results/logs/uncertainty/ufm_mass_{point}_optimize_restarts_from{start}.log",
     benchmark:
@@ -43,16 +43,16 @@ use rule ufm_optimize_restarts as uncertainty_ufm_optimize_restarts with:
 use rule ufm_optimize as uncertainty_ufm_optimize with:
     input:
         runs=expand(
-            "results/uncertainty/ufm_mass_{{point}}/ufm/optimize_restarts_from{start}.parquet",
+            out("ufm_optimize_runs", rerun="ufm_mass_{{point}}"),
             start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
         ),
         histories=expand(
-            "results/uncertainty/ufm_mass_{{point}}/ufm/optimize_histories_from{start}.parquet",
+            out("ufm_optimize_histories", rerun="ufm_mass_{{point}}"),
             start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
         ),
     output:
-        history="results/uncertainty/ufm_mass_{point}/ufm/optimization_history.parquet",
-        optimum="results/uncertainty/ufm_mass_{point}/ufm/optimum.parquet",
+        history=out("ufm_optimization_history", rerun="ufm_mass_{point}"),
+        optimum=out("ufm_optimum", rerun="ufm_mass_{point}"),
     log:
         "results/logs/uncertainty/ufm_mass_{point}_optimize.log",
     benchmark:
@@ -63,13 +63,9 @@ use rule ufm_optimize as uncertainty_ufm_optimize with:
 
 use rule ufm_tension_grid as uncertainty_ufm_tension_grid with:
     input:  # the optimum at this mass when the design search is rerun, else the configured mass's
-        optimum=(
-            "results/uncertainty/ufm_mass_{point}/ufm/optimum.parquet"
-            if BAND_SEARCH
-            else rules.ufm_optimize.output.optimum
-        ),
+        optimum=(out("ufm_optimum", rerun="ufm_mass_{point}") if BAND_SEARCH else rules.ufm_optimize.output.optimum),
     output:
-        "results/uncertainty/ufm_mass_{point}/ufm/tension_grid.parquet",
+        out("ufm_tension_grid", rerun="ufm_mass_{point}"),
     log:
         "results/logs/uncertainty/ufm_mass_{point}_tension_grid.log",
     benchmark:
@@ -91,10 +87,7 @@ rule uncertainty_cdfp_geometry:
         unpack(cdfp_geometry_input),
         profiles=rules.cdfp_geometry_profiles.output[0],
     output:
-        [
-            f"results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet"
-            for parameter, point in BAND_GEOMETRY_RUNS
-        ],
+        [out("cdfp_fit", rerun=f"cdfp_geometry_{parameter}_{point}") for parameter, point in BAND_GEOMETRY_RUNS],
     log:
         "results/logs/uncertainty/cdfp_geometry.log",
     benchmark:
@@ -113,9 +106,9 @@ rule uncertainty_cdfp_geometry:
 
 use rule cdfp_margins as uncertainty_cdfp_margins with:
     input:
-        fit="results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/geometry_fit.parquet",
+        fit=out("cdfp_fit", rerun="cdfp_geometry_{parameter}_{point}"),
     output:
-        "results/uncertainty/cdfp_geometry_{parameter}_{point}/cdfp/margins.parquet",
+        out("cdfp_margins", rerun="cdfp_geometry_{parameter}_{point}"),
     log:
         "results/logs/uncertainty/cdfp_geometry_{parameter}_{point}_margins.log",
     benchmark:
@@ -129,7 +122,7 @@ use rule cdfp_margins as uncertainty_cdfp_margins with:
 
 use rule cdfp_davenport_fit as uncertainty_cdfp_davenport_fit with:
     output:
-        "results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+        out("cdfp_davenport", rerun="cdfp_gust_k_{point}"),
     log:
         "results/logs/uncertainty/cdfp_gust_k_{point}_davenport_fit.log",
     benchmark:
@@ -145,9 +138,9 @@ use rule cdfp_davenport_fit as uncertainty_cdfp_davenport_fit with:
 use rule cdfp_wind as uncertainty_cdfp_wind with:
     input:
         unpack(cdfp_geometry_input),
-        davenport="results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+        davenport=out("cdfp_davenport", rerun="cdfp_gust_k_{point}"),
     output:
-        "results/uncertainty/cdfp_gust_k_{point}/cdfp/wind.parquet",
+        out("cdfp_wind", rerun="cdfp_gust_k_{point}"),
     log:
         "results/logs/uncertainty/cdfp_gust_k_{point}_wind.log",
     benchmark:
@@ -157,9 +150,9 @@ use rule cdfp_wind as uncertainty_cdfp_wind with:
 use rule cdfp_wind_ensemble_shard as uncertainty_cdfp_wind_ensemble_shard with:
     input:
         unpack(cdfp_geometry_input),
-        davenport="results/uncertainty/cdfp_gust_k_{point}/cdfp/davenport_fit.parquet",
+        davenport=out("cdfp_davenport", rerun="cdfp_gust_k_{point}"),
     output:
-        temp("results/uncertainty/cdfp_gust_k_{point}/cdfp/wind_ensemble_from{start}.parquet"),
+        temp(out("cdfp_wind_ensemble_shard", rerun="cdfp_gust_k_{point}")),
     log:
         "results/logs/uncertainty/cdfp_gust_k_{point}_wind_ensemble_from{start}.log",
     benchmark:
@@ -169,11 +162,11 @@ use rule cdfp_wind_ensemble_shard as uncertainty_cdfp_wind_ensemble_shard with:
 use rule cdfp_wind_ensemble as uncertainty_cdfp_wind_ensemble with:
     input:
         expand(
-            "results/uncertainty/cdfp_gust_k_{{point}}/cdfp/wind_ensemble_from{start}.parquet",
+            out("cdfp_wind_ensemble_shard", rerun="cdfp_gust_k_{{point}}"),
             start=shard_starts(ENSEMBLE_SEEDS, ENSEMBLE_SHARD),
         ),
     output:
-        "results/uncertainty/cdfp_gust_k_{point}/cdfp/wind_ensemble.parquet",
+        out("cdfp_wind_ensemble", rerun="cdfp_gust_k_{point}"),
     log:
         "results/logs/uncertainty/cdfp_gust_k_{point}_wind_ensemble.log",
     benchmark:

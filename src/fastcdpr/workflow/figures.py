@@ -18,6 +18,8 @@ from pathlib import Path
 
 import yaml
 
+from fastcdpr.workflow.catalogue import results_path as out
+
 
 @dataclass(frozen=True)
 class Product:
@@ -27,7 +29,7 @@ class Product:
 
     inputs: dict[str, str]
     make: Callable
-    path: str = "results/figures/{name}.png"
+    path: str = out("figure")
 
 
 PRODUCTS: dict[str, Product] = {}
@@ -156,27 +158,27 @@ def make(name: str, out, locate: Callable[[str], Path] = Path) -> None:
 
 # --- ufm (III: tilt limit, sensitivity and optimum; IV: anti-disturbance; beyond: the mass)
 
-DISTURBANCE = "results/ufm/disturbance.parquet"
+DISTURBANCE = out("ufm_disturbance")
 
 
-@_product("ufm_fig04_phimax", phimax="results/ufm/phimax_preliminary.parquet")
+@_product("ufm_fig04_phimax", phimax=out("ufm_phimax"))
 def _(phimax):
     return _plots("ufm").fig04_phimax(phimax[0])
 
 
-@_product("ufm_fig05_sensitivity", sensitivity="results/ufm/sensitivity.parquet")
+@_product("ufm_fig05_sensitivity", sensitivity=out("ufm_sensitivity"))
 def _(sensitivity):
     return _plots("ufm").fig05_sensitivity(sensitivity[0])
 
 
-@_product("ufm_fig06_tensions", grid="results/ufm/tension_grid.parquet")
+@_product("ufm_fig06_tensions", grid=out("ufm_tension_grid"))
 def _(grid):
     frame, meta = grid
     model = meta["config"]["model"]
     return _plots("ufm").fig06_tensions(frame, (model["tension_min_N"], model["tension_max_N"]))
 
 
-@_product("ufm_mass_scan", scan="results/ufm/mass_scan.parquet", ranges="results/ufm/mass_in_bounds.parquet")
+@_product("ufm_mass_scan", scan=out("ufm_mass_scan"), ranges=out("ufm_mass_in_bounds"))
 def _(scan, ranges):
     config = scan[1]["config"]
     return _plots("ufm").fig_mass_scan(scan[0], ranges[0], config["model"]["mass_kg"], config["scan"]["workspace_phi_deg"])
@@ -194,8 +196,8 @@ def _(disturbance, phi):
 
 # --- aas (3: the linear force relation; 4: trajectories, measured forces)
 
-FORCE_VS_LENGTH = "results/aas/force_vs_length.parquet"
-TRAJECTORIES = "results/aas/trajectories.parquet"
+FORCE_VS_LENGTH = out("aas_force_vs_length")
+TRAJECTORIES = out("aas_trajectories")
 PAPER_VALUES = "config/paper_values.yaml"
 
 
@@ -219,14 +221,14 @@ def _(trajectories):
     return _plots("aas").fig10_circle(trajectories[0])
 
 
-@_product("aas_linearity_map", linearity="results/aas/linearity.parquet")
+@_product("aas_linearity_map", linearity=out("aas_linearity"))
 def _(linearity):
     return _plots("aas").linearity_map(linearity[0])
 
 
-@_product("aas_tables", path="results/aas/tables.md", paper_values=PAPER_VALUES,
-          attitude_fit="results/aas/attitude_fit.parquet", point_cases="results/aas/point_cases.parquet",
-          trajectories=TRAJECTORIES, timings="results/aas/timings.parquet")
+@_product("aas_tables", path=out("aas_tables_md"), paper_values=PAPER_VALUES,
+          attitude_fit=out("aas_attitude_fit"), point_cases=out("aas_point_cases"),
+          trajectories=TRAJECTORIES, timings=out("aas_timings"))
 def _(paper_values, attitude_fit, point_cases, trajectories, timings):
     """Tables 2-5 and the wall times beside the paper's."""
     from fastcdpr.papers.aas.study import tables_markdown
@@ -234,14 +236,14 @@ def _(paper_values, attitude_fit, point_cases, trajectories, timings):
     return tables_markdown(attitude_fit[0], point_cases[0], trajectories[0], timings[0], paper_values)
 
 
-@_product("aas_telemetry_{figure}", samples="results/aas_telemetry/samples.parquet")
+@_product("aas_telemetry_{figure}", samples=out("aas_telemetry_samples"))
 def _(samples, figure):
     """Figs. 12-14 analogues; ``figure`` is fig<k>_<comparison of Table 6>."""
     return _plots("aas_telemetry").comparison_figure(samples[0], figure.split("_", 1)[1])
 
 
-@_product("aas_telemetry_table6", path="results/aas_telemetry/table6.md", paper_values=PAPER_VALUES,
-          table6="results/aas_telemetry/table6.parquet", mass_centre="results/aas_telemetry/mass_centre.parquet")
+@_product("aas_telemetry_table6", path=out("aas_telemetry_table6_md"), paper_values=PAPER_VALUES,
+          table6=out("aas_telemetry_table6"), mass_centre=out("aas_telemetry_mass_centre"))
 def _(paper_values, table6, mass_centre):
     """Table 6 beside the paper's, and the fitted mass centre."""
     from fastcdpr.papers.aas.telemetry_report import table6_markdown
@@ -252,9 +254,9 @@ def _(paper_values, table6, mass_centre):
 
 # --- cdfp (3: the available wrench set; 4: FMI and MMI, auxiliary branches; 5: simulation)
 
-PLANAR = "results/cdfp/planar_example.parquet"
-AUX_MARGINS = "results/cdfp/aux_margins.parquet"
-WIND = "results/cdfp/wind.parquet"
+PLANAR = out("cdfp_planar")
+AUX_MARGINS = out("cdfp_aux_margins")
+WIND = out("cdfp_wind")
 
 
 @_product("cdfp_fig06_planar_decomposition", planar=PLANAR)
@@ -267,23 +269,23 @@ def _(planar):
     return _plots("cdfp").fig07_planar_hyperplanes(planar[0])
 
 
-@_product("cdfp_fig08_planar_aux", aux="results/cdfp/planar_aux.parquet", planar=PLANAR)
+@_product("cdfp_fig08_planar_aux", aux=out("cdfp_planar_aux"), planar=PLANAR)
 def _(aux, planar):
     return _plots("cdfp_aux").fig08_planar_aux(aux[0], planar[0])
 
 
-@_product("cdfp_fig09_fmi_mmi", margins="results/cdfp/margins.parquet")
+@_product("cdfp_fig09_fmi_mmi", margins=out("cdfp_margins"))
 def _(margins):
     return _plots("cdfp").fig09_fmi_mmi(margins[0])
 
 
-@_product("cdfp_fig10_hulls", hulls="results/cdfp/hulls.parquet")
+@_product("cdfp_fig10_hulls", hulls=out("cdfp_hulls"))
 def _(hulls):
     frame, meta = hulls
     return _plots("cdfp").fig10_hulls(frame, meta["config"]["hulls"])
 
 
-@_product("cdfp_geometry_profiles", profiles="results/cdfp/geometry_profiles.parquet")
+@_product("cdfp_geometry_profiles", profiles=out("cdfp_profiles"))
 def _(profiles):
     return _plots("cdfp").fig_geometry_profiles(profiles[0])
 
@@ -299,7 +301,7 @@ def _(margins):
     return _plots("cdfp_aux").fig14_three_branches(frame, meta["config"]["auxiliary"]["mmi_min_mgr"])
 
 
-@_product("cdfp_fig15abc_sweep", sweep="results/cdfp/rotation_sweep.parquet", jump="results/cdfp/force_jump.parquet")
+@_product("cdfp_fig15abc_sweep", sweep=out("cdfp_sweep"), jump=out("cdfp_force_jump"))
 def _(sweep, jump):
     return _plots("cdfp_aux").fig15abc_sweep(sweep[0], jump[0])
 
@@ -315,12 +317,12 @@ def _(wind):
     return _plots("cdfp_aux").fig16_wind_force(wind[0])
 
 
-@_product("cdfp_davenport_fit", fit="results/cdfp/davenport_fit.parquet")
+@_product("cdfp_davenport_fit", fit=out("cdfp_davenport"))
 def _(fit):
     return _plots("cdfp_aux").fig_davenport_fit(fit[0])
 
 
-@_product("cdfp_wind_ensemble", ensemble="results/cdfp/wind_ensemble.parquet", paper_values=PAPER_VALUES)
+@_product("cdfp_wind_ensemble", ensemble=out("cdfp_wind_ensemble"), paper_values=PAPER_VALUES)
 def _(ensemble, paper_values):
     plots = _plots("cdfp_aux")
     frame, provenance = ensemble
@@ -331,7 +333,7 @@ def _(ensemble, paper_values):
 # --- robots (each robot file of config `robots:`)
 
 
-@_product("robots_{robot}_workspace", margins="results/robots/{robot}/margins.parquet")
+@_product("robots_{robot}_workspace", margins=out("robots_margins"))
 def _(margins, robot):
     frame, meta = margins
     return _plots("robots").workspace_fmi(frame, meta["config"]["robot"])

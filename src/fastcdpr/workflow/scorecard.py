@@ -34,24 +34,6 @@ import pandas as pd
 from fastcdpr.papers.measures import MEASURES, Measured, NotComputed
 
 
-# The scorecard's input tables: the name the measures read each by, and its path below results/
-# (without .parquet). Rule scorecard (workflow/rules/report.smk) takes exactly these.
-TABLES = dict(
-    ufm_phimax="ufm/phimax_preliminary", ufm_sensitivity="ufm/sensitivity", ufm_optimum="ufm/optimum",
-    ufm_tension_grid="ufm/tension_grid", ufm_mass_scan="ufm/mass_scan", ufm_mass_in_bounds="ufm/mass_in_bounds",
-    ufm_mass_matches="ufm/mass_matches", ufm_disturbance="ufm/disturbance", ufm_disturbance_seeds="ufm/disturbance_seeds",
-    ufm_disturbance_readings="ufm/disturbance_readings", aas_attitude_fit="aas/attitude_fit",
-    aas_point_cases="aas/point_cases", aas_trajectories="aas/trajectories", aas_linearity="aas/linearity",
-    cdfp_margins="cdfp/margins", cdfp_fit="cdfp/geometry_fit", cdfp_residuals="cdfp/geometry_residuals",
-    cdfp_profiles="cdfp/geometry_profiles", cdfp_hulls="cdfp/hulls", cdfp_aws="cdfp/aws_summary",
-    cdfp_planar="cdfp/planar_example", cdfp_timings="cdfp/timings", cdfp_aux_margins="cdfp/aux_margins",
-    cdfp_planar_aux="cdfp/planar_aux", cdfp_sweep="cdfp/rotation_sweep", cdfp_force_jump="cdfp/force_jump",
-    cdfp_davenport="cdfp/davenport_fit", cdfp_wind="cdfp/wind", cdfp_wind_ensemble="cdfp/wind_ensemble",
-    cdfp_wind_readings="cdfp/wind_readings", aas_telemetry_table6="aas_telemetry/table6",
-    aas_telemetry_mass_centre="aas_telemetry/mass_centre",
-)  # fmt: skip
-
-
 class Provenance(dict):
     """A table's provenance as read from its file. Never modified, so the deep copy of
     ``attrs`` that pandas makes on every operation (``__finalize__``) shares it instead of

@@ -1,6 +1,6 @@
 """How closely each result table reproduces on any CPU: one tolerance per table column, derived
 from the precision of the computation that produces it, written once here per table (keyed by
-its path below results/) and listed in results/README.md.
+its name in fastcdpr.workflow.catalogue) and listed in results/README.md.
 
 A value v reproduces its reference r when |v - r| <= atol + rtol |r| (numpy.isclose, NaN equal
 to NaN). ``atol=None`` is the floor on the column's scale: rtol x the largest |r| of the column,
@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+
+from fastcdpr.workflow.catalogue import OUTPUTS, name_of
 
 
 @dataclass(frozen=True)
@@ -72,64 +74,64 @@ MASS_STOP_KG = 1.0  # ufm.mass_scan.mass_tolerance_kg
 
 # The tolerance of each column; "*" for the table's columns not named.
 TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
-    "ufm/phimax_preliminary": {
+    "ufm_phimax": {
         "*": ROUND_OFF,
         "phi_max_deg": PHIMAX_STOP,
         "phi_max_connected_deg": PHIMAX_STOP,
     },
-    "ufm/sensitivity": {
+    "ufm_sensitivity": {
         "*": ROUND_OFF,
         "phi_Max_deg": DESIGN_STOP,
         "phi_Max_connected_deg": DESIGN_STOP,
     },
-    "ufm/optimization_history": {"*": Tolerance(0.0, DESIGN_STOP.atol, "phi_Max of each design to the bisection stop 1e-4 deg "
+    "ufm_optimization_history": {"*": Tolerance(0.0, DESIGN_STOP.atol, "phi_Max of each design to the bisection stop 1e-4 deg "
                                                            "(ufm.design_search.tolerance_deg); the cost is phi_Max in deg")},
-    "ufm/optimum": {"*": Tolerance(0.0, DESIGN_STOP.atol, "Nelder-Mead xatol 1e-5 m and bounded line search xatol 1e-5 on the "
+    "ufm_optimum": {"*": Tolerance(0.0, DESIGN_STOP.atol, "Nelder-Mead xatol 1e-5 m and bounded line search xatol 1e-5 on the "
                                               "design; phi_Max to the bisection stop 1e-4 deg")},
-    "ufm/tension_grid": {"*": ROUND_OFF},
-    "ufm/mass_scan": {
+    "ufm_tension_grid": {"*": ROUND_OFF},
+    "ufm_mass_scan": {
         "*": ROUND_OFF,
         "phi_Max_deg": DESIGN_STOP,
         "phi_Max_connected_deg": DESIGN_STOP,
     },
-    "ufm/mass_in_bounds": {"*": Tolerance(0.0, MASS_STOP_KG, "ends bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg")},
-    "ufm/mass_matches": {
+    "ufm_mass_in_bounds": {"*": Tolerance(0.0, MASS_STOP_KG, "ends bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg")},
+    "ufm_mass_matches": {
         "*": Tolerance(0.0, MASS_STOP_KG, "masses bisected to ufm.mass_scan.mass_tolerance_kg = 1 kg"),
         "phi_Max_deg": DESIGN_STOP,
         "phi_Max_connected_deg": DESIGN_STOP,
     },
-    "ufm/disturbance": {"*": DISTURBANCE},
-    "ufm/disturbance_seeds": {"*": DISTURBANCE},
-    "ufm/disturbance_readings": {"*": DISTURBANCE},
-    "ufm/sobol": {"*": ROUND_OFF},
-    "ufm/sobol_designs": {"*": Tolerance(0.0, 1e-4, "phi_Max to the bisection stop 1e-4 deg")},
-    "aas/attitude_fit": {
+    "ufm_disturbance": {"*": DISTURBANCE},
+    "ufm_disturbance_seeds": {"*": DISTURBANCE},
+    "ufm_disturbance_readings": {"*": DISTURBANCE},
+    "ufm_sobol": {"*": ROUND_OFF},
+    "ufm_sobol_designs": {"*": Tolerance(0.0, 1e-4, "phi_Max to the bisection stop 1e-4 deg")},
+    "aas_attitude_fit": {
         "*": Tolerance(1e-9, None, "least_squares xtol = ftol = 1e-12 on the factor, catenary forces (CATENARY)"),
         "factor_std": Tolerance(1e-6, None, "from least_squares' 2-point finite-difference Jacobian "
                                             "(error ~ sqrt(eps) = 1.5e-8)"),
         "residual_N": Tolerance(1e-9, 3e-4, "paper - fitted force: the fitted force's 1e-9 of its ~300 kN, in N"),
         "relative_residual_pct": Tolerance(1e-9, 2e-7, "residual_N's 3e-4 N over forces of ~180 kN, in %"),
     },
-    "aas/point_cases": {"*": CATENARY},
-    "aas/trajectories": {"*": CATENARY},
-    "aas/force_vs_length": {"*": CATENARY},
-    "aas/linearity": {
+    "aas_point_cases": {"*": CATENARY},
+    "aas_trajectories": {"*": CATENARY},
+    "aas_force_vs_length": {"*": CATENARY},
+    "aas_linearity": {
         "*": ROUND_OFF,
         "one_minus_r_squared": Tolerance(1e-9, 1e-13, "1 - R^2 cancels at 1: round-off of the sums over ~100 points (n eps)"),
     },
-    "aas_telemetry/synthetic_telemetry": {"*": CATENARY},
-    "aas_telemetry/samples": {"*": CATENARY},
-    "aas_telemetry/table6": {"*": CATENARY},
-    "aas_telemetry/mass_centre": {"*": Tolerance(1e-9, None, "linear least squares of catenary forces (CATENARY)")},
-    "cdfp/planar_example": {"*": ROUND_OFF},
-    "cdfp/geometry_fit": {"*": Tolerance(1e-8, None, "least_squares stopped after max_nfev evaluations: no convergence "
+    "aas_telemetry_synthetic": {"*": CATENARY},
+    "aas_telemetry_samples": {"*": CATENARY},
+    "aas_telemetry_table6": {"*": CATENARY},
+    "aas_telemetry_mass_centre": {"*": Tolerance(1e-9, None, "linear least squares of catenary forces (CATENARY)")},
+    "cdfp_planar": {"*": ROUND_OFF},
+    "cdfp_fit": {"*": Tolerance(1e-8, None, "least_squares stopped after max_nfev evaluations: no convergence "
                                                      "stop; its iterate carries round-off x the fit's conditioning")},
-    "cdfp/geometry_residuals": {"*": Tolerance(1e-8, None, "statistics of the fitted geometry (cdfp/geometry_fit)")},
-    "cdfp/geometry_profiles": {"*": Tolerance(1e-8, None, "refits of the geometry (cdfp/geometry_fit)")},
-    "cdfp/margins": {"*": ROUND_OFF},
-    "cdfp/hulls": {"*": ROUND_OFF},
-    "cdfp/aws_summary": {"*": ROUND_OFF, "facet_mismatch": Tolerance(0.0, 1e-12, "a round-off measure of unit normals")},
-    "cdfp/aux_margins": {
+    "cdfp_residuals": {"*": Tolerance(1e-8, None, "statistics of the fitted geometry (cdfp/geometry_fit)")},
+    "cdfp_profiles": {"*": Tolerance(1e-8, None, "refits of the geometry (cdfp/geometry_fit)")},
+    "cdfp_margins": {"*": ROUND_OFF},
+    "cdfp_hulls": {"*": ROUND_OFF},
+    "cdfp_aws": {"*": ROUND_OFF, "facet_mismatch": Tolerance(0.0, 1e-12, "a round-off measure of unit normals")},
+    "cdfp_aux_margins": {
         "*": (LP,),
         "fmi_mg": (LP, Tolerance(0.0, SLSQP_VALUE, "SLSQP ring: ftol 1e-6 m g on the FMI (x 10)", SLSQP)),
         "mmi_mgr": (LP, Tolerance(0.0, SLSQP_MMI, "SLSQP ring: SLSQP's own MMI at its stop (measured)", SLSQP)),
@@ -143,22 +145,22 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
         "min_tension_kN": (LP, Tolerance(0.0, SLSQP_FORCES, "SLSQP ring: tensions move with the forces", SLSQP,
                                          units=MG)),
     },
-    "cdfp/planar_aux": {"*": ROUND_OFF},
-    "cdfp/rotation_sweep": {"*": LP},
-    "cdfp/force_jump": {"*": LP},
-    "cdfp/davenport_fit": {"*": Tolerance(1e-6, None, "least_squares (trf) default xtol = ftol = 1e-8 x the rational "
+    "cdfp_planar_aux": {"*": ROUND_OFF},
+    "cdfp_sweep": {"*": LP},
+    "cdfp_force_jump": {"*": LP},
+    "cdfp_davenport": {"*": Tolerance(1e-6, None, "least_squares (trf) default xtol = ftol = 1e-8 x the rational "
                                                       "fit's conditioning (~1e2)")},
-    "cdfp/wind": {"*": WIND},
-    "cdfp/wind_ensemble": {
+    "cdfp_wind": {"*": WIND},
+    "cdfp_wind_ensemble": {
         "*": WIND,
         "share_below_pct": Tolerance(0.0, 0.02, "a count of time steps below 1 kN: one step (1/9000 = 0.011 %) may "
                                                 "change side within WIND"),
     },
-    "cdfp/wind_readings": {"*": Tolerance(1e-7, None, "statistics over seeds of cdfp/wind_ensemble (WIND)")},
-    "robots/*/tensions": {"*": ROUND_OFF},
-    "robots/*/margins": {"*": ROUND_OFF},
-    "robots/*/interference": {"*": ROUND_OFF},
-    "robots/*/stiffness": {"*": Tolerance(1e-7, None, "catenary cables (robots/catenary, Newton tol 1e-9 m on ~10 m) "
+    "cdfp_wind_readings": {"*": Tolerance(1e-7, None, "statistics over seeds of cdfp/wind_ensemble (WIND)")},
+    "robots_tensions": {"*": ROUND_OFF},
+    "robots_margins": {"*": ROUND_OFF},
+    "robots_interference": {"*": ROUND_OFF},
+    "robots_stiffness": {"*": Tolerance(1e-7, None, "catenary cables (robots/catenary, Newton tol 1e-9 m on ~10 m) "
                                                       "differentiated for the stiffness: 1e-7")},
     "scorecard": {
         "*": Tolerance(0.0, 0.0, "the paper's values and tolerances, copied from config/paper_values.yaml: exact"),
@@ -172,10 +174,9 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
 
 
 def table_key(rel: str) -> str:
-    """The TABLES key of a results-relative Parquet path: ``uncertainty/<run>/`` (a rerun of
-    the same table) and ``.parquet`` dropped, a robot's name as ``*``."""
-    rel = re.sub(r"^uncertainty/[^/]+/", "", str(rel)).removesuffix(".parquet")
-    return re.sub(r"^robots/[^/]+/", "robots/*/", rel)
+    """The TABLES key of a results-relative Parquet path: its name in the catalogue (an
+    uncertainty run's copy as the configured run's table, a robot's as every robot's)."""
+    return name_of(rel)
 
 
 def column_tolerances(rel: str, column: str) -> tuple[Tolerance, ...]:
@@ -220,6 +221,11 @@ def differing(rel: str, column: str, actual: pd.DataFrame, expected: pd.DataFram
     return ~close
 
 
+def _shown(name: str) -> str:
+    """A table's path below results/ as listed: without .parquet, a wildcard as ``*``."""
+    return re.sub(r"\{\w+\}", "*", OUTPUTS[name].path).removesuffix(".parquet")
+
+
 def markdown() -> str:
     """The tolerances as the Markdown table of results/README.md."""
     lines = ["| table | column | rtol | atol | why |", "|---|---|---|---|---|"]
@@ -231,5 +237,5 @@ def markdown() -> str:
                 if tol.units:
                     atol += f" x `{tol.units[1]}` / `{tol.units[0]}`"
                 rel = f"{tol.rtol:g}" + (f" of `{tol.relative_to}`" if tol.relative_to else "")
-                lines.append(f"| `{name}` | `{column}`{where} | {rel} | {atol} | {tol.why} |")
+                lines.append(f"| `{_shown(name)}` | `{column}`{where} | {rel} | {atol} | {tol.why} |")
     return "\n".join(lines) + "\n"

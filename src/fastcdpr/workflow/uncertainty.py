@@ -9,22 +9,15 @@ from fastcdpr.papers.cdfp.study import FIT_KEYS, pairing_text
 POINTS = ("low", "high")  # the two ends of every range
 
 # The scorecard tables (by the scorecard rule's input names) whose numbers each inferred value
-# changes, traced through the rules' params and inputs, and the ones its uncertainty runs
-# rewrite (paths below results/uncertainty/<value>_<point>/). A row gets a band from a value
-# only when every table of the row that the value feeds is rerun.
+# changes, traced through the rules' params and inputs; the ones its uncertainty runs rewrite
+# are the catalogue's RERUNS (fastcdpr.workflow.catalogue). A row gets a band from a value only
+# when every table of the row that the value feeds is rerun.
 FEEDS = {
     "ufm_mass": {"ufm_phimax", "ufm_sensitivity", "ufm_optimum", "ufm_tension_grid", "ufm_disturbance",
                  "ufm_disturbance_seeds"},  # the mass scan and the readings set their own masses
     "cdfp_geometry": {"cdfp_margins", "cdfp_residuals", "cdfp_hulls", "cdfp_aws", "cdfp_timings", "cdfp_aux_margins",
                       "cdfp_sweep", "cdfp_force_jump", "cdfp_wind", "cdfp_wind_ensemble", "cdfp_wind_readings"},
     "cdfp_gust_k": {"cdfp_davenport", "cdfp_wind", "cdfp_wind_ensemble", "cdfp_wind_readings"},
-}
-RERUN = {  # the design search (ufm_optimum) only with uncertainty.ufm_design_search
-    "ufm_mass": {"ufm_phimax": "ufm/phimax_preliminary", "ufm_tension_grid": "ufm/tension_grid",
-                 "ufm_optimum": "ufm/optimum"},
-    "cdfp_geometry": {"cdfp_margins": "cdfp/margins"},
-    "cdfp_gust_k": {"cdfp_davenport": "cdfp/davenport_fit", "cdfp_wind": "cdfp/wind",
-                    "cdfp_wind_ensemble": "cdfp/wind_ensemble"},
 }
 
 
