@@ -8,10 +8,11 @@ import signal
 import subprocess
 import sys
 
+from fastcdpr.workflow.catalogue import results_path as out
 from tests.regression import ROOT, make_workdir
 
 # A quick subset of the shipped config's rules: three Slurm jobs, and the local figure job of two of them.
-TARGETS = ["results/ufm/phimax_preliminary.parquet", "results/figures/cdfp_fig06_planar_decomposition.png"]
+TARGETS = [out("ufm_phimax"), out("figure", name="cdfp_fig06_planar_decomposition")]
 SLURM_RULES = {"ufm_phimax", "cdfp_planar_example", "cdfp_planar_aux"}
 TIMEOUT_S = 600  # a hang fails the test instead of the CI run
 
@@ -23,7 +24,7 @@ ufm:
   mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
 shards: {ufm_mass_scan_masses: %d, ufm_optimize_restarts: %d}
 """
-SHARDED_TARGETS = ["results/ufm/mass_scan.parquet", "results/ufm/optimum.parquet"]
+SHARDED_TARGETS = [out("ufm_mass_scan"), out("ufm_optimum")]
 
 
 def available() -> bool:
@@ -44,8 +45,8 @@ def slurm_snakemake(workdir, *args, wait: bool = True, log=None):
 
 RUNS = {
     "first": TARGETS,
-    "memory": ["results/ufm/phimax_preliminary.parquet", "--set-resources", "ufm_phimax:mem_mb=40"],
-    "sobol": ["--configfile", "{work}/small.yaml", "--", "results/ufm/sobol.parquet"],
+    "memory": [out("ufm_phimax"), "--set-resources", "ufm_phimax:mem_mb=40"],
+    "sobol": ["--configfile", "{work}/small.yaml", "--", out("ufm_sobol")],
     "sharded": ["--configfile", "{work}/small.yaml", "--", *SHARDED_TARGETS],
 }
 OVERLAYS = {"sobol": SOBOL, "sharded": SHARDED % (3, 1)}

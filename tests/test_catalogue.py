@@ -73,9 +73,12 @@ def test_name_of_a_path_outside_the_catalogue_is_refused():
         C.name_of("ufm/nothing.parquet")
 
 
-# The workflow's files (rules, scripts, the package) that must name outputs by the catalogue.
-SOURCES = [ROOT / "Snakefile", *sorted((ROOT / "workflow").rglob("*.smk")), *sorted((ROOT / "workflow").rglob("*.py")),
-           *sorted(p for p in (ROOT / "src").rglob("*.py") if p.name != "catalogue.py"), ROOT / "tests" / "regression.py"]
+# The files that must name outputs by the catalogue: the rules, scripts, the package and the tests,
+# but for the tests that check the catalogue's and the figures' paths against paths spelled out.
+SPELLED_ON_PURPOSE = {"catalogue.py", "test_catalogue.py", "test_plotting.py"}
+SOURCES = [p for p in [ROOT / "Snakefile", *sorted((ROOT / "workflow").rglob("*.smk")),
+                       *sorted(p for folder in ("workflow", "src", "tests") for p in (ROOT / folder).rglob("*.py"))]
+           if p.name not in SPELLED_ON_PURPOSE]
 RESULTS_LITERAL = re.compile(r"""f?["']results/[^"'\s]*\.(?:parquet|md|png|html|rst)["']""")
 
 

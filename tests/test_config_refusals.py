@@ -9,6 +9,7 @@ import textwrap
 
 import pytest
 
+from fastcdpr.workflow.catalogue import results_path as out
 from tests.regression import make_workdir, snakemake
 
 pytestmark = pytest.mark.workflow
@@ -167,7 +168,7 @@ def test_a_crashing_job_leaves_its_traceback_in_its_log(tmp_path):
     for name in ("planar_example", "planar_aux"):  # the inputs of Figs. 6-8: Fig. 6 reads the first and dies
         (work / "results" / "cdfp" / f"{name}.parquet").write_text("not a parquet file")
     run = snakemake(work, "-c1", "--allowed-rules", "cdfp_figures_planar", "--",
-                    "results/figures/cdfp_fig06_planar_decomposition.png", check=False)
+                    out("figure", name="cdfp_fig06_planar_decomposition"), check=False)
     assert run.returncode != 0
     log = (work / "results" / "logs" / "cdfp_figures_planar.log").read_text()
     assert "the step failed" in log and "Traceback (most recent call last)" in log, log
@@ -179,8 +180,8 @@ def test_outputs_are_written_with_the_users_umask(tmp_path, umask, mode):
     work = make_workdir(tmp_path)
     old = os.umask(umask)  # the child processes inherit it
     try:
-        snakemake(work, "-c1", "results/figures/cdfp_fig06_planar_decomposition.png")
+        snakemake(work, "-c1", out("figure", name="cdfp_fig06_planar_decomposition"))
     finally:
         os.umask(old)
-    for rel in ("cdfp/planar_example.parquet", "figures/cdfp_fig06_planar_decomposition.png", "logs/cdfp_figures_planar.log"):
-        assert stat.S_IMODE((work / "results" / rel).stat().st_mode) == mode, rel
+    for rel in (out("cdfp_planar"), out("figure", name="cdfp_fig06_planar_decomposition"), "results/logs/cdfp_figures_planar.log"):
+        assert stat.S_IMODE((work / rel).stat().st_mode) == mode, rel

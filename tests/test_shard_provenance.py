@@ -7,6 +7,7 @@ import pytest
 import yaml
 
 from fastcdpr.core.io import read_parquet
+from fastcdpr.workflow.catalogue import results_path as out
 from fastcdpr.workflow.scorecard import input_differences
 from tests.regression import ROOT, make_workdir, snakemake
 
@@ -16,7 +17,7 @@ SEEDS = 3
 STUDY = {"ufm": {"disturbance": {"seed_study": {"seeds": SEEDS}}}}
 SHARDINGS = {"small": {"ufm_disturbance_seeds": 2, "ufm_sensitivity_parameters": 4},
              "whole": {"ufm_disturbance_seeds": SEEDS, "ufm_sensitivity_parameters": 6}}
-TABLES = ["ufm/disturbance_seeds", "ufm/sensitivity"]
+TABLES = ["ufm_disturbance_seeds", "ufm_sensitivity"]  # by name (fastcdpr.workflow.catalogue)
 
 
 @pytest.fixture(scope="module")
@@ -27,8 +28,8 @@ def runs(tmp_path_factory) -> dict:
         work = make_workdir(tmp_path_factory.mktemp(name))
         (work / "shards.yaml").write_text(yaml.safe_dump(STUDY | {"shards": shards}))
         snakemake(work, "-c2", "--configfile", str(ROOT / "tests" / "configs" / "coarse.yaml"), str(work / "shards.yaml"),
-                  "--", *(f"results/{t}.parquet" for t in TABLES))
-        out[name] = {t: read_parquet(work / "results" / f"{t}.parquet") for t in TABLES}
+                  "--", *(out(t) for t in TABLES))
+        out[name] = {t: read_parquet(work / out(t)) for t in TABLES}
     return out
 
 
@@ -41,12 +42,12 @@ def test_gathered_table_and_provenance_do_not_depend_on_the_shards(runs, table):
 
 
 def test_gathered_provenance_describes_the_whole_study(runs, config):
-    seeds, seeds_meta = runs["small"]["ufm/disturbance_seeds"]
+    seeds, seeds_meta = runs["small"]["ufm_disturbance_seeds"]
     parts = seeds_meta["config"]["parts"]  # one per tilt, each with the study's seeds
     assert [p["phi"] for p in parts] == config["ufm"]["disturbance"]["tilts_deg"]
     assert all(p["settings"]["seed"] == config["ufm"]["disturbance"]["seed"] and "shard" not in p for p in parts)
     assert all(p["settings"]["seed_study"]["seeds"] == SEEDS for p in parts) and seeds["seed"].nunique() == SEEDS
-    sensitivity, meta = runs["small"]["ufm/sensitivity"]
+    sensitivity, meta = runs["small"]["ufm_sensitivity"]
     parameters = config["ufm"]["sensitivity"]["parameters"]
     assert meta["config"]["sensitivity"]["parameters"] == parameters and "shard" not in meta["config"]
     assert sorted(sensitivity["parameter"].unique()) == sorted(parameters)

@@ -10,6 +10,7 @@ import time
 import pandas as pd
 import pytest
 
+from fastcdpr.workflow.catalogue import OUTPUTS, results_path as out
 from tests.regression import BASELINE, compare_frames, make_workdir, planned_jobs
 from tests.slurm_runs import (SHARDED, SHARDED_TARGETS, SLURM_RULES, TARGETS, TIMEOUT_S, available, finished,
                               slurm_snakemake)
@@ -67,7 +68,7 @@ def test_outputs_equal_a_local_run(slurm_run):
     figures = ("cdfp_fig06_planar_decomposition", "cdfp_fig07_planar_hyperplanes", "cdfp_fig08_planar_aux")
     assert all((work / "results" / "figures" / f"{name}.png").is_file() for name in figures)
     drawn_from = {p.removeprefix("results/") for p in input_paths(figures) if p.endswith(".parquet")}
-    for rel in sorted(drawn_from | {"ufm/phimax_preliminary.parquet"}):
+    for rel in sorted(drawn_from | {OUTPUTS["ufm_phimax"].path}):
         assert not compare_frames(read_parquet(work / "results" / rel)[0], read_parquet(BASELINE / rel)[0], rel), rel
 
 
@@ -128,7 +129,7 @@ def test_sobol_study_at_reduced_size(slurm_runs):
     assert len(indices) == 2 * len(names) and indices["total"].notna().all() and (indices["samples"] == 8).all()
 
 
-SHARDED_TABLES = ["ufm/mass_scan", "ufm/mass_in_bounds", "ufm/mass_matches", "ufm/optimum", "ufm/optimization_history"]
+SHARDED_TABLES = ["ufm_mass_scan", "ufm_mass_in_bounds", "ufm_mass_matches", "ufm_optimum", "ufm_optimization_history"]
 
 
 @pytest.mark.slurm_runs("sharded")
@@ -146,5 +147,5 @@ def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(slurm_runs, tm
     rules = [rule for rule, _ in submitted(output)]
     assert rules.count("ufm_mass_scan_shard") == 2 and rules.count("ufm_optimize_restarts") == 2, rules
     for rel in SHARDED_TABLES:
-        ours, one = (read_parquet(w / "results" / f"{rel}.parquet")[0] for w in (sharded, whole))
+        ours, one = (read_parquet(w / out(rel))[0] for w in (sharded, whole))
         pd.testing.assert_frame_equal(ours, one, check_exact=True, obj=rel)

@@ -10,11 +10,12 @@ import pandas as pd
 import pytest
 import yaml
 
+from fastcdpr.workflow.catalogue import results_path as out
 from tests.regression import make_workdir, planned_jobs, snakemake
 
 pytestmark = pytest.mark.workflow
 
-FIGURES = [f"results/figures/aas_telemetry_{f}.png" for f in ("fig12_model_attitude", "fig13_measured_attitude", "fig14_fitted_mass_centre")]
+FIGURES = [out("figure", name=f"aas_telemetry_{f}") for f in ("fig12_model_attitude", "fig13_measured_attitude", "fig14_fitted_mass_centre")]
 RULES = {"aas_telemetry_synthetic", "aas_telemetry_compare", "aas_telemetry_figures"}
 
 

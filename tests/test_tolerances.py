@@ -8,11 +8,13 @@ import pandas as pd
 import pytest
 
 from fastcdpr.workflow import tolerances as T
+from fastcdpr.workflow.catalogue import OUTPUTS
 from fastcdpr.core.io import read_parquet
 from tests.regression import BASELINE, compare_frames, result_files
 
 ROOT = Path(__file__).resolve().parents[1]
 TABLES = [str(p) for p in result_files(BASELINE)[0]]
+AUX, WIND = OUTPUTS["cdfp_aux_margins"].path, OUTPUTS["cdfp_wind"].path
 
 
 def test_every_baseline_table_has_its_tolerances_with_their_derivation():
@@ -32,7 +34,7 @@ def test_the_results_catalogue_lists_the_tolerances():
     assert T.markdown() in (ROOT / "results" / "README.md").read_text(), "results/README.md: paste tolerances.markdown()"
 
 
-@pytest.mark.parametrize("rel", ["cdfp/aux_margins.parquet", "cdfp/wind.parquet", "ufm/phimax_preliminary.parquet"])
+@pytest.mark.parametrize("rel", [AUX, WIND, OUTPUTS["ufm_phimax"].path])
 def test_a_change_beyond_its_tolerance_fails_and_one_within_passes(rel):
     expected = read_parquet(BASELINE / rel)[0]
     col = next(c for c in expected.columns if pd.api.types.is_float_dtype(expected[c]) and expected[c].notna().all())
@@ -45,7 +47,7 @@ def test_a_change_beyond_its_tolerance_fails_and_one_within_passes(rel):
 
 def test_the_slsqp_rows_alone_take_the_slsqp_tolerance():
     frame = pd.DataFrame({"optimizer": ["lp", "slsqp"], "fmi_mg": [0.5, 0.5]})
-    lp, slsqp = T.allowed("cdfp/aux_margins.parquet", "fmi_mg", frame)
+    lp, slsqp = T.allowed(AUX, "fmi_mg", frame)
     assert lp == pytest.approx(2 * T.LP.rtol * 0.5)  # rtol x |value| + rtol x column scale
     assert slsqp == T.SLSQP_VALUE
 
@@ -54,25 +56,25 @@ def test_the_slsqp_tolerances_in_kn_take_m_g_from_the_table_itself():
     """The m g units of the SLSQP ring's tolerances become kN (kN m, N m) by the table's own
     ratio of its kN and m g columns, no copy of config cdfp.model: the shipped table gives the
     CDFP's m g = 42.14 kN and m g r2 = 109.564 kN m, a table of another mass its own."""
-    expected = read_parquet(BASELINE / "cdfp/aux_margins.parquet")[0]
+    expected = read_parquet(BASELINE / AUX)[0]
     slsqp = (expected["optimizer"] == "slsqp").to_numpy()
     assert T.unit_ratio(expected, *T.MG) == pytest.approx(42.14, rel=1e-12)
     assert T.unit_ratio(expected, *T.MGR) == pytest.approx(109.564, rel=1e-12)
     for col, value in (("fmi_kN", T.SLSQP_VALUE * 42.14), ("mmi_kNm", T.SLSQP_MMI * 109.564),
                        ("margin", T.SLSQP_MMI * 109.564e3), ("force2_kN", T.SLSQP_FORCES * 42.14),
                        ("min_tension_kN", T.SLSQP_FORCES * 42.14)):
-        np.testing.assert_allclose(T.allowed("cdfp/aux_margins.parquet", col, expected)[slsqp], value, rtol=1e-12)
+        np.testing.assert_allclose(T.allowed(AUX, col, expected)[slsqp], value, rtol=1e-12)
     heavier = pd.DataFrame({"optimizer": ["slsqp", "slsqp", "lp"], "fmi_mg": [0.5, 0.0, 0.4],
                             "fmi_kN": [0.5 * 50.0, 0.0, 0.4 * 50.0], "min_tension_kN": [3.0, 2.0, 1.0]})
-    np.testing.assert_allclose(T.allowed("cdfp/aux_margins.parquet", "fmi_kN", heavier)[:2], T.SLSQP_VALUE * 50.0)
-    np.testing.assert_allclose(T.allowed("cdfp/aux_margins.parquet", "min_tension_kN", heavier)[:2],
+    np.testing.assert_allclose(T.allowed(AUX, "fmi_kN", heavier)[:2], T.SLSQP_VALUE * 50.0)
+    np.testing.assert_allclose(T.allowed(AUX, "min_tension_kN", heavier)[:2],
                                T.SLSQP_FORCES * 50.0)
     assert np.isnan(T.unit_ratio(heavier.iloc[1:2], *T.MG))  # no row to take the unit from: nothing passes but equality
 
 
 def test_a_floor_on_the_column_scale_for_values_near_zero():
     frame = pd.DataFrame({"gust_ms": [10.0, 1e-3, -5.0]})
-    bound = T.allowed("cdfp/wind.parquet", "gust_ms", frame)
+    bound = T.allowed(WIND, "gust_ms", frame)
     np.testing.assert_allclose(bound, T.WIND.rtol * (10.0 + np.abs(frame["gust_ms"])))
 
 
@@ -89,7 +91,7 @@ def test_scorecard_rows_of_the_slsqp_ring_take_their_source_columns_tolerance():
     for column in ("ours", "difference"):
         np.testing.assert_allclose(T.allowed("scorecard.parquet", column, frame),
                                    [T.SLSQP_VALUE, T.SLSQP_MMI, 1e3 * T.SLSQP_VALUE, 2 * T.SLSQP_VALUE * 447.0])
-    ring = T.column_tolerances("cdfp/aux_margins.parquet", "mmi_mgr")[1]
+    ring = T.column_tolerances(AUX, "mmi_mgr")[1]
     assert ring.atol == T.SLSQP_MMI and ring.rows == T.SLSQP
 
 

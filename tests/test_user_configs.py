@@ -17,6 +17,7 @@ import pytest
 import yaml
 
 from fastcdpr.workflow import scorecard
+from fastcdpr.workflow.catalogue import OUTPUTS
 from fastcdpr.core.io import read_parquet
 from fastcdpr.papers.ufm.mechanism import UFM
 from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
@@ -31,7 +32,7 @@ CONFIGS = ROOT / "tests" / "configs"
 OVERLAYS = {"coarse": ["coarse.yaml"], "user_design": ["coarse.yaml", "user_design.yaml"]}
 # searches that may find nothing for a design: the masses keeping every tension in bounds, and
 # those at which the preliminary design gives the paper's phi_Max
-MAY_BE_EMPTY = {"ufm/mass_in_bounds.parquet", "ufm/mass_matches.parquet"}
+MAY_BE_EMPTY = {OUTPUTS["ufm_mass_in_bounds"].path, OUTPUTS["ufm_mass_matches"].path}
 
 
 def overlay_args(name: str) -> list[str]:

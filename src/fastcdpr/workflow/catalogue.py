@@ -117,7 +117,7 @@ RERUNS = {value: {name: o.path for name, o in OUTPUTS.items() if value in o.reru
           for value in dict.fromkeys(v for o in OUTPUTS.values() for v in o.reruns)}
 
 
-def results_path(name: str, rerun: str | None = None, **wildcards: str) -> str:
+def results_path(name: str, /, rerun: str | None = None, **wildcards: str) -> str:
     """results/<path of ``name``> (below results/uncertainty/<rerun>/ for an uncertainty run),
     the ``wildcards`` given filled in, the others left as ``{wildcard}``."""
     path = re.sub(r"\{(\w+)\}", lambda m: str(wildcards.get(m[1], m[0])), OUTPUTS[name].path)
