@@ -66,6 +66,13 @@ def test_the_figures_read_catalogued_tables():
         "figure", "aas_tables_md", "aas_telemetry_table6_md"}
 
 
+def test_every_compared_table_has_its_tolerances_under_its_catalogue_name():
+    from fastcdpr.workflow.tolerances import TABLES
+
+    compared = {name for name, o in C.OUTPUTS.items() if o.compared and o.path.endswith(".parquet")}
+    assert compared == set(TABLES)
+
+
 def test_name_of_a_path_outside_the_catalogue_is_refused():
     assert C.name_of("robots/cogiro/margins.parquet") == "robots_margins"
     assert C.name_of("uncertainty/ufm_mass_low/ufm/optimum.parquet") == "ufm_optimum"

@@ -22,8 +22,9 @@ class Output:
     """``path`` below results/, written by rule ``rule`` (None: every figure rule of
     fastcdpr.workflow.figures.SECTIONS); ``scorecard``: rule scorecard reads it (by its name);
     ``reruns``: the inferred values (config ``uncertainty:``) whose runs rewrite it for the
-    scorecard's bands; ``temp``: a shard, removed once gathered; ``compared``: with the
-    baseline (not the wall-time tables, which vary run to run)."""
+    scorecard's bands; ``temp``: a shard, removed once gathered; ``compared``: a table compared
+    with its baseline, column by column (not the wall-time tables, which vary run to run; a
+    figure is compared through the tables it is drawn from, tests/regression.py)."""
 
     path: str
     rule: str | None
