@@ -5,7 +5,7 @@ import pytest
 
 import fastcdpr as fc
 from fastcdpr.core import grid_analysis as study
-from fastcdpr.workflow.catalogue import results_path as out
+from fastcdpr.workflow.catalogue import results_path
 from tests.regression import ROOT, make_workdir, planned_jobs, snakemake
 
 
@@ -62,7 +62,7 @@ def test_a_caspr_robot_has_its_bodies_file_as_an_input(tmp_path):
         "robots:\n  cogiro_caspr:\n    file: tests/data/caspr/models/CoGiRo/CoGiRo_cables.xml\n"
         "    grid: {x_m: [-2.0, 2.0, 3], y_m: [-2.0, 2.0, 3], z_m: [1.0, 2.0, 2]}\n"
         "    orientation_deg: [0.0, 0.0, 0.0]\n    tension_method: closed_form\n    ea_N: 2.0e+5\n    moment_ratio_m: 0.1\n")
-    run = snakemake(work, "-n", out("robots_tensions", robot="cogiro_caspr"), "--configfile", str(work / "caspr.yaml"))
+    run = snakemake(work, "-n", results_path("robots_tensions", robot="cogiro_caspr"), "--configfile", str(work / "caspr.yaml"))
     inputs = next(line for line in run.stdout.splitlines() if "CoGiRo_cables.xml" in line and "input:" in line)
     assert inputs.strip().endswith("CoGiRo/CoGiRo_cables.xml, " + str(ROOT / "tests/data/caspr/models/CoGiRo/CoGiRo_bodies.xml"))
 

@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from fastcdpr.core.io import read_parquet
-from fastcdpr.workflow.catalogue import results_path as out
+from fastcdpr.workflow.catalogue import results_path
 from fastcdpr.workflow.scorecard import input_differences
 from tests.regression import ROOT, make_workdir, snakemake
 
@@ -28,8 +28,8 @@ def runs(tmp_path_factory) -> dict:
         work = make_workdir(tmp_path_factory.mktemp(name))
         (work / "shards.yaml").write_text(yaml.safe_dump(STUDY | {"shards": shards}))
         snakemake(work, "-c2", "--configfile", str(ROOT / "tests" / "configs" / "coarse.yaml"), str(work / "shards.yaml"),
-                  "--", *(out(t) for t in TABLES))
-        out[name] = {t: read_parquet(work / out(t)) for t in TABLES}
+                  "--", *(results_path(t) for t in TABLES))
+        out[name] = {t: read_parquet(work / results_path(t)) for t in TABLES}
     return out
 
 

@@ -10,7 +10,7 @@ import time
 import pandas as pd
 import pytest
 
-from fastcdpr.workflow.catalogue import OUTPUTS, results_path as out
+from fastcdpr.workflow.catalogue import OUTPUTS, results_path
 from tests.regression import BASELINE, compare_frames, make_workdir, planned_jobs
 from tests.slurm_runs import (SHARDED, SHARDED_TARGETS, SLURM_RULES, TARGETS, TIMEOUT_S, available, finished,
                               slurm_snakemake)
@@ -147,5 +147,5 @@ def test_mass_scan_and_pso_restarts_in_slurm_shards_equal_one_job(slurm_runs, tm
     rules = [rule for rule, _ in submitted(output)]
     assert rules.count("ufm_mass_scan_shard") == 2 and rules.count("ufm_optimize_restarts") == 2, rules
     for rel in SHARDED_TABLES:
-        ours, one = (read_parquet(w / out(rel))[0] for w in (sharded, whole))
+        ours, one = (read_parquet(w / results_path(rel))[0] for w in (sharded, whole))
         pd.testing.assert_frame_equal(ours, one, check_exact=True, obj=rel)
