@@ -9,7 +9,7 @@ import numpy as np
 
 from fastcdpr.core.cables.registry import file_models, model_of
 from fastcdpr.core.robots.model import Robot, read_only
-from fastcdpr.core.robots.schema import RobotFileError, _located, _where, load_text, read_robot_file, validate
+from fastcdpr.core.robots.schema import RobotFileError, load_text, located_line, read_robot_file, validate, where_text
 
 MIN_CABLES = 6  # the platform has 6 degrees of freedom; every analysis needs m >= 6 cables
 
@@ -21,7 +21,7 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
     lines = lines or {}
 
     def fail(path: tuple, message: str):
-        raise RobotFileError(f"{_where(source, lines, path)}: {message}")
+        raise RobotFileError(f"{where_text(source, lines, path)}: {message}")
 
     frame, platform = data["frame_points_m"], data["platform_points_m"]
 
@@ -39,7 +39,7 @@ def robot_from_dict(data: dict, lines: dict | None = None, source: str = "<robot
         cable = {**defaults, **given}
         if cable["name"] in names:
             first = names.index(cable["name"])
-            fail(path + ("name",), f"cable name {cable['name']!r} is used twice (first on line {_located(source, lines, ('cables', first))[1]}, cables[{first}])")
+            fail(path + ("name",), f"cable name {cable['name']!r} is used twice (first on line {located_line(source, lines, ('cables', first))[1]}, cables[{first}])")
         kind = model_of(cable)
         if kind is None:
             known = file_models()

@@ -30,16 +30,16 @@ class _Loader(BoundedLoader):
     pass
 
 
-def _where(source: str, lines: dict, path: tuple) -> str:
+def where_text(source: str, lines: dict, path: tuple) -> str:
     """``file:line: a.b[2].c`` for the deepest part of ``path`` that has a known line (a line
     or, for data read from another file, a ``(file, line)`` pair)."""
     key = ".".join(str(p) if not isinstance(p, int) else f"[{p}]" for p in path).replace(".[", "[")
-    source, line = _located(source, lines, path)
+    source, line = located_line(source, lines, path)
     return f"{source}:{line}: {key or '(top level)'}"
 
 
-def _located(source: str, lines: dict, path: tuple) -> tuple[str, int]:
-    """(file, line) of the deepest part of ``path`` that has a known line (see :func:`_where`)."""
+def located_line(source: str, lines: dict, path: tuple) -> tuple[str, int]:
+    """(file, line) of the deepest part of ``path`` that has a known line (see :func:`where_text`)."""
     probe = tuple(path)
     while probe and probe not in lines:
         probe = probe[:-1]
@@ -68,7 +68,7 @@ def _walk(node, path: tuple, lines: dict, source: str) -> None:
 
 def _finite(data, path: tuple, lines: dict, source: str) -> None:
     if isinstance(data, float) and not math.isfinite(data):
-        raise RobotFileError(f"{_where(source, lines, path)}: {data} is not a finite number")
+        raise RobotFileError(f"{where_text(source, lines, path)}: {data} is not a finite number")
     items = data.items() if isinstance(data, dict) else enumerate(data) if isinstance(data, list) else ()
     for key, value in items:
         _finite(value, path + (key,), lines, source)
@@ -142,7 +142,7 @@ def validate(data: dict, lines: dict | None = None, source: str = "<robot>") -> 
             return (line[1] if isinstance(line, tuple) else line, len(e.absolute_path))
 
         err = min(errors, key=position)
-        raise RobotFileError(f"{_where(source, lines, key_path(err))}: {err.message}")
+        raise RobotFileError(f"{where_text(source, lines, key_path(err))}: {err.message}")
 
 
 def read_text(path: Path, what: str = "robot file") -> str:

@@ -8,7 +8,7 @@ from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from fastcdpr.core import ties
-from fastcdpr.papers.cdfp.figures import PLANAR_AXES, _label_3d, _polygons, polar_map
+from fastcdpr.papers.cdfp.figures import PLANAR_AXES, label_3d, polygon_patches, polar_map
 from fastcdpr.core.plotting.style import figure, limits_3d
 
 SCHEME_LABELS = {0: "no branch", 1: "one branch", 3: "three branches"}
@@ -112,7 +112,7 @@ def fig08_planar_aux(aux: pd.DataFrame, planar: pd.DataFrame) -> Figure:
     ax.legend(loc="lower right", fontsize=7)
 
     ax = ax_b
-    faces = _polygons(planar, "face", PLANAR_AXES)
+    faces = polygon_patches(planar, "face", PLANAR_AXES)
     ax.add_collection3d(Poly3DCollection(faces, facecolor="C0", alpha=0.08, edgecolor="C0", linewidth=0.6))
     seg = _el(aux, "segment")
     ok = seg["feasible"].astype(bool).to_numpy()
@@ -131,7 +131,7 @@ def fig08_planar_aux(aux: pd.DataFrame, planar: pd.DataFrame) -> Figure:
     limits_3d(ax, np.vstack([verts, pts]))
     ax.set_title("(b) AWS, AAS segment, force cross-sections")
     ax.legend(loc="upper left", fontsize=6)
-    _label_3d(ax)
+    label_3d(ax)
 
     ax = ax_c
     ax.plot(seg["force_N"], seg["fmi_N"], color="C0", label="FMI (radius of the force circle)")

@@ -23,13 +23,14 @@ def _elements(frame: pd.DataFrame, element: str) -> pd.DataFrame:
     return frame[frame["element"] == element]
 
 
-def _polygons(frame: pd.DataFrame, element: str, cols) -> list[np.ndarray]:
+def polygon_patches(frame: pd.DataFrame, element: str, cols) -> list[np.ndarray]:
     """Corner coordinates of each indexed polygon (faces, simplices), in corner order."""
     f = _elements(frame, element).sort_values(["index", "corner"])
     return [g[list(cols)].to_numpy(float) for _, g in f.groupby("index", sort=True)]
 
 
-def _label_3d(ax):
+def label_3d(ax):
+    """Axis labels and ticks of a 3-D axes of the planar example (f_x, f_y, m_z)."""
     ax.set_xlabel(PLANAR_LABELS[0], labelpad=1)
     ax.set_ylabel(PLANAR_LABELS[1], labelpad=1)
     ax.set_zlabel(PLANAR_LABELS[2], labelpad=1)
@@ -57,8 +58,8 @@ def fig06_planar_decomposition(frame: pd.DataFrame) -> Figure:
     ax_d = fig.add_subplot(2, 2, 4)
     state = _state(frame)
     verts = _elements(frame, "vertex")
-    faces = _polygons(frame, "face", PLANAR_AXES)
-    simplices = _polygons(frame, "simplex", PLANAR_AXES)
+    faces = polygon_patches(frame, "face", PLANAR_AXES)
+    simplices = polygon_patches(frame, "simplex", PLANAR_AXES)
     cuts = _elements(frame, "cut")
     q = state[list(PLANAR_AXES)].to_numpy(float)
     feasible = bool(state["feasible"])
@@ -73,7 +74,7 @@ def fig06_planar_decomposition(frame: pd.DataFrame) -> Figure:
     ax.set_title(f"(a) AWS: {len(verts)} vertices, {len(faces)} faces")
     box = np.vstack([verts[list(PLANAR_AXES)].to_numpy(float), q])
     limits_3d(ax, box)
-    _label_3d(ax)
+    label_3d(ax)
 
     ax = axes[0, 1]
     ax.add_collection3d(Poly3DCollection(simplices, facecolor="C1", alpha=0.08, edgecolor="C1", linewidth=0.7))
@@ -82,7 +83,7 @@ def fig06_planar_decomposition(frame: pd.DataFrame) -> Figure:
         ax.text(*c, f"S{k + 1}", fontsize=6, ha="center")
     ax.set_title(f"(b) faces split into {len(simplices)} simplices")
     limits_3d(ax, box)
-    _label_3d(ax)
+    label_3d(ax)
 
     ax = axes[1, 0]
     ax.add_collection3d(Poly3DCollection(simplices, facecolor="none", edgecolor="C1", linewidth=0.4, alpha=0.6))
@@ -92,7 +93,7 @@ def fig06_planar_decomposition(frame: pd.DataFrame) -> Figure:
         ax.text(r.fx_N, r.fz_N, r.my_Nm, f" C{r.index}", fontsize=7, color="C3")
     ax.set_title(f"(c) {len(cuts)} cut points on M_y = {q[2]:.3g} N m")
     limits_3d(ax, box)
-    _label_3d(ax)
+    label_3d(ax)
 
     ax = ax_d
     poly = _elements(frame, "polygon").sort_values("index")
@@ -140,7 +141,7 @@ def fig07_planar_hyperplanes(frame: pd.DataFrame) -> Figure:
     _section_plane(ax_a, frame, q[2], color="0.4")
     ax_a.scatter(*q, color="red", s=18)
     ax_a.set_title(f"(a) AWS = intersection of {k} half-spaces; beta1: M_y = {q[2]:.3g} N m")
-    _label_3d(ax_a)
+    label_3d(ax_a)
 
     ax = ax_b
     poly = _elements(frame, "polygon").sort_values("index")
