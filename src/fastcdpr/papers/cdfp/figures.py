@@ -30,7 +30,7 @@ def polygon_patches(frame: pd.DataFrame, element: str, cols) -> list[np.ndarray]
 
 
 def label_3d(ax):
-    """Axis labels and ticks of a 3-D axes of the planar example (f_x, f_y, m_z)."""
+    """Axis labels (PLANAR_LABELS) and small ticks of a 3-D axes of the planar example."""
     ax.set_xlabel(PLANAR_LABELS[0], labelpad=1)
     ax.set_ylabel(PLANAR_LABELS[1], labelpad=1)
     ax.set_zlabel(PLANAR_LABELS[2], labelpad=1)
