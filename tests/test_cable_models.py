@@ -1,6 +1,7 @@
 """The cable-model registry (fastcdpr.core.cables.registry) and what every model provides: refusals
 of unknown models naming file, line and key; the schema built from the registry; each model's
-pose derivatives against finite differences of its own lengths and structure-matrix columns;
+gradients, chained to the pose, against finite differences of its own lengths and
+structure-matrix columns, and the elastic kernel's stiffness against the plain per-cable sum;
 and the worked example of docs/architecture.md (examples/linear_spring_cable.py), a model
 registered from outside the package, against the straight model."""
 
@@ -18,6 +19,7 @@ from fastcdpr.core.cables.registry import MODELS, REQUIRED, file_models, model_o
 from fastcdpr.core.cables.straight import StraightCables
 from fastcdpr.core.robots import RobotFileError, robot_from_text
 from fastcdpr.core.robots.model import statics
+from fastcdpr.core.rotations import skew
 from fastcdpr.core.robots.schema import robot_schema
 from tests.test_elastic import displaced
 from tests.test_outlet import outlet_robot
@@ -130,6 +132,19 @@ def _fd(f, poses, h):
     return np.stack(steps, axis=-1)
 
 
+def _pose_derivatives(group, frame, attach, arms):
+    """(length (..., k), dL/dX (..., k, 6), d column/dX (..., k, 6, 6)) of a group's cables from
+    its ``gradients`` through dA/dX = [I, -[arm]x] and d(arm)/dX = [0, -[arm]x], cable by cable."""
+    length, u, d_length, d_dir = group.gradients(frame, attach)
+    arm_skew = skew(arms)  # (..., k, 3, 3)
+    dc = np.concatenate([np.broadcast_to(np.eye(3), arm_skew.shape), -arm_skew], axis=-1)  # (..., k, 3, 6)
+    dl = (d_length[..., None, :] @ dc)[..., 0, :]
+    du = d_dir @ dc
+    d_arm = np.concatenate([np.zeros_like(arm_skew), -arm_skew], axis=-1)
+    d_moment = arm_skew @ du - skew(u) @ d_arm  # d(arm x u) = arm x du - u x d(arm)
+    return length, dl, np.concatenate([du, d_moment], axis=-2)
+
+
 @pytest.mark.parametrize("name", list(MODELS))
 def test_each_models_pose_derivatives_are_the_finite_differences_of_its_lengths_and_columns(name):
     robot, x = ROBOTS[name]
@@ -143,13 +158,39 @@ def test_each_models_pose_derivatives_are_the_finite_differences_of_its_lengths_
         return group.lengths(robot.frame_points, attach), np.swapaxes(st.A, -1, -2)
 
     st = statics(robot, poses)
-    length, dl, d_column = group.pose_derivatives(robot.frame_points, st.arms + poses.position[..., None, :], st.arms)
+    length, dl, d_column = _pose_derivatives(group, robot.frame_points, st.arms + poses.position[..., None, :], st.arms)
     scale = np.abs(robot.frame_points).max()
     h = 1e-6 * scale
     np.testing.assert_allclose(length, own(poses)[0], rtol=1e-14)
     np.testing.assert_allclose(dl, _fd(lambda p: own(p)[0], poses, h), atol=1e-7)
     np.testing.assert_allclose(d_column, _fd(lambda p: own(p)[1], poses, h), atol=1e-6)
     np.testing.assert_allclose(dl, -np.swapaxes(st.A, -1, -2), atol=1e-12)  # virtual work: the column is -dL/dX
+
+
+@pytest.mark.parametrize("name", list(MODELS))
+def test_the_elastic_kernel_is_the_plain_per_cable_sum(name):
+    """elastic_stiffness's elementwise assembly against d(A T)/dX = A dT/dX + sum_i T_i dc_i/dX
+    with dT/dX = EA / L0 dL/dX, from the per-cable 6 x 6 derivatives, and the centre of
+    mass's [F_g]x [R c]x."""
+    from fastcdpr.core.elastic import elastic_stiffness
+
+    robot, x = ROBOTS[name]
+    robot = dataclasses.replace(robot, ea=np.full(robot.m, 3.0e6), centre_of_mass=np.array([0.1, -0.05, 0.2]),
+                                com_in_base=False)
+    poses = fc.poses(robot, x)
+    poses = fc.Poses(np.broadcast_to(poses.position, poses.shape + (3,)), poses.rotation)
+    tension = np.random.default_rng(4).uniform(1e3, 5e3, poses.shape + (robot.m,))
+    (group,) = robot.cables
+    st = statics(robot, poses)
+    length, dl, d_column = _pose_derivatives(group, robot.frame_points, st.arms + poses.position[..., None, :], st.arms)
+    dt = ((tension + robot.ea) / length)[..., None] * dl
+    dw = st.A @ dt + np.einsum("...i,...ijk->...jk", tension, d_column)
+    com = np.einsum("...ij,j->...i", poses.rotation, robot.centre_of_mass)
+    dw[..., 3:, 3:] += skew(-st.q[..., :3]) @ skew(com)
+    ours = elastic_stiffness(robot, poses, tension)
+    np.testing.assert_allclose(ours.stiffness, -dw, rtol=0, atol=1e-12 * np.abs(dw).max())
+    np.testing.assert_allclose(ours.tension_gradient, dt, rtol=0, atol=1e-12 * np.abs(dt).max())
+    np.testing.assert_allclose(ours.wrench, (st.A @ tension[..., None])[..., 0] - st.q, rtol=0, atol=1e-12 * tension.max())
 
 
 def test_the_worked_example_is_the_straight_model_but_for_its_stiffness(spring_model):

@@ -7,21 +7,31 @@ cable model of :func:`fastcdpr.core.robots.model.statics`; a model may give its 
 :meth:`~fastcdpr.core.cables.model.CableModel.axial_stiffness`). The displacement X = [dp; dtheta] is
 a platform translation dp (m) and a small rotation dtheta (rad) about the base axes,
 R = exp([dtheta]x) R0. W(X) = A(X) T(X) - q(X) is the net wrench (cables and gravity) about
-the platform origin, zero at rest; K = -dW/dX and dT/dX are analytic (batched): per cable
-the derivatives of its length and force direction with respect to its platform point
-(straight: -e and -(I - e e^T)/L; pulley: :func:`fastcdpr.core.cables.pulley.pulley_gradient`;
-over an outlet pulley: :func:`fastcdpr.core.cables.outlet.outlet_direction_gradient`),
-chained through dc/dX = [I, -[R a]x] (:meth:`~fastcdpr.core.cables.model.CableModel.pose_derivatives`),
-plus the moving arms and centre of mass.
+the platform origin, zero at rest; K = -dW/dX and dT/dX are analytic and batched, from each
+model's derivatives of a cable's length and force direction u with respect to its platform
+point A (:meth:`~fastcdpr.core.cables.model.CableModel.gradients`; straight: -e and
+-(I - e e^T)/L; pulley: :func:`fastcdpr.core.cables.pulley.pulley_gradient`; over an outlet
+pulley: :func:`fastcdpr.core.cables.outlet.outlet_direction_gradient`). With dA_i/dX =
+[I, -[a_i]x] (a_i = R a_i0 the arm), k_i = dT_i/dL_i and J_i = dF_i/dA_i = u_i k_i (dL_i/dA)^T
++ T_i du_i/dA for the cable force F_i = T_i u_i:
+
+    dT_i/dX = k_i [dL_i/dA, a_i x dL_i/dA],
+    -K = sum_i [[J_i, -J_i [a_i]x], [[a_i]x J_i, -[a_i]x J_i [a_i]x + [F_i]x [a_i]x]]
+         + [[0, 0], [0, [F_g]x [R c]x]]   (the weight F_g at a centre of mass c turning with the platform),
+
+each block summed over cables from elementwise cross products (no per-cable 3 x 3 matrix
+products: the kernel of every disturbance study). :func:`about_point` moves the moment to
+a fixed point of the base, :func:`in_zyx_angles` takes X to ZYX angles.
 """
 
 from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.core.rotations import skew, zyx_rate_matrix
+from fastcdpr.core.cables.model import CableModel
+from fastcdpr.core.rotations import cross, skew, zyx_rate_matrix
 from fastcdpr.core.ties import first_minimum
-from fastcdpr.core.robots.model import Poses, Robot, as_poses, statics
+from fastcdpr.core.robots.model import Poses, Robot, as_poses, gravity_wrench, statics
 
 
 def cable_lengths(robot: Robot, poses) -> np.ndarray:
@@ -37,39 +47,81 @@ def cable_lengths(robot: Robot, poses) -> np.ndarray:
 
 class Elastic(NamedTuple):
     """``stiffness`` K = -dW/dX (..., 6, 6) (N/m, N/rad, N m/m, N m/rad), ``tension_gradient``
-    dT/dX (..., m, 6) and the rest tensions (..., m) N."""
+    dT/dX (..., m, 6), the tensions T (..., m) N and the net wrench W = A T - q (..., 6) (N,
+    N m; zero at an equilibrium), all at the same poses."""
 
     stiffness: np.ndarray
     tension_gradient: np.ndarray
     tension: np.ndarray
+    wrench: np.ndarray
 
 
 def elastic_stiffness(robot: Robot, poses, tension: np.ndarray) -> Elastic:
-    """K = -dW/dX and dT/dX at rest poses with rest tensions ``tension`` (..., m) N."""
+    """K = -dW/dX and dT/dX at rest poses with rest tensions ``tension`` (..., m) N (the
+    unstrained lengths those of eq (18), so dT_i/dL_i = EA / L_i0)."""
+    return _elastic(robot, poses, tension=np.asarray(tension, float))
+
+
+def unstrained_lengths(robot: Robot, poses, tension: np.ndarray) -> np.ndarray:
+    """L_i0 = L_i EA / (T_i + EA) (..., m), m: the unstrained lengths of cables at tension
+    ``tension`` (..., m) N at ``poses`` (eq (18) of the ufm paper)."""
+    return cable_lengths(robot, poses) * robot.ea / (np.asarray(tension, float) + robot.ea)
+
+
+def elastic_state(robot: Robot, poses, unstrained: np.ndarray) -> Elastic:
+    """K, dT/dX, the tensions T_i = EA (L_i(X) / L_i0 - 1) (eq (19) of the ufm paper; negative:
+    slack) and the net wrench W at any, e.g. displaced, ``poses`` of cables of unstrained
+    lengths ``unstrained`` (..., m) m (:func:`unstrained_lengths`)."""
+    for group in robot.cables:
+        if type(group).axial_stiffness is not CableModel.axial_stiffness:
+            raise ValueError(f"{robot.name}: the {group.name} model has its own dT/dL; elastic_state takes "
+                             "cables of axial stiffness EA (eq (19))")
+    return _elastic(robot, poses, unstrained=np.asarray(unstrained, float))
+
+
+def _elastic(robot: Robot, poses, tension=None, unstrained=None) -> Elastic:
+    """The :class:`Elastic` at ``poses`` with the given ``tension`` or, from the
+    unstrained lengths, T = EA (L / L0 - 1) (eq (19)); see :func:`elastic_stiffness`."""
     poses = as_poses(robot, poses)
-    shape = np.broadcast_shapes(poses.shape, np.shape(tension)[:-1])
-    poses = Poses(np.broadcast_to(poses.position, shape + (3,)), np.broadcast_to(poses.rotation, shape + (3, 3)),
-                  None if poses.base_rotation is None else np.broadcast_to(poses.base_rotation, shape + (3, 3)))
-    st = statics(robot, poses)
-    attach = st.arms + poses.position[..., None, :]
-    tension = np.asarray(tension, float)
+    shape = np.broadcast_shapes(poses.shape, robot.batch_shape,
+                                np.shape(tension if unstrained is None else unstrained)[:-1])
+    rotation = np.broadcast_to(poses.rotation, shape + (3, 3))
+    position = np.broadcast_to(poses.position, shape + (3,))
+    arms = robot.platform_points @ np.swapaxes(rotation, -1, -2)  # R a_i (..., m, 3)
+    attach = arms + position[..., None, :]
     m = robot.m
-    dl, d_column, k = np.empty(shape + (m, 6)), np.empty(shape + (m, 6, 6)), np.empty(shape + (m,))
+    length, u, d_length, d_dir = np.empty(shape + (m,)), np.empty(shape + (m, 3)), np.empty(shape + (m, 3)), \
+        np.empty(shape + (m, 3, 3))
     for group in robot.cables:
         i = group.index
-        length, dl[..., i, :], d_column[..., i, :, :] = group.pose_derivatives(
-            robot.frame_points[..., i, :], attach[..., i, :], st.arms[..., i, :])
+        length[..., i], u[..., i, :], d_length[..., i, :], d_dir[..., i, :, :] = group.gradients(
+            robot.frame_points[..., i, :], attach[..., i, :])
+    t = robot.ea * (length / unstrained - 1.0) if unstrained is not None else np.broadcast_to(tension, shape + (m,))
+    k = np.empty(shape + (m,))
+    for group in robot.cables:
+        i = group.index
         try:
-            k[..., i] = group.axial_stiffness(length, tension[..., i], robot.ea[i])
+            k[..., i] = group.axial_stiffness(length[..., i], t[..., i], robot.ea[..., i])
         except ValueError as err:
             raise ValueError(f"{robot.name}: {err}") from None
-    dt = k[..., None] * dl  # (..., m, 6)
-    dw = st.A @ dt + np.einsum("...i,...ijk->...jk", tension, d_column)  # d(A T) = A dT + sum_i T_i dA_i
-    if not robot.com_in_base:  # the weight's moment (R c) x F_g turns with the platform
-        force = -st.q[..., :3]  # the gravity force (q is the wrench the cables supply)
-        com = np.einsum("...ij,j->...i", poses.rotation, robot.centre_of_mass)
-        dw[..., 3:, 3:] += skew(force) @ skew(com)  # d(r x F) = (dtheta x r) x F = [F]x [r]x dtheta
-    return Elastic(-dw, dt, tension)
+    dt_da = k[..., None] * d_length  # dT_i/dA_i (..., m, 3)
+    dt = np.concatenate([dt_da, cross(arms, dt_da)], axis=-1)  # dA/dX = [I, -[a]x]: dL/dtheta = a x dL/dA
+    force = t[..., None] * u
+    jac = t[..., None, None] * d_dir + u[..., :, None] * dt_da[..., None, :]  # J_i = dF_i/dA_i (..., m, 3, 3)
+    d_force = np.concatenate([jac, cross(arms[..., None, :], jac)], axis=-1)  # J_i [I, -[a_i]x], row by row
+    d_moment = cross(arms[..., None, :], np.swapaxes(d_force, -1, -2))  # [a_i]x dF_i/dX, column by column
+    dw = np.empty(shape + (6, 6))
+    dw[..., :3, :] = d_force.sum(axis=-3)
+    dw[..., 3:, :] = np.swapaxes(d_moment.sum(axis=-3), -1, -2)
+    # - [F_i]x d(a_i) with d(a_i)/dtheta = -[a_i]x: [F_i]x [a_i]x = a_i F_i^T - (F_i . a_i) I
+    dw[..., 3:, 3:] += np.einsum("...ij,...ik->...jk", arms, force)
+    dw[..., 3:, 3:] -= np.einsum("...ij,...ij->...", arms, force)[..., None, None] * np.eye(3)
+    gravity = gravity_wrench(robot, Poses(position, rotation, poses.base_rotation))
+    if not robot.com_in_base and robot.centre_of_mass.any():  # the weight's moment (R c) x F_g turns with the platform
+        com = np.einsum("...ij,...j->...i", rotation, robot.centre_of_mass)
+        dw[..., 3:, 3:] += skew(gravity[..., :3]) @ skew(com)  # d(r x F) = (dtheta x r) x F = [F]x [r]x dtheta
+    wrench = np.concatenate([force.sum(axis=-2), cross(arms, force).sum(axis=-2)], axis=-1) + gravity
+    return Elastic(-dw, dt, t, wrench)
 
 
 def in_zyx_angles(elastic: Elastic, angles: np.ndarray) -> Elastic:
@@ -81,7 +133,7 @@ def in_zyx_angles(elastic: Elastic, angles: np.ndarray) -> Elastic:
     N m), so no dJ/dangles term enters; it would only for the generalised forces J^T m."""
     t = zyx_rate_matrix(angles)
     change = lambda m: np.concatenate([m[..., :3], m[..., 3:] @ t], axis=-1)  # noqa: E731  (M T, T block diagonal)
-    return Elastic(change(elastic.stiffness), change(elastic.tension_gradient), elastic.tension)
+    return elastic._replace(stiffness=change(elastic.stiffness), tension_gradient=change(elastic.tension_gradient))
 
 
 def critical_direction(sensitivity: np.ndarray, tension: np.ndarray, ratio: float):

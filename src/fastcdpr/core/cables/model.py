@@ -133,17 +133,3 @@ class CableModel:
         :mod:`fastcdpr.core.wrench_set_sag`: a cable without sag pulls along its direction
         ``directions`` (P, k, 3) at every tension."""
         return tension[..., None] * directions[:, :, None, :], np.full(tension.shape, np.nan)
-
-    def pose_derivatives(self, frame, attach, arms) -> tuple:
-        """(length (..., k), dL/dX (..., k, 6), d column/dX (..., k, 6, 6)): the lengths and the
-        derivatives of the lengths and of the structure-matrix columns [u; arm x u] with respect
-        to the displacement X, from :meth:`gradients` through dA/dX = [I, -[arm]x] and
-        d(arm)/dX = [0, -[arm]x]."""
-        length, u, d_length, d_dir = self.gradients(frame, attach)
-        arm_skew = skew(arms)  # (..., k, 3, 3)
-        dc = np.concatenate([np.broadcast_to(np.eye(3), arm_skew.shape), -arm_skew], axis=-1)  # (..., k, 3, 6)
-        dl = (d_length[..., None, :] @ dc)[..., 0, :]
-        du = d_dir @ dc
-        d_arm = np.concatenate([np.zeros_like(arm_skew), -arm_skew], axis=-1)
-        d_moment = arm_skew @ du - skew(u) @ d_arm  # d(arm x u) = arm x du - u x d(arm)
-        return length, dl, np.concatenate([du, d_moment], axis=-2)

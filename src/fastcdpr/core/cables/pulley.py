@@ -291,8 +291,7 @@ class PulleyCables(CableModel):
         return pulley_cable(frame, self.far_frame_points, attach, self.radius).length
 
     def gradients(self, frame, attach):
-        cable = pulley_cable(frame, self.far_frame_points, attach, self.radius)
-        grad = pulley_gradient(frame, self.far_frame_points, attach, self.radius)
+        cable, grad = pulley_cable_and_gradient(frame, self.far_frame_points, attach, self.radius)
         return cable.length, cable.direction, grad.length, grad.direction
 
     def segments(self, frame, attach):
