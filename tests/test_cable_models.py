@@ -21,7 +21,7 @@ from fastcdpr.core.robots import RobotFileError, robot_from_text
 from fastcdpr.core.robots.model import statics
 from fastcdpr.core.rotations import skew
 from fastcdpr.core.robots.schema import robot_schema
-from tests.test_elastic import displaced
+from fastcdpr.core.disturbance_search import displaced
 from tests.test_outlet import outlet_robot
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,5 @@
-"""Elastic UFM stiffness, the disturbance increment method and the exact worst case."""
+"""Elastic UFM stiffness (the core's, in [t_p; ZYX angles]), the disturbance increment method
+and the exact worst case."""
 
 from dataclasses import replace
 
@@ -13,12 +14,27 @@ from fastcdpr.core.cables.pulley import (_forward_gradient, _tangent_gradient, _
                                     pulley_cable_and_gradient, pulley_gradient)
 from fastcdpr.papers.ufm.mechanism import anchors, pulley_offsets
 from fastcdpr.core.rotations import elementary_matrix, skew, zyx_matrix_and_derivatives
-from fastcdpr.papers.ufm.platform_stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, rest_state, stiffness
+from fastcdpr.core import disturbance_search as search
+from fastcdpr.core.elastic import cable_lengths
+from fastcdpr.core.rotations import zyx_angles
+from fastcdpr.papers.ufm.platform_stiffness import ElasticUFM, RestState, cable_tensions, core_poses, rest_state, state, stiffness
 from fastcdpr.core.ties import first_minimum
 
 EA = 1.6e11 * 5.94e-5
 RATIO = 0.2522
 THETA = np.radians(np.array([0.0, 40.0, 90.0, 200.0]))
+
+
+def net_wrench(model, rest, pose):
+    """The net wrench (..., 6) in S about the moment point and the tensions at X = ``pose``."""
+    el = state(model, rest, pose)
+    return el.wrench, el.tension
+
+
+def equilibrium(model, rest, load):
+    """The core's Newton equilibrium under ``load`` from the rest poses, as X = [t_p; ZYX]."""
+    at, el = search.equilibrium(model.robot, core_poses(rest, rest.pose), rest.unstrained, load, model.moment_about)
+    return np.concatenate([at.position, zyx_angles(at.rotation)], axis=-1), el.tension
 
 
 @pytest.fixture(scope="module", params=["platform", "star"])
@@ -86,7 +102,7 @@ def _plain_stiffness(model, rest, pose):
         k_mat[:3] -= d_force
         k_mat[3:] -= skew(lever) @ d_force - skew(t * cable.direction) @ d_lever
     if model.moment_point == "star":
-        k_mat[3:, :3] += skew(rest.weight)
+        k_mat[3:, :3] += skew(-model.ufm.weight_N * rest.base_rotation[2])  # the weight in S, about the origin of S
     return k_mat
 
 
@@ -163,8 +179,8 @@ def test_stiffness_predicts_the_equilibrium_shift(model, rest):
     eps = 1e-3 * model.ufm.weight_N
     for k in range(6):
         load = np.eye(6)[k][None] * eps
-        plus, _ = D.equilibrium(model, one, load, one.pose)
-        minus, _ = D.equilibrium(model, one, -load, one.pose)
+        plus, _ = equilibrium(model, one, load)
+        minus, _ = equilibrium(model, one, -load)
         np.testing.assert_allclose((plus - minus)[0] / (2 * eps), np.linalg.solve(k_mat[0], np.eye(6)[k]),
                                    rtol=1e-4, atol=1e-12)
 
@@ -197,8 +213,10 @@ def test_exact_worst_case_slackens_a_cable_and_beats_sampling(optimised):
     theta = np.radians(np.arange(0.0, 360.0, 60.0))
     rest = rest_state(model, theta, np.radians(50.0))
     wc = D.worst_case(model, rest, RATIO)
-    pose, t = D.equilibrium(model, rest, wc.exact_N[:, None] * wc.direction, rest.pose)
-    np.testing.assert_array_equal(t, cable_tensions(model, rest, pose))
+    at, el = search.equilibrium(model.robot, core_poses(rest, rest.pose), rest.unstrained,
+                                wc.exact_N[:, None] * wc.direction, model.moment_about)
+    t = el.tension  # those of eq (19) at the equilibrium pose, bit for bit
+    np.testing.assert_array_equal(t, model.ea_N * (cable_lengths(model.robot, at) / rest.unstrained - 1.0))
     assert np.abs(t.min(axis=-1)).max() < 1e-4 * optimised.tension_min_N
     np.testing.assert_allclose(np.linalg.norm(wc.direction[:, :3], axis=1), 1.0)
     np.testing.assert_allclose(np.linalg.norm(wc.direction[:, 3:], axis=1), RATIO)
@@ -206,7 +224,7 @@ def test_exact_worst_case_slackens_a_cable_and_beats_sampling(optimised):
     dirs = D.wrench_directions(np.array([[7, i] for i in range(theta.size)]), 300, RATIO, "sphere")
     for i in range(theta.size):
         one = RestState(*(np.repeat(a[i:i + 1], 300, 0) for a in rest))
-        _, below = D.equilibrium(model, one, dirs[i] * wc.exact_N[i] * (1 - 1e-4), one.pose)
+        _, below = equilibrium(model, one, dirs[i] * wc.exact_N[i] * (1 - 1e-4))
         assert below.min() > 0
     # three-fold symmetry of the map
     np.testing.assert_allclose(wc.exact_N[::2], wc.exact_N[0], rtol=1e-6)
@@ -262,7 +280,7 @@ def test_bad_model_arguments_are_rejected(optimised):
         ElasticUFM(replace(optimised), -1.0)
     many = replace(optimised, design=replace(optimised.design, r_p=np.array([1.6, 1.7])))
     with pytest.raises(ValueError, match="one design"):
-        ElasticUFM(many, EA).frame
+        ElasticUFM(many, EA).robot
 
 
 def test_zyx_rate_matrix_is_the_angular_velocity_of_the_angle_rates():

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import fastcdpr as fc
+from fastcdpr.core.disturbance_search import displaced
 from fastcdpr.core.elastic import elastic_stiffness
 from fastcdpr.core.robots.model import statics
 from fastcdpr.papers.ufm.disturbance import worst_case
@@ -53,15 +54,6 @@ def test_stiff_cables_tend_to_the_rigid_limit(setting):
     t = np.linalg.solve(st.A, st.q[..., None])[..., 0]
     s_rigid = np.min(t / (np.linalg.norm(g[..., :3], axis=-1) + ratio * np.linalg.norm(g[..., 3:], axis=-1)), axis=-1)
     np.testing.assert_allclose(ours.force_N, s_rigid, rtol=1e-3)
-
-
-def displaced(poses, dx):
-    """The poses moved by dx (..., 6) = [dp (m); a rotation vector about the base axes (rad)]."""
-    from fastcdpr.core.rotations import axis_angle_matrix
-
-    angle = np.linalg.norm(dx[..., 3:], axis=-1)
-    axis = np.where(angle[..., None] > 0, dx[..., 3:] / np.where(angle > 0, angle, 1.0)[..., None], [1.0, 0.0, 0.0])
-    return fc.Poses(np.asarray(poses.position) + dx[..., :3], axis_angle_matrix(axis, angle) @ poses.rotation, poses.base_rotation)
 
 
 def _net_wrench(robot, poses, rest_length, dx):

@@ -10,7 +10,7 @@ from fastcdpr.core.cables.outlet import outlet_cable
 from fastcdpr.core.elastic import cable_lengths
 from fastcdpr.core.robots import RobotFileError, robot_from_text
 from fastcdpr.core.robots.model import statics
-from tests.test_elastic import displaced
+from fastcdpr.core.disturbance_search import displaced
 
 RNG = np.random.default_rng(7)
 

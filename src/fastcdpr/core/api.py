@@ -32,7 +32,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.core import elastic
+from fastcdpr.core import disturbance_search, elastic
 from fastcdpr.core.robots.catenary_solvers import solve_aas, solve_iteration
 from fastcdpr.core.robots.load import MIN_CABLES, load_robot  # noqa: F401 (the doctests use load_robot)
 from fastcdpr.core.robots.model import Poses, Robot, as_poses, square_tensions, statics
@@ -369,9 +369,9 @@ def stiffness(robot: Robot, poses, method: str = "auto", ea_N=None, limits=None)
 
 
 def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "auto", ea_N=None,
-                           limits=None) -> elastic.WorstDisturbance:
-    """Smallest disturbance force norm (first order) that slackens a cable, over all
-    directions of force f and moment N_r m (|f| = |m| = 1, ``ratio_m`` = N_r in m).
+                           limits=None, search: str = "first_order", iterations: int = 4) -> elastic.WorstDisturbance:
+    """Smallest disturbance force norm that slackens a cable, over all directions of force f
+    and moment N_r m (|f| = |m| = 1, ``ratio_m`` = N_r in m), to first order or exactly.
 
     Parameters
     ----------
@@ -381,6 +381,14 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
         Moment-to-force ratio N_r of the disturbance, m.
     method, ea_N, limits
         As for :func:`stiffness`.
+    search : str
+        ``"first_order"`` (default): s_i = T_i / (|G_iF| + N_r |G_iM|), G = dT/dX K^-1 at the
+        rest pose, smallest over cables; ``"exact"``: the nonlinear equilibrium of cables
+        of the rest poses' unstrained lengths (eqs (18)-(19)), the onset of slack bisected
+        to rtol 1e-8 along a direction re-aligned ``iterations`` times
+        (:func:`fastcdpr.core.disturbance_search.worst_case`).
+    iterations : int
+        Direction updates of the exact search.
 
     Returns
     -------
@@ -397,4 +405,15 @@ def disturbance_worst_case(robot: Robot, poses, ratio_m: float, method: str = "a
     >>> bool(0 < w.force_N < robot.weight)
     True
     """
-    return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N, limits), ratio_m)
+    if search == "first_order":
+        return elastic.worst_disturbance(stiffness(robot, poses, method, ea_N, limits), ratio_m)
+    if search != "exact":
+        raise ValueError(f"search must be 'first_order' or 'exact', got {search!r}")
+    if ea_N is not None:
+        robot = replace(robot, ea=np.broadcast_to(np.asarray(ea_N, dtype=float), (robot.m,)))
+    poses = as_poses(robot, poses)
+    poses = Poses(np.broadcast_to(poses.position, poses.shape + (3,)), np.broadcast_to(poses.rotation, poses.shape + (3, 3)),
+                  poses.base_rotation)
+    unstrained = elastic.unstrained_lengths(robot, poses, tensions(robot, poses, method, limits).tension)
+    worst = disturbance_search.worst_case(robot, poses, unstrained, ratio_m, iterations)
+    return elastic.WorstDisturbance(worst.exact_N, worst.direction, worst.cable)

@@ -31,18 +31,26 @@ import numpy as np
 from fastcdpr.core.cables.model import CableModel
 from fastcdpr.core.rotations import cross, skew, zyx_rate_matrix
 from fastcdpr.core.ties import first_minimum
-from fastcdpr.core.robots.model import Poses, Robot, as_poses, gravity_wrench, statics
+from fastcdpr.core.robots.model import Poses, Robot, as_poses, gravity_wrench
 
 
 def cable_lengths(robot: Robot, poses) -> np.ndarray:
     """Cable lengths (..., m), m: chords, the wrapped length of pulley cables (eq (9) of the
     ufm paper), or from the entry point over the outlet pulley (:mod:`fastcdpr.core.cables.outlet`)."""
-    poses = as_poses(robot, poses)
-    attach = statics(robot, poses).arms + np.asarray(poses.position)[..., None, :]
+    attach = _attachments(robot, as_poses(robot, poses), ())[1]
     length = np.empty(attach.shape[:-1])
     for group in robot.cables:
         length[..., group.index] = group.lengths(robot.frame_points[..., group.index, :], attach[..., group.index, :])
     return length
+
+
+def _attachments(robot: Robot, poses: Poses, shape: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """The arms R a_i and the attachment points p + R a_i (..., m, 3) in the base frame, m,
+    broadcast with ``shape``."""
+    shape = np.broadcast_shapes(poses.shape, robot.batch_shape, shape)
+    rotation = np.broadcast_to(poses.rotation, shape + (3, 3))
+    arms = robot.platform_points @ np.swapaxes(rotation, -1, -2)
+    return arms, arms + np.broadcast_to(poses.position, shape + (3,))[..., None, :]
 
 
 class Elastic(NamedTuple):
@@ -79,16 +87,24 @@ def elastic_state(robot: Robot, poses, unstrained: np.ndarray) -> Elastic:
     return _elastic(robot, poses, unstrained=np.asarray(unstrained, float))
 
 
+def _rows_cross(v: np.ndarray, mat: np.ndarray) -> np.ndarray:
+    """-M [v]x: each row of M (..., 3, 3) crossed with v (..., 3) from the left, v x M_j."""
+    return cross(v[..., None, :], mat)
+
+
+def _columns_cross(v: np.ndarray, mat: np.ndarray) -> np.ndarray:
+    """[v]x M: v (..., 3) crossed with each column of M (..., 3, 3)."""
+    return np.swapaxes(cross(v[..., None, :], np.swapaxes(mat, -1, -2)), -1, -2)
+
+
 def _elastic(robot: Robot, poses, tension=None, unstrained=None) -> Elastic:
     """The :class:`Elastic` at ``poses`` with the given ``tension`` or, from the
     unstrained lengths, T = EA (L / L0 - 1) (eq (19)); see :func:`elastic_stiffness`."""
     poses = as_poses(robot, poses)
     shape = np.broadcast_shapes(poses.shape, robot.batch_shape,
                                 np.shape(tension if unstrained is None else unstrained)[:-1])
-    rotation = np.broadcast_to(poses.rotation, shape + (3, 3))
-    position = np.broadcast_to(poses.position, shape + (3,))
-    arms = robot.platform_points @ np.swapaxes(rotation, -1, -2)  # R a_i (..., m, 3)
-    attach = arms + position[..., None, :]
+    arms, attach = _attachments(robot, poses, shape)
+    rotation, position = np.broadcast_to(poses.rotation, shape + (3, 3)), np.broadcast_to(poses.position, shape + (3,))
     m = robot.m
     length, u, d_length, d_dir = np.empty(shape + (m,)), np.empty(shape + (m, 3)), np.empty(shape + (m, 3)), \
         np.empty(shape + (m, 3, 3))
@@ -108,20 +124,43 @@ def _elastic(robot: Robot, poses, tension=None, unstrained=None) -> Elastic:
     dt = np.concatenate([dt_da, cross(arms, dt_da)], axis=-1)  # dA/dX = [I, -[a]x]: dL/dtheta = a x dL/dA
     force = t[..., None] * u
     jac = t[..., None, None] * d_dir + u[..., :, None] * dt_da[..., None, :]  # J_i = dF_i/dA_i (..., m, 3, 3)
-    d_force = np.concatenate([jac, cross(arms[..., None, :], jac)], axis=-1)  # J_i [I, -[a_i]x], row by row
-    d_moment = cross(arms[..., None, :], np.swapaxes(d_force, -1, -2))  # [a_i]x dF_i/dX, column by column
+    rot = _rows_cross(arms, jac)  # B_i = -J_i [a_i]x: dF_i/dtheta
+    # [a_i]x M_i = sum_k a0_ik [r_k]x M_i (a_i = R a0_i, r_k the columns of R): the moment rows
+    # need only the cable sums of J_i, B_i and F_i weighted by 1 and a0_ik, one matrix product
+    ones = np.ones(robot.platform_points.shape[:-1] + (1,))
+    weights = np.swapaxes(np.concatenate([ones, robot.platform_points], axis=-1), -1, -2)  # (..., 4, m)
+    sums = weights @ np.concatenate([jac.reshape(shape + (m, 9)), rot.reshape(shape + (m, 9)), force], axis=-1)
+    r = np.swapaxes(rotation, -1, -2)  # r[..., k, :] = r_k
     dw = np.empty(shape + (6, 6))
-    dw[..., :3, :] = d_force.sum(axis=-3)
-    dw[..., 3:, :] = np.swapaxes(d_moment.sum(axis=-3), -1, -2)
-    # - [F_i]x d(a_i) with d(a_i)/dtheta = -[a_i]x: [F_i]x [a_i]x = a_i F_i^T - (F_i . a_i) I
-    dw[..., 3:, 3:] += np.einsum("...ij,...ik->...jk", arms, force)
-    dw[..., 3:, 3:] -= np.einsum("...ij,...ij->...", arms, force)[..., None, None] * np.eye(3)
+    dw[..., :3, :] = np.swapaxes(sums[..., 0, :18].reshape(shape + (2, 3, 3)), -3, -2).reshape(shape + (3, 6))  # [J, B] summed
+    by_k = np.swapaxes(sums[..., 1:, :18].reshape(shape + (3, 2, 3, 3)), -3, -2).reshape(shape + (3, 3, 6))
+    dw[..., 3:, :] = _columns_cross(r, by_k).sum(axis=-3)  # sum_i [a_i]x [J_i, B_i]
+    # - [F_i]x d(a_i) with d(a_i)/dtheta = -[a_i]x: sum_i [F_i]x [a_i]x = sum_k [G_k]x [r_k]x (G_k = sum_i a0_ik F_i)
+    # = sum_k r_k G_k^T - (G_k . r_k) I
+    g_k = sums[..., 1:, 18:]
+    dw[..., 3:, 3:] += rotation @ g_k
+    dw[..., 3:, 3:] -= np.sum(r * g_k, axis=(-1, -2))[..., None, None] * np.eye(3)
     gravity = gravity_wrench(robot, Poses(position, rotation, poses.base_rotation))
     if not robot.com_in_base and robot.centre_of_mass.any():  # the weight's moment (R c) x F_g turns with the platform
         com = np.einsum("...ij,...j->...i", rotation, robot.centre_of_mass)
         dw[..., 3:, 3:] += skew(gravity[..., :3]) @ skew(com)  # d(r x F) = (dtheta x r) x F = [F]x [r]x dtheta
-    wrench = np.concatenate([force.sum(axis=-2), cross(arms, force).sum(axis=-2)], axis=-1) + gravity
+    wrench = np.concatenate([sums[..., 0, 18:], cross(r, g_k).sum(axis=-2)], axis=-1) + gravity  # sum_i a_i x F_i
     return Elastic(-dw, dt, t, wrench)
+
+
+def about_point(elastic: Elastic, position: np.ndarray, point) -> Elastic:
+    """The wrench and stiffness with the moment about a point ``point`` (3,) m fixed in the base
+    frame instead of the platform origin at ``position`` (..., 3) m: W_o = [F; M + (p - o) x F],
+    so -dW_o/dX = [[I, 0], [[p - o]x, I]] K + [[0, 0], [[F]x, 0]] (the lever p - o moves with
+    the translation, d((p - o) x F)/dp = -[F]x; F the net force, zero at an equilibrium).
+    dT/dX is unchanged."""
+    lever = np.asarray(position, float) - np.asarray(point, float)
+    k = elastic.stiffness.copy()
+    k[..., 3:, :] += skew(lever) @ elastic.stiffness[..., :3, :]
+    k[..., 3:, :3] += skew(elastic.wrench[..., :3])
+    wrench = elastic.wrench.copy()
+    wrench[..., 3:] += cross(lever, elastic.wrench[..., :3])
+    return elastic._replace(stiffness=k, wrench=wrench)
 
 
 def in_zyx_angles(elastic: Elastic, angles: np.ndarray) -> Elastic:
@@ -151,8 +190,9 @@ def critical_direction(sensitivity: np.ndarray, tension: np.ndarray, ratio: floa
 
 
 class WorstDisturbance(NamedTuple):
-    """First-order smallest disturbance force norm (...) N that slackens a cable, over all
-    directions [f; N_r m] with unit f, m (moment N_r |F|), its direction (..., 6) and cable."""
+    """Smallest disturbance force norm (...) N that slackens a cable, over all directions
+    [f; N_r m] with unit f, m (moment N_r |F|), its direction (..., 6) and cable: to first
+    order (:func:`worst_disturbance`) or exactly (:mod:`fastcdpr.core.disturbance_search`)."""
 
     force_N: np.ndarray
     direction: np.ndarray

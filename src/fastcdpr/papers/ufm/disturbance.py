@@ -1,5 +1,6 @@
 """Anti-disturbance analysis of the UFM: the disturbance increment method of the ufm paper
-(sec. IV.A, steps 1-5) and the exact worst case over all disturbance directions.
+(sec. IV.A, steps 1-5) in its coordinates X = [t_p; ZYX angles], and the exact worst case over
+all disturbance directions (the core's, :mod:`fastcdpr.core.disturbance_search`).
 
 A disturbance is Delta F = s [f; N_r m] in S with unit f and m (eqs (20)-(21)): s is the
 force norm ||F_ext|| (N). A cable is slack when T_i <= 0 (Definition 3). Batched over poses
@@ -11,9 +12,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fastcdpr.papers.ufm.platform_stiffness import ElasticUFM, RestState, cable_tensions, net_wrench, stiffness
-from fastcdpr.core.elastic import critical_direction
+from fastcdpr.core import disturbance_search as search
+from fastcdpr.core.disturbance_search import WorstCase
 from fastcdpr.core.ties import first_minimum
+from fastcdpr.papers.ufm.platform_stiffness import ElasticUFM, RestState, cable_tensions, core_poses, stiffness
 
 SAMPLINGS = ("angles", "sphere")
 
@@ -183,82 +185,8 @@ def increment_method(model: ElasticUFM, rest: RestState, directions: np.ndarray,
     return IncrementResult(found_level, force, direction, cable)
 
 
-# --- The exact worst case -----------------------------------------------------------------
-
-
-def equilibrium(model: ElasticUFM, rest: RestState, load: np.ndarray, start: np.ndarray,
-                tol: float = 1e-9, max_iter: int = 30) -> tuple[np.ndarray, np.ndarray]:
-    """The pose X where the net wrench balances the disturbance ``load`` (..., 6):
-    W(X) + load = 0, by Newton with K (X <- X + K^-1 (W + load)), and its tensions (eq (19));
-    raises if it does not converge."""
-    pose = start.copy()
-    for _ in range(max_iter):
-        w, t = net_wrench(model, rest, pose)
-        residual = w + load
-        if np.max(np.abs(residual)) < tol * model.ufm.weight_N:
-            return pose, t
-        k_mat, _, _ = stiffness(model, rest, pose, tension_gradient=False)
-        pose = pose + np.linalg.solve(k_mat, residual[..., None])[..., 0]
-    raise RuntimeError(f"equilibrium: Newton did not converge in {max_iter} iterations "
-                       f"(largest residual {np.max(np.abs(residual)):.3g} N)")
-
-
-def onset_scale(model: ElasticUFM, rest: RestState, direction: np.ndarray, guess: np.ndarray,
-                rtol: float = 1e-8) -> tuple[np.ndarray, np.ndarray]:
-    """The smallest s > 0 at which the equilibrium under s * direction has a cable at T = 0,
-    and that pose, per pose: the bracket [0, 2 guess] is widened until min_i T_i changes
-    sign, then bisected (Newton warm-started from the taut side) to ``rtol``."""
-    def lowest(s, start):
-        pose, t = equilibrium(model, rest, s[..., None] * direction, start)
-        return t.min(axis=-1), pose
-
-    lo, pose_lo = np.zeros_like(guess), rest.pose.copy()
-    hi = 2.0 * guess
-    for _ in range(20):
-        g_hi, pose_hi = lowest(hi, pose_lo)
-        if np.all(g_hi <= 0):
-            break
-        lo, pose_lo = np.where(g_hi > 0, hi, lo), np.where((g_hi > 0)[..., None], pose_hi, pose_lo)
-        hi = np.where(g_hi > 0, 2.0 * hi, hi)
-    while np.any(hi - lo > rtol * hi):
-        mid = 0.5 * (lo + hi)
-        g, pose = lowest(mid, pose_lo)
-        taut = g > 0
-        lo, pose_lo = np.where(taut, mid, lo), np.where(taut[..., None], pose, pose_lo)
-        hi, pose_hi = np.where(taut, hi, mid), np.where(taut[..., None], pose_hi, pose)
-    return hi, pose_hi
-
-
-class WorstCase(NamedTuple):
-    """The smallest disturbance norm s (N) over all directions that slackens a cable."""
-
-    first_order_N: np.ndarray  # closed form at the rest pose
-    first_order_direction: np.ndarray
-    exact_N: np.ndarray  # nonlinear: exact equilibrium, direction re-aligned at the onset
-    direction: np.ndarray  # [f; N_r m] of the exact worst case
-    cable: np.ndarray  # the cable that goes slack
-
-
 def worst_case(model: ElasticUFM, rest: RestState, ratio: float, iterations: int = 4) -> WorstCase:
-    """Beyond the paper: the exact worst case over all directions with ||M|| = N_r ||F||.
-
-    First order: s_i = T_i / (|G_iF| + N_r |G_iM|) with G = dT/dX K^-1 at the rest pose.
-    Then, ``iterations`` times: the exact onset s along the current direction (Newton
-    equilibrium, eq (19) tensions), and the direction re-aligned with -G at the onset pose,
-    which is the optimality condition of min s subject to T_c = 0. The smallest s seen wins."""
-    k0, dt0, t0 = stiffness(model, rest, rest.pose)
-    s1, w1, c1 = critical_direction(dt0 @ np.linalg.inv(k0), t0, ratio)
-    best_s, best_w, best_c = np.full_like(s1, np.inf), w1.copy(), c1.copy()
-    w = w1
-    for _ in range(iterations):
-        s, pose = onset_scale(model, rest, w, s1)
-        better = s < best_s
-        best_s, best_w = np.where(better, s, best_s), np.where(better[..., None], w, best_w)
-        k, dt, t = stiffness(model, rest, pose)
-        slack_cable = first_minimum(t)
-        best_c = np.where(better, slack_cable, best_c)
-        g = np.take_along_axis(dt @ np.linalg.inv(k), slack_cable[..., None, None], axis=-2)[..., 0, :]
-        f, m = -g[..., :3], -g[..., 3:]
-        w = np.concatenate([f / np.linalg.norm(f, axis=-1, keepdims=True),
-                            ratio * m / np.linalg.norm(m, axis=-1, keepdims=True)], axis=-1)
-    return WorstCase(s1, w1, best_s, best_w, best_c)
+    """Beyond the paper: the exact worst case over all directions with ||M|| = N_r ||F||
+    (:func:`fastcdpr.core.disturbance_search.worst_case` on the UFM's robot, moments about the
+    model's moment point)."""
+    return search.worst_case(model.robot, core_poses(rest, rest.pose), rest.unstrained, ratio, iterations, model.moment_about)
