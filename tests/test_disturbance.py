@@ -296,10 +296,13 @@ def test_zyx_rate_matrix_is_the_angular_velocity_of_the_angle_rates():
 @pytest.mark.parametrize("displaced", [False, True])
 def test_the_generic_stiffness_in_zyx_angles_is_the_platform_stiffness(model, rest, displaced):
     """The core's K (any robot, small rotations) of the UFM's robot, taken to [t_p; ZYX angles]
-    by :func:`fastcdpr.core.elastic.in_zyx_angles`, is the UFM's own eq (22) K and dT/dX, at
-    the rest poses and at displaced ones (tensions eq (19) of the pose). About the star origin
-    (moment point 'star') the moment is m_M + t_p x F: K_S = K_M + [t_p]x K_F, plus [F]x on the
-    translation columns where the net force F is not zero (displaced poses)."""
+    by :func:`fastcdpr.core.elastic.in_zyx_angles`, is the UFM's eq (22) K and dT/dX, at the
+    rest poses and at displaced ones (tensions eq (19) of the pose). (Before issue 23 this
+    compared it with the UFM's hand-written kernel, to 1e-12, which it then replaced; the
+    finite-difference and cable-by-cable tests above check that kernel's replacement.) About the
+    star origin (moment point 'star') the moment is m_M + t_p x F: K_S = K_M + [t_p]x K_F, plus
+    [F]x on the translation columns where the net force F is not zero (displaced poses),
+    written out here against :func:`fastcdpr.core.elastic.about_point`."""
     from fastcdpr.core.elastic import elastic_stiffness, in_zyx_angles
     from fastcdpr.core.robots.model import Poses
     from fastcdpr.core.rotations import euler_matrix

@@ -1,5 +1,6 @@
-"""Stiffness and the first-order worst disturbance of any robot, against the UFM's own
-(semi-analytic) stiffness module and the rigid-cable limit."""
+"""Stiffness and the first-order worst disturbance of any robot (the API's route, tensions by
+fc.tensions) against the UFM study's (the UFM's rigid tensions, X = [t_p; ZYX angles]), central
+differences of the full nonlinear model and the rigid-cable limit."""
 
 import numpy as np
 import pytest
