@@ -19,9 +19,11 @@ pulley: :func:`fastcdpr.core.cables.outlet.outlet_direction_gradient`). With dA_
     -K = sum_i [[J_i, -J_i [a_i]x], [[a_i]x J_i, -[a_i]x J_i [a_i]x + [F_i]x [a_i]x]]
          + [[0, 0], [0, [F_g]x [R c]x]]   (the weight F_g at a centre of mass c turning with the platform),
 
-each block summed over cables from elementwise cross products (no per-cable 3 x 3 matrix
-products: the kernel of every disturbance study). :func:`about_point` moves the moment to
-a fixed point of the base, :func:`in_zyx_angles` takes X to ZYX angles.
+the kernel of every disturbance study, assembled without per-cable matrix products: J_i and
+J_i [a_i]x are elementwise cross products, and since a_i = sum_k a0_ik r_k (r_k the columns of
+R, a0_i the platform point), sum_i [a_i]x M_i = sum_k [r_k]x (sum_i a0_ik M_i), the cable sums
+weighted by 1 and a0_ik being one matrix product. :func:`about_point` moves the moment to a
+fixed point of the base, :func:`in_zyx_angles` takes X to ZYX angles.
 """
 
 from typing import NamedTuple
