@@ -21,8 +21,9 @@ pulley: :func:`fastcdpr.core.cables.outlet.outlet_direction_gradient`). With dA_
 
 the kernel of every disturbance study, assembled without per-cable matrix products: J_i and
 J_i [a_i]x are elementwise cross products, and since a_i = sum_k a0_ik r_k (r_k the columns of
-R, a0_i the platform point), sum_i [a_i]x M_i = sum_k [r_k]x (sum_i a0_ik M_i), the cable sums
-weighted by 1 and a0_ik being one matrix product. :func:`about_point` moves the moment to a
+R, a0_i the platform point), sum_i [a_i]x M_i = sum_k [r_k]x S_k with S_k = sum_i a0_ik M_i
+(the cable sums weighted by 1 and a0_ik: one matrix product) and, per pose, Q = R [S_1; S_2;
+S_3] giving (sum_k [r_k]x S_k)_x = Q_y,z - Q_z,y for (x, y, z) cyclic (a second one). :func:`about_point` moves the moment to a
 fixed point of the base, :func:`in_zyx_angles` takes X to ZYX angles.
 """
 
@@ -89,14 +90,12 @@ def elastic_state(robot: Robot, poses, unstrained: np.ndarray) -> Elastic:
     return _elastic(robot, poses, unstrained=np.asarray(unstrained, float))
 
 
+_Y, _Z = np.array([1, 2, 0]), np.array([2, 0, 1])  # (x, y, z) cyclic: (a x b)_x = a_y b_z - a_z b_y
+
+
 def _rows_cross(v: np.ndarray, mat: np.ndarray) -> np.ndarray:
     """-M [v]x: each row of M (..., 3, 3) crossed with v (..., 3) from the left, v x M_j."""
     return cross(v[..., None, :], mat)
-
-
-def _columns_cross(v: np.ndarray, mat: np.ndarray) -> np.ndarray:
-    """[v]x M: v (..., 3) crossed with each column of M (..., 3, 3)."""
-    return np.swapaxes(cross(v[..., None, :], np.swapaxes(mat, -1, -2)), -1, -2)
 
 
 def _elastic(robot: Robot, poses, tension=None, unstrained=None) -> Elastic:
@@ -132,21 +131,23 @@ def _elastic(robot: Robot, poses, tension=None, unstrained=None) -> Elastic:
     ones = np.ones(robot.platform_points.shape[:-1] + (1,))
     weights = np.swapaxes(np.concatenate([ones, robot.platform_points], axis=-1), -1, -2)  # (..., 4, m)
     sums = weights @ np.concatenate([jac.reshape(shape + (m, 9)), rot.reshape(shape + (m, 9)), force], axis=-1)
-    r = np.swapaxes(rotation, -1, -2)  # r[..., k, :] = r_k
     dw = np.empty(shape + (6, 6))
     dw[..., :3, :] = np.swapaxes(sums[..., 0, :18].reshape(shape + (2, 3, 3)), -3, -2).reshape(shape + (3, 6))  # [J, B] summed
-    by_k = np.swapaxes(sums[..., 1:, :18].reshape(shape + (3, 2, 3, 3)), -3, -2).reshape(shape + (3, 3, 6))
-    dw[..., 3:, :] = _columns_cross(r, by_k).sum(axis=-3)  # sum_i [a_i]x [J_i, B_i]
+    # Q = R [S_1; S_2; S_3] stacks Q[y, .] = sum_k r_k[y] S_k, so that (sum_k [r_k]x S_k)[x] = Q[y, z] - Q[z, y]
+    # for (x, y, z) cyclic: the moment rows from one matrix product per pose
+    q = rotation @ sums[..., 1:, :]  # (..., 3, 21)
+    q_jb = q[..., :18].reshape(shape + (3, 2, 3, 3))  # [y, J or B, z, column]
+    dw[..., 3:, :] = np.moveaxis(q_jb[..., _Y, :, _Z, :] - q_jb[..., _Z, :, _Y, :], 0, -3).reshape(shape + (3, 6))
     # - [F_i]x d(a_i) with d(a_i)/dtheta = -[a_i]x: sum_i [F_i]x [a_i]x = sum_k [G_k]x [r_k]x (G_k = sum_i a0_ik F_i)
-    # = sum_k r_k G_k^T - (G_k . r_k) I
-    g_k = sums[..., 1:, 18:]
-    dw[..., 3:, 3:] += rotation @ g_k
-    dw[..., 3:, 3:] -= np.sum(r * g_k, axis=(-1, -2))[..., None, None] * np.eye(3)
+    # = sum_k r_k G_k^T - (G_k . r_k) I = Q_G - tr(Q_G) I
+    q_g = q[..., 18:]
+    dw[..., 3:, 3:] += q_g
+    dw[..., 3:, 3:] -= np.trace(q_g, axis1=-2, axis2=-1)[..., None, None] * np.eye(3)
     gravity = gravity_wrench(robot, Poses(position, rotation, poses.base_rotation))
     if not robot.com_in_base and robot.centre_of_mass.any():  # the weight's moment (R c) x F_g turns with the platform
         com = np.einsum("...ij,...j->...i", rotation, robot.centre_of_mass)
         dw[..., 3:, 3:] += skew(gravity[..., :3]) @ skew(com)  # d(r x F) = (dtheta x r) x F = [F]x [r]x dtheta
-    wrench = np.concatenate([sums[..., 0, 18:], cross(r, g_k).sum(axis=-2)], axis=-1) + gravity  # sum_i a_i x F_i
+    wrench = np.concatenate([sums[..., 0, 18:], q_g[..., _Y, _Z] - q_g[..., _Z, _Y]], axis=-1) + gravity  # sum_i a_i x F_i
     return Elastic(-dw, dt, t, wrench)
 
 
