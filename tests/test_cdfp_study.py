@@ -11,7 +11,8 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 import fastcdpr as fc
-from fastcdpr.workflow.config import ConfigError, cdfp_geometry_errors, check_config
+from fastcdpr.papers.cdfp.constraints import cdfp_geometry_errors
+from fastcdpr.workflow.config import ConfigError, check_config
 from fastcdpr.papers.cdfp.mechanism import cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.workflow.scorecard import MEASURES, register_all
 from fastcdpr.papers.cdfp import study as st

@@ -7,12 +7,12 @@ import copy
 import pytest
 import yaml
 
+from fastcdpr.core.ties import exceeds
 from fastcdpr.workflow.config import (
     ConfigError,
     check_config,
     check_workflow_config,
     config_errors,
-    exceeds,
     ignored_values,
     key_path,
     key_text,

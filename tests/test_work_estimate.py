@@ -1,4 +1,4 @@
-"""The work estimates (fastcdpr.workflow.work_estimate): grid sizes as the code builds them, every rule
+"""The work estimates (fastcdpr.workflow.work_estimate and the papers' work modules): grid sizes as the code builds them, every rule
 family covered, the shipped config within its limits, the key that grew named first, and the
 estimates against real peak memory (a subprocess that runs the library as the rule does)."""
 
@@ -13,21 +13,22 @@ import pytest
 from fastcdpr.core import work_limits
 from fastcdpr.workflow import work_estimate as we
 from fastcdpr.papers.cdfp.mechanism import grid_rad
+from fastcdpr.papers.cdfp.work import cdfp_estimates, n_grid
 from tests.conftest import ROOT, edited
 
 
 @pytest.mark.parametrize("step", [1.0, 0.25, 0.1, 0.7, 3e-3, 7.0, 0.3])
 def test_grid_sizes_are_the_codes(step):
-    assert we.n_arange(0.0, 360.0 + step / 2, step) == len(np.arange(0.0, 360.0 + step / 2, step))
-    assert we.n_arange(30.0, 90.0 + step / 2, step) == len(np.arange(30.0, 90.0 + step / 2, step))
-    assert we.n_arange(0.0, 360.0, step) == len(np.arange(0.0, 360.0, step))
-    assert we.n_grid(step, 50.0, True) == len(grid_rad(step, 50.0, True))
-    assert we.n_grid(step, 360.0, False) == len(grid_rad(step, 360.0, False))
+    assert work_limits.n_arange(0.0, 360.0 + step / 2, step) == len(np.arange(0.0, 360.0 + step / 2, step))
+    assert work_limits.n_arange(30.0, 90.0 + step / 2, step) == len(np.arange(30.0, 90.0 + step / 2, step))
+    assert work_limits.n_arange(0.0, 360.0, step) == len(np.arange(0.0, 360.0, step))
+    assert n_grid(step, 50.0, True) == len(grid_rad(step, 50.0, True))
+    assert n_grid(step, 360.0, False) == len(grid_rad(step, 360.0, False))
 
 
 def test_bisections_match_the_workspace_search():
     scan, tol = np.radians(0.25), np.radians(1e-5)
-    assert we.bisections(0.25, 1e-5) == int(np.ceil(np.log2(max(scan, tol) / tol)))
+    assert work_limits.bisections(0.25, 1e-5) == int(np.ceil(np.log2(max(scan, tol) / tol)))
 
 
 RULES = {  # every rule whose work the config sets, by family
@@ -167,7 +168,7 @@ def test_a_figure_rule_is_one_estimate_of_all_its_figures(config):
     (e,) = est
     drawings = [p for p in e.parts if p.unit == "figure"]
     assert len(drawings) == 3  # Figs. 15(a-c), 15(d-f), 16: those whose size the config sets
-    separate = [x for x in we.cdfp_estimates(config["cdfp"]) if x.rule == "cdfp_figures_simulation"]
+    separate = [x for x in cdfp_estimates(config["cdfp"]) if x.rule == "cdfp_figures_simulation"]
     assert len(separate) > 1 and e.parts == [p for x in separate for p in x.parts]  # every figure, in order
     # one job's start-up, not one per figure; memory that of the largest figure
     assert e.seconds == pytest.approx(sum(x.seconds for x in separate) - (len(separate) - 1) * work_limits.BASE_S)

@@ -3,6 +3,6 @@
 # not depend on the shard size. Each shard job's params are the whole study's plus its
 # `shard` key (shard_key: its units), which the gather drops from the provenance.
 from fastcdpr.workflow.shards import shard_key, shard_starts
-from fastcdpr.workflow.work_estimate import n_arange
+from fastcdpr.core.work_limits import n_arange
 
 SHARDS = config["shards"]

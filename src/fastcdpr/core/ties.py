@@ -55,3 +55,13 @@ def exceeds(value: float, limit: float, *scale: float) -> bool:
     For an inclusive lower bound ``value >= limit`` use ``exceeds(limit, value)``."""
     size = max(abs(value), abs(limit), *(abs(s) for s in scale))
     return value - limit > ROUND_OFF * size
+
+
+def bounds_order_errors(bounds: dict, path: str) -> list[str]:
+    """A message for each ``name: [lower, upper]`` of ``bounds`` (under the key path ``path``)
+    whose lower bound exceeds its upper one."""
+    return [
+        f"{path}.{name}: lower bound {lo} is above upper bound {hi}; expected [lower, upper]"
+        for name, (lo, hi) in bounds.items()
+        if exceeds(lo, hi)
+    ]

@@ -136,3 +136,28 @@ def check_margins_work(m: int, n: int, poses: int, limits: dict | None = None) -
         raise WorkLimitError(f"the available wrench set of {m} cables has {2 * math.comb(m, n - 1):,} facets "
                              f"(2 C({m}, {n - 1})) per pose; at {poses:,} poses: {' and '.join(found)} (estimated). "
                              f"Analyse a cable set of fewer cables, or raise the limits on purpose")
+
+
+# --------------------------------------------------------------------------- grid sizes, figures
+
+READ_ROW_B = 120.0  # bytes per row of a table that a figure or the scorecard reads back
+READ_ROW_S = 5.0e-7
+FIGURE_S = 0.6  # drawing and saving one figure
+
+
+def n_arange(start: float, stop: float, step: float) -> int:
+    """len(np.arange(start, stop, step))."""
+    return max(0, math.ceil((stop - start) / step))
+
+
+def bisections(span: float, tolerance: float) -> int:
+    """Steps of fastcdpr.core.tilt_search._bisect from a bracket ``span`` to ``tolerance``."""
+    return max(0, math.ceil(math.log2(max(span, tolerance) / tolerance)))
+
+
+def read_back(rule: str, figure: str, what: str, factors: tuple[Factor, ...], row_bytes: float = READ_ROW_B,
+               row_seconds: float = READ_ROW_S) -> Estimate:
+    """One figure of a figure rule (workflow/rules/figures.smk): it reads a table back and
+    draws it; the workflow's estimate joins the figures of one rule, made one after another in one job."""
+    return Estimate(rule, [Part(f"{figure}: {what}", factors, "rows", row_seconds, row_bytes),
+                           Part(f"{figure}: the drawing", (), "figure", FIGURE_S)])

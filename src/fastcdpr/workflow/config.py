@@ -10,9 +10,10 @@ reports, in one ``ConfigError``:
   meaning;
 * every violation of the JSON Schema ``workflow/schemas/config.schema.yaml`` (not only the
   first);
-* the relations between keys that a schema cannot express (:func:`config_errors`, the
-  ``aas_telemetry`` ones among them), with inclusive bounds checked up to round-off
-  (:func:`exceeds`), and a user's telemetry file that is not in the working folder;
+* the relations between keys that a schema cannot express (:func:`config_errors`: each
+  paper's own, ``fastcdpr.papers.<paper>.config_checks``, and the ``aas_telemetry`` ones),
+  with inclusive bounds checked up to round-off (``fastcdpr.core.ties.exceeds``), and a
+  user's telemetry file that is not in the working folder;
 * values that have no effect under a switch (:func:`ignored_values`);
 * work sizes beyond the ``limits:`` section (:mod:`fastcdpr.workflow.work_estimate`), the margins of
   the robots of ``robots:`` among them (their files' cable counts).
@@ -23,10 +24,11 @@ Each message also says where the value was written (file and line, or ``--config
 import math
 import re
 
-from fastcdpr.core.ties import exceeds
-from fastcdpr.papers.cdfp.constraints import cdfp_geometry_errors
+from fastcdpr.core.ties import bounds_order_errors
+from fastcdpr.papers.aas.config_checks import aas_errors
+from fastcdpr.papers.cdfp.config_checks import cdfp_errors
+from fastcdpr.papers.ufm.config_checks import ufm_errors
 from fastcdpr.workflow.config_files import key_path, key_text
-
 
 
 class ConfigError(ValueError):
@@ -91,171 +93,24 @@ def _looks_like_number(text: str) -> bool:
         return False
 
 
-def _bounds_ordered(section: dict, path: str) -> list[str]:
-    return [
-        f"{path}.{name}: lower bound {lo} is above upper bound {hi}; expected [lower, upper]"
-        for name, (lo, hi) in section.items()
-        if exceeds(lo, hi)
-    ]
-
-
-def _aas_errors(aas: dict) -> list[str]:
-    """Cross-key checks of the ``aas`` section."""
-    errors = []
-    f1, f2 = aas["aas"]["length_factors"]
-    if f1 == f2:
-        errors.append(f"aas.aas.length_factors: the two factors must differ (both {f1})")
-    ranges = {"aas.force_vs_length.s0_factor_range": aas["force_vs_length"]["s0_factor_range"]}
-    ranges.update({f"aas.linearity.s0_factor_ranges.{k}": v for k, v in aas["linearity"]["s0_factor_ranges"].items()})
-    errors += [f"{key}: lower factor {lo} must be below upper factor {hi}" for key, (lo, hi) in ranges.items() if lo >= hi]
-    line = aas["trajectories"]["line"]
-    if line["start_m"] == line["end_m"]:
-        errors.append("aas.trajectories.line: start_m and end_m must differ")
-    circle = aas["trajectories"]["circle"]
-    if circle["start_deg"] == circle["end_deg"]:
-        errors.append("aas.trajectories.circle: start_deg and end_deg must differ")
-    lin = aas["linearity"]
-    if lin["zenith_max_deg"] > 0 and exceeds(lin["zenith_step_deg"], lin["zenith_max_deg"]):
-        errors.append("aas.linearity.zenith_step_deg must not exceed aas.linearity.zenith_max_deg")
-    height = aas["mechanism"]["tower_height_m"]
-    points = {f"aas.poses.{k}": v for k, v in aas["poses"].items()}
-    points.update({"aas.trajectories.line.start_m": line["start_m"], "aas.trajectories.line.end_m": line["end_m"],
-                   "aas.trajectories.circle.centre_m": circle["centre_m"]})
-    errors += [
-        f"{key}: z = {pt[2]} m must be below the tower tops (aas.mechanism.tower_height_m = {height})"
-        for key, pt in points.items()
-        if pt[2] >= height
-    ]
-    return errors
-
-
-def _multiple(value: float, step: float) -> bool:
-    k = round(value / step)
-    return k >= 1 and abs(k * step - value) <= 1e-9 * max(1.0, abs(value))
-
-
-def _cdfp_errors(cdfp: dict) -> list[str]:
-    """Cross-key checks of the ``cdfp`` section, the Appendix constraints included."""
-    errors = []
-    c = cdfp["constraints"]
-    errors += cdfp_geometry_errors(cdfp["geometry"], c, "cdfp.geometry")
-    for key, sec in (("cdfp.model", cdfp["model"]), ("cdfp.planar_example", cdfp["planar_example"])):
-        if sec["tension_min_N"] >= sec["tension_max_N"]:
-            errors.append(f"{key}.tension_min_N ({sec['tension_min_N']}) must be below {key}.tension_max_N "
-                          f"({sec['tension_max_N']})")
-    fit = cdfp["fit"]
-    errors += _bounds_ordered(fit["bounds"], "cdfp.fit.bounds")
-    b = fit["bounds"]
-    if exceeds(b["r1_m"][1], c["r1_max_m"]):
-        errors.append(f"cdfp.fit.bounds.r1_m: upper bound {b['r1_m'][1]} m exceeds Appendix constraint (1) "
-                      f"(cdfp.constraints.r1_max_m = {c['r1_max_m']} m)")
-    if exceeds(b["r2_m"][1], c["r2_max_m"]):
-        errors.append(f"cdfp.fit.bounds.r2_m: upper bound {b['r2_m'][1]} m exceeds Appendix constraint (2) "
-                      f"(cdfp.constraints.r2_max_m = {c['r2_max_m']} m)")
-    d_lo, d_hi = c["distance_m"] - c["distance_tolerance_m"], c["distance_m"] + c["distance_tolerance_m"]
-    if exceeds(d_lo, b["distance_m"][0], c["distance_m"]) or exceeds(b["distance_m"][1], d_hi, c["distance_m"]):
-        errors.append(f"cdfp.fit.bounds.distance_m: {b['distance_m']} leaves Appendix constraint (3) "
-                      f"(distance within [{d_lo:g}, {d_hi:g}] m)")
-    for k, (offset, pairing) in enumerate(fit["layouts"]):
-        if sorted(int(i) for i in pairing) != list(range(6)):
-            errors.append(f"cdfp.fit.layouts[{k}]: pairing {pairing} must be a permutation of 0..5")
-    maps = cdfp["maps"]
-    if not _multiple(maps["zenith_max_deg"], maps["zenith_step_deg"]):
-        errors.append("cdfp.maps.zenith_max_deg must be a multiple of cdfp.maps.zenith_step_deg")
-    if not _multiple(maps["zenith_max_deg"], fit["zenith_step_deg"]):
-        errors.append("cdfp.maps.zenith_max_deg must be a multiple of cdfp.fit.zenith_step_deg")
-    for axis in ("theta", "zenith"):
-        if not _multiple(maps[f"method1_{axis}_step_deg"], maps[f"{axis}_step_deg"]):
-            errors.append(f"cdfp.maps.method1_{axis}_step_deg must be a multiple of cdfp.maps.{axis}_step_deg")
-    if exceeds(cdfp["hulls"]["zenith_deg"], cdfp["pitch_schedule"]["z_max_deg"]):
-        errors.append("cdfp.hulls.zenith_deg must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
-    if exceeds(maps["zenith_max_deg"], cdfp["pitch_schedule"]["z_max_deg"]):
-        errors.append("cdfp.maps.zenith_max_deg must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
-    if all(k in cdfp for k in ("auxiliary", "sweep", "wind")):
-        errors += _cdfp_aux_errors(cdfp)
-    return errors
-
-
-def _cdfp_aux_errors(cdfp: dict) -> list[str]:
-    """Cross-key checks of the issue-7 parts of ``cdfp``: auxiliary branches, sweep, wind."""
-    errors = []
-    aux = cdfp["auxiliary"]
-    for key in ("one_branch", "three_branches"):
-        b = aux[key]
-        if b["force_min_mg"] >= b["force_max_mg"]:
-            errors.append(f"cdfp.auxiliary.{key}.force_min_mg ({b['force_min_mg']}) must be below force_max_mg "
-                          f"({b['force_max_mg']})")
-    pb = aux["planar_branch"]
-    if pb["force_min_N"] >= pb["force_max_N"]:
-        errors.append(f"cdfp.auxiliary.planar_branch.force_min_N ({pb['force_min_N']}) must be below force_max_N "
-                      f"({pb['force_max_N']})")
-    anchors = cdfp["planar_example"]["anchors_m"]
-    if pb["anchor"] < len(anchors) and [float(v) for v in anchors[pb["anchor"]]] == [float(v) for v in pb["base_m"]]:
-        errors.append("cdfp.auxiliary.planar_branch.base_m must differ from the anchor it joins (zero-length branch)")
-    maps, z_max = cdfp["maps"], cdfp["pitch_schedule"]["z_max_deg"]
-    for z in aux["slsqp"]["zeniths_deg"]:
-        if exceeds(z, maps["zenith_max_deg"]) or not (z == 0 or _multiple(z, maps["zenith_step_deg"])):
-            errors.append(f"cdfp.auxiliary.slsqp.zeniths_deg: {z} must be a zenith of the map (a multiple of "
-                          f"cdfp.maps.zenith_step_deg up to cdfp.maps.zenith_max_deg)")
-    sw = cdfp["sweep"]
-    span = abs(sw["zenith_end_deg"] - sw["zenith_start_deg"])
-    if span == 0:
-        errors.append("cdfp.sweep: zenith_start_deg and zenith_end_deg must differ")
-    for key in ("zenith_start_deg", "zenith_end_deg"):
-        if exceeds(sw[key], z_max):
-            errors.append(f"cdfp.sweep.{key} must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
-    if span and exceeds(sw["jump_grid_deg"], span, sw["zenith_start_deg"], sw["zenith_end_deg"]):
-        errors.append("cdfp.sweep.jump_grid_deg must not exceed the sweep's zenith span")
-    w = cdfp["wind"]
-    if exceeds(w["zenith_deg"], z_max):
-        errors.append("cdfp.wind.zenith_deg must not exceed cdfp.pitch_schedule.z_max_deg (eq. (1) range)")
-    if exceeds(w["dt_s"], w["duration_s"]):
-        errors.append("cdfp.wind.dt_s must not exceed cdfp.wind.duration_s")
-    d = w["davenport"]
-    if d["fit_f_min_hz"] >= d["fit_f_max_hz"]:
-        errors.append(f"cdfp.wind.davenport.fit_f_min_hz ({d['fit_f_min_hz']}) must be below fit_f_max_hz "
-                      f"({d['fit_f_max_hz']})")
-    names = [r["name"] for r in w["readings"]]
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        errors.append(f"cdfp.wind.readings: names must be unique (repeated: {', '.join(dup)})")
-    return errors
-
-
 def check_config(config: dict) -> None:
     """Raise ``ConfigError`` listing every non-finite number and every inconsistent key of
     ``config`` (schema-valid: the checks index into it)."""
     errors = non_finite_errors(config)
     if errors:
         raise ConfigError(errors)
-    ufm = config["ufm"]
-    errors += _bounds_ordered(ufm["bounds"], "ufm.bounds")
-    model = ufm["model"]
-    if model["tension_min_N"] >= model["tension_max_N"]:
-        errors.append(
-            f"ufm.model.tension_min_N ({model['tension_min_N']}) must be below "
-            f"ufm.model.tension_max_N ({model['tension_max_N']})"
-        )
-    for key in ("phimax", "design_search"):
-        search = ufm[key]
-        if exceeds(search["tolerance_deg"], search["scan_step_deg"]):
-            errors.append(f"ufm.{key}.tolerance_deg must not exceed ufm.{key}.scan_step_deg")
-        if exceeds(search["scan_step_deg"], search["tilt_upper_deg"]):
-            errors.append(f"ufm.{key}.scan_step_deg must not exceed ufm.{key}.tilt_upper_deg")
-    lo, hi = ufm["mass_scan"]["mass_kg"]
-    if exceeds(lo, hi):
-        errors.append(f"ufm.mass_scan.mass_kg: lower mass {lo} is above upper mass {hi}; expected [lower, upper]")
+    errors += ufm_errors(config["ufm"])
     if "aas" in config:
-        errors += _aas_errors(config["aas"])
+        errors += aas_errors(config["aas"])
     if "cdfp" in config:
-        errors += _cdfp_errors(config["cdfp"])
+        errors += cdfp_errors(config["cdfp"])
     if "aas_telemetry" in config:
         from fastcdpr.papers.aas.telemetry_settings import config_errors as telemetry_errors
 
         errors += telemetry_errors(config["aas_telemetry"])
     if "uncertainty" in config:
         u = config["uncertainty"]
-        errors += _bounds_ordered({k: u[k] for k in ("ufm_mass_kg", "gust_drag_coefficient")}, "uncertainty")
+        errors += bounds_order_errors({k: u[k] for k in ("ufm_mass_kg", "gust_drag_coefficient")}, "uncertainty")
         bounds = config.get("cdfp", {}).get("fit", {}).get("bounds", {})
         errors += [f"uncertainty.cdfp_geometry.parameters: {k} is not fitted (cdfp.fit.bounds.{k} = {bounds[k]}), so it "
                    f"has no profile range; fit it (lower < upper) or leave it out"
