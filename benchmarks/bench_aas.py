@@ -23,7 +23,8 @@ from common import CONFIG, REFERENCE_REVISION, best_interleaved, reference  # no
 from fastcdpr.papers.aas.mechanism import attitude_towards_point  # noqa: E402
 from fastcdpr.core.robots.catenary_solvers import solve_aas, solve_iteration  # noqa: E402
 from fastcdpr.core.robots.model import Poses  # noqa: E402
-from fastcdpr.papers.aas.study import mechanism_from_config, trajectory_poses  # noqa: E402
+from fastcdpr.papers.aas.settings import Trajectories, mechanism_from_config  # noqa: E402
+from fastcdpr.papers.aas.study import trajectory_poses  # noqa: E402
 
 
 def best_time(fn, repeat: int, number: int = 1) -> float:
@@ -53,7 +54,7 @@ def main() -> None:
     az = rng.uniform(0.0, 2.0 * np.pi, args.poses)
     focal = 300.0 - 140.0
     batch = centre + focal * np.stack([np.sin(zen) * np.cos(az), np.sin(zen) * np.sin(az), -np.cos(zen)], -1)
-    paths = trajectory_poses(aas["trajectories"])
+    paths = trajectory_poses(Trajectories.from_config(aas["trajectories"]))
     line, circle = paths["line"][0], paths["circle"][0]
     k2 = np.array(aas["poses"]["K2_m"])
     cases = [

@@ -350,8 +350,9 @@ def _telemetry(raw: bytes, suffix: str):
 
         def run():
             from fastcdpr.core.telemetry.reader import read_telemetry
+            from fastcdpr.papers.aas.settings import telemetry_limits_from_config
 
-            limits = _shipped_config()["aas_telemetry"]["limits"]
+            limits = telemetry_limits_from_config(_shipped_config()["aas_telemetry"]["limits"])
             return _telemetry_faults(read_telemetry(path, limits))
 
         return run, path.name

@@ -15,6 +15,7 @@ from fastcdpr.workflow.config import ConfigError, check_config
 from fastcdpr.papers.aas.mechanism import attitude_towards_point
 from fastcdpr.core.robots.catenary_solvers import solve_iteration
 from fastcdpr.core.robots.model import Poses
+from fastcdpr.papers.aas import settings as S
 from fastcdpr.papers.aas import study
 from tests.conftest import ROOT, SCHEMA, edited
 
@@ -27,7 +28,12 @@ def cfg(config):
 
 @pytest.fixture(scope="module")
 def mech(cfg):
-    return study.mechanism_from_config(cfg["mechanism"])
+    return S.mechanism_from_config(cfg["mechanism"])
+
+
+def solver(section):
+    """The solvers' settings of an ``aas`` config section."""
+    return S.solver_from_config(section["solver"], section["aas"]["length_factors"])
 
 
 @pytest.fixture(scope="module")
@@ -49,10 +55,10 @@ def test_mechanism_from_config(mech, cfg):
 
 
 def test_mechanism_for_the_cables_alone_has_no_load(cfg):
-    cables = {k: v for k, v in cfg["mechanism"].items() if k not in study.LOAD_KEYS}
-    m = study.mechanism_from_config(cables)
+    cables = {k: v for k, v in cfg["mechanism"].items() if k not in S.LOAD_KEYS}
+    m = S.mechanism_from_config(cables)
     assert np.isnan(m.mass) and np.isnan(m.mass_centre).all()
-    assert m.ea == study.mechanism_from_config(cfg["mechanism"]).ea
+    assert m.ea == S.mechanism_from_config(cfg["mechanism"]).ea
 
 
 def test_r_squared_matches_numpy_corrcoef():
@@ -73,8 +79,8 @@ def test_attitude_fit_recovers_a_known_factor(mech, cfg):
     factor = 0.35
     synthetic = solve_iteration(mech.robot, Poses(k2, attitude_towards_point(k2, mech.curvature_centre, factor))).tension / 1e3
     table3 = {"iteration": synthetic.tolist(), "aas": synthetic.tolist()}
-    attitude = {"initial_factor": 0.4, "fit_to": "iteration"}
-    fit = study.attitude_fit_table(mech, k2, table3, attitude, cfg["aas"]["length_factors"])
+    attitude = S.AttitudeFit.from_config({"initial_factor": 0.4, "fit_to": "iteration"}, table3)
+    fit = study.attitude_fit_table(mech, k2, attitude, cfg["aas"]["length_factors"])
     assert set(fit["fit_data"]) == {"iteration", "aas"} and len(fit) == 12
     assert study.fitted_factor(fit) == pytest.approx(factor, abs=1e-7)
     it = fit[fit["fit_data"] == "iteration"]
@@ -115,7 +121,7 @@ def test_relative_errors_and_their_maxima():
 
 
 def test_trajectory_poses(cfg):
-    poses = study.trajectory_poses(cfg["trajectories"])
+    poses = study.trajectory_poses(S.Trajectories.from_config(cfg["trajectories"]))
     n = cfg["trajectories"]["nodes"]
     line, d_line = poses["line"]
     circle, d_circle = poses["circle"]
@@ -130,7 +136,7 @@ def test_trajectory_poses(cfg):
 
 
 def test_point_cases_table(mech, cfg):
-    cases = study.point_cases_table(mech, cfg["poses"], 0.39, cfg["aas"]["length_factors"], cfg["solver"])
+    cases = study.point_cases_table(mech, S.PointCases.from_config(cfg["poses"]), 0.39, solver(cfg))
     assert len(cases) == 4 * 6 * 2
     assert list(dict.fromkeys(cases["case"])) == ["K1", "K1_exact_pi", "K2_level", "K2_fitted"]
     assert cases.loc[cases["case"] == "K1_exact_pi", "pi_value"].iloc[0] == pytest.approx(np.pi, rel=1e-15)
@@ -144,7 +150,7 @@ def test_point_cases_table(mech, cfg):
 
 
 def test_focal_surface_grid(mech, cfg):
-    pos, zen, az = study.focal_surface_grid(mech, cfg["linearity"])
+    pos, zen, az = study.focal_surface_grid(mech, S.Linearity.from_config(cfg["linearity"]))
     assert pos.shape == (zen.size, az.size, 3) and zen[-1] == cfg["linearity"]["zenith_max_deg"] and az[-1] < 360.0
     np.testing.assert_allclose(np.linalg.norm(pos - mech.curvature_centre, axis=-1), cfg["linearity"]["focal_radius_m"], rtol=1e-14)
     # K1 and K2 of the paper lie on this focal surface
@@ -153,7 +159,7 @@ def test_focal_surface_grid(mech, cfg):
 
 
 def test_linearity_table_against_corrcoef(mech, small):
-    frame = study.linearity_table(mech, small["linearity"], 0.39, small["solver"])
+    frame = study.linearity_table(mech, S.Linearity.from_config(small["linearity"]), 0.39, solver(small))
     n_pos = (1 + int(small["linearity"]["zenith_max_deg"] // 20)) * 4
     assert len(frame) == 2 * n_pos * 6
     # recompute one cable independently
@@ -176,7 +182,7 @@ def test_linearity_table_against_corrcoef(mech, small):
 def test_force_vs_length_table_has_the_aas_line(mech, small):
     k2 = np.asarray(small["poses"]["K2_m"])
     rot = attitude_towards_point(k2, mech.curvature_centre, 0.39)
-    frame = study.force_vs_length_table(mech, k2, rot, small["force_vs_length"], small["aas"]["length_factors"], small["solver"])
+    frame = study.force_vs_length_table(mech, k2, rot, S.ForceVsLength.from_config(small["force_vs_length"]), solver(small))
     assert len(frame) == 6 * small["force_vs_length"]["samples"]
     # the line of eq (19) passes through the catenary solutions at the two AAS lengths
     for f in small["aas"]["length_factors"]:
@@ -189,13 +195,14 @@ def test_force_vs_length_table_has_the_aas_line(mech, small):
 
 @pytest.fixture(scope="module")
 def small_results(mech, small):
-    fit = study.attitude_fit_table(mech, small["poses"]["K2_m"], small["attitude"]["table3_kN"], small["attitude"], small["aas"]["length_factors"])
+    attitude = S.AttitudeFit.from_config(small["attitude"], small["attitude"]["table3_kN"])
+    fit = study.attitude_fit_table(mech, small["poses"]["K2_m"], attitude, small["aas"]["length_factors"])
     factor = study.fitted_factor(fit)
-    args = (small["aas"]["length_factors"], small["solver"])
-    cases = study.point_cases_table(mech, small["poses"], factor, *args)
-    traj = study.trajectories_table(mech, small["trajectories"], factor, *args)
-    timings = study.timings_table(mech, small["poses"], small["trajectories"], factor, *args, repeats=1)
-    lin = study.linearity_table(mech, small["linearity"], factor, small["solver"])
+    poses, trajectories = S.PointCases.from_config(small["poses"]), S.Trajectories.from_config(small["trajectories"])
+    cases = study.point_cases_table(mech, poses, factor, solver(small))
+    traj = study.trajectories_table(mech, trajectories, factor, solver(small))
+    timings = study.timings_table(mech, poses, trajectories, factor, solver(small), repeats=1)
+    lin = study.linearity_table(mech, S.Linearity.from_config(small["linearity"]), factor, solver(small))
     return {"aas_attitude_fit": fit, "aas_point_cases": cases, "aas_trajectories": traj, "aas_linearity": lin, "timings": timings}
 
 
@@ -214,7 +221,7 @@ def test_generic_iteration_solves_the_same_equations(mech, cfg):
     # the timing reference (general-purpose solver) must land on the iteration method's answer
     k2 = np.asarray(cfg["poses"]["K2_m"])
     rot = attitude_towards_point(k2, mech.curvature_centre, 0.39)
-    generic = study.solve_iteration_generic(mech, k2, rot, cfg["solver"])
+    generic = study.solve_iteration_generic(mech, k2, rot, solver(cfg))
     np.testing.assert_allclose(generic, solve_iteration(mech.robot, Poses(k2, rot)).tension, rtol=1e-9)
 
 
@@ -291,7 +298,7 @@ def test_figures_draw_from_the_tables_and_rerun_identically(small_results, mech,
 
     k2 = np.asarray(small["poses"]["K2_m"])
     rot = attitude_towards_point(k2, mech.curvature_centre, 0.39)
-    fvl = study.force_vs_length_table(mech, k2, rot, small["force_vs_length"], small["aas"]["length_factors"], small["solver"])
+    fvl = study.force_vs_length_table(mech, k2, rot, S.ForceVsLength.from_config(small["force_vs_length"]), solver(small))
     traj, lin = small_results["aas_trajectories"], small_results["aas_linearity"]
     for name, make in {
         "fig05": lambda: plots.fig05_force_vs_length(fvl),

@@ -15,6 +15,7 @@ from fastcdpr.workflow.config import ConfigError
 from fastcdpr.workflow.config_files import read_config_file
 from fastcdpr.core.robots import RobotFileError, robot_from_text
 from fastcdpr.core.telemetry.reader import TelemetryError, read_telemetry
+from fastcdpr.papers.aas.settings import telemetry_limits_from_config
 
 from . import fuzz_inputs as F
 from .conftest import ROOT
@@ -166,7 +167,7 @@ def test_cable_defaults_refuse_a_key_their_own_model_does_not_read():
 
 @pytest.fixture(scope="module")
 def limits():
-    return F._shipped_config()["aas_telemetry"]["limits"]
+    return telemetry_limits_from_config(F._shipped_config()["aas_telemetry"]["limits"])
 
 
 def _parquet(frame=None) -> bytes:

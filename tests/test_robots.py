@@ -19,7 +19,7 @@ from fastcdpr.workflow.paper_robots import write_paper_robots
 from fastcdpr.core.robots.model import rotation_from_angles
 from fastcdpr.core.rotations import euler_matrix, quaternion_matrix, tilt_matrix
 from fastcdpr.papers.ufm import study as S
-from fastcdpr.papers.aas.study import mechanism_from_config
+from fastcdpr.papers.aas.settings import mechanism_from_config
 from fastcdpr.core.tilt_search import tilt_limits
 
 from .conftest import ROOT

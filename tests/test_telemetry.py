@@ -16,12 +16,15 @@ from fastcdpr.workflow.config import config_errors as whole_config_errors
 from fastcdpr.papers.aas.mechanism import attitude_towards_point
 from fastcdpr.core.robots.catenary_solvers import solve_aas, solve_iteration
 from fastcdpr.core.robots.model import Poses
-from fastcdpr.papers.aas.study import mechanism_from_config
+from fastcdpr.papers.aas.settings import mechanism_from_config
 from fastcdpr.papers.aas.telemetry_compare import COMPARISONS, compare
 from fastcdpr.core.telemetry.fit import identifiable_parameters
 from fastcdpr.core.telemetry.model import end_tensions, model_forces, with_mass_centre
 from fastcdpr.core.telemetry.reader import read_telemetry
-from fastcdpr.papers.aas.telemetry_settings import config_errors, file_errors, solver_settings
+from fastcdpr.papers.aas.config_checks import file_errors
+from fastcdpr.papers.aas.config_checks import telemetry_errors as config_errors
+from fastcdpr.papers.aas.settings import (MassCentreFitSettings, SyntheticTelemetry, solver_from_config,
+                                          telemetry_limits_from_config)
 from fastcdpr.papers.aas.telemetry_synthetic import circle_positions, smooth_noise, synthetic_telemetry
 from tests.conftest import SCHEMA, edited
 
@@ -35,7 +38,7 @@ def mech(config):
 
 @pytest.fixture(scope="module")
 def solver(config):
-    return solver_settings(config["aas"])
+    return solver_from_config(config["aas"]["solver"], config["aas"]["aas"]["length_factors"])
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +51,7 @@ def section(config):
 
 @pytest.fixture(scope="module")
 def poses(section, mech):
-    pos = circle_positions(section["synthetic"]["circle"])[::9]
+    pos = circle_positions(SyntheticTelemetry.from_config(section["synthetic"]).circle)[::9]
     return pos, attitude_towards_point(pos, mech.curvature_centre, FACTOR)
 
 
@@ -56,9 +59,9 @@ def run(mech, solver, section, tmp_path, fit=None, **synthetic):
     """Synthetic telemetry written to Parquet, read back and compared."""
     syn = dict(section["synthetic"], **synthetic)
     path = tmp_path / "telemetry.parquet"
-    synthetic_telemetry(mech, FACTOR, syn, solver["iteration"]).to_parquet(path)
-    tel = read_telemetry(path, section["limits"])
-    return compare(tel, mech, FACTOR, solver, dict(section["fit"], **(fit or {})), truth=syn["true_mass_centre_m"])
+    synthetic_telemetry(mech, FACTOR, SyntheticTelemetry.from_config(syn), solver).to_parquet(path)
+    tel = read_telemetry(path, telemetry_limits_from_config(section["limits"]))
+    return compare(tel, mech, FACTOR, solver, MassCentreFitSettings.from_config(dict(section["fit"], **(fit or {}))), truth=syn["true_mass_centre_m"])
 
 
 # ---------------------------------------------------------------- model
@@ -79,7 +82,7 @@ def test_aas_is_affine_in_the_mass_centre(mech, solver, poses):
     pos, rot = poses
     e = (0.3, -0.2, 0.7)
     forces = model_forces(mech.robot, "aas", pos, rot, e, solver)
-    direct = solve_aas(with_mass_centre(mech.robot, e), Poses(pos, rot), **solver["aas"])
+    direct = solve_aas(with_mass_centre(mech.robot, e), Poses(pos, rot), **solver.aas_kwargs)
     assert np.allclose(forces.force, direct.force, rtol=1e-9, atol=1e-6)
 
 
@@ -197,12 +200,12 @@ def test_scorecard_rows_are_reported_with_ours_beside_the_paper(mech, solver, se
 
 def test_flagged_samples_are_counted_not_used(mech, solver, section, tmp_path):
     syn = section["synthetic"]
-    frame = synthetic_telemetry(mech, FACTOR, syn, solver["iteration"])
+    frame = synthetic_telemetry(mech, FACTOR, SyntheticTelemetry.from_config(syn), solver)
     frame["exclude"] = np.arange(len(frame)) % 10 == 3
     frame.loc[frame["exclude"], "force_2_kN"] *= 1.5  # bad data the operator flagged
     path = tmp_path / "telemetry.csv"
     frame.to_csv(path, index=False)
-    c = compare(read_telemetry(path, section["limits"]), mech, FACTOR, solver, section["fit"], syn["true_mass_centre_m"])
+    c = compare(read_telemetry(path, telemetry_limits_from_config(section["limits"])), mech, FACTOR, solver, MassCentreFitSettings.from_config(section["fit"]), syn["true_mass_centre_m"])
     assert (c.table6["samples_flagged"] == 9).all() and (c.table6["samples_used"] == 81).all()
     assert (c.table6["samples_no_equilibrium"] == 0).all()
     assert len(c.samples) == len(COMPARISONS) * 2 * 90 * 6  # every sample is in the output
@@ -214,11 +217,11 @@ def test_samples_without_equilibrium_are_counted_not_used(mech, solver, section,
     does with the attitude rule): such a sample is counted, shown without model values for
     that method, and left out of the fit and the RMS."""
     syn = section["synthetic"]
-    frame = synthetic_telemetry(mech, FACTOR, syn, solver["iteration"])
+    frame = synthetic_telemetry(mech, FACTOR, SyntheticTelemetry.from_config(syn), solver)
     frame.loc[10, ["x_m", "y_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg"]] = [100.0, 0.0, 140.0, 0.0, 0.0, 0.0]
     path = tmp_path / "telemetry.parquet"
     frame.to_parquet(path)
-    c = compare(read_telemetry(path, section["limits"]), mech, FACTOR, solver, section["fit"], syn["true_mass_centre_m"])
+    c = compare(read_telemetry(path, telemetry_limits_from_config(section["limits"])), mech, FACTOR, solver, MassCentreFitSettings.from_config(section["fit"]), syn["true_mass_centre_m"])
     assert (c.table6["samples_no_equilibrium"] == 1).all() and (c.table6["samples_used"] == 89).all()
     bad = c.samples[c.samples["sample"] == 10]
     assert (bad["exclusion"] == "no equilibrium").all()
@@ -236,9 +239,9 @@ def test_tower_end_telemetry(mech, solver, section, tmp_path):
 
 def test_synthetic_telemetry_is_seeded_and_on_the_circle(mech, solver, section):
     syn = section["synthetic"]
-    a = synthetic_telemetry(mech, FACTOR, syn, solver["iteration"])
-    b = synthetic_telemetry(mech, FACTOR, syn, solver["iteration"])
-    c = synthetic_telemetry(mech, FACTOR, dict(syn, seed=syn["seed"] + 1), solver["iteration"])
+    a = synthetic_telemetry(mech, FACTOR, SyntheticTelemetry.from_config(syn), solver)
+    b = synthetic_telemetry(mech, FACTOR, SyntheticTelemetry.from_config(syn), solver)
+    c = synthetic_telemetry(mech, FACTOR, SyntheticTelemetry.from_config(dict(syn, seed=syn["seed"] + 1)), solver)
     assert a.equals(b) and not a.equals(c)
     circle = syn["circle"]
     assert np.allclose(np.hypot(a["x_m"], a["y_m"]), circle["radius_m"]) and np.allclose(a["z_m"], circle["centre_m"][2])

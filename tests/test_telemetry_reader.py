@@ -1,7 +1,7 @@
 """The strict telemetry reader: a good file reads back in SI units; every kind of bad file is
 refused with the column (and row) named."""
 
-import copy
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -9,11 +9,12 @@ import pytest
 
 from fastcdpr.core.rotations import euler_matrix
 from fastcdpr.core.telemetry.reader import TelemetryError, read_telemetry
+from fastcdpr.papers.aas.settings import telemetry_limits_from_config
 
 
 @pytest.fixture(scope="module")
 def limits(config):
-    return copy.deepcopy(config["aas_telemetry"]["limits"])
+    return telemetry_limits_from_config(config["aas_telemetry"]["limits"])
 
 
 @pytest.fixture
@@ -131,15 +132,15 @@ def test_negative_force(good, tmp_path, limits):
 
 
 def test_force_outside_tension_bounds(good, tmp_path, limits):
-    hi = limits["tension_bounds_kN"][1]
+    hi = limits.tension_bounds_kN[1]
     good.loc[[1, 9], "force_6_kN"] = hi + 1.0
     assert "'force_6_kN': force outside the tension bounds" in (msg := refused(good, tmp_path, limits))
     assert "rows 1 (line 3), 9 (line 11)" in msg
 
 
 def test_position_outside_workspace(good, tmp_path, limits):
-    good.loc[4, "x_m"] = limits["workspace"]["max_radius_m"] + 5.0
-    good.loc[6, "z_m"] = limits["workspace"]["z_range_m"][1] + 1.0
+    good.loc[4, "x_m"] = limits.max_radius_m + 5.0
+    good.loc[6, "z_m"] = limits.z_range_m[1] + 1.0
     msg = refused(good, tmp_path, limits)
     assert "'x_m', 'y_m': position outside the workspace" in msg and "at row 4" in msg
     assert "'z_m': position outside the workspace" in msg and "at row 6" in msg
@@ -159,9 +160,9 @@ def test_exclude_flags_are_read(good, tmp_path, limits):
 
 
 def test_size_limits(good, tmp_path, limits):
-    assert "more than the limit of 5 samples" in refused(good, tmp_path, dict(limits, max_samples=5))
-    assert "more than the limit of 5 samples" in refused(good, tmp_path, dict(limits, max_samples=5), "parquet")
-    assert "MB, more than the limit" in refused(good, tmp_path, dict(limits, max_megabytes=1e-4))
+    assert "more than the limit of 5 samples" in refused(good, tmp_path, replace(limits, max_samples=5))
+    assert "more than the limit of 5 samples" in refused(good, tmp_path, replace(limits, max_samples=5), "parquet")
+    assert "MB, more than the limit" in refused(good, tmp_path, replace(limits, max_megabytes=1e-4))
 
 
 def test_unknown_format_and_missing_file(good, tmp_path, limits):
@@ -174,10 +175,10 @@ def test_unknown_format_and_missing_file(good, tmp_path, limits):
 
 
 def test_the_telemetry_file_is_read_where_it_points_and_validated_as_telemetry(good, tmp_path, limits, monkeypatch):
-    """The decided path policy (fastcdpr.papers.aas.telemetry_settings.file_errors): a path written in the
+    """The decided path policy (fastcdpr.papers.aas.config_checks.file_errors): a path written in the
     user's own config is read relative to the working folder, outside it too, or absolute,
     through symbolic links; it is only read, then validated, so /etc/passwd is not telemetry."""
-    from fastcdpr.papers.aas.telemetry_settings import file_errors
+    from fastcdpr.papers.aas.config_checks import file_errors
 
     work = tmp_path / "work"
     work.mkdir()

@@ -25,7 +25,7 @@ import math
 import re
 
 from fastcdpr.core.ties import bounds_order_errors
-from fastcdpr.papers.aas.config_checks import aas_errors
+from fastcdpr.papers.aas.config_checks import aas_errors, file_errors, telemetry_errors
 from fastcdpr.papers.cdfp.config_checks import cdfp_errors
 from fastcdpr.papers.ufm.config_checks import ufm_errors
 from fastcdpr.workflow.config_files import key_path, key_text
@@ -105,8 +105,6 @@ def check_config(config: dict) -> None:
     if "cdfp" in config:
         errors += cdfp_errors(config["cdfp"])
     if "aas_telemetry" in config:
-        from fastcdpr.papers.aas.telemetry_settings import config_errors as telemetry_errors
-
         errors += telemetry_errors(config["aas_telemetry"])
     if "uncertainty" in config:
         u = config["uncertainty"]
@@ -232,8 +230,6 @@ def check_workflow_config(
     else:
         errors += config_errors(config)
         if "aas_telemetry" in config:
-            from fastcdpr.papers.aas.telemetry_settings import file_errors
-
             errors += file_errors(config["aas_telemetry"])
         overlays = [(f.path, f.data) for f in read if f.path in overlay_names and isinstance(f.data, dict)]
         if cli_config:

@@ -8,7 +8,7 @@ import yaml
 
 from fastcdpr.core.robots.write import robot_yaml
 from fastcdpr.papers.aas.mechanism import six_tower_robot
-from fastcdpr.papers.aas.study import mechanism_from_config
+from fastcdpr.papers.aas.settings import mechanism_from_config
 from fastcdpr.papers.cdfp.robot import cdfp_robot
 from fastcdpr.papers.ufm.robot import ufm_robot
 

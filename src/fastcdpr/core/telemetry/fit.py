@@ -21,6 +21,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.stats import t as student_t
 
+from fastcdpr.core.catenary_settings import CatenarySolverSettings
 from fastcdpr.core.robots.model import Robot
 from fastcdpr.core.telemetry.model import ENDS, end_tensions, model_forces
 
@@ -47,7 +48,7 @@ class MassCentreFit(NamedTuple):
     iterations: int
 
 
-def measured_end_model(robot: Robot, method, positions, rotations, ends, mass_centre, solver):
+def measured_end_model(robot: Robot, method, positions, rotations, ends, mass_centre, solver: CatenarySolverSettings):
     """Model tensions (n, 6) N at each sample's measured end and their derivative (n, 6, 3)
     in r_e, plus the model's validity (n)."""
     forces = model_forces(robot, method, positions, rotations, mass_centre, solver)
@@ -75,7 +76,7 @@ def fit_mass_centre(
     rotations,
     ends,
     measured,
-    solver: dict,
+    solver: CatenarySolverSettings,
     *,
     confidence: float,
     rank_tol: float,

@@ -20,6 +20,7 @@ import numpy as np
 
 from fastcdpr.core.cables.catenary import catenary_end_point_and_jacobian, failure_message
 from fastcdpr.core.cables.straight import cable_geometry
+from fastcdpr.core.catenary_settings import CatenarySolverSettings
 from fastcdpr.core.robots.catenary_solvers import DOWN, iteration_residual_and_jacobian, solve_aas, solve_iteration
 from fastcdpr.core.robots.model import Poses, Robot, gravity_wrench, read_only
 
@@ -76,13 +77,14 @@ def iteration_forces(robot: Robot, positions, rotations, iteration_kwargs: dict)
     return ModelForces(sol.force, dx[..., :3, :], sol.converged)
 
 
-def model_forces(robot: Robot, method: str, positions, rotations, mass_centre, solver: dict) -> ModelForces:
-    """Lower-end forces by ``method`` ('iteration' or 'aas') at r_e = ``mass_centre``, with
-    ``solver`` = ``{'iteration': kwargs of solve_iteration, 'aas': kwargs of solve_aas}``."""
+def model_forces(robot: Robot, method: str, positions, rotations, mass_centre,
+                 solver: CatenarySolverSettings) -> ModelForces:
+    """Lower-end forces by ``method`` ('iteration' or 'aas') at r_e = ``mass_centre``, with the
+    two solvers' ``solver`` settings."""
     if method == "aas":
-        return aas_forces(robot, positions, rotations, mass_centre, solver["aas"])
+        return aas_forces(robot, positions, rotations, mass_centre, solver.aas_kwargs)
     if method == "iteration":
-        return iteration_forces(with_mass_centre(robot, mass_centre), positions, rotations, solver["iteration"])
+        return iteration_forces(with_mass_centre(robot, mass_centre), positions, rotations, solver.iteration_kwargs)
     raise ValueError(f"unknown method {method!r}; expected one of {METHODS}")
 
 

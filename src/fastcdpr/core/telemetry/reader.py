@@ -64,6 +64,19 @@ SHOWN_PROBLEMS = 10  # of a refusal's problems; SHOWN_ROWS of unknown columns
 PARQUET_MAGIC = b"PAR1"  # the first and last four bytes of a Parquet file
 
 
+@dataclass(frozen=True)
+class TelemetryLimits:
+    """What :func:`read_telemetry` refuses: a file over ``max_megabytes`` MB or
+    ``max_samples`` samples, a force outside ``tension_bounds_kN`` (lower, upper) kN, a
+    position beyond ``max_radius_m`` (horizontal) or outside ``z_range_m`` (lower, upper) m."""
+
+    max_megabytes: float
+    max_samples: int
+    tension_bounds_kN: tuple[float, float]
+    max_radius_m: float
+    z_range_m: tuple[float, float]
+
+
 class TelemetryError(FileRefused):
     """Bad telemetry; the message (one line) names the file, the column and the rows."""
 
@@ -222,18 +235,16 @@ def _exclude_flags(frame: pd.DataFrame, csv: bool, problems: list[str]) -> np.nd
     return text.map(truth).fillna(False).to_numpy(dtype=bool)
 
 
-def read_telemetry(path, limits: dict) -> Telemetry:
-    """Read and check the telemetry file ``path`` against ``limits`` (config
-    ``aas_telemetry.limits``: ``max_megabytes``, ``max_samples``, ``tension_bounds_kN``,
-    ``workspace`` with ``max_radius_m`` and ``z_range_m``). Raises :class:`TelemetryError`
-    listing every problem found."""
+def read_telemetry(path, limits: TelemetryLimits) -> Telemetry:
+    """Read and check the telemetry file ``path`` against ``limits``. Raises
+    :class:`TelemetryError` listing every problem found."""
     path = Path(path)
     if not path.is_file():
         raise TelemetryError(f"telemetry file {str(path)!r} does not exist")
     size_mb = os.stat(path).st_size / 1e6
-    if size_mb > limits["max_megabytes"]:
-        raise TelemetryError(f"{path}: {size_mb:.1f} MB, more than the limit of {limits['max_megabytes']} MB")
-    frame, csv = _load(path, limits["max_samples"])
+    if size_mb > limits.max_megabytes:
+        raise TelemetryError(f"{path}: {size_mb:.1f} MB, more than the limit of {limits.max_megabytes} MB")
+    frame, csv = _load(path, limits.max_samples)
     found, problems = resolve_columns([str(c) for c in frame.columns])
     if not found and "force_end" not in frame:
         first = f" (first: {str(frame.columns[0])[:40]!r})" if frame.shape[1] else ""
@@ -253,25 +264,24 @@ def read_telemetry(path, limits: dict) -> Telemetry:
     back = np.r_[False, ~(np.diff(t) > 0.0)] & np.isfinite(t) & np.isfinite(np.r_[t[0], t[:-1]])
     if back.any():
         problems.append(f"column {found['time'][0]!r}: time does not increase at {_rows(back, csv)}")
-    lo, hi = (1e3 * v for v in limits["tension_bounds_kN"])
+    lo, hi = (1e3 * v for v in limits.tension_bounds_kN)
     for c in CABLES:
         name, f = found[f"force_{c}"][0], values[f"force_{c}"]
         if (negative := f <= 0.0).any():
             problems.append(f"column {name!r}: force <= 0 (a cable cannot push) at {_rows(negative, csv)}")
         if (outside := ((f < lo) | (f > hi)) & ~negative).any():
             problems.append(
-                f"column {name!r}: force outside the tension bounds {limits['tension_bounds_kN']} kN at {_rows(outside, csv)}"
+                f"column {name!r}: force outside the tension bounds {list(limits.tension_bounds_kN)} kN at {_rows(outside, csv)}"
             )
-    ws = limits["workspace"]
     radius = np.hypot(values["x"], values["y"])
-    if (far := radius > ws["max_radius_m"]).any():
+    if (far := radius > limits.max_radius_m).any():
         problems.append(
             f"columns {found['x'][0]!r}, {found['y'][0]!r}: position outside the workspace "
-            f"(horizontal radius > {ws['max_radius_m']} m) at {_rows(far, csv)}"
+            f"(horizontal radius > {limits.max_radius_m} m) at {_rows(far, csv)}"
         )
-    z_lo, z_hi = ws["z_range_m"]
+    z_lo, z_hi = limits.z_range_m
     if (off := (values["z"] < z_lo) | (values["z"] > z_hi)).any():
-        problems.append(f"column {found['z'][0]!r}: position outside the workspace (z not in {ws['z_range_m']} m) at {_rows(off, csv)}")
+        problems.append(f"column {found['z'][0]!r}: position outside the workspace (z not in {list(limits.z_range_m)} m) at {_rows(off, csv)}")
     if problems:
         _refuse(path, "bad values", problems)
     angles = np.stack([values["yaw"], values["pitch"], values["roll"]], axis=-1)

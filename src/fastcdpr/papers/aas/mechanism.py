@@ -154,7 +154,7 @@ FAST_TENSION_BOUNDS_N = (120000.0, 1200000.0)
 
 
 def six_tower_robot(mech: SixTowerCDPR, tension_bounds_N=FAST_TENSION_BOUNDS_N, name: str = "fast_six_tower") -> dict:
-    """Robot data of the six-tower FAST CDPR (see :func:`fastcdpr.papers.aas.study.mechanism_from_config`):
+    """Robot data of the six-tower FAST CDPR (see :func:`fastcdpr.papers.aas.settings.mechanism_from_config`):
     catenary cables from the tower tops B_i to the cabin anchors. The aas paper states no
     tension limits; ``tension_bounds_N`` defaults to the public FAST model's 120-1200 kN."""
     g = abs(mech.gravity)

@@ -1,7 +1,8 @@
 """Tables of the aas study (the aas paper): the six-tower FAST CDPR solved
 by the iteration method and by the approximately analytical solution (AAS).
 
-Every function takes plain config dicts (``config['aas'][...]``) or arrays and returns a tidy
+Every function takes the typed settings of :mod:`.settings` (built once from the config) or
+arrays and returns a tidy
 ``pandas.DataFrame``; forces are the lower-end cable tensions ``|F|`` in kN unless the column
 says otherwise, relative errors ``(AAS - iteration) / iteration`` in percent. Wall times are
 kept apart (:func:`timings_table`) because they vary from run to run.
@@ -19,6 +20,7 @@ from scipy.optimize import root
 from fastcdpr.core import ties
 from fastcdpr.core.cables.catenary import solve_catenary_plane
 from fastcdpr.core.cables.straight import cable_geometry
+from fastcdpr.core.catenary_settings import CatenarySolverSettings
 from fastcdpr.papers.aas.mechanism import SixTowerCDPR, attitude_towards_point, fit_attitude_factor, zenith_angle
 from fastcdpr.core.robots.catenary_solvers import (
     DOWN,
@@ -30,51 +32,17 @@ from fastcdpr.core.robots.catenary_solvers import (
     straight_cable_initial_guess,
 )
 from fastcdpr.core.robots.model import Poses
+from fastcdpr.papers.aas.settings import AttitudeFit, ForceVsLength, Linearity, PointCases, Trajectories
 
 CABLES = np.arange(1, 7)
 METHODS = ("iteration", "aas")
 
 
-LOAD_KEYS = ("mass_kg", "mass_centre_m", "rotate_mass_centre")
-
-
-def mechanism_from_config(mech: dict) -> SixTowerCDPR:
-    """The mechanism of ``config['aas']['mechanism']`` (SI units, keys carry the unit). The
-    cabin load (``LOAD_KEYS``) may be left out by studies of the cables alone (R^2, Figs. 5-6),
-    so that editing it does not rerun them; it is then NaN and any use of it shows."""
-    return SixTowerCDPR(
-        anchor_radius=float(mech["anchor_radius_m"]),
-        tower_radius=float(mech["tower_radius_m"]),
-        tower_height=float(mech["tower_height_m"]),
-        elastic_modulus=float(mech["elastic_modulus_Pa"]),
-        cross_section=float(mech["cross_section_m2"]),
-        linear_density=float(mech["linear_density_kg_per_m"]),
-        gravity=float(mech["gravity_m_per_s2"]),
-        mass=float(mech.get("mass_kg", np.nan)),
-        mass_centre=tuple(float(v) for v in mech.get("mass_centre_m", (np.nan,) * 3)),
-        reflector_radius=float(mech["reflector_radius_m"]),
-        pi_value=float(mech["pi_value"]),
-        rotate_mass_centre=bool(mech.get("rotate_mass_centre", False)),
-    )
-
-
-def _iteration_kwargs(solver: dict) -> dict:
-    return {
-        "tol_length": solver["iteration_tol_length_m"],
-        "tol_force": solver["iteration_tol_force_N"],
-        "max_iter": solver["max_iter"],
-    }
-
-
-def _aas_kwargs(solver: dict, length_factors) -> dict:
-    return {"length_factors": tuple(length_factors), "tol": solver["catenary_tol_m"], "max_iter": solver["max_iter"]}
-
-
-def solve_both(mech: SixTowerCDPR, positions, rotations, length_factors, solver: dict):
+def solve_both(mech: SixTowerCDPR, positions, rotations, solver: CatenarySolverSettings):
     """Iteration and AAS solutions at the poses (batched), on the mechanism's robot."""
     poses = Poses(np.asarray(positions, dtype=float), np.asarray(rotations, dtype=float))
-    it = solve_iteration(mech.robot, poses, **_iteration_kwargs(solver))
-    aas = solve_aas(mech.robot, poses, **_aas_kwargs(solver, length_factors))
+    it = solve_iteration(mech.robot, poses, **solver.iteration_kwargs)
+    aas = solve_aas(mech.robot, poses, **solver.aas_kwargs)
     if not np.all(aas.valid):
         raise ValueError("AAS gives a pushing cable (F_l <= 0) at some pose")
     return it, aas
@@ -89,22 +57,22 @@ def tilt_deg(mech: SixTowerCDPR, positions, factor: float) -> np.ndarray:
 # ---------------------------------------------------------------- attitude fit (Table 3)
 
 
-def attitude_fit_table(mech: SixTowerCDPR, position, table3_kN: dict, attitude: dict, length_factors) -> pd.DataFrame:
+def attitude_fit_table(mech: SixTowerCDPR, position, attitude: AttitudeFit, length_factors) -> pd.DataFrame:
     """Least-squares fit of the attitude factor to each row of the paper's Table 3
-    (``table3_kN[method]``, six forces in kN at ``position``), solving with that row's
-    method. One row per (fit_data, cable) with the fitted forces and residuals; ``used``
-    marks the fit named by ``attitude['fit_to']``, whose factor the rest of the study uses."""
+    (``attitude.table3_kN[method]``, six forces in kN at ``position``), solving with that
+    row's method. One row per (fit_data, cable) with the fitted forces and residuals; ``used``
+    marks the fit named by ``attitude.fit_to``, whose factor the rest of the study uses."""
     rows = []
     for method in METHODS:
-        ref = np.asarray(table3_kN[method], dtype=float) * 1e3
+        ref = np.asarray(attitude.table3_kN[method], dtype=float) * 1e3
         fit = fit_attitude_factor(
-            mech, position, ref, method=method, factor0=attitude["initial_factor"], length_factors=tuple(length_factors)
+            mech, position, ref, method=method, factor0=attitude.initial_factor, length_factors=tuple(length_factors)
         )
         for i, cable in enumerate(CABLES):
             rows.append(
                 {
                     "fit_data": method,
-                    "used": method == attitude["fit_to"],
+                    "used": method == attitude.fit_to,
                     "factor": fit.factor,
                     "factor_std": fit.factor_std,
                     "tilt_deg": float(tilt_deg(mech, position, fit.factor)),
@@ -149,14 +117,13 @@ def _long_rows(base: dict, it, aas) -> list[dict]:
     return rows
 
 
-def point_cases(mech: SixTowerCDPR, poses: dict, factor: float) -> list[dict]:
+def point_cases(mech: SixTowerCDPR, poses: PointCases, factor: float) -> list[dict]:
     """The point cases of sec. 4 (1)-(2): name, mechanism, position, attitude label, rotation.
 
     ``K1`` (Table 2; the attitude rule is level there), ``K1_exact_pi`` (the same with exact
     pi, for the symmetry claim), ``K2_level`` and ``K2_fitted`` (Table 3 with a level cabin and
     with the fitted attitude rule)."""
-    k1 = np.asarray(poses["K1_m"], dtype=float)
-    k2 = np.asarray(poses["K2_m"], dtype=float)
+    k1, k2 = poses.k1, poses.k2
     exact = dataclasses.replace(mech, pi_value=math.pi)
     centre = mech.curvature_centre
     return [
@@ -167,13 +134,13 @@ def point_cases(mech: SixTowerCDPR, poses: dict, factor: float) -> list[dict]:
     ]
 
 
-def point_cases_table(mech: SixTowerCDPR, poses: dict, factor: float, length_factors, solver: dict) -> pd.DataFrame:
+def point_cases_table(mech: SixTowerCDPR, poses: PointCases, factor: float, solver: CatenarySolverSettings) -> pd.DataFrame:
     """Tables 2-3: forces at the lower ends of the six cables by both methods at each point
     case of :func:`point_cases`; one row per (case, cable, method). ``newton_steps`` is the
     iteration method's step count (missing for AAS)."""
     rows = []
     for c in point_cases(mech, poses, factor):
-        it, aas = solve_both(c["mech"], c["position"], c["rotation"], length_factors, solver)
+        it, aas = solve_both(c["mech"], c["position"], c["rotation"], solver)
         x, y, z = c["position"]
         base = {
             "case": c["case"],
@@ -207,27 +174,25 @@ def relative_errors(frame: pd.DataFrame, keys=("case", "cable")) -> pd.DataFrame
 # ---------------------------------------------------------------- Tables 4-5 (trajectories)
 
 
-def trajectory_poses(trajectories: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+def trajectory_poses(trajectories: Trajectories) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Node positions (n, 3) m and distance travelled (n,) m of the line G1 -> G2 and of the
-    circular arc, ``trajectories['nodes']`` evenly spaced nodes each (sec. 4 cases (3)-(4))."""
-    n = trajectories["nodes"]
+    circular arc, ``trajectories.nodes`` evenly spaced nodes each (sec. 4 cases (3)-(4))."""
+    n = trajectories.nodes
     u = np.linspace(0.0, 1.0, n)
-    line = trajectories["line"]
-    a, b = np.asarray(line["start_m"], dtype=float), np.asarray(line["end_m"], dtype=float)
+    a, b = trajectories.line_start, trajectories.line_end
     line_pos = a + u[:, None] * (b - a)
-    circle = trajectories["circle"]
-    ang0, ang1 = np.radians(circle["start_deg"]), np.radians(circle["end_deg"])
+    ang0, ang1 = np.radians(trajectories.circle_start_deg), np.radians(trajectories.circle_end_deg)
     ang = ang0 + u * (ang1 - ang0)
-    r = circle["radius_m"]
-    centre = np.asarray(circle["centre_m"], dtype=float)
-    circ_pos = centre + np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros(n)], axis=-1)
+    r = trajectories.circle_radius
+    circ_pos = trajectories.circle_centre + np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros(n)], axis=-1)
     return {
         "line": (line_pos, u * np.linalg.norm(b - a)),
         "circle": (circ_pos, u * r * abs(ang1 - ang0)),
     }
 
 
-def trajectories_table(mech: SixTowerCDPR, trajectories: dict, factor: float, length_factors, solver: dict) -> pd.DataFrame:
+def trajectories_table(mech: SixTowerCDPR, trajectories: Trajectories, factor: float,
+                       solver: CatenarySolverSettings) -> pd.DataFrame:
     """Tables 4-5 / Figs. 9-10: forces of the six cables along each trajectory by both
     methods, with the fitted attitude rule and (for comparison) a level cabin; one row per
     (case, attitude, node, cable, method)."""
@@ -235,7 +200,7 @@ def trajectories_table(mech: SixTowerCDPR, trajectories: dict, factor: float, le
     for case, (pos, dist) in trajectory_poses(trajectories).items():
         for attitude, f in (("fitted", factor), ("level", 0.0)):
             rot = attitude_towards_point(pos, mech.curvature_centre, f)
-            it, aas = solve_both(mech, pos, rot, length_factors, solver)
+            it, aas = solve_both(mech, pos, rot, solver)
             n = pos.shape[0]
             for method, sol in (("iteration", it), ("aas", aas)):
                 frames.append(
@@ -271,7 +236,7 @@ def max_relative_errors(trajectories: pd.DataFrame) -> pd.DataFrame:
 FORCE_SCALE = 1e5  # N: unknowns of the generic solve are F / FORCE_SCALE and s_0 in m
 
 
-def solve_iteration_generic(mech: SixTowerCDPR, position, rotation, solver: dict) -> np.ndarray:
+def solve_iteration_generic(mech: SixTowerCDPR, position, rotation, solver: CatenarySolverSettings) -> np.ndarray:
     """The iteration method as a general-purpose solver would run it, for timing only: the
     24 equations (14)-(16), (20)-(25) of one pose solved by MINPACK's hybrid method
     (``scipy.optimize.root``, 'hybr') with a finite-difference Jacobian, from the same
@@ -281,8 +246,8 @@ def solve_iteration_generic(mech: SixTowerCDPR, position, rotation, solver: dict
     f0, s0 = straight_cable_initial_guess(robot, poses)
     x0 = np.concatenate([f0 / FORCE_SCALE, s0[:, None]], axis=-1).ravel()
     # residuals in units of the tolerances of solve_iteration (converged: all <= 1)
-    tol_f = solver["iteration_tol_force_N"]
-    scale = 1.0 / np.r_[np.full(18, solver["iteration_tol_length_m"]), np.full(3, tol_f), np.full(3, tol_f * moment_scale(robot))]
+    tol_f = solver.iteration_tol_force_N
+    scale = 1.0 / np.r_[np.full(18, solver.iteration_tol_length_m), np.full(3, tol_f), np.full(3, tol_f * moment_scale(robot))]
 
     equations = iteration_residual(robot, poses)
 
@@ -308,7 +273,8 @@ def _median_time(fn, repeats: int) -> float:
 
 
 def timings_table(
-    mech: SixTowerCDPR, poses: dict, trajectories: dict, factor: float, length_factors, solver: dict, repeats: int
+    mech: SixTowerCDPR, poses: PointCases, trajectories: Trajectories, factor: float, solver: CatenarySolverSettings,
+    repeats: int,
 ) -> pd.DataFrame:
     """Wall times (median of ``repeats`` runs) on this machine of both methods and of the
     iteration method run by a general-purpose solver (``iteration_generic``,
@@ -316,10 +282,9 @@ def timings_table(
     a time, and the 101-node trajectories node by node (as the paper solved them) and, for
     our two solvers, as one batch. Varies run to run: never baseline-compared."""
     centre = mech.curvature_centre
-    it_kw, aas_kw = _iteration_kwargs(solver), _aas_kwargs(solver, length_factors)
+    it_kw, aas_kw = solver.iteration_kwargs, solver.aas_kwargs
     jobs = []
-    for case in ("K1", "K2"):
-        pos = np.asarray(poses[f"{case}_m"], dtype=float)
+    for case, pos in (("K1", poses.k1), ("K2", poses.k2)):
         jobs.append((case, "single", pos[None], attitude_towards_point(pos, centre, factor)[None], False))
     for case, (pos, _) in trajectory_poses(trajectories).items():
         rot = attitude_towards_point(pos, centre, factor)
@@ -367,27 +332,29 @@ def _chords(mech: SixTowerCDPR, position, rotation) -> np.ndarray:
     return cable_geometry(robot.frame_points, robot.platform_points, position, rotation).vector
 
 
-def _horizontal_vertical(mech: SixTowerCDPR, p, factors, tol, max_iter):
+def _horizontal_vertical(mech: SixTowerCDPR, p, factors, solver: CatenarySolverSettings):
     """F_l and F_z (N) of the cables with vectors ``p`` (..., 6, 3) for ``s_0 = factors k``
     (..., 6, n), by the inverse catenary (eqs (14)-(16))."""
     k = np.linalg.norm(p, axis=-1)
     robot = mech.robot
     sol = solve_catenary_plane(np.hypot(p[..., 0], p[..., 1])[..., None], p[..., 2, None], k[..., None] * factors,
-                               robot.ea[:, None], robot.weight_per_length[:, None], DOWN, tol=tol, max_iter=max_iter)
+                               robot.ea[:, None], robot.weight_per_length[:, None], DOWN, tol=solver.catenary_tol_m,
+                               max_iter=solver.max_iter)
     return sol.force[..., 0], sol.force[..., 1], k
 
 
-def force_vs_length_table(mech: SixTowerCDPR, position, rotation, force_vs_length: dict, length_factors, solver: dict) -> pd.DataFrame:
+def force_vs_length_table(mech: SixTowerCDPR, position, rotation, force_vs_length: ForceVsLength,
+                          solver: CatenarySolverSettings) -> pd.DataFrame:
     """Figs. 5-6: F_l and F_z at the lower end of each cable against the unstrained length
     s_0 over ``s0_factor_range`` x k at one pose, with the AAS line F_z = a F_l + b of eq. (19)
     (columns ``aas_a``, ``aas_b_kN``). One row per (cable, sample). F_z is the force applied
     to the cable (negative: downwards)."""
-    lo, hi = force_vs_length["s0_factor_range"]
-    factors = np.linspace(lo, hi, force_vs_length["samples"])
+    lo, hi = force_vs_length.s0_factor_range
+    factors = np.linspace(lo, hi, force_vs_length.samples)
     p = _chords(mech, np.asarray(position, dtype=float), np.asarray(rotation, dtype=float))
-    fl, fz, k = _horizontal_vertical(mech, p, factors, solver["catenary_tol_m"], solver["max_iter"])
+    fl, fz, k = _horizontal_vertical(mech, p, factors, solver)
     a, b = aas_coefficients(mech.robot, Poses(np.asarray(position, dtype=float), np.asarray(rotation, dtype=float)),
-                            **_aas_kwargs(solver, length_factors))
+                            **solver.aas_kwargs)
     n = factors.size
     return pd.DataFrame(
         {
@@ -403,19 +370,19 @@ def force_vs_length_table(mech: SixTowerCDPR, position, rotation, force_vs_lengt
     )
 
 
-def focal_surface_grid(mech: SixTowerCDPR, linearity: dict):
+def focal_surface_grid(mech: SixTowerCDPR, linearity: Linearity):
     """Cabin positions (nz, na, 3) on the focal sphere of radius ``focal_radius_m`` about the
     centre of curvature, zenith 0..``zenith_max_deg`` and azimuth 0..360 (exclusive) deg, and
     the zenith and azimuth grids (deg)."""
-    zen = np.arange(0.0, linearity["zenith_max_deg"] + 1e-9, linearity["zenith_step_deg"])
-    az = np.arange(0.0, 360.0 - 1e-9, linearity["azimuth_step_deg"])
+    zen = np.arange(0.0, linearity.zenith_max_deg + 1e-9, linearity.zenith_step_deg)
+    az = np.arange(0.0, 360.0 - 1e-9, linearity.azimuth_step_deg)
     zz, aa = np.meshgrid(np.radians(zen), np.radians(az), indexing="ij")
-    r = linearity["focal_radius_m"]
+    r = linearity.focal_radius_m
     pos = mech.curvature_centre + r * np.stack([np.sin(zz) * np.cos(aa), np.sin(zz) * np.sin(aa), -np.cos(zz)], axis=-1)
     return pos, zen, az
 
 
-def linearity_table(mech: SixTowerCDPR, linearity: dict, factor: float, solver: dict) -> pd.DataFrame:
+def linearity_table(mech: SixTowerCDPR, linearity: Linearity, factor: float, solver: CatenarySolverSettings) -> pd.DataFrame:
     """R^2 of F_z against F_l (s_0 sampled uniformly, ``s0_samples`` values) for every cable at
     every grid position of :func:`focal_surface_grid` (fitted attitude rule), for each named
     range of ``s0_factor_ranges``. One row per (s0_range, zenith, azimuth, cable)."""
@@ -424,9 +391,9 @@ def linearity_table(mech: SixTowerCDPR, linearity: dict, factor: float, solver: 
     p = _chords(mech, pos, rot)
     frames = []
     zz, aa = np.meshgrid(zen, az, indexing="ij")
-    for name, (lo, hi) in linearity["s0_factor_ranges"].items():
-        factors = np.linspace(lo, hi, linearity["s0_samples"])
-        fl, fz, _ = _horizontal_vertical(mech, p, factors, solver["catenary_tol_m"], solver["max_iter"])
+    for name, (lo, hi) in linearity.s0_factor_ranges.items():
+        factors = np.linspace(lo, hi, linearity.s0_samples)
+        fl, fz, _ = _horizontal_vertical(mech, p, factors, solver)
         r2 = r_squared(fl, fz)  # (nz, na, 6)
         xc = fl - fl.mean(-1, keepdims=True)
         yc = fz - fz.mean(-1, keepdims=True)

@@ -15,10 +15,12 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from fastcdpr.papers.aas.mechanism import SixTowerCDPR, attitude_towards_point
+from fastcdpr.core.catenary_settings import CatenarySolverSettings
 from fastcdpr.core.telemetry.fit import AXES, MassCentreFit, fit_mass_centre
 from fastcdpr.core.telemetry.model import ENDS, METHODS, end_tensions, model_forces, with_mass_centre
 from fastcdpr.core.telemetry.reader import CABLES, Telemetry
+from fastcdpr.papers.aas.mechanism import SixTowerCDPR, attitude_towards_point
+from fastcdpr.papers.aas.settings import MassCentreFitSettings
 
 COMPARISONS = ("model_attitude", "measured_attitude", "fitted_mass_centre")
 
@@ -122,20 +124,21 @@ def mass_centre_table(fit: MassCentreFit, nominal, method: str, confidence: floa
     return frame
 
 
-def compare(tel: Telemetry, mech: SixTowerCDPR, factor: float, solver: dict, fit_settings: dict, truth=None) -> Comparison:
+def compare(tel: Telemetry, mech: SixTowerCDPR, factor: float, solver: CatenarySolverSettings,
+            fit_settings: MassCentreFitSettings, truth=None) -> Comparison:
     """All outputs of the comparison of the telemetry ``tel`` with the model ``mech`` (its
-    mass centre the nominal one) under the attitude rule ``factor``; ``fit_settings`` =
-    ``fit_method``, ``confidence``, ``rank_tol``; ``truth`` the true r_e if known."""
+    mass centre the nominal one) under the attitude rule ``factor``, with the fit of the mass
+    centre ``fit_settings``; ``truth`` the true r_e if known."""
     nominal = {m: model_forces(mech.robot, m, tel.position, tel.rotation, mech.mass_centre, solver) for m in METHODS}
     exclusion = _exclusions(tel, nominal)
     use = exclusion == ""
     if use.sum() < 2:
         raise ValueError(f"{tel.source}: fewer than 2 usable samples ({np.count_nonzero(exclusion == 'flagged')} flagged, "
                          f"{np.count_nonzero(exclusion == 'no equilibrium')} without equilibrium)")
-    method = fit_settings["fit_method"]
+    method = fit_settings.fit_method
     fit = fit_mass_centre(
         mech.robot, method, tel.position[use], tel.rotation[use], tel.end[use], tel.force[use], solver,
-        confidence=fit_settings["confidence"], rank_tol=fit_settings["rank_tol"],
+        confidence=fit_settings.confidence, rank_tol=fit_settings.rank_tol,
     )
     rule = attitude_towards_point(tel.position, mech.curvature_centre, factor)
     cases = {
@@ -153,4 +156,4 @@ def compare(tel: Telemetry, mech: SixTowerCDPR, factor: float, solver: dict, fit
             tension, _ = end_tensions(with_mass_centre(mech.robot, centre), forces, tel.position, rotation)
             frames.append(_sample_rows(tel, comparison, m, tension, forces.valid, exclusion))
     samples = pd.concat(frames, ignore_index=True)
-    return Comparison(samples, table6(samples), mass_centre_table(fit, mech.mass_centre, method, fit_settings["confidence"], truth), fit)
+    return Comparison(samples, table6(samples), mass_centre_table(fit, mech.mass_centre, method, fit_settings.confidence, truth), fit)

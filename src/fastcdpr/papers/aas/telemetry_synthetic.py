@@ -11,18 +11,20 @@ import numpy as np
 import pandas as pd
 
 from fastcdpr.papers.aas.mechanism import SixTowerCDPR, attitude_towards_point
+from fastcdpr.core.catenary_settings import CatenarySolverSettings
 from fastcdpr.core.rotations import euler_matrix, zyx_angles
 from fastcdpr.core.telemetry.model import ENDS, end_tensions, iteration_forces, with_mass_centre
 from fastcdpr.core.telemetry.reader import CABLES
+from fastcdpr.papers.aas.settings import SyntheticCircle, SyntheticTelemetry
 
 
-def circle_positions(circle: dict) -> np.ndarray:
+def circle_positions(circle: SyntheticCircle) -> np.ndarray:
     """Positions (n, 3) m of ``samples`` evenly spaced samples going ``sweep_deg`` (signed)
     round the circle from ``start_deg`` (the last sample one step short of the end)."""
-    n = circle["samples"]
-    ang = np.radians(circle["start_deg"] + circle["sweep_deg"] * np.arange(n) / n)
-    r = circle["radius_m"]
-    return np.asarray(circle["centre_m"], dtype=float) + np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros(n)], -1)
+    n = circle.samples
+    ang = np.radians(circle.start_deg + circle.sweep_deg * np.arange(n) / n)
+    r = circle.radius_m
+    return circle.centre_m + np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros(n)], -1)
 
 
 def smooth_noise(rng, samples: int, harmonics: int, std: float, columns: int = 3) -> np.ndarray:
@@ -33,24 +35,25 @@ def smooth_noise(rng, samples: int, harmonics: int, std: float, columns: int = 3
     return std / np.sqrt(harmonics) * basis @ rng.standard_normal((2 * harmonics, columns))
 
 
-def synthetic_telemetry(mech: SixTowerCDPR, factor: float, synthetic: dict, iteration_kwargs: dict) -> pd.DataFrame:
+def synthetic_telemetry(mech: SixTowerCDPR, factor: float, synthetic: SyntheticTelemetry,
+                        solver: CatenarySolverSettings) -> pd.DataFrame:
     """The telemetry table (schema of :mod:`.reader`, forces in kN, angles in deg) of the
-    config section ``synthetic``: ``circle``, ``sample_interval_s``, ``true_mass_centre_m``,
+    settings ``synthetic``: ``circle``, ``sample_interval_s``, ``true_mass_centre_m``,
     ``attitude_noise_deg`` and ``attitude_noise_harmonics`` (std and smoothness of each Euler
     angle added to the attitude rule with tilt ``factor``, :func:`smooth_noise`),
     ``force_error_relative`` (std, independent per sample and cable), ``force_end`` and ``seed``."""
-    rng = np.random.default_rng(synthetic["seed"])
-    pos = circle_positions(synthetic["circle"])
+    rng = np.random.default_rng(synthetic.seed)
+    pos = circle_positions(synthetic.circle)
     n = pos.shape[0]
     rule = attitude_towards_point(pos, mech.curvature_centre, factor)
-    noise = smooth_noise(rng, n, synthetic["attitude_noise_harmonics"], np.radians(synthetic["attitude_noise_deg"]))
+    noise = smooth_noise(rng, n, synthetic.attitude_noise_harmonics, np.radians(synthetic.attitude_noise_deg))
     rotation = euler_matrix("ZYX", zyx_angles(rule) + noise)
-    truth = with_mass_centre(mech.robot, synthetic["true_mass_centre_m"])
-    tension, _ = end_tensions(truth, iteration_forces(truth, pos, rotation, iteration_kwargs), pos, rotation)
-    measured = tension[..., ENDS.index(synthetic["force_end"])] * (1.0 + synthetic["force_error_relative"] * rng.standard_normal((n, 6)))
+    truth = with_mass_centre(mech.robot, synthetic.true_mass_centre_m)
+    tension, _ = end_tensions(truth, iteration_forces(truth, pos, rotation, solver.iteration_kwargs), pos, rotation)
+    measured = tension[..., ENDS.index(synthetic.force_end)] * (1.0 + synthetic.force_error_relative * rng.standard_normal((n, 6)))
     angles = np.degrees(zyx_angles(rotation))
     columns = {
-        "time_s": synthetic["sample_interval_s"] * np.arange(n),
+        "time_s": synthetic.sample_interval_s * np.arange(n),
         "x_m": pos[:, 0],
         "y_m": pos[:, 1],
         "z_m": pos[:, 2],
@@ -58,6 +61,6 @@ def synthetic_telemetry(mech: SixTowerCDPR, factor: float, synthetic: dict, iter
         "pitch_deg": angles[:, 1],
         "roll_deg": angles[:, 2],
         **{f"force_{c}_kN": measured[:, c - 1] / 1e3 for c in CABLES},
-        "force_end": synthetic["force_end"],
+        "force_end": synthetic.force_end,
     }
     return pd.DataFrame(columns)
