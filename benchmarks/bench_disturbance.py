@@ -22,6 +22,7 @@ from common import STUDIES_REVISION, best_interleaved, config, reference  # noqa
 
 from fastcdpr.papers.ufm import disturbance  # noqa: E402
 from fastcdpr.papers.ufm.mechanism import UFM  # noqa: E402
+from fastcdpr.papers.ufm.settings import Disturbance  # noqa: E402
 from fastcdpr.workflow.shards import seed_study_shard, shard_key  # noqa: E402
 from fastcdpr.papers.ufm.platform_stiffness import rest_state, stiffness  # noqa: E402
 from fastcdpr.papers.ufm import disturbance_study as study  # noqa: E402
@@ -39,7 +40,8 @@ def main() -> None:
     ufm = UFM.from_config(ufm_config["model"], ufm_config["designs"][settings["design"]])
     old_ufm = reference("mechanisms.ufm", STUDIES_REVISION).UFM.from_config(ufm_config["model"],
                                                                              ufm_config["designs"][settings["design"]])
-    model = study.elastic_model(ufm, settings)
+    typed = Disturbance.from_config(settings)
+    model = study.elastic_model(ufm, typed)
     old_model = old["studies.ufm_disturbance"].elastic_model(old_ufm, settings)
 
     theta = np.radians(np.arange(0.0, 360.0, 1.0))
@@ -54,7 +56,9 @@ def main() -> None:
     print(f"{label:44s} {new_k * 1e3:7.2f} ms {old_k * 1e3:7.2f} ms {old_k / new_k:8.2f}x")
 
     # one rung of the seed study: its azimuths, one seed's wrench sets, the rung of the answer
-    seeded = seed_study_shard(settings, shard_key(0, args.seeds, settings["seed_study"]["seeds"]))
+    key = shard_key(0, args.seeds, settings["seed_study"]["seeds"])
+    seeded = seed_study_shard(typed, key)
+    old_seeded = settings | {"seed": seeded.seed, "seed_study": settings["seed_study"] | {"seeds": seeded.seed_study_seeds}}
     table = study.seed_study_table(ufm, seeded, args.phi)
     first = table[table.seed == settings["seed"]]
     theta_deg = first.theta_deg.to_numpy()
@@ -73,9 +77,9 @@ def main() -> None:
     label = f"apply_level, {theta_deg.size} x {settings['wrenches']} wrenches"
     print(f"{label:44s} {new_t * 1e3:7.1f} ms {old_t * 1e3:7.1f} ms {old_t / new_t:8.2f}x  same outcome: {same}")
 
-    old_table = old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi)
+    old_table = old["studies.ufm_disturbance"].seed_study_table(old_ufm, old_seeded, args.phi)
     new_t, old_t = best_interleaved({"new": lambda: study.seed_study_table(ufm, seeded, args.phi),
-                                    "old": lambda: old["studies.ufm_disturbance"].seed_study_table(old_ufm, seeded, args.phi)},
+                                    "old": lambda: old["studies.ufm_disturbance"].seed_study_table(old_ufm, old_seeded, args.phi)},
                                     rounds=2, clock=CPU).values()
     label = f"seed_study_table, {args.seeds} seeds at {args.phi:g} deg"
     same = table.drop(columns="worst_case_norm_F_mg").equals(old_table.drop(columns="worst_case_norm_F_mg"))

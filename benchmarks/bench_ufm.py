@@ -39,7 +39,7 @@ SEARCH_REVISION = STUDIES_REVISION  # phi_Max of designs by the full scan and bi
 
 from fastcdpr.papers.ufm.disturbance import worst_case  # noqa: E402
 from fastcdpr.papers.ufm.mechanism import UFM  # noqa: E402
-from fastcdpr.core.pso import PSOSettings  # noqa: E402
+from fastcdpr.papers.ufm.settings import Disturbance, TensionGrid, TiltSearch, pso_from_config  # noqa: E402
 from fastcdpr.papers.ufm.platform_stiffness import rest_state  # noqa: E402
 from fastcdpr.papers.ufm.study import (  # noqa: E402
     CHUNK,
@@ -82,30 +82,31 @@ def main():
     profile_1e4 = best_of(lambda: tilt_limits(margins, az, *args, np.radians(1e-4)))
 
     opt = cfg["optimize"]
-    problem = DesignProblem(ufm, opt["parameters"], cfg["bounds"], opt["min_radius_gap_m"], cfg["design_search"])
+    design_search = TiltSearch.from_config(cfg["design_search"])
+    problem = DesignProblem(ufm, opt["parameters"], cfg["bounds"], opt["min_radius_gap_m"], design_search)
     swarm = problem.lower + rng.uniform(size=(200, len(problem.names))) * (problem.upper - problem.lower)
     swarm = [problem.design(x) for x in swarm if x[problem.names.index("r")] - x[problem.names.index("r_p")] >= problem.min_gap][:30]
     old_search = reference("studies.ufm", SEARCH_REVISION)
     old_swarm = [old_search.UFM(old_search.UFMDesign(**vars(u.design)), u.mass_kg, u.gravity, u.tension_min_N,
                                 u.tension_max_N) for u in swarm]
-    searches = {"new": lambda: phi_Max_many(swarm, cfg["design_search"], connected=False),
-                "both": lambda: phi_Max_many(swarm, cfg["design_search"]),
+    searches = {"new": lambda: phi_Max_many(swarm, design_search, connected=False),
+                "both": lambda: phi_Max_many(swarm, design_search),
                 "old": lambda: old_search.phi_Max_many(old_swarm, cfg["design_search"])}
     design_search = best_interleaved(searches, rounds=3)
     if not all(np.array_equal(a, b) for a, b in zip(searches["both"](), searches["old"]())):
         raise AssertionError("phi_Max of the designs differs from the full search")
 
     optimised = UFM.from_config(cfg["model"], cfg["designs"]["optimised_paper"])
-    grid_time = best_of(lambda: tension_grid_table({"paper": optimised}, cfg["tension_grid"]), repeat=3)
+    grid_time = best_of(lambda: tension_grid_table({"paper": optimised}, TensionGrid.from_config(cfg["tension_grid"])), repeat=3)
     dist = cfg["disturbance"]
-    model = elastic_model(optimised, dist)
+    model = elastic_model(optimised, Disturbance.from_config(dist))
     theta = np.radians(np.arange(0.0, 360.0, dist["azimuth_step_deg"]))
     rests = [rest_state(model, theta, np.radians(phi)) for phi in dist["tilts_deg"]]
     exact = best_of(lambda: [worst_case(model, r, dist["moment_ratio"], dist["worst_case_iterations"]) for r in rests], 3)
     rows_slow = []
     if "--quick" not in sys.argv:
-        pso = best_of(lambda: optimise_pso(problem, PSOSettings.from_config(opt["pso"])), repeat=1)
-        one_map = best_of(lambda: disturbance_table(optimised, dist, dist["tilts_deg"][-1]), repeat=1)
+        pso = best_of(lambda: optimise_pso(problem, pso_from_config(opt["pso"])), repeat=1)
+        one_map = best_of(lambda: disturbance_table(optimised, Disturbance.from_config(dist), dist["tilts_deg"][-1]), repeat=1)
         rows_slow = [
             (f"eq. (16) PSO, {opt['pso']['n_particles']} x {opt['pso']['iterations']}", f"{pso:.1f} s", "< 120 s"),
             (f"disturbance map phi = {dist['tilts_deg'][-1]:g} (paper's method + exact)", f"{one_map:.1f} s",

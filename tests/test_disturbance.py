@@ -183,7 +183,7 @@ def test_first_order_worst_case_tends_to_the_rigid_cable_limit(optimised):
     theta, phi = np.radians([20.0, 90.0]), np.radians(50.0)
     rest = rest_state(stiff, theta, phi)
     wc = D.worst_case(stiff, rest, RATIO, iterations=1)
-    a = statics(ufm_model(optimised), ufm_poses({"z_p": optimised.design.z_p}, theta, phi)).A
+    a = statics(ufm_model(optimised), ufm_poses(optimised.design.z_p, theta, phi)).A
     inv = np.linalg.inv(a)  # dT/dDeltaF = -N^-1
     s_rigid, _, _ = critical_direction(-inv, rest.tension, RATIO)
     np.testing.assert_allclose(wc.first_order_N, s_rigid, rtol=1e-4)

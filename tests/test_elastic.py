@@ -19,7 +19,7 @@ def setting(config, optimised):
     robot = fc.load_robot(fc.shipped_robot("ufm_optimised_paper"))
     theta, phi = np.radians([10.0, 75.0, 130.0]), np.radians([30.0, 50.0, 40.0])
     design = config["ufm"]["designs"]["optimised_paper"]
-    return robot, ufm_poses(design, theta, phi), ElasticUFM(optimised, ea), theta, phi, ea, dist["moment_ratio"]
+    return robot, ufm_poses(design["z_p"], theta, phi), ElasticUFM(optimised, ea), theta, phi, ea, dist["moment_ratio"]
 
 
 def test_translational_stiffness_equals_the_ufm_module(setting):

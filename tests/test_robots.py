@@ -15,6 +15,8 @@ from fastcdpr.papers.cdfp.robot import cdfp_robot
 from fastcdpr.core.robots.write import robot_yaml
 from fastcdpr.papers.aas.mechanism import six_tower_robot
 from fastcdpr.papers.ufm.robot import ufm_poses, ufm_robot
+from fastcdpr.papers.ufm.mechanism import UFM
+from fastcdpr.papers.ufm.settings import TiltSearch
 from fastcdpr.workflow.paper_robots import write_paper_robots
 from fastcdpr.core.robots.model import rotation_from_angles
 from fastcdpr.core.rotations import euler_matrix, quaternion_matrix, tilt_matrix
@@ -136,12 +138,12 @@ def ufm_design(config):
 
 @pytest.fixture(scope="module")
 def ufm_bot(config, ufm_design):
-    return robot_from_text(robot_yaml(ufm_robot(config["ufm"]["model"], ufm_design), "test"))
+    return robot_from_text(robot_yaml(ufm_robot(UFM.from_config(config["ufm"]["model"], ufm_design)), "test"))
 
 
 def test_generated_ufm_gives_todays_tensions(ufm_bot, ufm_design, preliminary):
     theta, phi = np.meshgrid(np.radians(np.arange(0.0, 360.0, 5.0)), np.radians(np.arange(0.0, 55.0, 2.5)), indexing="ij")
-    t = fc.tensions(ufm_bot, ufm_poses(ufm_design, theta, phi))
+    t = fc.tensions(ufm_bot, ufm_poses(ufm_design["z_p"], theta, phi))
     ref = S.tensions(preliminary, theta, phi)
     np.testing.assert_allclose(t.tension, ref, rtol=1e-11, atol=1e-9)
     inside = np.all((ref >= 1000.0) & (ref <= 10000.0), axis=-1)
@@ -154,7 +156,7 @@ def test_generated_ufm_gives_todays_phi_max(ufm_bot, ufm_design, preliminary, co
     theta = np.radians(np.arange(lo, hi + search["azimuth_step_deg"] / 2, search["azimuth_step_deg"]))
 
     def margins(th, ph):
-        t = fc.tensions(ufm_bot, ufm_poses(ufm_design, th, ph)).tension
+        t = fc.tensions(ufm_bot, ufm_poses(ufm_design["z_p"], th, ph)).tension
         m = np.concatenate([t - ufm_bot.tension_min, ufm_bot.tension_max - t], axis=-1)
         return np.where(np.isnan(m), -np.inf, m)
 
@@ -163,7 +165,7 @@ def test_generated_ufm_gives_todays_phi_max(ufm_bot, ufm_design, preliminary, co
     ref = tilt_limits(lambda th, ph: S.pose_margins(preliminary, th, ph), theta, *args)
     np.testing.assert_allclose(ours.largest, ref.largest, atol=np.radians(search["tolerance_deg"]))
     np.testing.assert_array_equal(ours.binding, ref.binding)
-    phi_max_deg, _, _ = S.phi_Max(preliminary, search)
+    phi_max_deg, _, _ = S.phi_Max(preliminary, TiltSearch.from_config(search))
     assert np.degrees(np.min(ours.largest)) == pytest.approx(phi_max_deg, abs=2 * search["tolerance_deg"])
 
 

@@ -1,12 +1,14 @@
 """Sharded studies: the shards of a study, concatenated in order, are the one-job table."""
 
 import copy
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from fastcdpr.workflow.shards import gathered_config, seed_study_shard, shard_key, shard_starts, shard_units
+from fastcdpr.papers.ufm.settings import Disturbance, MassScan, TiltSearch
 
 
 def test_shards_cover_every_unit_once():
@@ -18,17 +20,18 @@ def test_shards_cover_every_unit_once():
 
 
 def test_seed_study_shard_settings(config):
-    settings = config["ufm"]["disturbance"] | {"seed": 7, "seed_study": {"seeds": 5, "window": 0.1}}
+    settings = replace(Disturbance.from_config(config["ufm"]["disturbance"]), seed=7, seed_study_seeds=5,
+                       seed_study_window=0.1)
     parts = [seed_study_shard(settings, shard_key(s, 2, 5)) for s in shard_starts(5, 2)]
-    assert [(p["seed"], p["seed_study"]["seeds"]) for p in parts] == [(7, 2), (9, 2), (11, 1)]
-    assert all(p["seed_study"]["window"] == 0.1 for p in parts) and settings["seed"] == 7  # no side effect
+    assert [(p.seed, p.seed_study_seeds) for p in parts] == [(7, 2), (9, 2), (11, 1)]
+    assert all(p.seed_study_window == 0.1 for p in parts) and settings.seed == 7  # no side effect
 
 
 def test_seed_study_in_shards_equals_one_job(optimised, config):
     from fastcdpr.papers.ufm.disturbance_study import seed_study_table
 
-    settings = dict(config["ufm"]["disturbance"], wrenches=5, azimuth_step_deg=120.0, sub_increments=3,
-                    seed_study={"seeds": 3, "window": 0.0})
+    settings = replace(Disturbance.from_config(config["ufm"]["disturbance"]), wrenches=5, azimuth_step_deg=120.0,
+                       sub_increments=3, seed_study_seeds=3, seed_study_window=0.0)
     whole = seed_study_table(optimised, settings, 50.0)
     parts = [seed_study_table(optimised, seed_study_shard(settings, shard_key(s, 2, 3)), 50.0) for s in shard_starts(3, 2)]
     pd.testing.assert_frame_equal(pd.concat(parts, ignore_index=True), whole)
@@ -60,14 +63,13 @@ def test_shard_keys_cover_every_row_once():
         shard_units(range(5), shard_key(0, 2, 4))
 
 
-COARSE_SEARCH = dict(azimuth_step_deg=2.0, tilt_upper_deg=90.0, scan_step_deg=2.0, tolerance_deg=1e-3)
+COARSE_SEARCH = TiltSearch(azimuth_step_deg=2.0, tilt_upper_deg=90.0, scan_step_deg=2.0, tolerance_deg=1e-3)
 
 
 def test_mass_scan_in_mass_blocks_equals_one_job(preliminary, optimised):
     from fastcdpr.papers.ufm import study as S
 
-    scan = dict(mass_kg=[2900.0, 4000.0], step_kg=100.0, workspace_phi_deg=50.0, workspace_step_deg=2.0,
-                mass_tolerance_kg=20.0, match_design="preliminary", match_phi_Max_deg=38.35)
+    scan = MassScan((2900.0, 4000.0), 100.0, 50.0, 2.0, 20.0, "preliminary", 38.35)
     designs = {"preliminary": preliminary, "optimised_paper": optimised}
     whole, ranges = S.mass_scan_tables(designs, scan, COARSE_SEARCH)
     masses = S.scan_masses_kg(scan)

@@ -78,7 +78,7 @@ def test_robot_statics_equal_the_printed_equations_and_a_generic_solve(prelimina
     from dataclasses import replace
 
     ufm = replace(preliminary, design=replace(preliminary.design, h_B=h_B))
-    st = statics(ufm_model(ufm), ufm_poses({"z_p": ufm.design.z_p}, THETA, PHI))
+    st = statics(ufm_model(ufm), ufm_poses(ufm.design.z_p, THETA, PHI))
     _, directions = _printed_cables(ufm.design, U.orientation(THETA, PHI).s_R_m)
     np.testing.assert_allclose(np.swapaxes(st.A[..., :3, :], -1, -2), directions, atol=1e-13)
     fast = S.tensions(ufm, THETA, PHI)
@@ -226,7 +226,7 @@ def test_component_first_statics_equal_the_straightforward_assembly(preliminary)
     batched = replace(preliminary, design=U.UFMDesign(**designs))
     for ufm in (preliminary, batched):
         robot = ufm_model(ufm)
-        poses = ufm_poses({"z_p": ufm.design.z_p}, THETA[:20, None], PHI[None, :10])
+        poses = ufm_poses(ufm.design.z_p, THETA[:20, None], PHI[None, :10])
         arms = poses.rotation @ np.swapaxes(robot.platform_points, -1, -2)  # (..., 3, 6), C order
         u = pulley_direction(robot.frame_points, robot.far_frame_points,
                              np.swapaxes(arms + poses.position[..., None], -1, -2), robot.pulley_radius)

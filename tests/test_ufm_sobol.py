@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from fastcdpr.papers.ufm import sobol as so
+from fastcdpr.papers.ufm.settings import TiltSearch
 from fastcdpr.papers.ufm.study import phi_Max, with_design
 
 NAMES = ["x1", "x2", "x3"]
@@ -57,6 +58,7 @@ def test_phi_max_of_each_design(preliminary, config):
     names = ["r_p", "r"]
     search = dict(config["ufm"]["design_search"], azimuth_step_deg=30.0, scan_step_deg=5.0, tolerance_deg=0.01)
     designs = so.saltelli_designs(names, config["ufm"]["bounds"], 1, seed=0).iloc[[0, 3]]
+    search = TiltSearch.from_config(search)
     out = so.evaluate_designs(preliminary, designs, names, search)
     for _, row in out.iterrows():
         largest, connected, _ = phi_Max(with_design(preliminary, r_p=row["r_p"], r=row["r"]), search)

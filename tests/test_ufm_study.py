@@ -9,9 +9,10 @@ from fastcdpr.papers.ufm.mechanism import UFMDesign, orientation, suspension_mar
 from fastcdpr.papers.ufm.study import pose_margins, tensions
 from fastcdpr.core.pso import PSOSettings
 from fastcdpr.papers.ufm import study as S
+from fastcdpr.papers.ufm.settings import Disturbance, MassScan, Sensitivity, TensionGrid, TiltSearch
 from fastcdpr.core.tilt_search import tilt_limits
 
-SEARCH = dict(azimuth_step_deg=1.0, tilt_upper_deg=90.0, scan_step_deg=1.0, tolerance_deg=1e-4)
+SEARCH = TiltSearch(azimuth_step_deg=1.0, tilt_upper_deg=90.0, scan_step_deg=1.0, tolerance_deg=1e-4)
 rng = np.random.default_rng(3)
 
 
@@ -54,7 +55,7 @@ def test_suspension_margin_matches_the_tilted_pulley_height(optimised):
 
 
 def test_sensitivity_table_shape_and_trend(preliminary, config):
-    table = S.sensitivity_table(preliminary, config["ufm"]["bounds"], {"parameters": ["r", "h_B"], "n_values": 3}, SEARCH)
+    table = S.sensitivity_table(preliminary, config["ufm"]["bounds"], Sensitivity(("r", "h_B"), 3), SEARCH)
     assert list(table.columns) == ["parameter", "value_m", "phi_Max_deg", "phi_Max_connected_deg"]
     r = table[table.parameter == "r"]["phi_Max_deg"].to_numpy()
     h = table[table.parameter == "h_B"]["phi_Max_deg"].to_numpy()
@@ -125,7 +126,7 @@ def test_pso_is_reproducible_and_verification_not_worse(problem):
 
 
 def test_tension_grid_matches_pointwise_solves(optimised):
-    grid = S.tension_grid_table({"paper": optimised}, {"theta_step_deg": 30.0, "phi_max_deg": 50.0, "phi_step_deg": 10.0})
+    grid = S.tension_grid_table({"paper": optimised}, TensionGrid(30.0, 50.0, 10.0))
     assert len(grid) == 13 * 6 * 6
     for row in grid.sample(20, random_state=1).itertuples():
         t = tensions(optimised, np.radians(row.theta_deg), np.radians(row.phi_deg))[row.cable - 1]
@@ -135,15 +136,14 @@ def test_tension_grid_matches_pointwise_solves(optimised):
 
 
 def test_mass_scan_brackets_the_in_bounds_range(optimised, preliminary):
-    settings = dict(mass_kg=[3000.0, 3500.0], step_kg=250.0, workspace_phi_deg=50.0, workspace_step_deg=1.0,
-                    mass_tolerance_kg=5.0)
+    settings = MassScan((3000.0, 3500.0), 250.0, 50.0, 1.0, 5.0, "preliminary", 38.35)
     scan, ranges = S.mass_scan_tables({"optimised_paper": optimised}, settings, SEARCH)
     assert scan["workspace_in_bounds"].tolist() == [False, True, True]
     lower = ranges["in_bounds_from_kg"].item()
     assert 3000 < lower < 3250 and ranges["open_above"].item()
     assert S.in_bounds_on_workspace(replace(optimised, mass_kg=lower), 50.0, 1.0)
     assert not S.in_bounds_on_workspace(replace(optimised, mass_kg=lower - 5.0), 50.0, 1.0)
-    matches = S.mass_matches({"preliminary": preliminary}, "preliminary", 38.35,
+    matches = S.mass_matches({"preliminary": preliminary},
                              S.mass_scan_tables({"preliminary": preliminary}, settings, SEARCH)[0], settings, SEARCH)
     assert len(matches) == 1
     assert matches["phi_Max_deg"].item() == pytest.approx(38.35, abs=0.01)
@@ -157,20 +157,20 @@ def test_runs():
 def test_disturbance_tables_on_a_small_case(optimised, config):
     from fastcdpr.papers.ufm import disturbance_study as SD
 
-    settings = dict(config["ufm"]["disturbance"], wrenches=5, azimuth_step_deg=120.0, sub_increments=3,
-                    seed_study={"seeds": 2, "window": 0.0})
+    settings = replace(Disturbance.from_config(config["ufm"]["disturbance"]), wrenches=5, azimuth_step_deg=120.0,
+                       sub_increments=3, seed_study_seeds=2, seed_study_window=0.0)
     table = SD.disturbance_table(optimised, settings, 50.0)
     assert list(table.columns) == SD.COLUMNS and len(table) == 9
     by = {m: f.sort_values("theta_deg") for m, f in table.groupby("method")}
     paper, exact, first = by["paper"], by["worst_case"], by["first_order"]
     assert np.all(paper["norm_F_mg"].to_numpy() >= exact["norm_F_mg"].to_numpy() * (1 - 1e-9))
     np.testing.assert_allclose(first["norm_F_mg"], exact["norm_F_mg"], rtol=0.05)
-    np.testing.assert_allclose(table["norm_wrench_mg"], table["norm_F_mg"] * np.hypot(1, settings["moment_ratio"]))
+    np.testing.assert_allclose(table["norm_wrench_mg"], table["norm_F_mg"] * np.hypot(1, settings.moment_ratio))
     np.testing.assert_allclose(np.hypot(paper["force_x_mg"], np.hypot(paper["force_y_mg"], paper["force_z_mg"])),
                                paper["norm_F_mg"])
-    assert (paper["seed"] == settings["seed"]).all() and exact["seed"].isna().all()
+    assert (paper["seed"] == settings.seed).all() and exact["seed"].isna().all()
     seeds = SD.seed_study_table(optimised, settings, 50.0)
-    assert sorted(seeds["seed"].unique()) == [settings["seed"], settings["seed"] + 1]
+    assert sorted(seeds["seed"].unique()) == [settings.seed, settings.seed + 1]
     assert np.all(seeds["norm_F_mg"] >= seeds["worst_case_norm_F_mg"] * (1 - 1e-9))
-    readings = SD.readings_table(optimised, dict(settings, tilts_deg=[50.0]), [3000.0])
+    readings = SD.readings_table(optimised, replace(settings, tilts_deg=(50.0,)), [3000.0])
     assert set(readings["moment_point"]) == {"platform", "star"} and len(readings) == 2

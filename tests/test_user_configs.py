@@ -119,7 +119,7 @@ def test_ufm_tensions_balance_the_weight_at_round_off(run):
         t = f["tension_N"].to_numpy().reshape(-1, 6)
         poses = f[f["cable"] == 1]
         theta, phi = np.radians(poses["theta_deg"].to_numpy()), np.radians(poses["phi_deg"].to_numpy())
-        st = statics(ufm_model(ufm), ufm_poses(designs[design], theta, phi))  # balance in S, as in G
+        st = statics(ufm_model(ufm), ufm_poses(ufm.design.z_p, theta, phi))  # balance in S, as in G
         residual = np.einsum("pij,pj->pi", st.A, t) - st.q
         assert np.abs(residual).max() < 1e-9 * ufm.weight_N, (name, design)
 

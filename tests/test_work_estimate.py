@@ -127,19 +127,21 @@ CASES = {
     "ufm_phimax": (
         (("ufm", "phimax", "azimuth_step_deg"), 0.1),
         "from fastcdpr.papers.ufm.mechanism import UFM\n"
+        "from fastcdpr.papers.ufm.settings import TiltSearch\n"
         "from fastcdpr.papers.ufm.study import phimax_table\n"
         "u = config['ufm']; u['phimax']['pso']['iterations'] = 2\n"
-        "phimax_table(UFM.from_config(u['model'], u['designs']['preliminary']), u['phimax'])",
+        "phimax_table(UFM.from_config(u['model'], u['designs']['preliminary']), TiltSearch.from_config(u['phimax']))",
     ),
     "ufm_tension_grid": (
         (("ufm", "tension_grid", "theta_step_deg"), 0.1),
         "import pandas as pd\n"
         "from fastcdpr.core.io import write_parquet\n"
         "from fastcdpr.papers.ufm.mechanism import UFM\n"
+        "from fastcdpr.papers.ufm.settings import TensionGrid\n"
         "from fastcdpr.papers.ufm.study import tension_grid_table\n"
         "u = config['ufm']; d = {n: UFM.from_config(u['model'], u['designs'][k]) for n, k in "
         "(('paper', 'optimised_paper'), ('ours', 'preliminary'))}\n"
-        "write_parquet(tension_grid_table(d, u['tension_grid']), sys.argv[3], {})",
+        "write_parquet(tension_grid_table(d, TensionGrid.from_config(u['tension_grid'])), sys.argv[3], {})",
     ),
 }
 

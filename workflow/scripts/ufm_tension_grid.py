@@ -4,6 +4,7 @@ import numpy as np
 
 from fastcdpr.core.io import read_parquet, write_parquet
 from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.ufm.settings import TensionGrid
 from fastcdpr.papers.ufm.mechanism import UFM, UFMDesign
 from fastcdpr.papers.ufm.study import tension_grid_table
 
@@ -17,4 +18,4 @@ ours = {n: float(best[n]) for n in UFMDesign.names()}
 if not np.allclose([ours[n] for n in UFMDesign.names()], [p.paper_design[n] for n in UFMDesign.names()], atol=1e-3):
     designs["ours"] = UFM.from_config(p.model, ours)
 log.info("designs on the grid: %s", list(designs))
-write_parquet(tension_grid_table(designs, p.grid), snakemake.output[0], dict(p.items()) | {"ours": ours})
+write_parquet(tension_grid_table(designs, TensionGrid.from_config(p.grid)), snakemake.output[0], dict(p.items()) | {"ours": ours})

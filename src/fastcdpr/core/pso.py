@@ -30,10 +30,6 @@ class PSOSettings:
     c2: float
     bound_handling: str = "nearest"
 
-    @classmethod
-    def from_config(cls, section: dict) -> "PSOSettings":
-        return cls(**{k: section[k] for k in cls.__dataclass_fields__ if k in section})
-
 
 class PSOResult(NamedTuple):
     cost: float

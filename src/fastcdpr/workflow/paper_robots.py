@@ -10,6 +10,7 @@ from fastcdpr.core.robots.write import robot_yaml
 from fastcdpr.papers.aas.mechanism import six_tower_robot
 from fastcdpr.papers.aas.settings import mechanism_from_config
 from fastcdpr.papers.cdfp.robot import cdfp_robot
+from fastcdpr.papers.ufm.mechanism import UFM
 from fastcdpr.papers.ufm.robot import ufm_robot
 
 
@@ -23,8 +24,9 @@ def write_paper_robots(config: dict, folder) -> list:
     )
     ufm = config["ufm"]
     jobs = [
-        ("ufm", ufm_robot(ufm["model"], ufm["designs"]["preliminary"]), "ufm preliminary design", "ufm paper, sec. III.A"),
-        ("ufm_optimised_paper", ufm_robot(ufm["model"], ufm["designs"]["optimised_paper"], "ufm_optimised_paper"),
+        ("ufm", ufm_robot(UFM.from_config(ufm["model"], ufm["designs"]["preliminary"])), "ufm preliminary design", "ufm paper, sec. III.A"),
+        ("ufm_optimised_paper", ufm_robot(UFM.from_config(ufm["model"], ufm["designs"]["optimised_paper"]),
+                                          "ufm_optimised_paper"),
          "ufm optimised design", "ufm paper, sec. III.B"),
         ("fast_six_tower", six_tower_robot(mechanism_from_config(config["aas"]["mechanism"])),
          "aas mechanism (tension limits: the public FAST model's 120-1200 kN)", "aas paper, Table 1"),

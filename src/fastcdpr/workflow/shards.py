@@ -6,6 +6,10 @@ A shard job gets the WHOLE study's settings plus a shard key (``SHARD_KEY``: whi
 its own), so its config differs from the one job's only by that key; the gather drops it
 (``gathered_config``) and the gathered table's provenance does not depend on the shard size."""
 
+from dataclasses import replace
+
+from fastcdpr.papers.ufm.settings import Disturbance
+
 SHARD_KEY = "shard"
 
 
@@ -30,12 +34,11 @@ def shard_units(items, key: dict) -> list:
     return items[key["first"] : key["stop"]]
 
 
-def seed_study_shard(settings: dict, key: dict) -> dict:
+def seed_study_shard(settings: Disturbance, key: dict) -> Disturbance:
     """``ufm.disturbance`` settings whose seed study runs only the seeds of shard ``key``: the
-    study's seeds are ``seed`` .. ``seed + seed_study.seeds - 1``."""
-    study = settings["seed_study"]
-    seeds = shard_units(range(settings["seed"], settings["seed"] + study["seeds"]), key)
-    return settings | {"seed": seeds[0], "seed_study": study | {"seeds": len(seeds)}}
+    study's seeds are ``seed`` .. ``seed + seed_study_seeds - 1``."""
+    seeds = shard_units(range(settings.seed, settings.seed + settings.seed_study_seeds), key)
+    return replace(settings, seed=seeds[0], seed_study_seeds=len(seeds))
 
 
 def gathered_config(configs: list[dict], one_study: bool = False) -> dict:

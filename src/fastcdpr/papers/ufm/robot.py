@@ -14,9 +14,8 @@ from fastcdpr.core.robots.write import named_points
 from fastcdpr.papers.ufm.mechanism import UFM, UFMDesign, anchors, pulley_offsets, star_and_platform
 
 
-def ufm_robot(model: dict, design: dict, name: str = "ufm") -> dict:
-    """Robot data of a UFM design (``ufm.model`` and one ``ufm.designs`` entry of the config)."""
-    ufm = UFM.from_config(model, design)
+def ufm_robot(ufm: UFM, name: str = "ufm") -> dict:
+    """Robot data of a UFM (with scalar design fields and mass)."""
     b, d = anchors(ufm.design)
     cables = [
         {"name": f"cable {i + 1}", "frame_points": [f"B{i + 1}", f"D{i + 1}"], "platform_point": f"P{i + 1}"}
@@ -25,27 +24,27 @@ def ufm_robot(model: dict, design: dict, name: str = "ufm") -> dict:
     return {
         "name": name,
         "description": "UFM (ufm paper, eqs (4)-(11)) in its star frame S: cable i runs from B_i round the pulley P_i to D_i",
-        "gravity_m_per_s2": ufm.gravity,
+        "gravity_m_per_s2": float(ufm.gravity),
         "pose": {"orientation": "tilt_torsion"},
         "frame_points_m": {**named_points("B", b), **named_points("D", d)},
         "platform_points_m": named_points("P", pulley_offsets(ufm.design)),
-        "platform": {"mass_kg": ufm.mass_kg, "centre_of_mass_m": [0.0, 0.0, 0.0]},
+        "platform": {"mass_kg": float(ufm.mass_kg), "centre_of_mass_m": [0.0, 0.0, 0.0]},
         "cable_defaults": {
             "model": "pulley",
-            "radius_m": ufm.design.r_u,
-            "tension_min_N": ufm.tension_min_N,
-            "tension_max_N": ufm.tension_max_N,
+            "radius_m": float(ufm.design.r_u),
+            "tension_min_N": float(ufm.tension_min_N),
+            "tension_max_N": float(ufm.tension_max_N),
         },
         "cables": cables,
     }
 
 
-def ufm_poses(design: dict, theta, phi) -> Poses:
+def ufm_poses(z_p, theta, phi) -> Poses:
     """UFM poses at azimuth ``theta`` and total tilt ``phi`` (rad, broadcast): the platform at
-    (0, 0, z_p) in S with attitude sRm, the star frame tilted by gRs (eqs (1)-(3)). ``z_p``
-    may be an array that broadcasts with the poses."""
+    (0, 0, ``z_p``) (m) in S with attitude sRm, the star frame tilted by gRs (eqs (1)-(3)).
+    ``z_p`` may be an array that broadcasts with the poses."""
     g_R_s, s_R_m = star_and_platform(theta, phi)
-    z_p = np.asarray(design["z_p"], dtype=float)
+    z_p = np.asarray(z_p, dtype=float)
     position = np.zeros(np.broadcast_shapes(s_R_m.shape[:-2], z_p.shape) + (3,))
     position[..., 2] = z_p
     return Poses(position, s_R_m, g_R_s)
@@ -54,10 +53,7 @@ def ufm_poses(design: dict, theta, phi) -> Poses:
 @lru_cache(maxsize=256)
 def _ufm_file_robot(ufm: UFM) -> Robot:
     """The loaded robot of :func:`ufm_robot`'s data for a UFM with scalar fields."""
-    design = {n: float(getattr(ufm.design, n)) for n in UFMDesign.names()}
-    model = {"mass_kg": ufm.mass_kg, "gravity": ufm.gravity, "tension_min_N": ufm.tension_min_N,
-             "tension_max_N": ufm.tension_max_N}
-    return robot_from_dict(ufm_robot(model, design))
+    return robot_from_dict(ufm_robot(ufm))
 
 
 @lru_cache(maxsize=16)

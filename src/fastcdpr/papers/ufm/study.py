@@ -1,7 +1,7 @@
 """Tables of the UFM study (the ufm paper): tilt limits, sensitivity, dimensional optimisation,
 workspace tensions and the mass scan."""
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 from itertools import product
 
@@ -12,10 +12,11 @@ from scipy.optimize import minimize, minimize_scalar
 from fastcdpr.core.progress_bar import progress
 from fastcdpr.papers.ufm.mechanism import N_CABLES, SYMMETRY_SECTOR_DEG, UFM, UFMDesign, suspension_margin, tension_margins
 from fastcdpr.core.pso import PSOSettings, particle_swarm
-from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
 from fastcdpr.core.robots.model import square_tensions
 from fastcdpr.core.ties import idxmax
 from fastcdpr.core.tilt_search import lowest_tilt_limits, tilt_limit_pso, tilt_limits
+from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
+from fastcdpr.papers.ufm.settings import MassScan, Sensitivity, TensionGrid, TiltSearch
 
 CHUNK = 4096  # poses per square solve: its temporaries (about 6 MiB) stay in cache and in the heap (fastcdpr.workflow.heap)
 
@@ -46,7 +47,7 @@ def tensions(ufm: UFM, theta, phi) -> np.ndarray:
         if per_pose:
             at = replace(ufm, design=UFMDesign(**{k: v[chunk] for k, v in fields.items()}), mass_kg=mass[chunk])
             robot = ufm_model(at)
-        out[chunk] = square_tensions(robot, ufm_poses({"z_p": at.design.z_p}, theta[chunk], phi[chunk]))
+        out[chunk] = square_tensions(robot, ufm_poses(at.design.z_p, theta[chunk], phi[chunk]))
     return out.reshape(shape + (N_CABLES,))
 
 
@@ -60,27 +61,24 @@ def azimuth_grid_deg(step_deg: float) -> np.ndarray:
     return np.arange(0.0, 360.0 + step_deg / 2, step_deg)
 
 
-def phimax_table(ufm: UFM, search: dict) -> pd.DataFrame:
+def phimax_table(ufm: UFM, search: TiltSearch) -> pd.DataFrame:
     """phi_max(theta) by exact search (both definitions, with the binding cable and bound)
-    and by PSO on eq (14) at every ``search['pso']['azimuth_every_deg']``."""
-    theta_deg = azimuth_grid_deg(search["azimuth_step_deg"])
+    and by PSO on eq (14) at every ``search.pso.azimuth_every_deg``."""
+    theta_deg = azimuth_grid_deg(search.azimuth_step_deg)
     margins = lambda theta, phi: pose_margins(ufm, theta, phi)  # noqa: E731
-    upper = np.radians(search["tilt_upper_deg"])
+    upper = np.radians(search.tilt_upper_deg)
     limits = tilt_limits(
-        margins, np.radians(theta_deg), upper, np.radians(search["scan_step_deg"]), np.radians(search["tolerance_deg"])
+        margins, np.radians(theta_deg), upper, np.radians(search.scan_step_deg), np.radians(search.tolerance_deg)
     )
     bound = np.where(limits.binding < 0, None, np.where(limits.binding < N_CABLES, "lower", "upper"))
     cable = pd.array(np.where(limits.binding < 0, 0, limits.binding % N_CABLES + 1), dtype="Int64")
     cable[limits.binding < 0] = pd.NA
 
-    pso = search["pso"]
-    settings = PSOSettings.from_config(pso)
+    every = search.pso.azimuth_every_deg
     phi_pso = np.full(theta_deg.size, np.nan)
-    on_pso_grid = np.isclose(np.mod(theta_deg, pso["azimuth_every_deg"]), 0.0) | np.isclose(
-        np.mod(theta_deg, pso["azimuth_every_deg"]), pso["azimuth_every_deg"]
-    )
+    on_pso_grid = np.isclose(np.mod(theta_deg, every), 0.0) | np.isclose(np.mod(theta_deg, every), every)
     for k in progress(np.flatnonzero(on_pso_grid), "PSO on eq (14)"):
-        phi_pso[k] = tilt_limit_pso(margins, np.radians(theta_deg[k]), upper, settings)
+        phi_pso[k] = tilt_limit_pso(margins, np.radians(theta_deg[k]), upper, search.pso.swarm)
 
     return pd.DataFrame(
         {
@@ -97,14 +95,14 @@ def phimax_table(ufm: UFM, search: dict) -> pd.DataFrame:
 # --- phi_Max of whole designs (Definition 2, eq (15)) -------------------------------------
 
 
-def phi_Max(ufm: UFM, search: dict) -> tuple[float, float, float]:
+def phi_Max(ufm: UFM, search: TiltSearch) -> tuple[float, float, float]:
     """phi_Max = min over theta of phi_max (deg), both readings, and the azimuth of the
     minimum (deg), by the exact search on the symmetry sector at the configured resolution."""
     largest, connected, theta = phi_Max_many([ufm], search)
     return float(largest[0]), float(connected[0]), float(theta[0])
 
 
-def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True, beat=None,
+def phi_Max_many(ufms: list[UFM], search: TiltSearch, connected: bool = True, beat=None,
                  theta_first=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`phi_Max` of many UFMs (designs and masses may differ; gravity and tension bounds
     must not) in one exact search: every (UFM, azimuth) pair is one row of
@@ -121,7 +119,7 @@ def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True, beat=Non
            for u in ufms):
         raise ValueError("phi_Max_many: the UFMs must share gravity and tension bounds")
     lo, hi = SYMMETRY_SECTOR_DEG
-    step = search["azimuth_step_deg"]
+    step = search.azimuth_step_deg
     theta_deg = np.arange(lo, hi + step / 2, step)
     rows = {n: np.repeat([getattr(u.design, n) for u in ufms], theta_deg.size) for n in UFMDesign.names()}
     mass = np.repeat([u.mass_kg for u in ufms], theta_deg.size)
@@ -139,9 +137,9 @@ def phi_Max_many(ufms: list[UFM], search: dict, connected: bool = True, beat=Non
     limits = lowest_tilt_limits(
         margins,
         (len(ufms), theta_deg.size),
-        np.radians(search["tilt_upper_deg"]),
-        np.radians(search["scan_step_deg"]),
-        np.radians(search["tolerance_deg"]),
+        np.radians(search.tilt_upper_deg),
+        np.radians(search.scan_step_deg),
+        np.radians(search.tolerance_deg),
         connected,
         below,
         first,
@@ -153,12 +151,13 @@ def with_design(ufm: UFM, **changes: float) -> UFM:
     return replace(ufm, design=replace(ufm.design, **changes))
 
 
-def sensitivity_table(ufm: UFM, bounds: dict, settings: dict, search: dict) -> pd.DataFrame:
+def sensitivity_table(ufm: UFM, bounds: Mapping[str, tuple[float, float]], settings: Sensitivity,
+                      search: TiltSearch) -> pd.DataFrame:
     """Fig. 5: phi_Max as one parameter at a time sweeps its Table I bounds, the others at
     the design of ``ufm``."""
     rows = []
-    for name in progress(settings["parameters"], "sensitivity", every=1):
-        values = np.linspace(*bounds[name], settings["n_values"])
+    for name in progress(settings.parameters, "sensitivity", every=1):
+        values = np.linspace(*bounds[name], settings.n_values)
         largest, connected, _ = phi_Max_many([with_design(ufm, **{name: float(value)}) for value in values], search)
         rows += [{"parameter": name, "value_m": v, "phi_Max_deg": float(a), "phi_Max_connected_deg": float(c)}
                  for v, a, c in zip(values, largest, connected)]
@@ -175,7 +174,8 @@ class DesignProblem:
     ``cost(x)`` is feasibility-first: the total constraint violation (m) when a constraint
     fails, else -phi_Max (deg), so any feasible design beats any infeasible one."""
 
-    def __init__(self, ufm: UFM, names: list[str], bounds: dict, min_gap: float, search: dict):
+    def __init__(self, ufm: UFM, names: Sequence[str], bounds: Mapping[str, tuple[float, float]], min_gap: float,
+                 search: TiltSearch):
         self.ufm, self.names, self.min_gap, self.search = ufm, list(names), min_gap, search
         self.lower = np.array([bounds[n][0] for n in names], dtype=float)
         self.upper = np.array([bounds[n][1] for n in names], dtype=float)
@@ -316,10 +316,10 @@ def optimum_table(problem: DesignProblem, solutions: dict[str, np.ndarray]) -> p
 # --- Tension grid over the workspace (Fig. 6) ---------------------------------------------
 
 
-def tension_grid_table(designs: dict[str, UFM], grid: dict) -> pd.DataFrame:
+def tension_grid_table(designs: dict[str, UFM], grid: TensionGrid) -> pd.DataFrame:
     """The six cable tensions on theta x phi (deg grid of ``grid``), for each named design."""
-    theta_deg = azimuth_grid_deg(grid["theta_step_deg"])
-    phi_deg = np.arange(0.0, grid["phi_max_deg"] + grid["phi_step_deg"] / 2, grid["phi_step_deg"])
+    theta_deg = azimuth_grid_deg(grid.theta_step_deg)
+    phi_deg = np.arange(0.0, grid.phi_max_deg + grid.phi_step_deg / 2, grid.phi_step_deg)
     th, ph = np.meshgrid(theta_deg, phi_deg, indexing="ij")
     frames = []
     for name, ufm in designs.items():
@@ -353,16 +353,17 @@ def in_bounds_on_workspace(ufm: UFM, phi_top_deg: float, step_deg: float) -> boo
     return t_min >= ufm.tension_min_N and t_max <= ufm.tension_max_N
 
 
-def scan_masses_kg(scan: dict) -> np.ndarray:
-    """The masses of the scan (kg): scan['mass_kg'] ends inclusive, every scan['step_kg']."""
-    return np.arange(scan["mass_kg"][0], scan["mass_kg"][1] + scan["step_kg"] / 2, scan["step_kg"])
+def scan_masses_kg(scan: MassScan) -> np.ndarray:
+    """The masses of the scan (kg): scan.mass_range_kg ends inclusive, every scan.step_kg."""
+    (lo, hi), step = scan.mass_range_kg, scan.step_kg
+    return np.arange(lo, hi + step / 2, step)
 
 
-def mass_scan_rows(designs: dict[str, UFM], masses: np.ndarray, scan: dict, search: dict) -> pd.DataFrame:
+def mass_scan_rows(designs: dict[str, UFM], masses: np.ndarray, scan: MassScan, search: TiltSearch) -> pd.DataFrame:
     """phi_Max (both readings) and the workspace tension range (theta in the symmetry sector x
-    phi in [0, scan['workspace_phi_deg']]) of each design at each of ``masses`` (kg); every
+    phi in [0, scan.workspace_phi_deg]) of each design at each of ``masses`` (kg); every
     row is computed on its own, so the rows of a block of masses are those of the whole scan."""
-    top, step = scan["workspace_phi_deg"], scan["workspace_step_deg"]
+    top, step = scan.workspace_phi_deg, scan.workspace_step_deg
     rows = []
     for name, ufm in designs.items():
         phi_max = phi_Max_many([replace(ufm, mass_kg=float(m)) for m in masses], search)
@@ -383,11 +384,11 @@ def gathered_mass_scan(blocks: list[pd.DataFrame], designs: dict[str, UFM]) -> p
     return frame.iloc[np.lexsort((frame["mass_kg"].to_numpy(), order.to_numpy()))].reset_index(drop=True)
 
 
-def in_bounds_ranges(designs: dict[str, UFM], rows: pd.DataFrame, scan: dict) -> pd.DataFrame:
+def in_bounds_ranges(designs: dict[str, UFM], rows: pd.DataFrame, scan: MassScan) -> pd.DataFrame:
     """Per design the mass intervals over which every tension stays in bounds on the workspace
-    phi in [0, scan['workspace_phi_deg']], from the scan ``rows`` (:func:`mass_scan_rows` of
-    every mass of the scan), their inner ends bisected to scan['mass_tolerance_kg']."""
-    top, step = scan["workspace_phi_deg"], scan["workspace_step_deg"]
+    phi in [0, scan.workspace_phi_deg], from the scan ``rows`` (:func:`mass_scan_rows` of
+    every mass of the scan), their inner ends bisected to scan.mass_tolerance_kg."""
+    top, step = scan.workspace_phi_deg, scan.workspace_step_deg
     ranges = []
     for name, ufm in designs.items():
         mine = rows[rows["design"] == name].sort_values("mass_kg")
@@ -395,7 +396,7 @@ def in_bounds_ranges(designs: dict[str, UFM], rows: pd.DataFrame, scan: dict) ->
 
         def edge(a: float, b: float) -> float:
             """Bisect the mass between a (in bounds) and b (not) to the tolerance."""
-            while abs(b - a) > scan["mass_tolerance_kg"]:
+            while abs(b - a) > scan.mass_tolerance_kg:
                 mid = 0.5 * (a + b)
                 a, b = (mid, b) if in_bounds_on_workspace(replace(ufm, mass_kg=mid), top, step) else (a, mid)
             return a
@@ -408,7 +409,7 @@ def in_bounds_ranges(designs: dict[str, UFM], rows: pd.DataFrame, scan: dict) ->
     return pd.DataFrame(ranges, columns=["design", "in_bounds_from_kg", "in_bounds_to_kg", "open_below", "open_above"])
 
 
-def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+def mass_scan_tables(designs: dict[str, UFM], scan: MassScan, search: TiltSearch) -> tuple[pd.DataFrame, pd.DataFrame]:
     """phi_Max (both readings) and the workspace tension range against mass for each design
     (:func:`mass_scan_rows` on :func:`scan_masses_kg`), and per design the in-bounds mass
     intervals (:func:`in_bounds_ranges`); rule ufm_mass_scan computes the rows in mass blocks."""
@@ -416,11 +417,11 @@ def mass_scan_tables(designs: dict[str, UFM], scan: dict, search: dict) -> tuple
     return rows, in_bounds_ranges(designs, rows, scan)
 
 
-def mass_matches(designs: dict[str, UFM], reference: str, target_deg: float, scan: pd.DataFrame,
-                 settings: dict, search: dict) -> pd.DataFrame:
-    """The masses at which design ``reference`` has phi_Max = ``target_deg`` (each sign change
-    on the scan grid bisected to the mass tolerance), with every design's phi_Max (both
-    readings) and the workspace in-bounds check there."""
+def mass_matches(designs: dict[str, UFM], scan: pd.DataFrame, settings: MassScan, search: TiltSearch) -> pd.DataFrame:
+    """The masses at which design ``settings.match_design`` has phi_Max =
+    ``settings.match_phi_Max_deg`` (each sign change on the scan grid bisected to the mass
+    tolerance), with every design's phi_Max (both readings) and the workspace in-bounds check there."""
+    reference, target_deg = settings.match_design, settings.match_phi_Max_deg
     ref = scan[scan["design"] == reference].sort_values("mass_kg")
     masses, excess = ref["mass_kg"].to_numpy(), ref["phi_Max_deg"].to_numpy() - target_deg
     rows = []
@@ -428,7 +429,7 @@ def mass_matches(designs: dict[str, UFM], reference: str, target_deg: float, sca
         a, b = masses[k], masses[k + 1]
         f = lambda m: phi_Max_many([replace(designs[reference], mass_kg=m)], search, connected=False)[0][0] - target_deg  # noqa: E731
         fa = f(a)
-        while b - a > settings["mass_tolerance_kg"]:
+        while b - a > settings.mass_tolerance_kg:
             mid = 0.5 * (a + b)
             fm = f(mid)
             a, b, fa = (mid, b, fm) if np.sign(fm) == np.sign(fa) else (a, mid, fa)
@@ -437,7 +438,8 @@ def mass_matches(designs: dict[str, UFM], reference: str, target_deg: float, sca
             at = replace(ufm, mass_kg=mass)
             largest, connected, _ = phi_Max(at, search)
             rows.append({"mass_kg": mass, "design": name, "phi_Max_deg": largest, "phi_Max_connected_deg": connected,
-                         "workspace_in_bounds": in_bounds_on_workspace(at, settings["workspace_phi_deg"], settings["workspace_step_deg"])})
+                         "workspace_in_bounds": in_bounds_on_workspace(at, settings.workspace_phi_deg,
+                                                                      settings.workspace_step_deg)})
     return pd.DataFrame(rows, columns=["mass_kg", "design", "phi_Max_deg", "phi_Max_connected_deg", "workspace_in_bounds"])
 
 
