@@ -37,7 +37,9 @@ IMPORTS = {  # what each job's script imports before its library call
 def jobs(study, aux, c: dict) -> dict:
     """{job: call} for one revision's ``studies.cdfp`` and ``studies.cdfp_aux`` modules."""
     cd, _ = aux.adopted_cdfp(c["model"], c["pitch_schedule"], c["geometry"], None)
-    grid = {k: c["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")}
+    grid, maps = {k: c["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")}, c["maps"]
+    if hasattr(study, "MapGrid"):  # this revision's studies take the typed grid (older ones a dict)
+        grid, maps = study.MapGrid.from_config(grid), study.MapGrid.from_config(maps)
     branches = {k: c["auxiliary"][k] for k in ("mmi_min_mgr", "one_branch", "three_branches")}
     servo = {k: c["sweep"][k] for k in ("servo_noise_N", "servo_noise_kind")}
     wind = {k: v for k, v in c["wind"].items() if k not in ("davenport", "ensemble_seeds", "readings_seeds", "readings")}
@@ -48,7 +50,7 @@ def jobs(study, aux, c: dict) -> dict:
     shard_seeds = range(min(int(c["wind"]["ensemble_seeds"]), config()["shards"]["cdfp_wind_ensemble_seeds"]))  # the first job
     lp = branches | {"slsqp": c["auxiliary"]["slsqp"], "lp": c["auxiliary"]["lp"]}
     return {
-        "cdfp_margins": lambda: study.margins_study(cd, c["maps"]),
+        "cdfp_margins": lambda: study.margins_study(cd, maps),
         "cdfp_geometry_fit": lambda: study.geometry_fit_tables(c["model"], c["pitch_schedule"], c["constraints"], fit, grid),
         "cdfp_geometry_profiles": lambda: study.geometry_profile_table(
             c["model"], c["pitch_schedule"], c["constraints"], c["fit"], grid, best),

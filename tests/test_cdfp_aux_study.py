@@ -15,6 +15,7 @@ from fastcdpr.workflow.config import ConfigError, check_config
 from fastcdpr.papers.cdfp.aux_figures import paper_wind_values
 from fastcdpr.workflow.scorecard import MEASURES, register_all
 from fastcdpr.papers.cdfp import aux_study as sa
+from fastcdpr.papers.cdfp.settings import MapGrid, PlanarBranch, planar_robot
 from fastcdpr.papers.cdfp.study import margins_table
 from tests.conftest import ROOT, SCHEMA, edited
 
@@ -93,7 +94,7 @@ def test_canonical_stage_never_falls_back_on_the_shipped_ring(cdfp_section):
                               read_parquet(ROOT / "tests/baseline/cdfp/geometry_fit.parquet")[0])
     auxiliary, mg = cdfp_section["auxiliary"], cdfp.weight_N
     br, slsqp = sa.branch_sets(auxiliary, mg)["three"], auxiliary["slsqp"]
-    td, zd = np.meshgrid(pose_grid_deg(cdfp_section["maps"])[0], slsqp["zeniths_deg"], indexing="ij")
+    td, zd = np.meshgrid(pose_grid_deg(MapGrid.from_config(cdfp_section["maps"]))[0], slsqp["zeniths_deg"], indexing="ij")
     am, _, _ = cb.cdfp_affine_margins(cdfp, br, np.deg2rad(td.ravel()), np.deg2rad(zd.ravel()))
     mmi_min, start = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm, np.asarray(slsqp["start_mg"], float) * mg
     fallbacks = 0
@@ -269,7 +270,7 @@ def test_planar_branch_matrix():
 
 def test_planar_aux_table(cdfp_section):
     branch = cdfp_section["auxiliary"]["planar_branch"]
-    t = sa.planar_aux_table(cdfp_section["planar_example"], dict(branch, samples=41))
+    t = sa.planar_aux_table(planar_robot(cdfp_section["planar_example"]), PlanarBranch.from_config(dict(branch, samples=41)))
     counts = t["element"].value_counts().to_dict()
     assert counts["outlet"] == 3 and counts["anchor"] == 3 and counts["branch_base"] == 1 and counts["segment"] == 41
     assert counts["optimum"] == 1 and counts["polygon_zero"] >= 3 and counts["polygon_optimum"] >= 3

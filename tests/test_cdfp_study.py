@@ -16,6 +16,7 @@ from fastcdpr.workflow.config import ConfigError, check_config
 from fastcdpr.papers.cdfp.mechanism import cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.workflow.scorecard import MEASURES, register_all
 from fastcdpr.papers.cdfp import study as st
+from fastcdpr.papers.cdfp.settings import MapGrid, planar_robot
 from tests.conftest import SCHEMA, edited
 
 
@@ -46,7 +47,7 @@ def test_geometry_round_trip_and_adoption(cdfp_section, cdfp):
 
 
 def test_planar_example_table(cdfp_section):
-    f = st.planar_example_table(cdfp_section["planar_example"])
+    f = st.planar_example_table(planar_robot(cdfp_section["planar_example"]))
     count = f["element"].value_counts()
     assert count["vertex"] == 8 and count["facet"] == 6 and count["state"] == 1
     faces = f[f["element"] == "face"]
@@ -70,7 +71,7 @@ def test_planar_example_table(cdfp_section):
 
 def test_planar_example_outside_the_aws(cdfp_section):
     heavy = dict(cdfp_section["planar_example"], weight_N=400.0)  # more than three 40 N cables can hold
-    state = st.planar_example_table(heavy).query("element == 'state'").iloc[0]
+    state = st.planar_example_table(planar_robot(heavy)).query("element == 'state'").iloc[0]
     assert not bool(state["feasible"]) and state["margin"] < 0 and state["fmi_method2_N"] < 0
 
 
@@ -126,7 +127,7 @@ def test_method1_table_matches_method2(cdfp):
 
 
 def test_grids_and_subgrid():
-    theta, zenith = st.pose_grid_deg({"theta_step_deg": 1.0, "zenith_step_deg": 2.5, "zenith_max_deg": 50.0})
+    theta, zenith = st.pose_grid_deg(MapGrid(50.0, theta_step_deg=1.0, zenith_step_deg=2.5))
     assert theta[0] == 0 and theta[-1] == 359 and len(theta) == 360 and 30.0 in theta
     assert zenith[-1] == 50.0 and len(zenith) == 21
     t1, z1 = st.subgrid_deg(theta, zenith, 30.0, 10.0)
@@ -134,8 +135,8 @@ def test_grids_and_subgrid():
 
 
 def test_margins_study_and_zenith_statistics(cdfp):
-    maps = {"theta_step_deg": 30.0, "zenith_step_deg": 25.0, "zenith_max_deg": 50.0,
-            "method1_theta_step_deg": 120.0, "method1_zenith_step_deg": 50.0}  # fmt: skip
+    maps = MapGrid(50.0, theta_step_deg=30.0, zenith_step_deg=25.0, method1_theta_step_deg=120.0,
+                   method1_zenith_step_deg=50.0)
     f = st.margins_study(cdfp, maps)
     assert (f["method"] == "II").sum() == 12 * 3 and (f["method"] == "I").sum() == 3 * 2
     s = st.zenith_statistics(f, 50.0)
@@ -200,7 +201,7 @@ def _small_fit(cdfp_section):
     fit.update(theta_step_deg=10.0, zenith_step_deg=10.0, max_nfev=3,
                layouts=[[60.0, [5, 0, 1, 2, 3, 4]], [60.0, [1, 2, 3, 4, 5, 0]]], starts=[[3.3, 2.6, 1.98, 7.0, 11.7]])
     fit["profiles"] = {"points": 2, "angle_half_width_deg": 2.0, "max_nfev": 2}
-    maps = {"theta_step_deg": 10.0, "zenith_step_deg": 10.0, "zenith_max_deg": 50.0}
+    maps = MapGrid(50.0, theta_step_deg=10.0, zenith_step_deg=10.0)
     return fit, maps  # fmt: skip
 
 
@@ -231,7 +232,7 @@ def test_geometry_profile_table(cdfp_section):
 
 
 def test_timing_table_and_markdown(cdfp):
-    maps = {"theta_step_deg": 60.0, "zenith_step_deg": 25.0, "zenith_max_deg": 50.0}
+    maps = MapGrid(50.0, theta_step_deg=60.0, zenith_step_deg=25.0)
     f = st.timing_table(cdfp, [[30.0, 50.0]], maps, repeats=1)
     assert set(f["method"]) == {"I", "II"} and (f["seconds_per_pose"] > 0).all()
     text = st.timing_markdown(f)

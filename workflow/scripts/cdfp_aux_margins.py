@@ -4,6 +4,7 @@ import time
 
 from fastcdpr.core.io import read_parquet, write_parquet
 from fastcdpr.workflow.logs import log_to
+from fastcdpr.papers.cdfp.settings import MapGrid
 from fastcdpr.papers.cdfp.study import pose_grid_deg
 from fastcdpr.papers.cdfp.aux_study import adopted_cdfp, aux_margins_study
 
@@ -13,7 +14,7 @@ fit = getattr(snakemake.input, "fit", None)  # present when geometry_source is "
 cdfp, geometry = adopted_cdfp(p.model, p.pitch_schedule, p.geometry, read_parquet(fit)[0] if fit else None)
 auxiliary = dict(p.auxiliary) | {"lp": dict(p.auxiliary["lp"]) | {"workers": snakemake.threads}}
 t0 = time.perf_counter()
-frame = aux_margins_study(cdfp, auxiliary, *pose_grid_deg(p.maps))
+frame = aux_margins_study(cdfp, auxiliary, *pose_grid_deg(MapGrid.from_config(p.maps)))
 log.info("wall time %.2f s (not stored: timings vary)", time.perf_counter() - t0)
 for key, g in frame.groupby(["branches", "optimizer"]):
     log.info("%s: %d poses, optimum infeasible at %d, outside the AWS at %d", key, len(g), (~g["optimum_feasible"]).sum(),

@@ -22,8 +22,9 @@ from fastcdpr.core import auxiliary as aux
 from fastcdpr.papers.cdfp import branches as cb
 from fastcdpr.papers.cdfp import wind as wd
 from fastcdpr.core import wrench_sets as ws
-from fastcdpr.papers.cdfp.mechanism import CDFP
-from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_table, planar_robot
+from fastcdpr.papers.cdfp.mechanism import CDFP, PlanarCSPR
+from fastcdpr.papers.cdfp.settings import PlanarBranch
+from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_table
 from fastcdpr.core.ties import first_maximum
 
 SCHEMES = (("none", 0), ("one", 1), ("three", 3))  # scheme name, branch count
@@ -476,9 +477,9 @@ def planar_branch_matrix(anchor_xz: np.ndarray, base_xz: np.ndarray) -> np.ndarr
     return np.array([[e[0]], [e[1]], [a[1] * e[0] - a[0] * e[1]]])
 
 
-def planar_aux_table(example: dict, branch: dict) -> pd.DataFrame:
+def planar_aux_table(robot: PlanarCSPR, branch: PlanarBranch) -> pd.DataFrame:
     """Fig. 8: the planar robot of ``cdfp.planar_example`` with one RPR branch at anchor
-    ``branch['anchor']`` (``cdfp.auxiliary.planar_branch``). The AAS is the segment
+    ``branch.anchor`` (``cdfp.auxiliary.planar_branch``). The AAS is the segment
     q0 - Wa F, F in [force_min_N, force_max_N]; along it the force cross-section of the AWS
     changes and so does the FMI (radius of the inscribed circle of the force polygon).
 
@@ -487,20 +488,19 @@ def planar_aux_table(example: dict, branch: dict) -> pd.DataFrame:
     fmi_N, mmi_Nm, feasible), ``optimum`` (the exact maximiser of the FMI within membership,
     :func:`fastcdpr.core.auxiliary.optimize_one_branch` without an MMI target), ``polygon_zero`` /
     ``polygon_optimum`` (the force polygon at F = 0 and at the optimum, method I, ordered)."""
-    robot = planar_robot(example)
     lo_t, hi_t = robot.tension_min_N, robot.tension_max_N
     A = robot.structure_matrix()
     q0 = robot.state_point() + 0.0
-    k = int(branch["anchor"])
-    Wa = planar_branch_matrix(robot.anchors[k], branch["base_m"])
+    k = branch.anchor
+    Wa = planar_branch_matrix(robot.anchors[k], branch.base_m)
     facets = ws.hyperplane_shifting(A, lo_t, hi_t)
     am = aux.affine_margins(facets, q0, Wa, n_force=2)
-    f_lo, f_hi = float(branch["force_min_N"]), float(branch["force_max_N"])
-    F = np.linspace(f_lo, f_hi, int(branch["samples"]))
+    f_lo, f_hi = branch.force_min_N, branch.force_max_N
+    F = np.linspace(f_lo, f_hi, branch.samples)
     ind = aux.indices_at_forces(am, F[:, None])
     q = q0[None, :] - F[:, None] * Wa[:, 0][None, :]
     rows = []
-    for name, pts in (("outlet", robot.outlets), ("anchor", robot.anchors), ("branch_base", [branch["base_m"]])):
+    for name, pts in (("outlet", robot.outlets), ("anchor", robot.anchors), ("branch_base", [branch.base_m])):
         for i, p in enumerate(pts):
             rows.append({"element": name, "index": i + 1, "x_m": float(p[0]), "z_m": float(p[1])})
     for i in range(len(F)):

@@ -32,6 +32,7 @@ from fastcdpr.papers.cdfp.mechanism import (
     unique_tensions,
 )
 from fastcdpr.core.ties import idxmin
+from fastcdpr.papers.cdfp.settings import MapGrid
 
 GEOMETRY_KEYS = ("r1_m", "r2_m", "distance_m", "phi1_deg", "phi2_deg", "anchor_offset_deg", "pairing")
 FIT_NAMES = ("r1", "r2", "distance", "phi1", "phi2")  # CDFPGeometry fields the fit varies
@@ -90,18 +91,6 @@ def adopted_geometry(geometry_param, fit: pd.DataFrame | None) -> dict:
 # --------------------------------------------------------------------------- planar example (Figs. 5-7)
 
 
-def planar_robot(example: dict) -> PlanarCSPR:
-    """The planar 3-cable suspended robot of ``cdfp.planar_example``."""
-    return PlanarCSPR(
-        outlets=tuple(tuple(float(v) for v in p) for p in example["outlets_m"]),
-        anchors=tuple(tuple(float(v) for v in p) for p in example["anchors_m"]),
-        weight_N=float(example["weight_N"]),
-        tension_min_N=float(example["tension_min_N"]),
-        tension_max_N=float(example["tension_max_N"]),
-        com_offset=tuple(float(v) for v in example.get("com_offset_m", (0.0, 0.0))),
-    )
-
-
 def face_polygons(points: np.ndarray, normals: np.ndarray, offsets: np.ndarray, rel_tol: float = 1e-7) -> list[np.ndarray]:
     """For each facet ``normal . x = offset`` of a 3-D convex polytope, the indices of the
     ``points`` on it, ordered around the face (counter-clockwise seen from outside)."""
@@ -121,7 +110,7 @@ def face_polygons(points: np.ndarray, normals: np.ndarray, offsets: np.ndarray, 
     return faces
 
 
-def planar_example_table(example: dict) -> pd.DataFrame:
+def planar_example_table(robot: PlanarCSPR) -> pd.DataFrame:
     """Figs. 5-7 for the planar robot: the AWS parallelepiped in (F_x, F_z, M_y) by both
     methods and its force cross-section at the state moment.
 
@@ -139,7 +128,6 @@ def planar_example_table(example: dict) -> pd.DataFrame:
     * ``state``: the state point, the FMI by method I (``fmi_method1_N``) and II (``fmi_method2_N``),
       the MMI by both, the tensions ``t1_N..t3_N`` and whether the point is in the AWS.
     """
-    robot = planar_robot(example)
     lo, hi = robot.tension_min_N, robot.tension_max_N
     A = robot.structure_matrix()
     q = robot.state_point() + 0.0  # + 0.0: no negative zeros in the table
@@ -240,7 +228,7 @@ def _start_rad(start: Sequence[float]) -> tuple[float, ...]:
 
 
 def geometry_fit_tables(
-    model: dict, pitch_schedule: dict, constraints: dict, fit: dict, maps: dict
+    model: dict, pitch_schedule: dict, constraints: dict, fit: dict, maps: MapGrid
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Reconstruct Table A1: fit (r1, r2, distance, phi1, phi2) for every candidate layout
     ``(anchor_offset, pairing)`` of ``fit['layouts']`` from every start of ``fit['starts']``
@@ -254,8 +242,8 @@ def geometry_fit_tables(
     target, ours on the fit grid and on the full map grid of ``maps``, and the relative
     residuals (the weak-direction term is the FMI gap at the target direction, in units of the
     target minimum FMI; the weakest direction is reduced to [0, 60] deg by the D3 symmetry)."""
-    zmax = float(np.deg2rad(maps["zenith_max_deg"]))
-    zenith = grid_rad(fit["zenith_step_deg"], maps["zenith_max_deg"], True)
+    zmax = float(np.deg2rad(maps.zenith_max_deg))
+    zenith = grid_rad(fit["zenith_step_deg"], maps.zenith_max_deg, True)
     targets, bounds, layouts, base, theta = _fit_inputs(model, pitch_schedule, constraints, fit)
     rows = []
     for li, layout in enumerate(layouts):
@@ -276,8 +264,8 @@ def geometry_fit_tables(
     best = geometry_from_fit(cand)
     cd = build_cdfp(model, pitch_schedule, best)
     on_fit = cdfp_statistics(cd, theta, zenith, targets.weak_theta, zmax)
-    full_theta = grid_rad(maps["theta_step_deg"], 360.0, False)
-    full_zenith = grid_rad(maps["zenith_step_deg"], maps["zenith_max_deg"], True)
+    full_theta = grid_rad(maps.theta_step_deg, 360.0, False)
+    full_zenith = grid_rad(maps.zenith_step_deg, maps.zenith_max_deg, True)
     on_map = cdfp_statistics(cd, full_theta, full_zenith, targets.weak_theta, zmax)
     return cand, residual_table(on_fit, on_map, fit["targets"])
 
@@ -324,7 +312,7 @@ def profile_values(best: float, lo: float, hi: float, points: int, half_width: f
 
 
 def geometry_profile_table(
-    model: dict, pitch_schedule: dict, constraints: dict, fit: dict, maps: dict, best: dict
+    model: dict, pitch_schedule: dict, constraints: dict, fit: dict, maps: MapGrid, best: dict
 ) -> pd.DataFrame:
     """Profiles of the fit cost: for each fitted parameter (lower < upper bound), hold it at
     ``fit['profiles']['points']`` values (lengths over their bounds, angles within
@@ -333,8 +321,8 @@ def geometry_profile_table(
     parameter the statistics do not pin down. Columns: parameter, value (``unit``), the profile
     cost and its ratio to the best cost, and the refitted geometry."""
     prof = fit["profiles"]
-    zmax = float(np.deg2rad(maps["zenith_max_deg"]))
-    zenith = grid_rad(fit["zenith_step_deg"], maps["zenith_max_deg"], True)
+    zmax = float(np.deg2rad(maps.zenith_max_deg))
+    zenith = grid_rad(fit["zenith_step_deg"], maps.zenith_max_deg, True)
     targets, bounds, _, base, theta = _fit_inputs(model, pitch_schedule, constraints, fit, best)
     layout = (float(np.deg2rad(best["anchor_offset_deg"])), tuple(best["pairing"]))
     x_best = _start_rad([best[k] for k in FIT_KEYS])
@@ -378,9 +366,9 @@ def geometry_profile_table(
 # --------------------------------------------------------------------------- FMI / MMI maps (Fig. 9)
 
 
-def pose_grid_deg(maps: dict) -> tuple[np.ndarray, np.ndarray]:
+def pose_grid_deg(maps: MapGrid) -> tuple[np.ndarray, np.ndarray]:
     """Direction angles 0..<360 and zenith angles 0..zenith_max inclusive (deg) of ``maps``."""
-    return grid_deg(maps["theta_step_deg"], 360.0, False), grid_deg(maps["zenith_step_deg"], maps["zenith_max_deg"], True)
+    return grid_deg(maps.theta_step_deg, 360.0, False), grid_deg(maps.zenith_step_deg, maps.zenith_max_deg, True)
 
 
 def grid_deg(step: float, stop: float, endpoint: bool) -> np.ndarray:
@@ -457,12 +445,12 @@ def subgrid_deg(theta_deg: np.ndarray, zenith_deg: np.ndarray, theta_step: float
     return theta_deg[on(theta_deg, theta_step)], zenith_deg[on(zenith_deg, zenith_step)]
 
 
-def margins_study(cdfp: CDFP, maps: dict) -> pd.DataFrame:
+def margins_study(cdfp: CDFP, maps: MapGrid) -> pd.DataFrame:
     """Fig. 9 without auxiliary branch: method II on the full grid of ``maps`` and method I on
-    its sub-grid ``maps['method1_theta_step_deg']`` x ``maps['method1_zenith_step_deg']``."""
+    its sub-grid ``maps.method1_theta_step_deg`` x ``maps.method1_zenith_step_deg``."""
     theta, zenith = pose_grid_deg(maps)
     frame = margins_table(cdfp, theta, zenith)
-    t1, z1 = subgrid_deg(theta, zenith, maps["method1_theta_step_deg"], maps["method1_zenith_step_deg"])
+    t1, z1 = subgrid_deg(theta, zenith, maps.method1_theta_step_deg, maps.method1_zenith_step_deg)
     return pd.concat([frame, method1_table(cdfp, t1, z1)], ignore_index=True)
 
 
@@ -550,7 +538,7 @@ def aws_summary_table(cdfp: CDFP, theta_deg: float, zenith_deg: float) -> pd.Dat
 # --------------------------------------------------------------------------- timings (sec. 4.3)
 
 
-def timing_table(cdfp: CDFP, poses_deg: Sequence[Sequence[float]], maps: dict, repeats: int) -> pd.DataFrame:
+def timing_table(cdfp: CDFP, poses_deg: Sequence[Sequence[float]], maps: MapGrid, repeats: int) -> pd.DataFrame:
     """Wall time per pose (median of ``repeats``) of FMI + MMI without auxiliary branch:
     method I (one pose), method II one pose per call, and method II batched over the map grid
     of ``maps`` (total / poses). Run to run these vary: keep them out of compared tables."""
