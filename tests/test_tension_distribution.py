@@ -531,7 +531,7 @@ def test_every_wrench_set_call_takes_the_callers_limits(cogiro, monkeypatch):
     for name, call in calls.items():
         with pytest.raises(WorkLimitError, match="8 cables has 112 facets"):
             call(tight)
-    monkeypatch.setattr(work_limits, "LIBRARY_LIMITS", {"memory_gib": 1e-3, "job_hours": 1e-9})
+    monkeypatch.setattr(work_limits, "LIBRARY_LIMITS", work_limits.WorkLimits(memory_gib=1e-3, job_hours=1e-9))
     generous = {"memory_gib": 4.0, "job_hours": 2.0}
     for name, call in calls.items():
         call(generous)

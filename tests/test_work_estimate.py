@@ -3,6 +3,7 @@ family covered, the shipped config within its limits, the key that grew named fi
 estimates against real peak memory (a subprocess that runs the library as the rule does)."""
 
 import json
+from dataclasses import asdict
 import subprocess
 import sys
 import textwrap
@@ -183,7 +184,7 @@ def test_library_limits_are_the_shipped_config_s():
     from fastcdpr.core.work_limits import LIBRARY_LIMITS
 
     limits = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["limits"]
-    assert LIBRARY_LIMITS == {k: limits[k] for k in LIBRARY_LIMITS}
+    assert asdict(LIBRARY_LIMITS) == {k: limits[k] for k in asdict(LIBRARY_LIMITS)}
 
 
 def test_the_margins_estimate_grows_with_the_facets():

@@ -11,7 +11,8 @@ time of runs at the shipped config and enlarged ones, 2-core machine, 2026-12).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
 
 GIB = 1024**3
 MIB = 1024**2
@@ -24,7 +25,25 @@ MARGIN_ENTRY_B = 160.0  # bytes per entry of a block held at once (products, sla
 MARGIN_PLAN_S = 4.0e-6  # method II's index tables, per entry of a pose, built once (Python; 3.3 us at 20 cables)
 MARGIN_PLAN_B = 100.0  # bytes of those tables per entry (the minors' Python keys and the index arrays)
 MARGIN_BLOCK_ENTRIES = 2048 * 56 * 3  # entries of one block of method II (2048 poses, 8 cables)
-LIBRARY_LIMITS = {"memory_gib": 4.0, "job_hours": 2.0}  # the shipped config's limits, for a library call given none
+
+
+@dataclass(frozen=True)
+class WorkLimits:
+    """The limits of one computation: its estimated peak memory (GiB) and CPU time (hours)."""
+
+    memory_gib: float = 4.0
+    job_hours: float = 2.0
+
+    @classmethod
+    def of(cls, limits: "WorkLimits | Mapping[str, float] | None") -> "WorkLimits":
+        """``limits`` as given to a library call: a WorkLimits, or a mapping of some of its
+        fields (other keys ignored), the rest :data:`LIBRARY_LIMITS`'; None: LIBRARY_LIMITS."""
+        if isinstance(limits, cls):
+            return limits
+        return replace(LIBRARY_LIMITS, **{k: v for k, v in (limits or {}).items() if k in cls.__dataclass_fields__})
+
+
+LIBRARY_LIMITS = WorkLimits()  # the shipped config's limits, for a library call given none
 
 
 @dataclass(frozen=True)
@@ -121,17 +140,17 @@ def margins_estimate(m: int, n: int, poses: int, poses_keys: tuple[str, ...] = (
     return Estimate("margins", [part, plan], base_bytes=entries * MARGIN_PLAN_B)
 
 
-def check_margins_work(m: int, n: int, poses: int, limits: dict | None = None) -> None:
+def check_margins_work(m: int, n: int, poses: int, limits: WorkLimits | Mapping[str, float] | None = None) -> None:
     """Raise :class:`WorkLimitError` (naming the number of facets) when
-    :func:`margins_estimate` passes ``limits`` (``memory_gib``, ``job_hours``; default
+    :func:`margins_estimate` passes ``limits`` (:meth:`WorkLimits.of`; default
     :data:`LIBRARY_LIMITS`, the shipped config's)."""
-    limits = LIBRARY_LIMITS | (limits or {})
+    limits = WorkLimits.of(limits)
     e = margins_estimate(m, n, poses)
     found = []
-    if e.memory_bytes > limits["memory_gib"] * GIB:
-        found.append(f"about {format_bytes(e.memory_bytes)} of memory > limits.memory_gib = {limits['memory_gib']:g}")
-    if e.seconds > limits["job_hours"] * 3600:
-        found.append(f"about {format_seconds(e.seconds)} of CPU > limits.job_hours = {limits['job_hours']:g}")
+    if e.memory_bytes > limits.memory_gib * GIB:
+        found.append(f"about {format_bytes(e.memory_bytes)} of memory > limits.memory_gib = {limits.memory_gib:g}")
+    if e.seconds > limits.job_hours * 3600:
+        found.append(f"about {format_seconds(e.seconds)} of CPU > limits.job_hours = {limits.job_hours:g}")
     if found:
         raise WorkLimitError(f"the available wrench set of {m} cables has {2 * math.comb(m, n - 1):,} facets "
                              f"(2 C({m}, {n - 1})) per pose; at {poses:,} poses: {' and '.join(found)} (estimated). "
