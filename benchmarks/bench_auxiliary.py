@@ -18,6 +18,7 @@ from fastcdpr.papers.cdfp import branches as cb
 from fastcdpr.papers.cdfp import wind as W
 from fastcdpr.papers.cdfp.mechanism import grid_rad
 from fastcdpr.papers.cdfp.aux_study import branch_sets
+from fastcdpr.papers.cdfp.settings import Auxiliary
 
 
 def timed(fn):
@@ -33,8 +34,8 @@ def main():
     args = ap.parse_args()
     d = np.deg2rad
     cdfp = config_cdfp()
-    auxiliary = config()["cdfp"]["auxiliary"]
-    mg, mmi_min = cdfp.weight_N, auxiliary["mmi_min_mgr"] * cdfp.moment_unit_Nm
+    auxiliary = Auxiliary.from_config(config()["cdfp"]["auxiliary"])
+    mg, mmi_min = cdfp.weight_N, auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     sets = branch_sets(auxiliary, mg)
     one, three = sets["one"], sets["three"]
     th, ze = grid_rad(1.0, 360.0, False), grid_rad(1.0, 50.0, True)

@@ -49,6 +49,8 @@ def jobs(study, aux, c: dict) -> dict:
     best = {k: c["geometry"][k] for k in study.GEOMETRY_KEYS}
     shard_seeds = range(min(int(c["wind"]["ensemble_seeds"]), config()["shards"]["cdfp_wind_ensemble_seeds"]))  # the first job
     lp = branches | {"slsqp": c["auxiliary"]["slsqp"], "lp": c["auxiliary"]["lp"]}
+    if hasattr(aux, "Auxiliary"):  # this revision's studies take typed settings (older ones dicts)
+        branches, lp = aux.Auxiliary.from_config(branches), aux.Auxiliary.from_config(lp)
     return {
         "cdfp_margins": lambda: study.margins_study(cd, maps),
         "cdfp_geometry_fit": lambda: study.geometry_fit_tables(c["model"], c["pitch_schedule"], c["constraints"], fit, grid),

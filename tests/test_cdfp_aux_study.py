@@ -3,6 +3,7 @@ checks, scorecard measures and plotting helpers, on small inputs. The physics (b
 optima, LP, sweep, wind model) is tested in tests/test_auxiliary.py and tests/test_wind.py."""
 
 import copy
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -15,7 +16,8 @@ from fastcdpr.workflow.config import ConfigError, check_config
 from fastcdpr.papers.cdfp.aux_figures import paper_wind_values
 from fastcdpr.workflow.scorecard import MEASURES, register_all
 from fastcdpr.papers.cdfp import aux_study as sa
-from fastcdpr.papers.cdfp.settings import MapGrid, PlanarBranch, planar_robot
+from fastcdpr.papers.cdfp.settings import (Auxiliary, LPSettings, MapGrid, PlanarBranch, SLSQPSettings, Sweep,
+                                           planar_robot)
 from fastcdpr.papers.cdfp.study import margins_table
 from tests.conftest import ROOT, SCHEMA, edited
 
@@ -35,7 +37,7 @@ def small_wind(cdfp_section):
 
 
 def test_branch_sets_from_config(cdfp_section, cdfp):
-    sets = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)
+    sets = sa.branch_sets(Auxiliary.from_config(cdfp_section["auxiliary"]), cdfp.weight_N)
     assert sets["none"] is None and sets["one"].count == 1 and sets["three"].count == 3
     for br in (sets["one"], sets["three"]):
         assert br.force_min_N == pytest.approx(-0.3 * cdfp.weight_N)
@@ -47,11 +49,11 @@ def test_branch_sets_from_config(cdfp_section, cdfp):
 
 @pytest.mark.parametrize("branches, optimizer", [("one", "exact"), ("three", "lp"), ("three", "slsqp")])
 def test_branch_map_table_columns_and_bounds(cdfp_section, cdfp, branches, optimizer):
-    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)[branches]
+    br = sa.branch_sets(Auxiliary.from_config(cdfp_section["auxiliary"]), cdfp.weight_N)[branches]
     theta, zenith = np.array([0.0, 30.0, 200.0]), np.array([10.0, 50.0])
     mmi_min = 0.1 * cdfp.moment_unit_Nm
-    f = sa.branch_map_table(cdfp, br, theta, zenith, optimizer, mmi_min, lp=cdfp_section["auxiliary"]["lp"],
-                            slsqp=cdfp_section["auxiliary"]["slsqp"])
+    f = sa.branch_map_table(cdfp, br, theta, zenith, optimizer, mmi_min, lp=LPSettings.from_config(cdfp_section["auxiliary"]["lp"]),
+                            slsqp=SLSQPSettings.from_config(cdfp_section["auxiliary"]["slsqp"]))
     base = margins_table(cdfp, theta, zenith)
     cols = list(base.columns)
     assert len(f) == 6 and list(f.columns[: len(cols) + 1]) == cols[:4] + ["optimizer"] + cols[4:]
@@ -72,11 +74,12 @@ def test_branch_map_table_columns_and_bounds(cdfp_section, cdfp, branches, optim
 
 
 def test_lp_is_at_least_as_good_as_slsqp(cdfp_section, cdfp):
-    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)["three"]
+    br = sa.branch_sets(Auxiliary.from_config(cdfp_section["auxiliary"]), cdfp.weight_N)["three"]
     theta, zenith = np.arange(0.0, 360.0, 45.0), np.array([50.0])
     mmi_min = 0.1 * cdfp.moment_unit_Nm
     lp = sa.branch_map_table(cdfp, br, theta, zenith, "lp", mmi_min)
-    sq = sa.branch_map_table(cdfp, br, theta, zenith, "slsqp", mmi_min, slsqp=cdfp_section["auxiliary"]["slsqp"])
+    sq = sa.branch_map_table(cdfp, br, theta, zenith, "slsqp", mmi_min,
+                            slsqp=SLSQPSettings.from_config(cdfp_section["auxiliary"]["slsqp"]))
     both = lp["optimum_feasible"] & sq["optimum_feasible"]
     assert (lp.loc[both, "fmi_mg"] >= sq.loc[both, "fmi_mg"] - 1e-6).all()
 
@@ -93,7 +96,7 @@ def test_canonical_stage_never_falls_back_on_the_shipped_ring(cdfp_section):
     cdfp, _ = sa.adopted_cdfp(cdfp_section["model"], cdfp_section["pitch_schedule"], "fitted",
                               read_parquet(ROOT / "tests/baseline/cdfp/geometry_fit.parquet")[0])
     auxiliary, mg = cdfp_section["auxiliary"], cdfp.weight_N
-    br, slsqp = sa.branch_sets(auxiliary, mg)["three"], auxiliary["slsqp"]
+    br, slsqp = sa.branch_sets(Auxiliary.from_config(auxiliary), mg)["three"], auxiliary["slsqp"]
     td, zd = np.meshgrid(pose_grid_deg(MapGrid.from_config(cdfp_section["maps"]))[0], slsqp["zeniths_deg"], indexing="ij")
     am, _, _ = cb.cdfp_affine_margins(cdfp, br, np.deg2rad(td.ravel()), np.deg2rad(zd.ravel()))
     mmi_min, start = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm, np.asarray(slsqp["start_mg"], float) * mg
@@ -107,7 +110,7 @@ def test_canonical_stage_never_falls_back_on_the_shipped_ring(cdfp_section):
 
 
 def test_branch_map_table_rejects_unknown_optimizer(cdfp_section, cdfp):
-    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)["one"]
+    br = sa.branch_sets(Auxiliary.from_config(cdfp_section["auxiliary"]), cdfp.weight_N)["one"]
     with pytest.raises(ValueError, match="optimizer"):
         sa.branch_map_table(cdfp, br, [0.0], [0.0], "pso", 0.0)
 
@@ -133,8 +136,8 @@ def test_ring_statistics_and_gains():
 
 
 def test_aux_margins_study_parts(cdfp_section, cdfp):
-    aux = copy.deepcopy(cdfp_section["auxiliary"])
-    aux["lp"]["workers"] = 1
+    aux = Auxiliary.from_config(cdfp_section["auxiliary"])
+    aux = replace(aux, lp=replace(aux.lp, workers=1))
     f = sa.aux_margins_study(cdfp, aux, np.array([0.0, 30.0]), np.array([0.0, 25.0, 50.0]))
     counts = f.groupby(["branches", "optimizer"]).size().to_dict()
     assert counts == {(1, "exact"): 6, (3, "lp"): 6, (3, "slsqp"): 2}
@@ -145,8 +148,8 @@ def test_aux_margins_study_parts(cdfp_section, cdfp):
 
 
 def test_force_jump_table(cdfp_section, cdfp):
-    br = sa.branch_sets(cdfp_section["auxiliary"], cdfp.weight_N)["one"]
-    sweep = dict(cdfp_section["sweep"], jump_grid_deg=0.5, rates_deg_s=[0.05, 0.1])
+    br = sa.branch_sets(Auxiliary.from_config(cdfp_section["auxiliary"]), cdfp.weight_N)["one"]
+    sweep = Sweep.from_config(dict(cdfp_section["sweep"], jump_grid_deg=0.5, rates_deg_s=[0.05, 0.1]))
     j = sa.force_jump_table(cdfp, br, sweep, 0.1 * cdfp.moment_unit_Nm, iterations=20)
     assert list(j["rate_deg_s"]) == [0.05, 0.1]
     assert j["zenith_deg"].nunique() == 1
@@ -161,7 +164,8 @@ def test_force_jump_table(cdfp_section, cdfp):
 
 def test_sweep_table_shape_noise_and_determinism(cdfp_section, cdfp):
     sweep = dict(cdfp_section["sweep"], zenith_start_deg=45.0, zenith_end_deg=50.0, rates_deg_s=[1.0, 0.5], dt_s=1.0)
-    f = sa.sweep_table(cdfp, cdfp_section["auxiliary"], sweep)
+    aux = Auxiliary.from_config(cdfp_section["auxiliary"])
+    f = sa.sweep_table(cdfp, aux, Sweep.from_config(sweep))
     assert len(f) == 3 * 6 + 3 * 11
     assert f.groupby(["rate_deg_s", "branches"]).size().to_dict() == {(0.5, 0): 11, (0.5, 1): 11, (0.5, 3): 11,
                                                                         (1.0, 0): 6, (1.0, 1): 6, (1.0, 3): 6}
@@ -173,9 +177,9 @@ def test_sweep_table_shape_noise_and_determinism(cdfp_section, cdfp):
     noise = (one["force1_applied_kN"] - one["force1_cmd_kN"]).abs()
     assert (noise <= sweep["servo_noise_N"] / 1e3 + 1e-12).all() and noise.max() > 0
     np.testing.assert_allclose(f[[f"t{i}_kN" for i in range(1, 7)]].min(axis=1), f["min_tension_kN"])
-    again = sa.sweep_table(cdfp, cdfp_section["auxiliary"], sweep)
+    again = sa.sweep_table(cdfp, aux, Sweep.from_config(sweep))
     pd.testing.assert_frame_equal(f, again)
-    quiet = sa.sweep_table(cdfp, cdfp_section["auxiliary"], dict(sweep, servo_noise_N=0.0))
+    quiet = sa.sweep_table(cdfp, aux, Sweep.from_config(dict(sweep, servo_noise_N=0.0)))
     np.testing.assert_allclose(quiet["min_tension_kN"], quiet["min_tension_noiseless_kN"])
 
 
@@ -219,7 +223,7 @@ def test_wind_model_reference_force(small_wind):
 def test_wind_tables(cdfp_section, cdfp, small_wind):
     s = sa.wind_settings(small_wind, cdfp_section["sweep"])
     filt = sa.fit_filter(s).filter
-    run = sa.run_wind(cdfp, cdfp_section["auxiliary"], s, filt, [0], keep=True)
+    run = sa.run_wind(cdfp, Auxiliary.from_config(cdfp_section["auxiliary"]), s, filt, [0], keep=True)
     w = sa.wind_table(run, sa.wind_model(s))
     T = int(round(s["duration_s"] / s["dt_s"]))
     assert len(w) == 3 * T and sorted(w["branches"].unique()) == [0, 1, 3]
@@ -229,7 +233,7 @@ def test_wind_tables(cdfp_section, cdfp, small_wind):
     b = w[w["branches"] == 3].reset_index(drop=True)
     np.testing.assert_allclose(a["wind_force_kN"], b["wind_force_kN"])  # the same wind for every scheme
     seeds = [0, 1, 2]
-    ens = sa.ensemble_table(sa.run_wind(cdfp, cdfp_section["auxiliary"], s, filt, seeds, keep=False), seeds)
+    ens = sa.ensemble_table(sa.run_wind(cdfp, Auxiliary.from_config(cdfp_section["auxiliary"]), s, filt, seeds, keep=False), seeds)
     assert len(ens) == 9 and set(ens["seed"]) == set(seeds)
     assert (ens.loc[ens["branches"] == 0, "mean_tension_increase_pct"] == 0).all()
     first = ens[(ens["seed"] == 0) & (ens["branches"] == 1)].iloc[0]
@@ -242,7 +246,7 @@ def test_wind_tables(cdfp_section, cdfp, small_wind):
 
 def test_readings_table(cdfp_section, cdfp, small_wind):
     wind = dict(small_wind, readings=[{"name": "base"}, {"name": "linear", "law": "linear", "seeds": 1}])
-    r = sa.readings_table(cdfp, cdfp_section["auxiliary"], wind, cdfp_section["sweep"], seeds=2)
+    r = sa.readings_table(cdfp, Auxiliary.from_config(cdfp_section["auxiliary"]), wind, cdfp_section["sweep"], seeds=2)
     assert list(dict.fromkeys(r["reading"])) == ["base", "linear"]
     assert (r.loc[r["order"] == 0, "change"] == 0).all()
     assert set(r.loc[r["order"] == 1, "seeds"]) == {1} and set(r.loc[r["order"] == 0, "seeds"]) == {2}

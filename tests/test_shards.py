@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 from fastcdpr.workflow.shards import gathered_config, seed_study_shard, shard_key, shard_starts, shard_units
+from fastcdpr.papers.cdfp.settings import Auxiliary
 from fastcdpr.papers.ufm.settings import Disturbance, MassScan, TiltSearch
 
 
@@ -47,7 +48,7 @@ def test_wind_ensemble_in_shards_equals_one_job(cdfp_section, cdfp):
     filt = sa.fit_filter(s).filter
 
     def table(seeds):
-        return sa.ensemble_table(sa.run_wind(cdfp, cdfp_section["auxiliary"], s, filt, seeds, keep=False), seeds)
+        return sa.ensemble_table(sa.run_wind(cdfp, Auxiliary.from_config(cdfp_section["auxiliary"]), s, filt, seeds, keep=False), seeds)
 
     seeds = range(5)
     parts = [table(shard_units(seeds, shard_key(start, 2, len(seeds)))) for start in shard_starts(len(seeds), 2)]

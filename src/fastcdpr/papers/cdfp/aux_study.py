@@ -23,7 +23,7 @@ from fastcdpr.papers.cdfp import branches as cb
 from fastcdpr.papers.cdfp import wind as wd
 from fastcdpr.core import wrench_sets as ws
 from fastcdpr.papers.cdfp.mechanism import CDFP, PlanarCSPR
-from fastcdpr.papers.cdfp.settings import PlanarBranch
+from fastcdpr.papers.cdfp.settings import Auxiliary, LPSettings, OneBranch, PlanarBranch, SLSQPSettings, Sweep, ThreeBranches
 from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_table
 from fastcdpr.core.ties import first_maximum
 
@@ -44,27 +44,25 @@ def adopted_cdfp(model: dict, pitch_schedule: dict, geometry_param, fit: pd.Data
 # --------------------------------------------------------------------------- branch sets from config
 
 
-def one_branch(section: dict, weight_N: float) -> cb.UPSBranches:
-    """The UPS branch of sec. 4.2 from ``cdfp.auxiliary.one_branch`` (bounds in mg)."""
-    return cb.single_branch(
-        float(section["base_height_m"]), float(section["ee_height_m"]),
-        float(section["force_min_mg"]) * weight_N, float(section["force_max_mg"]) * weight_N,
-    )  # fmt: skip
+def one_branch(branch: OneBranch, weight_N: float) -> cb.UPSBranches:
+    """The UPS branch of sec. 4.2 (bounds in mg of ``weight_N``)."""
+    return cb.single_branch(branch.base_height_m, branch.ee_height_m, branch.force_min_mg * weight_N,
+                            branch.force_max_mg * weight_N)
 
 
-def three_branches(section: dict, weight_N: float) -> cb.UPSBranches:
-    """The three UPS branches of sec. 4.3 from ``cdfp.auxiliary.three_branches``."""
+def three_branches(branches: ThreeBranches, weight_N: float) -> cb.UPSBranches:
+    """The three UPS branches of sec. 4.3 (bounds in mg of ``weight_N``)."""
+    b = branches
     return cb.ring_branches(
-        float(section["base_radius_m"]), float(section["base_height_m"]), float(section["ee_radius_m"]),
-        float(section["ee_height_m"]), np.deg2rad(section["base_azimuths_deg"]), np.deg2rad(section["ee_azimuths_deg"]),
-        float(section["force_min_mg"]) * weight_N, float(section["force_max_mg"]) * weight_N,
+        b.base_radius_m, b.base_height_m, b.ee_radius_m, b.ee_height_m, np.deg2rad(b.base_azimuths_deg),
+        np.deg2rad(b.ee_azimuths_deg), b.force_min_mg * weight_N, b.force_max_mg * weight_N,
     )  # fmt: skip
 
 
-def branch_sets(auxiliary: dict, weight_N: float) -> dict[str, cb.UPSBranches | None]:
+def branch_sets(auxiliary: Auxiliary, weight_N: float) -> dict[str, cb.UPSBranches | None]:
     """{scheme name: branches} for the schemes of :data:`SCHEMES` (``none`` -> None)."""
-    return {"none": None, "one": one_branch(auxiliary["one_branch"], weight_N),
-            "three": three_branches(auxiliary["three_branches"], weight_N)}  # fmt: skip
+    return {"none": None, "one": one_branch(auxiliary.one_branch, weight_N),
+            "three": three_branches(auxiliary.three_branches, weight_N)}  # fmt: skip
 
 
 def _force_columns(forces: np.ndarray, weight_N: float) -> dict:
@@ -88,8 +86,8 @@ def branch_map_table(
     zenith_deg: np.ndarray,
     optimizer: str,
     mmi_min_Nm: float,
-    lp: dict | None = None,
-    slsqp: dict | None = None,
+    lp: LPSettings = LPSettings(),
+    slsqp: SLSQPSettings = SLSQPSettings(),
 ) -> pd.DataFrame:
     """FMI / MMI (method II) at the optimal branch forces on ``theta_deg`` x ``zenith_deg``
     (one row per pose, theta slowest; the columns of :func:`margins_table` with ``branches``
@@ -98,27 +96,26 @@ def branch_map_table(
     met MMI >= ``mmi_min_Nm`` and membership; where it cannot, the forces maximise the MMI).
 
     ``optimizer``: ``"exact"`` (one branch, :func:`fastcdpr.core.auxiliary.optimize_one_branch`),
-    ``"lp"`` (any count, :func:`~fastcdpr.core.auxiliary.optimize_branches_lp`, options ``lp``:
-    warm_start, workers, tol) or ``"slsqp"`` (the paper's penalty formulation solved locally,
-    options ``slsqp``: start_mg, maxiter, ftol). Column ``optimizer`` records it."""
+    ``"lp"`` (any count, :func:`~fastcdpr.core.auxiliary.optimize_branches_lp`, options ``lp``)
+    or ``"slsqp"`` (the paper's penalty formulation solved locally, options ``slsqp``). Column
+    ``optimizer`` records it."""
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     am, Wa, _ = cb.cdfp_affine_margins(cdfp, branches, np.deg2rad(td), np.deg2rad(zd))
     lo, hi, mg = branches.force_min_N, branches.force_max_N, cdfp.weight_N
     if optimizer == "exact":
         opt = aux.optimize_one_branch(am, lo, hi, mmi_min_Nm)
     elif optimizer == "lp":
-        lp = lp or {}
-        opt = aux.optimize_branches_lp(am, lo, hi, mmi_min_Nm, mg, workers=int(lp.get("workers", 1)),
-                                       warm_start=bool(lp.get("warm_start", True)), tol=float(lp.get("tol", 1e-9)))
+        opt = aux.optimize_branches_lp(am, lo, hi, mmi_min_Nm, mg, workers=lp.workers, warm_start=lp.warm_start,
+                                       tol=lp.tol)
     elif optimizer == "slsqp":
-        slsqp = slsqp or {}
-        start = np.asarray(slsqp.get("start_mg", [0.0] * branches.count), float)[: branches.count] * mg
+        start_mg = [0.0] * branches.count if slsqp.start_mg is None else slsqp.start_mg
+        start = np.asarray(start_mg, float)[: branches.count] * mg
         shape = am.slack0.shape[:-1]
         forces = np.zeros(shape + (branches.count,))
         for idx in np.ndindex(*shape):
             pose = aux.AffineMargins(*(np.asarray(v)[idx] for v in am))
-            forces[idx] = aux.slsqp_branches_pose(pose, lo, hi, mmi_min_Nm, mg, start, int(slsqp.get("maxiter", 100)),
-                                                  float(slsqp.get("ftol", 1e-6)))[0]
+            forces[idx] = aux.slsqp_branches_pose(pose, lo, hi, mmi_min_Nm, mg, start, slsqp.maxiter,
+                                                  slsqp.ftol)[0]
         ind = aux.indices_at_forces(am, forces)
         opt = aux.BranchOptimum(forces, ind.fmi, ind.mmi, ind.feasible & (ind.mmi >= mmi_min_Nm))
     else:
@@ -131,18 +128,18 @@ def branch_map_table(
     return frame
 
 
-def aux_margins_study(cdfp: CDFP, auxiliary: dict, theta_deg: np.ndarray, zenith_deg: np.ndarray) -> pd.DataFrame:
+def aux_margins_study(cdfp: CDFP, auxiliary: Auxiliary, theta_deg: np.ndarray, zenith_deg: np.ndarray) -> pd.DataFrame:
     """Figs. 12 and 14: one branch by the exact optimum and three branches by the LP on the
     whole grid, three branches by SLSQP on the zenith rings ``auxiliary.slsqp.zeniths_deg``."""
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     sets = branch_sets(auxiliary, cdfp.weight_N)
     parts = [
         branch_map_table(cdfp, sets["one"], theta_deg, zenith_deg, "exact", mmi_min),
-        branch_map_table(cdfp, sets["three"], theta_deg, zenith_deg, "lp", mmi_min, lp=auxiliary["lp"]),
+        branch_map_table(cdfp, sets["three"], theta_deg, zenith_deg, "lp", mmi_min, lp=auxiliary.lp),
     ]
-    rings = np.asarray(auxiliary["slsqp"]["zeniths_deg"], float)
+    rings = np.asarray(auxiliary.slsqp.zeniths_deg, float)
     if rings.size:
-        parts.append(branch_map_table(cdfp, sets["three"], theta_deg, rings, "slsqp", mmi_min, slsqp=auxiliary["slsqp"]))
+        parts.append(branch_map_table(cdfp, sets["three"], theta_deg, rings, "slsqp", mmi_min, slsqp=auxiliary.slsqp))
     return pd.concat(parts, ignore_index=True)
 
 
@@ -174,15 +171,15 @@ def one_branch_forces(cdfp: CDFP, branch: cb.UPSBranches, theta: float, zenith: 
 
 
 def force_jump_table(
-    cdfp: CDFP, branch: cb.UPSBranches, sweep: dict, mmi_min_Nm: float, iterations: int = 30
+    cdfp: CDFP, branch: cb.UPSBranches, sweep: Sweep, mmi_min_Nm: float, iterations: int = 30
 ) -> pd.DataFrame:
     """Where the optimal one-branch force jumps along the sweep (sec. 5: "a sudden change of
-    tensions ... at 224 s"): the largest step of the force on a ``sweep['jump_grid_deg']``
+    tensions ... at 224 s"): the largest step of the force on a ``sweep.jump_grid_deg``
     zenith grid, narrowed by bisection to the discontinuity. One row per sweep rate with the
     zenith, the time from the start at that rate, and the forces 1e-4 deg on either side (kN)."""
-    theta = float(np.deg2rad(sweep["theta_deg"]))
-    z0, z1 = float(sweep["zenith_start_deg"]), float(sweep["zenith_end_deg"])
-    n = int(round(abs(z1 - z0) / float(sweep["jump_grid_deg"]))) + 1
+    theta = float(np.deg2rad(sweep.theta_deg))
+    z0, z1 = sweep.zenith_start_deg, sweep.zenith_end_deg
+    n = int(round(abs(z1 - z0) / sweep.jump_grid_deg)) + 1
     grid = np.linspace(z0, z1, n)
     f = one_branch_forces(cdfp, branch, theta, np.deg2rad(grid), mmi_min_Nm)
     steps = np.abs(np.diff(f))
@@ -201,10 +198,10 @@ def force_jump_table(
     delta = max(1e-4, 10 * (b - a))
     fa, fb = (float(v) for v in one_branch_forces(cdfp, branch, theta, np.deg2rad([zj - delta, zj + delta]), mmi_min_Nm))
     second = float(np.max(np.delete(steps, k))) if len(steps) > 1 else 0.0
-    rows = [{"rate_deg_s": float(r), "theta_deg": float(sweep["theta_deg"]), "zenith_deg": zj,
+    rows = [{"rate_deg_s": float(r), "theta_deg": sweep.theta_deg, "zenith_deg": zj,
              "time_s": abs(zj - z0) / float(r), "force_before_kN": fa / 1e3, "force_after_kN": fb / 1e3,
              "jump_kN": (fb - fa) / 1e3, "largest_other_step_kN": second / 1e3,
-             "grid_deg": float(sweep["jump_grid_deg"])} for r in sweep["rates_deg_s"]]  # fmt: skip
+             "grid_deg": sweep.jump_grid_deg} for r in sweep.rates_deg_s]  # fmt: skip
     return pd.DataFrame(rows)
 
 
@@ -216,7 +213,7 @@ def _rng(seed: int, *keys: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([int(seed), *map(int, keys)]))
 
 
-def sweep_table(cdfp: CDFP, auxiliary: dict, sweep: dict, workers: int = 1) -> pd.DataFrame:
+def sweep_table(cdfp: CDFP, auxiliary: Auxiliary, sweep: Sweep, workers: int = 1) -> pd.DataFrame:
     """Quasi-static cable tensions along the sweep of ``sweep`` (direction held, zenith from
     start to end at each of ``rates_deg_s``, every ``dt_s``) with zero / one / three branches
     (forces pre-computed: exact optimum / LP, MMI >= ``auxiliary.mmi_min_mgr``), each branch
@@ -225,17 +222,17 @@ def sweep_table(cdfp: CDFP, auxiliary: dict, sweep: dict, workers: int = 1) -> p
     ``min_tension_kN`` with noise, ``min_tension_noiseless_kN`` at the commanded forces, the
     commanded and applied forces (``force{i}_cmd_kN``, ``force{i}_applied_kN``) and whether the
     optimiser met the MMI target."""
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     sets = branch_sets(auxiliary, cdfp.weight_N)
-    theta = float(np.deg2rad(sweep["theta_deg"]))
-    z0, z1 = np.deg2rad([float(sweep["zenith_start_deg"]), float(sweep["zenith_end_deg"])])
+    theta = float(np.deg2rad(sweep.theta_deg))
+    z0, z1 = np.deg2rad([sweep.zenith_start_deg, sweep.zenith_end_deg])
     parts = []
-    for ri, rate in enumerate(sweep["rates_deg_s"]):
-        traj = cb.zenith_sweep(theta, z0, z1, float(np.deg2rad(rate)), float(sweep["dt_s"]))
+    for ri, rate in enumerate(sweep.rates_deg_s):
+        traj = cb.zenith_sweep(theta, z0, z1, float(np.deg2rad(rate)), sweep.dt_s)
         for name, count in SCHEMES:
             br = sets[name]
-            res = cb.sweep_tensions(cdfp, traj, br, mmi_min, float(sweep["servo_noise_N"]), _rng(sweep["seed"], ri, count),
-                                     sweep["servo_noise_kind"], workers)
+            res = cb.sweep_tensions(cdfp, traj, br, mmi_min, sweep.servo_noise_N, _rng(sweep.seed, ri, count),
+                                     sweep.servo_noise_kind, workers)
             if br is None:
                 clean = res.tensions
             else:
@@ -358,20 +355,20 @@ def wind_model(s: dict) -> wd.WindModel:
                         float(np.deg2rad(s["direction_start_deg"])), float(np.deg2rad(s["direction_rate_deg_s"])))
 
 
-def wind_schemes(cdfp: CDFP, auxiliary: dict, s: dict) -> list[wd.Scheme]:
+def wind_schemes(cdfp: CDFP, auxiliary: Auxiliary, s: dict) -> list[wd.Scheme]:
     """The three schemes at the held pose with their pre-calculated (no-wind) branch forces."""
     sets = branch_sets(auxiliary, cdfp.weight_N)
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     return wd.prepare_schemes(cdfp, float(np.deg2rad(s["theta_deg"])), float(np.deg2rad(s["zenith_deg"])),
                               [(name, sets[name]) for name, _ in SCHEMES], mmi_min)
 
 
 def run_wind(
-    cdfp: CDFP, auxiliary: dict, s: dict, filt: wd.GustFilter, seeds: Sequence[int], keep: bool
+    cdfp: CDFP, auxiliary: Auxiliary, s: dict, filt: wd.GustFilter, seeds: Sequence[int], keep: bool
 ) -> wd.WindRun:
     """:func:`fastcdpr.papers.cdfp.wind.simulate_wind` with the settings ``s`` (:func:`wind_settings`); the
     "share below" statistic uses the model's lower tension bound (1 kN, sec. 4.1)."""
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     return wd.simulate_wind(
         cdfp, wind_model(s), filt, float(np.deg2rad(s["theta_deg"])), float(np.deg2rad(s["zenith_deg"])),
         wind_schemes(cdfp, auxiliary, s), seeds, float(s["duration_s"]), float(s["dt_s"]),
@@ -438,7 +435,7 @@ def spread(frame: pd.DataFrame, by: Sequence[str] = ("branches",)) -> pd.DataFra
     return out
 
 
-def readings_table(cdfp: CDFP, auxiliary: dict, wind: dict, servo: dict, seeds: int) -> pd.DataFrame:
+def readings_table(cdfp: CDFP, auxiliary: Auxiliary, wind: dict, servo: dict, seeds: int) -> pd.DataFrame:
     """Each reading of ``wind['readings']`` (overrides of the wind settings, optionally its own
     ``seeds`` count): the ensemble spread (:func:`spread`) of every statistic per scheme over
     seeds 0..n-1, and how the median moved from the first reading (``change``)."""
@@ -549,7 +546,7 @@ def _best_time(call, repeats: int) -> float:
 
 
 def aux_timing_table(
-    cdfp: CDFP, auxiliary: dict, maps_theta_zenith: tuple, s: dict, filt: wd.GustFilter, seeds: int, repeats: int,
+    cdfp: CDFP, auxiliary: Auxiliary, maps_theta_zenith: tuple, s: dict, filt: wd.GustFilter, seeds: int, repeats: int,
     workers: int,
 ) -> pd.DataFrame:
     """Wall time (best of ``repeats``) of the issue-7 computations: the one-branch map (exact),
@@ -563,7 +560,7 @@ def aux_timing_table(
     td, zd = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
     sets = branch_sets(auxiliary, cdfp.weight_N)
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     one, three = sets["one"], sets["three"]
 
     def one_map():
