@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from fastcdpr.core.work_limits import Estimate, Factor, Part, n_arange, read_back
+from fastcdpr.core.work_limits import Estimate, Factor, Part, read_back
 
 # Costs per unit, CPU seconds and bytes held, fitted to the peak RSS and CPU time in the logs of
 # runs of each rule at the shipped config and at enlarged ones (2-core CI-like machine, 2026-12).
