@@ -43,8 +43,12 @@ def jobs(study, aux, c: dict) -> dict:
     branches = {k: c["auxiliary"][k] for k in ("mmi_min_mgr", "one_branch", "three_branches")}
     servo = {k: c["sweep"][k] for k in ("servo_noise_N", "servo_noise_kind")}
     wind = {k: v for k, v in c["wind"].items() if k not in ("davenport", "ensemble_seeds", "readings_seeds", "readings")}
-    s = aux.wind_settings(wind, servo)
-    filt = aux.fit_filter(aux.wind_settings(c["wind"], servo)).filter
+    settings = getattr(aux, "WindSettings", None)  # this revision's wind settings are typed (older ones a dict)
+    build = settings.from_config if settings else aux.wind_settings
+    if settings:
+        from fastcdpr.papers.cdfp.settings import wind_readings_from_config as readings
+    s = build(wind, servo)
+    filt = aux.fit_filter(build(c["wind"], servo)).filter
     fit = {k: v for k, v in c["fit"].items() if k != "profiles"}
     best = {k: c["geometry"][k] for k in study.GEOMETRY_KEYS}
     shard_seeds = range(min(int(c["wind"]["ensemble_seeds"]), config()["shards"]["cdfp_wind_ensemble_seeds"]))  # the first job
@@ -61,7 +65,8 @@ def jobs(study, aux, c: dict) -> dict:
             cd, branches, study.pose_grid_deg(grid), s, filt, int(c["wind"]["ensemble_seeds"]),
             int(c["auxiliary"]["timing_repeats"]), c["auxiliary"]["lp"]["workers"]),
         "cdfp_wind_readings": lambda: aux.readings_table(
-            cd, branches, c["wind"], servo, int(c["wind"]["readings_seeds"])),
+            cd, branches, *([readings(c["wind"], servo)] if settings else [c["wind"], servo]),
+            int(c["wind"]["readings_seeds"])),
         "cdfp_wind": lambda: aux.wind_table(aux.run_wind(cd, branches, s, filt, [0], keep=True), aux.wind_model(s)),
         "cdfp_wind_ensemble_shard": lambda: aux.ensemble_table(
             aux.run_wind(cd, branches, s, filt, shard_seeds, keep=False), shard_seeds),

@@ -17,7 +17,7 @@ from fastcdpr.papers.cdfp.aux_figures import paper_wind_values
 from fastcdpr.workflow.scorecard import MEASURES, register_all
 from fastcdpr.papers.cdfp import aux_study as sa
 from fastcdpr.papers.cdfp.settings import (Auxiliary, LPSettings, MapGrid, PlanarBranch, SLSQPSettings, Sweep,
-                                           planar_robot)
+                                           WindSettings, planar_robot, wind_readings_from_config)
 from fastcdpr.papers.cdfp.study import margins_table
 from tests.conftest import ROOT, SCHEMA, edited
 
@@ -187,47 +187,47 @@ def test_sweep_table_shape_noise_and_determinism(cdfp_section, cdfp):
 
 
 def test_wind_settings_merge_and_readings(cdfp_section):
-    s = sa.wind_settings(cdfp_section["wind"], cdfp_section["sweep"])
-    assert s["drag_coefficient"] == cdfp_section["wind"]["davenport"]["drag_coefficient"]
-    assert s["servo_noise_N"] == cdfp_section["sweep"]["servo_noise_N"] and "readings" not in s
-    r = sa.wind_settings(cdfp_section["wind"], cdfp_section["sweep"], {"name": "x", "seeds": 3, "law": "linear", "dt_s": 0.1})
-    assert r["law"] == "linear" and r["dt_s"] == 0.1 and "seeds" not in r and "name" not in r
+    s = WindSettings.from_config(cdfp_section["wind"], cdfp_section["sweep"])
+    assert s.drag_coefficient == cdfp_section["wind"]["davenport"]["drag_coefficient"]
+    assert s.servo_noise_N == cdfp_section["sweep"]["servo_noise_N"] and s.seed == cdfp_section["wind"]["seed"]
+    r = WindSettings.from_config(cdfp_section["wind"], cdfp_section["sweep"], {"name": "x", "seeds": 3, "law": "linear", "dt_s": 0.1})
+    assert r.law == "linear" and r.dt_s == 0.1 and r.duration_s == s.duration_s
     with pytest.raises(KeyError, match="colour"):
-        sa.wind_settings(cdfp_section["wind"], cdfp_section["sweep"], {"name": "x", "colour": 1})
-    assert "servo_noise_N" not in sa.wind_settings({"mean_speed_ms": 20.7, "davenport": cdfp_section["wind"]["davenport"]})
+        WindSettings.from_config(cdfp_section["wind"], cdfp_section["sweep"], {"name": "x", "colour": 1})
+    assert np.isnan(WindSettings.from_config({"mean_speed_ms": 20.7, "davenport": cdfp_section["wind"]["davenport"]}).servo_noise_N)
 
 
 def test_davenport_table_round_trip(small_wind):
-    s = sa.wind_settings(small_wind)
+    s = WindSettings.from_config(small_wind)
     t = sa.davenport_fit_table(s, plot_points=50)
     assert set(t["element"]) == {"curve", "num", "den", "zero", "pole", "summary"}
-    assert (t["element"] == "curve").sum() == 50 and (t["element"] == "pole").sum() == s["filter_poles"]
+    assert (t["element"] == "curve").sum() == 50 and (t["element"] == "pole").sum() == s.filter_poles
     filt = sa.filter_from_table(t)
     ref = sa.fit_filter(s).filter
     np.testing.assert_allclose(filt.num, ref.num)
     np.testing.assert_allclose(filt.den, ref.den)
-    assert filt.frequency_unit == s["frequency_unit"]
+    assert filt.frequency_unit == s.frequency_unit
     summary = t[t["element"] == "summary"].iloc[0]
-    assert summary["sigma_u_ms"] == pytest.approx(np.sqrt(6 * s["drag_coefficient"]) * s["mean_speed_ms"])
+    assert summary["sigma_u_ms"] == pytest.approx(np.sqrt(6 * s.drag_coefficient) * s.mean_speed_ms)
     curve = t[t["element"] == "curve"]
     assert curve["in_fit_band"].any() and not curve["in_fit_band"].all()
 
 
 def test_wind_model_reference_force(small_wind):
-    s = sa.wind_settings(small_wind)
+    s = WindSettings.from_config(small_wind)
     m = sa.wind_model(s)
-    assert 0.5 * m.rho_cd * m.area_m2 * s["reference_speed_ms"] ** 2 == pytest.approx(s["reference_force_N"])
+    assert 0.5 * m.rho_cd * m.area_m2 * s.reference_speed_ms ** 2 == pytest.approx(s.reference_force_N)
     assert m.direction_rate == pytest.approx(np.deg2rad(1.0))
 
 
 def test_wind_tables(cdfp_section, cdfp, small_wind):
-    s = sa.wind_settings(small_wind, cdfp_section["sweep"])
+    s = WindSettings.from_config(small_wind, cdfp_section["sweep"])
     filt = sa.fit_filter(s).filter
     run = sa.run_wind(cdfp, Auxiliary.from_config(cdfp_section["auxiliary"]), s, filt, [0], keep=True)
     w = sa.wind_table(run, sa.wind_model(s))
-    T = int(round(s["duration_s"] / s["dt_s"]))
+    T = int(round(s.duration_s / s.dt_s))
     assert len(w) == 3 * T and sorted(w["branches"].unique()) == [0, 1, 3]
-    np.testing.assert_allclose(w["wind_speed_ms"], s["mean_speed_ms"] + w["gust_ms"])
+    np.testing.assert_allclose(w["wind_speed_ms"], s.mean_speed_ms + w["gust_ms"])
     np.testing.assert_allclose(np.hypot(w["wind_fx_kN"], w["wind_fy_kN"]), w["wind_force_kN"])
     a = w[w["branches"] == 0].reset_index(drop=True)
     b = w[w["branches"] == 3].reset_index(drop=True)
@@ -246,7 +246,8 @@ def test_wind_tables(cdfp_section, cdfp, small_wind):
 
 def test_readings_table(cdfp_section, cdfp, small_wind):
     wind = dict(small_wind, readings=[{"name": "base"}, {"name": "linear", "law": "linear", "seeds": 1}])
-    r = sa.readings_table(cdfp, Auxiliary.from_config(cdfp_section["auxiliary"]), wind, cdfp_section["sweep"], seeds=2)
+    readings = wind_readings_from_config(wind, cdfp_section["sweep"])
+    r = sa.readings_table(cdfp, Auxiliary.from_config(cdfp_section["auxiliary"]), readings, seeds=2)
     assert list(dict.fromkeys(r["reading"])) == ["base", "linear"]
     assert (r.loc[r["order"] == 0, "change"] == 0).all()
     assert set(r.loc[r["order"] == 1, "seeds"]) == {1} and set(r.loc[r["order"] == 0, "seeds"]) == {2}
@@ -256,11 +257,11 @@ def test_readings_table(cdfp_section, cdfp, small_wind):
 
 def test_readings_share_a_filter_only_where_its_inputs_agree(small_wind):
     # the readings fit one filter per filter_inputs value, the arguments of the fit itself
-    s = sa.wind_settings(small_wind)
-    same = dict(s, law="linear")  # a reading the fit does not read
+    s = WindSettings.from_config(small_wind)
+    same = replace(s, law="linear")  # a reading the fit does not read
     assert sa.filter_inputs(same) == sa.filter_inputs(s)
     np.testing.assert_array_equal(sa.fit_filter(same).filter.den, sa.fit_filter(s).filter.den)
-    other = dict(s, drag_coefficient=2 * s["drag_coefficient"])
+    other = replace(s, drag_coefficient=2 * s.drag_coefficient)
     assert sa.filter_inputs(other) != sa.filter_inputs(s)
     assert not np.array_equal(sa.fit_filter(other).filter.num, sa.fit_filter(s).filter.num)
 

@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from fastcdpr.workflow.shards import gathered_config, seed_study_shard, shard_key, shard_starts, shard_units
-from fastcdpr.papers.cdfp.settings import Auxiliary
+from fastcdpr.papers.cdfp.settings import Auxiliary, WindSettings
 from fastcdpr.papers.ufm.settings import Disturbance, MassScan, TiltSearch
 
 
@@ -44,7 +44,7 @@ def test_wind_ensemble_in_shards_equals_one_job(cdfp_section, cdfp):
     wind = copy.deepcopy(cdfp_section["wind"])
     wind.update(duration_s=60.0, dt_s=0.5, burn_in_s=20.0)
     wind["davenport"].update(fit_points=60)
-    s = sa.wind_settings(wind, cdfp_section["sweep"])
+    s = WindSettings.from_config(wind, cdfp_section["sweep"])
     filt = sa.fit_filter(s).filter
 
     def table(seeds):

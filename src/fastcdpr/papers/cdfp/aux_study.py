@@ -23,7 +23,8 @@ from fastcdpr.papers.cdfp import branches as cb
 from fastcdpr.papers.cdfp import wind as wd
 from fastcdpr.core import wrench_sets as ws
 from fastcdpr.papers.cdfp.mechanism import CDFP, PlanarCSPR
-from fastcdpr.papers.cdfp.settings import Auxiliary, LPSettings, OneBranch, PlanarBranch, SLSQPSettings, Sweep, ThreeBranches
+from fastcdpr.papers.cdfp.settings import (Auxiliary, LPSettings, OneBranch, PlanarBranch, SLSQPSettings, Sweep,
+                                           ThreeBranches, WindReading, WindSettings)
 from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_table
 from fastcdpr.core.ties import first_maximum
 
@@ -257,47 +258,22 @@ def sweep_table(cdfp: CDFP, auxiliary: Auxiliary, sweep: Sweep, workers: int = 1
 
 # --------------------------------------------------------------------------- wind (sec. 5, Figs. 15(d)-(f), 16)
 
-READING_KEYS = ("drag_coefficient", "frequency_unit", "filter_poles", "scaling", "law", "dt_s", "servo_noise",
-                "servo_noise_kind", "reoptimize_branch_forces", "burn_in_s", "mean_speed_ms")  # fmt: skip
+def spectrum(s: WindSettings) -> wd.DavenportSpectrum:
+    return wd.DavenportSpectrum(s.mean_speed_ms, s.drag_coefficient, s.length_scale_m)
 
 
-def wind_settings(wind: dict, servo: dict | None = None, reading: dict | None = None) -> dict:
-    """One flat mapping of the wind run's settings: ``cdfp.wind`` (or the part of it a rule
-    receives; rules that read the fitted filter from its table get no ``davenport``) with its
-    ``davenport`` keys lifted, the servo noise (``servo``:
-    ``servo_noise_N``, ``servo_noise_kind`` of ``cdfp.sweep``) and the overrides of one
-    ``reading`` (keys of :data:`READING_KEYS`)."""
-    s = {k: v for k, v in wind.items() if k not in ("davenport", "readings")}
-    s.update(wind.get("davenport", {}))
-    if servo is not None:
-        s["servo_noise_N"] = float(servo["servo_noise_N"])
-        s["servo_noise_kind"] = servo["servo_noise_kind"]
-    for k, v in (reading or {}).items():
-        if k in ("name", "seeds"):
-            continue
-        if k not in READING_KEYS:
-            raise KeyError(f"wind reading {reading.get('name')!r}: unknown key {k!r}")
-        s[k] = v
-    return s
-
-
-def spectrum(s: dict) -> wd.DavenportSpectrum:
-    return wd.DavenportSpectrum(float(s["mean_speed_ms"]), float(s["drag_coefficient"]), float(s["length_scale_m"]))
-
-
-def filter_inputs(s: dict) -> tuple:
+def filter_inputs(s: WindSettings) -> tuple:
     """The arguments of the gust-filter fit of settings ``s`` (hashable: settings with equal
     inputs share one fit)."""
-    return (spectrum(s), int(s["filter_poles"]), float(s["fit_f_min_hz"]), float(s["fit_f_max_hz"]),
-            int(s["fit_points"]), s["frequency_unit"])
+    return (spectrum(s), s.filter_poles, s.fit_f_min_hz, s.fit_f_max_hz, s.fit_points, s.frequency_unit)
 
 
-def fit_filter(s: dict) -> wd.FilterFit:
+def fit_filter(s: WindSettings) -> wd.FilterFit:
     """The rational gust filter fitted to the Davenport spectrum of settings ``s``."""
     return wd.fit_davenport_filter(*filter_inputs(s))
 
 
-def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
+def davenport_fit_table(s: WindSettings, plot_points: int = 300) -> pd.DataFrame:
     """The Davenport spectrum and its fitted filter (``cdfp_davenport_fit.png``): ``element``
     ``curve`` (``freq_hz``, target and fitted one-sided PSD per Hz, from a decade below to a
     decade above the fit band), ``num`` / ``den`` (``power`` of s, ``coefficient``: H(s) =
@@ -305,11 +281,11 @@ def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
     (rad/s) and ``summary`` (fit errors in dB, variance ratio, sigma_u, the constants)."""
     sp = spectrum(s)
     fit = fit_filter(s)
-    f = np.geomspace(float(s["fit_f_min_hz"]) / 10, float(s["fit_f_max_hz"]) * 10, plot_points)
+    f = np.geomspace(s.fit_f_min_hz / 10, s.fit_f_max_hz * 10, plot_points)
     target, fitted = wd.spectrum_curves(sp, fit.filter, f)
     rows = [pd.DataFrame({"element": "curve", "index": np.arange(len(f)), "freq_hz": f, "target_psd": target,
                           "filter_psd": fitted,
-                          "in_fit_band": (f >= float(s["fit_f_min_hz"])) & (f <= float(s["fit_f_max_hz"]))})]
+                          "in_fit_band": (f >= s.fit_f_min_hz) & (f <= s.fit_f_max_hz)})]
     for name, poly in (("num", fit.filter.num), ("den", fit.filter.den)):
         p = np.asarray(poly, float)
         rows.append(pd.DataFrame({"element": name, "index": np.arange(len(p)), "power": len(p) - 1 - np.arange(len(p)),
@@ -321,7 +297,7 @@ def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
         "element": "summary", "index": 0, "max_error_db": fit.max_error_db, "rms_error_db": fit.rms_error_db,
         "variance_ratio": fit.variance_ratio, "sigma_u_ms": float(np.sqrt(sp.variance)),
         "mean_speed_ms": sp.mean_speed, "drag_coefficient": sp.drag_coefficient, "length_scale_m": sp.length_scale,
-        "frequency_unit": s["frequency_unit"], "filter_poles": int(s["filter_poles"]),
+        "frequency_unit": s.frequency_unit, "filter_poles": s.filter_poles,
     }]))  # fmt: skip
     frame = pd.concat(rows, ignore_index=True)
     frame["element"] = frame["element"].astype("string")
@@ -330,14 +306,15 @@ def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
     return frame
 
 
-def wind_rule_inputs(params, fit_path: str | None, davenport_path: str) -> tuple[CDFP, dict, dict, wd.GustFilter]:
+def wind_rule_inputs(params, fit_path: str | None, davenport_path: str) -> tuple[CDFP, dict, WindSettings, wd.GustFilter]:
     """What every wind rule starts from: the adopted CDFP and geometry (the fit's table at
-    ``fit_path`` when the geometry is fitted), the flat wind settings and the fitted filter."""
+    ``fit_path`` when the geometry is fitted), the wind settings and the fitted filter."""
     from fastcdpr.core.io import read_parquet
 
     cdfp, geometry = adopted_cdfp(params.model, params.pitch_schedule, params.geometry,
                                   read_parquet(fit_path)[0] if fit_path else None)
-    return cdfp, geometry, wind_settings(params.wind, params.servo), filter_from_table(read_parquet(davenport_path)[0])
+    settings = WindSettings.from_config(params.wind, params.servo)
+    return cdfp, geometry, settings, filter_from_table(read_parquet(davenport_path)[0])
 
 
 def filter_from_table(frame: pd.DataFrame) -> wd.GustFilter:
@@ -347,33 +324,32 @@ def filter_from_table(frame: pd.DataFrame) -> wd.GustFilter:
     return wd.GustFilter(coef("num"), coef("den"), unit)
 
 
-def wind_model(s: dict) -> wd.WindModel:
+def wind_model(s: WindSettings) -> wd.WindModel:
     """The wind of settings ``s``; rho C_d from the reference force at the reference speed."""
-    U, A = float(s["mean_speed_ms"]), float(s["area_m2"])
-    rho_cd = wd.rho_cd_from_force(float(s["reference_force_N"]), float(s["reference_speed_ms"]), A)
-    return wd.WindModel(U, A, rho_cd,
-                        float(np.deg2rad(s["direction_start_deg"])), float(np.deg2rad(s["direction_rate_deg_s"])))
+    U, A = s.mean_speed_ms, s.area_m2
+    rho_cd = wd.rho_cd_from_force(s.reference_force_N, s.reference_speed_ms, A)
+    return wd.WindModel(U, A, rho_cd, float(np.deg2rad(s.direction_start_deg)), float(np.deg2rad(s.direction_rate_deg_s)))
 
 
-def wind_schemes(cdfp: CDFP, auxiliary: Auxiliary, s: dict) -> list[wd.Scheme]:
+def wind_schemes(cdfp: CDFP, auxiliary: Auxiliary, s: WindSettings) -> list[wd.Scheme]:
     """The three schemes at the held pose with their pre-calculated (no-wind) branch forces."""
     sets = branch_sets(auxiliary, cdfp.weight_N)
     mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
-    return wd.prepare_schemes(cdfp, float(np.deg2rad(s["theta_deg"])), float(np.deg2rad(s["zenith_deg"])),
+    return wd.prepare_schemes(cdfp, float(np.deg2rad(s.theta_deg)), float(np.deg2rad(s.zenith_deg)),
                               [(name, sets[name]) for name, _ in SCHEMES], mmi_min)
 
 
 def run_wind(
-    cdfp: CDFP, auxiliary: Auxiliary, s: dict, filt: wd.GustFilter, seeds: Sequence[int], keep: bool
+    cdfp: CDFP, auxiliary: Auxiliary, s: WindSettings, filt: wd.GustFilter, seeds: Sequence[int], keep: bool
 ) -> wd.WindRun:
-    """:func:`fastcdpr.papers.cdfp.wind.simulate_wind` with the settings ``s`` (:func:`wind_settings`); the
+    """:func:`fastcdpr.papers.cdfp.wind.simulate_wind` with the settings ``s``; the
     "share below" statistic uses the model's lower tension bound (1 kN, sec. 4.1)."""
     mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     return wd.simulate_wind(
-        cdfp, wind_model(s), filt, float(np.deg2rad(s["theta_deg"])), float(np.deg2rad(s["zenith_deg"])),
-        wind_schemes(cdfp, auxiliary, s), seeds, float(s["duration_s"]), float(s["dt_s"]),
-        float(s["servo_noise_N"]) if s["servo_noise"] else 0.0, burn_in_s=float(s["burn_in_s"]), scaling=s["scaling"],
-        law=s["law"], noise_kind=s["servo_noise_kind"], reoptimize=bool(s["reoptimize_branch_forces"]),
+        cdfp, wind_model(s), filt, float(np.deg2rad(s.theta_deg)), float(np.deg2rad(s.zenith_deg)),
+        wind_schemes(cdfp, auxiliary, s), seeds, s.duration_s, s.dt_s,
+        s.servo_noise_N if s.servo_noise else 0.0, burn_in_s=s.burn_in_s, scaling=s.scaling,
+        law=s.law, noise_kind=s.servo_noise_kind, reoptimize=s.reoptimize_branch_forces,
         mmi_min=mmi_min, keep=keep,
     )  # fmt: skip
 
@@ -435,23 +411,22 @@ def spread(frame: pd.DataFrame, by: Sequence[str] = ("branches",)) -> pd.DataFra
     return out
 
 
-def readings_table(cdfp: CDFP, auxiliary: Auxiliary, wind: dict, servo: dict, seeds: int) -> pd.DataFrame:
-    """Each reading of ``wind['readings']`` (overrides of the wind settings, optionally its own
-    ``seeds`` count): the ensemble spread (:func:`spread`) of every statistic per scheme over
-    seeds 0..n-1, and how the median moved from the first reading (``change``)."""
+def readings_table(cdfp: CDFP, auxiliary: Auxiliary, readings: Sequence[WindReading], seeds: int) -> pd.DataFrame:
+    """Each of the ``readings`` (overrides of the wind settings, optionally its own seed
+    count, else ``seeds``): the ensemble spread (:func:`spread`) of every statistic per scheme
+    over seeds 0..n-1, and how the median moved from the first reading (``change``)."""
     parts, filters = [], {}
-    for k, reading in enumerate(wind["readings"]):
-        s = wind_settings(wind, servo, reading)
-        n = int(reading.get("seeds", seeds))
+    for k, reading in enumerate(readings):
+        s = reading.settings
+        n = seeds if reading.seeds is None else reading.seeds
         key = filter_inputs(s)
         if key not in filters:  # readings that leave the spectrum and its fit alone share one filter
             filters[key] = fit_filter(s).filter
         run = run_wind(cdfp, auxiliary, s, filters[key], range(n), keep=False)
         sp = spread(ensemble_table(run, range(n)))
-        overrides = ", ".join(f"{key} = {v}" for key, v in reading.items() if key not in ("name", "seeds"))
-        sp.insert(0, "reading", reading["name"])
+        sp.insert(0, "reading", reading.name)
         sp.insert(1, "order", k)
-        sp.insert(2, "overrides", overrides or "(none)")
+        sp.insert(2, "overrides", reading.overrides)
         parts.append(sp)
     out = pd.concat(parts, ignore_index=True)
     base = out[out["order"] == 0].set_index(["branches", "statistic"])["median"]
@@ -546,7 +521,7 @@ def _best_time(call, repeats: int) -> float:
 
 
 def aux_timing_table(
-    cdfp: CDFP, auxiliary: Auxiliary, maps_theta_zenith: tuple, s: dict, filt: wd.GustFilter, seeds: int, repeats: int,
+    cdfp: CDFP, auxiliary: Auxiliary, maps_theta_zenith: tuple, s: WindSettings, filt: wd.GustFilter, seeds: int, repeats: int,
     workers: int,
 ) -> pd.DataFrame:
     """Wall time (best of ``repeats``) of the issue-7 computations: the one-branch map (exact),

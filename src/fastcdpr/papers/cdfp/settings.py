@@ -174,3 +174,79 @@ class Sweep:
         return cls(float(sweep["theta_deg"]), float(sweep["zenith_start_deg"]), float(sweep["zenith_end_deg"]),
                    tuple(float(r) for r in sweep["rates_deg_s"]), float(sweep["dt_s"]), float(sweep["servo_noise_N"]),
                    str(sweep["servo_noise_kind"]), int(sweep["seed"]), float(sweep["jump_grid_deg"]))
+
+
+READING_KEYS = ("drag_coefficient", "frequency_unit", "filter_poles", "scaling", "law", "dt_s", "servo_noise",
+                "servo_noise_kind", "reoptimize_branch_forces", "burn_in_s", "mean_speed_ms")  # fmt: skip
+_TEXT, _FLAG, _COUNT = ("law", "scaling", "frequency_unit", "servo_noise_kind"), ("servo_noise",
+                        "reoptimize_branch_forces"), ("seed", "filter_poles", "fit_points")
+
+
+@dataclass(frozen=True)
+class WindSettings:
+    """One wind run (sec. 5, Figs. 15(d)-(f), 16): ``cdfp.wind`` with its ``davenport`` keys
+    lifted (the spectrum and its filter fit), the servo noise of ``cdfp.sweep`` and the
+    overrides of one reading (:data:`READING_KEYS`). A rule passes only the keys it reads (the
+    rules that take the fitted filter from its table get no ``davenport``): the others are
+    NaN or None, and any use of them shows."""
+
+    mean_speed_ms: float
+    theta_deg: float = math.nan
+    zenith_deg: float = math.nan
+    area_m2: float = math.nan
+    reference_force_N: float = math.nan
+    reference_speed_ms: float = math.nan
+    direction_start_deg: float = math.nan
+    direction_rate_deg_s: float = math.nan
+    duration_s: float = math.nan
+    dt_s: float = math.nan
+    burn_in_s: float = math.nan
+    law: str | None = None
+    scaling: str | None = None
+    reoptimize_branch_forces: bool | None = None
+    servo_noise: bool | None = None
+    seed: int | None = None
+    servo_noise_N: float = math.nan
+    servo_noise_kind: str | None = None
+    length_scale_m: float = math.nan
+    drag_coefficient: float = math.nan
+    frequency_unit: str | None = None
+    filter_poles: int | None = None
+    fit_f_min_hz: float = math.nan
+    fit_f_max_hz: float = math.nan
+    fit_points: int | None = None
+
+    @classmethod
+    def from_config(cls, wind: dict, servo: dict | None = None, reading: dict | None = None) -> "WindSettings":
+        """From ``cdfp.wind`` (or its part a rule passes), the sweep's servo noise ``servo``
+        (``servo_noise_N``, ``servo_noise_kind``) and one ``reading`` of ``cdfp.wind.readings``."""
+        flat = {k: v for k, v in wind.items() if k in cls.__dataclass_fields__} | dict(wind.get("davenport", {}))
+        if servo is not None:
+            flat |= {"servo_noise_N": servo["servo_noise_N"], "servo_noise_kind": servo["servo_noise_kind"]}
+        for k, v in (reading or {}).items():
+            if k in ("name", "seeds"):
+                continue
+            if k not in READING_KEYS:
+                raise KeyError(f"wind reading {reading.get('name')!r}: unknown key {k!r}")
+            flat[k] = v
+        kind = lambda k: str if k in _TEXT else bool if k in _FLAG else int if k in _COUNT else float  # noqa: E731
+        return cls(**{k: kind(k)(v) for k, v in flat.items()})
+
+
+@dataclass(frozen=True)
+class WindReading:
+    """One entry of ``cdfp.wind.readings``: its ``name``, its own ``seeds`` count (None: the
+    rule's), the overrides as written (``overrides``, for the table) and the run's settings."""
+
+    name: str
+    seeds: int | None
+    overrides: str
+    settings: WindSettings
+
+
+def wind_readings_from_config(wind: dict, servo: dict) -> list[WindReading]:
+    """The readings of ``cdfp.wind.readings``, each with its :class:`WindSettings`."""
+    return [WindReading(str(r["name"]), None if "seeds" not in r else int(r["seeds"]),
+                        ", ".join(f"{k} = {v}" for k, v in r.items() if k not in ("name", "seeds")) or "(none)",
+                        WindSettings.from_config(wind, servo, r))
+            for r in wind["readings"]]
