@@ -51,6 +51,9 @@ def jobs(study, aux, c: dict) -> dict:
     filt = aux.fit_filter(build(c["wind"], servo)).filter
     fit = {k: v for k, v in c["fit"].items() if k != "profiles"}
     best = {k: c["geometry"][k] for k in study.GEOMETRY_KEYS}
+    profiles = (c["constraints"], c["fit"])
+    if hasattr(study, "GeometryFit"):  # this revision's fit takes typed settings (older ones dicts)
+        fit, profiles = study.GeometryFit.from_config(fit, c["constraints"]), (study.GeometryFit.from_config(c["fit"], c["constraints"]),)
     shard_seeds = range(min(int(c["wind"]["ensemble_seeds"]), config()["shards"]["cdfp_wind_ensemble_seeds"]))  # the first job
     lp = branches | {"slsqp": c["auxiliary"]["slsqp"], "lp": c["auxiliary"]["lp"]}
     if hasattr(aux, "Auxiliary"):  # this revision's studies take typed settings (older ones dicts)
@@ -59,7 +62,7 @@ def jobs(study, aux, c: dict) -> dict:
         "cdfp_margins": lambda: study.margins_study(cd, maps),
         "cdfp_geometry_fit": lambda: study.geometry_fit_tables(c["model"], c["pitch_schedule"], c["constraints"], fit, grid),
         "cdfp_geometry_profiles": lambda: study.geometry_profile_table(
-            c["model"], c["pitch_schedule"], c["constraints"], c["fit"], grid, best),
+            c["model"], c["pitch_schedule"], *profiles, grid, best),
         "cdfp_aux_margins": lambda: aux.aux_margins_study(cd, lp, *study.pose_grid_deg(grid)),
         "cdfp_aux_timings": lambda: aux.aux_timing_table(
             cd, branches, study.pose_grid_deg(grid), s, filt, int(c["wind"]["ensemble_seeds"]),

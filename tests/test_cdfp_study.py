@@ -16,7 +16,7 @@ from fastcdpr.workflow.config import ConfigError, check_config
 from fastcdpr.papers.cdfp.mechanism import cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.workflow.scorecard import MEASURES, register_all
 from fastcdpr.papers.cdfp import study as st
-from fastcdpr.papers.cdfp.settings import MapGrid, planar_robot
+from fastcdpr.papers.cdfp.settings import FitTargets, GeometryFit, MapGrid, planar_robot
 from tests.conftest import SCHEMA, edited
 
 
@@ -179,7 +179,7 @@ def test_aws_summary_table(cdfp):
 
 def test_residual_table_and_fundamental_direction():
     stats = {k: 1.1 for k in st.STAT_NAMES} | {"weak_gap_mg": 0.01, "weakest_theta": np.deg2rad(156.0)}
-    targets = {k: 1.0 for k in st.STAT_NAMES} | {"weak_theta_deg": 30.0, "fmi_min_50_mg": 0.5}
+    targets = FitTargets(**({k: 1.0 for k in st.STAT_NAMES} | {"weak_theta_deg": 30.0, "fmi_min_50_mg": 0.5}))
     f = st.residual_table(stats, stats, targets)
     assert len(f) == len(st.STAT_NAMES) + 2
     r = f.set_index("statistic")
@@ -202,7 +202,7 @@ def _small_fit(cdfp_section):
                layouts=[[60.0, [5, 0, 1, 2, 3, 4]], [60.0, [1, 2, 3, 4, 5, 0]]], starts=[[3.3, 2.6, 1.98, 7.0, 11.7]])
     fit["profiles"] = {"points": 2, "angle_half_width_deg": 2.0, "max_nfev": 2}
     maps = MapGrid(50.0, theta_step_deg=10.0, zenith_step_deg=10.0)
-    return fit, maps  # fmt: skip
+    return GeometryFit.from_config(fit, cdfp_section["constraints"]), maps  # fmt: skip
 
 
 def test_geometry_fit_tables_pick_the_best_admissible(cdfp_section):
@@ -218,7 +218,7 @@ def test_geometry_fit_tables_pick_the_best_admissible(cdfp_section):
 
 def test_geometry_profile_table(cdfp_section):
     fit, maps = _small_fit(cdfp_section)
-    f = st.geometry_profile_table(cdfp_section["model"], cdfp_section["pitch_schedule"], cdfp_section["constraints"], fit, maps,
+    f = st.geometry_profile_table(cdfp_section["model"], cdfp_section["pitch_schedule"], fit, maps,
                                   cdfp_section["geometry"])  # fmt: skip
     assert list(dict.fromkeys(f["parameter"])) == ["r1_m", "distance_m", "phi1_deg", "phi2_deg"]  # r2 is held
     assert (f.groupby("parameter")["is_best"].sum() == 1).all()

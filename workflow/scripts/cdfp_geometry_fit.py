@@ -2,12 +2,13 @@
 
 from fastcdpr.core.io import write_parquet
 from fastcdpr.workflow.logs import log_to
-from fastcdpr.papers.cdfp.settings import MapGrid
+from fastcdpr.papers.cdfp.settings import GeometryFit, MapGrid
 from fastcdpr.papers.cdfp.study import geometry_fit_tables
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
-candidates, residuals = geometry_fit_tables(p.model, p.pitch_schedule, p.constraints, p.fit, MapGrid.from_config(p.maps))
+candidates, residuals = geometry_fit_tables(p.model, p.pitch_schedule, p.constraints,
+                                           GeometryFit.from_config(p.fit, p.constraints), MapGrid.from_config(p.maps))
 log.info("candidates:\n%s", candidates.to_string())
 log.info("residuals of the best geometry:\n%s", residuals.to_string())
 write_parquet(candidates, snakemake.output.fit, dict(p.items()))

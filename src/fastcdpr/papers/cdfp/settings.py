@@ -5,9 +5,9 @@ mechanism (:meth:`fastcdpr.papers.cdfp.mechanism.CDFP.from_config`, ``targets_fr
 :mod:`.config_checks` and :mod:`.work`, which check and size the config itself)."""
 
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
-from fastcdpr.papers.cdfp.mechanism import PlanarCSPR
+from fastcdpr.papers.cdfp.mechanism import CDFPTargets, GeometryBounds, PlanarCSPR, bounds_from_config, targets_from_config
 
 
 @dataclass(frozen=True)
@@ -250,3 +250,70 @@ def wind_readings_from_config(wind: dict, servo: dict) -> list[WindReading]:
                         ", ".join(f"{k} = {v}" for k, v in r.items() if k not in ("name", "seeds")) or "(none)",
                         WindSettings.from_config(wind, servo, r))
             for r in wind["readings"]]
+
+
+@dataclass(frozen=True)
+class FitTargets:
+    """``cdfp.fit.targets``: the statistics of sec. 4.1 / 5 the geometry is fitted to, as the
+    config writes them (mg, mgr, N; the weakest direction in deg)."""
+
+    fmi_max_mg: float
+    mmi_max_mgr: float
+    fmi_mean_50_mg: float
+    fmi_min_50_mg: float
+    fmi_std_50_mg: float
+    mmi_mean_50_mgr: float
+    mmi_min_50_mgr: float
+    mmi_std_50_mgr: float
+    min_tension_N: float
+    weak_theta_deg: float
+
+    @classmethod
+    def from_config(cls, targets: dict) -> "FitTargets":
+        return cls(**{name: float(targets[name]) for name in cls.__dataclass_fields__})
+
+    @property
+    def statistics(self) -> CDFPTargets:
+        """The fit's targets (:class:`~fastcdpr.papers.cdfp.mechanism.CDFPTargets`, the direction in rad)."""
+        return targets_from_config(asdict(self))
+
+
+@dataclass(frozen=True)
+class GeometryProfiles:
+    """``cdfp.fit.profiles``: ``points`` values per parameter (angles within
+    +-``angle_half_width_deg`` of the best), each refit within ``max_nfev`` residuals."""
+
+    points: int
+    angle_half_width_deg: float
+    max_nfev: int
+
+
+@dataclass(frozen=True)
+class GeometryFit:
+    """``cdfp.fit`` (or the part a rule passes) with the Appendix spacing of
+    ``cdfp.constraints``: the targets, the bounds, the candidate layouts (anchor offset in
+    deg, pairing) and starts (r1, r2, distance in m, phi1, phi2 in deg), the fit grid (deg),
+    the least-squares budget and the profiles."""
+
+    targets: FitTargets
+    bounds: GeometryBounds
+    theta_step_deg: float
+    zenith_step_deg: float
+    layouts: tuple[tuple[float, tuple[int, ...]], ...] = ()
+    starts: tuple[tuple[float, ...], ...] = ()
+    max_nfev: int | None = None
+    profiles: GeometryProfiles | None = None
+
+    @classmethod
+    def from_config(cls, fit: dict, constraints: dict) -> "GeometryFit":
+        prof = fit.get("profiles")
+        return cls(
+            FitTargets.from_config(fit["targets"]),
+            bounds_from_config({**fit["bounds"], "min_spacing_m": constraints["min_spacing_m"]}),
+            float(fit["theta_step_deg"]), float(fit["zenith_step_deg"]),
+            tuple((float(offset), tuple(int(i) for i in pairing)) for offset, pairing in fit.get("layouts", ())),
+            tuple(tuple(float(v) for v in start) for start in fit.get("starts", ())),
+            None if "max_nfev" not in fit else int(fit["max_nfev"]),
+            None if prof is None else GeometryProfiles(int(prof["points"]), float(prof["angle_half_width_deg"]),
+                                                       int(prof["max_nfev"])),
+        )

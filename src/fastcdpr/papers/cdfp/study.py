@@ -23,16 +23,14 @@ from fastcdpr.papers.cdfp.mechanism import (
     STAT_NAMES,
     CDFPGeometry,
     PlanarCSPR,
-    bounds_from_config,
     cdfp_statics,
     cdfp_statistics,
     fit_geometry,
     grid_rad,
-    targets_from_config,
     unique_tensions,
 )
 from fastcdpr.core.ties import idxmin
-from fastcdpr.papers.cdfp.settings import MapGrid
+from fastcdpr.papers.cdfp.settings import FitTargets, GeometryFit, MapGrid
 
 GEOMETRY_KEYS = ("r1_m", "r2_m", "distance_m", "phi1_deg", "phi2_deg", "anchor_offset_deg", "pairing")
 FIT_NAMES = ("r1", "r2", "distance", "phi1", "phi2")  # CDFPGeometry fields the fit varies
@@ -207,19 +205,17 @@ def _polygon_order(points: np.ndarray) -> np.ndarray:
 # --------------------------------------------------------------------------- geometry fit (Table A1)
 
 
-def _fit_inputs(model, pitch_schedule, constraints, fit, start_geometry=None):
+def _fit_inputs(model, pitch_schedule, fit: GeometryFit, start_geometry=None):
     """Targets, bounds, candidate layouts (only without ``start_geometry``), the base CDFP
     (whose geometry the fit replaces) and the fit's direction grid."""
-    targets = targets_from_config(fit["targets"])
-    bounds = bounds_from_config({**fit["bounds"], "min_spacing_m": constraints["min_spacing_m"]})
     layouts = None
     if start_geometry is None:
-        layouts = [(float(np.deg2rad(off)), tuple(int(i) for i in pairing)) for off, pairing in fit["layouts"]]
-        s = fit["starts"][0]
-        start_geometry = dict(zip(FIT_KEYS, s)) | {"anchor_offset_deg": fit["layouts"][0][0], "pairing": fit["layouts"][0][1]}
+        layouts = [(float(np.deg2rad(off)), pairing) for off, pairing in fit.layouts]
+        offset, pairing = fit.layouts[0]
+        start_geometry = dict(zip(FIT_KEYS, fit.starts[0])) | {"anchor_offset_deg": offset, "pairing": pairing}
     base = build_cdfp(model, pitch_schedule, start_geometry)
-    theta = grid_rad(fit["theta_step_deg"], 360.0, False)
-    return targets, bounds, layouts, base, theta
+    theta = grid_rad(fit.theta_step_deg, 360.0, False)
+    return fit.targets.statistics, fit.bounds, layouts, base, theta
 
 
 def _start_rad(start: Sequence[float]) -> tuple[float, ...]:
@@ -228,10 +224,10 @@ def _start_rad(start: Sequence[float]) -> tuple[float, ...]:
 
 
 def geometry_fit_tables(
-    model: dict, pitch_schedule: dict, constraints: dict, fit: dict, maps: MapGrid
+    model: dict, pitch_schedule: dict, constraints: dict, fit: GeometryFit, maps: MapGrid
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Reconstruct Table A1: fit (r1, r2, distance, phi1, phi2) for every candidate layout
-    ``(anchor_offset, pairing)`` of ``fit['layouts']`` from every start of ``fit['starts']``
+    ``(anchor_offset, pairing)`` of ``fit.layouts`` from every start of ``fit.starts``
     to the sec. 4.1 / 5 statistics (:func:`fastcdpr.papers.cdfp.mechanism.fit_geometry`), within the
     Appendix constraints.
 
@@ -243,12 +239,12 @@ def geometry_fit_tables(
     residuals (the weak-direction term is the FMI gap at the target direction, in units of the
     target minimum FMI; the weakest direction is reduced to [0, 60] deg by the D3 symmetry)."""
     zmax = float(np.deg2rad(maps.zenith_max_deg))
-    zenith = grid_rad(fit["zenith_step_deg"], maps.zenith_max_deg, True)
-    targets, bounds, layouts, base, theta = _fit_inputs(model, pitch_schedule, constraints, fit)
+    zenith = grid_rad(fit.zenith_step_deg, maps.zenith_max_deg, True)
+    targets, bounds, layouts, base, theta = _fit_inputs(model, pitch_schedule, fit)
     rows = []
     for li, layout in enumerate(layouts):
-        for si, start in enumerate(progress(fit["starts"], f"fit layout {li + 1}/{len(layouts)}", every=1)):
-            res = fit_geometry(base, targets, bounds, [layout], [_start_rad(start)], theta, zenith, zmax, fit["max_nfev"])
+        for si, start in enumerate(progress(fit.starts, f"fit layout {li + 1}/{len(layouts)}", every=1)):
+            res = fit_geometry(base, targets, bounds, [layout], [_start_rad(start)], theta, zenith, zmax, fit.max_nfev)
             geom = geometry_to_config(res.geometry)
             errors = cdfp_geometry_errors(geom, constraints, "fit")
             s1, s2 = res.geometry.min_spacing()
@@ -267,7 +263,7 @@ def geometry_fit_tables(
     full_theta = grid_rad(maps.theta_step_deg, 360.0, False)
     full_zenith = grid_rad(maps.zenith_step_deg, maps.zenith_max_deg, True)
     on_map = cdfp_statistics(cd, full_theta, full_zenith, targets.weak_theta, zmax)
-    return cand, residual_table(on_fit, on_map, fit["targets"])
+    return cand, residual_table(on_fit, on_map, fit.targets)
 
 
 STAT_UNITS = {"fmi_max_mg": "mg", "mmi_max_mgr": "mgr", "fmi_mean_50_mg": "mg", "fmi_min_50_mg": "mg",
@@ -275,20 +271,20 @@ STAT_UNITS = {"fmi_max_mg": "mg", "mmi_max_mgr": "mgr", "fmi_mean_50_mg": "mg", 
               "min_tension_N": "N"}  # fmt: skip
 
 
-def residual_table(on_fit: dict, on_map: dict, targets: dict) -> pd.DataFrame:
+def residual_table(on_fit: dict, on_map: dict, targets: FitTargets) -> pd.DataFrame:
     """Paper vs ours for each fitted statistic (:data:`STAT_NAMES`) and the weak-direction
     term, on the fit grid and the full map grid; ``residual_*`` = (ours - paper) / paper."""
     rows = []
     for k in STAT_NAMES:
-        paper = float(targets[k])
+        paper = getattr(targets, k)
         rows.append({"statistic": k, "unit": STAT_UNITS[k], "paper": paper, "ours_fit_grid": on_fit[k],
                      "ours_map": on_map[k], "residual_fit_grid": (on_fit[k] - paper) / paper,
                      "residual_map": (on_map[k] - paper) / paper})
-    fmin = float(targets["fmi_min_50_mg"])
+    fmin = targets.fmi_min_50_mg
     rows.append({"statistic": "weak_direction_gap", "unit": "mg", "paper": 0.0,
                  "ours_fit_grid": on_fit["weak_gap_mg"], "ours_map": on_map["weak_gap_mg"],
                  "residual_fit_grid": on_fit["weak_gap_mg"] / fmin, "residual_map": on_map["weak_gap_mg"] / fmin})
-    rows.append({"statistic": "weakest_theta_deg", "unit": "deg", "paper": float(targets["weak_theta_deg"]),
+    rows.append({"statistic": "weakest_theta_deg", "unit": "deg", "paper": targets.weak_theta_deg,
                  "ours_fit_grid": fundamental_direction(np.rad2deg(on_fit["weakest_theta"])),
                  "ours_map": fundamental_direction(np.rad2deg(on_map["weakest_theta"])), "residual_fit_grid": np.nan,
                  "residual_map": np.nan})
@@ -312,18 +308,18 @@ def profile_values(best: float, lo: float, hi: float, points: int, half_width: f
 
 
 def geometry_profile_table(
-    model: dict, pitch_schedule: dict, constraints: dict, fit: dict, maps: MapGrid, best: dict
+    model: dict, pitch_schedule: dict, fit: GeometryFit, maps: MapGrid, best: dict
 ) -> pd.DataFrame:
     """Profiles of the fit cost: for each fitted parameter (lower < upper bound), hold it at
-    ``fit['profiles']['points']`` values (lengths over their bounds, angles within
+    ``fit.profiles.points`` values (lengths over their bounds, angles within
     +-``angle_half_width_deg`` of the best) and refit the others (``profiles.max_nfev``),
     walking outwards from the best geometry ``best`` with warm starts. A flat profile means a
     parameter the statistics do not pin down. Columns: parameter, value (``unit``), the profile
     cost and its ratio to the best cost, and the refitted geometry."""
-    prof = fit["profiles"]
+    prof = fit.profiles
     zmax = float(np.deg2rad(maps.zenith_max_deg))
-    zenith = grid_rad(fit["zenith_step_deg"], maps.zenith_max_deg, True)
-    targets, bounds, _, base, theta = _fit_inputs(model, pitch_schedule, constraints, fit, best)
+    zenith = grid_rad(fit.zenith_step_deg, maps.zenith_max_deg, True)
+    targets, bounds, _, base, theta = _fit_inputs(model, pitch_schedule, fit, best)
     layout = (float(np.deg2rad(best["anchor_offset_deg"])), tuple(best["pairing"]))
     x_best = _start_rad([best[k] for k in FIT_KEYS])
     rows = []
@@ -333,14 +329,14 @@ def geometry_profile_table(
         if lo == hi:
             continue
         angle = name.startswith("phi")
-        half = float(np.deg2rad(prof["angle_half_width_deg"])) if angle else None
-        values = profile_values(x_best[i], lo, hi, prof["points"], half)
+        half = float(np.deg2rad(prof.angle_half_width_deg)) if angle else None
+        values = profile_values(x_best[i], lo, hi, prof.points, half)
         k0 = int(np.argmin(np.abs(values - x_best[i])))
         results = {}  # value -> (cost, refitted geometry)
 
         def refit(v, start, name=name):
             fixed = replace(bounds, **{name: (float(v), float(v))})
-            res = fit_geometry(base, targets, fixed, [layout], [start], theta, zenith, zmax, prof["max_nfev"])
+            res = fit_geometry(base, targets, fixed, [layout], [start], theta, zenith, zmax, prof.max_nfev)
             g = res.geometry
             results[float(v)] = (res.cost, g)
             return [g.r1, g.r2, g.distance, g.phi1, g.phi2]
