@@ -37,27 +37,39 @@ IMPORTS = {  # what each job's script imports before its library call
 def jobs(study, aux, c: dict) -> dict:
     """{job: call} for one revision's ``studies.cdfp`` and ``studies.cdfp_aux`` modules."""
     cd, _ = aux.adopted_cdfp(c["model"], c["pitch_schedule"], c["geometry"], None)
-    grid = {k: c["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")}
+    grid, maps = {k: c["maps"][k] for k in ("theta_step_deg", "zenith_step_deg", "zenith_max_deg")}, c["maps"]
+    if hasattr(study, "MapGrid"):  # this revision's studies take the typed grid (older ones a dict)
+        grid, maps = study.MapGrid.from_config(grid), study.MapGrid.from_config(maps)
     branches = {k: c["auxiliary"][k] for k in ("mmi_min_mgr", "one_branch", "three_branches")}
     servo = {k: c["sweep"][k] for k in ("servo_noise_N", "servo_noise_kind")}
     wind = {k: v for k, v in c["wind"].items() if k not in ("davenport", "ensemble_seeds", "readings_seeds", "readings")}
-    s = aux.wind_settings(wind, servo)
-    filt = aux.fit_filter(aux.wind_settings(c["wind"], servo)).filter
+    settings = getattr(aux, "WindSettings", None)  # this revision's wind settings are typed (older ones a dict)
+    build = settings.from_config if settings else aux.wind_settings
+    if settings:
+        from fastcdpr.papers.cdfp.settings import wind_readings_from_config as readings
+    s = build(wind, servo)
+    filt = aux.fit_filter(build(c["wind"], servo)).filter
     fit = {k: v for k, v in c["fit"].items() if k != "profiles"}
     best = {k: c["geometry"][k] for k in study.GEOMETRY_KEYS}
+    profiles = (c["constraints"], c["fit"])
+    if hasattr(study, "GeometryFit"):  # this revision's fit takes typed settings (older ones dicts)
+        fit, profiles = study.GeometryFit.from_config(fit, c["constraints"]), (study.GeometryFit.from_config(c["fit"], c["constraints"]),)
     shard_seeds = range(min(int(c["wind"]["ensemble_seeds"]), config()["shards"]["cdfp_wind_ensemble_seeds"]))  # the first job
     lp = branches | {"slsqp": c["auxiliary"]["slsqp"], "lp": c["auxiliary"]["lp"]}
+    if hasattr(aux, "Auxiliary"):  # this revision's studies take typed settings (older ones dicts)
+        branches, lp = aux.Auxiliary.from_config(branches), aux.Auxiliary.from_config(lp)
     return {
-        "cdfp_margins": lambda: study.margins_study(cd, c["maps"]),
+        "cdfp_margins": lambda: study.margins_study(cd, maps),
         "cdfp_geometry_fit": lambda: study.geometry_fit_tables(c["model"], c["pitch_schedule"], c["constraints"], fit, grid),
         "cdfp_geometry_profiles": lambda: study.geometry_profile_table(
-            c["model"], c["pitch_schedule"], c["constraints"], c["fit"], grid, best),
+            c["model"], c["pitch_schedule"], *profiles, grid, best),
         "cdfp_aux_margins": lambda: aux.aux_margins_study(cd, lp, *study.pose_grid_deg(grid)),
         "cdfp_aux_timings": lambda: aux.aux_timing_table(
             cd, branches, study.pose_grid_deg(grid), s, filt, int(c["wind"]["ensemble_seeds"]),
             int(c["auxiliary"]["timing_repeats"]), c["auxiliary"]["lp"]["workers"]),
         "cdfp_wind_readings": lambda: aux.readings_table(
-            cd, branches, c["wind"], servo, int(c["wind"]["readings_seeds"])),
+            cd, branches, *([readings(c["wind"], servo)] if settings else [c["wind"], servo]),
+            int(c["wind"]["readings_seeds"])),
         "cdfp_wind": lambda: aux.wind_table(aux.run_wind(cd, branches, s, filt, [0], keep=True), aux.wind_model(s)),
         "cdfp_wind_ensemble_shard": lambda: aux.ensemble_table(
             aux.run_wind(cd, branches, s, filt, shard_seeds, keep=False), shard_seeds),

@@ -29,6 +29,7 @@ from fastcdpr.papers.ufm import disturbance  # noqa: E402
 from fastcdpr.papers.ufm import disturbance_study as study  # noqa: E402
 from fastcdpr.papers.ufm.mechanism import UFM  # noqa: E402
 from fastcdpr.papers.ufm.platform_stiffness import rest_state, stiffness  # noqa: E402
+from fastcdpr.papers.ufm.settings import Disturbance  # noqa: E402
 from fastcdpr.workflow.shards import seed_study_shard, shard_key  # noqa: E402
 
 BEFORE = "04e736f"  # main before issue 23's stiffness and disturbance-search work
@@ -54,7 +55,8 @@ def main() -> None:
     old_euler = reference("core.rotations", BEFORE).euler_matrix
     design = ufm_config["designs"][settings["design"]]
     ufm, old_ufm = UFM.from_config(ufm_config["model"], design), old["mechanism"].UFM.from_config(ufm_config["model"], design)
-    model, old_model = study.elastic_model(ufm, settings), old["disturbance_study"].elastic_model(old_ufm, settings)
+    typed = Disturbance.from_config(settings)  # the current code takes typed settings, the revision before a dict
+    model, old_model = study.elastic_model(ufm, typed), old["disturbance_study"].elastic_model(old_ufm, settings)
     old_robot = replace(old["robot"].ufm_model(old_ufm), ea=np.full(6, old_model.ea_N))
     print(f"{'':52s} {'now':>11s} {BEFORE:>11s} {'ratio':>8s}")
 
@@ -78,7 +80,8 @@ def main() -> None:
             note=f"(before: generic {times['generic'] / times['ufm']:.2f}x the UFM kernel)")
 
     # one rung of the seed study: its azimuths, one seed's wrench sets, the rung of the answer
-    seeded = seed_study_shard(settings, shard_key(0, args.seeds, settings["seed_study"]["seeds"]))
+    seeded = seed_study_shard(typed, shard_key(0, args.seeds, settings["seed_study"]["seeds"]))
+    old_seeded = settings | {"seed": seeded.seed, "seed_study": settings["seed_study"] | {"seeds": seeded.seed_study_seeds}}
     table = study.seed_study_table(ufm, seeded, args.phi)
     first = table[table.seed == settings["seed"]]
     theta_deg = first.theta_deg.to_numpy()
@@ -109,9 +112,9 @@ def main() -> None:
     row(f"exact worst case, {theta.size} azimuths at {args.phi:g} deg", times["now"], times["before"],
         note=f"moved by {moved:.1e} (bisection rtol 1e-8)")
 
-    old_table = old["disturbance_study"].seed_study_table(old_ufm, seeded, args.phi)
+    old_table = old["disturbance_study"].seed_study_table(old_ufm, old_seeded, args.phi)
     times = best_interleaved({"now": lambda: study.seed_study_table(ufm, seeded, args.phi),
-                              "before": lambda: old["disturbance_study"].seed_study_table(old_ufm, seeded, args.phi)},
+                              "before": lambda: old["disturbance_study"].seed_study_table(old_ufm, old_seeded, args.phi)},
                              rounds=2, clock=CPU)
     same = table.drop(columns="worst_case_norm_F_mg").equals(old_table.drop(columns="worst_case_norm_F_mg"))
     worst = np.max(np.abs(table.worst_case_norm_F_mg / old_table.worst_case_norm_F_mg - 1))

@@ -11,10 +11,12 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 import fastcdpr as fc
-from fastcdpr.workflow.config import ConfigError, cdfp_geometry_errors, check_config
+from fastcdpr.papers.cdfp.constraints import cdfp_geometry_errors
+from fastcdpr.workflow.config import ConfigError, check_config
 from fastcdpr.papers.cdfp.mechanism import cdfp_model, cdfp_poses, cdfp_statics
 from fastcdpr.workflow.scorecard import MEASURES, register_all
 from fastcdpr.papers.cdfp import study as st
+from fastcdpr.papers.cdfp.settings import FitTargets, GeometryFit, MapGrid, planar_robot
 from tests.conftest import SCHEMA, edited
 
 
@@ -45,7 +47,7 @@ def test_geometry_round_trip_and_adoption(cdfp_section, cdfp):
 
 
 def test_planar_example_table(cdfp_section):
-    f = st.planar_example_table(cdfp_section["planar_example"])
+    f = st.planar_example_table(planar_robot(cdfp_section["planar_example"]))
     count = f["element"].value_counts()
     assert count["vertex"] == 8 and count["facet"] == 6 and count["state"] == 1
     faces = f[f["element"] == "face"]
@@ -69,7 +71,7 @@ def test_planar_example_table(cdfp_section):
 
 def test_planar_example_outside_the_aws(cdfp_section):
     heavy = dict(cdfp_section["planar_example"], weight_N=400.0)  # more than three 40 N cables can hold
-    state = st.planar_example_table(heavy).query("element == 'state'").iloc[0]
+    state = st.planar_example_table(planar_robot(heavy)).query("element == 'state'").iloc[0]
     assert not bool(state["feasible"]) and state["margin"] < 0 and state["fmi_method2_N"] < 0
 
 
@@ -125,7 +127,7 @@ def test_method1_table_matches_method2(cdfp):
 
 
 def test_grids_and_subgrid():
-    theta, zenith = st.pose_grid_deg({"theta_step_deg": 1.0, "zenith_step_deg": 2.5, "zenith_max_deg": 50.0})
+    theta, zenith = st.pose_grid_deg(MapGrid(50.0, theta_step_deg=1.0, zenith_step_deg=2.5))
     assert theta[0] == 0 and theta[-1] == 359 and len(theta) == 360 and 30.0 in theta
     assert zenith[-1] == 50.0 and len(zenith) == 21
     t1, z1 = st.subgrid_deg(theta, zenith, 30.0, 10.0)
@@ -133,8 +135,8 @@ def test_grids_and_subgrid():
 
 
 def test_margins_study_and_zenith_statistics(cdfp):
-    maps = {"theta_step_deg": 30.0, "zenith_step_deg": 25.0, "zenith_max_deg": 50.0,
-            "method1_theta_step_deg": 120.0, "method1_zenith_step_deg": 50.0}  # fmt: skip
+    maps = MapGrid(50.0, theta_step_deg=30.0, zenith_step_deg=25.0, method1_theta_step_deg=120.0,
+                   method1_zenith_step_deg=50.0)
     f = st.margins_study(cdfp, maps)
     assert (f["method"] == "II").sum() == 12 * 3 and (f["method"] == "I").sum() == 3 * 2
     s = st.zenith_statistics(f, 50.0)
@@ -177,7 +179,7 @@ def test_aws_summary_table(cdfp):
 
 def test_residual_table_and_fundamental_direction():
     stats = {k: 1.1 for k in st.STAT_NAMES} | {"weak_gap_mg": 0.01, "weakest_theta": np.deg2rad(156.0)}
-    targets = {k: 1.0 for k in st.STAT_NAMES} | {"weak_theta_deg": 30.0, "fmi_min_50_mg": 0.5}
+    targets = FitTargets(**({k: 1.0 for k in st.STAT_NAMES} | {"weak_theta_deg": 30.0, "fmi_min_50_mg": 0.5}))
     f = st.residual_table(stats, stats, targets)
     assert len(f) == len(st.STAT_NAMES) + 2
     r = f.set_index("statistic")
@@ -199,8 +201,8 @@ def _small_fit(cdfp_section):
     fit.update(theta_step_deg=10.0, zenith_step_deg=10.0, max_nfev=3,
                layouts=[[60.0, [5, 0, 1, 2, 3, 4]], [60.0, [1, 2, 3, 4, 5, 0]]], starts=[[3.3, 2.6, 1.98, 7.0, 11.7]])
     fit["profiles"] = {"points": 2, "angle_half_width_deg": 2.0, "max_nfev": 2}
-    maps = {"theta_step_deg": 10.0, "zenith_step_deg": 10.0, "zenith_max_deg": 50.0}
-    return fit, maps  # fmt: skip
+    maps = MapGrid(50.0, theta_step_deg=10.0, zenith_step_deg=10.0)
+    return GeometryFit.from_config(fit, cdfp_section["constraints"]), maps  # fmt: skip
 
 
 def test_geometry_fit_tables_pick_the_best_admissible(cdfp_section):
@@ -216,7 +218,7 @@ def test_geometry_fit_tables_pick_the_best_admissible(cdfp_section):
 
 def test_geometry_profile_table(cdfp_section):
     fit, maps = _small_fit(cdfp_section)
-    f = st.geometry_profile_table(cdfp_section["model"], cdfp_section["pitch_schedule"], cdfp_section["constraints"], fit, maps,
+    f = st.geometry_profile_table(cdfp_section["model"], cdfp_section["pitch_schedule"], fit, maps,
                                   cdfp_section["geometry"])  # fmt: skip
     assert list(dict.fromkeys(f["parameter"])) == ["r1_m", "distance_m", "phi1_deg", "phi2_deg"]  # r2 is held
     assert (f.groupby("parameter")["is_best"].sum() == 1).all()
@@ -230,7 +232,7 @@ def test_geometry_profile_table(cdfp_section):
 
 
 def test_timing_table_and_markdown(cdfp):
-    maps = {"theta_step_deg": 60.0, "zenith_step_deg": 25.0, "zenith_max_deg": 50.0}
+    maps = MapGrid(50.0, theta_step_deg=60.0, zenith_step_deg=25.0)
     f = st.timing_table(cdfp, [[30.0, 50.0]], maps, repeats=1)
     assert set(f["method"]) == {"I", "II"} and (f["seconds_per_pose"] > 0).all()
     text = st.timing_markdown(f)

@@ -199,7 +199,7 @@ def test_first_order_worst_case_tends_to_the_rigid_cable_limit(optimised):
     theta, phi = np.radians([20.0, 90.0]), np.radians(50.0)
     rest = rest_state(stiff, theta, phi)
     wc = D.worst_case(stiff, rest, RATIO, iterations=1)
-    a = statics(ufm_model(optimised), ufm_poses({"z_p": optimised.design.z_p}, theta, phi)).A
+    a = statics(ufm_model(optimised), ufm_poses(optimised.design.z_p, theta, phi)).A
     inv = np.linalg.inv(a)  # dT/dDeltaF = -N^-1
     s_rigid, _, _ = critical_direction(-inv, rest.tension, RATIO)
     np.testing.assert_allclose(wc.first_order_N, s_rigid, rtol=1e-4)
@@ -310,7 +310,7 @@ def test_the_generic_stiffness_in_zyx_angles_is_the_platform_stiffness(model, re
     pose = rest.pose + displaced * np.random.default_rng(5).normal(0.0, [0.02] * 3 + [0.01] * 3, rest.pose.shape)
     k_zyx, dt_zyx, t = stiffness(model, rest, pose)
     robot = replace(ufm_model(model.ufm), ea=np.full(6, model.ea_N))
-    base = ufm_poses({"z_p": model.ufm.design.z_p}, THETA, np.radians(50.0)).base_rotation
+    base = ufm_poses(model.ufm.design.z_p, THETA, np.radians(50.0)).base_rotation
     small = elastic_stiffness(robot, Poses(pose[:, :3], euler_matrix("ZYX", pose[:, 3:]), base), t)
     el = in_zyx_angles(small, pose[:, 3:])
     k = el.stiffness.copy()

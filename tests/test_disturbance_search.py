@@ -15,6 +15,7 @@ from fastcdpr.core.robots.model import statics
 from fastcdpr.papers.ufm import disturbance as D
 from fastcdpr.papers.ufm.disturbance_study import elastic_model
 from fastcdpr.papers.ufm.platform_stiffness import rest_state
+from fastcdpr.papers.ufm.settings import Disturbance
 from fastcdpr.workflow.tolerances import DISTURBANCE
 from tests.conftest import ROOT
 
@@ -94,7 +95,7 @@ def test_the_ufms_worst_case_is_todays(config, optimised):
     settings = config["ufm"]["disturbance"]
     table = pd.read_parquet(ROOT / "tests" / "baseline" / "ufm" / "disturbance.parquet")
     table = table[(table.method == "worst_case") & table.theta_deg.isin([0.0, 40.0, 130.0, 250.0])]
-    model = elastic_model(optimised, settings)
+    model = elastic_model(optimised, Disturbance.from_config(settings))
     assert len(table) == 8
     for phi, rows in table.groupby("phi_deg"):
         wc = D.worst_case(model, rest_state(model, np.radians(rows.theta_deg.to_numpy()), np.radians(phi)),

@@ -22,8 +22,10 @@ from fastcdpr.core import auxiliary as aux
 from fastcdpr.papers.cdfp import branches as cb
 from fastcdpr.papers.cdfp import wind as wd
 from fastcdpr.core import wrench_sets as ws
-from fastcdpr.papers.cdfp.mechanism import CDFP
-from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_table, planar_robot
+from fastcdpr.papers.cdfp.mechanism import CDFP, PlanarCSPR
+from fastcdpr.papers.cdfp.settings import (Auxiliary, LPSettings, OneBranch, PlanarBranch, SLSQPSettings, Sweep,
+                                           ThreeBranches, WindReading, WindSettings)
+from fastcdpr.papers.cdfp.study import adopted_geometry, build_cdfp, margins_table
 from fastcdpr.core.ties import first_maximum
 from fastcdpr.core.timing import best_time
 
@@ -44,27 +46,25 @@ def adopted_cdfp(model: dict, pitch_schedule: dict, geometry_param, fit: pd.Data
 # --------------------------------------------------------------------------- branch sets from config
 
 
-def one_branch(section: dict, weight_N: float) -> cb.UPSBranches:
-    """The UPS branch of sec. 4.2 from ``cdfp.auxiliary.one_branch`` (bounds in mg)."""
-    return cb.single_branch(
-        float(section["base_height_m"]), float(section["ee_height_m"]),
-        float(section["force_min_mg"]) * weight_N, float(section["force_max_mg"]) * weight_N,
-    )  # fmt: skip
+def one_branch(branch: OneBranch, weight_N: float) -> cb.UPSBranches:
+    """The UPS branch of sec. 4.2 (bounds in mg of ``weight_N``)."""
+    return cb.single_branch(branch.base_height_m, branch.ee_height_m, branch.force_min_mg * weight_N,
+                            branch.force_max_mg * weight_N)
 
 
-def three_branches(section: dict, weight_N: float) -> cb.UPSBranches:
-    """The three UPS branches of sec. 4.3 from ``cdfp.auxiliary.three_branches``."""
+def three_branches(branches: ThreeBranches, weight_N: float) -> cb.UPSBranches:
+    """The three UPS branches of sec. 4.3 (bounds in mg of ``weight_N``)."""
+    b = branches
     return cb.ring_branches(
-        float(section["base_radius_m"]), float(section["base_height_m"]), float(section["ee_radius_m"]),
-        float(section["ee_height_m"]), np.deg2rad(section["base_azimuths_deg"]), np.deg2rad(section["ee_azimuths_deg"]),
-        float(section["force_min_mg"]) * weight_N, float(section["force_max_mg"]) * weight_N,
+        b.base_radius_m, b.base_height_m, b.ee_radius_m, b.ee_height_m, np.deg2rad(b.base_azimuths_deg),
+        np.deg2rad(b.ee_azimuths_deg), b.force_min_mg * weight_N, b.force_max_mg * weight_N,
     )  # fmt: skip
 
 
-def branch_sets(auxiliary: dict, weight_N: float) -> dict[str, cb.UPSBranches | None]:
+def branch_sets(auxiliary: Auxiliary, weight_N: float) -> dict[str, cb.UPSBranches | None]:
     """{scheme name: branches} for the schemes of :data:`SCHEMES` (``none`` -> None)."""
-    return {"none": None, "one": one_branch(auxiliary["one_branch"], weight_N),
-            "three": three_branches(auxiliary["three_branches"], weight_N)}  # fmt: skip
+    return {"none": None, "one": one_branch(auxiliary.one_branch, weight_N),
+            "three": three_branches(auxiliary.three_branches, weight_N)}  # fmt: skip
 
 
 def _force_columns(forces: np.ndarray, weight_N: float) -> dict:
@@ -88,8 +88,8 @@ def branch_map_table(
     zenith_deg: np.ndarray,
     optimizer: str,
     mmi_min_Nm: float,
-    lp: dict | None = None,
-    slsqp: dict | None = None,
+    lp: LPSettings = LPSettings(),
+    slsqp: SLSQPSettings = SLSQPSettings(),
 ) -> pd.DataFrame:
     """FMI / MMI (method II) at the optimal branch forces on ``theta_deg`` x ``zenith_deg``
     (one row per pose, theta slowest; the columns of :func:`margins_table` with ``branches``
@@ -98,27 +98,26 @@ def branch_map_table(
     met MMI >= ``mmi_min_Nm`` and membership; where it cannot, the forces maximise the MMI).
 
     ``optimizer``: ``"exact"`` (one branch, :func:`fastcdpr.core.auxiliary.optimize_one_branch`),
-    ``"lp"`` (any count, :func:`~fastcdpr.core.auxiliary.optimize_branches_lp`, options ``lp``:
-    warm_start, workers, tol) or ``"slsqp"`` (the paper's penalty formulation solved locally,
-    options ``slsqp``: start_mg, maxiter, ftol). Column ``optimizer`` records it."""
+    ``"lp"`` (any count, :func:`~fastcdpr.core.auxiliary.optimize_branches_lp`, options ``lp``)
+    or ``"slsqp"`` (the paper's penalty formulation solved locally, options ``slsqp``). Column
+    ``optimizer`` records it."""
     td, zd = np.meshgrid(np.asarray(theta_deg, float), np.asarray(zenith_deg, float), indexing="ij")
     am, Wa, _ = cb.cdfp_affine_margins(cdfp, branches, np.deg2rad(td), np.deg2rad(zd))
     lo, hi, mg = branches.force_min_N, branches.force_max_N, cdfp.weight_N
     if optimizer == "exact":
         opt = aux.optimize_one_branch(am, lo, hi, mmi_min_Nm)
     elif optimizer == "lp":
-        lp = lp or {}
-        opt = aux.optimize_branches_lp(am, lo, hi, mmi_min_Nm, mg, workers=int(lp.get("workers", 1)),
-                                       warm_start=bool(lp.get("warm_start", True)), tol=float(lp.get("tol", 1e-9)))
+        opt = aux.optimize_branches_lp(am, lo, hi, mmi_min_Nm, mg, workers=lp.workers, warm_start=lp.warm_start,
+                                       tol=lp.tol)
     elif optimizer == "slsqp":
-        slsqp = slsqp or {}
-        start = np.asarray(slsqp.get("start_mg", [0.0] * branches.count), float)[: branches.count] * mg
+        start_mg = [0.0] * branches.count if slsqp.start_mg is None else slsqp.start_mg
+        start = np.asarray(start_mg, float)[: branches.count] * mg
         shape = am.slack0.shape[:-1]
         forces = np.zeros(shape + (branches.count,))
         for idx in np.ndindex(*shape):
             pose = aux.AffineMargins(*(np.asarray(v)[idx] for v in am))
-            forces[idx] = aux.slsqp_branches_pose(pose, lo, hi, mmi_min_Nm, mg, start, int(slsqp.get("maxiter", 100)),
-                                                  float(slsqp.get("ftol", 1e-6)))[0]
+            forces[idx] = aux.slsqp_branches_pose(pose, lo, hi, mmi_min_Nm, mg, start, slsqp.maxiter,
+                                                  slsqp.ftol)[0]
         ind = aux.indices_at_forces(am, forces)
         opt = aux.BranchOptimum(forces, ind.fmi, ind.mmi, ind.feasible & (ind.mmi >= mmi_min_Nm))
     else:
@@ -131,18 +130,18 @@ def branch_map_table(
     return frame
 
 
-def aux_margins_study(cdfp: CDFP, auxiliary: dict, theta_deg: np.ndarray, zenith_deg: np.ndarray) -> pd.DataFrame:
+def aux_margins_study(cdfp: CDFP, auxiliary: Auxiliary, theta_deg: np.ndarray, zenith_deg: np.ndarray) -> pd.DataFrame:
     """Figs. 12 and 14: one branch by the exact optimum and three branches by the LP on the
     whole grid, three branches by SLSQP on the zenith rings ``auxiliary.slsqp.zeniths_deg``."""
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     sets = branch_sets(auxiliary, cdfp.weight_N)
     parts = [
         branch_map_table(cdfp, sets["one"], theta_deg, zenith_deg, "exact", mmi_min),
-        branch_map_table(cdfp, sets["three"], theta_deg, zenith_deg, "lp", mmi_min, lp=auxiliary["lp"]),
+        branch_map_table(cdfp, sets["three"], theta_deg, zenith_deg, "lp", mmi_min, lp=auxiliary.lp),
     ]
-    rings = np.asarray(auxiliary["slsqp"]["zeniths_deg"], float)
+    rings = np.asarray(auxiliary.slsqp.zeniths_deg, float)
     if rings.size:
-        parts.append(branch_map_table(cdfp, sets["three"], theta_deg, rings, "slsqp", mmi_min, slsqp=auxiliary["slsqp"]))
+        parts.append(branch_map_table(cdfp, sets["three"], theta_deg, rings, "slsqp", mmi_min, slsqp=auxiliary.slsqp))
     return pd.concat(parts, ignore_index=True)
 
 
@@ -174,15 +173,15 @@ def one_branch_forces(cdfp: CDFP, branch: cb.UPSBranches, theta: float, zenith: 
 
 
 def force_jump_table(
-    cdfp: CDFP, branch: cb.UPSBranches, sweep: dict, mmi_min_Nm: float, iterations: int = 30
+    cdfp: CDFP, branch: cb.UPSBranches, sweep: Sweep, mmi_min_Nm: float, iterations: int = 30
 ) -> pd.DataFrame:
     """Where the optimal one-branch force jumps along the sweep (sec. 5: "a sudden change of
-    tensions ... at 224 s"): the largest step of the force on a ``sweep['jump_grid_deg']``
+    tensions ... at 224 s"): the largest step of the force on a ``sweep.jump_grid_deg``
     zenith grid, narrowed by bisection to the discontinuity. One row per sweep rate with the
     zenith, the time from the start at that rate, and the forces 1e-4 deg on either side (kN)."""
-    theta = float(np.deg2rad(sweep["theta_deg"]))
-    z0, z1 = float(sweep["zenith_start_deg"]), float(sweep["zenith_end_deg"])
-    n = int(round(abs(z1 - z0) / float(sweep["jump_grid_deg"]))) + 1
+    theta = float(np.deg2rad(sweep.theta_deg))
+    z0, z1 = sweep.zenith_start_deg, sweep.zenith_end_deg
+    n = int(round(abs(z1 - z0) / sweep.jump_grid_deg)) + 1
     grid = np.linspace(z0, z1, n)
     f = one_branch_forces(cdfp, branch, theta, np.deg2rad(grid), mmi_min_Nm)
     steps = np.abs(np.diff(f))
@@ -201,10 +200,10 @@ def force_jump_table(
     delta = max(1e-4, 10 * (b - a))
     fa, fb = (float(v) for v in one_branch_forces(cdfp, branch, theta, np.deg2rad([zj - delta, zj + delta]), mmi_min_Nm))
     second = float(np.max(np.delete(steps, k))) if len(steps) > 1 else 0.0
-    rows = [{"rate_deg_s": float(r), "theta_deg": float(sweep["theta_deg"]), "zenith_deg": zj,
+    rows = [{"rate_deg_s": float(r), "theta_deg": sweep.theta_deg, "zenith_deg": zj,
              "time_s": abs(zj - z0) / float(r), "force_before_kN": fa / 1e3, "force_after_kN": fb / 1e3,
              "jump_kN": (fb - fa) / 1e3, "largest_other_step_kN": second / 1e3,
-             "grid_deg": float(sweep["jump_grid_deg"])} for r in sweep["rates_deg_s"]]  # fmt: skip
+             "grid_deg": sweep.jump_grid_deg} for r in sweep.rates_deg_s]  # fmt: skip
     return pd.DataFrame(rows)
 
 
@@ -216,7 +215,7 @@ def _rng(seed: int, *keys: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([int(seed), *map(int, keys)]))
 
 
-def sweep_table(cdfp: CDFP, auxiliary: dict, sweep: dict, workers: int = 1) -> pd.DataFrame:
+def sweep_table(cdfp: CDFP, auxiliary: Auxiliary, sweep: Sweep, workers: int = 1) -> pd.DataFrame:
     """Quasi-static cable tensions along the sweep of ``sweep`` (direction held, zenith from
     start to end at each of ``rates_deg_s``, every ``dt_s``) with zero / one / three branches
     (forces pre-computed: exact optimum / LP, MMI >= ``auxiliary.mmi_min_mgr``), each branch
@@ -225,17 +224,17 @@ def sweep_table(cdfp: CDFP, auxiliary: dict, sweep: dict, workers: int = 1) -> p
     ``min_tension_kN`` with noise, ``min_tension_noiseless_kN`` at the commanded forces, the
     commanded and applied forces (``force{i}_cmd_kN``, ``force{i}_applied_kN``) and whether the
     optimiser met the MMI target."""
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     sets = branch_sets(auxiliary, cdfp.weight_N)
-    theta = float(np.deg2rad(sweep["theta_deg"]))
-    z0, z1 = np.deg2rad([float(sweep["zenith_start_deg"]), float(sweep["zenith_end_deg"])])
+    theta = float(np.deg2rad(sweep.theta_deg))
+    z0, z1 = np.deg2rad([sweep.zenith_start_deg, sweep.zenith_end_deg])
     parts = []
-    for ri, rate in enumerate(sweep["rates_deg_s"]):
-        traj = cb.zenith_sweep(theta, z0, z1, float(np.deg2rad(rate)), float(sweep["dt_s"]))
+    for ri, rate in enumerate(sweep.rates_deg_s):
+        traj = cb.zenith_sweep(theta, z0, z1, float(np.deg2rad(rate)), sweep.dt_s)
         for name, count in SCHEMES:
             br = sets[name]
-            res = cb.sweep_tensions(cdfp, traj, br, mmi_min, float(sweep["servo_noise_N"]), _rng(sweep["seed"], ri, count),
-                                     sweep["servo_noise_kind"], workers)
+            res = cb.sweep_tensions(cdfp, traj, br, mmi_min, sweep.servo_noise_N, _rng(sweep.seed, ri, count),
+                                     sweep.servo_noise_kind, workers)
             if br is None:
                 clean = res.tensions
             else:
@@ -260,47 +259,22 @@ def sweep_table(cdfp: CDFP, auxiliary: dict, sweep: dict, workers: int = 1) -> p
 
 # --------------------------------------------------------------------------- wind (sec. 5, Figs. 15(d)-(f), 16)
 
-READING_KEYS = ("drag_coefficient", "frequency_unit", "filter_poles", "scaling", "law", "dt_s", "servo_noise",
-                "servo_noise_kind", "reoptimize_branch_forces", "burn_in_s", "mean_speed_ms")  # fmt: skip
+def spectrum(s: WindSettings) -> wd.DavenportSpectrum:
+    return wd.DavenportSpectrum(s.mean_speed_ms, s.drag_coefficient, s.length_scale_m)
 
 
-def wind_settings(wind: dict, servo: dict | None = None, reading: dict | None = None) -> dict:
-    """One flat mapping of the wind run's settings: ``cdfp.wind`` (or the part of it a rule
-    receives; rules that read the fitted filter from its table get no ``davenport``) with its
-    ``davenport`` keys lifted, the servo noise (``servo``:
-    ``servo_noise_N``, ``servo_noise_kind`` of ``cdfp.sweep``) and the overrides of one
-    ``reading`` (keys of :data:`READING_KEYS`)."""
-    s = {k: v for k, v in wind.items() if k not in ("davenport", "readings")}
-    s.update(wind.get("davenport", {}))
-    if servo is not None:
-        s["servo_noise_N"] = float(servo["servo_noise_N"])
-        s["servo_noise_kind"] = servo["servo_noise_kind"]
-    for k, v in (reading or {}).items():
-        if k in ("name", "seeds"):
-            continue
-        if k not in READING_KEYS:
-            raise KeyError(f"wind reading {reading.get('name')!r}: unknown key {k!r}")
-        s[k] = v
-    return s
-
-
-def spectrum(s: dict) -> wd.DavenportSpectrum:
-    return wd.DavenportSpectrum(float(s["mean_speed_ms"]), float(s["drag_coefficient"]), float(s["length_scale_m"]))
-
-
-def filter_inputs(s: dict) -> tuple:
+def filter_inputs(s: WindSettings) -> tuple:
     """The arguments of the gust-filter fit of settings ``s`` (hashable: settings with equal
     inputs share one fit)."""
-    return (spectrum(s), int(s["filter_poles"]), float(s["fit_f_min_hz"]), float(s["fit_f_max_hz"]),
-            int(s["fit_points"]), s["frequency_unit"])
+    return (spectrum(s), s.filter_poles, s.fit_f_min_hz, s.fit_f_max_hz, s.fit_points, s.frequency_unit)
 
 
-def fit_filter(s: dict) -> wd.FilterFit:
+def fit_filter(s: WindSettings) -> wd.FilterFit:
     """The rational gust filter fitted to the Davenport spectrum of settings ``s``."""
     return wd.fit_davenport_filter(*filter_inputs(s))
 
 
-def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
+def davenport_fit_table(s: WindSettings, plot_points: int = 300) -> pd.DataFrame:
     """The Davenport spectrum and its fitted filter (``cdfp_davenport_fit.png``): ``element``
     ``curve`` (``freq_hz``, target and fitted one-sided PSD per Hz, from a decade below to a
     decade above the fit band), ``num`` / ``den`` (``power`` of s, ``coefficient``: H(s) =
@@ -308,11 +282,11 @@ def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
     (rad/s) and ``summary`` (fit errors in dB, variance ratio, sigma_u, the constants)."""
     sp = spectrum(s)
     fit = fit_filter(s)
-    f = np.geomspace(float(s["fit_f_min_hz"]) / 10, float(s["fit_f_max_hz"]) * 10, plot_points)
+    f = np.geomspace(s.fit_f_min_hz / 10, s.fit_f_max_hz * 10, plot_points)
     target, fitted = wd.spectrum_curves(sp, fit.filter, f)
     rows = [pd.DataFrame({"element": "curve", "index": np.arange(len(f)), "freq_hz": f, "target_psd": target,
                           "filter_psd": fitted,
-                          "in_fit_band": (f >= float(s["fit_f_min_hz"])) & (f <= float(s["fit_f_max_hz"]))})]
+                          "in_fit_band": (f >= s.fit_f_min_hz) & (f <= s.fit_f_max_hz)})]
     for name, poly in (("num", fit.filter.num), ("den", fit.filter.den)):
         p = np.asarray(poly, float)
         rows.append(pd.DataFrame({"element": name, "index": np.arange(len(p)), "power": len(p) - 1 - np.arange(len(p)),
@@ -324,7 +298,7 @@ def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
         "element": "summary", "index": 0, "max_error_db": fit.max_error_db, "rms_error_db": fit.rms_error_db,
         "variance_ratio": fit.variance_ratio, "sigma_u_ms": float(np.sqrt(sp.variance)),
         "mean_speed_ms": sp.mean_speed, "drag_coefficient": sp.drag_coefficient, "length_scale_m": sp.length_scale,
-        "frequency_unit": s["frequency_unit"], "filter_poles": int(s["filter_poles"]),
+        "frequency_unit": s.frequency_unit, "filter_poles": s.filter_poles,
     }]))  # fmt: skip
     frame = pd.concat(rows, ignore_index=True)
     frame["element"] = frame["element"].astype("string")
@@ -333,14 +307,15 @@ def davenport_fit_table(s: dict, plot_points: int = 300) -> pd.DataFrame:
     return frame
 
 
-def wind_rule_inputs(params, fit_path: str | None, davenport_path: str) -> tuple[CDFP, dict, dict, wd.GustFilter]:
+def wind_rule_inputs(params, fit_path: str | None, davenport_path: str) -> tuple[CDFP, dict, WindSettings, wd.GustFilter]:
     """What every wind rule starts from: the adopted CDFP and geometry (the fit's table at
-    ``fit_path`` when the geometry is fitted), the flat wind settings and the fitted filter."""
+    ``fit_path`` when the geometry is fitted), the wind settings and the fitted filter."""
     from fastcdpr.core.io import read_parquet
 
     cdfp, geometry = adopted_cdfp(params.model, params.pitch_schedule, params.geometry,
                                   read_parquet(fit_path)[0] if fit_path else None)
-    return cdfp, geometry, wind_settings(params.wind, params.servo), filter_from_table(read_parquet(davenport_path)[0])
+    settings = WindSettings.from_config(params.wind, params.servo)
+    return cdfp, geometry, settings, filter_from_table(read_parquet(davenport_path)[0])
 
 
 def filter_from_table(frame: pd.DataFrame) -> wd.GustFilter:
@@ -350,33 +325,32 @@ def filter_from_table(frame: pd.DataFrame) -> wd.GustFilter:
     return wd.GustFilter(coef("num"), coef("den"), unit)
 
 
-def wind_model(s: dict) -> wd.WindModel:
+def wind_model(s: WindSettings) -> wd.WindModel:
     """The wind of settings ``s``; rho C_d from the reference force at the reference speed."""
-    U, A = float(s["mean_speed_ms"]), float(s["area_m2"])
-    rho_cd = wd.rho_cd_from_force(float(s["reference_force_N"]), float(s["reference_speed_ms"]), A)
-    return wd.WindModel(U, A, rho_cd,
-                        float(np.deg2rad(s["direction_start_deg"])), float(np.deg2rad(s["direction_rate_deg_s"])))
+    U, A = s.mean_speed_ms, s.area_m2
+    rho_cd = wd.rho_cd_from_force(s.reference_force_N, s.reference_speed_ms, A)
+    return wd.WindModel(U, A, rho_cd, float(np.deg2rad(s.direction_start_deg)), float(np.deg2rad(s.direction_rate_deg_s)))
 
 
-def wind_schemes(cdfp: CDFP, auxiliary: dict, s: dict) -> list[wd.Scheme]:
+def wind_schemes(cdfp: CDFP, auxiliary: Auxiliary, s: WindSettings) -> list[wd.Scheme]:
     """The three schemes at the held pose with their pre-calculated (no-wind) branch forces."""
     sets = branch_sets(auxiliary, cdfp.weight_N)
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
-    return wd.prepare_schemes(cdfp, float(np.deg2rad(s["theta_deg"])), float(np.deg2rad(s["zenith_deg"])),
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
+    return wd.prepare_schemes(cdfp, float(np.deg2rad(s.theta_deg)), float(np.deg2rad(s.zenith_deg)),
                               [(name, sets[name]) for name, _ in SCHEMES], mmi_min)
 
 
 def run_wind(
-    cdfp: CDFP, auxiliary: dict, s: dict, filt: wd.GustFilter, seeds: Sequence[int], keep: bool
+    cdfp: CDFP, auxiliary: Auxiliary, s: WindSettings, filt: wd.GustFilter, seeds: Sequence[int], keep: bool
 ) -> wd.WindRun:
-    """:func:`fastcdpr.papers.cdfp.wind.simulate_wind` with the settings ``s`` (:func:`wind_settings`); the
+    """:func:`fastcdpr.papers.cdfp.wind.simulate_wind` with the settings ``s``; the
     "share below" statistic uses the model's lower tension bound (1 kN, sec. 4.1)."""
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     return wd.simulate_wind(
-        cdfp, wind_model(s), filt, float(np.deg2rad(s["theta_deg"])), float(np.deg2rad(s["zenith_deg"])),
-        wind_schemes(cdfp, auxiliary, s), seeds, float(s["duration_s"]), float(s["dt_s"]),
-        float(s["servo_noise_N"]) if s["servo_noise"] else 0.0, burn_in_s=float(s["burn_in_s"]), scaling=s["scaling"],
-        law=s["law"], noise_kind=s["servo_noise_kind"], reoptimize=bool(s["reoptimize_branch_forces"]),
+        cdfp, wind_model(s), filt, float(np.deg2rad(s.theta_deg)), float(np.deg2rad(s.zenith_deg)),
+        wind_schemes(cdfp, auxiliary, s), seeds, s.duration_s, s.dt_s,
+        s.servo_noise_N if s.servo_noise else 0.0, burn_in_s=s.burn_in_s, scaling=s.scaling,
+        law=s.law, noise_kind=s.servo_noise_kind, reoptimize=s.reoptimize_branch_forces,
         mmi_min=mmi_min, keep=keep,
     )  # fmt: skip
 
@@ -438,23 +412,22 @@ def spread(frame: pd.DataFrame, by: Sequence[str] = ("branches",)) -> pd.DataFra
     return out
 
 
-def readings_table(cdfp: CDFP, auxiliary: dict, wind: dict, servo: dict, seeds: int) -> pd.DataFrame:
-    """Each reading of ``wind['readings']`` (overrides of the wind settings, optionally its own
-    ``seeds`` count): the ensemble spread (:func:`spread`) of every statistic per scheme over
-    seeds 0..n-1, and how the median moved from the first reading (``change``)."""
+def readings_table(cdfp: CDFP, auxiliary: Auxiliary, readings: Sequence[WindReading], seeds: int) -> pd.DataFrame:
+    """Each of the ``readings`` (overrides of the wind settings, optionally its own seed
+    count, else ``seeds``): the ensemble spread (:func:`spread`) of every statistic per scheme
+    over seeds 0..n-1, and how the median moved from the first reading (``change``)."""
     parts, filters = [], {}
-    for k, reading in enumerate(wind["readings"]):
-        s = wind_settings(wind, servo, reading)
-        n = int(reading.get("seeds", seeds))
+    for k, reading in enumerate(readings):
+        s = reading.settings
+        n = seeds if reading.seeds is None else reading.seeds
         key = filter_inputs(s)
         if key not in filters:  # readings that leave the spectrum and its fit alone share one filter
             filters[key] = fit_filter(s).filter
         run = run_wind(cdfp, auxiliary, s, filters[key], range(n), keep=False)
         sp = spread(ensemble_table(run, range(n)))
-        overrides = ", ".join(f"{key} = {v}" for key, v in reading.items() if key not in ("name", "seeds"))
-        sp.insert(0, "reading", reading["name"])
+        sp.insert(0, "reading", reading.name)
         sp.insert(1, "order", k)
-        sp.insert(2, "overrides", overrides or "(none)")
+        sp.insert(2, "overrides", reading.overrides)
         parts.append(sp)
     out = pd.concat(parts, ignore_index=True)
     base = out[out["order"] == 0].set_index(["branches", "statistic"])["median"]
@@ -477,9 +450,9 @@ def planar_branch_matrix(anchor_xz: np.ndarray, base_xz: np.ndarray) -> np.ndarr
     return np.array([[e[0]], [e[1]], [a[1] * e[0] - a[0] * e[1]]])
 
 
-def planar_aux_table(example: dict, branch: dict) -> pd.DataFrame:
+def planar_aux_table(robot: PlanarCSPR, branch: PlanarBranch) -> pd.DataFrame:
     """Fig. 8: the planar robot of ``cdfp.planar_example`` with one RPR branch at anchor
-    ``branch['anchor']`` (``cdfp.auxiliary.planar_branch``). The AAS is the segment
+    ``branch.anchor`` (``cdfp.auxiliary.planar_branch``). The AAS is the segment
     q0 - Wa F, F in [force_min_N, force_max_N]; along it the force cross-section of the AWS
     changes and so does the FMI (radius of the inscribed circle of the force polygon).
 
@@ -488,20 +461,19 @@ def planar_aux_table(example: dict, branch: dict) -> pd.DataFrame:
     fmi_N, mmi_Nm, feasible), ``optimum`` (the exact maximiser of the FMI within membership,
     :func:`fastcdpr.core.auxiliary.optimize_one_branch` without an MMI target), ``polygon_zero`` /
     ``polygon_optimum`` (the force polygon at F = 0 and at the optimum, method I, ordered)."""
-    robot = planar_robot(example)
     lo_t, hi_t = robot.tension_min_N, robot.tension_max_N
     A = robot.structure_matrix()
     q0 = robot.state_point() + 0.0
-    k = int(branch["anchor"])
-    Wa = planar_branch_matrix(robot.anchors[k], branch["base_m"])
+    k = branch.anchor
+    Wa = planar_branch_matrix(robot.anchors[k], branch.base_m)
     facets = ws.hyperplane_shifting(A, lo_t, hi_t)
     am = aux.affine_margins(facets, q0, Wa, n_force=2)
-    f_lo, f_hi = float(branch["force_min_N"]), float(branch["force_max_N"])
-    F = np.linspace(f_lo, f_hi, int(branch["samples"]))
+    f_lo, f_hi = branch.force_min_N, branch.force_max_N
+    F = np.linspace(f_lo, f_hi, branch.samples)
     ind = aux.indices_at_forces(am, F[:, None])
     q = q0[None, :] - F[:, None] * Wa[:, 0][None, :]
     rows = []
-    for name, pts in (("outlet", robot.outlets), ("anchor", robot.anchors), ("branch_base", [branch["base_m"]])):
+    for name, pts in (("outlet", robot.outlets), ("anchor", robot.anchors), ("branch_base", [branch.base_m])):
         for i, p in enumerate(pts):
             rows.append({"element": name, "index": i + 1, "x_m": float(p[0]), "z_m": float(p[1])})
     for i in range(len(F)):
@@ -539,7 +511,7 @@ SPEED_TARGETS = {"one-branch map": 1.0, "three-branch LP map": 60.0, "one wind r
 
 
 def aux_timing_table(
-    cdfp: CDFP, auxiliary: dict, maps_theta_zenith: tuple, s: dict, filt: wd.GustFilter, seeds: int, repeats: int,
+    cdfp: CDFP, auxiliary: Auxiliary, maps_theta_zenith: tuple, s: WindSettings, filt: wd.GustFilter, seeds: int, repeats: int,
     workers: int,
 ) -> pd.DataFrame:
     """Wall time (best of ``repeats``) of the issue-7 computations: the one-branch map (exact),
@@ -553,7 +525,7 @@ def aux_timing_table(
     td, zd = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
     th, ze = np.deg2rad(td), np.deg2rad(zd)
     sets = branch_sets(auxiliary, cdfp.weight_N)
-    mmi_min = float(auxiliary["mmi_min_mgr"]) * cdfp.moment_unit_Nm
+    mmi_min = auxiliary.mmi_min_mgr * cdfp.moment_unit_Nm
     one, three = sets["one"], sets["three"]
 
     def one_map():
