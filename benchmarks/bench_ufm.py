@@ -91,7 +91,7 @@ def main():
     searches = {"new": lambda: phi_Max_many(swarm, design_search, connected=False),
                 "both": lambda: phi_Max_many(swarm, design_search),
                 "old": lambda: old_search.phi_Max_many(old_swarm, cfg["design_search"])}
-    design_search = best_interleaved(searches, rounds=3)
+    search_times = best_interleaved(searches, rounds=3)
     if not all(np.array_equal(a, b) for a, b in zip(searches["both"](), searches["old"]())):
         raise AssertionError("phi_Max of the designs differs from the full search")
 
@@ -125,10 +125,10 @@ def main():
         ("per-pose Python loop, same model", f"{1 / loop:,.0f} poses/s", f"batched is {loop * n / batched:.0f}x faster"),
         (f"phi_max profile, {az.size} azimuths, 1e-4 deg", f"{profile_1e4:.3f} s", "< 0.5 s"),
         (f"phi_max profile, {az.size} azimuths, {search['tolerance_deg']:g} deg (config)", f"{profile:.3f} s", ""),
-        (f"phi_Max of {len(swarm)} designs (eq. (16) cost: largest only)", f"{design_search['new']:.3f} s",
-         f"{design_search['old'] / design_search['new']:.2f}x faster than the full scan ({SEARCH_REVISION})"),
-        ("  the same, both readings", f"{design_search['both']:.3f} s",
-         f"{design_search['old'] / design_search['both']:.2f}x faster"),
+        (f"phi_Max of {len(swarm)} designs (eq. (16) cost: largest only)", f"{search_times['new']:.3f} s",
+         f"{search_times['old'] / search_times['new']:.2f}x faster than the full scan ({SEARCH_REVISION})"),
+        ("  the same, both readings", f"{search_times['both']:.3f} s",
+         f"{search_times['old'] / search_times['both']:.2f}x faster"),
         ("Fig. 6 tension grid (361 x 51 poses)", f"{grid_time:.3f} s", "< 2 s"),
         (f"exact worst-case maps ({len(rests)} x {theta.size} poses)", f"{exact:.2f} s", "< 1 s"),
         *rows_slow,
