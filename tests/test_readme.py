@@ -7,6 +7,7 @@ import shutil
 
 import pytest
 
+from fastcdpr.workflow.catalogue import OUTPUTS, results_path
 from tests.conftest import ROOT
 
 BLOCKS = re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), flags=re.S)
@@ -20,8 +21,8 @@ def test_the_readme_has_its_examples():
 def test_readme_example_runs(block, tmp_path, monkeypatch):
     for folder in ("robots", "config"):
         (tmp_path / folder).symlink_to(ROOT / folder)
-    table = "ufm/phimax_preliminary.parquet"
-    (tmp_path / "results" / "ufm").mkdir(parents=True)
-    shutil.copy(ROOT / "tests" / "baseline" / table, tmp_path / "results" / table)
+    table = tmp_path / results_path("ufm_phimax")  # the table the library example reads
+    table.parent.mkdir(parents=True)
+    shutil.copy(ROOT / "tests" / "baseline" / OUTPUTS["ufm_phimax"].path, table)
     monkeypatch.chdir(tmp_path)
     exec(compile(block, "README.md", "exec"), {})
