@@ -19,7 +19,7 @@ from fastcdpr.core.timing import best_time  # noqa: E402
 
 import fastcdpr as fc  # noqa: E402
 from fastcdpr.core.robots import Poses, statics  # noqa: E402
-from fastcdpr.papers.cdfp.mechanism import cdfp_poses  # noqa: E402
+from fastcdpr.papers.cdfp.mechanism import CDFP, cdfp_poses  # noqa: E402
 from fastcdpr.core.tension_distribution import closed_form, minimum_norm  # noqa: E402
 from fastcdpr.core.wrench_sets import margin_indices  # noqa: E402
 from fastcdpr.core.wrench_set_sag import sag_margins  # noqa: E402
@@ -48,7 +48,7 @@ def main():
     th, ze = np.meshgrid(np.radians(np.arange(360.0)), np.radians(np.arange(51.0)), indexing="ij")
     section = config()["cdfp"]
     cdfp = fc.load_robot(fc.shipped_robot("cdfp"))
-    p_map = cdfp_poses(section, th, ze)
+    p_map = cdfp_poses(CDFP.from_config(section), th, ze)
     t = best_time(lambda: fc.margins(cdfp, p_map), 5)
     rows.append(("FMI/MMI map 360 x 51, CDFP (6 cables), fc.margins", th.size, t, th.size / t, "< 0.3 s"))
     st_c = statics(cdfp, p_map)

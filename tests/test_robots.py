@@ -175,12 +175,12 @@ def test_generated_cdfp_gives_todays_margin_map(config):
     cdfp = C.CDFP.from_config(section)
     theta, zenith = np.radians(np.arange(0.0, 360.0, 1.0)), np.radians(np.arange(0.0, 51.0, 1.0))
     th, ze = np.meshgrid(theta, zenith, indexing="ij")
-    ours = fc.margins(bot, cdfp_poses(section, th, ze))
+    ours = fc.margins(bot, cdfp_poses(cdfp, th, ze))
     ref = C.cdfp_index_map(cdfp, theta, zenith)
     np.testing.assert_allclose(ours.fmi, ref.fmi_N, rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(ours.mmi, ref.mmi_Nm, rtol=1e-12, atol=1e-9)
     np.testing.assert_array_equal(ours.feasible, ref.feasible)
-    np.testing.assert_allclose(fc.tensions(bot, cdfp_poses(section, th, ze)).tension, ref.tensions_N, rtol=1e-11)
+    np.testing.assert_allclose(fc.tensions(bot, cdfp_poses(cdfp, th, ze)).tension, ref.tensions_N, rtol=1e-11)
 
 
 def test_generated_cdfp_branch_matches_the_auxiliary_module(config):
@@ -195,7 +195,7 @@ def test_generated_cdfp_branch_matches_the_auxiliary_module(config):
     lever = r_bp @ np.array([0.0, 0.0, one["ee_height_m"]])  # by hand: C0 -> C pushes C away from C0
     e = np.array([0.0, 0.0, -cdfp.geometry.distance]) + lever - np.array([0.0, 0.0, one["base_height_m"]])
     e /= np.linalg.norm(e, axis=-1, keepdims=True)
-    np.testing.assert_allclose(branch_matrix(bot, cdfp_poses(section, theta, zenith))[..., 0],
+    np.testing.assert_allclose(branch_matrix(bot, cdfp_poses(cdfp, theta, zenith))[..., 0],
                                np.concatenate([e, np.cross(lever, e)], axis=-1), atol=1e-14)
     assert bot.branch_force_max[0] == pytest.approx(0.3 * cdfp.weight_N)
 

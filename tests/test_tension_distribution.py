@@ -86,11 +86,11 @@ def test_closed_form_without_active_bounds_is_the_mean_plus_pseudo_inverse(cogir
 
 
 def test_square_robots_have_one_solution_every_method_finds(config):
-    from fastcdpr.papers.cdfp.mechanism import cdfp_poses
+    from fastcdpr.papers.cdfp.mechanism import CDFP, cdfp_poses
 
     robot = fc.load_robot(fc.shipped_robot("cdfp"))
     theta, zenith = np.meshgrid(np.radians(np.arange(0.0, 360.0, 30.0)), np.radians([0.0, 25.0, 50.0]), indexing="ij")
-    p = cdfp_poses(config["cdfp"], theta, zenith)
+    p = cdfp_poses(CDFP.from_config(config["cdfp"]), theta, zenith)
     square = fc.tensions(robot, p, method="square")
     assert square.feasible.all()
     for method in ("closed_form", "minimum_norm"):
@@ -341,10 +341,10 @@ def test_a_slight_overshoot_of_t_max_is_clipped_and_a_real_one_refused(config):
     """A square robot has one solution; with t_max a hair (1e-12) below its largest tension
     the closed form accepts it at the bound (round-off), with t_max 1e-6 below it refuses it.
     (minimum_norm's gate, the wrench set's facets, has no tolerance: it refuses both.)"""
-    from fastcdpr.papers.cdfp.mechanism import cdfp_poses
+    from fastcdpr.papers.cdfp.mechanism import CDFP, cdfp_poses
 
     robot = fc.load_robot(fc.shipped_robot("cdfp"))
-    st = statics(robot, cdfp_poses(config["cdfp"], np.radians([0.0, 90.0]), np.radians([10.0, 30.0])))
+    st = statics(robot, cdfp_poses(CDFP.from_config(config["cdfp"]), np.radians([0.0, 90.0]), np.radians([10.0, 30.0])))
     exact = np.linalg.solve(st.A, st.q[..., None])[..., 0]
     top = exact.max(axis=-1, keepdims=True)
     for hi, ok in ((top * (1 - 1e-12), True), (top * (1 - 1e-6), False)):
@@ -493,11 +493,11 @@ def test_the_polish_alone_finds_the_optimum(cogiro, grid, monkeypatch):
 def test_dykstra_stops_when_its_steps_stop(config):
     """A square robot: the first projection is the solution, the next steps are 0, and each
     pose stops at the first convergence test (after 10 sweeps), not at max_iter."""
-    from fastcdpr.papers.cdfp.mechanism import cdfp_poses
+    from fastcdpr.papers.cdfp.mechanism import CDFP, cdfp_poses
     from fastcdpr.core.tension_distribution import _dykstra
 
     robot = fc.load_robot(fc.shipped_robot("cdfp"))
-    st = statics(robot, cdfp_poses(config["cdfp"], np.radians([0.0, 90.0, 200.0]), np.radians([10.0, 30.0, 45.0])))
+    st = statics(robot, cdfp_poses(CDFP.from_config(config["cdfp"]), np.radians([0.0, 90.0, 200.0]), np.radians([10.0, 30.0, 45.0])))
     res = minimum_norm(st.A, st.q, robot.tension_min, robot.tension_max)
     assert res.feasible.all() and res.iterations == 11
     lo, hi = np.broadcast_to(robot.tension_min, (3, 6)), np.broadcast_to(robot.tension_max, (3, 6))

@@ -224,12 +224,10 @@ def cdfp_model(cdfp: CDFP, branches=None) -> Robot:
     return robot_from_dict(cdfp_robot_data(cdfp, branches))
 
 
-def cdfp_poses(cdfp: "CDFP | dict", theta, zenith, offset=None) -> Poses:
+def cdfp_poses(cdfp: CDFP, theta, zenith, offset=None) -> Poses:
     """CDFP poses at direction angle ``theta`` and zenith angle (rad, broadcast): P at
     (0, 0, -distance) (+ ``offset`` (..., 3), m, e.g. the 100 mm compensation) in the base
-    frame with attitude R_BP, the base pitched by R_OB (eq (1)). ``cdfp``: a CDFP or a
-    ``cdfp`` config section."""
-    cdfp = CDFP.from_config(cdfp) if isinstance(cdfp, dict) else cdfp
+    frame with attitude R_BP, the base pitched by R_OB (eq (1))."""
     return rotated_poses(cdfp, *pitch_rotations(cdfp.schedule, theta, zenith), offset)
 
 
