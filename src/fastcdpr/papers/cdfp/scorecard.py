@@ -30,11 +30,6 @@ def _at_zenith(margins: pd.DataFrame, zenith_deg: float | None = None) -> pd.Dat
     return f[np.isclose(f["zenith_deg"], z)].sort_values("theta_deg")
 
 
-def _where_max(f: pd.DataFrame, col: str) -> str:
-    r = f.loc[ties.idxmax(f[col])]
-    return f"direction {r['theta_deg']:.0f} deg, zenith {r['zenith_deg']:.0f} deg"
-
-
 @measure("cdfp.fmi_max", "cdfp_margins")
 def fmi_max(margins: pd.DataFrame) -> Measured:
     f = _method2(margins)
