@@ -22,7 +22,6 @@ Each message also says where the value was written (file and line, or ``--config
 """
 
 import math
-import re
 
 from fastcdpr.core.ties import bounds_order_errors
 from fastcdpr.papers.aas.config_checks import aas_errors, file_errors, telemetry_errors

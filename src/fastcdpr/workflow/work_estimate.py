@@ -23,8 +23,8 @@ from __future__ import annotations
 
 import math
 
-from fastcdpr.core.work_limits import (BASE_MIB, GIB, MIB, Estimate, format_bytes, format_count, format_seconds,
-                                       margins_estimate)
+from fastcdpr.core.work_limits import (BASE_MIB, GIB, MIB, Estimate, Part, format_bytes, format_count,
+                                       format_seconds, margins_estimate)
 from fastcdpr.papers.aas.work import aas_estimates
 from fastcdpr.papers.cdfp.work import cdfp_estimates
 from fastcdpr.papers.ufm.work import ufm_estimates

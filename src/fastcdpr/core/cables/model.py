@@ -22,7 +22,6 @@ from typing import ClassVar
 
 import numpy as np
 
-from fastcdpr.core.rotations import skew
 
 
 def _positions(index) -> np.ndarray:

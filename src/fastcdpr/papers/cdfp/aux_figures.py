@@ -4,7 +4,6 @@ the Parquet results only (Figs. 8, 12, 14, 15, 16, the Davenport fit, the wind e
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
-from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from fastcdpr.core import ties
