@@ -397,3 +397,72 @@ def test_a_pose_without_a_wrench_set_is_singular_with_nan_margins():
     np.testing.assert_array_equal(m.singular, [False, True, True])
     np.testing.assert_array_equal(m.feasible, [True, False, False])
     assert np.isfinite(m.fmi[0]) and np.isnan(m.fmi[1:]).all() and np.isnan(m.margin[1:]).all()
+
+
+def straightforward_indices(A, q, t_min, t_max, n_force=3):
+    """Method II written out plainly on the kernel's null basis (the arithmetic of the kernel
+    before its layout work): the cross products of the gathered rows T of the null basis
+    (np.cross), c = p_B B^-1 by one matmul, the complement sums over (k, C, m - n + 1)
+    arrays, in (C, k) order, subsets of rank < n - 1 left out (Hadamard's bound). The force
+    and moment distances (C, k) and the margin (k,).
+    Rank-proven, finite poses only."""
+    k, n, m = A.shape
+    _, complements = ws._subsets(m, n)
+    basis = ws._dual_basis(A, ws.RANK_TOL)
+    assert basis.proven.all()
+    if m == n:
+        c, p = basis.inv[:, complements[:, 0]], np.ones((k, n, 1))
+    else:
+        N = basis.null[:, complements]  # (k, C, m - n + 1, m - n)
+        p = np.cross(N[..., 0], N[..., 1]) if m == n + 2 else np.stack([N[..., 1, 0], -N[..., 0, 0]], axis=-1)
+        p_block = np.zeros(p.shape[:2] + (n,))
+        face, slot = np.nonzero(complements < n)
+        p_block[:, face, complements[face, slot]] = p[:, face, slot]
+        c = p_block @ basis.inv
+    t0 = np.concatenate([np.einsum("kij,kj->ki", basis.inv, q), np.zeros((k, m - n))], axis=1)
+    above, below = (t_max - t0)[:, complements], (t0 - t_min)[:, complements]
+    pa, pb = p * above, p * below
+    rank = np.einsum("kct,kct->kc", p, p) > ws.RANK_TOL**2 * np.prod((basis.null[:, complements] ** 2).sum(-1), axis=-1)
+    slack = np.where(rank, np.minimum(np.fmax(pa, -pb).sum(axis=-1), np.fmax(pb, -pa).sum(axis=-1)), np.inf).T
+    norm_f = np.einsum("kci,kci->ck", c[..., :n_force], c[..., :n_force])
+    norm_m = np.einsum("kci,kci->ck", c[..., n_force:], c[..., n_force:])
+    norm = norm_f + norm_m
+    with np.errstate(divide="ignore"):
+        dist = [np.where(free <= ws.PARALLEL_TOL**2 * norm, np.where(slack >= 0, np.inf, -np.inf), slack / np.sqrt(free))
+                for free in (norm_f, norm_m)]
+    return dist[0], dist[1], (slack / np.sqrt(norm)).min(axis=0)
+
+
+@pytest.mark.parametrize("m", [6, 7, 8])
+def test_the_kernel_equals_the_straightforward_arithmetic_bit_for_bit(m):
+    """margin_indices against :func:`straightforward_indices`, the same numbers to the last
+    bit, on random robots with poses outside the AWS, a bound that is no bound (inf), a state
+    point on a facet, facets parallel to the force section (outside them: -inf), and ties:
+    a symmetric robot of binary fractions at its centre, whose facets tie exactly."""
+    rng = np.random.default_rng(20 + m)
+    A = rng.normal(size=(300, 6, m))
+    t_min = rng.uniform(0.0, 5.0, (300, m))
+    t_max = t_min + rng.uniform(1.0, 40.0, (300, m))
+    t_max[:30, 0] = np.inf
+    q = np.einsum("kij,kj->ki", A, rng.uniform(0.0, 40.0, (300, m)))  # many outside
+    A[30:60] = 0.5 * np.eye(6, m)  # ties: a robot invariant under turning x, y, z (forces and moments) in a ring
+    A[30:60, :, 6:] = np.array([[0.5, 0.25]] * 3 + [[0.5, -0.25]] * 3)[:, : m - 6]
+    t_min[30:60], t_max[30:60] = 1.0, 9.0
+    q[30:60] = np.einsum("kij,kj->ki", A[30:60], np.full((30, m), 5.0))
+    normal = ws.hyperplane_shifting(A[60], t_min[60], t_max[60]).normal[0]  # a state point on its facet:
+    t = np.where(normal @ A[60] > 0, t_max[60], t_min[60])  # the facet's cables at their extremes,
+    t[:5] = 0.5 * (t_min[60, :5] + t_max[60, :5])  # the others (its subset, cables 0-4: c.a_j = 0) inside
+    q[60] = A[60] @ t
+    A[61:80, :, 0] = [0, 0, 0, 0, 0, 1]  # cable 0 a pure moment about z, no other moment about z:
+    A[61:80, 5, 1:] = 0.0  # the facets of e_z are parallel to the force section
+    q[61:70] = np.einsum("kij,kj->ki", A[61:70], 0.5 * (t_min[61:70] + t_max[61:70]))  # inside
+    proven = ws._dual_basis(A, ws.RANK_TOL).proven
+    assert proven.all()
+    fast = ws.margin_indices(A, q, t_min, t_max)
+    force, moment, margin = straightforward_indices(A, q, t_min, t_max)
+    np.testing.assert_array_equal(fast.fmi, force.min(axis=0))
+    np.testing.assert_array_equal(fast.mmi, moment.min(axis=0))
+    np.testing.assert_array_equal(fast.margin, margin)
+    assert (~fast.feasible).sum() > 20 and abs(fast.margin[60]) < 1e-12 * np.abs(q[60]).max()  # on it, to round-off
+    assert np.isfinite(fast.fmi[61:70]).all() and (fast.fmi[70:80] == -np.inf).any()
+    assert ((force[:, 30:60] == fast.fmi[30:60]).sum(axis=0) >= 2).all()  # the minimum tied

@@ -211,16 +211,15 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
     always true for m = n)."""
     k, m, r = basis.null.shape
     C, n = len(complements), basis.inv.shape[1]
-    if r in (1, 2):
-        N = basis.null[:, complements]  # (k, C, r+1, r)
     if r == 0:
         p = np.ones((k, C, 1))
     elif r == 1:
+        N = basis.null[:, complements]  # (k, C, 2, 1)
         p = np.stack([N[..., 1, 0], -N[..., 0, 0]], axis=-1)
-    elif r == 2:
-        u, v = N[..., 0], N[..., 1]
-        p = np.stack([u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1], u[..., 2] * v[..., 0] - u[..., 0] * v[..., 2],
-                      u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]], axis=-1)  # fmt: skip
+    elif r == 2:  # the cross product of rows (a, b, c) of N is (E_bc, E_ca, E_ab), E_ij = N_i0 N_j1 - N_j0 N_i1
+        outer = basis.null[:, :, 0, None] * basis.null[:, None, :, 1]  # (k, m, m): N_i0 N_j1
+        minors = (outer - outer.transpose(0, 2, 1)).reshape(k, m * m)  # all m^2 minors: cheaper than a 4-D gather
+        p = minors[:, _pair_minors(m, n)].transpose(0, 2, 1)  # (k, C, 3), a view of slot-first (k, 3, C)
     else:
         p = _null_cross_products(basis.null[:, :n], n, r)
     member = np.zeros((C, m))  # T's indicator: the column norms over T as one product, not a gather
@@ -231,6 +230,17 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
     p_block = np.zeros((k, C, n))
     p_block[:, face, complements[face, slot]] = p[:, face, slot]
     return _DualNormals(np.matmul(p_block, basis.inv), p, valid)
+
+
+@lru_cache(maxsize=None)
+def _pair_minors(m: int, n: int) -> np.ndarray:
+    """For r = m - n = 2: where the entries (E_bc, E_ca, E_ab) of each complement (a, b, c)
+    of :func:`_subsets` sit in the flattened m x m minors E of :func:`_dual_normals`, slot
+    first (3, C)."""
+    a, b, c = _subsets(m, n)[1].T
+    index = np.stack([b * m + c, c * m + a, a * m + b])
+    index.flags.writeable = False
+    return index
 
 
 @lru_cache(maxsize=None)
@@ -465,7 +475,7 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
     return MarginIndices(*(np.concatenate(a).reshape(batch) for a in zip(*parts)))
 
 
-BLOCK = 2048  # poses per block of margin_indices at most, and at most BLOCK_ENTRIES (poses, subsets,
+BLOCK = 512  # poses per block of margin_indices at most, and at most BLOCK_ENTRIES (poses, subsets,
 # m - n + 1) entries (2048 poses of an 8-cable robot, fewer of more cables): its arrays stay in cache
 
 
@@ -478,36 +488,32 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndice
         if m == n:  # p_T = 1, c = g_j: the facets t_min_j <= g_j . x <= t_max_j (cables first)
             j = complements[:, 0]
             inv = basis.inv
-            cq = np.einsum("kij,kj->ik", inv, q)[j]
-            upper, lower = t_max.T[j], t_min.T[j]
-            norm_f = np.einsum("kij,kij->ik", inv[..., :n_force], inv[..., :n_force])[j]  # |c_F|^2
-            norm_m = np.einsum("kij,kij->ik", inv[..., n_force:], inv[..., n_force:])[j]  # |c_M|^2
+            cq = np.einsum("kij,kj->ki", inv, q)[:, j]
+            upper, lower = t_max[:, j], t_min[:, j]
+            norm_f = np.einsum("kij,kij->ki", inv[..., :n_force], inv[..., :n_force])[:, j]  # |c_F|^2
+            norm_m = np.einsum("kij,kij->ki", inv[..., n_force:], inv[..., n_force:])[:, j]  # |c_M|^2
             valid = True
         else:
             c, p, valid = _dual_normals(basis, complements, rank_tol)
             t0 = np.zeros((len(A), m))
             t0[:, :n] = np.einsum("kij,kj->ki", basis.inv, q)  # A t0 = q
-            below, above = (t0 - t_min)[:, complements], (t_max - t0)[:, complements]  # room to each bound
             # b+ - c.q = sum_t max(p_t above_t, -p_t below_t), c.q - b- = sum_t max(p_t below_t, -p_t above_t):
             # no cancellation against the bounds themselves, so a huge or infinite t_max is no bound
-            pa, pb = p * above, p * below
-            to_upper = np.fmax(pa, -pb).sum(axis=-1).T
-            to_lower = np.fmax(pb, -pa).sum(axis=-1).T
-            norm_f = np.einsum("kci,kci->ck", c[..., :n_force], c[..., :n_force])
-            norm_m = np.einsum("kci,kci->ck", c[..., n_force:], c[..., n_force:])
-            valid = valid.T
+            to_upper, to_lower = _rooms(p, complements, t_max - t0, t0 - t_min)
+            norm_f = np.einsum("kci,kci->kc", c[..., :n_force], c[..., :n_force])
+            norm_m = np.einsum("kci,kci->kc", c[..., n_force:], c[..., n_force:])
         if m == n:
             to_upper, to_lower = upper - cq, cq - lower
-        slack = np.where(valid, np.minimum(to_upper, to_lower), np.inf)  # (C, k)
+        slack = np.where(valid, np.minimum(to_upper, to_lower), np.inf)  # (k, C)
         norm = norm_f + norm_m
-        margin = (slack / np.sqrt(norm)).min(axis=0)
+        margin = (slack / np.sqrt(norm)).min(axis=-1)
 
         def radius(norm_free: np.ndarray) -> np.ndarray:
             parallel = norm_free <= PARALLEL_TOL**2 * norm
             dist = slack / np.sqrt(norm_free)
             if parallel.any():
                 dist = np.where(parallel, np.where(slack >= 0.0, np.inf, -np.inf), dist)
-            return dist.min(axis=0)
+            return dist.min(axis=-1)
 
         fmi = radius(norm_f)
         mmi = radius(norm_m) if n_force < n else np.full(len(A), np.nan)
@@ -521,6 +527,28 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndice
         fmi[broken], mmi[broken], margin[broken] = np.nan, np.nan, np.nan
     feasible = (margin >= 0.0) & ~basis.singular
     return MarginIndices(fmi, mmi, feasible, margin, basis.singular | broken)
+
+
+def _rooms(p: np.ndarray, complements: np.ndarray, above: np.ndarray, below: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The facet pairs' slacks b+ - c.q and c.q - b- (k, C) of :func:`_margin_block`: sums over
+    the complement cables t of max(p_t above_t, -p_t below_t) and max(p_t below_t, -p_t above_t),
+    ``above`` / ``below`` (k, m) the room of t0 to each bound. Fewer than 8 cables in T: one
+    (k, C) slice of p at a time, summed in numpy's order for such short rows ((x0 + x1) + x2 ...,
+    the same numbers) without the (k, C, m - n + 1) temporaries."""
+    if p.shape[-1] >= 8:  # numpy's pairwise order
+        pa, pb = p * above[:, complements], p * below[:, complements]
+        return np.fmax(pa, -pb).sum(axis=-1), np.fmax(pb, -pa).sum(axis=-1)
+    to_upper = to_lower = None
+    for slot, cable in enumerate(complements.T):
+        pt = p[..., slot]
+        pa, pb = pt * above[:, cable], pt * below[:, cable]
+        up, down = np.fmax(pa, -pb), np.fmax(pb, -pa)
+        if to_upper is None:
+            to_upper, to_lower = up, down
+        else:
+            to_upper += up
+            to_lower += down
+    return to_upper, to_lower
 
 
 def indices_from_facets(facets: Facets, q: np.ndarray, n: int, n_force: int = 3) -> MarginIndices:
