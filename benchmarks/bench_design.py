@@ -42,8 +42,11 @@ import yaml  # noqa: E402
 from common import best_interleaved, config, reference  # noqa: E402
 
 import fastcdpr as fc  # noqa: E402
+from fastcdpr.core import wrench_sets  # noqa: E402
+from fastcdpr.core.robots.model import statics  # noqa: E402
 
 TODAY = "cec7f92"  # main before issue 24's design core
+BEFORE = "5b0e49f"  # main before the kernel's layout work (issue 24, section 4)
 PARTICLES, POSES = 64, 2000
 
 
@@ -63,10 +66,19 @@ def cogiro_fmi() -> list[tuple]:
         problem = fc.load_design(path)
     x = problem.lower + np.random.default_rng(1).random((PARTICLES, 2)) * (problem.upper - problem.lower)
     robot, poses = problem.space.decode(x).robot, problem.task.poses(None)
-    best = best_interleaved({"measure": lambda: problem.measure(x), "margins": lambda: fc.margins(robot, poses)}, rounds=3)
+    st = statics(robot, poses)
+    kernel = lambda ws: lambda: ws.margin_indices(st.A, st.q, robot.tension_min, robot.tension_max)  # noqa: E731
+    old = reference("core.wrench_sets", BEFORE)
+    same = [np.array_equal(a, b, equal_nan=True) for a, b in zip(kernel(old)(), kernel(wrench_sets)())]
+    assert all(same), f"the kernel's numbers differ from {BEFORE}'s"
+    best = best_interleaved({"measure": lambda: problem.measure(x), "margins": lambda: fc.margins(robot, poses),
+                             "kernel": kernel(wrench_sets), "before": kernel(old)}, rounds=3)
     n = PARTICLES * POSES
     return [("CoGiRo min FMI, 64 particles x 2000 poses (design file)", f"{n} design-poses", best["measure"], "<= 0.5 s"),
-            ("  of which fc.margins on the batched robot", f"{n} design-poses", best["margins"], "")]
+            ("  of which fc.margins on the batched robot", f"{n} design-poses", best["margins"], ""),
+            ("  of which the method II kernel (margin_indices)", f"{n} design-poses", best["kernel"], ""),
+            (f"  the kernel at {BEFORE} (the same numbers)", f"{n} design-poses", best["before"],
+             f"{best['before'] / best['kernel']:.2f}x")]
 
 
 def ufm_tilt() -> list[tuple]:

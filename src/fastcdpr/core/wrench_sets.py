@@ -476,7 +476,8 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
 
 
 BLOCK = 512  # poses per block of margin_indices at most, and at most BLOCK_ENTRIES (poses, subsets,
-# m - n + 1) entries (2048 poses of an 8-cable robot, fewer of more cables): its arrays stay in cache
+# m - n + 1) entries (fewer poses of 10 cables or more): the (poses, subsets) arrays of an 8-cable
+# robot then stay in L2 (8.4 us a pose at 512, 10.5 us at 2048 before the layout work, 2-core machine)
 
 
 def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndices:
