@@ -4,8 +4,9 @@
 
 * the 8-cable CoGiRo, 64 particles x 2 000 task poses (a region sampled from a seed): one
   minimum-FMI evaluation of the whole swarm through a design file (decode + statics + FMI
-  of the 128 000 design-poses) [<= 0.5 s on one core], and fc.margins alone on the decoded
-  robot;
+  of the 128 000 design-poses) [<= 0.5 s on one core], fc.margins alone on the decoded
+  robot, and the method II kernel on its structure matrices against the kernel at 5b0e49f
+  (before the layout work; the same numbers bit for bit, asserted);
 * the tilt capability (phi_Max, eq. (15)) of a 64-particle UFM swarm through the ufm_eq16
   design file, against today's eq. (16) evaluation, DesignProblem.swarm_cost at revision
   cec7f92 (the first call of a swarm, every particle searched) and in this tree, the same
@@ -13,20 +14,32 @@
 
 Times are the best of interleaved calls (benchmarks/common.py). One BLAS thread.
 
-Measured 2026-12-24 (shared 2-core machine, load about 3.5, one core): CoGiRo min FMI 1.33 s
-(fc.margins alone 1.29 s, about 10 us per design-pose: the method II kernel of 2 C(8, 5) = 112
-facets, the target missed by 2.7x); UFM tilt capability 0.093 s against 0.205 s at cec7f92
-(2.2x, the target 3x missed: the exact search must scan from the top every azimuth that ties
-the minimum's scan level, about 17 of 61 per design; 94 000 poses instead of about 210 000).
+Before (2026-12-24, main 5b0e49f, shared 2-core machine, load about 3.5, one core): CoGiRo min
+FMI 1.33 s (fc.margins alone 1.29 s, about 10 us per design-pose); UFM tilt capability 0.093 s
+against 0.205 s at cec7f92 (2.2x).
 
-Where the CoGiRo FMI time goes (cProfile of fc.margins on the 64 x 2000 batch, 63 blocks of
-margin_indices, load about 6.8 so 4.26 s in all): wrench_sets._dual_normals 34 % (the facet
-normals of the 112 subsets from the null space: the scatter into p_block and its matmul by
-B^-1), numpy reductions 22 % (the sums and minima over the 112 facets of every pose in
-_margin_block and radius), _margin_block's own elementwise arithmetic 16 %, einsum 12 %
-(facet norms, kappa), the 6 x 6 inverses 9 %, the robot's structure 7 %. The time is spread
-over the (poses x 112 facets x 3) arrays of method II, with no single hot spot; no speed-up
-was attempted (each would have to keep every workflow table within tolerance).
+Where the CoGiRo FMI time went then (cProfile of fc.margins on the 64 x 2000 batch, 63 blocks of
+margin_indices, load about 6.8 so 4.26 s in all): wrench_sets._dual_normals 34 % (the 4-D gather of
+the complement rows of the null basis and their cross products, the scatter into p_block and its
+matmul by B^-1), numpy reductions 22 % (the sums over the 3 complement cables of (poses x 112 facets
+x 3) arrays, the minima), _margin_block's own elementwise arithmetic 16 %, einsum 12 %, the 6 x 6
+inverses 9 %, the robot's structure 7 %.
+
+After (2026-12-24, this tree, load 3 to 5 from the other sessions, ``taskset -c 0``, best of 5
+interleaved rounds; two runs): the method II kernel 0.468 / 0.495 s against 0.994 / 0.927 s for the
+kernel at 5b0e49f on the same arrays (2.1x / 1.9x; about 3.7 us per design-pose; the numbers are
+asserted equal bit for bit), fc.margins 0.556 / 0.653 s, CoGiRo min FMI through the design file
+0.575 / 0.599 s: the 0.5 s target is still missed, by about 15-20 %. The kernel now takes the facet
+products from all m^2 2 x 2 minors of the null basis by one gather, sums the complement cables one
+(poses, subsets) slice at a time in numpy's own order, keeps every (poses, facets) array in one
+layout and works in blocks of 512 poses (its arrays stay in L2). What is left: the 6 x 6 inverses
+(LAPACK, about 1 us each, a quarter of the kernel), the batched matmul c = p_B B^-1 and the norms
+of c, and the statics (0.075 s); none of them can be written differently without changing the
+last bits (BLAS's fused multiply-adds; checked), and pruning facets for the minimum would need a
+second, gathered path through them. UFM tilt capability 0.109 / 0.104 s against 0.216 / 0.226 s
+at cec7f92 (2.0x / 2.2x, unchanged: the tilt search goes through the square tension solve, not
+method II; the target 3x is still missed, for the reason above: the exact search must scan from the
+top every azimuth that ties the minimum's scan level, about 17 of 61 per design).
 """
 
 import os
@@ -72,7 +85,7 @@ def cogiro_fmi() -> list[tuple]:
     same = [np.array_equal(a, b, equal_nan=True) for a, b in zip(kernel(old)(), kernel(wrench_sets)())]
     assert all(same), f"the kernel's numbers differ from {BEFORE}'s"
     best = best_interleaved({"measure": lambda: problem.measure(x), "margins": lambda: fc.margins(robot, poses),
-                             "kernel": kernel(wrench_sets), "before": kernel(old)}, rounds=3)
+                             "kernel": kernel(wrench_sets), "before": kernel(old)}, rounds=5)
     n = PARTICLES * POSES
     return [("CoGiRo min FMI, 64 particles x 2000 poses (design file)", f"{n} design-poses", best["measure"], "<= 0.5 s"),
             ("  of which fc.margins on the batched robot", f"{n} design-poses", best["margins"], ""),

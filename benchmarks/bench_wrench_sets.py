@@ -11,6 +11,17 @@ kernel at the reference revision; the same for the 8-cable CoGiRo over a 360 x 5
 per pose method I (Qhull, section 3.2; also at the reference revision), method II and the
 HiGHS LP check (one LP per direction).
 One BLAS thread; run under ``taskset -c 0`` for one core.
+
+The full map against issue 24's target [<= 20 ms]: 33.7 ms at 5b0e49f (39.7 ms for a
+straightforward numpy version); 35.1 ms on 2026-12-24 after the layout work on method II (best
+of interleaved calls for 8 s, load about 4; its kernel 14.68 ms against 14.67 ms at 5b0e49f on
+the same structure matrices: for six cables the kernel was already the square inverse's rows).
+Missed by about 15 ms. Where a map call goes (cProfile, 20 calls): the 6 x 6 inverses 24 %
+(LAPACK, about 1 us each), the statics 19 % and the ZYZ pitch rotations 18 % (two batched 3 x 3
+matmuls each), the second factorisation for the unique tensions (solve_batched) 12 %, the
+method II arithmetic about 20 %. Taking the tensions from the inverse, or writing the rotation
+products out, changes the last bits of the map (BLAS's fused multiply-adds; the written-out ZYZ
+product differs by 1 ulp) and would leave about 27 ms even so; neither was done.
 """
 
 import os

@@ -469,15 +469,16 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
     A, t_min, t_max, q, batch = _flat(A, t_min, t_max, q)
     n, m = A.shape[-2:]
     check_margins_work(m, n, len(A), limits)
-    block = min(BLOCK, max(1, BLOCK_ENTRIES // (comb(m, n - 1) * (m - n + 1))))
+    block = min(BLOCK, max(1, CACHE_ENTRIES // (comb(m, n - 1) * (m - n + 1))))
     parts = [_margin_block(A[i : i + block], q[i : i + block], t_min[i : i + block], t_max[i : i + block], n_force,
                            rank_tol, limits) for i in range(0, max(len(A), 1), block)]  # fmt: skip
     return MarginIndices(*(np.concatenate(a).reshape(batch) for a in zip(*parts)))
 
 
-BLOCK = 512  # poses per block of margin_indices at most, and at most BLOCK_ENTRIES (poses, subsets,
-# m - n + 1) entries (fewer poses of 10 cables or more): the (poses, subsets) arrays of an 8-cable
-# robot then stay in L2 (8.4 us a pose at 512, 10.5 us at 2048 before the layout work, 2-core machine)
+BLOCK = 2048  # poses per block of margin_indices at most, and at most CACHE_ENTRIES (poses, subsets,
+CACHE_ENTRIES = BLOCK_ENTRIES // 4  # m - n + 1) entries: 512 poses of an 8-cable robot, whose (poses, subsets)
+# arrays then stay in L2 (8.4 us a pose at 512, 10.5 us at 2048 before the layout work, 2-core machine);
+# the memory estimate's block of BLOCK_ENTRIES holds them
 
 
 def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndices:
