@@ -72,9 +72,10 @@ ufm:  # upgraded feed mechanism, the ufm paper (Wang, Zhang et al.; full citatio
       c2: 1.5
       bound_handling: nearest  # particles stay inside the Table I box
     restarts: 1  # ours: independent PSO runs, the best kept (restart 0 = pso.seed; the others' seeds derived from it)
-    verify:  # independent checks of the PSO answer (ours)
-      polish_max_evaluations: 300  # bounded Nelder-Mead from the PSO point
-      edge_samples: 21             # samples along each edge r - r_p = min gap
+    verify:  # checks of the PSO answer (ours), by the core's design search (as src/fastcdpr/data/designs/ufm_eq16.yaml)
+      polish_max_evaluations: 300  # COBYLA from the PSO point, along the constraints
+      check: {points_per_axis: 5, span: 0.02}  # the polished optimum against a grid of its neighbours (+-2 % of each range)
+      edge_samples: 21             # the independent check: samples along each edge r - r_p = min gap
   tension_grid:  # Fig. 6: theta = 0..360 deg x phi = 0..50 deg
     theta_step_deg: 1.0
     phi_max_deg: 50.0

@@ -20,7 +20,7 @@ SOBOL = "ufm:\n  sobol: {enabled: true, base_samples_log2: 3}\nshards:\n  ufm_so
 SHARDED = """\
 ufm:
   design_search: {azimuth_step_deg: 10.0, scan_step_deg: 4.0, tolerance_deg: 1.0e-2}
-  optimize: {pso: {n_particles: 6, iterations: 4}, verify: {polish_max_evaluations: 10, edge_samples: 3}, restarts: 2}
+  optimize: {pso: {n_particles: 6, iterations: 4}, verify: {polish_max_evaluations: 10, check: {points_per_axis: 2}, edge_samples: 3}, restarts: 2}
   mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
 shards: {ufm_mass_scan_masses: %d, ufm_optimize_restarts: %d}
 """

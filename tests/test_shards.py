@@ -83,41 +83,45 @@ def test_mass_scan_in_mass_blocks_equals_one_job(preliminary, optimised):
 
 
 def test_pso_restarts_in_blocks_equal_one_job(config):
+    """eq. (16)'s restarts (the core's Search.restarts on the config's problem, as rule
+    ufm_optimize_restarts runs them): seeds derived from ufm.optimize.pso.seed, restart 0 the
+    configured run itself, any split into shards gathered to the one job's runs and best."""
+    from fastcdpr.core.design.search import gather
+    from fastcdpr.core.pso import best_restart, particle_swarm, restart_seed
+    from fastcdpr.papers.ufm.dimensional import eq16_search
     from fastcdpr.papers.ufm.mechanism import UFM
-    from fastcdpr.core.pso import PSOSettings
-    from fastcdpr.papers.ufm.study import DesignProblem, optimise_pso
-    from fastcdpr.core.pso import restart_seed
-    from fastcdpr.papers.ufm.restarts import best_restart, run_restarts
+    from fastcdpr.papers.ufm.settings import Optimization, bounds_from_config
 
     c = config["ufm"]
-    problem = DesignProblem(UFM.from_config(c["model"], c["designs"]["preliminary"]), c["optimize"]["parameters"],
-                            c["bounds"], c["optimize"]["min_radius_gap_m"], COARSE_SEARCH)
-    settings = PSOSettings(n_particles=4, iterations=3, seed=16, w=0.73, c1=1.5, c2=1.5)
-    runs, histories = run_restarts(problem, settings, [0, 1, 2])
+    opt = Optimization.from_config(c["optimize"])
+    opt = replace(opt, pso=replace(opt.pso, n_particles=4, iterations=3))
+    search = eq16_search(UFM.from_config(c["model"], c["designs"]["preliminary"]), bounds_from_config(c["bounds"]),
+                         opt, COARSE_SEARCH)
+    whole = search.restarts([0, 1, 2])
+    runs, histories = whole.runs, whole.histories
     assert runs["seed"].tolist() == [16, restart_seed(16, 1), restart_seed(16, 2)] and runs["seed"].nunique() == 3
     assert restart_seed(16, 1) != restart_seed(17, 1) and restart_seed(16, 1) == restart_seed(16, 1)
     # one restart is the configured PSO run itself, exactly
-    alone, alone_history = optimise_pso(problem, settings)
-    first, first_history = best_restart(runs[:1], histories[histories["restart"] == 0], problem.names)
-    np.testing.assert_array_equal(first, alone)
-    pd.testing.assert_frame_equal(first_history, alone_history, check_exact=True)
+    alone = particle_swarm(lambda x: search.evaluate(x)[0].cost, search.problem.lower, search.problem.upper, opt.pso)
+    first, first_history = best_restart(runs[:1], histories[histories["restart"] == 0])
+    np.testing.assert_array_equal(first[list(search.problem.names)].to_numpy(float), alone.position)
+    np.testing.assert_array_equal(first_history["best_cost"], alone.history)
     # blocks of restarts gather to the same runs, and the best is the lowest cost
-    blocks = [run_restarts(problem, settings, shard_units(range(3), shard_key(s, 2, 3))) for s in shard_starts(3, 2)]
-    pd.testing.assert_frame_equal(pd.concat([b[0] for b in blocks], ignore_index=True), runs, check_exact=True)
-    best, history = best_restart(runs, histories, problem.names)
-    k = int(runs["cost"].idxmin())
-    np.testing.assert_array_equal(best, runs.loc[k, problem.names].to_numpy(dtype=float))
-    assert history["best_cost"].iloc[-1] == runs["cost"].min()
+    blocks = [search.restarts(shard_units(range(3), shard_key(s, 2, 3))) for s in shard_starts(3, 2)]
+    gathered = gather(blocks)
+    for table in ("runs", "histories", "broken"):
+        pd.testing.assert_frame_equal(getattr(gathered, table), getattr(whole, table), check_exact=True)
+    best, history = best_restart(runs, histories)
+    assert best["cost"] == runs["cost"].min() and history["best_cost"].iloc[-1] == runs["cost"].min()
 
 
 def test_best_restart_breaks_ties_by_the_lowest_restart():
-    from fastcdpr.papers.ufm.restarts import best_restart
+    from fastcdpr.core.pso import best_restart
 
     runs = pd.DataFrame({"restart": [2, 0, 1], "seed": [5, 6, 7], "cost": [-1.0, -2.0, -2.0], "x": [0.2, 0.0, 0.1]})
-    histories = pd.DataFrame({"restart": [0, 1, 2], "iteration": [1, 1, 1], "best_cost": [-2.0, -2.0, -1.0],
-                              "best_phi_Max_deg": [2.0, 2.0, 1.0]})
-    best, history = best_restart(runs, histories, ["x"])
-    assert best.tolist() == [0.0] and list(history.columns) == ["iteration", "best_cost", "best_phi_Max_deg"]
+    histories = pd.DataFrame({"restart": [0, 1, 2], "iteration": [1, 1, 1], "best_cost": [-2.0, -2.0, -1.0]})
+    best, history = best_restart(runs, histories)
+    assert best["x"] == 0.0 and list(history.columns) == ["iteration", "best_cost"]
 
 
 def test_gathered_config_is_the_one_jobs_whatever_the_shards():

@@ -1,4 +1,4 @@
-"""UFM study tables: symmetry sector, sensitivity, eq. (16) optimisation, tension grid, mass scan."""
+"""UFM study tables: symmetry sector, sensitivity, tension grid, mass scan (eq. (16): test_ufm_dimensional.py)."""
 
 from dataclasses import replace
 
@@ -7,7 +7,6 @@ import pytest
 
 from fastcdpr.papers.ufm.mechanism import UFMDesign, orientation, suspension_margin
 from fastcdpr.papers.ufm.study import pose_margins, tensions
-from fastcdpr.core.pso import PSOSettings
 from fastcdpr.papers.ufm import study as S
 from fastcdpr.papers.ufm.settings import Disturbance, MassScan, Sensitivity, TensionGrid, TiltSearch
 from fastcdpr.core.tilt_search import tilt_limits
@@ -60,69 +59,6 @@ def test_sensitivity_table_shape_and_trend(preliminary, config):
     r = table[table.parameter == "r"]["phi_Max_deg"].to_numpy()
     h = table[table.parameter == "h_B"]["phi_Max_deg"].to_numpy()
     assert np.all(np.diff(r) < 0) and np.all(np.diff(h) > 0)  # the paper's signs, Fig. 5(c), (f)
-
-
-@pytest.fixture(scope="module")
-def problem(config):
-    from fastcdpr.papers.ufm.mechanism import UFM
-
-    c = config["ufm"]
-    return S.DesignProblem(UFM.from_config(c["model"], c["designs"]["preliminary"]), c["optimize"]["parameters"],
-                           c["bounds"], c["optimize"]["min_radius_gap_m"], SEARCH)
-
-
-def test_cost_is_feasibility_first(problem):
-    bad_gap = problem.evaluate([-2.0, 0.0, -0.72, 2.2, 2.6])
-    assert bad_gap["cost"] == pytest.approx(0.8 - 0.4) and np.isnan(bad_gap["phi_Max_deg"])
-    good = problem.evaluate([-2.3, 1.0, -0.7, 1.7, 2.5])
-    assert good["cost"] == pytest.approx(-good["phi_Max_deg"]) and good["suspension_margin_m"] > 0
-
-
-def test_swarm_costs_equal_costs_one_by_one(problem):
-    """The swarm's costs (largest reading only) equal the full evaluation of each design."""
-    swarm = np.array([[-2.3, 1.0, -0.7, 1.7, 2.5], [-2.0, 0.0, -0.72, 2.2, 2.6], [-1.8, 0.5, -0.9, 1.6, 3.0]])
-    np.testing.assert_array_equal(problem.batch_cost(swarm), [problem.evaluate(x)["cost"] for x in swarm])
-    np.testing.assert_array_equal(problem.batch_cost(swarm), [problem.cost(x) for x in swarm])
-
-
-def test_swarm_cost_moves_the_swarm_as_every_cost_computed(problem):
-    """The PSO's cost skips the costs that cannot beat their particle's best; the swarm's
-    path (every position, the history) is that of the plain batch cost."""
-    from fastcdpr.core.pso import particle_swarm
-
-    settings = PSOSettings(n_particles=8, iterations=8, seed=3, w=0.73, c1=1.5, c2=1.5)
-    seen = {"plain": [], "skipping": []}
-    skipped = []
-
-    def plain(x):
-        seen["plain"].append(x.copy())
-        return problem.batch_cost(x)
-
-    def skipping(x, cost=problem.swarm_cost()):
-        seen["skipping"].append(x.copy())
-        out = cost(x)
-        skipped.append(np.isinf(out).sum())
-        return out
-
-    a, b = (particle_swarm(f, problem.lower, problem.upper, settings) for f in (plain, skipping))
-    np.testing.assert_array_equal(np.array(seen["plain"]), np.array(seen["skipping"]))
-    np.testing.assert_array_equal(a.history, b.history)
-    np.testing.assert_array_equal(a.position, b.position)
-    assert sum(skipped) > 0  # the skipping path was taken
-
-
-def test_pso_is_reproducible_and_verification_not_worse(problem):
-    settings = PSOSettings(n_particles=6, iterations=4, seed=1, w=0.73, c1=1.5, c2=1.5)
-    a, history = S.optimise_pso(problem, settings)
-    b, _ = S.optimise_pso(problem, settings)
-    assert np.array_equal(a, b)
-    assert list(history.columns) == ["iteration", "best_cost", "best_phi_Max_deg"] and len(history) == 4
-    polished = S.polish(problem, a, 20)
-    edges = S.enumerate_active_edges(problem, 3)
-    assert problem.cost(polished) <= problem.cost(a)
-    assert problem.cost(edges) <= problem.cost(a)
-    table = S.optimum_table(problem, {"pso": a, "edge_enumeration": edges, "paper": [-2.3, 1.0, -0.7, 1.7, 2.5]})
-    assert table["best"].sum() == 1 and table.loc[table["best"], "method"].item() != "paper"
 
 
 def test_tension_grid_matches_pointwise_solves(optimised):

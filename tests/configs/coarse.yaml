@@ -14,7 +14,7 @@ ufm:
   optimize:
     pso: {n_particles: 6, iterations: 4}
     restarts: 2
-    verify: {polish_max_evaluations: 10, edge_samples: 3}
+    verify: {polish_max_evaluations: 10, check: {points_per_axis: 2}, edge_samples: 3}
   tension_grid: {theta_step_deg: 10.0, phi_step_deg: 5.0}
   mass_scan: {mass_kg: [2500.0, 4500.0], step_kg: 500.0, workspace_step_deg: 5.0, mass_tolerance_kg: 50.0}
   disturbance:

@@ -85,10 +85,11 @@ RESTARTS_SHARD = SHARDS["ufm_optimize_restarts"]
 
 
 rule ufm_optimize_restarts:
-    """eq. (16) by PSO: the independent runs of ufm.optimize.restarts from restart {start}."""
+    """eq. (16) by PSO (the core's design search): the independent runs of ufm.optimize.restarts from restart {start}."""
     output:
         runs=temp(out("ufm_optimize_runs")),
         histories=temp(out("ufm_optimize_histories")),
+        broken=temp(out("ufm_optimize_broken")),
     log:
         "results/logs/ufm_optimize_restarts_from{start}.log",
     benchmark:
@@ -109,7 +110,7 @@ rule ufm_optimize_restarts:
 
 
 rule ufm_optimize:
-    """eq. (16): the best PSO restart as the paper did, verified by a polish and an active-edge enumeration."""
+    """eq. (16): the best PSO restart as the paper did, polished and checked by the core's design search, and an active-edge enumeration."""
     input:
         runs=expand(
             out("ufm_optimize_runs"),
@@ -117,6 +118,10 @@ rule ufm_optimize:
         ),
         histories=expand(
             out("ufm_optimize_histories"),
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
+        broken=expand(
+            out("ufm_optimize_broken"),
             start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
         ),
     output:

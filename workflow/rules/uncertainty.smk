@@ -32,6 +32,7 @@ use rule ufm_optimize_restarts as uncertainty_ufm_optimize_restarts with:
     output:
         runs=temp(out("ufm_optimize_runs", rerun="ufm_mass_{point}")),
         histories=temp(out("ufm_optimize_histories", rerun="ufm_mass_{point}")),
+        broken=temp(out("ufm_optimize_broken", rerun="ufm_mass_{point}")),
     log:
         "results/logs/uncertainty/ufm_mass_{point}_optimize_restarts_from{start}.log",
     benchmark:
@@ -48,6 +49,10 @@ use rule ufm_optimize as uncertainty_ufm_optimize with:
         ),
         histories=expand(
             out("ufm_optimize_histories", rerun="ufm_mass_{{point}}"),
+            start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
+        ),
+        broken=expand(
+            out("ufm_optimize_broken", rerun="ufm_mass_{{point}}"),
             start=shard_starts(OPTIMIZE["restarts"], RESTARTS_SHARD),
         ),
     output:

@@ -28,9 +28,8 @@ $defs:
       h_D: {type: number}
       r_p: {type: number, exclusiveMinimum: 0}
       r: {type: number, exclusiveMinimum: 0}
-  pso:
+  pso:  # a swarm's settings; who uses it adds its own keys and unevaluatedProperties: false
     type: object
-    additionalProperties: false
     required: [n_particles, iterations, seed, w, c1, c2, bound_handling]
     properties:
       n_particles: {type: integer, minimum: 2}
@@ -40,7 +39,6 @@ $defs:
       c1: {type: number, minimum: 0}
       c2: {type: number, minimum: 0}
       bound_handling: {enum: [nearest, reflective, random, shrink, intermediate, periodic]}
-      azimuth_every_deg: {type: number, exclusiveMinimum: 0, maximum: 360}
   point_m:
     type: array
     items: {type: number}
@@ -150,8 +148,11 @@ properties:
           scan_step_deg: {type: number, exclusiveMinimum: 0}
           tolerance_deg: {type: number, exclusiveMinimum: 0}
           pso:
-            allOf: [{$ref: "#/$defs/pso"}]
+            $ref: "#/$defs/pso"
+            unevaluatedProperties: false
             required: [azimuth_every_deg]
+            properties:
+              azimuth_every_deg: {type: number, exclusiveMinimum: 0, maximum: 360}
       design_search:
         type: object
         additionalProperties: false
@@ -180,13 +181,20 @@ properties:
             items: {$ref: "#/$defs/ufm_parameter"}
             allOf: [{contains: {const: r}}, {contains: {const: r_p}}]
           min_radius_gap_m: {type: number, minimum: 0}
-          pso: {$ref: "#/$defs/pso"}
+          pso: {$ref: "#/$defs/pso", unevaluatedProperties: false}
           verify:
             type: object
             additionalProperties: false
-            required: [polish_max_evaluations, edge_samples]
+            required: [polish_max_evaluations, check, edge_samples]
             properties:
               polish_max_evaluations: {type: integer, minimum: 0}
+              check:
+                type: object
+                additionalProperties: false
+                required: [points_per_axis, span]
+                properties:
+                  points_per_axis: {type: integer, minimum: 2, maximum: 1000}
+                  span: {type: number, exclusiveMinimum: 0, maximum: 1}
               edge_samples: {type: integer, minimum: 2}
       tension_grid:
         type: object

@@ -50,6 +50,7 @@ OUTPUTS: dict[str, Output] = {
     "ufm_sensitivity": _scored("ufm/sensitivity.parquet", "ufm_sensitivity"),
     "ufm_optimize_runs": _shard("ufm/optimize_restarts_from{start}.parquet", "ufm_optimize_restarts"),
     "ufm_optimize_histories": _shard("ufm/optimize_histories_from{start}.parquet", "ufm_optimize_restarts"),
+    "ufm_optimize_broken": _shard("ufm/optimize_broken_from{start}.parquet", "ufm_optimize_restarts"),
     "ufm_optimization_history": Output("ufm/optimization_history.parquet", "ufm_optimize"),
     "ufm_optimum": _scored("ufm/optimum.parquet", "ufm_optimize", "ufm_mass"),  # rerun with uncertainty.ufm_design_search
     "ufm_tension_grid": _scored("ufm/tension_grid.parquet", "ufm_tension_grid", "ufm_mass"),

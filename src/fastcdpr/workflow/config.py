@@ -59,6 +59,13 @@ def non_finite_errors(config, path=()) -> list[str]:
     return errors
 
 
+def _declared(node: dict, root: dict) -> list[str]:
+    """The keys a schema ``node`` declares: its ``properties`` and those of the ``$defs`` it refers to."""
+    ref = node.get("$ref", "")
+    inherited = _declared(root["$defs"][ref.removeprefix("#/$defs/")], root) if ref.startswith("#/$defs/") else []
+    return inherited + [k for k in node.get("properties", {}) if k not in inherited]
+
+
 def schema_errors(config: dict, schema: dict) -> list[str]:
     """Every violation of the JSON Schema ``schema`` (draft 2020-12), by key path (all of
     them, sorted by path, where ``snakemake.utils.validate`` stops at the first)."""
@@ -70,8 +77,8 @@ def schema_errors(config: dict, schema: dict) -> list[str]:
         if e.validator == "required" and isinstance(e.instance, dict):
             missing = [k for k in e.validator_value if k not in e.instance]
             messages += [(path + (k,), f"{key_text(path + (k,))}: missing (a required key)") for k in missing]
-        elif e.validator == "additionalProperties" and isinstance(e.instance, dict):
-            allowed = list(e.schema.get("properties", {}))
+        elif e.validator in ("additionalProperties", "unevaluatedProperties") and isinstance(e.instance, dict):
+            allowed = _declared(e.schema, schema)
             for k in (k for k in e.instance if k not in allowed):
                 messages.append((path + (k,), f"{key_text(path + (k,))}: unknown key (allowed here: {', '.join(allowed)})"))
         else:

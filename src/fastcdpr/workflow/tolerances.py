@@ -88,8 +88,9 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
         "phi_Max_connected_deg": DESIGN_STOP,
     },
     "ufm_optimization_history": {"*": Tolerance(0.0, DESIGN_STOP.atol, "phi_Max of each design to the bisection stop 1e-4 deg "
-                                                           "(ufm.design_search.tolerance_deg); the cost is phi_Max in deg")},
-    "ufm_optimum": {"*": Tolerance(0.0, DESIGN_STOP.atol, "Nelder-Mead xatol 1e-5 m and bounded line search xatol 1e-5 on the "
+                                                           "(ufm.design_search.tolerance_deg); best_cost is the design "
+                                                           "search's normalised cost, best_phi_Max_deg in deg")},
+    "ufm_optimum": {"*": Tolerance(0.0, DESIGN_STOP.atol, "COBYLA polish and bounded line search xatol 1e-5 on the "
                                               "design; phi_Max to the bisection stop 1e-4 deg")},
     "ufm_tension_grid": {"*": ROUND_OFF},
     "ufm_mass_scan": {

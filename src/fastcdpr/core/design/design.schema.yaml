@@ -217,7 +217,7 @@ properties:
           w: {type: number, minimum: 0, maximum: 10}
           c1: {type: number, minimum: 0, maximum: 10}
           c2: {type: number, minimum: 0, maximum: 10}
-          bound_handling: {enum: [nearest, random, shrink, reflective, intermittent, periodic]}
+          bound_handling: {enum: [nearest, random, shrink, reflective, intermediate, periodic]}
       restarts: {type: integer, minimum: 1, maximum: 10000}
       polish:
         type: object

@@ -1,11 +1,12 @@
 """A design problem from a design file: :class:`FileProblem` (the
-:class:`~fastcdpr.core.design.problem.Problem` a search optimises) and :func:`load_design`."""
+:class:`~fastcdpr.core.design.problem.Problem` a search optimises), :func:`load_design` and,
+for a design built in code (e.g. from a config section), :func:`design_of_mapping`."""
 
 import numpy as np
 
 from fastcdpr.core.design.measures import TASK_KINDS, measure
 from fastcdpr.core.design.problem import Bound, Goal, Measured, Objective
-from fastcdpr.core.design.space import DesignSpace, load_design_space
+from fastcdpr.core.design.space import DesignSpace, load_design_space, mapping_design_space
 from fastcdpr.core.design.task import Task
 
 
@@ -94,3 +95,11 @@ def load_design(path) -> FileProblem:
     """
     return FileProblem(load_design_space(path))
 
+
+
+def design_of_mapping(data: dict, source: str) -> FileProblem:
+    """The design problem of ``data``, a mapping of the design-file schema (docs/design.md) built
+    in code, e.g. from a config section: checked as a file is (schema, points, measures), and
+    refused (:class:`~fastcdpr.core.design.space.DesignFileError`) naming ``source`` and the key.
+    A robot ``file:`` in it is read relative to the working folder."""
+    return FileProblem(mapping_design_space(data, source))

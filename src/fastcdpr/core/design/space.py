@@ -358,6 +358,20 @@ class DesignSpace:
 
 def load_design_space(path) -> DesignSpace:
     """The :class:`DesignSpace` of a design file."""
-    space = DesignSpace(*read_design_file(path))
+    return _checked(DesignSpace(*read_design_file(path)))
+
+
+def mapping_design_space(data: dict, source: str) -> DesignSpace:
+    """The :class:`DesignSpace` of a design built in code (e.g. from a config section): ``data``
+    as a design file would hold it, checked against the same schema and refused, naming
+    ``source`` and the key, as a file is (at line 1: a mapping has no lines)."""
+    try:
+        validate(data, {}, source, design_schema())
+    except FileRefused as err:
+        raise DesignFileError(str(err)) from None
+    return _checked(DesignSpace(data, {}, source))
+
+
+def _checked(space: DesignSpace) -> DesignSpace:
     space.check_overlaps()
     return space

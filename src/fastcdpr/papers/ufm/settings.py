@@ -63,21 +63,26 @@ class Sensitivity:
 @dataclass(frozen=True)
 class Optimization:
     """``ufm.optimize``: eq. (16) over ``parameters`` with r - r_p >= ``min_radius_gap_m``,
-    by ``restarts`` PSO runs, then a polish of at most ``polish_max_evaluations`` designs and
-    the enumeration of the active edges (``edge_samples`` along each)."""
+    by ``restarts`` PSO runs, then (``verify``) a polish of at most ``polish_max_evaluations``
+    designs, the check of the polished optimum by a grid of ``check_points_per_axis`` values of
+    each parameter over +-``check_span`` of its range, and the enumeration of the active edges
+    (``edge_samples`` along each)."""
 
     parameters: tuple[str, ...]
     min_radius_gap_m: float
     pso: PSOSettings
     restarts: int
     polish_max_evaluations: int
+    check_points_per_axis: int
+    check_span: float
     edge_samples: int
 
     @classmethod
     def from_config(cls, optimize: dict) -> "Optimization":
         verify = optimize["verify"]
         return cls(tuple(optimize["parameters"]), float(optimize["min_radius_gap_m"]), pso_from_config(optimize["pso"]),
-                   int(optimize["restarts"]), int(verify["polish_max_evaluations"]), int(verify["edge_samples"]))
+                   int(optimize["restarts"]), int(verify["polish_max_evaluations"]),
+                   int(verify["check"]["points_per_axis"]), float(verify["check"]["span"]), int(verify["edge_samples"]))
 
 
 @dataclass(frozen=True)

@@ -1,19 +1,15 @@
-"""Tables of the UFM study (the ufm paper): tilt limits, sensitivity, dimensional optimisation,
-workspace tensions and the mass scan."""
+"""Tables of the UFM study (the ufm paper): tilt limits, sensitivity, workspace tensions and the
+mass scan (the dimensional optimisation, eq. (16), is :mod:`fastcdpr.papers.ufm.dimensional`)."""
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import replace
-from itertools import product
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import minimize, minimize_scalar
 
 from fastcdpr.core.progress_bar import progress
-from fastcdpr.papers.ufm.mechanism import N_CABLES, SYMMETRY_SECTOR_DEG, UFM, UFMDesign, suspension_margin, tension_margins
-from fastcdpr.core.pso import PSOSettings, particle_swarm
+from fastcdpr.papers.ufm.mechanism import N_CABLES, SYMMETRY_SECTOR_DEG, UFM, UFMDesign, tension_margins
 from fastcdpr.core.robots.model import square_tensions
-from fastcdpr.core.ties import idxmax
 from fastcdpr.core.tilt_search import lowest_tilt_limits, tilt_limit_pso, tilt_limits
 from fastcdpr.papers.ufm.robot import ufm_model, ufm_poses
 from fastcdpr.papers.ufm.settings import MassScan, Sensitivity, TensionGrid, TiltSearch
@@ -162,158 +158,6 @@ def sensitivity_table(ufm: UFM, bounds: Mapping[str, tuple[float, float]], setti
         rows += [{"parameter": name, "value_m": v, "phi_Max_deg": float(a), "phi_Max_connected_deg": float(c)}
                  for v, a, c in zip(values, largest, connected)]
     return pd.DataFrame(rows)
-
-
-# --- Dimensional optimisation, eq (16) ----------------------------------------------------
-
-
-class DesignProblem:
-    """eq (16): maximise phi_Max over the parameters ``names`` within ``bounds``, subject to
-    r - r_p >= ``min_gap`` and the suspended configuration over the reachable workspace.
-
-    ``cost(x)`` is feasibility-first: the total constraint violation (m) when a constraint
-    fails, else -phi_Max (deg), so any feasible design beats any infeasible one."""
-
-    def __init__(self, ufm: UFM, names: Sequence[str], bounds: Mapping[str, tuple[float, float]], min_gap: float,
-                 search: TiltSearch):
-        self.ufm, self.names, self.min_gap, self.search = ufm, list(names), min_gap, search
-        self.lower = np.array([bounds[n][0] for n in names], dtype=float)
-        self.upper = np.array([bounds[n][1] for n in names], dtype=float)
-
-    def design(self, x) -> UFM:
-        return with_design(self.ufm, **{n: float(v) for n, v in zip(self.names, x)})
-
-    def evaluate(self, x) -> dict:
-        """phi_Max (both readings), the constraint margins and the cost of parameters ``x``."""
-        return self.evaluate_many([x])[0]
-
-    def evaluate_many(self, positions, connected: bool = True) -> list[dict]:
-        """:meth:`evaluate` of every row of ``positions``, with one exact search for all the
-        designs that meet the radius gap (e.g. a whole PSO swarm); phi_Max_connected_deg is
-        NaN unless ``connected`` (the cost does not need it)."""
-        return self._evaluate_many(positions, connected)[0]
-
-    def _evaluate_many(self, positions, connected: bool, beat=None, theta_first=None) -> tuple[list[dict], np.ndarray]:
-        """:meth:`evaluate_many`, and the azimuth (deg) of each design's phi_Max; ``beat`` and
-        ``theta_first`` as :func:`phi_Max_many`'s (a design shown below beat: cost inf)."""
-        ufms = [self.design(x) for x in positions]
-        gaps = [u.design.r - u.design.r_p - self.min_gap for u in ufms]
-        ok = [k for k, gap in enumerate(gaps) if gap >= 0]
-        bound = {} if beat is None else {"beat": np.asarray(beat)[ok], "theta_first": np.asarray(theta_first)[ok]}
-        found = phi_Max_many([ufms[k] for k in ok], self.search, connected, **bound) if ok else ([], [], [])
-        lo, hi = SYMMETRY_SECTOR_DEG
-        theta = np.radians(np.arange(lo, hi + 0.5, 1.0))
-        out = [{"radius_gap_margin_m": gap, "phi_Max_deg": np.nan, "phi_Max_connected_deg": np.nan,
-                "suspension_margin_m": np.nan, "cost": -gap} for gap in gaps]
-        at = np.full(len(ufms), np.nan)
-        for k, largest, connected_deg, theta_min in zip(ok, *found):
-            at[k] = theta_min
-            if np.isnan(largest):  # below its bound: neither the suspension nor the cost can beat it
-                out[k]["cost"] = np.inf
-                continue
-            largest, connected_deg = float(largest), float(connected_deg)
-            suspension = float(suspension_margin(ufms[k].design, theta, np.radians(largest)).min())
-            cost = -suspension if suspension <= 0 else -largest
-            out[k] |= {"phi_Max_deg": largest, "phi_Max_connected_deg": connected_deg,
-                       "suspension_margin_m": suspension, "cost": cost}
-        return out, at
-
-    def cost(self, x) -> float:
-        return float(self.batch_cost([x])[0])
-
-    def batch_cost(self, positions: np.ndarray) -> np.ndarray:
-        return np.array([e["cost"] for e in self.evaluate_many(positions, connected=False)])
-
-    def swarm_cost(self) -> Callable[[np.ndarray], np.ndarray]:
-        """:meth:`batch_cost` for one PSO run, skipping what the swarm never uses: pyswarms
-        keeps a particle's cost only when it is strictly below the particle's personal best,
-        so where the tilt limit at the azimuth of the particle's last phi_Max already shows
-        phi_Max below that best (-best deg, feasible bests only), the cost is returned as inf
-        instead (either branch of the cost is then not below the best). The swarm moves as
-        with every cost computed (tested)."""
-        best, theta = None, None
-
-        def cost(positions: np.ndarray) -> np.ndarray:
-            nonlocal best, theta
-            if best is None:
-                best, theta = np.full(len(positions), np.inf), np.full(len(positions), np.nan)
-            beat = np.where(best < 0, -best, np.nan)
-            evaluations, at = self._evaluate_many(positions, False, beat, theta)
-            costs = np.array([e["cost"] for e in evaluations])
-            best, theta = np.minimum(best, costs), np.where(np.isnan(at), theta, at)
-            return costs
-
-        return cost
-
-
-def optimise_pso(problem: DesignProblem, settings: PSOSettings) -> tuple[np.ndarray, pd.DataFrame]:
-    """eq (16) by global-best PSO as the paper did; returns the best parameters and the
-    history (iteration, best cost, best phi_Max)."""
-    result = particle_swarm(problem.swarm_cost(), problem.lower, problem.upper, settings)
-    history = pd.DataFrame({"iteration": np.arange(1, len(result.history) + 1), "best_cost": result.history})
-    return result.position, with_phi_Max(history)
-
-
-def with_phi_Max(history: pd.DataFrame) -> pd.DataFrame:
-    """A PSO history of eq. (16) with its best phi_Max (deg) after each iteration: minus the best
-    cost where that is feasible (negative), else NaN."""
-    return history.assign(best_phi_Max_deg=np.where(history["best_cost"] < 0, -history["best_cost"], np.nan))
-
-
-def polish(problem: DesignProblem, start: np.ndarray, max_evaluations: int) -> np.ndarray:
-    """Local refinement from ``start`` (bounded Nelder-Mead on the cost of eq (16))."""
-    res = minimize(problem.cost, start, method="Nelder-Mead", bounds=list(zip(problem.lower, problem.upper)),
-                   options={"maxfev": max_evaluations, "xatol": 1e-5, "fatol": 1e-6, "initial_simplex": None})
-    return res.x if res.fun <= problem.cost(start) else start
-
-
-def enumerate_active_edges(problem: DesignProblem, samples: int) -> np.ndarray:
-    """Independent check of eq (16): every box corner, and every edge on which r - r_p equals
-    the minimum gap with the other parameters at their bounds, sampled along r and refined by
-    a bounded 1-D search. Returns the best parameters found."""
-    names = problem.names
-    candidates = [np.array(c) for c in product(*zip(problem.lower, problem.upper))]
-    ir, irp = names.index("r"), names.index("r_p")
-    others = [k for k in range(len(names)) if k not in (ir, irp)]
-    r_lo = max(problem.lower[ir], problem.lower[irp] + problem.min_gap)
-    r_hi = min(problem.upper[ir], problem.upper[irp] + problem.min_gap)
-
-    def on_edge(corner, r):
-        x = np.array(corner, dtype=float)
-        x[ir], x[irp] = r, r - problem.min_gap
-        return x
-
-    best, best_cost = None, np.inf
-    for choice in product(*[(problem.lower[k], problem.upper[k]) for k in others]):
-        corner = np.zeros(len(names))
-        corner[others] = choice
-        edge_cost = lambda r: problem.cost(on_edge(corner, r))  # noqa: E731
-        rs = np.linspace(r_lo, r_hi, samples)
-        costs = list(problem.batch_cost([on_edge(corner, r) for r in rs]))
-        k = int(np.argmin(costs))
-        lo, hi = rs[max(k - 1, 0)], rs[min(k + 1, samples - 1)]
-        refined = minimize_scalar(edge_cost, bounds=(lo, hi), method="bounded", options={"xatol": 1e-5})
-        for r, c in ((rs[k], costs[k]), (refined.x, refined.fun)):
-            if c < best_cost:
-                best, best_cost = on_edge(corner, r), c
-    for x, c in zip(candidates, problem.batch_cost(candidates)):
-        if c < best_cost:
-            best, best_cost = x, c
-    return best
-
-
-def optimum_table(problem: DesignProblem, solutions: dict[str, np.ndarray]) -> pd.DataFrame:
-    """One row per method: the parameters, phi_Max (both readings) and constraint margins."""
-    rows = []
-    for method, x in solutions.items():
-        ev = problem.evaluate(x)
-        design = problem.design(x).design
-        rows.append({"method": method, **{n: getattr(design, n) for n in UFMDesign.names()},
-                     **{k: v for k, v in ev.items() if k != "cost"}})
-    frame = pd.DataFrame(rows)
-    candidates = frame[frame["method"] != "paper"]
-    frame["best"] = frame.index == idxmax(candidates["phi_Max_deg"])
-    return frame
 
 
 # --- Tension grid over the workspace (Fig. 6) ---------------------------------------------

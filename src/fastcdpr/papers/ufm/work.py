@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+from fastcdpr.core.design.costs import REFERENCE_DESIGNS
 from fastcdpr.core.work_limits import READ_ROW_B, READ_ROW_S, Estimate, Factor, Part, bisections, n_arange, read_back
 
 # Costs per unit, CPU seconds and bytes held, fitted to the peak RSS and CPU time in the logs of
@@ -75,19 +76,22 @@ def ufm_estimates(ufm: dict, shards: dict | None = None) -> list[Estimate]:
     d = len(opt["parameters"])
     per_job = min(shards.get("ufm_optimize_restarts", opt["restarts"]), opt["restarts"])
     restart_keys = ("ufm.optimize.restarts", "shards.ufm_optimize_restarts")
+    # each job first measures the design search's reference designs (the scales of its cost)
     out.append(Estimate("ufm_optimize_restarts", [_design_evaluations(
-        "the PSO swarms of eq. (16) (restarts per job x swarm x iterations)",
-        Factor("designs", per_job * opt["pso"]["n_particles"] * opt["pso"]["iterations"],
+        "the PSO swarms of eq. (16) (restarts per job x swarm x iterations, and the reference designs)",
+        Factor("designs", per_job * opt["pso"]["n_particles"] * opt["pso"]["iterations"] + REFERENCE_DESIGNS,
                (*restart_keys, "ufm.optimize.pso.iterations", "ufm.optimize.pso.n_particles")), ds)],
         jobs=math.ceil(opt["restarts"] / per_job), jobs_keys=restart_keys))
-    # the polish, the edge enumeration (2^(d-2) edges, each sampled and refined by a bounded
-    # 1-D search of about 25 evaluations; 2^d corners) and the table
-    n_eval = (opt["verify"]["polish_max_evaluations"] + 2 ** max(d - 2, 0) * (opt["verify"]["edge_samples"] + 25)
-              + 2**d + 8)
+    # the reference designs, the polish, the grid check (points_per_axis^d neighbours), the edge
+    # enumeration (2^(d-2) edges, each sampled and refined by a bounded 1-D search of about 25
+    # evaluations; 2^d corners) and the table
+    verify = opt["verify"]
+    n_eval = (REFERENCE_DESIGNS + verify["polish_max_evaluations"] + verify["check"]["points_per_axis"] ** d
+              + 2 ** max(d - 2, 0) * (verify["edge_samples"] + 25) + 2**d + 8)
     out.append(Estimate("ufm_optimize", [_design_evaluations(
-        "the designs of the verification of eq. (16) (polish, edge enumeration)",
-        Factor("designs", n_eval, ("ufm.optimize.verify.polish_max_evaluations", "ufm.optimize.verify.edge_samples",
-                                   "ufm.optimize.parameters")), ds)]))
+        "the designs of the verification of eq. (16) (polish, grid check, edge enumeration)",
+        Factor("designs", n_eval, ("ufm.optimize.verify.polish_max_evaluations", "ufm.optimize.verify.check.points_per_axis",
+                                   "ufm.optimize.verify.edge_samples", "ufm.optimize.parameters")), ds)]))
 
     tg = ufm["tension_grid"]
     cells = (Factor("azimuths", n_arange(0.0, 360.0 + tg["theta_step_deg"] / 2, tg["theta_step_deg"]),
