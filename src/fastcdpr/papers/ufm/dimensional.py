@@ -113,7 +113,7 @@ def enumerate_active_edges(search: Search, min_gap: float, samples: int) -> np.n
         rs = np.linspace(r_lo, r_hi, samples)
         costs = cost_of(np.array([on_edge(corner, r) for r in rs]))
         k = int(np.argmin(costs))
-        refined = minimize_scalar(lambda r: float(cost_of(on_edge(corner, r))[0]),  # noqa: B023
+        refined = minimize_scalar(lambda r: float(cost_of(on_edge(corner, r))[0]),
                                   bounds=(rs[max(k - 1, 0)], rs[min(k + 1, samples - 1)]), method="bounded",
                                   options={"xatol": 1e-5})
         for r, c in ((rs[k], costs[k]), (refined.x, refined.fun)):
