@@ -98,18 +98,13 @@ def phi_Max(ufm: UFM, search: TiltSearch) -> tuple[float, float, float]:
     return float(largest[0]), float(connected[0]), float(theta[0])
 
 
-def phi_Max_many(ufms: list[UFM], search: TiltSearch, connected: bool = True, beat=None,
-                 theta_first=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def phi_Max_many(ufms: list[UFM], search: TiltSearch,
+                 connected: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`phi_Max` of many UFMs (designs and masses may differ; gravity and tension bounds
     must not) in one exact search: every (UFM, azimuth) pair is one row of
     :func:`fastcdpr.core.tilt_search.lowest_tilt_limits`, so each scan block and bisection step is one
     batched tension solve. The same numbers, bit for bit, as ``tilt_limits`` on one UFM at a
-    time (tested). Arrays (len(ufms),); the connected reading is NaN unless ``connected``.
-
-    ``beat`` (deg, NaN for none) with ``theta_first`` (deg): a UFM whose phi_Max is shown,
-    by the search at azimuth theta_first alone, to lie below beat (by a margin of 1e-12 of
-    it, so that no rounding of the degrees can matter) is not searched further; its outputs
-    are NaN and its azimuth theta_first."""
+    time (tested). Arrays (len(ufms),); the connected reading is NaN unless ``connected``."""
     base = ufms[0]
     if any((u.gravity, u.tension_min_N, u.tension_max_N) != (base.gravity, base.tension_min_N, base.tension_max_N)
            for u in ufms):
@@ -125,11 +120,6 @@ def phi_Max_many(ufms: list[UFM], search: TiltSearch, connected: bool = True, be
         design = UFMDesign(**{n: v[r] for n, v in rows.items()})
         return pose_margins(replace(base, design=design, mass_kg=mass[r]), theta[r], phi)
 
-    below = first = None
-    if beat is not None:
-        below = np.radians(np.asarray(beat, dtype=float)) * (1.0 - 1e-12)
-        first = np.clip(np.rint((np.nan_to_num(np.asarray(theta_first, dtype=float), nan=lo) - lo) / step), 0,
-                        theta_deg.size - 1).astype(int)
     limits = lowest_tilt_limits(
         margins,
         (len(ufms), theta_deg.size),
@@ -137,8 +127,6 @@ def phi_Max_many(ufms: list[UFM], search: TiltSearch, connected: bool = True, be
         np.radians(search.scan_step_deg),
         np.radians(search.tolerance_deg),
         connected,
-        below,
-        first,
     )
     return np.degrees(limits.largest), np.degrees(limits.connected), theta_deg[limits.row]
 
