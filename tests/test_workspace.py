@@ -105,6 +105,71 @@ def test_lowest_limits_equal_the_minimum_of_the_full_search(seed, scan_step, tol
 
 
 
+def _tied_islands(groups: int, per: int, seed: int):
+    """Rows r feasible on [0, a_r] and on an island [b_r, c_r] (deg; theta = row index): each
+    group's a at one base level plus offsets that make exact ties, ties within the tolerance,
+    rows at the same scan level, rows higher; islands inside the bracket above a (which the
+    bisection can meet), at the next two levels and higher; rows feasible nowhere or to the top."""
+    rng = np.random.default_rng(seed)
+    rows = groups * per
+    base = np.repeat(rng.uniform(5.0, 80.0, groups), per)
+    a = base + rng.choice([0.0, 0.0, 0.0, 1e-7, 3e-5, 0.3, 0.7, 1.0, 2.5, 30.0], rows)
+    a = np.where(rng.uniform(size=rows) < 0.03, rng.choice([-1.0, 95.0], rows), a)
+    b = a + rng.choice([0.02, 0.2, 0.6, 1.2, 1.9, 2.7, 8.0], rows) * rng.uniform(0.5, 1.0, rows)
+    c = np.where(rng.uniform(size=rows) < 0.4, b + rng.uniform(1e-3, 1.5, rows), -10.0)
+
+    def margins(r, phi):
+        r, phi_deg = np.asarray(r).astype(int), np.asarray(phi) / DEG
+        inside = np.maximum(a[r] - phi_deg, np.minimum(phi_deg - b[r], c[r] - phi_deg))
+        return np.stack(np.broadcast_arrays(inside, 1.0 + 0 * phi_deg), axis=-1)
+
+    return margins
+
+
+@pytest.mark.parametrize("seed", range(12))
+@pytest.mark.parametrize("scan_step, tolerance", [(1.0, 1e-4), (0.25, 1e-5)])
+def test_lowest_limits_with_many_tied_rows_equal_the_full_search(seed, scan_step, tolerance):
+    """Groups of 61 rows, many of them at the lowest scan level (exact ties, ties within the
+    tolerance, islands just above): the minimum and its first row bit for bit as tilt_limits,
+    with and without a caller's first row."""
+    groups, per = 10, 61
+    margins = _tied_islands(groups, per, seed)
+    args = (90 * DEG, scan_step * DEG, tolerance * DEG)
+    full = np.nan_to_num(tilt_limits(margins, np.arange(groups * per, dtype=float), *args).largest).reshape(groups, per)
+    first = np.random.default_rng(seed).integers(0, per, groups)
+    for below in (None, np.full(groups, np.nan)):
+        low = lowest_tilt_limits(margins, (groups, per), *args, connected=False, below=below, first=first)
+        np.testing.assert_array_equal(low.largest, full.min(axis=1))
+        np.testing.assert_array_equal(low.row, full.argmin(axis=1))
+
+
+def test_ufm_phi_Max_equals_the_minimum_of_the_full_scan(preliminary):
+    """The design file's tilt capability and phi_Max_many on random UFM designs (with the
+    Table I design and a mirror-symmetric sector, whose end azimuths tie) equal the minimum
+    over azimuths of tilt_limits on each design, bit for bit, with its azimuth."""
+    import fastcdpr as fc
+    from fastcdpr.papers.ufm.settings import TiltSearch
+    from fastcdpr.papers.ufm.study import phi_Max_many, with_design
+
+    problem = fc.load_design(fc.shipped_design("ufm_eq16"))
+    x = np.vstack([problem.base_position(),
+                   problem.lower + np.random.default_rng(3).random((7, 5)) * (problem.upper - problem.lower)])
+    ufms = [with_design(preliminary, **dict(zip(problem.names, map(float, row)))) for row in x]
+    spec = problem.space.data["measures"]["phi_max_deg"]
+    search = TiltSearch(azimuth_step_deg=1.0, tilt_upper_deg=spec["upper_deg"], scan_step_deg=spec["scan_step_deg"],
+                        tolerance_deg=spec["tolerance_deg"])
+    theta = np.radians(np.arange(30.0, 90.5, 1.0))
+    args = np.radians([spec["upper_deg"], spec["scan_step_deg"], spec["tolerance_deg"]])
+    full = np.array([np.nan_to_num(tilt_limits(lambda t, p, u=u: pose_margins(u, t, p), theta, *args).largest)
+                     for u in ufms])
+    largest, _, azimuth = phi_Max_many(ufms, search, connected=False)
+    np.testing.assert_array_equal(largest, np.degrees(full.min(axis=1)))
+    np.testing.assert_array_equal(azimuth, np.arange(30.0, 90.5, 1.0)[full.argmin(axis=1)])
+    measured = problem.measure(x)
+    ok = measured.broken == ""
+    np.testing.assert_array_equal(measured.values["phi_max_deg"][ok], largest[ok])
+
+
 def test_bisection_tree_takes_the_steps_of_one_bisection_at_a_time(monkeypatch):
     """Several steps per margins call (few rows) give the numbers of one step per call."""
     margins = _random_islands(5, 1)

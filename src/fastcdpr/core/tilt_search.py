@@ -144,30 +144,36 @@ class _Scan:
         return wanted & self.ok[rows, levels]
 
 
-def _highest_feasible(scan: _Scan, rows: np.ndarray) -> np.ndarray:
-    """The highest feasible scan level of each of ``rows`` (-1: none), scanning down from the top."""
+def _highest_feasible(scan: _Scan, rows: np.ndarray, floor: np.ndarray | None = None) -> np.ndarray:
+    """The highest feasible scan level of each of ``rows`` (-1: none), scanning down from the
+    top, but not below level ``floor`` (per row; default 0)."""
     n = scan.grid.size
+    floor = np.zeros(rows.size, dtype=int) if floor is None else np.asarray(floor)
     last, todo, top = np.full(rows.size, -1), np.arange(rows.size), n - 1
     while top >= 0 and todo.size:
         block = max(SCAN_BLOCK, 5 * CALL_COST_POSES // todo.size)
         levels = np.arange(top, max(top - block, -1), -1)[None, :].repeat(todo.size, 0)
         top -= block
-        ok = scan.at(rows[todo], levels, np.ones(levels.shape, dtype=bool))
+        ok = scan.at(rows[todo], levels, levels >= floor[todo, None])
         hit = ok.any(axis=1)
         last[todo[hit]] = levels[hit, np.argmax(ok[hit], axis=1)]
-        todo = todo[~hit]
+        todo = todo[~hit & (top >= floor[todo])]
     return last
 
 
-def _highest_or_above(scan: _Scan, rows: np.ndarray, per: int, first: np.ndarray | None) -> np.ndarray:
+def _highest_or_above(scan: _Scan, rows: np.ndarray, per: int,
+                      first: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
     """:func:`_highest_feasible` of the rows that can hold their group's lowest level, and for
-    every other row a feasible level above that lowest (all the minimum needs; one pose
-    instead of a scan from the top). Each group's seed row, ``first[g]`` (-1: none) or else the
-    first row infeasible at the lowest level at which a bisection over levels finds one of the
-    group's rows infeasible (a guess at the lowest row; any guess gives the same numbers), is scanned
-    from the top, giving the group's lowest L so far; a row feasible at max(L + 1, 1) is above
-    it, and no lower row found later can make it a candidate for the minimum or its row in
-    :func:`lowest_tilt_limits`; the others are scanned from the top."""
+    every other row a level that shows it no lower (all the minimum needs; one or two poses
+    instead of a scan from the top); returns (level, unsure). Each group's seed row,
+    ``first[g]`` (-1: none) or else the first row infeasible at the lowest level at which a
+    bisection over levels finds one of the group's rows infeasible (a guess at the lowest row;
+    any guess gives the same numbers), is scanned from the top, giving the group's lowest L so
+    far. A row feasible at max(L + 1, 1) is above it (level L + 1): no lower row found later can
+    make it a candidate for the minimum or its row in :func:`lowest_tilt_limits`. With
+    0 <= L < n - 1, a row infeasible at L + 1 but feasible at L is at level L or at least two
+    levels higher (level L, ``unsure``: :func:`_lowest_bisected` decides, scanning from the top
+    only the rows whose bisection could hold the minimum). The others are scanned from the top."""
     n, group = scan.grid.size, rows // per
     groups = np.unique(group)
     at = lambda r, lv: scan.at(r, np.asarray(lv)[:, None], np.ones((len(r), 1), dtype=bool))[:, 0]  # noqa: E731
@@ -202,8 +208,70 @@ def _highest_or_above(scan: _Scan, rows: np.ndarray, per: int, first: np.ndarray
     level = np.minimum(np.maximum(lowest[slot[group[others]]] + 1, 1), n - 1)
     above = at(rows[others], level)
     out[others[above]] = level[above]
-    out[others[~above]] = _highest_feasible(scan, rows[others[~above]])
-    return out
+    rest = others[~above]
+    tied = lowest[slot[group[rest]]]
+    maybe = (tied >= 0) & (tied < n - 1)
+    at_tied = np.zeros(rest.size, dtype=bool)
+    at_tied[maybe] = at(rows[rest[maybe]], tied[maybe])
+    unsure = np.zeros(rows.size, dtype=bool)
+    unsure[rest[at_tied]] = True
+    out[rest[at_tied]] = tied[at_tied]
+    out[rest[~at_tied]] = _highest_feasible(scan, rows[rest[~at_tied]])
+    return out, unsure
+
+
+def _halve_lowest(feasible: Callable[[np.ndarray], Callable], rows: np.ndarray, group: np.ndarray, lo, hi,
+                  steps: int) -> np.ndarray:
+    """The bisected ``lo`` of :func:`_halve` of ``rows`` (k,) where it is its group's smallest
+    (``group`` (k,) labels; the rows of a group share their bracket [lo, hi]), inf elsewhere.
+    While a group holds several rows, one step at a time: at a mid-point where some of a
+    group's rows are infeasible, those that are feasible end at or above it and the others
+    below it, so the feasible ones are dropped (the rows left share their bracket); then
+    :func:`_halve` of the rows left, which a group's smallest can still be among."""
+    label = np.unique(group, return_inverse=True)[1]
+    lo, hi = np.array(lo, dtype=float), np.array(hi, dtype=float)
+    alive = np.ones(rows.size, dtype=bool)
+    while steps > 0 and np.count_nonzero(alive) > 2 * np.unique(label[alive]).size:
+        idx = np.flatnonzero(alive)
+        mid = 0.5 * (lo[idx] + hi[idx])
+        ok = feasible(rows[idx])(mid[:, None])[:, 0]
+        bad = np.zeros(label.max() + 1, dtype=bool)
+        bad[label[idx[~ok]]] = True
+        drop = ok & bad[label[idx]]
+        alive[idx[drop]] = False
+        keep, ok, mid = idx[~drop], ok[~drop], mid[~drop]
+        lo[keep], hi[keep] = np.where(ok, mid, lo[keep]), np.where(ok, hi[keep], mid)
+        steps -= 1
+    idx = np.flatnonzero(alive)
+    value = np.full(rows.size, np.inf)
+    value[idx] = _halve(feasible(rows[idx]), lo[idx], hi[idx], steps)[0]
+    smallest = np.full(label.max() + 1, np.inf)
+    np.minimum.at(smallest, label, value)
+    return np.where(value == smallest[label], value, np.inf)
+
+
+def _lowest_bisected(scan: _Scan, feasible: Callable[[np.ndarray], Callable], rows: np.ndarray, per: int,
+                     last: np.ndarray, unsure: np.ndarray, steps: int) -> np.ndarray:
+    """The limits of the candidate ``rows`` (k,), all with a bracket at their group's level
+    ``last`` (one per group; ``unsure``: at that level or at least two above it, see
+    :func:`_highest_or_above`), where they can hold their group's smallest, inf elsewhere;
+    each group's smallest limit and its first row are those of bisecting every row that is at
+    that level. The rows left by :func:`_halve_lowest` that are unsure are scanned from the
+    top down to two levels above: one feasible there is higher (dropped; its group is then
+    bisected again without it), none makes it sure; a sure row is always left (the seed)."""
+    grid, group = scan.grid, rows // per
+    value, todo, sure = np.full(rows.size, np.inf), np.ones(rows.size, dtype=bool), ~unsure
+    while todo.any():
+        idx = np.flatnonzero(todo)
+        low = _halve_lowest(feasible, rows[idx], group[idx], grid[last[idx]], grid[last[idx] + 1], steps)
+        check = idx[np.isfinite(low) & ~sure[idx]]
+        higher = _highest_feasible(scan, rows[check], last[check] + 2) >= 0
+        sure[check[~higher]] = True
+        todo[check[higher]] = False
+        kept = np.isfinite(low) & sure[idx]
+        value[idx[kept]] = low[kept]
+        todo[np.isin(group, group[idx[kept]])] = False
+    return value
 
 
 def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float, scan_step: float, tolerance: float,
@@ -217,7 +285,11 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
     * ``largest``: each row's scan runs down from ``upper`` to its highest feasible level
       (the levels above it are all infeasible, as the full scan would find), and only the
       rows whose highest level is the group's lowest are bisected (any other row's limit is
-      at least one scan step higher);
+      at least one scan step higher); a seed row per group is scanned first, any other row
+      feasible one level above the seed's is no lower, one feasible at the seed's level but
+      not above is bisected with the group's other candidates, dropped as soon as a
+      group-mate is seen below it, and scanned from the top only if it holds the minimum
+      (:func:`_highest_or_above`, :func:`_lowest_bisected`);
     * ``connected``: each row's scan runs up from 0 to its first infeasible level, but not
       beyond the level above the group's lowest ``largest`` (a row feasible up to there is
       no lower than that), and only the rows with the group's first failure are bisected.
@@ -254,16 +326,20 @@ def lowest_tilt_limits(margins: RowMargins, shape: tuple[int, int], upper: float
         pruned[hope] = value < below[hope]
     searched = np.flatnonzero(~pruned.repeat(per))
     last = np.full(rows, -1)  # highest feasible level, from the top down (or a level shown below it)
+    unsure = np.zeros(rows, dtype=bool)  # rows at that level or two levels above (_highest_or_above)
     hinted = None if below is None else np.where(np.isfinite(below), first, -1)  # first is a guess where below is given
-    last[searched] = _highest_or_above(scan, searched, per, hinted) if uniform else _highest_feasible(scan, searched)
+    if uniform:
+        last[searched], unsure[searched] = _highest_or_above(scan, searched, per, hinted)
+    else:
+        last[searched] = _highest_feasible(scan, searched)
     lowest = last.reshape(groups, per).min(axis=1)
     candidate = last <= np.maximum(lowest, 0).repeat(per)  # the rows that can hold the minimum
     bracket = (last >= 0) & (last < n - 1)
-    value = np.where(last == n - 1, upper, 0.0)
+    value = np.where(candidate, np.where(last == n - 1, upper, 0.0), np.inf)
     if (candidate & bracket).any():
         r = np.flatnonzero(candidate & bracket)
-        value[r] = _halve(feasible(r), grid[last[r]], grid[last[r] + 1], int(steps[last[bracket]].max()))[0]
-    value = np.where(candidate, value, np.inf).reshape(groups, per)
+        value[r] = _lowest_bisected(scan, feasible, r, per, last[r], unsure[r], int(steps[last[bracket]].max()))
+    value = value.reshape(groups, per)
     largest, row = np.where(pruned, np.nan, value.min(axis=1)), value.argmin(axis=1)
     if pruned.any():
         row[pruned] = np.asarray(first)[pruned]
