@@ -161,16 +161,27 @@ def test_paper_statistics_reproduced(cdfp):
 
 def test_one_statistics_grid_for_many_geometries_equals_the_maps():
     # the grid's rotations, computed once, serve every geometry: its statistics are those of
-    # the maps computed from scratch (cdfp_index_map), bit for bit
+    # the maps computed from scratch (cdfp_statics, margin_indices, a solve), bit for bit, and
+    # those of cdfp_index_map (written-out statics, tensions from the inverse) to round-off
     th, ze = grid_rad(6.0, 360.0, False), grid_rad(5.0, 50.0, True)
     grid = StatisticsGrid(SCHEDULE, th, ze, D(30.0), D(50.0))
     for geometry in (GEOMETRY, CDFPGeometry(3.0, 2.6, 2.1, D(20.0), D(25.0)), GEOMETRY):
         cd = make(geometry)
-        s, mp, weak = grid.statistics(cd), cdfp_index_map(cd, th, ze), cdfp_index_map(cd, [D(30.0)], [D(50.0)])
-        assert s["fmi_max_mg"] == np.max(mp.fmi_mg) and s["mmi_max_mgr"] == np.max(mp.mmi_mgr)
-        assert s["fmi_std_50_mg"] == np.std(mp.fmi_mg[:, -1]) and s["mmi_min_50_mgr"] == np.min(mp.mmi_mgr[:, -1])
-        assert s["min_tension_N"] == np.min(weak.tensions_N) and s["all_feasible"] == bool(mp.feasible.all())
-        assert s["weak_gap_mg"] == weak.fmi_mg[0, 0] - np.min(mp.fmi_mg[:, -1])
+        A, q = cdfp_statics(cd, *np.meshgrid(th, ze, indexing="ij"))[:2]
+        ind = ws.margin_indices(A, q, cd.tension_min_N, cd.tension_max_N)
+        fmi, mmi = ind.fmi / cd.weight_N, ind.mmi / cd.moment_unit_Nm
+        A1, q1 = cdfp_statics(cd, D(30.0), D(50.0))[:2]
+        weak_fmi = ws.margin_indices(A1, q1, cd.tension_min_N, cd.tension_max_N).fmi / cd.weight_N
+        s = grid.statistics(cd)
+        assert s["fmi_max_mg"] == np.max(fmi) and s["mmi_max_mgr"] == np.max(mmi)
+        assert s["fmi_std_50_mg"] == np.std(fmi[:, -1]) and s["mmi_min_50_mgr"] == np.min(mmi[:, -1])
+        assert s["min_tension_N"] == np.min(np.linalg.solve(A1, q1)) and s["all_feasible"] == bool(ind.feasible.all())
+        assert s["weak_gap_mg"] == weak_fmi - np.min(fmi[:, -1])
+        mp, weak = cdfp_index_map(cd, th, ze), cdfp_index_map(cd, [D(30.0)], [D(50.0)])
+        np.testing.assert_allclose(mp.fmi_mg, fmi, rtol=1e-12, atol=1e-13)
+        np.testing.assert_allclose(mp.mmi_mgr, mmi, rtol=1e-12, atol=1e-13)
+        np.testing.assert_array_equal(mp.feasible, ind.feasible)
+        assert np.min(weak.tensions_N) == pytest.approx(s["min_tension_N"], rel=1e-12)
     with pytest.raises(ValueError, match="pitch schedule"):  # its rotations belong to one schedule
         grid.statistics(make(schedule=PitchSchedule(0.0, 0.0, D(35.0), D(50.0))))
 
@@ -243,6 +254,7 @@ def test_the_cdfp_tensions_are_the_cores_square_solve_bit_for_bit(cdfp):
     former = np.where(singular[..., None], np.nan, np.linalg.solve(safe, q[..., None])[..., 0])
     assert np.array_equal(solve_batched(A, q, singular), former, equal_nan=True)
     assert np.isnan(former[3, 4]).all() and np.isfinite(former[~singular]).all()
-    assert np.array_equal(cdfp_index_map(cdfp, th[:, 0], ze[0]).tensions_N,
-                          np.where(ws.is_singular(A)[..., None], np.nan, np.linalg.solve(A, q[..., None])[..., 0]))
+    np.testing.assert_allclose(cdfp_index_map(cdfp, th[:, 0], ze[0]).tensions_N,  # from the inverse: to round-off
+                               np.where(ws.is_singular(A)[..., None], np.nan, np.linalg.solve(A, q[..., None])[..., 0]),
+                               rtol=1e-12, atol=1e-9)
     assert np.array_equal(cb.quasi_static_tensions(cdfp, th, ze), np.linalg.solve(A, q[..., None])[..., 0])

@@ -37,7 +37,7 @@ from typing import NamedTuple, Sequence
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from fastcdpr.core.balance import balances, within_bounds
+from fastcdpr.core.balance import balances, last_axis_max, within_bounds
 from fastcdpr.core.ties import first_minimum
 from fastcdpr.core.work_limits import MARGIN_BLOCK_ENTRIES as BLOCK_ENTRIES, check_margins_work
 
@@ -466,13 +466,29 @@ def margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max, n_force: int = 3,
     products; poses of unproven rank take the facets of :func:`hyperplane_shifting`, so every
     result equals :func:`indices_from_facets` to round-off. Refused as
     :func:`hyperplane_shifting` is when the facets pass the work-size ``limits``."""
+    return _margin_indices(A, q, t_min, t_max, n_force, rank_tol, limits)[0]
+
+
+def square_margin_indices(A: np.ndarray, q: np.ndarray, t_min, t_max,
+                          n_force: int = 3) -> tuple[MarginIndices, np.ndarray]:
+    """:func:`margin_indices` of square ``A`` (..., n, n) and the unique tensions A^-1 q
+    (..., n) from the same inverse (N; NaN where singular): equal to a solve to round-off."""
+    if A.shape[-1] != A.shape[-2]:
+        raise ValueError(f"square_margin_indices needs square structure matrices, got {A.shape[-2:]}")
+    ind, t = _margin_indices(A, q, t_min, t_max, n_force, RANK_TOL, None)
+    return ind, np.where(ind.singular[..., None], np.nan, t)
+
+
+def _margin_indices(A, q, t_min, t_max, n_force, rank_tol, limits) -> tuple[MarginIndices, np.ndarray | None]:
+    """:func:`margin_indices` and, for square ``A``, B^-1 q (None otherwise)."""
     A, t_min, t_max, q, batch = _flat(A, t_min, t_max, q)
     n, m = A.shape[-2:]
     check_margins_work(m, n, len(A), limits)
     block = min(BLOCK, max(1, CACHE_ENTRIES // (comb(m, n - 1) * (m - n + 1))))
     parts = [_margin_block(A[i : i + block], q[i : i + block], t_min[i : i + block], t_max[i : i + block], n_force,
                            rank_tol, limits) for i in range(0, max(len(A), 1), block)]  # fmt: skip
-    return MarginIndices(*(np.concatenate(a).reshape(batch) for a in zip(*parts)))
+    ind = MarginIndices(*(np.concatenate([p[0][k] for p in parts]).reshape(batch) for k in range(len(parts[0][0]))))
+    return ind, (np.concatenate([p[1] for p in parts]).reshape(batch + (n,)) if m == n else None)
 
 
 BLOCK = 2048  # poses per block of margin_indices at most, and at most CACHE_ENTRIES (poses, subsets,
@@ -481,20 +497,19 @@ CACHE_ENTRIES = BLOCK_ENTRIES // 4  # m - n + 1) entries: 512 poses of an 8-cabl
 # the memory estimate's block of BLOCK_ENTRIES holds them
 
 
-def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndices:
-    """:func:`margin_indices` of a flat block of poses (``limits`` for its cofactor facets)."""
+def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> tuple[MarginIndices, np.ndarray | None]:
+    """:func:`_margin_indices` of a flat block of poses (``limits`` for its cofactor facets)."""
     n, m = A.shape[-2:]
     subsets, complements = _subsets(m, n)
     basis = _dual_basis(A, rank_tol)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        if m == n:  # p_T = 1, c = g_j: the facets t_min_j <= g_j . x <= t_max_j (cables first)
-            j = complements[:, 0]
-            inv = basis.inv
-            cq = np.einsum("kij,kj->ki", inv, q)[:, j]
-            upper, lower = t_max[:, j], t_min[:, j]
-            norm_f = np.einsum("kij,kij->ki", inv[..., :n_force], inv[..., :n_force])[:, j]  # |c_F|^2
-            norm_m = np.einsum("kij,kij->ki", inv[..., n_force:], inv[..., n_force:])[:, j]  # |c_M|^2
-            valid = True
+        if m == n:  # p_T = 1, c = g_j: the facets t_min_j <= g_j . x <= t_max_j, in cable order (only minima
+            inv = basis.inv  # of them are taken, which no order changes)
+            t = np.einsum("kij,kj->ki", inv, q)  # B^-1 q, the unique tensions
+            to_upper, to_lower = t_max - t, t - t_min
+            norm_f = np.einsum("kij,kij->ki", inv[..., :n_force], inv[..., :n_force])  # |c_F|^2
+            norm_m = np.einsum("kij,kij->ki", inv[..., n_force:], inv[..., n_force:])  # |c_M|^2
+            slack = np.minimum(to_upper, to_lower)  # (k, C)
         else:
             c, p, valid = _dual_normals(basis, complements, rank_tol)
             t0 = np.zeros((len(A), m))
@@ -504,18 +519,16 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndice
             to_upper, to_lower = _rooms(p, complements, t_max - t0, t0 - t_min)
             norm_f = np.einsum("kci,kci->kc", c[..., :n_force], c[..., :n_force])
             norm_m = np.einsum("kci,kci->kc", c[..., n_force:], c[..., n_force:])
-        if m == n:
-            to_upper, to_lower = upper - cq, cq - lower
-        slack = np.where(valid, np.minimum(to_upper, to_lower), np.inf)  # (k, C)
+            slack = np.where(valid, np.minimum(to_upper, to_lower), np.inf)  # (k, C)
         norm = norm_f + norm_m
-        margin = (slack / np.sqrt(norm)).min(axis=-1)
+        margin = _row_min(slack / np.sqrt(norm))
 
         def radius(norm_free: np.ndarray) -> np.ndarray:
             parallel = norm_free <= PARALLEL_TOL**2 * norm
             dist = slack / np.sqrt(norm_free)
             if parallel.any():
                 dist = np.where(parallel, np.where(slack >= 0.0, np.inf, -np.inf), dist)
-            return dist.min(axis=-1)
+            return _row_min(dist)
 
         fmi = radius(norm_f)
         mmi = radius(norm_m) if n_force < n else np.full(len(A), np.nan)
@@ -524,11 +537,18 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> MarginIndice
         facets = hyperplane_shifting(A[other], t_min[other], t_max[other], rank_tol, general=True, limits=limits)
         ref = indices_from_facets(facets, q[other], n, n_force)
         fmi[other], mmi[other], margin[other] = ref.fmi, ref.mmi, ref.margin
-    broken = ~(np.isfinite(A).all(axis=(-2, -1)) & np.isfinite(q).all(axis=-1))
+    broken = ~np.isfinite(q).all(axis=-1)
+    broken[other] |= ~np.isfinite(A[other]).all(axis=(-2, -1))  # a proven A is finite
     if broken.any():  # no wrench set to measure (e.g. a zero-length cable's NaN direction)
         fmi[broken], mmi[broken], margin[broken] = np.nan, np.nan, np.nan
     feasible = (margin >= 0.0) & ~basis.singular
-    return MarginIndices(fmi, mmi, feasible, margin, basis.singular | broken)
+    return MarginIndices(fmi, mmi, feasible, margin, basis.singular | broken), (t if m == n else None)
+
+
+def _row_min(a: np.ndarray) -> np.ndarray:
+    """``a.min(axis=-1)`` of (k, C) facet values; for few facets (the six of six cables) as a
+    chain of elementwise minima (:func:`fastcdpr.core.balance.last_axis_max`), the same numbers faster."""
+    return last_axis_max(a, np.minimum) if a.shape[-1] <= 8 else a.min(axis=-1)
 
 
 def _rooms(p: np.ndarray, complements: np.ndarray, above: np.ndarray, below: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

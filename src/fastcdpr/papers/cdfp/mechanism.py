@@ -46,7 +46,7 @@ from fastcdpr.core.robots.load import robot_from_dict
 from fastcdpr.core.robots.model import Poses, Robot, Statics, statics
 from fastcdpr.core.rotations import euler_matrix
 from fastcdpr.core.ties import first_minimum
-from fastcdpr.core.wrench_sets import MarginIndices, margin_indices
+from fastcdpr.core.wrench_sets import MarginIndices, margin_indices, square_margin_indices
 
 # --------------------------------------------------------------------------- eq (1)
 
@@ -265,11 +265,44 @@ class CDFPMap(NamedTuple):
 
 def cdfp_index_map(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> CDFPMap:
     """FMI/MMI (normalised and in SI), feasibility and cable tensions over the grid
-    theta x zenith (1-D arrays, rad), by method II (Fig. 9): the robot's statics
-    (:func:`cdfp_statics`), then :func:`fastcdpr.core.wrench_sets.margin_indices` as
-    :func:`fastcdpr.core.api.margins` and the unique tensions A^-1 q (NaN where singular)."""
-    th, ze = np.meshgrid(np.asarray(theta, float), np.asarray(zenith, float), indexing="ij")
-    return _index_map(cdfp, cdfp_model(cdfp), cdfp_poses(cdfp, th, ze))
+    theta x zenith (1-D arrays, rad), by method II (Fig. 9):
+    :func:`fastcdpr.core.wrench_sets.square_margin_indices` (as :func:`fastcdpr.core.api.margins`,
+    and the unique tensions A^-1 q from its inverse, NaN where singular) of :func:`grid_statics`.
+    Equal to :func:`cdfp_statics` with ``margin_indices`` and a solve to round-off (tested)."""
+    A, q = grid_statics(cdfp, theta, zenith)
+    ind, t = square_margin_indices(A, q, cdfp.tension_min_N, cdfp.tension_max_N, n_force=3)
+    return CDFPMap(ind.fmi / cdfp.weight_N, ind.mmi / cdfp.moment_unit_Nm, ind.fmi, ind.mmi, ind.feasible, ind.margin,
+                   t, ind.singular)  # fmt: skip
+
+
+def grid_statics(cdfp: CDFP, theta: np.ndarray, zenith: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The structure matrix (len(theta), len(zenith), 6, 6) of eqs (A1)-(A3) and the state
+    point (..., 6) of :func:`cdfp_statics` over the grid theta x zenith (1-D, rad), written out:
+    ZYZ(theta, phi, -theta) from the sine and cosine of each azimuth and of each pitch (eq (1)),
+    computed once, and only its first two columns (the anchors lie in the end-effector plane).
+    Equal to :func:`cdfp_statics` to round-off (tested)."""
+    theta = np.asarray(theta, dtype=float)[:, None, None]
+    zenith = np.asarray(zenith, dtype=float)[None, :, None]
+    s, c = np.sin(theta), np.cos(theta)
+    end, base = cdfp.schedule.end_pitch(zenith), cdfp.schedule.base_pitch(zenith)
+    ce, se, cb, sb = np.cos(end), np.sin(end), np.cos(base), np.sin(base)
+    geo = cdfp.geometry
+    a, b = geo.anchors(), geo.outlets()
+    omc = 1.0 - ce  # R_BP = c_e I + (1 - c_e) k k^T + s_e [k]x, k = (-sin theta, cos theta, 0)
+    cross = -omc * (s * c)
+    rx = (ce + omc * (s * s)) * a[:, 0] + cross * a[:, 1]  # R_BP a_i, (T, Z, 6)
+    ry = cross * a[:, 0] + (ce + omc * (c * c)) * a[:, 1]
+    rz = -se * (c * a[:, 0] + s * a[:, 1])
+    ux, uy, uz = b[:, 0] - rx, b[:, 1] - ry, geo.distance - rz  # B_i - (P + R_BP a_i), P = (0, 0, -distance)
+    length = np.sqrt(ux * ux + uy * uy + uz * uz)
+    ux, uy, uz = ux / length, uy / length, uz / length
+    A = np.empty(rx.shape[:2] + (6, 6))
+    A[..., 0, :], A[..., 1, :], A[..., 2, :] = ux, uy, uz
+    A[..., 3, :], A[..., 4, :], A[..., 5, :] = ry * uz - rz * uy, rz * ux - rx * uz, rx * uy - ry * ux
+    q = np.zeros(rx.shape[:2] + (6,))  # R_OB^T (0, 0, m g): m g times the third row of R_OB
+    w = cdfp.weight_N
+    q[..., 0], q[..., 1], q[..., 2] = (-w * (c * sb))[..., 0], (-w * (s * sb))[..., 0], w * cb[..., 0]
+    return A, q
 
 
 def _index_map(cdfp: CDFP, robot: Robot, poses: Poses, tensions: bool = True) -> CDFPMap:
@@ -542,6 +575,7 @@ __all__ = [
     "cdfp_poses",
     "cdfp_statics",
     "cdfp_index_map",
+    "grid_statics",
     "CDFPMap",
     "CDFPTargets",
     "cdfp_statistics",
