@@ -40,6 +40,19 @@ second, gathered path through them. UFM tilt capability 0.109 / 0.104 s against 
 at cec7f92 (2.0x / 2.2x, unchanged: the tilt search goes through the square tension solve, not
 method II; the target 3x is still missed, for the reason above: the exact search must scan from the
 top every azimuth that ties the minimum's scan level, about 17 of 61 per design).
+
+Second round (2026-12-24, branch perf2, ``taskset -c 0``, load about 4 with unit tests on the
+other core): UFM tilt capability 0.035 s against 0.234 s at cec7f92 (6.6x; 0.037 s / 0.236 s, 6.5x,
+in an earlier run) [target 3x met], the same numbers bit for bit (asserted above; and tested against
+the full scan of tilt_limits). lowest_tilt_limits no longer scans the tied azimuths from the top:
+one feasible at the seed's level but not above it is bisected together with its group's other
+candidates, dropped as soon as a group-mate is seen infeasible where it is feasible (it ends above
+that mid-point, the other below it), and only the rows left, about one per design, are scanned from
+the top to prove their level: 23.6k poses in 30 margins calls instead of 94.3k in 41. CoGiRo min FMI
+0.559 s (kernel 0.471 s against 1.000 s at 5b0e49f): unchanged, the 0.5 s target is still missed
+by about 12 %, for the reasons above (the kernel's numbers are kept bit for bit, and the statics'
+share, 0.075 s, needs the design space to share the platform points across designs, which this
+round did not touch).
 """
 
 import os

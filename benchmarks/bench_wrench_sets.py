@@ -16,12 +16,22 @@ The full map against issue 24's target [<= 20 ms]: 33.7 ms at 5b0e49f (39.7 ms f
 straightforward numpy version); 35.1 ms on 2026-12-24 after the layout work on method II (best
 of interleaved calls for 8 s, load about 4; its kernel 14.68 ms against 14.67 ms at 5b0e49f on
 the same structure matrices: for six cables the kernel was already the square inverse's rows).
-Missed by about 15 ms. Where a map call goes (cProfile, 20 calls): the 6 x 6 inverses 24 %
+Missed by about 15 ms. Where a map call went then (cProfile, 20 calls): the 6 x 6 inverses 24 %
 (LAPACK, about 1 us each), the statics 19 % and the ZYZ pitch rotations 18 % (two batched 3 x 3
 matmuls each), the second factorisation for the unique tensions (solve_batched) 12 %, the
-method II arithmetic about 20 %. Taking the tensions from the inverse, or writing the rotation
-products out, changes the last bits of the map (BLAS's fused multiply-adds; the written-out ZYZ
-product differs by 1 ulp) and would leave about 27 ms even so; neither was done.
+method II arithmetic about 20 %.
+
+Second round (2026-12-24, branch perf2, ``taskset -c 0``, load about 4, unit tests on the other
+core; the map at 91a7d15 timed interleaved in the same run, its numbers asserted equal to round-off):
+the full map 19.3 ms against 38.1 ms (1.97x; 21.0 / 43.7 ms in an earlier run) [target 20 ms met,
+narrowly on a loaded machine]. cdfp_index_map now takes grid_statics (eqs (A1)-(A3) written out on
+the grid: the rotations from the sines and cosines of the 360 azimuths and 51 pitches, only the two
+columns the planar anchors need, and only the third row of R_OB for q; about 3.3 ms) and
+square_margin_indices (the unique tensions B^-1 q from the kernel's own inverse, no second
+factorisation); the kernel for six cables takes its facets in cable order and its six-facet minima
+as elementwise chains (the same numbers bit for bit). The map differs from the statics path by
+1e-15 relative (tensions 2.5e-11 N). What is left: the 6 x 6 inverses (LAPACK, 0.6-0.7 us each
+under this load, about 60 % of the map), the statics about 17 %, the rest of method II about 23 %.
 """
 
 import os
@@ -41,6 +51,7 @@ from fastcdpr.papers.cdfp.mechanism import (  # noqa: E402
     grid_rad,
 )
 
+MAP_BEFORE = "91a7d15"  # the map before grid_statics and the tensions from the kernel's inverse
 CHUNK = 2048  # poses per timed call: short calls, so that the best of many is uninterrupted
 
 
@@ -99,7 +110,15 @@ def main():
     lo, hi = cdfp.tension_min_N, cdfp.tension_max_N
     th, ze = grid_rad(1.0, 360.0, False), grid_rad(1.0, 50.0, True)
     n_map = len(th) * len(ze)
-    t_map = best_time(lambda: cdfp_index_map(cdfp, th, ze), 5)
+    before = reference("papers.cdfp.mechanism", MAP_BEFORE)
+    old_cdfp = before.CDFP(before.CDFPGeometry(**vars(cdfp.geometry)), cdfp.mass_kg, cdfp.gravity, lo, hi,
+                           before.PitchSchedule(**vars(cdfp.schedule)))
+    new_map, old_map = cdfp_index_map(cdfp, th, ze), before.cdfp_index_map(old_cdfp, th, ze)
+    for a, b in zip(new_map, old_map):  # the same map to round-off
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-9 * np.nanmax(np.abs(b)))
+    maps = best_interleaved({"new": lambda: cdfp_index_map(cdfp, th, ze),
+                             "old": lambda: before.cdfp_index_map(old_cdfp, th, ze)}, seconds=8.0)
+    t_map, t_map_old = maps["new"], maps["old"]
 
     rng = np.random.default_rng(0)
     poses = np.stack([rng.uniform(0, 2 * np.pi, 20), rng.uniform(0, d(50.0), 20)], axis=1)
@@ -116,6 +135,7 @@ def main():
 
     rows = kernel_ratios(cdfp, th, ze) + cogiro_map() + [
         ("method II, full map (FMI+MMI+tensions)", f"{n_map} poses", t_map, t_map / n_map),
+        (f"  the map at {MAP_BEFORE}: {t_map_old / t_map:.2f}x", f"{n_map} poses", t_map_old, t_map_old / n_map),
         ("method I (Qhull, FMI+MMI), per pose", "1 pose", t_m1, t_m1),
         (f"  at {REFERENCE_REVISION}: {t_m1_old / t_m1:.1f}x", "1 pose", t_m1_old, t_m1_old),
         ("method II, unbatched, per pose", "1 pose", t_m2, t_m2),
