@@ -428,7 +428,19 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
 designs:  # design any cable robot (docs/design.md): rules design_restarts / design_gather / design_figures, part of rule all
   ufm_eq16:
     shipped: ufm_eq16               # a design file shipped with fastcdpr (or file: <path in the working folder>)
-    # search: {restarts: 3}        # overrides of the file's search: (restarts; pso, polish, check key by key)
+    # search: {restarts: 3}        # overrides of the file's search: (restarts, pareto; pso, polish, check key by key)
+  # The designs below run smaller searches than their files' (sized for a quick run, about 60 s
+  # of CPU together); the files' full settings and what they give: docs/design.md.
+  cogiro_frame:
+    shipped: cogiro_frame           # lexicographic: the workspace fraction, then the smallest FMI (two steps)
+    search: {restarts: 1, pso: {n_particles: 6, iterations: 5}, polish: {max_evaluations: 10}, check: {points_per_axis: 3}}
+  cdfp_table_a1:
+    shipped: cdfp_table_a1          # the cdfp paper's Table A1 constraints, the smallest FMI over the zenith range
+    search: {restarts: 1, pso: {n_particles: 8, iterations: 5}, polish: {max_evaluations: 20}, check: {points_per_axis: 2}}
+  cogiro_pareto:
+    shipped: cogiro_pareto          # Pareto: the workspace fraction against the largest tension (a step per epsilon)
+    search: {restarts: 1, pso: {n_particles: 8, iterations: 6}, polish: {max_evaluations: 20}, check: {points_per_axis: 3},
+             pareto: {measure: max_tension_N, sense: min, epsilons: [700.0, 800.0, 900.0, 1100.0]}}
 
 robots:  # any cable robot (ours, no paper): rules robots_analysis / robots_figures, part of rule all
   cogiro:

@@ -279,14 +279,14 @@ def test_settings_read_every_key():
     assert (defaults.restarts, defaults.polish_max_evaluations, defaults.pareto) == (1, 0, None)
 
 
-def test_an_infeasible_lexicographic_stage_ends_the_stages_and_a_missing_measure_is_named():
+def test_an_infeasible_lexicographic_stage_is_marked_the_later_ones_least_violate_and_a_missing_measure_is_named():
     def measures(x):
         return {"m1": x[:, 0], "m2": x[:, 1] ** 2}, None
 
     goals = (Goal("m1", "max"), Goal("m2", "min"))
     impossible = Objective(goals, "lexicographic", bounds=(Bound("m2", lower=2.0),))  # m2 <= 1 in the box
     result = optimise(Analytic(("x0", "x1"), -np.ones(2), np.ones(2), impossible, measures), settings(restarts=1))
-    assert len(result.stages) == 1 and not result.stages["feasible"].iloc[0]
+    assert len(result.stages) == 2 and not result.stages["feasible"].any()  # every stage runs, as in the workflow
     assert not polished(result)["feasible"] and polished(result)["m2"] == pytest.approx(1.0)  # least violation
     unmeasured = Objective((Goal("m3", "min"),))
     with pytest.raises(ValueError, match="'m3'"):

@@ -119,7 +119,7 @@ def test_overlapping_parameters_and_outside_paths_are_refused(tmp_path):
 
 
 def test_the_example_design_files_load():
-    for name in ("ufm_eq16", "cogiro_frame", "cdfp_table_a1"):
+    for name in ("ufm_eq16", "cogiro_frame", "cdfp_table_a1", "cogiro_pareto"):
         problem = fc.load_design(fc.shipped_design(name))
         assert np.all(problem.lower <= problem.base_position()) and np.all(problem.base_position() <= problem.upper)
         assert set(problem.search) >= {"pso", "restarts", "polish", "check"}

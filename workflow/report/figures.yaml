@@ -118,3 +118,6 @@ design_{design}_convergence:
 design_{design}_objective_map:
   category: designs
   subcategory: Your own designs
+design_{front}_pareto_front:
+  category: designs
+  subcategory: Your own designs

@@ -11,6 +11,7 @@ from fastcdpr.workflow.catalogue import RERUNS, SCORECARD, results_path as out
 from fastcdpr.workflow.uncertainty import POINTS
 from fastcdpr.workflow.config_files import read_config_file
 from fastcdpr.workflow.designs import design_errors, design_size
+from fastcdpr.core.design.steps import sequential
 from fastcdpr.core.robots.caspr import bodies_beside
 from fastcdpr.workflow.figures import SECTIONS, match, output_path, section
 from fastcdpr.workflow import figures
@@ -213,7 +214,7 @@ def band_inputs(wildcards):
     }
 
 
-# Design jobs (workflow/rules/designs.smk): how many restarts, what a job computes from, its shards.
+# Design jobs (workflow/rules/designs.smk): how many restarts and steps, what a job computes from, its inputs.
 def design_restarts_count(name):
     return design_settings(LOADED_DESIGNS[name], DESIGNS[name]).restarts
 
@@ -224,7 +225,22 @@ def design_params(name):
     return {"file": problem.space.data, "search": searched(problem, DESIGNS[name])}
 
 
-def design_shards(name, table):
+def design_step_inputs(name, step):
+    """A step's design file, the measured reference designs and, for a lexicographic stage after
+    the first, the stages before it."""
+    inputs = {"file": design_path(design_source(DESIGNS[name])), "reference": out("design_reference", design=name)}
+    problem = LOADED_DESIGNS[name]
+    if int(step) > 0 and sequential(problem, design_settings(problem, DESIGNS[name])):
+        inputs["stages"] = out("design_stages_step", design=name, step=int(step) - 1)
+    return inputs
+
+
+def design_shards(name, step, table):
     return expand(
-        out(f"design_{table}_shard", design=name), start=shard_starts(design_restarts_count(name), DESIGN_SHARD)
+        out(f"design_{table}_shard", design=name, step=step),
+        start=shard_starts(design_restarts_count(name), DESIGN_SHARD),
     )
+
+
+def design_step_tables(name, table):
+    return [out(f"design_{table}_step", design=name, step=k) for k in range(design_steps(LOADED_DESIGNS[name], DESIGNS[name]))]

@@ -1,12 +1,16 @@
 # Design any cable robot (issue 24): the design files of config `designs:` (their files read and
-# checked in common.smk), each searched by PSO in one job per shard of shards.design_restarts
-# restarts (rule design_restarts), the restarts gathered and the best polished and checked by
-# a grid round it (rule design_gather): results/designs/{design}/*.parquet; the convergence and
-# the objective map (rule design_figures, its figures part of rule all through figures.smk).
-from fastcdpr.workflow.designs import design_settings, design_source, searched
+# checked in common.smk), the reference designs that scale the costs measured once (rule
+# design_reference), each searched in steps (fastcdpr.core.design.steps: one for a weighted
+# objective, one per lexicographic stage, each after the one before, one per Pareto epsilon, side
+# by side): a step's PSO restarts in one job per shard of shards.design_restarts restarts (rule
+# design_restarts), its best polished and checked by a grid round it (rule design_step), the
+# steps gathered with the stages, the Pareto front and the objective map (rule design_gather):
+# results/designs/{design}/*.parquet; the figures (rule design_figures, through figures.smk).
+from fastcdpr.workflow.designs import design_settings, design_source, design_steps, searched
 
 DESIGNS = config.get("designs") or {}
 DESIGN_SHARD = SHARDS["design_restarts"]
+PARETO_DESIGNS = [n for n, p in LOADED_DESIGNS.items() if design_settings(p, DESIGNS[n]).pareto is not None]
 
 if DESIGN_ERRORS:  # a bad design file, refused before any job naming file, line and key
     raise WorkflowError("\n".join(DESIGN_ERRORS))
@@ -14,46 +18,92 @@ if DESIGN_ERRORS:  # a bad design file, refused before any job naming file, line
 
 wildcard_constraints:
     design="|".join(DESIGNS) or "no-design",
+    step=r"\d+",
+    front="|".join(PARETO_DESIGNS) or "no-front",
+
+
+rule design_reference:
+    """Design {design}: the reference designs that scale every step's cost, measured once."""
+    input:
+        lambda wc: design_path(design_source(DESIGNS[wc.design])),
+    output:
+        out("design_reference"),
+    log:
+        "results/logs/design_reference_{design}.log",
+    benchmark:
+        "results/benchmarks/design_reference_{design}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    params:
+        design=lambda wc: design_params(wc.design),
+    script:
+        "../scripts/design_reference.py"
 
 
 rule design_restarts:
-    """The PSO restarts of design {design} from restart {start} (shards.design_restarts per job)."""
+    """The PSO restarts of step {step} of design {design} from restart {start} (shards.design_restarts per job)."""
     input:
-        lambda wc: design_path(design_source(DESIGNS[wc.design])),
+        unpack(lambda wc: design_step_inputs(wc.design, wc.step)),
     output:
         runs=temp(out("design_restarts_shard")),
         histories=temp(out("design_histories_shard")),
         broken=temp(out("design_broken_shard")),
     log:
-        "results/logs/design_restarts_{design}_from{start}.log",
+        "results/logs/design_restarts_{design}_step{step}_from{start}.log",
     benchmark:
-        "results/benchmarks/design_restarts_{design}_from{start}.tsv"
+        "results/benchmarks/design_restarts_{design}_step{step}_from{start}.tsv"
     threads: 1
     resources:
         mem_mb=2000,
         runtime=30,
     params:
         design=lambda wc: design_params(wc.design),
+        step=lambda wc: int(wc.step),
         shard=lambda wc: shard_key(wc.start, DESIGN_SHARD, design_restarts_count(wc.design)),
     script:
         "../scripts/design_restarts.py"
 
 
-rule design_gather:
-    """Design {design}: its restarts gathered, the best polished and checked by a grid round it,
-    and each parameter swept about the initial and the optimised design (the objective map)."""
+rule design_step:
+    """Step {step} of design {design}: its restarts gathered, the best polished and checked by a
+    grid round it; a lexicographic stage's row added to the stages before it."""
     input:
-        file=lambda wc: design_path(design_source(DESIGNS[wc.design])),
-        runs=lambda wc: design_shards(wc.design, "restarts"),
-        histories=lambda wc: design_shards(wc.design, "histories"),
-        broken=lambda wc: design_shards(wc.design, "broken"),
+        unpack(lambda wc: design_step_inputs(wc.design, wc.step)),
+        runs=lambda wc: design_shards(wc.design, wc.step, "restarts"),
+        histories=lambda wc: design_shards(wc.design, wc.step, "histories"),
+        broken=lambda wc: design_shards(wc.design, wc.step, "broken"),
     output:
-        restarts=out("design_restarts"),
-        history=out("design_history"),
-        optimum=out("design_optimum"),
-        check=out("design_check"),
-        broken=out("design_broken"),
-        sweeps=out("design_sweeps"),
+        **{t: temp(out(f"design_{t}_step")) for t in ("restarts", "history", "optimum", "check", "broken", "stages")},
+    log:
+        "results/logs/design_step_{design}_step{step}.log",
+    benchmark:
+        "results/benchmarks/design_step_{design}_step{step}.tsv"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    params:
+        design=lambda wc: design_params(wc.design),
+        step=lambda wc: int(wc.step),
+    script:
+        "../scripts/design_step.py"
+
+
+rule design_gather:
+    """Design {design}: its steps gathered (each table with its step), the stages and the Pareto
+    front, and the objective map of the initial and the optimised design (over the task's poses,
+    and each parameter swept)."""
+    input:
+        unpack(lambda wc: design_step_inputs(wc.design, 0)),
+        **{t: (lambda wc, t=t: design_step_tables(wc.design, t)) for t in ("restarts", "history", "optimum", "check",
+                                                                           "broken", "stages")},
+    output:
+        **{
+            t: out(f"design_{t}")
+            for t in ("restarts", "history", "optimum", "check", "broken", "stages", "front", "sweeps", "pose_map")
+        },
     log:
         "results/logs/design_gather_{design}.log",
     benchmark:
@@ -82,6 +132,28 @@ rule design_figures:
         "results/logs/design_figures_{design}.log",
     benchmark:
         "results/benchmarks/design_figures_{design}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/figures.py"
+
+
+localrules:
+    design_front_figures,
+
+
+rule design_front_figures:
+    """Design {front} (a Pareto sweep): its front."""
+    input:
+        input_paths(SECTIONS["design_front_figures"]),
+    output:
+        **products(SECTIONS["design_front_figures"]),
+    log:
+        "results/logs/design_front_figures_{front}.log",
+    benchmark:
+        "results/benchmarks/design_front_figures_{front}.tsv"
     threads: 1
     resources:
         mem_mb=1000,

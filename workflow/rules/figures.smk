@@ -3,7 +3,7 @@
 # figure, what each is made from and how: fastcdpr.workflow.figures (SECTIONS, PRODUCTS).
 # `snakemake results/figures/<name>.png` runs the job of its section. No cluster node needed.
 for _rule in SECTIONS:  # every figure and table is part of `rule all`
-    for _name in section(_rule, phi=TILTS, robot=list(ROBOTS), design=list(DESIGNS)):
+    for _name in section(_rule, phi=TILTS, robot=list(ROBOTS), design=list(DESIGNS), front=PARETO_DESIGNS):
         target(output_path(_name))
 
 

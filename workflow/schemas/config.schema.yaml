@@ -98,7 +98,7 @@ properties:
       oneOf: [{required: [file]}, {required: [shipped]}]
       properties:
         file: {type: string, pattern: "^[^/].*\\.(yaml|yml)$"}
-        shipped: {enum: [ufm_eq16, cogiro_frame, cdfp_table_a1]}
+        shipped: {enum: [ufm_eq16, cogiro_frame, cdfp_table_a1, cogiro_pareto]}
         search:  # overrides of the file's search: (the design file's schema checks the values)
           type: object
           additionalProperties: false
@@ -107,6 +107,7 @@ properties:
             pso: {type: object}
             polish: {type: object}
             check: {type: object}
+            pareto: {type: object}
   ufm:
     type: object
     additionalProperties: false

@@ -8,7 +8,7 @@ entries. Logs and benchmarks (results/logs/<rule>.log, results/benchmarks/<rule>
 per rule and named by the rule, not listed.
 
 A path may hold ``{wildcards}`` (a shard's ``{start}``, a tilt's ``{phi}``, a robot's ``{robot}``, a
-design's ``{design}``).
+design's ``{design}`` and a design search's ``{step}``).
 """
 
 import re
@@ -108,10 +108,14 @@ OUTPUTS: dict[str, Output] = {
        for a in ("tensions", "margins", "interference", "stiffness")},
     "robots_view": Output("robots/{robot}/view.parquet", "robots_view"),  # what its 3-D view draws
     # designs of config `designs:` (workflow/rules/designs.smk)
-    **{f"design_{t}_shard": _shard(f"designs/{{design}}/{t}_from{{start}}.parquet", "design_restarts")
+    # (a search's steps: one, a lexicographic stage each or a Pareto epsilon each, fastcdpr.core.design.steps)
+    "design_reference": Output("designs/{design}/reference.parquet", "design_reference"),
+    **{f"design_{t}_shard": _shard(f"designs/{{design}}/step{{step}}/{t}_from{{start}}.parquet", "design_restarts")
        for t in ("restarts", "histories", "broken")},
+    **{f"design_{t}_step": _shard(f"designs/{{design}}/step{{step}}/{t}.parquet", "design_step")
+       for t in ("restarts", "history", "optimum", "check", "broken", "stages")},
     **{f"design_{t}": Output(f"designs/{{design}}/{t}.parquet", "design_gather")
-       for t in ("restarts", "history", "optimum", "check", "broken", "sweeps")},
+       for t in ("restarts", "history", "optimum", "check", "broken", "stages", "front", "sweeps", "pose_map")},
     # figures (workflow/rules/figures.smk) and the scorecard (workflow/rules/report.smk)
     "figure": Output("figures/{name}.png", None, compared=False),
     "scorecard": Output("scorecard.parquet", "scorecard"),

@@ -1,8 +1,10 @@
 """The designs of config ``designs:`` (workflow/rules/designs.smk): each entry names a design
 file (``file:``, relative to the working folder) or a shipped one (``shipped:``), and may
-override keys of the file's ``search:`` (``restarts``, and the ``pso``, ``polish`` and
-``check`` sections key by key). The file is read and checked before any job
-(:func:`design_errors`, the loader's refusal naming file, line and key)."""
+override keys of the file's ``search:`` (``restarts``, ``pareto``, and the ``pso``,
+``polish`` and ``check`` sections key by key). The file is read and checked before any job
+(:func:`design_errors`, the loader's refusal naming file, line and key). A search runs in
+steps (:mod:`fastcdpr.core.design.steps`: one for a weighted objective, one per lexicographic
+stage, one per Pareto epsilon), each step's restarts in jobs of their own."""
 
 import math
 from pathlib import PurePosixPath
@@ -10,6 +12,8 @@ from pathlib import PurePosixPath
 from fastcdpr.core.api import shipped_design
 from fastcdpr.core.design.load import FileProblem, load_design
 from fastcdpr.core.design.settings import SearchSettings
+from fastcdpr.core.design.steps import step_count
+from fastcdpr.core.design.sweeps import SWEEP_POINTS
 
 SECTIONS = ("pso", "polish", "check")  # search sections an entry overrides key by key
 
@@ -47,10 +51,11 @@ def design_errors(designs: dict, resolve=lambda p: p) -> tuple[dict[str, FilePro
         try:
             problem = load_design(resolve(design_source(entry)))
             settings = design_settings(problem, entry)
-            if problem.objective.combine != "weighted":
-                raise ValueError("a lexicographic objective is not yet run by the workflow (fc.optimise runs it)")
-            if settings.pareto is not None:
-                raise ValueError("search.pareto is not yet run by the workflow (fastcdpr.core.design.pareto runs it)")
+            measures = problem.space.data["measures"]
+            if settings.pareto is not None and settings.pareto.measure not in measures:
+                raise ValueError(f"search.pareto.measure: no measure {settings.pareto.measure!r} in {problem.name} "
+                                 f"(measures: {', '.join(measures)})")
+            step_count(problem, settings)
             loaded[name] = problem
         except (ValueError, OSError) as err:
             errors.append(f"designs.{name}: {err}")
@@ -63,8 +68,14 @@ def design_size(problem: FileProblem, entry: dict):
 
     s = design_settings(problem, entry)
     check = s.check.points_per_axis ** len(problem.names)
+    sweeps = 2 * len(problem.names) * (SWEEP_POINTS + 1)  # the initial and the optimised design's
     return DesignSize(s.pso.n_particles, s.pso.iterations, s.restarts, s.polish_max_evaluations + check,
-                      poses_per_design(problem))
+                      poses_per_design(problem), step_count(problem, s), sweeps)
+
+
+def design_steps(problem: FileProblem, entry: dict) -> int:
+    """The steps of one ``designs:`` entry's search (:func:`fastcdpr.core.design.steps.step_count`)."""
+    return step_count(problem, design_settings(problem, entry))
 
 
 def poses_per_design(problem: FileProblem) -> int:
@@ -83,3 +94,12 @@ def poses_per_design(problem: FileProblem) -> int:
 def problem_of(path, search: dict) -> tuple[FileProblem, SearchSettings]:
     """A design job's problem (the file at ``path``) and its settings from the merged ``search``."""
     return load_design(path), SearchSettings.from_mapping(search, "search")
+
+
+def earlier_optima(stages_path) -> list[float]:
+    """The optima of the lexicographic stages before a step: the ``optimum`` column of the
+    previous step's ``stages`` table at ``stages_path`` (None: the first step, or a step of
+    another search, has none)."""
+    from fastcdpr.core.io import read_parquet
+
+    return [] if stages_path is None else [float(v) for v in read_parquet(stages_path)[0]["optimum"]]

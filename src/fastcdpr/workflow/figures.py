@@ -51,6 +51,7 @@ SECTIONS = {
                                 "cdfp_davenport_fit", "cdfp_wind_ensemble"],
     "robots_figures": ["robots_{robot}_workspace", "robots_{robot}_view"],
     "design_figures": ["design_{design}_convergence", "design_{design}_objective_map"],
+    "design_front_figures": ["design_{front}_pareto_front"],  # each design of `designs:` with search.pareto
 }
 
 
@@ -355,8 +356,18 @@ def _(history, design):
     return _plots("designs").convergence(history[0], design)
 
 
-@_product("design_{design}_objective_map", sweeps=out("design_sweeps"))
-def _(sweeps, design):
-    frame, meta = sweeps
+@_product("design_{design}_objective_map", poses=out("design_pose_map"), sweeps=out("design_sweeps"))
+def _(poses, sweeps, design):
+    if len(poses[0]):  # a design with a task: the FMI over its poses
+        return _plots("designs").pose_map(poses[0], design)
+    frame, meta = sweeps  # no task (a measure of its own poses, e.g. the tilt capability): the parameters' sweeps
     goal = meta["config"]["design"]["file"]["objective"]["goals"][0]["measure"]  # the first goal's measure
     return _plots("designs").objective_map(frame, goal, design)
+
+
+@_product("design_{front}_pareto_front", table=out("design_front", design="{front}"))
+def _(table, front):
+    frame, meta = table
+    search = meta["config"]["design"]["search"]
+    goal = meta["config"]["design"]["file"]["objective"]["goals"][0]["measure"]
+    return _plots("designs").pareto_front(frame, goal, search["pareto"]["measure"], front)

@@ -238,32 +238,41 @@ DESIGN_POSE_B = 10.0  # bytes per pose of the designs of one batched call
 
 
 class DesignSize(NamedTuple):
-    """The size of one design's search: PSO ``particles`` x ``iterations`` per restart,
-    ``restarts``, the ``evaluations`` of its polish and check, ``poses`` per design."""
+    """The size of one design's search: ``steps`` searches (one; a lexicographic objective's
+    stages; a Pareto sweep's epsilons), each of PSO ``particles`` x ``iterations`` per restart,
+    ``restarts``, and the ``evaluations`` of its polish and check; ``poses`` per design; the
+    ``sweeps`` designs of the objective map."""
 
     particles: int
     iterations: int
     restarts: int
     evaluations: int
     poses: int
+    steps: int = 1
+    sweeps: int = 0
 
 
 def designs_estimates(sizes: dict[str, DesignSize], shards: dict) -> list[Estimate]:
-    """Rules design_restarts (one job per shard of shards.design_restarts restarts) and
-    design_gather (the polish and the check) of each design of config ``designs:``: designs
-    evaluated x poses per design."""
+    """Rules design_restarts (per step, one job per shard of shards.design_restarts restarts),
+    design_step (per step, the polish and the check) and design_gather (the objective map) of
+    each design of config ``designs:``: designs evaluated x poses per design."""
     out = []
     for name, s in sizes.items():
         per_job = min(shards.get("design_restarts", s.restarts), s.restarts)
         keys = (f"designs.{name}.search", "shards.design_restarts")
         poses = Factor("poses per design", s.poses, (f"designs.{name}.file",))
+        steps = (f"designs.{name}.file", f"designs.{name}.search")  # the stages or the epsilons
         swarm = Factor("designs (restarts per job x particles x iterations)", per_job * s.particles * s.iterations, keys)
         out.append(Estimate(f"design_restarts ({name})", [Part("the PSO swarms", (swarm, poses), "poses",
                                                                DESIGN_POSE_S, DESIGN_POSE_B, held=s.particles * s.poses, held_what="one swarm")],
-                            jobs=math.ceil(s.restarts / per_job), jobs_keys=keys))
+                            jobs=s.steps * math.ceil(s.restarts / per_job), jobs_keys=keys + steps[:1]))
         polish = Factor("designs (polish, check)", s.evaluations, (f"designs.{name}.search",))
-        out.append(Estimate(f"design_gather ({name})", [Part("the polish and the check", (polish, poses), "poses",
-                                                             DESIGN_POSE_S, DESIGN_POSE_B, held=s.evaluations * s.poses, held_what="the check grid")]))
+        out.append(Estimate(f"design_step ({name})", [Part("the polish and the check", (polish, poses), "poses",
+                                                           DESIGN_POSE_S, DESIGN_POSE_B, held=s.evaluations * s.poses, held_what="the check grid")],
+                            jobs=s.steps, jobs_keys=steps))
+        sweeps = Factor("designs (the objective map's sweeps)", s.sweeps, (f"designs.{name}.file",))
+        out.append(Estimate(f"design_gather ({name})", [Part("the objective map", (sweeps, poses), "poses",
+                                                             DESIGN_POSE_S, DESIGN_POSE_B, held=s.sweeps * s.poses, held_what="the sweeps")]))
     return out
 
 

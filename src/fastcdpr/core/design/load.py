@@ -44,6 +44,8 @@ class FileProblem:
         pareto = data.get("search", {}).get("pareto")
         if pareto and pareto["measure"] not in measures:
             space._fail(("search", "pareto", "measure"), f"no measure {pareto['measure']!r} (measures: {', '.join(measures)})")
+        if pareto and objective.get("combine", "weighted") == "lexicographic":
+            space._fail(("search", "pareto"), "a Pareto sweep needs a weighted objective, not a lexicographic one")
         for j, c in enumerate(data.get("constraints", [])):
             if c.get("lower", -np.inf) > c.get("upper", np.inf):
                 space._fail(("constraints", j), f"lower {c['lower']} > upper {c['upper']}")

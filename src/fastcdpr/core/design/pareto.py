@@ -15,7 +15,7 @@ from fastcdpr.core.ties import exceeds
 
 
 class ParetoFront(NamedTuple):
-    """``front``: a row per epsilon (epsilon, feasible, first: the objective's normalised goal
+    """``front``: a row per epsilon (step, epsilon, feasible, first: the objective's normalised goal
     sum, to minimise; second: the second measure; the goal measures, the parameters by name,
     check_beaten, non_dominated); ``searches``: the search at each epsilon."""
 
@@ -38,22 +38,31 @@ def pareto_front(problem: Problem, settings: SearchSettings) -> ParetoFront:
     reference = problem.measure(reference_designs(problem))
     searches = tuple(Search.of(problem, settings, epsilon_objective(problem.objective, pareto, e), reference).run()
                      for e in pareto.epsilons)
+    front = front_table(problem, pareto, [s.optimum for s in searches], [s.check for s in searches], reference)
+    return ParetoFront(front, searches)
+
+
+def front_table(problem: Problem, pareto: ParetoSettings, optima: list[pd.DataFrame], checks: list[pd.DataFrame],
+                reference: Measured) -> pd.DataFrame:
+    """The ``front`` of :class:`ParetoFront` from the optimum and check tables of the searches
+    at each epsilon of ``pareto`` (in order; ``step`` is the epsilon's index), the first
+    objective scaled by ``reference``."""
     base = Cost(problem.objective, reference_scales(reference))
     goals = list(dict.fromkeys(g.measure for g in problem.objective.goals))
     rows = []
-    for epsilon, result in zip(pareto.epsilons, searches):
-        point = result.optimum.set_index("point").loc["polished"]
+    for step, (epsilon, optimum, check) in enumerate(zip(pareto.epsilons, optima, checks)):
+        point = optimum.set_index("point").loc["polished"]
         first = base.goal_sum(Measured({m: np.array([point[m]]) for m in goals}, np.array([""])))[0]
-        rows.append({"epsilon": epsilon, "feasible": bool(point["feasible"]), "first": float(first),
+        rows.append({"step": step, "epsilon": epsilon, "feasible": bool(point["feasible"]), "first": float(first),
                      "second": float(point[pareto.measure]),
                      **{m: float(point[m]) for m in goals if m != pareto.measure},
                      **{n: float(point[n]) for n in problem.names},
-                     "check_beaten": bool(result.check["beaten"].iloc[0])})
+                     "check_beaten": bool(check["beaten"].iloc[0])})
     front = pd.DataFrame(rows)
     sign = 1.0 if pareto.sense == "min" else -1.0
     front["non_dominated"] = non_dominated(front["first"].to_numpy(), sign * front["second"].to_numpy(),
                                            front["feasible"].to_numpy())
-    return ParetoFront(front, searches)
+    return front
 
 
 def non_dominated(a: np.ndarray, b: np.ndarray, eligible: np.ndarray) -> np.ndarray:

@@ -156,23 +156,30 @@ def gather(parts: list[Restarts]) -> Restarts:
 def optimise(problem: Problem, settings: SearchSettings) -> SearchResult:
     """The search of ``problem``'s objective in one job: weighted, one :class:`Search`;
     lexicographic, one stage per goal (:func:`lexicographic_stage`), the result the last
-    stage's with the ``stages`` table; a stage whose optimum is not feasible ends the stages
-    (no later goal can hold it)."""
+    stage's with the ``stages`` table (:func:`stage_row`)."""
     reference = problem.measure(reference_designs(problem))
     objective = problem.objective
     if objective.combine == "weighted":
         return Search.of(problem, settings, objective, reference).run()
-    scales, optima, rows, result = reference_scales(reference), [], [], None
-    for k, goal in enumerate(objective.goals):
+    scales, rows, result = reference_scales(reference), [], None
+    for k in range(len(objective.goals)):
+        optima = [row["optimum"] for row in rows]
         result = Search.of(problem, settings, lexicographic_stage(objective, k, optima, scales), reference).run()
-        point = result.optimum.set_index("point").loc["polished"]
-        optima.append(float(point[goal.measure]))
-        held = _held(goal, optima[-1], scales)
-        rows.append({"stage": k, "measure": goal.measure, "sense": goal.sense, "feasible": bool(point["feasible"]),
-                     "optimum": optima[-1], "held_lower": held.lower, "held_upper": held.upper})
-        if not point["feasible"]:
-            break
+        rows.append(stage_row(objective, k, result.optimum, scales))
     return result._replace(stages=pd.DataFrame(rows))
+
+
+def stage_row(objective: Objective, k: int, optimum: pd.DataFrame, scales: dict) -> dict:
+    """The row of the ``stages`` table of stage ``k`` of a lexicographic ``objective`` whose
+    search found ``optimum`` (a :class:`SearchResult`'s): its goal's value at the polished
+    point, and the bound that holds it in the later stages. A stage whose optimum is not
+    feasible is marked so; the later stages still run (they minimise the violation)."""
+    goal = objective.goals[k]
+    point = optimum.set_index("point").loc["polished"]
+    value = float(point[goal.measure])
+    held = _held(goal, value, scales)
+    return {"stage": k, "measure": goal.measure, "sense": goal.sense, "feasible": bool(point["feasible"]),
+            "optimum": value, "held_lower": held.lower, "held_upper": held.upper}
 
 
 def lexicographic_stage(objective: Objective, k: int, optima: list[float], scales: dict) -> Objective:
@@ -197,5 +204,8 @@ def _counted(counts: dict[tuple, Counter]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["phase", "restart", "reason", "designs"]).astype({"designs": "int64"})
 
 
+STAGE_COLUMNS = ("stage", "measure", "sense", "feasible", "optimum", "held_lower", "held_upper")
+
+
 def _no_stages() -> pd.DataFrame:
-    return pd.DataFrame(columns=["stage", "measure", "sense", "feasible", "optimum", "held_lower", "held_upper"])
+    return pd.DataFrame(columns=list(STAGE_COLUMNS))
