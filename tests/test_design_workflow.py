@@ -191,9 +191,9 @@ def test_dry_run_plans_a_design_per_restart_shard(tmp_path):
     jobs = planned_jobs(snakemake(work, "-n", results_path("design_optimum", design="ufm_eq16")).stdout)
     assert jobs == {"design_reference": 1, "design_restarts": 3, "design_step": 1, "design_gather": 1}, jobs
     with_designs(work, {"cogiro": {"shipped": "cogiro_frame", "search": {"restarts": 3}},  # two stages
-                        "front": {"shipped": "cogiro_pareto", "search": {"restarts": 2}}})  # seven epsilons
+                        "front": {"shipped": "cogiro_pareto", "search": {"restarts": 2}}})  # six epsilons
     jobs = planned_jobs(snakemake(work, "-n", *(results_path("design_front", design=d) for d in ("cogiro", "front"))).stdout)
-    assert jobs == {"design_reference": 2, "design_restarts": 2 * 3 + 7 * 2, "design_step": 2 + 7, "design_gather": 2}, jobs
+    assert jobs == {"design_reference": 2, "design_restarts": 2 * 3 + 6 * 2, "design_step": 2 + 6, "design_gather": 2}, jobs
 
 
 @pytest.mark.workflow

@@ -243,4 +243,7 @@ def design_shards(name, step, table):
 
 
 def design_step_tables(name, table):
-    return [out(f"design_{table}_step", design=name, step=k) for k in range(design_steps(LOADED_DESIGNS[name], DESIGNS[name]))]
+    return [
+        out(f"design_{table}_step", design=name, step=k)
+        for k in range(design_steps(LOADED_DESIGNS[name], DESIGNS[name]))
+    ]

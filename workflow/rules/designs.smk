@@ -97,8 +97,10 @@ rule design_gather:
     and each parameter swept)."""
     input:
         unpack(lambda wc: design_step_inputs(wc.design, 0)),
-        **{t: (lambda wc, t=t: design_step_tables(wc.design, t)) for t in ("restarts", "history", "optimum", "check",
-                                                                           "broken", "stages")},
+        **{
+            t: (lambda wc, t=t: design_step_tables(wc.design, t))
+            for t in ("restarts", "history", "optimum", "check", "broken", "stages")
+        },
     output:
         **{
             t: out(f"design_{t}")

@@ -171,7 +171,10 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
     "robots_view": {"*": Tolerance(1e-8, None, "the tensions of robots/tensions (ROUND_OFF) and the points of the "
                                                "cables' paths; a catenary's from its force at that tension, Newton "
                                                "to 1e-8 of it (catenary_forces_at_tensions)")},
-    **{f"design_{t}": {"*": DESIGN_SEARCH} for t in ("restarts", "history", "optimum", "check", "sweeps")},
+    **{f"design_{t}": {"*": DESIGN_SEARCH}
+       for t in ("reference", "restarts", "history", "optimum", "check", "stages", "front", "sweeps")},
+    "design_pose_map": {"*": Tolerance(1e-9, None, "the margins of designs/*/optimum's designs at each task pose: "
+                                                   "round-off x conditioning (as robots/*/margins) of a seeded search")},
     "design_broken": {"*": Tolerance(0.0, 0.0, "counts of broken designs: exact (a seeded search)")},
     "scorecard": {
         "*": Tolerance(0.0, 0.0, "the paper's values and tolerances, copied from config/paper_values.yaml: exact"),

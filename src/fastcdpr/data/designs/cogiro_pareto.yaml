@@ -1,8 +1,9 @@
 # CoGiRo's frame points (heights and spread, as cogiro_frame.yaml) for two objectives: the
 # wrench-feasible fraction of a task box against the largest cable tension over its feasible
-# poses. Taller, wider frames cover more of the box with lower tensions up to a point; a frame
-# that covers the whole box needs some tension, and the front of an epsilon-constraint sweep
-# shows how much workspace each bound on the largest tension leaves. The task box is coarser
+# poses. A frame that covers more of the box also reaches poses that need more tension (about
+# 440 N over the feasible poses of a frame covering a fifth of the box, 680 N for the whole box):
+# the front of an epsilon-constraint sweep shows how much workspace each bound on the largest
+# tension leaves. The task box is coarser
 # than cogiro_frame's (7 x 5 x 4 poses: an 8-cable wrench set costs about 0.15 ms a pose).
 name: cogiro_pareto
 description: CoGiRo frame-point heights and spread, the workspace fraction against the largest tension
@@ -22,4 +23,4 @@ search:
   restarts: 2
   polish: {max_evaluations: 50}
   check: {points_per_axis: 5, span: 0.05}
-  pareto: {measure: max_tension_N, sense: min, epsilons: [650.0, 700.0, 750.0, 800.0, 900.0, 1000.0, 1200.0]}
+  pareto: {measure: max_tension_N, sense: min, epsilons: [450.0, 500.0, 550.0, 600.0, 650.0, 700.0]}
