@@ -436,7 +436,7 @@ designs:  # design any cable robot (docs/design.md): rules design_restarts / des
     search: {restarts: 1, pso: {n_particles: 6, iterations: 5}, polish: {max_evaluations: 10}, check: {points_per_axis: 3}}
   cdfp_table_a1:
     shipped: cdfp_table_a1          # the cdfp paper's Table A1 constraints, the smallest FMI over the zenith range
-    search: {restarts: 1, pso: {n_particles: 12, iterations: 10}, polish: {max_evaluations: 30}, check: {points_per_axis: 2}}
+    search: {restarts: 1, pso: {n_particles: 8, iterations: 5}, polish: {max_evaluations: 150}, check: {points_per_axis: 2}}
   cogiro_pareto:
     shipped: cogiro_pareto          # Pareto: the workspace fraction against the largest tension (a step per epsilon)
     search: {restarts: 1, pso: {n_particles: 8, iterations: 6}, polish: {max_evaluations: 20}, check: {points_per_axis: 3},
