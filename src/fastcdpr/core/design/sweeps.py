@@ -1,7 +1,7 @@
 """The objective map of a design beside another: each parameter swept over its bounds with the
 others held at the design, every measure and the cost at each value, in one batched call. It is
-generic (any design file, any measure): a design space's map, not a pose's (a measure over the
-task reduces its poses to one value per design)."""
+generic (any design file, any measure): a design space's map (the map over the task's poses is
+:mod:`fastcdpr.core.design.pose_maps`)."""
 
 import numpy as np
 import pandas as pd
