@@ -32,9 +32,15 @@ CONFIGS = ROOT / "tests" / "configs"
 OVERLAYS = {"coarse": ["coarse.yaml"], "user_design": ["coarse.yaml", "user_design.yaml"]}
 # searches that may find nothing for a design: the masses keeping every tension in bounds, and
 # those at which the preliminary design gives the paper's phi_Max; a design search's broken
-# designs (none when every design it tried is sound)
+# designs (none when every design it tried is sound); a design's tables that its kind leaves
+# empty: the stages but of a lexicographic objective, the front but of a Pareto sweep, the
+# pose map of a design without a task
+NO_STAGES, NO_FRONT = ("ufm_eq16", "cdfp_table_a1", "cogiro_pareto"), ("ufm_eq16", "cogiro_frame", "cdfp_table_a1")
 MAY_BE_EMPTY = {OUTPUTS["ufm_mass_in_bounds"].path, OUTPUTS["ufm_mass_matches"].path,
-                OUTPUTS["design_broken"].path.format(design="ufm_eq16")}
+                *(OUTPUTS["design_broken"].path.format(design=d) for d in {*NO_STAGES, *NO_FRONT}),
+                *(OUTPUTS["design_stages"].path.format(design=d) for d in NO_STAGES),
+                *(OUTPUTS["design_front"].path.format(design=d) for d in NO_FRONT),
+                OUTPUTS["design_pose_map"].path.format(design="ufm_eq16")}
 
 
 def overlay_args(name: str) -> list[str]:
