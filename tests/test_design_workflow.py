@@ -19,7 +19,7 @@ from fastcdpr.core.design.sweeps import parameter_sweeps
 from fastcdpr.core.io import read_parquet
 from fastcdpr.workflow.catalogue import results_path
 from fastcdpr.workflow.designs import design_errors, design_size, design_source
-from fastcdpr.workflow.work_estimate import designs_estimates
+from fastcdpr.workflow.work_estimate import DESIGN_ENTRY_S, DESIGN_POSE_S, designs_estimates
 from tests.regression import make_workdir, planned_jobs, snakemake
 
 USER_DESIGN = """\
@@ -179,6 +179,8 @@ def test_steps_multiply_the_estimate_of_a_design():
     assert size.steps == 2 and size.sweeps == 2 * 2 * 22 and size.poses == 13 * 9 * 7  # two stages; the task grid
     restarts, step, gather_ = designs_estimates({name: size}, {"design_restarts": 2})
     assert restarts.jobs == 2 * 2 and step.jobs == 2 and gather_.jobs == 1  # 2 stages x ceil(3 / 2) shards
+    assert size.entries == 56 * 3 and restarts.parts[0].seconds_per_unit == DESIGN_POSE_S + 168 * DESIGN_ENTRY_S  # 8 cables
+    assert design_size(*design_errors({"u": {"shipped": "ufm_eq16"}})[0].values(), {"shipped": "ufm_eq16"}).entries == 0
     pareto = {"shipped": "cogiro_pareto", "search": {"pareto": PARETO | {"epsilons": [700.0, 800.0, 900.0]}}}
     (_, problem), = design_errors({"p": pareto})[0].items()
     assert design_size(problem, pareto).steps == 3

@@ -11,6 +11,7 @@ from pathlib import PurePosixPath
 
 from fastcdpr.core.api import shipped_design
 from fastcdpr.core.design.load import FileProblem, load_design
+from fastcdpr.core.design.measures import TASK_KINDS
 from fastcdpr.core.design.settings import SearchSettings
 from fastcdpr.core.design.steps import step_count
 from fastcdpr.core.design.sweeps import SWEEP_POINTS
@@ -70,7 +71,15 @@ def design_size(problem: FileProblem, entry: dict):
     check = s.check.points_per_axis ** len(problem.names)
     sweeps = 2 * len(problem.names) * (SWEEP_POINTS + 1)  # the initial and the optimised design's
     return DesignSize(s.pso.n_particles, s.pso.iterations, s.restarts, s.polish_max_evaluations + check,
-                      poses_per_design(problem), step_count(problem, s), sweeps)
+                      poses_per_design(problem), step_count(problem, s), sweeps, wrench_entries(problem))
+
+
+def wrench_entries(problem: FileProblem) -> int:
+    """The wrench set's entries per task pose, C(m, 5) x (m - 5), of a robot of m > 6 cables
+    whose measures need it (a task measure); 0 otherwise (six cables solve in closed form)."""
+    m = problem.space.base.m
+    task = any(spec["kind"] in TASK_KINDS for spec in problem.space.data["measures"].values())
+    return math.comb(m, 5) * (m - 5) if task and m > 6 else 0
 
 
 def design_steps(problem: FileProblem, entry: dict) -> int:

@@ -234,6 +234,9 @@ def robots_estimates(robots: dict, cables: dict[str, int]) -> list[Estimate]:
 # measured on ufm_eq16 (6 405 poses per design): 3 000 PSO designs in 12.2 s, the polish and the
 # 3 125-design check grid (one batched call) in 7.9 s and 166 MiB above the PSO job's peak
 DESIGN_POSE_S = 6.5e-7  # CPU seconds per pose of a design's measures
+# measured on cogiro_pareto (8 cables, the wrench set's C(8, 5) x 3 = 168 entries per pose; the
+# feasible fraction and the largest tension): 64 designs x 140 poses in 1.39 s
+DESIGN_ENTRY_S = 9.0e-7  # CPU seconds per wrench-set entry of a pose of a task measure of more than six cables
 DESIGN_POSE_B = 10.0  # bytes per pose of the designs of one batched call
 
 
@@ -241,7 +244,8 @@ class DesignSize(NamedTuple):
     """The size of one design's search: ``steps`` searches (one; a lexicographic objective's
     stages; a Pareto sweep's epsilons), each of PSO ``particles`` x ``iterations`` per restart,
     ``restarts``, and the ``evaluations`` of its polish and check; ``poses`` per design; the
-    ``sweeps`` designs of the objective map."""
+    ``sweeps`` designs of the objective map; ``entries`` per pose of the wrench set its task
+    measures need (more than six cables; 0 otherwise)."""
 
     particles: int
     iterations: int
@@ -250,6 +254,12 @@ class DesignSize(NamedTuple):
     poses: int
     steps: int = 1
     sweeps: int = 0
+    entries: int = 0
+
+    @property
+    def pose_seconds(self) -> float:
+        """CPU seconds per design pose."""
+        return DESIGN_POSE_S + self.entries * DESIGN_ENTRY_S
 
 
 def designs_estimates(sizes: dict[str, DesignSize], shards: dict) -> list[Estimate]:
@@ -264,15 +274,15 @@ def designs_estimates(sizes: dict[str, DesignSize], shards: dict) -> list[Estima
         steps = (f"designs.{name}.file", f"designs.{name}.search")  # the stages or the epsilons
         swarm = Factor("designs (restarts per job x particles x iterations)", per_job * s.particles * s.iterations, keys)
         out.append(Estimate(f"design_restarts ({name})", [Part("the PSO swarms", (swarm, poses), "poses",
-                                                               DESIGN_POSE_S, DESIGN_POSE_B, held=s.particles * s.poses, held_what="one swarm")],
+                                                               s.pose_seconds, DESIGN_POSE_B, held=s.particles * s.poses, held_what="one swarm")],
                             jobs=s.steps * math.ceil(s.restarts / per_job), jobs_keys=keys + steps[:1]))
         polish = Factor("designs (polish, check)", s.evaluations, (f"designs.{name}.search",))
         out.append(Estimate(f"design_step ({name})", [Part("the polish and the check", (polish, poses), "poses",
-                                                           DESIGN_POSE_S, DESIGN_POSE_B, held=s.evaluations * s.poses, held_what="the check grid")],
+                                                           s.pose_seconds, DESIGN_POSE_B, held=s.evaluations * s.poses, held_what="the check grid")],
                             jobs=s.steps, jobs_keys=steps))
         sweeps = Factor("designs (the objective map's sweeps)", s.sweeps, (f"designs.{name}.file",))
         out.append(Estimate(f"design_gather ({name})", [Part("the objective map", (sweeps, poses), "poses",
-                                                             DESIGN_POSE_S, DESIGN_POSE_B, held=s.sweeps * s.poses, held_what="the sweeps")]))
+                                                             s.pose_seconds, DESIGN_POSE_B, held=s.sweeps * s.poses, held_what="the sweeps")]))
     return out
 
 
