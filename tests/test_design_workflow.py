@@ -11,7 +11,7 @@ import yaml
 import fastcdpr as fc
 from fastcdpr.core.design.pareto import pareto_front
 from fastcdpr.core.design.pose_maps import pose_map
-from fastcdpr.core.design.search import Restarts, Search, gather, optimise, stage_row
+from fastcdpr.core.design.search import Search, gather, optimise, stage_row
 from fastcdpr.core.design.costs import reference_scales
 from fastcdpr.core.design.steps import chosen_step, reference_of, reference_table, sequential, step_count, step_search
 from fastcdpr.core.design.settings import SearchSettings
