@@ -434,9 +434,10 @@ def straightforward_indices(A, q, t_min, t_max, n_force=3):
 
 
 @pytest.mark.parametrize("m", [6, 7, 8])
-def test_the_kernel_equals_the_straightforward_arithmetic_bit_for_bit(m):
-    """margin_indices against :func:`straightforward_indices`, the same numbers to the last
-    bit, on random robots with poses outside the AWS, a bound that is no bound (inf), a state
+def test_the_kernel_equals_the_straightforward_arithmetic_to_round_off(m):
+    """margin_indices against :func:`straightforward_indices`, the same numbers to a few units
+    in the last place (the kernel sums the squared norms and ranks in its own order: the
+    same infinities, signs and ties, finite values within 8 eps of the array's scale), on random robots with poses outside the AWS, a bound that is no bound (inf), a state
     point on a facet, facets parallel to the force section (outside them: -inf), and ties:
     a symmetric robot of binary fractions at its centre, whose facets tie exactly."""
     rng = np.random.default_rng(20 + m)
@@ -460,9 +461,12 @@ def test_the_kernel_equals_the_straightforward_arithmetic_bit_for_bit(m):
     assert proven.all()
     fast = ws.margin_indices(A, q, t_min, t_max)
     force, moment, margin = straightforward_indices(A, q, t_min, t_max)
-    np.testing.assert_array_equal(fast.fmi, force.min(axis=0))
-    np.testing.assert_array_equal(fast.mmi, moment.min(axis=0))
-    np.testing.assert_array_equal(fast.margin, margin)
+    for ours, theirs in ((fast.fmi, force.min(axis=0)), (fast.mmi, moment.min(axis=0)), (fast.margin, margin)):
+        finite = np.isfinite(theirs)
+        np.testing.assert_array_equal(ours[~finite], theirs[~finite])
+        np.testing.assert_array_equal(np.sign(ours), np.sign(theirs))
+        np.testing.assert_allclose(ours[finite], theirs[finite], rtol=0,
+                                   atol=8 * np.finfo(float).eps * np.abs(theirs[finite]).max())
     assert (~fast.feasible).sum() > 20 and abs(fast.margin[60]) < 1e-12 * np.abs(q[60]).max()  # on it, to round-off
     assert np.isfinite(fast.fmi[61:70]).all() and (fast.fmi[70:80] == -np.inf).any()
     assert ((force[:, 30:60] == fast.fmi[30:60]).sum(axis=0) >= 2).all()  # the minimum tied

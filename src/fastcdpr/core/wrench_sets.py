@@ -225,11 +225,22 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
     member = np.zeros((C, m))  # T's indicator: the column norms over T as one product, not a gather
     member[np.arange(C)[:, None], complements] = 1.0
     ref2 = np.prod(np.tensordot(basis.null * basis.null, member, axes=(1, 1)), axis=1)  # one gemm, (k, C); 1 if r = 0
-    valid = np.einsum("kct,kct->kc", p, p) > rank_tol**2 * ref2
+    valid = _square_sum(p) > rank_tol**2 * ref2
     face, slot = np.nonzero(complements < n)  # p on the block columns
     p_block = np.zeros((k, C, n))
     p_block[:, face, complements[face, slot]] = p[:, face, slot]
     return _DualNormals(np.matmul(p_block, basis.inv), p, valid)
+
+
+def _square_sum(v: np.ndarray) -> np.ndarray:
+    """sum_i v_i^2 over the last axis of a few entries (k, C, d), one (k, C) slice at a time
+    (for the facet arrays: faster than einsum over their strided slices; its round-off)."""
+    if v.shape[-1] == 0:
+        return np.zeros(v.shape[:-1])
+    total = v[..., 0] * v[..., 0]
+    for i in range(1, v.shape[-1]):
+        total += v[..., i] * v[..., i]
+    return total
 
 
 @lru_cache(maxsize=None)
@@ -517,14 +528,14 @@ def _margin_block(A, q, t_min, t_max, n_force, rank_tol, limits) -> tuple[Margin
             # b+ - c.q = sum_t max(p_t above_t, -p_t below_t), c.q - b- = sum_t max(p_t below_t, -p_t above_t):
             # no cancellation against the bounds themselves, so a huge or infinite t_max is no bound
             to_upper, to_lower = _rooms(p, complements, t_max - t0, t0 - t_min)
-            norm_f = np.einsum("kci,kci->kc", c[..., :n_force], c[..., :n_force])
-            norm_m = np.einsum("kci,kci->kc", c[..., n_force:], c[..., n_force:])
+            norm_f, norm_m = _square_sum(c[..., :n_force]), _square_sum(c[..., n_force:])
             slack = np.where(valid, np.minimum(to_upper, to_lower), np.inf)  # (k, C)
         norm = norm_f + norm_m
         margin = _row_min(slack / np.sqrt(norm))
+        tiny = PARALLEL_TOL**2 * norm
 
         def radius(norm_free: np.ndarray) -> np.ndarray:
-            parallel = norm_free <= PARALLEL_TOL**2 * norm
+            parallel = norm_free <= tiny
             dist = slack / np.sqrt(norm_free)
             if parallel.any():
                 dist = np.where(parallel, np.where(slack >= 0.0, np.inf, -np.inf), dist)

@@ -304,6 +304,8 @@ class DesignSpace:
                 g = replace(g, far_frame_points=batch(far))
             groups.append(g)
         platform = np.take_along_axis(points, attach[..., None], axis=1)
+        if len(platform) and (platform == platform[:1]).all():  # no parameter moved them: one copy, broadcast
+            platform = platform[:1]  # (the statics then rotate them once per pose, not once per design-pose)
         return replace(self.base, frame_points=batch(points[:, self.frame_index]), platform_points=batch(platform),
                        tension_min=batch(t_min), tension_max=batch(t_max), cables=tuple(groups))
 
