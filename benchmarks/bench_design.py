@@ -76,6 +76,17 @@ BEFORE = "5b0e49f"  # main before the kernel's layout work (issue 24, section 4)
 PARTICLES, POSES = 64, 2000
 
 
+def round_off_equal(a: np.ndarray, b: np.ndarray) -> bool:
+    """The same flags, infinities, NaNs and signs, and finite values within 8 eps of the array's scale."""
+    a, b = np.asarray(a), np.asarray(b)
+    if a.dtype == bool:
+        return np.array_equal(a, b)
+    finite = np.isfinite(a)
+    if not (np.array_equal(a[~finite], b[~finite], equal_nan=True) and np.array_equal(np.sign(a), np.sign(b))):
+        return False
+    return not finite.any() or np.abs(a[finite] - b[finite]).max() <= 8 * np.finfo(float).eps * np.abs(a[finite]).max()
+
+
 def cogiro_fmi() -> list[tuple]:
     frame = [f"B{i}" for i in range(1, 9)]
     design = {
@@ -95,8 +106,8 @@ def cogiro_fmi() -> list[tuple]:
     st = statics(robot, poses)
     kernel = lambda ws: lambda: ws.margin_indices(st.A, st.q, robot.tension_min, robot.tension_max)  # noqa: E731
     old = reference("core.wrench_sets", BEFORE)
-    same = [np.array_equal(a, b, equal_nan=True) for a, b in zip(kernel(old)(), kernel(wrench_sets)())]
-    assert all(same), f"the kernel's numbers differ from {BEFORE}'s"
+    assert all(round_off_equal(a, b) for a, b in zip(kernel(old)(), kernel(wrench_sets)())), \
+        f"the kernel's numbers differ from {BEFORE}'s by more than round-off"
     best = best_interleaved({"measure": lambda: problem.measure(x), "margins": lambda: fc.margins(robot, poses),
                              "kernel": kernel(wrench_sets), "before": kernel(old)}, rounds=5)
     n = PARTICLES * POSES

@@ -224,7 +224,8 @@ def _dual_normals(basis: _DualBasis, complements: np.ndarray, rank_tol: float) -
         p = _null_cross_products(basis.null[:, :n], n, r)
     member = np.zeros((C, m))  # T's indicator: the column norms over T as one product, not a gather
     member[np.arange(C)[:, None], complements] = 1.0
-    ref2 = np.prod(np.tensordot(basis.null * basis.null, member, axes=(1, 1)), axis=1)  # one gemm, (k, C); 1 if r = 0
+    sums = (np.swapaxes(basis.null * basis.null, 1, 2).reshape(k * r, m) @ member.T).reshape(k, r, C)  # one gemm
+    ref2 = last_axis_max(np.moveaxis(sums, 1, -1), np.multiply) if r else np.ones((k, C))  # their product, (k, C)
     valid = _square_sum(p) > rank_tol**2 * ref2
     face, slot = np.nonzero(complements < n)  # p on the block columns
     p_block = np.zeros((k, C, n))
