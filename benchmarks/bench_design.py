@@ -6,11 +6,12 @@
   minimum-FMI evaluation of the whole swarm through a design file (decode + statics + FMI
   of the 128 000 design-poses) [<= 0.5 s on one core], fc.margins alone on the decoded
   robot, and the method II kernel on its structure matrices against the kernel at 5b0e49f
-  (before the layout work; the same numbers bit for bit, asserted);
+  (before the layout work; the same numbers to round-off, 8 eps of each array's scale, asserted);
 * the tilt capability (phi_Max, eq. (15)) of a 64-particle UFM swarm through the ufm_eq16
   design file, against today's eq. (16) evaluation, DesignProblem.swarm_cost at revision
   cec7f92 (the first call of a swarm, every particle searched) and in this tree, the same
-  numbers checked [>= 3x faster than cec7f92].
+  numbers checked [>= 3x faster than cec7f92] (the eq. (16) swarm cost in this tree is gone:
+  the ufm rules use the design file).
 
 Times are the best of interleaved calls (benchmarks/common.py). One BLAS thread.
 
@@ -53,6 +54,21 @@ the top to prove their level: 23.6k poses in 30 margins calls instead of 94.3k i
 by about 12 %, for the reasons above (the kernel's numbers are kept bit for bit, and the statics'
 share, 0.075 s, needs the design space to share the platform points across designs, which this
 round did not touch).
+
+Third round (2026-12-24, branch perf3, ``taskset -c 0``, load 2.5 to 4): CoGiRo min FMI 0.478 s
+(fc.margins 0.480 s, kernel 0.416 s against 0.951 s at 5b0e49f, 2.29x) [target 0.5 s met, by 4 %,
+in a quiet moment]; interleaved in one run against main 90bc6d9 under more load: 0.525 s against
+0.598 s (-12 %), statics 0.070 s against 0.080 s, kernel 0.463 s against 0.508 s (-9 %), so on a
+busier machine the target is still missed by about 5 %. What changed: the decode keeps one copy of
+the platform points when no parameter moves them (CoGiRo's are shared by every design; the
+statics rotate them once per pose; the same numbers); the kernel sums the squared norms of c
+and the rank test's |p_T|^2 one contiguous (poses, facets) slice at a time instead of einsum over
+strided slices (round-off: the min FMI of the design file moves by at most 1.7e-16 relative), and
+takes the rank test's Hadamard bound as one gemm and a chain of products (bit for bit). Left: the
+6 x 6 inverses (0.34 ms of a 1.8 ms block of 512 poses; np.linalg.solve with [I, A_R, q] as right
+sides was slower), the batched matmul c = p_B B^-1 (scattering p_B straight from the minors was no
+faster) and the per-facet sqrt / divide / minimum for margin, FMI and MMI.
+UFM tilt capability 0.033 s against 0.212 s at cec7f92 (6.35x).
 """
 
 import os
@@ -114,7 +130,7 @@ def cogiro_fmi() -> list[tuple]:
     return [("CoGiRo min FMI, 64 particles x 2000 poses (design file)", f"{n} design-poses", best["measure"], "<= 0.5 s"),
             ("  of which fc.margins on the batched robot", f"{n} design-poses", best["margins"], ""),
             ("  of which the method II kernel (margin_indices)", f"{n} design-poses", best["kernel"], ""),
-            (f"  the kernel at {BEFORE} (the same numbers)", f"{n} design-poses", best["before"],
+            (f"  the kernel at {BEFORE} (the same numbers to round-off)", f"{n} design-poses", best["before"],
              f"{best['before'] / best['kernel']:.2f}x")]
 
 
@@ -126,7 +142,6 @@ def ufm_tilt() -> list[tuple]:
     old_study = reference("papers.ufm.study", TODAY)
     old_mech = reference("papers.ufm.mechanism", TODAY)
     old_settings = reference("papers.ufm.settings", TODAY)
-    from fastcdpr.papers.ufm import mechanism, settings, study
 
     def swarm(mod, mech, sets):
         ufm = mech.UFM.from_config(cfg["model"], cfg["designs"]["preliminary"])
@@ -134,17 +149,15 @@ def ufm_tilt() -> list[tuple]:
                                sets.TiltSearch.from_config(cfg["design_search"]))
         return lambda: dp.swarm_cost()(x)  # a fresh swarm: its first call searches every particle
 
-    old, new = swarm(old_study, old_mech, old_settings), swarm(study, mechanism, settings)
+    old = swarm(old_study, old_mech, old_settings)
     ours = problem.measure(x)
     cost = old()
     ok = np.isfinite(cost) & (cost < 0)  # feasible designs: cost = -phi_Max
     assert np.array_equal(-cost[ok], ours.values["phi_max_deg"][ok]), "the design file's phi_Max differs from today's"
-    assert np.array_equal(cost, new())
-    best = best_interleaved({"file": lambda: problem.measure(x), "old": old, "new": new}, rounds=3)
+    best = best_interleaved({"file": lambda: problem.measure(x), "old": old}, rounds=3)
     return [("UFM tilt capability, 64 particles (ufm_eq16 design file)", "64 designs", best["file"],
              f">= 3x faster than {TODAY}: {best['old'] / best['file']:.2f}x"),
-            (f"  today's eq. (16) swarm cost at {TODAY}", "64 designs", best["old"], ""),
-            ("  the same in this tree (core tilt search shared)", "64 designs", best["new"], "")]
+            (f"  today's eq. (16) swarm cost at {TODAY}", "64 designs", best["old"], "")]
 
 
 def main():
