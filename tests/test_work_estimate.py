@@ -258,3 +258,33 @@ def test_the_view_of_a_robot_by_minimum_norm_is_refused_before_any_job_as_its_te
         work_limits.check_margins_work(40, 6, 1, c["limits"])
     closed = edited(c, ("robots", "forty", "tension_method"), "closed_form")
     assert not [e for e in we.estimates(closed, {"forty": 40}) if e.rule.startswith("robots_view")]
+
+
+
+def test_the_command_line_summary_lists_the_robots_and_designs_of_the_config(tmp_path, monkeypatch, capsys):
+    """`python -m fastcdpr.workflow.work_estimate` estimates what the workflow's pre-run check
+    estimates: the robots and designs whose files load (a user's design file in the working
+    folder included), and leaves out an entry whose file does not load."""
+    import shutil
+    from pathlib import Path
+
+    import yaml
+
+    from fastcdpr.core.api import shipped_design
+
+    root = Path(__file__).resolve().parents[1]
+    shutil.copy(shipped_design("cogiro_pareto"), tmp_path / "mine.yaml")
+    (tmp_path / "robots").mkdir()
+    shutil.copy(root / "robots" / "cogiro.yaml", tmp_path / "robots" / "cogiro.yaml")
+    grid = {"x_m": [-1.0, 1.0, 3], "y_m": [-1.0, 1.0, 3], "z_m": [1.0, 2.0, 2]}
+    robot = {"file": "robots/cogiro.yaml", "grid": grid, "orientation_deg": [0.0, 0.0, 0.0],
+             "tension_method": "closed_form", "ea_N": 2.0e5, "moment_ratio_m": 0.1}
+    config = {"robots": {"mine": robot, "missing": {**robot, "file": "robots/none.yaml"}},
+              "designs": {"own": {"file": "mine.yaml"}, "gone": {"file": "none.yaml"}}}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(config))
+    monkeypatch.chdir(tmp_path)
+    assert we.main(["c.yaml"]) == 0
+    rules = [line.split()[0:2] for line in capsys.readouterr().out.splitlines()[1:]]
+    assert ["robots_analysis", "(mine)"] in rules and ["design_restarts", "(own)"] in rules
+    assert ["design_step", "(own)"] in rules and ["design_gather", "(own)"] in rules
+    assert not any(name in ("(missing)", "(gone)") for _, name in rules)

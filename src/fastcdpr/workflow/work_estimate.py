@@ -182,13 +182,33 @@ def limit_errors(config: dict, reference: dict | None = None, robot_cables: dict
     return errors
 
 
-def summary(config: dict) -> str:
+def loaded_sizes(config: dict) -> tuple[dict[str, int], dict[str, "DesignSize"]]:
+    """The cable counts of the robots of config ``robots:`` and the sizes of the designs of
+    ``designs:`` whose files load, their paths relative to the working folder (the workflow
+    refuses the others, naming their keys, before any job)."""
+    from fastcdpr.core.robots import load_robot
+    from fastcdpr.workflow.designs import design_errors, design_size
+
+    cables = {}
+    for name, entry in (config.get("robots") or {}).items():
+        try:
+            cables[name] = load_robot(entry["file"]).m
+        except (ValueError, OSError, TypeError, KeyError):
+            continue
+    designs = config.get("designs") or {}
+    loaded, _ = design_errors(designs)
+    return cables, {name: design_size(problem, designs[name]) for name, problem in loaded.items()}
+
+
+def summary(config: dict, robot_cables: dict[str, int] | None = None,
+            design_sizes: dict[str, "DesignSize"] | None = None) -> str:
     """A table of every estimate (rule, jobs, CPU per job, peak memory), for the curious:
-    ``python -m fastcdpr.workflow.work_estimate [config.yaml ...]``."""
-    lines = [f"{'rule':28s} {'jobs':>4s} {'CPU/job':>10s} {'memory':>10s}  largest part"]
-    for e in estimates(config):
+    ``python -m fastcdpr.workflow.work_estimate [config.yaml ...]`` (robots and designs as
+    :func:`estimates`)."""
+    lines = [f"{'rule':34s} {'jobs':>4s} {'CPU/job':>10s} {'memory':>10s}  largest part"]
+    for e in estimates(config, robot_cables, design_sizes):
         part = e.largest("time")
-        lines.append(f"{e.rule:28s} {e.jobs:4d} {format_seconds(e.seconds):>10s} {format_bytes(e.memory_bytes):>10s}  "
+        lines.append(f"{e.rule:34s} {e.jobs:4d} {format_seconds(e.seconds):>10s} {format_bytes(e.memory_bytes):>10s}  "
                      f"{part.what}: {format_count(part.count)} {part.unit}")
     return "\n".join(lines)
 
@@ -205,9 +225,10 @@ def main(argv=None) -> int:
     for p in paths:
         data = read_config_file(p).data or {}
         merge_config(config, data)
-    print(summary(config))
+    cables, sizes = loaded_sizes(config)
+    print(summary(config, cables, sizes))
     if "limits" in config:
-        errs = limit_errors(config)
+        errs = limit_errors(config, robot_cables=cables, design_sizes=sizes)
         print("\n".join(errs) if errs else f"within limits: {yaml.safe_dump(config['limits'], default_flow_style=True).strip()}")
         return 1 if errs else 0
     return 0
