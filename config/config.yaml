@@ -426,11 +426,11 @@ shards:  # how the heavy studies split into jobs (execution only: no result depe
   ufm_optimize_restarts: 1        # PSO restarts of eq. (16) per job
   design_restarts: 1              # PSO restarts of a design of `designs:` per job
 
-designs:  # design any cable robot (docs/design.md): rules design_restarts / design_gather / design_figures, part of rule all
+designs:  # design any cable robot (docs/design.md, docs/design_search.md): rules design_reference, design_restarts, design_step, design_gather, design_figures, design_front_figures, part of rule all
   ufm_eq16:
     shipped: ufm_eq16               # a design file shipped with fastcdpr (or file: <path in the working folder>)
     # search: {restarts: 3}        # overrides of the file's search: (restarts, pareto; pso, polish, check key by key)
-  # The designs below run smaller searches than their files' (sized for a quick run, about 60 s
+  # The designs below run smaller searches than their files' (sized for a quick run, about 70 s
   # of CPU together); the files' full settings and what they give: docs/design.md.
   cogiro_frame:
     shipped: cogiro_frame           # lexicographic: the workspace fraction, then the smallest FMI (two steps)

@@ -199,6 +199,23 @@ def test_dry_run_plans_a_design_per_restart_shard(tmp_path):
 
 
 @pytest.mark.workflow
+def test_a_user_robot_file_of_a_design_is_an_input_of_its_jobs(tmp_path):
+    """A design whose base is the user's robot file (`robot: {file: ...}`, beside the design
+    file) lists that file among its jobs' inputs, so editing the robot reruns the design."""
+    import shutil
+
+    work = make_workdir(tmp_path)
+    (work / "designs").mkdir()
+    shutil.copy(fc.shipped_robot("cogiro"), work / "designs" / "my_robot.yaml")
+    (work / "designs" / "mine.yaml").write_text(USER_DESIGN.replace("{shipped: cogiro}", "{file: my_robot.yaml}"))
+    with_designs(work, {"mine": {"file": "designs/mine.yaml"}})
+    dry = snakemake(work, "-n", results_path("design_optimum", design="mine")).stdout
+    jobs = [block for block in dry.split("\nrule ")[1:] if block.startswith(("design_reference:", "design_restarts:",
+                                                                           "design_step:", "design_gather:"))]
+    assert len(jobs) == 5 and all("designs/my_robot.yaml" in block.split("output:")[0] for block in jobs), dry[-3000:]
+
+
+@pytest.mark.workflow
 def test_a_bad_design_file_stops_before_any_job(tmp_path):
     work = make_workdir(tmp_path)
     (work / "mine.yaml").write_text(USER_DESIGN.replace("bounds: [0.7, 1.3]", "bounds: [0.7, high]"))

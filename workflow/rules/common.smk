@@ -225,10 +225,24 @@ def design_params(name):
     return {"file": problem.space.data, "search": searched(problem, DESIGNS[name])}
 
 
+def design_inputs(name):
+    """A design's file and, when its base is a robot file of the user's (`robot: {file: ...}`,
+    relative to the design file), that file (and a CASPR model's bodies file beside it), so that
+    a change of either reruns the design."""
+    path = design_path(design_source(DESIGNS[name]))
+    robot = LOADED_DESIGNS[name].space.data["robot"].get("file")
+    if robot is None:
+        return {"file": path}
+    robot = Path(path).parent / robot
+    bodies = bodies_beside(robot)
+    extra = [str(bodies)] if robot.suffix.lower() == ".xml" and bodies.is_file() else []
+    return {"file": path, "robot": [str(robot), *extra]}
+
+
 def design_step_inputs(name, step):
-    """A step's design file, the measured reference designs and, for a lexicographic stage after
-    the first, the stages before it."""
-    inputs = {"file": design_path(design_source(DESIGNS[name])), "reference": out("design_reference", design=name)}
+    """A step's design inputs (design_inputs), the measured reference designs and, for a
+    lexicographic stage after the first, the stages before it."""
+    inputs = design_inputs(name) | {"reference": out("design_reference", design=name)}
     problem = LOADED_DESIGNS[name]
     if int(step) > 0 and sequential(problem, design_settings(problem, DESIGNS[name])):
         inputs["stages"] = out("design_stages_step", design=name, step=int(step) - 1)

@@ -25,7 +25,7 @@ wildcard_constraints:
 rule design_reference:
     """Design {design}: the reference designs that scale every step's cost, measured once."""
     input:
-        lambda wc: design_path(design_source(DESIGNS[wc.design])),
+        unpack(lambda wc: design_inputs(wc.design)),
     output:
         out("design_reference"),
     log:

@@ -97,7 +97,7 @@ properties:
       properties:
         file: {type: string, pattern: "^[^/].*\\.(yaml|yml)$"}
         shipped: {enum: [ufm_eq16, cogiro_frame, cdfp_table_a1, cogiro_pareto]}
-        search:  # overrides of the file's search: (the design file's schema checks the values)
+        search:  # overrides of the file's search: (their values checked by SearchSettings.from_mapping, naming the key)
           type: object
           additionalProperties: false
           properties:

@@ -8,7 +8,7 @@ from fastcdpr.workflow.logs import log_to
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
-problem, settings = problem_of(snakemake.input[0], p.design["search"])
+problem, settings = problem_of(snakemake.input.file, p.design["search"])
 table = reference_table(problem)
 log.info("design %s: %d reference designs, %d broken", problem.name, len(table), (table["broken"] != "").sum())
 write_parquet(table, snakemake.output[0], dict(p.items()), seed=settings.pso.seed)
