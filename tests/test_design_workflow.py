@@ -277,7 +277,7 @@ def test_the_objective_map_passes_through_each_design(tmp_path):
     search = Search.of(problem, SearchSettings.from_mapping(problem.search))
     designs = {"initial": problem.base_position(), "optimised": np.array([[0.8137]])}
     sweeps = parameter_sweeps(search, designs, points=5)
-    assert len(sweeps) == 5 + 6 and set(sweeps["design"]) == set(designs)  # the base, 1.0, is one of the 5 values
+    assert len(sweeps) == 6 + 6 and set(sweeps["design"]) == set(designs)  # the base, 1.0, has its own row too
     assert sweeps["value"].min() == 0.7 and sweeps["value"].max() == 1.3
     for design, x in designs.items():
         own = sweeps[(sweeps["design"] == design) & sweeps["at_design"]]

@@ -71,8 +71,11 @@ RING_ROWS = tuple(
 # The stops of the bisections and searches, each the shipped config value it names (tests/test_tolerances.py)
 PHIMAX_STOP = Tolerance(0.0, 1e-5, "bisection stop ufm.phimax.tolerance_deg = 1e-5 deg")
 DESIGN_STOP = Tolerance(0.0, 1e-4, "bisection stop ufm.design_search.tolerance_deg = 1e-4 deg")
-DESIGN_SEARCH = Tolerance(1e-9, 1e-4, "a seeded search (the same swarm each run): round-off, and a tilt capability "
-                                      "to its bisection stop (the shipped design files' tolerance_deg: 1e-4 deg)")
+DESIGN_SEARCH = Tolerance(1e-7, 1e-4, "a seeded search (the same swarm each run) whose polish (COBYLA) ends on "
+                                      "constraints: measured between CI's two numeric paths, cdfp_table_a1's answer moves "
+                                      "2.4e-8 relative (phi2 1.9e-7 deg on its two spacing constraints and two bounds), its "
+                                      "margins 8.7e-9 (the pose map), so 1e-7 relative; a tilt capability to its "
+                                      "bisection stop (the shipped design files' tolerance_deg: 1e-4 deg)")
 MASS_STOP_KG = 1.0  # ufm.mass_scan.mass_tolerance_kg
 
 # The tolerance of each column; "*" for the table's columns not named.
@@ -174,8 +177,7 @@ TABLES: dict[str, dict[str, Tolerance | tuple[Tolerance, ...]]] = {
                                                "to 1e-8 of it (catenary_forces_at_tensions)")},
     **{f"design_{t}": {"*": DESIGN_SEARCH}
        for t in ("reference", "restarts", "history", "optimum", "check", "stages", "front", "sweeps")},
-    "design_pose_map": {"*": Tolerance(1e-9, None, "the margins of designs/*/optimum's designs at each task pose: "
-                                                   "round-off x conditioning (as robots/*/margins) of a seeded search")},
+    "design_pose_map": {"*": DESIGN_SEARCH},  # the margins at each task pose of the initial and the searched design
     "design_broken": {"*": Tolerance(0.0, 0.0, "counts of broken designs: exact (a seeded search)")},
     "scorecard": {
         "*": Tolerance(0.0, 0.0, "the paper's values and tolerances, copied from config/paper_values.yaml: exact"),
