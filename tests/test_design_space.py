@@ -88,7 +88,9 @@ def refusal(tmp_path, parameters, **extra) -> str:
 @pytest.mark.parametrize("entry, needle, key, words", [
     ({"name": "p", "kind": "twist", "points": ["B1"], "bounds": [0, 1]}, "kind: twist", "parameters[0].kind", "twist"),
     ({"name": "p", "kind": "coordinate", "points": ["B1", "Q7"], "axis": "z", "bounds": [0, 1]}, "- Q7", "parameters[0].points[1]", "no point 'Q7'"),
-    ({"name": "p", "kind": "coordinate", "points": ["B1"], "axis": "z", "bounds": [2.0, 1.0]}, "- 2.0", "parameters[0].bounds", "lower bound exceeds"),
+    ({"name": "p", "kind": "coordinate", "points": ["B1"], "axis": "z", "bounds": [2.0, 1.0]}, "- 2.0", "parameters[0].bounds", "must be below the upper"),
+    ({"name": "p", "kind": "coordinate", "points": ["B1"], "axis": "z", "bounds": [1.0, 1.0]}, "- 1.0", "parameters[0].bounds", "must be below the upper"),
+    ({"name": "cost", "kind": "coordinate", "points": ["B1"], "axis": "z", "bounds": [0, 1]}, "name: cost", "parameters[0].name", "fixed column"),
     ({"name": "p", "kind": "tension", "bound": "max", "cables": ["cable 9"], "bounds": [1, 2]}, "- cable 9", "parameters[0].cables[0]", "no cable 'cable 9'"),
     ({"name": "p", "kind": "argument", "argument": "r", "bounds": [1, 2]}, "kind: argument", "parameters[0].kind", "generator"),
     ({"name": "p", "kind": "scale", "points": ["A1", "A3"], "axes": ["z"], "bounds": [0.5, 2]}, "- A1", "parameters[0].points", "other than 0"),

@@ -6,6 +6,7 @@ and each parameter swept (fastcdpr.core.design.sweeps)."""
 
 import pandas as pd
 
+from fastcdpr.core.design.columns import FRONT_COLUMNS
 from fastcdpr.core.design.pareto import front_table
 from fastcdpr.core.design.pose_maps import pose_map
 from fastcdpr.core.design.steps import chosen_step, reference_of, step_search, with_step
@@ -24,8 +25,7 @@ tables = {t: pd.concat([with_step(table, k) for k, table in enumerate(parts)], i
 tables["stages"] = steps["stages"][-1]
 reference = reference_of(read_parquet(snakemake.input.reference)[0], problem)
 front = (front_table(problem, settings.pareto, steps["optimum"], steps["check"], reference)
-         if settings.pareto is not None else pd.DataFrame(columns=["step", "epsilon", "feasible", "first", "second",
-                                                                     "check_beaten", "non_dominated"]))
+         if settings.pareto is not None else pd.DataFrame(columns=list(FRONT_COLUMNS)))
 tables["front"] = front
 chosen = chosen_step(tables["optimum"], front)
 optimised = steps["optimum"][chosen].set_index("point").loc[["polished"], list(problem.names)].to_numpy(float)

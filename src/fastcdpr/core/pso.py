@@ -38,6 +38,8 @@ class PSOSettings:
     bound_handling: str = "nearest"
 
 
+RUN_COLUMNS = ("restart", "seed", "cost")  # of run_restarts' runs, before the parameters
+HISTORY_COLUMNS = ("restart", "iteration", "best_cost")
 BOUND_HANDLINGS = ("nearest", "random", "shrink", "reflective", "intermediate", "periodic")  # pyswarms 1.3's
 
 

@@ -15,6 +15,7 @@ from fastcdpr.core.design.measures import TASK_KINDS
 from fastcdpr.core.design.settings import SearchSettings
 from fastcdpr.core.design.steps import step_count
 from fastcdpr.core.design.sweeps import SWEEP_POINTS
+from fastcdpr.core.robots.schema import located_line
 
 SECTIONS = ("pso", "polish", "check")  # search sections an entry overrides key by key
 
@@ -51,16 +52,31 @@ def design_errors(designs: dict, resolve=lambda p: p) -> tuple[dict[str, FilePro
     for name, entry in (designs or {}).items():
         try:
             problem = load_design(resolve(design_source(entry)))
-            settings = design_settings(problem, entry)
-            measures = problem.space.data["measures"]
-            if settings.pareto is not None and settings.pareto.measure not in measures:
-                raise ValueError(f"search.pareto.measure: no measure {settings.pareto.measure!r} in {problem.name} "
-                                 f"(measures: {', '.join(measures)})")
-            step_count(problem, settings)
+            try:
+                settings = design_settings(problem, entry)
+                step_count(problem, settings)
+                if settings.pareto is not None and problem.pareto_refusal(settings.pareto.measure):
+                    raise ValueError(f"search.pareto.measure: {problem.pareto_refusal(settings.pareto.measure)}")
+            except ValueError as err:
+                raise ValueError(located(problem, entry, err)) from None
             loaded[name] = problem
         except (ValueError, OSError) as err:
             errors.append(f"designs.{name}: {err}")
     return loaded, errors
+
+
+def located(problem: FileProblem, entry: dict, err: ValueError) -> str:
+    """A refusal ``search.a.b: why`` of the settings of one ``designs:`` entry, with the design
+    file and the line of the deepest of those keys it has put first, unless the refused key is
+    one of the entry's own ``search`` overrides (the config's, named by ``designs.<name>``)."""
+    key = tuple(str(err).split(":", 1)[0].split("."))
+    node = {"search": entry.get("search") or {}}
+    for part in key:
+        if not isinstance(node, dict) or part not in node:
+            source, line = located_line(problem.space.source, problem.space.lines, key)
+            return f"{source}:{line}: {err}"
+        node = node[part]
+    return str(err)
 
 
 def design_size(problem: FileProblem, entry: dict):

@@ -7,7 +7,7 @@ design, in three tiers that never overlap:
   minimise, -1 to maximise; ``c_i`` and ``d_i`` the median and the spread max - min of the
   measure over the reference designs, :func:`reference_scales`), so a weight is the worth of
   one spread of its measure over the design space; the squashing is strictly increasing, so it
-  changes no comparison (which is all the swarm and Nelder-Mead use) and bounds the tier;
+  changes no comparison (which is all the swarm and the COBYLA polish use) and bounds the tier;
 - an infeasible design (a bound missed): ``2 + V / (1 + V)`` in [2, 3), with ``V`` the sum over
   the bounds of the distance outside each, divided by the spread of its measure: any feasible
   design beats any infeasible one, and among infeasible ones less violation is better;

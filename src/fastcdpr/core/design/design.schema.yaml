@@ -227,7 +227,7 @@ properties:
         type: object
         additionalProperties: false
         properties:
-          points_per_axis: {type: integer, minimum: 1, maximum: 1000}
+          points_per_axis: {type: integer, minimum: 2, maximum: 1000}
           span: {type: number, exclusiveMinimum: 0, maximum: 1}
       pareto:
         type: object

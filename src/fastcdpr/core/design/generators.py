@@ -55,7 +55,8 @@ def generator(name: str) -> Generator:
     if name not in GENERATORS:
         found = [e for e in entry_points(group=GROUP) if e.name == name]
         if not found:
-            raise KeyError(f"no robot generator {name!r} (known: {', '.join(known()) or 'none'}; a package offers its "
-                           f"generators as entry points of {GROUP!r}, seen once it is installed: .ci/bootstrap)")
+            raise KeyError(f"no robot generator {name!r} (known: {', '.join(known()) or 'none'}; a generator is "
+                           f"known once the package that declares it as an entry point of group {GROUP!r} is "
+                           "installed, or once registered in the session with fastcdpr.core.design.generators.register)")
         register(name, found[0].load())
     return GENERATORS[name]

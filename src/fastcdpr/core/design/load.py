@@ -4,6 +4,7 @@ for a design built in code (e.g. from a config section), :func:`design_of_mappin
 
 import numpy as np
 
+from fastcdpr.core.design.columns import RESERVED, reserved_refusal
 from fastcdpr.core.design.measures import TASK_KINDS, measure
 from fastcdpr.core.design.problem import Bound, Goal, Measured, Objective
 from fastcdpr.core.design.space import DesignSpace, load_design_space, mapping_design_space
@@ -22,6 +23,13 @@ class FileProblem:
         self.names, self.lower, self.upper = space.names, space.lower, space.upper
         measures = data["measures"]
         for key, spec in measures.items():
+            if key in RESERVED:
+                space._fail(("measures", key), f"measure {reserved_refusal(key)}")
+            if space.parameter_path(key):
+                space._fail(("measures", key), f"{key!r} is the name of parameters[{space.parameter_path(key)[1]}]; "
+                                               "a measure and a parameter are columns of one table: rename one")
+            if "position_m" in spec:
+                _no_position(space, ("measures", key, "position_m"))
             if spec["kind"] in TASK_KINDS and "task" not in data:
                 space._fail(("measures", key, "kind"), f"a {spec['kind']} measure needs a task (the poses it is taken over)")
             if spec["kind"] == "linear":
@@ -37,16 +45,16 @@ class FileProblem:
             if spec["kind"] == "min_spacing":
                 for j, p in enumerate(spec["points"]):
                     space._point(p, ("measures", key, "points", j))
+        if "position_m" in data.get("task", {}).get("angles", {}):
+            _no_position(space, ("task", "angles", "position_m"))
         objective = data["objective"]
         for where, entries in ((("objective", "goals"), objective["goals"]), (("constraints",), data.get("constraints", []))):
             for j, entry in enumerate(entries):
                 if entry["measure"] not in measures:
                     space._fail(where + (j, "measure"), f"no measure {entry['measure']!r} (measures: {', '.join(measures)})")
         pareto = data.get("search", {}).get("pareto")
-        if pareto and pareto["measure"] not in measures:
-            space._fail(("search", "pareto", "measure"), f"no measure {pareto['measure']!r} (measures: {', '.join(measures)})")
-        if pareto and objective.get("combine", "weighted") == "lexicographic":
-            space._fail(("search", "pareto"), "a Pareto sweep needs a weighted objective, not a lexicographic one")
+        if pareto and self.pareto_refusal(pareto["measure"]):
+            space._fail(("search", "pareto", "measure"), self.pareto_refusal(pareto["measure"]))
         for j, c in enumerate(data.get("constraints", [])):
             if c.get("lower", -np.inf) > c.get("upper", np.inf):
                 space._fail(("constraints", j), f"lower {c['lower']} > upper {c['upper']}")
@@ -61,6 +69,12 @@ class FileProblem:
         except ValueError as err:
             space._fail(("task",), str(err))
 
+    def pareto_refusal(self, measure: str) -> str:
+        """Why a Pareto sweep (``search.pareto``, of the file or overridden) over ``measure`` is
+        refused ("": it is not; the file defines the measure)."""
+        measures = self.space.data["measures"]
+        return "" if measure in measures else f"no measure {measure!r} (measures: {', '.join(measures)})"
+
     def base_position(self) -> np.ndarray:
         """The base design's parameter values (1, d)."""
         return self.space.base_position()
@@ -68,6 +82,13 @@ class FileProblem:
     def measure(self, x) -> Measured:
         """The measures of positions ``x`` (n, d) (:func:`fastcdpr.core.design.measures.measure`)."""
         return measure(self.space, self.task, x)
+
+
+def _no_position(space: DesignSpace, path: tuple) -> None:
+    """Refuse ``position_m`` (of angle poses) where the base's generator poses the platform itself."""
+    if space.generator is not None and space.generator.poses is not None:
+        space._fail(path, f"has no effect: generator {space.data['robot']['generator']!r} poses the platform itself "
+                          "at each azimuth and tilt; remove position_m")
 
 
 def load_design(path) -> FileProblem:

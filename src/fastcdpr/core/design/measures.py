@@ -110,12 +110,12 @@ class _Context:
         return np.broadcast_to(self.tensions.feasible, (self.n, self.task.size))
 
 
-def _over_feasible(ctx, values, reduce, empty=0.0):
-    """``reduce`` over the feasible task poses of values (n, P) (``empty`` where none is)."""
+def _over_feasible(ctx, values, reduce):
+    """``reduce`` over the feasible task poses of values (n, P) (0 where none is)."""
     ok = ctx.feasible
     fill = -np.inf if reduce is np.max else np.inf
     out = reduce(np.where(ok, values, fill), axis=-1)
-    return np.where(ok.any(axis=-1), out, empty)
+    return np.where(ok.any(axis=-1), out, 0.0)
 
 
 def _tilt(ctx, spec):

@@ -23,6 +23,12 @@ class ParetoFront(NamedTuple):
     searches: tuple[SearchResult, ...]
 
 
+def weighted_only(objective: Objective) -> None:
+    """Refuse a Pareto sweep of a lexicographic ``objective`` (the sweep bounds a weighted one)."""
+    if objective.combine != "weighted":
+        raise ValueError("search.pareto: a Pareto sweep needs a weighted objective, not a lexicographic one")
+
+
 def epsilon_objective(objective: Objective, pareto: ParetoSettings, epsilon: float) -> Objective:
     """``objective`` with the second measure bounded by ``epsilon``."""
     bound = Bound(pareto.measure, upper=epsilon) if pareto.sense == "min" else Bound(pareto.measure, lower=epsilon)
@@ -33,8 +39,9 @@ def pareto_front(problem: Problem, settings: SearchSettings) -> ParetoFront:
     """The epsilon-constraint sweep of ``settings.pareto`` in one job (each epsilon a full
     search: restarts, polish, check), all with the scales of one reference."""
     pareto = settings.pareto
-    if pareto is None or problem.objective.combine != "weighted":
-        raise ValueError("a Pareto sweep needs search.pareto and a weighted objective")
+    if pareto is None:
+        raise ValueError("search.pareto: missing; a Pareto sweep needs it (one search: fastcdpr.core.design.search.optimise)")
+    weighted_only(problem.objective)
     reference = problem.measure(reference_designs(problem))
     searches = tuple(Search.of(problem, settings, epsilon_objective(problem.objective, pareto, e), reference).run()
                      for e in pareto.epsilons)

@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from fastcdpr.core import pso
+from fastcdpr.core.design.columns import RESERVED, STAGE_COLUMNS, reserved_refusal
 from fastcdpr.core.design.costs import Cost, Costed, reference_designs, reference_scales
 from fastcdpr.core.design.problem import Bound, Goal, Measured, Objective, Problem
 from fastcdpr.core.design.refinement import grid_check, polish
@@ -71,6 +72,12 @@ class Search:
         if not np.all(np.asarray(problem.upper) > np.asarray(problem.lower)):
             raise ValueError(f"every parameter needs upper > lower: {list(problem.names)}")
         reference = problem.measure(reference_designs(problem)) if reference is None else reference
+        columns = [*problem.names, *reference.values]
+        for k, name in enumerate(columns):
+            if name in RESERVED:
+                raise ValueError(f"{'parameter' if k < len(problem.names) else 'measure'} {reserved_refusal(name)}")
+            if name in columns[:k]:
+                raise ValueError(f"{name!r} names two parameters or measures (their columns would merge); rename one")
         return cls(problem, settings, Cost(problem.objective if objective is None else objective,
                                            reference_scales(reference)))
 
@@ -135,9 +142,6 @@ class Search:
         table = pd.DataFrame({"point": list(points), "cost": costed.cost,
                               "feasible": costed.violation == 0,  # NaN where broken
                               "violation": costed.violation, "broken": costed.broken})
-        clash = set(measured.values) & (set(names) | set(table.columns))
-        if clash:
-            raise ValueError(f"measure {sorted(clash)[0]!r} is named as a parameter or a column of the optimum table")
         table[names] = np.vstack(list(points.values()))
         for name, values in measured.values.items():
             table[name] = np.asarray(values, float)
@@ -156,7 +160,11 @@ def gather(parts: list[Restarts]) -> Restarts:
 def optimise(problem: Problem, settings: SearchSettings) -> SearchResult:
     """The search of ``problem``'s objective in one job: weighted, one :class:`Search`;
     lexicographic, one stage per goal (:func:`lexicographic_stage`), the result the last
-    stage's with the ``stages`` table (:func:`stage_row`)."""
+    stage's with the ``stages`` table (:func:`stage_row`). Settings with ``pareto`` are refused
+    (:func:`fastcdpr.core.design.pareto.pareto_front` sweeps them)."""
+    if settings.pareto is not None:
+        raise ValueError("search.pareto: optimise runs one search, not a Pareto sweep; "
+                         "use fastcdpr.core.design.pareto.pareto_front")
     reference = problem.measure(reference_designs(problem))
     objective = problem.objective
     if objective.combine == "weighted":
@@ -202,9 +210,6 @@ def _counted(counts: dict[tuple, Counter]) -> pd.DataFrame:
     rows = [{"phase": phase, "restart": restart, "reason": reason, "designs": n}
             for (phase, restart), c in counts.items() for reason, n in sorted(c.items())]
     return pd.DataFrame(rows, columns=["phase", "restart", "reason", "designs"]).astype({"designs": "int64"})
-
-
-STAGE_COLUMNS = ("stage", "measure", "sense", "feasible", "optimum", "held_lower", "held_upper")
 
 
 def _no_stages() -> pd.DataFrame:

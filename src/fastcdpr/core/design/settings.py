@@ -34,7 +34,7 @@ class ParetoSettings:
 @dataclass(frozen=True)
 class SearchSettings:
     """PSO ``pso``, run ``restarts`` times (restart seeds derived from ``pso.seed``), then a
-    bounded Nelder-Mead polish of at most ``polish_max_evaluations`` designs (0: none), then
+    bounded COBYLA polish (:func:`~fastcdpr.core.design.refinement.polish`) of at most ``polish_max_evaluations`` designs (0: none), then
     the ``check``; ``pareto`` (or None) sweeps a second objective."""
 
     pso: PSOSettings

@@ -31,6 +31,7 @@ from typing import NamedTuple
 import numpy as np
 import yaml
 
+from fastcdpr.core.design.columns import RESERVED, reserved_refusal
 from fastcdpr.core.design.generators import Generator, generator
 from fastcdpr.core.refusals import FileRefused
 from fastcdpr.core.robots.load import robot_from_dict, shipped_file
@@ -112,6 +113,8 @@ class DesignSpace:
                 path = self._inside(spec["file"], ("robot", "file")) if "file" in spec else shipped_file("robots", spec["shipped"], "robot")
             except FileNotFoundError as err:
                 self._fail(("robot", "shipped"), str(err.args[0]))
+            if not path.is_file():
+                self._fail(("robot", "file"), f"no robot file {spec['file']!r} beside the design file ({path} is no file)")
             robot_data, robot_lines, robot_source = read_robot_file(path)
             self.arguments = {}
             self.base = robot_from_dict(robot_data, robot_lines, robot_source)
@@ -134,6 +137,7 @@ class DesignSpace:
                 self._fail(("robot", "arguments"), f"generator {spec['generator']!r} refuses these arguments: {err}")
         self._index_points(robot_data)
         self.parameters = [self._parameter(p, ("parameters", i)) for i, p in enumerate(data["parameters"])]
+        self._check_names()
         self.names = tuple(n for p in self.parameters for n in p.names)
         self.lower = np.array([v for p in self.parameters for v in p.lower], dtype=float)
         self.upper = np.array([v for p in self.parameters for v in p.upper], dtype=float)
@@ -188,8 +192,8 @@ class DesignSpace:
 
     def _bounds(self, entry: dict, path: tuple, key: str = "bounds") -> tuple[float, float]:
         lo, hi = entry[key]
-        if not lo <= hi:
-            self._fail(path + (key,), f"bounds [{lo}, {hi}]: the lower bound exceeds the upper")
+        if not lo < hi:
+            self._fail(path + (key,), f"bounds [{lo}, {hi}]: the lower bound must be below the upper")
         return float(lo), float(hi)
 
     def _parameter(self, entry: dict, path: tuple) -> _Parameter:
@@ -227,6 +231,21 @@ class DesignSpace:
             self._fail(path + ("points",), "a scale needs points with a coordinate other than 0 along its axes (at the base)")
         return _Parameter(entry, path, (name,), *zip(self._bounds(entry, path)), points,
                           writes=frozenset(("point", i, a) for i in points for a in axes))
+
+    def _check_names(self) -> None:
+        """Refuse a parameter named as another's column or as a fixed column of the search's tables."""
+        first: dict = {}
+        for p in self.parameters:
+            for column in p.names:
+                if column in RESERVED:
+                    self._fail(p.path + ("name",), reserved_refusal(column))
+                if column in first:
+                    self._fail(p.path + ("name",), f"{column!r} is used twice (first parameters[{first[column][1]}])")
+                first[column] = p.path
+
+    def parameter_path(self, column: str) -> tuple | None:
+        """The key path (parameters, k) of the parameter of box column ``column``, None if none."""
+        return next((p.path for p in self.parameters if column in p.names), None)
 
     def check_overlaps(self) -> None:
         """Refuse two parameters that write the same coordinate, bound, attachment or argument."""

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from fastcdpr.core.design.costs import reference_designs, reference_scales
-from fastcdpr.core.design.pareto import epsilon_objective
+from fastcdpr.core.design.pareto import epsilon_objective, weighted_only
 from fastcdpr.core.design.problem import Measured, Objective, Problem
 from fastcdpr.core.design.search import Search, lexicographic_stage
 from fastcdpr.core.design.settings import SearchSettings
@@ -21,12 +21,10 @@ from fastcdpr.core.design.settings import SearchSettings
 def step_count(problem: Problem, settings: SearchSettings) -> int:
     """The steps of ``problem``'s search: the epsilons of a Pareto sweep, the goals of a
     lexicographic objective, else 1 (a Pareto sweep of a lexicographic objective is refused)."""
-    lexicographic = problem.objective.combine == "lexicographic"
     if settings.pareto is not None:
-        if lexicographic:
-            raise ValueError("search.pareto: a Pareto sweep needs a weighted objective, not a lexicographic one")
+        weighted_only(problem.objective)
         return len(settings.pareto.epsilons)
-    return len(problem.objective.goals) if lexicographic else 1
+    return len(problem.objective.goals) if problem.objective.combine == "lexicographic" else 1
 
 
 def sequential(problem: Problem, settings: SearchSettings) -> bool:
