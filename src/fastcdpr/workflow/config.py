@@ -215,7 +215,7 @@ def check_workflow_config(
     that grew most against it. ``robot_cables`` gives the cable count of each robot of
     ``robots:`` whose file loads (the margins' work grows as C(m, 5)); ``design_sizes`` the
     search size of each design of ``designs:`` whose file loads
-    (fastcdpr.workflow.work_estimate.DesignSize). Raises ``ConfigError``
+    (fastcdpr.workflow.designs.DesignSize). Raises ``ConfigError``
     listing every problem, each starting with its key path and saying where the value was
     written; returns the warnings."""
     from fastcdpr.workflow.config_files import key_origins, origin_of, read_config_file

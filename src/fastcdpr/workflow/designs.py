@@ -8,6 +8,7 @@ stage, one per Pareto epsilon), each step's restarts in jobs of their own."""
 
 import math
 from pathlib import PurePosixPath
+from typing import NamedTuple
 
 from fastcdpr.core.api import shipped_design
 from fastcdpr.core.design.load import FileProblem, load_design
@@ -79,10 +80,25 @@ def located(problem: FileProblem, entry: dict, err: ValueError) -> str:
     return str(err)
 
 
-def design_size(problem: FileProblem, entry: dict):
-    """The :class:`~fastcdpr.workflow.work_estimate.DesignSize` of one design's search."""
-    from fastcdpr.workflow.work_estimate import DesignSize
+class DesignSize(NamedTuple):
+    """The size of one design's search: ``steps`` searches (one; a lexicographic objective's
+    stages; a Pareto sweep's epsilons), each of PSO ``particles`` x ``iterations`` per restart,
+    ``restarts``, and the ``evaluations`` of its polish and check; ``poses`` per design; the
+    ``sweeps`` designs of the objective map; ``entries`` per pose of the wrench set its task
+    measures need (more than six cables; 0 otherwise)."""
 
+    particles: int
+    iterations: int
+    restarts: int
+    evaluations: int
+    poses: int
+    steps: int = 1
+    sweeps: int = 0
+    entries: int = 0
+
+
+def design_size(problem: FileProblem, entry: dict):
+    """The :class:`DesignSize` of one design's search."""
     s = design_settings(problem, entry)
     check = s.check.points_per_axis ** len(problem.names)
     sweeps = 2 * len(problem.names) * (SWEEP_POINTS + 1)  # the initial and the optimised design's

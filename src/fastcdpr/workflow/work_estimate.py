@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import math
 
-from typing import NamedTuple
 
 from fastcdpr.core.work_limits import (BASE_MIB, GIB, MIB, Estimate, Factor, Part, format_bytes, format_count,
                                        format_seconds, margins_estimate)
@@ -31,6 +30,7 @@ from fastcdpr.papers.aas.work import aas_estimates
 from fastcdpr.papers.cdfp.work import cdfp_estimates
 from fastcdpr.papers.ufm.work import ufm_estimates
 from fastcdpr.workflow.config_files import key_path
+from fastcdpr.workflow.designs import DesignSize, design_errors, design_size
 
 
 # --------------------------------------------------------------------------- all rules, limits
@@ -187,7 +187,6 @@ def loaded_sizes(config: dict) -> tuple[dict[str, int], dict[str, "DesignSize"]]
     ``designs:`` whose files load, their paths relative to the working folder (the workflow
     refuses the others, naming their keys, before any job)."""
     from fastcdpr.core.robots import load_robot
-    from fastcdpr.workflow.designs import design_errors, design_size
 
     cables = {}
     for name, entry in (config.get("robots") or {}).items():
@@ -261,26 +260,9 @@ DESIGN_ENTRY_S = 9.0e-7  # CPU seconds per wrench-set entry of a pose of a task 
 DESIGN_POSE_B = 10.0  # bytes per pose of the designs of one batched call
 
 
-class DesignSize(NamedTuple):
-    """The size of one design's search: ``steps`` searches (one; a lexicographic objective's
-    stages; a Pareto sweep's epsilons), each of PSO ``particles`` x ``iterations`` per restart,
-    ``restarts``, and the ``evaluations`` of its polish and check; ``poses`` per design; the
-    ``sweeps`` designs of the objective map; ``entries`` per pose of the wrench set its task
-    measures need (more than six cables; 0 otherwise)."""
-
-    particles: int
-    iterations: int
-    restarts: int
-    evaluations: int
-    poses: int
-    steps: int = 1
-    sweeps: int = 0
-    entries: int = 0
-
-    @property
-    def pose_seconds(self) -> float:
-        """CPU seconds per design pose."""
-        return DESIGN_POSE_S + self.entries * DESIGN_ENTRY_S
+def _pose_seconds(size: DesignSize) -> float:
+    """CPU seconds per pose of a design of ``size``."""
+    return DESIGN_POSE_S + size.entries * DESIGN_ENTRY_S
 
 
 def designs_estimates(sizes: dict[str, DesignSize], shards: dict) -> list[Estimate]:
@@ -295,15 +277,15 @@ def designs_estimates(sizes: dict[str, DesignSize], shards: dict) -> list[Estima
         steps = (f"designs.{name}.file", f"designs.{name}.search")  # the stages or the epsilons
         swarm = Factor("designs (restarts per job x particles x iterations)", per_job * s.particles * s.iterations, keys)
         out.append(Estimate(f"design_restarts ({name})", [Part("the PSO swarms", (swarm, poses), "poses",
-                                                               s.pose_seconds, DESIGN_POSE_B, held=s.particles * s.poses, held_what="one swarm")],
+                                                               _pose_seconds(s), DESIGN_POSE_B, held=s.particles * s.poses, held_what="one swarm")],
                             jobs=s.steps * math.ceil(s.restarts / per_job), jobs_keys=keys + steps[:1]))
         polish = Factor("designs (polish, check)", s.evaluations, (f"designs.{name}.search",))
         out.append(Estimate(f"design_step ({name})", [Part("the polish and the check", (polish, poses), "poses",
-                                                           s.pose_seconds, DESIGN_POSE_B, held=s.evaluations * s.poses, held_what="the check grid")],
+                                                           _pose_seconds(s), DESIGN_POSE_B, held=s.evaluations * s.poses, held_what="the check grid")],
                             jobs=s.steps, jobs_keys=steps))
         sweeps = Factor("designs (the objective map's sweeps)", s.sweeps, (f"designs.{name}.file",))
         out.append(Estimate(f"design_gather ({name})", [Part("the objective map", (sweeps, poses), "poses",
-                                                             s.pose_seconds, DESIGN_POSE_B, held=s.sweeps * s.poses, held_what="the sweeps")]))
+                                                             _pose_seconds(s), DESIGN_POSE_B, held=s.sweeps * s.poses, held_what="the sweeps")]))
     return out
 
 
