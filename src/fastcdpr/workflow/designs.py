@@ -8,6 +8,7 @@ stage, one per Pareto epsilon), each step's restarts in jobs of their own."""
 
 import math
 from pathlib import PurePosixPath
+from typing import NamedTuple
 
 from fastcdpr.core.api import shipped_design
 from fastcdpr.core.design.load import FileProblem, load_design
@@ -15,6 +16,7 @@ from fastcdpr.core.design.measures import TASK_KINDS
 from fastcdpr.core.design.settings import SearchSettings
 from fastcdpr.core.design.steps import step_count
 from fastcdpr.core.design.sweeps import SWEEP_POINTS
+from fastcdpr.core.robots.schema import located_line
 
 SECTIONS = ("pso", "polish", "check")  # search sections an entry overrides key by key
 
@@ -51,22 +53,52 @@ def design_errors(designs: dict, resolve=lambda p: p) -> tuple[dict[str, FilePro
     for name, entry in (designs or {}).items():
         try:
             problem = load_design(resolve(design_source(entry)))
-            settings = design_settings(problem, entry)
-            measures = problem.space.data["measures"]
-            if settings.pareto is not None and settings.pareto.measure not in measures:
-                raise ValueError(f"search.pareto.measure: no measure {settings.pareto.measure!r} in {problem.name} "
-                                 f"(measures: {', '.join(measures)})")
-            step_count(problem, settings)
+            try:
+                settings = design_settings(problem, entry)
+                step_count(problem, settings)
+                if settings.pareto is not None and problem.pareto_refusal(settings.pareto.measure):
+                    raise ValueError(f"search.pareto.measure: {problem.pareto_refusal(settings.pareto.measure)}")
+            except ValueError as err:
+                raise ValueError(located(problem, entry, err)) from None
             loaded[name] = problem
         except (ValueError, OSError) as err:
             errors.append(f"designs.{name}: {err}")
     return loaded, errors
 
 
-def design_size(problem: FileProblem, entry: dict):
-    """The :class:`~fastcdpr.workflow.work_estimate.DesignSize` of one design's search."""
-    from fastcdpr.workflow.work_estimate import DesignSize
+def located(problem: FileProblem, entry: dict, err: ValueError) -> str:
+    """A refusal ``search.a.b: why`` of the settings of one ``designs:`` entry, with the design
+    file and the line of the deepest of those keys it has put first, unless the refused key is
+    one of the entry's own ``search`` overrides (the config's, named by ``designs.<name>``)."""
+    key = tuple(str(err).split(":", 1)[0].split("."))
+    node = {"search": entry.get("search") or {}}
+    for part in key:
+        if not isinstance(node, dict) or part not in node:
+            source, line = located_line(problem.space.source, problem.space.lines, key)
+            return f"{source}:{line}: {err}"
+        node = node[part]
+    return str(err)
 
+
+class DesignSize(NamedTuple):
+    """The size of one design's search: ``steps`` searches (one; a lexicographic objective's
+    stages; a Pareto sweep's epsilons), each of PSO ``particles`` x ``iterations`` per restart,
+    ``restarts``, and the ``evaluations`` of its polish and check; ``poses`` per design; the
+    ``sweeps`` designs of the objective map; ``entries`` per pose of the wrench set its task
+    measures need (more than six cables; 0 otherwise)."""
+
+    particles: int
+    iterations: int
+    restarts: int
+    evaluations: int
+    poses: int
+    steps: int = 1
+    sweeps: int = 0
+    entries: int = 0
+
+
+def design_size(problem: FileProblem, entry: dict):
+    """The :class:`DesignSize` of one design's search."""
     s = design_settings(problem, entry)
     check = s.check.points_per_axis ** len(problem.names)
     sweeps = 2 * len(problem.names) * (SWEEP_POINTS + 1)  # the initial and the optimised design's
