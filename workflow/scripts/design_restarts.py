@@ -3,7 +3,7 @@ file's search (fastcdpr.core.design.steps.step_search)."""
 
 from fastcdpr.core.design.steps import reference_of, step_search
 from fastcdpr.core.io import read_parquet, write_parquet
-from fastcdpr.workflow.designs import earlier_optima, problem_of
+from fastcdpr.workflow.designs import earlier_optima, earlier_stages, problem_of
 from fastcdpr.workflow.logs import log_to
 from fastcdpr.workflow.shards import shard_units
 
@@ -11,7 +11,7 @@ log = log_to(snakemake.log[0])
 p = snakemake.params
 problem, settings = problem_of(snakemake.input.file, p.design["search"])
 restarts = shard_units(range(settings.restarts), p.shard)
-optima = earlier_optima(snakemake.input.get("stages"))
+optima = earlier_optima(earlier_stages(snakemake.input.get("stages")))
 log.info("design %s, step %d (earlier stages' optima %s): PSO %s, restarts %s", problem.name, p.step, optima,
          settings.pso, restarts)
 reference = reference_of(read_parquet(snakemake.input.reference)[0], problem)

@@ -8,22 +8,22 @@ from fastcdpr.core.design.costs import reference_scales
 from fastcdpr.core.design.search import Restarts, gather, stage_row
 from fastcdpr.core.design.steps import reference_of, sequential, step_search
 from fastcdpr.core.io import read_parquet, write_parquet
-from fastcdpr.workflow.designs import earlier_optima, problem_of
+from fastcdpr.workflow.designs import earlier_optima, earlier_stages, problem_of
 from fastcdpr.workflow.logs import log_to
 
 log = log_to(snakemake.log[0])
 p = snakemake.params
 problem, settings = problem_of(snakemake.input.file, p.design["search"])
-earlier = [snakemake.input.stages] if "stages" in snakemake.input.keys() else []
+earlier = earlier_stages(snakemake.input.get("stages"))
 reference = reference_of(read_parquet(snakemake.input.reference)[0], problem)
-search = step_search(problem, settings, p.step, earlier_optima(snakemake.input.get("stages")), reference)
+search = step_search(problem, settings, p.step, earlier_optima(earlier), reference)
 parts = [Restarts(*(read_parquet(path)[0] for path in paths))
          for paths in zip(snakemake.input.runs, snakemake.input.histories, snakemake.input.broken)]
 result = search.finish(gather(parts))
 stages = result.stages
 if sequential(problem, settings):
     row = stage_row(problem.objective, p.step, result.optimum, reference_scales(reference))
-    stages = pd.concat([*(read_parquet(path)[0] for path in earlier), pd.DataFrame([row])], ignore_index=True)
+    stages = pd.concat([*earlier, pd.DataFrame([row])], ignore_index=True)
 log.info("design %s, step %d\noptimum:\n%s\ncheck:\n%s\nbroken:\n%s\nstages:\n%s", problem.name, p.step,
          result.optimum.to_string(), result.check.to_string(), result.broken.to_string(), stages.to_string())
 tables = {"restarts": result.runs, "history": result.histories, "optimum": result.optimum, "check": result.check,

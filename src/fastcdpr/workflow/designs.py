@@ -137,10 +137,15 @@ def problem_of(path, search: dict) -> tuple[FileProblem, SearchSettings]:
     return load_design(path), SearchSettings.from_mapping(search, "search")
 
 
-def earlier_optima(stages_path) -> list[float]:
-    """The optima of the lexicographic stages before a step: the ``optimum`` column of the
-    previous step's ``stages`` table at ``stages_path`` (None: the first step, or a step of
-    another search, has none)."""
+def earlier_stages(stages_path) -> list:
+    """The lexicographic stages before a step: the previous step's ``stages`` table at
+    ``stages_path`` as a one-item list (None: the first step, or a step of another search, has
+    none: an empty list)."""
     from fastcdpr.core.io import read_parquet
 
-    return [] if stages_path is None else [float(v) for v in read_parquet(stages_path)[0]["optimum"]]
+    return [] if stages_path is None else [read_parquet(stages_path)[0]]
+
+
+def earlier_optima(earlier: list) -> list[float]:
+    """The optima of the stages of :func:`earlier_stages` (their ``optimum`` column)."""
+    return [float(v) for stages in earlier for v in stages["optimum"]]
